@@ -1,0 +1,1 @@
+"""The `szn` command line of the SZN-MPC bipedal social navigation stack."""

@@ -1,0 +1,8 @@
+# The tracker's snapshot of the pedestrians within the sensory radius of the robot,
+# published once per walking step.
+
+std_msgs/Header header  # stamp: snapshot time (the touchdown it was taken for); frame_id: world
+float64 step_duration  # sample period of every track's history [s]
+float64 sensory_radius  # only pedestrians closer than this to the robot are listed [m]
+builtin_interfaces/Time latest_detection_stamp  # stamp of the newest detection message used [s]
+PedestrianTrack[] tracks  # the pedestrians, in no particular order [-]

@@ -1,0 +1,20 @@
+# One walking-step command from the planner to the low level, latched at a touchdown.
+#
+# Timing: the command for step q is latched at the touchdown that starts step q and is
+# executed during step q (duration step_duration). "sagittal_velocity" is the desired CoM
+# velocity along the heading at the NEXT foot-contact switch, i.e. at the touchdown that ends
+# step q; this is v_{q+1} of the planner's LIP model (paper eq. for v_loc) and the value
+# the ALIP controller turns into a desired angular momentum L_y = m H v.
+
+uint8 STANCE_LEFT = 0  # the left foot is the stance foot [-]
+uint8 STANCE_RIGHT = 1  # the right foot is the stance foot [-]
+
+std_msgs/Header header  # stamp: when the command was computed; frame_id: world
+uint64 step_index  # index q of the step this command is for [-]
+float64 sagittal_velocity  # desired CoM velocity along the heading at the touchdown ending step q [m/s]
+float64 heading_change  # heading change over step q, theta_{q+1} - theta_q [rad]
+float64 step_duration  # duration of step q [s]
+float64 step_width  # desired lateral distance between the two feet [m]
+uint8 stance_foot  # stance foot of step q (STANCE_LEFT or STANCE_RIGHT) [-]
+builtin_interfaces/Time lip_state_stamp  # header stamp of the LipState the command was planned from [s]
+builtin_interfaces/Time detection_stamp  # newest pedestrian detection stamp behind the prediction used [s]
