@@ -45,8 +45,12 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST
 
 # This workspace's packages, once built.
 if [ -f "$_szn_root/install/local_setup.bash" ]; then
+    # colcon's scripts read unset variables: relax `set -u` while sourcing them.
+    case $- in *u*) _szn_nounset=1; set +u ;; *) _szn_nounset= ;; esac
     # shellcheck disable=SC1091
     COLCON_CURRENT_PREFIX="$_szn_root/install" source "$_szn_root/install/local_setup.bash"
+    [ -n "$_szn_nounset" ] && set -u
+    unset _szn_nounset
 fi
 _szn_prepend PATH "$_szn_root/install/szn_cli/lib/szn_cli"
 

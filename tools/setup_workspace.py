@@ -100,8 +100,21 @@ def ensure_venv() -> None:
         shutil.rmtree(VENV)
     run([sys.executable, '-m', 'venv', str(VENV)], 'create .venv',
         'Is the venv module installed (Debian: `apt-get install python3.11-venv`)?')
-    # colcon must not crawl the ROS packages inside the venv as workspace packages.
+
+
+def mark_venv_prefix() -> None:
+    """Make .venv a well-formed prefix for colcon (idempotent).
+
+    colcon must not crawl the ROS packages inside the venv as workspace packages
+    (COLCON_IGNORE), and it warns about any AMENT_PREFIX_PATH entry without a
+    local_setup script; the venv's environment itself comes from env.sh.
+    """
     (VENV / 'COLCON_IGNORE').touch()
+    for shell in ('sh', 'bash'):
+        script = VENV / f'local_setup.{shell}'
+        if not script.exists():
+            script.write_text('# The ament prefix of the ROS 2 wheels in this venv. '
+                              'Its environment is set by the workspace\'s env.sh.\n')
 
 
 def ensure_requirements() -> None:
@@ -146,7 +159,7 @@ def lock() -> None:
         run([sys.executable, '-m', 'venv', tmp], 'create scratch venv', '')
         run([str(py), '-m', 'pip', 'install', '-q', '-r', str(REQUIREMENTS)],
             'resolve requirements.txt', 'Check access to PyPI and retry `make lock`.')
-        frozen = subprocess.run([str(py), '-m', 'pip', 'freeze'], capture_output=True,
+        frozen = subprocess.run([str(py), '-m', 'pip', 'freeze', '--all'], capture_output=True,
                                 text=True, check=True).stdout
     lines = [ln for ln in frozen.splitlines() if ln and not ln.startswith('pip==')]
     CONSTRAINTS.write_text('# Full resolved dependency set of requirements.txt '
@@ -166,6 +179,7 @@ def main() -> int:
             return 0
         check_tools()
         ensure_venv()
+        mark_venv_prefix()
         ensure_requirements()
         repair_wheels()
         if not args.no_build:

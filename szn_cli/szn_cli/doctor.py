@@ -132,7 +132,7 @@ def check_discovery() -> Check:
                  'export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST')
 
 
-def check_wheel_repair(root: Path | None) -> Check:
+def check_wheel_repair(root: Path | None, prefix: Path = Path(sys.prefix)) -> Check:
     """No ROS CMake export still points at the wheel builder's Python."""
     script = root / 'tools' / 'repair_ros_wheels.py' if root else None
     if script is None or not script.is_file():
@@ -148,7 +148,7 @@ def check_wheel_repair(root: Path | None) -> Check:
         numpy_include = numpy.get_include()
     except ImportError:
         return Check('wheel-repair', FAIL, 'numpy does not import', FIX_SETUP)
-    report = repair.repair_tree(Path(sys.prefix), sysconfig.get_paths()['include'],
+    report = repair.repair_tree(prefix, sysconfig.get_paths()['include'],
                                 numpy_include, sys.version_info[:2], dry_run=True)
     if report.changed:
         return Check('wheel-repair', FAIL,
