@@ -87,8 +87,9 @@ def test_env_sh_keeps_a_users_discovery_choice() -> None:
 
 
 def test_setup_rejects_a_wrong_python_with_a_clear_error() -> None:
+    script = str(ROOT / 'tools' / 'setup_workspace.py')
     code = ('import sys; sys.version_info = (3, 10, 4, "final", 0); '
-            f'sys.argv = ["setup_workspace.py"]; exec(open({str(ROOT / "tools/setup_workspace.py")!r}).read())')
+            f'sys.argv = ["setup_workspace.py"]; exec(open({script!r}).read())')
     proc = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True)
     assert proc.returncode == 2
     assert 'Python 3.11 is required' in proc.stderr and 'PYTHON=' in proc.stderr
@@ -98,6 +99,22 @@ def test_setup_names_missing_build_tools() -> None:
     setup = _load_setup_module()
     with pytest.raises(setup.SetupError, match='apt-get install build-essential cmake'):
         setup.check_tools(which=lambda tool: None if tool == 'c++' else '/usr/bin/' + tool)
+
+
+def test_failed_download_says_what_to_retry(tmp_path: Path, monkeypatch) -> None:
+    setup = _load_setup_module()
+    reqs = tmp_path / 'requirements.txt'
+    reqs.write_text('szn-no-such-package-anywhere==9.9.9\n')
+    (tmp_path / 'constraints.txt').write_text('')
+    monkeypatch.setattr(setup, 'REQUIREMENTS', reqs)
+    monkeypatch.setattr(setup, 'CONSTRAINTS', tmp_path / 'constraints.txt')
+    monkeypatch.setattr(setup, 'PIP_STAMP', tmp_path / 'stamp')
+    # No index at all: pip fails the way it does when PyPI cannot be reached.
+    monkeypatch.setenv('PIP_NO_INDEX', '1')
+    monkeypatch.setenv('PIP_FIND_LINKS', str(tmp_path))
+    with pytest.raises(setup.SetupError, match=r'check access to PyPI and re-run `make setup`'):
+        setup.ensure_requirements()
+    assert not (tmp_path / 'stamp').exists(), 'a failed install must not be stamped as done'
 
 
 def test_source_digest_changes_with_content(tmp_path: Path, monkeypatch) -> None:
@@ -114,7 +131,7 @@ def test_source_digest_changes_with_content(tmp_path: Path, monkeypatch) -> None
 
 
 def test_second_setup_does_nothing() -> None:
-    """`make setup` has already run (make test depends on it): a re-run installs and builds nothing."""
+    """`make setup` has already run (make test depends on it): a re-run does nothing."""
     proc = subprocess.run([sys.executable, str(ROOT / 'tools' / 'setup_workspace.py')],
                           capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 0, proc.stderr
@@ -125,7 +142,8 @@ def test_second_setup_does_nothing() -> None:
 
 
 def test_requirements_are_pinned() -> None:
-    reqs = [ln.split('#')[0].strip() for ln in (ROOT / 'requirements.txt').read_text().splitlines()]
+    lines = (ROOT / 'requirements.txt').read_text().splitlines()
+    reqs = [ln.split('#')[0].strip() for ln in lines]
     reqs = [r for r in reqs if r]
     assert reqs and all('==' in r for r in reqs), [r for r in reqs if '==' not in r]
     assert 'torch==2.13.0' in reqs

@@ -24,7 +24,6 @@ if sys.version_info[:2] != REQUIRED:  # keep this check runnable by any Python 3
 
 import argparse  # noqa: E402
 import hashlib  # noqa: E402
-import os  # noqa: E402
 import re  # noqa: E402
 import shutil  # noqa: E402
 import subprocess  # noqa: E402
@@ -80,7 +79,7 @@ def digest(paths, extra: str = '') -> str:
         files = [top] if top.is_file() else sorted(
             p for p in top.rglob('*') if p.is_file() and not SKIP_DIRS & set(p.parts))
         for f in files:
-            h.update(str(f.relative_to(ROOT)).encode())
+            h.update(str(f.relative_to(top.parent)).encode())
             h.update(f.read_bytes())
     return h.hexdigest()
 

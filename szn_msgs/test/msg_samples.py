@@ -48,8 +48,9 @@ def samples() -> dict[str, object]:
                                time_from_start=Duration(sec=0, nanosec=800_000_000)),
         'FootstepPlan': m.FootstepPlan(
             header=_header(13), first_step_index=32, step_duration=0.4,
-            footsteps=[m.Footstep(step_index=32 + i, position=Point(x=0.3 * i, y=0.2 - 0.4 * (i % 2)),
-                                  side=i % 2) for i in range(4)],
+            footsteps=[m.Footstep(step_index=32 + i, side=i % 2,
+                                  position=Point(x=0.3 * i, y=0.2 - 0.4 * (i % 2)))
+                       for i in range(4)],
             com_waypoints=[Point(x=0.3 * i, y=0.01 * i) for i in range(5)],
             com_headings=[0.0, 0.05, 0.1, 0.15, 0.2],
             com_sagittal_velocities=[0.6, 0.65, 0.7, 0.7, 0.7]),
