@@ -7,6 +7,8 @@ cd "$(dirname "$0")/.."
 source env.sh || exit 1
 
 rc=0
+# Results of an earlier run must not count in this one.
+colcon test-result --delete-yes > /dev/null
 colcon test --return-code-on-test-failure --event-handlers console_direct+ || rc=1
 colcon test-result --verbose || rc=1
 # Workspace-level tests (bootstrap scripts, package conventions); pytest's summary is the

@@ -1,0 +1,12 @@
+# Parameters of the szn_prediction node (szn_planner); `ros2 run szn_planner szn_prediction
+# --ros-args --params-file config/szn_prediction.yaml`.
+szn_prediction:
+  ros__parameters:
+    weights: ""               # PPN weight file (.npz); empty: the shipped ppn_univ.npz
+    sensory_radius: 4.0       # pedestrians farther than this from the robot are ignored [m]
+    max_pedestrians: 30       # predict at most this many, nearest first
+    z_mode: "zero"            # "zero": mean prediction; "sampled": z ~ N(0, I)
+    seed: 0                   # seed of the latent samples in sampled mode
+    min_valid_history: 4      # skip tracks with fewer observed samples in their last 8
+    frame_id: "world"         # frame of the published zonotopes
+    publish_markers: true     # also publish visualization/pedestrian_zonotopes

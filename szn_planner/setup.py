@@ -1,0 +1,34 @@
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'szn_planner'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        # trained weights (.npz) and their JSON cards, shipped so the stack runs without data
+        ('share/' + package_name + '/weights', glob('weights/*')),
+        ('share/' + package_name + '/config', glob('config/*.yaml')),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='SZN-MPC maintainers',
+    maintainer_email='maintainers@szn-mpc.dev',
+    description='Social Zonotope Network, its training/evaluation and the SZN-MPC planner.',
+    license='Apache-2.0',
+    extras_require={'test': ['pytest']},
+    entry_points={
+        'console_scripts': [
+            'szn_prediction = szn_planner.prediction_node:main',
+        ],
+        'szn.commands': [
+            'train = szn_planner.cli.train_cmd',
+            'eval = szn_planner.cli.eval_cmd',
+        ],
+    },
+)

@@ -1,0 +1,1 @@
+"""`szn` subcommands contributed by szn_planner."""

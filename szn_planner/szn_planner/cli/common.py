@@ -1,0 +1,29 @@
+"""Options shared by the learning subcommands."""
+from __future__ import annotations
+
+import argparse
+import os
+from pathlib import Path
+
+
+def default_data_dir() -> Path:
+    """$SZN_DATA_DIR, else ../shared/datasets/eth_ucy beside the workspace."""
+    if os.environ.get('SZN_DATA_DIR'):
+        return Path(os.environ['SZN_DATA_DIR'])
+    root = Path(os.environ.get('SZN_WORKSPACE', Path.cwd()))
+    return root.parent / 'shared' / 'datasets' / 'eth_ucy'
+
+
+def add_data_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument('--data-dir', type=Path, default=None,
+                        help='ETH/UCY folder with splits.json (default: $SZN_DATA_DIR, else '
+                             '../shared/datasets/eth_ucy beside the workspace)')
+    parser.add_argument('--heldout', default='univ',
+                        choices=['eth', 'hotel', 'univ', 'zara1', 'zara2'],
+                        help='leave-one-out split: the scene held out for testing')
+
+
+def limit_threads() -> None:
+    """Use the machine's cores without oversubscribing (deterministic per thread count)."""
+    import torch
+    torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))

@@ -1,0 +1,1 @@
+"""ETH/UCY data: parsing, leave-one-out splits and SZN training samples."""

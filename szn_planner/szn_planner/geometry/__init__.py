@@ -1,0 +1,1 @@
+"""Zonotope geometry shared by the networks' losses and the planner."""

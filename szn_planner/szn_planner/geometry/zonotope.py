@@ -1,0 +1,89 @@
+"""2-D zonotopes Z = {c + G beta : ||beta||_inf <= 1} (paper Sec. V-C), batched.
+
+Works on numpy arrays and torch tensors alike (only operators and methods both share):
+centers ``c`` of shape (..., 2), generators ``G`` of shape (..., 2, n_G) (one generator
+per column, the layout of ``szn_msgs/Zonotope``).
+"""
+from __future__ import annotations
+
+EPS = 1e-9  # [m] below this a generator counts as degenerate
+
+
+def _abs(x):
+    return abs(x)
+
+
+def halfspace(c, G, eps: float = EPS):
+    """Half-space form {p : A p <= b} of a 2-D zonotope (paper Prop. 2).
+
+    Row i of A is the unit normal [-g_y, g_x]/|g| of generator i, then the same rows
+    negated: A has shape (..., 2 n_G, 2) and b (..., 2 n_G). A degenerate generator
+    (|g| < eps) gives an all-zero row with b = 0, a constraint that always holds.
+    """
+    gx, gy = G[..., 0, :], G[..., 1, :]
+    length = (gx * gx + gy * gy) ** 0.5
+    scale = 1.0 / (length + eps) * (length > eps)
+    nx, ny = -gy * scale, gx * scale                              # (..., n_G)
+    # |n_i . g_j| summed over j: the support of the generator part along n_i
+    proj = nx[..., :, None] * gx[..., None, :] + ny[..., :, None] * gy[..., None, :]
+    support = _abs(proj).sum(-1)                                  # (..., n_G)
+    offset = nx * c[..., 0, None] + ny * c[..., 1, None]          # (..., n_G)
+    A = _stack_rows(nx, ny)
+    b = _cat_last(offset + support, -offset + support)
+    return A, b
+
+
+def _stack_rows(nx, ny):
+    """[[nx, ny]; [-nx, -ny]] as (..., 2 n_G, 2)."""
+    top = _stack_last(nx, ny)
+    return _cat_rows(top, -top)
+
+
+def _stack_last(a, b):
+    if hasattr(a, 'detach'):
+        import torch
+        return torch.stack([a, b], dim=-1)
+    import numpy as np
+    return np.stack([a, b], axis=-1)
+
+
+def _cat_last(a, b):
+    if hasattr(a, 'detach'):
+        import torch
+        return torch.cat([a, b], dim=-1)
+    import numpy as np
+    return np.concatenate([a, b], axis=-1)
+
+
+def _cat_rows(a, b):
+    if hasattr(a, 'detach'):
+        import torch
+        return torch.cat([a, b], dim=-2)
+    import numpy as np
+    return np.concatenate([a, b], axis=-2)
+
+
+def containment_residual(A, b, p):
+    """A p - b for points p (..., 2): every entry <= 0 iff p is in the zonotope."""
+    return (A * p[..., None, :]).sum(-1) - b
+
+
+def margin(c, G, p):
+    """max(A p - b): negative inside the zonotope, zero on its boundary, positive outside
+    (for normalised rows, the distance to the nearest facet plane)."""
+    A, b = halfspace(c, G)
+    r = containment_residual(A, b, p)
+    return r.amax(-1) if hasattr(r, 'detach') else r.max(axis=-1)
+
+
+def contains(c, G, p, tol: float = 1e-12):
+    """Whether each point p lies in its zonotope."""
+    return margin(c, G, p) <= tol
+
+
+def area(G):
+    """Area of 2-D zonotopes: 4 * sum over generator pairs i < j of |det[g_i g_j]|."""
+    gx, gy = G[..., 0, :], G[..., 1, :]
+    det = gx[..., :, None] * gy[..., None, :] - gy[..., :, None] * gx[..., None, :]
+    return 2.0 * _abs(det).sum((-1, -2)) if hasattr(det, 'detach') \
+        else 2.0 * _abs(det).sum(axis=(-1, -2))

@@ -1,0 +1,144 @@
+"""Experiment 1 metrics of the SZN (paper Sec. IX-B) on a held-out split, numpy only.
+
+Displacement errors are over the 7 midpoints of the 8-step future (paper footnote: the
+zonotope centers target the midpoints of T_[1,8]); FDE is the last midpoint's error.
+Coverage is the fraction of ground-truth midpoints inside their own zonotope.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..data.eth_ucy import SampleSet
+from ..geometry.zonotope import area, margin
+from ..networks import szn
+from ..networks.backends import NUMPY
+from .tensors import ESNArrays, PPNArrays, esn_arrays, ppn_arrays
+
+STEP = 0.4
+V_SAG = (-0.1, 1.0)
+
+
+def decode_np(out: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(..., 70) -> centers (..., 7, 2), generators (..., 7, 2, 4)."""
+    z = out.reshape(*out.shape[:-1], szn.N_ZONO, szn.ZONO_WIDTH)
+    return z[..., :2], np.swapaxes(z[..., 2:].reshape(*z.shape[:-1], szn.N_GEN, 2), -1, -2)
+
+
+def midpoints(future: np.ndarray) -> np.ndarray:
+    return 0.5 * (future[..., 1:, :] + future[..., :-1, :])
+
+
+def ppn_predict(params, a: PPNArrays, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Endpoints (..., 2) and 70 outputs (..., 70); z broadcasts against the rows."""
+    past = np.broadcast_to(a.past, z.shape[:-1] + (16,))
+    nxt = np.broadcast_to(a.ego_next, z.shape[:-1] + (2,))
+    return szn.ppn_decode(params, NUMPY, past, nxt, z)
+
+
+def esn_predict(params, a: ESNArrays, z: np.ndarray | None = None) -> np.ndarray:
+    z = np.zeros((len(a.goal), szn.N_Z)) if z is None else z
+    return szn.esn_decode(params, NUMPY, a.nbr_future, a.goal, a.ego_next, z)
+
+
+def point_metrics(centers: np.ndarray, future: np.ndarray) -> dict:
+    """ADE/FDE and the per-horizon mean error of centers (N, 7, 2) against midpoints."""
+    err = np.linalg.norm(centers - midpoints(future), axis=-1)
+    return {'ade': float(err.mean()), 'fde': float(err[:, -1].mean()),
+            'per_horizon': err.mean(0).tolist(), 'n': int(len(err))}
+
+
+def zonotope_metrics(centers, gens, future) -> dict:
+    inside = margin(centers, gens, midpoints(future)) <= 0
+    return {'coverage': float(inside.mean()), 'coverage_per_horizon': inside.mean(0).tolist(),
+            'mean_area_m2': float(area(gens).mean())}
+
+
+def constant_velocity(past: np.ndarray) -> np.ndarray:
+    """Future positions (N, 8, 2) at the last observed velocity."""
+    v = past[:, -1] - past[:, -2]
+    k = np.arange(1, 9)[None, :, None]
+    return past[:, -1, None, :] + k * v[:, None, :]
+
+
+def stl_robustness_np(centers: np.ndarray, eps: float = 1e-6) -> dict[str, np.ndarray]:
+    """numpy twin of losses.stl_robustness, per sample."""
+    d = centers[:, 1:] - centers[:, :-1]
+    prev, cur = d[:, :-1], d[:, 1:]
+    unit = prev / (np.linalg.norm(prev, axis=-1, keepdims=True) + eps)
+    v_sag = (cur * unit).sum(-1) / STEP
+    v_lat = (unit[..., 0] * cur[..., 1] - unit[..., 1] * cur[..., 0]) / STEP
+    dtheta = np.arctan2(prev[..., 0] * cur[..., 1] - prev[..., 1] * cur[..., 0],
+                        (prev * cur).sum(-1) + eps)
+    v_lat_max = V_SAG[1] * np.sin(np.radians(15.0))
+    rho_vel = np.minimum(np.minimum(V_SAG[1] - v_sag, v_sag - V_SAG[0]),
+                         v_lat_max - np.abs(v_lat)).min(-1)
+    rho_head = (np.radians(15.0) - np.abs(dtheta)).min(-1)
+    return {'vel': rho_vel, 'heading': rho_head}
+
+
+def stl_summary(rho: dict[str, np.ndarray]) -> dict:
+    out = {}
+    for k, r in rho.items():
+        out[k] = {'violation_rate': float((r < 0).mean()), 'mean_violation': float(
+            np.maximum(-r, 0).mean()), 'quantiles': np.quantile(r, [0.05, 0.25, 0.5, 0.75,
+                                                                    0.95]).tolist()}
+    return out
+
+
+def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0) -> tuple:
+    """Metrics and per-row predictions of PPN on every (ego, neighbour) pair."""
+    a = ppn_arrays(samples)
+    endpoint, out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))
+    centers, gens = decode_np(out)
+    mid = midpoints(a.future)
+    rng = np.random.default_rng(seed)
+    best_ade = np.full(len(a.past), np.inf)
+    best_fde = np.full(len(a.past), np.inf)
+    best_end = np.full(len(a.past), np.inf)
+    cover_any = np.zeros(len(a.past))
+    for _ in range(n_best_of):
+        e_k, out_k = ppn_predict(params, a, rng.standard_normal((len(a.past), szn.N_Z)))
+        c_k, g_k = decode_np(out_k)
+        err = np.linalg.norm(c_k - mid, axis=-1)
+        best_ade = np.minimum(best_ade, err.mean(-1))
+        best_fde = np.minimum(best_fde, err[:, -1])
+        best_end = np.minimum(best_end, np.linalg.norm(e_k - a.future[:, -1], axis=-1))
+        cover_any = np.maximum(cover_any, (margin(c_k, g_k, mid) <= 0).mean(-1))
+    cv = constant_velocity(a.past.reshape(-1, 8, 2))
+    metrics = {
+        'z0': {**point_metrics(centers, a.future), **zonotope_metrics(centers, gens, a.future),
+               'endpoint_fde': float(np.linalg.norm(endpoint - a.future[:, -1], axis=-1).mean())},
+        f'best_of_{n_best_of}': {'ade': float(best_ade.mean()), 'fde': float(best_fde.mean()),
+                                 'endpoint_fde': float(best_end.mean()),
+                                 'coverage_best_sample': float(cover_any.mean())},
+        'constant_velocity': point_metrics(midpoints(cv), a.future),
+    }
+    dump = {'centers': centers, 'generators': gens, 'endpoint': endpoint,
+            'gt_future': a.future, 'owner': a.owner, 'nbr_ped_id': samples.nbr_ped_id}
+    return metrics, dump
+
+
+def evaluate_esn(params, samples: SampleSet, ppn_params=None) -> tuple:
+    """ESN metrics at z = 0, conditioned on ground-truth neighbour futures and, when
+    ``ppn_params`` is given, on PPN's z = 0 predictions (what the planner has online)."""
+    a = esn_arrays(samples)
+    centers, gens = decode_np(esn_predict(params, a))
+    rho = stl_robustness_np(centers)
+    cv = constant_velocity(samples.past)
+    metrics = {
+        'z0_gt_neighbours': {**point_metrics(centers, a.future),
+                             **zonotope_metrics(centers, gens, a.future)},
+        'stl': stl_summary(rho),
+        'stl_ground_truth': stl_summary(stl_robustness_np(midpoints(a.future))),
+        'constant_velocity': point_metrics(midpoints(cv), a.future),
+    }
+    if ppn_params is not None:
+        p = ppn_arrays(samples)
+        endpoint, out = ppn_predict(ppn_params, p, np.zeros((len(p.past), szn.N_Z)))
+        c_p, _ = decode_np(out)
+        summary = np.concatenate([c_p, endpoint[:, None, :]], axis=1).reshape(-1, 16)
+        c_online, _ = decode_np(esn_predict(params, esn_arrays(samples, summary)))
+        metrics['z0_ppn_neighbours'] = point_metrics(c_online, a.future)
+    dump = {'centers': centers, 'generators': gens, 'gt_future': a.future,
+            'stl_rho_vel': rho['vel'], 'stl_rho_heading': rho['heading']}
+    return metrics, dump

@@ -1,0 +1,163 @@
+"""Training of PPN and ESN (paper Sec. VI): L = a1 L_KL + a2 L_Z + a3 L_STL, Adam.
+
+Checkpoints are selected on the validation split (z = 0 ADE of the midpoints), never on
+test. Deterministic for a given seed, data and thread count.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from ..data.eth_ucy import SampleSet
+from ..networks import szn
+from ..networks.backends import TORCH
+from ..networks.weights import init_params
+from .losses import ZonotopeLossConfig, decode, gt_containment_loss, kl_divergence, \
+    midpoints, stl_losses, zonotope_losses
+from .tensors import esn_arrays, ppn_arrays
+
+
+@dataclass
+class TrainConfig:
+    """Everything that determines a training run; written into the weight card."""
+
+    model: str                       # 'ppn' or 'esn'
+    heldout: str = 'univ'
+    stl: bool = True                 # ESN only: add the STL locomotion losses
+    epochs: int = 60
+    batch_size: int = 128
+    lr: float = 3e-3
+    lr_final: float = 1e-4           # cosine decay from lr to lr_final over the epochs
+    seed: int = 0
+    alpha: tuple[float, float, float] = (1.0, 100.0, 1.0)   # KL, L_Z, L_STL
+    endpoint_weight: float = 1.0     # PPN: PECNet's endpoint reconstruction loss
+    zonotope: ZonotopeLossConfig = field(default_factory=ZonotopeLossConfig)
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+class SZNModule(torch.nn.Module):
+    """The parameters of one network as torch Parameters, keyed like the weight file."""
+
+    def __init__(self, params: dict[str, np.ndarray]):
+        super().__init__()
+        self._names = list(params)
+        self.store = torch.nn.ParameterDict({
+            n.replace('.', '__'): torch.nn.Parameter(torch.tensor(v, dtype=torch.float64))
+            for n, v in params.items()})
+
+    def params(self) -> dict[str, torch.Tensor]:
+        return {n: self.store[n.replace('.', '__')] for n in self._names}
+
+    def numpy(self) -> dict[str, np.ndarray]:
+        return {n: p.detach().numpy().copy() for n, p in self.params().items()}
+
+
+def _t(x: np.ndarray) -> torch.Tensor:
+    return torch.as_tensor(np.ascontiguousarray(x), dtype=torch.float64)
+
+
+def prepare(cfg: TrainConfig, samples: SampleSet) -> dict[str, torch.Tensor]:
+    """The network inputs and targets of a split, as float64 tensors."""
+    if cfg.model == 'ppn':
+        a = ppn_arrays(samples)
+        return {'past': _t(a.past), 'ego_next': _t(a.ego_next), 'future': _t(a.future),
+                'endpoint_offset': _t(a.endpoint_offset)}
+    a = esn_arrays(samples)
+    return {'nbr_future': _t(a.nbr_future), 'goal': _t(a.goal), 'ego_next': _t(a.ego_next),
+            'future': _t(a.future)}
+
+
+def forward_train(cfg: TrainConfig, p, batch, generator: torch.Generator):
+    """Posterior sample, decode; returns (out70, endpoint or None, mu, logvar)."""
+    if cfg.model == 'ppn':
+        mu, logvar = szn.ppn_encode(p, TORCH, batch['past'], batch['ego_next'],
+                                    batch['endpoint_offset'])
+    else:
+        mu, logvar = szn.esn_encode(p, TORCH, batch['nbr_future'], batch['goal'],
+                                    batch['ego_next'], batch['future'].flatten(-2))
+    eps = torch.randn(mu.shape, generator=generator, dtype=mu.dtype)
+    z = mu + torch.exp(0.5 * logvar) * eps
+    if cfg.model == 'ppn':
+        endpoint, out = szn.ppn_decode(p, TORCH, batch['past'], batch['ego_next'], z)
+        return out, endpoint, mu, logvar
+    return szn.esn_decode(p, TORCH, batch['nbr_future'], batch['goal'], batch['ego_next'],
+                          z), None, mu, logvar
+
+
+def predict_mean(cfg: TrainConfig, p, data, grad: bool = False) -> torch.Tensor:
+    """z = 0 prediction (70 outputs) for every row of ``data``."""
+    with torch.set_grad_enabled(grad):
+        n = len(data['future'])
+        z = torch.zeros(n, szn.N_Z, dtype=torch.float64)
+        if cfg.model == 'ppn':
+            return szn.ppn_decode(p, TORCH, data['past'], data['ego_next'], z)[1]
+        return szn.esn_decode(p, TORCH, data['nbr_future'], data['goal'], data['ego_next'], z)
+
+
+def loss_terms(cfg: TrainConfig, p, batch, generator) -> dict[str, torch.Tensor]:
+    """Every weighted term of the loss for one batch; their sum is minimised."""
+    out, endpoint, mu, logvar = forward_train(cfg, p, batch, generator)
+    a_kl, a_z, a_stl = cfg.alpha
+    terms = {k: a_z * v for k, v in zonotope_losses(out, batch['future'], cfg.zonotope).items()}
+    terms['kl'] = a_kl * kl_divergence(mu, logvar)
+    if endpoint is not None:
+        terms['endpoint'] = cfg.endpoint_weight * a_z * \
+            (endpoint - batch['future'][:, -1]).norm(dim=-1).mean()
+    if cfg.zonotope.gt_containment:
+        out0 = predict_mean(cfg, p, batch, grad=True)
+        terms['gt_contain'] = cfg.zonotope.gt_containment * a_z * \
+            gt_containment_loss(out0, batch['future'])
+    if cfg.model == 'esn' and cfg.stl:
+        terms.update({k: a_stl * v for k, v in stl_losses(out).items()})
+    return terms
+
+
+def val_ade(cfg: TrainConfig, p, data) -> float:
+    centers, _ = decode(predict_mean(cfg, p, data))
+    return float((centers - midpoints(data['future'])).norm(dim=-1).mean())
+
+
+def train(cfg: TrainConfig, train_set: SampleSet, val_set: SampleSet,
+          progress: bool = True) -> tuple[dict[str, np.ndarray], dict]:
+    """Train one network; returns (best parameters by validation ADE, metrics)."""
+    torch.manual_seed(cfg.seed)
+    generator = torch.Generator().manual_seed(cfg.seed)
+    module = SZNModule(init_params(cfg.model, cfg.seed))
+    optimiser = torch.optim.Adam(module.parameters(), lr=cfg.lr)
+    schedule = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=max(cfg.epochs, 1),
+                                                          eta_min=cfg.lr_final)
+    data, val = prepare(cfg, train_set), prepare(cfg, val_set)
+    n = len(data['future'])
+    best = (float('inf'), module.numpy(), -1)
+    history = []
+    start = time.monotonic()
+    bar = tqdm(range(cfg.epochs), desc=f'train {cfg.model}', unit='epoch', disable=not progress)
+    for epoch in bar:
+        order = torch.randperm(n, generator=generator)
+        sums: dict[str, float] = {}
+        for i in range(0, n, cfg.batch_size):
+            idx = order[i:i + cfg.batch_size]
+            terms = loss_terms(cfg, module.params(), {k: v[idx] for k, v in data.items()},
+                               generator)
+            loss = sum(terms.values())
+            optimiser.zero_grad()
+            loss.backward()
+            optimiser.step()
+            for k, v in terms.items():
+                sums[k] = sums.get(k, 0.0) + float(v.detach()) * len(idx) / n
+        schedule.step()
+        ade = val_ade(cfg, module.params(), val)
+        history.append({'epoch': epoch, 'val_ade': ade, **sums})
+        if ade < best[0]:
+            best = (ade, module.numpy(), epoch)
+        bar.set_postfix(val_ade=f'{ade:.3f}', best=f'{best[0]:.3f}')
+    metrics = {'val_ade_z0': best[0], 'best_epoch': best[2], 'epochs': cfg.epochs,
+               'train_rows': n, 'val_rows': len(val['future']),
+               'wall_time_s': time.monotonic() - start, 'history': history}
+    return best[1], metrics

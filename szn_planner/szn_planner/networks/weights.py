@@ -1,0 +1,78 @@
+"""SZN weight files: ``.npz`` of float64 arrays plus a JSON card, never pickle.
+
+Layout: one array per parameter (``'<block>.<layer>.W'``, ``'<block>.<layer>.b'``),
+``'__model__'`` (``'ppn'`` or ``'esn'``) and ``'__card__'`` (a JSON string: training
+config, data hashes, validation metrics). Loaded with ``allow_pickle=False``.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .szn import ARCHITECTURES, param_shapes
+
+
+class WeightFileError(ValueError):
+    """A weight file is missing, malformed or for another architecture."""
+
+
+def init_params(model: str, seed: int) -> dict[str, np.ndarray]:
+    """PyTorch-default uniform initialisation (+-1/sqrt(fan_in)), reproducible from a seed."""
+    rng = np.random.default_rng(seed)
+    params = {}
+    for name, shape in param_shapes(model).items():
+        fan_in = shape[1] if len(shape) == 2 else param_shapes(model)[name[:-1] + 'W'][1]
+        bound = 1.0 / np.sqrt(fan_in)
+        params[name] = rng.uniform(-bound, bound, size=shape)
+    return params
+
+
+def save_weights(path: Path, model: str, params: dict[str, Any], card: dict) -> None:
+    """Write ``params`` (numpy arrays or torch tensors) and the card to ``path``."""
+    arrays = {name: np.asarray(_to_numpy(value), dtype=np.float64)
+              for name, value in params.items()}
+    _check(model, arrays, str(path))
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    np.savez(path, __model__=np.array(model), __card__=np.array(json.dumps(card)), **arrays)
+
+
+def load_weights(path: Path) -> tuple[str, dict[str, np.ndarray], dict]:
+    """Read a weight file: (model name, float64 parameters, card)."""
+    path = Path(path)
+    if not path.is_file():
+        raise WeightFileError(f'weight file {path} does not exist')
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            model = str(data['__model__'])
+            card = json.loads(str(data['__card__']))
+            params = {k: data[k].astype(np.float64) for k in data.files
+                      if not k.startswith('__')}
+    except (KeyError, ValueError, OSError) as exc:
+        raise WeightFileError(f'{path} is not an SZN weight file: {exc}') from exc
+    _check(model, params, str(path))
+    return model, params, card
+
+
+def _check(model: str, params: dict[str, np.ndarray], where: str) -> None:
+    if model not in ARCHITECTURES:
+        raise WeightFileError(f'{where}: unknown model {model!r}')
+    want = param_shapes(model)
+    if set(params) != set(want):
+        raise WeightFileError(f'{where}: parameters do not match {model}: missing '
+                              f'{sorted(set(want) - set(params))}, extra '
+                              f'{sorted(set(params) - set(want))}')
+    for name, shape in want.items():
+        if params[name].shape != shape:
+            raise WeightFileError(f'{where}: {name} has shape {params[name].shape}, '
+                                  f'expected {shape}')
+        if not np.all(np.isfinite(params[name])):
+            raise WeightFileError(f'{where}: {name} holds NaN or inf')
+
+
+def _to_numpy(value: Any) -> np.ndarray:
+    if hasattr(value, 'detach'):
+        return value.detach().cpu().numpy()
+    return np.asarray(value)

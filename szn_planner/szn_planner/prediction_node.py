@@ -1,0 +1,143 @@
+"""szn_prediction: PPN reachable sets of the tracked pedestrians, once per walking step.
+
+Subscribes the tracker's PedestrianTrackArray, the ego LipState (its position) and the
+planner's FootstepPlan (its next CoM step conditions PPN through E_next, paper
+Sec. VI-A); publishes a PedestrianPredictionArray for every track snapshot, and a
+MarkerArray of the zonotope outlines for RViz / Foxglove.
+"""
+from __future__ import annotations
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import Point
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from std_msgs.msg import ColorRGBA
+from visualization_msgs.msg import Marker, MarkerArray
+
+from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, \
+    PedestrianTrackArray, Zonotope, ZonotopeSequence
+
+from .networks.shipped import resolve
+from .prediction import PedestrianPredictor, TrackInput
+from .zonotope_vertices import vertices
+
+RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+
+
+class PredictionNode(Node):
+    """Thin ROS wrapper around :class:`PedestrianPredictor`."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__('szn_prediction', **kwargs)
+        p = self._declare
+        weights = p('weights', '', 'PPN weight file (.npz); empty: the shipped ppn_univ.npz')
+        self.predictor = PedestrianPredictor(
+            resolve(weights or 'ppn'),
+            sensory_radius=p('sensory_radius', 4.0, 'pedestrians farther than this from the '
+                             'robot are not predicted [m]'),
+            max_pedestrians=p('max_pedestrians', 30, 'predict at most this many, nearest '
+                              'first'),
+            z_mode=p('z_mode', 'zero', "'zero': the mean prediction; 'sampled': z ~ N(0, I)"),
+            seed=p('seed', 0, 'seed of the latent samples in sampled mode'),
+            min_valid_history=p('min_valid_history', 4, 'skip tracks with fewer observed '
+                                '(not filled) samples in their last 8'))
+        self.frame_id = p('frame_id', 'world', 'frame of the published zonotopes')
+        self.publish_markers = p('publish_markers', True, 'publish the MarkerArray')
+        self._lip: LipState | None = None
+        self._plan: FootstepPlan | None = None
+        self.pub = self.create_publisher(PedestrianPredictionArray, 'prediction/pedestrians',
+                                         RELIABLE)
+        self.marker_pub = self.create_publisher(
+            MarkerArray, 'visualization/pedestrian_zonotopes', RELIABLE)
+        self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
+        self.create_subscription(FootstepPlan, 'planner/footstep_plan', self._on_plan, RELIABLE)
+        self.create_subscription(PedestrianTrackArray, 'perception/pedestrian_tracks',
+                                 self._on_tracks, RELIABLE)
+        self.get_logger().info(f'PPN from {resolve(weights or "ppn")}, radius '
+                               f'{self.predictor.sensory_radius} m')
+
+    def _declare(self, name: str, default, description: str):
+        return self.declare_parameter(
+            name, default, ParameterDescriptor(description=description)).value
+
+    def _on_lip(self, msg: LipState) -> None:
+        if np.isfinite(msg.x) and np.isfinite(msg.y):
+            self._lip = msg
+        else:
+            self.get_logger().warn('ignoring a LipState with a non-finite position',
+                                   throttle_duration_sec=5.0)
+
+    def _on_plan(self, msg: FootstepPlan) -> None:
+        self._plan = msg
+
+    def _ego_next(self) -> tuple[np.ndarray, bool, int]:
+        plan = self._plan
+        if plan is not None and len(plan.com_waypoints) >= 2:
+            a, b = plan.com_waypoints[0], plan.com_waypoints[1]
+            step = np.array([b.x - a.x, b.y - a.y])
+            if np.all(np.isfinite(step)):
+                return step, True, plan.first_step_index
+        return np.zeros(2), False, 0
+
+    def _on_tracks(self, msg: PedestrianTrackArray) -> None:
+        if self._lip is None:
+            self.get_logger().warn('no LipState yet: cannot place the ego, not predicting',
+                                   throttle_duration_sec=5.0)
+            return
+        ego = np.array([self._lip.x, self._lip.y])
+        ego_next, next_valid, step_index = self._ego_next()
+        tracks = [TrackInput(t.id, np.array([[q.x, q.y] for q in t.history]).reshape(-1, 2),
+                             np.array(t.history_valid, dtype=bool)) for t in msg.tracks]
+        result = self.predictor.predict(ego, ego_next, tracks)
+        if result.skipped:
+            self.get_logger().warn(
+                'skipped tracks: ' + ', '.join(f'{k} ({v})' for k, v in
+                                               sorted(result.skipped.items())),
+                throttle_duration_sec=5.0)
+        out = PedestrianPredictionArray()
+        out.header.stamp = msg.header.stamp
+        out.header.frame_id = self.frame_id
+        out.tracks_stamp = msg.header.stamp
+        out.conditioned_step_index = step_index
+        out.ego_next_step = ego_next.tolist()
+        out.ego_next_step_valid = next_valid
+        for pred in result.predictions:
+            seq = ZonotopeSequence(agent_id=pred.track_id, step_duration=msg.step_duration or 0.4)
+            seq.header = out.header
+            seq.zonotopes = [Zonotope(center=c.tolist(), generators=g.T.reshape(-1).tolist())
+                             for c, g in zip(pred.centers, pred.generators)]
+            out.predictions.append(seq)
+        self.pub.publish(out)
+        if self.publish_markers:
+            self.marker_pub.publish(self._markers(out, result.predictions))
+
+    def _markers(self, out: PedestrianPredictionArray, predictions) -> MarkerArray:
+        markers = MarkerArray(markers=[Marker(action=Marker.DELETEALL)])
+        for pred in predictions:
+            for i, (c, g) in enumerate(zip(pred.centers, pred.generators)):
+                m = Marker(header=out.header, ns='pedestrian_zonotopes', type=Marker.LINE_STRIP,
+                           id=int(pred.track_id) * 10 + i, action=Marker.ADD)
+                m.scale.x = 0.02
+                m.color = ColorRGBA(r=0.1, g=0.7, b=0.2, a=1.0 - 0.1 * i)
+                m.pose.orientation.w = 1.0
+                ring = vertices(c, g)
+                m.points = [Point(x=float(x), y=float(y)) for x, y in np.vstack([ring, ring[:1]])]
+                markers.markers.append(m)
+        return markers
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = PredictionNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()

@@ -1,0 +1,61 @@
+"""SZN losses: each term is zero exactly when its specification holds."""
+import math
+
+import torch
+
+from szn_planner.learning.losses import ZonotopeLossConfig, decode, gt_containment_loss, \
+    kl_divergence, stl_robustness, zonotope_losses
+from szn_planner.networks.szn import N_GEN, N_ZONO
+
+
+def _encode(centers, gens):
+    """Inverse of decode: centers (B,7,2), gens (B,7,2,4) -> (B,70)."""
+    return torch.cat([centers, gens.transpose(-1, -2).reshape(*gens.shape[:-2], 2 * N_GEN)],
+                     dim=-1).reshape(centers.shape[0], -1)
+
+
+def _walk(speed, n=8):
+    return torch.stack([torch.arange(1, n + 1) * speed * 0.4, torch.zeros(n)], -1)[None].double()
+
+
+def test_decode_round_trip() -> None:
+    c, g = torch.randn(3, N_ZONO, 2), torch.randn(3, N_ZONO, 2, N_GEN)
+    c2, g2 = decode(_encode(c, g))
+    assert torch.equal(c, c2) and torch.equal(g, g2)
+
+
+def test_perfect_chain_has_zero_shaping_error() -> None:
+    future = _walk(1.0)
+    mid = 0.5 * (future[:, 1:] + future[:, :-1])
+    gens = torch.zeros(1, N_ZONO, 2, N_GEN, dtype=torch.float64)
+    gens[..., 0, 0] = 0.3   # along the path: reaches both neighbouring center midpoints
+    gens[..., 1, 1] = 0.1
+    terms = zonotope_losses(_encode(mid, gens), future,
+                            ZonotopeLossConfig(generator_length=(0.3, 0.1, 0.0, 0.0)))
+    for name in ('ade', 'fde', 'prev', 'next', 'gen_length'):
+        assert float(terms[name]) < 1e-9, name
+    assert float(gt_containment_loss(_encode(mid, gens), future)) == 0.0
+    shifted = _encode(mid + torch.tensor([0.0, 0.5]), gens)  # every midpoint 0.4 m outside
+    assert float(gt_containment_loss(shifted, future)) > 0
+    small = gens * 0.1
+    terms = zonotope_losses(_encode(mid, small), future, ZonotopeLossConfig())
+    assert float(terms['prev']) > 0 and float(terms['next']) > 0
+
+
+def test_stl_robustness_signs() -> None:
+    ok = stl_robustness(_walk(0.8)[:, :7])
+    assert float(ok['vel']) > 0 and float(ok['heading']) > 0
+    fast = stl_robustness(_walk(1.5)[:, :7])
+    assert float(fast['vel']) < 0
+    # a 30 degree turn at one step violates the 15 degree heading bound
+    pts = [[0.0, 0.0], [0.3, 0.0], [0.6, 0.0]]
+    for _ in range(4):
+        ang = math.radians(30)
+        pts.append([pts[-1][0] + 0.3 * math.cos(ang), pts[-1][1] + 0.3 * math.sin(ang)])
+    turn = stl_robustness(torch.tensor([pts], dtype=torch.float64))
+    assert float(turn['heading']) < 0 and float(turn['vel']) < 0  # also a lateral jump
+
+
+def test_kl_is_zero_at_the_prior() -> None:
+    assert float(kl_divergence(torch.zeros(4, 16), torch.zeros(4, 16))) == 0.0
+    assert float(kl_divergence(torch.ones(4, 16), torch.zeros(4, 16))) == 8.0

@@ -1,0 +1,107 @@
+"""The PPN predictor core and the szn_prediction node."""
+import time
+
+import numpy as np
+import pytest
+import rclpy
+from geometry_msgs.msg import Point
+from rclpy.parameter import Parameter
+
+from szn_msgs.msg import LipState, PedestrianPredictionArray, PedestrianTrack, \
+    PedestrianTrackArray
+from szn_planner.networks.weights import init_params, save_weights
+from szn_planner.prediction import PedestrianPredictor, TrackInput
+from szn_planner.zonotope_vertices import vertices
+
+
+@pytest.fixture(scope='module')
+def weights(tmp_path_factory):
+    path = tmp_path_factory.mktemp('w') / 'ppn.npz'
+    save_weights(path, 'ppn', init_params('ppn', 0), {})
+    return path
+
+
+def _walker(tid, start, step=(0.4, 0.0)):
+    hist = np.array(start) + np.arange(-7, 1)[:, None] * np.array(step)
+    return TrackInput(tid, hist, np.ones(8, bool))
+
+
+def test_predictor_filters_and_orders(weights) -> None:
+    pred = PedestrianPredictor(weights, sensory_radius=4.0, max_pedestrians=2)
+    bad = TrackInput(9, np.full((8, 2), np.nan), np.ones(8, bool))
+    short = TrackInput(8, np.zeros((3, 2)), np.ones(3, bool))
+    unseen = TrackInput(7, np.zeros((8, 2)) + 1.0, np.zeros(8, bool))
+    tracks = [_walker(1, (3.0, 0)), _walker(2, (1.0, 0)), _walker(3, (2.0, 0)),
+              _walker(4, (10.0, 0)), bad, short, unseen]
+    res = pred.predict([0.0, 0.0], [0.3, 0.0], tracks)
+    assert [p.track_id for p in res.predictions] == [2, 3]       # nearest first, capped
+    assert res.skipped == {1: 'beyond max_pedestrians', 9: 'history not finite',
+                           8: 'history shorter than 8 steps', 7: 'only 0 observed samples'}
+    # world frame: translating the whole scene translates the prediction
+    moved = pred.predict([5.0, -2.0], [0.3, 0.0],
+                         [TrackInput(2, _walker(2, (1.0, 0)).history + [5.0, -2.0],
+                                     np.ones(8, bool))])
+    np.testing.assert_allclose(moved.predictions[0].centers,
+                               res.predictions[0].centers + [5.0, -2.0], atol=1e-12)
+    with pytest.raises(ValueError, match='finite'):
+        pred.predict([np.nan, 0.0], [0.0, 0.0], tracks)
+
+
+def test_predictor_rejects_an_esn_file(tmp_path) -> None:
+    save_weights(tmp_path / 'esn.npz', 'esn', init_params('esn', 0), {})
+    with pytest.raises(ValueError, match='not a PPN'):
+        PedestrianPredictor(tmp_path / 'esn.npz')
+
+
+def test_vertices_outline_the_zonotope() -> None:
+    G = np.array([[1.0, 0.0, 0.5, 0.0], [0.0, 1.0, 0.5, 0.0]])
+    v = vertices(np.zeros(2), G)
+    assert v.shape == (6, 2)
+    assert np.max(np.abs(v[:, 0])) == pytest.approx(1.5)
+
+
+def test_prediction_node_round_trip(weights) -> None:
+    from szn_planner.prediction_node import PredictionNode
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        node = PredictionNode(context=context,
+                              parameter_overrides=[Parameter('weights', value=str(weights))])
+        io = rclpy.create_node('prediction_test_io', context=context)
+        got = []
+        io.create_subscription(PedestrianPredictionArray, 'prediction/pedestrians',
+                               got.append, 10)
+        lip_pub = io.create_publisher(LipState, 'robot/lip_state', 10)
+        trk_pub = io.create_publisher(PedestrianTrackArray, 'perception/pedestrian_tracks', 10)
+        executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+        executor.add_node(io)
+        tracks = PedestrianTrackArray(step_duration=0.4, sensory_radius=4.0)
+        tracks.header.frame_id = 'world'
+        tracks.header.stamp.sec = 7
+        for tid, y in ((1, 1.0), (2, 2.0)):
+            t = PedestrianTrack(id=tid, history=[Point(x=0.4 * k, y=y) for k in range(8)],
+                                history_valid=[True] * 8)
+            tracks.tracks.append(t)
+        tracks.tracks.append(PedestrianTrack(id=3, history=[Point(x=float('nan'))] * 8,
+                                             history_valid=[True] * 8))
+        deadline = time.monotonic() + 20
+        while not got and time.monotonic() < deadline:
+            lip_pub.publish(LipState(x=2.8, y=0.0))
+            trk_pub.publish(tracks)
+            for _ in range(5):
+                executor.spin_once(timeout_sec=0.05)
+        assert got, 'no PedestrianPredictionArray received'
+        msg = got[0]
+        assert msg.header.stamp.sec == 7 and msg.header.frame_id == 'world'
+        assert [p.agent_id for p in msg.predictions] == [1, 2]
+        assert len(msg.predictions[0].zonotopes) == 7
+        assert len(msg.predictions[0].zonotopes[0].generators) == 8
+        assert not msg.ego_next_step_valid
+        centers = np.array([z.center for z in msg.predictions[0].zonotopes])
+        assert np.all(np.isfinite(centers))
+        executor.shutdown()
+        node.destroy_node()
+        io.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)

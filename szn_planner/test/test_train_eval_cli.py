@@ -1,0 +1,53 @@
+"""`szn train` and `szn eval` end to end on a tiny synthetic dataset."""
+import json
+import subprocess
+
+import numpy as np
+
+from szn_planner.networks.weights import load_weights
+
+
+def _szn(*args, check=True):
+    return subprocess.run(['szn', *args], capture_output=True, text=True, check=check)
+
+
+def test_train_then_eval(tiny_data, tmp_path) -> None:
+    out = tmp_path / 'w'
+    for model in ('ppn', 'esn'):
+        _szn('train', '--model', model, '--data-dir', str(tiny_data), '--out', str(out),
+             '--epochs', '2', '--quiet', '--seed', '3')
+    model, params, card = load_weights(out / 'esn_univ.npz')
+    assert model == 'esn' and card['config']['stl'] is True
+    assert set(card['data']['train']['files']) == {
+        str(tiny_data / 'univ/train/scene1.txt'), str(tiny_data / 'univ/train/scene2.txt')}
+    assert card['validation']['best_epoch'] in (0, 1)
+    assert json.loads((out / 'esn_univ.json').read_text())['model'] == 'esn'
+
+    # deterministic with --seed
+    _szn('train', '--model', 'esn', '--data-dir', str(tiny_data), '--out', str(tmp_path / 'w2'),
+         '--epochs', '2', '--quiet', '--seed', '3')
+    again = load_weights(tmp_path / 'w2' / 'esn_univ.npz')[1]
+    assert all(np.array_equal(params[k], again[k]) for k in params)
+
+    report = tmp_path / 'ppn.json'
+    dump = tmp_path / 'ppn.npz'
+    _szn('eval', '--model', str(out / 'ppn_univ.npz'), '--data-dir', str(tiny_data),
+         '--json', str(report), '--dump', str(dump), '--plots', str(tmp_path / 'plots'))
+    metrics = json.loads(report.read_text())['metrics']
+    assert 0 <= metrics['z0']['coverage'] <= 1
+    assert metrics['best_of_20']['ade'] <= metrics['z0']['ade'] + 1e-6
+    with np.load(dump, allow_pickle=False) as d:
+        assert d['centers'].shape[1:] == (7, 2) and d['generators'].shape[1:] == (7, 2, 4)
+        assert len(d['scene']) == len(d['frame']) == len(d['ped_id'])
+        assert d['owner'].max() < len(d['scene'])
+    assert (tmp_path / 'plots' / 'ppn_per_horizon_error.png').stat().st_size > 1000
+
+
+def test_clear_errors_for_bad_input(tmp_path) -> None:
+    proc = _szn('train', '--model', 'esn', '--data-dir', str(tmp_path), '--out',
+                str(tmp_path), check=False)
+    assert proc.returncode == 2 and 'splits.json' in proc.stderr
+    proc = _szn('eval', '--model', str(tmp_path / 'nothing.npz'), check=False)
+    assert proc.returncode == 2 and 'does not exist' in proc.stderr
+    proc = _szn('train', '--model', 'ppn', '--no-stl', '--out', str(tmp_path), check=False)
+    assert proc.returncode == 2 and 'ESN only' in proc.stderr

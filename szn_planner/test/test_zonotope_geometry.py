@@ -1,0 +1,54 @@
+"""Half-space form, containment and area of 2-D zonotopes against brute-force sampling."""
+import numpy as np
+import pytest
+import torch
+from scipy.spatial import ConvexHull, Delaunay
+
+from szn_planner.geometry.zonotope import area, contains, halfspace, margin
+
+
+def _vertices(c, G):
+    corners = np.array(np.meshgrid(*[[-1, 1]] * G.shape[1])).reshape(G.shape[1], -1)
+    return c[:, None] + G @ corners
+
+
+@pytest.mark.parametrize('seed', range(5))
+def test_containment_matches_the_convex_hull(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    c, G = rng.normal(size=2), rng.normal(size=(2, 4)) * 0.5
+    hull = Delaunay(_vertices(c, G).T)
+    pts = c + rng.uniform(-2.5, 2.5, size=(4000, 2))
+    truth = hull.find_simplex(pts) >= 0
+    got = contains(np.broadcast_to(c, pts.shape), np.broadcast_to(G, (len(pts), 2, 4)), pts)
+    # points within 1e-9 of the boundary may go either way
+    near = np.abs(margin(np.broadcast_to(c, pts.shape), np.broadcast_to(G, (len(pts), 2, 4)),
+                         pts)) < 1e-9
+    assert np.array_equal(got[~near], truth[~near])
+
+
+def test_margin_is_the_facet_distance() -> None:
+    c, G = np.zeros(2), np.diag([1.0, 0.5])
+    assert margin(c, G, np.array([2.0, 0.0])) == pytest.approx(1.0)
+    assert margin(c, G, np.array([0.0, 0.0])) == pytest.approx(-0.5)
+
+
+def test_degenerate_generators_are_ignored() -> None:
+    G = np.array([[1.0, 0.0, 0.0], [0.0, 0.5, 0.0]])
+    A, b = halfspace(np.zeros(2), G)
+    assert np.all(np.isfinite(A)) and np.all(np.isfinite(b))
+    assert contains(np.zeros(2), G, np.array([0.9, 0.4]))
+    assert not contains(np.zeros(2), G, np.array([1.1, 0.0]))
+
+
+@pytest.mark.parametrize('seed', range(3))
+def test_area_matches_the_hull(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    G = rng.normal(size=(2, 4))
+    assert area(G) == pytest.approx(ConvexHull(_vertices(np.zeros(2), G).T).volume)
+
+
+def test_torch_and_numpy_agree() -> None:
+    rng = np.random.default_rng(0)
+    c, G, p = rng.normal(size=(6, 2)), rng.normal(size=(6, 2, 4)), rng.normal(size=(6, 2))
+    got = margin(torch.tensor(c), torch.tensor(G), torch.tensor(p)).numpy()
+    np.testing.assert_allclose(got, margin(c, G, p), atol=1e-12)
