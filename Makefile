@@ -5,7 +5,7 @@ ifeq ($(PYTHON),)
 $(error no python3.11 (or python3) on PATH: install Python 3.11 or run `make setup PYTHON=/path/to/python3.11`)
 endif
 
-.PHONY: setup test lock doctor clean
+.PHONY: setup test lock doctor weights clean
 
 setup:
 	@$(PYTHON) tools/setup_workspace.py
@@ -15,6 +15,11 @@ test: setup
 
 lock:
 	@$(PYTHON) tools/setup_workspace.py --lock
+
+# Retrain the shipped SZN weights from ETH/UCY (UNIV held out) into szn_planner/weights.
+weights: setup
+	@bash -c 'source env.sh && for m in "ppn" "esn" "esn --no-stl"; do \
+	    szn train --model $$m --heldout univ --out szn_planner/weights || exit 1; done'
 
 doctor: setup
 	@bash -c 'source env.sh && szn doctor'

@@ -59,3 +59,20 @@ def test_stl_robustness_signs() -> None:
 def test_kl_is_zero_at_the_prior() -> None:
     assert float(kl_divergence(torch.zeros(4, 16), torch.zeros(4, 16))) == 0.0
     assert float(kl_divergence(torch.ones(4, 16), torch.zeros(4, 16))) == 8.0
+
+
+def test_rotation_augmentation_is_rigid() -> None:
+    from szn_planner.learning.train import rotate_batch
+    gen = torch.Generator().manual_seed(0)
+    batch = {'past': torch.randn(5, 16, dtype=torch.float64),
+             'future': torch.randn(5, 8, 2, dtype=torch.float64),
+             'goal': torch.randn(5, 2, dtype=torch.float64)}
+    rot = rotate_batch(batch, gen)
+    for k in batch:
+        before = batch[k].reshape(5, -1, 2)
+        after = rot[k].reshape(5, -1, 2)
+        torch.testing.assert_close(before.norm(dim=-1), after.norm(dim=-1))
+    # one angle per sample, shared by all its quantities: relative geometry is kept
+    d0 = (batch['goal'][:, None] - batch['future']).norm(dim=-1)
+    d1 = (rot['goal'][:, None] - rot['future']).norm(dim=-1)
+    torch.testing.assert_close(d0, d1)

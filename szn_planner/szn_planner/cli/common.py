@@ -24,6 +24,8 @@ def add_data_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def limit_threads() -> None:
-    """Use the machine's cores without oversubscribing (deterministic per thread count)."""
+    """One torch thread: the SZN's MLPs are too small to gain from more, and two training
+    runs side by side with two threads each were measured here 25x slower (OpenMP
+    threads spinning against each other). One thread also keeps runs deterministic."""
     import torch
-    torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
+    torch.set_num_threads(1)

@@ -44,9 +44,6 @@ class ZonotopeLossConfig:
     """Weights and targets of the zonotope shaping loss L_Z."""
 
     generator_length: tuple[float, ...] = (0.1, 0.1, 0.005, 0.005)  # d_i [m], one per generator
-    # Our addition (PPN): weight of "ground-truth midpoint i lies in zonotope i", applied to
-    # the z = 0 prediction the planner uses, so that the sets cover what the mean misses.
-    gt_containment: float = 0.0
 
 
 def zonotope_losses(out, future, cfg: ZonotopeLossConfig) -> dict[str, torch.Tensor]:
@@ -69,12 +66,6 @@ def zonotope_losses(out, future, cfg: ZonotopeLossConfig) -> dict[str, torch.Ten
         'gen_length': (lengths - d).abs().sum(-1).mean(-1).mean(),
     }
     return terms
-
-
-def gt_containment_loss(out, future) -> torch.Tensor:
-    """Mean over samples of sum ReLU(A_i mid_i - b_i): ground-truth midpoints outside."""
-    centers, gens = decode(out)
-    return containment_penalty(centers, gens, midpoints(future)).mean()
 
 
 def kl_divergence(mu, logvar) -> torch.Tensor:

@@ -16,8 +16,8 @@ from ..data.eth_ucy import SampleSet
 from ..networks import szn
 from ..networks.backends import TORCH
 from ..networks.weights import init_params
-from .losses import ZonotopeLossConfig, decode, gt_containment_loss, kl_divergence, \
-    midpoints, stl_losses, zonotope_losses
+from .losses import ZonotopeLossConfig, decode, kl_divergence, midpoints, stl_losses, \
+    zonotope_losses
 from .tensors import esn_arrays, ppn_arrays
 
 
@@ -35,6 +35,7 @@ class TrainConfig:
     seed: int = 0
     alpha: tuple[float, float, float] = (1.0, 100.0, 1.0)   # KL, L_Z, L_STL
     endpoint_weight: float = 1.0     # PPN: PECNet's endpoint reconstruction loss
+    rotate: bool = True              # augment: rotate each training sample by a random angle
     zonotope: ZonotopeLossConfig = field(default_factory=ZonotopeLossConfig)
 
     def as_dict(self) -> dict:
@@ -73,6 +74,23 @@ def prepare(cfg: TrainConfig, samples: SampleSet) -> dict[str, torch.Tensor]:
             'future': _t(a.future)}
 
 
+def rotate_batch(batch: dict[str, torch.Tensor], generator: torch.Generator):
+    """Rotate every 2-D quantity of each sample by one random angle about the ego.
+
+    All inputs are ego-relative world-axis vectors, so a rotated sample is as valid as
+    the original; the scenes' fixed walking directions no longer leak into the nets.
+    """
+    first = next(iter(batch.values()))
+    angle = torch.rand(len(first), generator=generator, dtype=torch.float64) * 2 * torch.pi
+    cos, sin = torch.cos(angle), torch.sin(angle)
+    rot = torch.stack([torch.stack([cos, -sin], -1), torch.stack([sin, cos], -1)], -2)
+
+    def apply(x):
+        pts = x.reshape(len(x), -1, 2)
+        return (pts @ rot.transpose(-1, -2)).reshape(x.shape)
+    return {k: apply(v) for k, v in batch.items()}
+
+
 def forward_train(cfg: TrainConfig, p, batch, generator: torch.Generator):
     """Posterior sample, decode; returns (out70, endpoint or None, mu, logvar)."""
     if cfg.model == 'ppn':
@@ -90,9 +108,9 @@ def forward_train(cfg: TrainConfig, p, batch, generator: torch.Generator):
                           z), None, mu, logvar
 
 
-def predict_mean(cfg: TrainConfig, p, data, grad: bool = False) -> torch.Tensor:
+def predict_mean(cfg: TrainConfig, p, data) -> torch.Tensor:
     """z = 0 prediction (70 outputs) for every row of ``data``."""
-    with torch.set_grad_enabled(grad):
+    with torch.no_grad():
         n = len(data['future'])
         z = torch.zeros(n, szn.N_Z, dtype=torch.float64)
         if cfg.model == 'ppn':
@@ -109,10 +127,6 @@ def loss_terms(cfg: TrainConfig, p, batch, generator) -> dict[str, torch.Tensor]
     if endpoint is not None:
         terms['endpoint'] = cfg.endpoint_weight * a_z * \
             (endpoint - batch['future'][:, -1]).norm(dim=-1).mean()
-    if cfg.zonotope.gt_containment:
-        out0 = predict_mean(cfg, p, batch, grad=True)
-        terms['gt_contain'] = cfg.zonotope.gt_containment * a_z * \
-            gt_containment_loss(out0, batch['future'])
     if cfg.model == 'esn' and cfg.stl:
         terms.update({k: a_stl * v for k, v in stl_losses(out).items()})
     return terms
@@ -143,8 +157,10 @@ def train(cfg: TrainConfig, train_set: SampleSet, val_set: SampleSet,
         sums: dict[str, float] = {}
         for i in range(0, n, cfg.batch_size):
             idx = order[i:i + cfg.batch_size]
-            terms = loss_terms(cfg, module.params(), {k: v[idx] for k, v in data.items()},
-                               generator)
+            batch = {k: v[idx] for k, v in data.items()}
+            if cfg.rotate:
+                batch = rotate_batch(batch, generator)
+            terms = loss_terms(cfg, module.params(), batch, generator)
             loss = sum(terms.values())
             optimiser.zero_grad()
             loss.backward()

@@ -27,6 +27,8 @@ Decisions where the paper's table is ambiguous (checked by ablation in the eval 
   (the last past point); the inputs stay ego-relative so that E_next's effect depends on
   where k is relative to the ego.
 - Hidden layers use ReLU; each MLP's last layer is linear.
+- Shipped PPN weights are coverage-calibrated: generators 3 and 4 of every step are a
+  constant axis-aligned box (see :mod:`szn_planner.learning.calibrate`).
 """
 from __future__ import annotations
 

@@ -1,0 +1,71 @@
+"""Coverage calibration of PPN's zonotopes on the validation split.
+
+The shaping losses keep the generators near their target lengths d = (0.1, 0.1, 0.005,
+0.005) m, so the learned sets cover the ground truth only where the mean prediction is
+close. For the planner a predicted set must hold the pedestrian with a known
+probability. So, per horizon step i, PPN's two near-degenerate generators (3 and 4) are
+replaced by an axis-aligned box of half-width r_i, the smallest for which the chosen
+fraction of validation ground-truth midpoints lies in the z = 0 zonotope (the prediction
+the planner uses). The box is baked into the bias of P_future's last layer (its weight
+rows zeroed), so the same weight file gives calibrated sets in torch, numpy and CasADi.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..data.eth_ucy import SampleSet
+from ..geometry.zonotope import margin
+from ..networks import szn
+from .evaluate import decode_np, midpoints, ppn_predict
+from .tensors import ppn_arrays
+
+BOX_GENERATORS = (2, 3)   # generator columns replaced by the calibrated box
+
+
+def with_box(gens: np.ndarray, r: float) -> np.ndarray:
+    """Generators (..., 2, 4) with columns 3 and 4 set to (r, 0) and (0, r)."""
+    out = gens.copy()
+    out[..., :, BOX_GENERATORS[0]] = (r, 0.0)
+    out[..., :, BOX_GENERATORS[1]] = (0.0, r)
+    return out
+
+
+def smallest_box(centers, gens, points, coverage: float, tol: float = 1e-4) -> float:
+    """Bisection on r: coverage of ``points`` by Z(c, [g1 g2 r e_x r e_y]) is monotone."""
+    lo, hi = 0.0, 1.0
+    while (margin(centers, with_box(gens, hi), points) <= 0).mean() < coverage:
+        hi *= 2
+        if hi > 1e3:
+            raise RuntimeError('coverage target unreachable')
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        if (margin(centers, with_box(gens, mid), points) <= 0).mean() >= coverage:
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
+def calibrate_generators(params: dict[str, np.ndarray], val_set: SampleSet,
+                         coverage: float) -> tuple[dict[str, np.ndarray], dict]:
+    """Calibrated copy of PPN ``params`` and a report (box sizes, coverage)."""
+    a = ppn_arrays(val_set)
+    _, out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))
+    centers, gens = decode_np(out)
+    mid = midpoints(a.future)
+    before = (margin(centers, gens, mid) <= 0).mean(0)
+    radii = [smallest_box(centers[:, i], gens[:, i], mid[:, i], coverage)
+             for i in range(szn.N_ZONO)]
+    scaled = {k: v.copy() for k, v in params.items()}
+    last = len(szn.ARCHITECTURES['ppn']['P_future']) - 2
+    W, b = scaled[f'P_future.{last}.W'], scaled[f'P_future.{last}.b']
+    for i, r in enumerate(radii):
+        for col, value in zip(BOX_GENERATORS, ((r, 0.0), (0.0, r))):
+            row = i * szn.ZONO_WIDTH + 2 + 2 * col
+            W[row:row + 2] = 0.0
+            b[row:row + 2] = value
+    after = [float((margin(centers[:, i], with_box(gens[:, i], r), mid[:, i]) <= 0).mean())
+             for i, r in enumerate(radii)]
+    return scaled, {'target_coverage': coverage, 'box_half_width_m': radii,
+                    'val_coverage_before': before.tolist(), 'val_coverage_after': after,
+                    'rows': int(len(mid))}
