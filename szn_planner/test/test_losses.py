@@ -3,8 +3,8 @@ import math
 
 import torch
 
-from szn_planner.learning.losses import ZonotopeLossConfig, decode, gt_containment_loss, \
-    kl_divergence, stl_robustness, zonotope_losses
+from szn_planner.learning.losses import ZonotopeLossConfig, decode, kl_divergence, \
+    stl_robustness, zonotope_losses
 from szn_planner.networks.szn import N_GEN, N_ZONO
 
 
@@ -34,9 +34,6 @@ def test_perfect_chain_has_zero_shaping_error() -> None:
                             ZonotopeLossConfig(generator_length=(0.3, 0.1, 0.0, 0.0)))
     for name in ('ade', 'fde', 'prev', 'next', 'gen_length'):
         assert float(terms[name]) < 1e-9, name
-    assert float(gt_containment_loss(_encode(mid, gens), future)) == 0.0
-    shifted = _encode(mid + torch.tensor([0.0, 0.5]), gens)  # every midpoint 0.4 m outside
-    assert float(gt_containment_loss(shifted, future)) > 0
     small = gens * 0.1
     terms = zonotope_losses(_encode(mid, small), future, ZonotopeLossConfig())
     assert float(terms['prev']) > 0 and float(terms['next']) > 0

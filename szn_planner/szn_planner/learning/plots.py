@@ -49,7 +49,7 @@ def plot_eval(folder: Path, model: str, metrics: dict, dump: dict, samples,
             ax.violinplot([np.clip(d, -2, 2) for d in data], showmedians=True)
             ax.axhline(0, color='r', lw=0.8)
             ax.set_xticks(range(1, len(labels) + 1), labels)
-            ax.set_title(f'robustness of phi_{key} [{unit}] (<0: violated)')
+            ax.set_title(f'rho(phi_{key}) [{unit}], < 0 violated', fontsize=9)
         fig.tight_layout()
         paths.append(folder / 'esn_stl_violins.png')
         fig.savefig(paths[-1], dpi=120)

@@ -40,14 +40,10 @@ class NumpyOps:
         return np.exp(x)
 
 
-class TorchOps:
-    """torch tensors, shape (..., n)."""
+class TorchOps(NumpyOps):
+    """torch tensors, shape (..., n); linear and take are numpy's (same operators)."""
 
     name = 'torch'
-
-    @staticmethod
-    def linear(x, W, b):
-        return x @ W.T + b
 
     @staticmethod
     def relu(x):
@@ -58,10 +54,6 @@ class TorchOps:
     def cat(xs: Sequence[Any]):
         import torch
         return torch.cat(list(xs), dim=-1)
-
-    @staticmethod
-    def take(x, start: int, stop: int):
-        return x[..., start:stop]
 
     @staticmethod
     def exp(x):

@@ -1,8 +1,9 @@
 """SZN weight files: ``.npz`` of float64 arrays plus a JSON card, never pickle.
 
 Layout: one array per parameter (``'<block>.<layer>.W'``, ``'<block>.<layer>.b'``),
-``'__model__'`` (``'ppn'`` or ``'esn'``) and ``'__card__'`` (a JSON string: training
-config, data hashes, validation metrics). Loaded with ``allow_pickle=False``.
+``'__model__'`` (``'ppn'`` or ``'esn'``) and ``'__card__'`` (UTF-8 bytes of a JSON
+document: training config, data hashes, validation metrics). Compressed; loaded with
+``allow_pickle=False``.
 """
 from __future__ import annotations
 
@@ -36,7 +37,8 @@ def save_weights(path: Path, model: str, params: dict[str, Any], card: dict) -> 
               for name, value in params.items()}
     _check(model, arrays, str(path))
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    np.savez(path, __model__=np.array(model), __card__=np.array(json.dumps(card)), **arrays)
+    card_bytes = np.frombuffer(json.dumps(card).encode('utf-8'), dtype=np.uint8)
+    np.savez_compressed(path, __model__=np.array(model), __card__=card_bytes, **arrays)
 
 
 def load_weights(path: Path) -> tuple[str, dict[str, np.ndarray], dict]:
@@ -47,7 +49,9 @@ def load_weights(path: Path) -> tuple[str, dict[str, np.ndarray], dict]:
     try:
         with np.load(path, allow_pickle=False) as data:
             model = str(data['__model__'])
-            card = json.loads(str(data['__card__']))
+            raw = data['__card__']
+            card = json.loads(raw.tobytes().decode('utf-8') if raw.dtype == np.uint8
+                              else str(raw))
             params = {k: data[k].astype(np.float64) for k in data.files
                       if not k.startswith('__')}
     except (KeyError, ValueError, OSError) as exc:
