@@ -52,3 +52,27 @@ def test_torch_and_numpy_agree() -> None:
     c, G, p = rng.normal(size=(6, 2)), rng.normal(size=(6, 2, 4)), rng.normal(size=(6, 2))
     got = margin(torch.tensor(c), torch.tensor(G), torch.tensor(p)).numpy()
     np.testing.assert_allclose(got, margin(c, G, p), atol=1e-12)
+
+
+@pytest.mark.parametrize('seed', range(5))
+def test_collision_check_matches_sampling(seed: int) -> None:
+    from szn_planner.geometry.zonotope import collision_margin
+    rng = np.random.default_rng(seed)
+    hits = 0
+    for _ in range(40):
+        c1, c2 = rng.uniform(-1.5, 1.5, size=2), rng.uniform(-1.5, 1.5, size=2)
+        G1, G2 = rng.normal(size=(2, 3)) * 0.4, rng.normal(size=(2, 2)) * 0.4
+        m = collision_margin(c1, G1, c2, G2)
+        if abs(m) < 1e-6:
+            continue
+        # brute force: points of Z1 on a fine grid of beta, tested against Z2's half-spaces
+        beta = np.array(np.meshgrid(*[np.linspace(-1, 1, 21)] * 3)).reshape(3, -1)
+        pts = (c1[:, None] + G1 @ beta).T
+        inside = margin(np.broadcast_to(c2, pts.shape), np.broadcast_to(G2, (len(pts), 2, 2)),
+                        pts) <= 0
+        if m < -0.02:
+            assert inside.any(), 'margin says they collide but no sampled point overlaps'
+            hits += 1
+        elif m > 0:
+            assert not inside.any(), 'margin says separated but a sampled point overlaps'
+    assert hits > 0

@@ -58,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
     keys = {'scene': samples.scene, 'frame': samples.frame, 'ped_id': samples.ped_id}
     compare = None
     if model == 'ppn':
-        metrics, dump = ev.evaluate_ppn(params, samples, seed=args.seed)
+        metrics, dump = ev.evaluate_ppn(params, samples, seed=args.seed, progress=True)
     else:
         ppn_path = resolve('ppn')
         ppn = load_weights(ppn_path)[1] if ppn_path.is_file() else None

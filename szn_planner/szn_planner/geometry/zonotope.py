@@ -87,3 +87,22 @@ def area(G):
     det = gx[..., :, None] * gy[..., None, :] - gy[..., :, None] * gx[..., None, :]
     return 2.0 * _abs(det).sum((-1, -2)) if hasattr(det, 'detach') \
         else 2.0 * _abs(det).sum(axis=(-1, -2))
+
+
+def minkowski_sum(c1, G1, c2, G2):
+    """Z(c1, G1) + Z(c2, G2) = Z(c1 + c2, [G1 G2])."""
+    if hasattr(G1, 'detach'):
+        import torch
+        return c1 + c2, torch.cat([G1, G2], dim=-1)
+    import numpy as np
+    return c1 + c2, np.concatenate([G1, G2], axis=-1)
+
+
+def collision_margin(c1, G1, c2, G2):
+    """Negative iff the zonotopes intersect (paper Prop. 1: c1 in Z(c2, [G1 G2])).
+
+    The value is max(A c1 - b) of Z(c2, [G1 G2]); positive values are a clearance along
+    the facet normals (the true separation distance is at least this).
+    """
+    _, G = minkowski_sum(c1, G1, c2, G2)
+    return margin(c2, G, c1)

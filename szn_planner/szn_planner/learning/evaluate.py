@@ -85,8 +85,10 @@ def stl_summary(rho: dict[str, np.ndarray]) -> dict:
     return out
 
 
-def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0) -> tuple:
+def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0,
+                 progress: bool = False) -> tuple:
     """Metrics and per-row predictions of PPN on every (ego, neighbour) pair."""
+    from tqdm import tqdm
     a = ppn_arrays(samples)
     endpoint, out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))
     centers, gens = decode_np(out)
@@ -96,7 +98,8 @@ def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0)
     best_fde = np.full(len(a.past), np.inf)
     best_end = np.full(len(a.past), np.inf)
     cover_any = np.zeros(len(a.past))
-    for _ in range(n_best_of):
+    for _ in tqdm(range(n_best_of), desc='PPN best-of-%d' % n_best_of, unit='sample',
+                  disable=not progress):
         e_k, out_k = ppn_predict(params, a, rng.standard_normal((len(a.past), szn.N_Z)))
         c_k, g_k = decode_np(out_k)
         err = np.linalg.norm(c_k - mid, axis=-1)
