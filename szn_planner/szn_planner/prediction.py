@@ -12,7 +12,6 @@ from pathlib import Path
 
 import numpy as np
 
-from .learning.evaluate import decode_np
 from .networks import szn
 from .networks.backends import NUMPY
 from .networks.weights import load_weights
@@ -96,7 +95,7 @@ class PedestrianPredictor:
         z = np.zeros((len(usable), szn.N_Z)) if self.z_mode == 'zero' else \
             self._rng.standard_normal((len(usable), szn.N_Z))
         endpoint, out = szn.ppn_decode(self.params, NUMPY, past, nxt, z)
-        centers, gens = decode_np(out)
+        centers, gens = szn.decode_numpy(out)
         for i, (_, tid, _) in enumerate(usable):
             result.predictions.append(Prediction(tid, centers[i] + ego_xy, gens[i].copy(),
                                                  endpoint[i] + ego_xy))

@@ -2,16 +2,13 @@
 from __future__ import annotations
 
 import argparse
-import os
 from pathlib import Path
 
 
 def default_data_dir() -> Path:
-    """$SZN_DATA_DIR, else ../shared/datasets/eth_ucy beside the workspace."""
-    if os.environ.get('SZN_DATA_DIR'):
-        return Path(os.environ['SZN_DATA_DIR'])
-    root = Path(os.environ.get('SZN_WORKSPACE', Path.cwd()))
-    return root.parent / 'shared' / 'datasets' / 'eth_ucy'
+    """$SZN_DATA_DIR, else ../shared/datasets/eth_ucy beside the workspace (as szn doctor)."""
+    from szn_cli.doctor import default_data_dir as doctor_default, workspace_root
+    return doctor_default(workspace_root() or Path.cwd()) or Path('eth_ucy')
 
 
 def add_data_arguments(parser: argparse.ArgumentParser) -> None:

@@ -16,8 +16,8 @@ import numpy as np
 from ..data.eth_ucy import SampleSet
 from ..geometry.zonotope import margin
 from ..networks import szn
-from .evaluate import decode_np, midpoints, ppn_predict
-from .tensors import ppn_arrays
+from .evaluate import decode_np, ppn_predict
+from .tensors import midpoints, ppn_arrays
 
 BOX_GENERATORS = (2, 3)   # generator columns replaced by the calibrated box
 

@@ -12,20 +12,10 @@ from ..data.eth_ucy import SampleSet
 from ..geometry.zonotope import area, margin
 from ..networks import szn
 from ..networks.backends import NUMPY
-from .tensors import ESNArrays, PPNArrays, esn_arrays, ppn_arrays
+from .losses import stl_robustness
+from .tensors import ESNArrays, PPNArrays, esn_arrays, midpoints, ppn_arrays
 
-STEP = 0.4
-V_SAG = (-0.1, 1.0)
-
-
-def decode_np(out: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(..., 70) -> centers (..., 7, 2), generators (..., 7, 2, 4)."""
-    z = out.reshape(*out.shape[:-1], szn.N_ZONO, szn.ZONO_WIDTH)
-    return z[..., :2], np.swapaxes(z[..., 2:].reshape(*z.shape[:-1], szn.N_GEN, 2), -1, -2)
-
-
-def midpoints(future: np.ndarray) -> np.ndarray:
-    return 0.5 * (future[..., 1:, :] + future[..., :-1, :])
+decode_np = szn.decode_numpy
 
 
 def ppn_predict(params, a: PPNArrays, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -60,20 +50,11 @@ def constant_velocity(past: np.ndarray) -> np.ndarray:
     return past[:, -1, None, :] + k * v[:, None, :]
 
 
-def stl_robustness_np(centers: np.ndarray, eps: float = 1e-6) -> dict[str, np.ndarray]:
-    """numpy twin of losses.stl_robustness, per sample."""
-    d = centers[:, 1:] - centers[:, :-1]
-    prev, cur = d[:, :-1], d[:, 1:]
-    unit = prev / (np.linalg.norm(prev, axis=-1, keepdims=True) + eps)
-    v_sag = (cur * unit).sum(-1) / STEP
-    v_lat = (unit[..., 0] * cur[..., 1] - unit[..., 1] * cur[..., 0]) / STEP
-    dtheta = np.arctan2(prev[..., 0] * cur[..., 1] - prev[..., 1] * cur[..., 0],
-                        (prev * cur).sum(-1) + eps)
-    v_lat_max = V_SAG[1] * np.sin(np.radians(15.0))
-    rho_vel = np.minimum(np.minimum(V_SAG[1] - v_sag, v_sag - V_SAG[0]),
-                         v_lat_max - np.abs(v_lat)).min(-1)
-    rho_head = (np.radians(15.0) - np.abs(dtheta)).min(-1)
-    return {'vel': rho_vel, 'heading': rho_head}
+def stl_robustness_np(centers: np.ndarray) -> dict[str, np.ndarray]:
+    """STL robustness per sample (losses.stl_robustness, the training definition)."""
+    import torch
+    rho = stl_robustness(torch.from_numpy(np.ascontiguousarray(centers, dtype=np.float64)))
+    return {k: v.numpy() for k, v in rho.items()}
 
 
 def stl_summary(rho: dict[str, np.ndarray]) -> dict:

@@ -13,6 +13,7 @@ import torch
 
 from ..geometry.zonotope import containment_residual, halfspace
 from ..networks.szn import N_GEN, N_ZONO, ZONO_WIDTH
+from .tensors import midpoints
 
 STEP = 0.4                               # [s]
 V_SAG_MIN, V_SAG_MAX = -0.1, 1.0         # [m/s], the MPC's bounds on v
@@ -26,11 +27,6 @@ def decode(out: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     centers = z[..., :2]
     gens = z[..., 2:].reshape(*z.shape[:-1], N_GEN, 2).transpose(-1, -2)
     return centers, gens
-
-
-def midpoints(future: torch.Tensor) -> torch.Tensor:
-    """Midpoints of consecutive ground-truth future points: (B, 8, 2) -> (B, 7, 2)."""
-    return 0.5 * (future[..., 1:, :] + future[..., :-1, :])
 
 
 def containment_penalty(centers, gens, points) -> torch.Tensor:

@@ -12,14 +12,19 @@ import numpy as np
 from ..data.eth_ucy import SampleSet
 
 
+def midpoints(future):
+    """Midpoints of consecutive future points, (..., 8, 2) -> (..., 7, 2) (torch or numpy)."""
+    return 0.5 * (future[..., 1:, :] + future[..., :-1, :])
+
+
 def future_summary(future: np.ndarray) -> np.ndarray:
     """[7 midpoints, endpoint] of (..., 8, 2) futures, flattened to (..., 16).
 
     The same quantity PPN outputs for a pedestrian (7 zonotope centers and the
     endpoint), so ESN sees one kind of neighbour input in training and online.
     """
-    mid = 0.5 * (future[..., 1:, :] + future[..., :-1, :])
-    return np.concatenate([mid, future[..., -1:, :]], axis=-2).reshape(*future.shape[:-2], 16)
+    points = np.concatenate([midpoints(future), future[..., -1:, :]], axis=-2)
+    return points.reshape(*future.shape[:-2], 16)
 
 
 @dataclass

@@ -133,3 +133,10 @@ def shift_centers(ops, out, offset):
         parts += [ops.take(out, base, base + 2) + offset,
                   ops.take(out, base + 2, base + ZONO_WIDTH)]
     return ops.cat(parts)
+
+
+def decode_numpy(out):
+    """(..., 70) numpy outputs -> centers (..., 7, 2), generators (..., 7, 2, 4)."""
+    import numpy as np
+    z = out.reshape(*out.shape[:-1], N_ZONO, ZONO_WIDTH)
+    return z[..., :2], np.swapaxes(z[..., 2:].reshape(*z.shape[:-1], N_GEN, 2), -1, -2)
