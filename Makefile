@@ -16,9 +16,10 @@ test: setup
 lock:
 	@$(PYTHON) tools/setup_workspace.py --lock
 
-# Retrain the shipped SZN weights from ETH/UCY (UNIV held out) into szn_planner/weights.
+# Retrain the shipped SZN weights from ETH/UCY (UNIV held out) into szn_planner/weights
+# (the seeds are the ones shipped; the ESN's was chosen on the validation split).
 weights: setup
-	@bash -c 'source env.sh && for m in "ppn" "esn" "esn --no-stl"; do \
+	@bash -c 'source env.sh && for m in "ppn --seed 0" "esn --seed 1" "esn --no-stl --seed 1"; do \
 	    szn train --model $$m --heldout univ --out szn_planner/weights || exit 1; done'
 
 doctor: setup

@@ -13,8 +13,9 @@ PPN, one pedestrian k:
   ..., g3_x, g3_y], zonotope i covering the step between future points i+1 and i+2.
 
 ESN, the ego:
-  ``nbr_future`` (16): the sum over neighbours of their future [7 zonotope centers,
-  endpoint] (ground truth midpoints and endpoint in training, PPN outputs online);
+  ``nbr_future`` (16): the mean over neighbours of their future [7 zonotope centers,
+  endpoint] (ground truth midpoints and endpoint in training, PPN outputs online; zeros
+  with no neighbour);
   ``goal`` (2): the ego's final destination; ``ego_next`` (2); ``z`` (16).
   Returns 70 outputs, the ego's 7 social zonotopes, same layout.
 
@@ -27,6 +28,8 @@ Decisions where the paper's table is ambiguous (checked by ablation in the eval 
   (the last past point); the inputs stay ego-relative so that E_next's effect depends on
   where k is relative to the ego.
 - Hidden layers use ReLU; each MLP's last layer is linear.
+- ESN aggregates the neighbours by their mean, not the paper's sum (validation ADE, see
+  :func:`szn_planner.learning.tensors.esn_arrays`).
 - Shipped PPN weights are coverage-calibrated: generators 3 and 4 of every step are a
   constant axis-aligned box (see :mod:`szn_planner.learning.calibrate`).
 """
