@@ -1,6 +1,7 @@
 """SZN losses: each term is zero exactly when its specification holds."""
 import math
 
+import pytest
 import torch
 
 from szn_planner.learning.losses import ZonotopeLossConfig, decode, kl_divergence, \
@@ -73,3 +74,11 @@ def test_rotation_augmentation_is_rigid() -> None:
     d0 = (batch['goal'][:, None] - batch['future']).norm(dim=-1)
     d1 = (rot['goal'][:, None] - rot['future']).norm(dim=-1)
     torch.testing.assert_close(d0, d1)
+
+
+def test_standing_still_has_no_heading_violation() -> None:
+    gen = torch.Generator().manual_seed(0)
+    jitter = 0.01 * torch.randn(1, 7, 2, generator=gen, dtype=torch.float64)
+    rho = stl_robustness(jitter)
+    assert float(rho['heading']) == pytest.approx(math.radians(15.0))
+    assert float(rho['vel']) > 0

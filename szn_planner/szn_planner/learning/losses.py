@@ -19,6 +19,7 @@ STEP = 0.4                               # [s]
 V_SAG_MIN, V_SAG_MAX = -0.1, 1.0         # [m/s], the MPC's bounds on v
 V_LAT_MAX = V_SAG_MAX * math.sin(math.radians(15.0))  # [m/s], see stl_losses
 HEADING_CHANGE_MAX = math.radians(15.0)  # [rad] per step
+MIN_STEP = 0.05                          # [m] shorter steps have no defined heading
 
 
 def decode(out: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -96,12 +97,20 @@ def stl_robustness(centers: torch.Tensor) -> dict[str, torch.Tensor]:
     of a conjunction the min over its parts (quantitative STL semantics). The lateral
     bound v_max sin(15 deg) is what the MPC's LIP can reach sideways relative to the
     previous heading in one step.
+
+    A step shorter than MIN_STEP (0.125 m/s) has no defined heading: the heading change
+    into or out of it, and the lateral velocity relative to it, count as satisfied with
+    full margin (measured on UNIV: without this, 95 % of heading violations were such
+    near-standing samples).
     """
     v_sag, v_lat, dtheta = locomotion_signals(centers)
+    d = (centers[..., 1:, :] - centers[..., :-1, :]).norm(dim=-1)
+    prev_ok, cur_ok = d[..., :-1] >= MIN_STEP, d[..., 1:] >= MIN_STEP
+    lat = torch.where(prev_ok, V_LAT_MAX - v_lat.abs(), torch.full_like(v_lat, V_LAT_MAX))
+    head = torch.where(prev_ok & cur_ok, HEADING_CHANGE_MAX - dtheta.abs(),
+                       torch.full_like(dtheta, HEADING_CHANGE_MAX))
     rho_sag = torch.minimum(V_SAG_MAX - v_sag, v_sag - V_SAG_MIN).amin(-1)
-    rho_lat = (V_LAT_MAX - v_lat.abs()).amin(-1)
-    rho_head = (HEADING_CHANGE_MAX - dtheta.abs()).amin(-1)
-    return {'vel': torch.minimum(rho_sag, rho_lat), 'heading': rho_head}
+    return {'vel': torch.minimum(rho_sag, lat.amin(-1)), 'heading': head.amin(-1)}
 
 
 def stl_losses(out: torch.Tensor) -> dict[str, torch.Tensor]:
