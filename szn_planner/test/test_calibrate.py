@@ -4,7 +4,8 @@ import numpy as np
 from szn_planner.data.eth_ucy import load_split
 from szn_planner.geometry.zonotope import margin
 from szn_planner.learning.calibrate import calibrate_generators, smallest_box
-from szn_planner.learning.evaluate import decode_np, midpoints, ppn_predict
+from szn_planner.learning.evaluate import midpoints, ppn_predict
+from szn_planner.networks.szn import decode_numpy
 from szn_planner.learning.tensors import ppn_arrays
 from szn_planner.networks.weights import init_params
 
@@ -15,7 +16,7 @@ def test_calibrated_weights_cover_the_target_fraction(tiny_data) -> None:
     calibrated, report = calibrate_generators(params, val, 0.8)
     a = ppn_arrays(val)
     _, out = ppn_predict(calibrated, a, np.zeros((len(a.past), 16)))
-    centers, gens = decode_np(out)
+    centers, gens = decode_numpy(out)
     inside = margin(centers, gens, midpoints(a.future)) <= 0
     assert np.all(inside.mean(0) >= 0.8)
     assert np.allclose(report['val_coverage_after'], inside.mean(0))
@@ -24,7 +25,7 @@ def test_calibrated_weights_cover_the_target_fraction(tiny_data) -> None:
                                                                  gens[:, :, :, 2].shape))
     # centers and the learned generators are untouched
     _, raw = ppn_predict(params, a, np.zeros((len(a.past), 16)))
-    c0, g0 = decode_np(raw)
+    c0, g0 = decode_numpy(raw)
     np.testing.assert_allclose(centers, c0)
     np.testing.assert_allclose(gens[..., :2], g0[..., :2])
 

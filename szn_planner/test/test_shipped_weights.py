@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from szn_planner.learning.evaluate import decode_np, stl_robustness_np
+from szn_planner.learning.evaluate import stl_robustness_np
 from szn_planner.networks import szn
 from szn_planner.networks.backends import NUMPY
 from szn_planner.networks.shipped import SHIPPED, resolve
@@ -25,7 +25,7 @@ def test_shipped_ppn_is_calibrated_and_follows_a_walker() -> None:
     # a pedestrian 2 m ahead of the ego walking +x at 1 m/s
     past = (np.array([2.0, 0.0]) + np.arange(-7, 1)[:, None] * [0.4, 0.0]).reshape(16)
     end, out = szn.ppn_decode(params, NUMPY, past, np.array([0.3, 0.0]), np.zeros(szn.N_Z))
-    centers, _ = decode_np(out)
+    centers, _ = szn.decode_numpy(out)
     truth = 2.0 + 0.4 * (np.arange(1, 8) + 0.5)         # midpoints at constant velocity
     assert np.all(np.abs(centers[:, 0] - truth) < 0.5 + 0.1 * np.arange(7))
     assert np.all(np.abs(centers[:, 1]) < 0.5)
@@ -35,7 +35,7 @@ def test_shipped_esn_walks_toward_its_goal() -> None:
     _, params, _ = load_weights(resolve('esn'))
     out = szn.esn_decode(params, NUMPY, np.zeros(16), np.array([6.0, 0.0]),
                          np.array([0.35, 0.0]), np.zeros(szn.N_Z))
-    centers, _ = decode_np(out)
+    centers, _ = szn.decode_numpy(out)
     assert np.all(np.diff(centers[:, 0]) > 0.1) and np.all(np.abs(centers[:, 1]) < 0.3)
     rho = stl_robustness_np(centers[None])
     assert rho['vel'][0] > 0 and rho['heading'][0] > 0

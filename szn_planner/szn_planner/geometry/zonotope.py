@@ -29,38 +29,27 @@ def halfspace(c, G, eps: float = EPS):
     support = _abs(proj).sum(-1)                                  # (..., n_G)
     offset = nx * c[..., 0, None] + ny * c[..., 1, None]          # (..., n_G)
     A = _stack_rows(nx, ny)
-    b = _cat_last(offset + support, -offset + support)
+    b = _concat([offset + support, -offset + support], -1)
     return A, b
 
 
 def _stack_rows(nx, ny):
     """[[nx, ny]; [-nx, -ny]] as (..., 2 n_G, 2)."""
-    top = _stack_last(nx, ny)
-    return _cat_rows(top, -top)
+    top = _xp(nx).stack([nx, ny], -1)
+    return _concat([top, -top], -2)
 
 
-def _stack_last(a, b):
-    if hasattr(a, 'detach'):
+def _xp(x):
+    """The array module of x: torch for tensors, numpy otherwise."""
+    if hasattr(x, 'detach'):
         import torch
-        return torch.stack([a, b], dim=-1)
-    import numpy as np
-    return np.stack([a, b], axis=-1)
+        return torch
+    import numpy
+    return numpy
 
 
-def _cat_last(a, b):
-    if hasattr(a, 'detach'):
-        import torch
-        return torch.cat([a, b], dim=-1)
-    import numpy as np
-    return np.concatenate([a, b], axis=-1)
-
-
-def _cat_rows(a, b):
-    if hasattr(a, 'detach'):
-        import torch
-        return torch.cat([a, b], dim=-2)
-    import numpy as np
-    return np.concatenate([a, b], axis=-2)
+def _concat(xs, axis: int):
+    return _xp(xs[0]).concatenate(xs, axis)
 
 
 def containment_residual(A, b, p):
@@ -91,11 +80,7 @@ def area(G):
 
 def minkowski_sum(c1, G1, c2, G2):
     """Z(c1, G1) + Z(c2, G2) = Z(c1 + c2, [G1 G2])."""
-    if hasattr(G1, 'detach'):
-        import torch
-        return c1 + c2, torch.cat([G1, G2], dim=-1)
-    import numpy as np
-    return c1 + c2, np.concatenate([G1, G2], axis=-1)
+    return c1 + c2, _concat([G1, G2], -1)
 
 
 def collision_margin(c1, G1, c2, G2):

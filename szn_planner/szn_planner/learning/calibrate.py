@@ -16,7 +16,7 @@ import numpy as np
 from ..data.eth_ucy import SampleSet
 from ..geometry.zonotope import margin
 from ..networks import szn
-from .evaluate import decode_np, ppn_predict
+from .evaluate import ppn_predict
 from .tensors import midpoints, ppn_arrays
 
 BOX_GENERATORS = (2, 3)   # generator columns replaced by the calibrated box
@@ -51,7 +51,7 @@ def calibrate_generators(params: dict[str, np.ndarray], val_set: SampleSet,
     """Calibrated copy of PPN ``params`` and a report (box sizes, coverage)."""
     a = ppn_arrays(val_set)
     _, out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))
-    centers, gens = decode_np(out)
+    centers, gens = szn.decode_numpy(out)
     mid = midpoints(a.future)
     before = (margin(centers, gens, mid) <= 0).mean(0)
     radii = [smallest_box(centers[:, i], gens[:, i], mid[:, i], coverage)

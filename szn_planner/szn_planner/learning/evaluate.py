@@ -1,4 +1,7 @@
-"""Experiment 1 metrics of the SZN (paper Sec. IX-B) on a held-out split, numpy only.
+"""Experiment 1 metrics of the SZN (paper Sec. IX-B) on a held-out split.
+
+Predictions run on the numpy backend; STL robustness reuses the training definition
+(torch) so that evaluation and the loss cannot drift apart.
 
 Displacement errors are over the 7 midpoints of the 8-step future (paper footnote: the
 zonotope centers target the midpoints of T_[1,8]); FDE is the last midpoint's error.
@@ -14,8 +17,6 @@ from ..networks import szn
 from ..networks.backends import NUMPY
 from .losses import stl_robustness
 from .tensors import ESNArrays, PPNArrays, esn_arrays, midpoints, ppn_arrays
-
-decode_np = szn.decode_numpy
 
 
 def ppn_predict(params, a: PPNArrays, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -72,7 +73,7 @@ def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0,
     from tqdm import tqdm
     a = ppn_arrays(samples)
     endpoint, out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))
-    centers, gens = decode_np(out)
+    centers, gens = szn.decode_numpy(out)
     mid = midpoints(a.future)
     rng = np.random.default_rng(seed)
     best_ade = np.full(len(a.past), np.inf)
@@ -82,7 +83,7 @@ def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0,
     for _ in tqdm(range(n_best_of), desc='PPN best-of-%d' % n_best_of, unit='sample',
                   disable=not progress):
         e_k, out_k = ppn_predict(params, a, rng.standard_normal((len(a.past), szn.N_Z)))
-        c_k, g_k = decode_np(out_k)
+        c_k, g_k = szn.decode_numpy(out_k)
         err = np.linalg.norm(c_k - mid, axis=-1)
         best_ade = np.minimum(best_ade, err.mean(-1))
         best_fde = np.minimum(best_fde, err[:, -1])
@@ -106,7 +107,7 @@ def evaluate_esn(params, samples: SampleSet, ppn_params=None) -> tuple:
     """ESN metrics at z = 0, conditioned on ground-truth neighbour futures and, when
     ``ppn_params`` is given, on PPN's z = 0 predictions (what the planner has online)."""
     a = esn_arrays(samples)
-    centers, gens = decode_np(esn_predict(params, a))
+    centers, gens = szn.decode_numpy(esn_predict(params, a))
     rho = stl_robustness_np(centers)
     cv = constant_velocity(samples.past)
     metrics = {
@@ -119,9 +120,9 @@ def evaluate_esn(params, samples: SampleSet, ppn_params=None) -> tuple:
     if ppn_params is not None:
         p = ppn_arrays(samples)
         endpoint, out = ppn_predict(ppn_params, p, np.zeros((len(p.past), szn.N_Z)))
-        c_p, _ = decode_np(out)
+        c_p, _ = szn.decode_numpy(out)
         summary = np.concatenate([c_p, endpoint[:, None, :]], axis=1).reshape(-1, 16)
-        c_online, _ = decode_np(esn_predict(params, esn_arrays(samples, summary)))
+        c_online, _ = szn.decode_numpy(esn_predict(params, esn_arrays(samples, summary)))
         metrics['z0_ppn_neighbours'] = point_metrics(c_online, a.future)
     dump = {'centers': centers, 'generators': gens, 'gt_future': a.future,
             'stl_rho_vel': rho['vel'], 'stl_rho_heading': rho['heading']}

@@ -11,11 +11,11 @@ from dataclasses import dataclass
 
 import torch
 
+from ..data.eth_ucy import STEP_DURATION
 from ..geometry.zonotope import containment_residual, halfspace
 from ..networks.szn import N_GEN, N_ZONO, ZONO_WIDTH
 from .tensors import midpoints
 
-STEP = 0.4                               # [s]
 V_SAG_MIN, V_SAG_MAX = -0.1, 1.0         # [m/s], the MPC's bounds on v
 V_LAT_MAX = V_SAG_MAX * math.sin(math.radians(15.0))  # [m/s], see stl_losses
 HEADING_CHANGE_MAX = math.radians(15.0)  # [rad] per step
@@ -81,8 +81,8 @@ def locomotion_signals(centers: torch.Tensor, eps: float = 1e-6):
     d = centers[..., 1:, :] - centers[..., :-1, :]              # (B, 6, 2)
     prev, cur = d[..., :-1, :], d[..., 1:, :]
     unit = prev / (prev.norm(dim=-1, keepdim=True) + eps)
-    v_sag = (cur * unit).sum(-1) / STEP
-    v_lat = (unit[..., 0] * cur[..., 1] - unit[..., 1] * cur[..., 0]) / STEP
+    v_sag = (cur * unit).sum(-1) / STEP_DURATION
+    v_lat = (unit[..., 0] * cur[..., 1] - unit[..., 1] * cur[..., 0]) / STEP_DURATION
     cross = prev[..., 0] * cur[..., 1] - prev[..., 1] * cur[..., 0]
     dot = (prev * cur).sum(-1)
     dtheta = torch.atan2(cross, dot + eps)

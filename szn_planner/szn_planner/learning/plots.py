@@ -64,7 +64,9 @@ def plot_eval(folder: Path, model: str, metrics: dict, dump: dict, samples,
     ax.plot(*centers.T, 'C0o', label='zonotope centers')
     ax.set_aspect('equal')
     ax.legend()
-    ax.set_title(f'{model.upper()} zonotopes, {samples.scene[idx if model == "esn" else 0]}')
+    sample = idx if model == 'esn' else int(dump['owner'][idx])
+    ax.set_title(f'{model.upper()} zonotopes, {samples.scene[sample]} '
+                 f'frame {samples.frame[sample]}')
     paths.append(folder / f'{model}_zonotopes_example.png')
     fig.savefig(paths[-1], dpi=120)
     plt.close(fig)
