@@ -1,0 +1,22 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>szn_lowlevel</name>
+  <version>0.1.0</version>
+  <description>
+    Low-level walking control: ALIP foot placement and passivity-based full-body control of the Digit-like robot.
+  </description>
+  <maintainer email="maintainers@szn-mpc.dev">SZN-MPC maintainers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>szn_msgs</exec_depend>
+  <exec_depend>szn_cli</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>

@@ -1,0 +1,1 @@
+"""Simulation for SZN-MPC: reactive pedestrian crowds and the MuJoCo Digit-like robot bridge."""
