@@ -1,0 +1,69 @@
+"""ALIP foot placement (Gong and Grizzle 2022), as small pure functions.
+
+State about the stance contact point, per horizontal axis of the heading frame: the CoM
+offset from the contact ``x_c`` [m] and the angular momentum about the contact ``L``
+[kg m^2/s], signed so that ``L = m H v`` for a point mass at height H moving at v (the
+sagittal L is L_y; the lateral one is -L_x). With l = sqrt(g / H):
+
+    x_c(t + tau) = cosh(l tau) x_c + sinh(l tau) / (m H l) L
+    L(t + tau)   = m H l sinh(l tau) x_c + cosh(l tau) L
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+GRAVITY = 9.81   # [m/s^2]
+
+
+def lam(com_height: float) -> float:
+    """l = sqrt(g / H) [1/s]."""
+    return math.sqrt(GRAVITY / com_height)
+
+
+def predict(x_c, L, tau: float, mass: float, com_height: float):
+    """ALIP state after ``tau`` [s] of stance (works on scalars or arrays)."""
+    lt = lam(com_height) * tau
+    mhl = mass * com_height * lam(com_height)
+    return (math.cosh(lt) * x_c + math.sinh(lt) / mhl * L,
+            mhl * math.sinh(lt) * x_c + math.cosh(lt) * L)
+
+
+def placement(L_touchdown, L_desired, step_duration: float, mass: float, com_height: float):
+    """CoM offset from the new stance foot at touchdown that makes L = ``L_desired`` one
+    full step later, given the momentum ``L_touchdown`` at the touchdown (L is continuous
+    across an impact about the new contact in the ALIP approximation). The swing foot
+    goes to CoM - offset."""
+    lT = lam(com_height) * step_duration
+    mhl = mass * com_height * lam(com_height)
+    return (L_desired - math.cosh(lT) * L_touchdown) / (mhl * math.sinh(lT))
+
+
+def lateral_momentum(step_width: float, step_duration: float, mass: float,
+                     com_height: float, stance_left: bool) -> float:
+    """Lateral L at the end of a periodic step of foot spacing ``step_width`` [m]:
+    +-(1/2) m H W l tanh(l T / 2); negative at the end of a left stance (the CoM then
+    moves toward the right foot)."""
+    lm = lam(com_height)
+    mag = 0.5 * mass * com_height * step_width * lm * math.tanh(0.5 * lm * step_duration)
+    return -mag if stance_left else mag
+
+
+def heading_frame(theta: float) -> np.ndarray:
+    """2x2 rotation whose columns are the heading (sagittal) and its left (lateral) axes."""
+    c, s = math.cos(theta), math.sin(theta)
+    return np.array([[c, -s], [s, c]])
+
+
+def contact_momentum(L_com, com, com_vel, contact, mass: float):
+    """Angular momentum about ``contact`` [kg m^2/s] from the one about the CoM."""
+    return np.asarray(L_com) + mass * np.cross(np.asarray(com) - contact, com_vel)
+
+
+def to_heading(theta: float, offset_xy, L_xyz):
+    """(x_c, L) in the heading frame: arrays (sagittal, lateral) each, L signed as m H v."""
+    R = heading_frame(theta)
+    x_h = R.T @ np.asarray(offset_xy)[:2]
+    L_h = R.T @ np.asarray(L_xyz)[:2]          # (L along heading, L along left)
+    return x_h, np.array([L_h[1], -L_h[0]])

@@ -1,0 +1,309 @@
+"""Walking controller core (ROS-free): ALIP foot placement + passivity-style full-body
+control with joint PD around inverse-kinematics targets.
+
+One ``tick(state)`` per control period (500 Hz) returns the joint command that the servo
+(the simulator or the bridge, at 2 kHz) holds until the next tick.
+
+Meaning of the commanded velocity (agrees with ``szn_planner.lip`` and
+``szn_msgs/StepCommand``): ``StepCommand.sagittal_velocity`` is v_{q+1}, the CoM velocity
+along the heading at the touchdown that ends step q, where it is measured and published
+in ``LipState``. The controller targets it at that touchdown and, because a foot placed
+during step q sets the dynamics of step q+1, holds it as the ALIP desired momentum
+L_y = m H v at the end of step q+1 as well; an integrator on the touchdown velocity error
+removes the bias that early touchdowns and the leg dynamics leave (and one on the lateral
+foot spacing does the same for the step width).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from szn_lowlevel import alip
+from szn_lowlevel.kinematics import RobotModel, quat_to_mat, rot_z, yaw_of
+from szn_lowlevel.swing import smooth, swing_point
+from szn_sim.robot import JOINT_NAMES, STANDING_HIP_HEIGHT, RobotState
+
+LEFT, RIGHT = 0, 1
+
+
+def wrap(angle: float) -> float:
+    """Angle wrapped to (-pi, pi]."""
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@dataclass
+class StepCommand:
+    """One step's command (see the module docstring for the meaning of the velocity)."""
+
+    sagittal_velocity: float = 0.0   # v_{q+1} [m/s]
+    heading_change: float = 0.0      # theta_{q+1} - theta_q [rad]
+
+
+@dataclass
+class Gains:
+    """Joint PD gains for one leg, hip roll .. ankle roll [N m/rad], [N m s/rad]."""
+
+    kp: tuple = (1500.0, 600.0, 1500.0, 800.0, 100.0, 50.0)
+    kd: tuple = (40.0, 15.0, 40.0, 20.0, 2.0, 1.0)
+
+
+@dataclass
+class ControllerParams:
+    """Constants of the walking controller (SI units)."""
+
+    com_height: float = 0.95          # ALIP H [m]; the model's CoM height when walking
+    step_duration: float = 0.4        # T [s]
+    step_width: float = 0.4           # W, lateral foot spacing [m]
+    clearance: float = 0.10           # swing apex above the ground [m]
+    hip_height: float = STANDING_HIP_HEIGHT   # torso (hip axis) height over the stance foot [m]
+    start_duration: float = 0.3       # initial weight shift onto the left foot [s]
+    freeze_phase: float = 0.8         # swing target frozen after this fraction of the step [-]
+    max_step: float = 0.45            # |sagittal foot offset from the stance foot| bound [m]
+    lateral_bounds: tuple = (0.25, 0.60)   # lateral foot spacing bounds [m]
+    velocity_ki: float = 0.5          # velocity integrator gain per step [-]
+    velocity_integral_limit: float = 0.5   # [m/s]
+    width_ki: float = 0.3             # step-width integrator gain per step [-]
+    width_integral_limit: float = 0.25     # [m]
+    stance_ankle_limit: float = 30.0  # feed-forward torque bound on the stance ankle [N m]
+    stance: Gains = field(default_factory=Gains)
+    swing: Gains = field(default_factory=lambda: Gains(
+        kp=(800.0, 300.0, 1000.0, 800.0, 60.0, 30.0), kd=(20.0, 8.0, 25.0, 20.0, 1.5, 0.8)))
+
+
+@dataclass
+class Touchdown:
+    """What happens at a foot-contact switch: the achieved LIP state and the footstep."""
+
+    t: float                 # touchdown time [s]
+    step_index: int          # index q of the step that starts here [-]
+    stance: int              # stance foot of step q (LEFT / RIGHT) [-]
+    com: np.ndarray          # CoM position [m] (world)
+    com_vel: np.ndarray      # CoM velocity [m/s] (world)
+    velocity: float          # CoM velocity along the heading, v_q [m/s]
+    heading: float           # torso heading theta_q [rad]
+    foot: np.ndarray         # new stance foot position [m] (world)
+    foot_yaw: float          # new stance foot yaw [rad]
+    command: StepCommand     # command latched for step q
+
+
+@dataclass
+class JointTargets:
+    """A joint command: tau = effort + kp (position - q) + kd (velocity - dq)."""
+
+    effort: np.ndarray
+    position: np.ndarray
+    velocity: np.ndarray
+    kp: np.ndarray
+    kd: np.ndarray
+
+
+class WalkingController:
+    """ALIP + passivity walking; feed it the robot state at the control rate."""
+
+    def __init__(self, params: ControllerParams | None = None, model_path: str | None = None):
+        self.p = params or ControllerParams()
+        self.model = RobotModel(model_path)
+        self.mass = self.model.mass
+        self.pending = StepCommand()
+        self.last_targets: JointTargets | None = None
+        self.started = False
+
+    # -- interface --------------------------------------------------------------------
+    def reset(self, state: RobotState) -> None:
+        """Start (again) from a standing state: weight shift, then the first step."""
+        self.model.update(state)
+        self.t0 = state.t
+        self.walking = False
+        self.stance = LEFT
+        self.step_index = 0
+        self.command = StepCommand()
+        self.v_integral = 0.0
+        self.w_integral = 0.0
+        R = quat_to_mat(state.base_quat)
+        self.theta = yaw_of(R)                     # reference heading theta_q [rad]
+        self.q_ik = [state.q[:6].copy(), state.q[6:].copy()]
+        self.start_base = state.base_pos.copy()
+        self.swing_target = None
+        self.started = True
+
+    def set_command(self, command: StepCommand) -> None:
+        """The command to latch at the next touchdown (invalid values are refused)."""
+        if not (math.isfinite(command.sagittal_velocity)
+                and math.isfinite(command.heading_change)):
+            raise ValueError('step command is not finite')
+        self.pending = command
+
+    def tick(self, state: RobotState) -> tuple[JointTargets, Touchdown | None]:
+        """One control period: the joint command to hold and the touchdown, if one happened."""
+        if not self.started:
+            self.reset(state)
+        self.model.update(state)
+        event = None
+        if not self.walking:
+            if state.t - self.t0 >= self.p.start_duration:
+                self._begin_step(state.t)
+                self.walking = True
+            else:
+                return self._double_support(state), None
+        if state.t - self.t_step >= self.p.step_duration:
+            event = self._touchdown(state)
+        targets = self._single_support(state)
+        return targets, event
+
+    # -- phases -----------------------------------------------------------------------
+    def _begin_step(self, t: float) -> None:
+        self.t_step = t
+        self.command = self.pending
+        sw = 1 - self.stance
+        self.swing_start, R = self.model.foot_pose(sw)
+        self.swing_start_yaw = yaw_of(R)
+        self.swing_target = None
+
+    def _touchdown(self, state: RobotState) -> Touchdown:
+        m = self.model
+        self.theta = wrap(self.theta + self.command.heading_change)
+        c, v = m.com(), m.com_vel()
+        heading = yaw_of(quat_to_mat(state.base_quat))
+        v_along = float(v[0] * math.cos(heading) + v[1] * math.sin(heading))
+        err = self.command.sagittal_velocity - v_along
+        lim = self.p.velocity_integral_limit
+        self.v_integral = float(np.clip(self.v_integral + self.p.velocity_ki * err, -lim, lim))
+        old_foot, _ = m.foot_pose(self.stance)
+        self.stance = 1 - self.stance
+        self.step_index += 1
+        self._begin_step(state.t)
+        foot, R = m.foot_pose(self.stance)
+        width = abs(float(alip.heading_frame(self.theta)[:, 1] @ (foot - old_foot)[:2]))
+        lim = self.p.width_integral_limit
+        self.w_integral = float(np.clip(self.w_integral + self.p.width_ki
+                                        * (self.p.step_width - width), -lim, lim))
+        return Touchdown(t=state.t, step_index=self.step_index, stance=self.stance, com=c,
+                         com_vel=v, velocity=v_along, heading=heading, foot=foot,
+                         foot_yaw=yaw_of(R), command=self.command)
+
+    def _double_support(self, state: RobotState) -> JointTargets:
+        """Weight shift toward the left foot, reaching the periodic lateral CoM velocity."""
+        p, m = self.p, self.model
+        s = (state.t - self.t0) / p.start_duration
+        lm = alip.lam(p.com_height)
+        v_lat = 0.5 * p.step_width * lm * math.tanh(0.5 * lm * p.step_duration)
+        left, _ = m.foot_pose(LEFT)
+        right, _ = m.foot_pose(RIGHT)
+        y_dir = left[:2] - right[:2]
+        y_dir /= np.linalg.norm(y_dir)
+        T = p.start_duration
+        shift = 0.5 * v_lat * T * s * s
+        base = self.start_base.copy()
+        base[:2] += shift * y_dir
+        base[2] = 0.5 * (left[2] + right[2]) + p.hip_height
+        base_vel = np.zeros(3)
+        base_vel[:2] = v_lat * s * y_dir
+        R_des = rot_z(self.theta)
+        q = np.zeros(12)
+        dq = np.zeros(12)
+        for side in (LEFT, RIGHT):
+            foot, Rf = m.foot_pose(side)
+            p_rel = R_des.T @ (foot - base)
+            R_rel = R_des.T @ rot_z(yaw_of(Rf))
+            qs, dqs, _ = m.leg_ik(side, p_rel, R_rel, self.q_ik[side], R_des.T @ -base_vel,
+                                  np.zeros(3))
+            self.q_ik[side] = qs
+            q[6 * side:6 * side + 6], dq[6 * side:6 * side + 6] = qs, dqs
+        effort = m.bias[6:].copy()
+        c = m.com()
+        for side in (LEFT, RIGHT):
+            foot, _ = m.foot_pose(side)
+            force = 0.5 * self.mass * alip.GRAVITY / max(c[2] - foot[2], 0.3) * (c - foot)
+            effort -= m.foot_jacobian(side)[:, 6:].T @ force
+        gains = np.array(p.stance.kp * 2), np.array(p.stance.kd * 2)
+        return self._finish(effort, q, dq, *gains)
+
+    def _single_support(self, state: RobotState) -> JointTargets:
+        p, m = self.p, self.model
+        st, sw = self.stance, 1 - self.stance
+        t = state.t - self.t_step
+        s = min(t / p.step_duration, 1.0)
+        cmd = self.command
+        theta_next = self.theta + cmd.heading_change
+        p_st, R_st = m.foot_pose(st)
+        c, vc = m.com(), m.com_vel()
+        if self.swing_target is None or s < p.freeze_phase:
+            self.swing_target = self._placement(p_st, c, vc, theta_next, t, sw)
+        # swing foot: cosine in the plane, quadratic height, yaw blended to the new heading
+        p_sw, dp_sw = swing_point(s, self.swing_start, self.swing_target, p.clearance)
+        v_sw = dp_sw / p.step_duration
+        w, dw = smooth(s)
+        dyaw = wrap(theta_next - self.swing_start_yaw)
+        yaw_sw = self.swing_start_yaw + w * dyaw
+        w_sw = np.array([0.0, 0.0, dyaw * dw / p.step_duration])
+        # torso: upright, at hip height over the stance foot, turning with the step
+        psi = self.theta + w * cmd.heading_change
+        psi_dot = cmd.heading_change * dw / p.step_duration
+        R_des = rot_z(psi)
+        w_des = np.array([0.0, 0.0, psi_dot])
+        base_des = np.array([state.base_pos[0], state.base_pos[1], p_st[2] + p.hip_height])
+        base_vel = np.array([state.base_linvel[0], state.base_linvel[1], 0.0])
+        R_act = quat_to_mat(state.base_quat)
+        w_act = R_act @ state.base_angvel
+        q = np.zeros(12)
+        dq = np.zeros(12)
+        # stance leg: IK toward the desired torso, so its PD rights and lifts the torso
+        r = p_st - base_des
+        qs, dqs, _ = m.leg_ik(st, R_des.T @ r, R_des.T @ rot_z(yaw_of(R_st)), self.q_ik[st],
+                              R_des.T @ (-base_vel - np.cross(w_des, r)), R_des.T @ -w_des)
+        self.q_ik[st] = qs
+        q[6 * st:6 * st + 6], dq[6 * st:6 * st + 6] = qs, dqs
+        # swing leg: IK in the actual torso frame (a tilted torso would otherwise miss)
+        r = p_sw - state.base_pos
+        qs, dqs, _ = m.leg_ik(sw, R_act.T @ r, R_act.T @ rot_z(yaw_sw), self.q_ik[sw],
+                              R_act.T @ (v_sw - state.base_linvel - np.cross(w_act, r)),
+                              R_act.T @ (w_sw - w_act))
+        self.q_ik[sw] = qs
+        q[6 * sw:6 * sw + 6], dq[6 * sw:6 * sw + 6] = qs, dqs
+        # feed-forward: bias forces with the LIP contact force (along foot -> CoM) on stance
+        force = self.mass * alip.GRAVITY / max(c[2] - p_st[2], 0.3) * (c - p_st)
+        effort = m.bias[6:] - m.foot_jacobian(st)[:, 6:].T @ force
+        ank = slice(6 * st + 4, 6 * st + 6)
+        effort[ank] = np.clip(effort[ank], -p.stance_ankle_limit, p.stance_ankle_limit)
+        kp = np.zeros(12)
+        kd = np.zeros(12)
+        kp[6 * st:6 * st + 6], kd[6 * st:6 * st + 6] = p.stance.kp, p.stance.kd
+        kp[6 * sw:6 * sw + 6], kd[6 * sw:6 * sw + 6] = p.swing.kp, p.swing.kd
+        return self._finish(effort, q, dq, kp, kd)
+
+    def _placement(self, p_st, c, vc, theta_next, t, sw) -> np.ndarray:
+        """ALIP foot placement for the swing foot, world position [m]."""
+        p = self.p
+        L = alip.contact_momentum(self.model.angmom(), c, vc, p_st, self.mass)
+        x_h, L_h = alip.to_heading(theta_next, c - p_st, L)
+        tau = max(p.step_duration - t, 0.0)
+        x_pred, L_pred = alip.predict(x_h, L_h, tau, self.mass, p.com_height)
+        v_des = self.command.sagittal_velocity + self.v_integral
+        L_des = np.array([
+            self.mass * p.com_height * v_des,
+            alip.lateral_momentum(p.step_width + self.w_integral, p.step_duration, self.mass, p.com_height,
+                                  stance_left=(sw == LEFT))])
+        offset = alip.placement(L_pred, L_des, p.step_duration, self.mass, p.com_height)
+        foot_h = x_pred - offset                  # swing foot relative to the stance foot
+        foot_h[0] = np.clip(foot_h[0], -p.max_step, p.max_step)
+        lo, hi = p.lateral_bounds
+        foot_h[1] = np.clip(foot_h[1], lo, hi) if sw == LEFT else np.clip(foot_h[1], -hi, -lo)
+        target = np.zeros(3)
+        target[:2] = p_st[:2] + alip.heading_frame(theta_next) @ foot_h
+        return target
+
+    def _finish(self, effort, q, dq, kp, kd) -> JointTargets:
+        targets = JointTargets(effort=effort, position=q, velocity=dq, kp=kp, kd=kd)
+        if not all(np.all(np.isfinite(a)) for a in (effort, q, dq)):
+            # never send NaN to a robot: fall back to the last good command
+            if self.last_targets is None:
+                raise FloatingPointError('controller produced a non-finite first command')
+            return self.last_targets
+        self.last_targets = targets
+        return targets
+
+
+__all__ = ['JOINT_NAMES', 'LEFT', 'RIGHT', 'ControllerParams', 'Gains', 'JointTargets',
+           'StepCommand', 'Touchdown', 'WalkingController']
