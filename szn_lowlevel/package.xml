@@ -12,7 +12,19 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_cli</exec_depend>
+  <exec_depend>szn_sim</exec_depend>
+  <exec_depend>szn_planner</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-sklearn</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+  <!-- mujoco (and scikit-learn) come from PyPI: requirements.txt pins them -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -22,8 +22,11 @@ setup(
     extras_require={'test': ['pytest']},
     entry_points={
         'console_scripts': [
+            'lowlevel_controller = szn_lowlevel.lowlevel_node:main',
         ],
         'szn.commands': [
+            'walk-test = szn_lowlevel.cli.walk_test_cmd',
+            'train-gp = szn_lowlevel.cli.train_gp_cmd',
         ],
     },
 )

@@ -13,6 +13,8 @@ setup(
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', glob('config/*.yaml')),
     ],
+    # the MJCF model travels inside the Python package (szn_sim/models/)
+    package_data={package_name: ['models/*.xml']},
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='SZN-MPC maintainers',
@@ -22,6 +24,7 @@ setup(
     extras_require={'test': ['pytest']},
     entry_points={
         'console_scripts': [
+            'digit_bridge = szn_sim.bridge_node:main',
         ],
         'szn.commands': [
         ],

@@ -33,6 +33,13 @@ def wrap(angle: float) -> float:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
+def step_width(foot_a, yaw_a: float, foot_b, yaw_b: float) -> float:
+    """Lateral spacing [m] of two footprints, across their mean yaw."""
+    mean = yaw_a + 0.5 * wrap(yaw_b - yaw_a)
+    d = np.asarray(foot_b)[:2] - np.asarray(foot_a)[:2]
+    return abs(float(-math.sin(mean) * d[0] + math.cos(mean) * d[1]))
+
+
 @dataclass
 class StepCommand:
     """One step's command (see the module docstring for the meaning of the velocity)."""
@@ -81,7 +88,7 @@ class Touchdown:
     stance: int              # stance foot of step q (LEFT / RIGHT) [-]
     com: np.ndarray          # CoM position [m] (world)
     com_vel: np.ndarray      # CoM velocity [m/s] (world)
-    velocity: float          # CoM velocity along the heading, v_q [m/s]
+    velocity: float          # CoM velocity along the ended step's heading, v_q [m/s]
     heading: float           # torso heading theta_q [rad]
     foot: np.ndarray         # new stance foot position [m] (world)
     foot_yaw: float          # new stance foot yaw [rad]
@@ -109,6 +116,11 @@ class WalkingController:
         self.pending = StepCommand()
         self.last_targets: JointTargets | None = None
         self.started = False
+        self.walking = False
+        self.command = StepCommand()   # the command of the current step
+        self.step_index = 0
+        self.stance = LEFT
+        self.theta = 0.0
 
     # -- interface --------------------------------------------------------------------
     def reset(self, state: RobotState) -> None:
@@ -136,18 +148,21 @@ class WalkingController:
         self.pending = command
 
     def tick(self, state: RobotState) -> tuple[JointTargets, Touchdown | None]:
-        """One control period: the joint command to hold and the touchdown, if one happened."""
+        """One control period: the joint command to hold and the touchdown, if one happened
+        (step 0's start, after the initial weight shift, is reported as one too). A command
+        set after the touchdown of step q is latched at the next one, for step q + 1."""
         if not self.started:
             self.reset(state)
         self.model.update(state)
         event = None
         if not self.walking:
-            if state.t - self.t0 >= self.p.start_duration:
-                self._begin_step(state.t)
-                self.walking = True
-            else:
+            if state.t - self.t0 < self.p.start_duration:
                 return self._double_support(state), None
-        if state.t - self.t_step >= self.p.step_duration:
+            # the first step starts: reported like a touchdown (step 0, left stance)
+            self._begin_step(state.t)
+            self.walking = True
+            event = self._event(state, self.command)
+        elif state.t - self.t_step >= self.p.step_duration - 1e-6:   # float time: no extra tick
             event = self._touchdown(state)
         targets = self._single_support(state)
         return targets, event
@@ -164,24 +179,37 @@ class WalkingController:
     def _touchdown(self, state: RobotState) -> Touchdown:
         m = self.model
         self.theta = wrap(self.theta + self.command.heading_change)
-        c, v = m.com(), m.com_vel()
-        heading = yaw_of(quat_to_mat(state.base_quat))
-        v_along = float(v[0] * math.cos(heading) + v[1] * math.sin(heading))
+        v = m.com_vel()
+        # v along the heading of the step that ends here (the stance foot's yaw), as in the
+        # planner's LIP: v_{q+1} lives in step q's frame and only then turns with the
+        # heading; projecting on the new heading would mix in the lateral sway in turns
+        old_foot, R_old = m.foot_pose(self.stance)
+        step_yaw = yaw_of(R_old)
+        v_along = float(v[0] * math.cos(step_yaw) + v[1] * math.sin(step_yaw))
         err = self.command.sagittal_velocity - v_along
         lim = self.p.velocity_integral_limit
         self.v_integral = float(np.clip(self.v_integral + self.p.velocity_ki * err, -lim, lim))
-        old_foot, _ = m.foot_pose(self.stance)
         self.stance = 1 - self.stance
         self.step_index += 1
         self._begin_step(state.t)
         foot, R = m.foot_pose(self.stance)
-        width = abs(float(alip.heading_frame(self.theta)[:, 1] @ (foot - old_foot)[:2]))
+        width = step_width(old_foot, step_yaw, foot, yaw_of(R))
         lim = self.p.width_integral_limit
         self.w_integral = float(np.clip(self.w_integral + self.p.width_ki
                                         * (self.p.step_width - width), -lim, lim))
+        return self._event(state, self.command, v_along)
+
+    def _event(self, state: RobotState, command: StepCommand,
+               velocity: float | None = None) -> Touchdown:
+        m = self.model
+        c, v = m.com(), m.com_vel()
+        heading = yaw_of(quat_to_mat(state.base_quat))
+        if velocity is None:
+            velocity = float(v[0] * math.cos(heading) + v[1] * math.sin(heading))
+        foot, R = m.foot_pose(self.stance)
         return Touchdown(t=state.t, step_index=self.step_index, stance=self.stance, com=c,
-                         com_vel=v, velocity=v_along, heading=heading, foot=foot,
-                         foot_yaw=yaw_of(R), command=self.command)
+                         com_vel=v, velocity=velocity, heading=heading, foot=foot,
+                         foot_yaw=yaw_of(R), command=command)
 
     def _double_support(self, state: RobotState) -> JointTargets:
         """Weight shift toward the left foot, reaching the periodic lateral CoM velocity."""
@@ -306,4 +334,4 @@ class WalkingController:
 
 
 __all__ = ['JOINT_NAMES', 'LEFT', 'RIGHT', 'ControllerParams', 'Gains', 'JointTargets',
-           'StepCommand', 'Touchdown', 'WalkingController']
+           'StepCommand', 'Touchdown', 'WalkingController', 'step_width', 'wrap']

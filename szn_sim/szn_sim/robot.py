@@ -32,6 +32,13 @@ def load_model(path: str | None = None) -> mujoco.MjModel:
     return mujoco.MjModel.from_xml_path(path or MODEL_FILE)
 
 
+def base_rotation(quat) -> np.ndarray:
+    """Rotation matrix of a (w, x, y, z) quaternion (torso to world)."""
+    out = np.zeros(9)
+    mujoco.mju_quat2Mat(out, np.asarray(quat, float))
+    return out.reshape(3, 3)
+
+
 def standing_joint_positions(hip_height: float = STANDING_HIP_HEIGHT,
                              width: float = STANCE_WIDTH) -> np.ndarray:
     """Joint angles [rad] of a symmetric standing pose with flat feet ``width`` apart."""

@@ -1,0 +1,10 @@
+# digit_bridge: the MuJoCo Digit-like robot (physics at the model's 0.5 ms timestep).
+digit_bridge:
+  ros__parameters:
+    mode: lockstep              # 'lockstep' (deterministic) or 'realtime'
+    publish_rate: 500.0         # state publication / control rate [Hz]
+    command_timeout: 0.05       # older joint commands -> joint damping only [s]
+    stale_damping: 5.0          # joint damping for stale commands [N m s/rad]
+    lockstep_resend_period: 0.5 # re-publish the waiting state after this wall time [s]
+    model_path: ''              # empty: the packaged szn_sim/models/digit_like.xml
+    viewer: false               # MuJoCo viewer (needs a display)

@@ -1,0 +1,210 @@
+"""digit_bridge: the MuJoCo Digit-like robot as a ROS 2 node.
+
+Physics at the model timestep (0.5 ms, 2 kHz) with a motor-driver-like servo: the last
+``szn_msgs/JointCommand`` (torque + PD targets and gains) is held and applied at every
+physics tick; when it is older than ``command_timeout`` the joints are only damped.
+Publishes, every control period: ``robot/joint_states`` (sensor_msgs/JointState; effort is
+the applied torque), ``robot/odom`` (nav_msgs/Odometry of base_link in world; twist in
+base_link), ``robot/imu`` (sensor_msgs/Imu), ``robot/{left,right}_foot/wrench``
+(geometry_msgs/WrenchStamped, ground force on each foot in world), ``robot/foot_contact``
+(std_msgs/UInt8MultiArray, [left, right] 1 = in contact) and ``/clock``.
+
+Modes: ``lockstep`` (deterministic: the state of tick k is published and the simulation
+advances only when the command answering it arrives; its stamp or tick must match) and
+``realtime`` (a wall-clock timer advances the simulation). Headless unless ``viewer``.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import rclpy
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Vector3Stamped, WrenchStamped
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import Imu, JointState
+from std_msgs.msg import UInt8MultiArray
+
+from szn_msgs.msg import JointCommand
+
+from .robot import JOINT_NAMES, DigitSim, base_rotation
+
+COMMAND_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
+# Lockstep needs every state message delivered: reliable, like the command.
+LOCKSTEP_STATE_QOS = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def to_time(t: float) -> Time:
+    """Seconds -> builtin_interfaces/Time."""
+    sec = int(t)
+    return Time(sec=sec, nanosec=int(round((t - sec) * 1e9)))
+
+
+def tick_of(t: float, dt: float) -> int:
+    """Physics tick number of simulation time t."""
+    return int(round(t / dt))
+
+
+class DigitBridge(Node):
+    """Thin ROS wrapper around :class:`szn_sim.robot.DigitSim`."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__('digit_bridge', **kwargs)
+        p = self._declare
+        self.mode = p('mode', 'lockstep', "'lockstep' (deterministic) or 'realtime'")
+        if self.mode not in ('lockstep', 'realtime'):
+            raise ValueError(f"mode must be 'lockstep' or 'realtime', not {self.mode!r}")
+        rate = p('publish_rate', 500.0, 'state publication / control rate [Hz]')
+        self.command_timeout = p('command_timeout', 0.05, 'older commands (simulation time) '
+                                 'are dropped for joint damping [s]')
+        self.damping = p('stale_damping', 5.0, 'joint damping when commands are stale '
+                         '[N m s/rad]')
+        self.resend_period = p('lockstep_resend_period', 0.5, 'lockstep: re-publish the '
+                               'waiting state after this much wall time [s]')
+        model_path = p('model_path', '', 'MJCF file; empty: the packaged digit_like.xml')
+        self.viewer_on = p('viewer', False, 'open the MuJoCo viewer (needs a display)')
+        self.sim = DigitSim(model_path or None)
+        self.substeps = max(1, int(round(1.0 / (rate * self.sim.dt))))
+        self.last_command_t = -np.inf
+        state_qos = LOCKSTEP_STATE_QOS if self.mode == 'lockstep' else qos_profile_sensor_data
+        self.joint_pub = self.create_publisher(JointState, 'robot/joint_states', state_qos)
+        self.odom_pub = self.create_publisher(Odometry, 'robot/odom', state_qos)
+        self.imu_pub = self.create_publisher(Imu, 'robot/imu', qos_profile_sensor_data)
+        self.wrench_pubs = [self.create_publisher(WrenchStamped, f'robot/{s}_foot/wrench',
+                                                  qos_profile_sensor_data)
+                            for s in ('left', 'right')]
+        self.contact_pub = self.create_publisher(UInt8MultiArray, 'robot/foot_contact',
+                                                 qos_profile_sensor_data)
+        self.clock_pub = self.create_publisher(Clock, '/clock', 10)
+        self.create_subscription(JointCommand, 'robot/joint_command', self._on_command,
+                                 COMMAND_QOS)
+        self.create_subscription(Vector3Stamped, 'sim/push', self._on_push, 10)
+        self.viewer = None
+        if self.viewer_on:
+            import mujoco.viewer
+            self.viewer = mujoco.viewer.launch_passive(self.sim.model, self.sim.data)
+        self.steps_taken = 0
+        self._last_publish_wall = time.monotonic()
+        if self.mode == 'lockstep':
+            self.create_timer(0.05, self._lockstep_watchdog)
+            self.publish_state()
+        else:
+            self.create_timer(self.substeps * self.sim.dt, self._realtime_tick)
+        self.get_logger().info(f'{self.mode} mode, physics {1.0 / self.sim.dt:.0f} Hz, state '
+                               f'every {self.substeps} ticks')
+
+    def _declare(self, name: str, default, description: str):
+        return self.declare_parameter(
+            name, default, ParameterDescriptor(description=description)).value
+
+    # -- commands ---------------------------------------------------------------------
+    def _on_command(self, msg: JointCommand) -> None:
+        try:
+            index = {n: i for i, n in enumerate(msg.name)}
+            order = [index[n] for n in JOINT_NAMES]
+            arrays = [np.asarray(a, float)[order] for a in
+                      (msg.effort, msg.position, msg.velocity, msg.kp, msg.kd)]
+            self.sim.command(*arrays)
+        except (KeyError, IndexError, ValueError) as exc:
+            self.get_logger().warn(f'ignoring a bad joint command: {exc}',
+                                   throttle_duration_sec=2.0)
+            return
+        self.last_command_t = self.sim.data.time
+        if self.mode == 'lockstep' and self._answers_current(msg):
+            self.advance()
+            self.publish_state()
+
+    def _answers_current(self, msg: JointCommand) -> bool:
+        now = self.sim.data.time
+        if msg.tick:
+            return msg.tick == tick_of(now, self.sim.dt)
+        stamp = msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
+        return abs(stamp - now) < 0.5 * self.sim.dt
+
+    def _on_push(self, msg: Vector3Stamped) -> None:
+        impulse = np.array([msg.vector.x, msg.vector.y, msg.vector.z])
+        if np.all(np.isfinite(impulse)):
+            self.sim.push(impulse, 0.1)
+        else:
+            self.get_logger().warn('ignoring a non-finite push', throttle_duration_sec=2.0)
+
+    # -- simulation ---------------------------------------------------------------------
+    def advance(self) -> None:
+        """One control period of physics (stale commands -> damping)."""
+        if self.sim.data.time - self.last_command_t > self.command_timeout:
+            self.sim.damp(self.damping)
+        self.sim.step(self.substeps)
+        self.steps_taken += 1
+        if self.viewer is not None and self.viewer.is_running():
+            self.viewer.sync()
+
+    def _realtime_tick(self) -> None:
+        self.advance()
+        self.publish_state()
+
+    def _lockstep_watchdog(self) -> None:
+        if time.monotonic() - self._last_publish_wall > self.resend_period:
+            self.publish_state()      # the controller may have missed it or started late
+
+    def publish_state(self) -> None:
+        """Publish every sensor message for the current instant (one stamp)."""
+        self._last_publish_wall = time.monotonic()
+        s = self.sim.state()
+        stamp = to_time(s.t)
+        self.clock_pub.publish(Clock(clock=stamp))
+        js = JointState(name=list(JOINT_NAMES), position=s.q.tolist(), velocity=s.dq.tolist(),
+                        effort=self.sim.data.ctrl[self.sim._act].tolist())
+        js.header.stamp = stamp
+        js.header.frame_id = 'base_link'
+        odom = Odometry()
+        odom.header.stamp = stamp
+        odom.header.frame_id = 'world'
+        odom.child_frame_id = 'base_link'
+        pose = odom.pose.pose
+        pose.position.x, pose.position.y, pose.position.z = s.base_pos.tolist()
+        (pose.orientation.w, pose.orientation.x, pose.orientation.y,
+         pose.orientation.z) = s.base_quat.tolist()
+        v_body = base_rotation(s.base_quat).T @ s.base_linvel     # twist is in base_link
+        tw = odom.twist.twist
+        tw.linear.x, tw.linear.y, tw.linear.z = v_body.tolist()
+        tw.angular.x, tw.angular.y, tw.angular.z = s.base_angvel.tolist()
+        imu = Imu()
+        imu.header.stamp = stamp
+        imu.header.frame_id = 'base_link'
+        d = self.sim.data
+        quat, gyro, acc = d.sensor('imu_quat').data, d.sensor('imu_gyro').data, \
+            d.sensor('imu_accel').data
+        imu.orientation.w, imu.orientation.x, imu.orientation.y, imu.orientation.z = \
+            quat.tolist()
+        imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z = gyro.tolist()
+        (imu.linear_acceleration.x, imu.linear_acceleration.y,
+         imu.linear_acceleration.z) = acc.tolist()
+        for side, pub in enumerate(self.wrench_pubs):
+            w = WrenchStamped()
+            w.header.stamp = stamp
+            w.header.frame_id = 'world'
+            w.wrench.force.x, w.wrench.force.y, w.wrench.force.z = s.foot_force[side].tolist()
+            pub.publish(w)
+        self.contact_pub.publish(UInt8MultiArray(data=[int(c) for c in s.foot_contact]))
+        self.imu_pub.publish(imu)
+        self.joint_pub.publish(js)
+        self.odom_pub.publish(odom)
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = DigitBridge()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
