@@ -16,7 +16,7 @@ import numpy as np
 
 from szn_lowlevel.controller import (ControllerParams, StepCommand, WalkingController,
                                      step_width, wrap)
-from szn_lowlevel.kinematics import quat_to_mat, yaw_of
+from szn_lowlevel.kinematics import quat_to_mat
 from szn_sim.robot import DigitSim, RobotState
 
 CONTROL_PERIOD = 0.002          # controller tick [s] (500 Hz)
@@ -75,6 +75,7 @@ class Record:
     touchdown_t: list = field(default_factory=list)     # [s]
     velocity: list = field(default_factory=list)        # v at the touchdown [m/s]
     velocity_cmd: list = field(default_factory=list)    # commanded v for it [m/s]
+    heading_change_cmd: list = field(default_factory=list)  # dtheta of the step ended [rad]
     heading: list = field(default_factory=list)         # torso heading [rad]
     heading_ref: list = field(default_factory=list)     # integrated commanded heading [rad]
     com: list = field(default_factory=list)             # CoM (x, y, z) [m]
@@ -92,8 +93,8 @@ class Record:
 
     def arrays(self) -> dict:
         """Numpy view of the per-touchdown lists."""
-        keys = ('touchdown_t', 'velocity', 'velocity_cmd', 'heading', 'heading_ref', 'com',
-                'foot', 'contact_delay', 'changed', 'turning_since')
+        keys = ('touchdown_t', 'velocity', 'velocity_cmd', 'heading_change_cmd', 'heading',
+                'heading_ref', 'com', 'foot', 'contact_delay', 'changed', 'turning_since')
         return {k: np.asarray(getattr(self, k), float) for k in keys}
 
 
@@ -154,6 +155,7 @@ def simulate(name: str, schedule: Callable[[int], StepCommand], steps: int,
             rec.touchdown_t.append(event.t)
             rec.velocity.append(event.velocity)
             rec.velocity_cmd.append(step_cmd.sagittal_velocity)
+            rec.heading_change_cmd.append(step_cmd.heading_change)
             rec.heading.append(event.heading)
             rec.heading_ref.append(ctl.theta)
             rec.com.append(event.com.tolist())

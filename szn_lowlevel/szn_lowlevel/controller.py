@@ -311,8 +311,8 @@ class WalkingController:
         v_des = self.command.sagittal_velocity + self.v_integral
         L_des = np.array([
             self.mass * p.com_height * v_des,
-            alip.lateral_momentum(p.step_width + self.w_integral, p.step_duration, self.mass, p.com_height,
-                                  stance_left=(sw == LEFT))])
+            alip.lateral_momentum(p.step_width + self.w_integral, p.step_duration, self.mass,
+                                  p.com_height, stance_left=(sw == LEFT))])
         offset = alip.placement(L_pred, L_des, p.step_duration, self.mass, p.com_height)
         foot_h = x_pred - offset                  # swing foot relative to the stance foot
         foot_h[0] = np.clip(foot_h[0], -p.max_step, p.max_step)

@@ -4,7 +4,9 @@ condition's next ``StepCommand``. Ground truth (falls, saturation) is read from 
 bridge's simulator; everything the controller sees travels over ROS topics."""
 from __future__ import annotations
 
+import itertools
 import math
+import os
 import time
 from typing import Callable
 
@@ -12,6 +14,7 @@ import numpy as np
 
 from szn_lowlevel.benchmark import FALL_COM_HEIGHT, FALL_TILT, Condition, Record, tilt
 
+_RUNS = itertools.count()
 RESPONSE_TIMEOUT = 30.0    # wall seconds without a touchdown before a run is abandoned [s]
 
 
@@ -42,10 +45,14 @@ def run_condition_graph(cond: Condition, params=None,
     nodes = []
     try:
         overrides = [Parameter(k, value=v) for k, v in (extra_parameters or {}).items()]
-        bridge = DigitBridge(context=context,
-                             parameter_overrides=[Parameter('mode', value='lockstep')])
-        controller = LowLevelController(context=context, parameter_overrides=overrides)
-        io = rclpy.create_node('walk_test_planner', context=context)
+        # a namespace of our own: other graphs on this host must not cross-talk with ours
+        ns = f'/walk_test_{os.getpid()}_{next(_RUNS)}'
+        bridge = DigitBridge(context=context, namespace=ns,
+                             parameter_overrides=[Parameter('mode', value='lockstep'),
+                                                  Parameter('publish_clock', value=False)])
+        controller = LowLevelController(context=context, namespace=ns,
+                                        parameter_overrides=overrides)
+        io = rclpy.create_node('walk_test_planner', context=context, namespace=ns)
         nodes = [bridge, controller, io]
         cmd_pub = io.create_publisher(StepCommandMsg, 'planner/step_command', command_qos)
         push_pub = io.create_publisher(Vector3Stamped, 'sim/push', 10)
@@ -85,6 +92,7 @@ def run_condition_graph(cond: Condition, params=None,
             rec.touchdown_t.append(t)
             rec.velocity.append(msg.sagittal_velocity)
             rec.velocity_cmd.append(prev.sagittal_velocity)
+            rec.heading_change_cmd.append(prev.heading_change)
             rec.heading.append(msg.heading)
             rec.heading_ref.append(math.remainder(state['theta'], 2 * math.pi))
             rec.com.append([msg.x, msg.y, float('nan')])

@@ -8,3 +8,4 @@ digit_bridge:
     lockstep_resend_period: 0.5 # re-publish the waiting state after this wall time [s]
     model_path: ''              # empty: the packaged szn_sim/models/digit_like.xml
     viewer: false               # MuJoCo viewer (needs a display)
+    publish_clock: true         # simulation time on /clock

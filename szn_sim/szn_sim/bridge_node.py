@@ -68,6 +68,7 @@ class DigitBridge(Node):
                                'waiting state after this much wall time [s]')
         model_path = p('model_path', '', 'MJCF file; empty: the packaged digit_like.xml')
         self.viewer_on = p('viewer', False, 'open the MuJoCo viewer (needs a display)')
+        self.publish_clock = p('publish_clock', True, 'publish simulation time on /clock')
         self.sim = DigitSim(model_path or None)
         self.substeps = max(1, int(round(1.0 / (rate * self.sim.dt))))
         self.last_command_t = -np.inf
@@ -156,7 +157,8 @@ class DigitBridge(Node):
         self._last_publish_wall = time.monotonic()
         s = self.sim.state()
         stamp = to_time(s.t)
-        self.clock_pub.publish(Clock(clock=stamp))
+        if self.publish_clock:
+            self.clock_pub.publish(Clock(clock=stamp))
         js = JointState(name=list(JOINT_NAMES), position=s.q.tolist(), velocity=s.dq.tolist(),
                         effort=self.sim.data.ctrl[self.sim._act].tolist())
         js.header.stamp = stamp

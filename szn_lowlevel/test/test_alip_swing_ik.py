@@ -1,0 +1,88 @@
+"""ALIP maths, swing trajectory and leg inverse kinematics."""
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from szn_lowlevel import alip
+from szn_lowlevel.kinematics import RobotModel, rot_z
+from szn_lowlevel.swing import swing_point
+from szn_sim.robot import DigitSim, standing_joint_positions
+
+M, H, T = 48.0, 0.95, 0.4
+
+
+def test_predict_matches_the_integrated_pendulum() -> None:
+    lam2 = alip.GRAVITY / H
+
+    def f(_, s):            # x_c' = L / (m H), L' = m g x_c
+        return [s[1] / (M * H), M * alip.GRAVITY * s[0]]
+    sol = solve_ivp(f, (0, 0.3), [0.05, 10.0], rtol=1e-10, atol=1e-12)
+    x, L = alip.predict(0.05, 10.0, 0.3, M, H)
+    assert x == pytest.approx(sol.y[0, -1], rel=1e-6)
+    assert L == pytest.approx(sol.y[1, -1], rel=1e-6)
+    assert lam2 == pytest.approx(alip.lam(H) ** 2)
+
+
+def test_placement_reaches_the_desired_momentum_one_step_later() -> None:
+    L_td, L_des = 30.0, M * H * 0.6
+    x0 = alip.placement(L_td, L_des, T, M, H)
+    _, L_end = alip.predict(x0, L_td, T, M, H)
+    assert L_end == pytest.approx(L_des)
+
+
+def test_lateral_momentum_gives_a_periodic_gait_of_width_w() -> None:
+    W = 0.4
+    # left stance: CoM W/2 to the right of the foot, moving left with the periodic momentum
+    L0 = -alip.lateral_momentum(W, T, M, H, stance_left=False)   # = + at a right stance end
+    L_end_target = alip.lateral_momentum(W, T, M, H, stance_left=True)
+    x_end, L_end = alip.predict(-W / 2, -L_end_target, T, M, H)
+    assert L_end == pytest.approx(L_end_target)
+    assert x_end == pytest.approx(-W / 2)
+    assert L0 == pytest.approx(L_end_target)
+
+
+def test_to_heading_signs_momentum_as_m_h_v() -> None:
+    # a point mass at height H moving +x, seen in a frame turned by 90 degrees: lateral -v
+    L = alip.contact_momentum(np.zeros(3), [0, 0, H], [1.0, 0, 0], np.zeros(3), M)
+    x_h, L_h = alip.to_heading(math.pi / 2, [0.1, 0.0], L)
+    assert L_h == pytest.approx([0.0, -M * H])
+    assert x_h == pytest.approx([0.0, -0.1])
+
+
+def test_swing_trajectory_ends_and_apex() -> None:
+    start, target = np.array([0.0, -0.2, 0.0]), np.array([0.3, -0.2, 0.0])
+    p0, v0 = swing_point(0.0, start, target, 0.1)
+    p1, v1 = swing_point(1.0, start, target, 0.1, land_depth=0.0)
+    pm, _ = swing_point(0.5, start, target, 0.1, land_depth=0.0)
+    np.testing.assert_allclose(p0, start, atol=1e-12)
+    np.testing.assert_allclose(p1, target, atol=1e-12)
+    np.testing.assert_allclose(v0, 0.0, atol=1e-12)          # lifts and lands softly
+    np.testing.assert_allclose(v1, 0.0, atol=1e-12)
+    assert pm[2] == pytest.approx(0.1)
+    # the analytic derivative agrees with a finite difference
+    a, _ = swing_point(0.3, start, target, 0.1)
+    b, _ = swing_point(0.3 + 1e-6, start, target, 0.1)
+    _, d = swing_point(0.3, start, target, 0.1)
+    np.testing.assert_allclose((b - a) / 1e-6, d, atol=1e-4)
+
+
+def test_leg_ik_recovers_a_reachable_foot_pose() -> None:
+    sim = DigitSim()
+    rng = np.random.default_rng(0)
+    q_true = standing_joint_positions() + rng.uniform(-0.2, 0.2, 12)
+    sim.data.qpos[:7] = (0, 0, 0, 1, 0, 0, 0)
+    sim.data.qpos[7:] = q_true
+    import mujoco
+    mujoco.mj_kinematics(sim.model, sim.data)
+    model = RobotModel()
+    for side, name in enumerate(('left_foot', 'right_foot')):
+        p = sim.data.site(name).xpos.copy()
+        R = sim.data.site(name).xmat.reshape(3, 3).copy()
+        q, dq, res = model.leg_ik(side, p, R, standing_joint_positions()[6 * side:6 * side + 6],
+                                  np.array([0.1, 0, 0]), np.zeros(3), iterations=15)
+        assert res < 1e-6
+        np.testing.assert_allclose(q, q_true[6 * side:6 * side + 6], atol=1e-5)
+        assert np.all(np.isfinite(dq))
+    assert rot_z(0.3) @ np.array([1, 0, 0]) == pytest.approx([math.cos(0.3), math.sin(0.3), 0])

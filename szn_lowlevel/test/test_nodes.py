@@ -1,0 +1,72 @@
+"""The two nodes in lockstep: the robot steps, LipStates and footsteps come out."""
+import os
+import time
+
+import numpy as np
+import pytest
+import rclpy
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+from szn_lowlevel.benchmark import Condition, metrics
+from szn_lowlevel.graph_walk import run_condition_graph, touchdown_array
+from szn_lowlevel.lowlevel_node import LowLevelController
+from szn_msgs.msg import LipState, StepCommand
+from szn_sim.bridge_node import DigitBridge
+
+
+def test_graph_walks_with_step_commands() -> None:
+    rec = run_condition_graph(Condition('v0.3', 0.3, steps=5))
+    assert not rec.fell
+    np.testing.assert_allclose(np.diff(touchdown_array(rec)), 0.4, atol=1e-6)
+    assert [int(f[3]) for f in rec.foot] == [1, 0, 1, 0, 1]     # feet alternate
+    assert rec.com[-1][0] > 0.3                                   # it went forward
+    m = metrics(rec)
+    assert m['falls'] == 0 and abs(rec.velocity[-1] - 0.3) < 0.1
+
+
+def test_no_command_steps_in_place_and_bad_commands_are_ignored() -> None:
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        ns = f'/lowlevel_test_{os.getpid()}'      # no cross-talk with other graphs here
+        bridge = DigitBridge(context=context, namespace=ns,
+                             parameter_overrides=[Parameter('mode', value='lockstep')])
+        ctl = LowLevelController(context=context, namespace=ns)
+        io = rclpy.create_node('lowlevel_test_io', context=context, namespace=ns)
+        lips = []
+        io.create_subscription(LipState, 'robot/lip_state', lips.append,
+                               QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        pub = io.create_publisher(StepCommand, 'planner/step_command',
+                                  QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
+        executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        for n in (bridge, ctl, io):
+            executor.add_node(n)
+        deadline = time.monotonic() + 60
+        while len(lips) < 5 and time.monotonic() < deadline:
+            pub.publish(StepCommand(sagittal_velocity=float('nan'), step_duration=0.4))
+            pub.publish(StepCommand(sagittal_velocity=5.0, step_duration=0.4))
+            executor.spin_once(timeout_sec=0.05)
+        assert len(lips) >= 5, 'the robot did not step'
+        assert [m.step_index for m in lips[:5]] == [0, 1, 2, 3, 4]
+        # in place: the start transient (about 0.15 m/s at the first touchdown) dies out
+        assert all(abs(m.sagittal_velocity) < 0.25 for m in lips)
+        assert abs(lips[4].sagittal_velocity) < 0.05
+        assert abs(lips[4].x - lips[2].x) < 0.1
+        assert all(m.header.frame_id == 'world' for m in lips)
+        assert bridge.sim.com()[0][2] > 0.85
+        executor.shutdown()
+        for n in (bridge, ctl, io):
+            n.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=context)
+
+
+def test_bridge_rejects_an_unknown_mode() -> None:
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        with pytest.raises(ValueError, match='lockstep'):
+            DigitBridge(context=context, parameter_overrides=[Parameter('mode', value='x')])
+    finally:
+        rclpy.try_shutdown(context=context)

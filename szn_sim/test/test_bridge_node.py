@@ -1,0 +1,72 @@
+"""digit_bridge as a node: lockstep advances only on a command for the current tick."""
+import math
+import os
+import time
+
+import pytest
+import rclpy
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+
+from szn_msgs.msg import JointCommand
+from szn_sim.bridge_node import DigitBridge, tick_of
+from szn_sim.robot import JOINT_NAMES
+
+
+def _command(js: JointState, tick: int, effort: float = 0.0) -> JointCommand:
+    n = len(JOINT_NAMES)
+    msg = JointCommand(name=list(js.name), effort=[effort] * n, position=list(js.position),
+                       velocity=[0.0] * n, kp=[200.0] * n, kd=[5.0] * n, tick=tick)
+    msg.header.stamp = js.header.stamp
+    return msg
+
+
+def test_lockstep_waits_for_the_command_of_the_current_tick() -> None:
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        ns = f'/bridge_test_{os.getpid()}'        # no cross-talk with other graphs here
+        bridge = DigitBridge(context=context, namespace=ns,
+                             parameter_overrides=[Parameter('mode', value='lockstep')])
+        io = rclpy.create_node('bridge_test_io', context=context, namespace=ns)
+        states, clocks = [], []
+        io.create_subscription(JointState, 'robot/joint_states', states.append,
+                               QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE))
+        io.create_subscription(Clock, '/clock', clocks.append, 50)
+        pub = io.create_publisher(JointCommand, 'robot/joint_command',
+                                  QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
+        executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        executor.add_node(bridge)
+        executor.add_node(io)
+
+        def spin_until(cond, timeout=10.0):
+            deadline = time.monotonic() + timeout
+            while not cond() and time.monotonic() < deadline:
+                executor.spin_once(timeout_sec=0.05)
+            return cond()
+
+        assert spin_until(lambda: states), 'no joint state published'
+        t0 = bridge.sim.data.time
+        # a command for another tick and a NaN command: no advance, no crash
+        pub.publish(_command(states[-1], tick=tick_of(t0, bridge.sim.dt) + 7))
+        pub.publish(_command(states[-1], tick=tick_of(t0, bridge.sim.dt), effort=math.nan))
+        for _ in range(10):
+            executor.spin_once(timeout_sec=0.02)
+        assert bridge.sim.data.time == t0
+        # answering each state advances one control period (4 physics ticks = 2 ms)
+        for k in range(5):
+            n = len(states)
+            js = states[-1]
+            stamp = js.header.stamp.sec + 1e-9 * js.header.stamp.nanosec
+            pub.publish(_command(js, tick=tick_of(stamp, bridge.sim.dt)))
+            assert spin_until(lambda: len(states) > n)
+        assert bridge.sim.data.time == pytest.approx(t0 + 5 * 0.002)
+        assert spin_until(lambda: any(c.clock == states[-1].header.stamp for c in clocks))
+        assert list(states[-1].name) == list(JOINT_NAMES)
+        executor.shutdown()
+        bridge.destroy_node()
+        io.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=context)
