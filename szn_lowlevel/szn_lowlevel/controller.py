@@ -73,7 +73,9 @@ class ControllerParams:
     velocity_integral_limit: float = 0.5   # [m/s]
     width_ki: float = 0.3             # step-width integrator gain per step [-]
     width_integral_limit: float = 0.25     # [m]
+    width_error_clip: float = 0.03    # per-step width error the integrator sees, bound [m]
     stance_ankle_limit: float = 30.0  # feed-forward torque bound on the stance ankle [N m]
+    land_depth: float = 0.0           # swing target ends this far below the ground [m]
     stance: Gains = field(default_factory=Gains)
     swing: Gains = field(default_factory=lambda: Gains(
         kp=(800.0, 300.0, 1000.0, 800.0, 60.0, 30.0), kd=(20.0, 8.0, 25.0, 20.0, 1.5, 0.8)))
@@ -195,8 +197,11 @@ class WalkingController:
         foot, R = m.foot_pose(self.stance)
         width = step_width(old_foot, step_yaw, foot, yaw_of(R))
         lim = self.p.width_integral_limit
-        self.w_integral = float(np.clip(self.w_integral + self.p.width_ki
-                                        * (self.p.step_width - width), -lim, lim))
+        # the integrator learns the model's width offset, not the deliberate wide or narrow
+        # steps that reject a push: each step's error counts at most width_error_clip
+        err_w = float(np.clip(self.p.step_width - width, -self.p.width_error_clip,
+                              self.p.width_error_clip))
+        self.w_integral = float(np.clip(self.w_integral + self.p.width_ki * err_w, -lim, lim))
         return self._event(state, self.command, v_along)
 
     def _event(self, state: RobotState, command: StepCommand,
@@ -260,7 +265,8 @@ class WalkingController:
         if self.swing_target is None or s < p.freeze_phase:
             self.swing_target = self._placement(p_st, c, vc, theta_next, t, sw)
         # swing foot: cosine in the plane, quadratic height, yaw blended to the new heading
-        p_sw, dp_sw = swing_point(s, self.swing_start, self.swing_target, p.clearance)
+        p_sw, dp_sw = swing_point(s, self.swing_start, self.swing_target, p.clearance,
+                                  p.land_depth)
         v_sw = dp_sw / p.step_duration
         w, dw = smooth(s)
         dyaw = wrap(theta_next - self.swing_start_yaw)

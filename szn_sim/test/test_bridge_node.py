@@ -70,3 +70,23 @@ def test_lockstep_waits_for_the_command_of_the_current_tick() -> None:
         io.destroy_node()
     finally:
         rclpy.try_shutdown(context=context)
+
+
+def test_realtime_mode_advances_on_its_own_and_damps_without_commands() -> None:
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        bridge = DigitBridge(context=context, namespace=f'/bridge_rt_{os.getpid()}',
+                             parameter_overrides=[Parameter('mode', value='realtime')])
+        executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        executor.add_node(bridge)
+        t_end = time.monotonic() + 1.0
+        while time.monotonic() < t_end:
+            executor.spin_once(timeout_sec=0.01)
+        # rclpy timers cannot hold 500 Hz here, but the simulation must move
+        assert 0.05 < bridge.sim.data.time <= 1.1
+        assert all(bridge.sim.kp == 0.0) and all(bridge.sim.kd == bridge.damping)
+        executor.shutdown()
+        bridge.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=context)
