@@ -40,6 +40,8 @@ TARGETS = {
     'real_time_factor': ('>=', 1.0),        # [-]
 }
 
+GRAPH_REPORTED = ('tick_median_ms', 'real_time_factor')   # measured, no target, in graph mode
+
 
 @dataclass
 class Condition:
@@ -72,6 +74,7 @@ class Record:
     """Everything one run measured; arrays have one row per touchdown (index k >= 1)."""
 
     name: str
+    mode: str = 'inprocess'      # or 'graph' (the nodes in lockstep)
     touchdown_t: list = field(default_factory=list)     # [s]
     velocity: list = field(default_factory=list)        # v at the touchdown [m/s]
     velocity_cmd: list = field(default_factory=list)    # commanded v for it [m/s]
@@ -239,7 +242,9 @@ def metrics(rec: Record, step_duration: float = 0.4, step_width_target: float = 
     out['tick_median_ms'] = float(np.median(ticks)) if ticks.size else float('nan')
     out['tick_p99_ms'] = float(np.percentile(ticks, 99)) if ticks.size else float('nan')
     out['real_time_factor'] = rec.sim_time / rec.wall_time if rec.wall_time else float('nan')
-    out['pass'] = {k: check(out[k], *TARGETS[k]) for k in TARGETS}
+    # the tick and real-time targets are the in-process loop's; graph mode reports them
+    keys = [k for k in TARGETS if rec.mode == 'inprocess' or k not in GRAPH_REPORTED]
+    out['pass'] = {k: check(out[k], *TARGETS[k]) for k in keys}
     return out
 
 

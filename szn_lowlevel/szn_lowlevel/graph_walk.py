@@ -39,7 +39,7 @@ def run_condition_graph(cond: Condition, params=None,
         raise ValueError('graph mode takes the controller parameters from ROS')
     reliable = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
     command_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
-    rec = Record(cond.name)
+    rec = Record(cond.name, mode='graph')
     context = rclpy.Context()
     rclpy.init(context=context)
     nodes = []

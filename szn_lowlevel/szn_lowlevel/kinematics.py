@@ -69,7 +69,6 @@ class RobotModel:
         mujoco.mj_subtreeVel(m, d)
         mujoco.mj_rne(m, d, 0, self.bias)     # gravity + Coriolis [N m]
 
-
     # measured whole-body quantities (after update)
     def com(self) -> np.ndarray:
         """CoM position [m]."""

@@ -30,6 +30,9 @@ def plot_record(rec: Record, path: Path) -> Path:
     ax[1].plot(k, a['velocity'], 'C1.-', label='achieved at touchdown')
     ax[1].set(xlabel='touchdown', ylabel='sagittal CoM velocity [m/s]',
               title='velocity tracking')
+    if rec.push_step >= 0:
+        for axis in ax[:2]:
+            axis.axvline(rec.push_step + 0.5, color='C3', ls=':', label='push')
     ax[1].legend()
     if len(a['com']):
         ax[2].plot(a['com'][:, 0], a['com'][:, 1], 'k.-', ms=3, lw=0.8,

@@ -23,6 +23,7 @@ def test_graph_walks_with_step_commands() -> None:
     assert rec.com[-1][0] > 0.3                                   # it went forward
     m = metrics(rec)
     assert m['falls'] == 0 and abs(rec.velocity[-1] - 0.3) < 0.1
+    assert 'real_time_factor' not in m['pass'] and m['real_time_factor'] > 0
 
 
 def test_no_command_steps_in_place_and_bad_commands_are_ignored() -> None:
