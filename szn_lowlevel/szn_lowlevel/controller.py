@@ -7,11 +7,13 @@ One ``tick(state)`` per control period (500 Hz) returns the joint command that t
 Meaning of the commanded velocity (agrees with ``szn_planner.lip`` and
 ``szn_msgs/StepCommand``): ``StepCommand.sagittal_velocity`` is v_{q+1}, the CoM velocity
 along the heading at the touchdown that ends step q, where it is measured and published
-in ``LipState``. The controller targets it at that touchdown and, because a foot placed
-during step q sets the dynamics of step q+1, holds it as the ALIP desired momentum
-L_y = m H v at the end of step q+1 as well; an integrator on the touchdown velocity error
-removes the bias that early touchdowns and the leg dynamics leave (and one on the lateral
-foot spacing does the same for the step width).
+in ``LipState``. A foot placed during step q-1 sets the dynamics of step q, so the ALIP
+placement during step q-1 already aims at L_y = m H v_{q+1} of step q's command (the
+pending one: the planner sends it right after the touchdown that starts step q-1; it is
+latched, with its heading change, at the touchdown that starts step q). Without a newer
+command the placement holds the current one. An integrator on the touchdown velocity error
+(against the velocity each foot was placed for) removes the bias that early touchdowns and
+the leg dynamics leave; one on the lateral foot spacing does the same for the step width.
 """
 from __future__ import annotations
 
@@ -134,6 +136,8 @@ class WalkingController:
         self.step_index = 0
         self.command = StepCommand()
         self.v_integral = 0.0
+        self._stance_placed_for: float | None = None   # v the stance foot was placed for
+        self._swing_placed_for: float | None = None    # v the swing foot is being placed for
         self.w_integral = 0.0
         R = quat_to_mat(state.base_quat)
         self.theta = yaw_of(R)                     # reference heading theta_q [rad]
@@ -188,9 +192,14 @@ class WalkingController:
         old_foot, R_old = m.foot_pose(self.stance)
         step_yaw = yaw_of(R_old)
         v_along = float(v[0] * math.cos(step_yaw) + v[1] * math.sin(step_yaw))
-        err = self.command.sagittal_velocity - v_along
-        lim = self.p.velocity_integral_limit
-        self.v_integral = float(np.clip(self.v_integral + self.p.velocity_ki * err, -lim, lim))
+        # integrate against the velocity the stance foot of this step was placed for (no
+        # windup from a ramp: that is a change of target, not a model bias)
+        if self._stance_placed_for is not None:
+            err = self._stance_placed_for - v_along
+            lim = self.p.velocity_integral_limit
+            self.v_integral = float(np.clip(self.v_integral + self.p.velocity_ki * err,
+                                            -lim, lim))
+        self._stance_placed_for = self._swing_placed_for
         self.stance = 1 - self.stance
         self.step_index += 1
         self._begin_step(state.t)
@@ -314,7 +323,11 @@ class WalkingController:
         x_h, L_h = alip.to_heading(theta_next, c - p_st, L)
         tau = max(p.step_duration - t, 0.0)
         x_pred, L_pred = alip.predict(x_h, L_h, tau, self.mass, p.com_height)
-        v_des = self.command.sagittal_velocity + self.v_integral
+        # this foot sets the velocity at the end of the NEXT step, which is what the next
+        # step's command asks for: use it as soon as it has arrived (it is latched, for its
+        # heading change, only at the touchdown)
+        self._swing_placed_for = self.pending.sagittal_velocity
+        v_des = self._swing_placed_for + self.v_integral
         L_des = np.array([
             self.mass * p.com_height * v_des,
             alip.lateral_momentum(p.step_width + self.w_integral, p.step_duration, self.mass,
