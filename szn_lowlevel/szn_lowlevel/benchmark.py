@@ -59,10 +59,18 @@ class Condition:
         return StepCommand(v, self.heading_change if k >= TURN_START else 0.0)
 
 
-def default_conditions(steps: int = 150) -> list[Condition]:
-    """The issue's conditions: six speeds, four turn rates at 0.4 m/s, two 6 N s pushes."""
-    out = [Condition(f'v{v:.1f}', v, steps=steps) for v in (0.0, 0.2, 0.4, 0.6, 0.8, 1.0)]
-    out += [Condition(f'turn{d:+.1f}', 0.4, d, steps=steps) for d in (0.1, -0.1, 0.2, -0.2)]
+SPEEDS = (0.0, 0.2, 0.4, 0.6, 0.8, 1.0)     # [m/s]
+TURNS = (0.1, -0.1, 0.2, -0.2)              # [rad/step]
+
+
+def default_conditions(steps: int = 150, grid: bool = False) -> list[Condition]:
+    """The issue's conditions: six speeds, four turn rates at 0.4 m/s, two 6 N s pushes;
+    with ``grid`` also every speed x turn-rate pair."""
+    out = [Condition(f'v{v:.1f}', v, steps=steps) for v in SPEEDS]
+    out += [Condition(f'turn{d:+.1f}', 0.4, d, steps=steps) for d in TURNS]
+    if grid:
+        out += [Condition(f'v{v:.1f}_turn{d:+.1f}', v, d, steps=steps)
+                for v in SPEEDS for d in TURNS if v != 0.4]
     mid = min(steps // 2, 40)
     out += [Condition('push_forward', 0.4, steps=steps, push=(mid, (PUSH_IMPULSE, 0.0))),
             Condition('push_lateral', 0.4, steps=steps, push=(mid, (0.0, PUSH_IMPULSE)))]

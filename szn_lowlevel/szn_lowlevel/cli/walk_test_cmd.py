@@ -2,9 +2,10 @@
 
 Conditions: commanded speed v in {0, 0.2, 0.4, 0.6, 0.8, 1.0} m/s (reached by a ramp of
 0.2 m/s per step), heading changes of +-0.1 and +-0.2 rad per step at 0.4 m/s, and 6 N s
-forward and lateral pushes at 0.4 m/s; 150 steps each (--quick: 16). Prints the issue's
-metrics against its targets; --json writes them, --plots draws heading tracking, velocity
-tracking and the CoM path with the footprints per condition.
+forward and lateral pushes at 0.4 m/s (--grid: also every speed x turn-rate pair); 150
+steps each (--quick: 16). Prints the issue's metrics against its targets; --json writes
+them, --plots draws heading tracking, velocity tracking and the CoM path with the
+footprints per condition.
 
 Modes: in-process (controller core + MuJoCo in one loop: fast, deterministic) and graph
 (the digit_bridge and lowlevel_controller nodes in lockstep, talking over ROS topics).
@@ -40,6 +41,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help=f'{QUICK_STEPS} steps per condition (for tests)')
     parser.add_argument('--conditions', default='',
                         help='comma-separated condition names (default: all; see --list)')
+    parser.add_argument('--grid', action='store_true',
+                        help='also every speed x turn-rate pair (20 more conditions)')
     parser.add_argument('--list', action='store_true', help='list the conditions and exit')
     parser.add_argument('--json', type=Path, default=None, help='write the metrics here')
     parser.add_argument('--plots', type=Path, default=None,
@@ -76,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
     if steps < 2:
         print('szn walk-test: --steps must be at least 2', file=sys.stderr)
         return 2
-    conditions = default_conditions(steps)
+    conditions = default_conditions(steps, grid=args.grid)
     if args.list:
         for c in conditions:
             print(f'{c.name:14s} v={c.velocity:.1f} m/s  dtheta={c.heading_change:+.1f} '
