@@ -4,7 +4,7 @@ import pytest
 import torch
 from scipy.spatial import ConvexHull, Delaunay
 
-from szn_planner.geometry.zonotope import area, contains, halfspace, margin
+from szn_planner.geometry.zonotope import area, collision_margin, contains, halfspace, margin
 
 
 def _vertices(c, G):
@@ -38,6 +38,9 @@ def test_degenerate_generators_are_ignored() -> None:
     assert np.all(np.isfinite(A)) and np.all(np.isfinite(b))
     assert contains(np.zeros(2), G, np.array([0.9, 0.4]))
     assert not contains(np.zeros(2), G, np.array([1.1, 0.0]))
+    # a degenerate generator's all-zero row must not mask how deep inside a point is
+    assert margin(np.zeros(2), G, np.array([0.5, 0.0])) == pytest.approx(-0.5)
+    assert collision_margin(np.zeros(2), G[:, :1], np.array([0.2, 0.0]), G) < 0
 
 
 @pytest.mark.parametrize('seed', range(3))

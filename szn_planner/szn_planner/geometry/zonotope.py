@@ -57,11 +57,22 @@ def containment_residual(A, b, p):
     return (A * p[..., None, :]).sum(-1) - b
 
 
+def facet_values(A, b, G, p, eps: float = EPS):
+    """A p - b with the rows of degenerate generators at -inf: their all-zero rows say
+    nothing about where p is, so they must never be the max (0 would read "on the
+    boundary" for a point deep inside)."""
+    gx, gy = G[..., 0, :], G[..., 1, :]
+    real = (gx * gx + gy * gy) ** 0.5 > eps
+    real = _concat([real, real], -1)
+    r = containment_residual(A, b, p)
+    return _xp(r).where(real, r, -float('inf'))
+
+
 def margin(c, G, p):
     """max(A p - b): negative inside the zonotope, zero on its boundary, positive outside
     (for normalised rows, the distance to the nearest facet plane)."""
     A, b = halfspace(c, G)
-    r = containment_residual(A, b, p)
+    r = facet_values(A, b, G, p)
     return r.amax(-1) if hasattr(r, 'detach') else r.max(axis=-1)
 
 

@@ -1,0 +1,54 @@
+"""Parameters of the step planners (paper Table "SZN-MPC Parameters" and Sec. VIII)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from ..lip import LipParams
+
+MODES = ('decoupled', 'coupled', 'dcbf')
+
+
+@dataclass(frozen=True)
+class MpcConfig:
+    """Everything a solve needs besides the scene. Units: m, s, rad."""
+
+    mode: str = 'decoupled'
+    horizon: int = 4                       # N walking steps
+    lip: LipParams = field(default_factory=LipParams)
+    w_goal: float = 3.0                    # W1: terminal (x, y, v) toward (goal, v_terminal)
+    w_goal_heading: float = 1.0            # W2: terminal heading toward theta_G(x_0)
+    w_social: float = 1.0                  # W3: planned step midpoints to ESN centers [1/m^2]
+    w_social_heading: float = 0.5          # W4: heading to the social heading [1/rad^2]
+    social_cost: bool = True               # Experiment 1 compares with and without
+    v_terminal: float = 0.0                # [m/s]
+    personal_space: tuple[float, float] = (0.3, 0.2)   # a (along heading), b (across) [m]
+    dcbf_gamma: float = 0.3                # 0 < gamma <= 1 in h_{q+1} >= (1 - gamma) h_q
+    dcbf_radius: float = 0.5               # r of h = |p_ego - p_k| / r - 1 [m]
+    time_budget: float = 0.2               # wall time of one solve before the fallback [s]
+    max_iterations: int = 8                # SQP iterations
+    step_tolerance: float = 1e-3           # stop when no control moves more [m, rad]
+    constraint_tolerance: float = 1e-6     # residual accepted as satisfied [m]
+    elastic_weight: float = 1e4            # L1 price of a violated constraint in a QP
+    qp_solver: str = 'daqp'                # any CasADi conic plugin: daqp, qpoases, osqp...
+    prune_distance: float = 0.5            # keep pedestrians that a plan can come this close to
+
+    def __post_init__(self) -> None:
+        if self.mode not in MODES:
+            raise ValueError(f'mode must be one of {MODES}, not {self.mode!r}')
+        if not 1 <= self.horizon <= 7:
+            raise ValueError('horizon must be 1..7 steps (ESN predicts 7 zonotopes)')
+        if not 0.0 < self.dcbf_gamma <= 1.0:
+            raise ValueError('dcbf_gamma must be in (0, 1]')
+        for name in ('w_goal', 'w_goal_heading', 'w_social', 'w_social_heading',
+                     'dcbf_radius', 'time_budget', 'elastic_weight'):
+            value = getattr(self, name)
+            if not math.isfinite(value) or value < 0:
+                raise ValueError(f'{name} must be finite and >= 0, not {value}')
+        if self.max_iterations < 1:
+            raise ValueError('max_iterations must be >= 1')
+
+    @property
+    def max_step_length(self) -> float:
+        """The farthest the CoM can move in one step under the bounds [m]."""
+        return max(abs(b) for b in self.lip.dx_bounds)

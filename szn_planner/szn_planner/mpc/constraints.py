@@ -1,0 +1,95 @@
+"""The planners' constraints as exact numpy functions of a plan, batched.
+
+The SQP linearises these (by forward differences: the ReLU networks are piecewise
+linear, so a 1e-6 step is exact away from kinks) and the independent safety check
+re-evaluates them on the returned plan, so the solver and the check share one
+definition.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..geometry.zonotope import containment_residual, facet_values, halfspace
+from ..lip import LipParams, delta_x, personal_space_generators
+from ..networks import szn
+from ..networks.backends import NUMPY
+
+
+def rollout(lip: LipParams, x0: np.ndarray, controls: np.ndarray) -> np.ndarray:
+    """States (N+1, 4) from x0 under controls (N, 2) with the exact LIP step."""
+    states = np.empty((len(controls) + 1, 4))
+    states[0] = x0
+    wT = lip.omega * lip.step_duration
+    ch, sh = np.cosh(wT), np.sinh(wT)
+    for q, (u_f, u_dth) in enumerate(controls):
+        x, y, v, th = states[q]
+        dx = delta_x(lip, v, u_f)
+        states[q + 1] = (x + dx * np.cos(th), y + dx * np.sin(th),
+                         ch * v - lip.omega * sh * u_f, th + u_dth)
+    return states
+
+
+def ego_shape(theta, social_generators, model_error, a: float, b: float) -> np.ndarray:
+    """[G_ego, G_PS(theta), G_mu] for arrays of headings: (..., 2, n)."""
+    ps = np.asarray(personal_space_generators(np.asarray(theta), a, b, math=np), float)
+    ps = np.moveaxis(ps, (0, 1), (-2, -1))                      # (..., 2, 2)
+    parts = [social_generators, ps]
+    if model_error is not None:
+        parts.append(np.broadcast_to(model_error, ps.shape[:-2] + model_error.shape[-2:]))
+    return np.concatenate(parts, -1)
+
+
+def neighbour_summary(centers: np.ndarray, endpoints: np.ndarray) -> np.ndarray | None:
+    """ESN's neighbour input in world coordinates: the mean over pedestrians of
+    [7 centers, endpoint] (16); None with no pedestrian (ESN then gets zeros)."""
+    if len(centers) == 0:
+        return None
+    points = np.concatenate([centers, endpoints[:, None]], 1)   # (K, 8, 2)
+    return points.mean(0).reshape(16)
+
+
+def esn_first_zonotope(esn_params, origin, step, goal, nbr_world):
+    """ESN's first social zonotope for an ego at ``origin`` (B, 2) taking ``step``
+    (B, 2): center relative to the origin (B, 2) and generators (B, 2, 4), plus the
+    whole output (B, 70) for the social path."""
+    B = len(origin)
+    if nbr_world is None:
+        nbr = np.zeros((B, 16))
+    else:
+        nbr = nbr_world[None] - np.tile(origin, 8)
+    out = szn.esn_decode(esn_params, NUMPY, nbr, goal[None] - origin, step,
+                         np.zeros((B, szn.N_Z)))
+    centers, gens = szn.decode_numpy(out)
+    return centers[:, 0], gens[:, 0], out
+
+
+def reach_residual(center_rel, generators, step) -> np.ndarray:
+    """A step - b of Z(center_rel, generators): all <= 0 iff the step is inside (B, 2n)."""
+    A, b = halfspace(center_rel, generators)
+    return containment_residual(A, b, step)
+
+
+def avoid_faces(ped_centers, ped_generators, ego_generators, point):
+    """Facet values A p - b of Z(c_k, [G_k, G_ego...]) at the ego CoM, and A; the ego is
+    clear of pedestrian k iff the largest value is > 0 (paper Prop. 1, constraint avoid)."""
+    G = np.concatenate([ped_generators, np.broadcast_to(
+        ego_generators, ped_generators.shape[:-1] + ego_generators.shape[-1:])], -1)
+    A, b = halfspace(ped_centers, G)
+    return facet_values(A, b, G, point), A
+
+
+def dcbf_h(point, ped_point, radius: float):
+    """h(p_ego, p_k) = |p_ego - p_k| / r - 1 (paper eq. cbf_h)."""
+    return np.linalg.norm(point - ped_point, axis=-1) / radius - 1.0
+
+
+def kinematic_violation(lip: LipParams, states: np.ndarray, controls: np.ndarray) -> float:
+    """Largest violation of the parameter table's bounds by a plan (0 when inside) [m]."""
+    v = states[1:, 2]
+    u_f, u_dth = controls[:, 0], controls[:, 1]
+    dx = delta_x(lip, states[:-1, 2], u_f)
+    viol = [lip.v_bounds[0] - v, v - lip.v_bounds[1],
+            lip.foot_bounds[0] - u_f, u_f - lip.foot_bounds[1],
+            np.abs(u_dth) - lip.heading_change_bound,
+            lip.dx_bounds[0] - dx, dx - lip.dx_bounds[1]]
+    return float(max(0.0, max(np.max(x) for x in viol)))

@@ -1,0 +1,115 @@
+"""What one solve is given and what it returns (world frame, metres, radians, seconds)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..networks import szn
+
+
+@dataclass(frozen=True)
+class EgoState:
+    """LIP state x_q at a contact switch."""
+
+    x: float
+    y: float
+    v: float          # sagittal CoM velocity in the heading frame [m/s]
+    theta: float      # heading, counter-clockwise from world +x [rad]
+
+    def as_array(self) -> np.ndarray:
+        return np.array([self.x, self.y, self.v, self.theta], dtype=np.float64)
+
+    def is_finite(self) -> bool:
+        return bool(np.all(np.isfinite(self.as_array())))
+
+
+@dataclass
+class Pedestrians:
+    """The pedestrians of a solve: observed histories and PPN's predictions.
+
+    ``history`` (K, 8, 2) is used by the coupled planner (PPN inside the NLP) and gives
+    the current positions (its last row); ``centers`` (K, 7, 2), ``generators``
+    (K, 7, 2, 4) and ``endpoints`` (K, 2) are the prediction the decoupled and DCBF
+    planners use. Zonotope q holds the pedestrian at the end of step q of the horizon.
+    """
+
+    ids: np.ndarray
+    history: np.ndarray
+    centers: np.ndarray
+    generators: np.ndarray
+    endpoints: np.ndarray
+
+    @classmethod
+    def empty(cls) -> 'Pedestrians':
+        return cls(np.zeros(0, np.int64), np.zeros((0, 8, 2)), np.zeros((0, szn.N_ZONO, 2)),
+                   np.zeros((0, szn.N_ZONO, 2, szn.N_GEN)), np.zeros((0, 2)))
+
+    @classmethod
+    def from_predictions(cls, predictions, histories: dict) -> 'Pedestrians':
+        """From :class:`szn_planner.prediction.Prediction` objects and the (8, 2)
+        world-frame histories of the same track ids."""
+        if not predictions:
+            return cls.empty()
+        return cls(np.array([p.track_id for p in predictions], np.int64),
+                   np.stack([np.asarray(histories[p.track_id])[-8:] for p in predictions]),
+                   np.stack([p.centers for p in predictions]),
+                   np.stack([p.generators for p in predictions]),
+                   np.stack([p.endpoint for p in predictions]))
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    @property
+    def positions(self) -> np.ndarray:
+        return self.history[:, -1]
+
+    def validate(self) -> None:
+        k = len(self.ids)
+        shapes = {'history': (k, 8, 2), 'centers': (k, szn.N_ZONO, 2),
+                  'generators': (k, szn.N_ZONO, 2, szn.N_GEN), 'endpoints': (k, 2)}
+        for name, shape in shapes.items():
+            arr = getattr(self, name)
+            if arr.shape != shape:
+                raise ValueError(f'pedestrians.{name} has shape {arr.shape}, expected {shape}')
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f'pedestrians.{name} is not finite')
+
+
+@dataclass
+class Plan:
+    """A solve's outcome. ``states`` (N+1, 4) start at the current state; ``controls``
+    (N, 2) are (u_f, u_dtheta); the first control is the step to command."""
+
+    states: np.ndarray
+    controls: np.ndarray
+    status: int
+    fallback: int
+    message: str = ''
+    solve_time: float = 0.0           # [s]
+    iterations: int = 0
+    cost_terms: dict[str, float] = field(default_factory=dict)
+    social_centers: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    social_generators: np.ndarray = field(default_factory=lambda: np.zeros((0, 2, 0)))
+    ego_generators: np.ndarray = field(default_factory=lambda: np.zeros((0, 2, 0)))
+    pedestrians_considered: int = 0
+    min_clearance: float = float('inf')   # CoM waypoints to predicted centers [m]
+
+    @property
+    def next_velocity(self) -> float:
+        """v_{q+1}: what StepCommand.sagittal_velocity carries [m/s]."""
+        return float(self.states[1, 2])
+
+    @property
+    def heading_change(self) -> float:
+        return float(self.controls[0, 1])
+
+    @property
+    def cost(self) -> float:
+        return float(sum(self.cost_terms.values()))
+
+
+# The values of szn_msgs/PlannerStatus (the node test checks that they agree).
+STATUS_OK, STATUS_INFEASIBLE, STATUS_TIMEOUT, STATUS_SOLVER_ERROR = 0, 1, 2, 3
+STATUS_UNSAFE_SOLUTION, STATUS_INVALID_INPUT, STATUS_NO_GOAL, STATUS_GOAL_REACHED = 4, 5, 6, 7
+FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, FALLBACK_STOP = 0, 1, 2

@@ -1,0 +1,104 @@
+"""The step planners: plans are feasible, verified, avoid pedestrians; failures fall back."""
+import numpy as np
+import pytest
+
+from szn_planner.mpc import constraints as cs
+from szn_planner.mpc.config import MpcConfig
+from szn_planner.mpc.planner import StepPlanner, toward_goal_controls
+from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, \
+    FALLBACK_STOP, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_OK, STATUS_TIMEOUT
+from szn_planner.networks.shipped import resolve
+from szn_planner.networks.weights import load_weights
+
+GOAL = np.array([6.0, 0.0])
+
+
+@pytest.fixture(scope='module')
+def nets():
+    return load_weights(resolve('esn'))[1], load_weights(resolve('ppn'))[1]
+
+
+def planner(nets, **kw) -> StepPlanner:
+    return StepPlanner(MpcConfig(**kw), nets[0], nets[1])
+
+
+def standing_pedestrian(xy, half_width=0.3) -> Pedestrians:
+    """A pedestrian standing at xy, predicted as a box of the given half-width."""
+    gens = np.zeros((1, 7, 2, 4))
+    gens[..., 0, 0] = gens[..., 1, 1] = half_width
+    xy = np.asarray(xy, float)
+    return Pedestrians(np.array([7]), np.tile(xy, (1, 8, 1)), np.tile(xy, (1, 7, 1)), gens,
+                       xy[None].copy())
+
+
+def walking_ego() -> EgoState:
+    return EgoState(0.0, 0.0, 0.4, 0.0)
+
+
+@pytest.mark.parametrize('mode', ['decoupled', 'coupled', 'dcbf'])
+def test_free_space_plan_is_feasible_and_heads_to_goal(nets, mode) -> None:
+    p = planner(nets, mode=mode)
+    plan = p.solve(walking_ego(), GOAL, Pedestrians.empty())
+    assert plan.status == STATUS_OK and plan.fallback == FALLBACK_NONE, plan.message
+    assert plan.states.shape == (5, 4) and plan.controls.shape == (4, 2)
+    np.testing.assert_allclose(cs.rollout(p.cfg.lip, plan.states[0], plan.controls),
+                               plan.states, atol=1e-12)
+    assert cs.kinematic_violation(p.cfg.lip, plan.states, plan.controls) <= 1e-9
+    assert plan.states[-1, 0] > 0.5             # walked toward the goal along +x
+    assert abs(plan.states[-1, 1]) < 0.2
+    assert p.verify(plan, Pedestrians.empty(), GOAL) == []
+
+
+@pytest.mark.parametrize('mode', ['decoupled', 'coupled', 'dcbf'])
+def test_plan_avoids_a_pedestrian_in_the_way(nets, mode) -> None:
+    peds = standing_pedestrian([1.0, 0.05])
+    p = planner(nets, mode=mode)
+    plan = p.solve(walking_ego(), GOAL, peds)
+    assert plan.status == STATUS_OK, plan.message
+    assert p.verify(plan, peds, GOAL) == []
+    # the blind straight walk through the same scene is caught by the same check
+    U = toward_goal_controls(p.cfg.lip, walking_ego().as_array(), GOAL, 4)
+    blind = Plan(cs.rollout(p.cfg.lip, walking_ego().as_array(), U), U, STATUS_OK,
+                 FALLBACK_NONE)
+    assert p.verify(blind, peds, GOAL, check_reach=False)
+    assert plan.min_clearance > np.min(np.linalg.norm(blind.states[1:, :2] - [1.0, 0.05],
+                                                      axis=1))
+
+
+def test_trapped_robot_stops_with_finite_commands(nets) -> None:
+    peds = standing_pedestrian([0.2, 0.0], half_width=1.5)   # the robot is inside its set
+    p = planner(nets)
+    plan = p.solve(walking_ego(), GOAL, peds)
+    assert plan.status != STATUS_OK and plan.fallback == FALLBACK_STOP
+    assert np.all(np.isfinite(plan.states)) and np.all(np.isfinite(plan.controls))
+    assert plan.next_velocity < walking_ego().v    # slows down
+
+
+def test_invalid_input_gives_a_stop_step(nets) -> None:
+    p = planner(nets)
+    plan = p.solve(EgoState(np.nan, 0.0, 0.3, 0.0), GOAL, Pedestrians.empty())
+    assert plan.status == STATUS_INVALID_INPUT and plan.fallback == FALLBACK_STOP
+    assert np.all(np.isfinite(plan.controls))
+    bad = standing_pedestrian([2.0, 0.0])
+    bad.centers[0, 0, 0] = np.inf
+    plan = p.solve(walking_ego(), GOAL, bad)
+    assert plan.status == STATUS_INVALID_INPUT and 'not finite' in plan.message
+
+
+def test_timeout_falls_back_to_the_shifted_previous_plan(nets) -> None:
+    p = planner(nets)
+    first = p.solve(walking_ego(), GOAL, Pedestrians.empty())
+    assert first.status == STATUS_OK
+    p.cfg = MpcConfig(time_budget=0.0)
+    second = p.solve(EgoState(*first.states[1]), GOAL, Pedestrians.empty())
+    assert second.status == STATUS_TIMEOUT and second.fallback == FALLBACK_SHIFTED_PLAN
+    np.testing.assert_allclose(second.controls[:3], first.controls[1:])
+
+
+def test_config_rejects_nonsense() -> None:
+    with pytest.raises(ValueError, match='mode'):
+        MpcConfig(mode='fast')
+    with pytest.raises(ValueError, match='dcbf_gamma'):
+        MpcConfig(dcbf_gamma=0.0)
+    with pytest.raises(ValueError, match='ESN'):
+        StepPlanner(MpcConfig(), None)
