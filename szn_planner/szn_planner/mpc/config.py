@@ -28,9 +28,12 @@ class MpcConfig:
     time_budget: float = 0.2               # wall time of one solve before the fallback [s]
     max_iterations: int = 8                # SQP iterations
     step_tolerance: float = 1e-3           # stop when no control moves more [m, rad]
+    merit_tolerance: float = 1e-4          # ... or when a step improves the merit less (rel.)
     constraint_tolerance: float = 1e-6     # residual accepted as satisfied [m]
     elastic_weight: float = 1e4            # L1 price of a violated constraint in a QP
     qp_solver: str = 'daqp'                # any CasADi conic plugin: daqp, qpoases, osqp...
+    row_activity_margin: float = 0.3       # QP rows this far inside their bound are left
+                                           # out (the exact merit and the check keep all) [m]
     prune_distance: float = 0.5            # keep pedestrians that a plan can come this close to
 
     def __post_init__(self) -> None:

@@ -181,8 +181,12 @@ class StepPlanner:
             grad = 2.0 * M.T @ (weights * (M @ w - target))
             dz = self._solve_qp(H, grad, lin, X, U)
             dU = dz[self.n_w - N * NU:self.n_w].reshape(N, NU)
+            feasible = max(lin.reach_violation, lin.avoid_violation) <= cfg.constraint_tolerance
+            if float(np.max(np.abs(dU))) < cfg.step_tolerance and feasible:
+                status, message = STATUS_OK, ''        # the QP step vanished: converged
+                break
             accepted = False
-            for alpha in (1.0, 0.5, 0.25, 0.1):   # backtracking on the exact L1 merit
+            for alpha in (1.0, 0.5, 0.25):    # backtracking on the exact L1 merit
                 U_new = feasible_controls(lip, U + alpha * dU, x0[2])
                 X_new = cs.rollout(lip, x0, U_new)
                 # the full step is usually taken: linearise there at once
@@ -190,12 +194,12 @@ class StepPlanner:
                 if trial.merit <= lin.merit + 1e-9:
                     accepted = True
                     break
-            step = float(np.max(np.abs(U_new - U)))
             if accepted:
+                decrease = lin.merit - trial.merit
                 X, U = X_new, U_new
                 lin = trial if trial.blocks else self._linearize(ctx, X, U, M, target, weights)
             feasible = max(lin.reach_violation, lin.avoid_violation) <= cfg.constraint_tolerance
-            if not accepted or step < cfg.step_tolerance:
+            if not accepted or (feasible and decrease <= cfg.merit_tolerance * lin.merit):
                 if feasible:
                     status, message = STATUS_OK, ''
                 else:
@@ -289,7 +293,9 @@ class StepPlanner:
         M, target, weights = np.array(rows), np.array(target), np.array(weights)
         H = np.zeros((self.n_z, self.n_z))
         H[:self.n_w, :self.n_w] = 2.0 * M.T @ (weights[:, None] * M)
-        H += 1e-6 * np.eye(self.n_z)
+        # strictly convex for the dual active-set QP: a little proximal weight on every
+        # step entry, more on the slacks (their price is the linear elastic weight)
+        H += np.diag(np.r_[np.full(self.n_w, 1e-4), np.full(self.n_z - self.n_w, 1e-2)])
         return H, M, target, weights
 
     def cost_terms(self, ctx, X) -> dict[str, float]:
@@ -362,20 +368,30 @@ class StepPlanner:
         """p_{q+1} - p_q inside Z(ESN center, [G_ESN, G_PS(theta_{q+1}), G_mu]) (hard)."""
         cfg, N, h = self.cfg, self.cfg.horizon, FD_STEP
         a, b = cfg.personal_space
-        n_var = 6 if jacobian else 1
-        # variants: base, then d/d p_q.x, p_q.y, p_{q+1}.x, p_{q+1}.y, theta_{q+1}
-        pert = np.zeros((n_var, 5))
-        pert[1:, :] = h * np.eye(5)[:n_var - 1]
+        n_esn = 5 if jacobian else 1
+        # ESN variants: base, then p_q.x, p_q.y, p_{q+1}.x, p_{q+1}.y moved by h; theta_{q+1}
+        # only turns G_PS, so its variant reuses the base network output
+        pert = np.zeros((n_esn, 4))
+        pert[1:, :] = h * np.eye(4)[:n_esn - 1]
         origin = X[:N, None, :2] + pert[None, :, 0:2]                 # (N, V, 2)
         target = X[1:, None, :2] + pert[None, :, 2:4]
-        theta = X[1:, None, 3] + pert[None, :, 4]
         step = (target - origin).reshape(-1, 2)
         c0, g0 = self._social_step(ctx, origin.reshape(-1, 2), step)
+        c0, g0, step = c0.reshape(N, n_esn, 2), g0.reshape(N, n_esn, 2, -1), \
+            step.reshape(N, n_esn, 2)
+        theta = np.repeat(X[1:, None, 3], n_esn, axis=1)
+        if jacobian:
+            c0 = np.concatenate([c0, c0[:, :1]], 1)
+            g0 = np.concatenate([g0, g0[:, :1]], 1)
+            step = np.concatenate([step, step[:, :1]], 1)
+            theta = np.concatenate([theta, theta[:, :1] + h], 1)
+        n_var = c0.shape[1]
         mu = ctx['model_error']
         mu = None if mu is None else np.repeat(mu, n_var, axis=0)
-        gens = cs.ego_shape(theta.reshape(-1), g0, mu, a, b)
-        res = cs.reach_residual(c0, gens, step).reshape(N, n_var, -1)
-        ctx['ego_social_generators'] = g0.reshape(N, n_var, 2, -1)[:, 0]
+        gens = cs.ego_shape(theta.reshape(-1), g0.reshape(N * n_var, 2, -1), mu, a, b)
+        res = cs.reach_residual(c0.reshape(-1, 2), gens, step.reshape(-1, 2))
+        res = res.reshape(N, n_var, -1)
+        ctx['ego_social_generators'] = g0[:, 0]
         if jacobian:
             n_r = res.shape[-1]
             A = np.zeros((N, n_r, self.n_z))
@@ -388,8 +404,9 @@ class StepPlanner:
                 A[q, :, self.ix(q + 1, 1)] = jac[q, 3]
                 A[q, :, self.ix(q + 1, 3)] = jac[q, 4]
                 A[q, :, self.n_w + q] = -1.0                          # reach slack of step q
-            blocks.append((A.reshape(N * n_r, self.n_z), np.full(N * n_r, -np.inf),
-                           -res[:, 0].reshape(-1)))
+            A, base = A.reshape(N * n_r, self.n_z), res[:, 0].reshape(-1)
+            near = base > -self.cfg.row_activity_margin   # far-inactive rows left out
+            blocks.append((A[near], np.full(int(near.sum()), -np.inf), -base[near]))
         return float(np.maximum(res[:, 0].max(-1), 0.0).sum())
 
     def _ped_predictions(self, ctx, X, derivative: bool = True):
@@ -441,7 +458,8 @@ class StepPlanner:
                                            ego, p)
                     A[:, self.ix(1, j)] -= (vj[rng, face] - g) / FD_STEP
             A[rng, self.n_w + N + q_idx] = -1.0                      # avoid slack of step q
-            blocks.append((A, np.full(len(k_idx), -np.inf), g))
+            near = g < self.cfg.row_activity_margin + 2 * self.cfg.max_step_length
+            blocks.append((A[near], np.full(int(near.sum()), -np.inf), g[near]))
         return float(np.maximum(worst, 0.0).sum())
 
     def _dcbf_points(self, ctx) -> np.ndarray:
