@@ -25,6 +25,7 @@ setup(
     entry_points={
         'console_scripts': [
             'szn_prediction = szn_planner.prediction_node:main',
+            'szn_mpc = szn_planner.mpc_node:main',
         ],
         'szn.commands': [
             'train = szn_planner.cli.train_cmd',

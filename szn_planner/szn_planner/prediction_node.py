@@ -74,12 +74,17 @@ class PredictionNode(Node):
         self._plan = msg
 
     def _ego_next(self) -> tuple[np.ndarray, bool, int]:
-        plan = self._plan
-        if plan is not None and len(plan.com_waypoints) >= 2:
-            a, b = plan.com_waypoints[0], plan.com_waypoints[1]
-            step = np.array([b.x - a.x, b.y - a.y])
-            if np.all(np.isfinite(step)):
-                return step, True, plan.first_step_index
+        """The previous plan's step for the step starting now (decoupled SZN-MPC): the plan
+        made at touchdown q holds waypoints q..q+N; at touchdown q+1 the next step is
+        waypoint q+2 minus waypoint q+1."""
+        plan, lip = self._plan, self._lip
+        if plan is not None and lip is not None:
+            i = lip.step_index - plan.first_step_index
+            if 0 <= i < len(plan.com_waypoints) - 1:
+                a, b = plan.com_waypoints[i], plan.com_waypoints[i + 1]
+                step = np.array([b.x - a.x, b.y - a.y])
+                if np.all(np.isfinite(step)):
+                    return step, True, lip.step_index
         return np.zeros(2), False, 0
 
     def _on_tracks(self, msg: PedestrianTrackArray) -> None:

@@ -7,7 +7,7 @@ import rclpy
 from geometry_msgs.msg import Point
 from rclpy.parameter import Parameter
 
-from szn_msgs.msg import LipState, PedestrianPredictionArray, PedestrianTrack, \
+from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, PedestrianTrack, \
     PedestrianTrackArray
 from szn_planner.networks.weights import init_params, save_weights
 from szn_planner.prediction import PedestrianPredictor, TrackInput
@@ -100,6 +100,15 @@ def test_prediction_node_round_trip(weights) -> None:
         assert not msg.ego_next_step_valid
         centers = np.array([z.center for z in msg.predictions[0].zonotopes])
         assert np.all(np.isfinite(centers))
+        # conditioning: the previous plan's step for the step that starts now
+        node._plan = FootstepPlan(first_step_index=4, com_waypoints=[
+            Point(x=0.0), Point(x=0.2), Point(x=0.5, y=0.1)])
+        node._lip = LipState(step_index=5)
+        step, valid, index = node._ego_next()
+        np.testing.assert_allclose(step, [0.3, 0.1])
+        assert valid and index == 5
+        node._lip = LipState(step_index=9)              # the plan is too old
+        assert not node._ego_next()[1]
         executor.shutdown()
         node.destroy_node()
         io.destroy_node()

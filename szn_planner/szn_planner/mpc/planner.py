@@ -152,7 +152,7 @@ class StepPlanner:
             plan = self._fallback_plan(ego, pedestrians, goal, STATUS_INVALID_INPUT, str(err))
             return self._finish(plan, t0)
         if np.hypot(goal[0] - ego.x, goal[1] - ego.y) <= goal_tolerance:
-            plan = self._stop_plan(ego, STATUS_GOAL_REACHED, 'within the goal tolerance')
+            plan = self.stop_plan(ego, STATUS_GOAL_REACHED, 'within the goal tolerance')
             return self._finish(plan, t0, keep=False)
         try:
             plan = self._sqp(ego, goal, pedestrians, t0)
@@ -608,7 +608,8 @@ class StepPlanner:
             v = next_velocity(lip, v, U[q, 0])
         return U
 
-    def _stop_plan(self, ego: EgoState, status: int, message: str) -> Plan:
+    def stop_plan(self, ego: EgoState, status: int, message: str) -> Plan:
+        """A plan of stop steps from ``ego`` (finite even for a non-finite state)."""
         x0 = ego.as_array() if ego.is_finite() else np.array(
             [np.nan_to_num(ego.x), np.nan_to_num(ego.y), 0.0, np.nan_to_num(ego.theta)])
         U = self._stop_controls(ego)
@@ -630,7 +631,7 @@ class StepPlanner:
                 ok = False
             if ok:
                 return shifted
-        plan = self._stop_plan(ego, status, message)
+        plan = self.stop_plan(ego, status, message)
         if failed is not None:
             plan.iterations = failed.iterations
         return plan

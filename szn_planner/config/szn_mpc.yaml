@@ -1,0 +1,29 @@
+# Parameters of the szn_mpc node (szn_planner); `ros2 run szn_planner szn_mpc --ros-args
+# --params-file config/szn_mpc.yaml`. Values from the paper's parameter table where it
+# gives them; W3, W4, gamma and the time budget are ours.
+szn_mpc:
+  ros__parameters:
+    mode: "decoupled"           # decoupled | coupled | dcbf
+    horizon: 4                  # N walking steps
+    com_height: 0.95            # LIP CoM height H [m]
+    step_duration: 0.4          # T [s]
+    w_goal: 3.0                 # W1: terminal (x, y, v) toward (goal, v_terminal)
+    w_goal_heading: 1.0         # W2: terminal heading toward the goal bearing
+    w_social: 1.0               # W3: planned step midpoints to the ESN centers [1/m^2]
+    w_social_heading: 0.5       # W4: heading to the ESN social heading [1/rad^2]
+    social_cost: true           # track the ESN social path
+    v_terminal: 0.0             # [m/s]
+    personal_space_a: 0.3       # personal space along the heading [m]
+    personal_space_b: 0.2       # personal space across the heading [m]
+    dcbf_gamma: 0.3             # DCBF decay, h_{q+1} >= (1 - gamma) h_q
+    dcbf_radius: 0.5            # DCBF radius r [m]
+    time_budget: 0.2            # after this the fallback is sent [s]
+    max_iterations: 8           # SQP iterations per solve
+    qp_solver: "daqp"           # CasADi conic plugin (daqp, qpoases, osqp, ...)
+    esn_weights: ""             # empty: the shipped esn_univ.npz
+    ppn_weights: ""             # empty: the shipped ppn_univ.npz (coupled mode)
+    goal_tolerance: 0.3         # stop stepping within this of the goal [m]
+    step_width: 0.4             # lateral foot spacing for the low level [m]
+    prediction_timeout: 0.15    # wait this long after a touchdown for its prediction [s]
+    require_prediction: true    # no fresh prediction -> stop step (false: plan without)
+    frame_id: "world"
