@@ -32,8 +32,8 @@ class MpcConfig:
     constraint_tolerance: float = 1e-6     # residual accepted as satisfied [m]
     elastic_weight: float = 1e4            # L1 price of a violated constraint in a QP
     qp_solver: str = 'daqp'                # any CasADi conic plugin: daqp, qpoases, osqp...
-    row_activity_margin: float = 0.3       # QP rows this far inside their bound are left
-                                           # out (the exact merit and the check keep all) [m]
+    # QP rows this far inside their bound are left out (the merit and the check keep all)
+    row_activity_margin: float = 0.3       # [m]
     prune_distance: float = 0.5            # keep pedestrians that a plan can come this close to
 
     def __post_init__(self) -> None:
