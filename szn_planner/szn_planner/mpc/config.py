@@ -23,6 +23,10 @@ class MpcConfig:
     social_cost: bool = True               # Experiment 1 compares with and without
     v_terminal: float = 0.0                # [m/s]
     personal_space: tuple[float, float] = (0.3, 0.2)   # a (along heading), b (across) [m]
+    # The robot's set in the collision check is Z(CoM, [G_PS, G_mu]); the paper also adds
+    # the ESN generators (its Z_mink is centered on the ESN center, ours on the planned
+    # CoM, where the robot will be); True adds them as the paper does.
+    avoid_with_social_generators: bool = False
     dcbf_gamma: float = 0.3                # 0 < gamma <= 1 in h_{q+1} >= (1 - gamma) h_q
     dcbf_radius: float = 0.5               # r of h = |p_ego - p_k| / r - 1 [m]
     time_budget: float = 0.2               # wall time of one solve before the fallback [s]

@@ -430,7 +430,10 @@ class StepPlanner:
     def _ego_generators(self, ctx, X) -> np.ndarray:
         """[G_ESN, G_PS, G_mu] of each step at this iterate, (N, 2, n)."""
         a, b = self.cfg.personal_space
-        return cs.ego_shape(X[1:, 3], ctx['ego_social_generators'], ctx['model_error'], a, b)
+        social = ctx['ego_social_generators']
+        if not self.cfg.avoid_with_social_generators:
+            social = social[..., :0]
+        return cs.ego_shape(X[1:, 3], social, ctx['model_error'], a, b)
 
     def _avoid_rows(self, ctx, X, blocks, jacobian: bool) -> float:
         """Robot CoM outside every pedestrian's Minkowski-summed zonotope (hard)."""
@@ -588,9 +591,11 @@ class StepPlanner:
             if res.max() > tol:
                 problems.append(f'next CoM outside the social zonotope by {res.max():.3g} m')
         if len(peds):
+            ctx['ego_social_generators'] = g0
+            ego = self._ego_generators(ctx, X)
             centers, pgens, _ = self._ped_predictions(ctx, X, derivative=False)
             for q in range(N):
-                vals, _ = cs.avoid_faces(centers[:, q], pgens[:, q], gens[q], X[q + 1, :2])
+                vals, _ = cs.avoid_faces(centers[:, q], pgens[:, q], ego[q], X[q + 1, :2])
                 clear = vals.max(1)
                 if clear.min() < -tol:
                     k = int(np.argmin(clear))
