@@ -12,7 +12,10 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_cli</exec_depend>
+  <exec_depend>szn_planner</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

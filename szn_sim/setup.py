@@ -24,6 +24,7 @@ setup(
         'console_scripts': [
         ],
         'szn.commands': [
+            'bench = szn_sim.bench.bench_cmd',
         ],
     },
 )

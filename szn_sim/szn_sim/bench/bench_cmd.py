@@ -1,0 +1,116 @@
+"""`szn bench`: the paper's Experiment 2 at the ROM level (no ROS needed).
+
+14 x 14 m open space, goal (6, 12), start (0, U[0, 13]) with heading 0, at most 100
+steps, success within 1 m of the goal. Each trial seeds the start and the crowd from
+--seed + trial index, so every planner meets the same trials.
+
+Planners: decoupled and coupled SZN-MPC, DCBF-MPC, decoupled without the social cost
+(for the social-acceptability comparison), and two floors: a blind straight-line
+walker and an ORCA robot (holonomic RVO2 agent capped at 0.5 m/s).
+
+Examples:
+  szn bench                                   # 20 trials, 30 pedestrians, social force
+  szn bench --trials 200 --jobs 2 --json out/bench.json --plots out/bench
+  szn bench --crowd orca --invisible --planners decoupled,dcbf,straight
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+HELP = "the paper's planner benchmark (ROM level): SZN-MPC vs DCBF-MPC and floors"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from .episode import PLANNERS
+    parser.add_argument('--trials', type=int, default=20, help='trials per planner')
+    parser.add_argument('--pedestrians', type=int, default=30, help='crowd size (5 to 30)')
+    parser.add_argument('--crowd', default='social_force',
+                        choices=['social_force', 'orca', 'replay'],
+                        help='pedestrian simulator (replay: UNIV test trajectories, '
+                             'never reacts to the robot)')
+    parser.add_argument('--invisible', action='store_true',
+                        help='the crowd ignores the robot')
+    parser.add_argument('--planners', default='decoupled,dcbf,straight,orca',
+                        help=f'comma-separated, from {",".join(PLANNERS)}')
+    parser.add_argument('--max-steps', type=int, default=100)
+    parser.add_argument('--seed', type=int, default=0, help='seed of trial 0')
+    parser.add_argument('--jobs', type=int, default=1, help='trials in parallel processes')
+    parser.add_argument('--json', type=Path, default=None, help='write metrics and trials')
+    parser.add_argument('--plots', type=Path, default=None,
+                        help='folder for the 4-panel figure and a storyboard')
+
+
+def _run(spec):
+    from .episode import run_trial
+    return run_trial(spec)
+
+
+def run(args: argparse.Namespace) -> int:
+    import os
+    os.environ.setdefault('OMP_NUM_THREADS', '1')
+    from concurrent.futures import ProcessPoolExecutor
+
+    from tqdm import tqdm
+
+    from .episode import PLANNERS, TrialSpec
+    from .summary import four_panel, storyboard, summarize
+
+    planners = [p.strip() for p in args.planners.split(',') if p.strip()]
+    bad = [p for p in planners if p not in PLANNERS]
+    if bad or not planners:
+        print(f'unknown planner(s) {bad}; choose from {", ".join(PLANNERS)}', file=sys.stderr)
+        return 2
+    if not 1 <= args.pedestrians <= 60 or args.trials < 1 or args.jobs < 1:
+        print('need 1..60 pedestrians, --trials >= 1 and --jobs >= 1', file=sys.stderr)
+        return 2
+    specs = [TrialSpec(p, args.crowd, args.pedestrians, not args.invisible, args.seed + i,
+                       args.max_steps) for p in planners for i in range(args.trials)]
+    results: dict[str, list] = {p: [] for p in planners}
+    try:
+        if args.jobs == 1:
+            for spec in tqdm(specs, desc='trials', unit='trial'):
+                results[spec.planner].append(_run(spec))
+        else:
+            with ProcessPoolExecutor(args.jobs) as pool:
+                for spec, res in tqdm(zip(specs, pool.map(_run, specs)), total=len(specs),
+                                      desc='trials', unit='trial'):
+                    results[spec.planner].append(res)
+    except (ImportError, FileNotFoundError, ValueError) as err:
+        print(f'szn bench: {err}', file=sys.stderr)
+        return 1
+    condition = (f'{args.crowd}, {args.pedestrians} pedestrians, '
+                 f'{"invisible" if args.invisible else "visible"} robot')
+    summary = {p: summarize(results[p]) for p in planners}
+    print(f'\n{condition}, {args.trials} trials')
+    print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
+          f'{"p99":>8s} {"safe":>5s} {"min d":>6s} {"intr":>5s} {"social":>7s}')
+    for p, s in summary.items():
+        st, so = s['steps_to_goal'], s['solve_time_s']
+        print(f'{p:20s} {s["success_rate"]:7.0%} {st.get("median", float("nan")):6.1f} '
+              f'{s["velocity"].get("median", float("nan")):6.2f} '
+              f'{so.get("median", float("nan")) * 1e3:8.1f}ms '
+              f'{so.get("p99", float("nan")) * 1e3:6.1f}ms {s["safe_rate"]:5.0%} '
+              f'{s["min_distance_m"].get("median", float("nan")):6.2f} '
+              f'{s["intrusions_per_trial"]:5.1f} '
+              f'{s["social_metric"].get("mean", float("nan")):7.3f}')
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(
+            {'condition': condition, 'args': {k: str(v) for k, v in vars(args).items()
+                                              if k != 'func'},
+             'summary': summary,
+             'trials': {p: [t.to_json() for t in results[p]] for p in planners}}, indent=1))
+        print(f'wrote {args.json}')
+    if args.plots:
+        from .episode import run_trial
+        args.plots.mkdir(parents=True, exist_ok=True)
+        four_panel(results, args.plots / 'benchmark.png', condition)
+        first = planners[0]
+        story = run_trial(TrialSpec(first, args.crowd, args.pedestrians, not args.invisible,
+                                    args.seed, args.max_steps, keep_frames=True))
+        storyboard(story, args.plots / f'storyboard_{first}.png')
+        print(f'wrote {args.plots}/benchmark.png and storyboard_{first}.png')
+    return 0

@@ -1,0 +1,202 @@
+"""One benchmark trial at the ROM level (paper Experiment 2), ROS-free.
+
+The robot is the planner's LIP: each walking step it executes the first planned step
+exactly (x_{q+1} = Phi(x_q, u_q)). The crowd advances 0.4 s per step, reacting to the
+robot (visible) or not; the robot "perceives" the pedestrians within the sensory
+radius from their true positions at each touchdown (8-step histories, oldest first),
+and PPN predicts them, conditioned on the previous plan's next step (decoupled and DCBF;
+the coupled planner runs PPN itself inside its NLP).
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from szn_planner.lip import LipParams
+from szn_planner.mpc import constraints as cs
+from szn_planner.mpc.config import MpcConfig
+from szn_planner.mpc.planner import StepPlanner, toward_goal_controls
+from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, Pedestrians, STATUS_OK
+from szn_planner.networks.shipped import resolve
+from szn_planner.networks.weights import load_weights
+from szn_planner.prediction import PedestrianPredictor, TrackInput
+
+PLANNERS = ('decoupled', 'coupled', 'dcbf', 'decoupled_nosocial', 'straight', 'orca')
+SAFE_DISTANCE = 0.5        # d of the navigation-safety definition (= DCBF r) [m]
+GOAL_RADIUS = 1.0          # success: CoM within this of the goal [m]
+HISTORY = 8
+
+
+@dataclass
+class TrialSpec:
+    planner: str
+    crowd: str = 'social_force'
+    pedestrians: int = 30
+    visible: bool = True
+    seed: int = 0
+    max_steps: int = 100
+    keep_frames: bool = False      # store per-step states for the storyboard
+
+
+@dataclass
+class TrialResult:
+    spec: dict
+    reached: bool
+    steps: int
+    start: list
+    goal: list
+    speeds: list = field(default_factory=list)          # CoM speed of each step [m/s]
+    solve_times: list = field(default_factory=list)     # [s]
+    statuses: list = field(default_factory=list)
+    fallbacks: list = field(default_factory=list)
+    min_distance: float = math.inf                      # to any pedestrian [m]
+    intrusions: int = 0
+    social_metric: list = field(default_factory=list)   # ESN-path deviation per step
+    path_length: float = 0.0
+    frames: list = field(default_factory=list)
+
+    @property
+    def safe(self) -> bool:
+        return self.min_distance >= SAFE_DISTANCE
+
+    def to_json(self) -> dict:
+        d = asdict(self)
+        d['safe'] = self.safe
+        return d
+
+
+def _planner_for(name: str, lip: LipParams):
+    if name in ('straight', 'orca'):
+        return None
+    mode = 'decoupled' if name == 'decoupled_nosocial' else name
+    cfg = MpcConfig(mode=mode, lip=lip, social_cost=name != 'decoupled_nosocial')
+    _, esn, _ = load_weights(resolve('esn'))
+    _, ppn, _ = load_weights(resolve('ppn'))
+    return StepPlanner(cfg, esn, ppn)
+
+
+def _histories(log: list[dict[int, np.ndarray]], ids) -> dict[int, TrackInput]:
+    """8-step histories of the given ids, oldest first; missing early samples repeat
+    the first one seen and are flagged unobserved."""
+    tracks = {}
+    window = log[-HISTORY:]
+    for i in ids:
+        pts, valid = [], []
+        for frame in window:
+            if i in frame:
+                pts.append(frame[i])
+                valid.append(True)
+            else:
+                pts.append(None)
+                valid.append(False)
+        first = next(p for p in pts if p is not None)
+        pts = [first if p is None else p for p in pts]
+        pad = HISTORY - len(pts)
+        hist = np.array([pts[0]] * pad + pts)
+        tracks[int(i)] = TrackInput(int(i), hist, np.array([False] * pad + valid))
+    return tracks
+
+
+def _orca_robot_step(pos, vel, goal, peds_pos, peds_vel, dt: float, v_max: float):
+    """The ORCA robot floor: one RVO2 step of a holonomic agent capped at v_max."""
+    import pyrvo
+    sim = pyrvo.RVOSimulator()
+    sim.set_time_step(dt)
+    for p, v in zip(peds_pos, peds_vel):
+        k = sim.add_agent(tuple(p), 5.0, 10, 2.0, 2.0, 0.3, 1.8, tuple(v))
+        sim.set_agent_pref_velocity(k, tuple(v))
+    r = sim.add_agent(tuple(pos), 5.0, 10, 2.0, 2.0, 0.3, v_max, tuple(vel))
+    d = np.asarray(goal) - pos
+    dist = float(np.linalg.norm(d))
+    sim.set_agent_pref_velocity(r, tuple(d / max(dist, 1e-9) * min(v_max, dist / dt)))
+    sim.do_step()
+    return np.array(sim.get_agent_velocity(r).to_tuple(), dtype=float)
+
+
+def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
+    """Run one trial; deterministic given the spec."""
+    from szn_sim.crowd import make_crowd
+    from szn_sim.crowd.scene import Scene
+
+    os.environ.setdefault('OMP_NUM_THREADS', '1')
+    lip = lip or LipParams()
+    T = lip.step_duration
+    rng = np.random.default_rng(spec.seed)
+    scene = Scene.paper().with_robot_start(rng)
+    crowd = make_crowd(spec.crowd, spec.pedestrians, rng, scene, robot_visible=spec.visible)
+    goal = np.asarray(scene.robot_goal, dtype=float)
+    x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0])
+    planner = _planner_for(spec.planner, lip)
+    predictor = PedestrianPredictor(resolve('ppn'), sensory_radius=4.0, max_pedestrians=30)
+    res = TrialResult(spec=asdict(spec), reached=False, steps=0, start=x[:2].tolist(),
+                      goal=goal.tolist())
+    log: list[dict[int, np.ndarray]] = [dict(zip(crowd.ids.tolist(), crowd.positions))]
+    ego_next = np.zeros(2)
+    a, b = MpcConfig().personal_space
+    for step in range(spec.max_steps):
+        ids = crowd.ids
+        near = ids[np.linalg.norm(crowd.positions - x[:2], axis=1) <= 4.0]
+        tracks = _histories(log, near.tolist())
+        plan = None
+        if planner is not None:
+            pred = predictor.predict(x[:2], ego_next, list(tracks.values()))
+            peds = Pedestrians.from_predictions(
+                pred.predictions, {i: t.history for i, t in tracks.items()})
+            plan = planner.solve(EgoState(*x), goal, peds)
+            u = plan.controls[0]
+            res.solve_times.append(plan.solve_time)
+            res.statuses.append(plan.status)
+            res.fallbacks.append(plan.fallback)
+            if 'social' in plan.cost_terms and plan.status == STATUS_OK \
+                    and plan.fallback == FALLBACK_NONE:
+                res.social_metric.append(plan.cost_terms['social'])
+            nxt = plan.states[1:3, :2]
+            ego_next = nxt[1] - nxt[0]            # the plan's next step after this one
+            x_next = plan.states[1]
+        elif spec.planner == 'straight':
+            u = toward_goal_controls(lip, x, goal, 1)[0]
+            x_next = cs.rollout(lip, x, u[None])[1]
+        else:  # orca
+            v = _orca_robot_step(x[:2], np.zeros(2) if step == 0 else res_vel, goal,
+                                 crowd.positions, crowd.velocities, T, v_max=0.5)
+            x_next = np.array([x[0] + v[0] * T, x[1] + v[1] * T, float(np.linalg.norm(v)),
+                               math.atan2(v[1], v[0]) if np.linalg.norm(v) > 1e-6 else x[3]])
+            res_vel = v
+        robot_vel = (x_next[:2] - x[:2]) / T
+        crowd.step(T, x[:2], robot_vel)
+        if spec.keep_frames:
+            res.frames.append(_frame(x, plan, crowd))
+        x = x_next
+        log.append(dict(zip(crowd.ids.tolist(), crowd.positions)))
+        res.steps = step + 1
+        res.speeds.append(float(np.linalg.norm(robot_vel)))
+        res.path_length += float(np.linalg.norm(robot_vel) * T)
+        if len(crowd.positions):
+            rel = crowd.positions - x[:2]
+            dist = np.linalg.norm(rel, axis=1)
+            res.min_distance = min(res.min_distance, float(dist.min()))
+            c, s = math.cos(x[3]), math.sin(x[3])
+            along, across = rel @ [c, s], rel @ [-s, c]
+            # both agents' personal space: twice the robot's a x b box
+            res.intrusions += int(np.sum((np.abs(along) <= 2 * a) & (np.abs(across) <= 2 * b)))
+        if np.linalg.norm(x[:2] - goal) <= GOAL_RADIUS:
+            res.reached = True
+            break
+    if spec.keep_frames:
+        res.frames.append(_frame(x, None, crowd))
+    return res
+
+
+def _frame(x, plan, crowd) -> dict:
+    f = {'robot': x.tolist(), 'pedestrians': crowd.positions.tolist()}
+    if plan is not None:
+        f['plan'] = plan.states.tolist()
+        f['feet'] = (plan.states[:-1, :2] + plan.controls[:, :1] * np.stack(
+            [np.cos(plan.states[:-1, 3]), np.sin(plan.states[:-1, 3])], 1)).tolist()
+        f['social_centers'] = np.asarray(plan.social_centers).tolist()
+        f['social_generators'] = np.asarray(plan.social_generators).tolist()
+        f['ego_generators'] = np.asarray(plan.ego_generators).tolist()
+    return f

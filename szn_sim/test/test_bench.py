@@ -1,0 +1,67 @@
+"""szn bench: trials run every planner deterministically; metrics and figures come out."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from szn_sim.bench.episode import PLANNERS, run_trial, TrialResult, TrialSpec
+from szn_sim.bench.summary import summarize
+
+
+@pytest.mark.parametrize('planner', PLANNERS)
+def test_every_planner_walks_a_short_trial(planner) -> None:
+    res = run_trial(TrialSpec(planner, 'orca', pedestrians=5, seed=3, max_steps=6))
+    assert res.steps == 6 and not res.reached
+    assert len(res.speeds) == 6 and all(0.0 <= s <= 1.2 for s in res.speeds)
+    assert res.path_length > 0.3                       # it left the start
+    assert math.isfinite(res.min_distance)
+    if planner in ('straight', 'orca'):
+        assert not res.solve_times
+    else:
+        assert len(res.solve_times) == 6 and all(t > 0 for t in res.solve_times)
+
+
+def test_trials_are_deterministic() -> None:
+    a = run_trial(TrialSpec('decoupled', 'social_force', pedestrians=8, seed=5, max_steps=5))
+    b = run_trial(TrialSpec('decoupled', 'social_force', pedestrians=8, seed=5, max_steps=5))
+    assert a.speeds == b.speeds and a.min_distance == b.min_distance
+    assert a.statuses == b.statuses
+
+
+def test_summary_counts_what_happened() -> None:
+    def trial(reached, steps, dmin):
+        return TrialResult(spec={}, reached=reached, steps=steps, start=[0, 0], goal=[6, 8],
+                           speeds=[0.5] * steps, solve_times=[0.01] * steps,
+                           statuses=[0] * steps, fallbacks=[0] * steps, min_distance=dmin,
+                           path_length=0.2 * steps)
+    s = summarize([trial(True, 40, 0.7), trial(True, 60, 0.3), trial(False, 100, 0.9)])
+    assert s['success_rate'] == pytest.approx(2 / 3)
+    assert s['steps_to_goal']['median'] == 50
+    assert s['safe_rate'] == pytest.approx(2 / 3)
+    assert s['frequency_hz'] == pytest.approx(100.0)
+    assert s['path_length_ratio']['n'] == 2
+
+
+def test_bench_cli_writes_json_and_figures(tmp_path, capsys) -> None:
+    from szn_cli.main import main
+    rc = main(['bench', '--trials', '1', '--pedestrians', '5', '--max-steps', '3',
+               '--crowd', 'orca', '--planners', 'decoupled,straight',
+               '--json', str(tmp_path / 'b.json'), '--plots', str(tmp_path / 'plots')])
+    assert rc == 0
+    data = json.loads((tmp_path / 'b.json').read_text())
+    assert set(data['summary']) == {'decoupled', 'straight'}
+    assert (tmp_path / 'plots' / 'benchmark.png').stat().st_size > 10_000
+    assert (tmp_path / 'plots' / 'storyboard_decoupled.png').stat().st_size > 10_000
+    assert 'decoupled' in capsys.readouterr().out
+    assert main(['bench', '--planners', 'teleport']) == 2
+
+
+def test_planners_meet_the_same_trial() -> None:
+    # a seed fixes the start and the crowd, whatever the planner
+    a = run_trial(TrialSpec('straight', 'orca', pedestrians=5, seed=9, max_steps=1,
+                            keep_frames=True))
+    b = run_trial(TrialSpec('dcbf', 'orca', pedestrians=5, seed=9, max_steps=1,
+                            keep_frames=True))
+    np.testing.assert_allclose(a.frames[0]['pedestrians'], b.frames[0]['pedestrians'])
+    assert a.start == b.start
