@@ -12,7 +12,13 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_cli</exec_depend>
+  <exec_depend>szn_planner</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <!-- pip only (pinned in requirements.txt): pysocialforce (numba), pyrvo -->
 
   <test_depend>python3-pytest</test_depend>
 

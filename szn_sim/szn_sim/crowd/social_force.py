@@ -1,0 +1,105 @@
+"""Social force crowd (Helbing & Molnar 1998, Moussaid et al. 2010) through pysocialforce.
+
+pysocialforce 1.1.2 with its default parameters (social force factor 5.1, lambda 2.0,
+gamma 0.35, relaxation time 0.5 s; group forces for the scene's groups). We drive its
+``Simulator`` one sub-step at a time: ``peds.step_width`` is the sub-step [s], the goal
+columns of ``peds.state`` are our routes' goals, and a visible robot is the state's last
+row, overwritten with the robot's pose before every sub-step.
+"""
+from __future__ import annotations
+
+import logging
+import os
+import tempfile
+import warnings
+
+import numpy as np
+
+from .base import ABSENT_ROBOT, SimulatedCrowd
+from .scene import Scene
+
+_PSF = None
+
+
+def import_pysocialforce():
+    """Import pysocialforce without its side effects.
+
+    On import it sets the root logger to DEBUG with a stderr handler and opens
+    ``file.log`` in the working directory; numba (its jitted helpers) would then log
+    every compilation. We import it from a scratch directory with logging disabled,
+    remove the handlers it added and restore the root level; numba runs single-threaded
+    and its warnings are ignored.
+    """
+    global _PSF
+    if _PSF is not None:
+        return _PSF
+    os.environ.setdefault('NUMBA_NUM_THREADS', '1')
+    root = logging.getLogger()
+    level, handlers, disabled = root.level, list(root.handlers), root.manager.disable
+    cwd = os.getcwd()
+    logging.disable(logging.CRITICAL)
+    try:
+        with tempfile.TemporaryDirectory() as scratch:
+            os.chdir(scratch)
+            try:
+                import pysocialforce
+            finally:
+                os.chdir(cwd)
+                for h in list(root.handlers):
+                    if h not in handlers:
+                        root.removeHandler(h)
+                        h.close()
+    finally:
+        root.setLevel(level)
+        logging.disable(disabled)
+    from numba.core.errors import NumbaWarning
+    warnings.filterwarnings('ignore', category=NumbaWarning)
+    _PSF = pysocialforce
+    return _PSF
+
+
+class SocialForceCrowd(SimulatedCrowd):
+    """Pedestrians pushed by the social force model toward their goals."""
+
+    kind = 'social_force'
+
+    def __init__(self, n_pedestrians: int | None, rng: np.random.Generator, scene: Scene,
+                 robot_visible: bool, max_substep: float = 0.1) -> None:
+        super().__init__(n_pedestrians, rng, scene, robot_visible, max_substep)
+        psf = import_pysocialforce()
+        n = len(self._pos)
+        state = np.zeros((n + self.robot_visible, 6))
+        state[:n, 0:2], state[:n, 2:4], state[:n, 4:6] = self._pos, self._vel, self.goals
+        if self.robot_visible:
+            state[n, 0:2] = state[n, 4:6] = ABSENT_ROBOT
+        groups = [list(g) for g in scene.groups]
+        with np.errstate(all='ignore'):
+            self._sim = psf.Simulator(state, groups=groups or None)
+        peds = self._sim.peds
+        # The library walks at max_speeds = multiplier x the initial speeds: make that
+        # our sampled walking speeds (0 for a stationary pedestrian and the robot's row).
+        speeds = np.append(self.speeds, np.zeros(int(self.robot_visible)))
+        peds.initial_speeds = speeds / peds.max_speed_multiplier
+        peds.state = peds.state  # the setter recomputes max_speeds
+        self._trim_history()
+
+    def _trim_history(self) -> None:
+        # PedState appends a copy of the state every step; keep memory flat.
+        peds = self._sim.peds
+        del peds.ped_states[:-1]
+        del peds.group_states[:-1]
+
+    def _move(self, h: float, robot) -> tuple[np.ndarray, np.ndarray]:
+        peds = self._sim.peds
+        n = len(self._pos)
+        s = peds.state  # updated in place by the library
+        s[:n, 0:2], s[:n, 2:4], s[:n, 4:6] = self._pos, self._vel, self.goals
+        if self.robot_visible:
+            p, v = (ABSENT_ROBOT, np.zeros(2)) if robot is None else robot
+            s[n, 0:2], s[n, 2:4], s[n, 4:6] = p, v, p + 10.0 * v
+        peds.step_width = h
+        with np.errstate(all='ignore'):  # 0/0 for pedestrians standing still, handled there
+            self._sim.step_once()
+        self._trim_history()
+        s = peds.state
+        return s[:n, 0:2].copy(), s[:n, 2:4].copy()
