@@ -6,7 +6,8 @@ area: a pedestrian outside the area is not reported (ids stay stable when it com
 back). A window of ``duration`` seconds is chosen whose mean number of pedestrians in
 the area is closest to ``n_pedestrians`` (ties broken at random); UNIV is dense (13 to
 75 people at once), so when even the sparsest window has more, a random subset of its
-tracks is kept so that the mean is about ``n_pedestrians``. Positions between the 0.4 s
+tracks is kept so that the mean is about ``n_pedestrians``. ``start`` [s] fixes the
+window's start instead (with several recordings, the best-matching one that long). Positions between the 0.4 s
 annotations are linearly interpolated; velocities are those of the current segment.
 
 The robot is always invisible to a replay: recorded people cannot react to it.
@@ -40,7 +41,8 @@ class ReplayCrowd(Crowd):
 
     def __init__(self, n_pedestrians: int, rng: np.random.Generator, scene: Scene,
                  robot_visible: bool = False, data_dir: str | Path | None = None,
-                 files: list[str | Path] | None = None, duration: float = 40.0) -> None:
+                 files: list[str | Path] | None = None, duration: float = 40.0,
+                 start: float | None = None) -> None:
         if robot_visible:
             raise ValueError('replay is non-reactive: the robot is always invisible to '
                              'recorded pedestrians; pass robot_visible=False')
@@ -50,6 +52,8 @@ class ReplayCrowd(Crowd):
         super().__init__(scene, False)
         n = int(check_positive('n_pedestrians', n_pedestrians, integer=True))
         duration = check_positive('duration', duration)
+        if start is not None and (not np.isfinite(start) or start < 0):
+            raise ValueError(f'start: expected a time >= 0 into the recording [s], got {start}')
         paths = [Path(f) for f in files] if files else self._test_files(data_dir)
         window = max(1, round(duration / STEP_DURATION))
         best: list[tuple[float, int, int]] = []   # (score, file index, start frame index)
@@ -62,9 +66,12 @@ class ReplayCrowd(Crowd):
             counts = recordings[-1][2].sum(axis=0)
             w = min(window, len(counts))
             means = np.convolve(counts, np.ones(w) / w, mode='valid')
-            best += [(abs(m - n), k, s) for s, m in enumerate(means)]
+            best += [(abs(m - n), k, s) for s, m in enumerate(means)
+                     if start is None or s == round(start / STEP_DURATION)]
+        if not best:
+            raise ValueError(f'start {start} s is past the end of every recording')
         top = min(b[0] for b in best)
-        near = [b for b in best if b[0] <= top + 1.0]
+        near = [b for b in best if b[0] <= top + 0.5]
         _, k, start = near[int(rng.integers(len(near)))]
         tracks, frames, inside = recordings[k]
         w = min(window, len(frames) - start)

@@ -140,8 +140,12 @@ class Scene:
         start = np.asarray(self.robot_start, dtype=float)
         lo, hi = self.bounds
         lo, hi = lo + self.goal_margin, hi - self.goal_margin
+        free = float(np.prod(hi - lo))
+        # Random placement fills well under the densest packing: give up early when the
+        # discs of diameter min_separation alone would cover 60 % of the area.
+        hopeless = n * math.pi * (0.5 * self.min_separation) ** 2 > 0.6 * free
         out: list[np.ndarray] = []
-        for _ in range(200 * max(n, 1)):
+        for _ in range(0 if hopeless else 100 * max(n, 1)):
             if len(out) == n:
                 break
             p = rng.uniform(lo, hi)
