@@ -7,8 +7,9 @@ back). A window of ``duration`` seconds is chosen whose mean number of pedestria
 the area is closest to ``n_pedestrians`` (ties broken at random); UNIV is dense (13 to
 75 people at once), so when even the sparsest window has more, a random subset of its
 tracks is kept so that the mean is about ``n_pedestrians``. ``start`` [s] fixes the
-window's start instead (with several recordings, the best-matching one that long). Positions between the 0.4 s
-annotations are linearly interpolated; velocities are those of the current segment.
+window's start instead (with several recordings, the best-matching one that long).
+Positions between the 0.4 s annotations are linearly interpolated; velocities are those
+of the current segment.
 
 The robot is always invisible to a replay: recorded people cannot react to it.
 """

@@ -217,9 +217,10 @@ def scene_from_dict(data: dict, name: str = '') -> Scene:
         raise ValueError(f'unknown scenario keys {unknown}; known: {sorted(known)}')
     kwargs = {k: v for k, v in data.items() if k in known}
     kwargs.setdefault('name', name or Scene.name)
-    for key in ('size', 'origin', 'robot_goal', 'robot_start', 'robot_start_y_range', 'speed_range'):
-        if kwargs.get(key) is not None:
-            kwargs[key] = tuple(kwargs[key]) if isinstance(kwargs[key], list) else kwargs[key]
+    for key in ('size', 'origin', 'robot_goal', 'robot_start', 'robot_start_y_range',
+                'speed_range'):
+        if isinstance(kwargs.get(key), list):
+            kwargs[key] = tuple(kwargs[key])
     peds = []
     for i, p in enumerate(kwargs.get('pedestrians') or ()):
         if not isinstance(p, dict) or 'start' not in p:

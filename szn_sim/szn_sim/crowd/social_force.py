@@ -28,7 +28,7 @@ def import_pysocialforce():
     ``file.log`` in the working directory; numba (its jitted helpers) would then log
     every compilation. We import it from a scratch directory with logging disabled,
     remove the handlers it added and restore the root level; numba runs single-threaded
-    and its warnings are ignored.
+    and its warnings are ignored. The first call also compiles the jitted helpers.
     """
     global _PSF
     if _PSF is not None:
@@ -54,6 +54,11 @@ def import_pysocialforce():
         logging.disable(disabled)
     from numba.core.errors import NumbaWarning
     warnings.filterwarnings('ignore', category=NumbaWarning)
+    # Compile the jitted helpers now (~4 s, once per process) rather than in a crowd's
+    # first step, where a node or a timed benchmark would see a multi-second stall.
+    state = np.array([[0.0, 0.0, 1.0, 0.0, 5.0, 0.0], [3.0, 0.5, -1.0, 0.0, -2.0, 0.0]])
+    with np.errstate(all='ignore'):
+        pysocialforce.Simulator(state, groups=[[0, 1]]).step(1)
     _PSF = pysocialforce
     return _PSF
 

@@ -1,0 +1,147 @@
+"""The crowd_sim node: mocap-like PoseArrays that advance with the (simulated) clock."""
+import math
+import os
+import time
+
+import numpy as np
+import pytest
+import rclpy
+from geometry_msgs.msg import PoseArray
+from nav_msgs.msg import Odometry
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
+
+from szn_sim.crowd import load_scenario
+from szn_sim.crowd_node import CrowdSimNode
+
+# A domain of its own: /clock is a global topic, other test runs on this machine must not
+# drive (or be driven by) this one.
+DOMAIN = 100 + os.getpid() % 100
+
+
+@pytest.fixture
+def context():
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=DOMAIN)
+    yield ctx
+    rclpy.shutdown(context=ctx)
+
+
+def _node(ctx, **params) -> CrowdSimNode:
+    return CrowdSimNode(context=ctx, parameter_overrides=[
+        Parameter(k, value=v) for k, v in params.items()])
+
+
+def _spin_until(executor, done, timeout: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not done() and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.02)
+
+
+def test_crowd_advances_by_sim_time_and_publishes_mocap(context) -> None:
+    node = _node(context, use_sim_time=True, kind='orca',
+                 scenario='hw_stationary_and_approaching', position_noise=0.0, shuffle=False)
+    io = rclpy.create_node('crowd_test_io', context=context)
+    got: list[PoseArray] = []
+    io.create_subscription(PoseArray, 'mocap/pedestrians', got.append,
+                           rclpy.qos.qos_profile_sensor_data)
+    clock = io.create_publisher(Clock, '/clock', 10)
+    executor = rclpy.executors.SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    executor.add_node(io)
+    try:
+        def at(t: float) -> None:
+            msg = Clock()
+            msg.clock.sec, msg.clock.nanosec = int(t), int(round((t % 1) * 1e9))
+            clock.publish(msg)
+
+        # the clock stands at 10 s: messages come (the first anchors the crowd's time)...
+        _spin_until(executor, lambda: (at(10.0), len(got) >= 1)[1])
+        assert got, 'no PoseArray received'
+        msg = got[-1]
+        assert msg.header.frame_id == 'world' and len(msg.poses) == 5
+        assert msg.header.stamp.sec == 10
+        stationary = [p.start for p in load_scenario('hw_stationary_and_approaching')
+                      .pedestrians[:3]]
+        xy = np.array([[p.position.x, p.position.y] for p in msg.poses])
+        np.testing.assert_allclose(xy[:3], stationary, atol=1e-6)
+        # ...but wall time passing does not move the crowd
+        t_wall = time.monotonic()
+        while time.monotonic() - t_wall < 0.5:
+            executor.spin_once(timeout_sec=0.02)
+        assert node.crowd.time == 0.0
+        # one simulated second: the crowd walks 1 s (the walkers ~1 m toward the robot)
+        at(11.0)
+        _spin_until(executor, lambda: got[-1].header.stamp.sec == 11)
+        assert got[-1].header.stamp.sec == 11
+        assert node.crowd.time == pytest.approx(1.0, abs=0.051)
+        moved = np.array([[p.position.x, p.position.y] for p in got[-1].poses])
+        assert np.all(moved[3:, 0] < xy[3:, 0] - 0.8)
+        np.testing.assert_allclose(moved[:3], xy[:3], atol=1e-6)
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        io.destroy_node()
+
+
+def test_robot_odometry_reaches_the_crowd_in_world_frame(context) -> None:
+    node = _node(context, kind='orca', n_pedestrians=5)
+    io = rclpy.create_node('crowd_odom_io', context=context)
+    pub = io.create_publisher(Odometry, 'robot/odom', rclpy.qos.qos_profile_sensor_data)
+    executor = rclpy.executors.SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    executor.add_node(io)
+    try:
+        odom = Odometry()
+        odom.header.frame_id, odom.child_frame_id = 'world', 'base_link'
+        odom.pose.pose.position.x, odom.pose.pose.position.y = 2.0, 3.0
+        yaw = math.pi / 2   # facing +y: forward body velocity is world +y
+        odom.pose.pose.orientation.z, odom.pose.pose.orientation.w = math.sin(yaw / 2), \
+            math.cos(yaw / 2)
+        odom.twist.twist.linear.x = 0.8
+        _spin_until(executor, lambda: (pub.publish(odom), node._robot is not None)[1])
+        p, v = node._robot
+        np.testing.assert_allclose(p, [2.0, 3.0])
+        np.testing.assert_allclose(v, [0.0, 0.8], atol=1e-9)
+        bad = Odometry()
+        bad.pose.pose.position.x = float('nan')
+        pub.publish(bad)
+        for _ in range(20):
+            executor.spin_once(timeout_sec=0.02)
+        np.testing.assert_allclose(node._robot[0], [2.0, 3.0])  # the bad pose is ignored
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        io.destroy_node()
+
+
+def test_noise_and_dropout_match_their_parameters(context) -> None:
+    node = _node(context, kind='orca', n_pedestrians=20, position_noise=0.1,
+                 detection_dropout=0.3, shuffle=False)
+    try:
+        node._t = 0.0
+        truth = node.crowd.positions
+        counts, errors = [], []
+        for _ in range(200):
+            msg = node.measurement()
+            counts.append(len(msg.poses))
+            xy = np.array([[p.position.x, p.position.y] for p in msg.poses])
+            # nearest truth per detection (noise 0.1 m << the 0.8 m spawn separation)
+            d = np.linalg.norm(xy[:, None] - truth[None], axis=2)
+            errors.append(xy - truth[np.argmin(d, axis=1)])
+        assert np.mean(counts) == pytest.approx(14.0, abs=0.5)   # 70 % of 20
+        assert np.std(np.concatenate(errors)) == pytest.approx(0.1, rel=0.1)
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize('params,match', [
+    ({'kind': 'walkers'}, 'unknown crowd kind'),
+    ({'scenario': 'no_such_scene'}, 'unknown scenario'),
+    ({'n_pedestrians': 0}, 'n_pedestrians'),
+    ({'detection_dropout': 1.5}, 'detection_dropout'),
+    ({'robot_start': [1.0]}, 'robot_start'),
+])
+def test_bad_parameters_stop_the_node_with_a_clear_error(context, params, match) -> None:
+    with pytest.raises(ValueError, match=match):
+        _node(context, **params)
