@@ -68,15 +68,21 @@ def test_fixed_seed_reproduces_the_crowd(kind) -> None:
     assert s1 != s3 and not np.allclose(a, c)
 
 
-def _head_on(kind: str, visible: bool) -> float:
+def _head_on(kind: str, visible: bool, **params) -> float:
     """Closest approach of a pedestrian walking head-on at a standing robot [m]."""
     scene = Scene(name='head_on', size=(10.0, 4.0), origin=(0.0, -2.0), robot_start=(5.0, 0.0),
                   on_arrival='stop', pedestrians=(
                       PedestrianSpec(start=(1.0, 0.05), waypoints=((9.0, 0.05),), speed=1.2),))
-    crowd = make_crowd(kind, None, _rng(), scene, robot_visible=visible)
+    crowd = make_crowd(kind, None, _rng(), scene, robot_visible=visible, **params)
     track = _run(crowd, 80, dt=0.1, robot=(5.0, 0.0))
     assert track[-1, 0, 0] > 7.0, 'the pedestrian passes the robot'
     return float(np.min(np.linalg.norm(track[:, 0] - [5.0, 0.0], axis=1)))
+
+
+def test_a_stronger_social_force_keeps_more_distance() -> None:
+    default = _head_on('social_force', True)
+    strong = _head_on('social_force', True, forces={'social_force': {'factor': 20.0}})
+    assert strong > default + 0.15, (default, strong)
 
 
 @pytest.mark.parametrize('kind', SIMULATED)
@@ -132,6 +138,9 @@ def test_shipped_scenarios_load() -> None:
     ('social_force', {'max_substep': 0.0}, 'max_substep'),
     ('orca', {'max_speed_factor': 0.5}, 'max_speed_factor'),
     ('replay', {}, 'robot is always invisible'),
+    ('social_force', {'forces': {'social': {'factor': 9.0}}}, "'social' is not one of"),
+    ('social_force', {'forces': {'social_force': {'factr': 9.0}}}, "unknown parameter 'factr'"),
+    ('social_force', {'forces': {'social_force': {'factor': 0}}}, 'non-zero'),
 ])
 def test_bad_crowd_parameters_are_clear_errors(kind, params, match) -> None:
     with pytest.raises(ValueError, match=match):
@@ -272,7 +281,7 @@ def test_replay_of_the_real_univ_test_split() -> None:
 
 def test_every_kind_documents_its_parameters() -> None:
     assert set(crowd_params('orca')) >= {'max_substep', 'radius', 'robot_radius'}
-    assert set(crowd_params('social_force')) == {'max_substep'}
+    assert set(crowd_params('social_force')) == {'max_substep', 'forces'}
     assert set(crowd_params('replay')) == {'data_dir', 'files', 'duration', 'start'}
     assert replace(Scene.paper(), robot_start=(0.0, 2.0)).with_robot_start(_rng()) \
         .robot_start == (0.0, 2.0)

@@ -1,7 +1,8 @@
 """Social force crowd (Helbing & Molnar 1998, Moussaid et al. 2010) through pysocialforce.
 
 pysocialforce 1.1.2 with its default parameters (social force factor 5.1, lambda 2.0,
-gamma 0.35, relaxation time 0.5 s; group forces for the scene's groups). We drive its
+gamma 0.35, relaxation time 0.5 s; group forces for the scene's groups), which
+``forces={'social_force': {'factor': 10.0}}`` and the like override. We drive its
 ``Simulator`` one sub-step at a time: ``peds.step_width`` is the sub-step [s], the goal
 columns of ``peds.state`` are our routes' goals, and a visible robot is the state's last
 row, overwritten with the robot's pose before every sub-step.
@@ -19,6 +20,9 @@ from .base import ABSENT_ROBOT, SimulatedCrowd
 from .scene import Scene
 
 _PSF = None
+# The force sections of the library's configuration that ``forces`` may override.
+FORCE_SECTIONS = ('desired_force', 'social_force', 'obstacle_force', 'group_coherence_force',
+                  'group_repulsive_force', 'group_gaze_force')
 
 
 def import_pysocialforce():
@@ -69,7 +73,8 @@ class SocialForceCrowd(SimulatedCrowd):
     kind = 'social_force'
 
     def __init__(self, n_pedestrians: int | None, rng: np.random.Generator, scene: Scene,
-                 robot_visible: bool, max_substep: float = 0.1) -> None:
+                 robot_visible: bool, max_substep: float = 0.1,
+                 forces: dict | None = None) -> None:
         super().__init__(n_pedestrians, rng, scene, robot_visible, max_substep)
         psf = import_pysocialforce()
         n = len(self._pos)
@@ -87,6 +92,26 @@ class SocialForceCrowd(SimulatedCrowd):
         peds.initial_speeds = speeds / peds.max_speed_multiplier
         peds.state = peds.state  # the setter recomputes max_speeds
         self._trim_history()
+        if forces:
+            self._override_forces(forces)
+
+    def _override_forces(self, forces: dict) -> None:
+        """Merge ``{section: {key: value}}`` into the library's force parameters."""
+        config = self._sim.config.config
+        for section, values in forces.items():
+            if section not in FORCE_SECTIONS or not isinstance(values, dict):
+                raise ValueError(f'forces: {section!r} is not one of {FORCE_SECTIONS} '
+                                 'mapped to {parameter: value}')
+            for key, value in values.items():
+                if key not in config[section]:
+                    raise ValueError(f'forces.{section}: unknown parameter {key!r}; it has '
+                                     f'{sorted(config[section])}')
+                if not isinstance(value, (int, float)) or not np.isfinite(value) or value == 0:
+                    # the library's Config reads 0 as "unset" and substitutes its default
+                    raise ValueError(f'forces.{section}.{key}: expected a finite non-zero '
+                                     f'number, got {value!r}')
+                config[section][key] = float(value)
+        self._sim.forces = self._sim.make_forces(self._sim.config)
 
     def _trim_history(self) -> None:
         # PedState appends a copy of the state every step; keep memory flat.
