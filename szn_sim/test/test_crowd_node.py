@@ -84,6 +84,56 @@ def test_crowd_advances_by_sim_time_and_publishes_mocap(context) -> None:
         io.destroy_node()
 
 
+HEAD_ON = '''
+size: [10.0, 4.0]
+origin: [0.0, -2.0]
+robot_start: [5.0, 0.0]
+robot_goal: [9.0, 0.0]
+on_arrival: stop
+pedestrians:
+  - {start: [1.0, 0.05], waypoints: [[9.0, 0.05]], speed: 1.2}
+'''
+
+
+@pytest.mark.parametrize('visible', [True, False])
+def test_a_visible_robot_from_odometry_is_avoided_in_lockstep(context, tmp_path,
+                                                              visible) -> None:
+    (tmp_path / 'head_on.yaml').write_text(HEAD_ON)
+    node = _node(context, use_sim_time=True, kind='orca', robot_visible=visible,
+                 scenario=str(tmp_path / 'head_on.yaml'), position_noise=0.0)
+    io = rclpy.create_node('crowd_lockstep_io', context=context)
+    got: list[PoseArray] = []
+    io.create_subscription(PoseArray, 'mocap/pedestrians', got.append,
+                           rclpy.qos.qos_profile_sensor_data)
+    clock = io.create_publisher(Clock, '/clock', 10)
+    odom_pub = io.create_publisher(Odometry, 'robot/odom', rclpy.qos.qos_profile_sensor_data)
+    executor = rclpy.executors.SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    executor.add_node(io)
+    odom = Odometry()
+    odom.pose.pose.position.x, odom.pose.pose.orientation.w = 5.0, 1.0  # standing at (5, 0)
+    try:
+        distances = []
+        for k in range(36):   # 7 s of simulated time in 0.2 s steps, as a bridge would
+            stamp = Clock()
+            stamp.clock.sec, stamp.clock.nanosec = 20 + (2 * k) // 10, (2 * k) % 10 * 10 ** 8
+            clock.publish(stamp)
+            odom_pub.publish(odom)
+            _spin_until(executor, lambda: bool(got) and got[-1].header.stamp == stamp.clock)
+            assert got[-1].header.stamp == stamp.clock, f'no PoseArray for step {k}'
+            ped = got[-1].poses[0].position
+            distances.append(math.hypot(ped.x - 5.0, ped.y))
+        assert got[-1].poses[0].position.x > 7.0, 'the pedestrian walked past'
+        if visible:
+            assert min(distances) > 0.5, min(distances)
+        else:
+            assert min(distances) < 0.15, min(distances)
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        io.destroy_node()
+
+
 def test_robot_odometry_reaches_the_crowd_in_world_frame(context) -> None:
     node = _node(context, kind='orca', n_pedestrians=5)
     io = rclpy.create_node('crowd_odom_io', context=context)
