@@ -32,7 +32,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='pedestrian simulator (replay: UNIV test trajectories, '
                              'never reacts to the robot)')
     parser.add_argument('--invisible', action='store_true',
-                        help='the crowd ignores the robot')
+                        help='the crowd ignores the robot (always so for replay)')
+    parser.add_argument('--sf-factor', type=float, default=None,
+                        help="social force: strength of the pedestrians' mutual repulsion "
+                             '(pysocialforce social_force.factor; default: the library\'s '
+                             '5.1, with which pedestrians pass each other at 0.15 m)')
     parser.add_argument('--planners', default='decoupled,dcbf,straight,orca',
                         help=f'comma-separated, from {",".join(PLANNERS)}')
     parser.add_argument('--max-steps', type=int, default=100)
@@ -66,8 +70,16 @@ def run(args: argparse.Namespace) -> int:
     if not 1 <= args.pedestrians <= 60 or args.trials < 1 or args.jobs < 1:
         print('need 1..60 pedestrians, --trials >= 1 and --jobs >= 1', file=sys.stderr)
         return 2
-    specs = [TrialSpec(p, args.crowd, args.pedestrians, not args.invisible, args.seed + i,
-                       args.max_steps) for p in planners for i in range(args.trials)]
+    params = {}
+    if args.sf_factor is not None:
+        if args.crowd != 'social_force' or args.sf_factor <= 0:
+            print('--sf-factor needs --crowd social_force and a value > 0', file=sys.stderr)
+            return 2
+        params['forces'] = {'social_force': {'factor': args.sf_factor}}
+    visible = not args.invisible and args.crowd != 'replay'
+    specs = [TrialSpec(p, args.crowd, args.pedestrians, visible, args.seed + i,
+                       args.max_steps, crowd_params=params)
+             for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
     try:
         if args.jobs == 1:
@@ -81,8 +93,8 @@ def run(args: argparse.Namespace) -> int:
     except (ImportError, FileNotFoundError, ValueError) as err:
         print(f'szn bench: {err}', file=sys.stderr)
         return 1
-    condition = (f'{args.crowd}, {args.pedestrians} pedestrians, '
-                 f'{"invisible" if args.invisible else "visible"} robot')
+    condition = (f'{args.crowd}{"" if args.sf_factor is None else f" x{args.sf_factor}"}, '
+                 f'{args.pedestrians} pedestrians, {"visible" if visible else "invisible"} robot')
     summary = {p: summarize(results[p]) for p in planners}
     print(f'\n{condition}, {args.trials} trials')
     print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
@@ -109,8 +121,8 @@ def run(args: argparse.Namespace) -> int:
         args.plots.mkdir(parents=True, exist_ok=True)
         four_panel(results, args.plots / 'benchmark.png', condition)
         first = planners[0]
-        story = run_trial(TrialSpec(first, args.crowd, args.pedestrians, not args.invisible,
-                                    args.seed, args.max_steps, keep_frames=True))
+        story = run_trial(TrialSpec(first, args.crowd, args.pedestrians, visible, args.seed,
+                                    args.max_steps, keep_frames=True, crowd_params=params))
         storyboard(story, args.plots / f'storyboard_{first}.png')
         print(f'wrote {args.plots}/benchmark.png and storyboard_{first}.png')
     return 0

@@ -39,6 +39,7 @@ class TrialSpec:
     seed: int = 0
     max_steps: int = 100
     keep_frames: bool = False      # store per-step states for the storyboard
+    crowd_params: dict = field(default_factory=dict)   # passed to make_crowd
 
 
 @dataclass
@@ -126,7 +127,10 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     T = lip.step_duration
     rng = np.random.default_rng(spec.seed)
     scene = Scene.paper().with_robot_start(rng)
-    crowd = make_crowd(spec.crowd, spec.pedestrians, rng, scene, robot_visible=spec.visible)
+    # recorded people cannot react: a replay is always the invisible-robot condition
+    visible = spec.visible and spec.crowd != 'replay'
+    crowd = make_crowd(spec.crowd, spec.pedestrians, rng, scene, robot_visible=visible,
+                       **spec.crowd_params)
     goal = np.asarray(scene.robot_goal, dtype=float)
     x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0])
     planner = _planner_for(spec.planner, lip)
@@ -140,7 +144,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
         ids = crowd.ids
         near = ids[np.linalg.norm(crowd.positions - x[:2], axis=1) <= 4.0]
         tracks = _histories(log, near.tolist())
-        plan = None
+        plan, peds = None, None
         if planner is not None:
             pred = predictor.predict(x[:2], ego_next, list(tracks.values()))
             peds = Pedestrians.from_predictions(
@@ -168,7 +172,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
         robot_vel = (x_next[:2] - x[:2]) / T
         crowd.step(T, x[:2], robot_vel)
         if spec.keep_frames:
-            res.frames.append(_frame(x, plan, crowd))
+            res.frames.append(_frame(x, plan, crowd, peds))
         x = x_next
         log.append(dict(zip(crowd.ids.tolist(), crowd.positions)))
         res.steps = step + 1
@@ -186,12 +190,16 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
             res.reached = True
             break
     if spec.keep_frames:
-        res.frames.append(_frame(x, None, crowd))
+        res.frames.append(_frame(x, None, crowd, None))
     return res
 
 
-def _frame(x, plan, crowd) -> dict:
+def _frame(x, plan, crowd, peds) -> dict:
+    """What the storyboard draws of one step (before the crowd moves)."""
     f = {'robot': x.tolist(), 'pedestrians': crowd.positions.tolist()}
+    if peds is not None and len(peds):   # PPN's set for the end of the first step
+        f['ped_centers'] = peds.centers[:, 0].tolist()
+        f['ped_generators'] = peds.generators[:, 0].tolist()
     if plan is not None:
         f['plan'] = plan.states.tolist()
         f['feet'] = (plan.states[:-1, :2] + plan.controls[:, :1] * np.stack(

@@ -78,7 +78,9 @@ def four_panel(results: dict[str, list[TrialResult]], path: Path, title: str) ->
 
 
 def storyboard(trial: TrialResult, path: Path, panels: int = 4) -> None:
-    """Snapshots of one trial: robot, plan, feet, social and pedestrian positions."""
+    """Snapshots of one trial like the paper's: robot (cyan) and its path, ROM CoM plan
+    (blue), foot placements (x), ESN social zonotopes (red), pedestrians (green, faded
+    outside the sensory radius) with PPN's zonotope for the next step."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
@@ -109,6 +111,9 @@ def storyboard(trial: TrialResult, path: Path, panels: int = 4) -> None:
             for c, g in zip(f['social_centers'], f['social_generators']):
                 verts = vertices(np.asarray(c), np.asarray(g))
                 ax.add_patch(Polygon(verts, fill=False, color='tab:red', lw=0.8))
+        for c, g in zip(f.get('ped_centers', []), f.get('ped_generators', [])):
+            verts = vertices(np.asarray(c), np.asarray(g))
+            ax.add_patch(Polygon(verts, fill=False, color='tab:green', lw=0.8))
         ax.scatter([rx], [ry], s=60, color='tab:cyan', edgecolor='k', zorder=5)
         ax.plot(*trial.goal, '*', color='gold', ms=14, mec='k')
         ax.set_xlim(-0.5, 14.5)
