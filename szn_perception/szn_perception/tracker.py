@@ -1,0 +1,415 @@
+"""Multi-target pedestrian tracker for anonymous, noisy 2-D detections, ROS-free.
+
+The core of the ``pedestrian_tracker`` node. Each pedestrian is a constant-velocity Kalman
+filter (white-acceleration process noise, isotropic position measurements, so x and y
+share one 2x2 covariance). Detections are assigned to tracks with the Hungarian algorithm
+(scipy's ``linear_sum_assignment``) inside a Mahalanobis gate that is also capped in
+metres; confirmed tracks are served before tentative ones. A track is born tentative on an
+unassigned detection, confirmed (and only then given its public id) after
+``confirm_hits`` associated detections, and dies after ``max_missing_time`` without one.
+
+Every filter update is kept as a record (time, posterior position and velocity), so that
+:meth:`PedestrianTracker.snapshot` at a time ``t`` is a function of the detections stamped
+up to ``t`` only, whatever arrived later: replaying the same input gives the same output.
+The history is the record track resampled at the walking-step period, oldest first, with
+a flag that says whether each sample was observed or filled.
+
+Bad input is dropped or contained and counted: non-finite or absurd rows, out-of-order and
+duplicate stamps, bursts of detections, teleports, silence. Times are in seconds,
+positions in metres in one fixed frame (``world``).
+"""
+from __future__ import annotations
+
+import math
+from bisect import bisect_right
+from dataclasses import dataclass, field, fields
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+# Names of the diagnostic counters, in the order they are reported.
+COUNTERS = (
+    'messages',              # detection messages received
+    'detections',            # detection rows received
+    'invalid_detections',    # rows dropped: NaN/inf or beyond max_abs_coordinate
+    'bad_stamps',            # messages dropped: non-finite stamp
+    'out_of_order',          # messages dropped: stamp older than the newest seen
+    'duplicate_stamps',      # messages dropped: stamp equal to the newest seen
+    'time_resets',           # stamps jumped back by more than time_reset_threshold
+    'bursts',                # messages with more than max_detections rows (no births)
+    'possible_teleports',    # a confirmed track missed while a detection fell outside
+                             # every gate (a jump, or a birth during an occlusion)
+    'births_suppressed',     # unassigned detections next to a live track (gate misses,
+                             # double detections): no birth there
+    'births_refused',        # births refused because max_tracks tracks exist
+    'births',                # tentative tracks started
+    'confirmed',             # tracks confirmed (given a public id)
+    'deaths',                # confirmed tracks that died
+    'silences',              # snapshots with no detection for silence_timeout
+    'late_snapshots',        # snapshots older than the kept records (history truncated)
+)
+
+# Offsets past which an assignment is impossible (feasible costs are far below).
+_INFEASIBLE = 1e6
+
+
+@dataclass(frozen=True)
+class TrackerConfig:
+    """Tracker parameters (SI units); the node's YAML mirrors these names."""
+
+    step_duration: float = 0.4          # history sample period (the walking step) [s]
+    history_length: int = 8             # samples per history, the last at the snapshot [-]
+    sensory_radius: float = 4.0         # only tracks this close to the robot are output [m]
+    measurement_noise: float = 0.02     # std of a detection's x and y [m]
+    acceleration_noise: float = 1.0     # std of the white acceleration noise [m/s^2/sqrt(Hz)]
+    initial_velocity_std: float = 1.5   # prior std of a new track's velocity [m/s]
+    gate_chi2: float = 13.8             # Mahalanobis gate, chi^2 2 dof (99.9 %) [-]
+    max_gate_distance: float = 2.0      # hard cap on the gate whatever the covariance [m]
+    confirm_hits: int = 3               # associated detections to confirm a track [-]
+    tentative_missing_time: float = 0.25  # a tentative track dies after this unseen [s]
+    max_missing_time: float = 1.0       # a confirmed track dies after this unseen [s]
+    max_interp_gap: float = 0.2         # history samples in larger gaps are not valid [s]
+    max_detections: int = 100           # more rows than this in one message: a burst [-]
+    max_tracks: int = 200               # live tracks (tentative included) at most [-]
+    birth_min_distance: float = 0.2     # no birth this close to a live track [m]
+    max_abs_coordinate: float = 1.0e4   # rows farther than this from the origin are junk [m]
+    silence_timeout: float = 0.5        # no detection for this long at a snapshot: silence [s]
+    time_reset_threshold: float = 2.0   # stamps going back more than this reset the tracks [s]
+    record_margin: float = 1.0          # records kept beyond what the history needs [s]
+
+    def __post_init__(self) -> None:
+        positive = ('step_duration', 'sensory_radius', 'measurement_noise',
+                    'acceleration_noise', 'initial_velocity_std', 'gate_chi2',
+                    'max_gate_distance', 'tentative_missing_time', 'max_missing_time',
+                    'max_interp_gap', 'max_abs_coordinate', 'silence_timeout',
+                    'time_reset_threshold')
+        for name in positive:
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f'{name} must be finite and > 0, not {value!r}')
+        for name in ('history_length', 'confirm_hits', 'max_detections', 'max_tracks'):
+            if int(getattr(self, name)) < 1:
+                raise ValueError(f'{name} must be >= 1, not {getattr(self, name)!r}')
+        if not (self.birth_min_distance >= 0 and self.record_margin >= 0):
+            raise ValueError('birth_min_distance and record_margin must be >= 0')
+
+    @classmethod
+    def names(cls) -> tuple[str, ...]:
+        """The parameter names, in declaration order."""
+        return tuple(f.name for f in fields(cls))
+
+
+@dataclass
+class TrackSnapshot:
+    """One confirmed pedestrian at a snapshot time (world frame)."""
+
+    track_id: int               # stable public id, from 1, never reused [-]
+    position: np.ndarray        # (2,) filtered position at the snapshot time [m]
+    velocity: np.ndarray        # (2,) filtered velocity [m/s]
+    history: np.ndarray         # (n, 2) positions one step apart, oldest first, last = position
+    history_valid: np.ndarray   # (n,) bool: observed (True) or filled (False)
+    last_seen: float            # time of the last detection associated with it [s]
+
+
+@dataclass
+class Snapshot:
+    """The tracker's answer for one walking step."""
+
+    stamp: float                            # the snapshot time [s]
+    latest_detection_stamp: float           # newest detection message used, NaN if none [s]
+    tracks: list[TrackSnapshot] = field(default_factory=list)   # sorted by id
+    events: dict[str, int] = field(default_factory=dict)        # counters raised by this call
+
+
+@dataclass
+class IngestResult:
+    """What happened to one detection message."""
+
+    accepted: bool                          # False: dropped whole (stamp problems)
+    events: dict[str, int] = field(default_factory=dict)        # counters raised by it
+
+
+class _Track:
+    """Filter state and record of one track (internal)."""
+
+    __slots__ = ('public_id', 'hits', 'confirm_time', 'x', 'P', 'last_seen', 'dead_time',
+                 'rec_t', 'rec_x')
+
+    def __init__(self, t: float, z: np.ndarray, r: float, v_var: float) -> None:
+        self.public_id = 0                          # 0 until confirmed
+        self.hits = 1
+        self.confirm_time = math.inf
+        self.x = np.array([z[0], z[1], 0.0, 0.0])   # px, py, vx, vy
+        self.P = np.array([[r, 0.0], [0.0, v_var]])  # per-axis (position, velocity) cov.
+        self.last_seen = t
+        self.dead_time = math.inf
+        self.rec_t = [t]                            # update times [s]
+        self.rec_x = [self.x.copy()]                # posterior states at those times
+
+    def prune(self, before: float) -> None:
+        """Forget records older than ``before`` but always keep the newest."""
+        k = min(bisect_right(self.rec_t, before), len(self.rec_t) - 1)
+        if k > 0:
+            del self.rec_t[:k]
+            del self.rec_x[:k]
+
+
+class PedestrianTracker:
+    """Tracks pedestrians from detection messages; answers per-step snapshots."""
+
+    def __init__(self, config: TrackerConfig | None = None) -> None:
+        self.config = config or TrackerConfig()
+        self.counters = dict.fromkeys(COUNTERS, 0)
+        self._events: dict[str, int] = {}  # counters raised by the call in progress
+        self._tracks: list[_Track] = []
+        self._stamps: list[float] = []     # accepted message stamps still kept [s]
+        self._next_id = 1
+        c = self.config
+        # records older than this behind the newest stamp are never needed again [s]
+        self._keep = (c.history_length - 1) * c.step_duration + c.max_missing_time \
+            + c.record_margin
+
+    @property
+    def newest_stamp(self) -> float:
+        """Stamp of the newest accepted detection message (-inf before the first) [s]."""
+        return self._stamps[-1] if self._stamps else -math.inf
+
+    # ------------------------------------------------------------------ input
+    def add_detections(self, stamp: float, positions) -> IngestResult:
+        """Ingest one detection message: ``positions`` is (n, 2) world x, y [m]."""
+        c = self.config
+        self._events = {}
+        self._count('messages')
+        newest = self.newest_stamp
+        if not math.isfinite(stamp):
+            return self._dropped('bad_stamps')
+        if stamp < newest - c.time_reset_threshold:
+            self._count('time_resets')
+            self.reset()
+        elif stamp < newest:
+            return self._dropped('out_of_order')
+        elif stamp == newest:
+            return self._dropped('duplicate_stamps')
+        z = np.asarray(positions, dtype=np.float64)
+        if z.size == 0:
+            z = np.zeros((0, 2))
+        elif z.ndim != 2 or z.shape[1] != 2:
+            raise ValueError(f'positions must have shape (n, 2), not {z.shape}')
+        self._stamps.append(stamp)
+        self._count('detections', len(z))
+        with np.errstate(invalid='ignore'):
+            ok = np.all(np.isfinite(z) & (np.abs(z) <= c.max_abs_coordinate), axis=1)
+        if not ok.all():
+            self._count('invalid_detections', int((~ok).sum()))
+            z = z[ok]
+        burst = len(z) > c.max_detections
+        if burst:
+            self._count('bursts')
+        self._step(stamp, z, allow_births=not burst)
+        return IngestResult(True, self._events)
+
+    def reset(self) -> None:
+        """Forget every track (ids keep counting up, so none is reused)."""
+        self._tracks = []
+        self._stamps = []
+
+    def _dropped(self, reason: str) -> IngestResult:
+        self._count(reason)
+        return IngestResult(False, self._events)
+
+    # ------------------------------------------------------------- processing
+    def _step(self, t: float, z: np.ndarray, allow_births: bool) -> None:
+        """One message at time ``t``: retire, associate, update, give birth, forget."""
+        self._retire(t)
+        live = [tr for tr in self._tracks if tr.dead_time == math.inf]
+        confirmed = [tr for tr in live if tr.public_id]
+        tentative = [tr for tr in live if not tr.public_id]
+        free = np.arange(len(z))
+        # confirmed tracks choose first, so tentative ones (often clutter) cannot steal
+        n_missed = len(confirmed)
+        for group in (confirmed, tentative):
+            pairs = self._associate(group, t, z[free]) if group and len(free) else []
+            for i, j in pairs:
+                self._update(group[i], t, z[free[j]])
+            if group is confirmed:
+                n_missed -= len(pairs)
+            free = np.delete(free, [j for _, j in pairs])
+        z = self._clear_of_tracks(t, z[free], live)
+        if n_missed and len(z):
+            self._count('possible_teleports', min(n_missed, len(z)))
+        if len(z) and allow_births:
+            self._births(t, z, live)
+        horizon = t - self._keep
+        for tr in self._tracks:
+            tr.prune(horizon)
+        del self._stamps[:max(0, bisect_right(self._stamps, horizon) - 1)]
+
+    def _retire(self, t: float) -> None:
+        """Mark tracks dead at ``t``; drop those dead longer than the records are kept."""
+        c = self.config
+        kept = []
+        for tr in self._tracks:
+            if tr.dead_time == math.inf:
+                limit = c.max_missing_time if tr.public_id else c.tentative_missing_time
+                if t - tr.last_seen > limit:
+                    tr.dead_time = tr.last_seen + limit
+                    if tr.public_id:
+                        self._count('deaths')
+            if t - tr.dead_time <= self._keep:
+                kept.append(tr)
+        self._tracks = kept
+
+    def _predicted(self, group: list[_Track], t: float):
+        """Predicted positions (m, 2) and per-axis covariances (m, 3) at ``t``."""
+        c = self.config
+        X = np.stack([tr.x for tr in group])
+        P = np.stack([tr.P for tr in group])
+        dt = t - np.array([tr.rec_t[-1] for tr in group])
+        q = c.acceleration_noise ** 2
+        p00 = P[:, 0, 0] + 2 * dt * P[:, 0, 1] + dt * dt * P[:, 1, 1] + q * dt ** 3 / 3
+        p01 = P[:, 0, 1] + dt * P[:, 1, 1] + q * dt * dt / 2
+        p11 = P[:, 1, 1] + q * dt
+        return X[:, :2] + X[:, 2:] * dt[:, None], np.stack([p00, p01, p11], axis=1)
+
+    def _associate(self, group: list[_Track], t: float, z: np.ndarray) -> list[tuple[int, int]]:
+        """Gated Hungarian assignment of detections ``z`` to ``group``: (track, det) pairs."""
+        c = self.config
+        pred, cov = self._predicted(group, t)
+        S = cov[:, 0] + c.measurement_noise ** 2                 # innovation variance
+        d = z[None, :, :] - pred[:, None, :]
+        e2 = np.einsum('ijk,ijk->ij', d, d)                       # squared distance [m^2]
+        m2 = e2 / S[:, None]                                      # squared Mahalanobis
+        feasible = (m2 <= c.gate_chi2) & (e2 <= c.max_gate_distance ** 2)
+        rows = np.flatnonzero(feasible.any(axis=1))
+        cols = np.flatnonzero(feasible.any(axis=0))
+        if not len(rows) or not len(cols):
+            return []
+        # negative log-likelihood of a Gaussian innovation: an uncertain track does not
+        # win a detection merely because its gate is wide
+        cost = m2 + 2.0 * np.log(S)[:, None]
+        cost = np.where(feasible, cost, _INFEASIBLE)[np.ix_(rows, cols)]
+        r, k = linear_sum_assignment(cost)
+        return [(int(rows[a]), int(cols[b])) for a, b in zip(r, k)
+                if cost[a, b] < _INFEASIBLE]
+
+    def _update(self, tr: _Track, t: float, z: np.ndarray) -> None:
+        c = self.config
+        pred, cov = self._predicted([tr], t)
+        p00, p01, p11 = cov[0]
+        S = p00 + c.measurement_noise ** 2
+        k0, k1 = p00 / S, p01 / S
+        y = z - pred[0]
+        vel = tr.x[2:] + k1 * y
+        tr.x = np.concatenate([pred[0] + k0 * y, vel])
+        tr.P = np.array([[(1 - k0) * p00, (1 - k0) * p01], [(1 - k0) * p01, p11 - k1 * p01]])
+        tr.last_seen = t
+        tr.rec_t.append(t)
+        tr.rec_x.append(tr.x.copy())
+        tr.hits += 1
+        if not tr.public_id and tr.hits >= c.confirm_hits:
+            self._confirm(tr, t)
+
+    def _clear_of_tracks(self, t: float, z: np.ndarray, live: list[_Track]) -> np.ndarray:
+        """Unassigned detections ``z`` not within birth_min_distance of a live track.
+
+        The others are a track's own detection that fell just outside its gate, or a
+        double detection: a new track there would be a duplicate.
+        """
+        c = self.config
+        if not len(z) or not live or c.birth_min_distance <= 0:
+            return z
+        pred, _ = self._predicted(live, t)
+        d2 = ((z[:, None, :] - pred[None, :, :]) ** 2).sum(axis=2).min(axis=1)
+        near = d2 < c.birth_min_distance ** 2
+        if near.any():
+            self._count('births_suppressed', int(near.sum()))
+        return z[~near]
+
+    def _births(self, t: float, z: np.ndarray, live: list[_Track]) -> None:
+        """Start tentative tracks on unassigned detections ``z`` (already clear of others)."""
+        c = self.config
+        room = max(0, c.max_tracks - len(live))
+        if len(z) > room:
+            self._count('births_refused', len(z) - room)
+            z = z[:room]
+        for row in z:
+            tr = _Track(t, row, c.measurement_noise ** 2, c.initial_velocity_std ** 2)
+            self._tracks.append(tr)
+            self._count('births')
+            if c.confirm_hits <= 1:
+                self._confirm(tr, t)
+
+    def _confirm(self, tr: _Track, t: float) -> None:
+        tr.public_id = self._next_id
+        tr.confirm_time = t
+        self._next_id += 1
+        self._count('confirmed')
+
+    # ----------------------------------------------------------------- output
+    def snapshot(self, stamp: float, robot_xy) -> Snapshot:
+        """Confirmed tracks alive at ``stamp`` within the sensory radius of ``robot_xy``.
+
+        Uses only detections stamped up to ``stamp``; sorted by id.
+        """
+        c = self.config
+        robot = np.asarray(robot_xy, dtype=np.float64).reshape(2)
+        if not (math.isfinite(stamp) and np.all(np.isfinite(robot))):
+            raise ValueError('snapshot stamp and robot position must be finite')
+        self._events = {}
+        latest = self._latest_before(stamp)
+        if stamp - latest > c.silence_timeout:
+            self._count('silences')
+        if self.newest_stamp - stamp > c.record_margin:
+            self._count('late_snapshots')
+        out = Snapshot(stamp, latest if math.isfinite(latest) else math.nan,
+                       events=self._events)
+        sample_t = stamp - c.step_duration * np.arange(c.history_length - 1, -1, -1)
+        for tr in self._tracks:
+            if tr.confirm_time > stamp:
+                continue
+            k = bisect_right(tr.rec_t, stamp)
+            if k == 0:
+                continue
+            t_last = tr.rec_t[k - 1]
+            if stamp - t_last > c.max_missing_time:
+                continue
+            x_last = tr.rec_x[k - 1]
+            position = x_last[:2] + x_last[2:] * (stamp - t_last)
+            if np.linalg.norm(position - robot) > c.sensory_radius:
+                continue
+            hist, valid = self._resample(np.asarray(tr.rec_t[:k]), np.stack(tr.rec_x[:k]),
+                                         sample_t)
+            hist[-1] = position
+            out.tracks.append(TrackSnapshot(tr.public_id, position, x_last[2:].copy(),
+                                            hist, valid, t_last))
+        out.tracks.sort(key=lambda s: s.track_id)
+        return out
+
+    def _resample(self, rt: np.ndarray, rx: np.ndarray, ts: np.ndarray):
+        """Record positions at times ``ts``: interpolated inside, extrapolated outside."""
+        gap = self.config.max_interp_gap
+        hist = np.stack([np.interp(ts, rt, rx[:, 0]), np.interp(ts, rt, rx[:, 1])], axis=1)
+        hi = np.minimum(np.searchsorted(rt, ts, side='left'), len(rt) - 1)  # record >= ts
+        lo = np.maximum(hi - 1, 0)
+        # observed where the bracketing records are at most one gap apart (or exact)
+        valid = (rt[hi] == ts) | (rt[hi] - rt[lo] <= gap)
+        # after the newest record (coasting): extrapolate with its velocity; observed
+        # only while the gap is short (the next mocap frame is merely not there yet)
+        late = ts > rt[-1]
+        hist[late] = rx[-1, :2] + rx[-1, 2:] * (ts[late] - rt[-1])[:, None]
+        valid[late] = ts[late] - rt[-1] <= gap
+        # before the track existed: walk back from its first record at its newest velocity
+        early = ts < rt[0]
+        hist[early] = rx[0, :2] + rx[-1, 2:] * (ts[early] - rt[0])[:, None]
+        valid[early] = False
+        return hist, valid
+
+    def _latest_before(self, stamp: float) -> float:
+        """Newest accepted message stamp at or before ``stamp`` (-inf if none kept)."""
+        k = bisect_right(self._stamps, stamp)
+        return self._stamps[k - 1] if k else -math.inf
+
+    def _count(self, name: str, n: int = 1) -> None:
+        """Raise a counter, in the totals and in the current call's events."""
+        self.counters[name] += n
+        self._events[name] = self._events.get(name, 0) + n

@@ -1,0 +1,288 @@
+"""pedestrian_tracker: pedestrian tracks from mocap detections, one snapshot per walking step.
+
+Subscribes the anonymous pedestrian detections (geometry_msgs/PoseArray, any rate), the
+robot's pose (nav_msgs/Odometry) and the low level's touchdowns (szn_msgs/LipState);
+publishes a szn_msgs/PedestrianTrackArray for each touchdown, stamped with it and built
+from the detections stamped up to it. Without touchdowns (a mocap-only replay, say) a
+fixed-period timer takes the snapshots instead. Counters of bad input go to /diagnostics
+and to throttled warnings. The tracking itself is :class:`PedestrianTracker` (ROS-free).
+"""
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import rclpy
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Point, PoseArray, Vector3
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+
+from szn_msgs.msg import LipState, PedestrianTrack, PedestrianTrackArray
+
+from .tracker import PedestrianTracker, Snapshot, TrackerConfig
+
+RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+
+# Descriptions of the tracker parameters (TrackerConfig fields), with units.
+TRACKER_PARAMETERS = {
+    'step_duration': 'history sample period, the walking step [s]',
+    'history_length': 'samples per track history, oldest first, the last at the snapshot',
+    'sensory_radius': 'only pedestrians this close to the robot are published [m]',
+    'measurement_noise': 'std of a detection x and y [m]',
+    'acceleration_noise': 'std of the white acceleration driving the constant-velocity '
+                          'model [m/s^2/sqrt(Hz)]',
+    'initial_velocity_std': 'prior std of a new track velocity [m/s]',
+    'gate_chi2': 'Mahalanobis gate (chi^2, 2 dof) of a detection to a track',
+    'max_gate_distance': 'hard cap of the gate whatever the covariance [m]',
+    'confirm_hits': 'associated detections before a track is confirmed and published',
+    'tentative_missing_time': 'an unconfirmed track dies after this long unseen [s]',
+    'max_missing_time': 'a confirmed track dies after this long unseen [s]',
+    'max_interp_gap': 'history samples in a gap between detections longer than this are '
+                      'flagged not observed [s]',
+    'max_detections': 'a message with more rows is a burst: it updates tracks, no births',
+    'max_tracks': 'live tracks (tentative included) at most',
+    'birth_min_distance': 'no new track this close to a live one [m]',
+    'max_abs_coordinate': 'detections farther than this from the origin are dropped [m]',
+    'silence_timeout': 'no detection for this long at a snapshot is reported as silence [s]',
+    'time_reset_threshold': 'detection stamps going back more than this reset the tracker [s]',
+    'record_margin': 'how late a snapshot may come after newer detections [s]',
+}
+
+# Counters that mean bad or suspicious input: each raises a throttled warning.
+WARN = {
+    'invalid_detections': 'dropped {n} detection(s) with NaN/inf or absurd coordinates',
+    'bad_stamps': 'dropped {n} detection message(s) with a non-finite stamp',
+    'out_of_order': 'dropped {n} detection message(s) stamped before the newest',
+    'duplicate_stamps': 'dropped {n} detection message(s) with a duplicate stamp',
+    'time_resets': 'detection stamps jumped back {n} time(s): tracker reset',
+    'bursts': '{n} burst message(s) with more than max_detections rows: no births from them',
+    'possible_teleports': '{n} detection(s) outside every gate while a confirmed track '
+                          'missed (a jump?): started as new tracks',
+    'births_refused': 'refused {n} birth(s): max_tracks live tracks',
+    'silences': '{n} snapshot(s) with no detection for silence_timeout',
+    'late_snapshots': '{n} snapshot(s) requested long after newer detections',
+    'wrong_frame': 'dropped {n} detection message(s) not in the tracking frame',
+    'bad_robot_poses': 'dropped {n} robot pose(s) with a non-finite position',
+    'no_robot_pose': 'skipped {n} snapshot(s): no robot pose yet',
+}
+
+
+class _Stamps:
+    """ROS stamps <-> float seconds from an epoch near the first stamp (exact to the ns).
+
+    Float seconds since 1970 would only resolve ~0.2 us; the epoch is the first stamp
+    rounded down to a multiple of 2^16 s, so it does not depend on which topic spoke first.
+    """
+
+    _ROUND = 1 << 16
+
+    def __init__(self) -> None:
+        self._epoch: int | None = None      # whole seconds
+
+    def seconds(self, t: Time) -> float:
+        if self._epoch is None:
+            self._epoch = t.sec - t.sec % self._ROUND
+        return (t.sec - self._epoch) + t.nanosec * 1e-9
+
+    def time(self, s: float) -> Time:
+        ns = (self._epoch or 0) * 1_000_000_000 + round(s * 1e9)
+        return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+class PedestrianTrackerNode(Node):
+    """Thin ROS wrapper around :class:`PedestrianTracker`."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__('pedestrian_tracker', **kwargs)
+        defaults = TrackerConfig()
+        config = TrackerConfig(**{name: self._declare(name, getattr(defaults, name), desc)
+                                  for name, desc in TRACKER_PARAMETERS.items()})
+        self.tracker = PedestrianTracker(config)
+        p = self._declare
+        self.frame_id = p('frame_id', 'world', 'frame of the detections and the tracks')
+        self.fallback_period = p('fallback_period', 0.4, 'take snapshots on this timer while '
+                                 'no LipState arrives; 0 disables [s]')
+        self.fallback_timeout = p('fallback_timeout', 1.0, 'the timer takes over after this '
+                                  'long without a LipState [s]')
+        self.snapshot_wait = p('snapshot_wait', 0.02, 'after a touchdown, wait at most this '
+                               'long (steady clock) for a detection stamped after it, so '
+                               'that all detections up to it are in [s]')
+        self.warn_period = p('warn_period', 5.0, 'throttle of each kind of warning [s]')
+        diag_period = p('diagnostics_period', 1.0, 'period of /diagnostics; 0 disables [s]')
+        self.counters = dict.fromkeys(('wrong_frame', 'bad_robot_poses', 'no_robot_pose',
+                                       'unstamped', 'snapshots'), 0)
+        self._stamps = _Stamps()
+        self._odom: list[tuple[float, float, float]] = []   # (t, x, y), oldest first
+        self._pending: list[tuple[Time, float, LipState, float]] = []
+        self._last_lip: float | None = None                 # node-clock time [s]
+        self._warned: dict[str, float] = {}                 # kind -> steady time [s]
+        self._unwarned: dict[str, int] = {}                 # kind -> count since
+        self._diag_dirty: set[str] = set()
+        self.pub = self.create_publisher(PedestrianTrackArray, 'perception/pedestrian_tracks',
+                                         RELIABLE)
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', RELIABLE)
+        self.create_subscription(PoseArray, 'mocap/pedestrians', self._on_detections,
+                                 qos_profile_sensor_data)
+        self.create_subscription(Odometry, 'robot/odom', self._on_odom,
+                                 qos_profile_sensor_data)
+        self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
+        if self.fallback_period > 0:
+            self.create_timer(self.fallback_period, self._on_fallback)
+        if self.snapshot_wait > 0:
+            self.create_timer(self.snapshot_wait / 2, self._flush,
+                              clock=Clock(clock_type=ClockType.STEADY_TIME))
+        if diag_period > 0:
+            self.create_timer(diag_period, self._publish_diagnostics)
+        self.get_logger().info(
+            f'tracking in {self.frame_id!r}, radius {config.sensory_radius} m, '
+            f'step {config.step_duration} s x {config.history_length}')
+
+    def _declare(self, name: str, default, description: str):
+        return self.declare_parameter(
+            name, default, ParameterDescriptor(description=description)).value
+
+    # ------------------------------------------------------------------ input
+    def _on_detections(self, msg: PoseArray) -> None:
+        if msg.header.frame_id not in ('', self.frame_id):
+            self._raise('wrong_frame')
+            return
+        stamp = msg.header.stamp
+        if stamp.sec == 0 and stamp.nanosec == 0:
+            self.counters['unstamped'] += 1        # take it as received now
+            stamp = self.get_clock().now().to_msg()
+        z = np.array([(p.position.x, p.position.y) for p in msg.poses], dtype=np.float64)
+        result = self.tracker.add_detections(self._stamps.seconds(stamp), z.reshape(-1, 2))
+        self._report(result.events)
+        self._flush()
+
+    def _on_odom(self, msg: Odometry) -> None:
+        pos = msg.pose.pose.position
+        if not (math.isfinite(pos.x) and math.isfinite(pos.y)):
+            self._raise('bad_robot_poses')
+            return
+        t = self._stamps.seconds(msg.header.stamp)
+        if self._odom and t < self._odom[-1][0]:
+            self._odom.clear()                     # time went back (replay restarted)
+        self._odom.append((t, pos.x, pos.y))
+        # keep two seconds: enough to find the pose at a touchdown that comes late
+        while self._odom[0][0] < t - 2.0:
+            self._odom.pop(0)
+
+    def _on_lip(self, msg: LipState) -> None:
+        self._last_lip = self._now()
+        self._pending.append((msg.header.stamp, self._stamps.seconds(msg.header.stamp), msg,
+                              time.monotonic()))
+        self._flush()
+
+    def _on_fallback(self) -> None:
+        now = self._now()
+        if self._last_lip is not None and now - self._last_lip < self.fallback_timeout:
+            return
+        stamp = self.get_clock().now().to_msg()
+        self._publish(stamp, self._stamps.seconds(stamp), None)
+
+    # ----------------------------------------------------------------- output
+    def _flush(self) -> None:
+        """Publish the touchdown snapshots whose detections are all in (or waited for)."""
+        now = time.monotonic()
+        while self._pending:
+            stamp, t, lip, received = self._pending[0]
+            if self.tracker.newest_stamp <= t and now - received < self.snapshot_wait:
+                return
+            self._pending.pop(0)
+            self._publish(stamp, t, lip)
+
+    def _robot_xy(self, t: float, lip: LipState | None):
+        """Robot position at ``t``: the newest odometry not after it, else the touchdown's."""
+        if self._odom:
+            before = [o for o in self._odom if o[0] <= t]
+            o = before[-1] if before else self._odom[0]
+            return o[1], o[2]
+        if lip is not None and math.isfinite(lip.x) and math.isfinite(lip.y):
+            return lip.x, lip.y
+        return None
+
+    def _publish(self, stamp: Time, t: float, lip: LipState | None) -> None:
+        robot = self._robot_xy(t, lip)
+        if robot is None:
+            self._raise('no_robot_pose')
+            return
+        snap = self.tracker.snapshot(t, robot)
+        self._report(snap.events)
+        self.pub.publish(self._to_msg(stamp, snap))
+        self.counters['snapshots'] += 1
+
+    def _to_msg(self, stamp: Time, snap: Snapshot) -> PedestrianTrackArray:
+        c = self.tracker.config
+        out = PedestrianTrackArray(step_duration=float(c.step_duration),
+                                   sensory_radius=float(c.sensory_radius))
+        out.header.stamp = stamp
+        out.header.frame_id = self.frame_id
+        if math.isfinite(snap.latest_detection_stamp):
+            out.latest_detection_stamp = self._stamps.time(snap.latest_detection_stamp)
+        for tr in snap.tracks:
+            px, py = (float(v) for v in tr.position)
+            vx, vy = (float(v) for v in tr.velocity)
+            out.tracks.append(PedestrianTrack(
+                id=tr.track_id, position=Point(x=px, y=py), velocity=Vector3(x=vx, y=vy),
+                history=[Point(x=float(x), y=float(y)) for x, y in tr.history],
+                history_valid=[bool(v) for v in tr.history_valid],
+                last_seen=self._stamps.time(tr.last_seen)))
+        return out
+
+    # ------------------------------------------------------------ diagnostics
+    def _raise(self, kind: str) -> None:
+        self.counters[kind] += 1
+        self._report({kind: 1})
+
+    def _report(self, events: dict[str, int]) -> None:
+        """Throttled warning per kind of bad input (counts accumulate in between)."""
+        now = time.monotonic()
+        for kind, n in events.items():
+            if kind not in WARN:
+                continue
+            self._diag_dirty.add(kind)
+            self._unwarned[kind] = self._unwarned.get(kind, 0) + n
+            if now - self._warned.get(kind, -math.inf) >= self.warn_period:
+                self.get_logger().warn(WARN[kind].format(n=self._unwarned.pop(kind)))
+                self._warned[kind] = now
+
+    def _publish_diagnostics(self) -> None:
+        status = DiagnosticStatus(name='pedestrian_tracker: tracking', hardware_id='mocap')
+        if self._diag_dirty:
+            status.level = DiagnosticStatus.WARN
+            status.message = 'bad input since last report: ' + ', '.join(
+                sorted(self._diag_dirty))
+        else:
+            status.level = DiagnosticStatus.OK
+            status.message = 'ok'
+        self._diag_dirty = set()
+        totals = {**self.tracker.counters, **self.counters}
+        status.values = [KeyValue(key=k, value=str(v)) for k, v in totals.items()]
+        out = DiagnosticArray(status=[status])
+        out.header.stamp = self.get_clock().now().to_msg()
+        self.diag_pub.publish(out)
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = PedestrianTrackerNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
