@@ -27,6 +27,7 @@ def _by_id(snap):
 
 def test_two_crossing_pedestrians_keep_their_ids() -> None:
     tracker = PedestrianTracker()
+
     # A walks +x, B walks +y; they pass the origin 0.05 s apart (0.09 m at closest), with
     # 2 cm noise and a fifth of the detections missing: only the velocities tell them apart
     def walkers(t):
@@ -69,6 +70,7 @@ def test_birth_needs_confirm_hits_and_death_after_missing_time() -> None:
 
 def test_gating_turns_a_teleport_into_a_new_track() -> None:
     tracker = PedestrianTracker()
+
     def walker(t):
         return [(0.5 * t, 0.0)] if t < 1.0 else [(0.5 * t, 3.0)]   # jumps 3 m at 1 s
     _run(tracker, walker, 1.0, noise=0.01)

@@ -1,0 +1,156 @@
+"""The pedestrian_tracker node in a real rclpy context: detections in, step snapshots out."""
+import math
+import time
+
+import pytest
+import rclpy
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from geometry_msgs.msg import Pose, PoseArray
+from nav_msgs.msg import Odometry
+from rclpy.parameter import Parameter
+from rclpy.qos import qos_profile_sensor_data
+
+from szn_msgs.msg import LipState, PedestrianTrackArray
+from szn_perception.tracker_node import PedestrianTrackerNode
+
+
+def _time(t: float) -> Time:
+    ns = round(t * 1e9)
+    return Time(sec=ns // 10**9, nanosec=ns % 10**9)
+
+
+def _poses(stamp: Time, xy) -> PoseArray:
+    msg = PoseArray(poses=[Pose() for _ in xy])
+    msg.header.stamp = stamp
+    msg.header.frame_id = 'world'
+    for pose, (x, y) in zip(msg.poses, xy):
+        pose.position.x, pose.position.y = x, y
+    return msg
+
+
+def _walkers(t: float):
+    # near: walking +x at y = 1 and standing at (-2, 0); far: 6 m away; plus a NaN row
+    return [(-1.0 + 1.0 * (t - 100.0), 1.0), (-2.0, 0.0), (6.0, 0.0), (math.nan, 0.0)]
+
+
+class _Harness:
+    """A context with the tracker node and a test node, spun together."""
+
+    def __init__(self, overrides):
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = PedestrianTrackerNode(context=self.context, parameter_overrides=overrides)
+        self.io = rclpy.create_node('tracker_test_io', context=self.context)
+        self.tracks, self.diagnostics = [], []
+        self.io.create_subscription(PedestrianTrackArray, 'perception/pedestrian_tracks',
+                                    self.tracks.append, 10)
+        self.io.create_subscription(DiagnosticArray, '/diagnostics', self.diagnostics.append,
+                                    10)
+        self.mocap = self.io.create_publisher(PoseArray, 'mocap/pedestrians',
+                                              qos_profile_sensor_data)
+        self.odom = self.io.create_publisher(Odometry, 'robot/odom', qos_profile_sensor_data)
+        self.lip = self.io.create_publisher(LipState, 'robot/lip_state', 10)
+        self.executor = rclpy.executors.SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.executor.add_node(self.io)
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and not (
+                self.mocap.get_subscription_count() and self.lip.get_subscription_count()
+                and self.odom.get_subscription_count()):
+            self.spin(0.05)
+
+    def spin(self, duration: float) -> None:
+        end = time.monotonic() + duration
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=0.005)
+
+    def close(self) -> None:
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.io.destroy_node()
+        rclpy.shutdown(context=self.context)
+
+
+@pytest.fixture
+def harness(request):
+    h = _Harness(request.param)
+    yield h
+    h.close()
+
+
+@pytest.mark.parametrize('harness', [[Parameter('fallback_period', value=0.0),
+                                      Parameter('diagnostics_period', value=0.2)]],
+                         indirect=True)
+def test_touchdown_snapshot_lists_the_nearby_tracks(harness) -> None:
+    h = harness
+    odom = Odometry()
+    odom.header.stamp = _time(100.0)
+    h.odom.publish(odom)                                 # the robot stands at the origin
+    for k in range(101):                                 # 1 s of mocap at 100 Hz
+        t = 100.0 + k / 100
+        h.mocap.publish(_poses(_time(t), _walkers(t)))
+        h.spin(0.003)
+    touchdown = _time(100.995)
+    h.lip.publish(_lip(touchdown))
+    deadline = time.monotonic() + 5
+    while not (h.tracks and _counters(h.diagnostics).get('snapshots') == '1') \
+            and time.monotonic() < deadline:
+        h.spin(0.05)
+    assert h.tracks, 'no PedestrianTrackArray received'
+    msg = h.tracks[0]
+    assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (100, 995_000_000)
+    assert msg.header.frame_id == 'world'
+    assert msg.step_duration == 0.4 and msg.sensory_radius == 4.0
+    # the detection at 101.0 s came after the touchdown: not used
+    assert (msg.latest_detection_stamp.sec, msg.latest_detection_stamp.nanosec) == \
+        (100, 990_000_000)
+    assert len(msg.tracks) == 2, [(t.position.x, t.position.y) for t in msg.tracks]
+    walker, standing = sorted(msg.tracks, key=lambda t: -t.position.x)
+    assert walker.position.x == pytest.approx(-1.0 + 0.995, abs=0.05)
+    assert walker.velocity.x == pytest.approx(1.0, abs=0.1)
+    assert standing.position.x == pytest.approx(-2.0, abs=0.02)
+    for track in msg.tracks:
+        assert len(track.history) == len(track.history_valid) == 8
+        # 1 s of data: the last three samples (0.195, 0.595, 0.995 s) were observed
+        assert track.history_valid == [False] * 5 + [True] * 3
+        assert track.history[-1].x == track.position.x
+        assert all(math.isfinite(p.x) and math.isfinite(p.y) for p in track.history)
+    assert walker.history[-2].x == pytest.approx(-1.0 + 0.595, abs=0.05)
+    assert len({t.id for t in msg.tracks}) == 2
+    values = _counters(h.diagnostics)
+    assert int(values['invalid_detections']) > 0 and values['snapshots'] == '1'
+    # the NaN rows made some report a warning
+    assert any(d.status[0].level == DiagnosticStatus.WARN for d in h.diagnostics)
+
+
+def _counters(diagnostics) -> dict:
+    return {kv.key: kv.value for kv in diagnostics[-1].status[0].values} if diagnostics \
+        else {}
+
+
+def _lip(stamp: Time) -> LipState:
+    msg = LipState(x=0.0, y=0.0)
+    msg.header.stamp = stamp
+    msg.header.frame_id = 'world'
+    return msg
+
+
+@pytest.mark.parametrize('harness', [[Parameter('fallback_period', value=0.2),
+                                      Parameter('fallback_timeout', value=0.2)]],
+                         indirect=True)
+def test_fallback_timer_snapshots_without_touchdowns(harness) -> None:
+    h = harness
+    clock = h.node.get_clock()
+    start = time.monotonic()
+    while time.monotonic() < start + 3 and not any(m.tracks for m in h.tracks):
+        now = clock.now().to_msg()
+        odom = Odometry()
+        odom.header.stamp = now
+        h.odom.publish(odom)
+        h.mocap.publish(_poses(now, [(1.0, 1.0), (math.inf, 2.0)]))
+        h.spin(0.01)
+    with_tracks = [m for m in h.tracks if m.tracks]
+    assert with_tracks, f'{len(h.tracks)} snapshots, none with a track'
+    (track,) = with_tracks[0].tracks
+    assert (track.position.x, track.position.y) == pytest.approx((1.0, 1.0), abs=1e-3)
