@@ -21,7 +21,7 @@ positions in metres in one fixed frame (``world``).
 from __future__ import annotations
 
 import math
-from bisect import bisect_right
+from bisect import bisect_left, bisect_right
 from dataclasses import dataclass, field, fields
 
 import numpy as np
@@ -140,7 +140,7 @@ class _Track:
         self.hits = 1
         self.confirm_time = math.inf
         self.x = np.array([z[0], z[1], 0.0, 0.0])   # px, py, vx, vy
-        self.P = np.array([[r, 0.0], [0.0, v_var]])  # per-axis (position, velocity) cov.
+        self.P = np.array([r, 0.0, v_var])          # per-axis cov. (pp, pv, vv)
         self.last_seen = t
         self.dead_time = math.inf
         self.rec_t = [t]                            # update times [s]
@@ -229,8 +229,6 @@ class PedestrianTracker:
         n_missed = len(confirmed)
         for group in (confirmed, tentative):
             pairs = self._associate(group, t, z[free]) if group and len(free) else []
-            for i, j in pairs:
-                self._update(group[i], t, z[free[j]])
             if group is confirmed:
                 n_missed -= len(pairs)
             free = np.delete(free, [j for _, j in pairs])
@@ -260,23 +258,27 @@ class PedestrianTracker:
         self._tracks = kept
 
     def _predicted(self, group: list[_Track], t: float):
-        """Predicted positions (m, 2) and per-axis covariances (m, 3) at ``t``."""
-        c = self.config
-        X = np.stack([tr.x for tr in group])
-        P = np.stack([tr.P for tr in group])
+        """Predicted states (m, 4) and per-axis covariances (m, 3) of ``group`` at ``t``."""
+        X = np.array([tr.x for tr in group])
+        P = np.array([tr.P for tr in group])
         dt = t - np.array([tr.rec_t[-1] for tr in group])
-        q = c.acceleration_noise ** 2
-        p00 = P[:, 0, 0] + 2 * dt * P[:, 0, 1] + dt * dt * P[:, 1, 1] + q * dt ** 3 / 3
-        p01 = P[:, 0, 1] + dt * P[:, 1, 1] + q * dt * dt / 2
-        p11 = P[:, 1, 1] + q * dt
-        return X[:, :2] + X[:, 2:] * dt[:, None], np.stack([p00, p01, p11], axis=1)
+        q = self.config.acceleration_noise ** 2
+        # F P F^T + Q for F = [[1, dt], [0, 1]] and white acceleration of density q
+        cov = np.stack([P[:, 0] + 2 * dt * P[:, 1] + dt * dt * P[:, 2] + q * dt ** 3 / 3,
+                        P[:, 1] + dt * P[:, 2] + q * dt * dt / 2,
+                        P[:, 2] + q * dt], axis=1)
+        X[:, :2] += X[:, 2:] * dt[:, None]
+        return X, cov
 
     def _associate(self, group: list[_Track], t: float, z: np.ndarray) -> list[tuple[int, int]]:
-        """Gated Hungarian assignment of detections ``z`` to ``group``: (track, det) pairs."""
+        """Gated Hungarian assignment of detections ``z`` to ``group``, then the updates.
+
+        Returns the (track, detection) index pairs that were assigned.
+        """
         c = self.config
-        pred, cov = self._predicted(group, t)
+        X, cov = self._predicted(group, t)
         S = cov[:, 0] + c.measurement_noise ** 2                 # innovation variance
-        d = z[None, :, :] - pred[:, None, :]
+        d = z[None, :, :] - X[:, None, :2]
         e2 = np.einsum('ijk,ijk->ij', d, d)                       # squared distance [m^2]
         m2 = e2 / S[:, None]                                      # squared Mahalanobis
         feasible = (m2 <= c.gate_chi2) & (e2 <= c.max_gate_distance ** 2)
@@ -289,25 +291,29 @@ class PedestrianTracker:
         cost = m2 + 2.0 * np.log(S)[:, None]
         cost = np.where(feasible, cost, _INFEASIBLE)[np.ix_(rows, cols)]
         r, k = linear_sum_assignment(cost)
-        return [(int(rows[a]), int(cols[b])) for a, b in zip(r, k)
-                if cost[a, b] < _INFEASIBLE]
+        keep = cost[r, k] < _INFEASIBLE
+        ti, dj = rows[r[keep]], cols[k[keep]]
+        self._update(group, t, ti, z[dj], X[ti], cov[ti], S[ti])
+        return list(zip(ti.tolist(), dj.tolist()))
 
-    def _update(self, tr: _Track, t: float, z: np.ndarray) -> None:
-        c = self.config
-        pred, cov = self._predicted([tr], t)
-        p00, p01, p11 = cov[0]
-        S = p00 + c.measurement_noise ** 2
-        k0, k1 = p00 / S, p01 / S
-        y = z - pred[0]
-        vel = tr.x[2:] + k1 * y
-        tr.x = np.concatenate([pred[0] + k0 * y, vel])
-        tr.P = np.array([[(1 - k0) * p00, (1 - k0) * p01], [(1 - k0) * p01, p11 - k1 * p01]])
-        tr.last_seen = t
-        tr.rec_t.append(t)
-        tr.rec_x.append(tr.x.copy())
-        tr.hits += 1
-        if not tr.public_id and tr.hits >= c.confirm_hits:
-            self._confirm(tr, t)
+    def _update(self, group: list[_Track], t: float, idx: np.ndarray, z: np.ndarray,
+                X: np.ndarray, cov: np.ndarray, S: np.ndarray) -> None:
+        """Kalman updates of ``group[idx]`` with detections ``z`` (predicted X, cov, S)."""
+        k0, k1 = cov[:, 0] / S, cov[:, 1] / S                   # gains, position / velocity
+        y = z - X[:, :2]
+        X[:, :2] += k0[:, None] * y
+        X[:, 2:] += k1[:, None] * y
+        P = np.stack([(1 - k0) * cov[:, 0], (1 - k0) * cov[:, 1], cov[:, 2] - k1 * cov[:, 1]],
+                     axis=1)
+        confirm_hits = self.config.confirm_hits
+        for i, x, p in zip(idx.tolist(), X, P):
+            tr = group[i]
+            tr.x, tr.P, tr.last_seen = x, p, t
+            tr.rec_t.append(t)
+            tr.rec_x.append(x)
+            tr.hits += 1
+            if not tr.public_id and tr.hits >= confirm_hits:
+                self._confirm(tr, t)
 
     def _clear_of_tracks(self, t: float, z: np.ndarray, live: list[_Track]) -> np.ndarray:
         """Unassigned detections ``z`` not within birth_min_distance of a live track.
@@ -318,8 +324,8 @@ class PedestrianTracker:
         c = self.config
         if not len(z) or not live or c.birth_min_distance <= 0:
             return z
-        pred, _ = self._predicted(live, t)
-        d2 = ((z[:, None, :] - pred[None, :, :]) ** 2).sum(axis=2).min(axis=1)
+        X, _ = self._predicted(live, t)
+        d2 = ((z[:, None, :] - X[None, :, :2]) ** 2).sum(axis=2).min(axis=1)
         near = d2 < c.birth_min_distance ** 2
         if near.any():
             self._count('births_suppressed', int(near.sum()))
@@ -377,7 +383,9 @@ class PedestrianTracker:
             position = x_last[:2] + x_last[2:] * (stamp - t_last)
             if np.linalg.norm(position - robot) > c.sensory_radius:
                 continue
-            hist, valid = self._resample(np.asarray(tr.rec_t[:k]), np.stack(tr.rec_x[:k]),
+            # the records from the one before the oldest sample on are all it takes
+            j = max(0, bisect_left(tr.rec_t, sample_t[0], 0, k) - 1)
+            hist, valid = self._resample(np.array(tr.rec_t[j:k]), np.array(tr.rec_x[j:k]),
                                          sample_t)
             hist[-1] = position
             out.tracks.append(TrackSnapshot(tr.public_id, position, x_last[2:].copy(),

@@ -117,7 +117,7 @@ class PedestrianTrackerNode(Node):
         self.warn_period = p('warn_period', 5.0, 'throttle of each kind of warning [s]')
         diag_period = p('diagnostics_period', 1.0, 'period of /diagnostics; 0 disables [s]')
         self.counters = dict.fromkeys(('wrong_frame', 'bad_robot_poses', 'no_robot_pose',
-                                       'unstamped', 'snapshots'), 0)
+                                       'snapshots'), 0)
         self._stamps = _Stamps()
         self._odom: list[tuple[float, float, float]] = []   # (t, x, y), oldest first
         self._pending: list[tuple[Time, float, LipState, float]] = []
@@ -135,9 +135,11 @@ class PedestrianTrackerNode(Node):
         self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
         if self.fallback_period > 0:
             self.create_timer(self.fallback_period, self._on_fallback)
-        if self.snapshot_wait > 0:
-            self.create_timer(self.snapshot_wait / 2, self._flush,
-                              clock=Clock(clock_type=ClockType.STEADY_TIME))
+        # one-shot wait for late detections, armed by a touchdown (steady: it must expire
+        # even when simulated time stands still waiting for this snapshot)
+        self._wait_timer = self.create_timer(
+            max(self.snapshot_wait, 1e-3), self._flush, autostart=False,
+            clock=Clock(clock_type=ClockType.STEADY_TIME))
         if diag_period > 0:
             self.create_timer(diag_period, self._publish_diagnostics)
         self.get_logger().info(
@@ -154,9 +156,6 @@ class PedestrianTrackerNode(Node):
             self._raise('wrong_frame')
             return
         stamp = msg.header.stamp
-        if stamp.sec == 0 and stamp.nanosec == 0:
-            self.counters['unstamped'] += 1        # take it as received now
-            stamp = self.get_clock().now().to_msg()
         z = np.array([(p.position.x, p.position.y) for p in msg.poses], dtype=np.float64)
         result = self.tracker.add_detections(self._stamps.seconds(stamp), z.reshape(-1, 2))
         self._report(result.events)
@@ -195,9 +194,12 @@ class PedestrianTrackerNode(Node):
         while self._pending:
             stamp, t, lip, received = self._pending[0]
             if self.tracker.newest_stamp <= t and now - received < self.snapshot_wait:
+                if self._wait_timer.is_canceled():
+                    self._wait_timer.reset()
                 return
             self._pending.pop(0)
             self._publish(stamp, t, lip)
+        self._wait_timer.cancel()
 
     def _robot_xy(self, t: float, lip: LipState | None):
         """Robot position at ``t``: the newest odometry not after it, else the touchdown's."""

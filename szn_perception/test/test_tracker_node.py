@@ -118,8 +118,15 @@ def test_touchdown_snapshot_lists_the_nearby_tracks(harness) -> None:
         assert all(math.isfinite(p.x) and math.isfinite(p.y) for p in track.history)
     assert walker.history[-2].x == pytest.approx(-1.0 + 0.595, abs=0.05)
     assert len({t.id for t in msg.tracks}) == 2
+    # the next touchdown has no detection after it: published when the wait runs out
+    h.lip.publish(_lip(_time(101.395)))
+    deadline = time.monotonic() + 5
+    while len(h.tracks) < 2 and time.monotonic() < deadline:
+        h.spin(0.05)
+    assert [m.header.stamp.nanosec for m in h.tracks] == [995_000_000, 395_000_000]
+    assert [t.id for t in h.tracks[1].tracks] == [t.id for t in msg.tracks]
     values = _counters(h.diagnostics)
-    assert int(values['invalid_detections']) > 0 and values['snapshots'] == '1'
+    assert int(values['invalid_detections']) > 0 and int(values['snapshots']) >= 1
     # the NaN rows made some report a warning
     assert any(d.status[0].level == DiagnosticStatus.WARN for d in h.diagnostics)
 

@@ -1,0 +1,125 @@
+"""Benchmark of the pedestrian tracker: processing time per mocap message and per snapshot.
+
+    python -m szn_perception.bench --pedestrians 30 --rate 100 --duration 20
+
+Simulates pedestrians walking in a square scene (noisy, with dropped detections), feeds
+them to the node's callbacks (PoseArray conversion + tracking; no DDS transport) and to
+the bare core, and prints the median and p99 of the time each message and each 0.4 s
+snapshot took. Measures and prints; asserts nothing.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+
+def _scene(n: int, rate: float, duration: float, noise: float, drop: float, seed: int):
+    """Yield (t, detections) for ``n`` walkers bouncing in a 14 x 14 m square."""
+    rng = np.random.default_rng(seed)
+    pos = rng.uniform(-7, 7, (n, 2))
+    heading = rng.uniform(-np.pi, np.pi, n)
+    vel = rng.uniform(0.5, 1.5, n)[:, None] * np.stack([np.cos(heading), np.sin(heading)], 1)
+    dt = 1.0 / rate
+    for k in range(int(duration * rate)):
+        pos = pos + vel * dt
+        out = np.abs(pos) > 7
+        vel[out] *= -1
+        z = pos[rng.random(n) >= drop]
+        yield k * dt, z + rng.normal(0, noise, z.shape)
+
+
+def _stats(name: str, seconds: list[float]) -> None:
+    ms = np.asarray(seconds) * 1e3
+    print(f'{name:<34} n={len(ms):6d}  median {np.median(ms):7.3f} ms  '
+          f'p99 {np.percentile(ms, 99):7.3f} ms  max {ms.max():7.3f} ms')
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0],
+                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ap.add_argument('--pedestrians', type=int, default=30, help='walkers in the scene')
+    ap.add_argument('--rate', type=float, default=100.0, help='mocap rate [Hz]')
+    ap.add_argument('--duration', type=float, default=20.0, help='simulated time [s]')
+    ap.add_argument('--noise', type=float, default=0.01, help='detection noise std [m]')
+    ap.add_argument('--drop', type=float, default=0.05, help='detection dropout rate')
+    ap.add_argument('--seed', type=int, default=0, help='scene seed')
+    ap.add_argument('--core-only', action='store_true', help='skip the rclpy node part')
+    args = ap.parse_args(argv)
+    scene = list(_scene(args.pedestrians, args.rate, args.duration, args.noise, args.drop,
+                        args.seed))
+    steps = max(1, int(round(0.4 * args.rate)))
+    print(f'{args.pedestrians} pedestrians, {args.rate:g} Hz, {args.duration:g} s '
+          f'({len(scene)} messages), snapshot every {steps} messages')
+
+    from .tracker import PedestrianTracker
+    tracker = PedestrianTracker()
+    per_msg, per_snap = [], []
+    for k, (t, z) in enumerate(scene):
+        t0 = time.perf_counter()
+        tracker.add_detections(t, z)
+        per_msg.append(time.perf_counter() - t0)
+        if k % steps == steps - 1:
+            t0 = time.perf_counter()
+            snap = tracker.snapshot(t, (0.0, 0.0))
+            per_snap.append(time.perf_counter() - t0)
+    _stats('core add_detections', per_msg)
+    _stats('core snapshot', per_snap)
+    print(f'  last snapshot: {len(snap.tracks)} tracks within 4 m; counters '
+          f'{ {k: v for k, v in tracker.counters.items() if v} }')
+    if not args.core_only:
+        _bench_node(scene, steps)
+    return 0
+
+
+def _bench_node(scene, steps: int) -> None:
+    """The node's callbacks, called directly: message conversion included."""
+    import rclpy
+    from builtin_interfaces.msg import Time
+    from geometry_msgs.msg import Pose, PoseArray
+    from nav_msgs.msg import Odometry
+    from szn_msgs.msg import LipState
+
+    from .tracker_node import PedestrianTrackerNode
+
+    def stamp(t: float) -> Time:
+        ns = round((1000.0 + t) * 1e9)
+        return Time(sec=ns // 10**9, nanosec=ns % 10**9)
+
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        node = PedestrianTrackerNode(context=context, parameter_overrides=[
+            rclpy.parameter.Parameter('fallback_period', value=0.0),
+            rclpy.parameter.Parameter('snapshot_wait', value=0.0)])
+        odom = Odometry()
+        odom.header.stamp = stamp(0.0)
+        node._on_odom(odom)
+        msgs = []
+        for t, z in scene:       # build the messages first: the sender's cost, not ours
+            m = PoseArray(poses=[Pose() for _ in z])
+            m.header.stamp, m.header.frame_id = stamp(t), 'world'
+            for pose, (x, y) in zip(m.poses, z):
+                pose.position.x, pose.position.y = float(x), float(y)
+            msgs.append(m)
+        per_msg, per_snap = [], []
+        for k, m in enumerate(msgs):
+            t0 = time.perf_counter()
+            node._on_detections(m)
+            per_msg.append(time.perf_counter() - t0)
+            if k % steps == steps - 1:
+                lip = LipState()
+                lip.header.stamp = m.header.stamp
+                t0 = time.perf_counter()
+                node._on_lip(lip)
+                per_snap.append(time.perf_counter() - t0)
+        _stats('node PoseArray callback', per_msg)
+        _stats('node LipState -> published tracks', per_snap)
+        node.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
