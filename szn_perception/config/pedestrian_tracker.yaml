@@ -25,6 +25,6 @@ pedestrian_tracker:
     record_margin: 1.0            # how late a snapshot may come after newer detections [s]
     fallback_period: 0.4          # snapshot timer while no LipState arrives; 0 disables [s]
     fallback_timeout: 1.0         # the timer takes over after this long without LipState [s]
-    snapshot_wait: 0.02           # wait (steady) for a detection newer than the touchdown [s]
+    snapshot_wait: 0.02           # wait (steady) for a detection stamped >= the touchdown [s]
     warn_period: 5.0              # throttle of each kind of warning [s]
     diagnostics_period: 1.0       # period of /diagnostics; 0 disables [s]

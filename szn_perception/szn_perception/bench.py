@@ -3,9 +3,12 @@
     python -m szn_perception.bench --pedestrians 30 --rate 100 --duration 20
 
 Simulates pedestrians walking in a square scene (noisy, with dropped detections), feeds
-them to the node's callbacks (PoseArray conversion + tracking; no DDS transport) and to
-the bare core, and prints the median and p99 of the time each message and each 0.4 s
-snapshot took. Measures and prints; asserts nothing.
+them to the bare core and to the node's callbacks (PoseArray conversion + tracking; no
+DDS transport), and prints the median and p99 of the time each message and each 0.4 s
+snapshot took. With ``--live`` it also runs the node as its own process, publishes the
+scene to it in real time over DDS with a touchdown every 0.4 s, and prints the node's CPU
+use and the delay from each touchdown to its PedestrianTrackArray. Measures and prints;
+asserts nothing.
 """
 from __future__ import annotations
 
@@ -46,6 +49,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument('--drop', type=float, default=0.05, help='detection dropout rate')
     ap.add_argument('--seed', type=int, default=0, help='scene seed')
     ap.add_argument('--core-only', action='store_true', help='skip the rclpy node part')
+    ap.add_argument('--live', action='store_true',
+                    help='also run the node as a process, fed in real time over DDS')
     args = ap.parse_args(argv)
     scene = list(_scene(args.pedestrians, args.rate, args.duration, args.noise, args.drop,
                         args.seed))
@@ -70,6 +75,8 @@ def main(argv: list[str] | None = None) -> int:
           f'{ {k: v for k, v in tracker.counters.items() if v} }')
     if not args.core_only:
         _bench_node(scene, steps)
+    if args.live:
+        _bench_live(scene, args.rate, steps)
     return 0
 
 
@@ -119,6 +126,83 @@ def _bench_node(scene, steps: int) -> None:
         node.destroy_node()
     finally:
         rclpy.shutdown(context=context)
+
+
+def _bench_live(scene, rate: float, steps: int) -> None:
+    """The node as a process: its CPU share and the touchdown -> tracks delay over DDS."""
+    import subprocess
+    import sys
+
+    import rclpy
+    from geometry_msgs.msg import Pose, PoseArray
+    from nav_msgs.msg import Odometry
+    from rclpy.qos import qos_profile_sensor_data
+    from szn_msgs.msg import LipState, PedestrianTrackArray
+
+    proc = subprocess.Popen([sys.executable, '-c',
+                             'from szn_perception.tracker_node import main; main()'])
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        io = rclpy.create_node('tracker_bench_io', context=context)
+        mocap = io.create_publisher(PoseArray, 'mocap/pedestrians', qos_profile_sensor_data)
+        odom = io.create_publisher(Odometry, 'robot/odom', qos_profile_sensor_data)
+        lip = io.create_publisher(LipState, 'robot/lip_state', 10)
+        sent: dict[tuple[int, int], float] = {}
+        delays: list[float] = []
+
+        def on_tracks(msg) -> None:
+            key = (msg.header.stamp.sec, msg.header.stamp.nanosec)
+            if key in sent:
+                delays.append(time.perf_counter() - sent.pop(key))
+        io.create_subscription(PedestrianTrackArray, 'perception/pedestrian_tracks',
+                               on_tracks, 10)
+        executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        executor.add_node(io)
+        deadline = time.monotonic() + 20
+        while not lip.get_subscription_count() and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        clock = io.get_clock()
+        cpu0, wall0 = _cpu_seconds(proc.pid), time.monotonic()
+        for k, (_, z) in enumerate(scene):
+            now = clock.now().to_msg()
+            m = PoseArray(poses=[Pose() for _ in z])
+            m.header.stamp, m.header.frame_id = now, 'world'
+            for pose, (x, y) in zip(m.poses, z):
+                pose.position.x, pose.position.y = float(x), float(y)
+            mocap.publish(m)
+            o = Odometry()
+            o.header.stamp = now
+            odom.publish(o)
+            if k % steps == steps - 1:
+                touchdown = LipState()
+                touchdown.header.stamp = now
+                sent[(now.sec, now.nanosec)] = time.perf_counter()
+                lip.publish(touchdown)
+            end = wall0 + (k + 1) / rate
+            while time.monotonic() < end:
+                executor.spin_once(timeout_sec=max(0.0, end - time.monotonic()))
+        cpu, wall = _cpu_seconds(proc.pid) - cpu0, time.monotonic() - wall0
+        for _ in range(20):
+            executor.spin_once(timeout_sec=0.01)
+        print(f'live node process: CPU {100 * cpu / wall:.1f} % of one core over {wall:.1f} s '
+              f'at {rate:g} Hz')
+        if delays:
+            _stats('live touchdown -> tracks (DDS)', delays)
+        print(f'  {len(delays)} of {len(delays) + len(sent)} snapshots received')
+        io.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)
+        proc.terminate()
+        proc.wait(timeout=10)
+
+
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process from /proc (Linux) [s]."""
+    import os
+    with open(f'/proc/{pid}/stat') as f:
+        fields = f.read().rsplit(')', 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
 if __name__ == '__main__':

@@ -112,8 +112,8 @@ class PedestrianTrackerNode(Node):
         self.fallback_timeout = p('fallback_timeout', 1.0, 'the timer takes over after this '
                                   'long without a LipState [s]')
         self.snapshot_wait = p('snapshot_wait', 0.02, 'after a touchdown, wait at most this '
-                               'long (steady clock) for a detection stamped after it, so '
-                               'that all detections up to it are in [s]')
+                               'long (steady clock) for a detection stamped at or after it, '
+                               'so that all detections up to it are in [s]')
         self.warn_period = p('warn_period', 5.0, 'throttle of each kind of warning [s]')
         diag_period = p('diagnostics_period', 1.0, 'period of /diagnostics; 0 disables [s]')
         self.counters = dict.fromkeys(('wrong_frame', 'bad_robot_poses', 'no_robot_pose',
@@ -193,7 +193,9 @@ class PedestrianTrackerNode(Node):
         now = time.monotonic()
         while self._pending:
             stamp, t, lip, received = self._pending[0]
-            if self.tracker.newest_stamp <= t and now - received < self.snapshot_wait:
+            # detections arrive in stamp order (others are dropped): one stamped at or
+            # after the touchdown means that all before it are in
+            if self.tracker.newest_stamp < t and now - received < self.snapshot_wait:
                 if self._wait_timer.is_canceled():
                     self._wait_timer.reset()
                 return

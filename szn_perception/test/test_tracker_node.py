@@ -91,6 +91,9 @@ def test_touchdown_snapshot_lists_the_nearby_tracks(harness) -> None:
         t = 100.0 + k / 100
         h.mocap.publish(_poses(_time(t), _walkers(t)))
         h.spin(0.003)
+    h.mocap.publish(_poses(_time(100.5), [(0.0, 0.0)]))     # out of order: dropped
+    h.mocap.publish(_poses(_time(101.002), _walkers(101.002) * 50))     # a 200-row burst
+    h.spin(0.01)
     touchdown = _time(100.995)
     h.lip.publish(_lip(touchdown))
     deadline = time.monotonic() + 5
@@ -127,6 +130,7 @@ def test_touchdown_snapshot_lists_the_nearby_tracks(harness) -> None:
     assert [t.id for t in h.tracks[1].tracks] == [t.id for t in msg.tracks]
     values = _counters(h.diagnostics)
     assert int(values['invalid_detections']) > 0 and int(values['snapshots']) >= 1
+    assert values['out_of_order'] == '1' and values['bursts'] == '1'
     # the NaN rows made some report a warning
     assert any(d.status[0].level == DiagnosticStatus.WARN for d in h.diagnostics)
 
