@@ -1,7 +1,8 @@
 """pedestrian_tracker: pedestrian tracks from mocap detections, one snapshot per walking step.
 
 Subscribes the anonymous pedestrian detections (geometry_msgs/PoseArray, any rate), the
-robot's pose (nav_msgs/Odometry) and the low level's touchdowns (szn_msgs/LipState);
+low level's touchdowns (szn_msgs/LipState) and the robot's pose (nav_msgs/Odometry, for
+snapshots without a touchdown);
 publishes a szn_msgs/PedestrianTrackArray for each touchdown, stamped with it and built
 from the detections stamped up to it. Without touchdowns (a mocap-only replay, say) a
 fixed-period timer takes the snapshots instead. Counters of bad input go to /diagnostics
@@ -204,13 +205,18 @@ class PedestrianTrackerNode(Node):
         self._wait_timer.cancel()
 
     def _robot_xy(self, t: float, lip: LipState | None):
-        """Robot position at ``t``: the newest odometry not after it, else the touchdown's."""
+        """Robot position for the radius: the touchdown's LIP position, else odometry.
+
+        The touchdown's own position is exact at its stamp, is what szn_prediction takes
+        as the ego, and does not depend on when odometry happened to arrive (replay). The
+        fallback snapshots use the newest odometry not after ``t``.
+        """
+        if lip is not None and math.isfinite(lip.x) and math.isfinite(lip.y):
+            return lip.x, lip.y
         if self._odom:
             before = [o for o in self._odom if o[0] <= t]
             o = before[-1] if before else self._odom[0]
             return o[1], o[2]
-        if lip is not None and math.isfinite(lip.x) and math.isfinite(lip.y):
-            return lip.x, lip.y
         return None
 
     def _publish(self, stamp: Time, t: float, lip: LipState | None) -> None:

@@ -30,7 +30,8 @@ def _poses(stamp: Time, xy) -> PoseArray:
 
 
 def _walkers(t: float):
-    # near: walking +x at y = 1 and standing at (-2, 0); far: 6 m away; plus a NaN row
+    # near the touchdown at the origin: walking +x at y = 1 and standing at (-2, 0);
+    # far: 6 m away; plus a NaN row
     return [(-1.0 + 1.0 * (t - 100.0), 1.0), (-2.0, 0.0), (6.0, 0.0), (math.nan, 0.0)]
 
 
@@ -86,7 +87,8 @@ def test_touchdown_snapshot_lists_the_nearby_tracks(harness) -> None:
     h = harness
     odom = Odometry()
     odom.header.stamp = _time(100.0)
-    h.odom.publish(odom)                                 # the robot stands at the origin
+    odom.pose.pose.position.x = 20.0                     # touchdowns use their LIP position
+    h.odom.publish(odom)
     for k in range(101):                                 # 1 s of mocap at 100 Hz
         t = 100.0 + k / 100
         h.mocap.publish(_poses(_time(t), _walkers(t)))
@@ -158,10 +160,11 @@ def test_fallback_timer_snapshots_without_touchdowns(harness) -> None:
         now = clock.now().to_msg()
         odom = Odometry()
         odom.header.stamp = now
+        odom.pose.pose.position.x = 4.0                  # both within 4 m of (4, 0)
         h.odom.publish(odom)
-        h.mocap.publish(_poses(now, [(1.0, 1.0), (math.inf, 2.0)]))
+        h.mocap.publish(_poses(now, [(1.0, 1.0), (math.inf, 2.0), (6.0, 1.0)]))
         h.spin(0.01)
     with_tracks = [m for m in h.tracks if m.tracks]
     assert with_tracks, f'{len(h.tracks)} snapshots, none with a track'
-    (track,) = with_tracks[0].tracks
-    assert (track.position.x, track.position.y) == pytest.approx((1.0, 1.0), abs=1e-3)
+    xy = sorted((t.position.x, t.position.y) for t in with_tracks[0].tracks)
+    assert xy == [pytest.approx((1.0, 1.0), abs=1e-3), pytest.approx((6.0, 1.0), abs=1e-3)]
