@@ -1,9 +1,11 @@
 """The pedestrian_tracker node in a real rclpy context: detections in, step snapshots out."""
 import math
 import time
+from pathlib import Path
 
 import pytest
 import rclpy
+import yaml
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Pose, PoseArray
@@ -168,3 +170,51 @@ def test_fallback_timer_snapshots_without_touchdowns(harness) -> None:
     assert with_tracks, f'{len(h.tracks)} snapshots, none with a track'
     xy = sorted((t.position.x, t.position.y) for t in with_tracks[0].tracks)
     assert xy == [pytest.approx((1.0, 1.0), abs=1e-3), pytest.approx((6.0, 1.0), abs=1e-3)]
+
+
+def test_output_does_not_depend_on_when_the_touchdown_arrives() -> None:
+    """Touchdown before or after the next detections (a replay's race): identical arrays."""
+    def replay(lag: int):
+        context = rclpy.Context()
+        rclpy.init(context=context)
+        try:
+            node = PedestrianTrackerNode(context=context, parameter_overrides=[
+                Parameter('fallback_period', value=0.0),
+                Parameter('snapshot_wait', value=60.0)])     # only a detection ends a wait
+            out = []
+            node.pub.publish = out.append
+            due = []                                          # (message index, LipState)
+            for k in range(300):                              # 3 s at 100 Hz, stamps x.xx5
+                t = 100.005 + k / 100
+                node._on_detections(_poses(_time(t), _walkers(t)))
+                if k % 40 == 39:
+                    due.append((k + lag, _lip(_time(t + 0.002))))
+                while due and (due[0][0] <= k or k == 299):
+                    node._on_lip(due.pop(0)[1])
+            node.destroy_node()
+            return out
+        finally:
+            rclpy.shutdown(context=context)
+    # the touchdown before the next detection, or after 5 (50 ms) more of them
+    on_time, late = replay(lag=0), replay(lag=5)
+    assert len(on_time) == len(late) == 7
+    assert [len(m.tracks) for m in on_time][-1] == 2
+    assert on_time == late
+
+
+def test_yaml_lists_every_parameter_with_the_node_defaults() -> None:
+    yaml_path = Path(__file__).resolve().parents[1] / 'config' / 'pedestrian_tracker.yaml'
+    params = yaml.safe_load(yaml_path.read_text())['pedestrian_tracker']['ros__parameters']
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        node = PedestrianTrackerNode(context=context)
+        declared = {name: node.get_parameter(name).value
+                    for name in node._parameters
+                    if name not in ('use_sim_time', 'start_type_description_service')}
+        assert declared == params
+        for name in declared:
+            assert node.describe_parameter(name).description, name
+        node.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)
