@@ -243,7 +243,8 @@ class PedestrianTracker:
         del self._stamps[:max(0, bisect_right(self._stamps, horizon) - 1)]
 
     def _retire(self, t: float) -> None:
-        """Mark tracks dead at ``t``; drop those dead longer than the records are kept."""
+        """Mark tracks dead at ``t``; forget dead tentative ones at once (no snapshot lists
+        them) and dead confirmed ones once no late snapshot can reach back to them."""
         c = self.config
         kept = []
         for tr in self._tracks:
@@ -251,8 +252,9 @@ class PedestrianTracker:
                 limit = c.max_missing_time if tr.public_id else c.tentative_missing_time
                 if t - tr.last_seen > limit:
                     tr.dead_time = tr.last_seen + limit
-                    if tr.public_id:
-                        self._count('deaths')
+                    if not tr.public_id:
+                        continue
+                    self._count('deaths')
             if t - tr.dead_time <= self._keep:
                 kept.append(tr)
         self._tracks = kept

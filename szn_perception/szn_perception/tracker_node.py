@@ -65,7 +65,7 @@ WARN = {
     'time_resets': 'detection stamps jumped back {n} time(s): tracker reset',
     'bursts': '{n} burst message(s) with more than max_detections rows: no births from them',
     'possible_teleports': '{n} detection(s) outside every gate while a confirmed track '
-                          'missed (a jump?): started as new tracks',
+                          'missed (a jump?): they may start new tracks',
     'births_refused': 'refused {n} birth(s): max_tracks live tracks',
     'silences': '{n} snapshot(s) with no detection for silence_timeout',
     'late_snapshots': '{n} snapshot(s) requested long after newer detections',

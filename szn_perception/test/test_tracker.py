@@ -230,3 +230,27 @@ def test_config_is_validated_and_counters_are_complete() -> None:
     with pytest.raises(ValueError, match='confirm_hits'):
         TrackerConfig(confirm_hits=0)
     assert set(PedestrianTracker().counters) == set(COUNTERS)
+
+
+def test_garbage_never_raises_and_outputs_stay_finite() -> None:
+    rng = np.random.default_rng(11)
+    tracker = PedestrianTracker(TrackerConfig(max_tracks=50))
+    t = 0.0
+    for k in range(600):
+        kind = rng.integers(6)
+        t += rng.choice([0.01, 0.0, -0.05, 0.3, -10.0]) if kind == 0 else 0.01
+        n = int(rng.choice([0, 1, 5, 30, 200]))
+        z = rng.normal(0, 3, (n, 2))
+        if kind == 1 and n:
+            z[rng.random(n) < 0.3] = rng.choice([np.nan, np.inf, -np.inf, 1e12])
+        stamp = np.nan if kind == 2 else t
+        tracker.add_detections(stamp, z)
+        if k % 10 == 0:
+            for tr in tracker.snapshot(t + rng.normal(0, 0.2), rng.normal(0, 2, 2)).tracks:
+                assert np.all(np.isfinite(tr.history)) and np.all(np.isfinite(tr.velocity))
+                assert tr.history.shape == (8, 2) and tr.history_valid.shape == (8,)
+    c = tracker.counters
+    assert min(c['invalid_detections'], c['bad_stamps'], c['out_of_order'],
+               c['duplicate_stamps'], c['time_resets'], c['bursts']) > 0
+    assert c['births_refused'] > 0                 # max_tracks held
+    assert len(tracker._tracks) <= 50 + c['deaths']   # live capped, only confirmed dead kept
