@@ -3,8 +3,8 @@
     python -m szn_perception.bench --pedestrians 30 --rate 100 --duration 20
 
 Simulates pedestrians walking in a square scene (noisy, with dropped detections), feeds
-them to the bare core and to the node's callbacks (PoseArray conversion + tracking; no
-DDS transport), and prints the median and p99 of the time each message and each 0.4 s
+them to the bare core and to the node's callbacks (reading the serialized PoseArray +
+tracking; no DDS transport), and prints the median and p99 of the time each message and each 0.4 s
 snapshot took. With ``--live`` it also runs the node as its own process, publishes the
 scene to it in real time over DDS with a touchdown every 0.4 s, and prints the node's CPU
 use and the delay from each touchdown to its PedestrianTrackArray. Measures and prints;
@@ -81,11 +81,12 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _bench_node(scene, steps: int) -> None:
-    """The node's callbacks, called directly: message conversion included."""
+    """The node's callbacks, called directly: reading the serialized message included."""
     import rclpy
     from builtin_interfaces.msg import Time
     from geometry_msgs.msg import Pose, PoseArray
     from nav_msgs.msg import Odometry
+    from rclpy.serialization import serialize_message
     from szn_msgs.msg import LipState
 
     from .tracker_node import PedestrianTrackerNode
@@ -104,24 +105,24 @@ def _bench_node(scene, steps: int) -> None:
         odom.header.stamp = stamp(0.0)
         node._on_odom(odom)
         msgs = []
-        for t, z in scene:       # build the messages first: the sender's cost, not ours
+        for t, z in scene:       # serialize first: the sender's cost, not ours
             m = PoseArray(poses=[Pose() for _ in z])
             m.header.stamp, m.header.frame_id = stamp(t), 'world'
             for pose, (x, y) in zip(m.poses, z):
                 pose.position.x, pose.position.y = float(x), float(y)
-            msgs.append(m)
+            msgs.append((m.header.stamp, serialize_message(m)))
         per_msg, per_snap = [], []
-        for k, m in enumerate(msgs):
+        for k, (m_stamp, data) in enumerate(msgs):
             t0 = time.perf_counter()
-            node._on_detections(m)
+            node._on_raw_detections(data)      # what the subscription calls
             per_msg.append(time.perf_counter() - t0)
             if k % steps == steps - 1:
                 lip = LipState()
-                lip.header.stamp = m.header.stamp
+                lip.header.stamp = m_stamp
                 t0 = time.perf_counter()
                 node._on_lip(lip)
                 per_snap.append(time.perf_counter() - t0)
-        _stats('node PoseArray callback', per_msg)
+        _stats('node PoseArray callback (raw)', per_msg)
         _stats('node LipState -> published tracks', per_snap)
         node.destroy_node()
     finally:

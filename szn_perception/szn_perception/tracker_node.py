@@ -24,9 +24,11 @@ from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from rclpy.serialization import deserialize_message
 
 from szn_msgs.msg import LipState, PedestrianTrack, PedestrianTrackArray
 
+from .cdr import read_pose_array_xy
 from .tracker import PedestrianTracker, Snapshot, TrackerConfig
 
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
@@ -70,6 +72,7 @@ WARN = {
     'silences': '{n} snapshot(s) with no detection for silence_timeout',
     'late_snapshots': '{n} snapshot(s) requested long after newer detections',
     'wrong_frame': 'dropped {n} detection message(s) not in the tracking frame',
+    'malformed_messages': 'dropped {n} detection message(s) that could not be deserialized',
     'bad_robot_poses': 'dropped {n} robot pose(s) with a non-finite position',
     'no_robot_pose': 'skipped {n} snapshot(s): no robot pose yet',
 }
@@ -117,8 +120,8 @@ class PedestrianTrackerNode(Node):
                                'so that all detections up to it are in [s]')
         self.warn_period = p('warn_period', 5.0, 'throttle of each kind of warning [s]')
         diag_period = p('diagnostics_period', 1.0, 'period of /diagnostics; 0 disables [s]')
-        self.counters = dict.fromkeys(('wrong_frame', 'bad_robot_poses', 'no_robot_pose',
-                                       'snapshots'), 0)
+        self.counters = dict.fromkeys(('wrong_frame', 'malformed_messages', 'bad_robot_poses',
+                                       'no_robot_pose', 'snapshots'), 0)
         self._stamps = _Stamps()
         self._odom: list[tuple[float, float, float]] = []   # (t, x, y), oldest first
         self._pending: list[tuple[Time, float, LipState, float]] = []
@@ -129,8 +132,9 @@ class PedestrianTrackerNode(Node):
         self.pub = self.create_publisher(PedestrianTrackArray, 'perception/pedestrian_tracks',
                                          RELIABLE)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', RELIABLE)
-        self.create_subscription(PoseArray, 'mocap/pedestrians', self._on_detections,
-                                 qos_profile_sensor_data)
+        # raw: the detections are read straight from the CDR buffer (see cdr.py)
+        self.create_subscription(PoseArray, 'mocap/pedestrians', self._on_raw_detections,
+                                 qos_profile_sensor_data, raw=True)
         self.create_subscription(Odometry, 'robot/odom', self._on_odom,
                                  qos_profile_sensor_data)
         self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
@@ -152,13 +156,29 @@ class PedestrianTrackerNode(Node):
             name, default, ParameterDescriptor(description=description)).value
 
     # ------------------------------------------------------------------ input
+    def _on_raw_detections(self, data: bytes) -> None:
+        """The subscription's callback: the serialized PoseArray, read without rclpy."""
+        fast = read_pose_array_xy(data)
+        if fast is not None:
+            self._ingest(Time(sec=fast.sec, nanosec=fast.nanosec), fast.frame_id, fast.xy)
+            return
+        try:
+            msg = deserialize_message(data, PoseArray)
+        except Exception:                  # whatever rclpy raises for a broken buffer
+            self._raise('malformed_messages')
+            return
+        self._on_detections(msg)
+
     def _on_detections(self, msg: PoseArray) -> None:
-        if msg.header.frame_id not in ('', self.frame_id):
+        """One PoseArray of detections (also the entry for tests and in-process use)."""
+        z = np.array([(p.position.x, p.position.y) for p in msg.poses], dtype=np.float64)
+        self._ingest(msg.header.stamp, msg.header.frame_id, z.reshape(-1, 2))
+
+    def _ingest(self, stamp: Time, frame_id: str, xy: np.ndarray) -> None:
+        if frame_id not in ('', self.frame_id):
             self._raise('wrong_frame')
             return
-        stamp = msg.header.stamp
-        z = np.array([(p.position.x, p.position.y) for p in msg.poses], dtype=np.float64)
-        result = self.tracker.add_detections(self._stamps.seconds(stamp), z.reshape(-1, 2))
+        result = self.tracker.add_detections(self._stamps.seconds(stamp), xy)
         self._report(result.events)
         self._flush()
 

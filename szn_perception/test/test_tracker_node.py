@@ -12,6 +12,7 @@ from geometry_msgs.msg import Pose, PoseArray
 from nav_msgs.msg import Odometry
 from rclpy.parameter import Parameter
 from rclpy.qos import qos_profile_sensor_data
+from rclpy.serialization import serialize_message
 
 from szn_msgs.msg import LipState, PedestrianTrackArray
 from szn_perception.tracker_node import PedestrianTrackerNode
@@ -202,7 +203,7 @@ def test_output_does_not_depend_on_when_the_touchdown_arrives() -> None:
     assert on_time == late
 
 
-def test_yaml_lists_every_parameter_with_the_node_defaults() -> None:
+def test_yaml_defaults_and_malformed_buffers() -> None:
     yaml_path = Path(__file__).resolve().parents[1] / 'config' / 'pedestrian_tracker.yaml'
     params = yaml.safe_load(yaml_path.read_text())['pedestrian_tracker']['ros__parameters']
     context = rclpy.Context()
@@ -215,6 +216,11 @@ def test_yaml_lists_every_parameter_with_the_node_defaults() -> None:
         assert declared == params
         for name in declared:
             assert node.describe_parameter(name).description, name
+        # the raw subscription callback: a broken buffer is counted, never raised
+        node._on_raw_detections(b'\x00\x00\x00\x00' + b'\xff' * 40)
+        node._on_raw_detections(serialize_message(_poses(_time(5.0), [(1.0, 2.0)])))
+        assert node.counters['malformed_messages'] == 1
+        assert node.tracker.counters['detections'] == 1
         node.destroy_node()
     finally:
         rclpy.shutdown(context=context)
