@@ -13,6 +13,7 @@ from nav_msgs.msg import Odometry
 from rclpy.parameter import Parameter
 from rclpy.qos import qos_profile_sensor_data
 from rclpy.serialization import serialize_message
+from rosgraph_msgs.msg import Clock
 
 from szn_msgs.msg import LipState, PedestrianTrackArray
 from szn_perception.tracker_node import PedestrianTrackerNode
@@ -224,3 +225,26 @@ def test_yaml_defaults_and_malformed_buffers() -> None:
         node.destroy_node()
     finally:
         rclpy.shutdown(context=context)
+
+
+@pytest.mark.parametrize('harness', [[Parameter('use_sim_time', value=True),
+                                      Parameter('fallback_period', value=0.2),
+                                      Parameter('fallback_timeout', value=0.2)]],
+                         indirect=True)
+def test_timer_snapshots_follow_simulated_time(harness) -> None:
+    h = harness
+    clock_pub = h.io.create_publisher(Clock, '/clock', 10)
+    sim = 500.0
+    start = time.monotonic()
+    while time.monotonic() < start + 5 and not any(m.tracks for m in h.tracks):
+        sim += 0.01
+        clock_pub.publish(Clock(clock=_time(sim)))
+        odom = Odometry()
+        odom.header.stamp = _time(sim)
+        h.odom.publish(odom)
+        h.mocap.publish(_poses(_time(sim), [(1.0, -1.0)]))
+        h.spin(0.01)
+    stamped = [m for m in h.tracks if m.tracks]
+    assert stamped, f'{len(h.tracks)} snapshots, none with a track'
+    assert 500.0 < stamped[0].header.stamp.sec + stamped[0].header.stamp.nanosec * 1e-9 \
+        <= sim + 1e-6
