@@ -49,7 +49,7 @@ COUNTERS = (
     'late_snapshots',        # snapshots older than the kept records (history truncated)
 )
 
-# Offsets past which an assignment is impossible (feasible costs are far below).
+# Cost of a pair outside the gate; feasible costs (chi^2 + 2 ln S) are far below.
 _INFEASIBLE = 1e6
 
 

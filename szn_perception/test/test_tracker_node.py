@@ -16,7 +16,8 @@ from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 
 from szn_msgs.msg import LipState, PedestrianTrackArray
-from szn_perception.tracker_node import PedestrianTrackerNode
+from szn_perception.tracker import TrackerConfig
+from szn_perception.tracker_node import TRACKER_PARAMETERS, PedestrianTrackerNode
 
 
 def _time(t: float) -> Time:
@@ -215,6 +216,7 @@ def test_yaml_defaults_and_malformed_buffers() -> None:
                     for name in node._parameters
                     if name not in ('use_sim_time', 'start_type_description_service')}
         assert declared == params
+        assert tuple(TRACKER_PARAMETERS) == TrackerConfig.names()   # every field declared
         for name in declared:
             assert node.describe_parameter(name).description, name
         # the raw subscription callback: a broken buffer is counted, never raised
