@@ -18,6 +18,7 @@ szn_mpc:
     dcbf_gamma: 0.3             # DCBF decay, h_{q+1} >= (1 - gamma) h_q
     dcbf_radius: 0.5            # DCBF radius r [m]
     time_budget: 0.2            # after this the fallback is sent [s]
+    on_infeasible: "stop"       # failed solve, shifted plan unsafe: stop | least_violation
     max_iterations: 8           # SQP iterations per solve
     qp_solver: "daqp"           # CasADi conic plugin (daqp, qpoases, osqp, ...)
     esn_weights: ""             # empty: the shipped esn_univ.npz

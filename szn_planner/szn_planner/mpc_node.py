@@ -67,6 +67,8 @@ class MpcNode(Node):
             dcbf_gamma=p('dcbf_gamma', 0.3, 'DCBF decay rate gamma in (0, 1]'),
             dcbf_radius=p('dcbf_radius', 0.5, 'DCBF safety radius r [m]'),
             time_budget=p('time_budget', 0.2, 'solve time before the fallback is sent [s]'),
+            on_infeasible=p('on_infeasible', 'stop', "after a failed solve, when the shifted "
+                            "plan is not collision-free: 'stop' or 'least_violation'"),
             max_iterations=p('max_iterations', 8, 'SQP iterations per solve'),
             qp_solver=p('qp_solver', 'daqp', 'CasADi conic plugin for the QPs'))
         esn_path = p('esn_weights', '', 'ESN weights (.npz); empty: the shipped esn_univ')

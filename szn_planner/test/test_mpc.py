@@ -5,8 +5,8 @@ import pytest
 from szn_planner.mpc import constraints as cs
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.planner import StepPlanner, toward_goal_controls
-from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, \
-    FALLBACK_STOP, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_OK, STATUS_TIMEOUT
+from szn_planner.mpc.scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, \
+    FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_OK, STATUS_TIMEOUT
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
 
@@ -102,3 +102,18 @@ def test_config_rejects_nonsense() -> None:
         MpcConfig(dcbf_gamma=0.0)
     with pytest.raises(ValueError, match='ESN'):
         StepPlanner(MpcConfig(), None)
+
+
+def test_least_violation_fallback_sends_a_safe_first_step(nets) -> None:
+    # pedestrian zonotopes grow with the horizon: the far steps cannot be cleared, the
+    # first one can
+    peds = standing_pedestrian([1.2, 0.0])
+    peds.generators[0, :, 0, 0] = peds.generators[0, :, 1, 1] = [0.2, 0.4, 0.9, 1.2, 1.2,
+                                                                  1.2, 1.2]
+    stop = planner(nets).solve(walking_ego(), GOAL, peds)
+    assert stop.fallback == FALLBACK_STOP
+    p = planner(nets, on_infeasible='least_violation')
+    plan = p.solve(walking_ego(), GOAL, peds)
+    assert plan.fallback == FALLBACK_LEAST_VIOLATION, plan.message
+    assert p.verify(plan, peds, GOAL, check_reach=False, steps=1) == []
+    assert p.verify(plan, peds, GOAL, check_reach=False)        # later steps are not

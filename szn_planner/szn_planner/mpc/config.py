@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from ..lip import LipParams
 
 MODES = ('decoupled', 'coupled', 'dcbf')
+ON_INFEASIBLE = ('stop', 'least_violation')
 
 
 @dataclass(frozen=True)
@@ -29,6 +30,10 @@ class MpcConfig:
     avoid_with_social_generators: bool = False
     dcbf_gamma: float = 0.3                # 0 < gamma <= 1 in h_{q+1} >= (1 - gamma) h_q
     dcbf_radius: float = 0.5               # r of h = |p_ego - p_k| / r - 1 [m]
+    # after a failed solve the shifted previous plan is sent if it is still collision-free;
+    # else 'stop' sends a stop step (the issue's fallback), 'least_violation' the first
+    # step of the solver's least-violation plan when that step alone is collision-free
+    on_infeasible: str = 'stop'
     time_budget: float = 0.2               # wall time of one solve before the fallback [s]
     max_iterations: int = 8                # SQP iterations
     step_tolerance: float = 1e-3           # stop when no control moves more [m, rad]
@@ -43,6 +48,9 @@ class MpcConfig:
     def __post_init__(self) -> None:
         if self.mode not in MODES:
             raise ValueError(f'mode must be one of {MODES}, not {self.mode!r}')
+        if self.on_infeasible not in ON_INFEASIBLE:
+            raise ValueError(f'on_infeasible must be one of {ON_INFEASIBLE}, '
+                             f'not {self.on_infeasible!r}')
         if not 1 <= self.horizon <= 7:
             raise ValueError('horizon must be 1..7 steps (ESN predicts 7 zonotopes)')
         if not 0.0 < self.dcbf_gamma <= 1.0:

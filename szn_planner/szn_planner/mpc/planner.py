@@ -36,8 +36,8 @@ from ..networks import szn
 from ..networks.backends import NUMPY
 from . import constraints as cs
 from .config import MpcConfig
-from .scene import EgoState, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, \
-    Pedestrians, Plan, STATUS_GOAL_REACHED, STATUS_INFEASIBLE, STATUS_INVALID_INPUT, \
+from .scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, \
+    FALLBACK_STOP, Pedestrians, Plan, STATUS_GOAL_REACHED, STATUS_INFEASIBLE, STATUS_INVALID_INPUT, \
     STATUS_OK, STATUS_SOLVER_ERROR, STATUS_TIMEOUT, STATUS_UNSAFE_SOLUTION
 
 FD_STEP = 1e-6                      # forward-difference step [m, rad]
@@ -221,7 +221,8 @@ class StepPlanner:
         """The previous plan shifted by one step, else a walk toward the goal."""
         lip, N = self.cfg.lip, self.cfg.horizon
         prev = self.previous
-        if prev is not None and len(prev.controls) == N and prev.fallback == FALLBACK_NONE:
+        if prev is not None and len(prev.controls) == N \
+                and prev.fallback in (FALLBACK_NONE, FALLBACK_LEAST_VIOLATION):
             return feasible_controls(lip, np.vstack([prev.controls[1:], prev.controls[-1:]]),
                                      x0[2])
         return toward_goal_controls(lip, x0, goal, N)
@@ -557,10 +558,11 @@ class StepPlanner:
         return plan
 
     def verify(self, plan: Plan, peds: Pedestrians, goal, ctx: dict | None = None,
-               check_reach: bool = True) -> list[str]:
+               check_reach: bool = True, steps: int | None = None) -> list[str]:
         """Independent check of a plan with the exact numpy geometry: LIP consistency,
         the kinematic bounds, and (by mode) reachability and collision avoidance against
-        every pedestrian, pruned or not. Returns the problems found (empty: safe)."""
+        every pedestrian, pruned or not, over the first ``steps`` steps (default all).
+        Returns the problems found (empty: safe)."""
         cfg, lip, N = self.cfg, self.cfg.lip, self.cfg.horizon
         tol = cfg.constraint_tolerance
         X, U = plan.states, plan.controls
@@ -578,7 +580,7 @@ class StepPlanner:
             pts = self._dcbf_points(ctx)
             if len(peds):
                 h = cs.dcbf_h(X[None, :, :2], pts, cfg.dcbf_radius)          # (K, N+1)
-                cbf = h[:, 1:] - (1 - cfg.dcbf_gamma) * h[:, :-1]
+                cbf = (h[:, 1:] - (1 - cfg.dcbf_gamma) * h[:, :-1])[:, :steps]
                 if cbf.min() < -tol:
                     problems.append(f'DCBF condition violated by {-cbf.min():.3g}')
             return problems
@@ -594,7 +596,7 @@ class StepPlanner:
             ctx['ego_social_generators'] = g0
             ego = self._ego_generators(ctx, X)
             centers, pgens, _ = self._ped_predictions(ctx, X, derivative=False)
-            for q in range(N):
+            for q in range(N if steps is None else min(steps, N)):
                 vals, _ = cs.avoid_faces(centers[:, q], pgens[:, q], ego[q], X[q + 1, :2])
                 clear = vals.max(1)
                 if clear.min() < -tol:
@@ -636,6 +638,11 @@ class StepPlanner:
                 ok = False
             if ok:
                 return shifted
+        if self.cfg.on_infeasible == 'least_violation' and failed is not None \
+                and status == STATUS_INFEASIBLE and len(failed.controls) == self.cfg.horizon \
+                and not self.verify(failed, peds, goal, check_reach=False, steps=1):
+            failed.fallback = FALLBACK_LEAST_VIOLATION
+            return failed
         plan = self.stop_plan(ego, status, message)
         if failed is not None:
             plan.iterations = failed.iterations

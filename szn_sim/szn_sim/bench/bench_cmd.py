@@ -39,6 +39,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              '5.1, with which pedestrians pass each other at 0.15 m)')
     parser.add_argument('--planners', default='decoupled,dcbf,straight,orca',
                         help=f'comma-separated, from {",".join(PLANNERS)}')
+    parser.add_argument('--on-infeasible', default='stop', choices=['stop', 'least_violation'],
+                        help='MPC planners, failed solve and no safe shifted plan: stop step '
+                             "(the issue's fallback) or the least-violation plan's first "
+                             'step when that step is collision-free')
     parser.add_argument('--max-steps', type=int, default=100)
     parser.add_argument('--seed', type=int, default=0, help='seed of trial 0')
     parser.add_argument('--jobs', type=int, default=1, help='trials in parallel processes')
@@ -78,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
         params['forces'] = {'social_force': {'factor': args.sf_factor}}
     visible = not args.invisible and args.crowd != 'replay'
     specs = [TrialSpec(p, args.crowd, args.pedestrians, visible, args.seed + i,
-                       args.max_steps, crowd_params=params)
+                       args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
     try:
@@ -94,7 +98,8 @@ def run(args: argparse.Namespace) -> int:
         print(f'szn bench: {err}', file=sys.stderr)
         return 1
     condition = (f'{args.crowd}{"" if args.sf_factor is None else f" x{args.sf_factor}"}, '
-                 f'{args.pedestrians} pedestrians, {"visible" if visible else "invisible"} robot')
+                 f'{args.pedestrians} pedestrians, {"visible" if visible else "invisible"} robot'
+                 f'{", least-violation fallback" if args.on_infeasible != "stop" else ""}')
     summary = {p: summarize(results[p]) for p in planners}
     print(f'\n{condition}, {args.trials} trials')
     print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
@@ -122,7 +127,8 @@ def run(args: argparse.Namespace) -> int:
         four_panel(results, args.plots / 'benchmark.png', condition)
         first = planners[0]
         story = run_trial(TrialSpec(first, args.crowd, args.pedestrians, visible, args.seed,
-                                    args.max_steps, keep_frames=True, crowd_params=params))
+                                    args.max_steps, keep_frames=True, crowd_params=params,
+                                    on_infeasible=args.on_infeasible))
         storyboard(story, args.plots / f'storyboard_{first}.png')
         print(f'wrote {args.plots}/benchmark.png and storyboard_{first}.png')
     return 0

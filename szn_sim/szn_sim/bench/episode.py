@@ -40,6 +40,7 @@ class TrialSpec:
     max_steps: int = 100
     keep_frames: bool = False      # store per-step states for the storyboard
     crowd_params: dict = field(default_factory=dict)   # passed to make_crowd
+    on_infeasible: str = 'stop'                        # MpcConfig.on_infeasible
 
 
 @dataclass
@@ -69,11 +70,12 @@ class TrialResult:
         return d
 
 
-def _planner_for(name: str, lip: LipParams):
+def _planner_for(name: str, lip: LipParams, on_infeasible: str):
     if name in ('straight', 'orca'):
         return None
     mode = 'decoupled' if name == 'decoupled_nosocial' else name
-    cfg = MpcConfig(mode=mode, lip=lip, social_cost=name != 'decoupled_nosocial')
+    cfg = MpcConfig(mode=mode, lip=lip, social_cost=name != 'decoupled_nosocial',
+                    on_infeasible=on_infeasible)
     _, esn, _ = load_weights(resolve('esn'))
     _, ppn, _ = load_weights(resolve('ppn'))
     return StepPlanner(cfg, esn, ppn)
@@ -133,7 +135,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
                        **spec.crowd_params)
     goal = np.asarray(scene.robot_goal, dtype=float)
     x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0])
-    planner = _planner_for(spec.planner, lip)
+    planner = _planner_for(spec.planner, lip, spec.on_infeasible)
     predictor = PedestrianPredictor(resolve('ppn'), sensory_radius=4.0, max_pedestrians=30)
     res = TrialResult(spec=asdict(spec), reached=False, steps=0, start=x[:2].tolist(),
                       goal=goal.tolist())
