@@ -27,6 +27,8 @@ setup(
         # HELP, add_arguments(parser) and run(args) -> int.
         'szn.commands': [
             'doctor = szn_cli.doctor',
+            'bag = szn_cli.bag_cmd',
+            'run = szn_cli.run_cmd',
         ],
     },
 )

@@ -1,0 +1,207 @@
+"""Writing and reading MCAP files in the rosbag2 layout (profile ``ros2``, ``ros2msg``
+schemas, ``cdr`` messages, ``offered_qos_profiles`` channel metadata), ROS-free.
+
+Message payloads stay serialized bytes end to end: the recorder stores what DDS delivered
+and the player publishes those bytes, so nothing from a bag is ever executed.
+"""
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, Iterable, Iterator
+
+from mcap.exceptions import McapError
+from mcap.reader import SeekingReader
+from mcap.well_known import MessageEncoding, Profile, SchemaEncoding
+from mcap.writer import CompressionType, Writer
+from zstandard import ZstdError
+
+from szn_cli.bag import BagError
+from szn_cli.bag.definitions import full_type_name
+from szn_cli.bag.qos import QosRecord, decode_profiles, encode_profiles
+
+LIBRARY = 'szn bag (mcap python)'
+# What a damaged file makes the mcap library (or its decompressors) raise.
+READ_ERRORS = (McapError, ZstdError, struct.error, EOFError, ValueError, KeyError, OSError,
+               RuntimeError)
+
+
+class BagWriter:
+    """An MCAP file being written: topics first (add_topic), then messages (write).
+
+    Always close() it (or use it as a context manager): the summary section, which
+    indexes the messages and holds the counts, is written at close.
+    """
+
+    def __init__(self, path: str | Path, compression: str = 'zstd',
+                 chunk_size: int = 1024 * 1024) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._stream: IO[bytes] = open(self.path, 'wb')
+        self._writer = Writer(self._stream, chunk_size=chunk_size,
+                              compression=CompressionType[compression.upper()])
+        self._writer.start(profile=Profile.ROS2, library=LIBRARY)
+        self._schemas: dict[str, int] = {}
+        self._channels: dict[str, int] = {}
+        self.counts: dict[str, int] = {}
+        self._closed = False
+
+    def add_topic(self, topic: str, type_name: str, definition: str,
+                  offered_qos: Iterable[QosRecord] = (), type_hash: str = '') -> None:
+        """Register a topic with its type's full ``ros2msg`` definition and the QoS its
+        publishers offered. A topic is registered once; later calls are ignored."""
+        if topic in self._channels:
+            return
+        type_name = full_type_name(type_name)
+        if type_name not in self._schemas:
+            self._schemas[type_name] = self._writer.register_schema(
+                name=type_name, encoding=SchemaEncoding.ROS2, data=definition.encode())
+        metadata = {'offered_qos_profiles': encode_profiles(list(offered_qos))}
+        if type_hash:
+            metadata['topic_type_hash'] = type_hash
+        self._channels[topic] = self._writer.register_channel(
+            topic=topic, message_encoding=MessageEncoding.CDR,
+            schema_id=self._schemas[type_name], metadata=metadata)
+        self.counts[topic] = 0
+
+    def has_topic(self, topic: str) -> bool:
+        """Whether add_topic was called for this topic."""
+        return topic in self._channels
+
+    def write(self, topic: str, data: bytes, log_time_ns: int,
+              publish_time_ns: int | None = None) -> None:
+        """Append one serialized (CDR) message; times in ns since the Unix epoch."""
+        if self._closed:
+            raise BagError(f'{self.path} is already closed')
+        channel = self._channels.get(topic)
+        if channel is None:
+            raise BagError(f'topic {topic} was not added to {self.path}')
+        self.counts[topic] += 1
+        self._writer.add_message(
+            channel_id=channel, log_time=int(log_time_ns), data=bytes(data),
+            publish_time=int(log_time_ns if publish_time_ns is None else publish_time_ns),
+            sequence=self.counts[topic])
+
+    def close(self) -> None:
+        """Write the summary (indexes, statistics) and close the file; idempotent."""
+        if self._closed:
+            return
+        self._closed = True
+        try:
+            self._writer.finish()
+        finally:
+            self._stream.close()
+
+    def __enter__(self) -> 'BagWriter':
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+@dataclass
+class TopicInfo:
+    """One recorded topic (an MCAP channel)."""
+
+    name: str
+    type: str
+    count: int
+    message_encoding: str
+    schema_encoding: str
+    definition: str
+    offered_qos: list[QosRecord] = field(default_factory=list)
+    qos_error: str = ''  # why offered_qos could not be parsed, if it could not
+
+
+@dataclass
+class BagSummary:
+    """What `szn bag info` prints."""
+
+    path: Path
+    size_bytes: int
+    profile: str
+    library: str
+    message_count: int
+    start_ns: int
+    end_ns: int
+    topics: list[TopicInfo]
+
+    @property
+    def duration_ns(self) -> int:
+        """Time between the first and the last message's log time."""
+        return self.end_ns - self.start_ns if self.message_count else 0
+
+
+class BagReader:
+    """An MCAP bag opened for reading. Every failure is a BagError that says what is
+    wrong with the file (missing, not MCAP, truncated, corrupt)."""
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        if not self.path.is_file():
+            raise BagError(f'{self.path}: no such file')
+        self._stream: IO[bytes] = open(self.path, 'rb')
+        try:
+            self._reader = SeekingReader(self._stream)
+            self.header = self._reader.get_header()
+            summary = self._reader.get_summary()
+        except READ_ERRORS as exc:
+            self._stream.close()
+            raise BagError(f'{self.path} is not a readable MCAP file ({describe(exc)}): it is '
+                           'truncated or corrupt, e.g. a recording that was killed before it '
+                           'could close') from None
+        if summary is None or summary.statistics is None:
+            self._stream.close()
+            raise BagError(f'{self.path} has no summary section (statistics and index): it '
+                           'was not closed by its writer')
+        self._summary = summary
+        stats = summary.statistics
+        topics = []
+        for cid, channel in sorted(summary.channels.items()):
+            schema = summary.schemas.get(channel.schema_id)
+            text = channel.metadata.get('offered_qos_profiles', '')
+            try:
+                qos, qos_error = decode_profiles(text), ''
+            except ValueError as exc:
+                qos, qos_error = [], str(exc)
+            topics.append(TopicInfo(
+                name=channel.topic, type=schema.name if schema else '',
+                count=stats.channel_message_counts.get(cid, 0),
+                message_encoding=channel.message_encoding,
+                schema_encoding=schema.encoding if schema else '',
+                definition=schema.data.decode(errors='replace') if schema else '',
+                offered_qos=qos, qos_error=qos_error))
+        self.summary = BagSummary(
+            path=self.path, size_bytes=self.path.stat().st_size, profile=self.header.profile,
+            library=self.header.library, message_count=stats.message_count,
+            start_ns=stats.message_start_time, end_ns=stats.message_end_time, topics=topics)
+
+    def messages(self, topics: Iterable[str] | None = None,
+                 start_ns: int | None = None) -> Iterator[tuple[str, bytes, int, int]]:
+        """(topic, serialized data, log_time ns, publish_time ns) in log-time order, from
+        ``start_ns`` on, optionally only on some topics."""
+        wanted = None if topics is None else list(topics)
+        try:
+            for _, channel, message in self._reader.iter_messages(
+                    topics=wanted, starting_at=start_ns, log_time_order=True):
+                yield channel.topic, message.data, message.log_time, message.publish_time
+        except READ_ERRORS as exc:
+            raise BagError(f'{self.path}: corrupt data while reading messages '
+                           f'({describe(exc)})') from None
+
+    def close(self) -> None:
+        """Close the file."""
+        self._stream.close()
+
+    def __enter__(self) -> 'BagReader':
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def describe(exc: BaseException) -> str:
+    """A one-line description of a reading error."""
+    text = str(exc).strip()
+    return f'{type(exc).__name__}: {text}' if text else type(exc).__name__

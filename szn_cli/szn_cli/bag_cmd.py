@@ -1,0 +1,205 @@
+"""Record, replay and summarize MCAP bags (rosbag2's MCAP layout: profile ros2, ros2msg
+schemas, CDR messages), readable by the mcap CLI, Foxglove and `ros2 bag`.
+
+  szn bag record -o out/run.mcap --topics /szn/step_command /szn/lip_state
+  szn bag record --all --duration 30
+  szn bag info out/run.mcap
+  szn bag play out/run.mcap --rate 2 --clock
+
+record stops on Ctrl-C, SIGTERM or --duration and always closes the file properly. Log
+times are wall-clock receive times [ns] (also when the graph runs on sim time). play
+republishes with the recorded timing divided by --rate and each topic's recorded QoS.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+import threading
+import time
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Iterator
+
+HELP = 'record, play and inspect MCAP bags (record | play | info)'
+DEFAULT_OUT_DIR = Path('out') / 'bags'
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of `szn bag` and its three subcommands."""
+    sub = parser.add_subparsers(dest='bag_command', metavar='<record|play|info>',
+                                required=True)
+    rec = sub.add_parser('record', help='record topics to an MCAP file',
+                         description='Record topics to an MCAP file until Ctrl-C, SIGTERM '
+                         'or --duration. Types are discovered from the graph; messages are '
+                         'stored as received (CDR) with the wall receive time as log time.')
+    rec.add_argument('-o', '--output', type=Path, default=None,
+                     help=f'bag file (default: {DEFAULT_OUT_DIR}/bag_<UTC time>.mcap)')
+    what = rec.add_mutually_exclusive_group(required=True)
+    what.add_argument('--topics', nargs='+', metavar='TOPIC', help='topics to record')
+    what.add_argument('-a', '--all', action='store_true',
+                      help='record every topic (except hidden ones), also those that appear '
+                      'later (the graph is re-read every 0.5 s)')
+    rec.add_argument('--duration', type=float, default=None, metavar='S',
+                     help='stop after S seconds of wall time')
+    rec.add_argument('--compression', choices=('zstd', 'lz4', 'none'), default='zstd',
+                     help='MCAP chunk compression (default: zstd)')
+    rec.set_defaults(_bag=run_record)
+
+    play = sub.add_parser('play', help='republish an MCAP bag',
+                          description='Republish a bag with its recorded timing (scaled by '
+                          '--rate) and QoS. Ctrl-C stops.')
+    play.add_argument('bag', type=Path, help='the .mcap file')
+    play.add_argument('-r', '--rate', type=float, default=1.0,
+                      help='playback speed factor (default 1.0)')
+    play.add_argument('--topics', nargs='+', metavar='TOPIC', default=None,
+                      help='play only these topics')
+    play.add_argument('--clock', action='store_true',
+                      help='publish the bag time on /clock (for nodes with use_sim_time)')
+    play.add_argument('--clock-rate', type=float, default=40.0, metavar='HZ',
+                      help='/clock rate between messages with --clock (default 40)')
+    play.add_argument('-l', '--loop', action='store_true', help='play again and again')
+    play.add_argument('--start-offset', type=float, default=0.0, metavar='S',
+                      help='start S seconds (bag time) after the first message')
+    play.add_argument('--delay', type=float, default=0.0, metavar='S',
+                      help='wait S seconds after creating the publishers (DDS discovery)')
+    play.add_argument('--wait-for-subscribers', type=float, default=0.0, metavar='S',
+                      help='wait up to S seconds until every played topic has a subscriber')
+    play.add_argument('--no-progress', action='store_true', help='no progress bar')
+    play.set_defaults(_bag=run_play)
+
+    info = sub.add_parser('info', help='summarize an MCAP bag',
+                          description='Duration, start and end, and message count and type '
+                          'of every topic, like `ros2 bag info`.')
+    info.add_argument('bag', type=Path, help='the .mcap file')
+    info.add_argument('--json', action='store_true', help='print the summary as JSON')
+    info.set_defaults(_bag=run_info)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Dispatch to the subcommand; a BagError is one clear line on stderr and exit 1."""
+    from szn_cli.bag import BagError
+    try:
+        return args._bag(args)
+    except BagError as exc:
+        print(f'szn bag {args.bag_command}: error: {exc}', file=sys.stderr)
+        return 1
+
+
+def run_info(args: argparse.Namespace) -> int:
+    """`szn bag info`."""
+    from szn_cli.bag.info import format_summary, summary_dict
+    from szn_cli.bag.mcap_io import BagReader
+    with BagReader(args.bag) as reader:
+        if args.json:
+            print(json.dumps(summary_dict(reader.summary), indent=2))
+        else:
+            print(format_summary(reader.summary))
+    return 0
+
+
+@contextmanager
+def stop_on_signals() -> Iterator[threading.Event]:
+    """An event set by SIGINT and SIGTERM while the block runs (handlers restored after),
+    so loops finish their current message and files are closed properly."""
+    stop = threading.Event()
+    previous = {}
+
+    def handler(signum, frame) -> None:
+        stop.set()
+
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        previous[sig] = signal.signal(sig, handler)
+    try:
+        yield stop
+    finally:
+        for sig, old in previous.items():
+            signal.signal(sig, old)
+
+
+@contextmanager
+def ros_context() -> Iterator[object]:
+    """An initialized rclpy Context without rclpy's signal handlers (ours stop cleanly)."""
+    import rclpy
+    from rclpy.signals import SignalHandlerOptions
+    context = rclpy.Context()
+    rclpy.init(context=context, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        yield context
+    finally:
+        context.try_shutdown()
+
+
+def run_record(args: argparse.Namespace) -> int:
+    """`szn bag record`."""
+    from rclpy.executors import SingleThreadedExecutor
+
+    from szn_cli.bag.mcap_io import BagWriter
+    from szn_cli.bag.ros import BagRecorder, record
+    output = args.output or DEFAULT_OUT_DIR / time.strftime('bag_%Y%m%d_%H%M%S.mcap',
+                                                            time.gmtime())
+    if args.duration is not None and not args.duration > 0:
+        print('szn bag record: error: --duration must be positive', file=sys.stderr)
+        return 2
+    with stop_on_signals() as stop, ros_context() as context, \
+            BagWriter(output, compression=args.compression) as writer:
+        recorder = BagRecorder(writer, args.topics or (), args.all, context=context)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(recorder)
+        print(f'szn bag record: recording to {output} (Ctrl-C to stop)', file=sys.stderr)
+        try:
+            record(recorder, executor, stop, args.duration)
+        finally:
+            missing = recorder.missing()
+            executor.shutdown()
+            recorder.destroy_node()
+    total = sum(writer.counts.values())
+    print(f'szn bag record: wrote {total} messages on {len(writer.counts)} topics to '
+          f'{output}', file=sys.stderr)
+    if missing:
+        print(f'szn bag record: warning: never saw a publisher on {", ".join(missing)}',
+              file=sys.stderr)
+    return 0
+
+
+def run_play(args: argparse.Namespace) -> int:
+    """`szn bag play`."""
+    from tqdm import tqdm
+
+    from szn_cli.bag.mcap_io import BagReader
+    from szn_cli.bag.ros import BagPlayer, PlayOptions
+    if not (args.rate > 0 and args.rate != float('inf')):
+        print('szn bag play: error: --rate must be a positive number', file=sys.stderr)
+        return 2
+    if not args.clock_rate > 0:
+        print('szn bag play: error: --clock-rate must be positive', file=sys.stderr)
+        return 2
+    options = PlayOptions(rate=args.rate, topics=args.topics,
+                          start_offset_s=max(args.start_offset, 0.0), loop=args.loop,
+                          clock=args.clock, clock_rate_hz=args.clock_rate,
+                          wait_for_subscribers_s=max(args.wait_for_subscribers, 0.0),
+                          delay_s=max(args.delay, 0.0))
+    with stop_on_signals() as stop, BagReader(args.bag) as reader, \
+            ros_context() as context:
+        player = BagPlayer(reader, options, context=context)
+        try:
+            if options.wait_for_subscribers_s > 0 and not player.wait_for_subscribers(stop):
+                print('szn bag play: warning: not every topic has a subscriber; playing '
+                      'anyway', file=sys.stderr)
+            span = max(reader.summary.end_ns - player.start_ns, 0) / 1e9
+            with tqdm(total=round(span, 3), unit='s', desc='bag time', disable=(
+                    args.no_progress or None), bar_format='{l_bar}{bar}| {n:.1f}/{total:.1f} '
+                    's [{elapsed}<{remaining}]') as bar:
+                def progress(bag_ns: int) -> None:
+                    position = round(min(max(bag_ns - player.start_ns, 0) / 1e9, span), 3)
+                    if position < bar.n:  # --loop started over
+                        bar.reset(total=round(span, 3))
+                    bar.update(position - bar.n)
+                finished = player.play(stop, progress)
+        finally:
+            published = player.published
+            player.destroy_node()
+    state = 'done' if finished else 'stopped'
+    print(f'szn bag play: {state}, published {published} messages', file=sys.stderr)
+    return 0
