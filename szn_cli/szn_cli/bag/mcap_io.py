@@ -143,7 +143,7 @@ class BagReader:
             raise BagError(f'{self.path}: no such file')
         self._stream: IO[bytes] = open(self.path, 'rb')
         try:
-            self._reader = SeekingReader(self._stream)
+            self._reader = SeekingReader(self._stream, validate_crcs=True)
             self.header = self._reader.get_header()
             summary = self._reader.get_summary()
         except READ_ERRORS as exc:

@@ -1,0 +1,213 @@
+"""The ROS-free bag core: type names and definitions, QoS metadata, MCAP writing and
+reading (also by the plain mcap + mcap_ros2 libraries), damaged files, playback timing."""
+import sys
+from pathlib import Path
+
+import pytest
+from mcap.reader import make_reader
+from mcap_ros2.decoder import DecoderFactory
+from rclpy.serialization import serialize_message
+from std_msgs.msg import String
+from szn_msgs.msg import LipState, StepCommand
+
+from szn_cli.bag import BagError
+from szn_cli.bag.definitions import (field_types, full_type_name, message_definition,
+                                     msg_file, split_type)
+from szn_cli.bag.mcap_io import BagReader, BagWriter
+from szn_cli.bag.qos import (INFINITE_NS, QosRecord, decode_profiles, encode_profiles,
+                             playback_profile, request_for_offers)
+from szn_cli.bag.timing import PlaybackClock
+from szn_cli.bag.types import message_class
+
+T0 = 1_700_000_000_000_000_000  # a log time [ns]
+
+
+def test_type_names_are_strict() -> None:
+    assert split_type('szn_msgs/msg/StepCommand') == ('szn_msgs', 'StepCommand')
+    assert full_type_name('std_msgs/String') == 'std_msgs/msg/String'
+    for bad in ('os/system', 'os.path/msg/X', '../x/msg/Y', 'std_msgs/msg/string',
+                'std_msgs/srv/Trigger', 'std_msgs/msg/String;rm', ''):
+        with pytest.raises(BagError):
+            split_type(bad)
+
+
+def test_unknown_types_are_errors_and_import_nothing() -> None:
+    for name in ('szn_no_such_pkg/msg/Thing', 'std_msgs/msg/NoSuchType'):
+        with pytest.raises(BagError):
+            message_class(name)
+    assert 'szn_no_such_pkg' not in sys.modules
+    # A real Python package that is not an interface package is refused before import.
+    with pytest.raises(BagError, match='not an interface package'):
+        message_class('pytest/msg/Main')
+    assert message_class('std_msgs/msg/String') is String
+
+
+def test_field_types_skip_primitives_constants_and_bounds() -> None:
+    text = ('uint8 A = 1  # constant\nstring<=5 s\nfloat64[3] v\nbool[<=2] b\n'
+            'Zonotope[] z  # same package\ngeometry_msgs/Point p\n# Foo/Bar comment\n'
+            'geometry_msgs/Point[] q\n')
+    assert field_types(text, 'szn_msgs') == ['szn_msgs/Zonotope', 'geometry_msgs/Point']
+
+
+def test_definition_has_every_dependency_once_in_rosbag2_layout() -> None:
+    text = message_definition('szn_msgs/msg/PedestrianTrackArray')
+    assert text.startswith(msg_file('szn_msgs/PedestrianTrackArray').read_text().rstrip())
+    sections = text.split('=' * 80 + '\nMSG: ')
+    names = [s.split('\n', 1)[0] for s in sections[1:]]
+    assert sorted(names) == sorted({'std_msgs/Header', 'builtin_interfaces/Time',
+                                    'szn_msgs/PedestrianTrack', 'geometry_msgs/Point',
+                                    'geometry_msgs/Vector3'})
+
+
+def test_qos_round_trip_in_rosbag2_integer_form() -> None:
+    profiles = [QosRecord(reliability='best_effort', depth=5),
+                QosRecord(durability='transient_local', deadline_ns=1_500_000_000)]
+    text = encode_profiles(profiles)
+    assert 'reliability: 2' in text and 'durability: 1' in text
+    assert 'sec: 9223372036' in text and 'nsec: 854775807' in text  # infinite, as rmw
+    assert decode_profiles(text) == profiles
+
+
+def test_qos_reads_jazzy_string_form() -> None:
+    jazzy = ('- history: keep_last\n  depth: 7\n  reliability: best_effort\n'
+             '  durability: transient_local\n  deadline:\n    sec: 0\n    nsec: 0\n'
+             '  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: automatic\n'
+             '  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n'
+             '  avoid_ros_namespace_conventions: false\n')
+    (p,) = decode_profiles(jazzy)
+    assert (p.depth, p.reliability, p.durability, p.deadline_ns, p.lifespan_ns) == (
+        7, 'best_effort', 'transient_local', 0, INFINITE_NS)
+    assert decode_profiles('') == []
+    for bad in ('- reliability: 9', '{a: 1}', '- 3', '[', '- reliability: wobbly'):
+        with pytest.raises(ValueError):
+            decode_profiles(bad)
+
+
+def test_request_and_playback_qos_follow_rosbag2() -> None:
+    reliable, best = QosRecord(), QosRecord(reliability='best_effort')
+    latched = QosRecord(durability='transient_local')
+    assert request_for_offers([reliable, latched], 100).reliability == 'reliable'
+    assert request_for_offers([reliable, latched], 100).durability == 'volatile'
+    assert request_for_offers([latched, latched], 100).durability == 'transient_local'
+    assert request_for_offers([reliable, best], 100).reliability == 'best_effort'
+    # As the graph reports an offer: unknown history, depth 0.
+    seen = QosRecord(history='unknown', depth=0, reliability='best_effort')
+    play = playback_profile([seen])
+    assert (play.history, play.depth, play.reliability) == ('keep_last', 10, 'best_effort')
+    assert playback_profile([best, latched]) == QosRecord()  # disagreeing publishers
+    assert playback_profile([]) == QosRecord()
+
+
+def _messages() -> list[tuple[str, object, int]]:
+    """(topic, message, log time) of a small mixed recording."""
+    out = []
+    for k in range(4):
+        cmd = StepCommand(step_index=k, sagittal_velocity=0.1 * k, heading_change=-0.01 * k)
+        out.append(('/szn/step_command', cmd, T0 + k * 400_000_000))
+        out.append(('/chatter', String(data=f'step {k}'), T0 + k * 400_000_000 + 1_000))
+    out.append(('/szn/lip_state', LipState(x=1.5, y=-2.0, step_index=9), T0 + 50))
+    return out
+
+
+def _write(path: Path, compression: str = 'zstd') -> list:
+    msgs = _messages()
+    types = {'/szn/step_command': 'szn_msgs/msg/StepCommand', '/chatter': 'std_msgs/msg/String',
+             '/szn/lip_state': 'szn_msgs/msg/LipState'}
+    with BagWriter(path, compression=compression) as writer:
+        for topic, type_name in types.items():
+            writer.add_topic(topic, type_name, message_definition(type_name),
+                             [QosRecord(reliability='best_effort')])
+        for topic, msg, t in msgs:
+            writer.write(topic, serialize_message(msg), t, t - 7)
+    return msgs
+
+
+def _assert_same(decoded: object, msg: object) -> None:
+    """An mcap_ros2-decoded message has the fields and values of the rclpy message."""
+    for field in msg.get_fields_and_field_types():
+        want, got = getattr(msg, field), getattr(decoded, field)
+        if hasattr(want, 'get_fields_and_field_types'):
+            _assert_same(got, want)
+        else:
+            assert got == want, field
+
+
+@pytest.mark.parametrize('compression', ['zstd', 'lz4', 'none'])
+def test_other_tools_read_our_bags(tmp_path: Path, compression: str) -> None:
+    msgs = _write(tmp_path / 'b.mcap', compression)
+    with open(tmp_path / 'b.mcap', 'rb') as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        assert reader.get_header().profile == 'ros2'
+        decoded = list(reader.iter_decoded_messages(log_time_order=True))
+    expected = sorted(msgs, key=lambda m: m[2])
+    assert len(decoded) == len(expected)
+    for (schema, channel, message, ros_msg), (topic, msg, t) in zip(decoded, expected):
+        assert schema.encoding == 'ros2msg' and channel.message_encoding == 'cdr'
+        assert channel.topic == topic and message.log_time == t
+        assert message.publish_time == t - 7
+        assert schema.name == f'{type(msg).__module__.split(".")[0]}/msg/{type(msg).__name__}'
+        _assert_same(ros_msg, msg)
+        assert decode_profiles(channel.metadata['offered_qos_profiles'])[0].reliability == \
+            'best_effort'
+
+
+def test_reader_summary_and_filtered_messages(tmp_path: Path) -> None:
+    msgs = _write(tmp_path / 'b.mcap')
+    with BagReader(tmp_path / 'b.mcap') as reader:
+        s = reader.summary
+        assert s.profile == 'ros2' and s.message_count == len(msgs)
+        assert (s.start_ns, s.end_ns) == (T0, T0 + 3 * 400_000_000 + 1_000)
+        counts = {t.name: (t.type, t.count) for t in s.topics}
+        assert counts == {'/szn/step_command': ('szn_msgs/msg/StepCommand', 4),
+                          '/chatter': ('std_msgs/msg/String', 4),
+                          '/szn/lip_state': ('szn_msgs/msg/LipState', 1)}
+        got = list(reader.messages(['/chatter'], start_ns=T0 + 400_000_000))
+    want = [(tp, serialize_message(m), t) for tp, m, t in msgs
+            if tp == '/chatter' and t >= T0 + 400_000_000]
+    assert [(tp, d, t) for tp, d, t, _ in got] == want
+
+
+def test_writer_refuses_unknown_topics_and_writes_after_close(tmp_path: Path) -> None:
+    writer = BagWriter(tmp_path / 'w.mcap')
+    with pytest.raises(BagError):
+        writer.write('/nope', b'\x00\x01\x00\x00', T0)
+    writer.close()
+    writer.close()  # idempotent
+    with pytest.raises(BagError):
+        writer.write('/nope', b'', T0)
+    with BagReader(tmp_path / 'w.mcap') as reader:  # an empty bag is a valid bag
+        assert reader.summary.message_count == 0 and reader.summary.duration_ns == 0
+
+
+def test_damaged_files_are_clear_errors(tmp_path: Path) -> None:
+    _write(tmp_path / 'good.mcap')
+    data = (tmp_path / 'good.mcap').read_bytes()
+    cases = {'truncated.mcap': data[:len(data) // 2], 'tail_cut.mcap': data[:-5],
+             'empty.mcap': b'', 'text.mcap': b'not an mcap file at all\n' * 20}
+    for name, content in cases.items():
+        (tmp_path / name).write_bytes(content)
+        with pytest.raises(BagError, match='truncated or corrupt|no summary'):
+            BagReader(tmp_path / name)
+    with pytest.raises(BagError, match='no such file'):
+        BagReader(tmp_path / 'missing.mcap')
+
+
+def test_corrupt_chunk_is_an_error_while_reading(tmp_path: Path) -> None:
+    _write(tmp_path / 'good.mcap', compression='none')
+    data = bytearray((tmp_path / 'good.mcap').read_bytes())
+    at = data.find(b'step 2')  # inside the (uncompressed) chunk
+    data[at:at + 6] = b'XXXXXX'
+    (tmp_path / 'bad.mcap').write_bytes(bytes(data))
+    with BagReader(tmp_path / 'bad.mcap') as reader:  # the summary is intact
+        with pytest.raises(BagError, match='corrupt'):
+            list(reader.messages())
+
+
+def test_playback_clock_scales_and_inverts() -> None:
+    clock = PlaybackClock(bag_start_ns=T0, wall_start_s=100.0, rate=4.0)
+    assert clock.wall_time(T0) == 100.0
+    assert clock.wall_time(T0 + 2_000_000_000) == pytest.approx(100.5)
+    assert clock.bag_time(100.5) == T0 + 2_000_000_000
+    for bad in (0.0, -1.0, float('nan'), float('inf')):
+        with pytest.raises(ValueError):
+            PlaybackClock(T0, 0.0, bad)

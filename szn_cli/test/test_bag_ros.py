@@ -1,0 +1,316 @@
+"""`szn bag` as a user runs it, over real DDS on a private domain: record -> info -> play
+round trip, QoS kept, timing at a rate, /clock, --all, clean close on signals, and clear
+errors for damaged bags."""
+import json
+import os
+import signal
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+import pytest
+import rclpy
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Point, Vector3
+from mcap.reader import make_reader
+from mcap_ros2.decoder import DecoderFactory
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message, serialize_message
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Header, String
+from szn_msgs.msg import PedestrianTrack, PedestrianTrackArray, StepCommand
+
+from szn_cli.bag.definitions import message_definition
+from szn_cli.bag.mcap_io import BagReader, BagWriter
+from szn_cli.bag.qos import QosRecord
+from szn_cli.bag.ros import BagPlayer, PlayOptions
+
+RELIABLE = QoSProfile(depth=50)
+SENSOR = QoSProfile(depth=50, reliability=ReliabilityPolicy.BEST_EFFORT)
+LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+T0 = 1_700_000_000_000_000_000  # [ns]
+
+
+@pytest.fixture(scope='module', autouse=True)
+def private_domain():
+    """A DDS domain of our own: parallel test runs on this machine do not hear each other."""
+    saved = {k: os.environ.get(k) for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')}
+    os.environ.update(ROS_DOMAIN_ID=str(100 + (os.getpid() + 37) % 100),
+                      ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    yield
+    for key, value in saved.items():
+        if value is None:
+            os.environ.pop(key, None)
+        else:
+            os.environ[key] = value
+
+
+class Ros:
+    """One rclpy Context with a node and an executor, shut down by close()."""
+
+    def __init__(self, name: str) -> None:
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node(name, context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+
+    def spin_until(self, done, timeout: float, proc: subprocess.Popen | None = None) -> bool:
+        """Spin until done() (or the timeout; or 1 s after ``proc`` exited)."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end and not done():
+            if proc is not None and proc.poll() is not None:
+                end = min(end, time.monotonic() + 1.0)
+                proc = None
+            self.executor.spin_once(timeout_sec=0.02)
+        return done()
+
+    def close(self) -> None:
+        self.executor.shutdown()
+        self.node.destroy_node()
+        rclpy.shutdown(context=self.context)
+
+
+def _szn(*args: str, **kwargs) -> subprocess.Popen:
+    return subprocess.Popen(['szn', *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, **kwargs)
+
+
+def _tracks(k: int) -> PedestrianTrackArray:
+    track = PedestrianTrack(id=k, position=Point(x=1.0 * k, y=2.0), velocity=Vector3(x=0.5),
+                            history=[Point(x=0.1 * i) for i in range(3)],
+                            history_valid=[False, True, True], last_seen=Time(sec=k))
+    return PedestrianTrackArray(header=Header(stamp=Time(sec=k, nanosec=7), frame_id='world'),
+                                step_duration=0.4, sensory_radius=4.0, tracks=[track])
+
+
+# (topic, message class, publisher QoS, message maker)
+TOPICS = [
+    ('/test_bag/step_command', StepCommand, RELIABLE,
+     lambda k: StepCommand(step_index=k, sagittal_velocity=0.3 + 0.01 * k, heading_change=-0.1)),
+    ('/test_bag/tracks', PedestrianTrackArray, SENSOR, _tracks),
+    ('/test_bag/chatter', String, RELIABLE, lambda k: String(data=f'message {k}')),
+    ('/test_bag/latched', String, LATCHED, lambda k: String(data=f'latched {k}')),
+]
+N = 6
+
+
+def _record(bag: Path, args: list[str], pub: Ros, publishers: list) -> subprocess.Popen:
+    proc = _szn('bag', 'record', '-o', str(bag), '--compression', 'none', *args)
+    assert pub.spin_until(lambda: all(p.get_subscription_count() > 0 for p in publishers),
+                          30.0), 'the recorder did not subscribe within 30 s'
+    return proc
+
+
+def _stop(proc: subprocess.Popen, sig: int) -> tuple[str, str]:
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=20)
+    assert proc.returncode == 0, err
+    assert 'Traceback' not in err
+    return out, err
+
+
+@pytest.fixture(scope='module')
+def recording(tmp_path_factory) -> tuple[Path, dict[str, list]]:
+    """Publish N messages on each topic while `szn bag record` runs; stop it with SIGINT."""
+    bag = tmp_path_factory.mktemp('bag') / 'round_trip.mcap'
+    pub = Ros('test_bag_publisher')
+    publishers = [pub.node.create_publisher(cls, topic, qos) for topic, cls, qos, _ in TOPICS]
+    try:
+        proc = _record(bag, ['--topics', *(t[0] for t in TOPICS)], pub, publishers)
+        sent: dict[str, list] = {topic: [] for topic, *_ in TOPICS}
+        for k in range(N):
+            for publisher, (topic, _, _, make) in zip(publishers, TOPICS):
+                msg = make(k)
+                publisher.publish(msg)
+                sent[topic].append(msg)
+            pub.spin_until(lambda: False, 0.05)
+        pub.spin_until(lambda: False, 0.5)  # let the last messages arrive
+        _, err = _stop(proc, signal.SIGINT)
+    finally:
+        pub.close()
+    assert f'wrote {N * len(TOPICS)} messages on {len(TOPICS)} topics' in err
+    return bag, sent
+
+
+def test_info_counts_and_types(recording) -> None:
+    bag, sent = recording
+    proc = subprocess.run(['szn', 'bag', 'info', '--json', str(bag)], capture_output=True,
+                          text=True, check=True)
+    info = json.loads(proc.stdout)
+    assert info['profile'] == 'ros2' and info['message_count'] == N * len(TOPICS)
+    topics = {t['name']: t for t in info['topics']}
+    for topic, cls, qos, _ in TOPICS:
+        assert topics[topic]['count'] == N
+        assert topics[topic]['type'] == f'{cls.__module__.split(".")[0]}/msg/{cls.__name__}'
+        (offer,) = topics[topic]['offered_qos_profiles']
+        assert offer['reliability'] == qos.reliability.name.lower()
+        assert offer['durability'] == qos.durability.name.lower()
+    # Receive times (log times) span the recording: N rounds 50 ms apart.
+    assert 0.2 < info['duration_ns'] / 1e9 < 5.0
+    text = subprocess.run(['szn', 'bag', 'info', str(bag)], capture_output=True, text=True,
+                          check=True).stdout
+    assert f'Messages:          {N * len(TOPICS)}' in text
+    assert 'Topic: /test_bag/tracks' in text and 'szn_msgs/msg/PedestrianTrackArray' in text
+
+
+def test_plain_mcap_reads_the_recording(recording) -> None:
+    bag, sent = recording
+    with open(bag, 'rb') as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        assert reader.get_header().profile == 'ros2'
+        got: dict[str, list] = {}
+        for schema, channel, message, decoded in reader.iter_decoded_messages():
+            assert schema.encoding == 'ros2msg' and channel.message_encoding == 'cdr'
+            assert 'offered_qos_profiles' in channel.metadata
+            assert message.log_time > 1_600_000_000 * 10**9  # wall-clock ns
+            got.setdefault(channel.topic, []).append(message.data)
+    for topic, cls, _, _ in TOPICS:
+        assert [deserialize_message(d, cls) for d in got[topic]] == sent[topic]
+
+
+def test_play_at_rate_10_republishes_identical_messages_in_order(recording) -> None:
+    bag, sent = recording
+    sub = Ros('test_bag_subscriber')
+    got: dict[str, list] = {topic: [] for topic, *_ in TOPICS}
+    for topic, cls, qos, _ in TOPICS:
+        sub.node.create_subscription(cls, topic, got[topic].append, qos)
+    try:
+        proc = _szn('bag', 'play', str(bag), '--rate', '10', '--wait-for-subscribers', '20')
+        sub.spin_until(lambda: all(len(v) == N for v in got.values()), 30.0, proc)
+        out, err = proc.communicate(timeout=20)
+    finally:
+        sub.close()
+    assert proc.returncode == 0, err
+    assert f'published {N * len(TOPICS)} messages' in err
+    for topic in got:
+        assert got[topic] == sent[topic], topic
+
+
+def _synthetic_bag(path: Path, seconds: list[float], topic: str = '/test_bag/timed') -> None:
+    with BagWriter(path) as writer:
+        writer.add_topic(topic, 'std_msgs/msg/String', message_definition('std_msgs/String'),
+                         [QosRecord()])
+        for i, s in enumerate(seconds):
+            writer.write(topic, serialize_message(String(data=str(i))), T0 + int(s * 1e9))
+
+
+def _play_in_thread(bag: Path, options: PlayOptions) -> tuple[threading.Thread, dict]:
+    """Play a bag with BagPlayer in its own Context and thread."""
+    result: dict = {}
+    stop = threading.Event()
+
+    def target() -> None:
+        ctx = rclpy.Context()
+        rclpy.init(context=ctx)
+        try:
+            with BagReader(bag) as reader:
+                player = BagPlayer(reader, options, context=ctx)
+                player.wait_for_subscribers(stop)
+                result['finished'] = player.play(stop)
+                result['published'] = player.published
+                player.destroy_node()
+        finally:
+            rclpy.shutdown(context=ctx)
+
+    thread = threading.Thread(target=target)
+    result['stop'] = stop
+    thread.start()
+    return thread, result
+
+
+def test_timing_start_offset_and_clock(tmp_path: Path) -> None:
+    bag = tmp_path / 'timed.mcap'
+    _synthetic_bag(bag, [0.0, 1.0, 2.0, 3.0, 5.0, 7.0, 11.0])
+    sub = Ros('test_bag_timing')
+    arrivals: list[tuple[float, str]] = []
+    clocks: list[int] = []
+    sub.node.create_subscription(String, '/test_bag/timed',
+                                 lambda m: arrivals.append((time.monotonic(), m.data)),
+                                 RELIABLE)
+    sub.node.create_subscription(
+        Clock, '/clock', lambda m: clocks.append(m.clock.sec * 10**9 + m.clock.nanosec),
+        QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT))
+    options = PlayOptions(rate=10.0, start_offset_s=2.5, clock=True, clock_rate_hz=100.0,
+                          wait_for_subscribers_s=20.0)
+    try:
+        thread, result = _play_in_thread(bag, options)
+        sub.spin_until(lambda: len(arrivals) == 4, 30.0)
+        sub.spin_until(lambda: False, 0.1)
+        thread.join(timeout=20)
+    finally:
+        sub.close()
+    assert result['finished'] and result['published'] == 4
+    assert [d for _, d in arrivals] == ['3', '4', '5', '6']  # 2.5 s offset skips 0, 1, 2
+    gaps = [b - a for (a, _), (b, _) in zip(arrivals, arrivals[1:])]
+    # Bag gaps 2, 2, 4 s at rate 10: 0.2, 0.2, 0.4 s, within scheduling jitter.
+    for gap, want in zip(gaps, [0.2, 0.2, 0.4]):
+        assert abs(gap - want) < 0.05, gaps
+    # /clock: the bag time, non-decreasing, within the played span, through each message.
+    assert clocks == sorted(clocks) and len(clocks) > 10
+    assert T0 + 2_500_000_000 <= clocks[0] and clocks[-1] == T0 + 11_000_000_000
+    assert {T0 + s * 10**9 for s in (3, 5, 7)} <= set(clocks)
+
+
+def test_stop_event_ends_a_looping_play(tmp_path: Path) -> None:
+    bag = tmp_path / 'loop.mcap'
+    _synthetic_bag(bag, [0.0, 0.5, 1.0])
+    thread, result = _play_in_thread(bag, PlayOptions(rate=5.0, loop=True))
+    time.sleep(1.5)  # at least two passes (0.2 s each) have played
+    result['stop'].set()
+    thread.join(timeout=5)
+    assert not thread.is_alive()
+    assert result['finished'] is False and result['published'] >= 6
+
+
+def test_record_all_picks_up_late_topics_and_sigterm_closes(tmp_path: Path) -> None:
+    bag = tmp_path / 'all.mcap'
+    pub = Ros('test_bag_all')
+    try:
+        early = pub.node.create_publisher(String, '/test_bag/early', RELIABLE)
+        proc = _record(bag, ['--all'], pub, [early])
+        late = pub.node.create_publisher(StepCommand, '/test_bag/late', RELIABLE)
+        assert pub.spin_until(lambda: late.get_subscription_count() > 0, 20.0)
+        for k in range(3):
+            early.publish(String(data=str(k)))
+            late.publish(StepCommand(step_index=k))
+            pub.spin_until(lambda: False, 0.05)
+        pub.spin_until(lambda: False, 0.5)
+        _stop(proc, signal.SIGTERM)
+    finally:
+        pub.close()
+    with BagReader(bag) as reader:
+        counts = {t.name: t.count for t in reader.summary.topics}
+    assert counts['/test_bag/early'] == 3 and counts['/test_bag/late'] == 3
+    assert '/rosout' in counts  # --all also records the graph's own topics
+
+
+def test_record_duration_stops_by_itself(tmp_path: Path) -> None:
+    bag = tmp_path / 'timed_out.mcap'
+    start = time.monotonic()
+    proc = subprocess.run(['szn', 'bag', 'record', '-o', str(bag), '--duration', '1.0',
+                           '--topics', '/test_bag/nobody'], capture_output=True, text=True,
+                          timeout=30)
+    assert proc.returncode == 0, proc.stderr
+    assert time.monotonic() - start < 15
+    assert 'never saw a publisher on /test_bag/nobody' in proc.stderr
+    with BagReader(bag) as reader:
+        assert reader.summary.message_count == 0
+
+
+def test_damaged_bags_give_one_clear_error(tmp_path: Path) -> None:
+    good = tmp_path / 'good.mcap'
+    _synthetic_bag(good, [0.0, 1.0])
+    (tmp_path / 'cut.mcap').write_bytes(good.read_bytes()[:-30])
+    for command in (['info'], ['play', '--rate', '10']):
+        proc = subprocess.run(['szn', 'bag', *command, str(tmp_path / 'cut.mcap')],
+                              capture_output=True, text=True, timeout=30)
+        assert proc.returncode == 1
+        assert 'Traceback' not in proc.stderr
+        assert 'truncated or corrupt' in proc.stderr and proc.stderr.count('\n') == 1
+    proc = subprocess.run(['szn', 'bag', 'play', str(good), '--topics', '/not/there'],
+                          capture_output=True, text=True, timeout=30)
+    assert proc.returncode == 1 and '/test_bag/timed' in proc.stderr
+    assert 'Traceback' not in proc.stderr
