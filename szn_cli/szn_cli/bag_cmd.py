@@ -1,14 +1,16 @@
 """Record, replay and summarize MCAP bags (rosbag2's MCAP layout: profile ros2, ros2msg
 schemas, CDR messages), readable by the mcap CLI, Foxglove and `ros2 bag`.
 
-  szn bag record -o out/run.mcap --topics /szn/step_command /szn/lip_state
+  szn bag record -o out/run.mcap --topics /planner/step_command /robot/lip_state
   szn bag record --all --duration 30
   szn bag info out/run.mcap
-  szn bag play out/run.mcap --rate 2 --clock
+  szn bag play out/run.mcap --rate 2 --clock --topics /mocap/pedestrians /robot/odom
 
 record stops on Ctrl-C, SIGTERM or --duration and always closes the file properly. Log
-times are wall-clock receive times [ns] (also when the graph runs on sim time). play
-republishes with the recorded timing divided by --rate and each topic's recorded QoS.
+times are receive times [ns]: wall clock, or with --use-sim-time the latest /clock (for
+a graph on simulated time, e.g. the lockstep simulator). play republishes with the
+recorded timing divided by --rate and each topic's recorded QoS; --clock publishes the
+bag's log time on /clock for nodes run with use_sim_time:=true.
 """
 from __future__ import annotations
 
@@ -43,6 +45,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                       'later (the graph is re-read every 0.5 s)')
     rec.add_argument('--duration', type=float, default=None, metavar='S',
                      help='stop after S seconds of wall time')
+    rec.add_argument('--use-sim-time', action='store_true',
+                     help='log times from /clock instead of the wall clock (messages before '
+                     'the first /clock are dropped)')
+    rec.add_argument('--overwrite', action='store_true',
+                     help='replace the output file if it exists')
     rec.add_argument('--compression', choices=('zstd', 'lz4', 'none'), default='zstd',
                      help='MCAP chunk compression (default: zstd)')
     rec.set_defaults(_bag=run_record)
@@ -142,21 +149,29 @@ def run_record(args: argparse.Namespace) -> int:
     if args.duration is not None and not args.duration > 0:
         print('szn bag record: error: --duration must be positive', file=sys.stderr)
         return 2
+    if Path(output).exists() and not args.overwrite:
+        print(f'szn bag record: error: {output} exists (use --overwrite to replace it)',
+              file=sys.stderr)
+        return 1
     with stop_on_signals() as stop, ros_context() as context, \
             BagWriter(output, compression=args.compression) as writer:
-        recorder = BagRecorder(writer, args.topics or (), args.all, context=context)
+        recorder = BagRecorder(writer, args.topics or (), args.all, context=context,
+                               use_sim_time=args.use_sim_time)
         executor = SingleThreadedExecutor(context=context)
         executor.add_node(recorder)
         print(f'szn bag record: recording to {output} (Ctrl-C to stop)', file=sys.stderr)
         try:
             record(recorder, executor, stop, args.duration)
         finally:
-            missing = recorder.missing()
+            missing, dropped = recorder.missing(), recorder.dropped
             executor.shutdown()
             recorder.destroy_node()
     total = sum(writer.counts.values())
     print(f'szn bag record: wrote {total} messages on {len(writer.counts)} topics to '
           f'{output}', file=sys.stderr)
+    if dropped:
+        print(f'szn bag record: warning: dropped {dropped} messages received before the first '
+              '/clock', file=sys.stderr)
     if missing:
         print(f'szn bag record: warning: never saw a publisher on {", ".join(missing)}',
               file=sys.stderr)

@@ -99,8 +99,13 @@ N = 6
 
 def _record(bag: Path, args: list[str], pub: Ros, publishers: list) -> subprocess.Popen:
     proc = _szn('bag', 'record', '-o', str(bag), '--compression', 'none', *args)
-    assert pub.spin_until(lambda: all(p.get_subscription_count() > 0 for p in publishers),
-                          30.0), 'the recorder did not subscribe within 30 s'
+    subscribed = pub.spin_until(
+        lambda: proc.poll() is not None or all(
+            p.get_subscription_count() > 0 for p in publishers), 30.0)
+    if proc.poll() is not None or not subscribed:
+        proc.kill()
+        pytest.fail(f'the recorder did not subscribe within 30 s: {proc.communicate()} '
+                    f'{pub.node.get_node_names()} {pub.node.get_topic_names_and_types()}')
     return proc
 
 
@@ -314,3 +319,32 @@ def test_damaged_bags_give_one_clear_error(tmp_path: Path) -> None:
                           capture_output=True, text=True, timeout=30)
     assert proc.returncode == 1 and '/test_bag/timed' in proc.stderr
     assert 'Traceback' not in proc.stderr
+
+
+def test_record_use_sim_time_stamps_with_clock(tmp_path: Path) -> None:
+    bag = tmp_path / 'sim.mcap'
+    pub = Ros('test_bag_sim')
+    sim = [1000 * 10**9 + k * 400_000_000 for k in range(4)]  # simulated touchdowns [ns]
+    try:
+        clock = pub.node.create_publisher(Clock, '/clock', QoSProfile(depth=10))
+        chatter = pub.node.create_publisher(String, '/test_bag/sim', RELIABLE)
+        proc = _record(bag, ['--use-sim-time', '--topics', '/test_bag/sim'], pub,
+                       [clock, chatter])
+        chatter.publish(String(data='before any clock'))  # no time on the bag's clock
+        pub.spin_until(lambda: False, 0.1)
+        for k, t in enumerate(sim):
+            clock.publish(Clock(clock=Time(sec=t // 10**9, nanosec=t % 10**9)))
+            pub.spin_until(lambda: False, 0.1)
+            chatter.publish(String(data=str(k)))
+            pub.spin_until(lambda: False, 0.05)
+        pub.spin_until(lambda: False, 0.3)
+        _, err = _stop(proc, signal.SIGINT)
+    finally:
+        pub.close()
+    assert 'dropped 1 messages received before the first /clock' in err
+    with BagReader(bag) as reader:
+        got = [(deserialize_message(d, String).data, t) for _, d, t, _ in reader.messages()]
+    assert got == [(str(k), t) for k, t in enumerate(sim)]
+    again = subprocess.run(['szn', 'bag', 'record', '-o', str(bag), '--topics', '/x'],
+                           capture_output=True, text=True, timeout=30)
+    assert again.returncode == 1 and 'exists' in again.stderr  # never overwritten silently

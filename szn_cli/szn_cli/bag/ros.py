@@ -2,9 +2,10 @@
 a BagWriter, and a player node that republishes a bag with its recorded timing and QoS.
 
 Both stop when a ``threading.Event`` is set (the CLI sets it on SIGINT/SIGTERM), so the
-bag is always closed with its summary. Times are wall clock: the recorder stores the wall
-receive time as log time (also under use_sim_time; the bag's timeline is the wall clock of
-the recording), and the player's optional /clock replays that timeline as sim time.
+bag is always closed with its summary. The recorder stores the receive time as log time:
+wall clock by default, or, with ``use_sim_time`` (rosbag2's ``--use-sim-time``), the time
+of the latest /clock message, messages before the first /clock being dropped. The
+player replays the log-time timeline, optionally publishing it on /clock.
 """
 from __future__ import annotations
 
@@ -15,7 +16,9 @@ from functools import partial
 from typing import Callable, Iterable
 
 from builtin_interfaces.msg import Time
+from rclpy.clock import Clock as RosClock, ClockType
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile,
                        ReliabilityPolicy)
 from rosgraph_msgs.msg import Clock
@@ -72,14 +75,21 @@ class BagRecorder(Node):
     publisher; publishers that join later with an incompatible QoS are not heard."""
 
     def __init__(self, writer: BagWriter, topics: Iterable[str] = (), record_all: bool = False,
-                 discovery_period_s: float = 0.5, **node_kwargs) -> None:
-        super().__init__('szn_bag_recorder', start_parameter_services=False, **node_kwargs)
+                 discovery_period_s: float = 0.5, use_sim_time: bool = False,
+                 **node_kwargs) -> None:
+        super().__init__('szn_bag_recorder', start_parameter_services=False,
+                         parameter_overrides=[Parameter('use_sim_time', value=use_sim_time)],
+                         **node_kwargs)
         self.writer = writer
+        self.use_sim_time = use_sim_time
+        self.dropped = 0  # messages received before the first /clock (use_sim_time) [-]
         self.wanted = {absolute(t) for t in topics}
         self.record_all = record_all
         self.subscribed: dict[str, str] = {}  # topic -> type
         self._warned: set[str] = set()
-        self.create_timer(discovery_period_s, self.discover)
+        # Steady clock: under use_sim_time a ROS-clock timer would wait for /clock.
+        self.create_timer(discovery_period_s, self.discover,
+                          clock=RosClock(clock_type=ClockType.STEADY_TIME))
         self.discover()
 
     def _warn_once(self, key: str, text: str) -> None:
@@ -116,7 +126,14 @@ class BagRecorder(Node):
             self.get_logger().info(f'recording {topic} ({types[0]})')
 
     def _on_message(self, topic: str, data: bytes, info: dict) -> None:
-        received = time.time_ns()
+        if self.use_sim_time:
+            received = self.get_clock().now().nanoseconds
+            if received == 0:  # no /clock yet: the message has no time on the bag's clock
+                self.dropped += 1
+                self._warn_once('', 'use_sim_time: dropping messages until /clock arrives')
+                return
+        else:
+            received = time.time_ns()
         source = info.get('source_timestamp', 0) if isinstance(info, dict) else 0
         self.writer.write(topic, data, received, source or received)
 
