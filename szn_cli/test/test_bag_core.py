@@ -4,7 +4,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from mcap.reader import make_reader
+from mcap.reader import NonSeekingReader, make_reader
 from mcap_ros2.decoder import DecoderFactory
 from rclpy.serialization import serialize_message
 from std_msgs.msg import String
@@ -149,6 +149,12 @@ def test_other_tools_read_our_bags(tmp_path: Path, compression: str) -> None:
         _assert_same(ros_msg, msg)
         assert decode_profiles(channel.metadata['offered_qos_profiles'])[0].reliability == \
             'best_effort'
+
+
+def test_whole_file_validates_with_crcs(tmp_path: Path) -> None:
+    msgs = _write(tmp_path / 'b.mcap')
+    with open(tmp_path / 'b.mcap', 'rb') as f:  # linear read: data-section and chunk CRCs
+        assert len(list(NonSeekingReader(f, validate_crcs=True).iter_messages())) == len(msgs)
 
 
 def test_reader_summary_and_filtered_messages(tmp_path: Path) -> None:

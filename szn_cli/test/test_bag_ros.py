@@ -22,6 +22,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Header, String
 from szn_msgs.msg import PedestrianTrack, PedestrianTrackArray, StepCommand
 
+from szn_cli.bag import BagError
 from szn_cli.bag.definitions import message_definition
 from szn_cli.bag.mcap_io import BagReader, BagWriter
 from szn_cli.bag.qos import QosRecord
@@ -348,3 +349,24 @@ def test_record_use_sim_time_stamps_with_clock(tmp_path: Path) -> None:
     again = subprocess.run(['szn', 'bag', 'record', '-o', str(bag), '--topics', '/x'],
                            capture_output=True, text=True, timeout=30)
     assert again.returncode == 1 and 'exists' in again.stderr  # never overwritten silently
+
+
+def test_play_skips_topics_whose_type_is_not_installed(tmp_path: Path) -> None:
+    bag = tmp_path / 'foreign.mcap'
+    with BagWriter(bag) as writer:
+        writer.add_topic('/ok', 'std_msgs/msg/String', message_definition('std_msgs/String'))
+        writer.add_topic('/foreign', 'szn_not_installed_msgs/msg/Thing', 'float64 x\n')
+        writer.write('/ok', serialize_message(String(data='a')), T0)
+        writer.write('/foreign', b'\x00\x01\x00\x00' + bytes(8), T0 + 1)
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    try:
+        with BagReader(bag) as reader:
+            player = BagPlayer(reader, PlayOptions(), context=ctx)
+            assert list(player.publishers_by_topic) == ['/ok']
+            assert 'not an interface package' in player.skipped['/foreign']
+            player.destroy_node()
+            with pytest.raises(BagError, match='cannot play /foreign'):
+                BagPlayer(reader, PlayOptions(topics=['/foreign']), context=ctx)
+    finally:
+        rclpy.shutdown(context=ctx)

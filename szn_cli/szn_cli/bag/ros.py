@@ -190,15 +190,24 @@ class BagPlayer(Node):
             raise BagError(f'{", ".join(unknown)} not in {reader.path}; it has: '
                            f'{", ".join(sorted(topics)) or "no topics"}')
         self.publishers_by_topic = {}
+        self.skipped: dict[str, str] = {}  # topic -> why it is not played
         for name in selected:
             info = topics[name]
-            if info.message_encoding != 'cdr':
-                raise BagError(f'{name} is {info.message_encoding!r}-encoded, not cdr')
+            try:
+                if info.message_encoding != 'cdr':
+                    raise BagError(f'{info.message_encoding!r}-encoded, not cdr')
+                cls = message_class(info.type)
+            except BagError as exc:
+                if options.topics is not None:  # asked for by name: refuse
+                    raise BagError(f'cannot play {name}: {exc}') from None
+                self.skipped[name] = str(exc)
+                self.get_logger().warning(f'not playing {name}: {exc}')
+                continue
             if info.qos_error:
                 self.get_logger().warning(f'{name}: unreadable recorded QoS '
                                           f'({info.qos_error}); using the default')
             self.publishers_by_topic[name] = self.create_publisher(
-                message_class(info.type), name, rclpy_qos(playback_profile(info.offered_qos)))
+                cls, name, rclpy_qos(playback_profile(info.offered_qos)))
         self.clock_publisher = self.create_publisher(
             Clock, CLOCK_TOPIC, QoSProfile(depth=1)) if options.clock else None
         self.start_ns = reader.summary.start_ns + int(round(options.start_offset_s * 1e9))
