@@ -26,7 +26,7 @@ from szn_cli.bag import BagError
 from szn_cli.bag.definitions import message_definition
 from szn_cli.bag.mcap_io import BagReader, BagWriter
 from szn_cli.bag.qos import QosRecord
-from szn_cli.bag.ros import BagPlayer, PlayOptions
+from szn_cli.bag.ros import BagPlayer, decoded_messages, PlayOptions
 
 RELIABLE = QoSProfile(depth=50)
 SENSOR = QoSProfile(depth=50, reliability=ReliabilityPolicy.BEST_EFFORT)
@@ -175,6 +175,13 @@ def test_plain_mcap_reads_the_recording(recording) -> None:
             got.setdefault(channel.topic, []).append(message.data)
     for topic, cls, _, _ in TOPICS:
         assert [deserialize_message(d, cls) for d in got[topic]] == sent[topic]
+    with BagReader(bag) as reader:  # and our own reader, deserializing
+        ours: dict[str, list] = {}
+        times = []
+        for topic, msg, log_ns in decoded_messages(reader):
+            ours.setdefault(topic, []).append(msg)
+            times.append(log_ns)
+    assert ours == sent and times == sorted(times)
 
 
 def test_play_at_rate_10_republishes_identical_messages_in_order(recording) -> None:

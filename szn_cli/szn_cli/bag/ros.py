@@ -13,7 +13,7 @@ import threading
 import time
 from dataclasses import dataclass
 from functools import partial
-from typing import Callable, Iterable
+from typing import Callable, Iterable, Iterator
 
 from builtin_interfaces.msg import Time
 from rclpy.clock import Clock as RosClock, ClockType
@@ -270,3 +270,16 @@ class BagPlayer(Node):
 
 def _sleep(seconds: float, stop: threading.Event) -> bool:
     return not stop.wait(seconds)
+
+
+def decoded_messages(reader: BagReader, topics: Iterable[str] | None = None,
+                     start_ns: int | None = None) -> Iterator[tuple[str, object, int]]:
+    """(topic, rclpy message, log time ns) of a bag in log-time order, deserialized with
+    the installed message classes (for plots, analyses and tests of replays)."""
+    from rclpy.serialization import deserialize_message
+    types = {t.name: t.type for t in reader.summary.topics}
+    classes: dict[str, type] = {}
+    for topic, data, log_ns, _ in reader.messages(topics, start_ns):
+        if topic not in classes:
+            classes[topic] = message_class(types[topic])
+        yield topic, deserialize_message(data, classes[topic]), log_ns
