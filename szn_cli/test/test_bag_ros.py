@@ -171,6 +171,7 @@ def test_plain_mcap_reads_the_recording(recording) -> None:
         for schema, channel, message, decoded in reader.iter_decoded_messages():
             assert schema.encoding == 'ros2msg' and channel.message_encoding == 'cdr'
             assert 'offered_qos_profiles' in channel.metadata
+            assert channel.metadata['topic_type_hash'].startswith('RIHS01_')
             assert message.log_time > 1_600_000_000 * 10**9  # wall-clock ns
             got.setdefault(channel.topic, []).append(message.data)
     for topic, cls, _, _ in TOPICS:

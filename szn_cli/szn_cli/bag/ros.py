@@ -117,8 +117,9 @@ class BagRecorder(Node):
                 self._warn_once(topic, f'{topic} ({types[0]}) is not recorded: {exc}')
                 continue
             offers = [qos_record(info.qos_profile) for info in infos]
+            type_hash = infos[0].topic_type_hash  # version < 1: a publisher that sent none
             self.writer.add_topic(topic, types[0], definition, offers,
-                                  type_hash=str(infos[0].topic_type_hash))
+                                  type_hash=str(type_hash) if type_hash.version >= 1 else '')
             self.create_subscription(cls, topic, partial(self._on_message, topic),
                                      rclpy_qos(request_for_offers(offers, RECORD_DEPTH)),
                                      raw=True)
