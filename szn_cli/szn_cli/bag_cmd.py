@@ -26,6 +26,8 @@ from typing import Iterator
 
 HELP = 'record, play and inspect MCAP bags (record | play | info)'
 DEFAULT_OUT_DIR = Path('out') / 'bags'
+RECOVER_HELP = ('read a bag that was not closed (e.g. its recorder was killed) up to the '
+                'first damaged record, in file order')
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -74,6 +76,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     play.add_argument('--wait-for-subscribers', type=float, default=0.0, metavar='S',
                       help='wait up to S seconds until every played topic has a subscriber')
     play.add_argument('--no-progress', action='store_true', help='no progress bar')
+    play.add_argument('--recover', action='store_true', help=RECOVER_HELP)
     play.set_defaults(_bag=run_play)
 
     info = sub.add_parser('info', help='summarize an MCAP bag',
@@ -81,6 +84,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                           'of every topic, like `ros2 bag info`.')
     info.add_argument('bag', type=Path, help='the .mcap file')
     info.add_argument('--json', action='store_true', help='print the summary as JSON')
+    info.add_argument('--recover', action='store_true', help=RECOVER_HELP)
     info.set_defaults(_bag=run_info)
 
 
@@ -98,7 +102,9 @@ def run_info(args: argparse.Namespace) -> int:
     """`szn bag info`."""
     from szn_cli.bag.info import format_summary, summary_dict
     from szn_cli.bag.mcap_io import BagReader
-    with BagReader(args.bag) as reader:
+    with BagReader(args.bag, recover=args.recover) as reader:
+        if reader.damage:
+            print(f'szn bag info: warning: recovered: {reader.damage}', file=sys.stderr)
         if args.json:
             print(json.dumps(summary_dict(reader.summary), indent=2))
         else:
@@ -195,8 +201,10 @@ def run_play(args: argparse.Namespace) -> int:
                           clock=args.clock, clock_rate_hz=args.clock_rate,
                           wait_for_subscribers_s=max(args.wait_for_subscribers, 0.0),
                           delay_s=max(args.delay, 0.0))
-    with stop_on_signals() as stop, BagReader(args.bag) as reader, \
+    with stop_on_signals() as stop, BagReader(args.bag, recover=args.recover) as reader, \
             ros_context() as context:
+        if reader.damage:
+            print(f'szn bag play: warning: recovered: {reader.damage}', file=sys.stderr)
         player = BagPlayer(reader, options, context=context)
         try:
             if options.wait_for_subscribers_s > 0 and not player.wait_for_subscribers(stop):

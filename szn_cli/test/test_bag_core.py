@@ -217,3 +217,32 @@ def test_playback_clock_scales_and_inverts() -> None:
     for bad in (0.0, -1.0, float('nan'), float('inf')):
         with pytest.raises(ValueError):
             PlaybackClock(T0, 0.0, bad)
+
+
+def test_recover_reads_what_a_killed_writer_flushed(tmp_path: Path) -> None:
+    msgs = _messages()
+    data = [(tp, serialize_message(m), t) for tp, m, t in msgs]
+    writer = BagWriter(tmp_path / 'live.mcap')
+    for topic in {tp for tp, _, _ in data}:
+        writer.add_topic(topic, 'std_msgs/msg/String', message_definition('std_msgs/String'))
+    for tp, d, t in data[:5]:
+        writer.write(tp, d, t)
+    writer.flush()
+    first = (tmp_path / 'live.mcap').stat().st_size
+    for tp, d, t in data[5:]:
+        writer.write(tp, d, t)
+    writer.flush()
+    killed = (tmp_path / 'live.mcap').read_bytes()  # what a SIGKILL now would leave
+    writer.close()
+    (tmp_path / 'killed.mcap').write_bytes(killed)
+    (tmp_path / 'cut.mcap').write_bytes(killed[:(first + len(killed)) // 2])
+    with pytest.raises(BagError, match='--recover'):
+        BagReader(tmp_path / 'killed.mcap')
+    with BagReader(tmp_path / 'killed.mcap', recover=True) as reader:
+        assert 'summary' in reader.damage
+        assert reader.summary.message_count == len(data)
+        assert [(tp, d, t) for tp, d, t, _ in reader.messages()] == data
+        assert len(list(reader.messages(['/chatter']))) == 4
+    with BagReader(tmp_path / 'cut.mcap', recover=True) as reader:  # second chunk damaged
+        assert reader.summary.message_count == 5
+        assert [(tp, d, t) for tp, d, t, _ in reader.messages()] == data[:5]

@@ -378,3 +378,25 @@ def test_play_skips_topics_whose_type_is_not_installed(tmp_path: Path) -> None:
                 BagPlayer(reader, PlayOptions(topics=['/foreign']), context=ctx)
     finally:
         rclpy.shutdown(context=ctx)
+
+
+def test_sigkilled_recorder_leaves_a_recoverable_bag(tmp_path: Path) -> None:
+    bag = tmp_path / 'killed.mcap'
+    pub = Ros('test_bag_kill')
+    try:
+        chatter = pub.node.create_publisher(String, '/test_bag/kill', RELIABLE)
+        proc = _record(bag, ['--topics', '/test_bag/kill'], pub, [chatter])
+        for k in range(4):
+            chatter.publish(String(data=str(k)))
+            pub.spin_until(lambda: False, 0.05)
+        pub.spin_until(lambda: False, 1.6)  # > FLUSH_PERIOD_S: the chunk is on disk
+        proc.kill()
+        proc.communicate(timeout=20)
+    finally:
+        pub.close()
+    plain = subprocess.run(['szn', 'bag', 'info', str(bag)], capture_output=True, text=True)
+    assert plain.returncode == 1 and '--recover' in plain.stderr
+    rec = subprocess.run(['szn', 'bag', 'info', '--recover', '--json', str(bag)],
+                         capture_output=True, text=True)
+    assert rec.returncode == 0 and 'recovered' in rec.stderr
+    assert json.loads(rec.stdout)['topics'][0]['count'] == 4

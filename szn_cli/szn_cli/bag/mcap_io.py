@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import IO, Iterable, Iterator
 
 from mcap.exceptions import McapError
-from mcap.reader import SeekingReader
+from mcap.reader import NonSeekingReader, SeekingReader
 from mcap.well_known import MessageEncoding, Profile, SchemaEncoding
 from mcap.writer import CompressionType, Writer
 from zstandard import ZstdError
@@ -64,6 +64,12 @@ class BagWriter:
             topic=topic, message_encoding=MessageEncoding.CDR,
             schema_id=self._schemas[type_name], metadata=metadata)
         self.counts[topic] = 0
+
+    def flush(self) -> None:
+        """End the chunk in progress and push everything to the file, so that a process
+        killed later loses nothing written before (readable with BagReader recover)."""
+        if not self._closed:
+            self._writer.flush()
 
     def has_topic(self, topic: str) -> bool:
         """Whether add_topic was called for this topic."""
@@ -135,58 +141,96 @@ class BagSummary:
 
 class BagReader:
     """An MCAP bag opened for reading. Every failure is a BagError that says what is
-    wrong with the file (missing, not MCAP, truncated, corrupt)."""
+    wrong with the file (missing, not MCAP, truncated, corrupt).
 
-    def __init__(self, path: str | Path) -> None:
+    A file without a readable summary (a recorder killed before it could close) is an
+    error unless ``recover``: then the file is read linearly up to the first damaged
+    record, ``damage`` says what stopped the scan, and messages come in file order (the
+    recorder's receive order)."""
+
+    def __init__(self, path: str | Path, recover: bool = False) -> None:
         self.path = Path(path)
+        self.damage = ''
         if not self.path.is_file():
             raise BagError(f'{self.path}: no such file')
         self._stream: IO[bytes] = open(self.path, 'rb')
         try:
             self._reader = SeekingReader(self._stream, validate_crcs=True)
             self.header = self._reader.get_header()
-            summary = self._reader.get_summary()
         except READ_ERRORS as exc:
             self._stream.close()
             raise BagError(f'{self.path} is not a readable MCAP file ({describe(exc)}): it is '
-                           'truncated or corrupt, e.g. a recording that was killed before it '
-                           'could close') from None
-        if summary is None or summary.statistics is None:
+                           'truncated or corrupt') from None
+        try:
+            summary = self._reader.get_summary()
+            problem = '' if summary is not None and summary.statistics is not None else \
+                'it has no summary section (statistics and index)'
+        except READ_ERRORS as exc:
+            summary, problem = None, f'its summary is unreadable ({describe(exc)})'
+        if problem and not recover:
             self._stream.close()
-            raise BagError(f'{self.path} has no summary section (statistics and index): it '
-                           'was not closed by its writer')
-        self._summary = summary
+            raise BagError(f'{self.path}: {problem}: it is truncated or corrupt, e.g. a '
+                           'recording killed before it could close; --recover reads the '
+                           'messages before the damage')
+        if problem:
+            self._recover(problem)
+        else:
+            self._from_summary(summary)
+
+    def _from_summary(self, summary) -> None:
         stats = summary.statistics
-        topics = []
-        for cid, channel in sorted(summary.channels.items()):
-            schema = summary.schemas.get(channel.schema_id)
-            text = channel.metadata.get('offered_qos_profiles', '')
-            try:
-                qos, qos_error = decode_profiles(text), ''
-            except ValueError as exc:
-                qos, qos_error = [], str(exc)
-            topics.append(TopicInfo(
-                name=channel.topic, type=schema.name if schema else '',
-                count=stats.channel_message_counts.get(cid, 0),
-                message_encoding=channel.message_encoding,
-                schema_encoding=schema.encoding if schema else '',
-                definition=schema.data.decode(errors='replace') if schema else '',
-                offered_qos=qos, qos_error=qos_error))
+        topics = [_topic_info(channel, summary.schemas.get(channel.schema_id),
+                              stats.channel_message_counts.get(cid, 0))
+                  for cid, channel in sorted(summary.channels.items())]
         self.summary = BagSummary(
             path=self.path, size_bytes=self.path.stat().st_size, profile=self.header.profile,
             library=self.header.library, message_count=stats.message_count,
             start_ns=stats.message_start_time, end_ns=stats.message_end_time, topics=topics)
 
+    def _recover(self, problem: str) -> None:
+        channels: dict[int, tuple] = {}
+        counts: dict[int, int] = {}
+        start = end = 0
+        total = 0
+        try:
+            for schema, channel, message in self._linear():
+                channels.setdefault(channel.id, (channel, schema))
+                counts[channel.id] = counts.get(channel.id, 0) + 1
+                start = message.log_time if total == 0 else min(start, message.log_time)
+                end = max(end, message.log_time)
+                total += 1
+        except READ_ERRORS as exc:
+            self.damage = f'{problem}; scan stopped at {describe(exc)}'
+        else:
+            self.damage = problem
+        topics = [_topic_info(channel, schema, counts[cid])
+                  for cid, (channel, schema) in sorted(channels.items())]
+        self.summary = BagSummary(
+            path=self.path, size_bytes=self.path.stat().st_size, profile=self.header.profile,
+            library=self.header.library, message_count=total, start_ns=start, end_ns=end,
+            topics=topics)
+
+    def _linear(self, topics: list[str] | None = None, start_ns: int | None = None):
+        self._stream.seek(0)
+        return NonSeekingReader(self._stream, validate_crcs=True).iter_messages(
+            topics=topics, starting_at=start_ns, log_time_order=False)
+
     def messages(self, topics: Iterable[str] | None = None,
                  start_ns: int | None = None) -> Iterator[tuple[str, bytes, int, int]]:
-        """(topic, serialized data, log_time ns, publish_time ns) in log-time order, from
-        ``start_ns`` on, optionally only on some topics."""
+        """(topic, serialized data, log_time ns, publish_time ns) in log-time order (file
+        order when recovered), from ``start_ns`` on, optionally only on some topics."""
         wanted = None if topics is None else list(topics)
         try:
-            for _, channel, message in self._reader.iter_messages(
-                    topics=wanted, starting_at=start_ns, log_time_order=True):
+            if self.damage:
+                source = self._linear(wanted, start_ns)
+            else:
+                source = self._reader.iter_messages(
+                    topics=wanted, starting_at=start_ns, log_time_order=True)
+            for _, channel, message in source:
                 yield channel.topic, message.data, message.log_time, message.publish_time
         except READ_ERRORS as exc:
+            if self.damage:
+                return  # the end of what a recovered file holds, reported at open
             raise BagError(f'{self.path}: corrupt data while reading messages '
                            f'({describe(exc)})') from None
 
@@ -199,6 +243,20 @@ class BagReader:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def _topic_info(channel, schema, count: int) -> TopicInfo:
+    text = channel.metadata.get('offered_qos_profiles', '')
+    try:
+        qos, qos_error = decode_profiles(text), ''
+    except ValueError as exc:
+        qos, qos_error = [], str(exc)
+    return TopicInfo(
+        name=channel.topic, type=schema.name if schema else '', count=count,
+        message_encoding=channel.message_encoding,
+        schema_encoding=schema.encoding if schema else '',
+        definition=schema.data.decode(errors='replace') if schema else '',
+        offered_qos=qos, qos_error=qos_error)
 
 
 def describe(exc: BaseException) -> str:

@@ -31,6 +31,9 @@ from szn_cli.bag.timing import PlaybackClock
 from szn_cli.bag.types import message_class
 
 RECORD_DEPTH = 100  # subscription queue per recorded topic [messages]
+# Chunks are closed and written this often, so a recorder killed with SIGKILL loses at
+# most this much (the rest is readable with --recover) [s].
+FLUSH_PERIOD_S = 1.0
 CLOCK_TOPIC = '/clock'
 
 
@@ -76,7 +79,7 @@ class BagRecorder(Node):
 
     def __init__(self, writer: BagWriter, topics: Iterable[str] = (), record_all: bool = False,
                  discovery_period_s: float = 0.5, use_sim_time: bool = False,
-                 **node_kwargs) -> None:
+                 flush_period_s: float = FLUSH_PERIOD_S, **node_kwargs) -> None:
         super().__init__('szn_bag_recorder', start_parameter_services=False,
                          parameter_overrides=[Parameter('use_sim_time', value=use_sim_time)],
                          **node_kwargs)
@@ -88,8 +91,9 @@ class BagRecorder(Node):
         self.subscribed: dict[str, str] = {}  # topic -> type
         self._warned: set[str] = set()
         # Steady clock: under use_sim_time a ROS-clock timer would wait for /clock.
-        self.create_timer(discovery_period_s, self.discover,
-                          clock=RosClock(clock_type=ClockType.STEADY_TIME))
+        steady = RosClock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(discovery_period_s, self.discover, clock=steady)
+        self.create_timer(flush_period_s, writer.flush, clock=steady)
         self.discover()
 
     def _warn_once(self, key: str, text: str) -> None:
