@@ -70,7 +70,8 @@ def is_hidden(topic: str) -> bool:
 
 class BagRecorder(Node):
     """Subscribes to topics as they appear in the graph and writes every message, as the
-    CDR bytes DDS delivered, with its wall-clock receive time (ns) as log time.
+    CDR bytes DDS delivered, with its receive time (ns; wall clock, or the latest /clock
+    with use_sim_time) as log time and the DDS source timestamp as publish time.
 
     The subscription QoS follows the publishers' offers (reliable / transient-local only
     when all offer it) so that it hears every publisher; the offers are stored as the
