@@ -400,3 +400,14 @@ def test_sigkilled_recorder_leaves_a_recoverable_bag(tmp_path: Path) -> None:
                          capture_output=True, text=True)
     assert rec.returncode == 0 and 'recovered' in rec.stderr
     assert json.loads(rec.stdout)['topics'][0]['count'] == 4
+
+
+def test_ctrl_c_stops_a_looping_play_cleanly(tmp_path: Path) -> None:
+    bag = tmp_path / 'loop.mcap'
+    _synthetic_bag(bag, [0.0, 0.1, 0.2])
+    proc = _szn('bag', 'play', str(bag), '--loop', '--rate', '2')
+    time.sleep(2.5)  # start-up, then a few passes of 0.1 s
+    assert proc.poll() is None, proc.communicate()
+    out, err = _stop(proc, signal.SIGINT)
+    assert 'stopped, published' in err
+    assert int(err.rsplit('published ', 1)[1].split()[0]) >= 3
