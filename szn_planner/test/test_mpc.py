@@ -108,8 +108,8 @@ def test_least_violation_fallback_sends_a_safe_first_step(nets) -> None:
     # pedestrian zonotopes grow with the horizon: the far steps cannot be cleared, the
     # first one can
     peds = standing_pedestrian([1.2, 0.0])
-    peds.generators[0, :, 0, 0] = peds.generators[0, :, 1, 1] = [0.2, 0.4, 0.9, 1.2, 1.2,
-                                                                  1.2, 1.2]
+    growing = [0.2, 0.4, 0.9, 1.2, 1.2, 1.2, 1.2]
+    peds.generators[0, :, 0, 0] = peds.generators[0, :, 1, 1] = growing
     stop = planner(nets).solve(walking_ego(), GOAL, peds)
     assert stop.fallback == FALLBACK_STOP
     p = planner(nets, on_infeasible='least_violation')

@@ -37,8 +37,8 @@ from ..networks.backends import NUMPY
 from . import constraints as cs
 from .config import MpcConfig
 from .scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, \
-    FALLBACK_STOP, Pedestrians, Plan, STATUS_GOAL_REACHED, STATUS_INFEASIBLE, STATUS_INVALID_INPUT, \
-    STATUS_OK, STATUS_SOLVER_ERROR, STATUS_TIMEOUT, STATUS_UNSAFE_SOLUTION
+    FALLBACK_STOP, Pedestrians, Plan, STATUS_GOAL_REACHED, STATUS_INFEASIBLE, \
+    STATUS_INVALID_INPUT, STATUS_OK, STATUS_SOLVER_ERROR, STATUS_TIMEOUT, STATUS_UNSAFE_SOLUTION
 
 FD_STEP = 1e-6                      # forward-difference step [m, rad]
 NX, NU = 4, 2

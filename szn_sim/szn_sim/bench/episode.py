@@ -141,6 +141,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
                       goal=goal.tolist())
     log: list[dict[int, np.ndarray]] = [dict(zip(crowd.ids.tolist(), crowd.positions))]
     ego_next = np.zeros(2)
+    robot_vel = np.zeros(2)
     a, b = MpcConfig().personal_space
     for step in range(spec.max_steps):
         ids = crowd.ids
@@ -166,11 +167,10 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
             u = toward_goal_controls(lip, x, goal, 1)[0]
             x_next = cs.rollout(lip, x, u[None])[1]
         else:  # orca
-            v = _orca_robot_step(x[:2], np.zeros(2) if step == 0 else res_vel, goal,
-                                 crowd.positions, crowd.velocities, T, v_max=0.5)
+            v = _orca_robot_step(x[:2], robot_vel, goal, crowd.positions, crowd.velocities,
+                                 T, v_max=0.5)
             x_next = np.array([x[0] + v[0] * T, x[1] + v[1] * T, float(np.linalg.norm(v)),
                                math.atan2(v[1], v[0]) if np.linalg.norm(v) > 1e-6 else x[3]])
-            res_vel = v
         robot_vel = (x_next[:2] - x[:2]) / T
         crowd.step(T, x[:2], robot_vel)
         if spec.keep_frames:
