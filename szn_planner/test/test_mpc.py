@@ -6,7 +6,8 @@ from szn_planner.mpc import constraints as cs
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.planner import StepPlanner, toward_goal_controls
 from szn_planner.mpc.scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, \
-    FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_OK, STATUS_TIMEOUT
+    FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_OK, \
+    STATUS_TIMEOUT
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
 
