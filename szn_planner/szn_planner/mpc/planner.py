@@ -242,12 +242,18 @@ class StepPlanner:
             ctx['social_generators'] = gens
             d = ctx['social_centers'][N - 1] - x0[:2]
             ctx['theta_social'] = x0[3] + wrap(math.atan2(d[1], d[0]) - x0[3])
-        # pedestrians a plan can reach within the horizon (others cannot be active)
+        # (pedestrian, step) pairs a plan can reach (others cannot be active): the CoM
+        # moves at most max_step_length a step; a zonotope reaches at most the sum of its
+        # generators' lengths from its center (the robot's personal space at most a + b,
+        # its social generators, when used, are bounded by 1 m here)
         reach = cfg.max_step_length * np.arange(1, N + 1) + cfg.prune_distance
+        ego_extent = sum(cfg.personal_space) + (1.0 if cfg.avoid_with_social_generators else 0)
+        if ctx['model_error'] is not None:
+            ego_extent += float(np.linalg.norm(ctx['model_error'], axis=1).sum(-1).max())
         if len(peds):
             dist = np.linalg.norm(peds.centers[:, :N] - x0[:2], axis=-1)      # (K, N)
-            extent = np.abs(peds.generators[:, :N]).sum(-1).max(-1)          # (K, N)
-            ctx['active'] = dist - extent < reach + 1.5
+            extent = np.linalg.norm(peds.generators[:, :N], axis=-2).sum(-1)  # (K, N)
+            ctx['active'] = dist - extent - ego_extent < reach
         else:
             ctx['active'] = np.zeros((0, N), bool)
         if cfg.mode == 'coupled' and len(peds):
