@@ -32,6 +32,7 @@ from .mpc.scene import EgoState, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS
 from .networks import szn
 from .networks.shipped import resolve
 from .networks.weights import load_weights
+from .threads import one_blas_thread
 from .zonotope_vertices import vertices
 
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
@@ -289,6 +290,7 @@ class MpcNode(Node):
 
 
 def main(args=None) -> None:
+    one_blas_thread()
     rclpy.init(args=args)
     node = None
     try:

@@ -63,6 +63,8 @@ def run(args: argparse.Namespace) -> int:
 
     from tqdm import tqdm
 
+    from szn_planner.threads import one_blas_thread
+
     from .episode import PLANNERS, TrialSpec
     from .summary import four_panel, storyboard, summarize
 
@@ -81,6 +83,7 @@ def run(args: argparse.Namespace) -> int:
             return 2
         params['forces'] = {'social_force': {'factor': args.sf_factor}}
     visible = not args.invisible and args.crowd != 'replay'
+    one_blas_thread()
     specs = [TrialSpec(p, args.crowd, args.pedestrians, visible, args.seed + i,
                        args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible)
              for p in planners for i in range(args.trials)]
@@ -90,7 +93,7 @@ def run(args: argparse.Namespace) -> int:
             for spec in tqdm(specs, desc='trials', unit='trial'):
                 results[spec.planner].append(_run(spec))
         else:
-            with ProcessPoolExecutor(args.jobs) as pool:
+            with ProcessPoolExecutor(args.jobs, initializer=one_blas_thread) as pool:
                 for spec, res in tqdm(zip(specs, pool.map(_run, specs)), total=len(specs),
                                       desc='trials', unit='trial'):
                     results[spec.planner].append(res)
