@@ -14,6 +14,8 @@ setup(
         ('share/' + package_name + '/config', glob('config/*.yaml')),
         ('share/' + package_name + '/config/scenarios', glob('config/scenarios/*.yaml')),
     ],
+    # the MJCF model travels inside the Python package (szn_sim/models/)
+    package_data={package_name: ['models/*.xml']},
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='SZN-MPC maintainers',
@@ -24,6 +26,7 @@ setup(
     entry_points={
         'console_scripts': [
             'crowd_sim = szn_sim.crowd_node:main',
+            'digit_bridge = szn_sim.bridge_node:main',
         ],
         'szn.commands': [
             'bench = szn_sim.bench.bench_cmd',
