@@ -14,7 +14,6 @@ setup(
         ('share/' + package_name + '/config', glob('config/*.yaml')),
     ],
     # the shipped model-error GP (npz arrays + its JSON card) travels inside the package
-    package_data={package_name: ['data/*.npz', 'data/*.json']},
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='SZN-MPC maintainers',

@@ -6,8 +6,8 @@ import pytest
 from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel, WhiteKernel
 
-from szn_lowlevel.model_error import (OUTPUTS, SHIPPED_GP, ModelErrorGP, fit,
-                                      load_model_error_gp, save_gp)
+from szn_lowlevel.model_error import fit, save_gp
+from szn_planner.model_error import load_model_error_gp, ModelErrorGP, OUTPUTS, shipped_gp
 
 
 def _data(n=60, seed=0):
@@ -52,7 +52,7 @@ def test_shipped_gp_loads_and_has_its_heldout_card() -> None:
     gp = load_model_error_gp()
     std = gp.predict_std([[0.4, 0.4, 0.0], [0.8, 1.0, 0.2]])
     assert std.shape == (2, 2) and np.all(np.isfinite(std)) and np.all(std > 0)
-    card = json.loads(SHIPPED_GP.with_suffix('.json').read_text())
+    card = json.loads(shipped_gp().with_suffix('.json').read_text())
     for name in OUTPUTS:
         assert card['heldout'][name]['rmse_gp_mean'] < 0.1      # metres per step
     assert card['falls'] == 0

@@ -21,6 +21,7 @@ szn_mpc:
     on_infeasible: "stop"       # failed solve, shifted plan unsafe: stop | least_violation
     max_iterations: 8           # SQP iterations per solve
     qp_solver: "daqp"           # CasADi conic plugin (daqp, qpoases, osqp, ...)
+    model_error_gp: ""          # G_mu from a model-error GP: "" none, "shipped", or a path
     esn_weights: ""             # empty: the shipped esn_univ.npz
     ppn_weights: ""             # empty: the shipped ppn_univ.npz (coupled mode)
     goal_tolerance: 0.3         # stop stepping within this of the goal [m]

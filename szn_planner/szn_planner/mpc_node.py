@@ -27,7 +27,8 @@ from szn_msgs.msg import Footstep, FootstepPlan, LipState, PedestrianPredictionA
 
 from .lip import LipParams
 from .mpc.config import MODES, MpcConfig
-from .mpc.planner import StepPlanner
+from .model_error import load_model_error_gp
+from .mpc.planner import gp_model_error, StepPlanner
 from .mpc.scene import EgoState, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_NO_GOAL
 from .networks import szn
 from .networks.shipped import resolve
@@ -72,6 +73,8 @@ class MpcNode(Node):
                             "plan is not collision-free: 'stop' or 'least_violation'"),
             max_iterations=p('max_iterations', 8, 'SQP iterations per solve'),
             qp_solver=p('qp_solver', 'daqp', 'CasADi conic plugin for the QPs'))
+        gp_path = p('model_error_gp', '', "model-error GP (.npz) for the G_mu generators: "
+                    "empty: none; 'shipped': share/szn_planner/weights/model_error_gp.npz")
         esn_path = p('esn_weights', '', 'ESN weights (.npz); empty: the shipped esn_univ')
         ppn_path = p('ppn_weights', '', 'PPN weights for the coupled mode; empty: shipped')
         self.goal_tolerance = p('goal_tolerance', 0.3, 'stop within this of the goal [m]')
@@ -84,7 +87,11 @@ class MpcNode(Node):
         self.frame_id = p('frame_id', 'world', 'frame of goals, plans and zonotopes')
         esn = load_weights(resolve(esn_path or 'esn'))[1] if mode != 'dcbf' else None
         ppn = load_weights(resolve(ppn_path or 'ppn'))[1] if mode == 'coupled' else None
-        self.planner = StepPlanner(cfg, esn, ppn)
+        model_error = None
+        if gp_path:
+            gp = load_model_error_gp(None if gp_path == 'shipped' else gp_path)
+            model_error = gp_model_error(gp)
+        self.planner = StepPlanner(cfg, esn, ppn, model_error)
         self._goal: np.ndarray | None = None
         self._lip: LipState | None = None
         self._prediction: PedestrianPredictionArray | None = None

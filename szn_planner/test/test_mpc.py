@@ -118,3 +118,22 @@ def test_least_violation_fallback_sends_a_safe_first_step(nets) -> None:
     assert plan.fallback == FALLBACK_LEAST_VIOLATION, plan.message
     assert p.verify(plan, peds, GOAL, check_reach=False, steps=1) == []
     assert p.verify(plan, peds, GOAL, check_reach=False)        # later steps are not
+
+
+def test_model_error_gp_adds_world_axis_generators(nets) -> None:
+    from szn_planner.model_error import load_model_error_gp
+    from szn_planner.mpc.planner import gp_model_error
+    gp = load_model_error_gp()                                # the shipped one
+    calls = []
+
+    def model_error(v, v_next, dtheta):
+        calls.append((v, v_next, dtheta))
+        return gp_model_error(gp)(v, v_next, dtheta)
+    p = StepPlanner(MpcConfig(), nets[0], nets[1], model_error)
+    plan = p.solve(EgoState(0.0, 0.0, 0.4, 0.7), GOAL, Pedestrians.empty())
+    assert plan.status == STATUS_OK, plan.message
+    assert len(calls) == 4                                    # once per step, per solve
+    G_mu = plan.ego_generators[:, :, -2:]                     # after the personal space
+    assert np.all(G_mu[:, 0, 1] == 0) and np.all(G_mu[:, 1, 0] == 0)   # diag, world axes
+    assert np.all(G_mu[:, [0, 1], [0, 1]] >= 0) and np.any(G_mu > 1e-4)
+    assert p.verify(plan, Pedestrians.empty(), GOAL) == []

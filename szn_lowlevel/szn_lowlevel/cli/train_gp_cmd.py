@@ -9,7 +9,7 @@ GP per output on the training runs and reports its error on separate held-out ru
 
 Example:
   szn train-gp                                     # -> out/gp/model_error_gp.npz
-  szn train-gp --out szn_lowlevel/szn_lowlevel/data/model_error_gp.npz   # the shipped GP
+  szn train-gp --out szn_planner/weights/model_error_gp.npz   # the shipped GP (planner loads it)
 """
 from __future__ import annotations
 
@@ -38,7 +38,9 @@ def run(args: argparse.Namespace) -> int:
     import numpy as np
     from tqdm import tqdm
 
-    from ..model_error import (INPUTS, OUTPUTS, ModelErrorGP, collect, fit, save_gp)
+    from szn_planner.model_error import INPUTS, ModelErrorGP, OUTPUTS
+
+    from ..model_error import collect, fit, save_gp
     if min(args.runs, args.heldout_runs) < 1 or args.steps < 10 or args.max_train < 10:
         print('szn train-gp: need --runs, --heldout-runs >= 1, --steps, --max-train >= 10',
               file=sys.stderr)

@@ -91,6 +91,14 @@ def toward_goal_controls(lip: LipParams, x0: np.ndarray, goal, horizon: int,
     return U
 
 
+def gp_model_error(gp) -> ModelError:
+    """The planner's ``model_error`` from a :class:`szn_planner.model_error.ModelErrorGP`."""
+    def mean(v: float, v_next: float, dtheta: float) -> tuple[float, float]:
+        sag, lat = gp.predict_mean([v, v_next, dtheta])[0]
+        return float(sag), float(lat)
+    return mean
+
+
 @dataclass
 class _Linearization:
     """Everything one QP needs, at one iterate."""
@@ -105,8 +113,9 @@ class StepPlanner:
     """A stateful step planner: call :meth:`solve` once per walking step.
 
     ``esn_params`` are needed for the SZN modes, ``ppn_params`` for the coupled mode;
-    ``model_error`` maps (v_q, v_{q+1}, dtheta) to the GP's (mu_x, mu_y) [m] in the
-    heading frame (G_mu = R(theta) diag(mu)); None adds no generator.
+    ``model_error`` maps (v_q, v_{q+1}, dtheta) to the model-error GP's mean (sagittal,
+    lateral) [m] in the heading frame of step q (:func:`gp_model_error`); None adds no
+    G_mu generators.
     """
 
     def __init__(self, config: MpcConfig, esn_params=None, ppn_params=None,
@@ -261,14 +270,15 @@ class StepPlanner:
         return ctx
 
     def _model_error_generators(self, X, U) -> np.ndarray | None:
-        """G_mu (N, 2, 2) from the GP at the warm start, rotated to the step heading."""
+        """G_mu = diag(|mu_x|, |mu_y|) (N, 2, 2), world axes (paper Sec. VII-B), from the
+        GP's mean error at the warm start (fixed within a solve)."""
         if self.model_error is None:
             return None
         G = np.zeros((self.cfg.horizon, 2, 2))
         for q in range(self.cfg.horizon):
-            mu_x, mu_y = self.model_error(float(X[q, 2]), float(X[q + 1, 2]), float(U[q, 1]))
-            c, s = math.cos(X[q + 1, 3]), math.sin(X[q + 1, 3])
-            G[q] = [[mu_x * c, -mu_y * s], [mu_x * s, mu_y * c]]
+            sag, lat = self.model_error(float(X[q, 2]), float(X[q + 1, 2]), float(U[q, 1]))
+            c, s = math.cos(X[q, 3]), math.sin(X[q, 3])
+            G[q] = np.diag(np.abs([c * sag - s * lat, s * sag + c * lat]))
         return G
 
     def _cost_matrices(self, ctx):

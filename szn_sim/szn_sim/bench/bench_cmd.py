@@ -43,6 +43,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='MPC planners, failed solve and no safe shifted plan: stop step '
                              "(the issue's fallback) or the least-violation plan's first "
                              'step when that step is collision-free')
+    parser.add_argument('--model-error-gp', default='',
+                        help="G_mu from a model-error GP: 'shipped' or a .npz (default none)")
     parser.add_argument('--max-steps', type=int, default=100)
     parser.add_argument('--seed', type=int, default=0, help='seed of trial 0')
     parser.add_argument('--jobs', type=int, default=1, help='trials in parallel processes')
@@ -85,7 +87,8 @@ def run(args: argparse.Namespace) -> int:
     visible = not args.invisible and args.crowd != 'replay'
     one_blas_thread()
     specs = [TrialSpec(p, args.crowd, args.pedestrians, visible, args.seed + i,
-                       args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible)
+                       args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible,
+                       model_error_gp=args.model_error_gp)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
     try:

@@ -18,7 +18,8 @@ import numpy as np
 from szn_planner.lip import LipParams
 from szn_planner.mpc import constraints as cs
 from szn_planner.mpc.config import MpcConfig
-from szn_planner.mpc.planner import StepPlanner, toward_goal_controls
+from szn_planner.model_error import load_model_error_gp
+from szn_planner.mpc.planner import gp_model_error, StepPlanner, toward_goal_controls
 from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, Pedestrians, STATUS_OK
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
@@ -41,6 +42,7 @@ class TrialSpec:
     keep_frames: bool = False      # store per-step states for the storyboard
     crowd_params: dict = field(default_factory=dict)   # passed to make_crowd
     on_infeasible: str = 'stop'                        # MpcConfig.on_infeasible
+    model_error_gp: str = ''                           # '' none, 'shipped' or a path
 
 
 @dataclass
@@ -70,15 +72,19 @@ class TrialResult:
         return d
 
 
-def _planner_for(name: str, lip: LipParams, on_infeasible: str):
+def _planner_for(name: str, lip: LipParams, on_infeasible: str, gp_path: str = ''):
     if name in ('straight', 'orca'):
         return None
+    model_error = None
+    if gp_path:
+        model_error = gp_model_error(load_model_error_gp(
+            None if gp_path == 'shipped' else gp_path))
     mode = 'decoupled' if name == 'decoupled_nosocial' else name
     cfg = MpcConfig(mode=mode, lip=lip, social_cost=name != 'decoupled_nosocial',
                     on_infeasible=on_infeasible)
     _, esn, _ = load_weights(resolve('esn'))
     _, ppn, _ = load_weights(resolve('ppn'))
-    return StepPlanner(cfg, esn, ppn)
+    return StepPlanner(cfg, esn, ppn, model_error)
 
 
 def _histories(log: list[dict[int, np.ndarray]], ids) -> dict[int, TrackInput]:
@@ -135,7 +141,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
                        **spec.crowd_params)
     goal = np.asarray(scene.robot_goal, dtype=float)
     x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0])
-    planner = _planner_for(spec.planner, lip, spec.on_infeasible)
+    planner = _planner_for(spec.planner, lip, spec.on_infeasible, spec.model_error_gp)
     predictor = PedestrianPredictor(resolve('ppn'), sensory_radius=4.0, max_pedestrians=30)
     res = TrialResult(spec=asdict(spec), reached=False, steps=0, start=x[:2].tolist(),
                       goal=goal.tolist())

@@ -1,0 +1,90 @@
+"""Reader of the model-error GP of the planner's LIP (G_mu, paper Sec. VII-B), numpy only.
+
+The GP is fitted by ``szn train-gp`` (szn_lowlevel: walking runs of the MuJoCo robot,
+scikit-learn) and stored as npz arrays only (training inputs, normalisation, kernel
+hyperparameters, alpha; no pickle). Inputs per step q: (v_q measured at the touchdown,
+commanded v_{q+1}, commanded heading change); outputs: actual CoM at the next touchdown
+minus the LIP prediction, in the heading frame of step q (sagittal, lateral) [m].
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+INPUTS = ('v_current', 'v_command', 'heading_change')        # [m/s], [m/s], [rad]
+OUTPUTS = ('sagittal_error', 'lateral_error')                # [m]
+FORMAT = 'szn_model_error_gp/1'
+
+
+def shipped_gp() -> Path:
+    """The GP shipped with szn_planner (share/szn_planner/weights/model_error_gp.npz)."""
+    from .networks.shipped import weights_dir
+    return weights_dir() / 'model_error_gp.npz'
+
+
+@dataclass
+class _OutputGP:
+    constant: float
+    length_scale: np.ndarray
+    noise: float
+    y_mean: float
+    y_std: float
+    alpha: np.ndarray
+    L: np.ndarray
+
+
+class ModelErrorGP:
+    """The LIP model-error GP: ``predict(x)`` gives the mean and std [m] of (sagittal,
+    lateral) error for inputs x = (v_current [m/s], v_command [m/s], heading_change [rad])."""
+
+    def __init__(self, arrays: dict):
+        if str(arrays['format']) != FORMAT:
+            raise ValueError(f'not a model-error GP file (format {arrays["format"]!s})')
+        self.X = np.asarray(arrays['X'], float)
+        self.outputs = []
+        for name in OUTPUTS:
+            ls = np.asarray(arrays[f'{name}/length_scale'], float)
+            c = float(arrays[f'{name}/constant'])
+            noise = float(arrays[f'{name}/noise'])
+            K = self._k(self.X, self.X, c, ls) + noise * np.eye(len(self.X))
+            L = np.linalg.cholesky(K)
+            self.outputs.append(_OutputGP(c, ls, noise, float(arrays[f'{name}/y_mean']),
+                                          float(arrays[f'{name}/y_std']),
+                                          np.asarray(arrays[f'{name}/alpha'], float), L))
+
+    @staticmethod
+    def _k(A: np.ndarray, B: np.ndarray, c: float, ls: np.ndarray) -> np.ndarray:
+        d = (A[:, None, :] - B[None, :, :]) / ls
+        return c * np.exp(-0.5 * np.sum(d * d, axis=-1))
+
+    def predict(self, x, include_noise: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """Mean and std, each (n, 2) [m], for x of shape (3,) or (n, 3). With
+        ``include_noise`` the std is that of an observed step (as sklearn's predict)."""
+        x = np.atleast_2d(np.asarray(x, float))
+        if x.shape[1] != 3 or not np.all(np.isfinite(x)):
+            raise ValueError('GP input must be finite (v_current, v_command, heading_change)')
+        mean = np.zeros((len(x), 2))
+        std = np.zeros((len(x), 2))
+        for j, g in enumerate(self.outputs):
+            Ks = self._k(x, self.X, g.constant, g.length_scale)
+            mean[:, j] = (Ks @ g.alpha) * g.y_std + g.y_mean
+            v = np.linalg.solve(g.L, Ks.T)
+            var = g.constant + (g.noise if include_noise else 0.0) - np.sum(v * v, axis=0)
+            std[:, j] = np.sqrt(np.maximum(var, 0.0)) * g.y_std
+        return mean, std
+
+    def predict_std(self, x, include_noise: bool = True) -> np.ndarray:
+        """Std [m] of the (sagittal, lateral) model error, (n, 2)."""
+        return self.predict(x, include_noise)[1]
+
+    def predict_mean(self, x) -> np.ndarray:
+        """Mean [m] of the (sagittal, lateral) model error, (n, 2)."""
+        return self.predict(x)[0]
+
+
+def load_model_error_gp(path: str | Path | None = None) -> ModelErrorGP:
+    """Load a model-error GP file (default: the shipped one); no pickle is ever loaded."""
+    with np.load(path or shipped_gp(), allow_pickle=False) as f:
+        return ModelErrorGP({k: f[k] for k in f.files})
