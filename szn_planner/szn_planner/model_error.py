@@ -32,56 +32,65 @@ class _OutputGP:
     y_mean: float
     y_std: float
     alpha: np.ndarray
-    L: np.ndarray
+    L: np.ndarray | None = None      # Cholesky factor of K + noise I, made on first use
 
 
 class ModelErrorGP:
     """The LIP model-error GP: ``predict(x)`` gives the mean and std [m] of (sagittal,
-    lateral) error for inputs x = (v_current [m/s], v_command [m/s], heading_change [rad])."""
+    lateral) error for inputs x = (v_current [m/s], v_command [m/s], heading_change [rad]).
+
+    The mean needs only alpha (microseconds: the planner asks for it every solve); the
+    Cholesky factor for the std is computed the first time a std is asked for.
+    """
 
     def __init__(self, arrays: dict):
         if str(arrays['format']) != FORMAT:
             raise ValueError(f'not a model-error GP file (format {arrays["format"]!s})')
         self.X = np.asarray(arrays['X'], float)
-        self.outputs = []
-        for name in OUTPUTS:
-            ls = np.asarray(arrays[f'{name}/length_scale'], float)
-            c = float(arrays[f'{name}/constant'])
-            noise = float(arrays[f'{name}/noise'])
-            K = self._k(self.X, self.X, c, ls) + noise * np.eye(len(self.X))
-            L = np.linalg.cholesky(K)
-            self.outputs.append(_OutputGP(c, ls, noise, float(arrays[f'{name}/y_mean']),
-                                          float(arrays[f'{name}/y_std']),
-                                          np.asarray(arrays[f'{name}/alpha'], float), L))
+        self.outputs = [
+            _OutputGP(float(arrays[f'{name}/constant']),
+                      np.asarray(arrays[f'{name}/length_scale'], float),
+                      float(arrays[f'{name}/noise']), float(arrays[f'{name}/y_mean']),
+                      float(arrays[f'{name}/y_std']), np.asarray(arrays[f'{name}/alpha'], float))
+            for name in OUTPUTS]
 
     @staticmethod
     def _k(A: np.ndarray, B: np.ndarray, c: float, ls: np.ndarray) -> np.ndarray:
         d = (A[:, None, :] - B[None, :, :]) / ls
         return c * np.exp(-0.5 * np.sum(d * d, axis=-1))
 
-    def predict(self, x, include_noise: bool = True) -> tuple[np.ndarray, np.ndarray]:
-        """Mean and std, each (n, 2) [m], for x of shape (3,) or (n, 3). With
-        ``include_noise`` the std is that of an observed step (as sklearn's predict)."""
+    @staticmethod
+    def _inputs(x) -> np.ndarray:
         x = np.atleast_2d(np.asarray(x, float))
         if x.shape[1] != 3 or not np.all(np.isfinite(x)):
             raise ValueError('GP input must be finite (v_current, v_command, heading_change)')
-        mean = np.zeros((len(x), 2))
+        return x
+
+    def predict_mean(self, x) -> np.ndarray:
+        """Mean [m] of the (sagittal, lateral) model error, (n, 2)."""
+        x = self._inputs(x)
+        return np.stack([(self._k(x, self.X, g.constant, g.length_scale) @ g.alpha) * g.y_std
+                         + g.y_mean for g in self.outputs], axis=1)
+
+    def predict(self, x, include_noise: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """Mean and std, each (n, 2) [m], for x of shape (3,) or (n, 3). With
+        ``include_noise`` the std is that of an observed step (as sklearn's predict)."""
+        from scipy.linalg import cholesky, solve_triangular
+        x = self._inputs(x)
         std = np.zeros((len(x), 2))
         for j, g in enumerate(self.outputs):
+            if g.L is None:
+                K = self._k(self.X, self.X, g.constant, g.length_scale)
+                g.L = cholesky(K + g.noise * np.eye(len(self.X)), lower=True)
             Ks = self._k(x, self.X, g.constant, g.length_scale)
-            mean[:, j] = (Ks @ g.alpha) * g.y_std + g.y_mean
-            v = np.linalg.solve(g.L, Ks.T)
+            v = solve_triangular(g.L, Ks.T, lower=True)
             var = g.constant + (g.noise if include_noise else 0.0) - np.sum(v * v, axis=0)
             std[:, j] = np.sqrt(np.maximum(var, 0.0)) * g.y_std
-        return mean, std
+        return self.predict_mean(x), std
 
     def predict_std(self, x, include_noise: bool = True) -> np.ndarray:
         """Std [m] of the (sagittal, lateral) model error, (n, 2)."""
         return self.predict(x, include_noise)[1]
-
-    def predict_mean(self, x) -> np.ndarray:
-        """Mean [m] of the (sagittal, lateral) model error, (n, 2)."""
-        return self.predict(x)[0]
 
 
 def load_model_error_gp(path: str | Path | None = None) -> ModelErrorGP:

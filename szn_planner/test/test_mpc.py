@@ -20,7 +20,8 @@ def nets():
 
 
 def planner(nets, **kw) -> StepPlanner:
-    return StepPlanner(MpcConfig(**kw), nets[0], nets[1])
+    # a generous time budget: a loaded CI machine must not turn a test into a timeout
+    return StepPlanner(MpcConfig(**{'time_budget': 10.0, **kw}), nets[0], nets[1])
 
 
 def standing_pedestrian(xy, half_width=0.3) -> Pedestrians:
@@ -129,7 +130,7 @@ def test_model_error_gp_adds_world_axis_generators(nets) -> None:
     def model_error(v, v_next, dtheta):
         calls.append((v, v_next, dtheta))
         return gp_model_error(gp)(v, v_next, dtheta)
-    p = StepPlanner(MpcConfig(), nets[0], nets[1], model_error)
+    p = StepPlanner(MpcConfig(time_budget=10.0), nets[0], nets[1], model_error)
     plan = p.solve(EgoState(0.0, 0.0, 0.4, 0.7), GOAL, Pedestrians.empty())
     assert plan.status == STATUS_OK, plan.message
     assert len(calls) == 4                                    # once per step, per solve

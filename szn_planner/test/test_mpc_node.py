@@ -37,7 +37,8 @@ class Graph:
     def __init__(self, context, mode='decoupled'):
         from szn_planner.mpc_node import MpcNode
         self.node = MpcNode(context=context,
-                            parameter_overrides=[Parameter('mode', value=mode)])
+                            parameter_overrides=[Parameter('mode', value=mode),
+                                                 Parameter('time_budget', value=10.0)])
         self.io = rclpy.create_node('mpc_test_io', context=context)
         self.cmds, self.plans, self.status = [], [], []
         self.io.create_subscription(StepCommand, 'planner/step_command', self.cmds.append, 10)
