@@ -30,7 +30,9 @@ from szn_cli.bag.ros import BagPlayer, decoded_messages, PlayOptions
 
 RELIABLE = QoSProfile(depth=50)
 SENSOR = QoSProfile(depth=50, reliability=ReliabilityPolicy.BEST_EFFORT)
-LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+# depth N: a keep-last-1 latched topic may legitimately drop a message a slow reader has
+# not taken yet, which would make the in-order comparison below flaky on a busy machine
+LATCHED = QoSProfile(depth=50, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 T0 = 1_700_000_000_000_000_000  # [ns]
 
 

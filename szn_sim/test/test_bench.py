@@ -23,8 +23,10 @@ def test_every_planner_walks_a_short_trial(planner) -> None:
 
 
 def test_trials_are_deterministic() -> None:
-    a = run_trial(TrialSpec('decoupled', 'social_force', pedestrians=8, seed=5, max_steps=5))
-    b = run_trial(TrialSpec('decoupled', 'social_force', pedestrians=8, seed=5, max_steps=5))
+    # (a time budget a loaded machine cannot hit: a timeout would change the plan)
+    spec = TrialSpec('decoupled', 'social_force', pedestrians=8, seed=5, max_steps=5,
+                     time_budget=30.0)
+    a, b = run_trial(spec), run_trial(spec)
     assert a.speeds == b.speeds and a.min_distance == b.min_distance
     assert a.statuses == b.statuses
 

@@ -43,6 +43,7 @@ class TrialSpec:
     crowd_params: dict = field(default_factory=dict)   # passed to make_crowd
     on_infeasible: str = 'stop'                        # MpcConfig.on_infeasible
     model_error_gp: str = ''                           # '' none, 'shipped' or a path
+    time_budget: float = 0.2                           # MpcConfig.time_budget [s]
 
 
 @dataclass
@@ -72,7 +73,8 @@ class TrialResult:
         return d
 
 
-def _planner_for(name: str, lip: LipParams, on_infeasible: str, gp_path: str = ''):
+def _planner_for(name: str, lip: LipParams, on_infeasible: str, gp_path: str = '',
+                 time_budget: float = 0.2):
     if name in ('straight', 'orca'):
         return None
     model_error = None
@@ -81,7 +83,7 @@ def _planner_for(name: str, lip: LipParams, on_infeasible: str, gp_path: str = '
             None if gp_path == 'shipped' else gp_path))
     mode = 'decoupled' if name == 'decoupled_nosocial' else name
     cfg = MpcConfig(mode=mode, lip=lip, social_cost=name != 'decoupled_nosocial',
-                    on_infeasible=on_infeasible)
+                    on_infeasible=on_infeasible, time_budget=time_budget)
     _, esn, _ = load_weights(resolve('esn'))
     _, ppn, _ = load_weights(resolve('ppn'))
     return StepPlanner(cfg, esn, ppn, model_error)
@@ -141,7 +143,8 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
                        **spec.crowd_params)
     goal = np.asarray(scene.robot_goal, dtype=float)
     x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0])
-    planner = _planner_for(spec.planner, lip, spec.on_infeasible, spec.model_error_gp)
+    planner = _planner_for(spec.planner, lip, spec.on_infeasible, spec.model_error_gp,
+                           spec.time_budget)
     predictor = PedestrianPredictor(resolve('ppn'), sensory_radius=4.0, max_pedestrians=30)
     res = TrialResult(spec=asdict(spec), reached=False, steps=0, start=x[:2].tolist(),
                       goal=goal.tolist())
