@@ -28,4 +28,5 @@ szn_mpc:
     step_width: 0.4             # lateral foot spacing for the low level [m]
     prediction_timeout: 0.15    # wait this long after a touchdown for its prediction [s]
     require_prediction: true    # no fresh prediction -> stop step (false: plan without)
+    delay_compensation: true    # command for step q+1 from the LIP prediction of x_{q+1}
     frame_id: "world"

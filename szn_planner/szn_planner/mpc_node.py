@@ -25,10 +25,10 @@ from visualization_msgs.msg import Marker, MarkerArray
 from szn_msgs.msg import Footstep, FootstepPlan, LipState, PedestrianPredictionArray, \
     PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, ZonotopeSequence
 
-from .lip import LipParams
+from .lip import foot_for_velocity, LipParams, step as lip_step
 from .mpc.config import MODES, MpcConfig
 from .model_error import load_model_error_gp
-from .mpc.planner import gp_model_error, StepPlanner
+from .mpc.planner import clip_step, gp_model_error, StepPlanner
 from .mpc.scene import EgoState, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_NO_GOAL
 from .networks import szn
 from .networks.shipped import resolve
@@ -85,6 +85,12 @@ class MpcNode(Node):
                                     'without a fresh prediction send a stop step (true) or '
                                     'plan with no pedestrians (false)')
         self.frame_id = p('frame_id', 'world', 'frame of goals, plans and zonotopes')
+        self.delay_compensation = p(
+            'delay_compensation', True,
+            'the low level latches the newest command at a touchdown, so the command '
+            'solved after touchdown q runs in step q + 1: plan from the LIP prediction of '
+            'x_{q+1} under the command already sent for step q (false: plan step q itself, '
+            'for a low level that waits for the command)')
         esn = load_weights(resolve(esn_path or 'esn'))[1] if mode != 'dcbf' else None
         ppn = load_weights(resolve(ppn_path or 'ppn'))[1] if mode == 'coupled' else None
         model_error = None
@@ -97,6 +103,7 @@ class MpcNode(Node):
         self._prediction: PedestrianPredictionArray | None = None
         self._tracks: dict[int, PedestrianTrackArray] = {}
         self._solved_for: int | None = None       # stamp [ns] of the touchdown last solved
+        self._sent: StepCommand | None = None       # the last command published
         self.pub_cmd = self.create_publisher(StepCommand, 'planner/step_command', COMMAND)
         self.pub_plan = self.create_publisher(FootstepPlan, 'planner/footstep_plan', RELIABLE)
         self.pub_social = self.create_publisher(ZonotopeSequence, 'planner/social_zonotopes',
@@ -202,7 +209,7 @@ class MpcNode(Node):
         self._solved_for = stamp
         if self._timer is not None:
             self._timer.cancel()
-        ego = EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading)
+        ego, step_index, stance = self._planning_state(lip)
         if self._goal is None:
             plan = self.planner.stop_plan(ego, STATUS_NO_GOAL, 'no goal received')
         elif invalid:
@@ -213,19 +220,39 @@ class MpcNode(Node):
             except ValueError as err:
                 plan = self.planner.stop_plan(ego, STATUS_INVALID_INPUT, str(err))
             else:
+                if step_index != lip.step_index:
+                    peds = peds.advanced()
                 plan = self.planner.solve(ego, self._goal, peds, self.goal_tolerance)
         if plan.message:
-            self.get_logger().warn(f'step {lip.step_index}: {plan.message}',
+            self.get_logger().warn(f'step {step_index}: {plan.message}',
                                    throttle_duration_sec=2.0)
-        self._publish(lip, prediction, plan)
+        self._publish(lip, prediction, plan, step_index, stance)
+
+    def _planning_state(self, lip: LipState) -> tuple[EgoState, int, int]:
+        """The state the plan starts from, the index and the stance foot of the step the
+        command is for (see the delay_compensation parameter)."""
+        now = EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading)
+        if not self.delay_compensation:
+            return now, lip.step_index, lip.stance_foot
+        sent = self._sent
+        v_cmd, turn = 0.0, 0.0                     # no command: the low level steps in place
+        if sent is not None and sent.step_index == lip.step_index:
+            v_cmd, turn = sent.sagittal_velocity, sent.heading_change
+        lp = self.planner.cfg.lip
+        control = clip_step(lp, np.array([foot_for_velocity(lp, now.v, v_cmd), turn]), now.v)
+        nxt = EgoState(*lip_step(lp, now.as_array(), control, math=np))
+        other = LipState.STANCE_RIGHT if lip.stance_foot == LipState.STANCE_LEFT \
+            else LipState.STANCE_LEFT
+        return nxt, lip.step_index + 1, other
 
     # -- outputs -----------------------------------------------------------------------
-    def _publish(self, lip: LipState, prediction, plan: Plan) -> None:
+    def _publish(self, lip: LipState, prediction, plan: Plan, step_index: int,
+                 stance: int) -> None:
         now = self.get_clock().now().to_msg()
         T = self.planner.cfg.lip.step_duration
-        cmd = StepCommand(step_index=lip.step_index, sagittal_velocity=plan.next_velocity,
+        cmd = StepCommand(step_index=step_index, sagittal_velocity=plan.next_velocity,
                           heading_change=plan.heading_change, step_duration=T,
-                          step_width=self.step_width, stance_foot=lip.stance_foot,
+                          step_width=self.step_width, stance_foot=stance,
                           lip_state_stamp=lip.header.stamp)
         cmd.header.stamp, cmd.header.frame_id = now, self.frame_id
         if prediction is not None:
@@ -234,14 +261,15 @@ class MpcNode(Node):
             # the core never returns NaN; this guards the robot all the same
             cmd.sagittal_velocity, cmd.heading_change = 0.0, 0.0
         self.pub_cmd.publish(cmd)
-        fp = self._footstep_plan(lip, plan)
+        self._sent = cmd
+        fp = self._footstep_plan(lip, plan, step_index, stance)
         self.pub_plan.publish(fp)
         social = ZonotopeSequence(agent_id=ZonotopeSequence.EGO_AGENT_ID, step_duration=T)
         social.header = fp.header
         social.zonotopes = [Zonotope(center=c.tolist(), generators=g.T.reshape(-1).tolist())
                             for c, g in zip(plan.social_centers, plan.social_generators)]
         self.pub_social.publish(social)
-        st = PlannerStatus(step_index=lip.step_index, mode=self.planner.cfg.mode,
+        st = PlannerStatus(step_index=step_index, mode=self.planner.cfg.mode,
                            status=plan.status, fallback=plan.fallback, message=plan.message,
                            solve_time=plan.solve_time, iterations=plan.iterations,
                            cost=plan.cost, cost_term_names=list(plan.cost_terms),
@@ -252,18 +280,21 @@ class MpcNode(Node):
         self.pub_status.publish(st)
         self.pub_markers.publish(self._markers(fp, social))
 
-    def _footstep_plan(self, lip: LipState, plan: Plan) -> FootstepPlan:
+    def _footstep_plan(self, lip: LipState, plan: Plan, step_index: int,
+                       stance: int) -> FootstepPlan:
         T = self.planner.cfg.lip.step_duration
-        fp = FootstepPlan(first_step_index=lip.step_index, step_duration=T)
+        fp = FootstepPlan(first_step_index=step_index, step_duration=T)
         fp.header.stamp, fp.header.frame_id = lip.header.stamp, self.frame_id
-        side = lip.stance_foot
+        side = stance
+        ahead = step_index - lip.step_index         # steps between the stamp and the plan
         for q, (state, control) in enumerate(zip(plan.states[:-1], plan.controls)):
             x, y, _, th = state
             lateral = 0.5 * self.step_width * (1.0 if side == Footstep.SIDE_LEFT else -1.0)
             pos = Point(x=float(x + control[0] * math.cos(th) - lateral * math.sin(th)),
                         y=float(y + control[0] * math.sin(th) + lateral * math.cos(th)))
-            t = Duration(sec=int(q * T), nanosec=int(round((q * T % 1.0) * 1e9)))
-            fp.footsteps.append(Footstep(step_index=lip.step_index + q, position=pos,
+            t_s = (q + ahead) * T
+            t = Duration(sec=int(t_s), nanosec=int(round((t_s % 1.0) * 1e9)))
+            fp.footsteps.append(Footstep(step_index=step_index + q, position=pos,
                                          yaw=float(th), side=side, time_from_start=t))
             side = Footstep.SIDE_RIGHT if side == Footstep.SIDE_LEFT else Footstep.SIDE_LEFT
         fp.com_waypoints = [Point(x=float(s[0]), y=float(s[1])) for s in plan.states]

@@ -138,3 +138,14 @@ def test_model_error_gp_adds_world_axis_generators(nets) -> None:
     assert np.all(G_mu[:, 0, 1] == 0) and np.all(G_mu[:, 1, 0] == 0)   # diag, world axes
     assert np.all(G_mu[:, [0, 1], [0, 1]] >= 0) and np.any(G_mu > 1e-4)
     assert p.verify(plan, Pedestrians.empty(), GOAL) == []
+
+
+def test_pedestrians_advanced_by_a_step() -> None:
+    peds = standing_pedestrian([2.0, 0.0])
+    peds.centers[0] += np.arange(7)[:, None] * [0.4, 0.0]     # walking along +x
+    later = peds.advanced()
+    np.testing.assert_allclose(later.centers[0, :6], peds.centers[0, 1:])
+    np.testing.assert_allclose(later.centers[0, 6], peds.centers[0, 6])
+    np.testing.assert_allclose(later.positions[0], peds.centers[0, 0])
+    later.validate()
+    assert len(Pedestrians.empty().advanced()) == 0

@@ -10,7 +10,9 @@ from rclpy.parameter import Parameter
 
 from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, PlannerStatus, \
     StepCommand, Zonotope, ZonotopeSequence
+from szn_planner.lip import foot_for_velocity, step as lip_step
 from szn_planner.mpc import scene
+from szn_planner.mpc.planner import clip_step
 
 
 def test_status_constants_match_the_message() -> None:
@@ -95,16 +97,36 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         cmd, plan, st = g.cmds[0], g.plans[0], g.status[0]
         assert st.status == PlannerStatus.STATUS_OK, st.message
         assert st.mode == 'decoupled' and st.pedestrians_considered == 1
-        assert cmd.step_index == 5 and cmd.lip_state_stamp.sec == 3
+        # delay compensation: the low level latches this command at the next touchdown,
+        # so it is for step 6, planned from the LIP prediction of the state there (no
+        # command was sent for step 5: the low level steps in place)
+        assert cmd.step_index == 6 and cmd.lip_state_stamp.sec == 3
+        assert cmd.stance_foot == StepCommand.STANCE_RIGHT
+        lp = g.node.planner.cfg.lip
+        u = clip_step(lp, np.array([foot_for_velocity(lp, 0.3, 0.0), 0.0]), 0.3)
+        x1 = lip_step(lp, (0.0, 0.0, 0.3, 0.0), u)
+        assert plan.first_step_index == 6
+        assert plan.com_waypoints[0].x == pytest.approx(x1[0])
+        assert plan.com_sagittal_velocities[0] == pytest.approx(x1[2])
         assert cmd.detection_stamp.sec == 3 and cmd.header.frame_id == 'world'
         assert math.isfinite(cmd.sagittal_velocity) and -0.1 <= cmd.sagittal_velocity <= 1.0
         assert abs(cmd.heading_change) <= math.radians(15) + 1e-9
         assert len(plan.com_waypoints) == 5 and len(plan.footsteps) == 4
-        assert [f.side for f in plan.footsteps] == [0, 1, 0, 1]
+        assert [f.side for f in plan.footsteps] == [1, 0, 1, 0]
+        assert plan.footsteps[0].time_from_start.nanosec == 400_000_000
         # the planned CoM stays out of the pedestrian's set (0.3 m box + personal space)
         pts = np.array([[p.x, p.y] for p in plan.com_waypoints[1:]])
         assert np.min(np.linalg.norm(pts - [1.0, 0.05], axis=1)) > 0.5
         assert st.min_pedestrian_clearance > 0.5
+        # the next touchdown: planned from the command just sent
+        g.lip.publish(_touchdown(4, x=x1[0], v=x1[2], index=6))
+        g.pred.publish(_prediction(4, [(11, (1.0, 0.05))]))
+        assert g.spin_until(lambda: len(g.plans) >= 2)
+        u2 = clip_step(lp, np.array([foot_for_velocity(lp, x1[2], cmd.sagittal_velocity),
+                                     cmd.heading_change]), x1[2])
+        x2 = lip_step(lp, (x1[0], 0.0, x1[2], 0.0), u2)
+        assert g.plans[1].first_step_index == 7 and g.cmds[1].step_index == 7
+        assert g.plans[1].com_waypoints[0].x == pytest.approx(x2[0])
     finally:
         g.close()
 

@@ -57,6 +57,19 @@ class Pedestrians:
                    np.stack([p.generators for p in predictions]),
                    np.stack([p.endpoint for p in predictions]))
 
+    def advanced(self) -> 'Pedestrians':
+        """The same prediction seen one walking step later: zonotope i + 1 becomes
+        zonotope i (the last one repeats) and the first center stands in for the
+        position at the end of the coming step (it joins the history)."""
+        if not len(self):
+            return self
+        return Pedestrians(self.ids, np.concatenate([self.history[:, 1:],
+                                                     self.centers[:, :1]], 1),
+                           np.concatenate([self.centers[:, 1:], self.centers[:, -1:]], 1),
+                           np.concatenate([self.generators[:, 1:],
+                                           self.generators[:, -1:]], 1),
+                           self.endpoints)
+
     def __len__(self) -> int:
         return len(self.ids)
 
