@@ -12,6 +12,7 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_cli</exec_depend>
+  <exec_depend>szn_planner</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
@@ -20,7 +21,10 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <!-- mujoco (and scikit-learn) come from PyPI: requirements.txt pins them -->
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+  <!-- pip only (pinned in requirements.txt): pysocialforce (numba), pyrvo, mujoco -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -12,6 +12,7 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', glob('config/*.yaml')),
+        ('share/' + package_name + '/config/scenarios', glob('config/scenarios/*.yaml')),
     ],
     # the MJCF model travels inside the Python package (szn_sim/models/)
     package_data={package_name: ['models/*.xml']},
@@ -24,9 +25,11 @@ setup(
     extras_require={'test': ['pytest']},
     entry_points={
         'console_scripts': [
+            'crowd_sim = szn_sim.crowd_node:main',
             'digit_bridge = szn_sim.bridge_node:main',
         ],
         'szn.commands': [
+            'bench = szn_sim.bench.bench_cmd',
         ],
     },
 )
