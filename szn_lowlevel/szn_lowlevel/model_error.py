@@ -8,8 +8,8 @@ command: u_f = foot_for_velocity(v_q, v_cmd).
 
 Fit: scikit-learn's GaussianProcessRegressor (constant * anisotropic RBF + white noise,
 normalised targets), one per output. Stored as npz arrays only (no pickle): the training
-inputs, the normalisation, the kernel hyperparameters and alpha; ``load_model_error_gp``
-rebuilds the predictor with numpy alone.
+inputs, the normalisation, the kernel hyperparameters and alpha;
+``szn_planner.model_error.load_model_error_gp`` rebuilds the predictor with numpy alone.
 """
 from __future__ import annotations
 
