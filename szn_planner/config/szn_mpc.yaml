@@ -7,6 +7,8 @@ szn_mpc:
     horizon: 4                  # N walking steps
     com_height: 0.95            # LIP CoM height H [m]
     step_duration: 0.4          # T [s]
+    velocity_change_bound: 0.2  # |v_{q+1} - v_q| [m/s]: our MuJoCo low level's tested envelope
+                                # (0: unbounded, as the paper's table)
     w_goal: 3.0                 # W1: terminal (x, y, v) toward (goal, v_terminal)
     w_goal_heading: 1.0         # W2: terminal heading toward the goal bearing
     w_social: 1.0               # W3: planned step midpoints to the ESN centers [1/m^2]

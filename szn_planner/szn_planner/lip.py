@@ -31,6 +31,9 @@ class LipParams:
     dx_bounds: tuple[float, float] = (-0.2, 0.2)         # Delta x_loc [m] (paper table)
     foot_bounds: tuple[float, float] = (-0.1, 0.4)       # u_f [m]
     heading_change_bound: float = _math.radians(15.0)    # |u_dtheta| [rad]
+    # |v_{q+1} - v_q| [m/s]: not in the paper's table (inf); a low level walk-tested only
+    # within some speed change per step sets it (szn_mpc.yaml: our MuJoCo robot's 0.2)
+    velocity_change_bound: float = _math.inf
 
     @property
     def omega(self) -> float:

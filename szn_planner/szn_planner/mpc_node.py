@@ -53,8 +53,11 @@ class MpcNode(Node):
         super().__init__('szn_mpc', **kwargs)
         p = self._declare
         mode = p('mode', 'decoupled', f'planner: one of {", ".join(MODES)}')
+        dv = p('velocity_change_bound', 0.2, 'largest |v_{q+1} - v_q| the low level is '
+               'tested for [m/s]; 0: unbounded (the paper\'s table has no such bound)')
         lip = LipParams(com_height=p('com_height', 0.95, 'LIP CoM height H [m]'),
-                        step_duration=p('step_duration', 0.4, 'walking step duration T [s]'))
+                        step_duration=p('step_duration', 0.4, 'walking step duration T [s]'),
+                        velocity_change_bound=dv if dv > 0 else math.inf)
         a = p('personal_space_a', 0.3, 'personal space along the heading, a [m]')
         b = p('personal_space_b', 0.2, 'personal space across the heading, b [m]')
         cfg = MpcConfig(

@@ -149,3 +149,14 @@ def test_pedestrians_advanced_by_a_step() -> None:
     np.testing.assert_allclose(later.positions[0], peds.centers[0, 0])
     later.validate()
     assert len(Pedestrians.empty().advanced()) == 0
+
+
+def test_velocity_change_bound_is_kept(nets) -> None:
+    import dataclasses
+    lip = dataclasses.replace(MpcConfig().lip, velocity_change_bound=0.1)
+    p = StepPlanner(MpcConfig(lip=lip, time_budget=10.0), nets[0], nets[1])
+    plan = p.solve(EgoState(0.0, 0.0, 0.0, 0.0), GOAL, Pedestrians.empty())
+    assert plan.status == STATUS_OK, plan.message
+    assert np.max(np.abs(np.diff(plan.states[:, 2]))) <= 0.1 + 1e-6
+    free = planner(nets).solve(EgoState(0.0, 0.0, 0.0, 0.0), GOAL, Pedestrians.empty())
+    assert np.max(np.abs(np.diff(free.states[:, 2]))) > 0.1      # the bound mattered

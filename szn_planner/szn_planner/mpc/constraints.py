@@ -91,5 +91,6 @@ def kinematic_violation(lip: LipParams, states: np.ndarray, controls: np.ndarray
     viol = [lip.v_bounds[0] - v, v - lip.v_bounds[1],
             lip.foot_bounds[0] - u_f, u_f - lip.foot_bounds[1],
             np.abs(u_dth) - lip.heading_change_bound,
+            np.abs(np.diff(states[:, 2])) - lip.velocity_change_bound,
             lip.dx_bounds[0] - dx, dx - lip.dx_bounds[1]]
     return float(max(0.0, max(np.max(x) for x in viol)))

@@ -54,14 +54,14 @@ def wrap(angle):
 
 def clip_step(lip: LipParams, control: np.ndarray, v: float) -> np.ndarray:
     """One control (u_f, u_dtheta) inside the bounds of the parameter table, given the
-    velocity v it meets: u_f's box, the step length and the next velocity."""
+    velocity v it meets: u_f's box, the step length, the next velocity (and its change)."""
     wT = lip.omega * lip.step_duration
     b = 1.0 - math.cosh(wT)                                     # d(dx)/d(u_f) < 0
     a = delta_x(lip, v, 0.0)
-    lo = max(lip.foot_bounds[0], (lip.dx_bounds[1] - a) / b,
-             foot_for_velocity(lip, v, lip.v_bounds[1]))
-    hi = min(lip.foot_bounds[1], (lip.dx_bounds[0] - a) / b,
-             foot_for_velocity(lip, v, lip.v_bounds[0]))
+    v_hi = min(lip.v_bounds[1], v + lip.velocity_change_bound)
+    v_lo = max(lip.v_bounds[0], v - lip.velocity_change_bound)
+    lo = max(lip.foot_bounds[0], (lip.dx_bounds[1] - a) / b, foot_for_velocity(lip, v, v_hi))
+    hi = min(lip.foot_bounds[1], (lip.dx_bounds[0] - a) / b, foot_for_velocity(lip, v, v_lo))
     u_f = float(np.clip(control[0], lo, max(lo, hi)))
     return np.array([u_f, float(np.clip(control[1], -lip.heading_change_bound,
                                         lip.heading_change_bound))])
@@ -350,13 +350,14 @@ class StepPlanner:
         return _Linearization(blocks, merit, reach_viol, avoid_viol)
 
     def _dynamics_rows(self, X, U):
-        """x_{q+1} = Phi(x_q, u_q) linearised at the rollout, and the step-length bound."""
+        """x_{q+1} = Phi(x_q, u_q) linearised at the rollout, the step-length bound and the
+        velocity-change bound."""
         lip, N = self.cfg.lip, self.cfg.horizon
         wT = lip.omega * lip.step_duration
         ch, sh = math.cosh(wT), math.sinh(wT)
         a_v, b_u = sh / lip.omega, 1.0 - ch
-        A = np.zeros((5 * N, self.n_z))
-        lo, hi = np.zeros(5 * N), np.zeros(5 * N)
+        A = np.zeros((6 * N, self.n_z))
+        lo, hi = np.zeros(6 * N), np.zeros(6 * N)
         for q in range(N):
             _, _, v, th = X[q]
             dx = a_v * v + b_u * U[q, 0]
@@ -365,7 +366,7 @@ class StepPlanner:
             jx = np.array([[1, 0, a_v * c, -dx * s], [0, 1, a_v * s, dx * c],
                            [0, 0, ch, 0], [0, 0, 0, 1]])
             ju = np.array([[b_u * c, 0], [b_u * s, 0], [-lip.omega * sh, 0], [0, 1]])
-            r = 5 * q
+            r = 6 * q
             A[r:r + 4, self.ix(q + 1, 0):self.ix(q + 1, 0) + NX] = np.eye(NX)
             if q > 0:
                 A[r:r + 4, self.ix(q, 0):self.ix(q, 0) + NX] = -jx
@@ -374,6 +375,16 @@ class StepPlanner:
                 A[r + 4, self.ix(q, 2)] = a_v
             A[r + 4, self.iu(q, 0)] = b_u
             lo[r + 4], hi[r + 4] = lip.dx_bounds[0] - dx, lip.dx_bounds[1] - dx
+            # velocity change |v_{q+1} - v_q| (inf: a row that never binds)
+            A[r + 5, self.ix(q + 1, 2)] = 1.0
+            if q > 0:
+                A[r + 5, self.ix(q, 2)] = -1.0
+            dv = X[q + 1, 2] - v
+            lo[r + 5] = -lip.velocity_change_bound - dv
+            hi[r + 5] = lip.velocity_change_bound - dv
+        if not math.isfinite(lip.velocity_change_bound):
+            keep = np.arange(6 * N) % 6 != 5
+            A, lo, hi = A[keep], lo[keep], hi[keep]
         return A, lo, hi
 
     def _social_step(self, ctx, origins, steps):
