@@ -13,6 +13,8 @@ setup(
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', glob('config/*.yaml')),
     ],
+    # the shipped model-error GP (npz arrays + its JSON card) travels inside the package
+    package_data={package_name: ['data/*.npz', 'data/*.json']},
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='SZN-MPC maintainers',
@@ -22,8 +24,11 @@ setup(
     extras_require={'test': ['pytest']},
     entry_points={
         'console_scripts': [
+            'lowlevel_controller = szn_lowlevel.lowlevel_node:main',
         ],
         'szn.commands': [
+            'walk-test = szn_lowlevel.cli.walk_test_cmd',
+            'train-gp = szn_lowlevel.cli.train_gp_cmd',
         ],
     },
 )
