@@ -13,6 +13,9 @@
 
   <exec_depend>ament_index_python</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <!-- mcap, mcap-ros2-support, zstandard: pinned in requirements.txt (PyPI) -->
   <exec_depend>python3-mcap</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>

@@ -29,6 +29,7 @@ setup(
             'doctor = szn_cli.doctor',
             'bag = szn_cli.bag_cmd',
             'run = szn_cli.run_cmd',
+            'launch = szn_cli.launch_cmd',
         ],
     },
 )

@@ -1,0 +1,1 @@
+"""`szn launch`: launch files (spec), process supervision, the run monitor and its stats."""

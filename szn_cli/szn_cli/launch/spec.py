@@ -1,0 +1,266 @@
+"""Launch files of `szn launch`: a YAML description of a node graph (ROS-free).
+
+A launch file lists the nodes (package, executable, parameter files, parameter overrides,
+remappings, respawn), the global ``use_sim_time``, the goal the launcher publishes and
+the crowd scenario; see ``launch/paper_scene.yaml`` for a commented example::
+
+    description: one line
+    use_sim_time: true
+    goal: {position: [6.0, 12.0], frame_id: world, tolerance: 0.5}
+    scenario: paper_open_space        # crowd scenario: name (szn_sim) or path
+    crowd_node: crowd_sim             # the node that gets `scenario` as a parameter
+    viewer: {node: digit_bridge, parameter: viewer}
+    record: [/mocap/pedestrians, /robot/lip_state, ...]
+    nodes:
+      - package: szn_sim
+        executable: digit_bridge
+        name: digit_bridge            # log prefix and key of --only/--exclude
+        parameter_files: [package://szn_sim/config/digit_bridge.yaml]
+        parameters: {mode: lockstep, use_sim_time: false}
+        remappings: {robot/odom: /sim/odom}
+        namespace: ''
+        respawn: false
+        respawn_delay: 1.0            # [s]
+        required: true                # its exit ends the launch (when not respawned)
+        wait_for: [/mocap/pedestrians]  # start once these topics have a publisher
+
+Parameter files are paths relative to the launch file, absolute paths, or
+``package://<package>/<path>`` in the package's share directory. Nothing from a launch
+file is executed: it names executables that the ament index lookup of ``szn run`` finds.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import yaml
+
+NODE_KEYS = {'package', 'executable', 'name', 'parameter_files', 'parameters', 'remappings',
+             'namespace', 'respawn', 'respawn_delay', 'required', 'args', 'wait_for'}
+TOP_KEYS = {'description', 'use_sim_time', 'goal', 'scenario', 'crowd_node', 'viewer',
+            'record', 'nodes', 'duration'}
+
+
+class LaunchError(ValueError):
+    """A launch file that cannot be used; the message says what and where."""
+
+
+@dataclass
+class NodeSpec:
+    """One process of the graph."""
+
+    package: str
+    executable: str
+    name: str
+    parameter_files: list[str] = field(default_factory=list)
+    parameters: dict[str, Any] = field(default_factory=dict)
+    remappings: dict[str, str] = field(default_factory=dict)
+    namespace: str = ''
+    respawn: bool = False
+    respawn_delay: float = 1.0      # [s] wall time between an exit and the restart
+    required: bool = True
+    args: list[str] = field(default_factory=list)
+    wait_for: list[str] = field(default_factory=list)   # topics that must have a publisher
+
+
+@dataclass
+class Goal:
+    """The navigation goal published on /goal_pose (x, y [m] in frame_id)."""
+
+    x: float
+    y: float
+    frame_id: str = 'world'
+    tolerance: float = 0.5          # the robot within this of the goal has reached it [m]
+
+
+@dataclass
+class LaunchSpec:
+    """A parsed launch file."""
+
+    path: Path
+    description: str
+    nodes: list[NodeSpec]
+    use_sim_time: bool = False
+    goal: Goal | None = None
+    scenario: str = ''
+    crowd_node: str = 'crowd_sim'
+    viewer_node: str = ''
+    viewer_parameter: str = 'viewer'
+    record_topics: list[str] = field(default_factory=list)
+    duration: float = math.inf      # default --duration [s of the graph clock]
+
+    def node(self, name: str) -> NodeSpec | None:
+        """The node with this name, or None."""
+        return next((n for n in self.nodes if n.name == name), None)
+
+    def select(self, only: list[str] | None, exclude: list[str] | None) -> list[NodeSpec]:
+        """The nodes to start: ``only`` these names (all if None) minus ``exclude``."""
+        names = {n.name for n in self.nodes}
+        unknown = sorted(set(only or []) | set(exclude or []) - names)
+        if unknown:
+            raise LaunchError(f'no node named {", ".join(unknown)} in {self.path} '
+                              f'(nodes: {", ".join(n.name for n in self.nodes)})')
+        return [n for n in self.nodes
+                if (only is None or n.name in only) and n.name not in (exclude or [])]
+
+
+def _expect(value, kind, where: str):
+    if not isinstance(value, kind):
+        names = kind.__name__ if isinstance(kind, type) else '/'.join(k.__name__ for k in kind)
+        raise LaunchError(f'{where}: expected {names}, got {type(value).__name__} '
+                          f'({value!r})')
+    return value
+
+
+def _node(raw, index: int) -> NodeSpec:
+    where = f'nodes[{index}]'
+    _expect(raw, dict, where)
+    extra = set(raw) - NODE_KEYS
+    if extra:
+        raise LaunchError(f'{where}: unknown keys {", ".join(sorted(extra))} '
+                          f'(allowed: {", ".join(sorted(NODE_KEYS))})')
+    for key in ('package', 'executable'):
+        if key not in raw:
+            raise LaunchError(f'{where}: missing {key!r}')
+    spec = NodeSpec(
+        package=_expect(raw['package'], str, f'{where}.package'),
+        executable=_expect(raw['executable'], str, f'{where}.executable'),
+        name=_expect(raw.get('name', raw['executable']), str, f'{where}.name'),
+        parameter_files=[_expect(f, str, f'{where}.parameter_files')
+                         for f in _expect(raw.get('parameter_files', []), list,
+                                          f'{where}.parameter_files')],
+        parameters=dict(_expect(raw.get('parameters', {}) or {}, dict,
+                                f'{where}.parameters')),
+        remappings={str(k): str(v) for k, v in
+                    _expect(raw.get('remappings', {}) or {}, dict,
+                            f'{where}.remappings').items()},
+        namespace=_expect(raw.get('namespace', ''), str, f'{where}.namespace'),
+        respawn=_expect(raw.get('respawn', False), bool, f'{where}.respawn'),
+        respawn_delay=float(_expect(raw.get('respawn_delay', 1.0), (int, float),
+                                    f'{where}.respawn_delay')),
+        required=_expect(raw.get('required', True), bool, f'{where}.required'),
+        args=[str(a) for a in _expect(raw.get('args', []), list, f'{where}.args')],
+        wait_for=[_expect(t, str, f'{where}.wait_for') for t in
+                  _expect(raw.get('wait_for', []), list, f'{where}.wait_for')])
+    if spec.respawn_delay < 0:
+        raise LaunchError(f'{where}.respawn_delay must be >= 0')
+    return spec
+
+
+def _goal(raw) -> Goal | None:
+    if raw is None:
+        return None
+    _expect(raw, dict, 'goal')
+    pos = _expect(raw.get('position'), list, 'goal.position')
+    if len(pos) != 2 or not all(isinstance(v, (int, float)) and math.isfinite(v)
+                                for v in pos):
+        raise LaunchError(f'goal.position must be two finite numbers [x, y] [m], got {pos}')
+    tol = float(_expect(raw.get('tolerance', 0.5), (int, float), 'goal.tolerance'))
+    if not tol > 0:
+        raise LaunchError('goal.tolerance must be > 0 [m]')
+    return Goal(float(pos[0]), float(pos[1]),
+                _expect(raw.get('frame_id', 'world'), str, 'goal.frame_id'), tol)
+
+
+def load(path: str | Path) -> LaunchSpec:
+    """Read and check a launch file; LaunchError with the offending key on any problem."""
+    path = Path(path)
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise LaunchError(f'cannot read {path}: {exc.strerror}') from None
+    except yaml.YAMLError as exc:
+        raise LaunchError(f'{path} is not valid YAML: {exc}') from None
+    _expect(raw, dict, str(path))
+    extra = set(raw) - TOP_KEYS
+    if extra:
+        raise LaunchError(f'{path}: unknown keys {", ".join(sorted(extra))} '
+                          f'(allowed: {", ".join(sorted(TOP_KEYS))})')
+    nodes = [_node(n, i) for i, n in enumerate(_expect(raw.get('nodes'), list, 'nodes'))]
+    if not nodes:
+        raise LaunchError(f'{path}: no nodes')
+    names = [n.name for n in nodes]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise LaunchError(f'{path}: node names must be unique ({", ".join(dup)} repeated; '
+                          "set 'name')")
+    viewer = _expect(raw.get('viewer', {}) or {}, dict, 'viewer')
+    duration = raw.get('duration', None)
+    return LaunchSpec(
+        path=path, description=str(raw.get('description', '')), nodes=nodes,
+        use_sim_time=_expect(raw.get('use_sim_time', False), bool, 'use_sim_time'),
+        goal=_goal(raw.get('goal')),
+        scenario=_expect(raw.get('scenario', '') or '', str, 'scenario'),
+        crowd_node=_expect(raw.get('crowd_node', 'crowd_sim'), str, 'crowd_node'),
+        viewer_node=_expect(viewer.get('node', ''), str, 'viewer.node'),
+        viewer_parameter=_expect(viewer.get('parameter', 'viewer'), str, 'viewer.parameter'),
+        record_topics=[_expect(t, str, 'record') for t in
+                       _expect(raw.get('record', []) or [], list, 'record')],
+        duration=math.inf if duration is None else float(
+            _expect(duration, (int, float), 'duration')))
+
+
+def resolve_file(name: str, base: Path, share: Callable[[str], Path]) -> Path:
+    """A parameter file of a launch file: ``package://pkg/rel``, absolute, or relative to
+    the launch file's folder ``base``. ``share(pkg)`` gives a package's share directory."""
+    if name.startswith('package://'):
+        pkg, _, rel = name[len('package://'):].partition('/')
+        path = share(pkg) / rel
+    else:
+        path = Path(name) if Path(name).is_absolute() else base / name
+    if not path.is_file():
+        raise LaunchError(f'parameter file {name!r} not found ({path})')
+    return path
+
+
+def node_parameters(spec: LaunchSpec, node: NodeSpec, viewer: bool | None,
+                    scenario: str | None = None) -> dict[str, Any]:
+    """Parameter overrides of one node: use_sim_time, the scenario (crowd node), the viewer
+    switch, then the node's own ``parameters`` (which win)."""
+    out: dict[str, Any] = {'use_sim_time': spec.use_sim_time}
+    scenario = spec.scenario if scenario is None else scenario
+    if node.name == spec.crowd_node and scenario:
+        out['scenario'] = scenario
+    out.update(node.parameters)
+    if viewer is not None and node.name == spec.viewer_node:
+        out[spec.viewer_parameter] = viewer
+    return out
+
+
+def parameter_value(value: Any) -> str:
+    """A parameter value as ``-p name:=VALUE`` text (YAML: a float keeps its decimal point,
+    a list stays a list; NaN and inf in YAML's spelling)."""
+    if isinstance(value, bool):
+        return 'true' if value else 'false'
+    if isinstance(value, float):
+        if math.isnan(value):
+            return '.nan'
+        if math.isinf(value):
+            return '.inf' if value > 0 else '-.inf'
+        return repr(value)
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, str):
+        return json.dumps(value)       # a quoted YAML string: '1' stays a string
+    if isinstance(value, (list, tuple)):
+        return '[' + ', '.join(parameter_value(v) for v in value) + ']'
+    raise LaunchError(f'parameter value {value!r}: only bool, int, float, str and lists')
+
+
+def command_line(executable: Path, node: NodeSpec, parameter_files: list[Path],
+                 parameters: dict[str, Any]) -> list[str]:
+    """argv of a node: the executable, its args, then --ros-args with the parameter files,
+    the overrides (``-p``, which win over every file), remappings and namespace."""
+    argv = [str(executable), *node.args, '--ros-args']
+    for f in parameter_files:
+        argv += ['--params-file', str(f)]
+    for name, value in parameters.items():
+        argv += ['-p', f'{name}:={parameter_value(value)}']
+    for src, dst in node.remappings.items():
+        argv += ['-r', f'{src}:={dst}']
+    if node.namespace:
+        argv += ['-r', f'__ns:={node.namespace}']
+    return argv

@@ -1,0 +1,124 @@
+"""Run statistics of a navigation run (ROS-free): fed live by the launcher's monitor or
+from a bag's messages by `szn plot`, so both print the same one-line summary."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+STATUS_GOAL_REACHED = 7       # szn_msgs/PlannerStatus.STATUS_GOAL_REACHED
+STATUS_NAMES = {0: 'ok', 1: 'infeasible', 2: 'timeout', 3: 'solver_error',
+                4: 'unsafe_solution', 5: 'invalid_input', 6: 'no_goal', 7: 'goal_reached'}
+
+
+@dataclass
+class RunStats:
+    """What the summary reports; times are of the graph clock [s]."""
+
+    goal: tuple[float, float] | None = None
+    tolerance: float = 0.5                      # [m]
+    robot: tuple[float, float] | None = None    # latest robot position [m]
+    start: tuple[float, float] | None = None    # first robot position [m]
+    first_step: int | None = None
+    last_step: int | None = None
+    touchdowns: int = 0
+    commands: int = 0
+    solve_times: list[float] = field(default_factory=list)      # [s]
+    statuses: dict[str, int] = field(default_factory=dict)
+    min_distance: float = math.inf              # robot to the nearest pedestrian [m]
+    reached: bool = False
+    reached_by: str = ''
+    reached_at: float | None = None              # graph time of reaching the goal [s]
+    path_length: float = 0.0                     # of the touchdown CoM positions [m]
+    _last_lip: tuple[float, float] | None = None
+
+    def on_robot(self, x: float, y: float, t: float) -> None:
+        """A robot position (odometry)."""
+        if not (math.isfinite(x) and math.isfinite(y)):
+            return
+        self.robot = (x, y)
+        if self.start is None:
+            self.start = (x, y)
+        self._check_goal(x, y, t, 'robot position')
+
+    def on_touchdown(self, step: int, x: float, y: float, t: float) -> None:
+        """A LipState."""
+        self.touchdowns += 1
+        self.first_step = step if self.first_step is None else min(self.first_step, step)
+        self.last_step = step if self.last_step is None else max(self.last_step, step)
+        if math.isfinite(x) and math.isfinite(y):
+            if self._last_lip is not None:
+                self.path_length += math.hypot(x - self._last_lip[0], y - self._last_lip[1])
+            self._last_lip = (x, y)
+            if self.robot is None:
+                self.on_robot(x, y, t)
+
+    def on_status(self, status: int, solve_time: float, t: float) -> None:
+        """A PlannerStatus."""
+        name = STATUS_NAMES.get(status, str(status))
+        self.statuses[name] = self.statuses.get(name, 0) + 1
+        if math.isfinite(solve_time) and status not in (5, 6, 7):   # real solves only
+            self.solve_times.append(solve_time)
+        if status == STATUS_GOAL_REACHED and not self.reached:
+            self.reached, self.reached_by, self.reached_at = True, 'planner status', t
+
+    def on_pedestrians(self, xy: np.ndarray) -> None:
+        """Pedestrian positions (N x 2) at the robot's latest position."""
+        if self.robot is None or len(xy) == 0:
+            return
+        xy = np.asarray(xy, float).reshape(-1, 2)
+        xy = xy[np.all(np.isfinite(xy), axis=1)]
+        if len(xy):
+            d = float(np.min(np.hypot(xy[:, 0] - self.robot[0], xy[:, 1] - self.robot[1])))
+            self.min_distance = min(self.min_distance, d)
+
+    def _check_goal(self, x: float, y: float, t: float, by: str) -> None:
+        if self.goal is None or self.reached:
+            return
+        if math.hypot(x - self.goal[0], y - self.goal[1]) <= self.tolerance:
+            self.reached, self.reached_by, self.reached_at = True, by, t
+
+    @property
+    def steps(self) -> int:
+        """Walking steps taken (touchdown indices spanned)."""
+        if self.first_step is None:
+            return 0
+        return self.last_step - self.first_step
+
+    def goal_distance(self) -> float:
+        """Distance of the latest robot position to the goal [m] (inf if unknown)."""
+        if self.goal is None or self.robot is None:
+            return math.inf
+        return math.hypot(self.robot[0] - self.goal[0], self.robot[1] - self.goal[1])
+
+    def as_dict(self) -> dict:
+        """JSON-ready summary."""
+        st = np.asarray(self.solve_times)
+        return {
+            'reached_goal': self.reached, 'reached_by': self.reached_by,
+            'reached_at_s': self.reached_at, 'steps': self.steps,
+            'touchdowns': self.touchdowns, 'step_commands': self.commands,
+            'min_pedestrian_distance_m': None if math.isinf(self.min_distance)
+            else self.min_distance,
+            'solve_time_median_s': float(np.median(st)) if len(st) else None,
+            'solve_time_p99_s': float(np.percentile(st, 99)) if len(st) else None,
+            'solves': int(len(st)), 'planner_statuses': dict(self.statuses),
+            'goal': list(self.goal) if self.goal else None,
+            'final_goal_distance_m': None if math.isinf(self.goal_distance())
+            else self.goal_distance(),
+            'start': list(self.start) if self.start else None,
+            'path_length_m': self.path_length}
+
+    def line(self) -> str:
+        """The one-line summary."""
+        d = self.as_dict()
+        md = d['min_pedestrian_distance_m']
+        st = d['solve_time_median_s']
+        gd = d['final_goal_distance_m']
+        return (f"reached goal: {'yes' if self.reached else 'no'}"
+                + (f' (at {self.reached_at:.1f} s)' if self.reached_at is not None else '')
+                + f" | steps: {self.steps}"
+                + f" | min distance: {'-' if md is None else f'{md:.2f} m'}"
+                + f" | median solve: {'-' if st is None else f'{1e3 * st:.1f} ms'}"
+                + f" | goal distance: {'-' if gd is None else f'{gd:.2f} m'}")

@@ -1,0 +1,244 @@
+"""Start a node graph from a launch file: every node its own process (found like `szn
+run`), prefixed colored logs, respawn of crashed nodes, clean shutdown on Ctrl-C/SIGTERM.
+
+  szn launch launch/paper_scene.yaml --record out/demo.mcap --duration 60
+  szn launch paper_scene --viewer                  # a name in ./launch/
+  szn launch hw_stationary_and_approaching --set crowd_sim.seed=3 --summary out/s.json
+  szn launch paper_scene --only crowd_sim digit_bridge      # one process group
+  szn launch paper_scene --print                   # show the command lines, start nothing
+
+The launcher publishes the launch file's goal on /goal_pose and watches the run: it stops
+the graph when the planner reports GOAL_REACHED or the robot's odometry is within the
+goal tolerance (unless --keep-running), after --duration seconds of the graph's clock
+(simulation time with use_sim_time), after --timeout seconds of wall time, or when a
+required node exits without respawn. It then prints a one-line summary (reached goal,
+steps, distance to the nearest pedestrian, median solve time).
+
+Exit code: 0 the robot reached the goal (or, with no goal in the launch file, a clean
+stop); 1 it did not (duration, timeout, a required node died); 2 a bad launch file or
+option; 130 interrupted before the goal.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+HELP = 'start a node graph from a launch file (record, respawn, exit code = goal reached)'
+RECORDER = 'record'
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of `szn launch`."""
+    parser.add_argument('launch_file', help='launch file (.yaml), or a name in ./launch/')
+    parser.add_argument('--record', type=Path, default=None, metavar='FILE.mcap',
+                        help="record the launch file's `record` topics to this bag "
+                        '(szn bag record, --use-sim-time when the graph runs on sim time)')
+    parser.add_argument('--duration', type=float, default=None, metavar='S',
+                        help='stop after S seconds of the graph clock (sim time with '
+                        "use_sim_time; default: the launch file's duration, else none)")
+    parser.add_argument('--timeout', type=float, default=None, metavar='S',
+                        help='stop after S seconds of wall time')
+    view = parser.add_mutually_exclusive_group()
+    view.add_argument('--headless', dest='viewer', action='store_const', const=False,
+                      default=None, help='no simulator viewer')
+    view.add_argument('--viewer', dest='viewer', action='store_const', const=True,
+                      help='open the simulator viewer (needs a display)')
+    parser.add_argument('--only', nargs='+', metavar='NODE', default=None,
+                        help='start only these nodes (a process group)')
+    parser.add_argument('--exclude', nargs='+', metavar='NODE', default=None,
+                        help='start all nodes but these')
+    parser.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE',
+                        help='override a parameter (VALUE in YAML), e.g. crowd_sim.seed=3')
+    parser.add_argument('--domain-id', type=int, default=None, metavar='N',
+                        help='ROS_DOMAIN_ID of the launcher and every node')
+    parser.add_argument('--keep-running', action='store_true',
+                        help='do not stop when the goal is reached')
+    parser.add_argument('--summary', type=Path, default=None, metavar='FILE.json',
+                        help='write the run summary as JSON')
+    parser.add_argument('--color', choices=('auto', 'always', 'never'), default='auto',
+                        help='colored log prefixes (auto: when stdout is a terminal)')
+    parser.add_argument('--print', dest='dry_run', action='store_true',
+                        help='print the command lines and exit')
+
+
+def find_launch_file(name: str) -> Path:
+    """A path, else ./launch/<name>[.yaml]."""
+    from szn_cli.launch.spec import LaunchError
+    for candidate in (Path(name), Path('launch') / name, Path('launch') / f'{name}.yaml'):
+        if candidate.is_file():
+            return candidate
+    raise LaunchError(f'launch file {name!r} not found (also looked in ./launch/)')
+
+
+def parse_sets(items: list[str]) -> dict[str, dict[str, object]]:
+    """``NODE.PARAM=VALUE`` options -> {node: {param: value}} (VALUE parsed as YAML)."""
+    from szn_cli.launch.spec import LaunchError
+    out: dict[str, dict[str, object]] = {}
+    for item in items:
+        key, sep, value = item.partition('=')
+        node, dot, param = key.partition('.')
+        if not (sep and dot and node and param):
+            raise LaunchError(f'--set {item!r}: expected NODE.PARAM=VALUE')
+        try:
+            out.setdefault(node, {})[param] = yaml.safe_load(value)
+        except yaml.YAMLError as exc:
+            raise LaunchError(f'--set {item!r}: {exc}') from None
+    return out
+
+
+def build_children(spec, args, sets: dict[str, dict[str, object]]):
+    """(node Children, recorder Child or None) with their full command lines."""
+    from ament_index_python.packages import PackageNotFoundError, \
+        get_package_share_directory
+
+    from szn_cli.launch.spec import LaunchError, command_line, node_parameters, \
+        resolve_file
+    from szn_cli.launch.supervisor import Child
+    from szn_cli.run_cmd import executables
+
+    def share(pkg: str) -> Path:
+        try:
+            return Path(get_package_share_directory(pkg))
+        except (PackageNotFoundError, ValueError):
+            raise LaunchError(f'package {pkg!r} not found in the ament index') from None
+
+    base = spec.path.resolve().parent
+    unknown = sorted(set(sets) - {n.name for n in spec.nodes})
+    if unknown:
+        raise LaunchError(f'--set: no node named {", ".join(unknown)}')
+    if args.viewer and not spec.viewer_node:
+        raise LaunchError(f'{spec.path} names no viewer node (viewer: {{node: ...}})')
+    scenario = spec.scenario
+    if scenario and ('/' in scenario or scenario.endswith('.yaml')) \
+            and not Path(scenario).is_absolute():
+        scenario = str(base / scenario)
+    children = []
+    for node in spec.select(args.only, args.exclude):
+        try:
+            found = executables(node.package)
+        except LookupError:
+            raise LaunchError(f'node {node.name}: package {node.package!r} not found in the '
+                              'ament index (is the workspace built and sourced?)') from None
+        if node.executable not in found:
+            raise LaunchError(f'node {node.name}: no executable {node.executable!r} in '
+                              f'{node.package} (has: {", ".join(sorted(found)) or "none"})')
+        files = [resolve_file(f, base, share) for f in node.parameter_files]
+        params = node_parameters(spec, node, args.viewer, scenario)
+        params.update(sets.get(node.name, {}))
+        argv = command_line(found[node.executable], node, files, params)
+        children.append(Child(node.name, argv, node.respawn, node.respawn_delay,
+                              node.required, wait_for=list(node.wait_for)))
+    recorder = None
+    if args.record is not None:
+        if not spec.record_topics:
+            raise LaunchError(f'--record: {spec.path} lists no `record` topics')
+        args.record.parent.mkdir(parents=True, exist_ok=True)
+        argv = [sys.executable, '-m', 'szn_cli.main', 'bag', 'record', '-o',
+                str(args.record), '--overwrite', '--topics', *spec.record_topics]
+        if spec.use_sim_time:
+            argv.append('--use-sim-time')
+        recorder = Child(RECORDER, argv, respawn=False, required=False)
+    return children, recorder
+
+
+def run(args: argparse.Namespace) -> int:
+    """Start, watch, stop; the exit code says whether the goal was reached."""
+    from szn_cli.launch.spec import LaunchError, load
+    try:
+        spec = load(find_launch_file(args.launch_file))
+        sets = parse_sets(args.set)
+        children, recorder = build_children(spec, args, sets)
+    except LaunchError as exc:
+        print(f'szn launch: error: {exc}', file=sys.stderr)
+        return 2
+    if args.dry_run:
+        for child in children + ([recorder] if recorder else []):
+            print(f'{child.name}: ' + ' '.join(child.argv))
+        return 0
+    if args.domain_id is not None:
+        os.environ['ROS_DOMAIN_ID'] = str(args.domain_id)
+    duration = spec.duration if args.duration is None else args.duration
+    return supervise(spec, children, recorder, duration, args)
+
+
+def supervise(spec, children, recorder, duration: float, args) -> int:
+    """The launcher's main loop (see the module docstring for when it stops)."""
+    from rclpy.executors import SingleThreadedExecutor
+
+    from szn_cli.bag_cmd import ros_context, stop_on_signals
+    from szn_cli.launch.monitor import LaunchMonitor
+    from szn_cli.launch.supervisor import Supervisor
+
+    color = args.color == 'always' or (args.color == 'auto' and sys.stdout.isatty())
+    sup = Supervisor(sys.stdout, color=color)
+    for child in ([recorder] if recorder else []) + children:
+        sup.add(child)
+    t_wall = time.monotonic()
+    with stop_on_signals() as stop, ros_context() as context:
+        monitor = LaunchMonitor(spec.goal, spec.use_sim_time, context=context)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(monitor)
+        sup.say(f'{spec.path}: {spec.description} ({len(children)} nodes, ROS_DOMAIN_ID '
+                f'{os.environ.get("ROS_DOMAIN_ID", "0")})')
+        sup.start_all()
+        reason = ''
+        try:
+            while not reason:
+                executor.spin_once(timeout_sec=0.05)
+                sup.poll()
+                for child in sup.waiting():
+                    if not stop.is_set() and all(monitor.count_publishers(t) > 0
+                                                 for t in child.wait_for):
+                        sup.start(child)
+                if stop.is_set():
+                    reason = 'interrupted'
+                elif monitor.stats.reached and not args.keep_running:
+                    reason = f'goal reached ({monitor.stats.reached_by})'
+                elif sup.failed:
+                    reason = f'required node {sup.failed} exited'
+                elif monitor.elapsed() >= duration:
+                    reason = f'duration {duration:g} s reached'
+                elif args.timeout is not None and time.monotonic() - t_wall >= args.timeout:
+                    reason = f'wall timeout {args.timeout:g} s reached'
+                elif not any(c.pid or c.restart_at is not None or c in sup.waiting()
+                             for c in children):
+                    reason = 'every node exited'
+            sup.say(f'stopping: {reason}')
+            sup.stop([c for c in sup.children if c is not recorder])
+            if recorder is not None:
+                sup.stop([recorder])
+        finally:
+            sup.stop()
+            executor.shutdown()
+            monitor.destroy_node()
+    stats = monitor.stats
+    summary = stats.as_dict()
+    summary.update(reason=reason, wall_time_s=time.monotonic() - t_wall,
+                   graph_time_s=monitor.elapsed(), launch_file=str(spec.path),
+                   bag=str(args.record) if args.record else None,
+                   respawns={c.name: c.starts - 1 for c in children if c.starts > 1})
+    if args.summary is not None:
+        args.summary.parent.mkdir(parents=True, exist_ok=True)
+        args.summary.write_text(json.dumps(summary, indent=2, default=_json_default) + '\n')
+    print(f'summary: {stats.line()} | {summary["graph_time_s"]:.1f} s graph time, '
+          f'{summary["wall_time_s"]:.0f} s wall', flush=True)
+    if stats.reached:
+        return 0
+    if reason == 'interrupted':
+        return 130
+    if spec.goal is None and not sup.failed:
+        return 0
+    return 1
+
+
+def _json_default(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    raise TypeError(type(value).__name__)
