@@ -34,15 +34,11 @@ class LaunchMonitor(Node):
             Parameter('use_sim_time', value=use_sim_time)], **kwargs)
         self.stats = RunStats()
         self.t0: float | None = None        # graph time of the first clock reading [s]
+        self._goal = goal
         if goal is not None:
             self.stats.goal, self.stats.tolerance = (goal.x, goal.y), goal.tolerance
             self.goal_pub = self.create_publisher(PoseStamped, 'goal_pose', GOAL_QOS)
-            msg = PoseStamped()
-            msg.header.frame_id = goal.frame_id
-            msg.header.stamp = self.get_clock().now().to_msg()
-            msg.pose.position.x, msg.pose.position.y = goal.x, goal.y
-            msg.pose.orientation.w = 1.0
-            self.goal_pub.publish(msg)
+            self._publish_goal()
         self.create_subscription(PlannerStatus, 'planner/status', self._on_status, RELIABLE)
         self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
         self.create_subscription(StepCommand, 'planner/step_command', self._on_command,
@@ -52,6 +48,14 @@ class LaunchMonitor(Node):
         self.create_subscription(PoseArray, 'mocap/pedestrians', self._on_mocap,
                                  qos_profile_sensor_data)
 
+    def _publish_goal(self) -> None:
+        msg = PoseStamped()
+        msg.header.frame_id = self._goal.frame_id
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.pose.position.x, msg.pose.position.y = self._goal.x, self._goal.y
+        msg.pose.orientation.w = 1.0
+        self.goal_pub.publish(msg)
+
     def elapsed(self) -> float:
         """Graph time since the clock started [s] (0 before the first /clock)."""
         now = self.get_clock().now().nanoseconds * 1e-9
@@ -59,6 +63,9 @@ class LaunchMonitor(Node):
             return 0.0
         if self.t0 is None:
             self.t0 = now
+            if self.stats.goal is not None:
+                # once more on the running clock: a sim-time recorder drops the first one
+                self._publish_goal()
         return now - self.t0
 
     def _t(self) -> float:
