@@ -35,6 +35,7 @@ class LaunchMonitor(Node):
         self.stats = RunStats()
         self.t0: float | None = None        # graph time of the first clock reading [s]
         self._goal = goal
+        self._goal_repeated = False
         if goal is not None:
             self.stats.goal, self.stats.tolerance = (goal.x, goal.y), goal.tolerance
             self.goal_pub = self.create_publisher(PoseStamped, 'goal_pose', GOAL_QOS)
@@ -63,9 +64,10 @@ class LaunchMonitor(Node):
             return 0.0
         if self.t0 is None:
             self.t0 = now
-            if self.stats.goal is not None:
-                # once more on the running clock: a sim-time recorder drops the first one
-                self._publish_goal()
+        if not self._goal_repeated and now - self.t0 >= 1.0 and self._goal is not None:
+            # once more on the running clock: a sim-time recorder drops the first one
+            self._goal_repeated = True
+            self._publish_goal()
         return now - self.t0
 
     def _t(self) -> float:

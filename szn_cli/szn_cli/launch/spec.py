@@ -24,6 +24,11 @@ the crowd scenario; see ``launch/paper_scene.yaml`` for a commented example::
         required: true                # its exit ends the launch (when not respawned)
         wait_for: [/mocap/pedestrians]  # start once these topics have a publisher
 
+A launch file may ``extends: other.yaml`` (relative to itself): it then takes the other
+file's keys, replaces those it gives itself, ``set: {node: {param: value}}`` adds
+parameter overrides to nodes of the base and ``node_options: {node: {respawn_delay: 4}}``
+replaces node keys (``nodes`` itself replaces the whole list).
+
 Parameter files are paths relative to the launch file, absolute paths, or
 ``package://<package>/<path>`` in the package's share directory. Nothing from a launch
 file is executed: it names executables that the ament index lookup of ``szn run`` finds.
@@ -41,7 +46,7 @@ import yaml
 NODE_KEYS = {'package', 'executable', 'name', 'parameter_files', 'parameters', 'remappings',
              'namespace', 'respawn', 'respawn_delay', 'required', 'args', 'wait_for'}
 TOP_KEYS = {'description', 'use_sim_time', 'goal', 'scenario', 'crowd_node', 'viewer',
-            'record', 'nodes', 'duration'}
+            'record', 'nodes', 'duration', 'extends', 'set', 'node_options'}
 
 
 class LaunchError(ValueError):
@@ -99,7 +104,7 @@ class LaunchSpec:
     def select(self, only: list[str] | None, exclude: list[str] | None) -> list[NodeSpec]:
         """The nodes to start: ``only`` these names (all if None) minus ``exclude``."""
         names = {n.name for n in self.nodes}
-        unknown = sorted(set(only or []) | set(exclude or []) - names)
+        unknown = sorted((set(only or []) | set(exclude or [])) - names)
         if unknown:
             raise LaunchError(f'no node named {", ".join(unknown)} in {self.path} '
                               f'(nodes: {", ".join(n.name for n in self.nodes)})')
@@ -165,9 +170,10 @@ def _goal(raw) -> Goal | None:
                 _expect(raw.get('frame_id', 'world'), str, 'goal.frame_id'), tol)
 
 
-def load(path: str | Path) -> LaunchSpec:
-    """Read and check a launch file; LaunchError with the offending key on any problem."""
-    path = Path(path)
+def _raw(path: Path, seen: tuple[Path, ...] = ()) -> dict:
+    """The launch file's mapping with ``extends`` and ``set`` resolved."""
+    if path.resolve() in seen:
+        raise LaunchError(f'{path}: extends itself (through {", ".join(map(str, seen))})')
     try:
         raw = yaml.safe_load(path.read_text())
     except OSError as exc:
@@ -179,6 +185,36 @@ def load(path: str | Path) -> LaunchSpec:
     if extra:
         raise LaunchError(f'{path}: unknown keys {", ".join(sorted(extra))} '
                           f'(allowed: {", ".join(sorted(TOP_KEYS))})')
+    if 'extends' in raw:
+        base_path = path.parent / _expect(raw['extends'], str, f'{path}: extends')
+        base = _raw(base_path, seen + (path.resolve(),))
+        merged = {**base, **{k: v for k, v in raw.items()
+                             if k not in ('extends', 'set', 'node_options')}}
+        sets = _expect(raw.get('set', {}) or {}, dict, f'{path}: set')
+        nodes = [dict(n) for n in _expect(merged.get('nodes'), list, 'nodes')]
+        by_name = {n.get('name', n.get('executable')): n for n in nodes
+                   if isinstance(n, dict)}
+        for name, params in sets.items():
+            if name not in by_name:
+                raise LaunchError(f'{path}: set: no node named {name!r} in {base_path}')
+            by_name[name]['parameters'] = {**(by_name[name].get('parameters') or {}),
+                                           **_expect(params, dict, f'{path}: set.{name}')}
+        options = _expect(raw.get('node_options', {}) or {}, dict, f'{path}: node_options')
+        for name, keys in options.items():
+            if name not in by_name:
+                raise LaunchError(f'{path}: node_options: no node named {name!r}')
+            by_name[name].update(_expect(keys, dict, f'{path}: node_options.{name}'))
+        merged['nodes'] = nodes
+        return merged
+    if 'set' in raw or 'node_options' in raw:
+        raise LaunchError(f'{path}: set and node_options need extends')
+    return raw
+
+
+def load(path: str | Path) -> LaunchSpec:
+    """Read and check a launch file; LaunchError with the offending key on any problem."""
+    path = Path(path)
+    raw = _raw(path)
     nodes = [_node(n, i) for i, n in enumerate(_expect(raw.get('nodes'), list, 'nodes'))]
     if not nodes:
         raise LaunchError(f'{path}: no nodes')

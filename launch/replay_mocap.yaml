@@ -1,0 +1,22 @@
+# The onboard perception + prediction + planner on a recorded mocap bag (no robot, no
+# crowd): the bag supplies the pedestrian detections, the touchdowns (LipState) and the
+# goal, and its clock (`szn bag play --clock`) is the graph's time.
+#   szn launch launch/replay_mocap.yaml &
+#   szn bag play bags/mocap_crowd30.mcap --clock --wait-for-subscribers 10 \
+#       --topics /mocap/pedestrians /robot/lip_state /goal_pose
+# Replays are deterministic: the tracker snapshots at the bag's touchdowns, the planner
+# waits up to 1 s of bag time for each touchdown's prediction and has a 10 s solve budget
+# (wall time; the robot's 0.2 s would make a loaded machine's replay differ).
+description: tracker + prediction + planner on a recorded mocap bag (sim time from the bag)
+use_sim_time: true
+nodes:
+  - package: szn_perception
+    executable: pedestrian_tracker
+    parameter_files: [package://szn_perception/config/pedestrian_tracker.yaml]
+  - package: szn_planner
+    executable: szn_prediction
+    parameter_files: [package://szn_planner/config/szn_prediction.yaml]
+  - package: szn_planner
+    executable: szn_mpc
+    parameter_files: [package://szn_planner/config/szn_mpc.yaml]
+    parameters: {time_budget: 10.0, prediction_timeout: 1.0}

@@ -1,0 +1,282 @@
+"""End-to-end tests of the node graph with real processes (`szn launch`, `szn bag`).
+
+Each test runs the installed nodes as separate processes on a ROS domain of its own (so
+graphs of other tests or users on this host cannot cross-talk) and checks the run from
+its bag or its output:
+
+- the short lockstep scene: the robot reaches a goal 3 m away past three pedestrians and
+  no pedestrian comes closer than 0.5 m; `szn plot` draws the bag;
+- killing the planner mid-run: the launcher respawns it and meanwhile the low level
+  keeps stepping, in place once the last command is older than its timeout;
+- replaying the shipped mocap bag (30 pedestrians) through tracker + prediction + planner
+  twice gives identical StepCommands;
+- malformed mocap input (NaN, bursts, out-of-order and duplicate stamps, teleports) mixed
+  into that replay stops no node and every command stays finite.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import random
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = Path(__file__).resolve().parent / 'data'
+MOCAP_BAG = ROOT / 'bags' / 'mocap_crowd30.mcap'
+REPLAY_LAUNCH = ROOT / 'launch' / 'replay_mocap.yaml'
+ENV = {**os.environ, 'OMP_NUM_THREADS': '1'}
+
+
+def domain() -> int:
+    """A ROS domain for one test (100..199; 0 stays the users')."""
+    return random.randint(100, 199)
+
+
+def launch(args: list[str], **kw) -> subprocess.Popen:
+    return subprocess.Popen(['szn', 'launch', *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, env=ENV, **kw)
+
+
+def read_bag(path: Path, topics: list[str]) -> dict[str, list]:
+    from szn_cli.bag.mcap_io import BagReader
+    from szn_cli.bag.ros import decoded_messages
+    out: dict[str, list] = {t: [] for t in topics}
+    with BagReader(path) as reader:
+        present = [t.name for t in reader.summary.topics if t.name in topics]
+        for topic, msg, _ in decoded_messages(reader, present):
+            out[topic].append(msg)
+    return out
+
+
+def sec(stamp) -> float:
+    return stamp.sec + 1e-9 * stamp.nanosec
+
+
+def test_short_lockstep_scene_reaches_the_goal_keeping_distance(tmp_path: Path) -> None:
+    bag, summary = tmp_path / 'run.mcap', tmp_path / 'summary.json'
+    p = launch([str(DATA / 'e2e_launch.yaml'), '--domain-id', str(domain()), '--record',
+                str(bag), '--summary', str(summary), '--timeout', '100', '--headless'])
+    out, _ = p.communicate(timeout=150)
+    assert p.returncode == 0, out[-3000:]
+    s = json.loads(summary.read_text())
+    assert s['reached_goal'] and s['steps'] >= 5
+    assert s['min_pedestrian_distance_m'] >= 0.5, s
+    msgs = read_bag(bag, ['/planner/step_command', '/robot/lip_state', '/goal_pose'])
+    cmds, lips = msgs['/planner/step_command'], msgs['/robot/lip_state']
+    assert len(cmds) >= 5 and len(lips) >= 5 and msgs['/goal_pose']
+    assert all(math.isfinite(c.sagittal_velocity) and math.isfinite(c.heading_change)
+               for c in cmds)
+    # the walk went toward the goal (3, 0): the CoM at the last touchdown is near it
+    assert math.hypot(lips[-1].x - 3.0, lips[-1].y) < 0.8
+    png = tmp_path / 'story.png'
+    plot = subprocess.run(['szn', 'plot', str(bag), '-o', str(png)], capture_output=True,
+                          text=True, env=ENV, timeout=60)
+    assert plot.returncode == 0, plot.stderr
+    assert png.stat().st_size > 10_000 and 'min distance' in plot.stdout
+
+
+def test_killed_planner_is_respawned_while_the_low_level_steps_in_place(
+        tmp_path: Path) -> None:
+    bag = tmp_path / 'run.mcap'
+    p = launch([str(DATA / 'e2e_respawn.yaml'), '--domain-id', str(domain()), '--record',
+                str(bag), '--timeout', '100'])
+    lines: list[str] = []
+    pids: list[int] = []
+    killed = threading.Event()
+
+    def watch() -> None:
+        for line in p.stdout:
+            lines.append(line)
+            m = re.search(r'started szn_mpc \(pid (\d+)\)', line)
+            if m:
+                pids.append(int(m.group(1)))
+            if 'started digit_bridge' in line and not killed.is_set():
+                killed.set()
+                threading.Timer(4.0, os.kill, (pids[0], signal.SIGKILL)).start()
+
+    reader = threading.Thread(target=watch, daemon=True)
+    reader.start()
+    p.wait(timeout=150)
+    reader.join(timeout=5)
+    out = ''.join(lines)
+    assert killed.is_set(), out[-3000:]
+    assert re.search(r'szn_mpc exited with -9; respawning', out), out[-3000:]
+    assert len(pids) == 2 and pids[0] != pids[1], out[-3000:]
+    assert p.returncode == 0, out[-3000:]          # and the robot still got to the goal
+    msgs = read_bag(bag, ['/planner/step_command', '/robot/lip_state'])
+    cmd_t = sorted(sec(c.header.stamp) for c in msgs['/planner/step_command'])
+    gaps = [(b - a, a, b) for a, b in zip(cmd_t, cmd_t[1:])]
+    gap, t_last, t_next = max(gaps)
+    assert gap > 1.5, gaps                          # the planner was gone for a while
+    lips = msgs['/robot/lip_state']
+    during = [m for m in lips if t_last < sec(m.header.stamp) < t_next]
+    steps = [m.step_index for m in during]
+    assert len(during) >= 3 and steps == list(range(steps[0], steps[0] + len(steps)))
+    # one command timeout (0.5 s here) after the last command the robot steps in place
+    idle = [m for m in during if sec(m.header.stamp) > t_last + 0.5 + 0.8]
+    assert idle, [sec(m.header.stamp) for m in during]
+    assert all(abs(m.sagittal_velocity) < 0.15 for m in idle), \
+        [m.sagittal_velocity for m in idle]
+    assert all(m.x < 3.0 for m in idle)             # still short of the goal: not done
+
+
+class CommandProbe:
+    """A test-side rclpy node on the test's domain: collects StepCommands, can inject
+    malformed detections on /mocap/pedestrians, and waits for the graph's publishers."""
+
+    def __init__(self, domain_id: int) -> None:
+        import rclpy
+        from geometry_msgs.msg import PoseArray
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+        from szn_msgs.msg import StepCommand
+        from rclpy.parameter import Parameter
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context, domain_id=domain_id)
+        # on the bag's clock, so that the injected stamps are near the real ones
+        self.node = rclpy.create_node('e2e_probe', context=self.context, parameter_overrides=[
+            Parameter('use_sim_time', value=True)])
+        self.commands: list = []
+        self.node.create_subscription(
+            StepCommand, 'planner/step_command', self.commands.append,
+            QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE))
+        self.bad_pub = self.node.create_publisher(PoseArray, 'mocap/pedestrians',
+                                                  qos_profile_sensor_data)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.running = True
+        self.thread = threading.Thread(target=self._spin, daemon=True)
+        self.thread.start()
+
+    def _spin(self) -> None:
+        while self.running:
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def wait_for_publishers(self, topics: list[str], timeout: float) -> None:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if all(self.node.count_publishers(t) > 0 for t in topics):
+                return
+            time.sleep(0.2)
+        raise TimeoutError(f'no publisher on one of {topics}')
+
+    def inject_garbage(self, stop: threading.Event) -> dict[str, int]:
+        """Malformed PoseArrays at ~50 Hz until stop: NaN/inf rows, 200-detection bursts,
+        stamps from the past and duplicates, teleports far away."""
+        from geometry_msgs.msg import Pose, PoseArray
+        rng = random.Random(7)
+        sent = {'nan': 0, 'burst': 0, 'out_of_order': 0, 'teleport': 0}
+        while not stop.wait(0.02):
+            now = self.node.get_clock().now()
+            msg = PoseArray()
+            msg.header.frame_id = 'world'
+            kind = rng.choice(sorted(sent))
+            n = 200 if kind == 'burst' else 5
+            for _ in range(n):
+                pose = Pose()
+                pose.position.x, pose.position.y = rng.uniform(0, 14), rng.uniform(0, 14)
+                if kind == 'nan':
+                    pose.position.x = rng.choice([math.nan, math.inf, -math.inf])
+                if kind == 'teleport':
+                    pose.position.x = 1e7 * rng.choice([-1, 1])
+                msg.poses.append(pose)
+            stamp = now.nanoseconds * 1e-9
+            if kind == 'out_of_order':
+                stamp -= rng.uniform(0.5, 30.0)
+            msg.header.stamp.sec = int(stamp) if stamp > 0 else 0
+            msg.header.stamp.nanosec = int((stamp % 1.0) * 1e9) if stamp > 0 else 0
+            self.bad_pub.publish(msg)
+            sent[kind] += 1
+        return sent
+
+    def close(self) -> None:
+        self.running = False
+        self.thread.join(timeout=2)
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.context.try_shutdown()
+
+
+def replay(domain_id: int, garbage: bool = False) -> tuple[list, str, dict]:
+    """Tracker + prediction + planner on the mocap sample bag (played with --clock)."""
+    probe = CommandProbe(domain_id)
+    graph = launch([str(REPLAY_LAUNCH), '--domain-id', str(domain_id), '--timeout', '100'],
+                   start_new_session=True)
+    sent: dict = {}
+    try:
+        probe.wait_for_publishers(['/perception/pedestrian_tracks', '/prediction/pedestrians',
+                                   '/planner/step_command'], timeout=60)
+        stop = threading.Event()
+        injector = None
+        if garbage:
+            injector = threading.Thread(target=lambda: sent.update(probe.inject_garbage(stop)))
+            injector.start()
+        play = subprocess.run(
+            # half speed: the tracker's best-effort mocap queue (5 deep) must not overflow
+            # on this loaded 2-core machine, or the replays see different detections
+            ['szn', 'bag', 'play', str(MOCAP_BAG), '--clock', '--no-progress', '--rate', '0.5',
+             '--wait-for-subscribers', '10', '--delay', '2', '--topics', '/mocap/pedestrians',
+             '/robot/lip_state', '/goal_pose'],
+            capture_output=True, text=True, timeout=90,
+            env={**ENV, 'ROS_DOMAIN_ID': str(domain_id)})
+        assert play.returncode == 0, play.stderr
+        time.sleep(1.0)                       # the last touchdown's solve
+        stop.set()
+        if injector is not None:
+            injector.join()
+        alive = graph.poll() is None
+    finally:
+        graph.send_signal(signal.SIGINT)
+        out, _ = graph.communicate(timeout=30)
+        probe.close()
+    assert alive, out[-3000:]
+    return list(probe.commands), out, sent
+
+
+def command_key(c) -> tuple:
+    return (c.step_index, c.sagittal_velocity, c.heading_change, c.stance_foot,
+            sec(c.lip_state_stamp), sec(c.detection_stamp))
+
+
+def by_touchdown(commands: list) -> dict[float, tuple]:
+    return {sec(c.lip_state_stamp): command_key(c) for c in commands}
+
+
+def test_mocap_bag_replay_gives_identical_step_commands() -> None:
+    first, out1, _ = replay(domain())
+    second, out2, _ = replay(domain())
+    lips = read_bag(MOCAP_BAG, ['/robot/lip_state'])['/robot/lip_state']
+    assert len(first) >= len(lips) - 1 >= 10, out1[-3000:]
+    a, b = by_touchdown(first), by_touchdown(second)
+    # (the probe may miss the very first command while its subscription matches)
+    common = sorted(set(a) & set(b))
+    assert len(common) >= len(lips) - 1
+    assert [a[t] for t in common] == [b[t] for t in common]
+    # the commands answer the bag's touchdowns, and pedestrians were in the problem
+    assert {sec(c.lip_state_stamp) for c in first} <= {sec(m.header.stamp) for m in lips}
+    assert any(c.detection_stamp.sec > 0 for c in first)
+
+
+def test_malformed_mocap_input_does_not_stop_the_graph() -> None:
+    cmds, out, sent = replay(domain(), garbage=True)
+    lips = read_bag(MOCAP_BAG, ['/robot/lip_state'])['/robot/lip_state']
+    assert min(sent.values()) >= 5, sent
+    assert 'exited with' not in out, out[-3000:]
+    assert len(cmds) >= len(lips) - 1, (len(cmds), len(lips), out[-3000:])
+    assert all(math.isfinite(c.sagittal_velocity) and math.isfinite(c.heading_change)
+               for c in cmds)
+    assert re.search(r'pedestrian_tracker.*(non-finite|NaN|burst|out-of-order|older)', out,
+                     re.IGNORECASE), out[-3000:]
+
+
+if __name__ == '__main__':
+    sys.exit(pytest.main([__file__, '-v']))
