@@ -5,7 +5,7 @@ ifeq ($(PYTHON),)
 $(error no python3.11 (or python3) on PATH: install Python 3.11 or run `make setup PYTHON=/path/to/python3.11`)
 endif
 
-.PHONY: setup test lock doctor weights clean
+.PHONY: setup test lock doctor weights demo clean
 
 setup:
 	@$(PYTHON) tools/setup_workspace.py
@@ -21,6 +21,11 @@ lock:
 weights: setup
 	@bash -c 'source env.sh && for m in "ppn --seed 0" "esn --seed 1" "esn --no-stl --seed 1"; do \
 	    szn train --model $$m --heldout univ --out szn_planner/weights || exit 1; done'
+
+# The paper's scene end to end, headless, in lockstep (~3 min here after setup): the bag,
+# the storyboard PNG and a one-line summary in out/demo/. Exit 0 iff the robot got there.
+demo: setup
+	@bash tools/demo.sh
 
 doctor: setup
 	@bash -c 'source env.sh && szn doctor'

@@ -11,7 +11,9 @@ its bag or its output:
 - replaying the shipped mocap bag (30 pedestrians) through tracker + prediction + planner
   twice gives identical StepCommands;
 - malformed mocap input (NaN, bursts, out-of-order and duplicate stamps, teleports) mixed
-  into that replay stops no node and every command stays finite.
+  into that replay stops no node and every command stays finite;
+- the simulator side (crowd, MuJoCo bridge) and the onboard side (low level, tracker,
+  prediction, planner) as two launchers joined only by the DDS domain reach the goal.
 """
 from __future__ import annotations
 
@@ -127,6 +129,21 @@ def test_killed_planner_is_respawned_while_the_low_level_steps_in_place(
     assert all(abs(m.sagittal_velocity) < 0.15 for m in idle), \
         [m.sagittal_velocity for m in idle]
     assert all(m.x < 3.0 for m in idle)             # still short of the goal: not done
+
+
+def test_simulator_and_onboard_process_groups_joined_by_the_dds_domain() -> None:
+    d = str(domain())
+    sim_side = ['crowd_sim', 'digit_bridge']
+    common = [str(DATA / 'e2e_launch.yaml'), '--domain-id', d, '--timeout', '100']
+    onboard = launch([*common, '--exclude', *sim_side])
+    simulator = launch([*common, '--only', *sim_side])
+    out_onboard, _ = onboard.communicate(timeout=150)
+    out_sim, _ = simulator.communicate(timeout=60)
+    assert onboard.returncode == 0, out_onboard[-3000:]
+    assert simulator.returncode == 0, out_sim[-3000:]
+    assert 'started digit_bridge' in out_sim and 'started digit_bridge' not in out_onboard
+    assert 'started szn_mpc' in out_onboard and 'started szn_mpc' not in out_sim
+    assert 'reached goal: yes' in out_onboard.splitlines()[-1]
 
 
 class CommandProbe:
