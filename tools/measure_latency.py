@@ -10,8 +10,9 @@ with --clock, and listens. For each touchdown: the newest detection message the 
 used (PedestrianTrackArray.latest_detection_stamp) is matched with its arrival (wall
 clock) here, and the latency is the arrival of that touchdown's StepCommand minus that;
 the stages (touchdown -> tracks -> prediction -> command) are measured the same way. CPU is
-the user + system time of the three node processes (/proc) over the playback, in % of
-one core. Prints a table and writes JSON (--json, default out/latency/latency.json).
+the user + system time of the three node processes (/proc) from just before the playback
+to just after it, divided by the bag's duration (so the idle seconds around the playback
+count against them), in % of one core. Prints a table and writes JSON (--json, default out/latency/latency.json).
 """
 from __future__ import annotations
 
@@ -177,22 +178,25 @@ def main(argv: list[str] | None = None) -> int:
     if not end_to_end:
         print('no command could be matched to its detections', file=sys.stderr)
         return 1
-    # the 0.5 s wait after playback and the 2 s --delay are idle time, counted in wall
+    from szn_cli.bag.mcap_io import BagReader
+    with BagReader(args.bag) as reader:
+        span = reader.summary.duration_ns * 1e-9
     result = {
         'bag': str(args.bag), 'mocap_messages': len(listener.mocap),
         'detections_per_message_median': float(np.median(listener.mocap_sizes)),
         'tracks_per_snapshot_median': float(np.median(peds)),
         'mocap_to_step_command': stats_ms(end_to_end),
         **{k: stats_ms(v) for k, v in stages.items()},
-        'cpu_percent_of_one_core': {n: 100.0 * c / wall for n, c in cpu.items()},
-        'cpu_percent_total': 100.0 * sum(cpu.values()) / wall, 'wall_s': wall}
+        'cpu_percent_of_one_core': {n: 100.0 * c / span for n, c in cpu.items()},
+        'cpu_percent_total': 100.0 * sum(cpu.values()) / span, 'cpu_seconds': cpu,
+        'bag_duration_s': span, 'measured_wall_s': wall}
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps(result, indent=2) + '\n')
     print(f"{'latency [ms]':28s} {'n':>4s} {'p50':>7s} {'p99':>7s} {'max':>7s}")
     for key in ('mocap_to_step_command', *stages):
         s = result[key]
         print(f"{key:28s} {s['n']:4d} {s['p50_ms']:7.1f} {s['p99_ms']:7.1f} {s['max_ms']:7.1f}")
-    print('CPU [% of one core] over the playback (' + f'{wall:.1f} s wall): ' + ', '.join(
+    print(f'CPU [% of one core] over the {span:.1f} s bag: ' + ', '.join(
         f'{n} {p:.1f}' for n, p in result['cpu_percent_of_one_core'].items())
         + f", total {result['cpu_percent_total']:.1f}")
     print(f"detections per mocap message (median) "
