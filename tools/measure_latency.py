@@ -12,7 +12,8 @@ clock) here, and the latency is the arrival of that touchdown's StepCommand minu
 the stages (touchdown -> tracks -> prediction -> command) are measured the same way. CPU is
 the user + system time of the three node processes (/proc) from just before the playback
 to just after it, divided by the bag's duration (so the idle seconds around the playback
-count against them), in % of one core. Prints a table and writes JSON (--json, default out/latency/latency.json).
+count against them), in % of one core. Prints a table and writes JSON (--json, default
+out/latency/latency.json).
 """
 from __future__ import annotations
 
