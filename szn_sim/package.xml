@@ -24,7 +24,7 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
-  <!-- pip only (pinned in requirements.txt): pysocialforce (numba), pyrvo, mujoco, scikit-learn -->
+  <!-- pip only (pinned in requirements.txt): pysocialforce (numba), pyrvo, mujoco -->
 
   <test_depend>python3-pytest</test_depend>
 

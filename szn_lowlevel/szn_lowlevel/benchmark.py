@@ -40,6 +40,8 @@ TARGETS = {
     'real_time_factor': ('>=', 1.0),        # [-]
 }
 
+GRAPH_REPORTED = ('tick_median_ms', 'real_time_factor')   # measured, no target, in graph mode
+
 
 @dataclass
 class Condition:
@@ -57,10 +59,18 @@ class Condition:
         return StepCommand(v, self.heading_change if k >= TURN_START else 0.0)
 
 
-def default_conditions(steps: int = 150) -> list[Condition]:
-    """The issue's conditions: six speeds, four turn rates at 0.4 m/s, two 6 N s pushes."""
-    out = [Condition(f'v{v:.1f}', v, steps=steps) for v in (0.0, 0.2, 0.4, 0.6, 0.8, 1.0)]
-    out += [Condition(f'turn{d:+.1f}', 0.4, d, steps=steps) for d in (0.1, -0.1, 0.2, -0.2)]
+SPEEDS = (0.0, 0.2, 0.4, 0.6, 0.8, 1.0)     # [m/s]
+TURNS = (0.1, -0.1, 0.2, -0.2)              # [rad/step]
+
+
+def default_conditions(steps: int = 150, grid: bool = False) -> list[Condition]:
+    """The issue's conditions: six speeds, four turn rates at 0.4 m/s, two 6 N s pushes;
+    with ``grid`` also every speed x turn-rate pair."""
+    out = [Condition(f'v{v:.1f}', v, steps=steps) for v in SPEEDS]
+    out += [Condition(f'turn{d:+.1f}', 0.4, d, steps=steps) for d in TURNS]
+    if grid:
+        out += [Condition(f'v{v:.1f}_turn{d:+.1f}', v, d, steps=steps)
+                for v in SPEEDS for d in TURNS if v != 0.4]
     mid = min(steps // 2, 40)
     out += [Condition('push_forward', 0.4, steps=steps, push=(mid, (PUSH_IMPULSE, 0.0))),
             Condition('push_lateral', 0.4, steps=steps, push=(mid, (0.0, PUSH_IMPULSE)))]
@@ -72,6 +82,7 @@ class Record:
     """Everything one run measured; arrays have one row per touchdown (index k >= 1)."""
 
     name: str
+    mode: str = 'inprocess'      # or 'graph' (the nodes in lockstep)
     touchdown_t: list = field(default_factory=list)     # [s]
     velocity: list = field(default_factory=list)        # v at the touchdown [m/s]
     velocity_cmd: list = field(default_factory=list)    # commanded v for it [m/s]
@@ -239,7 +250,9 @@ def metrics(rec: Record, step_duration: float = 0.4, step_width_target: float = 
     out['tick_median_ms'] = float(np.median(ticks)) if ticks.size else float('nan')
     out['tick_p99_ms'] = float(np.percentile(ticks, 99)) if ticks.size else float('nan')
     out['real_time_factor'] = rec.sim_time / rec.wall_time if rec.wall_time else float('nan')
-    out['pass'] = {k: check(out[k], *TARGETS[k]) for k in TARGETS}
+    # the tick and real-time targets are the in-process loop's; graph mode reports them
+    keys = [k for k in TARGETS if rec.mode == 'inprocess' or k not in GRAPH_REPORTED]
+    out['pass'] = {k: check(out[k], *TARGETS[k]) for k in keys}
     return out
 
 

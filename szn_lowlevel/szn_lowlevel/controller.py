@@ -7,11 +7,13 @@ One ``tick(state)`` per control period (500 Hz) returns the joint command that t
 Meaning of the commanded velocity (agrees with ``szn_planner.lip`` and
 ``szn_msgs/StepCommand``): ``StepCommand.sagittal_velocity`` is v_{q+1}, the CoM velocity
 along the heading at the touchdown that ends step q, where it is measured and published
-in ``LipState``. The controller targets it at that touchdown and, because a foot placed
-during step q sets the dynamics of step q+1, holds it as the ALIP desired momentum
-L_y = m H v at the end of step q+1 as well; an integrator on the touchdown velocity error
-removes the bias that early touchdowns and the leg dynamics leave (and one on the lateral
-foot spacing does the same for the step width).
+in ``LipState``. A foot placed during step q-1 sets the dynamics of step q, so the ALIP
+placement during step q-1 already aims at L_y = m H v_{q+1} of step q's command (the
+pending one: the planner sends it right after the touchdown that starts step q-1; it is
+latched, with its heading change, at the touchdown that starts step q). Without a newer
+command the placement holds the current one. An integrator on the touchdown velocity error
+(against the velocity each foot was placed for) removes the bias that early touchdowns and
+the leg dynamics leave; one on the lateral foot spacing does the same for the step width.
 """
 from __future__ import annotations
 
@@ -73,7 +75,9 @@ class ControllerParams:
     velocity_integral_limit: float = 0.5   # [m/s]
     width_ki: float = 0.3             # step-width integrator gain per step [-]
     width_integral_limit: float = 0.25     # [m]
+    width_error_clip: float = 0.03    # per-step width error the integrator sees, bound [m]
     stance_ankle_limit: float = 30.0  # feed-forward torque bound on the stance ankle [N m]
+    land_depth: float = 0.0           # swing target ends this far below the ground [m]
     stance: Gains = field(default_factory=Gains)
     swing: Gains = field(default_factory=lambda: Gains(
         kp=(800.0, 300.0, 1000.0, 800.0, 60.0, 30.0), kd=(20.0, 8.0, 25.0, 20.0, 1.5, 0.8)))
@@ -132,6 +136,8 @@ class WalkingController:
         self.step_index = 0
         self.command = StepCommand()
         self.v_integral = 0.0
+        self._stance_placed_for: float | None = None   # v the stance foot was placed for
+        self._swing_placed_for: float | None = None    # v the swing foot is being placed for
         self.w_integral = 0.0
         R = quat_to_mat(state.base_quat)
         self.theta = yaw_of(R)                     # reference heading theta_q [rad]
@@ -186,17 +192,25 @@ class WalkingController:
         old_foot, R_old = m.foot_pose(self.stance)
         step_yaw = yaw_of(R_old)
         v_along = float(v[0] * math.cos(step_yaw) + v[1] * math.sin(step_yaw))
-        err = self.command.sagittal_velocity - v_along
-        lim = self.p.velocity_integral_limit
-        self.v_integral = float(np.clip(self.v_integral + self.p.velocity_ki * err, -lim, lim))
+        # integrate against the velocity the stance foot of this step was placed for (no
+        # windup from a ramp: that is a change of target, not a model bias)
+        if self._stance_placed_for is not None:
+            err = self._stance_placed_for - v_along
+            lim = self.p.velocity_integral_limit
+            self.v_integral = float(np.clip(self.v_integral + self.p.velocity_ki * err,
+                                            -lim, lim))
+        self._stance_placed_for = self._swing_placed_for
         self.stance = 1 - self.stance
         self.step_index += 1
         self._begin_step(state.t)
         foot, R = m.foot_pose(self.stance)
         width = step_width(old_foot, step_yaw, foot, yaw_of(R))
         lim = self.p.width_integral_limit
-        self.w_integral = float(np.clip(self.w_integral + self.p.width_ki
-                                        * (self.p.step_width - width), -lim, lim))
+        # the integrator learns the model's width offset, not the deliberate wide or narrow
+        # steps that reject a push: each step's error counts at most width_error_clip
+        err_w = float(np.clip(self.p.step_width - width, -self.p.width_error_clip,
+                              self.p.width_error_clip))
+        self.w_integral = float(np.clip(self.w_integral + self.p.width_ki * err_w, -lim, lim))
         return self._event(state, self.command, v_along)
 
     def _event(self, state: RobotState, command: StepCommand,
@@ -260,7 +274,8 @@ class WalkingController:
         if self.swing_target is None or s < p.freeze_phase:
             self.swing_target = self._placement(p_st, c, vc, theta_next, t, sw)
         # swing foot: cosine in the plane, quadratic height, yaw blended to the new heading
-        p_sw, dp_sw = swing_point(s, self.swing_start, self.swing_target, p.clearance)
+        p_sw, dp_sw = swing_point(s, self.swing_start, self.swing_target, p.clearance,
+                                  p.land_depth)
         v_sw = dp_sw / p.step_duration
         w, dw = smooth(s)
         dyaw = wrap(theta_next - self.swing_start_yaw)
@@ -308,7 +323,11 @@ class WalkingController:
         x_h, L_h = alip.to_heading(theta_next, c - p_st, L)
         tau = max(p.step_duration - t, 0.0)
         x_pred, L_pred = alip.predict(x_h, L_h, tau, self.mass, p.com_height)
-        v_des = self.command.sagittal_velocity + self.v_integral
+        # this foot sets the velocity at the end of the NEXT step, which is what the next
+        # step's command asks for: use it as soon as it has arrived (it is latched, for its
+        # heading change, only at the touchdown)
+        self._swing_placed_for = self.pending.sagittal_velocity
+        v_des = self._swing_placed_for + self.v_integral
         L_des = np.array([
             self.mass * p.com_height * v_des,
             alip.lateral_momentum(p.step_width + self.w_integral, p.step_duration, self.mass,

@@ -21,10 +21,12 @@ szn_mpc:
     on_infeasible: "stop"       # failed solve, shifted plan unsafe: stop | least_violation
     max_iterations: 8           # SQP iterations per solve
     qp_solver: "daqp"           # CasADi conic plugin (daqp, qpoases, osqp, ...)
+    model_error_gp: ""          # G_mu from a model-error GP: "" none, "shipped", or a path
     esn_weights: ""             # empty: the shipped esn_univ.npz
     ppn_weights: ""             # empty: the shipped ppn_univ.npz (coupled mode)
     goal_tolerance: 0.3         # stop stepping within this of the goal [m]
     step_width: 0.4             # lateral foot spacing for the low level [m]
     prediction_timeout: 0.15    # wait this long after a touchdown for its prediction [s]
     require_prediction: true    # no fresh prediction -> stop step (false: plan without)
+    delay_compensation: true    # command for step q+1 from the LIP prediction of x_{q+1}
     frame_id: "world"
