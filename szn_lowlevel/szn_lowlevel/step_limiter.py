@@ -2,9 +2,11 @@
 
 The step planner's LIP model lets the CoM velocity jump by ~0.7 m/s in one step together
 with the largest heading change (15 deg); the MuJoCo robot's ALIP controller is walk-tested
-with speed ramps of 0.2 m/s per step and turns of up to 0.2 rad per step, and falls under
-the larger jumps (observed in the paper scene: v 0 -> 0.86 m/s with 0.26 rad turns, a fall
-after 3 s). This node sits between the two (``planner/step_command_raw`` ->
+with speed ramps of 0.2 m/s per step and turns of up to 0.2 rad per step. An earlier low
+level fell under the larger jumps in the paper scene (v 0 -> 0.86 m/s with 0.26 rad
+turns: a fall after 3 s); the current one walks them, but the limited commands keep the
+walk inside the tested envelope (and gave larger clearances in the paper scene). This
+node sits between the two (``planner/step_command_raw`` ->
 ``planner/step_command``) and limits each command relative to the previous one it sent:
 ``|v - v_prev| <= max_velocity_change``, ``|dtheta| <= max_heading_change``. Everything
 else (stamps, step index, stance) passes unchanged; a non-finite command is dropped.
