@@ -9,7 +9,7 @@ its bag or its output:
 - killing the planner mid-run: the launcher respawns it and meanwhile the low level
   keeps stepping, in place once the last command is older than its timeout;
 - replaying the shipped mocap bag (30 pedestrians) through tracker + prediction + planner
-  twice gives identical StepCommands;
+  twice gives identical StepCommands, and a Ctrl-C stops every node cleanly;
 - malformed mocap input (NaN, bursts, out-of-order and duplicate stamps, teleports) mixed
   into that replay stops no node and every command stays finite;
 - the simulator side (crowd, MuJoCo bridge) and the onboard side (low level, tracker,
@@ -259,10 +259,13 @@ def replay(domain_id: int, garbage: bool = False) -> tuple[list, str, dict]:
             injector.join()
         alive = graph.poll() is None
     finally:
-        graph.send_signal(signal.SIGINT)
+        graph.send_signal(signal.SIGINT)           # Ctrl-C
         out, _ = graph.communicate(timeout=30)
         probe.close()
     assert alive, out[-3000:]
+    # a clean stop: every node ended on SIGINT (no escalation), the launcher says 130
+    assert graph.returncode == 130 and 'SIGTERM to' not in out, out[-3000:]
+    assert 'stopping: interrupted' in out
     return list(probe.commands), out, sent
 
 
