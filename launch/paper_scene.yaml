@@ -19,7 +19,6 @@ record:                          # what --record FILE.mcap records (szn bag reco
   - /perception/pedestrian_tracks
   - /prediction/pedestrians
   - /planner/step_command
-  - /planner/step_command_raw
   - /planner/footstep_plan
   - /planner/social_zonotopes
   - /planner/status
@@ -31,7 +30,7 @@ nodes:
     # the simulation starts once the crowd and the onboard nodes are up (the crowd's
     # numba compile takes ~20 s the first time), so the robot never walks blind
     wait_for: [/mocap/pedestrians, /perception/pedestrian_tracks, /prediction/pedestrians,
-               /planner/step_command_raw, /planner/step_command]
+               /planner/step_command]
   - package: szn_lowlevel
     executable: lowlevel_controller
     parameter_files: [package://szn_lowlevel/config/lowlevel_controller.yaml]
@@ -52,10 +51,5 @@ nodes:
     executable: szn_mpc
     parameter_files: [package://szn_planner/config/szn_mpc.yaml]
     parameters: {goal_tolerance: 0.3}
-    remappings: {planner/step_command: planner/step_command_raw}   # through the limiter
     respawn: true
     respawn_delay: 1.0
-  - package: szn_lowlevel           # rate limit of the commands (see step_limiter.py)
-    executable: step_limiter
-    parameter_files: [package://szn_lowlevel/config/step_limiter.yaml]
-    respawn: true

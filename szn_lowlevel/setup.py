@@ -24,7 +24,6 @@ setup(
     entry_points={
         'console_scripts': [
             'lowlevel_controller = szn_lowlevel.lowlevel_node:main',
-            'step_limiter = szn_lowlevel.step_limiter:main',
         ],
         'szn.commands': [
             'walk-test = szn_lowlevel.cli.walk_test_cmd',

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make demo`: the paper's 14 x 14 m scene end to end. The MuJoCo Digit-like robot (lockstep,
 # headless) walks to the goal (6, 12) through a 30-pedestrian social-force crowd under the
-# full node graph (crowd_sim, pedestrian_tracker, szn_prediction, szn_mpc, step_limiter,
+# full node graph (crowd_sim, pedestrian_tracker, szn_prediction, szn_mpc,
 # lowlevel_controller, digit_bridge), started by `szn launch`. Writes into out/demo/: the
 # bag (paper_scene.mcap), the storyboard (storyboard.png), the run summary (summary.json),
 # every node's log (launch.log); prints a one-line summary. Exit 0 iff the goal was reached.

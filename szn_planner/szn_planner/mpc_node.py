@@ -259,7 +259,7 @@ class MpcNode(Node):
                           lip_state_stamp=lip.header.stamp)
         cmd.header.stamp, cmd.header.frame_id = now, self.frame_id
         if prediction is not None:
-            cmd.detection_stamp = prediction.tracks_stamp
+            cmd.detection_stamp = prediction.latest_detection_stamp
         if not (math.isfinite(cmd.sagittal_velocity) and math.isfinite(cmd.heading_change)):
             # the core never returns NaN; this guards the robot all the same
             cmd.sagittal_velocity, cmd.heading_change = 0.0, 0.0

@@ -106,6 +106,7 @@ class PredictionNode(Node):
         out.header.stamp = msg.header.stamp
         out.header.frame_id = self.frame_id
         out.tracks_stamp = msg.header.stamp
+        out.latest_detection_stamp = msg.latest_detection_stamp
         out.conditioned_step_index = step_index
         out.ego_next_step = ego_next.tolist()
         out.ego_next_step_valid = next_valid

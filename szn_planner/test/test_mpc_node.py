@@ -24,6 +24,8 @@ def test_status_constants_match_the_message() -> None:
 def _prediction(stamp_sec: int, peds) -> PedestrianPredictionArray:
     msg = PedestrianPredictionArray()
     msg.header.stamp.sec = msg.tracks_stamp.sec = stamp_sec
+    msg.latest_detection_stamp.sec = stamp_sec - 1            # a detection 10 ms earlier
+    msg.latest_detection_stamp.nanosec = 990_000_000
     msg.header.frame_id = 'world'
     for pid, (x, y) in peds:
         seq = ZonotopeSequence(agent_id=pid, step_duration=0.4)
@@ -108,7 +110,8 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         assert plan.first_step_index == 6
         assert plan.com_waypoints[0].x == pytest.approx(x1[0])
         assert plan.com_sagittal_velocities[0] == pytest.approx(x1[2])
-        assert cmd.detection_stamp.sec == 3 and cmd.header.frame_id == 'world'
+        assert (cmd.detection_stamp.sec, cmd.detection_stamp.nanosec) == (2, 990_000_000)
+        assert cmd.header.frame_id == 'world'
         assert math.isfinite(cmd.sagittal_velocity) and -0.1 <= cmd.sagittal_velocity <= 1.0
         assert abs(cmd.heading_change) <= math.radians(15) + 1e-9
         assert len(plan.com_waypoints) == 5 and len(plan.footsteps) == 4
