@@ -13,14 +13,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import rclpy
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import JointState
 
+from szn_cli.node_main import spin_node
 from szn_msgs.msg import Footstep, JointCommand, LipState, StepCommand as StepCommandMsg
 
 from .controller import JOINT_NAMES, ControllerParams, StepCommand, WalkingController
@@ -178,14 +177,4 @@ class LowLevelController(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = LowLevelController()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    spin_node(LowLevelController, 'lowlevel_controller', args)

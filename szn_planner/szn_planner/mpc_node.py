@@ -12,16 +12,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import rclpy
 from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import Point, PoseStamped
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
+from szn_cli.node_main import spin_node
 from szn_msgs.msg import Footstep, FootstepPlan, LipState, PedestrianPredictionArray, \
     PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, ZonotopeSequence
 
@@ -332,14 +331,4 @@ class MpcNode(Node):
 
 def main(args=None) -> None:
     one_blas_thread()
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = MpcNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    spin_node(MpcNode, 'szn_mpc', args)

@@ -8,15 +8,14 @@ MarkerArray of the zonotope outlines for RViz / Foxglove.
 from __future__ import annotations
 
 import numpy as np
-import rclpy
 from geometry_msgs.msg import Point
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
+from szn_cli.node_main import spin_node
 from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, \
     PedestrianTrackArray, Zonotope, ZonotopeSequence
 
@@ -136,14 +135,4 @@ class PredictionNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = PredictionNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    spin_node(PredictionNode, 'szn_prediction', args)

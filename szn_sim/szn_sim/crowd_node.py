@@ -15,15 +15,14 @@ import math
 from dataclasses import replace
 
 import numpy as np
-import rclpy
 from geometry_msgs.msg import Pose, PoseArray
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
-from rclpy.logging import get_logger
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from rclpy.time import Time
+
+from szn_cli.node_main import spin_node
 
 from .crowd import CROWD_KINDS, load_scenario, make_crowd
 
@@ -163,17 +162,4 @@ class CrowdSimNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = CrowdSimNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except ValueError as exc:  # a bad parameter or scenario: say which, no traceback
-        get_logger('crowd_sim').fatal(str(exc))
-        raise SystemExit(2)
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    spin_node(CrowdSimNode, 'crowd_sim', args)
