@@ -280,7 +280,8 @@ class MpcNode(Node):
                            pedestrians_considered=plan.pedestrians_considered)
         st.header.stamp, st.header.frame_id = now, self.frame_id
         self.pub_status.publish(st)
-        self.pub_markers.publish(self._markers(fp, social))
+        if self.pub_markers.get_subscription_count():   # drawing costs ~2 ms a step
+            self.pub_markers.publish(self._markers(fp, social))
 
     def _footstep_plan(self, lip: LipState, plan: Plan, step_index: int,
                        stance: int) -> FootstepPlan:

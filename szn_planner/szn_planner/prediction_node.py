@@ -116,7 +116,7 @@ class PredictionNode(Node):
                              for c, g in zip(pred.centers, pred.generators)]
             out.predictions.append(seq)
         self.pub.publish(out)
-        if self.publish_markers:
+        if self.publish_markers and self.marker_pub.get_subscription_count():
             self.marker_pub.publish(self._markers(out, result.predictions))
 
     def _markers(self, out: PedestrianPredictionArray, predictions) -> MarkerArray:
