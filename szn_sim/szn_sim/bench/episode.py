@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import os
+from functools import lru_cache
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -73,6 +74,12 @@ class TrialResult:
         return d
 
 
+@lru_cache(maxsize=None)
+def _shipped_params(model: str) -> dict:
+    """The shipped weights, read once per process (the planners only read them)."""
+    return load_weights(resolve(model))[1]
+
+
 def _planner_for(name: str, lip: LipParams, on_infeasible: str, gp_path: str = '',
                  time_budget: float = 0.2):
     if name in ('straight', 'orca'):
@@ -84,8 +91,7 @@ def _planner_for(name: str, lip: LipParams, on_infeasible: str, gp_path: str = '
     mode = 'decoupled' if name == 'decoupled_nosocial' else name
     cfg = MpcConfig(mode=mode, lip=lip, social_cost=name != 'decoupled_nosocial',
                     on_infeasible=on_infeasible, time_budget=time_budget)
-    _, esn, _ = load_weights(resolve('esn'))
-    _, ppn, _ = load_weights(resolve('ppn'))
+    esn, ppn = _shipped_params('esn'), _shipped_params('ppn')
     return StepPlanner(cfg, esn, ppn, model_error)
 
 

@@ -38,7 +38,8 @@ class Crowd(ABC):
 
     ``positions`` and ``velocities`` are (n, 2) arrays [m], [m/s] in the scene frame and
     ``ids`` the (n,) stable integer ids of the rows (the rows of a replay come and go;
-    a simulated crowd keeps its n rows). ``time`` is the simulated time [s].
+    a simulated crowd keeps its n rows). ``time`` is the simulated time [s]. Subclasses
+    keep the current rows in ``_pos``, ``_vel`` and ``_ids``.
     """
 
     kind = ''
@@ -47,21 +48,24 @@ class Crowd(ABC):
         self.scene = scene
         self.robot_visible = bool(robot_visible)
         self.time = 0.0
+        self._pos = np.zeros((0, 2))
+        self._vel = np.zeros((0, 2))
+        self._ids = np.zeros(0, dtype=np.int64)
 
     @property
-    @abstractmethod
     def positions(self) -> np.ndarray:
         """(n, 2) pedestrian positions [m]."""
+        return self._pos.copy()
 
     @property
-    @abstractmethod
     def velocities(self) -> np.ndarray:
         """(n, 2) pedestrian velocities [m/s]."""
+        return self._vel.copy()
 
     @property
-    @abstractmethod
     def ids(self) -> np.ndarray:
         """(n,) stable pedestrian ids (int64), one per row of ``positions``."""
+        return self._ids.copy()
 
     def step(self, dt: float, robot_position=None, robot_velocity=None) -> None:
         """Advance the crowd by ``dt`` seconds (internally in sub-steps where it needs).
@@ -120,18 +124,6 @@ class SimulatedCrowd(Crowd):
         self._vel = self.preferred_velocities(self._pos)
         self._ids = np.arange(n, dtype=np.int64)
         self.nonfinite_resets = 0  # sub-steps where the model returned NaN for someone
-
-    @property
-    def positions(self) -> np.ndarray:
-        return self._pos.copy()
-
-    @property
-    def velocities(self) -> np.ndarray:
-        return self._vel.copy()
-
-    @property
-    def ids(self) -> np.ndarray:
-        return self._ids.copy()
 
     @property
     def goals(self) -> np.ndarray:

@@ -137,17 +137,5 @@ class ReplayCrowd(Crowd):
         self._vel = np.array(vel, dtype=float).reshape(-1, 2)
         self._ids = np.array(ids, dtype=np.int64)
 
-    @property
-    def positions(self) -> np.ndarray:
-        return self._pos.copy()
-
-    @property
-    def velocities(self) -> np.ndarray:
-        return self._vel.copy()
-
-    @property
-    def ids(self) -> np.ndarray:
-        return self._ids.copy()
-
     def _advance(self, dt: float, robot) -> None:
         self._update(self.time + dt)  # robot is None: replays never see it
