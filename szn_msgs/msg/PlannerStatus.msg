@@ -14,6 +14,7 @@ uint8 FALLBACK_NONE = 0  # the command is the solver's optimal first step [-]
 uint8 FALLBACK_SHIFTED_PLAN = 1  # the command is the next step of the previous, still collision-free plan [-]
 uint8 FALLBACK_STOP = 2  # the command is a stop-in-place step [-]
 uint8 FALLBACK_LEAST_VIOLATION = 3  # on_infeasible=least_violation: the first step of the least-violation plan, itself collision-free [-]
+uint8 FALLBACK_EVADE = 4  # on_infeasible=evade: the step inside the bounds that keeps the most clearance from the predicted pedestrian sets [-]
 
 std_msgs/Header header  # stamp: when the solve finished; frame_id: world
 uint64 step_index  # index of the step the solve was for [-]

@@ -20,7 +20,8 @@ szn_mpc:
     dcbf_gamma: 0.3             # DCBF decay, h_{q+1} >= (1 - gamma) h_q
     dcbf_radius: 0.5            # DCBF radius r [m]
     time_budget: 0.2            # after this the fallback is sent [s]
-    on_infeasible: "stop"       # failed solve, shifted plan unsafe: stop | least_violation
+    on_infeasible: "evade"      # failed solve, shifted plan unsafe: evade | stop | least_violation
+    safety_distance: 0.5        # collision set covers a disc of this radius, d [m]
     max_iterations: 8           # SQP iterations per solve
     qp_solver: "daqp"           # CasADi conic plugin (daqp, qpoases, osqp, ...)
     model_error_gp: ""          # G_mu from a model-error GP: "" none, "shipped", or a path

@@ -71,8 +71,13 @@ class MpcNode(Node):
             dcbf_gamma=p('dcbf_gamma', 0.3, 'DCBF decay rate gamma in (0, 1]'),
             dcbf_radius=p('dcbf_radius', 0.5, 'DCBF safety radius r [m]'),
             time_budget=p('time_budget', 0.2, 'solve time before the fallback is sent [s]'),
-            on_infeasible=p('on_infeasible', 'stop', "after a failed solve, when the shifted "
-                            "plan is not collision-free: 'stop' or 'least_violation'"),
+            on_infeasible=p('on_infeasible', 'evade', "after a failed solve, when the shifted "
+                            "plan is not collision-free: 'evade' (the step that keeps the "
+                            "most clearance from the predicted sets), 'stop' or "
+                            "'least_violation'"),
+            safety_distance=p('safety_distance', 0.5, 'navigation-safety distance d: the '
+                              "robot's collision set covers a disc of this radius [m]; 0: "
+                              'the personal-space box alone'),
             max_iterations=p('max_iterations', 8, 'SQP iterations per solve'),
             qp_solver=p('qp_solver', 'daqp', 'CasADi conic plugin for the QPs'))
         gp_path = p('model_error_gp', '', "model-error GP (.npz) for the G_mu generators: "

@@ -5,9 +5,9 @@ import pytest
 from szn_planner.mpc import constraints as cs
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.planner import StepPlanner, toward_goal_controls
-from szn_planner.mpc.scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, \
-    FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_OK, \
-    STATUS_TIMEOUT
+from szn_planner.mpc.scene import EgoState, FALLBACK_EVADE, FALLBACK_LEAST_VIOLATION, \
+    FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, Pedestrians, Plan, STATUS_INVALID_INPUT, \
+    STATUS_OK, STATUS_TIMEOUT
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
 
@@ -69,11 +69,17 @@ def test_plan_avoids_a_pedestrian_in_the_way(nets, mode) -> None:
 
 def test_trapped_robot_stops_with_finite_commands(nets) -> None:
     peds = standing_pedestrian([0.2, 0.0], half_width=1.5)   # the robot is inside its set
-    p = planner(nets)
+    p = planner(nets, on_infeasible='stop')
     plan = p.solve(walking_ego(), GOAL, peds)
     assert plan.status != STATUS_OK and plan.fallback == FALLBACK_STOP
     assert np.all(np.isfinite(plan.states)) and np.all(np.isfinite(plan.controls))
     assert plan.next_velocity < walking_ego().v    # slows down
+    # no step can get out: the evasive fallback says so and stays finite and in bounds
+    p = planner(nets)
+    plan = p.solve(walking_ego(), GOAL, peds)
+    assert plan.fallback == FALLBACK_EVADE and 'no candidate step is clear' in plan.message
+    assert np.all(np.isfinite(plan.states)) and np.all(np.isfinite(plan.controls))
+    assert cs.kinematic_violation(p.cfg.lip, plan.states, plan.controls) <= 1e-9
 
 
 def test_invalid_input_gives_a_stop_step(nets) -> None:
@@ -112,7 +118,7 @@ def test_least_violation_fallback_sends_a_safe_first_step(nets) -> None:
     peds = standing_pedestrian([1.2, 0.0])
     growing = [0.2, 0.4, 0.9, 1.2, 1.2, 1.2, 1.2]
     peds.generators[0, :, 0, 0] = peds.generators[0, :, 1, 1] = growing
-    stop = planner(nets).solve(walking_ego(), GOAL, peds)
+    stop = planner(nets, on_infeasible='stop').solve(walking_ego(), GOAL, peds)
     assert stop.fallback == FALLBACK_STOP
     p = planner(nets, on_infeasible='least_violation')
     plan = p.solve(walking_ego(), GOAL, peds)
@@ -160,3 +166,52 @@ def test_velocity_change_bound_is_kept(nets) -> None:
     assert np.max(np.abs(np.diff(plan.states[:, 2]))) <= 0.1 + 1e-6
     free = planner(nets).solve(EgoState(0.0, 0.0, 0.0, 0.0), GOAL, Pedestrians.empty())
     assert np.max(np.abs(np.diff(free.states[:, 2]))) > 0.1      # the bound mattered
+
+
+def test_plans_keep_the_safety_distance_from_a_covered_pedestrian(nets) -> None:
+    # a pedestrian standing just beside the straight line, predicted as a small box: with
+    # the personal-space box alone the plan may pass 0.3 m from it; with d = 0.5 m every
+    # planned CoM stays more than d from every point of the pedestrian's set
+    peds = standing_pedestrian([1.0, 0.35], half_width=0.05)
+    near = planner(nets, safety_distance=0.0).solve(walking_ego(), GOAL, peds)
+    safe_planner = planner(nets)
+    assert safe_planner.cfg.safety_distance == 0.5
+    plan = safe_planner.solve(walking_ego(), GOAL, peds)
+    assert near.status == STATUS_OK and plan.status == STATUS_OK, (near.message, plan.message)
+    assert safe_planner.verify(plan, peds, GOAL) == []
+    d_near = np.linalg.norm(near.states[1:, :2] - [1.0, 0.35], axis=1).min()
+    d_safe = np.linalg.norm(plan.states[1:, :2] - [1.0, 0.35], axis=1).min()
+    assert d_near < 0.5 < d_safe - 0.05 + 1e-9
+
+
+def test_evasive_fallback_steps_away_from_an_oncoming_pedestrian(nets) -> None:
+    # a pedestrian walking at the robot, its sets growing over the horizon: the
+    # problem is infeasible; 'stop' stays in its path, 'evade' sends a step inside the
+    # bounds, clear at step 1, that keeps more clearance over the horizon than stopping
+    xy = np.array([1.4, 0.0])
+    gens = np.zeros((1, 7, 2, 4))
+    gens[0, :, 0, 0] = gens[0, :, 1, 1] = [0.2, 0.4, 0.9, 1.2, 1.2, 1.2, 1.2]
+    centers = (xy - np.outer(np.arange(1, 8), [0.45, 0.0]))[None]
+    peds = Pedestrians(np.array([3]), np.tile(xy, (1, 8, 1)), centers, gens, centers[:, -1])
+    ego = EgoState(0.0, 0.0, 0.3, 0.0)
+    stop = planner(nets, on_infeasible='stop').solve(ego, GOAL, peds)
+    assert stop.fallback == FALLBACK_STOP
+    p = planner(nets)
+    assert p.cfg.on_infeasible == 'evade'
+    plan = p.solve(ego, GOAL, peds)
+    assert plan.fallback == FALLBACK_EVADE and 'evasive step' in plan.message, plan.message
+    assert np.all(np.isfinite(plan.states)) and np.all(np.isfinite(plan.controls))
+    assert cs.kinematic_violation(p.cfg.lip, plan.states, plan.controls) <= 1e-9
+    np.testing.assert_allclose(cs.rollout(p.cfg.lip, plan.states[0], plan.controls),
+                               plan.states, atol=1e-12)
+    clear = np.minimum(p._clearance(np.stack([plan.states, stop.states]), peds), 0.3)
+    assert clear[0, 0] > 0
+    assert clear[0].sum() > clear[1].sum() + 0.1
+
+
+def test_evasive_fallback_without_pedestrians_walks_on_toward_the_goal(nets) -> None:
+    p = planner(nets)
+    plan = p.evasive_plan(walking_ego(), Pedestrians.empty(), GOAL, STATUS_TIMEOUT, 'budget')
+    assert plan.fallback == FALLBACK_EVADE
+    assert plan.states[-1, 0] > plan.states[0, 0]
+    assert cs.kinematic_violation(p.cfg.lip, plan.states, plan.controls) <= 1e-9

@@ -5,6 +5,7 @@ import torch
 from scipy.spatial import ConvexHull, Delaunay
 
 from szn_planner.geometry.zonotope import area, collision_margin, contains, halfspace, margin
+from szn_planner.geometry import zonotope as Z
 
 
 def _vertices(c, G):
@@ -79,3 +80,20 @@ def test_collision_check_matches_sampling(seed: int) -> None:
         elif m > 0:
             assert not inside.any(), 'margin says separated but a sampled point overlaps'
     assert hits > 0
+
+
+@pytest.mark.parametrize('n', [2, 4, 6])
+def test_disc_generators_give_the_polygon_around_the_disc(n: int) -> None:
+    r = 0.5
+    G = Z.disc_generators(r, n)
+    assert G.shape == (2, n)
+    ang = np.linspace(0, 2 * np.pi, 720, endpoint=False)
+    circle = r * np.stack([np.cos(ang), np.sin(ang)], 1)
+    # every point of the circle is inside, and the inradius is r: the worst point of the
+    # circle touches an edge (margin 0), points 1 % further out along it are outside
+    margins = np.array([Z.margin(np.zeros(2), G, p) for p in circle])
+    assert margins.max() <= 1e-12
+    assert margins.max() >= -1e-9
+    assert max(Z.margin(np.zeros(2), G, 1.01 * p) for p in circle) > 0
+    with pytest.raises(ValueError):
+        Z.disc_generators(-1.0)

@@ -102,3 +102,18 @@ def collision_margin(c1, G1, c2, G2):
     """
     _, G = minkowski_sum(c1, G1, c2, G2)
     return margin(c2, G, c1)
+
+
+def disc_generators(radius: float, n: int = 4):
+    """Generators (2, n) of the regular 2n-gon zonotope centred at 0 whose inradius is
+    ``radius``: the smallest such polygon that contains the disc of that radius.
+
+    n equal generators at angles k pi / n give a half-width of L cot(pi / 2n) across
+    every edge, so L = radius tan(pi / 2n) (n = 4: an octagon, corners 8 % out).
+    """
+    import numpy as np
+    if not radius >= 0.0 or n < 2:
+        raise ValueError(f'disc_generators: need radius >= 0 and n >= 2, got {radius}, {n}')
+    L = radius * np.tan(np.pi / (2 * n))
+    ang = np.arange(n) * np.pi / n
+    return np.stack([L * np.cos(ang), L * np.sin(ang)])

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from ..lip import LipParams
 
 MODES = ('decoupled', 'coupled', 'dcbf')
-ON_INFEASIBLE = ('stop', 'least_violation')
+ON_INFEASIBLE = ('stop', 'least_violation', 'evade')
 
 
 @dataclass(frozen=True)
@@ -28,12 +28,19 @@ class MpcConfig:
     # the ESN generators (its Z_mink is centered on the ESN center, ours on the planned
     # CoM, where the robot will be); True adds them as the paper does.
     avoid_with_social_generators: bool = False
+    # d of the paper's navigation-safety definition (|p_ego - p_k| > d; its Fig. d and the
+    # DCBF's r use 0.5 m): the robot's collision set also covers the disc of radius d, so
+    # a plan clear of a pedestrian's predicted set keeps d from every point of it (with
+    # a = 0.3, b = 0.2 the box is inside that disc); 0 checks the personal space alone
+    safety_distance: float = 0.5
     dcbf_gamma: float = 0.3                # 0 < gamma <= 1 in h_{q+1} >= (1 - gamma) h_q
     dcbf_radius: float = 0.5               # r of h = |p_ego - p_k| / r - 1 [m]
     # after a failed solve the shifted previous plan is sent if it is still collision-free;
-    # else 'stop' sends a stop step (the fallback), 'least_violation' the first
-    # step of the solver's least-violation plan when that step alone is collision-free
-    on_infeasible: str = 'stop'
+    # else 'evade' sends the step (inside the bounds) that keeps the most clearance from
+    # the predicted sets, 'stop' a stop step, 'least_violation' the first step of the
+    # solver's least-violation plan when that step alone is collision-free. 'evade' is
+    # the default: in the benchmark a robot stopped in a crowd's path is walked into
+    on_infeasible: str = 'evade'
     time_budget: float = 0.2               # wall time of one solve before the fallback [s]
     max_iterations: int = 8                # SQP iterations
     step_tolerance: float = 1e-3           # stop when no control moves more [m, rad]
@@ -56,7 +63,7 @@ class MpcConfig:
         if not 0.0 < self.dcbf_gamma <= 1.0:
             raise ValueError('dcbf_gamma must be in (0, 1]')
         for name in ('w_goal', 'w_goal_heading', 'w_social', 'w_social_heading',
-                     'dcbf_radius', 'time_budget', 'elastic_weight'):
+                     'dcbf_radius', 'safety_distance', 'time_budget', 'elastic_weight'):
             value = getattr(self, name)
             if not math.isfinite(value) or value < 0:
                 raise ValueError(f'{name} must be finite and >= 0, not {value}')

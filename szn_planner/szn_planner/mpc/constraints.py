@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..geometry.zonotope import containment_residual, facet_values, halfspace
+from ..geometry.zonotope import containment_residual, disc_generators, facet_values, halfspace
 from ..lip import LipParams, delta_x, personal_space_generators
 from ..networks import szn
 from ..networks.backends import NUMPY
@@ -37,6 +37,34 @@ def ego_shape(theta, social_generators, model_error, a: float, b: float) -> np.n
     if model_error is not None:
         parts.append(np.broadcast_to(model_error, ps.shape[:-2] + model_error.shape[-2:]))
     return np.concatenate(parts, -1)
+
+
+def avoid_shape(theta, social_generators, model_error, a: float, b: float,
+                safety_distance: float) -> np.ndarray:
+    """The robot's set in the collision check, (..., 2, n): [G_ESN, S, G_mu] where S
+    covers both the personal-space box and the disc of radius ``safety_distance`` (the d
+    of the paper's navigation-safety definition): the octagon around that disc when the
+    box lies inside the disc (the paper's a, b and d), else box + octagon; the box alone
+    when the distance is 0."""
+    ps = np.asarray(personal_space_generators(np.asarray(theta), a, b, math=np), float)
+    ps = np.moveaxis(ps, (0, 1), (-2, -1))                      # (..., 2, 2)
+    if safety_distance > 0:
+        disc = np.broadcast_to(disc_generators(safety_distance), ps.shape[:-1] + (4,))
+        ps = disc if np.hypot(a, b) <= safety_distance else np.concatenate([ps, disc], -1)
+    parts = [social_generators, ps]
+    if model_error is not None:
+        parts.append(np.broadcast_to(model_error, ps.shape[:-2] + model_error.shape[-2:]))
+    return np.concatenate(parts, -1)
+
+
+def avoid_shape_extent(a: float, b: float, safety_distance: float) -> float:
+    """An upper bound of how far the set S of :func:`avoid_shape` reaches from its
+    center [m] (the sum of its generators' lengths)."""
+    disc = float(np.linalg.norm(disc_generators(safety_distance), axis=0).sum()) \
+        if safety_distance > 0 else 0.0
+    if safety_distance > 0 and np.hypot(a, b) <= safety_distance:
+        return disc
+    return a + b + disc
 
 
 def neighbour_summary(centers: np.ndarray, endpoints: np.ndarray) -> np.ndarray | None:

@@ -13,13 +13,16 @@ Constraints are hard: inside an iteration they are elastic (a slack priced at
 step, and a plan whose slacks do not vanish is reported infeasible. Every plan is then
 re-checked with the exact numpy geometry (:func:`verify`), independently of the QPs;
 any plan that fails is replaced by the fallback (shifted previous plan if it is still
-collision-free, else a stop-in-place step).
+collision-free, else by ``on_infeasible``: the evasive step that keeps the most clearance,
+a stop-in-place step, or the least-violation plan's first step).
 
 Collision avoidance (paper constraint avoid): the robot CoM at the end of step q must
-lie outside Z(c_k, [G_k, G_ego, G_PS, G_mu]), with pedestrian k's zonotope q and the
-ego's step-q social zonotope generators. The max over facets is non-smooth; each
-iteration keeps the facet that is largest at the iterate (a half-plane that separates
-the robot from the pedestrian set), re-chosen every iteration.
+lie outside Z(c_k, [G_k, S, G_mu]), with pedestrian k's zonotope q and S the robot's
+personal-space box, covered by the octagon around the disc of radius ``safety_distance``
+(the paper's d; with ``avoid_with_social_generators`` also the ESN generators). The max
+over facets is non-smooth; each iteration keeps the facet that is largest at the iterate
+(a half-plane that separates the robot from the pedestrian set), re-chosen every
+iteration.
 """
 from __future__ import annotations
 
@@ -36,14 +39,20 @@ from ..networks import szn
 from ..networks.backends import NUMPY
 from . import constraints as cs
 from .config import MpcConfig
-from .scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, \
-    FALLBACK_STOP, Pedestrians, Plan, STATUS_GOAL_REACHED, STATUS_INFEASIBLE, \
-    STATUS_INVALID_INPUT, STATUS_OK, STATUS_SOLVER_ERROR, STATUS_TIMEOUT, STATUS_UNSAFE_SOLUTION
+from .scene import EgoState, FALLBACK_EVADE, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, \
+    FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, Pedestrians, Plan, STATUS_GOAL_REACHED, \
+    STATUS_INFEASIBLE, STATUS_INVALID_INPUT, STATUS_OK, STATUS_SOLVER_ERROR, STATUS_TIMEOUT, \
+    STATUS_UNSAFE_SOLUTION
 
 FD_STEP = 1e-6                      # forward-difference step [m, rad]
 NX, NU = 4, 2
 # trust region of one SQP step: x, y, v, theta, then u_f, u_dtheta
 TRUST = np.array([0.5, 0.5, 0.5, 0.5, 0.15, 0.15])
+# the evasive fallback's candidate first steps: fractions of the feasible u_f range and
+# of the heading-change bound (the stop step is always added)
+EVADE_FOOT = np.linspace(0.0, 1.0, 7)
+EVADE_TURN = np.linspace(-1.0, 1.0, 7)
+EVADE_CLEARANCE_CAP = 0.3           # clearance beyond this earns nothing [m]
 ModelError = Callable[[float, float, float], tuple[float, float]]
 
 
@@ -256,7 +265,8 @@ class StepPlanner:
         # generators' lengths from its center (the robot's personal space at most a + b,
         # its social generators, when used, are bounded by 1 m here)
         reach = cfg.max_step_length * np.arange(1, N + 1) + cfg.prune_distance
-        ego_extent = sum(cfg.personal_space) + (1.0 if cfg.avoid_with_social_generators else 0)
+        ego_extent = cs.avoid_shape_extent(*cfg.personal_space, cfg.safety_distance) \
+            + (1.0 if cfg.avoid_with_social_generators else 0)
         if ctx['model_error'] is not None:
             ego_extent += float(np.linalg.norm(ctx['model_error'], axis=1).sum(-1).max())
         if len(peds):
@@ -456,12 +466,14 @@ class StepPlanner:
         return centers[0], gens[0], ((centers, gens) if derivative else None)
 
     def _ego_generators(self, ctx, X) -> np.ndarray:
-        """[G_ESN, G_PS, G_mu] of each step at this iterate, (N, 2, n)."""
+        """The robot's collision set [G_ESN, S, G_mu] of each step at this iterate,
+        (N, 2, n) (:func:`constraints.avoid_shape`)."""
         a, b = self.cfg.personal_space
         social = ctx['ego_social_generators']
         if not self.cfg.avoid_with_social_generators:
             social = social[..., :0]
-        return cs.ego_shape(X[1:, 3], social, ctx['model_error'], a, b)
+        return cs.avoid_shape(X[1:, 3], social, ctx['model_error'], a, b,
+                              self.cfg.safety_distance)
 
     def _avoid_rows(self, ctx, X, blocks, jacobian: bool) -> float:
         """Robot CoM outside every pedestrian's Minkowski-summed zonotope (hard)."""
@@ -665,6 +677,12 @@ class StepPlanner:
                 ok = False
             if ok:
                 return shifted
+        if self.cfg.on_infeasible == 'evade' and ego.is_finite() \
+                and status != STATUS_INVALID_INPUT:
+            plan = self.evasive_plan(ego, peds, goal, status, message, failed)
+            if failed is not None:
+                plan.iterations = failed.iterations
+            return plan
         if self.cfg.on_infeasible == 'least_violation' and failed is not None \
                 and status == STATUS_INFEASIBLE and len(failed.controls) == self.cfg.horizon \
                 and not self.verify(failed, peds, goal, check_reach=False, steps=1):
@@ -674,6 +692,60 @@ class StepPlanner:
         if failed is not None:
             plan.iterations = failed.iterations
         return plan
+
+    def _clearance(self, X: np.ndarray, peds: Pedestrians) -> np.ndarray:
+        """Clearance of plans X (C, N+1, 4) from every pedestrian's predicted set, per
+        step: min over pedestrians of the collision facet value (C, N) [m], > 0 clear."""
+        C, N = len(X), self.cfg.horizon
+        if not len(peds):
+            return np.full((C, N), np.inf)
+        a, b = self.cfg.personal_space
+        ego = cs.avoid_shape(X[:, 1:, 3], np.zeros((C, N, 2, 0)), None, a, b,
+                             self.cfg.safety_distance)                     # (C, N, 2, n)
+        K = len(peds)
+        centers = np.broadcast_to(peds.centers[None, :, :N], (C, K, N, 2))
+        gens = peds.generators[:, :N]
+        gens = np.broadcast_to(gens[None], (C,) + gens.shape)
+        ego_k = np.broadcast_to(ego[:, None], (C, K) + ego.shape[1:])
+        point = np.broadcast_to(X[:, None, 1:, :2], (C, K, N, 2))
+        vals, _ = cs.avoid_faces(centers, gens, ego_k, point)
+        return vals.max(-1).min(1)
+
+    def evasive_plan(self, ego: EgoState, peds: Pedestrians, goal, status: int,
+                     message: str, failed: Plan | None = None) -> Plan:
+        """The fallback ``on_infeasible: evade``. Candidates inside the bounds: a grid of
+        first steps (the stop step among them), each followed by stop steps or held for
+        the horizon, and the solver's least-violation plan. Sent: the one that keeps the
+        most clearance from the pedestrians' predicted sets, first at step 1, then over
+        the horizon (capped), then progress toward the goal. A robot stopped in a crowd's
+        path is walked into; this one steps out of the way when it can."""
+        lip, N = self.cfg.lip, self.cfg.horizon
+        x0 = ego.as_array()
+        v = ego.v
+        lo = clip_step(lip, np.array([-np.inf, 0.0]), v)[0]
+        hi = clip_step(lip, np.array([np.inf, 0.0]), v)[0]
+        firsts = [self._stop_controls(ego)[0]] + [
+            clip_step(lip, np.array([lo + f * (hi - lo), t * lip.heading_change_bound]), v)
+            for f in EVADE_FOOT for t in EVADE_TURN]
+        plans = []
+        for u in firsts:
+            rest = self._stop_controls(EgoState(*cs.rollout(lip, x0, u[None])[1]))[:N - 1]
+            plans.append(np.vstack([u[None], rest]))
+            plans.append(np.tile(u, (N, 1)))
+        if failed is not None and len(failed.controls) == N \
+                and np.all(np.isfinite(failed.controls)):
+            plans.append(failed.controls)
+        U = np.stack([feasible_controls(lip, c, v) for c in plans])
+        X = np.stack([cs.rollout(lip, x0, c) for c in U])
+        clear = self._clearance(X, peds)                                       # (C, N)
+        to_goal = np.linalg.norm(X[:, -1, :2] - np.asarray(goal, float), axis=1)
+        score = 10.0 * np.minimum(clear[:, 0], 0.0) \
+            + np.minimum(clear, EVADE_CLEARANCE_CAP).sum(1) - 0.05 * to_goal
+        best = int(np.argmax(score))
+        note = f'{message}; evasive step, clearance {clear[best, 0]:.2f} m at step 1'
+        if clear[best, 0] <= 0.0:
+            note += ' (no candidate step is clear of every predicted set)'
+        return Plan(X[best], U[best], status, FALLBACK_EVADE, note)
 
     def _finish(self, plan: Plan, t0: float, keep: bool = True) -> Plan:
         plan.solve_time = time.perf_counter() - t0

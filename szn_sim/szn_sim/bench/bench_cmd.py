@@ -39,10 +39,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              '5.1, with which pedestrians pass each other at 0.15 m)')
     parser.add_argument('--planners', default='decoupled,dcbf,straight,orca',
                         help=f'comma-separated, from {",".join(PLANNERS)}')
-    parser.add_argument('--on-infeasible', default='stop', choices=['stop', 'least_violation'],
-                        help='MPC planners, failed solve and no safe shifted plan: stop step '
-                             "(the issue's fallback) or the least-violation plan's first "
+    parser.add_argument('--on-infeasible', default='evade',
+                        choices=['evade', 'stop', 'least_violation'],
+                        help='MPC planners, failed solve and no safe shifted plan: the step '
+                             'that keeps the most clearance from the predicted sets '
+                             "(default), a stop step, or the least-violation plan's first "
                              'step when that step is collision-free')
+    parser.add_argument('--safety-distance', type=float, default=0.5,
+                        help="SZN planners: the robot's collision set covers a disc of this "
+                             'radius (d of navigation safety) [m]; 0: personal space alone')
     parser.add_argument('--model-error-gp', default='',
                         help="G_mu from a model-error GP: 'shipped' or a .npz (default none)")
     parser.add_argument('--max-steps', type=int, default=100)
@@ -84,11 +89,15 @@ def run(args: argparse.Namespace) -> int:
             print('--sf-factor needs --crowd social_force and a value > 0', file=sys.stderr)
             return 2
         params['forces'] = {'social_force': {'factor': args.sf_factor}}
+    if not 0.0 <= args.safety_distance <= 2.0:
+        print('--safety-distance must be in [0, 2] m', file=sys.stderr)
+        return 2
+    mpc = {'safety_distance': args.safety_distance}
     visible = not args.invisible and args.crowd != 'replay'
     one_blas_thread()
     specs = [TrialSpec(p, args.crowd, args.pedestrians, visible, args.seed + i,
                        args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible,
-                       model_error_gp=args.model_error_gp)
+                       model_error_gp=args.model_error_gp, mpc=mpc)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
     try:
@@ -105,7 +114,7 @@ def run(args: argparse.Namespace) -> int:
         return 1
     condition = (f'{args.crowd}{"" if args.sf_factor is None else f" x{args.sf_factor}"}, '
                  f'{args.pedestrians} pedestrians, {"visible" if visible else "invisible"} robot'
-                 f'{", least-violation fallback" if args.on_infeasible != "stop" else ""}')
+                 f', {args.on_infeasible} fallback, safety distance {args.safety_distance} m')
     summary = {p: summarize(results[p]) for p in planners}
     print(f'\n{condition}, {args.trials} trials')
     print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
@@ -134,7 +143,7 @@ def run(args: argparse.Namespace) -> int:
         first = planners[0]
         story = run_trial(TrialSpec(first, args.crowd, args.pedestrians, visible, args.seed,
                                     args.max_steps, keep_frames=True, crowd_params=params,
-                                    on_infeasible=args.on_infeasible))
+                                    on_infeasible=args.on_infeasible, mpc=mpc))
         storyboard(story, args.plots / f'storyboard_{first}.png')
         print(f'wrote {args.plots}/benchmark.png and storyboard_{first}.png')
     return 0

@@ -42,9 +42,10 @@ class TrialSpec:
     max_steps: int = 100
     keep_frames: bool = False      # store per-step states for the storyboard
     crowd_params: dict = field(default_factory=dict)   # passed to make_crowd
-    on_infeasible: str = 'stop'                        # MpcConfig.on_infeasible
+    on_infeasible: str = 'evade'                       # MpcConfig.on_infeasible
     model_error_gp: str = ''                           # '' none, 'shipped' or a path
     time_budget: float = 0.2                           # MpcConfig.time_budget [s]
+    mpc: dict = field(default_factory=dict)            # other MpcConfig fields
 
 
 @dataclass
@@ -81,7 +82,7 @@ def _shipped_params(model: str) -> dict:
 
 
 def _planner_for(name: str, lip: LipParams, on_infeasible: str, gp_path: str = '',
-                 time_budget: float = 0.2):
+                 time_budget: float = 0.2, overrides: dict | None = None):
     if name in ('straight', 'orca'):
         return None
     model_error = None
@@ -90,7 +91,7 @@ def _planner_for(name: str, lip: LipParams, on_infeasible: str, gp_path: str = '
             None if gp_path == 'shipped' else gp_path))
     mode = 'decoupled' if name == 'decoupled_nosocial' else name
     cfg = MpcConfig(mode=mode, lip=lip, social_cost=name != 'decoupled_nosocial',
-                    on_infeasible=on_infeasible, time_budget=time_budget)
+                    on_infeasible=on_infeasible, time_budget=time_budget, **(overrides or {}))
     esn, ppn = _shipped_params('esn'), _shipped_params('ppn')
     return StepPlanner(cfg, esn, ppn, model_error)
 
@@ -150,7 +151,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     goal = np.asarray(scene.robot_goal, dtype=float)
     x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0])
     planner = _planner_for(spec.planner, lip, spec.on_infeasible, spec.model_error_gp,
-                           spec.time_budget)
+                           spec.time_budget, spec.mpc)
     predictor = PedestrianPredictor(resolve('ppn'), sensory_radius=4.0, max_pedestrians=30)
     res = TrialResult(spec=asdict(spec), reached=False, steps=0, start=x[:2].tolist(),
                       goal=goal.tolist())
