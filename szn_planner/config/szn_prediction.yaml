@@ -8,5 +8,8 @@ szn_prediction:
     z_mode: "zero"            # "zero": mean prediction; "sampled": z ~ N(0, I)
     seed: 0                   # seed of the latent samples in sampled mode
     min_valid_history: 4      # skip tracks with fewer observed samples in their last 8
+    calibration_coverage: 0.9 # online calibration of the first sets; 0: PPN's sets as they are
+    calibration_steps: 2      # how many of the 7 sets it inflates
+    calibration_window: 300   # observations per step behind the quantile
     frame_id: "world"         # frame of the published zonotopes
     publish_markers: true     # also publish visualization/pedestrian_zonotopes

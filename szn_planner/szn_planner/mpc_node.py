@@ -191,17 +191,20 @@ class MpcNode(Node):
                 if len(h) >= 8:
                     hist_by_id[t.id] = h[-8:]
         ids, hist, centers, gens = [], [], [], []
+        n_gen = None          # PPN's 4, or 8 after the prediction node's online calibration
         for seq in msg.predictions:
             if len(seq.zonotopes) < szn.N_ZONO:
                 raise ValueError(f'pedestrian {seq.agent_id}: {len(seq.zonotopes)} zonotopes, '
                                  f'expected {szn.N_ZONO}')
             c = np.array([z.center for z in seq.zonotopes[:szn.N_ZONO]], dtype=float)
             g = [np.asarray(z.generators, dtype=float) for z in seq.zonotopes[:szn.N_ZONO]]
-            if any(len(x) != 2 * szn.N_GEN for x in g):
-                raise ValueError(f'pedestrian {seq.agent_id}: expected {szn.N_GEN} generators')
+            n_gen = len(g[0]) // 2 if n_gen is None else n_gen
+            if n_gen < szn.N_GEN or any(len(x) != 2 * n_gen for x in g):
+                raise ValueError(f'pedestrian {seq.agent_id}: expected {n_gen} generators '
+                                 f'(at least {szn.N_GEN}) in every zonotope of the message')
             ids.append(seq.agent_id)
             centers.append(c)
-            gens.append(np.stack([x.reshape(szn.N_GEN, 2).T for x in g]))
+            gens.append(np.stack([x.reshape(n_gen, 2).T for x in g]))
             # without the track (decoupled, DCBF) the first center stands in for "now"
             hist.append(hist_by_id.get(seq.agent_id, np.repeat(c[:1], 8, axis=0)))
         centers = np.stack(centers)

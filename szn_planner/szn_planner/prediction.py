@@ -15,6 +15,7 @@ import numpy as np
 from .networks import szn
 from .networks.backends import NUMPY
 from .networks.weights import load_weights
+from .set_calibration import OnlineSetCalibration
 
 
 @dataclass
@@ -30,7 +31,7 @@ class TrackInput:
 class Prediction:
     track_id: int
     centers: np.ndarray        # (7, 2) world [m]
-    generators: np.ndarray     # (7, 2, 4) [m]
+    generators: np.ndarray     # (7, 2, 4) [m]; (7, 2, 8) with online calibration
     endpoint: np.ndarray       # (2,) world [m], predicted position at t+8
 
 
@@ -38,13 +39,20 @@ class Prediction:
 class PredictionResult:
     predictions: list[Prediction] = field(default_factory=list)
     skipped: dict[int, str] = field(default_factory=dict)   # track id -> reason
+    inflation: np.ndarray | None = None   # (7,) online-calibration radii used [m]
 
 
 class PedestrianPredictor:
-    """PPN from a weight file, applied to a snapshot of tracks."""
+    """PPN from a weight file, applied to a snapshot of tracks.
+
+    With a ``calibration``, every prediction made with a ``time`` is scored later against
+    the positions the tracks reach, and the sets are inflated by its radii
+    (:class:`OnlineSetCalibration`).
+    """
 
     def __init__(self, weights: Path, sensory_radius: float = 4.0, max_pedestrians: int = 30,
-                 z_mode: str = 'zero', seed: int = 0, min_valid_history: int = 4):
+                 z_mode: str = 'zero', seed: int = 0, min_valid_history: int = 4,
+                 calibration: OnlineSetCalibration | None = None):
         model, self.params, self.card = load_weights(weights)
         if model != 'ppn':
             raise ValueError(f'{weights} holds an {model!r} network, not a PPN')
@@ -57,9 +65,14 @@ class PedestrianPredictor:
         self.z_mode = z_mode
         self.min_valid_history = min_valid_history
         self._rng = np.random.default_rng(seed)
+        self.calibration = calibration
 
-    def predict(self, ego_xy, ego_next, tracks: list[TrackInput]) -> PredictionResult:
-        """Predict every usable pedestrian within the sensory radius, nearest first."""
+    def predict(self, ego_xy, ego_next, tracks: list[TrackInput],
+                time: float | None = None) -> PredictionResult:
+        """Predict every usable pedestrian within the sensory radius, nearest first.
+
+        ``time`` [s] (of the snapshot, one walking step after the previous one) feeds the
+        online calibration; without it the sets are not inflated."""
         result = PredictionResult()
         ego_xy = np.asarray(ego_xy, dtype=np.float64)
         ego_next = np.asarray(ego_next, dtype=np.float64)
@@ -84,10 +97,17 @@ class PedestrianPredictor:
             dist = float(np.linalg.norm(hist[-1] - ego_xy))
             if dist <= self.sensory_radius:
                 usable.append((dist, tr.track_id, hist - ego_xy))
+        calibrate = self.calibration is not None and time is not None
+        if calibrate:
+            self.calibration.observe(float(time), {
+                tr.track_id: np.asarray(tr.history, dtype=np.float64)[-1] for tr in tracks
+                if len(tr.history) and (len(tr.valid) == 0 or bool(np.asarray(tr.valid)[-1]))})
         usable.sort(key=lambda u: u[0])
         for _, tid, _ in usable[self.max_pedestrians:]:
             result.skipped[tid] = 'beyond max_pedestrians'
         usable = usable[:self.max_pedestrians]
+        if calibrate:
+            result.inflation = self.calibration.inflation()
         if not usable:
             return result
         past = np.stack([u[2].reshape(16) for u in usable])
@@ -99,4 +119,9 @@ class PedestrianPredictor:
         for i, (_, tid, _) in enumerate(usable):
             result.predictions.append(Prediction(tid, centers[i] + ego_xy, gens[i].copy(),
                                                  endpoint[i] + ego_xy))
+        if calibrate:
+            self.calibration.record(float(time), {p.track_id: (p.centers, p.generators)
+                                                  for p in result.predictions})
+            for p in result.predictions:
+                p.generators = self.calibration.inflate(p.generators)
         return result

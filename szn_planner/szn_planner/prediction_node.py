@@ -21,6 +21,7 @@ from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, \
 
 from .networks.shipped import resolve
 from .prediction import PedestrianPredictor, TrackInput
+from .set_calibration import OnlineSetCalibration
 from .zonotope_vertices import vertices
 
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
@@ -33,6 +34,18 @@ class PredictionNode(Node):
         super().__init__('szn_prediction', **kwargs)
         p = self._declare
         weights = p('weights', '', 'PPN weight file (.npz); empty: the shipped ppn_univ.npz')
+        coverage = p('calibration_coverage', 0.9,
+                     'online calibration: inflate the first calibration_steps sets so that '
+                     'this fraction of the recently observed positions fell inside the sets '
+                     'predicted for them (0: publish PPN\'s sets as they are)')
+        steps = p('calibration_steps', 2, 'how many of the 7 sets the online calibration '
+                  'inflates (1..7)')
+        window = p('calibration_window', 300, 'observations per step the quantile is taken '
+                   'over')
+        if not 0.0 <= coverage < 1.0:
+            raise ValueError(f'calibration_coverage must be in [0, 1), not {coverage}')
+        calibration = OnlineSetCalibration(coverage, steps, window=window) \
+            if coverage > 0 else None
         self.predictor = PedestrianPredictor(
             resolve(weights or 'ppn'),
             sensory_radius=p('sensory_radius', 4.0, 'pedestrians farther than this from the '
@@ -42,7 +55,8 @@ class PredictionNode(Node):
             z_mode=p('z_mode', 'zero', "'zero': the mean prediction; 'sampled': z ~ N(0, I)"),
             seed=p('seed', 0, 'seed of the latent samples in sampled mode'),
             min_valid_history=p('min_valid_history', 4, 'skip tracks with fewer observed '
-                                '(not filled) samples in their last 8'))
+                                '(not filled) samples in their last 8'),
+            calibration=calibration)
         self.frame_id = p('frame_id', 'world', 'frame of the published zonotopes')
         self.publish_markers = p('publish_markers', True, 'publish the MarkerArray')
         self._lip: LipState | None = None
@@ -95,7 +109,9 @@ class PredictionNode(Node):
         ego_next, next_valid, step_index = self._ego_next()
         tracks = [TrackInput(t.id, np.array([[q.x, q.y] for q in t.history]).reshape(-1, 2),
                              np.array(t.history_valid, dtype=bool)) for t in msg.tracks]
-        result = self.predictor.predict(ego, ego_next, tracks)
+        stamp = msg.header.stamp
+        result = self.predictor.predict(ego, ego_next, tracks,
+                                        time=stamp.sec + 1e-9 * stamp.nanosec)
         if result.skipped:
             self.get_logger().warn(
                 'skipped tracks: ' + ', '.join(f'{k} ({v})' for k, v in

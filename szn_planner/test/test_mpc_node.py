@@ -10,6 +10,7 @@ from rclpy.parameter import Parameter
 
 from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, PlannerStatus, \
     StepCommand, Zonotope, ZonotopeSequence
+from szn_planner.geometry.zonotope import disc_generators
 from szn_planner.lip import foot_for_velocity, step as lip_step
 from szn_planner.mpc import scene
 from szn_planner.mpc.planner import clip_step
@@ -21,7 +22,9 @@ def test_status_constants_match_the_message() -> None:
             assert getattr(PlannerStatus, name) == getattr(scene, name), name
 
 
-def _prediction(stamp_sec: int, peds) -> PedestrianPredictionArray:
+def _prediction(stamp_sec: int, peds, inflation: float = -1.0) -> PedestrianPredictionArray:
+    """Boxes of 0.3 m; with an ``inflation`` >= 0 also the octagon the prediction node's
+    online calibration appends (8 generators)."""
     msg = PedestrianPredictionArray()
     msg.header.stamp.sec = msg.tracks_stamp.sec = stamp_sec
     msg.latest_detection_stamp.sec = stamp_sec - 1            # a detection 10 ms earlier
@@ -30,6 +33,8 @@ def _prediction(stamp_sec: int, peds) -> PedestrianPredictionArray:
     for pid, (x, y) in peds:
         seq = ZonotopeSequence(agent_id=pid, step_duration=0.4)
         gens = [0.3, 0.0, 0.0, 0.3, 0.0, 0.0, 0.0, 0.0]
+        if inflation >= 0:
+            gens += disc_generators(inflation).T.reshape(-1).tolist()
         seq.zonotopes = [Zonotope(center=[x, y], generators=gens) for _ in range(7)]
         msg.predictions.append(seq)
     return msg
@@ -123,8 +128,10 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         assert st.min_pedestrian_clearance > 0.5
         # the next touchdown: planned from the command just sent
         g.lip.publish(_touchdown(4, x=x1[0], v=x1[2], index=6))
-        g.pred.publish(_prediction(4, [(11, (1.0, 0.05))]))
-        assert g.spin_until(lambda: len(g.plans) >= 2)
+        g.pred.publish(_prediction(4, [(11, (1.0, 0.05))], inflation=0.0))
+        assert g.spin_until(lambda: len(g.plans) >= 2 and len(g.status) >= 2)
+        assert g.status[1].status == PlannerStatus.STATUS_OK, g.status[1].message
+        assert g.status[1].pedestrians_considered == 1
         u2 = clip_step(lp, np.array([foot_for_velocity(lp, x1[2], cmd.sagittal_velocity),
                                      cmd.heading_change]), x1[2])
         x2 = lip_step(lp, (x1[0], 0.0, x1[2], 0.0), u2)

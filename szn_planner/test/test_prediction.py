@@ -96,7 +96,9 @@ def test_prediction_node_round_trip(weights) -> None:
         assert msg.header.stamp.sec == 7 and msg.header.frame_id == 'world'
         assert [p.agent_id for p in msg.predictions] == [1, 2]
         assert len(msg.predictions[0].zonotopes) == 7
-        assert len(msg.predictions[0].zonotopes[0].generators) == 8
+        # PPN's 4 generators and the online calibration's octagon (0: no misses yet)
+        gens = np.asarray(msg.predictions[0].zonotopes[0].generators)
+        assert len(gens) == 16 and np.all(gens[8:] == 0.0)
         assert not msg.ego_next_step_valid
         centers = np.array([z.center for z in msg.predictions[0].zonotopes])
         assert np.all(np.isfinite(centers))

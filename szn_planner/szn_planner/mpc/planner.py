@@ -463,6 +463,9 @@ class StepPlanner:
         centers, gens = szn.decode_numpy(out)
         centers = centers.reshape(V, K, szn.N_ZONO, 2)[..., :N, :] + x0[:2]
         gens = gens.reshape(V, K, szn.N_ZONO, 2, szn.N_GEN)[..., :N, :, :]
+        extra = peds.generators[:, :N, :, szn.N_GEN:]      # online-calibration terms
+        if extra.shape[-1]:
+            gens = np.concatenate([gens, np.broadcast_to(extra, (V,) + extra.shape)], -1)
         return centers[0], gens[0], ((centers, gens) if derivative else None)
 
     def _ego_generators(self, ctx, X) -> np.ndarray:

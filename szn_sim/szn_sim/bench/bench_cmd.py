@@ -48,6 +48,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--safety-distance', type=float, default=0.5,
                         help="SZN planners: the robot's collision set covers a disc of this "
                              'radius (d of navigation safety) [m]; 0: personal space alone')
+    parser.add_argument('--set-coverage', type=float, default=0.9,
+                        help='online calibration: inflate the first two predicted pedestrian '
+                             'sets so that this fraction of the recent observed positions '
+                             'fell inside them (0: PPN\'s sets as they are)')
     parser.add_argument('--model-error-gp', default='',
                         help="G_mu from a model-error GP: 'shipped' or a .npz (default none)")
     parser.add_argument('--max-steps', type=int, default=100)
@@ -92,12 +96,16 @@ def run(args: argparse.Namespace) -> int:
     if not 0.0 <= args.safety_distance <= 2.0:
         print('--safety-distance must be in [0, 2] m', file=sys.stderr)
         return 2
+    if not 0.0 <= args.set_coverage < 1.0:
+        print('--set-coverage must be in [0, 1)', file=sys.stderr)
+        return 2
     mpc = {'safety_distance': args.safety_distance}
     visible = not args.invisible and args.crowd != 'replay'
     one_blas_thread()
     specs = [TrialSpec(p, args.crowd, args.pedestrians, visible, args.seed + i,
                        args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible,
-                       model_error_gp=args.model_error_gp, mpc=mpc)
+                       model_error_gp=args.model_error_gp, mpc=mpc,
+                       set_coverage=args.set_coverage)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
     try:
@@ -114,7 +122,8 @@ def run(args: argparse.Namespace) -> int:
         return 1
     condition = (f'{args.crowd}{"" if args.sf_factor is None else f" x{args.sf_factor}"}, '
                  f'{args.pedestrians} pedestrians, {"visible" if visible else "invisible"} robot'
-                 f', {args.on_infeasible} fallback, safety distance {args.safety_distance} m')
+                 f', {args.on_infeasible} fallback, safety distance {args.safety_distance} m, '
+                 f'set coverage {args.set_coverage}')
     summary = {p: summarize(results[p]) for p in planners}
     print(f'\n{condition}, {args.trials} trials')
     print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
@@ -143,7 +152,8 @@ def run(args: argparse.Namespace) -> int:
         first = planners[0]
         story = run_trial(TrialSpec(first, args.crowd, args.pedestrians, visible, args.seed,
                                     args.max_steps, keep_frames=True, crowd_params=params,
-                                    on_infeasible=args.on_infeasible, mpc=mpc))
+                                    on_infeasible=args.on_infeasible, mpc=mpc,
+                                    set_coverage=args.set_coverage))
         storyboard(story, args.plots / f'storyboard_{first}.png')
         print(f'wrote {args.plots}/benchmark.png and storyboard_{first}.png')
     return 0

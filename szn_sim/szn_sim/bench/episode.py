@@ -25,6 +25,7 @@ from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, Pedestrians, STATUS_O
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
 from szn_planner.prediction import PedestrianPredictor, TrackInput
+from szn_planner.set_calibration import OnlineSetCalibration
 
 PLANNERS = ('decoupled', 'coupled', 'dcbf', 'decoupled_nosocial', 'straight', 'orca')
 SAFE_DISTANCE = 0.5        # d of the navigation-safety definition (= DCBF r) [m]
@@ -46,6 +47,7 @@ class TrialSpec:
     model_error_gp: str = ''                           # '' none, 'shipped' or a path
     time_budget: float = 0.2                           # MpcConfig.time_budget [s]
     mpc: dict = field(default_factory=dict)            # other MpcConfig fields
+    set_coverage: float = 0.9      # online calibration of the first 2 predicted sets; 0 off
 
 
 @dataclass
@@ -152,7 +154,10 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0])
     planner = _planner_for(spec.planner, lip, spec.on_infeasible, spec.model_error_gp,
                            spec.time_budget, spec.mpc)
-    predictor = PedestrianPredictor(resolve('ppn'), sensory_radius=4.0, max_pedestrians=30)
+    calibration = OnlineSetCalibration(spec.set_coverage, step_duration=T) \
+        if spec.set_coverage > 0 else None
+    predictor = PedestrianPredictor(resolve('ppn'), sensory_radius=4.0, max_pedestrians=30,
+                                    calibration=calibration)
     res = TrialResult(spec=asdict(spec), reached=False, steps=0, start=x[:2].tolist(),
                       goal=goal.tolist())
     log: list[dict[int, np.ndarray]] = [dict(zip(crowd.ids.tolist(), crowd.positions))]
@@ -165,7 +170,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
         tracks = _histories(log, near.tolist())
         plan, peds = None, None
         if planner is not None:
-            pred = predictor.predict(x[:2], ego_next, list(tracks.values()))
+            pred = predictor.predict(x[:2], ego_next, list(tracks.values()), time=step * T)
             peds = Pedestrians.from_predictions(
                 pred.predictions, {i: t.history for i, t in tracks.items()})
             plan = planner.solve(EgoState(*x), goal, peds)
