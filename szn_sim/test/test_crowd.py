@@ -80,9 +80,10 @@ def _head_on(kind: str, visible: bool, **params) -> float:
 
 
 def test_a_stronger_social_force_keeps_more_distance() -> None:
-    default = _head_on('social_force', True)
+    library = _head_on('social_force', True, forces={'social_force': {'factor': 5.1}})
+    default = _head_on('social_force', True)            # the calibrated factor 10
     strong = _head_on('social_force', True, forces={'social_force': {'factor': 20.0}})
-    assert strong > default + 0.15, (default, strong)
+    assert library + 0.1 < default < strong - 0.1, (library, default, strong)
 
 
 @pytest.mark.parametrize('kind', SIMULATED)

@@ -35,8 +35,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='the crowd ignores the robot (always so for replay)')
     parser.add_argument('--sf-factor', type=float, default=None,
                         help="social force: strength of the pedestrians' mutual repulsion "
-                             '(pysocialforce social_force.factor; default: the library\'s '
-                             '5.1, with which pedestrians pass each other at 0.15 m)')
+                             '(pysocialforce social_force.factor; default 10, calibrated so '
+                             'that close passes are as rare as in the UNIV data; the '
+                             "library's own is 5.1)")
     parser.add_argument('--planners', default='decoupled,dcbf,straight,orca',
                         help=f'comma-separated, from {",".join(PLANNERS)}')
     parser.add_argument('--on-infeasible', default='evade',

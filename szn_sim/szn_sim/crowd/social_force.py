@@ -1,8 +1,9 @@
 """Social force crowd (Helbing & Molnar 1998, Moussaid et al. 2010) through pysocialforce.
 
-pysocialforce 1.1.2 with its default parameters (social force factor 5.1, lambda 2.0,
-gamma 0.35, relaxation time 0.5 s; group forces for the scene's groups), which
-``forces={'social_force': {'factor': 10.0}}`` and the like override. We drive its
+pysocialforce 1.1.2 with its default parameters (lambda 2.0, gamma 0.35, relaxation time
+0.5 s; group forces for the scene's groups) except the pedestrians' mutual repulsion,
+calibrated against real crowds (:data:`CALIBRATED_FORCES`); ``forces={'social_force':
+{'factor': 5.1}}`` (the library's default) and the like override. We drive its
 ``Simulator`` one sub-step at a time: ``peds.step_width`` is the sub-step [s], the goal
 columns of ``peds.state`` are our routes' goals, and a visible robot is the state's last
 row, overwritten with the robot's pose before every sub-step.
@@ -23,6 +24,15 @@ _PSF = None
 # The force sections of the library's configuration that ``forces`` may override.
 FORCE_SECTIONS = ('desired_force', 'social_force', 'obstacle_force', 'group_coherence_force',
                   'group_repulsive_force', 'group_gaze_force')
+
+
+# The repulsion factor that makes close passes as rare as in the real UNIV crowd:
+# ``python -m szn_sim.crowd.measure --sf-factors 5.1,10,20`` (30 pedestrians, 5 trials,
+# no robot reaction counted) gave, of the pairs within 2 m that do not walk together,
+# closer than 0.5 m: UNIV replay 1.4 %, factor 5.1 (the library's) 2.4 %, 10 1.3 %,
+# 20 0.3 %. With the library's value a blind walker was safe in 35 % of the benchmark's
+# trials, with 10 in 60 % (the issue's anchor for this floor: ~55 %).
+CALIBRATED_FORCES = {'social_force': {'factor': 10.0}}
 
 
 def import_pysocialforce():
@@ -92,8 +102,11 @@ class SocialForceCrowd(SimulatedCrowd):
         peds.initial_speeds = speeds / peds.max_speed_multiplier
         peds.state = peds.state  # the setter recomputes max_speeds
         self._trim_history()
-        if forces:
-            self._override_forces(forces)
+        merged = {s: dict(v) for s, v in CALIBRATED_FORCES.items()}
+        for section, values in (forces or {}).items():
+            merged[section] = {**merged.get(section, {}), **values} \
+                if isinstance(values, dict) else values
+        self._override_forces(merged)
 
     def _override_forces(self, forces: dict) -> None:
         """Merge ``{section: {key: value}}`` into the library's force parameters."""
