@@ -34,6 +34,7 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
+from ..geometry.zonotope import EPS, halfspace
 from ..lip import delta_x, foot_for_velocity, LipParams, next_velocity
 from ..networks import szn
 from ..networks.backends import NUMPY
@@ -53,6 +54,7 @@ TRUST = np.array([0.5, 0.5, 0.5, 0.5, 0.15, 0.15])
 EVADE_FOOT = np.linspace(0.0, 1.0, 7)
 EVADE_TURN = np.linspace(-1.0, 1.0, 7)
 EVADE_CLEARANCE_CAP = 0.3           # clearance beyond this earns nothing [m]
+EVADE_GOAL_WEIGHT = 0.3             # score per metre closer to the goal (0.05: 45 steps, 0.3: 38)
 ModelError = Callable[[float, float, float], tuple[float, float]]
 
 
@@ -71,9 +73,10 @@ def clip_step(lip: LipParams, control: np.ndarray, v: float) -> np.ndarray:
     v_lo = max(lip.v_bounds[0], v - lip.velocity_change_bound)
     lo = max(lip.foot_bounds[0], (lip.dx_bounds[1] - a) / b, foot_for_velocity(lip, v, v_hi))
     hi = min(lip.foot_bounds[1], (lip.dx_bounds[0] - a) / b, foot_for_velocity(lip, v, v_lo))
-    u_f = float(np.clip(control[0], lo, max(lo, hi)))
-    return np.array([u_f, float(np.clip(control[1], -lip.heading_change_bound,
-                                        lip.heading_change_bound))])
+    # plain floats: np.clip on scalars costs ~5 us a call, and this runs per candidate step
+    u_f = min(max(float(control[0]), lo), max(lo, hi))
+    bound = lip.heading_change_bound
+    return np.array([u_f, min(max(float(control[1]), -bound), bound)])
 
 
 def feasible_controls(lip: LipParams, U: np.ndarray, v0: float) -> np.ndarray:
@@ -703,15 +706,25 @@ class StepPlanner:
         if not len(peds):
             return np.full((C, N), np.inf)
         a, b = self.cfg.personal_space
-        ego = cs.avoid_shape(X[:, 1:, 3], np.zeros((C, N, 2, 0)), None, a, b,
-                             self.cfg.safety_distance)                     # (C, N, 2, n)
+        d = self.cfg.safety_distance
         K = len(peds)
-        centers = np.broadcast_to(peds.centers[None, :, :N], (C, K, N, 2))
-        gens = peds.generators[:, :N]
-        gens = np.broadcast_to(gens[None], (C,) + gens.shape)
+        centers, gens = peds.centers[:, :N], peds.generators[:, :N]
+        if d > 0 and np.hypot(a, b) <= d:
+            # the robot's set is the octagon alone, whatever the heading: one half-space
+            # form per (pedestrian, step) serves every candidate
+            ego = cs.avoid_shape(np.zeros(N), np.zeros((N, 2, 0)), None, a, b, d)
+            G = np.concatenate([gens, np.broadcast_to(ego, (K,) + ego.shape)], -1)
+            A, bb = halfspace(centers, G)                                  # (K, N, m, 2)
+            px, py = X[:, None, 1:, 0, None], X[:, None, 1:, 1, None]     # (C, 1, N, 1)
+            vals = A[None, ..., 0] * px + A[None, ..., 1] * py - bb
+            real = np.linalg.norm(G, axis=-2) > EPS                        # (K, N, n)
+            vals = np.where(np.concatenate([real, real], -1), vals, -np.inf)
+            return vals.max(-1).min(1)
+        ego = cs.avoid_shape(X[:, 1:, 3], np.zeros((C, N, 2, 0)), None, a, b, d)
         ego_k = np.broadcast_to(ego[:, None], (C, K) + ego.shape[1:])
         point = np.broadcast_to(X[:, None, 1:, :2], (C, K, N, 2))
-        vals, _ = cs.avoid_faces(centers, gens, ego_k, point)
+        vals, _ = cs.avoid_faces(np.broadcast_to(centers, (C,) + centers.shape),
+                                 np.broadcast_to(gens, (C,) + gens.shape), ego_k, point)
         return vals.max(-1).min(1)
 
     def evasive_plan(self, ego: EgoState, peds: Pedestrians, goal, status: int,
@@ -743,7 +756,7 @@ class StepPlanner:
         clear = self._clearance(X, peds)                                       # (C, N)
         to_goal = np.linalg.norm(X[:, -1, :2] - np.asarray(goal, float), axis=1)
         score = 10.0 * np.minimum(clear[:, 0], 0.0) \
-            + np.minimum(clear, EVADE_CLEARANCE_CAP).sum(1) - 0.05 * to_goal
+            + np.minimum(clear, EVADE_CLEARANCE_CAP).sum(1) - EVADE_GOAL_WEIGHT * to_goal
         best = int(np.argmax(score))
         note = f'{message}; evasive step, clearance {clear[best, 0]:.2f} m at step 1'
         if clear[best, 0] <= 0.0:
