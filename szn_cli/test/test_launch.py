@@ -170,15 +170,17 @@ def test_a_required_child_that_dies_fails_the_launch() -> None:
 def test_stop_sends_sigint_then_escalates() -> None:
     out = io.StringIO()
     sup = Supervisor(out)
+    # each child says when its signal handling is in place: a SIGINT that arrives while
+    # the interpreter is still starting is lost ('clean' then ended by SIGTERM, once)
     clean = sup.add(Child('clean', python(
-        'import time\ntry:\n    time.sleep(60)\nexcept KeyboardInterrupt:\n'
-        "    print('bye'); raise SystemExit(0)")))
+        "import time\ntry:\n    print('set', flush=True)\n    time.sleep(60)\n"
+        "except KeyboardInterrupt:\n    print('bye'); raise SystemExit(0)")))
     stubborn = sup.add(Child('stubborn', python(
         "import signal, time\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nprint('ready')\n"
         'time.sleep(60)')))
     waiting = sup.add(Child('waiting', python('pass'), wait_for=['/topic']))
     sup.start_all()
-    wait_until(lambda: 'ready' in out.getvalue())
+    wait_until(lambda: 'ready' in out.getvalue() and re.search(r'\[clean\] +set', out.getvalue()))
     assert sup.waiting() == [waiting] and waiting.starts == 0
     t0 = time.monotonic()
     sup.stop(sigint_wait=0.5, sigterm_wait=2.0)
