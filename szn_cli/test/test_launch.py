@@ -170,8 +170,7 @@ def test_a_required_child_that_dies_fails_the_launch() -> None:
 def test_stop_sends_sigint_then_escalates() -> None:
     out = io.StringIO()
     sup = Supervisor(out)
-    # each child says when its signal handling is in place: a SIGINT that arrives while
-    # the interpreter is still starting is lost ('clean' then ended by SIGTERM, once)
+    # each child says when its signal handling is in place
     clean = sup.add(Child('clean', python(
         "import time\ntry:\n    print('set', flush=True)\n    time.sleep(60)\n"
         "except KeyboardInterrupt:\n    print('bye'); raise SystemExit(0)")))
@@ -183,8 +182,10 @@ def test_stop_sends_sigint_then_escalates() -> None:
     wait_until(lambda: 'ready' in out.getvalue() and re.search(r'\[clean\] +set', out.getvalue()))
     assert sup.waiting() == [waiting] and waiting.starts == 0
     t0 = time.monotonic()
-    sup.stop(sigint_wait=0.5, sigterm_wait=2.0)
-    assert time.monotonic() - t0 < 5.0
+    # 3 s for the SIGINT: under the full suite's load (colcon runs packages in parallel on
+    # 2 cores) 'clean' once needed more than 0.5 s to exit and was sent SIGTERM
+    sup.stop(sigint_wait=3.0, sigterm_wait=2.0)
+    assert time.monotonic() - t0 < 8.0
     assert clean.exits == [0] and stubborn.exits == [-15]          # SIGTERM after SIGINT
     assert re.search(r'\[clean\] +bye', out.getvalue())
     assert 'SIGTERM to stubborn' in out.getvalue()
