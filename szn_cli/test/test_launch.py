@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 import math
 import re
+import signal
 import sys
 import time
 from pathlib import Path
@@ -178,14 +179,18 @@ def test_stop_sends_sigint_then_escalates() -> None:
         "import signal, time\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nprint('ready')\n"
         'time.sleep(60)')))
     waiting = sup.add(Child('waiting', python('pass'), wait_for=['/topic']))
-    sup.start_all()
+    # a launcher started in the background by a script inherits SIGINT ignored; its
+    # children must still get the default (they did not: 'clean' ignored the Ctrl-C)
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        sup.start_all()
+    finally:
+        signal.signal(signal.SIGINT, previous)
     wait_until(lambda: 'ready' in out.getvalue() and re.search(r'\[clean\] +set', out.getvalue()))
     assert sup.waiting() == [waiting] and waiting.starts == 0
     t0 = time.monotonic()
-    # 3 s for the SIGINT: under the full suite's load (colcon runs packages in parallel on
-    # 2 cores) 'clean' once needed more than 0.5 s to exit and was sent SIGTERM
-    sup.stop(sigint_wait=3.0, sigterm_wait=2.0)
-    assert time.monotonic() - t0 < 8.0
+    sup.stop(sigint_wait=0.5, sigterm_wait=2.0)
+    assert time.monotonic() - t0 < 5.0
     assert clean.exits == [0] and stubborn.exits == [-15]          # SIGTERM after SIGINT
     assert re.search(r'\[clean\] +bye', out.getvalue())
     assert 'SIGTERM to stubborn' in out.getvalue()

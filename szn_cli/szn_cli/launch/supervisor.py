@@ -43,6 +43,14 @@ class Child:
             else None
 
 
+def _default_sigint() -> None:
+    """In the child before exec: SIGINT back to its default. A launcher started in the
+    background by a non-interactive shell (``szn launch ... &``, CI scripts) inherits
+    SIGINT ignored, and so would every node: the Ctrl-C stop would then always wait
+    for the SIGTERM escalation."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 class Supervisor:
     """Starts, watches, restarts and stops a set of child processes."""
 
@@ -97,7 +105,7 @@ class Supervisor:
             child.popen = subprocess.Popen(
                 child.argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                 stderr=subprocess.STDOUT, env=env, text=True, errors='replace', bufsize=1,
-                start_new_session=True)
+                start_new_session=True, preexec_fn=_default_sigint)
         except OSError as exc:
             self.say(f'cannot start {child.name}: {exc}')
             child.popen = None
