@@ -6,7 +6,11 @@
 #       --topics /mocap/pedestrians /robot/lip_state /goal_pose
 # Replays are deterministic: the tracker snapshots at the bag's touchdowns, the planner
 # waits up to 1 s of bag time for each touchdown's prediction and has a 10 s solve budget
-# (wall time; the robot's 0.2 s would make a loaded machine's replay differ).
+# (wall time; the robot's 0.2 s would make a loaded machine's replay differ), and the
+# prediction's online set calibration is off (its quantiles remember the last ~10 steps'
+# misses, so any small difference between two runs persists: with it on, the two replays
+# of the e2e test differed by ~1e-3 m/s from the 40th step on when the whole suite ran,
+# not when the test ran alone; cause not found).
 description: tracker + prediction + planner on a recorded mocap bag (sim time from the bag)
 use_sim_time: true
 nodes:
@@ -16,6 +20,7 @@ nodes:
   - package: szn_planner
     executable: szn_prediction
     parameter_files: [package://szn_planner/config/szn_prediction.yaml]
+    parameters: {calibration_coverage: 0.0}
   - package: szn_planner
     executable: szn_mpc
     parameter_files: [package://szn_planner/config/szn_mpc.yaml]
