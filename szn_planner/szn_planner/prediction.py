@@ -39,7 +39,7 @@ class Prediction:
 class PredictionResult:
     predictions: list[Prediction] = field(default_factory=list)
     skipped: dict[int, str] = field(default_factory=dict)   # track id -> reason
-    inflation: np.ndarray | None = None   # (7,) online-calibration radii used [m]
+    inflation: np.ndarray | None = None   # online-calibration radii of the first sets [m]
 
 
 class PedestrianPredictor:
@@ -79,6 +79,7 @@ class PedestrianPredictor:
         if not (np.all(np.isfinite(ego_xy)) and np.all(np.isfinite(ego_next))):
             raise ValueError('ego position and next step must be finite')
         usable = []
+        observed: dict[int, np.ndarray] = {}    # current positions, for the calibration
         for tr in tracks:
             hist = np.asarray(tr.history, dtype=np.float64)
             valid = np.asarray(tr.valid, dtype=bool)
@@ -91,6 +92,8 @@ class PedestrianPredictor:
             if not np.all(np.isfinite(hist)):
                 result.skipped[tr.track_id] = 'history not finite'
                 continue
+            if valid[-1]:
+                observed[tr.track_id] = hist[-1]
             if valid.sum() < self.min_valid_history:
                 result.skipped[tr.track_id] = f'only {int(valid.sum())} observed samples'
                 continue
@@ -99,15 +102,12 @@ class PedestrianPredictor:
                 usable.append((dist, tr.track_id, hist - ego_xy))
         calibrate = self.calibration is not None and time is not None
         if calibrate:
-            self.calibration.observe(float(time), {
-                tr.track_id: np.asarray(tr.history, dtype=np.float64)[-1] for tr in tracks
-                if len(tr.history) and (len(tr.valid) == 0 or bool(np.asarray(tr.valid)[-1]))})
+            self.calibration.observe(float(time), observed)
+            result.inflation = self.calibration.inflation()
         usable.sort(key=lambda u: u[0])
         for _, tid, _ in usable[self.max_pedestrians:]:
             result.skipped[tid] = 'beyond max_pedestrians'
         usable = usable[:self.max_pedestrians]
-        if calibrate:
-            result.inflation = self.calibration.inflation()
         if not usable:
             return result
         past = np.stack([u[2].reshape(16) for u in usable])
@@ -123,5 +123,5 @@ class PedestrianPredictor:
             self.calibration.record(float(time), {p.track_id: (p.centers, p.generators)
                                                   for p in result.predictions})
             for p in result.predictions:
-                p.generators = self.calibration.inflate(p.generators)
+                p.generators = self.calibration.inflate(p.generators, result.inflation)
         return result

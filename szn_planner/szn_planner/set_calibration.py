@@ -10,8 +10,9 @@ misses (or too few samples yet) r_h is 0 and the sets are PPN's own.
 
 Only the first ``steps`` sets are calibrated (default 2: the executed step and the next,
 where a miss becomes a collision). Far-horizon misses of a crowd that changes its goals
-are large (the 90 % radii at steps 3-5 were 0.4-0.9 m in the social-force benchmark) and
-inflating them made most solves infeasible; those sets keep PPN's own size.
+are large (90 % radii 0.27 and 0.47 m at steps 3 and 4 in the social-force crowd,
+``tools/prediction_coverage.py``) and inflating them made most solves infeasible; those
+sets keep PPN's own size.
 
 Predictions and observations are matched by track id and time (one walking step apart,
 within a quarter step), so the caller passes the time of every snapshot.
@@ -91,11 +92,12 @@ class OnlineSetCalibration:
         """How many scored observations each horizon step's radius rests on."""
         return [len(s) for s in self._scores]
 
-    def inflate(self, generators: np.ndarray) -> np.ndarray:
+    def inflate(self, generators: np.ndarray, radii: np.ndarray | None = None) -> np.ndarray:
         """Sets (H, 2, n) -> (H, 2, n + 4) with the octagon of radius r_h appended (zero
-        generators beyond the calibrated steps)."""
+        generators beyond the calibrated steps); ``radii``: :meth:`inflation`, when the
+        caller already has it."""
         r = np.zeros(len(generators))
         n = min(len(r), self.steps)
-        r[:n] = self.inflation()[:n]
+        r[:n] = (self.inflation() if radii is None else radii)[:n]
         extra = np.stack([disc_generators(float(x)) for x in r])
         return np.concatenate([generators, extra], axis=-1)

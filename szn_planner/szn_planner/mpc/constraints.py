@@ -29,23 +29,13 @@ def rollout(lip: LipParams, x0: np.ndarray, controls: np.ndarray) -> np.ndarray:
     return states
 
 
-def ego_shape(theta, social_generators, model_error, a: float, b: float) -> np.ndarray:
-    """[G_ego, G_PS(theta), G_mu] for arrays of headings: (..., 2, n)."""
-    ps = np.asarray(personal_space_generators(np.asarray(theta), a, b, math=np), float)
-    ps = np.moveaxis(ps, (0, 1), (-2, -1))                      # (..., 2, 2)
-    parts = [social_generators, ps]
-    if model_error is not None:
-        parts.append(np.broadcast_to(model_error, ps.shape[:-2] + model_error.shape[-2:]))
-    return np.concatenate(parts, -1)
-
-
-def avoid_shape(theta, social_generators, model_error, a: float, b: float,
-                safety_distance: float) -> np.ndarray:
-    """The robot's set in the collision check, (..., 2, n): [G_ESN, S, G_mu] where S
-    covers both the personal-space box and the disc of radius ``safety_distance`` (the d
-    of the paper's navigation-safety definition): the octagon around that disc when the
-    box lies inside the disc (the paper's a, b and d), else box + octagon; the box alone
-    when the distance is 0."""
+def ego_shape(theta, social_generators, model_error, a: float, b: float,
+              safety_distance: float = 0.0) -> np.ndarray:
+    """[G_ego, S, G_mu] for arrays of headings: (..., 2, n). S is G_PS(theta), the
+    personal-space box; with a ``safety_distance`` d > 0 (the d of the paper's
+    navigation-safety definition, used in the collision check) S also covers the disc of
+    radius d: the octagon around that disc when the box lies inside it (the paper's a, b
+    and d), else box + octagon."""
     ps = np.asarray(personal_space_generators(np.asarray(theta), a, b, math=np), float)
     ps = np.moveaxis(ps, (0, 1), (-2, -1))                      # (..., 2, 2)
     if safety_distance > 0:
@@ -57,14 +47,11 @@ def avoid_shape(theta, social_generators, model_error, a: float, b: float,
     return np.concatenate(parts, -1)
 
 
-def avoid_shape_extent(a: float, b: float, safety_distance: float) -> float:
-    """An upper bound of how far the set S of :func:`avoid_shape` reaches from its
-    center [m] (the sum of its generators' lengths)."""
-    disc = float(np.linalg.norm(disc_generators(safety_distance), axis=0).sum()) \
-        if safety_distance > 0 else 0.0
-    if safety_distance > 0 and np.hypot(a, b) <= safety_distance:
-        return disc
-    return a + b + disc
+def shape_extent(a: float, b: float, safety_distance: float = 0.0) -> float:
+    """How far S of :func:`ego_shape` reaches at most from its center: the sum of its
+    generators' lengths [m]."""
+    S = ego_shape(0.0, np.zeros((2, 0)), None, a, b, safety_distance)
+    return float(np.linalg.norm(S, axis=0).sum())
 
 
 def neighbour_summary(centers: np.ndarray, endpoints: np.ndarray) -> np.ndarray | None:

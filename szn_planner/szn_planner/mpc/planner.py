@@ -34,7 +34,7 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
-from ..geometry.zonotope import EPS, halfspace
+from ..geometry.zonotope import facet_values, halfspace
 from ..lip import delta_x, foot_for_velocity, LipParams, next_velocity
 from ..networks import szn
 from ..networks.backends import NUMPY
@@ -265,10 +265,10 @@ class StepPlanner:
             ctx['theta_social'] = x0[3] + wrap(math.atan2(d[1], d[0]) - x0[3])
         # (pedestrian, step) pairs a plan can reach (others cannot be active): the CoM
         # moves at most max_step_length a step; a zonotope reaches at most the sum of its
-        # generators' lengths from its center (the robot's personal space at most a + b,
-        # its social generators, when used, are bounded by 1 m here)
+        # generators' lengths from its center (the robot's personal-space box or safety
+        # octagon: cs.shape_extent; its social generators, when used, are bounded by 1 m)
         reach = cfg.max_step_length * np.arange(1, N + 1) + cfg.prune_distance
-        ego_extent = cs.avoid_shape_extent(*cfg.personal_space, cfg.safety_distance) \
+        ego_extent = cs.shape_extent(*cfg.personal_space, cfg.safety_distance) \
             + (1.0 if cfg.avoid_with_social_generators else 0)
         if ctx['model_error'] is not None:
             ego_extent += float(np.linalg.norm(ctx['model_error'], axis=1).sum(-1).max())
@@ -473,13 +473,13 @@ class StepPlanner:
 
     def _ego_generators(self, ctx, X) -> np.ndarray:
         """The robot's collision set [G_ESN, S, G_mu] of each step at this iterate,
-        (N, 2, n) (:func:`constraints.avoid_shape`)."""
+        (N, 2, n) (:func:`constraints.ego_shape` with the safety distance)."""
         a, b = self.cfg.personal_space
         social = ctx['ego_social_generators']
         if not self.cfg.avoid_with_social_generators:
             social = social[..., :0]
-        return cs.avoid_shape(X[1:, 3], social, ctx['model_error'], a, b,
-                              self.cfg.safety_distance)
+        return cs.ego_shape(X[1:, 3], social, ctx['model_error'], a, b,
+                            self.cfg.safety_distance)
 
     def _avoid_rows(self, ctx, X, blocks, jacobian: bool) -> float:
         """Robot CoM outside every pedestrian's Minkowski-summed zonotope (hard)."""
@@ -669,7 +669,9 @@ class StepPlanner:
 
     def _fallback_plan(self, ego: EgoState, peds: Pedestrians, goal, status: int,
                        message: str, failed: Plan | None = None) -> Plan:
-        """The shifted previous plan if it is still safe, else a stop-in-place step."""
+        """The shifted previous plan if it is still safe, else by ``on_infeasible``: the
+        least-violation plan (when its first step is safe), the evasive step, or a
+        stop-in-place step."""
         prev = self.previous
         if prev is not None and ego.is_finite() and status != STATUS_INVALID_INPUT \
                 and len(prev.controls) == self.cfg.horizon:
@@ -683,18 +685,16 @@ class StepPlanner:
                 ok = False
             if ok:
                 return shifted
-        if self.cfg.on_infeasible == 'evade' and ego.is_finite() \
-                and status != STATUS_INVALID_INPUT:
-            plan = self.evasive_plan(ego, peds, goal, status, message, failed)
-            if failed is not None:
-                plan.iterations = failed.iterations
-            return plan
         if self.cfg.on_infeasible == 'least_violation' and failed is not None \
                 and status == STATUS_INFEASIBLE and len(failed.controls) == self.cfg.horizon \
                 and not self.verify(failed, peds, goal, check_reach=False, steps=1):
             failed.fallback = FALLBACK_LEAST_VIOLATION
             return failed
-        plan = self.stop_plan(ego, status, message)
+        if self.cfg.on_infeasible == 'evade' and ego.is_finite() \
+                and status != STATUS_INVALID_INPUT:
+            plan = self.evasive_plan(ego, peds, goal, status, message, failed)
+        else:
+            plan = self.stop_plan(ego, status, message)
         if failed is not None:
             plan.iterations = failed.iterations
         return plan
@@ -712,15 +712,12 @@ class StepPlanner:
         if d > 0 and np.hypot(a, b) <= d:
             # the robot's set is the octagon alone, whatever the heading: one half-space
             # form per (pedestrian, step) serves every candidate
-            ego = cs.avoid_shape(np.zeros(N), np.zeros((N, 2, 0)), None, a, b, d)
+            ego = cs.ego_shape(np.zeros(N), np.zeros((N, 2, 0)), None, a, b, d)
             G = np.concatenate([gens, np.broadcast_to(ego, (K,) + ego.shape)], -1)
             A, bb = halfspace(centers, G)                                  # (K, N, m, 2)
-            px, py = X[:, None, 1:, 0, None], X[:, None, 1:, 1, None]     # (C, 1, N, 1)
-            vals = A[None, ..., 0] * px + A[None, ..., 1] * py - bb
-            real = np.linalg.norm(G, axis=-2) > EPS                        # (K, N, n)
-            vals = np.where(np.concatenate([real, real], -1), vals, -np.inf)
+            vals = facet_values(A[None], bb[None], G[None], X[:, None, 1:, :2])
             return vals.max(-1).min(1)
-        ego = cs.avoid_shape(X[:, 1:, 3], np.zeros((C, N, 2, 0)), None, a, b, d)
+        ego = cs.ego_shape(X[:, 1:, 3], np.zeros((C, N, 2, 0)), None, a, b, d)
         ego_k = np.broadcast_to(ego[:, None], (C, K) + ego.shape[1:])
         point = np.broadcast_to(X[:, None, 1:, :2], (C, K, N, 2))
         vals, _ = cs.avoid_faces(np.broadcast_to(centers, (C,) + centers.shape),

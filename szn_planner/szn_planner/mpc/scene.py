@@ -79,8 +79,8 @@ class Pedestrians:
 
     def validate(self) -> None:
         k = len(self.ids)
-        # PPN's N_GEN generators per set, and more after an online calibration
-        n_gen = self.generators.shape[-1] if self.generators.ndim == 4 else szn.N_GEN
+        # PPN's N_GEN generators per set, or more after an online calibration
+        n_gen = self.generators.shape[-1] if self.generators.ndim == 4 else 0
         shapes = {'history': (k, 8, 2), 'centers': (k, szn.N_ZONO, 2),
                   'generators': (k, szn.N_ZONO, 2, max(n_gen, szn.N_GEN)), 'endpoints': (k, 2)}
         for name, shape in shapes.items():
