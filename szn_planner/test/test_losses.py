@@ -1,12 +1,13 @@
 """SZN losses: each term is zero exactly when its specification holds."""
 import math
 
+import numpy as np
 import pytest
 import torch
 
 from szn_planner.learning.losses import ZonotopeLossConfig, decode, kl_divergence, \
     stl_robustness, zonotope_losses
-from szn_planner.networks.szn import N_GEN, N_ZONO
+from szn_planner.networks.szn import N_GEN, N_ZONO, touchdown_centers
 
 
 def _encode(centers, gens):
@@ -82,3 +83,21 @@ def test_standing_still_has_no_heading_violation() -> None:
     rho = stl_robustness(jitter)
     assert float(rho['heading']) == pytest.approx(math.radians(15.0))
     assert float(rho['vel']) > 0
+
+
+def test_touchdown_centers_recover_the_waypoints_of_the_training_targets() -> None:
+    # the targets are midpoints of consecutive future points; for a walk with a turn
+    # (piecewise linear) the chain's touchdown estimates are the future points t+1..t+7
+    # wherever the motion is linear over the two neighbouring steps
+    future = _walk(1.2).numpy()[0]
+    future[4:, 1] = (np.arange(4) + 1) * 0.3          # turns at t+4 (future[3])
+    future[4:, 0] = future[3, 0] + (np.arange(4) + 1) * 0.3
+    mid = 0.5 * (future[1:] + future[:-1])
+    touchdown = touchdown_centers(mid)
+    assert touchdown.shape == (N_ZONO, 2)
+    linear = [0, 1, 2, 4, 5, 6]                          # all but the corner, t+4
+    np.testing.assert_allclose(touchdown[linear], future[:7][linear], atol=1e-12)
+    # batched, and half a step before the set centers
+    batch = touchdown_centers(np.stack([mid, mid + 1.0]))
+    np.testing.assert_allclose(batch[1] - batch[0], 1.0)
+    assert np.all(touchdown[:4, 0] < mid[:4, 0])

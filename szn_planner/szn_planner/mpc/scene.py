@@ -31,7 +31,13 @@ class Pedestrians:
     ``history`` (K, 8, 2) is used by the coupled planner (PPN inside the NLP) and gives
     the current positions (its last row); ``centers`` (K, 7, 2), ``generators``
     (K, 7, 2, 4) and ``endpoints`` (K, 2) are the prediction the decoupled and DCBF
-    planners use. Zonotope q holds the pedestrian at the end of step q of the horizon.
+    planners use. Zonotope q is PPN's set for the pedestrian's motion over step q + 1
+    of the horizon (trained to contain its positions at both ends, centered half a step
+    after the start, see :func:`szn_planner.networks.szn.touchdown_centers`); the planner
+    checks the robot's CoM at the end of step q against it. Checking instead against the
+    set moved to the touchdown position raised PPN's step-1 coverage from 77 % to 94 %
+    but kept the same safe-episode rate (``tools/prediction_coverage.py``; the
+    half-step-later set is nearer a pedestrian walking at the robot).
     """
 
     ids: np.ndarray

@@ -138,6 +138,23 @@ def shift_centers(ops, out, offset):
     return ops.cat(parts)
 
 
+def touchdown_centers(centers):
+    """The positions at t+1 .. t+7 that PPN's chain of set centers implies, (..., 7, 2)
+    numpy, from its centers (..., 7, 2).
+
+    Set i is trained around the midpoint of the positions at t+i+1 and t+i+2 and to
+    contain both ends (:func:`szn_planner.learning.losses.zonotope_losses`: the
+    midpoints of consecutive centers are its "prev" and "next" points), so its center is
+    half a step later than the contact switch at t+i+1 where the planner checks the
+    robot. The position there is the midpoint of centers i-1 and i, and for i = 0 the
+    linear extrapolation 1.5 c_0 - 0.5 c_1. For a pedestrian at 1.2 m/s the difference is
+    0.24 m, the length of the robot's longest step."""
+    import numpy as np
+    c = np.asarray(centers)
+    return np.concatenate([1.5 * c[..., :1, :] - 0.5 * c[..., 1:2, :],
+                           0.5 * (c[..., :-1, :] + c[..., 1:, :])], axis=-2)
+
+
 def decode_numpy(out):
     """(..., 70) numpy outputs -> centers (..., 7, 2), generators (..., 7, 2, 4)."""
     import numpy as np
