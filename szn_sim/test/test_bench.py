@@ -67,3 +67,18 @@ def test_planners_meet_the_same_trial() -> None:
                             keep_frames=True))
     np.testing.assert_allclose(a.frames[0]['pedestrians'], b.frames[0]['pedestrians'])
     assert a.start == b.start
+
+
+def test_storyboard_frames_show_robot_and_crowd_at_the_same_instant() -> None:
+    from szn_sim.crowd import make_crowd
+    from szn_sim.crowd.scene import Scene
+    run = run_trial(TrialSpec('straight', 'orca', pedestrians=5, seed=4, max_steps=3,
+                              keep_frames=True))
+    rng = np.random.default_rng(4)            # the trial's own draws, in its order
+    scene = Scene.paper().with_robot_start(rng)
+    crowd = make_crowd('orca', 5, rng, scene, robot_visible=True)
+    np.testing.assert_allclose(run.frames[0]['robot'][:2], run.start)
+    np.testing.assert_allclose(run.frames[0]['pedestrians'], crowd.positions)
+    start = np.asarray(run.start)
+    crowd.step(0.4, start, (np.asarray(run.frames[1]['robot'][:2]) - start) / 0.4)
+    np.testing.assert_allclose(run.frames[1]['pedestrians'], crowd.positions, atol=1e-9)

@@ -109,14 +109,16 @@ def run(args: argparse.Namespace) -> int:
                        set_coverage=args.set_coverage)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
+    # a bar redrawn every 0.1 s fills a log file with thousands of lines
+    bar = dict(desc='trials', unit='trial', mininterval=0.1 if sys.stderr.isatty() else 30.0)
     try:
         if args.jobs == 1:
-            for spec in tqdm(specs, desc='trials', unit='trial'):
+            for spec in tqdm(specs, **bar):
                 results[spec.planner].append(_run(spec))
         else:
             with ProcessPoolExecutor(args.jobs, initializer=one_blas_thread) as pool:
                 for spec, res in tqdm(zip(specs, pool.map(_run, specs)), total=len(specs),
-                                      desc='trials', unit='trial'):
+                                      **bar):
                     results[spec.planner].append(res)
     except (ImportError, FileNotFoundError, ValueError) as err:
         print(f'szn bench: {err}', file=sys.stderr)

@@ -193,9 +193,9 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
             x_next = np.array([x[0] + v[0] * T, x[1] + v[1] * T, float(np.linalg.norm(v)),
                                math.atan2(v[1], v[0]) if np.linalg.norm(v) > 1e-6 else x[3]])
         robot_vel = (x_next[:2] - x[:2]) / T
-        crowd.step(T, x[:2], robot_vel)
-        if spec.keep_frames:
+        if spec.keep_frames:       # robot and crowd at the same instant, the plan from it
             res.frames.append(_frame(x, plan, crowd, peds))
+        crowd.step(T, x[:2], robot_vel)
         x = x_next
         log.append(dict(zip(crowd.ids.tolist(), crowd.positions)))
         res.steps = step + 1
