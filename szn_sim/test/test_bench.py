@@ -82,3 +82,25 @@ def test_storyboard_frames_show_robot_and_crowd_at_the_same_instant() -> None:
     start = np.asarray(run.start)
     crowd.step(0.4, start, (np.asarray(run.frames[1]['robot'][:2]) - start) / 0.4)
     np.testing.assert_allclose(run.frames[1]['pedestrians'], crowd.positions, atol=1e-9)
+
+
+def test_orca_robot_speed_cap_is_honoured(capsys) -> None:
+    slow = run_trial(TrialSpec('orca', 'orca', pedestrians=5, seed=2, max_steps=8))
+    fast = run_trial(TrialSpec('orca', 'orca', pedestrians=5, seed=2, max_steps=8,
+                               orca_max_speed=1.2))
+    assert max(slow.speeds) <= 0.5 + 1e-6 and max(fast.speeds) <= 1.2 + 1e-6
+    assert fast.path_length > 1.8 * slow.path_length      # it walked faster, not farther off
+    from szn_cli.main import main
+    assert main(['bench', '--planners', 'orca', '--orca-max-speed', '0']) == 2
+    assert 'orca-max-speed' in capsys.readouterr().err
+    assert main(['bench', '--planners', 'orca', '--orca-radius', '0']) == 2
+    assert 'orca-radius' in capsys.readouterr().err
+
+
+@pytest.mark.parametrize('planner', ['straight', 'decoupled'])
+def test_step_length_bounds_the_robot(planner) -> None:
+    runs = {s: run_trial(TrialSpec(planner, 'orca', pedestrians=5, seed=5, max_steps=6,
+                                   step_length=s)) for s in (0.2, 0.35)}
+    for s, run in runs.items():
+        assert max(run.speeds) * 0.4 <= s + 1e-6
+    assert runs[0.35].path_length > 1.3 * runs[0.2].path_length

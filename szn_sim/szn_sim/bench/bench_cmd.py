@@ -6,7 +6,8 @@ steps, success within 1 m of the goal. Each trial seeds the start and the crowd 
 
 Planners: decoupled and coupled SZN-MPC, DCBF-MPC, decoupled without the social cost
 (for the social-acceptability comparison), and two floors: a blind straight-line
-walker and an ORCA robot (holonomic RVO2 agent capped at 0.5 m/s).
+walker and an ORCA robot (holonomic RVO2 agent of radius 0.5 m capped at 0.5 m/s, the
+LIP's 0.2 m per 0.4 s step; --orca-radius and --orca-max-speed change them).
 
 Examples:
   szn bench                                   # 20 trials, 30 pedestrians, social force
@@ -18,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 HELP = "the paper's planner benchmark (ROM level): SZN-MPC vs DCBF-MPC and floors"
@@ -53,6 +55,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='online calibration: inflate the first two predicted pedestrian '
                              'sets so that this fraction of the recent observed positions '
                              'fell inside them (0: PPN\'s sets as they are)')
+    parser.add_argument('--step-length', type=float, default=0.2,
+                        help="the robot's |Delta x_loc| bound per 0.4 s step [m] (the paper's "
+                             'table: 0.2, a mean speed of 0.5 m/s; steady walking at its '
+                             'v_loc bound of 1.0 m/s moves about 0.35 m a step)')
+    parser.add_argument('--orca-max-speed', type=float, default=0.5,
+                        help='speed cap of the ORCA robot floor [m/s] (default: the '
+                             "SZN planners' 0.2 m per 0.4 s step; pedestrians walk 1.0-1.4)")
+    parser.add_argument('--orca-radius', type=float, default=0.5,
+                        help='radius of the ORCA robot floor [m] (pedestrians are 0.3 in its '
+                             'model: 0.5 keeps 0.8 m from their centers; 0.3 only 0.6 m, '
+                             'which real reactions eat into)')
     parser.add_argument('--model-error-gp', default='',
                         help="G_mu from a model-error GP: 'shipped' or a .npz (default none)")
     parser.add_argument('--max-steps', type=int, default=100)
@@ -97,6 +110,13 @@ def run(args: argparse.Namespace) -> int:
     if not 0.0 <= args.safety_distance <= 2.0:
         print('--safety-distance must be in [0, 2] m', file=sys.stderr)
         return 2
+    if not 0.05 <= args.step_length <= 0.6:
+        print('--step-length must be in [0.05, 0.6] m', file=sys.stderr)
+        return 2
+    if not 0.05 <= args.orca_max_speed <= 3.0 or not 0.05 <= args.orca_radius <= 2.0:
+        print('--orca-max-speed must be in [0.05, 3] m/s and --orca-radius in [0.05, 2] m',
+              file=sys.stderr)
+        return 2
     if not 0.0 <= args.set_coverage < 1.0:
         print('--set-coverage must be in [0, 1)', file=sys.stderr)
         return 2
@@ -106,7 +126,8 @@ def run(args: argparse.Namespace) -> int:
     specs = [TrialSpec(p, args.crowd, args.pedestrians, visible, args.seed + i,
                        args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible,
                        model_error_gp=args.model_error_gp, mpc=mpc,
-                       set_coverage=args.set_coverage)
+                       set_coverage=args.set_coverage, orca_max_speed=args.orca_max_speed,
+                       orca_radius=args.orca_radius, step_length=args.step_length)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
     # a bar redrawn every 0.1 s fills a log file with thousands of lines
@@ -126,7 +147,10 @@ def run(args: argparse.Namespace) -> int:
     condition = (f'{args.crowd}{"" if args.sf_factor is None else f" x{args.sf_factor}"}, '
                  f'{args.pedestrians} pedestrians, {"visible" if visible else "invisible"} robot'
                  f', {args.on_infeasible} fallback, safety distance {args.safety_distance} m, '
-                 f'set coverage {args.set_coverage}')
+                 f'set coverage {args.set_coverage}'
+                 + ('' if args.step_length == 0.2 else f', step length {args.step_length} m')
+                 + (f', ORCA robot r {args.orca_radius} m {args.orca_max_speed} m/s'
+                    if 'orca' in planners else ''))
     summary = {p: summarize(results[p]) for p in planners}
     print(f'\n{condition}, {args.trials} trials')
     print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
@@ -153,10 +177,7 @@ def run(args: argparse.Namespace) -> int:
         args.plots.mkdir(parents=True, exist_ok=True)
         four_panel(results, args.plots / 'benchmark.png', condition)
         first = planners[0]
-        story = run_trial(TrialSpec(first, args.crowd, args.pedestrians, visible, args.seed,
-                                    args.max_steps, keep_frames=True, crowd_params=params,
-                                    on_infeasible=args.on_infeasible, mpc=mpc,
-                                    set_coverage=args.set_coverage))
+        story = run_trial(replace(specs[0], keep_frames=True))    # trial 0 of the first
         storyboard(story, args.plots / f'storyboard_{first}.png')
         print(f'wrote {args.plots}/benchmark.png and storyboard_{first}.png')
     return 0

@@ -48,6 +48,9 @@ class TrialSpec:
     time_budget: float = 0.2                           # MpcConfig.time_budget [s]
     mpc: dict = field(default_factory=dict)            # other MpcConfig fields
     set_coverage: float = 0.9      # online calibration of the first 2 predicted sets; 0 off
+    step_length: float = 0.2       # the LIP's |Delta x_loc| bound (paper table) [m]
+    orca_max_speed: float = 0.5    # the ORCA robot floor's speed cap [m/s]
+    orca_radius: float = 0.5       # ... and its radius (pedestrians: 0.3) [m]
 
 
 @dataclass
@@ -120,15 +123,17 @@ def _histories(log: list[dict[int, np.ndarray]], ids) -> dict[int, TrackInput]:
     return tracks
 
 
-def _orca_robot_step(pos, vel, goal, peds_pos, peds_vel, dt: float, v_max: float):
-    """The ORCA robot floor: one RVO2 step of a holonomic agent capped at v_max."""
+def _orca_robot_step(pos, vel, goal, peds_pos, peds_vel, dt: float, v_max: float,
+                     radius: float = 0.5):
+    """The ORCA robot floor: one RVO2 step of a holonomic agent of ``radius`` capped at
+    ``v_max`` among the pedestrians (radius 0.3, their velocities preferred)."""
     import pyrvo
     sim = pyrvo.RVOSimulator()
     sim.set_time_step(dt)
     for p, v in zip(peds_pos, peds_vel):
         k = sim.add_agent(tuple(p), 5.0, 10, 2.0, 2.0, 0.3, 1.8, tuple(v))
         sim.set_agent_pref_velocity(k, tuple(v))
-    r = sim.add_agent(tuple(pos), 5.0, 10, 2.0, 2.0, 0.3, v_max, tuple(vel))
+    r = sim.add_agent(tuple(pos), 5.0, 10, 2.0, 2.0, radius, v_max, tuple(vel))
     d = np.asarray(goal) - pos
     dist = float(np.linalg.norm(d))
     sim.set_agent_pref_velocity(r, tuple(d / max(dist, 1e-9) * min(v_max, dist / dt)))
@@ -137,12 +142,13 @@ def _orca_robot_step(pos, vel, goal, peds_pos, peds_vel, dt: float, v_max: float
 
 
 def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
-    """Run one trial; deterministic given the spec."""
+    """Run one trial; deterministic given the spec (and ``lip``, which replaces the
+    paper's LIP with the spec's step length)."""
     from szn_sim.crowd import make_crowd
     from szn_sim.crowd.scene import Scene
 
     os.environ.setdefault('OMP_NUM_THREADS', '1')
-    lip = lip or LipParams()
+    lip = lip or LipParams(dx_bounds=(-spec.step_length, spec.step_length))
     T = lip.step_duration
     rng = np.random.default_rng(spec.seed)
     scene = Scene.paper().with_robot_start(rng)
@@ -185,11 +191,12 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
             ego_next = nxt[1] - nxt[0]            # the plan's next step after this one
             x_next = plan.states[1]
         elif spec.planner == 'straight':
-            u = toward_goal_controls(lip, x, goal, 1)[0]
+            # v_loc 0.5 m/s for the paper's 0.2 m steps, in proportion for longer ones
+            u = toward_goal_controls(lip, x, goal, 1, v_desired=2.5 * lip.dx_bounds[1])[0]
             x_next = cs.rollout(lip, x, u[None])[1]
         else:  # orca
             v = _orca_robot_step(x[:2], robot_vel, goal, crowd.positions, crowd.velocities,
-                                 T, v_max=0.5)
+                                 T, spec.orca_max_speed, spec.orca_radius)
             x_next = np.array([x[0] + v[0] * T, x[1] + v[1] * T, float(np.linalg.norm(v)),
                                math.atan2(v[1], v[0]) if np.linalg.norm(v) > 1e-6 else x[3]])
         robot_vel = (x_next[:2] - x[:2]) / T
