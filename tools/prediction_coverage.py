@@ -58,7 +58,8 @@ def run(args: argparse.Namespace) -> None:
         goal = np.asarray(scene.robot_goal, float)
         x = np.array([*scene.robot_start, 0.0, 0.0])
         log = [dict(zip(crowd.ids.tolist(), crowd.positions))]
-        pending = []      # (step made, track id, centers, PPN's generators, used generators)
+        # (step made, track id, centers, PPN's generators, used generators, touchdown centers)
+        pending = []
         for step in range(args.steps):
             near = crowd.ids[np.linalg.norm(crowd.positions - x[:2], axis=1) <= 4.0]
             tracks = _histories(log, near.tolist())
@@ -66,7 +67,7 @@ def run(args: argparse.Namespace) -> None:
                 res = predictor.predict(x[:2], np.zeros(2), list(tracks.values()),
                                         time=step * T)
                 for p in res.predictions:
-                    pending.append((step, p.track_id, p.centers, p.generators[..., :4],
+                    pending.append((step, p.track_id, p.centers, p.generators[..., :szn.N_GEN],
                                     p.generators, szn.touchdown_centers(p.centers)))
             u = toward_goal_controls(lip, x, goal, 1)[0]
             x_next = cs.rollout(lip, x, u[None])[1]

@@ -26,8 +26,8 @@ PASS_RANGE, PASS_SPEED, PASS_CLOSE = 2.0, 0.8, 0.5   # close passes: [m], [m/s],
 
 
 def close_passes(pos: np.ndarray, vel: np.ndarray) -> tuple[int, int]:
-    """(pairs within PASS_RANGE moving apart faster than PASS_SPEED, of them closer than
-    PASS_CLOSE) in one frame."""
+    """(pairs within PASS_RANGE whose relative speed exceeds PASS_SPEED, i.e. not walking
+    together; of them, those closer than PASS_CLOSE) in one frame."""
     if len(pos) < 2:
         return 0, 0
     iu = np.triu_indices(len(pos), 1)
