@@ -214,3 +214,43 @@ def test_run_stats_goal_distance_and_summary_line() -> None:
     d = s.as_dict()
     assert d['planner_statuses'] == {'ok': 1, 'invalid_input': 1}
     assert d['path_length_m'] == pytest.approx(math.hypot(2.7, 0.1))
+    assert d['fallback_rate'] == 0.0 and d['freezing_steps'] == 0
+
+
+def test_run_stats_safety_metrics_from_stamped_streams() -> None:
+    # the robot walks at 0.5 m/s from (0, 0) toward a person standing at (2, 0) and stops
+    # at 1.4 m (t = 2.8 s), 0.6 m short; from t = 4 s the person walks into it at 1 m/s
+    # and stops 0.1 m from it
+    s = RunStats(goal=(5.0, 0.0), tolerance=0.3)
+    for k in range(0, 1201):               # odometry at 200 Hz for 6 s
+        t = k / 200
+        x = min(0.5 * t, 1.4)
+        s.on_robot(x, 0.0, t, stamp=100.0 + t)
+        if k % 10 == 0:                     # mocap at 20 Hz
+            px = 2.0 if t < 4.0 else max(2.0 - (t - 4.0), 1.5)
+            s.on_pedestrians(np.array([[px, 0.0], [5.0, 3.0]]), stamp=100.0 + t)
+        if k % 80 == 0:                     # touchdowns every 0.4 s
+            s.on_touchdown(k // 80, x, 0.0, t, stamp=100.0 + t)
+            s.on_status(0, 0.01, t, fallback=4 if k // 80 in (3, 4, 5) else 0)
+    d = s.as_dict()
+    assert d['min_pedestrian_distance_m'] == pytest.approx(0.1, abs=1e-6)
+    assert d['safe'] is False
+    assert d['at_fault_intrusions'] == 0 and d['passive_intrusions'] >= 1
+    # the steps from the touchdowns at 2.8, 3.2, ..., 5.6 s made no progress
+    assert d['freezing_steps'] == 8
+    assert d['fallback_rate'] == pytest.approx(3 / 16) and d['fallbacks'] == 3
+    line = s.line()
+    assert 'intrusions at fault / passive: 0 / ' in line and 'freezing: 8 steps' in line
+    assert 'fallbacks: 19%' in line
+    # the robot that keeps walking into the standing person instead is at fault
+    s = RunStats()
+    for k in range(0, 801):
+        t = k / 200
+        s.on_robot(0.5 * t, 0.0, t, stamp=t)
+        if k % 10 == 0:
+            s.on_pedestrians(np.array([[2.0, 0.0]]), stamp=t)
+        if k % 80 == 0:
+            s.on_touchdown(k // 80, 0.5 * t, 0.0, t, stamp=t)
+    d = s.as_dict()
+    assert d['at_fault_intrusions'] >= 1 and d['freezing_steps'] == 0
+    assert d['fallback_rate'] is None

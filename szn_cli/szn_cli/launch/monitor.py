@@ -4,7 +4,9 @@ Publishes ``goal_pose`` (geometry_msgs/PoseStamped, reliable, transient local: a
 that starts or restarts later still gets it) and listens to ``planner/status``
 (GOAL_REACHED), ``robot/odom`` (the robot within the goal tolerance), ``robot/lip_state``
 (steps), ``planner/step_command`` and ``mocap/pedestrians`` (distance to the nearest
-pedestrian) to fill a :class:`RunStats`.
+pedestrian) to fill a :class:`RunStats`. Odometry, detections and touchdowns reach the
+safety metrics with their header stamps (one clock: the simulation's in lockstep), so
+the robot's position at a detection's instant is interpolated, not "the latest one".
 """
 from __future__ import annotations
 
@@ -74,18 +76,24 @@ class LaunchMonitor(Node):
         return self.elapsed()
 
     def _on_status(self, msg: PlannerStatus) -> None:
-        self.stats.on_status(msg.status, msg.solve_time, self._t())
+        self.stats.on_status(msg.status, msg.solve_time, self._t(), int(msg.fallback))
 
     def _on_lip(self, msg: LipState) -> None:
-        self.stats.on_touchdown(int(msg.step_index), msg.x, msg.y, self._t())
+        self.stats.on_touchdown(int(msg.step_index), msg.x, msg.y, self._t(),
+                                _stamp(msg.header.stamp))
 
     def _on_command(self, msg: StepCommand) -> None:
         self.stats.commands += 1
 
     def _on_odom(self, msg: Odometry) -> None:
         p = msg.pose.pose.position
-        self.stats.on_robot(p.x, p.y, self._t())
+        self.stats.on_robot(p.x, p.y, self._t(), _stamp(msg.header.stamp))
 
     def _on_mocap(self, msg: PoseArray) -> None:
         xy = np.array([(p.position.x, p.position.y) for p in msg.poses], float)
-        self.stats.on_pedestrians(xy.reshape(-1, 2))
+        self.stats.on_pedestrians(xy.reshape(-1, 2), _stamp(msg.header.stamp))
+
+
+def _stamp(stamp) -> float:
+    """A builtin_interfaces/Time in seconds."""
+    return stamp.sec + 1e-9 * stamp.nanosec

@@ -1,11 +1,17 @@
 """Run statistics of a navigation run (ROS-free): fed live by the launcher's monitor or
-from a bag's messages by `szn plot`, so both print the same one-line summary."""
+from a bag's messages by `szn plot`, so both print the same one-line summary.
+
+The safety metrics (continuous minimum distance, at-fault and passive intrusions,
+freezing steps, fallback rate) are :mod:`szn_cli.safety`'s, the ones `szn bench` reports.
+"""
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from szn_cli.safety import FALLBACK_NONE, FREEZE_SPEED, SafetyStream
 
 STATUS_GOAL_REACHED = 7       # szn_msgs/PlannerStatus.STATUS_GOAL_REACHED
 STATUS_NAMES = {0: 'ok', 1: 'infeasible', 2: 'timeout', 3: 'solver_error',
@@ -26,52 +32,80 @@ class RunStats:
     commands: int = 0
     solve_times: list[float] = field(default_factory=list)      # [s]
     statuses: dict[str, int] = field(default_factory=dict)
-    min_distance: float = math.inf              # robot to the nearest pedestrian [m]
     reached: bool = False
     reached_by: str = ''
     reached_at: float | None = None              # graph time of reaching the goal [s]
     path_length: float = 0.0                     # of the touchdown CoM positions [m]
-    _last_lip: tuple[float, float] | None = None
+    fallbacks: int = 0                           # solves that sent a fallback step
+    freezing_steps: int = 0                      # steps slower than 0.05 m/s before the goal
+    safety: SafetyStream = field(default_factory=SafetyStream)
+    _last_lip: tuple[float, float, float] | None = None     # x, y [m], stamp [s]
+    _last_robot_stamp: float | None = None
 
-    def on_robot(self, x: float, y: float, t: float) -> None:
-        """A robot position (odometry)."""
+    def on_robot(self, x: float, y: float, t: float, stamp: float | None = None) -> None:
+        """A robot position (odometry) at graph time ``t``; ``stamp`` [s] is the message's
+        (the safety metrics' time base, shared with the detections; default ``t``)."""
         if not (math.isfinite(x) and math.isfinite(y)):
             return
         self.robot = (x, y)
         if self.start is None:
             self.start = (x, y)
+        self._last_robot_stamp = t if stamp is None else stamp
+        self.safety.robot(self._last_robot_stamp, x, y)
         self._check_goal(x, y, t, 'robot position')
 
-    def on_touchdown(self, step: int, x: float, y: float, t: float) -> None:
-        """A LipState."""
+    def on_touchdown(self, step: int, x: float, y: float, t: float,
+                     stamp: float | None = None) -> None:
+        """A LipState (``stamp``: its touchdown instant [s], default ``t``).
+
+        A step whose CoM moved slower than 0.05 m/s from the previous touchdown, while
+        the goal was not yet reached, is a freezing step.
+        """
+        stamp = t if stamp is None else stamp
         self.touchdowns += 1
         self.first_step = step if self.first_step is None else min(self.first_step, step)
         self.last_step = step if self.last_step is None else max(self.last_step, step)
+        self.safety.touchdown(stamp)
         if math.isfinite(x) and math.isfinite(y):
             if self._last_lip is not None:
-                self.path_length += math.hypot(x - self._last_lip[0], y - self._last_lip[1])
-            self._last_lip = (x, y)
+                lx, ly, lt = self._last_lip
+                moved = math.hypot(x - lx, y - ly)
+                self.path_length += moved
+                if stamp > lt and not self.reached and moved / (stamp - lt) < FREEZE_SPEED:
+                    self.freezing_steps += 1
+            self._last_lip = (x, y, stamp)
             if self.robot is None:
-                self.on_robot(x, y, t)
+                self.on_robot(x, y, t, stamp)
 
-    def on_status(self, status: int, solve_time: float, t: float) -> None:
-        """A PlannerStatus."""
+    def on_status(self, status: int, solve_time: float, t: float,
+                  fallback: int = FALLBACK_NONE) -> None:
+        """A PlannerStatus (``fallback``: its FALLBACK_* field)."""
         name = STATUS_NAMES.get(status, str(status))
         self.statuses[name] = self.statuses.get(name, 0) + 1
         if math.isfinite(solve_time) and status not in (5, 6, 7):   # real solves only
             self.solve_times.append(solve_time)
+            self.fallbacks += int(fallback != FALLBACK_NONE)
         if status == STATUS_GOAL_REACHED and not self.reached:
             self.reached, self.reached_by, self.reached_at = True, 'planner status', t
 
-    def on_pedestrians(self, xy: np.ndarray) -> None:
-        """Pedestrian positions (N x 2) at the robot's latest position."""
-        if self.robot is None or len(xy) == 0:
+    def on_pedestrians(self, xy: np.ndarray, stamp: float | None = None) -> None:
+        """Pedestrian detections (N x 2) at ``stamp`` [s] (default: the latest robot
+        position's); the distance is measured continuously between frames."""
+        stamp = self._last_robot_stamp if stamp is None else stamp
+        if stamp is None or len(xy) == 0:
             return
-        xy = np.asarray(xy, float).reshape(-1, 2)
-        xy = xy[np.all(np.isfinite(xy), axis=1)]
-        if len(xy):
-            d = float(np.min(np.hypot(xy[:, 0] - self.robot[0], xy[:, 1] - self.robot[1])))
-            self.min_distance = min(self.min_distance, d)
+        self.safety.pedestrians(stamp, np.asarray(xy, float).reshape(-1, 2))
+
+    @property
+    def min_distance(self) -> float:
+        """Closest approach of the robot to any pedestrian so far [m] (inf if none)."""
+        self.safety.flush()
+        return self.safety.log.min_distance
+
+    @property
+    def fallback_rate(self) -> float | None:
+        """Fraction of the solves that sent a fallback step (None without solves)."""
+        return self.fallbacks / len(self.solve_times) if self.solve_times else None
 
     def _check_goal(self, x: float, y: float, t: float, by: str) -> None:
         if self.goal is None or self.reached:
@@ -95,12 +129,19 @@ class RunStats:
     def as_dict(self) -> dict:
         """JSON-ready summary."""
         st = np.asarray(self.solve_times)
+        md = self.min_distance                   # evaluates the frames still waiting
+        log = self.safety.log
         return {
             'reached_goal': self.reached, 'reached_by': self.reached_by,
             'reached_at_s': self.reached_at, 'steps': self.steps,
             'touchdowns': self.touchdowns, 'step_commands': self.commands,
-            'min_pedestrian_distance_m': None if math.isinf(self.min_distance)
-            else self.min_distance,
+            'min_pedestrian_distance_m': None if math.isinf(md) else md,
+            'safe': None if math.isinf(md) else md >= log.radius,
+            'at_fault_intrusions': log.at_fault_intrusions,
+            'passive_intrusions': log.passive_intrusions,
+            'freezing_steps': self.freezing_steps,
+            'fallback_rate': self.fallback_rate, 'fallbacks': self.fallbacks,
+            'mocap_frames': self.safety.frames,
             'solve_time_median_s': float(np.median(st)) if len(st) else None,
             'solve_time_p99_s': float(np.percentile(st, 99)) if len(st) else None,
             'solves': int(len(st)), 'planner_statuses': dict(self.statuses),
@@ -116,9 +157,14 @@ class RunStats:
         md = d['min_pedestrian_distance_m']
         st = d['solve_time_median_s']
         gd = d['final_goal_distance_m']
+        fr = d['fallback_rate']
         return (f"reached goal: {'yes' if self.reached else 'no'}"
                 + (f' (at {self.reached_at:.1f} s)' if self.reached_at is not None else '')
                 + f" | steps: {self.steps}"
                 + f" | min distance: {'-' if md is None else f'{md:.2f} m'}"
+                + f" | intrusions at fault / passive: {d['at_fault_intrusions']} / "
+                  f"{d['passive_intrusions']} steps"
+                + f" | freezing: {d['freezing_steps']} steps"
+                + f" | fallbacks: {'-' if fr is None else f'{fr:.0%}'}"
                 + f" | median solve: {'-' if st is None else f'{1e3 * st:.1f} ms'}"
                 + f" | goal distance: {'-' if gd is None else f'{gd:.2f} m'}")
