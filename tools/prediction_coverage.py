@@ -24,8 +24,7 @@ import numpy as np
 
 from szn_planner.geometry.zonotope import margin
 from szn_planner.lip import LipParams
-from szn_planner.mpc import constraints as cs
-from szn_planner.mpc.planner import toward_goal_controls
+from szn_planner.lip import rollout, toward_goal_controls
 from szn_planner.networks import szn
 from szn_planner.networks.shipped import resolve
 from szn_planner.prediction import PedestrianPredictor
@@ -56,7 +55,7 @@ def run(args: argparse.Namespace) -> None:
             if args.set_coverage > 0 else None
         predictor = PedestrianPredictor(resolve('ppn'), calibration=calibration)
         goal = np.asarray(scene.robot_goal, float)
-        x = np.array([*scene.robot_start, 0.0, 0.0])
+        x = np.array([*scene.robot_start, 0.0, 0.0, 0.0])
         log = [dict(zip(crowd.ids.tolist(), crowd.positions))]
         # (step made, track id, centers, PPN's generators, used generators, touchdown centers)
         pending = []
@@ -70,7 +69,7 @@ def run(args: argparse.Namespace) -> None:
                     pending.append((step, p.track_id, p.centers, p.generators[..., :szn.N_GEN],
                                     p.generators, szn.touchdown_centers(p.centers)))
             u = toward_goal_controls(lip, x, goal, 1)[0]
-            x_next = cs.rollout(lip, x, u[None])[1]
+            x_next = rollout(lip, x, u[None])[1]
             crowd.step(T, x[:2], (x_next[:2] - x[:2]) / T)
             x = x_next
             log.append(dict(zip(crowd.ids.tolist(), crowd.positions)))

@@ -5,6 +5,12 @@
 # velocity along the heading at the NEXT foot-contact switch, i.e. at the touchdown that ends
 # step q; this is v_{q+1} of the planner's LIP model (paper eq. for v_loc) and the value
 # the ALIP controller turns into a desired angular momentum L_y = m H v.
+# "lateral_velocity" is defined in the same way across the heading: the desired CoM velocity
+# to the left of step q's heading at the touchdown that ends step q, beyond the periodic
+# lateral sway of the gait (which alternates sign at touchdowns and moves the CoM nowhere on
+# average). In the LIP both axes obey the same step-to-step map, so the CoM displacement over
+# step q in step q's heading frame is k (v_q + v_{q+1}) along and k (vl_q + vl_{q+1}) across,
+# with k = tanh(omega T / 2) / omega (szn_planner.lip); 0 walks without side steps.
 
 uint8 STANCE_LEFT = 0  # the left foot is the stance foot [-]
 uint8 STANCE_RIGHT = 1  # the right foot is the stance foot [-]
@@ -12,6 +18,7 @@ uint8 STANCE_RIGHT = 1  # the right foot is the stance foot [-]
 std_msgs/Header header  # stamp: when the command was computed; frame_id: world
 uint64 step_index  # index q of the step this command is for [-]
 float64 sagittal_velocity  # desired CoM velocity along the heading at the touchdown ending step q [m/s]
+float64 lateral_velocity  # desired CoM velocity to the left of the heading at the touchdown ending step q, beyond the periodic sway [m/s]
 float64 heading_change  # heading change over step q, theta_{q+1} - theta_q [rad]
 float64 step_duration  # duration of step q [s]
 float64 step_width  # desired lateral distance between the two feet [m]

@@ -1,29 +1,41 @@
 """Step-to-step LIP model of the robot (paper Sec. V-A and appendix A), ROS-free.
 
-State at the q-th foot-contact switch: x_q = (x, y, v, theta): CoM position in the world
-[m], sagittal CoM velocity in the heading frame at the switch [m/s], heading [rad].
-Control for step q: u_q = (u_f, u_dtheta): sagittal stance-foot position relative to the
-CoM [m] and heading change [rad]. With omega = sqrt(g / H) and step duration T:
+State at the q-th foot-contact switch: x_q = (x, y, v, theta, vl): CoM position [m],
+sagittal CoM velocity in the heading frame [m/s], heading [rad], and the lateral CoM
+velocity to the left of the heading beyond the periodic sway of the gait [m/s].
+Control for step q: u_q = (u_f, u_dtheta, u_l): the stance foot's position relative to
+the CoM along the heading [m], the heading change [rad], and the lateral offset of the
+foot beyond the periodic sway [m]. Both horizontal axes obey the same LIP map; with
+omega = sqrt(g / H), step duration T, ch = cosh(omega T), sh = sinh(omega T):
 
-    dx      = v sinh(omega T) / omega + (1 - cosh(omega T)) u_f
-    x_{q+1} = x + dx cos(theta),  y_{q+1} = y + dx sin(theta)
-    v_{q+1} = cosh(omega T) v - omega sinh(omega T) u_f
-    theta_{q+1} = theta + u_dtheta
+    dx = v sh / omega + (1 - ch) u_f          dy = vl sh / omega + (1 - ch) u_l
+    v_{q+1} = ch v - omega sh u_f             vl_{q+1} = ch vl - omega sh u_l
+    (x, y)_{q+1} = (x, y)_q + R(theta_q) (dx, dy),   theta_{q+1} = theta_q + u_dtheta
 
-Works on floats / numpy arrays and on CasADi symbols (pass ``casadi`` as ``math``).
-``v_{q+1}`` is what ``szn_msgs/StepCommand.sagittal_velocity`` carries.
+so dx = k (v_q + v_{q+1}) and dy = k (vl_q + vl_{q+1}) with k = tanh(omega T / 2) / omega.
+The paper's model has no lateral term: with ``lateral_velocity_bound`` 0 (the paper's
+profile) vl stays 0 and the map is the paper's. ``v_{q+1}`` and ``vl_{q+1}`` are what
+``szn_msgs/StepCommand.sagittal_velocity`` and ``lateral_velocity`` carry.
+
+Everything here works on floats / numpy arrays; :func:`step` also on CasADi symbols.
 """
 from __future__ import annotations
 
 import math as _math
 from dataclasses import dataclass
 
+import numpy as np
+
 GRAVITY = 9.81   # [m/s^2]
+NX, NU = 5, 3    # state (x, y, v, theta, vl), control (u_f, u_dtheta, u_l)
 
 
 @dataclass(frozen=True)
 class LipParams:
-    """LIP constants and the kinematic bounds of the paper's parameter table."""
+    """LIP constants and the kinematic bounds the planner keeps (SI units).
+
+    The defaults are the paper's table (no side steps); :meth:`from_envelope` takes the
+    bounds a robot was walk-tested within (``szn_lowlevel.envelope``)."""
 
     com_height: float = 0.95            # H [m]; set to the simulated robot's CoM height
     step_duration: float = 0.4          # T [s]
@@ -32,40 +44,237 @@ class LipParams:
     foot_bounds: tuple[float, float] = (-0.1, 0.4)       # u_f [m]
     heading_change_bound: float = _math.radians(15.0)    # |u_dtheta| [rad]
     # |v_{q+1} - v_q| [m/s]: not in the paper's table (inf); a low level walk-tested only
-    # within some speed change per step sets it (szn_mpc.yaml: our MuJoCo robot's 0.2)
+    # within some speed change per step sets it
     velocity_change_bound: float = _math.inf
+    lateral_velocity_bound: float = 0.0                  # |vl| [m/s]; 0: no side steps
+    lateral_step_bound: float = 0.0                      # |dy| per step [m]
+    lateral_velocity_change_bound: float = _math.inf     # |vl_{q+1} - vl_q| [m/s]
+
+    def __post_init__(self) -> None:
+        for name in ('com_height', 'step_duration'):
+            if not (_math.isfinite(getattr(self, name)) and getattr(self, name) > 0):
+                raise ValueError(f'LipParams.{name} must be finite and > 0')
+        for name in ('v_bounds', 'dx_bounds', 'foot_bounds'):
+            lo, hi = getattr(self, name)
+            if not (_math.isfinite(lo) and _math.isfinite(hi) and lo <= hi):
+                raise ValueError(f'LipParams.{name} must be a finite (low, high) pair')
+        for name in ('heading_change_bound', 'velocity_change_bound',
+                     'lateral_velocity_bound', 'lateral_step_bound',
+                     'lateral_velocity_change_bound'):
+            value = getattr(self, name)
+            if _math.isnan(value) or value < 0:
+                raise ValueError(f'LipParams.{name} must be >= 0, not {value}')
+
+    @classmethod
+    def from_envelope(cls, envelope) -> 'LipParams':
+        """The bounds of a :class:`szn_lowlevel.envelope.RobotEnvelope`."""
+        return cls(com_height=envelope.com_height, step_duration=envelope.step_duration,
+                   v_bounds=tuple(envelope.sagittal_velocity),
+                   dx_bounds=tuple(envelope.sagittal_step),
+                   foot_bounds=tuple(envelope.sagittal_foot),
+                   heading_change_bound=envelope.heading_change,
+                   velocity_change_bound=envelope.velocity_change,
+                   lateral_velocity_bound=envelope.lateral_velocity,
+                   lateral_step_bound=envelope.lateral_step,
+                   lateral_velocity_change_bound=envelope.lateral_velocity_change)
 
     @property
     def omega(self) -> float:
         """sqrt(g / H) [1/s]."""
         return _math.sqrt(GRAVITY / self.com_height)
 
+    @property
+    def lateral(self) -> bool:
+        """Whether the robot may side-step (both lateral bounds > 0)."""
+        return self.lateral_velocity_bound > 0 and self.lateral_step_bound > 0
+
+    @property
+    def step_gain(self) -> float:
+        """k of dx = k (v_q + v_{q+1}): tanh(omega T / 2) / omega [s]."""
+        return _math.tanh(0.5 * self.omega * self.step_duration) / self.omega
+
+    @property
+    def max_step_length(self) -> float:
+        """The farthest the CoM can move in one step under the bounds [m]."""
+        return _math.hypot(max(abs(b) for b in self.dx_bounds),
+                           self.lateral_step_bound if self.lateral else 0.0)
+
 
 def delta_x(p: LipParams, v, u_f):
-    """Sagittal CoM displacement over one step in the heading frame [m]."""
+    """CoM displacement over one step along one axis of the heading frame [m]."""
     wT = p.omega * p.step_duration
     return v * _math.sinh(wT) / p.omega + (1.0 - _math.cosh(wT)) * u_f
 
 
 def next_velocity(p: LipParams, v, u_f):
-    """Sagittal CoM velocity at the next contact switch, v_{q+1} [m/s]."""
+    """CoM velocity along the same axis at the next contact switch [m/s]."""
     wT = p.omega * p.step_duration
     return _math.cosh(wT) * v - p.omega * _math.sinh(wT) * u_f
 
 
 def foot_for_velocity(p: LipParams, v, v_next):
-    """The u_f that takes v to v_next in one step (inverse of next_velocity) [m]."""
+    """The foot offset that takes v to v_next in one step (inverse of next_velocity) [m]."""
     wT = p.omega * p.step_duration
     return (_math.cosh(wT) * v - v_next) / (p.omega * _math.sinh(wT))
 
 
 def step(p: LipParams, state, control, math=_math):
-    """x_{q+1} = Phi(x_q, u_q) for state (x, y, v, theta) and control (u_f, u_dtheta)."""
-    x, y, v, theta = state
-    u_f, u_dtheta = control
-    dx = delta_x(p, v, u_f)
-    return (x + dx * math.cos(theta), y + dx * math.sin(theta), next_velocity(p, v, u_f),
-            theta + u_dtheta)
+    """x_{q+1} = Phi(x_q, u_q) for state (x, y, v, theta, vl) and control
+    (u_f, u_dtheta, u_l)."""
+    x, y, v, theta, vl = state
+    u_f, u_dtheta, u_l = control
+    dx, dy = delta_x(p, v, u_f), delta_x(p, vl, u_l)
+    c, s = math.cos(theta), math.sin(theta)
+    return (x + dx * c - dy * s, y + dx * s + dy * c, next_velocity(p, v, u_f),
+            theta + u_dtheta, next_velocity(p, vl, u_l))
+
+
+def rollout(p: LipParams, x0, controls) -> np.ndarray:
+    """States (N+1, 5) from x0 under controls (N, 3) with the exact LIP map."""
+    controls = np.asarray(controls, dtype=np.float64)
+    states = np.empty((len(controls) + 1, NX))
+    states[0] = x0
+    for q, u in enumerate(controls):
+        states[q + 1] = step(p, states[q], u)
+    return states
+
+
+def wrap(angle):
+    """Angle to (-pi, pi]."""
+    return (angle + np.pi) % (2 * np.pi) - np.pi
+
+
+def _axis_range(p: LipParams, v, v_bounds, dv: float, d_bounds, foot_bounds, xp=None):
+    """The foot offsets of one axis that keep the step, the next velocity and its change
+    inside their bounds, given the velocity v the step starts with (lo <= hi, or the
+    nearest single value when the bounds cannot all hold). On floats, or on arrays with
+    ``xp`` = numpy."""
+    mx, mn = (max, min) if xp is None else (xp.maximum, xp.minimum)
+    wT = p.omega * p.step_duration
+    b = 1.0 - _math.cosh(wT)                                    # d(dx)/d(u) < 0
+    a = delta_x(p, v, 0.0)
+    v_hi = mn(v_bounds[1], v + dv)
+    v_lo = mx(v_bounds[0], v - dv)
+    lo = mx(mx(foot_bounds[0], (d_bounds[1] - a) / b), foot_for_velocity(p, v, v_hi))
+    hi = mn(mn(foot_bounds[1], (d_bounds[0] - a) / b), foot_for_velocity(p, v, v_lo))
+    return lo, mx(lo, hi)
+
+
+def control_ranges(p: LipParams, v, vl=0.0, xp=None):
+    """((u_f lo, hi), (u_l lo, hi)) inside the bounds for a step starting at (v, vl)
+    (floats, or arrays with ``xp`` = numpy)."""
+    sag = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds, p.foot_bounds,
+                      xp)
+    if not p.lateral:
+        u0 = foot_for_velocity(p, vl, 0.0)       # no side steps: vl goes to 0
+        return sag, (u0, u0)
+    vb, db = p.lateral_velocity_bound, p.lateral_step_bound
+    lat = _axis_range(p, vl, (-vb, vb), p.lateral_velocity_change_bound, (-db, db),
+                      (-_math.inf, _math.inf), xp)
+    return sag, lat
+
+
+def clip_step(p: LipParams, control, v: float, vl: float = 0.0) -> np.ndarray:
+    """One control (u_f, u_dtheta, u_l) inside the bounds, given the velocities it meets."""
+    (f_lo, f_hi), (l_lo, l_hi) = control_ranges(p, v, vl)
+    u_l = float(control[2]) if len(control) > 2 else 0.0
+    bound = p.heading_change_bound
+    # plain floats: np.clip on scalars costs ~5 us a call, and this runs per candidate step
+    return np.array([min(max(float(control[0]), f_lo), f_hi),
+                     min(max(float(control[1]), -bound), bound),
+                     min(max(u_l, l_lo), l_hi)])
+
+
+def feasible_controls(p: LipParams, U, v0: float, vl0: float = 0.0) -> np.ndarray:
+    """Controls clipped step by step into the bounds, given the velocities they meet."""
+    U = np.array(U, dtype=np.float64)
+    v, vl = v0, vl0
+    for q in range(len(U)):
+        U[q] = clip_step(p, U[q], v, vl)
+        v, vl = next_velocity(p, v, U[q, 0]), next_velocity(p, vl, U[q, 2])
+    return U
+
+
+def feasible_rollouts(p: LipParams, x0, U) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`feasible_controls` and :func:`rollout` for a batch of plans from one state:
+    controls (C, N, 3) -> (clipped controls, states (C, N+1, 5)), vectorised over C. A
+    NaN u_f or u_l asks for that axis' velocity to go to 0 (a stop step on it)."""
+    U = np.array(U, dtype=np.float64)
+    C, N = U.shape[:2]
+    X = np.empty((C, N + 1, NX))
+    X[:, 0] = x0
+    bound = p.heading_change_bound
+    for q in range(N):
+        v, vl = X[:, q, 2], X[:, q, 4]
+        (f_lo, f_hi), (l_lo, l_hi) = control_ranges(p, v, vl, xp=np)
+        for j, vel in ((0, v), (2, vl)):
+            stop = np.isnan(U[:, q, j])
+            U[stop, q, j] = foot_for_velocity(p, vel[stop], 0.0)
+        U[:, q, 0] = np.minimum(np.maximum(U[:, q, 0], f_lo), f_hi)
+        U[:, q, 1] = np.clip(U[:, q, 1], -bound, bound)
+        U[:, q, 2] = np.minimum(np.maximum(U[:, q, 2], l_lo), l_hi)
+        X[:, q + 1] = np.stack(step(p, X[:, q].T, U[:, q].T, math=np), 1)
+    return U, X
+
+
+def stop_controls(p: LipParams, v: float, vl: float, horizon: int) -> np.ndarray:
+    """Steps that bring v and vl toward 0 as fast as the bounds allow, no turning."""
+    v = v if _math.isfinite(v) else 0.0
+    vl = vl if _math.isfinite(vl) else 0.0
+    U = np.zeros((horizon, NU))
+    for q in range(horizon):
+        U[q] = clip_step(p, (foot_for_velocity(p, v, 0.0), 0.0, foot_for_velocity(p, vl, 0.0)),
+                         v, vl)
+        v, vl = next_velocity(p, v, U[q, 0]), next_velocity(p, vl, U[q, 2])
+    return U
+
+
+def toward_goal_controls(p: LipParams, x0, goal, horizon: int, v_desired: float = 0.5,
+                         accel: float = 0.2) -> np.ndarray:
+    """Turn toward the goal as fast as allowed, speed up toward ``v_desired`` and let any
+    side step die out: the SQP's first guess and the benchmark's blind walker."""
+    U = np.zeros((horizon, NU))
+    state = np.asarray(x0, dtype=np.float64)
+    for q in range(horizon):
+        x, y, v, theta, vl = state
+        bearing = _math.atan2(goal[1] - y, goal[0] - x)
+        U[q] = clip_step(p, (foot_for_velocity(p, v, min(v + accel, v_desired)),
+                             wrap(bearing - theta), foot_for_velocity(p, vl, 0.0)), v, vl)
+        state = np.array(step(p, state, U[q]))
+    return U
+
+
+def kinematic_violation(p: LipParams, states, controls) -> float:
+    """Largest violation of the bounds by a plan (0 when inside) [m, m/s, rad]."""
+    states, controls = np.asarray(states), np.asarray(controls)
+    v, vl = states[:, 2], states[:, 4]
+    u_f, u_dth = controls[:, 0], controls[:, 1]
+    dx = delta_x(p, v[:-1], u_f)
+    dy = delta_x(p, vl[:-1], controls[:, 2])
+    vb = p.lateral_velocity_bound if p.lateral else 0.0
+    db = p.lateral_step_bound if p.lateral else 0.0
+    viol = [p.v_bounds[0] - v[1:], v[1:] - p.v_bounds[1],
+            p.foot_bounds[0] - u_f, u_f - p.foot_bounds[1],
+            np.abs(u_dth) - p.heading_change_bound,
+            np.abs(np.diff(v)) - p.velocity_change_bound,
+            p.dx_bounds[0] - dx, dx - p.dx_bounds[1],
+            np.abs(vl[1:]) - vb, np.abs(dy) - db,
+            np.abs(np.diff(vl)) - p.lateral_velocity_change_bound]
+    return float(max(0.0, max(np.max(x) for x in viol)))
+
+
+def foot_positions(states, controls, step_width: float, first_left: bool) -> np.ndarray:
+    """World positions (N, 2) of the stance feet the plan's steps are taken on: the CoM
+    at each contact switch plus u_f along the heading, and across it the periodic sway's
+    half spacing (to the stance side) plus u_l."""
+    states, controls = np.asarray(states), np.asarray(controls)
+    n = len(controls)
+    side = np.where(np.arange(n) % 2 == 0, 1.0, -1.0) * (1.0 if first_left else -1.0)
+    th = states[:n, 3]
+    along, across = controls[:, 0], 0.5 * step_width * side + controls[:, 2]
+    c, s = np.cos(th), np.sin(th)
+    return np.stack([states[:n, 0] + along * c - across * s,
+                     states[:n, 1] + along * s + across * c], 1)
 
 
 def personal_space_generators(theta: float, a: float = 0.3, b: float = 0.2, math=_math):

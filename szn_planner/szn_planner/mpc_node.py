@@ -24,11 +24,12 @@ from szn_cli.node_main import spin_node
 from szn_msgs.msg import Footstep, FootstepPlan, LipState, PedestrianPredictionArray, \
     PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, ZonotopeSequence
 
-from .lip import foot_for_velocity, LipParams, step as lip_step
+from .lip import LipParams, foot_positions
 from .mpc.config import MODES, MpcConfig
 from .model_error import load_model_error_gp
-from .mpc.planner import clip_step, gp_model_error, StepPlanner
-from .mpc.scene import EgoState, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_NO_GOAL
+from .mpc.planner import gp_model_error, StepPlanner
+from .mpc.scene import EgoState, Pedestrians, Plan
+from .step_loop import Command, StepLoop, Touchdown
 from .networks import szn
 from .networks.shipped import resolve
 from .networks.weights import load_weights
@@ -105,12 +106,11 @@ class MpcNode(Node):
             gp = load_model_error_gp(None if gp_path == 'shipped' else gp_path)
             model_error = gp_model_error(gp)
         self.planner = StepPlanner(cfg, esn, ppn, model_error)
-        self._goal: np.ndarray | None = None
+        self.loop = StepLoop(self.planner, self.delay_compensation, self.goal_tolerance)
         self._lip: LipState | None = None
         self._prediction: PedestrianPredictionArray | None = None
         self._tracks: dict[int, PedestrianTrackArray] = {}
         self._solved_for: int | None = None       # stamp [ns] of the touchdown last solved
-        self._sent: StepCommand | None = None       # the last command published
         self.pub_cmd = self.create_publisher(StepCommand, 'planner/step_command', COMMAND)
         self.pub_plan = self.create_publisher(FootstepPlan, 'planner/footstep_plan', RELIABLE)
         self.pub_social = self.create_publisher(ZonotopeSequence, 'planner/social_zonotopes',
@@ -141,7 +141,7 @@ class MpcNode(Node):
             self.get_logger().warn(f'goal in frame {msg.header.frame_id!r}, expected '
                                    f'{self.frame_id!r}: ignored', throttle_duration_sec=5.0)
             return
-        self._goal = goal
+        self.loop.set_goal(goal)
         self.get_logger().info(f'goal ({goal[0]:.2f}, {goal[1]:.2f})')
 
     def _on_lip(self, msg: LipState) -> None:
@@ -219,59 +219,36 @@ class MpcNode(Node):
         self._solved_for = stamp
         if self._timer is not None:
             self._timer.cancel()
-        ego, step_index, stance = self._planning_state(lip)
-        if self._goal is None:
-            plan = self.planner.stop_plan(ego, STATUS_NO_GOAL, 'no goal received')
-        elif invalid:
-            plan = self.planner.stop_plan(ego, STATUS_INVALID_INPUT, invalid)
-        else:
+        td = Touchdown(EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading,
+                                lip.lateral_velocity), int(lip.step_index),
+                       lip.stance_foot == LipState.STANCE_LEFT)
+        peds = None
+        if not invalid and self.loop.goal is not None:
             try:
                 peds = self._pedestrians(prediction)
             except ValueError as err:
-                plan = self.planner.stop_plan(ego, STATUS_INVALID_INPUT, str(err))
-            else:
-                if step_index != lip.step_index:
-                    peds = peds.advanced()
-                plan = self.planner.solve(ego, self._goal, peds, self.goal_tolerance)
-        if plan.message:
-            self.get_logger().warn(f'step {step_index}: {plan.message}',
+                invalid = str(err)
+        result = self.loop.on_touchdown(td, peds, invalid)
+        if result.plan.message:
+            self.get_logger().warn(f'step {result.command.step_index}: {result.plan.message}',
                                    throttle_duration_sec=2.0)
-        self._publish(lip, prediction, plan, step_index, stance)
-
-    def _planning_state(self, lip: LipState) -> tuple[EgoState, int, int]:
-        """The state the plan starts from, the index and the stance foot of the step the
-        command is for (see the delay_compensation parameter)."""
-        now = EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading)
-        if not self.delay_compensation:
-            return now, lip.step_index, lip.stance_foot
-        sent = self._sent
-        v_cmd, turn = 0.0, 0.0                     # no command: the low level steps in place
-        if sent is not None and sent.step_index == lip.step_index:
-            v_cmd, turn = sent.sagittal_velocity, sent.heading_change
-        lp = self.planner.cfg.lip
-        control = clip_step(lp, np.array([foot_for_velocity(lp, now.v, v_cmd), turn]), now.v)
-        nxt = EgoState(*lip_step(lp, now.as_array(), control, math=np))
-        other = LipState.STANCE_RIGHT if lip.stance_foot == LipState.STANCE_LEFT \
-            else LipState.STANCE_LEFT
-        return nxt, lip.step_index + 1, other
+        self._publish(lip, prediction, result.plan, result.command)
 
     # -- outputs -----------------------------------------------------------------------
-    def _publish(self, lip: LipState, prediction, plan: Plan, step_index: int,
-                 stance: int) -> None:
+    def _publish(self, lip: LipState, prediction, plan: Plan, command: Command) -> None:
         now = self.get_clock().now().to_msg()
         T = self.planner.cfg.lip.step_duration
-        cmd = StepCommand(step_index=step_index, sagittal_velocity=plan.next_velocity,
-                          heading_change=plan.heading_change, step_duration=T,
+        step_index = command.step_index
+        stance = StepCommand.STANCE_LEFT if command.stance_left else StepCommand.STANCE_RIGHT
+        cmd = StepCommand(step_index=step_index, sagittal_velocity=command.sagittal_velocity,
+                          lateral_velocity=command.lateral_velocity,
+                          heading_change=command.heading_change, step_duration=T,
                           step_width=self.step_width, stance_foot=stance,
                           lip_state_stamp=lip.header.stamp)
         cmd.header.stamp, cmd.header.frame_id = now, self.frame_id
         if prediction is not None:
             cmd.detection_stamp = prediction.latest_detection_stamp
-        if not (math.isfinite(cmd.sagittal_velocity) and math.isfinite(cmd.heading_change)):
-            # the core never returns NaN; this guards the robot all the same
-            cmd.sagittal_velocity, cmd.heading_change = 0.0, 0.0
         self.pub_cmd.publish(cmd)
-        self._sent = cmd
         fp = self._footstep_plan(lip, plan, step_index, stance)
         self.pub_plan.publish(fp)
         social = ZonotopeSequence(agent_id=ZonotopeSequence.EGO_AGENT_ID, step_duration=T)
@@ -298,11 +275,11 @@ class MpcNode(Node):
         fp.header.stamp, fp.header.frame_id = lip.header.stamp, self.frame_id
         side = stance
         ahead = step_index - lip.step_index         # steps between the stamp and the plan
-        for q, (state, control) in enumerate(zip(plan.states[:-1], plan.controls)):
-            x, y, _, th = state
-            lateral = 0.5 * self.step_width * (1.0 if side == Footstep.SIDE_LEFT else -1.0)
-            pos = Point(x=float(x + control[0] * math.cos(th) - lateral * math.sin(th)),
-                        y=float(y + control[0] * math.sin(th) + lateral * math.cos(th)))
+        feet = foot_positions(plan.states, plan.controls, self.step_width,
+                              stance == Footstep.SIDE_LEFT)
+        for q, (state, foot) in enumerate(zip(plan.states[:-1], feet)):
+            th = state[3]
+            pos = Point(x=float(foot[0]), y=float(foot[1]))
             t_s = (q + ahead) * T
             t = Duration(sec=int(t_s), nanosec=int(round((t_s % 1.0) * 1e9)))
             fp.footsteps.append(Footstep(step_index=step_index + q, position=pos,

@@ -2,9 +2,11 @@
 import numpy as np
 import pytest
 
-from szn_planner.mpc import constraints as cs
+from szn_planner import lip as cs
+from szn_planner.mpc.fallback import clearance
 from szn_planner.mpc.config import MpcConfig
-from szn_planner.mpc.planner import StepPlanner, toward_goal_controls
+from szn_planner.mpc.planner import StepPlanner
+from szn_planner.lip import toward_goal_controls
 from szn_planner.mpc.scene import EgoState, FALLBACK_EVADE, FALLBACK_LEAST_VIOLATION, \
     FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, Pedestrians, Plan, STATUS_INVALID_INPUT, \
     STATUS_OK, STATUS_TIMEOUT
@@ -42,7 +44,7 @@ def test_free_space_plan_is_feasible_and_heads_to_goal(nets, mode) -> None:
     p = planner(nets, mode=mode)
     plan = p.solve(walking_ego(), GOAL, Pedestrians.empty())
     assert plan.status == STATUS_OK and plan.fallback == FALLBACK_NONE, plan.message
-    assert plan.states.shape == (5, 4) and plan.controls.shape == (4, 2)
+    assert plan.states.shape == (5, 5) and plan.controls.shape == (4, 3)
     np.testing.assert_allclose(cs.rollout(p.cfg.lip, plan.states[0], plan.controls),
                                plan.states, atol=1e-12)
     assert cs.kinematic_violation(p.cfg.lip, plan.states, plan.controls) <= 1e-9
@@ -58,11 +60,13 @@ def test_plan_avoids_a_pedestrian_in_the_way(nets, mode) -> None:
     plan = p.solve(walking_ego(), GOAL, peds)
     assert plan.status == STATUS_OK, plan.message
     assert p.verify(plan, peds, GOAL) == []
-    # the blind straight walk through the same scene is caught by the same check
+    assert p.check(plan, peds, GOAL).soft_violation <= 1e-4
+    # the blind straight walk through the same scene is caught by the same check (its
+    # collision is at a later step: a soft row, reported, not a hard problem)
     U = toward_goal_controls(p.cfg.lip, walking_ego().as_array(), GOAL, 4)
     blind = Plan(cs.rollout(p.cfg.lip, walking_ego().as_array(), U), U, STATUS_OK,
                  FALLBACK_NONE)
-    assert p.verify(blind, peds, GOAL, check_reach=False)
+    assert p.check(blind, peds, GOAL, check_reach=False).soft_violation > 0.1
     assert plan.min_clearance > np.min(np.linalg.norm(blind.states[1:, :2] - [1.0, 0.05],
                                                       axis=1))
 
@@ -114,13 +118,13 @@ def test_config_rejects_nonsense() -> None:
 
 def test_least_violation_fallback_sends_a_safe_first_step(nets) -> None:
     # pedestrian zonotopes grow with the horizon: the far steps cannot be cleared, the
-    # first one can
+    # first one can; with every step hard (the paper's problem) that is infeasible
     peds = standing_pedestrian([1.2, 0.0])
     growing = [0.2, 0.4, 0.9, 1.2, 1.2, 1.2, 1.2]
     peds.generators[0, :, 0, 0] = peds.generators[0, :, 1, 1] = growing
-    stop = planner(nets, on_infeasible='stop').solve(walking_ego(), GOAL, peds)
+    stop = planner(nets, on_infeasible='stop', hard_steps=4).solve(walking_ego(), GOAL, peds)
     assert stop.fallback == FALLBACK_STOP
-    p = planner(nets, on_infeasible='least_violation')
+    p = planner(nets, on_infeasible='least_violation', hard_steps=4)
     plan = p.solve(walking_ego(), GOAL, peds)
     assert plan.fallback == FALLBACK_LEAST_VIOLATION, plan.message
     assert p.verify(plan, peds, GOAL, check_reach=False, steps=1) == []
@@ -143,7 +147,7 @@ def test_model_error_gp_adds_world_axis_generators(nets) -> None:
     G_mu = plan.ego_generators[:, :, -2:]                     # after the personal space
     assert np.all(G_mu[:, 0, 1] == 0) and np.all(G_mu[:, 1, 0] == 0)   # diag, world axes
     assert np.all(G_mu[:, [0, 1], [0, 1]] >= 0) and np.any(G_mu > 1e-4)
-    assert p.verify(plan, Pedestrians.empty(), GOAL) == []
+    assert p.verify(plan, Pedestrians.empty(), GOAL, G_mu=plan.ego_generators[:, :, -2:]) == []
 
 
 def test_pedestrians_advanced_by_a_step() -> None:
@@ -194,9 +198,9 @@ def test_evasive_fallback_steps_away_from_an_oncoming_pedestrian(nets) -> None:
     centers = (xy - np.outer(np.arange(1, 8), [0.45, 0.0]))[None]
     peds = Pedestrians(np.array([3]), np.tile(xy, (1, 8, 1)), centers, gens, centers[:, -1])
     ego = EgoState(0.0, 0.0, 0.3, 0.0)
-    stop = planner(nets, on_infeasible='stop').solve(ego, GOAL, peds)
+    stop = planner(nets, on_infeasible='stop', hard_steps=4).solve(ego, GOAL, peds)
     assert stop.fallback == FALLBACK_STOP
-    p = planner(nets)
+    p = planner(nets, hard_steps=4)
     assert p.cfg.on_infeasible == 'evade'
     plan = p.solve(ego, GOAL, peds)
     assert plan.fallback == FALLBACK_EVADE and 'evasive step' in plan.message, plan.message
@@ -204,7 +208,7 @@ def test_evasive_fallback_steps_away_from_an_oncoming_pedestrian(nets) -> None:
     assert cs.kinematic_violation(p.cfg.lip, plan.states, plan.controls) <= 1e-9
     np.testing.assert_allclose(cs.rollout(p.cfg.lip, plan.states[0], plan.controls),
                                plan.states, atol=1e-12)
-    clear = np.minimum(p._clearance(np.stack([plan.states, stop.states]), peds), 0.3)
+    clear = np.minimum(clearance(p.cfg, np.stack([plan.states, stop.states]), peds), 0.3)
     assert clear[0, 0] > 0
     assert clear[0].sum() > clear[1].sum() + 0.1
 

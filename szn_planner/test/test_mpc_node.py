@@ -11,9 +11,8 @@ from rclpy.parameter import Parameter
 from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, PlannerStatus, \
     StepCommand, Zonotope, ZonotopeSequence
 from szn_planner.geometry.zonotope import disc_generators
-from szn_planner.lip import foot_for_velocity, step as lip_step
+from szn_planner.lip import clip_step, foot_for_velocity, step as lip_step
 from szn_planner.mpc import scene
-from szn_planner.mpc.planner import clip_step
 
 
 def test_status_constants_match_the_message() -> None:
@@ -97,7 +96,7 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         goal.header.frame_id = 'world'
         goal.pose.position.x, goal.pose.position.y = 6.0, 0.0
         g.goal.publish(goal)
-        g.spin_until(lambda: g.node._goal is not None, 5.0)
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
         g.lip.publish(_touchdown(3, index=5))
         g.pred.publish(_prediction(3, [(11, (1.0, 0.05))]))
         assert g.spin_until(lambda: g.cmds and g.plans and g.status), 'no planner output'
@@ -110,8 +109,8 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         assert cmd.step_index == 6 and cmd.lip_state_stamp.sec == 3
         assert cmd.stance_foot == StepCommand.STANCE_RIGHT
         lp = g.node.planner.cfg.lip
-        u = clip_step(lp, np.array([foot_for_velocity(lp, 0.3, 0.0), 0.0]), 0.3)
-        x1 = lip_step(lp, (0.0, 0.0, 0.3, 0.0), u)
+        u = clip_step(lp, np.array([foot_for_velocity(lp, 0.3, 0.0), 0.0, 0.0]), 0.3)
+        x1 = lip_step(lp, (0.0, 0.0, 0.3, 0.0, 0.0), u)
         assert plan.first_step_index == 6
         assert plan.com_waypoints[0].x == pytest.approx(x1[0])
         assert plan.com_sagittal_velocities[0] == pytest.approx(x1[2])
@@ -133,8 +132,8 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         assert g.status[1].status == PlannerStatus.STATUS_OK, g.status[1].message
         assert g.status[1].pedestrians_considered == 1
         u2 = clip_step(lp, np.array([foot_for_velocity(lp, x1[2], cmd.sagittal_velocity),
-                                     cmd.heading_change]), x1[2])
-        x2 = lip_step(lp, (x1[0], 0.0, x1[2], 0.0), u2)
+                                     cmd.heading_change, 0.0]), x1[2])
+        x2 = lip_step(lp, (x1[0], 0.0, x1[2], 0.0, 0.0), u2)
         assert g.plans[1].first_step_index == 7 and g.cmds[1].step_index == 7
         assert g.plans[1].com_waypoints[0].x == pytest.approx(x2[0])
     finally:
@@ -154,7 +153,7 @@ def test_node_sends_stop_steps_without_goal_or_with_bad_input(context) -> None:
         goal.header.frame_id = 'world'
         goal.pose.position.x = 5.0
         g.goal.publish(goal)
-        g.spin_until(lambda: g.node._goal is not None, 5.0)
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
         g.lip.publish(_touchdown(2, x=float('nan'), index=1))
         g.pred.publish(_prediction(2, []))
         assert g.spin_until(lambda: len(g.status) >= 2)

@@ -51,6 +51,24 @@ class MpcConfig:
     # QP rows this far inside their bound are left out (the merit and the check keep all)
     row_activity_margin: float = 0.3       # [m]
     prune_distance: float = 0.5            # keep pedestrians that a plan can come this close to
+    # Which rows are hard (they decide feasibility, and the fallback runs when they cannot
+    # hold) and which are exact-penalty soft rows (priced at soft_weight per metre, kept
+    # whenever the hard rows allow, violations reported in PlannerStatus): the collision
+    # rows of the first hard_steps steps and the present rows are hard; the collision rows
+    # of later steps (their sets are wide and a later solve revisits them) and, with
+    # soft_reach, the ESN reach rows are soft. hard_steps = horizon and soft_reach false is
+    # the paper's all-hard problem
+    hard_steps: int = 1
+    soft_reach: bool = True
+    soft_weight: float = 1e3
+    # collision rows also at the middle of each step (the CoM half way between touchdowns
+    # against the set that holds the pedestrian over the whole step), not only at its end
+    check_midpoints: bool = True
+    # the present: a pedestrian whose current position is within safety_distance +
+    # present_margin of the robot's CoM may not be approached faster than
+    # present_approach_speed during the first step, whatever its predicted sets say
+    present_margin: float = 0.3            # [m]
+    present_approach_speed: float = 0.05   # [m/s]
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -67,10 +85,16 @@ class MpcConfig:
             value = getattr(self, name)
             if not math.isfinite(value) or value < 0:
                 raise ValueError(f'{name} must be finite and >= 0, not {value}')
+        if not 1 <= self.hard_steps <= self.horizon:
+            raise ValueError(f'hard_steps must be 1..horizon ({self.horizon})')
+        for name in ('soft_weight', 'present_margin', 'present_approach_speed'):
+            value = getattr(self, name)
+            if not math.isfinite(value) or value < 0:
+                raise ValueError(f'{name} must be finite and >= 0, not {value}')
         if self.max_iterations < 1:
             raise ValueError('max_iterations must be >= 1')
 
     @property
     def max_step_length(self) -> float:
         """The farthest the CoM can move in one step under the bounds [m]."""
-        return max(abs(b) for b in self.lip.dx_bounds)
+        return self.lip.max_step_length

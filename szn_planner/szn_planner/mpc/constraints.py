@@ -10,23 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..geometry.zonotope import containment_residual, disc_generators, facet_values, halfspace
-from ..lip import LipParams, delta_x, personal_space_generators
+from ..lip import personal_space_generators
 from ..networks import szn
 from ..networks.backends import NUMPY
-
-
-def rollout(lip: LipParams, x0: np.ndarray, controls: np.ndarray) -> np.ndarray:
-    """States (N+1, 4) from x0 under controls (N, 2) with the exact LIP step."""
-    states = np.empty((len(controls) + 1, 4))
-    states[0] = x0
-    wT = lip.omega * lip.step_duration
-    ch, sh = np.cosh(wT), np.sinh(wT)
-    for q, (u_f, u_dth) in enumerate(controls):
-        x, y, v, th = states[q]
-        dx = delta_x(lip, v, u_f)
-        states[q + 1] = (x + dx * np.cos(th), y + dx * np.sin(th),
-                         ch * v - lip.omega * sh * u_f, th + u_dth)
-    return states
 
 
 def ego_shape(theta, social_generators, model_error, a: float, b: float,
@@ -96,16 +82,3 @@ def avoid_faces(ped_centers, ped_generators, ego_generators, point):
 def dcbf_h(point, ped_point, radius: float):
     """h(p_ego, p_k) = |p_ego - p_k| / r - 1 (paper eq. cbf_h)."""
     return np.linalg.norm(point - ped_point, axis=-1) / radius - 1.0
-
-
-def kinematic_violation(lip: LipParams, states: np.ndarray, controls: np.ndarray) -> float:
-    """Largest violation of the parameter table's bounds by a plan (0 when inside) [m]."""
-    v = states[1:, 2]
-    u_f, u_dth = controls[:, 0], controls[:, 1]
-    dx = delta_x(lip, states[:-1, 2], u_f)
-    viol = [lip.v_bounds[0] - v, v - lip.v_bounds[1],
-            lip.foot_bounds[0] - u_f, u_f - lip.foot_bounds[1],
-            np.abs(u_dth) - lip.heading_change_bound,
-            np.abs(np.diff(states[:, 2])) - lip.velocity_change_bound,
-            lip.dx_bounds[0] - dx, dx - lip.dx_bounds[1]]
-    return float(max(0.0, max(np.max(x) for x in viol)))

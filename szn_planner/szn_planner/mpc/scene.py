@@ -10,15 +10,16 @@ from ..networks import szn
 
 @dataclass(frozen=True)
 class EgoState:
-    """LIP state x_q at a contact switch."""
+    """LIP state x_q at a contact switch (szn_planner.lip)."""
 
     x: float
     y: float
     v: float          # sagittal CoM velocity in the heading frame [m/s]
     theta: float      # heading, counter-clockwise from world +x [rad]
+    vl: float = 0.0   # lateral CoM velocity to the left, beyond the periodic sway [m/s]
 
     def as_array(self) -> np.ndarray:
-        return np.array([self.x, self.y, self.v, self.theta], dtype=np.float64)
+        return np.array([self.x, self.y, self.v, self.theta, self.vl], dtype=np.float64)
 
     def is_finite(self) -> bool:
         return bool(np.all(np.isfinite(self.as_array())))
@@ -29,12 +30,14 @@ class Pedestrians:
     """The pedestrians of a solve: observed histories and PPN's predictions.
 
     ``history`` (K, 8, 2) is used by the coupled planner (PPN inside the NLP) and gives
-    the current positions (its last row); ``centers`` (K, 7, 2), ``generators``
-    (K, 7, 2, 4) and ``endpoints`` (K, 2) are the prediction the decoupled and DCBF
-    planners use. Zonotope q is PPN's set for the pedestrian's motion over step q + 1
-    of the horizon (trained to contain its positions at both ends, centered half a step
-    after the start, see :func:`szn_planner.networks.szn.touchdown_centers`); the planner
-    checks the robot's CoM at the end of step q against it. Checking instead against the
+    the positions at the instant the plan starts (its last row; the planner's present
+    rows keep the robot from walking into a pedestrian already near it there);
+    ``centers`` (K, 7, 2), ``generators`` (K, 7, 2, 4) and ``endpoints`` (K, 2) are the
+    prediction the decoupled and DCBF planners use. Zonotope q is PPN's set for the
+    pedestrian's motion over step q + 1 of the horizon (trained to contain its positions
+    at both ends, centered half a step after the start, see
+    :func:`szn_planner.networks.szn.touchdown_centers`); the planner checks the robot's
+    CoM at the end and in the middle of step q + 1 against it. Checking instead against the
     set moved to the touchdown position raised PPN's step-1 coverage from 77 % to 94 %
     but kept the same safe-episode rate (``tools/prediction_coverage.py``; the
     half-step-later set is nearer a pedestrian walking at the robot).
@@ -99,8 +102,9 @@ class Pedestrians:
 
 @dataclass
 class Plan:
-    """A solve's outcome. ``states`` (N+1, 4) start at the current state; ``controls``
-    (N, 2) are (u_f, u_dtheta); the first control is the step to command."""
+    """A solve's outcome. ``states`` (N+1, 5) start at the current state; ``controls``
+    (N, 3) are (u_f, u_dtheta, u_l) (szn_planner.lip); the first control is the step to
+    command."""
 
     states: np.ndarray
     controls: np.ndarray
@@ -115,6 +119,13 @@ class Plan:
     ego_generators: np.ndarray = field(default_factory=lambda: np.zeros((0, 2, 0)))
     pedestrians_considered: int = 0
     min_clearance: float = float('inf')   # CoM waypoints to predicted centers [m]
+    # largest violation of a soft row (later steps' collision rows, the reach rows) [m]
+    soft_violation: float = 0.0
+
+    @property
+    def next_lateral_velocity(self) -> float:
+        """vl_{q+1}: what StepCommand.lateral_velocity carries [m/s]."""
+        return float(self.states[1, 4])
 
     @property
     def next_velocity(self) -> float:

@@ -1,0 +1,95 @@
+"""What stays fixed during one solve: the goal heading, the social path, the pedestrian
+pairs that can matter, the model-error generators and the pedestrians near the robot now.
+Built once per solve (and once more, over every pedestrian, by the independent check)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from ..lip import wrap
+from ..networks import szn
+from . import constraints as cs
+from .config import MpcConfig
+from .scene import Pedestrians
+
+ModelError = Callable[[float, float, float], tuple[float, float]]
+
+
+@dataclass(frozen=True)
+class SolveContext:
+    """Per-solve constants, world frame (m, rad)."""
+
+    x0: np.ndarray                     # (5,) the state the plan starts from
+    goal: np.ndarray                   # (2,)
+    peds: Pedestrians
+    theta_goal: float                  # heading toward the goal, unwrapped near x0's
+    nbr: np.ndarray | None             # ESN's neighbour input (16,), None: no pedestrian
+    model_error: np.ndarray | None     # G_mu (N, 2, 2) or None
+    active: np.ndarray                 # (K, N) bool: (pedestrian, step) pairs that can bind
+    present: np.ndarray                # (P, 2) unit vectors from x0 to pedestrians near it
+    present_ids: np.ndarray            # (P,) their ids
+    social_centers: np.ndarray | None = None      # ESN's 7 centers (world) at the warm start
+    social_generators: np.ndarray | None = None   # (7, 2, 4)
+    theta_social: float = 0.0          # heading toward the social path's step N
+    ppn_past: np.ndarray | None = None  # (K, 16) PPN's input, coupled mode
+
+
+def model_error_generators(cfg: MpcConfig, model_error: ModelError | None, X, U):
+    """G_mu = diag(|mu_x|, |mu_y|) (N, 2, 2), world axes (paper Sec. VII-B), from the
+    GP's mean error at the warm start (fixed within a solve)."""
+    if model_error is None:
+        return None
+    G = np.zeros((cfg.horizon, 2, 2))
+    for q in range(cfg.horizon):
+        sag, lat = model_error(float(X[q, 2]), float(X[q + 1, 2]), float(U[q, 1]))
+        c, s = math.cos(X[q, 3]), math.sin(X[q, 3])
+        G[q] = np.diag(np.abs([c * sag - s * lat, s * sag + c * lat]))
+    return G
+
+
+def build_context(cfg: MpcConfig, esn, model_error: ModelError | None, x0, goal,
+                  peds: Pedestrians, X, U, prune: bool = True,
+                  G_mu: np.ndarray | None = None) -> SolveContext:
+    """The context of a solve from ``x0`` with warm start (X, U); ``prune`` False keeps
+    every (pedestrian, step) pair (the independent check); ``G_mu`` given: the
+    model-error generators a solve used (the check re-uses them), else from (X, U)."""
+    N = cfg.horizon
+    theta_goal = x0[3] + wrap(math.atan2(goal[1] - x0[1], goal[0] - x0[0]) - x0[3])
+    nbr = cs.neighbour_summary(peds.centers, peds.endpoints)
+    if G_mu is None:
+        G_mu = model_error_generators(cfg, model_error, X, U)
+    social: dict = {}
+    if cfg.mode != 'dcbf':
+        _, _, out = cs.esn_first_zonotope(esn, x0[None, :2], X[1:2, :2] - x0[:2], goal, nbr)
+        centers, gens = szn.decode_numpy(out[0])
+        social['social_centers'] = centers + x0[:2]
+        social['social_generators'] = gens
+        d = social['social_centers'][N - 1] - x0[:2]
+        social['theta_social'] = x0[3] + wrap(math.atan2(d[1], d[0]) - x0[3])
+    # (pedestrian, step) pairs a plan can reach (others cannot be active): the CoM moves
+    # at most max_step_length a step; a zonotope reaches at most the sum of its
+    # generators' lengths from its center (the robot's personal-space box or safety
+    # octagon: cs.shape_extent; its social generators, when used, are bounded by 1 m)
+    if len(peds) and prune:
+        reach = cfg.max_step_length * np.arange(1, N + 1) + cfg.prune_distance
+        ego_extent = cs.shape_extent(*cfg.personal_space, cfg.safety_distance) \
+            + (1.0 if cfg.avoid_with_social_generators else 0)
+        if G_mu is not None:
+            ego_extent += float(np.linalg.norm(G_mu, axis=1).sum(-1).max())
+        dist = np.linalg.norm(peds.centers[:, :N] - x0[:2], axis=-1)      # (K, N)
+        extent = np.linalg.norm(peds.generators[:, :N], axis=-2).sum(-1)  # (K, N)
+        active = dist - extent - ego_extent < reach
+    else:
+        active = np.ones((len(peds), N), bool)
+    rel = peds.positions - x0[:2] if len(peds) else np.zeros((0, 2))
+    dist_now = np.linalg.norm(rel, axis=1)
+    near = dist_now < cfg.safety_distance + cfg.present_margin
+    present = rel[near] / np.maximum(dist_now[near], 1e-9)[:, None]
+    ppn_past = (peds.history - x0[:2]).reshape(len(peds), 16) \
+        if cfg.mode == 'coupled' and len(peds) else None
+    return SolveContext(x0=x0, goal=goal, peds=peds, theta_goal=float(theta_goal), nbr=nbr,
+                        model_error=G_mu, active=active, present=present,
+                        present_ids=peds.ids[near], ppn_past=ppn_past, **social)

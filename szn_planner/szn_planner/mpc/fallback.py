@@ -1,0 +1,133 @@
+"""What the planner sends when a solve fails: the shifted previous plan if it is still
+safe, else by ``on_infeasible``: the evasive step, a stop step, or the least-violation
+plan's first step. Every fallback is finite and inside the kinematic bounds."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..geometry.zonotope import facet_values, halfspace
+from ..lip import LipParams, NU, clip_step, control_ranges, feasible_controls, \
+    feasible_rollouts, rollout, stop_controls
+from . import constraints as cs
+from .config import MpcConfig
+from .scene import EgoState, FALLBACK_EVADE, FALLBACK_STOP, Pedestrians, Plan
+
+# the evasive fallback's candidate first steps: fractions of the feasible u_f range, of
+# the heading-change bound and (when the robot can side-step) of the feasible u_l range;
+# the stop step is always added
+EVADE_FOOT = np.linspace(0.0, 1.0, 7)
+EVADE_TURN = np.linspace(-1.0, 1.0, 7)
+EVADE_SIDE = np.linspace(0.0, 1.0, 5)
+EVADE_CLEARANCE_CAP = 0.3           # clearance beyond this earns nothing [m]
+EVADE_GOAL_WEIGHT = 0.3             # score per metre closer to the goal (0.05: 45 steps, 0.3: 38)
+EVADE_PRESENT_WEIGHT = 10.0         # score per metre of approach toward a person near now
+
+
+def stop_plan(lip: LipParams, horizon: int, ego: EgoState, status: int,
+              message: str) -> Plan:
+    """A plan of stop steps from ``ego`` (finite even for a non-finite state)."""
+    x0 = ego.as_array() if ego.is_finite() else np.array(
+        [np.nan_to_num(ego.x), np.nan_to_num(ego.y), 0.0, np.nan_to_num(ego.theta), 0.0])
+    U = stop_controls(lip, x0[2], x0[4], horizon)
+    return Plan(rollout(lip, x0, U), U, status, FALLBACK_STOP, message)
+
+
+def shifted_controls(lip: LipParams, previous: Plan, ego: EgoState) -> np.ndarray:
+    """The previous plan's controls one step on (the last repeated), clipped for ego."""
+    return feasible_controls(lip, np.vstack([previous.controls[1:], previous.controls[-1:]]),
+                             ego.v, ego.vl)
+
+
+def clearance(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.ndarray:
+    """Clearance of plans X (C, N+1, 5) from every pedestrian's predicted set, per step:
+    min over pedestrians (and over the step's end and, with check_midpoints, its middle)
+    of the collision facet value (C, N) [m], > 0 clear."""
+    C, N = len(X), cfg.horizon
+    if not len(peds):
+        return np.full((C, N), np.inf)
+    a, b = cfg.personal_space
+    d = cfg.safety_distance
+    K = len(peds)
+    centers, gens = peds.centers[:, :N], peds.generators[:, :N]
+    points = [X[:, 1:, :2]]
+    if cfg.check_midpoints:
+        points.append(0.5 * (X[:, :-1, :2] + X[:, 1:, :2]))
+    out = np.full((C, N), np.inf)
+    if d > 0 and np.hypot(a, b) <= d:
+        # the robot's set is the octagon alone, whatever the heading: one half-space
+        # form per (pedestrian, step) serves every candidate
+        ego = cs.ego_shape(np.zeros(N), np.zeros((N, 2, 0)), None, a, b, d)
+        G = np.concatenate([gens, np.broadcast_to(ego, (K,) + ego.shape)], -1)
+        A, bb = halfspace(centers, G)                                  # (K, N, m, 2)
+        for p in points:
+            vals = facet_values(A[None], bb[None], G[None], p[:, None])
+            out = np.minimum(out, vals.max(-1).min(1))
+        return out
+    ego = cs.ego_shape(X[:, 1:, 3], np.zeros((C, N, 2, 0)), None, a, b, d)
+    ego_k = np.broadcast_to(ego[:, None], (C, K) + ego.shape[1:])
+    for p in points:
+        point = np.broadcast_to(p[:, None], (C, K, N, 2))
+        vals, _ = cs.avoid_faces(np.broadcast_to(centers, (C,) + centers.shape),
+                                 np.broadcast_to(gens, (C,) + gens.shape), ego_k, point)
+        out = np.minimum(out, vals.max(-1).min(1))
+    return out
+
+
+def present_approach(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.ndarray:
+    """How far each plan's first step (C,) approaches, beyond the allowance, the nearest
+    pedestrians who are within safety_distance + present_margin now [m] (0: none)."""
+    if not len(peds):
+        return np.zeros(len(X))
+    x0 = X[0, 0, :2]
+    rel = peds.positions - x0
+    dist = np.linalg.norm(rel, axis=1)
+    near = dist < cfg.safety_distance + cfg.present_margin
+    if not near.any():
+        return np.zeros(len(X))
+    u = rel[near] / np.maximum(dist[near], 1e-9)[:, None]
+    limit = cfg.present_approach_speed * cfg.lip.step_duration
+    toward = (X[:, 1, :2] - x0) @ u.T - limit                          # (C, P)
+    return np.maximum(toward.max(1), 0.0)
+
+
+def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status: int,
+                 message: str, failed: Plan | None = None) -> Plan:
+    """The fallback ``on_infeasible: evade``. Candidates inside the bounds: a grid of
+    first steps (forward, turning and, on a robot that can, side steps; the stop step
+    among them), each followed by stop steps or held for the horizon, and the solver's
+    least-violation plan. Sent: the one that keeps the most clearance from the
+    pedestrians' predicted sets, first at step 1 (and without approaching a person who
+    is near now), then over the horizon (capped), then progress toward the goal. A robot
+    stopped in a crowd's path is walked into; this one steps out of the way when it can."""
+    lip, N = cfg.lip, cfg.horizon
+    x0 = ego.as_array()
+    v, vl = ego.v, ego.vl
+    (f_lo, f_hi), (l_lo, l_hi) = control_ranges(lip, v, vl)
+    sides = EVADE_SIDE if lip.lateral else np.zeros(1)
+    firsts = [stop_controls(lip, v, vl, 1)[0]] + [
+        clip_step(lip, (f_lo + f * (f_hi - f_lo), t * lip.heading_change_bound,
+                        l_lo + s * (l_hi - l_lo)), v, vl)
+        for f in EVADE_FOOT for t in EVADE_TURN for s in sides]
+    firsts = np.array(firsts)
+    # each first step held for the horizon, or followed by steps that aim v and vl at 0
+    # (NaN: feasible_rollouts stops that axis as fast as the bounds allow)
+    held = np.repeat(firsts[:, None], N, axis=1)
+    stopping = held.copy()
+    stopping[:, 1:, 0], stopping[:, 1:, 1], stopping[:, 1:, 2] = np.nan, 0.0, np.nan
+    plans = [held, stopping]
+    if failed is not None and failed.controls.shape == (N, NU) \
+            and np.all(np.isfinite(failed.controls)):
+        plans.append(failed.controls[None])
+    U, X = feasible_rollouts(lip, x0, np.concatenate(plans))
+    clear = clearance(cfg, X, peds)                                        # (C, N)
+    approach = present_approach(cfg, X, peds)                             # (C,)
+    to_goal = np.linalg.norm(X[:, -1, :2] - np.asarray(goal, float), axis=1)
+    score = 10.0 * np.minimum(clear[:, 0], 0.0) - EVADE_PRESENT_WEIGHT * approach \
+        + np.minimum(clear, EVADE_CLEARANCE_CAP).sum(1) - EVADE_GOAL_WEIGHT * to_goal
+    best = int(np.argmax(score))
+    note = f'{message}; evasive step, clearance {clear[best, 0]:.2f} m at step 1'
+    if clear[best, 0] <= 0.0:
+        note += ' (no candidate step is clear of every predicted set)'
+    if approach[best] > 0.0:
+        note += f' (approaches a person near the robot by {approach[best]:.2f} m)'
+    return Plan(X[best], U[best], status, FALLBACK_EVADE, note)

@@ -1,0 +1,173 @@
+"""Sequential quadratic programming on the multiple-shooting step problem.
+
+Each iteration linearises the dynamics analytically and the network constraints by
+forward differences through the numpy forward pass (the same weights and arithmetic as
+training), solves the QP with a CasADi conic solver (DAQP by default), and accepts the
+step on the exact L1 merit function J + sum(price * violation). Every row is elastic
+inside a QP (a slack priced per group, ``ProblemLayout.price``); a plan is feasible when
+the hard groups' violations vanish, and the soft groups' violations are reported.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from ..lip import NU, NX, feasible_controls, rollout
+from .config import MpcConfig
+from .constraint_sets import Block, DynamicsRows
+from .context import SolveContext
+from .layout import ProblemLayout
+from .objective import Objective
+from .scene import STATUS_INFEASIBLE, STATUS_OK, STATUS_SOLVER_ERROR, STATUS_TIMEOUT
+
+# trust region of one SQP step: x, y, v, theta, vl, then u_f, u_dtheta, u_l
+TRUST = np.array([0.5, 0.5, 0.5, 0.5, 0.5, 0.15, 0.15, 0.15])
+
+
+@dataclass
+class Linearization:
+    """Everything one QP needs at one iterate, and the exact merit there."""
+
+    blocks: list[Block]
+    merit: float
+    violation: np.ndarray      # (n_s,) per slack group [m]
+
+
+@dataclass
+class SqpResult:
+    X: np.ndarray
+    U: np.ndarray
+    status: int
+    message: str
+    iterations: int
+    violation: np.ndarray      # (n_s,) at the returned plan
+
+
+class SqpSolver:
+    """The SQP loop and the QP solvers it builds (one per row count, cached)."""
+
+    def __init__(self, cfg: MpcConfig, layout: ProblemLayout, constraint_sets: list) -> None:
+        self.cfg, self.lo, self.sets = cfg, layout, constraint_sets
+        self.dynamics = DynamicsRows(cfg, layout)
+        self._solvers: dict[int, ca.Function] = {}
+
+    def evaluate(self, ctx: SolveContext, X, U, objective: Objective | None,
+                 jacobian: bool = True) -> Linearization:
+        """Rows at (X, U) (when ``jacobian``), the violation per slack group and the
+        exact L1 merit (J + priced violations; J is 0 without an objective)."""
+        blocks: list[Block] = []
+        if jacobian:
+            blocks.append(self.dynamics.rows(X, U))
+        violation = np.zeros(self.lo.n_s)
+        for s in self.sets:
+            s.evaluate(ctx, X, jacobian, blocks, violation)
+        cost = 0.0 if objective is None else objective.value(self.lo.pack(X, U))
+        return Linearization(blocks, cost + float(self.lo.price @ violation), violation)
+
+    def solve(self, ctx: SolveContext, objective: Objective, U0: np.ndarray,
+              t0: float) -> SqpResult:
+        """Iterate from the controls ``U0`` until converged, stuck, or out of time."""
+        cfg, lip, N, L = self.cfg, self.cfg.lip, self.cfg.horizon, self.lo
+        x0 = ctx.x0
+        U = U0
+        X = rollout(lip, x0, U)
+        status, message, it = STATUS_SOLVER_ERROR, 'iteration limit', 0
+        lin = self.evaluate(ctx, X, U, objective)
+        tol = cfg.constraint_tolerance
+        for it in range(1, cfg.max_iterations + 1):
+            if time.perf_counter() - t0 > cfg.time_budget:
+                status, message = STATUS_TIMEOUT, f'time budget {cfg.time_budget} s exceeded'
+                break
+            dz = self._solve_qp(objective, lin, X, U)
+            dU = dz[L.n_w - N * NU:L.n_w].reshape(N, NU)
+            feasible = L.hard_violation(lin.violation) <= tol
+            if float(np.max(np.abs(dU))) < cfg.step_tolerance and feasible:
+                status, message = STATUS_OK, ''        # the QP step vanished: converged
+                break
+            accepted = False
+            for alpha in (1.0, 0.5, 0.25):    # backtracking on the exact L1 merit
+                U_new = feasible_controls(lip, U + alpha * dU, x0[2], x0[4])
+                X_new = rollout(lip, x0, U_new)
+                # the full step is usually taken: linearise there at once
+                trial = self.evaluate(ctx, X_new, U_new, objective, alpha == 1.0)
+                if trial.merit <= lin.merit + 1e-9:
+                    accepted = True
+                    break
+            if accepted:
+                decrease = lin.merit - trial.merit
+                X, U = X_new, U_new
+                lin = trial if trial.blocks else self.evaluate(ctx, X, U, objective)
+            feasible = L.hard_violation(lin.violation) <= tol
+            if not accepted or (feasible and decrease <= cfg.merit_tolerance * lin.merit):
+                if feasible:
+                    status, message = STATUS_OK, ''
+                else:
+                    status = STATUS_INFEASIBLE
+                    message = (f'constraints violated by {L.hard_violation(lin.violation):.3g}'
+                               f' m at convergence ({self.describe(lin.violation)})')
+                break
+        else:
+            if L.hard_violation(lin.violation) <= tol:
+                status, message = STATUS_OK, ''
+        return SqpResult(X, U, status, message, it, lin.violation)
+
+    def describe(self, violation: np.ndarray) -> str:
+        """Which hard groups are violated, e.g. 'collision at step 1, present'."""
+        N, L, tol = self.cfg.horizon, self.lo, self.cfg.constraint_tolerance
+        parts = [f'reach at step {q + 1}' for q in range(N)
+                 if L.hard[q] and violation[q] > tol]
+        parts += [f'collision at step {q + 1}' for q in range(N)
+                  if L.hard[N + q] and violation[N + q] > tol]
+        if violation[-1] > tol:
+            parts.append('approaching a pedestrian near the robot now')
+        return ', '.join(parts) or 'none'
+
+    # -- the QP ------------------------------------------------------------------------
+    def _solver(self, m: int) -> ca.Function:
+        if m not in self._solvers:
+            opts: dict = {'error_on_fail': False}
+            if self.cfg.qp_solver == 'qpoases':
+                opts['printLevel'] = 'none'
+            elif self.cfg.qp_solver == 'osqp':
+                opts['osqp'] = {'verbose': False}
+            n_z = self.lo.n_z
+            self._solvers[m] = ca.conic('step_qp', self.cfg.qp_solver,
+                                        {'h': ca.Sparsity.dense(n_z, n_z),
+                                         'a': ca.Sparsity.dense(m, n_z)}, opts)
+        return self._solvers[m]
+
+    def _solve_qp(self, objective: Objective, lin: Linearization, X, U) -> np.ndarray:
+        """One QP in the step dz (slacks are absolute, >= 0)."""
+        cfg, lip, N, L = self.cfg, self.cfg.lip, self.cfg.horizon, self.lo
+        A = np.concatenate([blk[0] for blk in lin.blocks])
+        lba = np.concatenate([blk[1] for blk in lin.blocks])
+        uba = np.concatenate([blk[2] for blk in lin.blocks])
+        m = len(A)
+        m_cap = 16 * ((m + 15) // 16)            # fewer distinct solver sizes to build
+        pad = m_cap - m                          # padding rows 0 * z in [-1, 1]
+        A = np.vstack([A, np.zeros((pad, L.n_z))])
+        lba, uba = np.concatenate([lba, -np.ones(pad)]), np.concatenate([uba, np.ones(pad)])
+        w = L.pack(X, U)
+        g = np.concatenate([objective.gradient(w), L.price])
+        lbx = np.concatenate([-np.tile(TRUST[:NX], N), -np.tile(TRUST[NX:], N),
+                              np.zeros(L.n_s)])
+        ubx = np.concatenate([np.tile(TRUST[:NX], N), np.tile(TRUST[NX:], N),
+                              np.full(L.n_s, np.inf)])
+        vl = lip.lateral_velocity_bound if lip.lateral else 0.0
+        lo_abs = np.concatenate([np.tile([-np.inf, -np.inf, lip.v_bounds[0], -np.inf, -vl], N),
+                                 np.tile([lip.foot_bounds[0], -lip.heading_change_bound,
+                                          -np.inf], N)])
+        hi_abs = np.concatenate([np.tile([np.inf, np.inf, lip.v_bounds[1], np.inf, vl], N),
+                                 np.tile([lip.foot_bounds[1], lip.heading_change_bound,
+                                          np.inf], N)])
+        lbx[:L.n_w] = np.maximum(lbx[:L.n_w], lo_abs - w)
+        ubx[:L.n_w] = np.minimum(ubx[:L.n_w], hi_abs - w)
+        lbx[:L.n_w] = np.minimum(lbx[:L.n_w], ubx[:L.n_w])   # numerical safety
+        sol = self._solver(m_cap)(h=objective.H, g=g, a=A, lba=lba, uba=uba, lbx=lbx, ubx=ubx)
+        dz = np.asarray(sol['x']).reshape(-1)
+        if not np.all(np.isfinite(dz)):
+            raise RuntimeError(f'{cfg.qp_solver} returned a non-finite step')
+        return dz
