@@ -50,6 +50,41 @@ def lateral_momentum(step_width: float, step_duration: float, mass: float,
     return -mag if stance_left else mag
 
 
+def sway_velocity(step_width: float, step_duration: float, com_height: float,
+                  stance_left: bool) -> float:
+    """Lateral CoM velocity [m/s] (to the left) at the end of a periodic step of foot
+    spacing ``step_width``: the momentum of :func:`lateral_momentum` over m H."""
+    return lateral_momentum(step_width, step_duration, 1.0, com_height, stance_left) / com_height
+
+
+def step_gain(step_duration: float, com_height: float) -> float:
+    """k = tanh(l T / 2) / l [s]: one LIP step moves the CoM k (v_q + v_{q+1}) along an
+    axis whose touchdown velocities are v_q and v_{q+1} (``szn_planner.lip``)."""
+    lm = lam(com_height)
+    return math.tanh(0.5 * lm * step_duration) / lm
+
+
+def foot_offset(v: float, v_next: float, step_duration: float, com_height: float) -> float:
+    """Stance-foot offset from the CoM at touchdown [m] (along the axis of v) that takes
+    the touchdown velocity v to v_next one step later (the LIP's u_f)."""
+    lT = lam(com_height) * step_duration
+    return (math.cosh(lT) * v - v_next) / (lam(com_height) * math.sinh(lT))
+
+
+def drift_spacing(vl_prev: float, vl: float, vl_next: float, step_duration: float,
+                  com_height: float) -> float:
+    """How far [m] (to the left) a lateral drift moves the foot that lands at the end of a
+    step beyond the periodic sway's spacing, when the touchdown velocities beyond the sway
+    are ``vl_prev`` (start of the step), ``vl`` (its end) and ``vl_next`` (the end of the
+    step the landing foot supports). The LIP is linear, so the drift superposes on the
+    sway: the CoM moves k (vl_prev + vl) across during the step, and the landing foot's
+    offset from the CoM differs from the stance foot's by the change of :func:`foot_offset`.
+    A steady drift vl gives 2 k vl: the spacing alternates W + 2 k vl and W - 2 k vl."""
+    k = step_gain(step_duration, com_height)
+    return (k * (vl_prev + vl) + foot_offset(vl, vl_next, step_duration, com_height)
+            - foot_offset(vl_prev, vl, step_duration, com_height))
+
+
 def heading_frame(theta: float) -> np.ndarray:
     """2x2 rotation whose columns are the heading (sagittal) and its left (lateral) axes."""
     c, s = math.cos(theta), math.sin(theta)

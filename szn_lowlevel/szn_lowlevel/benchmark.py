@@ -14,7 +14,8 @@ from typing import Callable
 
 import numpy as np
 
-from szn_lowlevel.controller import (ControllerParams, StepCommand, WalkingController,
+from szn_lowlevel import alip
+from szn_lowlevel.controller import (LEFT, ControllerParams, StepCommand, WalkingController,
                                      step_width, wrap)
 from szn_lowlevel.kinematics import quat_to_mat
 from szn_sim.robot import DigitSim, RobotState
@@ -25,6 +26,7 @@ FALL_TILT = 0.5                 # ... or torso roll / pitch beyond this [rad]
 SETTLE_STEPS = 4                # velocity error counts from this many steps after a change
 HEADING_LAG_STEPS = 2           # heading error counts from this many steps after a command
 RAMP = 0.2                      # commanded speed change per step when a condition starts [m/s]
+# (the same ramp for the side step's lateral velocity)
 TURN_START = 4                  # first step with a heading change in the turn conditions
 PUSH_IMPULSE = 6.0              # [N s]
 
@@ -34,13 +36,20 @@ TARGETS = {
     'velocity_rms': ('<=', 0.05),           # [m/s]
     'heading_error_max': ('<=', 0.05),      # [rad]
     'step_duration_error_max': ('<=', 0.02),  # [s]
-    'spacing_error_max': ('<=', 0.05),      # [m] around 0.40 m
+    'spacing_error_max': ('<=', 0.05),      # [m] around 0.40 m (+- a side step's drift)
+    'lateral_error_rms': ('<=', 0.03),      # [m] per step, against k (vl_q + vl_{q+1})
     'saturation_fraction': ('<', 0.05),     # [-]
     'tick_median_ms': ('<', 1.0),           # [ms]
     'real_time_factor': ('>=', 1.0),        # [-]
 }
 
 GRAPH_REPORTED = ('tick_median_ms', 'real_time_factor')   # measured, no target, in graph mode
+
+
+def lateral_gain(step_duration: float = 0.4, com_height: float = 0.95) -> float:
+    """k [s] of the planner's step-to-step LIP: a step moves the CoM k (vl_q + vl_{q+1})
+    across the heading, so a steady side step of d metres per step is vl = d / (2 k)."""
+    return alip.step_gain(step_duration, com_height)
 
 
 @dataclass
@@ -52,20 +61,33 @@ class Condition:
     heading_change: float = 0.0        # per step, from step TURN_START [rad]
     steps: int = 150
     push: tuple | None = None          # (step index, impulse in the heading frame [N s])
+    lateral_step: float = 0.0          # side step d per step, to the left [m]
+
+    @property
+    def lateral_velocity(self) -> float:
+        """The steady commanded vl = d / (2 k) [m/s]."""
+        return self.lateral_step / (2.0 * lateral_gain())
 
     def command(self, k: int) -> StepCommand:
-        """The command of step k."""
+        """The command of step k: speed and side step ramped up from the start."""
         v = math.copysign(min(abs(self.velocity), RAMP * (k + 1)), self.velocity)
-        return StepCommand(v, self.heading_change if k >= TURN_START else 0.0)
+        vl = self.lateral_velocity
+        vl = math.copysign(min(abs(vl), RAMP * (k + 1)), vl)
+        return StepCommand(v, self.heading_change if k >= TURN_START else 0.0, vl)
 
 
 SPEEDS = (0.0, 0.2, 0.4, 0.6, 0.8, 1.0)     # [m/s]
 TURNS = (0.1, -0.1, 0.2, -0.2)              # [rad/step]
+SIDE_STEPS = (0.1, -0.1, 0.2, -0.2)         # [m/step]
+SIDE_SPEEDS = (0.0, 0.4)                    # [m/s]
+SIDE_TURNS = (0.2, -0.2)                    # [rad/step], with side steps of +-0.1 m
 
 
 def default_conditions(steps: int = 150, grid: bool = False) -> list[Condition]:
-    """The issue's conditions: six speeds, four turn rates at 0.4 m/s, two 6 N s pushes;
-    with ``grid`` also every speed x turn-rate pair."""
+    """The issue's conditions: six speeds, four turn rates at 0.4 m/s, two 6 N s pushes,
+    side steps of +-0.1 and +-0.2 m per step at 0 and 0.4 m/s and +-0.1 m ones while
+    turning +-0.2 rad per step at 0.4 m/s; with ``grid`` also every speed x turn-rate
+    pair."""
     out = [Condition(f'v{v:.1f}', v, steps=steps) for v in SPEEDS]
     out += [Condition(f'turn{d:+.1f}', 0.4, d, steps=steps) for d in TURNS]
     if grid:
@@ -74,6 +96,10 @@ def default_conditions(steps: int = 150, grid: bool = False) -> list[Condition]:
     mid = min(steps // 2, 40)
     out += [Condition('push_forward', 0.4, steps=steps, push=(mid, (PUSH_IMPULSE, 0.0))),
             Condition('push_lateral', 0.4, steps=steps, push=(mid, (0.0, PUSH_IMPULSE)))]
+    out += [Condition(f'v{v:.1f}_side{d:+.1f}', v, steps=steps, lateral_step=d)
+            for v in SIDE_SPEEDS for d in SIDE_STEPS]
+    out += [Condition(f'v0.4_turn{t:+.1f}_side{d:+.1f}', 0.4, t, steps=steps, lateral_step=d)
+            for t in SIDE_TURNS for d in SIDE_STEPS if abs(d) < 0.15]
     return out
 
 
@@ -86,6 +112,8 @@ class Record:
     touchdown_t: list = field(default_factory=list)     # [s]
     velocity: list = field(default_factory=list)        # v at the touchdown [m/s]
     velocity_cmd: list = field(default_factory=list)    # commanded v for it [m/s]
+    lateral_velocity: list = field(default_factory=list)      # vl at the touchdown [m/s]
+    lateral_velocity_cmd: list = field(default_factory=list)  # commanded vl for it [m/s]
     heading_change_cmd: list = field(default_factory=list)  # dtheta of the step ended [rad]
     heading: list = field(default_factory=list)         # torso heading [rad]
     heading_ref: list = field(default_factory=list)     # integrated commanded heading [rad]
@@ -104,9 +132,28 @@ class Record:
 
     def arrays(self) -> dict:
         """Numpy view of the per-touchdown lists."""
-        keys = ('touchdown_t', 'velocity', 'velocity_cmd', 'heading_change_cmd', 'heading',
-                'heading_ref', 'com', 'foot', 'contact_delay', 'changed', 'turning_since')
-        return {k: np.asarray(getattr(self, k), float) for k in keys}
+        keys = ('touchdown_t', 'velocity', 'velocity_cmd', 'lateral_velocity',
+                'lateral_velocity_cmd', 'heading_change_cmd', 'heading', 'heading_ref',
+                'com', 'foot', 'contact_delay', 'changed', 'turning_since')
+        out = {k: np.asarray(getattr(self, k), float) for k in keys}
+        out['lateral_step'], out['lateral_step_model'] = lateral_steps(self)
+        return out
+
+
+def lateral_steps(rec: Record, step_duration: float = 0.4,
+                  com_height: float = 0.95) -> tuple[np.ndarray, np.ndarray]:
+    """Per touchdown i >= 1: the CoM displacement [m] since touchdown i - 1 across the
+    heading of that step's start (its stance foot's yaw), and the planner's LIP value from
+    the commanded velocities, k (vl_cmd_q + vl_cmd_{q+1}); NaN for the first row."""
+    n = len(rec.lateral_velocity_cmd)
+    meas, model = np.full(n, np.nan), np.full(n, np.nan)
+    k = alip.step_gain(step_duration, com_height)
+    for i in range(1, n):
+        yaw = rec.foot[i - 1][2]
+        d = np.asarray(rec.com[i][:2], float) - np.asarray(rec.com[i - 1][:2], float)
+        meas[i] = -math.sin(yaw) * d[0] + math.cos(yaw) * d[1]
+        model[i] = k * (rec.lateral_velocity_cmd[i - 1] + rec.lateral_velocity_cmd[i])
+    return meas, model
 
 
 def tilt(state: RobotState) -> tuple[float, float]:
@@ -158,7 +205,8 @@ def simulate(name: str, schedule: Callable[[int], StepCommand], steps: int,
             ctl.set_command(schedule(1))      # latched at the next touchdown
         elif event is not None:
             k = event.step_index
-            if last_cmd is None or (step_cmd.sagittal_velocity != last_cmd.sagittal_velocity):
+            if last_cmd is None or (step_cmd.sagittal_velocity != last_cmd.sagittal_velocity
+                                    or step_cmd.lateral_velocity != last_cmd.lateral_velocity):
                 since_change = 0
             last_cmd = step_cmd
             if step_cmd.heading_change != 0.0 and turn_since < 0:
@@ -166,6 +214,8 @@ def simulate(name: str, schedule: Callable[[int], StepCommand], steps: int,
             rec.touchdown_t.append(event.t)
             rec.velocity.append(event.velocity)
             rec.velocity_cmd.append(step_cmd.sagittal_velocity)
+            rec.lateral_velocity.append(event.lateral_velocity)
+            rec.lateral_velocity_cmd.append(step_cmd.lateral_velocity)
             rec.heading_change_cmd.append(step_cmd.heading_change)
             rec.heading.append(event.heading)
             rec.heading_ref.append(ctl.theta)
@@ -233,16 +283,36 @@ def metrics(rec: Record, step_duration: float = 0.4, step_width_target: float = 
     delay = a['contact_delay'][~np.isnan(a['contact_delay'])] if n else np.zeros(0)
     out['contact_time_mean'] = float(np.mean(delay)) if delay.size else float('nan')
     out['contact_time_min'] = float(np.min(delay)) if delay.size else float('nan')
+    lat = a['lateral_step'] - a['lateral_step_model']
+    lat_ok = settled & ~np.isnan(lat) if n else np.zeros(0, bool)
+    out['lateral_error_rms'] = (float(np.sqrt(np.mean(lat[lat_ok] ** 2))) if np.any(lat_ok)
+                                else float('nan'))
+    out['lateral_error_max'] = _max(np.abs(lat[lat_ok]))
+    out['lateral_step_mean'] = (float(np.mean(a['lateral_step'][lat_ok])) if np.any(lat_ok)
+                                else float('nan'))
+    vl_err = a['lateral_velocity'] - a['lateral_velocity_cmd'] if n else np.zeros(0)
+    out['lateral_velocity_rms'] = (float(np.sqrt(np.mean(vl_err[settled] ** 2)))
+                                   if np.any(settled) else float('nan'))
     if n > 1:
         feet = a['foot']
         spacing = np.array([step_width(feet[i - 1, :2], feet[i - 1, 2], feet[i, :2], feet[i, 2])
                             for i in range(1, n)])
-        out['spacing_error_max_all'] = _max(np.abs(spacing[SETTLE_STEPS:] - step_width_target))
+        # a side step alternates wide and narrow steps: the target is the spacing the
+        # LIP implies for the commanded drift (the last foot was placed for a command not
+        # recorded: held)
+        vl = np.append(a['lateral_velocity_cmd'], a['lateral_velocity_cmd'][-1])
+        drift = np.array([alip.drift_spacing(vl[i - 1], vl[i], vl[i + 1], step_duration, 0.95)
+                          for i in range(1, n)])
+        target = step_width_target + np.where(feet[1:, 3] == LEFT, drift, -drift)
+        out['spacing_error_max_all'] = _max(np.abs(spacing - target)[SETTLE_STEPS:])
         # steady walking: as for v, not within SETTLE_STEPS of a speed change or a push
-        spacing = spacing[settled[1:]]
+        out['spacing_min'] = (float(np.min(spacing[SETTLE_STEPS:]))
+                              if spacing.size > SETTLE_STEPS else float('nan'))
+        spacing, target = spacing[settled[1:]], target[settled[1:]]
         out['spacing_mean'] = float(np.mean(spacing)) if spacing.size else float('nan')
-        out['spacing_error_max'] = _max(np.abs(spacing - step_width_target))
+        out['spacing_error_max'] = _max(np.abs(spacing - target))
     else:
+        out['spacing_min'] = float('nan')
         out['spacing_mean'] = out['spacing_error_max'] = float('nan')
         out['spacing_error_max_all'] = float('nan')
     out['saturation_fraction'] = rec.saturation_fraction

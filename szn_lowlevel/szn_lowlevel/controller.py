@@ -14,6 +14,14 @@ latched, with its heading change, at the touchdown that starts step q). Without 
 command the placement holds the current one. An integrator on the touchdown velocity error
 (against the velocity each foot was placed for) removes the bias that early touchdowns and
 the leg dynamics leave; one on the lateral foot spacing does the same for the step width.
+
+``StepCommand.lateral_velocity`` (vl_{q+1}) is the same on the other axis, beyond the
+periodic sway: the lateral momentum target is the sway's ``alip.lateral_momentum`` plus
+m H vl of the pending command. The LIP is linear, so a drift superposes on the sway: the
+CoM moves k (vl_q + vl_{q+1}) across per step and the foot spacing alternates wide and
+narrow by the drift the LIP implies (``alip.drift_spacing``), which is the width
+integrator's target, so that it learns only the model's offset. A third integrator, on the
+touchdown vl beyond the sway, removes the drift's bias like the sagittal one.
 """
 from __future__ import annotations
 
@@ -44,10 +52,16 @@ def step_width(foot_a, yaw_a: float, foot_b, yaw_b: float) -> float:
 
 @dataclass
 class StepCommand:
-    """One step's command (see the module docstring for the meaning of the velocity)."""
+    """One step's command (see the module docstring for the meaning of the velocities)."""
 
     sagittal_velocity: float = 0.0   # v_{q+1} [m/s]
     heading_change: float = 0.0      # theta_{q+1} - theta_q [rad]
+    lateral_velocity: float = 0.0    # vl_{q+1}, to the left beyond the sway [m/s]
+
+    def is_finite(self) -> bool:
+        """Whether every field is a finite number."""
+        values = (self.sagittal_velocity, self.heading_change, self.lateral_velocity)
+        return all(math.isfinite(v) for v in values)
 
 
 @dataclass
@@ -70,9 +84,16 @@ class ControllerParams:
     start_duration: float = 0.3       # initial weight shift onto the left foot [s]
     freeze_phase: float = 0.8         # swing target frozen after this fraction of the step [-]
     max_step: float = 0.45            # |sagittal foot offset from the stance foot| bound [m]
-    lateral_bounds: tuple = (0.25, 0.60)   # lateral foot spacing bounds [m]
+    # lateral foot spacing bounds [m]. A side step alternates wide and narrow steps (W +- d)
+    # and the model has no foot-foot contacts, so the low bound is geometry: the 0.08 m wide
+    # feet keep 0.07 m between their edges (0.03 m with the toe corners of a 0.26 rad yaw
+    # difference; the robot itself walked d = 0.3 m side steps at 0.085 m spacing). The
+    # high one lets the wide step of a 0.2 m side step (0.61 m) and a push recovery through.
+    lateral_bounds: tuple = (0.15, 0.70)
     velocity_ki: float = 0.5          # velocity integrator gain per step [-]
     velocity_integral_limit: float = 0.5   # [m/s]
+    lateral_ki: float = 0.3           # lateral (side-step) velocity integrator gain per step [-]
+    lateral_integral_limit: float = 0.3    # [m/s]
     width_ki: float = 0.3             # step-width integrator gain per step [-]
     width_integral_limit: float = 0.25     # [m]
     width_error_clip: float = 0.03    # per-step width error the integrator sees, bound [m]
@@ -93,6 +114,7 @@ class Touchdown:
     com: np.ndarray          # CoM position [m] (world)
     com_vel: np.ndarray      # CoM velocity [m/s] (world)
     velocity: float          # CoM velocity along the ended step's heading, v_q [m/s]
+    lateral_velocity: float  # CoM velocity left of it beyond the periodic sway, vl_q [m/s]
     heading: float           # torso heading theta_q [rad]
     foot: np.ndarray         # new stance foot position [m] (world)
     foot_yaw: float          # new stance foot yaw [rad]
@@ -139,6 +161,10 @@ class WalkingController:
         self._stance_placed_for: float | None = None   # v the stance foot was placed for
         self._swing_placed_for: float | None = None    # v the swing foot is being placed for
         self.w_integral = 0.0
+        self.l_integral = 0.0
+        # vl (beyond the sway) each foot was placed for: the previous step's stance foot
+        # (so vl at the start of this step), this step's, and the swing foot's
+        self._lateral_placed_for = [0.0, 0.0, 0.0]
         R = quat_to_mat(state.base_quat)
         self.theta = yaw_of(R)                     # reference heading theta_q [rad]
         self.q_ik = [state.q[:6].copy(), state.q[6:].copy()]
@@ -148,8 +174,7 @@ class WalkingController:
 
     def set_command(self, command: StepCommand) -> None:
         """The command to latch at the next touchdown (invalid values are refused)."""
-        if not (math.isfinite(command.sagittal_velocity)
-                and math.isfinite(command.heading_change)):
+        if not command.is_finite():
             raise ValueError('step command is not finite')
         self.pending = command
 
@@ -192,38 +217,67 @@ class WalkingController:
         old_foot, R_old = m.foot_pose(self.stance)
         step_yaw = yaw_of(R_old)
         v_along = float(v[0] * math.cos(step_yaw) + v[1] * math.sin(step_yaw))
+        v_left = self._beyond_sway(
+            float(-v[0] * math.sin(step_yaw) + v[1] * math.cos(step_yaw)), self.stance)
         # integrate against the velocity the stance foot of this step was placed for (no
         # windup from a ramp: that is a change of target, not a model bias)
+        vl_prev, vl_placed, vl_next = self._lateral_placed_for
         if self._stance_placed_for is not None:
             err = self._stance_placed_for - v_along
             lim = self.p.velocity_integral_limit
             self.v_integral = float(np.clip(self.v_integral + self.p.velocity_ki * err,
                                             -lim, lim))
+            # the side-step drift, likewise against the vl this stance foot was placed for
+            # (both without the periodic sway)
+            lim = self.p.lateral_integral_limit
+            self.l_integral = float(np.clip(
+                self.l_integral + self.p.lateral_ki * (vl_placed - v_left), -lim, lim))
         self._stance_placed_for = self._swing_placed_for
+        self._lateral_placed_for = [vl_placed, vl_next, vl_next]
         self.stance = 1 - self.stance
         self.step_index += 1
         self._begin_step(state.t)
         foot, R = m.foot_pose(self.stance)
         width = step_width(old_foot, step_yaw, foot, yaw_of(R))
+        # a side step moves the landing foot beyond the sway's spacing (wide, then narrow):
+        # the spacing the LIP implies for the drift this foot was placed for is the target,
+        # so that the width integrator learns only the model's offset
+        drift = alip.drift_spacing(vl_prev, vl_placed, vl_next, self.p.step_duration,
+                                   self.p.com_height)
+        expected = self.p.step_width + (drift if self.stance == LEFT else -drift)
         lim = self.p.width_integral_limit
         # the integrator learns the model's width offset, not the deliberate wide or narrow
         # steps that reject a push: each step's error counts at most width_error_clip
-        err_w = float(np.clip(self.p.step_width - width, -self.p.width_error_clip,
+        err_w = float(np.clip(expected - width, -self.p.width_error_clip,
                               self.p.width_error_clip))
         self.w_integral = float(np.clip(self.w_integral + self.p.width_ki * err_w, -lim, lim))
-        return self._event(state, self.command, v_along)
+        return self._event(state, self.command, v_along, v_left)
+
+    def _beyond_sway(self, v_left: float, ended_stance: int) -> float:
+        """The lateral touchdown velocity [m/s] minus the periodic sway's at the end of a
+        stance on ``ended_stance`` (to the right after a left stance): what a side step
+        adds. The sway is the one the placement aimed at, W + the width integral: the
+        robot walks its 0.40 m spacing with a sway of 0.333 m/s at touchdowns, nearer that
+        one (0.324 m/s) than the nominal W's (0.364 m/s), so vl alternates by +-0.01 m/s
+        instead of +-0.04 (0.4 m/s straight)."""
+        return v_left - alip.sway_velocity(self.p.step_width + self.w_integral,
+                                           self.p.step_duration, self.p.com_height,
+                                           ended_stance == LEFT)
 
     def _event(self, state: RobotState, command: StepCommand,
-               velocity: float | None = None) -> Touchdown:
+               velocity: float | None = None, lateral: float | None = None) -> Touchdown:
         m = self.model
         c, v = m.com(), m.com_vel()
         heading = yaw_of(quat_to_mat(state.base_quat))
         if velocity is None:
             velocity = float(v[0] * math.cos(heading) + v[1] * math.sin(heading))
+        if lateral is None:   # step 0: the weight shift ends like a right stance would
+            lateral = self._beyond_sway(
+                float(-v[0] * math.sin(heading) + v[1] * math.cos(heading)), RIGHT)
         foot, R = m.foot_pose(self.stance)
         return Touchdown(t=state.t, step_index=self.step_index, stance=self.stance, com=c,
-                         com_vel=v, velocity=velocity, heading=heading, foot=foot,
-                         foot_yaw=yaw_of(R), command=command)
+                         com_vel=v, velocity=velocity, lateral_velocity=lateral,
+                         heading=heading, foot=foot, foot_yaw=yaw_of(R), command=command)
 
     def _double_support(self, state: RobotState) -> JointTargets:
         """Weight shift toward the left foot, reaching the periodic lateral CoM velocity."""
@@ -327,11 +381,17 @@ class WalkingController:
         # step's command asks for: use it as soon as it has arrived (it is latched, for its
         # heading change, only at the touchdown)
         self._swing_placed_for = self.pending.sagittal_velocity
+        self._lateral_placed_for[2] = self.pending.lateral_velocity
         v_des = self._swing_placed_for + self.v_integral
+        # lateral: the periodic sway (the width integrator corrects its spacing) plus the
+        # side step's drift, m H vl (its integrator removes the drift's bias): the LIP is
+        # linear, so the two superpose
+        vl_des = self.pending.lateral_velocity + self.l_integral
         L_des = np.array([
             self.mass * p.com_height * v_des,
             alip.lateral_momentum(p.step_width + self.w_integral, p.step_duration, self.mass,
-                                  p.com_height, stance_left=(sw == LEFT))])
+                                  p.com_height, stance_left=(sw == LEFT))
+            + self.mass * p.com_height * vl_des])
         offset = alip.placement(L_pred, L_des, p.step_duration, self.mass, p.com_height)
         foot_h = x_pred - offset                  # swing foot relative to the stance foot
         foot_h[0] = np.clip(foot_h[0], -p.max_step, p.max_step)

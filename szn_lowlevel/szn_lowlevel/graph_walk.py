@@ -57,12 +57,13 @@ def run_condition_graph(cond: Condition, params=None,
         cmd_pub = io.create_publisher(StepCommandMsg, 'planner/step_command', command_qos)
         push_pub = io.create_publisher(Vector3Stamped, 'sim/push', 10)
         feet: dict[int, Footstep] = {}
-        state = {'theta': 0.0, 'since': 0, 'turn': -1, 'last_v': None, 'push_at': None,
+        state = {'theta': 0.0, 'since': 0, 'turn': -1, 'last_cmd': None, 'push_at': None,
                  'done': False, 'k': -1}
 
         def send(k: int, lip: LipState | None) -> None:
             c = cond.command(k)
             msg = StepCommandMsg(step_index=k, sagittal_velocity=float(c.sagittal_velocity),
+                                 lateral_velocity=float(c.lateral_velocity),
                                  heading_change=float(c.heading_change), step_duration=0.4,
                                  step_width=0.4)
             if lip is not None:
@@ -83,15 +84,18 @@ def run_condition_graph(cond: Condition, params=None,
                 return
             prev = cond.command(k - 1)
             state['theta'] += prev.heading_change
-            if state['last_v'] is None or prev.sagittal_velocity != state['last_v']:
+            last = state['last_cmd']
+            if last is None or (prev.sagittal_velocity, prev.lateral_velocity) != last:
                 state['since'] = 0
-            state['last_v'] = prev.sagittal_velocity
+            state['last_cmd'] = (prev.sagittal_velocity, prev.lateral_velocity)
             if prev.heading_change != 0.0 and state['turn'] < 0:
                 state['turn'] = 0
             t = msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
             rec.touchdown_t.append(t)
             rec.velocity.append(msg.sagittal_velocity)
             rec.velocity_cmd.append(prev.sagittal_velocity)
+            rec.lateral_velocity.append(msg.lateral_velocity)
+            rec.lateral_velocity_cmd.append(prev.lateral_velocity)
             rec.heading_change_cmd.append(prev.heading_change)
             rec.heading.append(msg.heading)
             rec.heading_ref.append(math.remainder(state['theta'], 2 * math.pi))

@@ -77,11 +77,13 @@ class LowLevelController(Node):
     # -- inputs -----------------------------------------------------------------------
     def _on_step_command(self, msg: StepCommandMsg) -> None:
         if not (math.isfinite(msg.sagittal_velocity) and math.isfinite(msg.heading_change)
+                and math.isfinite(msg.lateral_velocity)
                 and abs(msg.sagittal_velocity) <= MAX_SPEED
                 and abs(msg.heading_change) <= MAX_TURN):
             self.get_logger().warn(
                 f'ignoring a StepCommand out of bounds (v {msg.sagittal_velocity}, dtheta '
-                f'{msg.heading_change}; limits {MAX_SPEED} m/s, {MAX_TURN} rad)',
+                f'{msg.heading_change}, vl {msg.lateral_velocity}; limits {MAX_SPEED} m/s, '
+                f'{MAX_TURN} rad)',
                 throttle_duration_sec=2.0)
             return
         if msg.step_duration and abs(msg.step_duration - self.core.p.step_duration) > 1e-3:
@@ -161,11 +163,12 @@ class LowLevelController(Node):
         msg = self._command
         if msg is None or now - self._command_received > self.command_timeout:
             return StepCommand(0.0, 0.0)       # no or stale command: step in place
-        return StepCommand(msg.sagittal_velocity, msg.heading_change)
+        return StepCommand(msg.sagittal_velocity, msg.heading_change, msg.lateral_velocity)
 
     def _publish_touchdown(self, ev) -> None:
         lip = LipState(x=float(ev.com[0]), y=float(ev.com[1]),
-                       sagittal_velocity=float(ev.velocity), heading=float(ev.heading),
+                       sagittal_velocity=float(ev.velocity),
+                       lateral_velocity=float(ev.lateral_velocity), heading=float(ev.heading),
                        step_index=int(ev.step_index), stance_foot=int(ev.stance))
         lip.header.stamp = self._joints.header.stamp
         lip.header.frame_id = 'world'

@@ -86,3 +86,32 @@ def test_leg_ik_recovers_a_reachable_foot_pose() -> None:
         np.testing.assert_allclose(q, q_true[6 * side:6 * side + 6], atol=1e-5)
         assert np.all(np.isfinite(dq))
     assert rot_z(0.3) @ np.array([1, 0, 0]) == pytest.approx([math.cos(0.3), math.sin(0.3), 0])
+
+
+def test_drift_spacing_matches_a_lip_walk_with_sway_and_drift() -> None:
+    """Step a lateral LIP (unit mass) with the controller's placement rule, sway of W plus
+    a ramped drift, and compare each new foot spacing with W +- drift_spacing."""
+    W = 0.4
+    vl = [0.0, 0.15, 0.3, 0.3, 0.3, -0.1, -0.1, -0.1]      # beyond the sway, per touchdown
+    # step 0: left stance, its foot placed (with the sway's momentum at its start) for vl[1]
+    left, com = True, 0.0
+    L = alip.lateral_momentum(W, T, 1.0, H, stance_left=False) + H * vl[0]
+    foot = com - alip.placement(L, alip.lateral_momentum(W, T, 1.0, H, stance_left=True)
+                                + H * vl[1], T, 1.0, H)
+    for q in range(len(vl) - 2):
+        # the swing foot lands at the end of step q; placed for vl[q + 2] one step later
+        x_end, L_end = alip.predict(com - foot, L, T, 1.0, H)
+        L_next = alip.lateral_momentum(W, T, 1.0, H, stance_left=not left) + H * vl[q + 2]
+        com = foot + x_end
+        new_foot = com - alip.placement(L_end, L_next, T, 1.0, H)
+        drift = alip.drift_spacing(vl[q], vl[q + 1], vl[q + 2], T, H)
+        # the foot that lands is the right one after a left stance: W to the right
+        expected = -W + drift if left else W + drift
+        assert new_foot - foot == pytest.approx(expected, abs=1e-9)
+        # and the touchdown velocity beyond the sway is the commanded one
+        v_sway = alip.sway_velocity(W, T, H, stance_left=left)
+        assert L_end / H - v_sway == pytest.approx(vl[q + 1], abs=1e-9)
+        foot, L, left = new_foot, L_end, not left
+    k = alip.step_gain(T, H)
+    assert alip.drift_spacing(0.3, 0.3, 0.3, T, H) == pytest.approx(2 * k * 0.3)
+    assert k == pytest.approx(0.176, abs=1e-3)

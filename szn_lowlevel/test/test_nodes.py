@@ -16,11 +16,15 @@ from szn_sim.bridge_node import DigitBridge
 
 
 def test_graph_walks_with_step_commands() -> None:
-    rec = run_condition_graph(Condition('v0.3', 0.3, steps=5))
+    rec = run_condition_graph(Condition('v0.3', 0.3, steps=5, lateral_step=-0.1))
     assert not rec.fell
     np.testing.assert_allclose(np.diff(touchdown_array(rec)), 0.4, atol=1e-6)
     assert [int(f[3]) for f in rec.foot] == [1, 0, 1, 0, 1]     # feet alternate
     assert rec.com[-1][0] > 0.3                                   # it went forward
+    # the side step travels over the topics both ways: commanded vl in, measured vl out
+    assert rec.com[-1][1] < -0.15
+    assert rec.lateral_velocity_cmd[-1] == pytest.approx(-0.284, abs=1e-3)
+    assert rec.lateral_velocity[-1] == pytest.approx(-0.284, abs=0.08)
     m = metrics(rec)
     assert m['falls'] == 0 and abs(rec.velocity[-1] - 0.3) < 0.1
     assert 'real_time_factor' not in m['pass'] and m['real_time_factor'] > 0
@@ -52,6 +56,10 @@ def test_no_command_steps_in_place_and_bad_commands_are_ignored() -> None:
         assert [m.step_index for m in lips[:6]] == [0, 1, 2, 3, 4, 5]
         # in place: the start transient (about 0.18 m/s at the first touchdown) dies out
         assert all(abs(m.sagittal_velocity) < 0.25 for m in lips)
+        # no drift: the sway is removed (step 0 starts from the weight shift, which reaches
+        # 0.26 of the sway's 0.36 m/s: -0.11 m/s)
+        assert abs(lips[0].lateral_velocity) < 0.15
+        assert all(abs(m.lateral_velocity) < 0.05 for m in lips[1:])
         assert np.mean([abs(m.sagittal_velocity) for m in lips[3:6]]) < 0.06
         assert abs(lips[5].x - lips[3].x) < 0.1
         assert all(m.header.frame_id == 'world' for m in lips)

@@ -46,6 +46,32 @@ def test_a_command_is_latched_at_the_next_touchdown() -> None:
     assert events[2].t - events[1].t == pytest.approx(0.4, abs=1e-9)
     with pytest.raises(ValueError, match='finite'):
         ctl.set_command(StepCommand(math.nan, 0.0))
+    with pytest.raises(ValueError, match='finite'):
+        ctl.set_command(StepCommand(0.0, 0.0, math.inf))
+
+
+def test_side_steps_by_the_commanded_lateral_velocity() -> None:
+    # 0.1 m per step to the left, in place: vl = d / (2 k) = 0.284 m/s after a 2-step ramp
+    cond = Condition('side', 0.0, steps=12, lateral_step=0.1)
+    assert cond.lateral_velocity == pytest.approx(0.284, abs=1e-3)
+    rec = run_condition(cond)
+    m = metrics(rec)
+    assert m['falls'] == 0
+    assert m['lateral_error_rms'] <= 0.03                     # the walk test's target
+    assert m['lateral_step_mean'] == pytest.approx(0.1, abs=0.02)
+    # the touchdown vl beyond the sway tracks the command (it alternates by about 0.01)
+    assert np.mean(rec.lateral_velocity[-4:]) == pytest.approx(0.284, abs=0.03)
+    # the spacing alternates wide / narrow around 0.4 m as the drift implies
+    assert m['spacing_error_max'] <= 0.05 and abs(m['spacing_mean'] - 0.4) < 0.03
+    assert rec.com[-1][1] - rec.com[0][1] > 0.8               # about 10 x 0.1 m
+    assert m['velocity_rms'] < 0.05 and abs(rec.com[-1][0]) < 0.15
+
+
+def test_straight_walking_has_no_lateral_drift() -> None:
+    rec = run_condition(Condition('v0.4', 0.4, steps=10))
+    m = metrics(rec)
+    assert m['lateral_error_rms'] < 0.01
+    assert np.max(np.abs(rec.lateral_velocity[4:])) < 0.05    # the sway is removed
 
 
 def test_a_push_is_rejected_without_falling() -> None:

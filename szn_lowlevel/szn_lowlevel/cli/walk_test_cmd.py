@@ -1,11 +1,14 @@
 """Walking benchmark of the Digit-like robot: the ALIP + passivity controller in MuJoCo.
 
 Conditions: commanded speed v in {0, 0.2, 0.4, 0.6, 0.8, 1.0} m/s (reached by a ramp of
-0.2 m/s per step), heading changes of +-0.1 and +-0.2 rad per step at 0.4 m/s, and 6 N s
-forward and lateral pushes at 0.4 m/s (--grid: also every speed x turn-rate pair); 150
-steps each (--quick: 16). Prints the issue's metrics against its targets; --json writes
-them, --plots draws heading tracking, velocity tracking and the CoM path with the
-footprints per condition.
+0.2 m/s per step), heading changes of +-0.1 and +-0.2 rad per step at 0.4 m/s, 6 N s
+forward and lateral pushes at 0.4 m/s, side steps of +-0.1 and +-0.2 m per step at 0 and
+0.4 m/s and of +-0.1 m while turning +-0.2 rad per step at 0.4 m/s (the lateral velocity
+d / (2 k) ramped like the speed; --grid: also every speed x turn-rate pair); 150 steps each
+(--quick: 16). Prints the issue's metrics against its targets; --json writes them, --plots
+draws heading tracking, velocity tracking and the CoM path with the footprints per
+condition. --envelope OUT.yaml measures what the robot walks within the targets
+(``szn_lowlevel.envelope``) and writes it.
 
 Modes: in-process (controller core + MuJoCo in one loop: fast, deterministic) and graph
 (the digit_bridge and lowlevel_controller nodes in lockstep, talking over ROS topics).
@@ -29,6 +32,7 @@ COLUMNS = (('falls', 'falls', '{:d}'), ('v rms', 'velocity_rms', '{:.3f}'),
            ('hdg max', 'heading_error_max', '{:.3f}'),
            ('dT max', 'step_duration_error_max', '{:.3f}'),
            ('width', 'spacing_mean', '{:.3f}'), ('width err', 'spacing_error_max', '{:.3f}'),
+           ('dy', 'lateral_step_mean', '{:+.3f}'), ('dy rms', 'lateral_error_rms', '{:.3f}'),
            ('sat', 'saturation_fraction', '{:.3f}'), ('tick ms', 'tick_median_ms', '{:.2f}'),
            ('RTF', 'real_time_factor', '{:.2f}'))
 
@@ -82,8 +86,8 @@ def run(args: argparse.Namespace) -> int:
     conditions = default_conditions(steps, grid=args.grid)
     if args.list:
         for c in conditions:
-            print(f'{c.name:14s} v={c.velocity:.1f} m/s  dtheta={c.heading_change:+.1f} '
-                  f'rad/step  push={c.push}')
+            print(f'{c.name:24s} v={c.velocity:.1f} m/s  dtheta={c.heading_change:+.1f} '
+                  f'rad/step  side={c.lateral_step:+.1f} m/step  push={c.push}')
         return 0
     if args.conditions:
         wanted = [n.strip() for n in args.conditions.split(',') if n.strip()]
