@@ -125,11 +125,47 @@ def test_shipped_scenarios_load() -> None:
     for name in names:
         scene = load_scenario(name)
         if name.startswith('hw_'):
-            assert scene.size == (6.0, 3.0) and scene.robot_start == HW_START
+            # the start is (0, 0), or sampled around it (the oncoming scenes)
+            lo, hi = scene.robot_start_y_range
+            assert scene.size == (6.0, 3.0) and (scene.robot_start == HW_START or (
+                scene.robot_start is None and lo <= 0.0 <= hi and hi - lo <= 0.5))
             assert scene.robot_goal == HW_GOAL and scene.scripted
-            for kind in SIMULATED:   # every scene runs in both models
+            for kind in SIMULATED + ('kinematic',):   # every scene runs in every model
                 crowd = make_crowd(kind, None, _rng(), scene, robot_visible=True)
                 assert np.all(np.isfinite(_run(crowd, 3, robot=HW_START)))
+    oncoming = [n for n in names if n.startswith('hw_') and 'oncoming' in n]
+    assert len(oncoming) >= 4
+    assert all(load_scenario(n).crowd == 'kinematic' for n in oncoming)
+
+
+def test_kinematic_pedestrians_walk_straight_through_everything() -> None:
+    # the oncoming pair walks its lines at 1.2 m/s: no reaction to the robot standing on
+    # its way (visible or not) nor to each other, and it stops at the end of its route
+    scene = replace(load_scenario('hw_oncoming_pair'), robot_start=HW_START)
+    crowd = make_crowd('kinematic', None, _rng(), scene, robot_visible=True)
+    assert not crowd.robot_visible
+    p0 = crowd.positions
+    track = _run(crowd, 10, robot=(3.0, 0.35))         # robot right on the upper line
+    np.testing.assert_allclose(track[:, :, 1], np.broadcast_to(p0[:, 1], (10, 2)))
+    np.testing.assert_allclose(track[-1, :, 0], p0[:, 0] - 1.2 * 4.0)
+    np.testing.assert_allclose(np.linalg.norm(crowd.velocities, axis=1), 1.2)
+    track = _run(crowd, 30)
+    assert np.all(np.abs(np.diff(track[-3:, :, 0], axis=0)) < 1e-12)   # stopped...
+    np.testing.assert_allclose(track[-1, :, 0], -3.0 + scene.goal_tolerance, atol=0.13)
+    # the social force with an invisible robot still pushes the pair apart and off its
+    # lines: why the oncoming scenes need the kinematic crowd
+    sf = make_crowd('social_force', None, _rng(), scene, robot_visible=False)
+    drift = np.abs(_run(sf, 10)[:, :, 1] - p0[:, 1]).max()
+    assert drift > 0.05, drift
+    # a kinematic pedestrian turns at its waypoints and stands at speed 0
+    scene = Scene(name='k', size=(6.0, 3.0), origin=(0.0, -1.5), robot_start=HW_START,
+                  on_arrival='reverse', pedestrians=(
+                      PedestrianSpec(start=(1.0, 0.0), waypoints=((3.0, 0.0), (3.0, 1.0)),
+                                     speed=1.0),
+                      PedestrianSpec(start=(5.0, 1.0), speed=0.0)))
+    crowd = make_crowd('kinematic', None, _rng(), scene)
+    track = _run(crowd, 10)
+    assert track[:, 0, 1].max() > 0.3 and np.all(track[:, 1] == [5.0, 1.0])
 
 
 @pytest.mark.parametrize('kind,params,match', [
@@ -177,6 +213,7 @@ def test_bad_sizes_and_steps_are_clear_errors() -> None:
     ({'pedestrians': [{'start': [1, 1], 'speed': 1.0}]}, 'needs waypoints'),
     ({'pedestrians': [{'start': [1, 1], 'waypoints': [[2, 2]], 'sped': 1}]}, 'unknown keys'),
     ({'pedestrians': [{'start': [1, 1], 'waypoints': [[2, 2]]}], 'groups': [[0, 3]]}, 'group'),
+    ({'crowd': 'rails'}, r"crowd 'rails'"),
 ])
 def test_bad_scenarios_are_clear_errors(data, match) -> None:
     with pytest.raises(ValueError, match=match):
@@ -284,5 +321,6 @@ def test_every_kind_documents_its_parameters() -> None:
     assert set(crowd_params('orca')) >= {'max_substep', 'radius', 'robot_radius'}
     assert set(crowd_params('social_force')) == {'max_substep', 'forces'}
     assert set(crowd_params('replay')) == {'data_dir', 'files', 'duration', 'start'}
+    assert set(crowd_params('kinematic')) == {'max_substep'}
     assert replace(Scene.paper(), robot_start=(0.0, 2.0)).with_robot_start(_rng()) \
         .robot_start == (0.0, 2.0)

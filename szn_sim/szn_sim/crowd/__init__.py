@@ -1,4 +1,5 @@
-"""Benchmark pedestrian crowds, ROS-free: social force, ORCA and the UNIV replay.
+"""Benchmark pedestrian crowds, ROS-free: social force, ORCA, the UNIV replay and
+kinematic (scripted routes, no reactions).
 
 Used by the ROM benchmark (``szn bench``) and the ``crowd_sim`` node::
 
@@ -16,12 +17,13 @@ import inspect
 import numpy as np
 
 from .base import Crowd, SimulatedCrowd
-from .scene import load_scenario, PedestrianSpec, Scene, scenario_names
+from .scene import CROWD_KINDS, load_scenario, PedestrianSpec, Scene, scenario_names
 
-CROWD_KINDS = ('social_force', 'orca', 'replay')
+# Kinds whose pedestrians never react to the robot, whatever robot_visible says.
+NON_REACTIVE = ('replay', 'kinematic')
 
 __all__ = ['CROWD_KINDS', 'Crowd', 'make_crowd', 'crowd_class', 'load_scenario',
-           'PedestrianSpec', 'Scene', 'scenario_names', 'SimulatedCrowd']
+           'NON_REACTIVE', 'PedestrianSpec', 'Scene', 'scenario_names', 'SimulatedCrowd']
 
 
 def crowd_class(kind: str) -> type[Crowd]:
@@ -35,6 +37,9 @@ def crowd_class(kind: str) -> type[Crowd]:
     if kind == 'replay':
         from .replay import ReplayCrowd
         return ReplayCrowd
+    if kind == 'kinematic':
+        from .kinematic import KinematicCrowd
+        return KinematicCrowd
     raise ValueError(f'unknown crowd kind {kind!r}; choose one of {CROWD_KINDS}')
 
 
@@ -54,7 +59,7 @@ def make_crowd(kind: str, n_pedestrians: int | None, rng: np.random.Generator,
     has no robot start, one is sampled from ``rng`` first (x = 0, y ~ U[0, 13] in the
     paper's scene): read it back from ``crowd.scene.robot_start``. ``params`` are the
     kind's own (see :func:`crowd_params`); unknown ones raise ValueError. A replay
-    requires ``robot_visible=False``.
+    requires ``robot_visible=False``; a kinematic crowd ignores it (never reacts).
     """
     cls = crowd_class(kind)
     if not isinstance(rng, np.random.Generator):

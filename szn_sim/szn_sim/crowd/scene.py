@@ -18,6 +18,8 @@ import numpy as np
 import yaml
 
 ON_ARRIVAL = ('random', 'reverse', 'stop')
+# The crowd models (szn_sim.crowd.make_crowd); a scene may name the one it is written for.
+CROWD_KINDS = ('social_force', 'orca', 'replay', 'kinematic')
 # Keys a scenario file may carry that are not scene fields (read by other tools).
 IGNORED_KEYS = ('description', 'launch')
 
@@ -58,6 +60,9 @@ class Scene:
     on_arrival: str = 'random'       # 'random' new goal | 'reverse' the route | 'stop'
     pedestrians: tuple[PedestrianSpec, ...] = ()
     groups: tuple[tuple[int, ...], ...] = ()  # indices into pedestrians walking together
+    # the crowd model the scene is written for ('' = the caller's choice); `szn bench
+    # --scenario` uses it unless --crowd is given (crowd_sim takes its `kind` parameter)
+    crowd: str = ''
     description: str = field(default='', compare=False)
 
     def __post_init__(self) -> None:
@@ -79,6 +84,9 @@ class Scene:
             raise ValueError(f'goal_margin {self.goal_margin} m leaves no room in {self.size}')
         if self.on_arrival not in ON_ARRIVAL:
             raise ValueError(f'on_arrival {self.on_arrival!r}: choose one of {ON_ARRIVAL}')
+        if self.crowd not in ('',) + CROWD_KINDS:
+            raise ValueError(f'crowd {self.crowd!r}: choose one of {CROWD_KINDS} (or leave '
+                             'it out)')
         for i, p in enumerate(self.pedestrians):
             _check_pair(f'pedestrians[{i}].start', p.start)
             for w in p.waypoints:
