@@ -32,17 +32,49 @@ def test_trials_are_deterministic() -> None:
 
 
 def test_summary_counts_what_happened() -> None:
-    def trial(reached, steps, dmin):
+    def trial(reached, steps, dmin, fault=0, passive=0, freeze=0, fallbacks=0):
         return TrialResult(spec={}, reached=reached, steps=steps, start=[0, 0], goal=[6, 8],
                            speeds=[0.5] * steps, solve_times=[0.01] * steps,
-                           statuses=[0] * steps, fallbacks=[0] * steps, min_distance=dmin,
-                           path_length=0.2 * steps)
-    s = summarize([trial(True, 40, 0.7), trial(True, 60, 0.3), trial(False, 100, 0.9)])
+                           statuses=[0] * steps,
+                           fallbacks=[4] * fallbacks + [0] * (steps - fallbacks),
+                           min_distance=dmin, touchdown_min_distance=dmin + 0.1,
+                           at_fault_intrusions=fault, passive_intrusions=passive,
+                           freezing_steps=freeze, path_length=0.2 * steps)
+    s = summarize([trial(True, 40, 0.7, freeze=2), trial(True, 60, 0.3, 1, 2, 4, 20),
+                   trial(False, 100, 0.45, 0, 3, 30, 80)])
     assert s['success_rate'] == pytest.approx(2 / 3)
     assert s['steps_to_goal']['median'] == 50
-    assert s['safe_rate'] == pytest.approx(2 / 3)
+    assert s['safe_rate'] == pytest.approx(1 / 3)
+    assert s['at_fault_rate'] == pytest.approx(1 / 3)
+    assert s['passive_rate'] == pytest.approx(2 / 3)
+    assert s['freezing_steps_per_trial']['median'] == 4
+    assert s['freezing_steps_per_trial']['mean'] == pytest.approx(12.0)
+    assert s['fallback_rate'] == pytest.approx(100 / 200)
+    assert s['touchdown_min_distance_m']['min'] == pytest.approx(0.4)
     assert s['frequency_hz'] == pytest.approx(100.0)
     assert s['path_length_ratio']['n'] == 2
+    floor = trial(True, 10, 0.6)
+    floor.fallbacks = []                     # a planner-less floor has no solves
+    assert summarize([floor])['fallback_rate'] is None
+
+
+def test_trial_safety_is_continuous_and_blames_the_walker(tmp_path) -> None:
+    # the blind walker heads for (6, 0); a person walks head-on at it on rails from
+    # (5.3, 0) at 1 m/s, through it between two touchdowns (0.23 m at the nearest one)
+    scene = tmp_path / 'head_on.yaml'
+    scene.write_text('size: [8.0, 3.0]\norigin: [-1.0, -1.5]\nrobot_start: [0.0, 0.0]\n'
+                     'robot_goal: [6.0, 0.0]\non_arrival: stop\ncrowd: kinematic\n'
+                     'pedestrians:\n  - {start: [5.3, 0.0], waypoints: [[-5.0, 0.0]], '
+                     'speed: 1.0}\n')
+    res = run_trial(TrialSpec('straight', 'kinematic', pedestrians=1, visible=False,
+                              max_steps=30, scenario=str(scene)))
+    assert res.min_distance < res.touchdown_min_distance
+    assert res.min_distance < 0.1 and not res.safe
+    # the blind walker keeps walking into the person: at fault
+    assert res.at_fault_intrusions >= 1
+    assert res.freezing_steps == 0 and res.fallback_rate is None
+    d = res.to_json()
+    assert d['at_fault'] and d['safe'] is False and d['fallback_rate'] is None
 
 
 def test_bench_cli_writes_json_and_figures(tmp_path, capsys) -> None:
@@ -57,6 +89,28 @@ def test_bench_cli_writes_json_and_figures(tmp_path, capsys) -> None:
     assert (tmp_path / 'plots' / 'storyboard_decoupled.png').stat().st_size > 10_000
     assert 'decoupled' in capsys.readouterr().out
     assert main(['bench', '--planners', 'teleport']) == 2
+
+
+def test_bench_runs_a_scenario(tmp_path, capsys) -> None:
+    from szn_cli.main import main
+    rc = main(['bench', '--scenario', 'hw_oncoming_pair', '--trials', '2', '--max-steps', '4',
+               '--planners', 'straight,decoupled', '--json', str(tmp_path / 'b.json')])
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert 'scenario hw_oncoming_pair, kinematic, 2 pedestrians, invisible robot' in out
+    assert all(c in out for c in ('at-fault', 'freeze', 'fallb'))
+    data = json.loads((tmp_path / 'b.json').read_text())
+    for p in ('straight', 'decoupled'):
+        s = data['summary'][p]
+        assert {'at_fault_rate', 'passive_rate', 'freezing_steps_per_trial',
+                'fallback_rate', 'touchdown_min_distance_m'} <= set(s)
+        starts = [t['start'] for t in data['trials'][p]]
+        assert all(x == 0.0 and -0.25 <= y <= 0.25 for x, y in starts)
+        assert starts[0] != starts[1]          # the scene leaves the start's y random
+    assert data['summary']['straight']['fallback_rate'] is None
+    assert 0.0 <= data['summary']['decoupled']['fallback_rate'] <= 1.0
+    assert main(['bench', '--scenario', 'no_such_scene']) == 2
+    assert main(['bench', '--scenario', 'hw_oncoming_pair', '--crowd', 'replay']) == 2
 
 
 def test_planners_meet_the_same_trial() -> None:

@@ -9,10 +9,23 @@ Planners: decoupled and coupled SZN-MPC, DCBF-MPC, decoupled without the social 
 walker and an ORCA robot (holonomic RVO2 agent of radius 0.5 m capped at 0.5 m/s, the
 LIP's 0.2 m per 0.4 s step; --orca-radius and --orca-max-speed change them).
 
+--scenario NAME runs a scene of szn_sim/config/scenarios (or a YAML path) instead: its
+area, start, goal and pedestrians (scripted ones walk their routes) and the crowd model it
+names (e.g. kinematic: non-reactive), unless --crowd is given. Trials then vary only what
+the scene leaves random (a sampled start, random pedestrians or goals): a fully scripted
+scene with a fixed start and a non-reactive crowd repeats one trial.
+
+Safety (szn_cli.safety; robot and pedestrians move linearly between touchdowns): min
+distance is continuous; safe = never closer than 0.5 m; at-fault = share of trials with a
+step within 0.5 m of someone while walking toward them at > 0.1 m/s (passive: only other
+intrusions, in the JSON); freeze = steps slower than 0.05 m/s per trial (mean); fallb =
+share of the solves that sent a fallback step.
+
 Examples:
   szn bench                                   # 20 trials, 30 pedestrians, social force
   szn bench --trials 200 --jobs 2 --json out/bench.json --plots out/bench
   szn bench --crowd orca --invisible --planners decoupled,dcbf,straight
+  szn bench --scenario hw_oncoming_pair --trials 5 --planners decoupled,dcbf
 """
 from __future__ import annotations
 
@@ -28,11 +41,18 @@ HELP = "the paper's planner benchmark (ROM level): SZN-MPC vs DCBF-MPC and floor
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     from .episode import PLANNERS
     parser.add_argument('--trials', type=int, default=20, help='trials per planner')
-    parser.add_argument('--pedestrians', type=int, default=30, help='crowd size (5 to 30)')
-    parser.add_argument('--crowd', default='social_force',
-                        choices=['social_force', 'orca', 'replay'],
-                        help='pedestrian simulator (replay: UNIV test trajectories, '
-                             'never reacts to the robot)')
+    parser.add_argument('--pedestrians', type=int, default=30,
+                        help='crowd size (5 to 30; a scripted --scenario brings its own)')
+    parser.add_argument('--crowd', default=None,
+                        choices=['social_force', 'orca', 'replay', 'kinematic'],
+                        help='pedestrian simulator (default social_force, or the one the '
+                             '--scenario names; replay: UNIV test trajectories, kinematic: '
+                             'straight routes at constant speed; both never react to the '
+                             'robot)')
+    parser.add_argument('--scenario', default='', metavar='NAME',
+                        help='a scene of szn_sim/config/scenarios or a YAML path (default: '
+                             "the paper's 14 x 14 m open space); trials vary only what it "
+                             'leaves random (its sampled start, random pedestrians or goals)')
     parser.add_argument('--invisible', action='store_true',
                         help='the crowd ignores the robot (always so for replay)')
     parser.add_argument('--sf-factor', type=float, default=None,
@@ -90,6 +110,8 @@ def run(args: argparse.Namespace) -> int:
 
     from szn_planner.threads import one_blas_thread
 
+    from szn_sim.crowd import load_scenario, NON_REACTIVE
+
     from .episode import PLANNERS, TrialSpec
     from .summary import four_panel, storyboard, summarize
 
@@ -101,9 +123,24 @@ def run(args: argparse.Namespace) -> int:
     if not 1 <= args.pedestrians <= 60 or args.trials < 1 or args.jobs < 1:
         print('need 1..60 pedestrians, --trials >= 1 and --jobs >= 1', file=sys.stderr)
         return 2
+    scene = None
+    if args.scenario:
+        try:
+            scene = load_scenario(args.scenario)
+        except ValueError as err:
+            print(f'szn bench: {err}', file=sys.stderr)
+            return 2
+    crowd = args.crowd or (scene.crowd if scene is not None and scene.crowd else
+                           'social_force')
+    if scene is not None and scene.scripted:
+        if crowd == 'replay':
+            print(f'--crowd replay: scene {scene.name!r} scripts its pedestrians',
+                  file=sys.stderr)
+            return 2
+        args.pedestrians = len(scene.pedestrians)
     params = {}
     if args.sf_factor is not None:
-        if args.crowd != 'social_force' or args.sf_factor <= 0:
+        if crowd != 'social_force' or args.sf_factor <= 0:
             print('--sf-factor needs --crowd social_force and a value > 0', file=sys.stderr)
             return 2
         params['forces'] = {'social_force': {'factor': args.sf_factor}}
@@ -121,13 +158,14 @@ def run(args: argparse.Namespace) -> int:
         print('--set-coverage must be in [0, 1)', file=sys.stderr)
         return 2
     mpc = {'safety_distance': args.safety_distance}
-    visible = not args.invisible and args.crowd != 'replay'
+    visible = not args.invisible and crowd not in NON_REACTIVE
     one_blas_thread()
-    specs = [TrialSpec(p, args.crowd, args.pedestrians, visible, args.seed + i,
+    specs = [TrialSpec(p, crowd, args.pedestrians, visible, args.seed + i,
                        args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible,
                        model_error_gp=args.model_error_gp, mpc=mpc,
                        set_coverage=args.set_coverage, orca_max_speed=args.orca_max_speed,
-                       orca_radius=args.orca_radius, step_length=args.step_length)
+                       orca_radius=args.orca_radius, step_length=args.step_length,
+                       scenario=args.scenario)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
     # a bar redrawn every 0.1 s fills a log file with thousands of lines
@@ -144,7 +182,8 @@ def run(args: argparse.Namespace) -> int:
     except (ImportError, FileNotFoundError, ValueError) as err:
         print(f'szn bench: {err}', file=sys.stderr)
         return 1
-    condition = (f'{args.crowd}{"" if args.sf_factor is None else f" x{args.sf_factor}"}, '
+    condition = ((f'scenario {scene.name}, ' if scene is not None else '')
+                 + f'{crowd}{"" if args.sf_factor is None else f" x{args.sf_factor}"}, '
                  f'{args.pedestrians} pedestrians, {"visible" if visible else "invisible"} robot'
                  f', {args.on_infeasible} fallback, safety distance {args.safety_distance} m, '
                  f'set coverage {args.set_coverage}'
@@ -154,16 +193,20 @@ def run(args: argparse.Namespace) -> int:
     summary = {p: summarize(results[p]) for p in planners}
     print(f'\n{condition}, {args.trials} trials')
     print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
-          f'{"p99":>8s} {"safe":>5s} {"min d":>6s} {"intr":>5s} {"social":>7s}')
+          f'{"p99":>8s} {"safe":>5s} {"min d":>6s} {"at-fault":>8s} {"freeze":>6s} '
+          f'{"fallb":>5s} {"social":>7s}')
     for p, s in summary.items():
         st, so = s['steps_to_goal'], s['solve_time_s']
+        fb = s['fallback_rate']
         print(f'{p:20s} {s["success_rate"]:7.0%} {st.get("median", float("nan")):6.1f} '
               f'{s["velocity"].get("median", float("nan")):6.2f} '
               f'{so.get("median", float("nan")) * 1e3:8.1f}ms '
               f'{so.get("p99", float("nan")) * 1e3:6.1f}ms {s["safe_rate"]:5.0%} '
               f'{s["min_distance_m"].get("median", float("nan")):6.2f} '
-              f'{s["intrusions_per_trial"]:5.1f} '
-              f'{s["social_metric"].get("mean", float("nan")):7.3f}')
+              f'{s["at_fault_rate"]:8.0%} '
+              f'{s["freezing_steps_per_trial"].get("mean", float("nan")):6.1f} '
+              + (f'{"-":>5s} ' if fb is None else f'{fb:5.0%} ')
+              + f'{s["social_metric"].get("mean", float("nan")):7.3f}')
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(

@@ -16,11 +16,12 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from szn_cli import safety
 from szn_planner.lip import LipParams
+from szn_planner.mpc import constraints as cs
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.model_error import load_model_error_gp
-from szn_planner.lip import rollout, toward_goal_controls
-from szn_planner.mpc.planner import gp_model_error, StepPlanner
+from szn_planner.mpc.planner import gp_model_error, StepPlanner, toward_goal_controls
 from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, Pedestrians, STATUS_OK
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
@@ -28,7 +29,7 @@ from szn_planner.prediction import PedestrianPredictor, TrackInput
 from szn_planner.set_calibration import OnlineSetCalibration
 
 PLANNERS = ('decoupled', 'coupled', 'dcbf', 'decoupled_nosocial', 'straight', 'orca')
-SAFE_DISTANCE = 0.5        # d of the navigation-safety definition (= DCBF r) [m]
+SAFE_DISTANCE = safety.SAFE_DISTANCE   # d of navigation safety (= DCBF r) [m]
 GOAL_RADIUS = 1.0          # success: CoM within this of the goal [m]
 HISTORY = 8
 
@@ -51,6 +52,7 @@ class TrialSpec:
     step_length: float = 0.2       # the LIP's |Delta x_loc| bound (paper table) [m]
     orca_max_speed: float = 0.5    # the ORCA robot floor's speed cap [m/s]
     orca_radius: float = 0.5       # ... and its radius (pedestrians: 0.3) [m]
+    scenario: str = ''             # a scene name or path (szn_sim.crowd); '' the paper's
 
 
 @dataclass
@@ -64,19 +66,32 @@ class TrialResult:
     solve_times: list = field(default_factory=list)     # [s]
     statuses: list = field(default_factory=list)
     fallbacks: list = field(default_factory=list)
-    min_distance: float = math.inf                      # to any pedestrian [m]
-    intrusions: int = 0
+    # safety (szn_cli.safety): robot and pedestrians move linearly between touchdowns
+    min_distance: float = math.inf             # continuous closest approach, any pedestrian [m]
+    touchdown_min_distance: float = math.inf   # ... at the touchdowns only [m]
+    at_fault_intrusions: int = 0   # steps within 0.5 m walking toward someone at > 0.1 m/s
+    passive_intrusions: int = 0    # steps within 0.5 m, none at fault
+    freezing_steps: int = 0        # steps slower than 0.05 m/s before the goal
+    intrusions: int = 0            # pedestrians in twice the personal-space box, summed
     social_metric: list = field(default_factory=list)   # ESN-path deviation per step
     path_length: float = 0.0
     frames: list = field(default_factory=list)
 
     @property
     def safe(self) -> bool:
+        """Navigation safety: never closer than 0.5 m, between touchdowns included."""
         return self.min_distance >= SAFE_DISTANCE
+
+    @property
+    def fallback_rate(self) -> float | None:
+        """Fraction of the solves that sent a fallback step (None: no planner)."""
+        return safety.fallback_rate(self.fallbacks)
 
     def to_json(self) -> dict:
         d = asdict(self)
-        d['safe'] = self.safe
+        d.update(safe=self.safe, fallback_rate=self.fallback_rate,
+                 at_fault=self.at_fault_intrusions > 0,
+                 passive=self.passive_intrusions > 0)
         return d
 
 
@@ -145,19 +160,20 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     """Run one trial; deterministic given the spec (and ``lip``, which replaces the
     paper's LIP with the spec's step length)."""
     from szn_sim.crowd import make_crowd
-    from szn_sim.crowd.scene import Scene
+    from szn_sim.crowd.scene import load_scenario, Scene
 
     os.environ.setdefault('OMP_NUM_THREADS', '1')
     lip = lip or LipParams(dx_bounds=(-spec.step_length, spec.step_length))
     T = lip.step_duration
     rng = np.random.default_rng(spec.seed)
-    scene = Scene.paper().with_robot_start(rng)
+    scene = (load_scenario(spec.scenario) if spec.scenario else Scene.paper()) \
+        .with_robot_start(rng)
     # recorded people cannot react: a replay is always the invisible-robot condition
     visible = spec.visible and spec.crowd != 'replay'
     crowd = make_crowd(spec.crowd, spec.pedestrians, rng, scene, robot_visible=visible,
                        **spec.crowd_params)
     goal = np.asarray(scene.robot_goal, dtype=float)
-    x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0, 0.0])
+    x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0])
     planner = _planner_for(spec.planner, lip, spec.on_infeasible, spec.model_error_gp,
                            spec.time_budget, spec.mpc)
     calibration = OnlineSetCalibration(spec.set_coverage, step_duration=T) \
@@ -170,6 +186,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     ego_next = np.zeros(2)
     robot_vel = np.zeros(2)
     a, b = MpcConfig().personal_space
+    safety_log = safety.SafetyLog()
     for step in range(spec.max_steps):
         ids = crowd.ids
         near = ids[np.linalg.norm(crowd.positions - x[:2], axis=1) <= 4.0]
@@ -193,35 +210,37 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
         elif spec.planner == 'straight':
             # v_loc 0.5 m/s for the paper's 0.2 m steps, in proportion for longer ones
             u = toward_goal_controls(lip, x, goal, 1, v_desired=2.5 * lip.dx_bounds[1])[0]
-            x_next = rollout(lip, x, u[None])[1]
+            x_next = cs.rollout(lip, x, u[None])[1]
         else:  # orca
             v = _orca_robot_step(x[:2], robot_vel, goal, crowd.positions, crowd.velocities,
                                  T, spec.orca_max_speed, spec.orca_radius)
             x_next = np.array([x[0] + v[0] * T, x[1] + v[1] * T, float(np.linalg.norm(v)),
-                               math.atan2(v[1], v[0]) if np.linalg.norm(v) > 1e-6 else x[3],
-                               0.0])
+                               math.atan2(v[1], v[0]) if np.linalg.norm(v) > 1e-6 else x[3]])
         robot_vel = (x_next[:2] - x[:2]) / T
         if spec.keep_frames:       # robot and crowd at the same instant, the plan from it
             res.frames.append(_frame(x, plan, crowd, peds))
+        before = crowd.ids, crowd.positions
         crowd.step(T, x[:2], robot_vel)
+        # the robot walks linearly from x to x_next, the pedestrians between their rows
+        safety_log.add(step, x[:2], x_next[:2], before[1], crowd.positions, T,
+                       safety.pairs_by_id(before[0], crowd.ids))
         x = x_next
         log.append(dict(zip(crowd.ids.tolist(), crowd.positions)))
         res.steps = step + 1
         res.speeds.append(float(np.linalg.norm(robot_vel)))
         res.path_length += float(np.linalg.norm(robot_vel) * T)
-        if len(crowd.positions):
-            rel = crowd.positions - x[:2]
-            dist = np.linalg.norm(rel, axis=1)
-            res.min_distance = min(res.min_distance, float(dist.min()))
-            c, s = math.cos(x[3]), math.sin(x[3])
-            along, across = rel @ [c, s], rel @ [-s, c]
-            # both agents' personal space: twice the robot's a x b box
-            res.intrusions += int(np.sum((np.abs(along) <= 2 * a) & (np.abs(across) <= 2 * b)))
+        res.touchdown_min_distance = min(res.touchdown_min_distance,
+                                         safety.nearest_distance(x[:2], crowd.positions))
+        res.intrusions += safety.personal_space_intrusions(x[:2], x[3], crowd.positions, a, b)
         if np.linalg.norm(x[:2] - goal) <= GOAL_RADIUS:
             res.reached = True
             break
     if spec.keep_frames:
         res.frames.append(_frame(x, None, crowd, None))
+    res.min_distance = safety_log.min_distance
+    res.at_fault_intrusions = safety_log.at_fault_intrusions
+    res.passive_intrusions = safety_log.passive_intrusions
+    res.freezing_steps = safety.freezing_steps(res.speeds)  # the loop ends at the goal
     return res
 
 

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from szn_cli.safety import fallback_rate
+
 from .episode import TrialResult
 
 
@@ -26,6 +28,9 @@ def summarize(trials: list[TrialResult]) -> dict:
              for t in reached]
     statuses = Counter(int(s) for t in trials for s in t.statuses)
     fallbacks = Counter(int(f) for t in trials for f in t.fallbacks)
+
+    def rate(flags) -> float:
+        return float(np.mean(list(flags))) if trials else 0.0
     return {
         'trials': len(trials),
         'success_rate': len(reached) / max(len(trials), 1),
@@ -33,8 +38,19 @@ def summarize(trials: list[TrialResult]) -> dict:
         'velocity': _stats([s for t in trials for s in t.speeds]),
         'solve_time_s': _stats(solve),
         'frequency_hz': (1.0 / float(np.median(solve))) if solve else None,
+        # continuous (between touchdowns too); safe: never closer than 0.5 m
         'min_distance_m': _stats([t.min_distance for t in trials]),
-        'safe_rate': float(np.mean([t.safe for t in trials])) if trials else 0.0,
+        'touchdown_min_distance_m': _stats([t.touchdown_min_distance for t in trials]),
+        'safe_rate': rate(t.safe for t in trials),
+        # episodes with a step within 0.5 m of someone, the robot walking toward them at
+        # > 0.1 m/s (at fault), or only other such steps (passive)
+        'at_fault_rate': rate(t.at_fault_intrusions > 0 for t in trials),
+        'passive_rate': rate(t.passive_intrusions > 0 for t in trials),
+        'at_fault_steps_per_trial': _stats([t.at_fault_intrusions for t in trials]),
+        'passive_steps_per_trial': _stats([t.passive_intrusions for t in trials]),
+        'freezing_steps_per_trial': _stats([t.freezing_steps for t in trials]),
+        # over every solve of every trial; None for the planner-less floors
+        'fallback_rate': fallback_rate([f for t in trials for f in t.fallbacks]),
         'intrusions_per_trial': float(np.mean([t.intrusions for t in trials])) if trials else 0,
         'social_metric': _stats([m for t in trials for m in t.social_metric]),
         'path_length_ratio': _stats(ratio),
@@ -88,9 +104,13 @@ def storyboard(trial: TrialResult, path: Path, panels: int = 4) -> None:
 
     from szn_planner.zonotope_vertices import vertices
 
+    from szn_sim.crowd.scene import load_scenario, Scene
+
     frames = trial.frames
     if not frames:
         raise ValueError('the trial was run without keep_frames')
+    scenario = trial.spec.get('scenario') if isinstance(trial.spec, dict) else ''
+    lo, hi = (load_scenario(scenario) if scenario else Scene.paper()).bounds
     picks = np.linspace(0, len(frames) - 1, panels).round().astype(int)
     fig, axes = plt.subplots(1, panels, figsize=(4.2 * panels, 4.4))
     path_xy = np.array([f['robot'][:2] for f in frames])
@@ -116,8 +136,8 @@ def storyboard(trial: TrialResult, path: Path, panels: int = 4) -> None:
             ax.add_patch(Polygon(verts, fill=False, color='tab:green', lw=0.8))
         ax.scatter([rx], [ry], s=60, color='tab:cyan', edgecolor='k', zorder=5)
         ax.plot(*trial.goal, '*', color='gold', ms=14, mec='k')
-        ax.set_xlim(-0.5, 14.5)
-        ax.set_ylim(-0.5, 14.5)
+        ax.set_xlim(lo[0] - 0.5, hi[0] + 0.5)
+        ax.set_ylim(lo[1] - 0.5, hi[1] + 0.5)
         ax.set_aspect('equal')
         ax.set_title(f'step {i}')
     np.atleast_1d(axes)[0].legend(fontsize=7, loc='lower right')
