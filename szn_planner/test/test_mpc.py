@@ -1,8 +1,11 @@
 """The step planners: plans are feasible, verified, avoid pedestrians; failures fall back."""
+import dataclasses
+
 import numpy as np
 import pytest
 
 from szn_planner import lip as cs
+from szn_planner.lip import LipParams
 from szn_planner.mpc.fallback import clearance
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.planner import StepPlanner
@@ -219,3 +222,69 @@ def test_evasive_fallback_without_pedestrians_walks_on_toward_the_goal(nets) -> 
     assert plan.fallback == FALLBACK_EVADE
     assert plan.states[-1, 0] > plan.states[0, 0]
     assert cs.kinematic_violation(p.cfg.lip, plan.states, plan.controls) <= 1e-9
+
+
+SIDE_STEPPER = LipParams(lateral_velocity_bound=0.4, lateral_step_bound=0.12,
+                         lateral_velocity_change_bound=0.3, velocity_change_bound=0.2)
+
+
+def pedestrian_with_sets(now, centers, half_width) -> Pedestrians:
+    """A pedestrian at ``now`` whose 7 predicted boxes are centered at ``centers``."""
+    gens = np.zeros((1, 7, 2, 4))
+    gens[..., 0, 0] = gens[..., 1, 1] = half_width
+    centers = np.asarray(centers, float)[None]
+    return Pedestrians(np.array([4]), np.tile(np.asarray(now, float), (1, 8, 1)), centers,
+                       gens, centers[:, -1].copy())
+
+
+def test_the_robot_does_not_walk_into_a_person_next_to_it_whatever_the_prediction(nets):
+    # a person 0.6 m ahead whose predicted sets are far away (a stale or wrong prediction):
+    # the sets alone let the robot walk on at 0.5 m/s into them; the present rows brake
+    peds = pedestrian_with_sets([0.6, 0.0], np.tile([5.0, 5.0], (7, 1)), 0.1)
+    blind = planner(nets, present_approach_speed=10.0).solve(walking_ego(), GOAL, peds)
+    assert blind.status == STATUS_OK and blind.states[1, 0] > 0.15
+    p = planner(nets)
+    plan = p.solve(walking_ego(), GOAL, peds)
+    assert plan.status == STATUS_OK and plan.fallback == FALLBACK_NONE, plan.message
+    # from v 0.4 m/s the least forward step ends at the lowest velocity the bounds allow
+    lip = p.cfg.lip
+    least = lip.step_gain * (0.4 + max(lip.v_bounds[0], 0.4 - lip.velocity_change_bound))
+    assert plan.states[1, 0] == pytest.approx(least, abs=1e-3)
+    assert p.verify(plan, peds, GOAL) == []
+    assert p.verify(blind, peds, GOAL) != []
+
+
+def test_mid_step_positions_are_checked(nets) -> None:
+    # a small robot set (no safety disc, a 5 cm personal space) and a pedestrian's set
+    # that lies across the middle of a 0.35 m step: both touchdowns are clear of it, the
+    # CoM half way between them is not
+    cfg = dict(safety_distance=0.0, personal_space=(0.05, 0.05))
+    lip = dataclasses.replace(SIDE_STEPPER, dx_bounds=(-0.2, 0.4))
+    x0 = np.array([0.0, 0.0, 1.0, 0.0, 0.0])
+    U = np.tile([cs.foot_for_velocity(lip, 1.0, 1.0), 0.0, 0.0], (4, 1))
+    X = cs.rollout(lip, x0, U)
+    mid = 0.5 * (X[0, :2] + X[1, :2])
+    # (the person stands far away now: only the predicted sets matter here)
+    peds = pedestrian_with_sets([5.0, 5.0], np.tile(mid, (7, 1)), 0.05)
+    plan = Plan(X, U, STATUS_OK, FALLBACK_NONE)
+    ends_only = StepPlanner(MpcConfig(lip=lip, check_midpoints=False, **cfg), nets[0])
+    assert ends_only.verify(plan, peds, GOAL, check_reach=False, steps=1) == []
+    full = StepPlanner(MpcConfig(lip=lip, **cfg), nets[0])
+    assert any('step 1 inside' in m for m in full.verify(plan, peds, GOAL, check_reach=False))
+
+
+def test_a_robot_that_can_side_step_gets_out_of_an_oncoming_walk(nets) -> None:
+    # a pedestrian walking straight at the robot at 1 m/s: no turn of 15 deg a step gets
+    # a 0.2 m-per-step robot out of its sets in time; a side step does
+    centers = np.array([1.3, 0.1]) - np.outer(np.arange(1, 8), [0.4, 0.0])
+    peds = pedestrian_with_sets([1.3, 0.1], centers, 0.15)
+    forward = planner(nets, lip=dataclasses.replace(SIDE_STEPPER, lateral_velocity_bound=0.0))
+    plain = forward.solve(walking_ego(), GOAL, peds)
+    p = planner(nets, lip=SIDE_STEPPER)
+    plan = p.solve(walking_ego(), GOAL, peds)
+    assert plan.status == STATUS_OK and p.verify(plan, peds, GOAL) == [], plan.message
+    assert np.max(np.abs(plan.states[:, 4])) > 0.2                   # it side-steps
+    assert plan.states[-1, 1] < -0.3                                  # away from the walk
+    assert cs.kinematic_violation(p.cfg.lip, plan.states, plan.controls) <= 1e-9
+    assert plan.soft_violation < plain.soft_violation - 0.1
+    assert np.all(plain.states[:, 4] == 0.0)                          # no lateral motion

@@ -68,6 +68,10 @@ class MpcConfig:
     # present_margin of the robot's CoM may not be approached faster than
     # present_approach_speed during the first step, whatever its predicted sets say
     present_margin: float = 0.3            # [m]
+    # the SQP is local: when its plan is infeasible, or clear at step 1 but inside a
+    # predicted set later by more than this, a second start from the evasive fallback's
+    # best candidate is solved too and the better plan kept [m]; inf: one start
+    restart_violation: float = 0.05
     present_approach_speed: float = 0.05   # [m/s]
 
     def __post_init__(self) -> None:
@@ -91,6 +95,8 @@ class MpcConfig:
             value = getattr(self, name)
             if not math.isfinite(value) or value < 0:
                 raise ValueError(f'{name} must be finite and >= 0, not {value}')
+        if math.isnan(self.restart_violation) or self.restart_violation < 0:
+            raise ValueError('restart_violation must be >= 0 (inf: one start)')
         if self.max_iterations < 1:
             raise ValueError('max_iterations must be >= 1')
 

@@ -282,7 +282,9 @@ class PresentRows:
     """The present: during the first step the CoM may not approach a pedestrian who is
     already within safety_distance + present_margin of it faster than
     present_approach_speed (on average over the step), whatever the predicted sets say
-    (a set that moves on can clear a plan that walks into a person standing there)."""
+    (a set that moves on can clear a plan that walks into a person standing there). When
+    the bounds do not let the robot brake or step aside that much in one step, the row
+    asks for the least approach they allow (``SolveContext.present_allowance``)."""
 
     def __init__(self, cfg: MpcConfig, layout: ProblemLayout) -> None:
         self.cfg, self.lo = cfg, layout
@@ -290,8 +292,7 @@ class PresentRows:
     def approach(self, ctx: SolveContext, X) -> np.ndarray:
         """How far the first step moves toward each near pedestrian, minus the allowance
         (P,) [m]; <= 0 holds."""
-        limit = self.cfg.present_approach_speed * self.cfg.lip.step_duration
-        return ctx.present @ (X[1, :2] - ctx.x0[:2]) - limit
+        return ctx.present @ (X[1, :2] - ctx.x0[:2]) - ctx.present_allowance
 
     def evaluate(self, ctx: SolveContext, X, jacobian: bool, blocks: list[Block],
                  violation: np.ndarray) -> None:

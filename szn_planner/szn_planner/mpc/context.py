@@ -4,12 +4,12 @@ Built once per solve (and once more, over every pedestrian, by the independent c
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
 
-from ..lip import wrap
+from ..lip import LipParams, control_ranges, delta_x, wrap
 from ..networks import szn
 from . import constraints as cs
 from .config import MpcConfig
@@ -31,6 +31,10 @@ class SolveContext:
     active: np.ndarray                 # (K, N) bool: (pedestrian, step) pairs that can bind
     present: np.ndarray                # (P, 2) unit vectors from x0 to pedestrians near it
     present_ids: np.ndarray            # (P,) their ids
+    # how far the first step may move toward each of them [m]: the allowance of
+    # present_approach_speed, or the least approach the bounds allow when the robot cannot
+    # brake or step aside that much within one step
+    present_allowance: np.ndarray = field(default_factory=lambda: np.zeros(0))
     social_centers: np.ndarray | None = None      # ESN's 7 centers (world) at the warm start
     social_generators: np.ndarray | None = None   # (7, 2, 4)
     theta_social: float = 0.0          # heading toward the social path's step N
@@ -88,8 +92,27 @@ def build_context(cfg: MpcConfig, esn, model_error: ModelError | None, x0, goal,
     dist_now = np.linalg.norm(rel, axis=1)
     near = dist_now < cfg.safety_distance + cfg.present_margin
     present = rel[near] / np.maximum(dist_now[near], 1e-9)[:, None]
+    allowance = np.maximum(cfg.present_approach_speed * cfg.lip.step_duration,
+                           least_approach(cfg.lip, x0, present) + 1e-6)
     ppn_past = (peds.history - x0[:2]).reshape(len(peds), 16) \
         if cfg.mode == 'coupled' and len(peds) else None
     return SolveContext(x0=x0, goal=goal, peds=peds, theta_goal=float(theta_goal), nbr=nbr,
                         model_error=G_mu, active=active, present=present,
-                        present_ids=peds.ids[near], ppn_past=ppn_past, **social)
+                        present_ids=peds.ids[near], present_allowance=allowance,
+                        ppn_past=ppn_past, **social)
+
+
+def least_approach(lip: LipParams, x0, directions: np.ndarray) -> np.ndarray:
+    """The least a first step from x0 can move along each unit vector (P, 2) [m]: the
+    step's displacement spans a box in the heading frame (its sagittal and lateral
+    ranges under the bounds), and a linear function is least at one of its corners."""
+    if not len(directions):
+        return np.zeros(0)
+    (f_lo, f_hi), (l_lo, l_hi) = control_ranges(lip, float(x0[2]), float(x0[4]))
+    dx = np.array([delta_x(lip, x0[2], f_hi), delta_x(lip, x0[2], f_lo)])   # low, high
+    dy = np.array([delta_x(lip, x0[4], l_hi), delta_x(lip, x0[4], l_lo)])
+    c, s = math.cos(x0[3]), math.sin(x0[3])
+    along = directions @ [c, s]
+    across = directions @ [-s, c]
+    return np.where(along > 0, along * dx[0], along * dx[1]) \
+        + np.where(across > 0, across * dy[0], across * dy[1])

@@ -10,6 +10,7 @@ from ..lip import LipParams, NU, clip_step, control_ranges, feasible_controls, \
     feasible_rollouts, rollout, stop_controls
 from . import constraints as cs
 from .config import MpcConfig
+from .context import least_approach
 from .scene import EgoState, FALLBACK_EVADE, FALLBACK_STOP, Pedestrians, Plan
 
 # the evasive fallback's candidate first steps: fractions of the feasible u_f range, of
@@ -85,7 +86,8 @@ def present_approach(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.nda
     if not near.any():
         return np.zeros(len(X))
     u = rel[near] / np.maximum(dist[near], 1e-9)[:, None]
-    limit = cfg.present_approach_speed * cfg.lip.step_duration
+    limit = np.maximum(cfg.present_approach_speed * cfg.lip.step_duration,
+                       least_approach(cfg.lip, X[0, 0], u) + 1e-6)
     toward = (X[:, 1, :2] - x0) @ u.T - limit                          # (C, P)
     return np.maximum(toward.max(1), 0.0)
 

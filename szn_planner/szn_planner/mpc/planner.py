@@ -34,7 +34,7 @@ from .objective import build_objective, cost_terms
 from .scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, \
     Pedestrians, Plan, STATUS_GOAL_REACHED, STATUS_INFEASIBLE, STATUS_INVALID_INPUT, \
     STATUS_OK, STATUS_SOLVER_ERROR, STATUS_UNSAFE_SOLUTION
-from .sqp import SqpSolver
+from .sqp import SqpResult, SqpSolver
 
 
 def gp_model_error(gp) -> ModelError:
@@ -146,6 +146,10 @@ class StepPlanner:
         ctx = build_context(cfg, self.esn, self.model_error, x0, goal, peds, X, U)
         objective = build_objective(cfg, self.layout, ctx)
         res = self.sqp.solve(ctx, objective, U, t0)
+        if self._restart(res):
+            start = evasive_plan(cfg, ego, peds, goal, res.status, '')
+            second = self.sqp.solve(ctx, objective, start.controls, t0)
+            res = min(res, second, key=self._rank)
         X, U = res.X, res.U
         plan = Plan(X.copy(), U.copy(), res.status, FALLBACK_NONE, res.message,
                     iterations=res.iterations, cost_terms=cost_terms(cfg, ctx, X),
@@ -168,6 +172,19 @@ class StepPlanner:
                 plan.message = (f'soft rows violated by {check.soft_violation:.3g} m (later '
                                 'steps or the social reach set)')
         return plan
+
+    def _restart(self, res: SqpResult) -> bool:
+        """Whether a first SQP run is worth a second start (see restart_violation)."""
+        N, L = self.cfg.horizon, self.layout
+        if res.status not in (STATUS_OK, STATUS_INFEASIBLE, STATUS_SOLVER_ERROR):
+            return False                         # out of time
+        soft = res.violation[N:2 * N][~L.hard[N:2 * N]]
+        return res.status != STATUS_OK or float(soft.max(initial=0.0)) > \
+            self.cfg.restart_violation
+
+    def _rank(self, res: SqpResult) -> tuple:
+        """Order of SQP results: hard-feasible first, then by merit."""
+        return (res.status != STATUS_OK, res.merit)
 
     def _warm_controls(self, ego: EgoState, goal: np.ndarray) -> np.ndarray:
         """The previous plan shifted by one step, else a walk toward the goal."""

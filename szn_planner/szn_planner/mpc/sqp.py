@@ -44,6 +44,7 @@ class SqpResult:
     message: str
     iterations: int
     violation: np.ndarray      # (n_s,) at the returned plan
+    merit: float = np.inf      # exact L1 merit there
 
 
 class SqpSolver:
@@ -112,7 +113,7 @@ class SqpSolver:
         else:
             if L.hard_violation(lin.violation) <= tol:
                 status, message = STATUS_OK, ''
-        return SqpResult(X, U, status, message, it, lin.violation)
+        return SqpResult(X, U, status, message, it, lin.violation, lin.merit)
 
     def describe(self, violation: np.ndarray) -> str:
         """Which hard groups are violated, e.g. 'collision at step 1, present'."""
