@@ -18,10 +18,10 @@ import numpy as np
 
 from szn_cli import safety
 from szn_planner.lip import LipParams
-from szn_planner.mpc import constraints as cs
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.model_error import load_model_error_gp
-from szn_planner.mpc.planner import gp_model_error, StepPlanner, toward_goal_controls
+from szn_planner.lip import rollout, toward_goal_controls
+from szn_planner.mpc.planner import gp_model_error, StepPlanner
 from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, Pedestrians, STATUS_OK
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
@@ -173,7 +173,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     crowd = make_crowd(spec.crowd, spec.pedestrians, rng, scene, robot_visible=visible,
                        **spec.crowd_params)
     goal = np.asarray(scene.robot_goal, dtype=float)
-    x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0])
+    x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0, 0.0])
     planner = _planner_for(spec.planner, lip, spec.on_infeasible, spec.model_error_gp,
                            spec.time_budget, spec.mpc)
     calibration = OnlineSetCalibration(spec.set_coverage, step_duration=T) \
@@ -210,12 +210,13 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
         elif spec.planner == 'straight':
             # v_loc 0.5 m/s for the paper's 0.2 m steps, in proportion for longer ones
             u = toward_goal_controls(lip, x, goal, 1, v_desired=2.5 * lip.dx_bounds[1])[0]
-            x_next = cs.rollout(lip, x, u[None])[1]
+            x_next = rollout(lip, x, u[None])[1]
         else:  # orca
             v = _orca_robot_step(x[:2], robot_vel, goal, crowd.positions, crowd.velocities,
                                  T, spec.orca_max_speed, spec.orca_radius)
             x_next = np.array([x[0] + v[0] * T, x[1] + v[1] * T, float(np.linalg.norm(v)),
-                               math.atan2(v[1], v[0]) if np.linalg.norm(v) > 1e-6 else x[3]])
+                               math.atan2(v[1], v[0]) if np.linalg.norm(v) > 1e-6 else x[3],
+                               0.0])
         robot_vel = (x_next[:2] - x[:2]) / T
         if spec.keep_frames:       # robot and crowd at the same instant, the plan from it
             res.frames.append(_frame(x, plan, crowd, peds))
