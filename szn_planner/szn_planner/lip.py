@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math as _math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -78,10 +79,21 @@ class LipParams:
                    lateral_step_bound=envelope.lateral_step,
                    lateral_velocity_change_bound=envelope.lateral_velocity_change)
 
-    @property
+    # cached: the LIP map runs thousands of times a solve on plain floats
+    @cached_property
     def omega(self) -> float:
         """sqrt(g / H) [1/s]."""
         return _math.sqrt(GRAVITY / self.com_height)
+
+    @cached_property
+    def cosh_wt(self) -> float:
+        """cosh(omega T) [-]."""
+        return _math.cosh(self.omega * self.step_duration)
+
+    @cached_property
+    def sinh_wt(self) -> float:
+        """sinh(omega T) [-]."""
+        return _math.sinh(self.omega * self.step_duration)
 
     @property
     def lateral(self) -> bool:
@@ -102,20 +114,17 @@ class LipParams:
 
 def delta_x(p: LipParams, v, u_f):
     """CoM displacement over one step along one axis of the heading frame [m]."""
-    wT = p.omega * p.step_duration
-    return v * _math.sinh(wT) / p.omega + (1.0 - _math.cosh(wT)) * u_f
+    return v * p.sinh_wt / p.omega + (1.0 - p.cosh_wt) * u_f
 
 
 def next_velocity(p: LipParams, v, u_f):
     """CoM velocity along the same axis at the next contact switch [m/s]."""
-    wT = p.omega * p.step_duration
-    return _math.cosh(wT) * v - p.omega * _math.sinh(wT) * u_f
+    return p.cosh_wt * v - p.omega * p.sinh_wt * u_f
 
 
 def foot_for_velocity(p: LipParams, v, v_next):
     """The foot offset that takes v to v_next in one step (inverse of next_velocity) [m]."""
-    wT = p.omega * p.step_duration
-    return (_math.cosh(wT) * v - v_next) / (p.omega * _math.sinh(wT))
+    return (p.cosh_wt * v - v_next) / (p.omega * p.sinh_wt)
 
 
 def step(p: LipParams, state, control, math=_math):
@@ -150,8 +159,7 @@ def _axis_range(p: LipParams, v, v_bounds, dv: float, d_bounds, foot_bounds, xp=
     nearest single value when the bounds cannot all hold). On floats, or on arrays with
     ``xp`` = numpy."""
     mx, mn = (max, min) if xp is None else (xp.maximum, xp.minimum)
-    wT = p.omega * p.step_duration
-    b = 1.0 - _math.cosh(wT)                                    # d(dx)/d(u) < 0
+    b = 1.0 - p.cosh_wt                                         # d(dx)/d(u) < 0
     a = delta_x(p, v, 0.0)
     v_hi = mn(v_bounds[1], v + dv)
     v_lo = mx(v_bounds[0], v - dv)

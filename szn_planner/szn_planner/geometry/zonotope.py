@@ -6,6 +6,8 @@ per column, the layout of ``szn_msgs/Zonotope``).
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 EPS = 1e-9  # [m] below this a generator counts as degenerate
 
 
@@ -105,16 +107,20 @@ def collision_margin(c1, G1, c2, G2):
     return margin(c2, G, c1)
 
 
+@lru_cache(maxsize=64)
 def disc_generators(radius: float, n: int = 4):
     """Generators (2, n) of the regular 2n-gon zonotope centred at 0 whose inradius is
     ``radius``: the smallest such polygon that contains the disc of that radius.
 
     n equal generators at angles k pi / n give a half-width of L cot(pi / 2n) across
-    every edge, so L = radius tan(pi / 2n) (n = 4: an octagon, corners 8 % out).
+    every edge, so L = radius tan(pi / 2n) (n = 4: an octagon, corners 8 % out). The
+    array is cached and read-only (the planner asks for it thousands of times a solve).
     """
     import numpy as np
     if not radius >= 0.0 or n < 2:
         raise ValueError(f'disc_generators: need radius >= 0 and n >= 2, got {radius}, {n}')
     L = radius * np.tan(np.pi / (2 * n))
     ang = np.arange(n) * np.pi / n
-    return np.stack([L * np.cos(ang), L * np.sin(ang)])
+    G = np.stack([L * np.cos(ang), L * np.sin(ang)])
+    G.flags.writeable = False
+    return G

@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from ..geometry.zonotope import facet_values
 from ..lip import NX
 from ..networks import szn
 from ..networks.backends import NUMPY
@@ -76,9 +77,10 @@ class DynamicsRows:
                 lo[k], hi[k] = -bound - dv, bound - dv
         keep = np.isfinite(lo) | np.isfinite(hi)
         if not lip.lateral:
-            # vl is held at 0 by its box and the dynamics: a lateral step row would repeat
-            # them, and DAQP fails on the dependent equalities
-            keep &= np.arange(per * N) % per != NX + 1
+            # vl is held at 0 by its box and the dynamics: lateral step and speed-change
+            # rows would repeat them, and DAQP fails on the dependent equalities
+            row = np.arange(per * N) % per
+            keep &= (row != NX + 1) & (row != NX + 3)
         return A[keep], lo[keep], hi[keep]
 
 
@@ -151,6 +153,13 @@ class ZonotopeAvoidRows:
     def __init__(self, cfg: MpcConfig, layout: ProblemLayout, ppn=None,
                  reach: ReachRows | None = None) -> None:
         self.cfg, self.lo, self.ppn, self.reach = cfg, layout, ppn, reach
+        a, b = cfg.personal_space
+        # the summed sets stay the same over a solve when neither the pedestrians' sets
+        # (PPN inside the NLP) nor the robot's (a heading-dependent box, ESN generators)
+        # depend on the iterate: their half-space forms are then computed once per solve
+        self.fixed_sets = cfg.mode != 'coupled' and not cfg.avoid_with_social_generators \
+            and cfg.safety_distance > 0 and math.hypot(a, b) <= cfg.safety_distance
+        self._cache: tuple | None = None      # (context, (A, b, G) of its active pairs)
 
     def points(self) -> list[tuple[float, float]]:
         """The checked points of step q as weights (on X[q], on X[q+1])."""
@@ -210,11 +219,17 @@ class ZonotopeAvoidRows:
             return
         centers, gens, variants = self.predictions(ctx, X, jacobian)
         ego = self.ego_generators(ctx, X)[q_idx]
+        if self.fixed_sets and self._cache is not None and self._cache[0] is ctx:
+            A_all, b_all, G_all = self._cache[1]
+        else:
+            A_all, b_all, G_all = cs.avoid_halfspace(centers[k_idx, q_idx],
+                                                     gens[k_idx, q_idx], ego)
+            self._cache = (ctx, (A_all, b_all, G_all)) if self.fixed_sets else None
         rng = np.arange(len(k_idx))
         worst = np.zeros(N)
         for w0, w1 in self.points():
             p = w0 * X[q_idx, :2] + w1 * X[q_idx + 1, :2]
-            vals, A_face = cs.avoid_faces(centers[k_idx, q_idx], gens[k_idx, q_idx], ego, p)
+            vals, A_face = facet_values(A_all, b_all, G_all, p), A_all
             face = np.argmax(vals, axis=1)
             g = vals[rng, face]
             np.maximum.at(worst, q_idx, -g)

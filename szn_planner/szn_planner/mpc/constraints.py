@@ -70,12 +70,19 @@ def reach_residual(center_rel, generators, step) -> np.ndarray:
     return containment_residual(A, b, step)
 
 
-def avoid_faces(ped_centers, ped_generators, ego_generators, point):
-    """Facet values A p - b of Z(c_k, [G_k, G_ego...]) at the ego CoM, and A; the ego is
-    clear of pedestrian k iff the largest value is > 0 (paper Prop. 1, constraint avoid)."""
+def avoid_halfspace(ped_centers, ped_generators, ego_generators):
+    """Half-space form (A, b) and generators G of Z(c_k, [G_k, G_ego...]), the set the
+    ego CoM must stay out of (paper Prop. 1, constraint avoid)."""
     G = np.concatenate([ped_generators, np.broadcast_to(
         ego_generators, ped_generators.shape[:-1] + ego_generators.shape[-1:])], -1)
     A, b = halfspace(ped_centers, G)
+    return A, b, G
+
+
+def avoid_faces(ped_centers, ped_generators, ego_generators, point):
+    """Facet values A p - b of Z(c_k, [G_k, G_ego...]) at the ego CoM, and A; the ego is
+    clear of pedestrian k iff the largest value is > 0 (paper Prop. 1, constraint avoid)."""
+    A, b, G = avoid_halfspace(ped_centers, ped_generators, ego_generators)
     return facet_values(A, b, G, point), A
 
 

@@ -167,8 +167,14 @@ class SqpSolver:
         lbx[:L.n_w] = np.maximum(lbx[:L.n_w], lo_abs - w)
         ubx[:L.n_w] = np.minimum(ubx[:L.n_w], hi_abs - w)
         lbx[:L.n_w] = np.minimum(lbx[:L.n_w], ubx[:L.n_w])   # numerical safety
-        sol = self._solver(m_cap)(h=objective.H, g=g, a=A, lba=lba, uba=uba, lbx=lbx, ubx=ubx)
+        solver = self._solver(m_cap)
+        sol = solver(h=objective.H, g=g, a=A, lba=lba, uba=uba, lbx=lbx, ubx=ubx)
         dz = np.asarray(sol['x']).reshape(-1)
+        if not solver.stats().get('success', True):
+            # every row is elastic, so the QP is feasible: a failure is numerical (e.g.
+            # dependent equalities), and its x is not a step
+            raise RuntimeError(f"{cfg.qp_solver} failed on the QP "
+                               f"({solver.stats().get('return_status')})")
         if not np.all(np.isfinite(dz)):
             raise RuntimeError(f'{cfg.qp_solver} returned a non-finite step')
         return dz
