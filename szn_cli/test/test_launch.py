@@ -53,6 +53,18 @@ def test_the_shipped_paper_scene_parses_with_the_paper_goal() -> None:
     assert hw.node('crowd_sim').parameters['kind'] == 'social_force'
 
 
+@pytest.mark.parametrize('scene', ['hw_oncoming_pair', 'hw_oncoming_pair_offset',
+                                   'hw_oncoming_group', 'hw_standing_group_and_oncoming_pair'])
+def test_the_oncoming_scenes_run_the_non_reactive_crowd(scene: str) -> None:
+    spec = load(LAUNCH_DIR / f'{scene}.yaml')
+    assert spec.scenario == scene and (spec.goal.x, spec.goal.y) == (5.72, 1.18)
+    crowd = spec.node('crowd_sim').parameters
+    assert crowd['kind'] == 'kinematic' and crowd['robot_visible'] is False
+    assert crowd['robot_start'] == [0.0, 0.0]
+    scenario = LAUNCH_DIR.parent / 'szn_sim' / 'config' / 'scenarios' / f'{scene}.yaml'
+    assert 'crowd: kinematic' in scenario.read_text()
+
+
 def test_extends_set_and_node_options(tmp_path: Path) -> None:
     write(tmp_path, 'base.yaml', MINIMAL)
     child = write(tmp_path, 'child.yaml', """

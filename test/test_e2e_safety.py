@@ -1,0 +1,71 @@
+"""End to end: a scripted, non-reactive oncoming scene through the full graph, and the
+safety metrics of `szn launch --summary` (about a minute).
+
+`launch/hw_oncoming_pair.yaml` runs crowd_sim with the kinematic crowd: the pair must
+keep its lines however close the MuJoCo robot comes, and the summary's safety metrics
+(continuous min distance, at-fault / passive intrusions, freezing, fallback rate) must be
+there and agree with each other and with the run's bag.
+"""
+from __future__ import annotations
+
+import json
+import os
+import random
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+ENV = {**os.environ, 'OMP_NUM_THREADS': '1'}
+
+
+def _sec(stamp) -> float:
+    return stamp.sec + 1e-9 * stamp.nanosec
+
+
+def test_oncoming_pair_walks_its_lines_and_the_summary_has_the_safety_metrics(
+        tmp_path: Path) -> None:
+    from szn_cli.bag.mcap_io import BagReader
+    from szn_cli.bag.ros import decoded_messages
+
+    bag, summary = tmp_path / 'run.mcap', tmp_path / 'summary.json'
+    p = subprocess.run(
+        ['szn', 'launch', str(ROOT / 'launch' / 'hw_oncoming_pair.yaml'), '--domain-id',
+         str(random.randint(100, 199)), '--record', str(bag), '--summary', str(summary),
+         '--timeout', '150', '--headless', '--color', 'never'],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=200)
+    # whether the robot gets through is the planner's business; the run must end cleanly
+    assert p.returncode in (0, 1), p.stdout[-3000:]
+    s = json.loads(summary.read_text())
+    assert s['steps'] >= 10, s
+    # about 20 mocap frames per second of the graph clock were evaluated
+    assert s['mocap_frames'] >= 15 * s['graph_time_s'], s
+    md = s['min_pedestrian_distance_m']
+    assert md is not None and 0.0 <= md < 3.0 and s['safe'] == (md >= 0.5)
+    # closer than 0.5 m at some instant <=> some step counted an intrusion
+    intrusions = s['at_fault_intrusions'] + s['passive_intrusions']
+    assert (intrusions > 0) == (md < 0.5), s
+    assert intrusions <= s['touchdowns'] + 1 and 0 <= s['freezing_steps'] <= s['steps']
+    assert s['fallback_rate'] == s['fallbacks'] / s['solves'], s
+    assert f"{s['at_fault_intrusions']} / {s['passive_intrusions']} steps" in p.stdout
+
+    frames, lips = [], []
+    with BagReader(bag) as reader:
+        for topic, msg, _ in decoded_messages(reader, ['/mocap/pedestrians',
+                                                       '/robot/lip_state']):
+            if topic == '/mocap/pedestrians':
+                frames.append((_sec(msg.header.stamp),
+                               np.array([(q.position.x, q.position.y) for q in msg.poses])))
+            else:
+                lips.append((_sec(msg.header.stamp), msg.x, msg.y))
+    # non-reactive: every detection stays on the pair's lines y = +-0.35 m (1 cm noise)
+    ys = np.concatenate([xy[:, 1] for _, xy in frames if len(xy)])
+    assert np.all(np.abs(np.abs(ys) - 0.35) < 0.06), np.abs(np.abs(ys) - 0.35).max()
+    # the summary's distance (odometry, continuous) is the bag's CoM-at-touchdowns one,
+    # interpolated to each frame, within the gait's sway and the touchdown interpolation
+    t, x, y = (np.array(v) for v in zip(*lips))
+    d = min(float(np.min(np.linalg.norm(xy - [np.interp(ft, t, x), np.interp(ft, t, y)],
+                                        axis=1)))
+            for ft, xy in frames if len(xy) and t[0] <= ft <= t[-1])
+    assert abs(d - md) < 0.1, (d, md)
