@@ -144,11 +144,13 @@ class ReachRows:
 
 class ZonotopeAvoidRows:
     """The robot CoM outside every pedestrian's Minkowski-summed zonotope (paper
-    constraint avoid, Prop. 1) at the end of each step and, with ``check_midpoints``, half
-    way through it: zonotope q holds the pedestrian's positions at both ends of step q,
-    so it holds its whole straight walk over the step. The max over facets is non-smooth:
-    each evaluation keeps the facet that is largest at the iterate (a half-plane that
-    separates the robot from the set)."""
+    constraint avoid, Prop. 1). Set j holds the pedestrian's positions at both ends of
+    the step the robot starts at x_{j+1} (:class:`~.scene.Pedestrians`), so it holds its
+    whole straight walk over that step: x_{q+1} is checked against set q and, with
+    ``check_midpoints``, the CoM half way through step q against set q - 1, the
+    pedestrian over the same step (set 0 for the first step, whose start is the
+    present). The max over facets is non-smooth: each evaluation keeps the facet that is
+    largest at the iterate (a half-plane that separates the robot from the set)."""
 
     def __init__(self, cfg: MpcConfig, layout: ProblemLayout, ppn=None,
                  reach: ReachRows | None = None) -> None:
@@ -159,11 +161,12 @@ class ZonotopeAvoidRows:
         # depend on the iterate: their half-space forms are then computed once per solve
         self.fixed_sets = cfg.mode != 'coupled' and not cfg.avoid_with_social_generators \
             and cfg.safety_distance > 0 and math.hypot(a, b) <= cfg.safety_distance
-        self._cache: tuple | None = None      # (context, (A, b, G) of its active pairs)
+        self._cache: tuple | None = None      # (context, (A, b, G) of every set)
 
-    def points(self) -> list[tuple[float, float]]:
-        """The checked points of step q as weights (on X[q], on X[q+1])."""
-        return [(0.0, 1.0)] + ([(0.5, 0.5)] if self.cfg.check_midpoints else [])
+    def points(self) -> list[tuple[float, float, int]]:
+        """The checked points of step q: weights on (x_q, x_{q+1}) and the shift from q
+        to the index of the set they are checked against."""
+        return [(0.0, 1.0, 0)] + ([(0.5, 0.5, -1)] if self.cfg.check_midpoints else [])
 
     def predictions(self, ctx: SolveContext, X, derivative: bool):
         """Pedestrian zonotopes (K, N, ...) at this iterate, and their variants for the
@@ -197,39 +200,49 @@ class ZonotopeAvoidRows:
             social = np.zeros((N, 2, 0))
         return cs.ego_shape(X[1:, 3], social, ctx.model_error, a, b, cfg.safety_distance)
 
-    def clearance(self, ctx: SolveContext, X) -> np.ndarray:
-        """Clearance (K, N) of the plan's checked points from each pedestrian's set: the
-        largest facet value, > 0 outside [m]."""
-        N, K = self.cfg.horizon, len(ctx.peds)
-        centers, gens, _ = self.predictions(ctx, X, False)
+    def _summed_sets(self, ctx: SolveContext, X, centers, gens):
+        """(A, b, G) of every (pedestrian, set) Minkowski sum, (K, N, ...)."""
+        if self.fixed_sets and self._cache is not None and self._cache[0] is ctx:
+            return self._cache[1]
         ego = self.ego_generators(ctx, X)
-        ego = np.broadcast_to(ego[None], (K,) + ego.shape)
-        out = np.full((K, N), np.inf)
-        for w0, w1 in self.points():
-            p = np.broadcast_to(w0 * X[:N, :2] + w1 * X[1:, :2], (K, N, 2))
-            vals, _ = cs.avoid_faces(centers, gens, ego, p)
-            out = np.minimum(out, vals.max(-1))
+        sets = cs.avoid_halfspace(centers, gens, np.broadcast_to(ego[None],
+                                                                  (len(centers),) + ego.shape))
+        self._cache = (ctx, sets) if self.fixed_sets else None
+        return sets
+
+    def clearance(self, ctx: SolveContext, X) -> np.ndarray:
+        """Clearance (K, N) of each step's checked points from each pedestrian's set: the
+        largest facet value, > 0 outside [m]."""
+        N = self.cfg.horizon
+        centers, gens, _ = self.predictions(ctx, X, False)
+        A, b, G = self._summed_sets(ctx, X, centers, gens)
+        out = np.full((len(centers), N), np.inf)
+        q = np.arange(N)
+        for w0, w1, shift in self.points():
+            j = np.maximum(q + shift, 0)
+            p = np.broadcast_to(w0 * X[:N, :2] + w1 * X[1:, :2], out.shape + (2,))
+            out = np.minimum(out, facet_values(A[:, j], b[:, j], G[:, j], p).max(-1))
         return out
 
     def evaluate(self, ctx: SolveContext, X, jacobian: bool, blocks: list[Block],
                  violation: np.ndarray) -> None:
         N, L = self.cfg.horizon, self.lo
-        k_idx, q_idx = np.nonzero(ctx.active)      # (pedestrian, step) pairs that matter
-        if not len(k_idx):
+        if not ctx.active.any():
             return
         centers, gens, variants = self.predictions(ctx, X, jacobian)
-        ego = self.ego_generators(ctx, X)[q_idx]
-        if self.fixed_sets and self._cache is not None and self._cache[0] is ctx:
-            A_all, b_all, G_all = self._cache[1]
-        else:
-            A_all, b_all, G_all = cs.avoid_halfspace(centers[k_idx, q_idx],
-                                                     gens[k_idx, q_idx], ego)
-            self._cache = (ctx, (A_all, b_all, G_all)) if self.fixed_sets else None
-        rng = np.arange(len(k_idx))
+        A_all, b_all, G_all = self._summed_sets(ctx, X, centers, gens)
+        ego = self.ego_generators(ctx, X) if variants is not None else None
         worst = np.zeros(N)
-        for w0, w1 in self.points():
+        for w0, w1, shift in self.points():
+            # (pedestrian, step) pairs that matter, and the set each is checked against
+            k_idx, q_idx = np.nonzero(ctx.active[:, np.maximum(np.arange(N) + shift, 0)])
+            j_idx = np.maximum(q_idx + shift, 0)
+            if not len(k_idx):
+                continue
+            rng = np.arange(len(k_idx))
             p = w0 * X[q_idx, :2] + w1 * X[q_idx + 1, :2]
-            vals, A_face = facet_values(A_all, b_all, G_all, p), A_all
+            A_face = A_all[k_idx, j_idx]
+            vals = facet_values(A_face, b_all[k_idx, j_idx], G_all[k_idx, j_idx], p)
             face = np.argmax(vals, axis=1)
             g = vals[rng, face]
             np.maximum.at(worst, q_idx, -g)
@@ -244,8 +257,8 @@ class ZonotopeAvoidRows:
             if variants is not None:   # PPN's dependence on the first step (coupled)
                 vc, vg = variants
                 for j in range(2):
-                    vj, _ = cs.avoid_faces(vc[j + 1][k_idx, q_idx], vg[j + 1][k_idx, q_idx],
-                                           ego, p)
+                    vj, _ = cs.avoid_faces(vc[j + 1][k_idx, j_idx], vg[j + 1][k_idx, j_idx],
+                                           ego[j_idx], p)
                     A[:, L.ix(1, j)] -= (vj[rng, face] - g) / FD_STEP
             A[rng, L.avoid_slack(0) + q_idx] = -1.0
             near = g < self.cfg.row_activity_margin + 2 * self.cfg.max_step_length
@@ -293,13 +306,17 @@ class DcbfRows:
             blocks.append((A, np.full(K, -np.inf), val))
 
 
-class PresentRows:
-    """The present: during the first step the CoM may not approach a pedestrian who is
-    already within safety_distance + present_margin of it faster than
-    present_approach_speed (on average over the step), whatever the predicted sets say
-    (a set that moves on can clear a plan that walks into a person standing there). When
-    the bounds do not let the robot brake or step aside that much in one step, the row
-    asks for the least approach they allow (``SolveContext.present_allowance``)."""
+class ApproachRows:
+    """The robot may not walk toward a pedestrian who is near it: during step q its CoM
+    may approach each pedestrian within safety_distance + present_margin of it at most
+    present_approach_speed (on average over the step). Step 1 takes the pedestrians'
+    present positions, whatever their predicted sets say (a set that moves on can clear
+    a plan that walks into a person standing there): hard rows, and when the bounds do
+    not let the robot brake or step aside that much in one step they ask for the least
+    approach the bounds allow (``SolveContext.present_allowance``). Later steps take
+    where the pedestrians are predicted to be when the step starts
+    (:func:`szn_planner.networks.szn.touchdown_centers`): soft rows of that step's
+    collision group, which make the robot slow down in time for a person walking at it."""
 
     def __init__(self, cfg: MpcConfig, layout: ProblemLayout) -> None:
         self.cfg, self.lo = cfg, layout
@@ -311,13 +328,33 @@ class PresentRows:
 
     def evaluate(self, ctx: SolveContext, X, jacobian: bool, blocks: list[Block],
                  violation: np.ndarray) -> None:
-        if not len(ctx.present):
+        L, N, cfg = self.lo, self.cfg.horizon, self.cfg
+        if len(ctx.present):
+            val = self.approach(ctx, X)
+            violation[-1] = max(violation[-1], float(np.max(val)), 0.0)
+            if jacobian:
+                A = np.zeros((len(val), L.n_z))
+                A[:, L.ix(1, 0)], A[:, L.ix(1, 1)] = ctx.present[:, 0], ctx.present[:, 1]
+                A[:, L.present_slack] = -1.0
+                blocks.append((A, np.full(len(val), -np.inf), -val))
+        if N < 2 or not len(ctx.peds):
             return
-        L = self.lo
-        val = self.approach(ctx, X)
-        violation[-1] = max(violation[-1], float(np.max(val)), 0.0)
-        if jacobian:
-            A = np.zeros((len(val), L.n_z))
-            A[:, L.ix(1, 0)], A[:, L.ix(1, 1)] = ctx.present[:, 0], ctx.present[:, 1]
-            A[:, L.present_slack] = -1.0
-            blocks.append((A, np.full(len(val), -np.inf), -val))
+        limit = cfg.present_approach_speed * cfg.lip.step_duration
+        reach = cfg.safety_distance + cfg.present_margin
+        starts = szn.touchdown_centers(ctx.peds.centers)          # at x_1 .. x_7 [m]
+        for q in range(1, N):
+            rel = starts[:, q - 1] - X[q, :2]
+            dist = np.linalg.norm(rel, axis=1)
+            near = dist < reach
+            if not near.any():
+                continue
+            u = rel[near] / np.maximum(dist[near], 1e-9)[:, None]
+            val = u @ (X[q + 1, :2] - X[q, :2]) - limit
+            violation[N + q] = max(violation[N + q], float(np.max(val)), 0.0)
+            if jacobian:
+                A = np.zeros((len(val), L.n_z))
+                for j in range(2):
+                    A[:, L.ix(q + 1, j)] = u[:, j]
+                    A[:, L.ix(q, j)] = -u[:, j]
+                A[:, L.avoid_slack(q)] = -1.0
+                blocks.append((A, np.full(len(val), -np.inf), -val))

@@ -50,9 +50,11 @@ def clearance(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.ndarray:
     d = cfg.safety_distance
     K = len(peds)
     centers, gens = peds.centers[:, :N], peds.generators[:, :N]
-    points = [X[:, 1:, :2]]
+    # the points ZonotopeAvoidRows checks: each step's end against its set, its middle
+    # against the previous step's set (the pedestrian over the same step)
+    points = [(X[:, 1:, :2], np.arange(N))]
     if cfg.check_midpoints:
-        points.append(0.5 * (X[:, :-1, :2] + X[:, 1:, :2]))
+        points.append((0.5 * (X[:, :-1, :2] + X[:, 1:, :2]), np.maximum(np.arange(N) - 1, 0)))
     out = np.full((C, N), np.inf)
     if d > 0 and np.hypot(a, b) <= d:
         # the robot's set is the octagon alone, whatever the heading: one half-space
@@ -60,16 +62,16 @@ def clearance(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.ndarray:
         ego = cs.ego_shape(np.zeros(N), np.zeros((N, 2, 0)), None, a, b, d)
         G = np.concatenate([gens, np.broadcast_to(ego, (K,) + ego.shape)], -1)
         A, bb = halfspace(centers, G)                                  # (K, N, m, 2)
-        for p in points:
-            vals = facet_values(A[None], bb[None], G[None], p[:, None])
+        for p, j in points:
+            vals = facet_values(A[None, :, j], bb[None, :, j], G[None, :, j], p[:, None])
             out = np.minimum(out, vals.max(-1).min(1))
         return out
     ego = cs.ego_shape(X[:, 1:, 3], np.zeros((C, N, 2, 0)), None, a, b, d)
     ego_k = np.broadcast_to(ego[:, None], (C, K) + ego.shape[1:])
-    for p in points:
+    for p, j in points:
         point = np.broadcast_to(p[:, None], (C, K, N, 2))
-        vals, _ = cs.avoid_faces(np.broadcast_to(centers, (C,) + centers.shape),
-                                 np.broadcast_to(gens, (C,) + gens.shape), ego_k, point)
+        vals, _ = cs.avoid_faces(np.broadcast_to(centers[:, j], (C,) + centers.shape),
+                                 np.broadcast_to(gens[:, j], (C,) + gens.shape), ego_k, point)
         out = np.minimum(out, vals.max(-1).min(1))
     return out
 

@@ -26,7 +26,7 @@ import numpy as np
 from ..lip import rollout, toward_goal_controls
 from .check import Verification, verify
 from .config import MpcConfig
-from .constraint_sets import DcbfRows, PresentRows, ReachRows, ZonotopeAvoidRows
+from .constraint_sets import ApproachRows, DcbfRows, ReachRows, ZonotopeAvoidRows
 from .context import ModelError, build_context
 from .fallback import evasive_plan, shifted_controls, stop_plan
 from .layout import ProblemLayout
@@ -80,7 +80,7 @@ class StepPlanner:
         else:
             reach = ReachRows(config, self.layout, self.esn)
             sets += [reach, ZonotopeAvoidRows(config, self.layout, self.ppn, reach)]
-        sets.append(PresentRows(config, self.layout))
+        sets.append(ApproachRows(config, self.layout))
         self.constraint_sets = sets
         self.sqp = SqpSolver(config, self.layout, sets)
 
