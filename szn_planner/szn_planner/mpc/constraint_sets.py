@@ -205,8 +205,8 @@ class ZonotopeAvoidRows:
         if self.fixed_sets and self._cache is not None and self._cache[0] is ctx:
             return self._cache[1]
         ego = self.ego_generators(ctx, X)
-        sets = cs.avoid_halfspace(centers, gens, np.broadcast_to(ego[None],
-                                                                  (len(centers),) + ego.shape))
+        ego = np.broadcast_to(ego[None], (len(centers),) + ego.shape)
+        sets = cs.avoid_halfspace(centers, gens, ego)
         self._cache = (ctx, sets) if self.fixed_sets else None
         return sets
 
