@@ -180,8 +180,10 @@ def test_plans_keep_the_safety_distance_from_a_covered_pedestrian(nets) -> None:
     # the personal-space box alone the plan may pass 0.3 m from it; with d = 0.5 m every
     # planned CoM stays more than d from every point of the pedestrian's set
     peds = standing_pedestrian([1.0, 0.35], half_width=0.05)
-    near = planner(nets, safety_distance=0.0).solve(walking_ego(), GOAL, peds)
-    safe_planner = planner(nets)
+    # (no route around it: this is about the collision set)
+    near = planner(nets, safety_distance=0.0, route_clearance=0.0).solve(walking_ego(), GOAL,
+                                                                       peds)
+    safe_planner = planner(nets, route_clearance=0.0)
     assert safe_planner.cfg.safety_distance == 0.5
     plan = safe_planner.solve(walking_ego(), GOAL, peds)
     assert near.status == STATUS_OK and plan.status == STATUS_OK, (near.message, plan.message)
@@ -241,9 +243,10 @@ def test_the_robot_does_not_walk_into_a_person_next_to_it_whatever_the_predictio
     # a person 0.6 m ahead whose predicted sets are far away (a stale or wrong prediction):
     # the sets alone let the robot walk on at 0.5 m/s into them; the present rows brake
     peds = pedestrian_with_sets([0.6, 0.0], np.tile([5.0, 5.0], (7, 1)), 0.1)
-    blind = planner(nets, present_approach_speed=10.0).solve(walking_ego(), GOAL, peds)
+    blind = planner(nets, present_approach_speed=10.0, route_clearance=0.0).solve(
+        walking_ego(), GOAL, peds)
     assert blind.status == STATUS_OK and blind.states[1, 0] > 0.15
-    p = planner(nets)
+    p = planner(nets, route_clearance=0.0)
     plan = p.solve(walking_ego(), GOAL, peds)
     assert plan.status == STATUS_OK and plan.fallback == FALLBACK_NONE, plan.message
     # from v 0.4 m/s the least forward step ends at the lowest velocity the bounds allow
@@ -288,3 +291,30 @@ def test_a_robot_that_can_side_step_gets_out_of_an_oncoming_walk(nets) -> None:
     assert cs.kinematic_violation(p.cfg.lip, plan.states, plan.controls) <= 1e-9
     assert plan.soft_violation < plain.soft_violation - 0.1
     assert np.all(plain.states[:, 4] == 0.0)                          # no lateral motion
+
+
+def test_a_standing_group_in_the_way_is_walked_around_not_stood_before(nets) -> None:
+    from szn_planner.mpc.route import local_goal
+    # three people standing across the line to the goal, 2 m ahead
+    group = [[2.0, -0.3], [2.1, 0.2], [2.3, 0.0]]
+    gens = np.zeros((3, 7, 2, 4))
+    gens[..., 0, 0] = gens[..., 1, 1] = 0.1
+    centers = np.repeat(np.array(group, float)[:, None], 7, axis=1)
+    peds = Pedestrians(np.arange(3), np.repeat(centers[:, :1], 8, axis=1), centers, gens,
+                       centers[:, -1].copy())
+    p = planner(nets, lip=dataclasses.replace(SIDE_STEPPER, dx_bounds=(-0.2, 0.35),
+                                              v_bounds=(-0.1, 1.0)))
+    aim = local_goal(p.cfg, [0.0, 0.0], GOAL, peds)
+    assert abs(aim[1]) > 0.5 and np.linalg.norm(aim) < 3.0       # a point beside the group
+    # and the robot walks there: after 12 steps it is past the group, never close to it
+    ego = EgoState(0.0, 0.0, 0.0, 0.0)
+    for _ in range(12):
+        plan = p.solve(ego, GOAL, peds)
+        assert p.verify(plan, peds, GOAL) == [], plan.message
+        ego = EgoState(*plan.states[1])
+        assert np.min(np.linalg.norm(np.array(group) - [ego.x, ego.y], axis=1)) > 0.5
+    assert ego.x > 2.6
+    # the straight line to the goal being clear, the goal is the goal
+    clear = Pedestrians(np.arange(3), np.repeat(centers[:, :1], 8, axis=1) + [0, 3],
+                        centers + [0, 3], gens, centers[:, -1] + [0, 3])
+    np.testing.assert_array_equal(local_goal(p.cfg, [0.0, 0.0], GOAL, clear), GOAL)

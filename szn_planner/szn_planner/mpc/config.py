@@ -72,6 +72,13 @@ class MpcConfig:
     # predicted set later by more than this, a second start from the evasive fallback's
     # best candidate is solved too and the better plan kept [m]; inf: one start
     restart_violation: float = 0.05
+    # the route around standing pedestrians (mpc.route): the horizon aims at a local goal
+    # on the shortest path that keeps route_clearance from everyone predicted slower than
+    # route_standing_speed, when the straight line to the goal does not [m, m/s, m]; 0:
+    # aim at the goal
+    route_clearance: float = 0.8
+    route_standing_speed: float = 0.3
+    route_cell: float = 0.2
     present_approach_speed: float = 0.05   # [m/s]
 
     def __post_init__(self) -> None:
@@ -91,7 +98,10 @@ class MpcConfig:
                 raise ValueError(f'{name} must be finite and >= 0, not {value}')
         if not 1 <= self.hard_steps <= self.horizon:
             raise ValueError(f'hard_steps must be 1..horizon ({self.horizon})')
-        for name in ('soft_weight', 'present_margin', 'present_approach_speed'):
+        if not 0.05 <= self.route_cell <= 1.0:
+            raise ValueError(f'route_cell must be in [0.05, 1] m, not {self.route_cell}')
+        for name in ('soft_weight', 'present_margin', 'present_approach_speed',
+                     'route_clearance', 'route_standing_speed'):
             value = getattr(self, name)
             if not math.isfinite(value) or value < 0:
                 raise ValueError(f'{name} must be finite and >= 0, not {value}')

@@ -31,6 +31,7 @@ from .context import ModelError, build_context
 from .fallback import evasive_plan, shifted_controls, stop_plan
 from .layout import ProblemLayout
 from .objective import build_objective, cost_terms
+from .route import local_goal
 from .scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, \
     Pedestrians, Plan, STATUS_GOAL_REACHED, STATUS_INFEASIBLE, STATUS_INVALID_INPUT, \
     STATUS_OK, STATUS_SOLVER_ERROR, STATUS_UNSAFE_SOLUTION
@@ -107,13 +108,17 @@ class StepPlanner:
         if np.hypot(goal[0] - ego.x, goal[1] - ego.y) <= goal_tolerance:
             plan = self.stop_plan(ego, STATUS_GOAL_REACHED, 'within the goal tolerance')
             return self._finish(plan, t0, keep=False)
+        aim = local_goal(self.cfg, ego.as_array(), goal, pedestrians)
         try:
-            plan = self._optimise(ego, goal, pedestrians, t0)
+            plan = self._optimise(ego, aim, pedestrians, t0)
         except (RuntimeError, np.linalg.LinAlgError, FloatingPointError) as err:
             plan = Plan(np.zeros((0, 5)), np.zeros((0, 3)), STATUS_SOLVER_ERROR,
                         FALLBACK_NONE, f'solver error: {err}')
         if plan.status != STATUS_OK:
-            plan = self._fallback(ego, pedestrians, goal, plan)
+            plan = self._fallback(ego, pedestrians, aim, plan)
+        if not np.array_equal(aim, goal):
+            plan.message = (plan.message + '; ' if plan.message else '') + \
+                f'around standing pedestrians via ({aim[0]:.2f}, {aim[1]:.2f})'
         return self._finish(plan, t0)
 
     def check(self, plan: Plan, peds: Pedestrians, goal, check_reach: bool = True,
