@@ -181,8 +181,8 @@ def test_plans_keep_the_safety_distance_from_a_covered_pedestrian(nets) -> None:
     # planned CoM stays more than d from every point of the pedestrian's set
     peds = standing_pedestrian([1.0, 0.35], half_width=0.05)
     # (no route around it: this is about the collision set)
-    near = planner(nets, safety_distance=0.0, route_clearance=0.0).solve(walking_ego(), GOAL,
-                                                                       peds)
+    near = planner(nets, safety_distance=0.0, route_clearance=0.0).solve(
+        walking_ego(), GOAL, peds)
     safe_planner = planner(nets, route_clearance=0.0)
     assert safe_planner.cfg.safety_distance == 0.5
     plan = safe_planner.solve(walking_ego(), GOAL, peds)
