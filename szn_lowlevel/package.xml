@@ -24,6 +24,8 @@
   <exec_depend>python3-sklearn</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
   <!-- mujoco (and scikit-learn) come from PyPI: requirements.txt pins them -->
 
   <test_depend>python3-pytest</test_depend>

@@ -136,24 +136,33 @@ class Record:
                 'lateral_velocity_cmd', 'heading_change_cmd', 'heading', 'heading_ref',
                 'com', 'foot', 'contact_delay', 'changed', 'turning_since')
         out = {k: np.asarray(getattr(self, k), float) for k in keys}
-        out['lateral_step'], out['lateral_step_model'] = lateral_steps(self)
+        (out['lateral_step'], out['lateral_step_model'],
+         out['lateral_step_model_lip']) = lateral_steps(self)
         return out
 
 
 def lateral_steps(rec: Record, step_duration: float = 0.4,
-                  com_height: float = 0.95) -> tuple[np.ndarray, np.ndarray]:
+                  com_height: float = 0.95) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Per touchdown i >= 1: the CoM displacement [m] since touchdown i - 1 across the
-    heading of that step's start (its stance foot's yaw), and the planner's LIP value from
-    the commanded velocities, k (vl_cmd_q + vl_cmd_{q+1}); NaN for the first row."""
+    heading of that step's start (its stance foot's yaw); the planner's LIP value from the
+    commanded velocities, k (vl_cmd_q + vl_cmd_{q+1}); and the LIP's value with the start
+    velocity turned into step q's frame, k (vl_q cos dth - v_q sin dth + vl_{q+1}) with dth
+    the previous step's heading change (v_q and vl_q live in that step's frame: in a turn
+    the forward velocity has a component across the new heading, k v sin dth per step,
+    0.014 m at 0.4 m/s and 0.2 rad). NaN for the first row."""
     n = len(rec.lateral_velocity_cmd)
-    meas, model = np.full(n, np.nan), np.full(n, np.nan)
+    meas, model, turned = np.full(n, np.nan), np.full(n, np.nan), np.full(n, np.nan)
     k = alip.step_gain(step_duration, com_height)
     for i in range(1, n):
         yaw = rec.foot[i - 1][2]
         d = np.asarray(rec.com[i][:2], float) - np.asarray(rec.com[i - 1][:2], float)
         meas[i] = -math.sin(yaw) * d[0] + math.cos(yaw) * d[1]
-        model[i] = k * (rec.lateral_velocity_cmd[i - 1] + rec.lateral_velocity_cmd[i])
-    return meas, model
+        vl_q, vl_next = rec.lateral_velocity_cmd[i - 1], rec.lateral_velocity_cmd[i]
+        model[i] = k * (vl_q + vl_next)
+        dth = rec.heading_change_cmd[i - 1]
+        turned[i] = k * (vl_q * math.cos(dth) - rec.velocity_cmd[i - 1] * math.sin(dth)
+                         + vl_next)
+    return meas, model, turned
 
 
 def tilt(state: RobotState) -> tuple[float, float]:
@@ -288,6 +297,9 @@ def metrics(rec: Record, step_duration: float = 0.4, step_width_target: float = 
     out['lateral_error_rms'] = (float(np.sqrt(np.mean(lat[lat_ok] ** 2))) if np.any(lat_ok)
                                 else float('nan'))
     out['lateral_error_max'] = _max(np.abs(lat[lat_ok]))
+    lat_lip = (a['lateral_step'] - a['lateral_step_model_lip'])[lat_ok]
+    out['lateral_error_rms_lip'] = (float(np.sqrt(np.mean(lat_lip ** 2))) if lat_lip.size
+                                    else float('nan'))
     out['lateral_step_mean'] = (float(np.mean(a['lateral_step'][lat_ok])) if np.any(lat_ok)
                                 else float('nan'))
     vl_err = a['lateral_velocity'] - a['lateral_velocity_cmd'] if n else np.zeros(0)

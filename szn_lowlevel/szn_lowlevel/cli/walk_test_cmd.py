@@ -17,6 +17,7 @@ Example:
   szn walk-test --quick
   szn walk-test --json out/walk_test/results.json --plots out/walk_test
   szn walk-test --mode graph --quick --conditions v0.4
+  szn walk-test --envelope szn_lowlevel/config/robot_envelope.yaml
 """
 from __future__ import annotations
 
@@ -33,6 +34,7 @@ COLUMNS = (('falls', 'falls', '{:d}'), ('v rms', 'velocity_rms', '{:.3f}'),
            ('dT max', 'step_duration_error_max', '{:.3f}'),
            ('width', 'spacing_mean', '{:.3f}'), ('width err', 'spacing_error_max', '{:.3f}'),
            ('dy', 'lateral_step_mean', '{:+.3f}'), ('dy rms', 'lateral_error_rms', '{:.3f}'),
+           ('dy lip', 'lateral_error_rms_lip', '{:.3f}'),
            ('sat', 'saturation_fraction', '{:.3f}'), ('tick ms', 'tick_median_ms', '{:.2f}'),
            ('RTF', 'real_time_factor', '{:.2f}'))
 
@@ -54,6 +56,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--strict', action='store_true',
                         help='exit 1 when a condition misses a target')
     parser.add_argument('--quiet', action='store_true', help='no progress bar')
+    parser.add_argument('--envelope', type=Path, default=None, metavar='OUT.yaml',
+                        help='measure the robot envelope (speed, speed change, turn, side '
+                        'step and their combinations within the targets) and write it')
+    parser.add_argument('--envelope-steps', type=int, default=None,
+                        help='steps per envelope row (default 36)')
+    parser.add_argument('--envelope-name', default='mujoco_digit_like',
+                        help='the name written into the envelope file')
 
 
 def _cell(fmt: str, value, ok: bool | None) -> str:
@@ -75,10 +84,58 @@ def format_table(results: list[dict]) -> str:
     return '\n'.join('  '.join(cell.rjust(w) for cell, w in zip(row, widths)) for row in rows)
 
 
+def run_envelope(args: argparse.Namespace) -> int:
+    """``--envelope``: the envelope search with a progress bar, its rows and the file."""
+    from tqdm import tqdm
+
+    from ..envelope_search import STEPS, Search
+    steps = args.envelope_steps or STEPS
+    if steps < 20:
+        print('szn walk-test: --envelope-steps must be at least 20 (ramp, jumps, settling)',
+              file=sys.stderr)
+        return 2
+    expected_rows = 60                 # about what the search runs; the bar grows if needed
+    with tqdm(total=expected_rows * steps, unit='step', disable=args.quiet,
+              file=sys.stderr) as bar:
+        done = [0]
+
+        def on_step(k: int) -> None:
+            bar.update(1)
+            done[0] += 1
+            if done[0] > bar.total:
+                bar.total = done[0] + steps
+                bar.refresh()
+
+        def on_row(case, row) -> None:
+            bar.set_description(f'{case.kind} {case.name}: '
+                                f'{"pass" if row["pass"] else "miss"}')
+            if args.quiet:
+                return
+            tqdm.write(f'{case.name:34s} {case.kind:12s} '
+                       f'{"pass" if row["pass"] else "MISS " + ",".join(row["failed"])}',
+                       file=sys.stderr)
+
+        search = Search(steps, on_row=on_row, on_step=on_step)
+        bounds = search.measure()
+    source = (f'szn walk-test --envelope {args.envelope}'
+              + (f' --envelope-steps {steps}' if args.envelope_steps else ''))
+    env = search.envelope(bounds, args.envelope_name, source)
+    print(f'envelope ({len(search.rows)} rows of {steps} steps; '
+          f'{sum(r["pass"] for _, r in search.rows.values())} pass)')
+    for key in ('sagittal_velocity', 'sagittal_step', 'sagittal_foot', 'velocity_change',
+                'heading_change', 'lateral_velocity', 'lateral_step',
+                'lateral_velocity_change'):
+        print(f'  {key:24s} {getattr(env, key)}')
+    print(f'wrote {env.save(args.envelope)}')
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from ..benchmark import TARGETS, default_conditions, metrics
+    if args.envelope is not None:
+        return run_envelope(args)
     steps = QUICK_STEPS if args.quick else args.steps
     if steps < 2:
         print('szn walk-test: --steps must be at least 2', file=sys.stderr)
