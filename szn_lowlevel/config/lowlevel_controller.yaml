@@ -9,3 +9,5 @@ lowlevel_controller:
     step_width: 0.4             # lateral foot spacing W [m]
     swing_clearance: 0.10       # swing apex [m]
     model_path: ''              # empty: the packaged Digit-like model
+    robot: envelope             # robot envelope every StepCommand is clamped into: 'envelope'
+                                # (config/robot_envelope.yaml, measured), 'paper' or a file

@@ -7,6 +7,13 @@ answers). Latches the newest ``planner/step_command`` (szn_msgs/StepCommand) at 
 touchdown; with no command, or one older than ``command_timeout``, it steps in place. At
 each touchdown it publishes the achieved ``robot/lip_state`` (szn_msgs/LipState) and the
 footstep taken (``robot/footsteps``, szn_msgs/Footstep).
+
+Every command is held to the robot envelope (parameter ``robot``: 'envelope', the measured
+``config/robot_envelope.yaml``; 'paper'; or a file): speed, speed change and lateral
+velocity change against the last latched command, heading change and lateral velocity are
+clamped into it with a throttled warning and still executed; a non-finite one is refused.
+The stepping-in-place fallback goes through the same clamp, so a planner that stops
+answering at speed brakes within the envelope's speed change per step.
 """
 from __future__ import annotations
 
@@ -23,12 +30,21 @@ from szn_cli.node_main import spin_node
 from szn_msgs.msg import Footstep, JointCommand, LipState, StepCommand as StepCommandMsg
 
 from .controller import JOINT_NAMES, ControllerParams, StepCommand, WalkingController
+from .envelope import RobotEnvelope, resolve
 from szn_sim.robot import RobotState, base_rotation
 
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 COMMAND_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
-MAX_SPEED = 1.5          # |commanded v| accepted [m/s]
-MAX_TURN = 0.5           # |commanded heading change| accepted [rad]
+
+
+def hold_to_envelope(envelope: RobotEnvelope, desired: StepCommand,
+                     latched: StepCommand) -> tuple[StepCommand, list[str]]:
+    """``desired`` clamped into ``envelope``, the per-step changes taken against the
+    command ``latched`` for the current step; returns it and what was clamped."""
+    (v, dtheta, vl), notes = envelope.clamp(
+        desired.sagittal_velocity, desired.heading_change, desired.lateral_velocity,
+        last_sagittal=latched.sagittal_velocity, last_lateral=latched.lateral_velocity)
+    return StepCommand(v, dtheta, vl), notes
 
 
 def stamp_seconds(stamp) -> float:
@@ -53,6 +69,13 @@ class LowLevelController(Node):
             step_width=p('step_width', 0.4, 'lateral foot spacing W [m]'),
             clearance=p('swing_clearance', 0.10, 'swing apex above the ground [m]'))
         model_path = p('model_path', '', 'MJCF file; empty: the packaged digit_like.xml')
+        robot = p('robot', 'envelope', "the robot envelope every command is held to: "
+                  "'envelope' (measured, shipped), 'paper' or a YAML file")
+        self.envelope = resolve(robot)      # ValueError: one FATAL line from spin_node
+        if abs(self.envelope.step_duration - params.step_duration) > 1e-9:
+            raise ValueError(f'robot envelope {self.envelope.name!r} was measured with '
+                             f'{self.envelope.step_duration} s steps, this controller '
+                             f'walks {params.step_duration} s')
         self.core = WalkingController(params, model_path or None)
         self._joints: JointState | None = None
         self._odom: Odometry | None = None
@@ -68,7 +91,12 @@ class LowLevelController(Node):
         self.create_subscription(Odometry, 'robot/odom', self._on_odom, qos_profile_sensor_data)
         self.create_subscription(StepCommandMsg, 'planner/step_command', self._on_step_command,
                                  COMMAND_QOS)
-        self.get_logger().info('lowlevel_controller ready: ALIP + passivity walking')
+        e = self.envelope
+        self.get_logger().info(
+            f'lowlevel_controller ready: ALIP + passivity walking; commands held to the '
+            f'{e.name!r} envelope (v {e.sagittal_velocity[0]}..{e.sagittal_velocity[1]} m/s, '
+            f'dv {e.velocity_change} m/s, dtheta {e.heading_change} rad, vl '
+            f'{e.lateral_velocity} m/s per step)')
 
     def _declare(self, name: str, default, description: str):
         return self.declare_parameter(
@@ -77,13 +105,10 @@ class LowLevelController(Node):
     # -- inputs -----------------------------------------------------------------------
     def _on_step_command(self, msg: StepCommandMsg) -> None:
         if not (math.isfinite(msg.sagittal_velocity) and math.isfinite(msg.heading_change)
-                and math.isfinite(msg.lateral_velocity)
-                and abs(msg.sagittal_velocity) <= MAX_SPEED
-                and abs(msg.heading_change) <= MAX_TURN):
+                and math.isfinite(msg.lateral_velocity)):
             self.get_logger().warn(
-                f'ignoring a StepCommand out of bounds (v {msg.sagittal_velocity}, dtheta '
-                f'{msg.heading_change}, vl {msg.lateral_velocity}; limits {MAX_SPEED} m/s, '
-                f'{MAX_TURN} rad)',
+                f'ignoring a non-finite StepCommand (v {msg.sagittal_velocity}, dtheta '
+                f'{msg.heading_change}, vl {msg.lateral_velocity})',
                 throttle_duration_sec=2.0)
             return
         if msg.step_duration and abs(msg.step_duration - self.core.p.step_duration) > 1e-3:
@@ -160,10 +185,20 @@ class LowLevelController(Node):
             self._publish_touchdown(event)
 
     def _pending_command(self, now: float) -> StepCommand:
+        """The command to latch at the next touchdown, held to the envelope against the
+        one latched for the current step (checked every tick: the latched one changes at
+        each touchdown)."""
         msg = self._command
         if msg is None or now - self._command_received > self.command_timeout:
-            return StepCommand(0.0, 0.0)       # no or stale command: step in place
-        return StepCommand(msg.sagittal_velocity, msg.heading_change, msg.lateral_velocity)
+            desired = StepCommand(0.0, 0.0, 0.0)    # no or stale command: step in place
+        else:
+            desired = StepCommand(msg.sagittal_velocity, msg.heading_change,
+                                  msg.lateral_velocity)
+        held, notes = hold_to_envelope(self.envelope, desired, self.core.command)
+        if notes:
+            self.get_logger().warn(f'StepCommand held to the {self.envelope.name!r} robot '
+                                   f'envelope: {"; ".join(notes)}', throttle_duration_sec=2.0)
+        return held
 
     def _publish_touchdown(self, ev) -> None:
         lip = LipState(x=float(ev.com[0]), y=float(ev.com[1]),

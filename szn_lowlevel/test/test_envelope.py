@@ -5,7 +5,9 @@ import math
 
 import pytest
 
+from szn_lowlevel.controller import StepCommand
 from szn_lowlevel.envelope import MAX_FILE_BYTES, PAPER, RobotEnvelope, resolve, shipped_path
+from szn_lowlevel.lowlevel_node import hold_to_envelope
 
 ENV = RobotEnvelope(
     name='test', step_duration=0.4, com_height=0.95, sagittal_velocity=(-0.2, 1.2),
@@ -133,6 +135,15 @@ def test_clamp_holds_each_bound_and_keeps_good_commands() -> None:
     assert v == 1.0 and vl == 0.0
     with pytest.raises(ValueError, match='finite'):
         ENV.clamp(math.nan, 0.0, 0.0)
+
+
+def test_node_guard_holds_commands_to_the_envelope() -> None:
+    # the old guard accepted |v| <= 1.5 m/s and |dtheta| <= 0.5 rad unchanged
+    held, notes = hold_to_envelope(ENV, StepCommand(1.5, 0.5, 0.0), StepCommand(0.4, 0.0))
+    assert held.sagittal_velocity == pytest.approx(0.8)          # 0.4 + 0.4 per step
+    assert held.heading_change == pytest.approx(0.3) and len(notes) == 3
+    held, notes = hold_to_envelope(ENV, StepCommand(0.6, 0.0, 0.0), StepCommand(0.4, 0.0))
+    assert held == StepCommand(0.6, 0.0, 0.0) and notes == []
 
 
 def test_envelope_rows_jump_in_one_step_and_are_judged_on_every_step_after() -> None:

@@ -9,6 +9,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from szn_lowlevel.benchmark import Condition, metrics
+from szn_lowlevel.envelope import RobotEnvelope
 from szn_lowlevel.graph_walk import run_condition_graph, touchdown_array
 from szn_lowlevel.lowlevel_node import LowLevelController
 from szn_msgs.msg import LipState, StepCommand
@@ -30,6 +31,39 @@ def test_graph_walks_with_step_commands() -> None:
     assert 'real_time_factor' not in m['pass'] and m['real_time_factor'] > 0
 
 
+def test_commands_are_held_to_the_robot_envelope(tmp_path) -> None:
+    """The old guard passed |v| <= 1.5 m/s and |dtheta| <= 0.5 rad unchanged (and such a
+    command knocks the robot over); now every command is clamped into the envelope."""
+    env = RobotEnvelope(name='narrow', step_duration=0.4, com_height=0.95,
+                        sagittal_velocity=(-0.1, 0.5), sagittal_step=(-0.04, 0.18),
+                        sagittal_foot=(-0.1, 0.2), velocity_change=0.1, heading_change=0.15,
+                        lateral_velocity=0.15, lateral_step=0.05,
+                        lateral_velocity_change=0.1)
+    path = env.save(tmp_path / 'narrow.yaml')
+    rec = run_condition_graph(Condition('too_much', 1.5, heading_change=0.5, steps=10,
+                                        lateral_step=1.0),
+                              extra_parameters={'robot': str(path)})
+    assert not rec.fell
+    v = np.asarray(rec.velocity)
+    assert np.all(v < 0.5 + 0.08) and v[-1] == pytest.approx(0.5, abs=0.08)
+    assert np.all(np.diff(v[:5]) < 0.1 + 0.05)          # 0.1 m/s per step, not 0.2
+    turned = np.unwrap(rec.heading)
+    assert np.all(np.abs(np.diff(turned)) < 0.15 + 0.05)
+    assert turned[-1] - turned[0] == pytest.approx(0.15 * 6, abs=0.15)
+    assert np.all(np.abs(rec.lateral_velocity[2:]) < 0.15 + 0.08)
+
+
+def test_a_bad_envelope_is_one_fatal_line() -> None:
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        with pytest.raises(ValueError, match='cannot read the envelope'):
+            LowLevelController(context=context, parameter_overrides=[
+                Parameter('robot', value='/nonexistent/envelope.yaml')])
+    finally:
+        rclpy.try_shutdown(context=context)
+
+
 def test_no_command_steps_in_place_and_bad_commands_are_ignored() -> None:
     context = rclpy.Context()
     rclpy.init(context=context)
@@ -49,8 +83,10 @@ def test_no_command_steps_in_place_and_bad_commands_are_ignored() -> None:
             executor.add_node(n)
         deadline = time.monotonic() + 60
         while len(lips) < 6 and time.monotonic() < deadline:
-            pub.publish(StepCommand(sagittal_velocity=float('nan'), step_duration=0.4))
-            pub.publish(StepCommand(sagittal_velocity=5.0, step_duration=0.4))
+            pub.publish(StepCommand(sagittal_velocity=0.5, heading_change=float('nan'),
+                                    step_duration=0.4))
+            pub.publish(StepCommand(sagittal_velocity=0.5, lateral_velocity=float('inf'),
+                                    step_duration=0.4))
             executor.spin_once(timeout_sec=0.05)
         assert len(lips) >= 6, 'the robot did not step'
         assert [m.step_index for m in lips[:6]] == [0, 1, 2, 3, 4, 5]
