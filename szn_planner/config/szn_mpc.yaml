@@ -4,11 +4,9 @@
 szn_mpc:
   ros__parameters:
     mode: "decoupled"           # decoupled | coupled | dcbf
+    robot: "envelope"           # step bounds: envelope (the robot's walk-tested ones,
+                                # szn_lowlevel/config/robot_envelope.yaml) | paper | FILE
     horizon: 4                  # N walking steps
-    com_height: 0.95            # LIP CoM height H [m]
-    step_duration: 0.4          # T [s]
-    velocity_change_bound: 0.2  # |v_{q+1} - v_q| [m/s]: our MuJoCo low level's tested envelope
-                                # (0: unbounded, as the paper's table)
     w_goal: 3.0                 # W1: terminal (x, y, v) toward (goal, v_terminal)
     w_goal_heading: 1.0         # W2: terminal heading toward the goal bearing
     w_social: 1.0               # W3: planned step midpoints to the ESN centers [1/m^2]
@@ -22,6 +20,12 @@ szn_mpc:
     time_budget: 0.2            # after this the fallback is sent [s]
     on_infeasible: "evade"      # failed solve, shifted plan unsafe: evade | stop | least_violation
     safety_distance: 0.5        # collision set covers a disc of this radius, d [m]
+    hard_steps: 1               # collision rows of the first steps that are hard (4: all)
+    soft_reach: true            # ESN reach rows are exact-penalty soft rows (false: hard)
+    present_margin: 0.3         # people within d + this now are not approached in step 1 [m]
+    present_approach_speed: 0.05  # ... faster than this [m/s]
+    check_midpoints: true       # collision rows also half way through each step
+    restart_violation: .inf     # second SQP start also when inside a later set by more [m]
     max_iterations: 8           # SQP iterations per solve
     qp_solver: "daqp"           # CasADi conic plugin (daqp, qpoases, osqp, ...)
     model_error_gp: ""          # G_mu from a model-error GP: "" none, "shipped", or a path

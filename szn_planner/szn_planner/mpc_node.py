@@ -9,7 +9,6 @@ markers. Commands are never NaN: a failed solve sends the planner core's fallbac
 """
 from __future__ import annotations
 
-import math
 
 import numpy as np
 from builtin_interfaces.msg import Duration
@@ -24,15 +23,11 @@ from szn_cli.node_main import spin_node
 from szn_msgs.msg import Footstep, FootstepPlan, LipState, PedestrianPredictionArray, \
     PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, ZonotopeSequence
 
-from .lip import LipParams, foot_positions
-from .mpc.config import MODES, MpcConfig
-from .model_error import load_model_error_gp
-from .mpc.planner import gp_model_error, StepPlanner
+from .lip import foot_positions
 from .mpc.scene import EgoState, Pedestrians, Plan
-from .step_loop import Command, StepLoop, Touchdown
+from .pipeline import load_planner, MPC_PARAMETERS, step_loop
+from .step_loop import Command, Touchdown
 from .networks import szn
-from .networks.shipped import resolve
-from .networks.weights import load_weights
 from .threads import one_blas_thread
 from .zonotope_vertices import vertices
 
@@ -51,62 +46,18 @@ class MpcNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__('szn_mpc', **kwargs)
-        p = self._declare
-        mode = p('mode', 'decoupled', f'planner: one of {", ".join(MODES)}')
-        dv = p('velocity_change_bound', 0.2, 'largest |v_{q+1} - v_q| the low level is '
-               'tested for [m/s]; 0: unbounded (the paper\'s table has no such bound)')
-        lip = LipParams(com_height=p('com_height', 0.95, 'LIP CoM height H [m]'),
-                        step_duration=p('step_duration', 0.4, 'walking step duration T [s]'),
-                        velocity_change_bound=dv if dv > 0 else math.inf)
-        a = p('personal_space_a', 0.3, 'personal space along the heading, a [m]')
-        b = p('personal_space_b', 0.2, 'personal space across the heading, b [m]')
-        cfg = MpcConfig(
-            mode=mode, lip=lip, horizon=p('horizon', 4, 'planning horizon N [steps]'),
-            w_goal=p('w_goal', 3.0, 'W1: terminal position/velocity weight'),
-            w_goal_heading=p('w_goal_heading', 1.0, 'W2: terminal heading weight'),
-            w_social=p('w_social', 1.0, 'W3: social path tracking weight [1/m^2]'),
-            w_social_heading=p('w_social_heading', 0.5, 'W4: social heading weight'),
-            social_cost=p('social_cost', True, 'track the ESN social path (SZN modes)'),
-            v_terminal=p('v_terminal', 0.0, 'terminal sagittal velocity [m/s]'),
-            personal_space=(a, b),
-            dcbf_gamma=p('dcbf_gamma', 0.3, 'DCBF decay rate gamma in (0, 1]'),
-            dcbf_radius=p('dcbf_radius', 0.5, 'DCBF safety radius r [m]'),
-            time_budget=p('time_budget', 0.2, 'solve time before the fallback is sent [s]'),
-            on_infeasible=p('on_infeasible', 'evade', "after a failed solve, when the shifted "
-                            "plan is not collision-free: 'evade' (the step that keeps the "
-                            "most clearance from the predicted sets), 'stop' or "
-                            "'least_violation'"),
-            safety_distance=p('safety_distance', 0.5, 'navigation-safety distance d: the '
-                              "robot's collision set covers a disc of this radius [m]; 0: "
-                              'the personal-space box alone'),
-            max_iterations=p('max_iterations', 8, 'SQP iterations per solve'),
-            qp_solver=p('qp_solver', 'daqp', 'CasADi conic plugin for the QPs'))
-        gp_path = p('model_error_gp', '', "model-error GP (.npz) for the G_mu generators: "
-                    "empty: none; 'shipped': share/szn_planner/weights/model_error_gp.npz")
-        esn_path = p('esn_weights', '', 'ESN weights (.npz); empty: the shipped esn_univ')
-        ppn_path = p('ppn_weights', '', 'PPN weights for the coupled mode; empty: shipped')
-        self.goal_tolerance = p('goal_tolerance', 0.3, 'stop within this of the goal [m]')
-        self.step_width = p('step_width', 0.4, 'lateral foot spacing sent to the low level [m]')
-        self.prediction_timeout = p('prediction_timeout', 0.15,
-                                    'wait this long after a touchdown for its prediction [s]')
-        self.require_prediction = p('require_prediction', True,
-                                    'without a fresh prediction send a stop step (true) or '
-                                    'plan with no pedestrians (false)')
-        self.frame_id = p('frame_id', 'world', 'frame of goals, plans and zonotopes')
-        self.delay_compensation = p(
-            'delay_compensation', True,
-            'the low level latches the newest command at a touchdown, so the command '
-            'solved after touchdown q runs in step q + 1: plan from the LIP prediction of '
-            'x_{q+1} under the command already sent for step q (false: plan step q itself, '
-            'for a low level that waits for the command)')
-        esn = load_weights(resolve(esn_path or 'esn'))[1] if mode != 'dcbf' else None
-        ppn = load_weights(resolve(ppn_path or 'ppn'))[1] if mode == 'coupled' else None
-        model_error = None
-        if gp_path:
-            gp = load_model_error_gp(None if gp_path == 'shipped' else gp_path)
-            model_error = gp_model_error(gp)
-        self.planner = StepPlanner(cfg, esn, ppn, model_error)
-        self.loop = StepLoop(self.planner, self.delay_compensation, self.goal_tolerance)
+        values = {prm.name: self._declare(prm.name, prm.default, prm.description)
+                  for prm in MPC_PARAMETERS}
+        mode = values['mode']
+        self.step_width = values['step_width']
+        self.prediction_timeout = values['prediction_timeout']
+        self.require_prediction = values['require_prediction']
+        self.frame_id = values['frame_id']
+        # the robot profile, the weights and the GP are read here: a bad file is one
+        # FATAL line (ValueError) from spin_node
+        self.planner = load_planner(values)
+        self.loop = step_loop(self.planner, values)
+        cfg = self.planner.cfg
         self._lip: LipState | None = None
         self._prediction: PedestrianPredictionArray | None = None
         self._tracks: dict[int, PedestrianTrackArray] = {}
@@ -125,7 +76,12 @@ class MpcNode(Node):
             self.create_subscription(PedestrianTrackArray, 'perception/pedestrian_tracks',
                                      self._on_tracks, RELIABLE)
         self._timer = None
-        self.get_logger().info(f'{mode} planner, N = {cfg.horizon}, budget {cfg.time_budget} s')
+        lip = cfg.lip
+        self.get_logger().info(
+            f"{mode} planner, N = {cfg.horizon}, budget {cfg.time_budget} s, robot "
+            f"{values['robot']!r}: v {lip.v_bounds[0]:g}..{lip.v_bounds[1]:g} m/s, step "
+            f"{lip.dx_bounds[1]:g} m, side step "
+            f"{lip.lateral_step_bound if lip.lateral else 0:g} m")
 
     def _declare(self, name: str, default, description: str):
         return self.declare_parameter(

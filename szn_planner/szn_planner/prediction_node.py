@@ -20,8 +20,8 @@ from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, \
     PedestrianTrackArray, Zonotope, ZonotopeSequence
 
 from .networks.shipped import resolve
-from .prediction import PedestrianPredictor, TrackInput
-from .set_calibration import OnlineSetCalibration
+from .pipeline import load_predictor, PREDICTION_PARAMETERS
+from .prediction import TrackInput
 from .zonotope_vertices import vertices
 
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
@@ -32,33 +32,11 @@ class PredictionNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__('szn_prediction', **kwargs)
-        p = self._declare
-        weights = p('weights', '', 'PPN weight file (.npz); empty: the shipped ppn_univ.npz')
-        coverage = p('calibration_coverage', 0.9,
-                     'online calibration: inflate the first calibration_steps sets so that '
-                     'this fraction of the recently observed positions fell inside the sets '
-                     'predicted for them (0: publish PPN\'s sets as they are)')
-        steps = p('calibration_steps', 2, 'how many of the 7 sets the online calibration '
-                  'inflates (1..7)')
-        window = p('calibration_window', 300, 'observations per step the quantile is taken '
-                   'over')
-        if not 0.0 <= coverage < 1.0:
-            raise ValueError(f'calibration_coverage must be in [0, 1), not {coverage}')
-        calibration = OnlineSetCalibration(coverage, steps, window=window) \
-            if coverage > 0 else None
-        self.predictor = PedestrianPredictor(
-            resolve(weights or 'ppn'),
-            sensory_radius=p('sensory_radius', 4.0, 'pedestrians farther than this from the '
-                             'robot are not predicted [m]'),
-            max_pedestrians=p('max_pedestrians', 30, 'predict at most this many, nearest '
-                              'first'),
-            z_mode=p('z_mode', 'zero', "'zero': the mean prediction; 'sampled': z ~ N(0, I)"),
-            seed=p('seed', 0, 'seed of the latent samples in sampled mode'),
-            min_valid_history=p('min_valid_history', 4, 'skip tracks with fewer observed '
-                                '(not filled) samples in their last 8'),
-            calibration=calibration)
-        self.frame_id = p('frame_id', 'world', 'frame of the published zonotopes')
-        self.publish_markers = p('publish_markers', True, 'publish the MarkerArray')
+        values = {prm.name: self._declare(prm.name, prm.default, prm.description)
+                  for prm in PREDICTION_PARAMETERS}
+        self.predictor = load_predictor(values)
+        self.frame_id = values['frame_id']
+        self.publish_markers = values['publish_markers']
         self._lip: LipState | None = None
         self._plan: FootstepPlan | None = None
         self.pub = self.create_publisher(PedestrianPredictionArray, 'prediction/pedestrians',
@@ -69,7 +47,7 @@ class PredictionNode(Node):
         self.create_subscription(FootstepPlan, 'planner/footstep_plan', self._on_plan, RELIABLE)
         self.create_subscription(PedestrianTrackArray, 'perception/pedestrian_tracks',
                                  self._on_tracks, RELIABLE)
-        self.get_logger().info(f'PPN from {resolve(weights or "ppn")}, radius '
+        self.get_logger().info(f'PPN from {resolve(values["weights"] or "ppn")}, radius '
                                f'{self.predictor.sensory_radius} m')
 
     def _declare(self, name: str, default, description: str):

@@ -46,6 +46,7 @@ class Graph:
         from szn_planner.mpc_node import MpcNode
         self.node = MpcNode(context=context,
                             parameter_overrides=[Parameter('mode', value=mode),
+                                                 Parameter('robot', value='paper'),
                                                  Parameter('time_budget', value=10.0)])
         self.io = rclpy.create_node('mpc_test_io', context=context)
         self.cmds, self.plans, self.status = [], [], []

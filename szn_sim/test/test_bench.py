@@ -11,7 +11,8 @@ from szn_sim.bench.summary import summarize
 
 @pytest.mark.parametrize('planner', PLANNERS)
 def test_every_planner_walks_a_short_trial(planner) -> None:
-    res = run_trial(TrialSpec(planner, 'orca', pedestrians=5, seed=3, max_steps=6))
+    res = run_trial(TrialSpec(planner, 'orca', pedestrians=5, seed=3, max_steps=6,
+                              robot='paper'))
     assert res.steps == 6 and not res.reached
     assert len(res.speeds) == 6 and all(0.0 <= s <= 1.2 for s in res.speeds)
     assert res.path_length > 0.3                       # it left the start
@@ -67,7 +68,7 @@ def test_trial_safety_is_continuous_and_blames_the_walker(tmp_path) -> None:
                      'pedestrians:\n  - {start: [5.3, 0.0], waypoints: [[-5.0, 0.0]], '
                      'speed: 1.0}\n')
     res = run_trial(TrialSpec('straight', 'kinematic', pedestrians=1, visible=False,
-                              max_steps=30, scenario=str(scene)))
+                              max_steps=30, scenario=str(scene), robot='paper'))
     assert res.min_distance < res.touchdown_min_distance
     assert res.min_distance < 0.1 and not res.safe
     # the blind walker keeps walking into the person: at fault
@@ -139,7 +140,8 @@ def test_storyboard_frames_show_robot_and_crowd_at_the_same_instant() -> None:
 
 
 def test_orca_robot_speed_cap_is_honoured(capsys) -> None:
-    slow = run_trial(TrialSpec('orca', 'orca', pedestrians=5, seed=2, max_steps=8))
+    slow = run_trial(TrialSpec('orca', 'orca', pedestrians=5, seed=2, max_steps=8,
+                               orca_max_speed=0.5))
     fast = run_trial(TrialSpec('orca', 'orca', pedestrians=5, seed=2, max_steps=8,
                                orca_max_speed=1.2))
     assert max(slow.speeds) <= 0.5 + 1e-6 and max(fast.speeds) <= 1.2 + 1e-6
@@ -154,7 +156,20 @@ def test_orca_robot_speed_cap_is_honoured(capsys) -> None:
 @pytest.mark.parametrize('planner', ['straight', 'decoupled'])
 def test_step_length_bounds_the_robot(planner) -> None:
     runs = {s: run_trial(TrialSpec(planner, 'orca', pedestrians=5, seed=5, max_steps=6,
-                                   step_length=s)) for s in (0.2, 0.35)}
+                                   step_length=s, robot='paper')) for s in (0.2, 0.35)}
     for s, run in runs.items():
         assert max(run.speeds) * 0.4 <= s + 1e-6
     assert runs[0.35].path_length > 1.3 * runs[0.2].path_length
+
+
+def test_the_bench_runs_the_robots_step_loop() -> None:
+    # the command solved at touchdown k is executed in step k + 1 (the low level latches
+    # it at the next touchdown) and planned from the LIP prediction of x_{k+1}: each plan
+    # starts where the robot then is; with no command yet, step 0 is stepped in place
+    run = run_trial(TrialSpec('decoupled', 'orca', pedestrians=5, seed=3, max_steps=5,
+                              robot='paper', keep_frames=True))
+    assert run.speeds[0] == pytest.approx(0.0, abs=1e-9)
+    for k in range(4):
+        np.testing.assert_allclose(run.frames[k]['plan'][0], run.frames[k + 1]['robot'],
+                                   atol=1e-9)
+    assert max(run.speeds[1:]) > 0.1

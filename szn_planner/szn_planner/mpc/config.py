@@ -68,10 +68,12 @@ class MpcConfig:
     # present_margin of the robot's CoM may not be approached faster than
     # present_approach_speed during the first step, whatever its predicted sets say
     present_margin: float = 0.3            # [m]
-    # the SQP is local: when its plan is infeasible, or clear at step 1 but inside a
-    # predicted set later by more than this, a second start from the evasive fallback's
-    # best candidate is solved too and the better plan kept [m]; inf: one start
-    restart_violation: float = 0.05
+    # the SQP is local: when its plan is infeasible (and, with a finite value here, when
+    # it is clear at step 1 but inside a later predicted set by more than this [m]), a
+    # second start from the evasive fallback's best candidate is solved too and the
+    # better plan kept. inf (the default): restart only infeasible solves; 0.05 m took
+    # 17 % of solves into a second start without a safer outcome (20 trials)
+    restart_violation: float = math.inf
     # the route around standing pedestrians (mpc.route): the horizon aims at a local goal
     # on the shortest path that keeps route_clearance from everyone predicted slower than
     # route_standing_speed, when the straight line to the goal does not [m, m/s, m]; 0:

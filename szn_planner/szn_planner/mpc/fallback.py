@@ -17,8 +17,8 @@ from .scene import EgoState, FALLBACK_EVADE, FALLBACK_STOP, Pedestrians, Plan
 # the heading-change bound and (when the robot can side-step) of the feasible u_l range;
 # the stop step is always added
 EVADE_FOOT = np.linspace(0.0, 1.0, 7)
-EVADE_TURN = np.linspace(-1.0, 1.0, 7)
-EVADE_SIDE = np.linspace(0.0, 1.0, 5)
+EVADE_TURN = np.linspace(-1.0, 1.0, 5)
+EVADE_SIDE = np.linspace(0.0, 1.0, 3)
 EVADE_CLEARANCE_CAP = 0.3           # clearance beyond this earns nothing [m]
 EVADE_GOAL_WEIGHT = 0.3             # score per metre closer to the goal (0.05: 45 steps, 0.3: 38)
 EVADE_PRESENT_WEIGHT = 10.0         # score per metre of approach toward a person near now

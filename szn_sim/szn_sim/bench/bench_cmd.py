@@ -6,8 +6,12 @@ steps, success within 1 m of the goal. Each trial seeds the start and the crowd 
 
 Planners: decoupled and coupled SZN-MPC, DCBF-MPC, decoupled without the social cost
 (for the social-acceptability comparison), and two floors: a blind straight-line
-walker and an ORCA robot (holonomic RVO2 agent of radius 0.5 m capped at 0.5 m/s, the
-LIP's 0.2 m per 0.4 s step; --orca-radius and --orca-max-speed change them).
+walker and an ORCA robot (holonomic RVO2 agent of radius 0.5 m capped at the robot's top
+speed; --orca-radius and --orca-max-speed change them). The MPC planners run the robot's
+pipeline (szn_planner.pipeline and step_loop: the nodes' parameter defaults, delay
+compensation, the command executed one touchdown later, as the low level latches it);
+--robot picks the step bounds (default: the envelope our MuJoCo robot was walk-tested
+within; 'paper' for the paper's reproduction rows).
 
 --scenario NAME runs a scene of szn_sim/config/scenarios (or a YAML path) instead: its
 area, start, goal and pedestrians (scripted ones walk their routes) and the crowd model it
@@ -21,11 +25,18 @@ step within 0.5 m of someone while walking toward them at > 0.1 m/s (passive: on
 intrusions, in the JSON); freeze = steps slower than 0.05 m/s per trial (mean); fallb =
 share of the solves that sent a fallback step.
 
+--robot-model mujoco runs each trial with the full-order robot instead of the LIP: the
+MuJoCo Digit-like model walked by the ALIP low level in-process (szn_lowlevel.bench_trial,
+found through the szn.robot_models entry points), every command held to the robot envelope
+as the lowlevel_controller holds it; the table then shows the falls (a fall ends a trial,
+neither safe nor reached). Only the MPC planners run there.
+
 Examples:
   szn bench                                   # 20 trials, 30 pedestrians, social force
   szn bench --trials 200 --jobs 2 --json out/bench.json --plots out/bench
   szn bench --crowd orca --invisible --planners decoupled,dcbf,straight
   szn bench --scenario hw_oncoming_pair --trials 5 --planners decoupled,dcbf
+  szn bench --robot-model mujoco --planners decoupled --trials 20
 """
 from __future__ import annotations
 
@@ -75,13 +86,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='online calibration: inflate the first two predicted pedestrian '
                              'sets so that this fraction of the recent observed positions '
                              'fell inside them (0: PPN\'s sets as they are)')
-    parser.add_argument('--step-length', type=float, default=0.2,
-                        help="the robot's |Delta x_loc| bound per 0.4 s step [m] (the paper's "
-                             'table: 0.2, a mean speed of 0.5 m/s; steady walking at its '
-                             'v_loc bound of 1.0 m/s moves about 0.35 m a step)')
-    parser.add_argument('--orca-max-speed', type=float, default=0.5,
-                        help='speed cap of the ORCA robot floor [m/s] (default: the '
-                             "SZN planners' 0.2 m per 0.4 s step; pedestrians walk 1.0-1.4)")
+    parser.add_argument('--robot', default='envelope',
+                        help="the robot's step bounds: 'envelope' (what the MuJoCo robot was "
+                             'walk-tested within: speed, speed change, turn, side step), '
+                             "'paper' (the paper's table: 0.2 m steps, no side steps) or an "
+                             'envelope YAML file (szn walk-test --envelope)')
+    parser.add_argument('--step-length', type=float, default=None,
+                        help="override the profile's |Delta x_loc| bound per 0.4 s step [m] "
+                             "(the paper's table: 0.2, a mean speed of 0.5 m/s)")
+    parser.add_argument('--orca-max-speed', type=float, default=None,
+                        help="speed cap of the ORCA robot floor [m/s] (default: the robot "
+                             "profile's top speed; pedestrians walk 1.0-1.4)")
     parser.add_argument('--orca-radius', type=float, default=0.5,
                         help='radius of the ORCA robot floor [m] (pedestrians are 0.3 in its '
                              'model: 0.5 keeps 0.8 m from their centers; 0.3 only 0.6 m, '
@@ -89,6 +104,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--model-error-gp', default='',
                         help="G_mu from a model-error GP: 'shipped' or a .npz (default none)")
     parser.add_argument('--max-steps', type=int, default=100)
+    parser.add_argument('--robot-model', default='rom', metavar='NAME',
+                        help="what walks: 'rom' (the planner's LIP, exactly) or a full-order "
+                             "robot of the szn.robot_models entry points ('mujoco': the "
+                             'MuJoCo robot and the ALIP low level, szn_lowlevel)')
     parser.add_argument('--seed', type=int, default=0, help='seed of trial 0')
     parser.add_argument('--jobs', type=int, default=1, help='trials in parallel processes')
     parser.add_argument('--json', type=Path, default=None, help='write metrics and trials')
@@ -96,15 +115,33 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='folder for the 4-panel figure and a storyboard')
 
 
-def _run(spec):
-    from .episode import run_trial
-    return run_trial(spec)
+ROBOT_MODELS = 'szn.robot_models'    # entry-point group: name = module:run_trial(spec)
+
+
+def robot_model_trial(name: str):
+    """The trial function of a --robot-model: 'rom' is episode.run_trial, the others come
+    from the szn.robot_models entry points; a one-line ValueError when there is none."""
+    if name == 'rom':
+        from .episode import run_trial
+        return run_trial
+    from importlib.metadata import entry_points
+    found = {ep.name: ep for ep in entry_points(group=ROBOT_MODELS)}
+    if name not in found:
+        raise ValueError(f'no robot model {name!r} (entry points {ROBOT_MODELS}: '
+                         f'{", ".join(sorted(found)) or "none"}; the package that provides '
+                         'it is not built, e.g. colcon build --packages-select szn_lowlevel)')
+    return found[name].load()
+
+
+def _run(spec, robot_model: str = 'rom'):
+    return robot_model_trial(robot_model)(spec)
 
 
 def run(args: argparse.Namespace) -> int:
     import os
     os.environ.setdefault('OMP_NUM_THREADS', '1')
     from concurrent.futures import ProcessPoolExecutor
+    from functools import partial
 
     from tqdm import tqdm
 
@@ -119,6 +156,11 @@ def run(args: argparse.Namespace) -> int:
     bad = [p for p in planners if p not in PLANNERS]
     if bad or not planners:
         print(f'unknown planner(s) {bad}; choose from {", ".join(PLANNERS)}', file=sys.stderr)
+        return 2
+    try:
+        robot_model_trial(args.robot_model)
+    except (ImportError, ValueError) as err:
+        print(f'szn bench: --robot-model: {err}', file=sys.stderr)
         return 2
     if not 1 <= args.pedestrians <= 60 or args.trials < 1 or args.jobs < 1:
         print('need 1..60 pedestrians, --trials >= 1 and --jobs >= 1', file=sys.stderr)
@@ -147,9 +189,17 @@ def run(args: argparse.Namespace) -> int:
     if not 0.0 <= args.safety_distance <= 2.0:
         print('--safety-distance must be in [0, 2] m', file=sys.stderr)
         return 2
-    if not 0.05 <= args.step_length <= 0.6:
+    if args.step_length is not None and not 0.05 <= args.step_length <= 0.6:
         print('--step-length must be in [0.05, 0.6] m', file=sys.stderr)
         return 2
+    try:
+        from szn_planner.pipeline import robot_lip
+        lip = robot_lip(args.robot)
+    except ValueError as err:
+        print(f'szn bench: --robot: {err}', file=sys.stderr)
+        return 2
+    if args.orca_max_speed is None:
+        args.orca_max_speed = lip.v_bounds[1]     # the floor walks as fast as the robot
     if not 0.05 <= args.orca_max_speed <= 3.0 or not 0.05 <= args.orca_radius <= 2.0:
         print('--orca-max-speed must be in [0.05, 3] m/s and --orca-radius in [0.05, 2] m',
               file=sys.stderr)
@@ -165,6 +215,7 @@ def run(args: argparse.Namespace) -> int:
                        model_error_gp=args.model_error_gp, mpc=mpc,
                        set_coverage=args.set_coverage, orca_max_speed=args.orca_max_speed,
                        orca_radius=args.orca_radius, step_length=args.step_length,
+                       robot=args.robot,
                        scenario=args.scenario)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
@@ -173,10 +224,11 @@ def run(args: argparse.Namespace) -> int:
     try:
         if args.jobs == 1:
             for spec in tqdm(specs, **bar):
-                results[spec.planner].append(_run(spec))
+                results[spec.planner].append(_run(spec, args.robot_model))
         else:
+            trial = partial(_run, robot_model=args.robot_model)
             with ProcessPoolExecutor(args.jobs, initializer=one_blas_thread) as pool:
-                for spec, res in tqdm(zip(specs, pool.map(_run, specs)), total=len(specs),
+                for spec, res in tqdm(zip(specs, pool.map(trial, specs)), total=len(specs),
                                       **bar):
                     results[spec.planner].append(res)
     except (ImportError, FileNotFoundError, ValueError) as err:
@@ -187,14 +239,19 @@ def run(args: argparse.Namespace) -> int:
                  f'{args.pedestrians} pedestrians, {"visible" if visible else "invisible"} robot'
                  f', {args.on_infeasible} fallback, safety distance {args.safety_distance} m, '
                  f'set coverage {args.set_coverage}'
-                 + ('' if args.step_length == 0.2 else f', step length {args.step_length} m')
+                 + f', robot {args.robot} (v <= {lip.v_bounds[1]:g} m/s, step '
+                 f'{args.step_length or lip.dx_bounds[1]:g} m, side step '
+                 f'{lip.lateral_step_bound if lip.lateral else 0:g} m)'
                  + (f', ORCA robot r {args.orca_radius} m {args.orca_max_speed} m/s'
                     if 'orca' in planners else ''))
+    if args.robot_model != 'rom':
+        condition += f', robot model {args.robot_model}'
     summary = {p: summarize(results[p]) for p in planners}
+    falls = any('fall_rate' in s for s in summary.values())
     print(f'\n{condition}, {args.trials} trials')
     print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
           f'{"p99":>8s} {"safe":>5s} {"min d":>6s} {"at-fault":>8s} {"freeze":>6s} '
-          f'{"fallb":>5s} {"social":>7s}')
+          f'{"fallb":>5s} {"social":>7s}' + (f' {"falls":>5s}' if falls else ''))
     for p, s in summary.items():
         st, so = s['steps_to_goal'], s['solve_time_s']
         fb = s['fallback_rate']
@@ -206,7 +263,8 @@ def run(args: argparse.Namespace) -> int:
               f'{s["at_fault_rate"]:8.0%} '
               f'{s["freezing_steps_per_trial"].get("mean", float("nan")):6.1f} '
               + (f'{"-":>5s} ' if fb is None else f'{fb:5.0%} ')
-              + f'{s["social_metric"].get("mean", float("nan")):7.3f}')
+              + f'{s["social_metric"].get("mean", float("nan")):7.3f}'
+              + (f' {s.get("fall_rate", 0.0):5.0%}' if falls else ''))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(
@@ -216,11 +274,10 @@ def run(args: argparse.Namespace) -> int:
              'trials': {p: [t.to_json() for t in results[p]] for p in planners}}, indent=1))
         print(f'wrote {args.json}')
     if args.plots:
-        from .episode import run_trial
         args.plots.mkdir(parents=True, exist_ok=True)
         four_panel(results, args.plots / 'benchmark.png', condition)
         first = planners[0]
-        story = run_trial(replace(specs[0], keep_frames=True))    # trial 0 of the first
+        story = _run(replace(specs[0], keep_frames=True), args.robot_model)  # trial 0
         storyboard(story, args.plots / f'storyboard_{first}.png')
         print(f'wrote {args.plots}/benchmark.png and storyboard_{first}.png')
     return 0

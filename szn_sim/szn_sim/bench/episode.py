@@ -1,32 +1,36 @@
 """One benchmark trial at the ROM level (paper Experiment 2), ROS-free.
 
-The robot is the planner's LIP: each walking step it executes the first planned step
-exactly (x_{q+1} = Phi(x_q, u_q)). The crowd advances 0.4 s per step, reacting to the
-robot (visible) or not; the robot "perceives" the pedestrians within the sensory
-radius from their true positions at each touchdown (8-step histories, oldest first),
-and PPN predicts them, conditioned on the previous plan's next step (decoupled and DCBF;
-the coupled planner runs PPN itself inside its NLP).
+The MPC planners run the robot's own pipeline (``szn_planner.pipeline``: the predictor
+and the planner built from the nodes' parameter defaults, and the same step loop as
+``szn_mpc``, delay compensation included). The robot is the planner's LIP with the
+robot profile's bounds: each walking step it executes the command sent at the previous
+touchdown (as the low level latches it), exactly (x_{q+1} = Phi(x_q, u(command))); with
+no command yet it steps in place. The crowd advances 0.4 s per step, reacting to the
+robot (visible) or not; the robot "perceives" the pedestrians within the predictor's
+sensory radius from their true positions at each touchdown (8-step histories, oldest
+first), and PPN predicts them, conditioned on the robot's step as the last plan sent has
+it (the coupled planner runs PPN itself inside its NLP). The floors (blind walker, ORCA
+robot) act on the present without that one-step delay.
 """
 from __future__ import annotations
 
 import math
 import os
 from functools import lru_cache
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
 from szn_cli import safety
-from szn_planner.lip import LipParams
-from szn_planner.mpc.config import MpcConfig
+from szn_planner import pipeline
+from szn_planner.lip import LipParams, foot_positions, rollout, toward_goal_controls
 from szn_planner.model_error import load_model_error_gp
-from szn_planner.lip import rollout, toward_goal_controls
-from szn_planner.mpc.planner import gp_model_error, StepPlanner
+from szn_planner.mpc.planner import gp_model_error
 from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, Pedestrians, STATUS_OK
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
-from szn_planner.prediction import PedestrianPredictor, TrackInput
-from szn_planner.set_calibration import OnlineSetCalibration
+from szn_planner.prediction import TrackInput
+from szn_planner.step_loop import Command, Touchdown
 
 PLANNERS = ('decoupled', 'coupled', 'dcbf', 'decoupled_nosocial', 'straight', 'orca')
 SAFE_DISTANCE = safety.SAFE_DISTANCE   # d of navigation safety (= DCBF r) [m]
@@ -44,13 +48,15 @@ class TrialSpec:
     max_steps: int = 100
     keep_frames: bool = False      # store per-step states for the storyboard
     crowd_params: dict = field(default_factory=dict)   # passed to make_crowd
-    on_infeasible: str = 'evade'                       # MpcConfig.on_infeasible
+    on_infeasible: str = 'evade'                       # szn_mpc on_infeasible
     model_error_gp: str = ''                           # '' none, 'shipped' or a path
-    time_budget: float = 0.2                           # MpcConfig.time_budget [s]
-    mpc: dict = field(default_factory=dict)            # other MpcConfig fields
+    time_budget: float = 0.2                           # szn_mpc time_budget [s]
+    mpc: dict = field(default_factory=dict)            # other szn_mpc parameters
     set_coverage: float = 0.9      # online calibration of the first 2 predicted sets; 0 off
-    step_length: float = 0.2       # the LIP's |Delta x_loc| bound (paper table) [m]
-    orca_max_speed: float = 0.5    # the ORCA robot floor's speed cap [m/s]
+    robot: str = 'envelope'        # step bounds: 'envelope', 'paper' or an envelope file
+    step_length: float | None = None   # overrides the profile's |Delta x_loc| bound [m]
+    orca_max_speed: float | None = None   # the ORCA robot floor's speed cap [m/s] (None:
+                                          # the robot profile's top speed)
     orca_radius: float = 0.5       # ... and its radius (pedestrians: 0.3) [m]
     scenario: str = ''             # a scene name or path (szn_sim.crowd); '' the paper's
 
@@ -101,19 +107,29 @@ def _shipped_params(model: str) -> dict:
     return load_weights(resolve(model))[1]
 
 
-def _planner_for(name: str, lip: LipParams, on_infeasible: str, gp_path: str = '',
-                 time_budget: float = 0.2, overrides: dict | None = None):
-    if name in ('straight', 'orca'):
+def robot_lip(spec: TrialSpec) -> LipParams:
+    """The robot's LIP bounds for a trial: its profile, the step length overridden."""
+    lip = pipeline.robot_lip(spec.robot)
+    if spec.step_length is not None:
+        lip = replace(lip, dx_bounds=(-spec.step_length, spec.step_length))
+    return lip
+
+
+def _step_loop_for(spec: TrialSpec, lip: LipParams):
+    """The szn_mpc pipeline of an MPC planner name (None for the floors)."""
+    if spec.planner in ('straight', 'orca'):
         return None
     model_error = None
-    if gp_path:
-        model_error = gp_model_error(load_model_error_gp(
-            None if gp_path == 'shipped' else gp_path))
-    mode = 'decoupled' if name == 'decoupled_nosocial' else name
-    cfg = MpcConfig(mode=mode, lip=lip, social_cost=name != 'decoupled_nosocial',
-                    on_infeasible=on_infeasible, time_budget=time_budget, **(overrides or {}))
-    esn, ppn = _shipped_params('esn'), _shipped_params('ppn')
-    return StepPlanner(cfg, esn, ppn, model_error)
+    if spec.model_error_gp:
+        gp = spec.model_error_gp
+        model_error = gp_model_error(load_model_error_gp(None if gp == 'shipped' else gp))
+    mode = 'decoupled' if spec.planner == 'decoupled_nosocial' else spec.planner
+    values = {'mode': mode, 'social_cost': spec.planner != 'decoupled_nosocial',
+              'on_infeasible': spec.on_infeasible, 'time_budget': spec.time_budget,
+              'robot': spec.robot, **spec.mpc}
+    planner = pipeline.load_planner(values, lip, _shipped_params('esn'),
+                                    _shipped_params('ppn'), model_error)
+    return pipeline.step_loop(planner, values)
 
 
 def _histories(log: list[dict[int, np.ndarray]], ids) -> dict[int, TrackInput]:
@@ -163,7 +179,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     from szn_sim.crowd.scene import load_scenario, Scene
 
     os.environ.setdefault('OMP_NUM_THREADS', '1')
-    lip = lip or LipParams(dx_bounds=(-spec.step_length, spec.step_length))
+    lip = lip or robot_lip(spec)
     T = lip.step_duration
     rng = np.random.default_rng(spec.seed)
     scene = (load_scenario(spec.scenario) if spec.scenario else Scene.paper()) \
@@ -174,46 +190,50 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
                        **spec.crowd_params)
     goal = np.asarray(scene.robot_goal, dtype=float)
     x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0, 0.0])
-    planner = _planner_for(spec.planner, lip, spec.on_infeasible, spec.model_error_gp,
-                           spec.time_budget, spec.mpc)
-    calibration = OnlineSetCalibration(spec.set_coverage, step_duration=T) \
-        if spec.set_coverage > 0 else None
-    predictor = PedestrianPredictor(resolve('ppn'), sensory_radius=4.0, max_pedestrians=30,
-                                    calibration=calibration)
+    loop = _step_loop_for(spec, lip)
+    if loop is not None:
+        loop.set_goal(goal)
+    predictor = pipeline.load_predictor({'calibration_coverage': spec.set_coverage}, T)
     res = TrialResult(spec=asdict(spec), reached=False, steps=0, start=x[:2].tolist(),
                       goal=goal.tolist())
     log: list[dict[int, np.ndarray]] = [dict(zip(crowd.ids.tolist(), crowd.positions))]
-    ego_next = np.zeros(2)
     robot_vel = np.zeros(2)
-    a, b = MpcConfig().personal_space
+    params = {**pipeline.defaults(pipeline.MPC_PARAMETERS), **spec.mpc}
+    a, b = params['personal_space_a'], params['personal_space_b']
     safety_log = safety.SafetyLog()
     for step in range(spec.max_steps):
         ids = crowd.ids
-        near = ids[np.linalg.norm(crowd.positions - x[:2], axis=1) <= 4.0]
+        near = ids[np.linalg.norm(crowd.positions - x[:2], axis=1) <= predictor.sensory_radius]
         tracks = _histories(log, near.tolist())
         plan, peds = None, None
-        if planner is not None:
+        if loop is not None:
+            ego_next, _ = loop.conditioning_step(step)
             pred = predictor.predict(x[:2], ego_next, list(tracks.values()), time=step * T)
             peds = Pedestrians.from_predictions(
                 pred.predictions, {i: t.history for i, t in tracks.items()})
-            plan = planner.solve(EgoState(*x), goal, peds)
-            u = plan.controls[0]
+            # the low level executes the command latched at this touchdown: the one sent
+            # at the previous one (none yet: it steps in place)
+            executing = loop.last_command
+            if executing is None or executing.step_index != step:
+                executing = Command(step, 0.0, 0.0, 0.0, step % 2 == 0)
+            result = loop.on_touchdown(Touchdown(EgoState(*x), step, step % 2 == 0), peds)
+            if not loop.delay_compensation:
+                executing = result.command      # a low level that waits for the command
+            plan = result.plan
+            x_next = rollout(lip, x, executing.control(lip, x[2], x[4])[None])[1]
             res.solve_times.append(plan.solve_time)
             res.statuses.append(plan.status)
             res.fallbacks.append(plan.fallback)
             if 'social' in plan.cost_terms and plan.status == STATUS_OK \
                     and plan.fallback == FALLBACK_NONE:
                 res.social_metric.append(plan.cost_terms['social'])
-            nxt = plan.states[1:3, :2]
-            ego_next = nxt[1] - nxt[0]            # the plan's next step after this one
-            x_next = plan.states[1]
         elif spec.planner == 'straight':
             # v_loc 0.5 m/s for the paper's 0.2 m steps, in proportion for longer ones
             u = toward_goal_controls(lip, x, goal, 1, v_desired=2.5 * lip.dx_bounds[1])[0]
             x_next = rollout(lip, x, u[None])[1]
         else:  # orca
             v = _orca_robot_step(x[:2], robot_vel, goal, crowd.positions, crowd.velocities,
-                                 T, spec.orca_max_speed, spec.orca_radius)
+                                 T, spec.orca_max_speed or lip.v_bounds[1], spec.orca_radius)
             x_next = np.array([x[0] + v[0] * T, x[1] + v[1] * T, float(np.linalg.norm(v)),
                                math.atan2(v[1], v[0]) if np.linalg.norm(v) > 1e-6 else x[3],
                                0.0])
@@ -253,8 +273,7 @@ def _frame(x, plan, crowd, peds) -> dict:
         f['ped_generators'] = peds.generators[:, 0].tolist()
     if plan is not None:
         f['plan'] = plan.states.tolist()
-        f['feet'] = (plan.states[:-1, :2] + plan.controls[:, :1] * np.stack(
-            [np.cos(plan.states[:-1, 3]), np.sin(plan.states[:-1, 3])], 1)).tolist()
+        f['feet'] = foot_positions(plan.states, plan.controls, 0.4, True).tolist()
         f['social_centers'] = np.asarray(plan.social_centers).tolist()
         f['social_generators'] = np.asarray(plan.social_generators).tolist()
         f['ego_generators'] = np.asarray(plan.ego_generators).tolist()

@@ -1,0 +1,36 @@
+"""The parameter tables the nodes declare and the bench builds from, and their YAML files."""
+from pathlib import Path
+
+import pytest
+import yaml
+
+from szn_planner import pipeline
+
+CONFIG = Path(__file__).resolve().parents[1] / 'config'
+
+
+@pytest.mark.parametrize('node, table', [('szn_mpc', pipeline.MPC_PARAMETERS),
+                                         ('szn_prediction', pipeline.PREDICTION_PARAMETERS)])
+def test_the_shipped_parameter_files_hold_the_table_defaults(node, table) -> None:
+    # the bench runs the tables' defaults, the launch files the YAML: they must agree
+    values = yaml.safe_load((CONFIG / f'{node}.yaml').read_text())[node]['ros__parameters']
+    assert values == pipeline.defaults(table)
+
+
+def test_mpc_config_follows_the_parameters() -> None:
+    cfg = pipeline.mpc_config({'robot': 'paper', 'mode': 'dcbf', 'horizon': 3,
+                               'safety_distance': 0.6, 'hard_steps': 9})
+    assert cfg.mode == 'dcbf' and cfg.horizon == 3 and cfg.safety_distance == 0.6
+    assert cfg.hard_steps == 3                        # capped at the horizon
+    assert cfg.lip.dx_bounds == (-0.2, 0.2) and not cfg.lip.lateral     # the paper's table
+    with pytest.raises(ValueError, match='mode'):
+        pipeline.mpc_config({'robot': 'paper', 'mode': 'fast'})
+    with pytest.raises(ValueError):
+        pipeline.mpc_config({'robot': '/nonexistent/envelope.yaml'})
+
+
+def test_predictor_follows_the_parameters() -> None:
+    pred = pipeline.load_predictor({'sensory_radius': 3.0, 'calibration_coverage': 0.0})
+    assert pred.sensory_radius == 3.0 and pred.calibration is None
+    with pytest.raises(ValueError, match='calibration_coverage'):
+        pipeline.load_predictor({'calibration_coverage': 1.5})
