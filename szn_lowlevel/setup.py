@@ -29,5 +29,9 @@ setup(
             'walk-test = szn_lowlevel.cli.walk_test_cmd',
             'train-gp = szn_lowlevel.cli.train_gp_cmd',
         ],
+        # `szn bench --robot-model mujoco` (szn_sim cannot import szn_lowlevel: a cycle)
+        'szn.robot_models': [
+            'mujoco = szn_lowlevel.bench_trial:run_trial',
+        ],
     },
 )

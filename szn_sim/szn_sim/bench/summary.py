@@ -31,7 +31,7 @@ def summarize(trials: list[TrialResult]) -> dict:
 
     def rate(flags) -> float:
         return float(np.mean(list(flags))) if trials else 0.0
-    return {
+    out = {
         'trials': len(trials),
         'success_rate': len(reached) / max(len(trials), 1),
         'steps_to_goal': _stats([t.steps for t in reached]),
@@ -57,6 +57,12 @@ def summarize(trials: list[TrialResult]) -> dict:
         'status_counts': {str(k): v for k, v in sorted(statuses.items())},
         'fallback_counts': {str(k): v for k, v in sorted(fallbacks.items())},
     }
+    # a full-order robot's trials (szn bench --robot-model) carry ``fell``: a fall ends the
+    # trial, which then counts as neither safe (its ``safe``) nor reached
+    if trials and all(hasattr(t, 'fell') for t in trials):
+        out['fall_rate'] = rate(t.fell for t in trials)
+        out['fall_time_s'] = _stats([t.fall_time for t in trials if t.fell])
+    return out
 
 
 def four_panel(results: dict[str, list[TrialResult]], path: Path, title: str) -> None:
