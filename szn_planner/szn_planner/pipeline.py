@@ -10,7 +10,7 @@ runs.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from .lip import LipParams
@@ -33,6 +33,9 @@ MPC_PARAMETERS = (
     Param('robot', 'envelope', "the step bounds: 'envelope' (what the robot was walk-tested "
           "within, szn_lowlevel's robot_envelope.yaml), 'paper' (the paper's table: 0.2 m "
           "steps, no side steps) or an envelope YAML file"),
+    Param('min_velocity', -0.1, 'the planner walks backward no faster than this even where '
+          "the robot's envelope allows more (the paper's v_loc bound; backing away from "
+          'people kept the robot from its goal in 7 % of crowd trials) [m/s]'),
     Param('horizon', 4, 'planning horizon N [steps]'),
     Param('w_goal', 3.0, 'W1: terminal position/velocity weight'),
     Param('w_goal_heading', 1.0, 'W2: terminal heading weight'),
@@ -114,10 +117,15 @@ def robot_lip(robot: str) -> LipParams:
 
 def mpc_config(values: dict, lip: LipParams | None = None) -> MpcConfig:
     """The planner's config from ``szn_mpc`` parameter values (``lip``: the robot's
-    bounds if already resolved)."""
+    bounds if already resolved; ``min_velocity`` tightens its backward speed)."""
     v = {**defaults(MPC_PARAMETERS), **values}
+    lip = lip or robot_lip(v['robot'])
+    lo, hi = lip.v_bounds
+    if not math.isfinite(v['min_velocity']) or v['min_velocity'] > hi:
+        raise ValueError(f"min_velocity must be finite and <= the robot's top speed {hi}")
+    lip = replace(lip, v_bounds=(max(lo, v['min_velocity']), hi))
     return MpcConfig(
-        mode=v['mode'], lip=lip or robot_lip(v['robot']), horizon=v['horizon'],
+        mode=v['mode'], lip=lip, horizon=v['horizon'],
         w_goal=v['w_goal'], w_goal_heading=v['w_goal_heading'], w_social=v['w_social'],
         w_social_heading=v['w_social_heading'], social_cost=v['social_cost'],
         v_terminal=v['v_terminal'],
