@@ -6,15 +6,15 @@ sagittal_velocity:
 - -0.3
 - 0.7
 sagittal_step:
-- -0.1058
-- 0.2469
+- -0.10581674140108452
+- 0.24690572993586385
 sagittal_foot:
-- -0.0902
-- 0.1607
+- -0.0901822498098618
+- 0.16072674407725146
 velocity_change: 0.2
 heading_change: 0.26
-lateral_velocity: 0.2835
-lateral_step: 0.1
+lateral_velocity: 0.2835090138174727
+lateral_step: 0.10000000000000002
 lateral_velocity_change: 0.4
 measured:
   steps_per_row: 30

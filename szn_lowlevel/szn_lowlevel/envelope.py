@@ -173,12 +173,15 @@ def _is_number(x: Any) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
 
+NOTE_TOLERANCE = 1e-6   # a value this close to a bound is held to it without a warning
+
+
 def _clip(value: float, lo: float, hi: float, what: str, notes: list[str]) -> float:
-    if value < lo or value > hi:
-        clipped = min(max(value, lo), hi)
+    clipped = min(max(value, lo), hi)
+    # a planner at a bound computes it in its own floats: a last-digit excess is no news
+    if abs(clipped - value) > NOTE_TOLERANCE:
         notes.append(f'{what} {value:.3f} -> {clipped:.3f}')
-        return clipped
-    return value
+    return clipped
 
 
 def _validate(env: RobotEnvelope) -> None:

@@ -321,13 +321,14 @@ class Search:
         rows = [_plain(row) for _, row in self.rows.values()]
         return RobotEnvelope(
             name=name, step_duration=0.4, com_height=0.95,
+            # not rounded: a bound rounded inward would clamp the very commands that passed
             sagittal_velocity=tuple(float(x) for x in bounds['v']),
-            sagittal_step=tuple(round(x, 4) for x in lip['dx']),
-            sagittal_foot=tuple(round(x, 4) for x in lip['u_f']),
+            sagittal_step=tuple(float(x) for x in lip['dx']),
+            sagittal_foot=tuple(float(x) for x in lip['u_f']),
             velocity_change=float(bounds['dv']), heading_change=float(bounds['turn']),
-            lateral_velocity=round(float(bounds['vl']), 4),
-            lateral_step=round(2 * k * float(bounds['vl']), 4),
-            lateral_velocity_change=round(float(bounds['dvl']), 4),
+            lateral_velocity=float(bounds['vl']),
+            lateral_step=float(2 * k * bounds['vl']),
+            lateral_velocity_change=float(bounds['dvl']),
             measured={'steps_per_row': self.steps,
                       'criteria': 'every robot target of the walk test (' + ', '.join(
                           f'{key} {TARGETS[key][0]} {TARGETS[key][1]}'

@@ -135,6 +135,9 @@ def test_clamp_holds_each_bound_and_keeps_good_commands() -> None:
     assert v == 1.0 and vl == 0.0
     with pytest.raises(ValueError, match='finite'):
         ENV.clamp(math.nan, 0.0, 0.0)
+    # a last-digit excess over a bound is held to it silently
+    (v, _, vl), notes = ENV.clamp(1.2 + 1e-12, 0.0, 0.5 + 1e-12)
+    assert (v, vl) == (1.2, 0.5) and notes == []
 
 
 def test_node_guard_holds_commands_to_the_envelope() -> None:

@@ -56,6 +56,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--strict', action='store_true',
                         help='exit 1 when a condition misses a target')
     parser.add_argument('--quiet', action='store_true', help='no progress bar')
+    parser.add_argument('--robot', default='envelope',
+                        help="graph mode: the lowlevel_controller's robot envelope "
+                        "('envelope', 'paper' or a YAML file); it clamps the conditions' "
+                        "commands into it")
     parser.add_argument('--envelope', type=Path, default=None, metavar='OUT.yaml',
                         help='measure the robot envelope (speed, speed change, turn, side '
                         'step and their combinations within the targets) and write it')
@@ -94,7 +98,7 @@ def run_envelope(args: argparse.Namespace) -> int:
         print('szn walk-test: --envelope-steps must be at least 20 (ramp, jumps, settling)',
               file=sys.stderr)
         return 2
-    expected_rows = 60                 # about what the search runs; the bar grows if needed
+    expected_rows = 100                # about what the search runs (103 here); grows if needed
     with tqdm(total=expected_rows * steps, unit='step', disable=args.quiet,
               file=sys.stderr) as bar:
         done = [0]
@@ -155,7 +159,11 @@ def run(args: argparse.Namespace) -> int:
             return 2
         conditions = [c for c in conditions if c.name in wanted]
     if args.mode == 'graph':
-        from ..graph_walk import run_condition_graph as runner
+        from ..graph_walk import run_condition_graph
+
+        def runner(cond, on_step=None):
+            return run_condition_graph(cond, on_step=on_step,
+                                       extra_parameters={'robot': args.robot})
     else:
         from ..benchmark import run_condition as runner
     results, records = [], []
