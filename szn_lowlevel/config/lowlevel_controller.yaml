@@ -10,4 +10,4 @@ lowlevel_controller:
     swing_clearance: 0.10       # swing apex [m]
     model_path: ''              # empty: the packaged Digit-like model
     robot: envelope             # robot envelope every StepCommand is clamped into: 'envelope'
-                                # (config/robot_envelope.yaml, measured), 'paper' or a file
+                                # (szn_planner/config/robot_envelope.yaml, measured), 'paper' or a file

@@ -52,7 +52,7 @@ from szn_sim.robot import DigitSim
 from szn_lowlevel.benchmark import CONTROL_PERIOD, FALL_COM_HEIGHT, FALL_TILT, tilt
 from szn_lowlevel.controller import (LEFT, ControllerParams, StepCommand, Touchdown,
                                      WalkingController)
-from szn_lowlevel.envelope import resolve as resolve_envelope, RobotEnvelope
+from szn_planner.robot_envelope import resolve as resolve_envelope, RobotEnvelope
 # the lowlevel_controller node's own clamp (the module imports rclpy: the bench runs in
 # the workspace's ROS environment)
 from szn_lowlevel.lowlevel_node import hold_to_envelope

@@ -46,7 +46,7 @@ from szn_lowlevel import alip
 from szn_lowlevel.benchmark import (RAMP, SETTLE_STEPS, TARGETS, TURN_START, check,
                                     lateral_gain, metrics, simulate)
 from szn_lowlevel.controller import StepCommand
-from szn_lowlevel.envelope import RobotEnvelope
+from szn_planner.robot_envelope import RobotEnvelope
 
 STEPS = 30                        # steps per row (the ramp to 1.4 m/s takes 7)
 JUMP_AT = 10                      # first jump of a *_change row [step]

@@ -30,7 +30,7 @@ from szn_cli.node_main import spin_node
 from szn_msgs.msg import Footstep, JointCommand, LipState, StepCommand as StepCommandMsg
 
 from .controller import JOINT_NAMES, ControllerParams, StepCommand, WalkingController
-from .envelope import RobotEnvelope, resolve
+from szn_planner.robot_envelope import RobotEnvelope, resolve
 from szn_sim.robot import RobotState, base_rotation
 
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)

@@ -11,7 +11,7 @@ from szn_lowlevel import bench_trial
 from szn_lowlevel.bench_trial import (CrowdFrame, SceneFrame, gait_velocity, run_trial,
                                       safety_log)
 from szn_lowlevel.controller import ControllerParams, Gains
-from szn_lowlevel.envelope import PAPER
+from szn_planner.robot_envelope import PAPER
 from szn_sim.bench import bench_cmd
 from szn_sim.bench.episode import TrialSpec
 from szn_sim.bench.summary import summarize

@@ -6,7 +6,7 @@ import math
 import pytest
 
 from szn_lowlevel.controller import StepCommand
-from szn_lowlevel.envelope import MAX_FILE_BYTES, PAPER, RobotEnvelope, resolve, shipped_path
+from szn_planner.robot_envelope import MAX_FILE_BYTES, PAPER, RobotEnvelope, resolve, shipped_path
 from szn_lowlevel.lowlevel_node import hold_to_envelope
 
 ENV = RobotEnvelope(

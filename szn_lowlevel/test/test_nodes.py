@@ -9,7 +9,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from szn_lowlevel.benchmark import Condition, metrics
-from szn_lowlevel.envelope import RobotEnvelope
+from szn_planner.robot_envelope import RobotEnvelope
 from szn_lowlevel.graph_walk import run_condition_graph, touchdown_array
 from szn_lowlevel.lowlevel_node import LowLevelController
 from szn_msgs.msg import LipState, StepCommand

@@ -31,7 +31,7 @@ class Param:
 MPC_PARAMETERS = (
     Param('mode', 'decoupled', f'planner: one of {", ".join(MODES)}'),
     Param('robot', 'envelope', "the step bounds: 'envelope' (what the robot was walk-tested "
-          "within, szn_lowlevel's robot_envelope.yaml), 'paper' (the paper's table: 0.2 m "
+          "within, config/robot_envelope.yaml), 'paper' (the paper's table: 0.2 m "
           "steps, no side steps) or an envelope YAML file"),
     Param('min_velocity', -0.1, 'the planner walks backward no faster than this even where '
           "the robot's envelope allows more (the paper's v_loc bound; backing away from "
@@ -110,8 +110,8 @@ def defaults(table) -> dict:
 
 def robot_lip(robot: str) -> LipParams:
     """The LIP bounds of a robot profile: 'envelope', 'paper' or an envelope file
-    (``szn_lowlevel.envelope``); ValueError with one line if it cannot be read."""
-    from szn_lowlevel.envelope import resolve
+    (:mod:`.robot_envelope`); ValueError with one line if it cannot be read."""
+    from .robot_envelope import resolve
     return LipParams.from_envelope(resolve(robot))
 
 

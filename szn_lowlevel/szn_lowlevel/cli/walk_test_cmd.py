@@ -8,7 +8,7 @@ d / (2 k) ramped like the speed; --grid: also every speed x turn-rate pair); 150
 (--quick: 16). Prints the issue's metrics against its targets; --json writes them, --plots
 draws heading tracking, velocity tracking and the CoM path with the footprints per
 condition. --envelope OUT.yaml measures what the robot walks within the targets
-(``szn_lowlevel.envelope``) and writes it.
+(``szn_planner.robot_envelope``) and writes it.
 
 Modes: in-process (controller core + MuJoCo in one loop: fast, deterministic) and graph
 (the digit_bridge and lowlevel_controller nodes in lockstep, talking over ROS topics).
@@ -17,7 +17,7 @@ Example:
   szn walk-test --quick
   szn walk-test --json out/walk_test/results.json --plots out/walk_test
   szn walk-test --mode graph --quick --conditions v0.4
-  szn walk-test --envelope szn_lowlevel/config/robot_envelope.yaml
+  szn walk-test --envelope szn_planner/config/robot_envelope.yaml
 """
 from __future__ import annotations
 

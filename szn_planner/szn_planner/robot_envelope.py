@@ -1,5 +1,7 @@
 """The robot envelope: the step commands a low level was measured to walk (ROS-free, no
-MuJoCo).
+MuJoCo). It lives with the planner, whose LIP bounds it is, because the low level (which
+measures it and holds every command to it) already depends on the planner; a robot
+description package is its eventual home.
 
 A :class:`RobotEnvelope` bounds the step-to-step LIP quantities of ``szn_planner.lip`` (SI
 units; the LIP of H = ``com_height``, T = ``step_duration``): the touchdown velocity along
@@ -24,7 +26,7 @@ from typing import Any
 import yaml
 
 MAX_FILE_BYTES = 1 << 20          # an envelope file is a few kB; refuse anything near 1 MiB
-PACKAGE = 'szn_lowlevel'
+PACKAGE = 'szn_planner'
 SHIPPED = 'config/robot_envelope.yaml'
 PAIRS = ('sagittal_velocity', 'sagittal_step', 'sagittal_foot')
 # bounds on magnitudes: >= 0; the change bounds may be .inf (no bound, as in the paper)
@@ -102,7 +104,7 @@ class RobotEnvelope:
         """Write the envelope as YAML; returns the path."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        text = ('# Robot envelope (szn_lowlevel.envelope.RobotEnvelope), SI units; produced '
+        text = ('# Robot envelope (szn_planner.robot_envelope.RobotEnvelope), SI units; produced '
                 'by the command in "source".\n'
                 + yaml.safe_dump(self.to_dict(), sort_keys=False, width=100))
         path.write_text(text)

@@ -1,4 +1,4 @@
-# Robot envelope (szn_lowlevel.envelope.RobotEnvelope), SI units; produced by the command in "source".
+# Robot envelope (szn_planner.robot_envelope.RobotEnvelope), SI units; produced by the command in "source".
 name: mujoco_digit_like
 step_duration: 0.4
 com_height: 0.95
@@ -5571,4 +5571,4 @@ measured:
       vl:
       - 0.0007
       - 0.2992
-source: szn walk-test --envelope szn_lowlevel/config/robot_envelope.yaml
+source: szn walk-test --envelope szn_planner/config/robot_envelope.yaml
