@@ -55,8 +55,8 @@ class TrialSpec:
     set_coverage: float = 0.9      # online calibration of the first 2 predicted sets; 0 off
     robot: str = 'envelope'        # step bounds: 'envelope', 'paper' or an envelope file
     step_length: float | None = None   # overrides the profile's |Delta x_loc| bound [m]
-    orca_max_speed: float | None = None   # the ORCA robot floor's speed cap [m/s] (None:
-                                          # the robot profile's top speed)
+    # the ORCA robot floor's speed cap [m/s] (None: the robot profile's top speed)
+    orca_max_speed: float | None = None
     orca_radius: float = 0.5       # ... and its radius (pedestrians: 0.3) [m]
     scenario: str = ''             # a scene name or path (szn_sim.crowd); '' the paper's
 
