@@ -41,7 +41,7 @@ import numpy as np
 from szn_cli import safety
 from szn_planner import pipeline
 from szn_planner.lip import LipParams
-from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, Pedestrians, STATUS_OK
+from szn_planner.mpc.scene import EgoState, Pedestrians
 from szn_planner.step_loop import Touchdown as PlannerTouchdown
 from szn_sim.bench import episode
 from szn_sim.bench.episode import TrialResult, TrialSpec
@@ -263,12 +263,7 @@ class _Trial:
                      float(event.lateral_velocity))
         result = self.loop.on_touchdown(PlannerTouchdown(x, q, event.stance == LEFT), peds)
         plan = result.plan
-        res.solve_times.append(plan.solve_time)
-        res.statuses.append(plan.status)
-        res.fallbacks.append(plan.fallback)
-        if 'social' in plan.cost_terms and plan.status == STATUS_OK \
-                and plan.fallback == FALLBACK_NONE:
-            res.social_metric.append(plan.cost_terms['social'])
+        res.record_plan(plan)
         if spec.keep_frames:      # the storyboard's frame: robot, crowd and plan, this instant
             res.frames.append(episode._frame(x.as_array(), plan,
                                              SimpleNamespace(positions=positions), peds))

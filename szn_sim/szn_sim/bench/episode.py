@@ -83,6 +83,16 @@ class TrialResult:
     path_length: float = 0.0
     frames: list = field(default_factory=list)
 
+    def record_plan(self, plan) -> None:
+        """One solve's outcome: its time, status, fallback and, for an optimal SZN plan,
+        the social metric (the ROM and the MuJoCo trials record the same way)."""
+        self.solve_times.append(plan.solve_time)
+        self.statuses.append(plan.status)
+        self.fallbacks.append(plan.fallback)
+        if 'social' in plan.cost_terms and plan.status == STATUS_OK \
+                and plan.fallback == FALLBACK_NONE:
+            self.social_metric.append(plan.cost_terms['social'])
+
     @property
     def safe(self) -> bool:
         """Navigation safety: never closer than 0.5 m, between touchdowns included."""
@@ -221,12 +231,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
                 executing = result.command      # a low level that waits for the command
             plan = result.plan
             x_next = rollout(lip, x, executing.control(lip, x[2], x[4])[None])[1]
-            res.solve_times.append(plan.solve_time)
-            res.statuses.append(plan.status)
-            res.fallbacks.append(plan.fallback)
-            if 'social' in plan.cost_terms and plan.status == STATUS_OK \
-                    and plan.fallback == FALLBACK_NONE:
-                res.social_metric.append(plan.cost_terms['social'])
+            res.record_plan(plan)
         elif spec.planner == 'straight':
             # v_loc 0.5 m/s for the paper's 0.2 m steps, in proportion for longer ones
             u = toward_goal_controls(lip, x, goal, 1, v_desired=2.5 * lip.dx_bounds[1])[0]
