@@ -21,6 +21,7 @@ set(msg_files
   "msg/FootstepPlan.msg"
   "msg/PlannerStatus.msg"
   "msg/JointCommand.msg"
+  "msg/LowLevelStatus.msg"
 )
 
 rosidl_generate_interfaces(${PROJECT_NAME}

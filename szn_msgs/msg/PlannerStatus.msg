@@ -9,6 +9,8 @@ uint8 STATUS_UNSAFE_SOLUTION = 4  # the solver's plan failed the independent col
 uint8 STATUS_INVALID_INPUT = 5  # an input was missing, stale or not finite [-]
 uint8 STATUS_NO_GOAL = 6  # no goal has been received [-]
 uint8 STATUS_GOAL_REACHED = 7  # the robot is within the goal tolerance and steps in place [-]
+uint8 STATUS_PERCEPTION_STALE = 8  # the newest pedestrian detection is older than the freshness limit, or the tracks vanished all at once: the command slows or stops [-]
+uint8 STATUS_ROBOT_FALLEN = 9  # the low level reports a fall (szn_msgs/LowLevelStatus): no step commands are sent [-]
 
 uint8 FALLBACK_NONE = 0  # the command is the solver's optimal first step [-]
 uint8 FALLBACK_SHIFTED_PLAN = 1  # the command is the next step of the previous, still collision-free plan [-]

@@ -65,4 +65,9 @@ def samples() -> dict[str, object]:
             header=_header(15), tick=123456, name=['left_hip_roll', 'left_knee'],
             effort=[1.5, -20.0], position=[0.05, -0.9], velocity=[0.0, 0.1],
             kp=[200.0, 300.0], kd=[5.0, 8.0]),
+        'LowLevelStatus': m.LowLevelStatus(
+            header=_header(16), state=m.LowLevelStatus.STATE_FALLEN,
+            command=m.LowLevelStatus.COMMAND_CLAMPED, message='base 0.31 m below 0.55 m',
+            step_index=41, base_height=0.31, tilt=1.2, clamped_commands=3,
+            refused_commands=1),
     }

@@ -15,7 +15,8 @@ from szn_cli.safety import FALLBACK_NONE, FREEZE_SPEED, SafetyStream
 
 STATUS_GOAL_REACHED = 7       # szn_msgs/PlannerStatus.STATUS_GOAL_REACHED
 STATUS_NAMES = {0: 'ok', 1: 'infeasible', 2: 'timeout', 3: 'solver_error',
-                4: 'unsafe_solution', 5: 'invalid_input', 6: 'no_goal', 7: 'goal_reached'}
+                4: 'unsafe_solution', 5: 'invalid_input', 6: 'no_goal', 7: 'goal_reached',
+                8: 'perception_stale', 9: 'robot_fallen'}
 
 
 @dataclass
