@@ -5,11 +5,18 @@ everything cleanly (SIGINT, then SIGTERM, then SIGKILL).
 Every child runs in its own session, so a Ctrl-C in the terminal reaches only the
 launcher, which then stops the children in order and waits for them (a node's clean
 shutdown may take a moment: rclpy destroys its node, the recorder closes its bag).
+Because of those sessions a launcher that dies without stopping them (``kill -9``, a
+crash) would leave the graph running; on Linux each child therefore asks the kernel for
+SIGTERM when the launcher dies (``PR_SET_PDEATHSIG``), which every node and the recorder
+handle as a clean stop.
 """
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 import os
 import signal
+import sys
 import subprocess
 import threading
 import time
@@ -43,12 +50,39 @@ class Child:
             else None
 
 
-def _default_sigint() -> None:
-    """In the child before exec: SIGINT back to its default. A launcher started in the
-    background by a non-interactive shell (``szn launch ... &``, CI scripts) inherits
-    SIGINT ignored, and so would every node: the Ctrl-C stop would then always wait
-    for the SIGTERM escalation."""
-    signal.signal(signal.SIGINT, signal.SIG_DFL)
+PR_SET_PDEATHSIG = 1     # linux/prctl.h
+
+
+def _libc_prctl() -> Callable[..., int] | None:
+    """libc's prctl, looked up here and not in the forked child (no dlopen after fork)."""
+    if not sys.platform.startswith('linux'):
+        return None
+    try:
+        return ctypes.CDLL(ctypes.util.find_library('c') or None, use_errno=True).prctl
+    except (OSError, AttributeError):
+        return None
+
+
+_PRCTL = _libc_prctl()
+
+
+def _child_setup(parent: int) -> Callable[[], None]:
+    """What a child runs after fork, before exec (``parent``: the launcher's pid).
+
+    SIGINT back to its default: a launcher started in the background by a
+    non-interactive shell (``szn launch ... &``, CI scripts) inherits SIGINT ignored,
+    and so would every node, so the Ctrl-C stop would always wait for the SIGTERM
+    escalation. SIGTERM to the child when the launcher's thread that forked it ends
+    (the launcher starts children from its main thread, so: when the launcher dies);
+    if the launcher is already gone, the child ends before it execs.
+    """
+    def setup() -> None:
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+        if _PRCTL is not None:
+            _PRCTL(PR_SET_PDEATHSIG, int(signal.SIGTERM), 0, 0, 0)
+            if os.getppid() != parent:      # it died between the fork and the prctl
+                os._exit(1)
+    return setup
 
 
 class Supervisor:
@@ -105,7 +139,7 @@ class Supervisor:
             child.popen = subprocess.Popen(
                 child.argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                 stderr=subprocess.STDOUT, env=env, text=True, errors='replace', bufsize=1,
-                start_new_session=True, preexec_fn=_default_sigint)
+                start_new_session=True, preexec_fn=_child_setup(os.getpid()))
         except OSError as exc:
             self.say(f'cannot start {child.name}: {exc}')
             child.popen = None

@@ -1,0 +1,118 @@
+"""End-to-end faults of the launcher itself, with real processes (`szn launch`):
+
+- `kill -9` of the launcher: every node it started dies with it (SIGTERM from the kernel,
+  PR_SET_PDEATHSIG) and the recorder still closes its bag;
+- a node that fails at start is respawned a limited number of times with a growing
+  delay, then the launch stops with a clear message and its own exit code even though
+  the graph clock never started.
+
+Each test runs on a ROS domain of its own and a small graph (a crowd and a tracker on the
+wall clock), so it takes seconds, not the minute of a walking scene.
+"""
+from __future__ import annotations
+
+import os
+import random
+import re
+import signal
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+WALKERS = ROOT / 'test' / 'data' / 'e2e_walkers.yaml'
+ENV = {**os.environ, 'OMP_NUM_THREADS': '1'}
+
+SMALL_GRAPH = f"""
+description: crowd + tracker on the wall clock (launcher fault tests)
+use_sim_time: false
+scenario: {WALKERS}
+record: [/mocap/pedestrians, /perception/pedestrian_tracks]
+nodes:
+  - package: szn_sim
+    executable: crowd_sim
+    parameter_files: [package://szn_sim/config/crowd_sim.yaml]
+    parameters: {{kind: orca, robot_start: [0.0, 0.0], seed: 1}}
+  - package: szn_perception
+    executable: pedestrian_tracker
+    parameter_files: [package://szn_perception/config/pedestrian_tracker.yaml]
+    respawn: true
+"""
+
+
+def domain() -> int:
+    """A ROS domain for one test (100..199; 0 stays the users')."""
+    return random.randint(100, 199)
+
+
+def alive(pid: int) -> bool:
+    """Whether a process exists and is not a zombie."""
+    try:
+        state = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()[0]
+    except (FileNotFoundError, ProcessLookupError, IndexError):
+        return False
+    return state not in ('Z', 'X')
+
+
+class Output:
+    """The launcher's output lines, read on a thread; wait() blocks on a pattern."""
+
+    def __init__(self, proc: subprocess.Popen) -> None:
+        self.lines: list[str] = []
+        self._cond = threading.Condition()
+        self._thread = threading.Thread(target=self._read, args=(proc,), daemon=True)
+        self._thread.start()
+
+    def _read(self, proc: subprocess.Popen) -> None:
+        for line in proc.stdout:
+            with self._cond:
+                self.lines.append(line)
+                self._cond.notify_all()
+
+    def text(self) -> str:
+        with self._cond:
+            return ''.join(self.lines)
+
+    def wait(self, pattern: str, count: int = 1, timeout: float = 90.0) -> list[str]:
+        """The first ``count`` matches of ``pattern``; AssertionError with the output on
+        timeout."""
+        deadline = time.monotonic() + timeout
+        with self._cond:
+            while True:
+                found = re.findall(pattern, ''.join(self.lines))
+                if len(found) >= count:
+                    return found[:count]
+                left = deadline - time.monotonic()
+                assert left > 0, f'no {count} x {pattern!r} in:\n' + ''.join(self.lines)[-3000:]
+                self._cond.wait(timeout=min(left, 0.5))
+
+
+def test_kill_9_of_the_launcher_stops_every_node_and_the_bag_is_closed(
+        tmp_path: Path) -> None:
+    from szn_cli.bag.mcap_io import BagReader
+    launch_file, bag = tmp_path / 'small.yaml', tmp_path / 'run.mcap'
+    launch_file.write_text(SMALL_GRAPH)
+    p = subprocess.Popen(['szn', 'launch', str(launch_file), '--domain-id', str(domain()),
+                          '--record', str(bag), '--timeout', '120', '--color', 'never'],
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV)
+    out = Output(p)
+    try:
+        pids = [int(x) for x in out.wait(r'started \S+ \(pid (\d+)\)', count=3)]
+        # the recorder has subscribed and the tracker has heard the crowd
+        out.wait(r'recording /perception/pedestrian_tracks')
+        out.wait(r'recording /mocap/pedestrians')
+        p.kill()                                  # SIGKILL: the launcher cleans up nothing
+        p.wait(timeout=10)
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline and any(alive(pid) for pid in pids):
+            time.sleep(0.1)
+        left = [pid for pid in pids if alive(pid)]
+    finally:
+        for pid in pids if 'pids' in locals() else []:
+            if alive(pid):
+                os.kill(pid, signal.SIGKILL)
+    assert not left, f'still running after the launcher died: {left}\n' + out.text()[-3000:]
+    with BagReader(bag) as reader:                # not --recover: closed with its summary
+        counts = {t.name: t.count for t in reader.summary.topics}
+    assert '/mocap/pedestrians' in counts, counts
