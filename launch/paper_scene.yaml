@@ -16,6 +16,8 @@ record:                          # what --record FILE.mcap records (szn bag reco
   - /mocap/pedestrians
   - /robot/lip_state
   - /robot/footsteps
+  - /robot/lowlevel_status         # walking / fallen, what happened to each command
+  - {topic: /robot/odom, max_rate: 20}   # where the robot was (500 Hz thinned to 20 Hz)
   - /perception/pedestrian_tracks
   - /prediction/pedestrians
   - /planner/step_command

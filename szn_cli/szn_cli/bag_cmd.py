@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import signal
 import sys
 import threading
@@ -50,6 +51,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     rec.add_argument('--use-sim-time', action='store_true',
                      help='log times from /clock instead of the wall clock (messages before '
                      'the first /clock are dropped)')
+    rec.add_argument('--max-rate', action='append', default=[], metavar='TOPIC=HZ',
+                     help='write at most HZ messages a second of TOPIC (log time), e.g. '
+                     '/robot/odom=20; repeatable')
     rec.add_argument('--overwrite', action='store_true',
                      help='replace the output file if it exists')
     rec.add_argument('--compression', choices=('zstd', 'lz4', 'none'), default='zstd',
@@ -144,6 +148,21 @@ def ros_context() -> Iterator[object]:
         context.try_shutdown()
 
 
+def parse_max_rates(items: list[str]) -> dict[str, float]:
+    """``TOPIC=HZ`` options -> {topic: Hz}; ValueError naming the bad one."""
+    out: dict[str, float] = {}
+    for item in items:
+        topic, sep, hz = item.rpartition('=')
+        try:
+            rate = float(hz)
+        except ValueError:
+            rate = math.nan
+        if not (sep and topic and math.isfinite(rate) and rate > 0):
+            raise ValueError(f'--max-rate {item[:80]!r}: expected TOPIC=HZ with HZ > 0')
+        out[topic] = rate
+    return out
+
+
 def run_record(args: argparse.Namespace) -> int:
     """`szn bag record`."""
     from rclpy.executors import SingleThreadedExecutor
@@ -155,6 +174,11 @@ def run_record(args: argparse.Namespace) -> int:
     if args.duration is not None and not args.duration > 0:
         print('szn bag record: error: --duration must be positive', file=sys.stderr)
         return 2
+    try:
+        max_rates = parse_max_rates(args.max_rate)
+    except ValueError as exc:
+        print(f'szn bag record: error: {exc}', file=sys.stderr)
+        return 2
     if Path(output).exists() and not args.overwrite:
         print(f'szn bag record: error: {output} exists (use --overwrite to replace it)',
               file=sys.stderr)
@@ -162,7 +186,7 @@ def run_record(args: argparse.Namespace) -> int:
     with stop_on_signals() as stop, ros_context() as context, \
             BagWriter(output, compression=args.compression) as writer:
         recorder = BagRecorder(writer, args.topics or (), args.all, context=context,
-                               use_sim_time=args.use_sim_time)
+                               use_sim_time=args.use_sim_time, max_rates=max_rates)
         executor = SingleThreadedExecutor(context=context)
         executor.add_node(recorder)
         print(f'szn bag record: recording to {output} (Ctrl-C to stop)', file=sys.stderr)

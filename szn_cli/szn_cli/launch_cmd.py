@@ -7,16 +7,20 @@ run`), prefixed colored logs, respawn of crashed nodes, clean shutdown on Ctrl-C
   szn launch paper_scene --only crowd_sim digit_bridge      # one process group
   szn launch paper_scene --print                   # show the command lines, start nothing
 
-The launcher publishes the launch file's goal on /goal_pose and watches the run: it stops
-the graph when the planner reports GOAL_REACHED or the robot's odometry is within the
-goal tolerance (unless --keep-running), after --duration seconds of the graph's clock
-(simulation time with use_sim_time), after --timeout seconds of wall time, or when a
-required node exits without respawn. It then prints a one-line summary (reached goal,
-steps, distance to the nearest pedestrian, median solve time).
+The launcher publishes the launch file's goal (or --goal X,Y) on /goal_pose and watches
+the run: it stops the graph when the robot's odometry is within the goal tolerance
+(unless --keep-running; the planner's GOAL_REACHED is only noted: it is judged on a
+predicted CoM), when the robot falls (the low level's LowLevelStatus or the planner's
+ROBOT_FALLEN), after --duration seconds of the graph's clock (simulation time with
+use_sim_time), after --timeout seconds of wall time, when a required node exits without
+respawn, or when a respawned node keeps failing at start (its respawn limit). It then
+logs every node's exit code and prints a one-line summary (reached goal, fell, steps,
+distance to the nearest pedestrian, median solve time).
 
-Exit code: 0 the robot reached the goal (or, with no goal in the launch file, a clean
-stop); 1 it did not (duration, timeout, a required node died); 2 a bad launch file or
-option; 130 interrupted before the goal.
+Exit code: 0 the robot reached the goal (or, with no goal, a clean stop); 1 it did not
+(duration, timeout, every node exited); 2 a bad launch file or option; 3 the robot fell;
+4 a node failed (a required node exited without respawn, or a node kept failing at start
+past its respawn limit); 130 interrupted before the goal.
 """
 from __future__ import annotations
 
@@ -24,6 +28,7 @@ import argparse
 import json
 import math
 import os
+import signal
 import sys
 import time
 from pathlib import Path
@@ -32,10 +37,15 @@ import yaml
 
 HELP = 'start a node graph from a launch file (record, respawn, exit code = goal reached)'
 RECORDER = 'record'
+EXIT_REACHED, EXIT_NOT_REACHED, EXIT_USAGE, EXIT_FELL, EXIT_NODE_FAILED = 0, 1, 2, 3, 4
+EXIT_INTERRUPTED = 130
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of `szn launch`."""
+    parser.add_argument('--goal', default=None, metavar='X,Y',
+                        help="navigation goal [m] instead of the launch file's (its frame "
+                        'and tolerance are kept)')
     parser.add_argument('launch_file', help='launch file (.yaml), or a name in ./launch/')
     parser.add_argument('--record', type=Path, default=None, metavar='FILE.mcap',
                         help="record the launch file's `record` topics to this bag "
@@ -93,6 +103,21 @@ def parse_sets(items: list[str]) -> dict[str, dict[str, object]]:
     return out
 
 
+def parse_goal(text: str, base):
+    """``--goal X,Y`` -> a Goal with ``base``'s frame and tolerance (defaults without)."""
+    from szn_cli.launch.spec import Goal, LaunchError
+    try:
+        x, y = (float(v) for v in text.split(','))
+    except ValueError:
+        raise LaunchError(f'--goal {text[:40]!r}: expected X,Y in metres, e.g. 6.0,12.0') \
+            from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise LaunchError(f'--goal {text[:40]!r}: X and Y must be finite')
+    if base is None:
+        return Goal(x, y)
+    return Goal(x, y, base.frame_id, base.tolerance)
+
+
 def build_children(spec, args, sets: dict[str, dict[str, object]]):
     """(node Children, recorder Child or None) with their full command lines."""
     from ament_index_python.packages import PackageNotFoundError, \
@@ -142,6 +167,8 @@ def build_children(spec, args, sets: dict[str, dict[str, object]]):
         args.record.parent.mkdir(parents=True, exist_ok=True)
         argv = [sys.executable, '-m', 'szn_cli.main', 'bag', 'record', '-o',
                 str(args.record), '--overwrite', '--topics', *spec.record_topics]
+        for topic, hz in spec.record_rates.items():
+            argv.append(f'--max-rate={topic}={hz:g}')
         if spec.use_sim_time:
             argv.append('--use-sim-time')
         recorder = Child(RECORDER, argv, respawn=False, required=False)
@@ -154,10 +181,12 @@ def run(args: argparse.Namespace) -> int:
     try:
         spec = load(find_launch_file(args.launch_file))
         sets = parse_sets(args.set)
+        if args.goal is not None:
+            spec.goal = parse_goal(args.goal, spec.goal)
         children, recorder = build_children(spec, args, sets)
     except LaunchError as exc:
         print(f'szn launch: error: {exc}', file=sys.stderr)
-        return 2
+        return EXIT_USAGE
     if args.dry_run:
         for child in children + ([recorder] if recorder else []):
             print(f'{child.name}: ' + ' '.join(child.argv))
@@ -199,6 +228,8 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
                         sup.start(child)
                 if stop.is_set():
                     reason = 'interrupted'
+                elif monitor.stats.fell:
+                    reason = f'the robot fell ({monitor.stats.fall_reason})'
                 elif monitor.stats.reached and not args.keep_running:
                     reason = f'goal reached ({monitor.stats.reached_by})'
                 elif sup.failed:
@@ -216,6 +247,8 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
                 sup.stop([recorder])
         finally:
             sup.stop()
+            sup.say('exit codes: ' + ', '.join(f'{c.name} {_exit_text(c)}'
+                                               for c in sup.children))
             executor.shutdown()
             monitor.destroy_node()
     stats = monitor.stats
@@ -223,19 +256,41 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
     summary.update(reason=reason, wall_time_s=time.monotonic() - t_wall,
                    graph_time_s=monitor.elapsed(), launch_file=str(spec.path),
                    bag=str(args.record) if args.record else None,
-                   respawns={c.name: c.starts - 1 for c in children if c.starts > 1})
+                   respawns={c.name: c.starts - 1 for c in children if c.starts > 1},
+                   exit_codes={c.name: c.exits for c in sup.children})
     if args.summary is not None:
         args.summary.parent.mkdir(parents=True, exist_ok=True)
         args.summary.write_text(json.dumps(summary, indent=2, default=_json_default) + '\n')
     print(f'summary: {stats.line()} | {summary["graph_time_s"]:.1f} s graph time, '
           f'{summary["wall_time_s"]:.0f} s wall', flush=True)
+    return exit_code(stats, reason, spec.goal is not None, sup.failed is not None)
+
+
+def exit_code(stats, reason: str, has_goal: bool, node_failed: bool) -> int:
+    """The launcher's exit code (see the module docstring) from the run's stats and the
+    reason it stopped."""
+    if stats.fell:
+        return EXIT_FELL
     if stats.reached:
-        return 0
+        return EXIT_REACHED
+    if node_failed:
+        return EXIT_NODE_FAILED
     if reason == 'interrupted':
-        return 130
-    if spec.goal is None and not sup.failed:
-        return 0
-    return 1
+        return EXIT_INTERRUPTED
+    return EXIT_NOT_REACHED if has_goal else EXIT_REACHED
+
+
+def _exit_text(child) -> str:
+    """A child's last exit code for the log (a negative code is the signal that ended it)."""
+    if not child.exits:
+        return 'never started'
+    code = child.exits[-1]
+    if code < 0:
+        try:
+            return f'{code} ({signal.Signals(-code).name})'
+        except ValueError:
+            return str(code)
+    return str(code)
 
 
 def _json_default(value):

@@ -218,7 +218,7 @@ def test_run_stats_goal_distance_and_summary_line() -> None:
     s.on_status(5, 0.0, 0.5)                 # an invalid-input stop is not a solve
     s.on_touchdown(7, 2.7, 0.1, 3.0)
     s.on_robot(2.7, 0.1, 3.0)
-    assert s.reached and s.reached_by == 'robot position' and s.steps == 7
+    assert s.reached and s.reached_by == 'robot odometry' and s.steps == 7
     assert s.solve_times == [0.02]
     line = s.line()
     assert line.startswith('reached goal: yes') and 'min distance: 0.80 m' in line

@@ -27,7 +27,7 @@ from szn_cli.bag import BagError
 from szn_cli.bag.definitions import full_type_name, message_definition
 from szn_cli.bag.mcap_io import BagReader, BagWriter
 from szn_cli.bag.qos import INFINITE_NS, QosRecord, playback_profile, request_for_offers
-from szn_cli.bag.timing import PlaybackClock
+from szn_cli.bag.timing import PlaybackClock, RateLimit
 from szn_cli.bag.types import message_class
 
 RECORD_DEPTH = 100  # subscription queue per recorded topic [messages]
@@ -76,11 +76,16 @@ class BagRecorder(Node):
     The subscription QoS follows the publishers' offers (reliable / transient-local only
     when all offer it) so that it hears every publisher; the offers are stored as the
     channel's ``offered_qos_profiles``. A topic is subscribed once, when it first has a
-    publisher; publishers that join later with an incompatible QoS are not heard."""
+    publisher; publishers that join later with an incompatible QoS are not heard.
+
+    ``max_rates`` ({topic: Hz}) thins a fast topic (the robot's 500 Hz odometry): a
+    message is written only when 1/Hz of log time has passed since the last one written
+    on that topic."""
 
     def __init__(self, writer: BagWriter, topics: Iterable[str] = (), record_all: bool = False,
                  discovery_period_s: float = 0.5, use_sim_time: bool = False,
-                 flush_period_s: float = FLUSH_PERIOD_S, **node_kwargs) -> None:
+                 flush_period_s: float = FLUSH_PERIOD_S,
+                 max_rates: dict[str, float] | None = None, **node_kwargs) -> None:
         super().__init__('szn_bag_recorder', start_parameter_services=False,
                          parameter_overrides=[Parameter('use_sim_time', value=use_sim_time)],
                          **node_kwargs)
@@ -89,6 +94,7 @@ class BagRecorder(Node):
         self.dropped = 0  # messages received before the first /clock (use_sim_time) [-]
         self.wanted = {absolute(t) for t in topics}
         self.record_all = record_all
+        self.rate_limit = RateLimit({absolute(t): hz for t, hz in (max_rates or {}).items()})
         self.subscribed: dict[str, str] = {}  # topic -> type
         self._warned: set[str] = set()
         # Steady clock: under use_sim_time a ROS-clock timer would wait for /clock.
@@ -140,6 +146,8 @@ class BagRecorder(Node):
                 return
         else:
             received = time.time_ns()
+        if not self.rate_limit.keep(topic, received):
+            return
         source = info.get('source_timestamp', 0) if isinstance(info, dict) else 0
         self.writer.write(topic, data, received, source or received)
 

@@ -2,9 +2,10 @@
 
 Publishes ``goal_pose`` (geometry_msgs/PoseStamped, reliable, transient local: a planner
 that starts or restarts later still gets it) and listens to ``planner/status``
-(GOAL_REACHED), ``robot/odom`` (the robot within the goal tolerance), ``robot/lip_state``
-(steps), ``planner/step_command`` and ``mocap/pedestrians`` (distance to the nearest
-pedestrian) to fill a :class:`RunStats`. Odometry, detections and touchdowns reach the
+(GOAL_REACHED, noted; ROBOT_FALLEN), ``robot/odom`` (the robot within the goal tolerance:
+arrival), ``robot/lowlevel_status`` (a fall), ``robot/lip_state`` (steps),
+``planner/step_command`` and ``mocap/pedestrians`` (distance to the nearest pedestrian)
+to fill a :class:`RunStats`. Odometry, detections and touchdowns reach the
 safety metrics with their header stamps (one clock: the simulation's in lockstep), so
 the robot's position at a detection's instant is interpolated, not "the latest one".
 """
@@ -17,7 +18,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 
-from szn_msgs.msg import LipState, PlannerStatus, StepCommand
+from szn_msgs.msg import LipState, LowLevelStatus, PlannerStatus, StepCommand
 
 from .spec import Goal
 from .stats import RunStats
@@ -48,6 +49,10 @@ class LaunchMonitor(Node):
                                  COMMAND)
         self.create_subscription(Odometry, 'robot/odom', self._on_odom,
                                  qos_profile_sensor_data)
+        # best effort hears a reliable publisher too; the status repeats every second
+        self.create_subscription(LowLevelStatus, 'robot/lowlevel_status', self._on_lowlevel,
+                                 QoSProfile(depth=10,
+                                            reliability=ReliabilityPolicy.BEST_EFFORT))
         self.create_subscription(PoseArray, 'mocap/pedestrians', self._on_mocap,
                                  qos_profile_sensor_data)
 
@@ -81,6 +86,9 @@ class LaunchMonitor(Node):
     def _on_lip(self, msg: LipState) -> None:
         self.stats.on_touchdown(int(msg.step_index), msg.x, msg.y, self._t(),
                                 _stamp(msg.header.stamp))
+
+    def _on_lowlevel(self, msg: LowLevelStatus) -> None:
+        self.stats.on_lowlevel_status(int(msg.state), self._t(), msg.message)
 
     def _on_command(self, msg: StepCommand) -> None:
         self.stats.commands += 1

@@ -10,7 +10,7 @@ the crowd scenario; see ``launch/paper_scene.yaml`` for a commented example::
     scenario: paper_open_space        # crowd scenario: name (szn_sim) or path
     crowd_node: crowd_sim             # the node that gets `scenario` as a parameter
     viewer: {node: digit_bridge, parameter: viewer}
-    record: [/mocap/pedestrians, /robot/lip_state, ...]
+    record: [/mocap/pedestrians, /robot/lip_state, {topic: /robot/odom, max_rate: 20}]
     nodes:
       - package: szn_sim
         executable: digit_bridge
@@ -95,6 +95,7 @@ class LaunchSpec:
     viewer_node: str = ''
     viewer_parameter: str = 'viewer'
     record_topics: list[str] = field(default_factory=list)
+    record_rates: dict[str, float] = field(default_factory=dict)   # topic -> max [Hz]
     duration: float = math.inf      # default --duration [s of the graph clock]
 
     def node(self, name: str) -> NodeSpec | None:
@@ -225,6 +226,7 @@ def load(path: str | Path) -> LaunchSpec:
                           "set 'name')")
     viewer = _expect(raw.get('viewer', {}) or {}, dict, 'viewer')
     duration = raw.get('duration', None)
+    topics, rates = _record(raw.get('record', []) or [])
     return LaunchSpec(
         path=path, description=str(raw.get('description', '')), nodes=nodes,
         use_sim_time=_expect(raw.get('use_sim_time', False), bool, 'use_sim_time'),
@@ -233,10 +235,32 @@ def load(path: str | Path) -> LaunchSpec:
         crowd_node=_expect(raw.get('crowd_node', 'crowd_sim'), str, 'crowd_node'),
         viewer_node=_expect(viewer.get('node', ''), str, 'viewer.node'),
         viewer_parameter=_expect(viewer.get('parameter', 'viewer'), str, 'viewer.parameter'),
-        record_topics=[_expect(t, str, 'record') for t in
-                       _expect(raw.get('record', []) or [], list, 'record')],
+        record_topics=topics, record_rates=rates,
         duration=math.inf if duration is None else float(
             _expect(duration, (int, float), 'duration')))
+
+
+def _record(raw) -> tuple[list[str], dict[str, float]]:
+    """The ``record`` list: topic names, or ``{topic: NAME, max_rate: HZ}`` for a topic
+    written at most HZ times a second (the robot's 500 Hz odometry)."""
+    topics: list[str] = []
+    rates: dict[str, float] = {}
+    for i, entry in enumerate(_expect(raw, list, 'record')):
+        where = f'record[{i}]'
+        if isinstance(entry, dict):
+            extra = set(entry) - {'topic', 'max_rate'}
+            if extra or 'topic' not in entry:
+                raise LaunchError(f'{where}: expected {{topic: NAME, max_rate: HZ}}')
+            name = _expect(entry['topic'], str, f'{where}.topic')
+            hz = _expect(entry.get('max_rate', math.inf), (int, float), f'{where}.max_rate')
+            if not hz > 0 or isinstance(hz, bool):
+                raise LaunchError(f'{where}.max_rate must be > 0 [Hz]')
+            if math.isfinite(hz):
+                rates[name] = float(hz)
+        else:
+            name = _expect(entry, str, where)
+        topics.append(name)
+    return topics, rates
 
 
 def resolve_file(name: str, base: Path, share: Callable[[str], Path]) -> Path:

@@ -3,6 +3,12 @@ from a bag's messages by `szn plot`, so both print the same one-line summary.
 
 The safety metrics (continuous minimum distance, at-fault and passive intrusions,
 freezing steps, fallback rate) are :mod:`szn_cli.safety`'s, the ones `szn bench` reports.
+
+Arrival is decided from where the robot is, never from the planner's word: its odometry,
+or, in a graph without odometry (a mocap replay), the measured CoM at each touchdown. The
+planner's GOAL_REACHED (its predicted next CoM within its own tolerance) is only noted.
+A fall is what the low level (LowLevelStatus STATE_FALLEN) or the planner
+(STATUS_ROBOT_FALLEN) reports, whichever comes first.
 """
 from __future__ import annotations
 
@@ -14,6 +20,8 @@ import numpy as np
 from szn_cli.safety import FALLBACK_NONE, FREEZE_SPEED, SafetyStream
 
 STATUS_GOAL_REACHED = 7       # szn_msgs/PlannerStatus.STATUS_GOAL_REACHED
+STATUS_ROBOT_FALLEN = 9       # szn_msgs/PlannerStatus.STATUS_ROBOT_FALLEN
+LOWLEVEL_STATE_FALLEN = 1     # szn_msgs/LowLevelStatus.STATE_FALLEN
 STATUS_NAMES = {0: 'ok', 1: 'infeasible', 2: 'timeout', 3: 'solver_error',
                 4: 'unsafe_solution', 5: 'invalid_input', 6: 'no_goal', 7: 'goal_reached',
                 8: 'perception_stale', 9: 'robot_fallen'}
@@ -36,24 +44,33 @@ class RunStats:
     reached: bool = False
     reached_by: str = ''
     reached_at: float | None = None              # graph time of reaching the goal [s]
+    planner_reached_at: float | None = None      # graph time of the planner's GOAL_REACHED
+    fell: bool = False
+    fell_at: float | None = None                 # graph time the fall was reported [s]
+    fall_reason: str = ''                        # who reported it, and their message
     path_length: float = 0.0                     # of the touchdown CoM positions [m]
     fallbacks: int = 0                           # solves that sent a fallback step
     freezing_steps: int = 0                      # steps slower than 0.05 m/s before the goal
     safety: SafetyStream = field(default_factory=SafetyStream)
     _last_lip: tuple[float, float, float] | None = None     # x, y [m], stamp [s]
     _last_robot_stamp: float | None = None
+    _odometry: bool = False                      # an odometry message has arrived
 
     def on_robot(self, x: float, y: float, t: float, stamp: float | None = None) -> None:
         """A robot position (odometry) at graph time ``t``; ``stamp`` [s] is the message's
         (the safety metrics' time base, shared with the detections; default ``t``)."""
         if not (math.isfinite(x) and math.isfinite(y)):
             return
+        self._odometry = True
+        self._position(x, y, t, stamp)
+        self._check_goal(x, y, t, 'robot odometry')
+
+    def _position(self, x: float, y: float, t: float, stamp: float | None) -> None:
         self.robot = (x, y)
         if self.start is None:
             self.start = (x, y)
         self._last_robot_stamp = t if stamp is None else stamp
         self.safety.robot(self._last_robot_stamp, x, y)
-        self._check_goal(x, y, t, 'robot position')
 
     def on_touchdown(self, step: int, x: float, y: float, t: float,
                      stamp: float | None = None) -> None:
@@ -75,8 +92,11 @@ class RunStats:
                 if stamp > lt and not self.reached and moved / (stamp - lt) < FREEZE_SPEED:
                     self.freezing_steps += 1
             self._last_lip = (x, y, stamp)
-            if self.robot is None:
-                self.on_robot(x, y, t, stamp)
+            if not self._odometry:          # a graph without odometry: the touchdowns
+                if self.robot is None:
+                    self._position(x, y, t, stamp)
+                self.robot = (x, y)
+                self._check_goal(x, y, t, 'touchdown CoM')
 
     def on_status(self, status: int, solve_time: float, t: float,
                   fallback: int = FALLBACK_NONE) -> None:
@@ -86,8 +106,20 @@ class RunStats:
         if math.isfinite(solve_time) and status not in (5, 6, 7):   # real solves only
             self.solve_times.append(solve_time)
             self.fallbacks += int(fallback != FALLBACK_NONE)
-        if status == STATUS_GOAL_REACHED and not self.reached:
-            self.reached, self.reached_by, self.reached_at = True, 'planner status', t
+        if status == STATUS_GOAL_REACHED and self.planner_reached_at is None:
+            self.planner_reached_at = t
+        if status == STATUS_ROBOT_FALLEN:
+            self.on_fall(t, 'planner')
+
+    def on_lowlevel_status(self, state: int, t: float, message: str = '') -> None:
+        """A LowLevelStatus (``state``: its STATE_* field, ``message`` its text)."""
+        if state == LOWLEVEL_STATE_FALLEN:
+            self.on_fall(t, 'low level' + (f': {message}' if message else ''))
+
+    def on_fall(self, t: float, by: str) -> None:
+        """The robot fell at graph time ``t`` (the first report counts)."""
+        if not self.fell:
+            self.fell, self.fell_at, self.fall_reason = True, t, by
 
     def on_pedestrians(self, xy: np.ndarray, stamp: float | None = None) -> None:
         """Pedestrian detections (N x 2) at ``stamp`` [s] (default: the latest robot
@@ -134,7 +166,10 @@ class RunStats:
         log = self.safety.log
         return {
             'reached_goal': self.reached, 'reached_by': self.reached_by,
-            'reached_at_s': self.reached_at, 'steps': self.steps,
+            'reached_at_s': self.reached_at,
+            'planner_goal_reached_at_s': self.planner_reached_at,
+            'fell': self.fell, 'fell_at_s': self.fell_at, 'fall_reported_by': self.fall_reason,
+            'steps': self.steps,
             'touchdowns': self.touchdowns, 'step_commands': self.commands,
             'min_pedestrian_distance_m': None if math.isinf(md) else md,
             'safe': None if math.isinf(md) else md >= log.radius,
@@ -161,6 +196,8 @@ class RunStats:
         fr = d['fallback_rate']
         return (f"reached goal: {'yes' if self.reached else 'no'}"
                 + (f' (at {self.reached_at:.1f} s)' if self.reached_at is not None else '')
+                + f" | fell: {'yes' if self.fell else 'no'}"
+                + (f' (at {self.fell_at:.1f} s)' if self.fell_at is not None else '')
                 + f" | steps: {self.steps}"
                 + f" | min distance: {'-' if md is None else f'{md:.2f} m'}"
                 + f" | intrusions at fault / passive: {d['at_fault_intrusions']} / "

@@ -1,0 +1,196 @@
+"""`szn launch` on faults, without a node graph: a fall (the low level's LowLevelStatus,
+the planner's ROBOT_FALLEN) in the summary and the exit code, arrival judged from the
+robot's position and never from the planner's word, --goal, the exit codes, and the
+record list's thinned topics."""
+from __future__ import annotations
+
+import os
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+from szn_cli.bag.timing import RateLimit
+from szn_cli.bag_cmd import parse_max_rates
+from szn_cli.launch.spec import Goal, LaunchError, load
+from szn_cli.launch.stats import RunStats
+from szn_cli.launch_cmd import EXIT_FELL, EXIT_INTERRUPTED, EXIT_NODE_FAILED, \
+    EXIT_NOT_REACHED, EXIT_REACHED, exit_code, parse_goal
+
+LAUNCH_DIR = Path(__file__).resolve().parents[2] / 'launch'
+STATE_FALLEN, STATE_WALKING = 1, 0           # szn_msgs/LowLevelStatus
+GOAL_REACHED, ROBOT_FALLEN = 7, 9            # szn_msgs/PlannerStatus
+
+
+def test_a_fall_reported_by_the_low_level_is_in_the_summary_and_the_exit_code() -> None:
+    s = RunStats(goal=(3.0, 0.0), tolerance=0.4)
+    s.on_robot(0.0, 0.0, 0.5)
+    s.on_lowlevel_status(STATE_WALKING, 1.0)
+    assert not s.fell and 'fell: no' in s.line()
+    s.on_lowlevel_status(STATE_FALLEN, 2.04, 'pelvis 0.31 m < 0.45 m')
+    s.on_lowlevel_status(STATE_FALLEN, 3.0)             # repeats: the first one counts
+    assert s.fell and s.fell_at == pytest.approx(2.04)
+    assert 'fell: yes (at 2.0 s)' in s.line()
+    d = s.as_dict()
+    assert d['fell'] and d['fell_at_s'] == pytest.approx(2.04)
+    assert 'pelvis 0.31 m' in d['fall_reported_by']
+    assert exit_code(s, 'the robot fell (low level)', True, False) == EXIT_FELL
+
+
+def test_a_fall_reported_by_the_planner_counts_too_even_after_the_goal() -> None:
+    s = RunStats(goal=(1.0, 0.0), tolerance=0.4)
+    s.on_robot(0.9, 0.0, 1.0)
+    assert s.reached
+    s.on_status(ROBOT_FALLEN, float('nan'), 1.5)
+    assert s.fell and s.fell_at == 1.5 and s.fall_reason == 'planner'
+    assert s.statuses == {'robot_fallen': 1}
+    assert exit_code(s, 'goal reached', True, False) == EXIT_FELL
+
+
+def test_arrival_is_the_robots_position_not_the_planners_goal_reached() -> None:
+    # the planner declares GOAL_REACHED from its predicted next CoM; the robot stops
+    # 0.43 m from the goal with a 0.4 m tolerance: not reached
+    s = RunStats(goal=(3.0, 0.0), tolerance=0.4)
+    s.on_robot(2.57, 0.0, 9.0)
+    s.on_status(GOAL_REACHED, 0.0, 9.2)
+    assert not s.reached and s.planner_reached_at == 9.2
+    assert s.as_dict()['planner_goal_reached_at_s'] == 9.2
+    assert exit_code(s, 'duration 25 s reached', True, False) == EXIT_NOT_REACHED
+    s.on_robot(2.61, 0.0, 9.6)
+    assert s.reached and s.reached_by == 'robot odometry' and s.reached_at == 9.6
+
+
+def test_without_odometry_the_measured_touchdowns_decide_arrival() -> None:
+    s = RunStats(goal=(1.0, 0.0), tolerance=0.3)       # a mocap replay: LipStates only
+    s.on_touchdown(0, 0.0, 0.0, 0.0)
+    s.on_touchdown(1, 0.5, 0.0, 0.4)
+    assert not s.reached and s.goal_distance() == pytest.approx(0.5)
+    s.on_touchdown(2, 0.8, 0.0, 0.8)
+    assert s.reached and s.reached_by == 'touchdown CoM'
+    # with odometry, touchdowns (the CoM, not the base) no longer judge it
+    s = RunStats(goal=(1.0, 0.0), tolerance=0.3)
+    s.on_robot(0.0, 0.0, 0.0)
+    s.on_touchdown(2, 0.8, 0.0, 0.8)
+    assert not s.reached
+
+
+def test_exit_codes() -> None:
+    s = RunStats(goal=(1.0, 0.0))
+    assert exit_code(s, 'duration 5 s reached', True, False) == EXIT_NOT_REACHED == 1
+    assert exit_code(s, 'interrupted', True, False) == EXIT_INTERRUPTED == 130
+    assert exit_code(s, 'required node szn_mpc exited', True, True) == EXIT_NODE_FAILED == 4
+    assert exit_code(s, 'every node exited', False, False) == EXIT_REACHED == 0
+    assert EXIT_FELL == 3
+    s.on_robot(1.0, 0.0, 1.0)
+    assert exit_code(s, 'goal reached', True, False) == 0
+
+
+def test_goal_option_overrides_the_launch_files_goal() -> None:
+    base = Goal(6.0, 12.0, 'map', 0.3)
+    assert parse_goal('1.5,-2', base) == Goal(1.5, -2.0, 'map', 0.3)
+    assert parse_goal('1,2', None) == Goal(1.0, 2.0)
+    for bad in ('1', '1,2,3', 'a,b', 'nan,1', '1,inf', ''):
+        with pytest.raises(LaunchError, match='--goal'):
+            parse_goal(bad, base)
+
+
+def test_goal_option_from_the_command_line() -> None:
+    bad = subprocess.run(['szn', 'launch', str(LAUNCH_DIR / 'paper_scene.yaml'), '--goal',
+                          'six,12', '--print'], capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and 'Traceback' not in bad.stderr
+    assert bad.stderr.strip().splitlines() == [
+        "szn launch: error: --goal 'six,12': expected X,Y in metres, e.g. 6.0,12.0"]
+    ok = subprocess.run(['szn', 'launch', str(LAUNCH_DIR / 'paper_scene.yaml'), '--goal',
+                         '2,1', '--print', '--record', '/tmp/never_written.mcap'],
+                        capture_output=True, text=True, timeout=60)
+    assert ok.returncode == 0, ok.stderr
+    record = next(line for line in ok.stdout.splitlines() if line.startswith('record:'))
+    assert '/robot/lowlevel_status' in record and '--max-rate=/robot/odom=20' in record
+    help_text = subprocess.run(['szn', 'launch', '--help'], capture_output=True, text=True,
+                               timeout=60).stdout
+    assert '3 the robot fell' in help_text and '--goal X,Y' in help_text
+
+
+def test_the_shipped_launch_files_record_where_the_robot_was_and_its_status() -> None:
+    for name in ('paper_scene', 'hw_crossing', 'hw_oncoming_pair'):
+        spec = load(LAUNCH_DIR / f'{name}.yaml')
+        assert '/robot/lowlevel_status' in spec.record_topics
+        assert '/robot/odom' in spec.record_topics and spec.record_rates['/robot/odom'] == 20
+
+
+@pytest.mark.parametrize('entry, message', [
+    ('{topic: /a, max_rate: 0}', 'max_rate must be > 0'),
+    ('{topic: /a, rate: 5}', 'expected {topic'),
+    ('{max_rate: 5}', 'expected {topic'),
+    ('5', 'expected str'),
+])
+def test_bad_record_entries(tmp_path: Path, entry: str, message: str) -> None:
+    path = tmp_path / 'l.yaml'
+    path.write_text(f'record: [{entry}]\nnodes: [{{package: a, executable: b}}]\n')
+    with pytest.raises(LaunchError, match=message):
+        load(path)
+
+
+def test_rate_limit_thins_one_topic_by_log_time() -> None:
+    limit = RateLimit({'/robot/odom': 20.0})
+    kept = [t for t in range(0, 1_000_000_000, 2_000_000)       # 500 Hz for 1 s
+            if limit.keep('/robot/odom', t)]
+    assert len(kept) == 20 and kept[1] - kept[0] == 50_000_000
+    assert all(limit.keep('/other', t) for t in range(10))
+    assert limit.keep('/robot/odom', 0)                 # the clock went back: start over
+    assert parse_max_rates(['/robot/odom=20', 'a=b=2.5']) == {'/robot/odom': 20.0, 'a=b': 2.5}
+    for bad in ('/robot/odom', '=3', '/x=0', '/x=-1', '/x=fast', '/x=nan'):
+        with pytest.raises(ValueError, match='--max-rate'):
+            parse_max_rates([bad])
+
+
+def test_the_monitor_hears_a_fall_and_odometry_and_ignores_goal_reached() -> None:
+    """The launcher's node with real messages over DDS (a private domain)."""
+    import rclpy
+    from nav_msgs.msg import Odometry
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.qos import QoSProfile, qos_profile_sensor_data
+    from szn_msgs.msg import LowLevelStatus, PlannerStatus
+
+    from szn_cli.launch.monitor import LaunchMonitor
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=100 + (os.getpid() + 53) % 100)
+    monitor = LaunchMonitor(Goal(2.0, 0.0, tolerance=0.3), False, context=context)
+    probe = rclpy.create_node('fault_probe', context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(monitor)
+    executor.add_node(probe)
+    try:
+        status_pub = probe.create_publisher(PlannerStatus, 'planner/status', QoSProfile(depth=10))
+        low_pub = probe.create_publisher(LowLevelStatus, 'robot/lowlevel_status',
+                                         QoSProfile(depth=10))   # reliable: still heard
+        odom_pub = probe.create_publisher(Odometry, 'robot/odom', qos_profile_sensor_data)
+
+        def spin_until(done, what: str, publish) -> None:
+            deadline = time.monotonic() + 20.0
+            while not done():
+                assert time.monotonic() < deadline, f'the monitor never heard {what}'
+                publish()
+                executor.spin_once(timeout_sec=0.05)
+
+        far = Odometry()
+        far.pose.pose.position.x = 1.5
+        spin_until(lambda: monitor.stats.robot is not None, 'odometry',
+                   lambda: odom_pub.publish(far))
+        spin_until(lambda: monitor.stats.planner_reached_at is not None, 'GOAL_REACHED',
+                   lambda: status_pub.publish(PlannerStatus(status=GOAL_REACHED)))
+        assert not monitor.stats.reached and not monitor.stats.fell
+        spin_until(lambda: monitor.stats.fell, 'the fall', lambda: low_pub.publish(
+            LowLevelStatus(state=STATE_FALLEN, message='tilt 1.2 rad')))
+        assert monitor.stats.fall_reason == 'low level: tilt 1.2 rad'
+        near = Odometry()
+        near.pose.pose.position.x = 1.8
+        spin_until(lambda: monitor.stats.reached, 'odometry at the goal',
+                   lambda: odom_pub.publish(near))
+        assert monitor.stats.reached_by == 'robot odometry'
+    finally:
+        executor.shutdown()
+        probe.destroy_node()
+        monitor.destroy_node()
+        context.try_shutdown()
