@@ -38,3 +38,9 @@ szn_mpc:
     require_prediction: true    # no fresh prediction -> stop step (false: plan without)
     delay_compensation: true    # command for step q+1 from the LIP prediction of x_{q+1}
     frame_id: "world"
+    max_goal_coordinate: 10000.0  # goals with a coordinate beyond this are refused [m]
+    workspace_radius: 50.0      # goals farther from the origin: accepted with a warning [m]
+    perception_max_age: 0.5     # newest detection older (or tracks vanished): slow [s]
+    perception_stop_age: 2.0    # ... older than this: stop steps [s]
+    stale_max_velocity: 0.2     # speed cap while perception is stale [m/s]
+    vanish_min_tracks: 3        # this many predicted -> none in one step: vanished

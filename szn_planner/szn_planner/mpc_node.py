@@ -1,30 +1,45 @@
 """szn_mpc: the step planner node (decoupled / coupled SZN-MPC or DCBF-MPC).
 
 The step is the clock: each touchdown's LipState is followed by the tracker's snapshot
-and PPN's prediction; the node solves when the prediction for the newest touchdown
-arrives (or, after ``prediction_timeout``, without a fresh one: a stop step unless
-``require_prediction`` is false) and publishes one StepCommand for the step that started
-at that touchdown, the FootstepPlan, the ego's social zonotopes, a PlannerStatus and
-markers. Commands are never NaN: a failed solve sends the planner core's fallback.
+and PPN's prediction; the node solves each touchdown when its prediction arrives (or,
+after ``prediction_timeout``, without a fresh one: a stop step unless
+``require_prediction`` is false) and publishes exactly one StepCommand for the step
+that started at it, the FootstepPlan, the ego's social zonotopes, a PlannerStatus and
+markers; touchdowns are answered in order, and one answered after a newer touchdown
+arrived says so (``late:`` in the status message). Commands are never NaN: a failed
+solve sends the planner core's fallback.
+
+The age of the newest detection behind each prediction (its ``latest_detection_stamp``
+on the node clock) and the tracker's ``/diagnostics`` go to the step loop, which slows
+or stops the robot on stale perception (``PERCEPTION_STALE``). Goals that are not a
+physical place are refused (``INVALID_INPUT``). After the low level reports a fall
+(``robot/lowlevel_status``) no StepCommand is sent and ``ROBOT_FALLEN`` is published once
+a step period until it walks again.
 """
 from __future__ import annotations
 
+import math
+from collections import deque
 
 import numpy as np
 from builtin_interfaces.msg import Duration
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Point, PoseStamped
-from rcl_interfaces.msg import ParameterDescriptor
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.timer import Timer
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from szn_cli.node_main import spin_node
-from szn_msgs.msg import Footstep, FootstepPlan, LipState, PedestrianPredictionArray, \
-    PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, ZonotopeSequence
+from szn_msgs.msg import Footstep, FootstepPlan, LipState, LowLevelStatus, \
+    PedestrianPredictionArray, PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, \
+    ZonotopeSequence
 
 from .lip import foot_positions
 from .mpc.scene import EgoState, Pedestrians, Plan
+from .perception_health import PerceptionReport
 from .pipeline import load_planner, MPC_PARAMETERS, step_loop
 from .step_loop import Command, Touchdown
 from .networks import szn
@@ -35,6 +50,7 @@ RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 COMMAND = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
 GOAL = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                   durability=DurabilityPolicy.TRANSIENT_LOCAL)
+GOAL_VOLATILE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
 
 def _stamp_ns(stamp) -> int:
@@ -46,7 +62,7 @@ class MpcNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__('szn_mpc', **kwargs)
-        values = {prm.name: self._declare(prm.name, prm.default, prm.description)
+        values = {prm.name: self._declare(prm.name, prm.default, prm.description, prm.range)
                   for prm in MPC_PARAMETERS}
         mode = values['mode']
         self.step_width = values['step_width']
@@ -58,24 +74,40 @@ class MpcNode(Node):
         self.planner = load_planner(values)
         self.loop = step_loop(self.planner, values)
         cfg = self.planner.cfg
-        self._lip: LipState | None = None
         self._prediction: PedestrianPredictionArray | None = None
         self._tracks: dict[int, PedestrianTrackArray] = {}
-        self._solved_for: int | None = None       # stamp [ns] of the touchdown last solved
+        self._pending: dict[int, LipState] = {}   # touchdowns awaiting a solve, by stamp [ns]
+        self._deadlines: dict[int, Timer] = {}       # their prediction timeouts
+        self._spent: list[Timer] = []             # cancelled timers, destroyed later
+        self._answered: deque[int] = deque(maxlen=64)   # stamps of commanded touchdowns
+        self._newest: LipState | None = None      # the newest touchdown received
+        self._fallen: LowLevelStatus | None = None
+        self._tracker_note = ''                   # the tracker's diagnostics when not OK
         self.pub_cmd = self.create_publisher(StepCommand, 'planner/step_command', COMMAND)
         self.pub_plan = self.create_publisher(FootstepPlan, 'planner/footstep_plan', RELIABLE)
         self.pub_social = self.create_publisher(ZonotopeSequence, 'planner/social_zonotopes',
                                                 RELIABLE)
         self.pub_status = self.create_publisher(PlannerStatus, 'planner/status', RELIABLE)
         self.pub_markers = self.create_publisher(MarkerArray, 'visualization/planner', RELIABLE)
+        # latched goals (the launcher's, for a respawned planner) and plain reliable
+        # volatile ones (`ros2 topic pub`, RViz), which a transient-local subscription
+        # would not match; a latched goal that reaches both is taken once
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, GOAL)
+        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, GOAL_VOLATILE)
+        self._last_goal_msg: PoseStamped | None = None
         self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
         self.create_subscription(PedestrianPredictionArray, 'prediction/pedestrians',
                                  self._on_prediction, RELIABLE)
         if mode == 'coupled':
             self.create_subscription(PedestrianTrackArray, 'perception/pedestrian_tracks',
                                      self._on_tracks, RELIABLE)
-        self._timer = None
+        self.create_subscription(LowLevelStatus, 'robot/lowlevel_status', self._on_lowlevel,
+                                 RELIABLE)
+        self.create_subscription(DiagnosticArray, '/diagnostics', self._on_diagnostics,
+                                 RELIABLE)
+        # after a fall no touchdowns come: the fallen status is repeated once a step
+        self._fallen_timer = self.create_timer(cfg.lip.step_duration, self._publish_fallen,
+                                               autostart=False)
         lip = cfg.lip
         self.get_logger().info(
             f"{mode} planner, N = {cfg.horizon}, budget {cfg.time_budget} s, robot "
@@ -83,33 +115,58 @@ class MpcNode(Node):
             f"{lip.dx_bounds[1]:g} m, side step "
             f"{lip.lateral_step_bound if lip.lateral else 0:g} m")
 
-    def _declare(self, name: str, default, description: str):
-        return self.declare_parameter(
-            name, default, ParameterDescriptor(description=description)).value
+    def _declare(self, name: str, default, description: str, bounds=None):
+        desc = ParameterDescriptor(description=description)
+        if bounds is not None and isinstance(default, float):
+            desc.floating_point_range = [FloatingPointRange(from_value=float(bounds[0]),
+                                                            to_value=float(bounds[1]))]
+        elif bounds is not None:
+            desc.integer_range = [IntegerRange(from_value=int(bounds[0]),
+                                               to_value=int(bounds[1]), step=1)]
+        return self.declare_parameter(name, default, desc).value
 
     # -- inputs ------------------------------------------------------------------------
     def _on_goal(self, msg: PoseStamped) -> None:
-        goal = np.array([msg.pose.position.x, msg.pose.position.y])
-        if not np.all(np.isfinite(goal)):
-            self.get_logger().warn('ignoring a non-finite goal', throttle_duration_sec=5.0)
+        if msg == self._last_goal_msg:             # the same message on both subscriptions
             return
+        self._last_goal_msg = msg
+        goal = (msg.pose.position.x, msg.pose.position.y)
         if msg.header.frame_id and msg.header.frame_id != self.frame_id:
-            self.get_logger().warn(f'goal in frame {msg.header.frame_id!r}, expected '
-                                   f'{self.frame_id!r}: ignored', throttle_duration_sec=5.0)
+            self._refuse_goal(f'frame {msg.header.frame_id!r}, expected {self.frame_id!r}')
             return
-        self.loop.set_goal(goal)
+        try:
+            warning = self.loop.set_goal(goal)
+        except ValueError as err:
+            self._refuse_goal(str(err))
+            return
+        if warning:
+            self.get_logger().warn(warning)
         self.get_logger().info(f'goal ({goal[0]:.2f}, {goal[1]:.2f})')
 
+    def _refuse_goal(self, reason: str) -> None:
+        """Log and report a refused goal; the previous goal (if any) stays."""
+        kept = self.loop.goal
+        keep = 'no goal' if kept is None else f'keeping ({kept[0]:.2f}, {kept[1]:.2f})'
+        message = f'goal refused: {reason}; {keep}'
+        self.get_logger().error(message)
+        self._publish_status(PlannerStatus.STATUS_INVALID_INPUT, message)
+
     def _on_lip(self, msg: LipState) -> None:
-        self._lip = msg
-        if self._timer is not None:
-            self._timer.cancel()
-            self.destroy_timer(self._timer)
-        # solve when this touchdown's prediction arrives, or after the timeout
-        self._timer = self.create_timer(self.prediction_timeout, self._on_timeout)
+        while self._spent:                        # timers cancelled in their callbacks
+            self.destroy_timer(self._spent.pop())
+        stamp = _stamp_ns(msg.header.stamp)
+        if self._fallen is not None or stamp in self._answered or stamp in self._pending:
+            return
+        if self._newest is None or stamp > _stamp_ns(self._newest.header.stamp):
+            self._newest = msg
+        # each touchdown waits for its own prediction or its own timeout: a newer
+        # touchdown does not cancel an older one's solve (one command per touchdown)
+        self._pending[stamp] = msg
+        self._deadlines[stamp] = self.create_timer(
+            self.prediction_timeout, lambda: self._on_timeout(stamp))
         pred = self._prediction
-        if pred is not None and _stamp_ns(pred.header.stamp) >= _stamp_ns(msg.header.stamp):
-            self._solve(pred)
+        if pred is not None and _stamp_ns(pred.header.stamp) >= stamp:
+            self._solve_through(stamp, pred)
 
     def _on_tracks(self, msg: PedestrianTrackArray) -> None:
         self._tracks[_stamp_ns(msg.header.stamp)] = msg
@@ -118,21 +175,49 @@ class MpcNode(Node):
 
     def _on_prediction(self, msg: PedestrianPredictionArray) -> None:
         self._prediction = msg
-        lip = self._lip
-        if lip is not None and _stamp_ns(msg.header.stamp) >= _stamp_ns(lip.header.stamp):
-            self._solve(msg)
+        self._solve_through(_stamp_ns(msg.header.stamp), msg)
 
-    def _on_timeout(self) -> None:
-        if self._timer is not None:
-            self._timer.cancel()
-        if self._lip is None or self._solved_for == _stamp_ns(self._lip.header.stamp):
+    def _on_timeout(self, stamp: int) -> None:
+        timer = self._deadlines.get(stamp)
+        if timer is not None:
+            timer.cancel()
+        if stamp not in self._pending:
             return
         if self.require_prediction:
             self.get_logger().warn('no prediction for this touchdown: stop step',
                                    throttle_duration_sec=5.0)
-            self._solve(None, invalid='no fresh pedestrian prediction')
+            self._solve_through(stamp, None, invalid='no fresh pedestrian prediction')
         else:
-            self._solve(None)
+            self._solve_through(stamp, None)
+
+    def _on_diagnostics(self, msg: DiagnosticArray) -> None:
+        for st in msg.status:
+            if st.name.startswith('pedestrian_tracker'):
+                self._tracker_note = '' if st.level == DiagnosticStatus.OK else st.message
+
+    def _on_lowlevel(self, msg: LowLevelStatus) -> None:
+        if msg.state == LowLevelStatus.STATE_FALLEN:
+            first = self._fallen is None
+            self._fallen = msg
+            if first:
+                self.get_logger().error(f'robot fallen ({msg.message or "no detail"}): no '
+                                        'step commands until it walks again')
+                for stamp in list(self._pending):
+                    self._drop(stamp)
+                self._fallen_timer.reset()
+                self._publish_fallen()
+        elif msg.state == LowLevelStatus.STATE_WALKING and self._fallen is not None:
+            self.get_logger().info('robot walking again: planning resumes')
+            self._fallen = None
+            self._fallen_timer.cancel()
+
+    def _publish_fallen(self) -> None:
+        msg = self._fallen
+        if msg is None:
+            return
+        self._publish_status(PlannerStatus.STATUS_ROBOT_FALLEN,
+                             f'robot fallen: {msg.message or "no detail"}; no step commands',
+                             int(msg.step_index))
 
     # -- solve -------------------------------------------------------------------------
     def _pedestrians(self, msg: PedestrianPredictionArray | None) -> Pedestrians:
@@ -167,30 +252,71 @@ class MpcNode(Node):
         return Pedestrians(np.array(ids, np.int64), np.stack(hist), centers, np.stack(gens),
                            centers[:, -1].copy())
 
-    def _solve(self, prediction: PedestrianPredictionArray | None, invalid: str = '') -> None:
-        lip = self._lip
-        stamp = _stamp_ns(lip.header.stamp)
-        if self._solved_for == stamp:
-            return
-        self._solved_for = stamp
-        if self._timer is not None:
-            self._timer.cancel()
+    def _solve_through(self, stamp: int, prediction: PedestrianPredictionArray | None,
+                       invalid: str = '') -> None:
+        """Solve every pending touchdown stamped up to ``stamp`` [ns], oldest first."""
+        for s in sorted(k for k in self._pending if k <= stamp):
+            self._solve(s, prediction, invalid)
+
+    def _drop(self, stamp: int) -> LipState:
+        """Take a touchdown off the pending list and stop its timeout."""
+        timer = self._deadlines.pop(stamp, None)
+        if timer is not None:
+            timer.cancel()
+            self._spent.append(timer)
+        self._answered.append(stamp)
+        return self._pending.pop(stamp)
+
+    def _perception(self, prediction: PedestrianPredictionArray) -> PerceptionReport | None:
+        """How fresh the detections behind ``prediction`` are on the node clock (None
+        while the clock has not started: use_sim_time before the first /clock)."""
+        now = self.get_clock().now().nanoseconds
+        if now == 0:
+            return None
+        latest = _stamp_ns(prediction.latest_detection_stamp)
+        age = (now - latest) * 1e-9 if latest else math.inf
+        return PerceptionReport(now * 1e-9, age, len(prediction.predictions),
+                                self._tracker_note)
+
+    def _solve(self, stamp: int, prediction: PedestrianPredictionArray | None,
+               invalid: str = '') -> None:
+        lip = self._drop(stamp)
         td = Touchdown(EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading,
                                 lip.lateral_velocity), int(lip.step_index),
                        lip.stance_foot == LipState.STANCE_LEFT)
-        peds = None
+        peds, report = None, None
         if not invalid and self.loop.goal is not None:
             try:
                 peds = self._pedestrians(prediction)
             except ValueError as err:
                 invalid = str(err)
-        result = self.loop.on_touchdown(td, peds, invalid)
+            if prediction is not None:
+                report = self._perception(prediction)
+        result = self.loop.on_touchdown(td, peds, invalid, report)
+        newest = self._newest
+        if _stamp_ns(newest.header.stamp) > stamp:
+            # the low level latches the newest command at a touchdown: this one arrives
+            # after the next touchdown, and that touchdown still gets its own command
+            late = f'late: solved after the touchdown of step {newest.step_index}'
+            result.plan.message = f'{result.plan.message}; {late}' if result.plan.message \
+                else late
         if result.plan.message:
             self.get_logger().warn(f'step {result.command.step_index}: {result.plan.message}',
                                    throttle_duration_sec=2.0)
         self._publish(lip, prediction, result.plan, result.command)
 
     # -- outputs -----------------------------------------------------------------------
+    def _publish_status(self, status: int, message: str, step_index: int | None = None
+                        ) -> None:
+        """A PlannerStatus without a solve (a refused goal, a fall): no command sent."""
+        if step_index is None:
+            step_index = int(self._newest.step_index) if self._newest is not None else 0
+        st = PlannerStatus(step_index=step_index, mode=self.planner.cfg.mode, status=status,
+                           fallback=PlannerStatus.FALLBACK_STOP, message=message,
+                           min_pedestrian_clearance=math.inf)
+        st.header.stamp, st.header.frame_id = self.get_clock().now().to_msg(), self.frame_id
+        self.pub_status.publish(st)
+
     def _publish(self, lip: LipState, prediction, plan: Plan, command: Command) -> None:
         now = self.get_clock().now().to_msg()
         T = self.planner.cfg.lip.step_duration

@@ -17,6 +17,7 @@ from .lip import LipParams
 from .mpc.config import MODES, MpcConfig
 from .mpc.planner import gp_model_error, StepPlanner
 from .prediction import PedestrianPredictor
+from .perception_health import PerceptionLimits
 from .set_calibration import OnlineSetCalibration
 from .step_loop import StepLoop
 
@@ -26,6 +27,7 @@ class Param:
     name: str
     default: Any
     description: str
+    range: tuple | None = None      # (low, high) the node declares, inclusive
 
 
 MPC_PARAMETERS = (
@@ -77,6 +79,19 @@ MPC_PARAMETERS = (
     Param('require_prediction', True, 'without a fresh prediction send a stop step (true) '
           'or plan with no pedestrians (false)'),
     Param('frame_id', 'world', 'frame of goals, plans and zonotopes'),
+    Param('max_goal_coordinate', 1e4, 'goals with a coordinate beyond this are refused (not '
+          'a physical place; status INVALID_INPUT) [m]', (1.0, 1e6)),
+    Param('workspace_radius', 50.0, 'goals farther than this from the origin are accepted '
+          'with a warning [m]', (0.0, 1e6)),
+    Param('perception_max_age', 0.5, 'newest pedestrian detection older than this (node '
+          'clock against the prediction\'s latest_detection_stamp), or the tracks vanished '
+          'all at once: status PERCEPTION_STALE and the speed capped [s]', (0.05, 10.0)),
+    Param('perception_stop_age', 2.0, 'older than this (a vanish: this less '
+          'perception_max_age after it): stop steps [s]', (0.1, 60.0)),
+    Param('stale_max_velocity', 0.2, 'speed cap while perception is stale, reached within '
+          "the robot's speed change per step [m/s]", (0.0, 2.0)),
+    Param('vanish_min_tracks', 3, 'this many predicted pedestrians dropping to none in one '
+          'step is flagged as vanished tracks: the room is unknown, not empty', (1, 1000)),
     Param('delay_compensation', True, 'the low level latches the newest command at a '
           'touchdown, so the command solved after touchdown q runs in step q + 1: plan from '
           'the LIP prediction of x_{q+1} under the command already sent for step q (false: '
@@ -161,7 +176,10 @@ def load_planner(values: dict, lip: LipParams | None = None, esn=None, ppn=None,
 def step_loop(planner: StepPlanner, values: dict) -> StepLoop:
     """The step loop around ``planner`` with ``szn_mpc`` parameter values."""
     v = {**defaults(MPC_PARAMETERS), **values}
-    return StepLoop(planner, v['delay_compensation'], v['goal_tolerance'])
+    limits = PerceptionLimits(v['perception_max_age'], v['perception_stop_age'],
+                              v['stale_max_velocity'], v['vanish_min_tracks'])
+    return StepLoop(planner, v['delay_compensation'], v['goal_tolerance'],
+                    v['max_goal_coordinate'], v['workspace_radius'], limits)
 
 
 def load_predictor(values: dict, step_duration: float = 0.4) -> PedestrianPredictor:

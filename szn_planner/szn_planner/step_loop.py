@@ -9,6 +9,13 @@ the command is for step q itself, for a low level that waits for it). The pedest
 prediction made at touchdown q covers the motion from there on; planning from x_{q+1}
 it is advanced by a step. PPN is conditioned on the robot's step q as the plan sent at
 the previous touchdown has it (:meth:`StepLoop.conditioning_step`).
+
+Given a :class:`~.perception_health.PerceptionReport` (the node; the benchmark's
+perception is always fresh) the loop judges whether the prediction can be trusted: stale
+perception plans among the last non-empty prediction extrapolated, caps the speed and,
+beyond the stop limit, stops (:mod:`.perception_health`). Goals are checked by
+:meth:`StepLoop.set_goal`: non-physical ones are refused, ones beyond the workspace
+accepted with a warning.
 """
 from __future__ import annotations
 
@@ -20,6 +27,8 @@ import numpy as np
 from .lip import LipParams, clip_step, foot_for_velocity, step as lip_step
 from .mpc.planner import StepPlanner
 from .mpc.scene import EgoState, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_NO_GOAL
+from .perception_health import PerceptionHealth, PerceptionLimits, PerceptionMonitor, \
+    PerceptionReport, speed_capped, STATUS_PERCEPTION_STALE
 
 
 @dataclass(frozen=True)
@@ -57,17 +66,30 @@ class StepResult:
 
 
 class StepLoop:
-    """One :meth:`on_touchdown` per touchdown; holds the goal and the last command."""
+    """One :meth:`on_touchdown` per touchdown; holds the goal and the last command.
+
+    ``max_goal_coordinate``: goals with a coordinate beyond this are refused [m];
+    ``workspace_radius``: goals farther than this from the origin are accepted with a
+    warning [m]; ``perception``: the limits stale perception is judged by.
+    """
 
     def __init__(self, planner: StepPlanner, delay_compensation: bool = True,
-                 goal_tolerance: float = 0.3) -> None:
+                 goal_tolerance: float = 0.3, max_goal_coordinate: float = 1e4,
+                 workspace_radius: float = math.inf,
+                 perception: PerceptionLimits | None = None) -> None:
         self.planner = planner
         self.delay_compensation = delay_compensation
         self.goal_tolerance = goal_tolerance
+        self.max_goal_coordinate = max_goal_coordinate
+        self.workspace_radius = workspace_radius
+        self.monitor = PerceptionMonitor(perception or PerceptionLimits())
         self.goal: np.ndarray | None = None
         self.last_command: Command | None = None
         self._plan: Plan | None = None
         self._plan_first_step = 0
+        # the last non-empty prediction and the step it was made at (stale perception
+        # plans among it, extrapolated, rather than in an empty room)
+        self._remembered: tuple[Pedestrians, int] | None = None
 
     def planning_state(self, td: Touchdown) -> tuple[EgoState, int, bool]:
         """The state the plan starts from, the index and the stance foot of the step the
@@ -98,20 +120,31 @@ class StepLoop:
         return np.zeros(2), False
 
     def on_touchdown(self, td: Touchdown, pedestrians: Pedestrians | None,
-                     invalid: str = '') -> StepResult:
+                     invalid: str = '', perception: PerceptionReport | None = None
+                     ) -> StepResult:
         """The command for the next step to execute and the plan behind it.
         ``pedestrians``: the prediction made at this touchdown (None: none came);
-        ``invalid``: why the inputs cannot be used (a stop step is sent)."""
+        ``invalid``: why the inputs cannot be used (a stop step is sent);
+        ``perception``: how fresh that prediction is (None: trusted as it is)."""
         ego, step_index, stance_left = self.planning_state(td)
+        health = self.monitor.assess(perception) if perception is not None else None
         if self.goal is None:
             plan = self.planner.stop_plan(ego, STATUS_NO_GOAL, 'no goal received')
         elif invalid:
             plan = self.planner.stop_plan(ego, STATUS_INVALID_INPUT, invalid)
+        elif health is not None and health.stop:
+            plan = self.planner.stop_plan(ego, STATUS_PERCEPTION_STALE, health.message)
         else:
             peds = pedestrians if pedestrians is not None else Pedestrians.empty()
+            if len(peds):
+                self._remembered = (peds, td.step_index)
+            elif health is not None and health.stale:
+                peds = self._extrapolated(td.step_index)
             if step_index != td.step_index:
                 peds = peds.advanced()
             plan = self.planner.solve(ego, self.goal, peds, self.goal_tolerance)
+            if health is not None and health.stale:
+                plan = self._stale_plan(ego, plan, peds, health)
         v, vl, turn = plan.next_velocity, plan.next_lateral_velocity, plan.heading_change
         if not all(math.isfinite(c) for c in (v, vl, turn)):
             # the core never returns NaN; this guards the robot all the same
@@ -121,9 +154,43 @@ class StepLoop:
         self._plan, self._plan_first_step = plan, step_index
         return StepResult(command, plan)
 
-    def set_goal(self, goal) -> None:
-        """A new goal (x, y) [m]; raises ValueError if it is not finite."""
+    def _extrapolated(self, step_index: int) -> Pedestrians:
+        """The remembered prediction seen at ``step_index`` (its last set repeats)."""
+        if self._remembered is None:
+            return Pedestrians.empty()
+        peds, made_at = self._remembered
+        for _ in range(max(0, step_index - made_at)):
+            peds = peds.advanced()
+        return peds
+
+    def _stale_plan(self, ego: EgoState, plan: Plan, peds: Pedestrians,
+                    health: PerceptionHealth) -> Plan:
+        """The solved plan at the stale speed cap, if it still passes the check."""
+        capped = speed_capped(self.planner.cfg.lip, plan,
+                              self.monitor.limits.stale_max_velocity)
+        detail = f' (solve: {plan.message})' if plan.message else ''
+        if self.planner.verify(capped, peds, self.goal, check_reach=False):
+            return self.planner.stop_plan(ego, STATUS_PERCEPTION_STALE, health.message +
+                                          '; the capped plan failed the check: stop' + detail)
+        capped.status, capped.message = STATUS_PERCEPTION_STALE, health.message + detail
+        self.planner.previous = capped         # the warm start of the next solve: what ran
+        return capped
+
+    def set_goal(self, goal) -> str:
+        """A new goal (x, y) [m]. Raises ValueError (one line) for a goal that is not a
+        physical place (not finite, a coordinate beyond ``max_goal_coordinate``) and
+        keeps the previous one; returns a warning for a goal beyond the workspace (''
+        when none)."""
         goal = np.asarray(goal, dtype=np.float64)
         if goal.shape != (2,) or not np.all(np.isfinite(goal)):
             raise ValueError('goal must be a finite (x, y)')
+        if np.max(np.abs(goal)) > self.max_goal_coordinate:
+            raise ValueError(f'goal ({goal[0]:.3g}, {goal[1]:.3g}) has a coordinate beyond '
+                             f'max_goal_coordinate {self.max_goal_coordinate:g} m: not a '
+                             'physical place')
         self.goal = goal
+        distance = float(np.hypot(*goal))
+        if distance > self.workspace_radius:
+            return (f'goal ({goal[0]:.2f}, {goal[1]:.2f}) is {distance:.1f} m from the origin, '
+                    f'beyond workspace_radius {self.workspace_radius:g} m: accepted')
+        return ''

@@ -1,4 +1,7 @@
-"""The szn_mpc node: one StepCommand per touchdown, plan, status; stop steps on bad input."""
+"""The szn_mpc node: one StepCommand per touchdown, plan, status; stop steps on bad input.
+
+The node runs on simulated time from a /clock the test publishes, so that detection ages
+and the prediction timeout are exact functions of the test's stamps."""
 import math
 import time
 
@@ -7,26 +10,31 @@ import pytest
 import rclpy
 from geometry_msgs.msg import PoseStamped
 from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
 
-from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, PlannerStatus, \
-    StepCommand, Zonotope, ZonotopeSequence
+from szn_msgs.msg import FootstepPlan, LipState, LowLevelStatus, PedestrianPredictionArray, \
+    PlannerStatus, StepCommand, Zonotope, ZonotopeSequence
 from szn_planner.geometry.zonotope import disc_generators
 from szn_planner.lip import clip_step, foot_for_velocity, step as lip_step
+from szn_planner import perception_health
 from szn_planner.mpc import scene
 
 
 def test_status_constants_match_the_message() -> None:
-    for name in dir(scene):
-        if name.startswith(('STATUS_', 'FALLBACK_')):
-            assert getattr(PlannerStatus, name) == getattr(scene, name), name
+    for module in (scene, perception_health):
+        for name in dir(module):
+            if name.startswith(('STATUS_', 'FALLBACK_')):
+                assert getattr(PlannerStatus, name) == getattr(module, name), name
 
 
-def _prediction(stamp_sec: int, peds, inflation: float = -1.0) -> PedestrianPredictionArray:
+def _prediction(stamp_sec: int, peds, inflation: float = -1.0,
+                detected: int | None = None) -> PedestrianPredictionArray:
     """Boxes of 0.3 m; with an ``inflation`` >= 0 also the octagon the prediction node's
-    online calibration appends (8 generators)."""
+    online calibration appends (8 generators). The newest detection 10 ms before the
+    touchdown, or before ``detected`` [s]."""
     msg = PedestrianPredictionArray()
     msg.header.stamp.sec = msg.tracks_stamp.sec = stamp_sec
-    msg.latest_detection_stamp.sec = stamp_sec - 1            # a detection 10 ms earlier
+    msg.latest_detection_stamp.sec = (stamp_sec if detected is None else detected) - 1
     msg.latest_detection_stamp.nanosec = 990_000_000
     msg.header.frame_id = 'world'
     for pid, (x, y) in peds:
@@ -40,15 +48,17 @@ def _prediction(stamp_sec: int, peds, inflation: float = -1.0) -> PedestrianPred
 
 
 class Graph:
-    """The node plus a test node that plays low level, prediction and user."""
+    """The node plus a test node that plays low level, prediction, user and /clock."""
 
-    def __init__(self, context, mode='decoupled'):
+    def __init__(self, context, mode='decoupled', **params):
         from szn_planner.mpc_node import MpcNode
-        self.node = MpcNode(context=context,
-                            parameter_overrides=[Parameter('mode', value=mode),
-                                                 Parameter('robot', value='paper'),
-                                                 Parameter('time_budget', value=10.0)])
+        params = {'mode': mode, 'robot': 'paper', 'time_budget': 10.0, 'use_sim_time': True,
+                  **params}
+        self.node = MpcNode(context=context, parameter_overrides=[
+            Parameter(k, value=v) for k, v in params.items()])
         self.io = rclpy.create_node('mpc_test_io', context=context)
+        self.clock_pub = self.io.create_publisher(Clock, '/clock', 10)
+        self._clock = (0.0, time.monotonic())     # (sim time, wall time then)
         self.cmds, self.plans, self.status = [], [], []
         self.io.create_subscription(StepCommand, 'planner/step_command', self.cmds.append, 10)
         self.io.create_subscription(FootstepPlan, 'planner/footstep_plan', self.plans.append,
@@ -63,11 +73,26 @@ class Graph:
         self.executor.add_node(self.node)
         self.executor.add_node(self.io)
 
-    def spin_until(self, cond, timeout=15.0):
+    def set_clock(self, sec: float, running: bool = True) -> None:
+        """Simulated time is ``sec`` now and runs on with the wall clock (or stands)."""
+        self._clock = (sec, time.monotonic() if running else math.inf)
+        assert self.spin_until(lambda: self.node.get_clock().now().nanoseconds >= sec * 1e9)
+
+    def _tick(self) -> None:
+        t = self._clock[0] + max(0.0, time.monotonic() - self._clock[1])
+        msg = Clock()
+        msg.clock.sec, msg.clock.nanosec = int(t), int((t % 1.0) * 1e9)
+        self.clock_pub.publish(msg)
+
+    def spin_until(self, cond, timeout=30.0):
         deadline = time.monotonic() + timeout
         while not cond() and time.monotonic() < deadline:
-            self.executor.spin_once(timeout_sec=0.05)
+            self._tick()
+            self.executor.spin_once(timeout_sec=0.02)
         return cond()
+
+    def spin_for(self, seconds: float) -> None:
+        self.spin_until(lambda: False, seconds)
 
     def close(self):
         self.executor.shutdown()
@@ -98,6 +123,7 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         goal.pose.position.x, goal.pose.position.y = 6.0, 0.0
         g.goal.publish(goal)
         g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(3.0)
         g.lip.publish(_touchdown(3, index=5))
         g.pred.publish(_prediction(3, [(11, (1.0, 0.05))]))
         assert g.spin_until(lambda: g.cmds and g.plans and g.status), 'no planner output'
@@ -127,6 +153,7 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         assert np.min(np.linalg.norm(pts - [1.0, 0.05], axis=1)) > 0.5
         assert st.min_pedestrian_clearance > 0.5
         # the next touchdown: planned from the command just sent
+        g.set_clock(4.0)
         g.lip.publish(_touchdown(4, x=x1[0], v=x1[2], index=6))
         g.pred.publish(_prediction(4, [(11, (1.0, 0.05))], inflation=0.0))
         assert g.spin_until(lambda: len(g.plans) >= 2 and len(g.status) >= 2)
@@ -144,6 +171,7 @@ def test_node_plans_around_a_pedestrian(context) -> None:
 def test_node_sends_stop_steps_without_goal_or_with_bad_input(context) -> None:
     g = Graph(context, mode='dcbf')
     try:
+        g.set_clock(1.0)
         g.lip.publish(_touchdown(1, v=0.4))
         g.pred.publish(_prediction(1, []))
         assert g.spin_until(lambda: g.status), 'no status'
@@ -155,15 +183,160 @@ def test_node_sends_stop_steps_without_goal_or_with_bad_input(context) -> None:
         goal.pose.position.x = 5.0
         g.goal.publish(goal)
         g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(2.0)
         g.lip.publish(_touchdown(2, x=float('nan'), index=1))
         g.pred.publish(_prediction(2, []))
         assert g.spin_until(lambda: len(g.status) >= 2)
         assert g.status[1].status == PlannerStatus.STATUS_INVALID_INPUT
         assert all(math.isfinite(c.sagittal_velocity) for c in g.cmds)
         # a touchdown whose prediction never comes: stop step after the timeout
+        g.set_clock(3.0)
         g.lip.publish(_touchdown(3, index=2))
         assert g.spin_until(lambda: len(g.status) >= 3)
         assert g.status[2].status == PlannerStatus.STATUS_INVALID_INPUT
         assert 'prediction' in g.status[2].message
+    finally:
+        g.close()
+
+
+def _goal(x, y, frame='world') -> PoseStamped:
+    goal = PoseStamped()
+    goal.header.frame_id = frame
+    goal.pose.position.x, goal.pose.position.y = x, y
+    return goal
+
+
+def test_every_touchdown_gets_exactly_one_command_when_touchdowns_flood(context) -> None:
+    # issue 13 item 5: touchdowns faster than the predictions (and solves) they wait for
+    g = Graph(context)
+    try:
+        g.goal.publish(_goal(6.0, 0.0))
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(10.0, running=False)           # no timeout while they queue
+        for k in range(6):                         # six touchdowns before any prediction
+            g.lip.publish(_touchdown(10 + k, x=0.1 * k, index=k))
+        g.spin_for(0.5)                            # all six received
+        for k in range(6):
+            g.pred.publish(_prediction(10 + k, [(11, (3.0, 2.0))]))
+        assert g.spin_until(lambda: len(g.status) >= 6), len(g.status)
+        # and four more whose predictions never come: each gets its own stop step
+        g.set_clock(20.0)
+        for k in range(4):
+            g.lip.publish(_touchdown(20 + k, index=10 + k))
+        assert g.spin_until(lambda: len(g.status) >= 10), len(g.status)
+        g.spin_for(0.5)
+        steps = [c.step_index for c in g.cmds]
+        assert sorted(steps) == steps == [1, 2, 3, 4, 5, 6, 11, 12, 13, 14], steps
+        assert [s.step_index for s in g.status] == steps
+        late = ['late: solved after the touchdown of step' in s.message for s in g.status]
+        # the first five answer touchdowns older than the newest: flagged; the sixth not;
+        # the timeouts all come after the fourth touchdown was received
+        assert late == [True] * 5 + [False] + [True] * 3 + [False], \
+            [s.message for s in g.status]
+        assert all(s.status == PlannerStatus.STATUS_OK for s in g.status[:6]), \
+            [(s.status, s.message) for s in g.status]
+        assert all(s.status == PlannerStatus.STATUS_INVALID_INPUT for s in g.status[6:])
+    finally:
+        g.close()
+
+
+def test_a_fall_stops_the_commands_and_is_reported_every_step(context) -> None:
+    # issue 13 item 2, the planner side
+    g = Graph(context)
+    fallen_pub = g.io.create_publisher(LowLevelStatus, 'robot/lowlevel_status', 10)
+    try:
+        g.goal.publish(_goal(6.0, 0.0))
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(5.0)
+        g.lip.publish(_touchdown(5, index=3))
+        g.pred.publish(_prediction(5, []))
+        assert g.spin_until(lambda: len(g.cmds) == 1)
+        status = LowLevelStatus(state=LowLevelStatus.STATE_FALLEN, step_index=4,
+                                message='tilt 1.2 rad > 0.8 rad')
+        fallen_pub.publish(status)
+        assert g.spin_until(lambda: any(s.status == PlannerStatus.STATUS_ROBOT_FALLEN
+                                        for s in g.status))
+        # a touchdown after the fall (the low level should send none) gets no command
+        g.lip.publish(_touchdown(6, index=4))
+        g.pred.publish(_prediction(6, []))
+        # the status repeats once a step period (0.4 s of the node clock)
+        assert g.spin_until(lambda: sum(s.status == PlannerStatus.STATUS_ROBOT_FALLEN
+                                        for s in g.status) >= 3)
+        assert len(g.cmds) == 1
+        fallen = [s for s in g.status if s.status == PlannerStatus.STATUS_ROBOT_FALLEN]
+        assert all('robot fallen: tilt 1.2 rad' in s.message and s.step_index == 4
+                   for s in fallen)
+        # the robot is set up again: planning resumes at the next touchdown
+        fallen_pub.publish(LowLevelStatus(state=LowLevelStatus.STATE_WALKING, step_index=0))
+        assert g.spin_until(lambda: g.node._fallen is None)
+        n = len(g.status)
+        g.spin_for(1.0)
+        assert all(s.status != PlannerStatus.STATUS_ROBOT_FALLEN for s in g.status[n:])
+        g.set_clock(9.0)
+        g.lip.publish(_touchdown(9, index=0))
+        g.pred.publish(_prediction(9, []))
+        assert g.spin_until(lambda: len(g.cmds) == 2)
+    finally:
+        g.close()
+
+
+def test_goals_from_a_default_qos_publisher_are_validated(context) -> None:
+    # issue 13 item 6; a plain publisher (reliable, volatile: `ros2 topic pub`, RViz)
+    g = Graph(context)
+    pub = g.io.create_publisher(PoseStamped, 'goal_pose', 10)
+    try:
+        assert g.spin_until(lambda: pub.get_subscription_count() > 0)
+        pub.publish(_goal(6.0, 12.0))
+        assert g.spin_until(lambda: g.node.loop.goal is not None)
+        for bad in ((1e300, 0.0), (math.nan, 0.0), (2e4, 1.0)):
+            pub.publish(_goal(*bad))
+        pub.publish(_goal(1.0, 1.0, frame='map'))
+        assert g.spin_until(lambda: len(g.status) >= 4)
+        assert all(s.status == PlannerStatus.STATUS_INVALID_INPUT for s in g.status)
+        assert all(s.message.startswith('goal refused: ') and 'keeping (6.00, 12.00)' in
+                   s.message for s in g.status), [s.message for s in g.status]
+        assert 'max_goal_coordinate' in g.status[0].message
+        assert "frame 'map'" in g.status[3].message
+        assert tuple(g.node.loop.goal) == (6.0, 12.0)
+        # far outside the workspace: accepted (with a warning in the log)
+        pub.publish(_goal(100.0, -100.0))
+        assert g.spin_until(lambda: g.node.loop.goal[0] == 100.0)
+        assert len(g.status) == 4
+    finally:
+        g.close()
+
+
+def test_old_detections_slow_the_robot_with_a_distinct_status(context) -> None:
+    # issue 13 item 3 at the node: the age is the prediction's latest_detection_stamp
+    # against the node clock, the tracker's diagnostics say why
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+    g = Graph(context, mode='dcbf')
+    diag = g.io.create_publisher(DiagnosticArray, '/diagnostics', 10)
+    try:
+        g.goal.publish(_goal(6.0, 0.0))
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        v = 0.6
+        for k, detected in enumerate((3, 4, 4, 4, 4, 4, 4, 10)):
+            if k == 2:
+                err = DiagnosticStatus(name='pedestrian_tracker: tracking',
+                                       level=DiagnosticStatus.ERROR,
+                                       message='no detection for 1.0 s')
+                diag.publish(DiagnosticArray(status=[err]))
+                g.spin_for(0.2)
+            g.set_clock(3.0 + k, running=False)
+            g.lip.publish(_touchdown(3 + k, x=0.4 * k, v=v, index=k))
+            g.pred.publish(_prediction(3 + k, [], detected=detected))
+            assert g.spin_until(lambda: len(g.status) == k + 1)
+            v = g.cmds[-1].sagittal_velocity
+        st = g.status
+        assert [s.status for s in st[:2]] == [PlannerStatus.STATUS_OK] * 2
+        assert all(s.status == PlannerStatus.STATUS_PERCEPTION_STALE for s in st[2:7])
+        assert 'newest detection 1.01 s old' in st[2].message
+        assert 'tracker: no detection for 1.0 s' in st[2].message
+        assert 'speed capped' in st[2].message and 'stopping' in st[4].message
+        assert st[7].status == PlannerStatus.STATUS_OK           # detections again
+        speeds = [c.sagittal_velocity for c in g.cmds]
+        assert max(speeds[2:7]) <= 0.2 + 1e-9 and speeds[6] == pytest.approx(0.0), speeds
+        assert speeds[7] > speeds[6]
     finally:
         g.close()

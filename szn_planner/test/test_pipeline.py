@@ -34,3 +34,13 @@ def test_predictor_follows_the_parameters() -> None:
     assert pred.sensory_radius == 3.0 and pred.calibration is None
     with pytest.raises(ValueError, match='calibration_coverage'):
         pipeline.load_predictor({'calibration_coverage': 1.5})
+
+
+def test_declared_ranges_hold_the_defaults() -> None:
+    ranged = [p for p in pipeline.MPC_PARAMETERS if p.range is not None]
+    assert {'perception_max_age', 'perception_stop_age', 'stale_max_velocity',
+            'vanish_min_tracks', 'workspace_radius', 'max_goal_coordinate'} <= \
+        {p.name for p in ranged}
+    for p in ranged:
+        assert p.range[0] <= p.default <= p.range[1], p.name
+        assert type(p.range[0]) is type(p.default), p.name     # the node's range kind

@@ -1,0 +1,136 @@
+"""Whether the planner can trust its view of the crowd, and what it does when it cannot.
+
+ROS-free; the ``szn_mpc`` node feeds it and :class:`szn_planner.step_loop.StepLoop` acts
+on it. An empty prediction means "nobody near" only while the detections behind it are
+fresh: with the mocap silent, all NaN or in a wrong frame the tracker's tracks coast and
+die, and the planner would see an empty room and speed up. So at every touchdown the
+:class:`PerceptionMonitor` judges
+
+- the age of the newest detection (the prediction's ``latest_detection_stamp`` against
+  the node clock): beyond ``max_age`` perception is stale;
+- the number of predicted pedestrians: ``vanish_min_tracks`` or more dropping to none in
+  one step is what a perception failure does (an empty mocap stream ages no stamp, but
+  its tracks all die together after the tracker's coasting time); the room is then
+  unknown, not empty, until someone is predicted again.
+
+Stale perception caps the speed (:func:`speed_capped`, within the robot's speed change
+per step, the remembered prediction extrapolated for the check); after ``stop_age`` (for
+a vanish: ``stop_age - max_age`` after it) the command is a stop the robot can walk.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .lip import LipParams, clip_step, foot_for_velocity, rollout, step as lip_step
+from .mpc.scene import Plan
+
+# szn_msgs/PlannerStatus values the planner core (mpc.scene) does not produce itself
+STATUS_PERCEPTION_STALE = 8
+STATUS_ROBOT_FALLEN = 9
+
+
+@dataclass(frozen=True)
+class PerceptionLimits:
+    """How old the newest detection may be and what stale perception allows."""
+
+    max_age: float = 0.5              # beyond this the command is speed-capped [s]
+    stop_age: float = 2.0             # beyond this the command is a stop [s]
+    stale_max_velocity: float = 0.2   # speed cap while stale [m/s]
+    vanish_min_tracks: int = 3        # this many predicted -> 0 in one step: vanished [-]
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.max_age) and 0 < self.max_age < self.stop_age
+                and math.isfinite(self.stop_age)):
+            raise ValueError('perception ages must be finite with 0 < perception_max_age '
+                             f'< perception_stop_age, not {self.max_age}, {self.stop_age}')
+        if not (math.isfinite(self.stale_max_velocity) and self.stale_max_velocity >= 0):
+            raise ValueError('stale_max_velocity must be finite and >= 0')
+        if self.vanish_min_tracks < 1:
+            raise ValueError('vanish_min_tracks must be >= 1')
+
+
+@dataclass(frozen=True)
+class PerceptionReport:
+    """What the node knows about perception at one touchdown."""
+
+    time: float                 # node-clock time of the solve [s]
+    detection_age: float        # time minus the newest detection's stamp; inf: none [s]
+    pedestrians: int            # pedestrians in this touchdown's prediction [-]
+    tracker_note: str = ''      # the tracker's diagnostics message when it is not OK
+
+
+@dataclass(frozen=True)
+class PerceptionHealth:
+    """The monitor's verdict for one touchdown."""
+
+    stale: bool                 # cap the speed, keep the remembered prediction
+    stop: bool                  # send a stop step
+    message: str = ''           # why (empty when fresh)
+
+
+FRESH = PerceptionHealth(False, False)
+
+
+class PerceptionMonitor:
+    """One :meth:`assess` per touchdown; remembers a vanish until people reappear."""
+
+    def __init__(self, limits: PerceptionLimits) -> None:
+        self.limits = limits
+        self._last_count = 0
+        self._last_time = -math.inf
+        self._vanished_at: float | None = None     # node time of the vanish [s]
+        self._vanished_count = 0
+
+    def assess(self, report: PerceptionReport) -> PerceptionHealth:
+        """The verdict for the touchdown ``report`` describes."""
+        lim = self.limits
+        if report.time < self._last_time:          # the clock went back: a new run
+            self._vanished_at, self._last_count = None, 0
+        self._last_time = report.time
+        n = report.pedestrians
+        if n > 0:
+            self._vanished_at = None
+        elif self._last_count >= lim.vanish_min_tracks and self._vanished_at is None:
+            self._vanished_at, self._vanished_count = report.time, self._last_count
+        self._last_count = n
+        age = report.detection_age if not math.isnan(report.detection_age) else math.inf
+        reasons, effective = [], age
+        if age > lim.max_age:
+            reasons.append('no detection received' if math.isinf(age) else
+                           f'newest detection {age:.2f} s old (limit {lim.max_age:g} s)')
+        if self._vanished_at is not None:
+            since = report.time - self._vanished_at
+            effective = max(effective, lim.max_age + since)
+            reasons.append(f'all {self._vanished_count} tracks vanished at once {since:.1f} s '
+                           'ago: the room is unknown, not empty')
+        if not reasons:
+            return FRESH
+        if report.tracker_note:
+            reasons.append(f'tracker: {report.tracker_note}')
+        stop = effective > lim.stop_age
+        action = 'stopping' if stop else f'speed capped at {lim.stale_max_velocity:g} m/s'
+        return PerceptionHealth(True, stop, f"perception stale: {'; '.join(reasons)}: {action}")
+
+
+def speed_capped(lip: LipParams, plan: Plan, v_cap: float) -> Plan:
+    """``plan`` walked no faster than ``v_cap``: each step's speed is the plan's or the
+    cap, whichever is lower, reached no faster than the robot's speed change per step;
+    headings and side steps are the plan's."""
+    X, U = plan.states, plan.controls
+    if not len(U):
+        return plan
+    dv = lip.velocity_change_bound
+    controls = np.array(U, dtype=np.float64)
+    state = X[0]
+    for q in range(len(U)):
+        v, vl = float(state[2]), float(state[4])
+        target = min(float(X[q + 1, 2]), max(v_cap, v - dv))
+        u = (foot_for_velocity(lip, v, target), U[q, 1],
+             foot_for_velocity(lip, vl, float(X[q + 1, 4])))
+        controls[q] = clip_step(lip, u, v, vl)
+        state = lip_step(lip, state, controls[q], math=np)
+    return dataclasses.replace(plan, states=rollout(lip, X[0], controls), controls=controls)
