@@ -19,7 +19,8 @@ Each row is a short in-process walk (``benchmark.simulate``) of one command sche
 - ``speed_change``: steady walking that jumps by dv in one step, back, and again (0 <-> dv,
   v_max - dv <-> v_max and v_min <-> v_min + dv);
 - ``side_change``: the side step's vl jumps by dvl in one step (between d_max - 2 k dvl and
-  d_max; beyond vl_max that is a reversal), back and again, standing.
+  d_max; beyond vl_max that is a reversal), back and again, standing and while turning
+  both ways at 0.4 m/s and at v_max.
 
 A row passes when every walk-test target that describes the robot passes (falls, v rms,
 heading error, step duration, spacing, lateral error, torque saturation; the tick time and
@@ -258,11 +259,23 @@ class Search:
                if v_lo < 0 else [])) or 0.0
         dvl = 0.0
         if side > 0:
-            dvl = self.ladder([x for x in SIDE_CHANGES if x <= 2 * vl + 1e-9], lambda x: [
-                self.case('side_change', 0.0, 0.0, side,
-                          d_other=round(side - 2 * lateral_gain() * x, 4))]) or 0.0
+            dvl = self.ladder([x for x in SIDE_CHANGES if x <= 2 * vl + 1e-9],
+                              lambda x: self._side_changes(x, side, v_hi, turn)) or 0.0
         return {'v': (v_lo, v_hi), 'v_straight': v_straight, 'dv': dv, 'turn': turn,
                 'side': side, 'vl': vl, 'dvl': dvl}
+
+    def _side_changes(self, dvl: float, side: float, v_hi: float, turn: float) -> list[Case]:
+        """The rows of one rung of the side-step change ladder: standing, and while
+        turning both ways at 0.4 m/s and at v_max (a side step that changes while the robot
+        turns at speed is what the planner asks for when it dodges; at 0.7 m/s and
+        0.26 rad per step a 0.4 m/s reversal of vl makes the heading diverge)."""
+        d_other = round(side - 2 * lateral_gain() * dvl, 4)
+        cases = [self.case('side_change', 0.0, 0.0, side, d_other=d_other)]
+        if turn > 0:
+            for v in sorted({0.4, v_hi}):
+                cases += [self.case('side_change', v, s * turn, side, d_other=d_other)
+                          for s in (1, -1)]
+        return cases
 
     def _turns(self, v: float, x: float) -> bool:
         return all(self.run(c) for c in (self.case('turn', v, x), self.case('turn', v, -x)))

@@ -104,6 +104,14 @@ def test_shipped_envelope_was_measured() -> None:
     for sign in (1, -1):
         assert by_name[f'v{v_hi:+.2f}_turn{sign * turn:+.2f}']['pass']
     assert env.lateral and turn > 0.1 and env.velocity_change > 0
+    # the side step's change bound was measured while the top speed turns both ways (a
+    # 0.4 m/s reversal of vl there made the heading diverge and the robot fall)
+    k = 0.5 * env.lateral_step / env.lateral_velocity
+    changes = {(r['command']['v'], r['command']['dtheta']): r for r in rows
+               if r['kind'] == 'side_change' and r['pass'] and r['command']['side_step_other']
+               == pytest.approx(env.lateral_step - 2 * k * env.lateral_velocity_change,
+                                abs=1e-3)}
+    assert {(v_hi, turn), (v_hi, -turn), (0.0, 0.0)} <= set(changes), sorted(changes)
     # and every row whose commands lie inside the bounds passed
     k = 0.5 * env.lateral_step / env.lateral_velocity
     bounds = {'v': env.sagittal_velocity, 'dv': env.velocity_change, 'turn': turn,

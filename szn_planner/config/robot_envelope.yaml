@@ -15,7 +15,7 @@ velocity_change: 0.2
 heading_change: 0.26
 lateral_velocity: 0.2835090138174727
 lateral_step: 0.10000000000000002
-lateral_velocity_change: 0.4
+lateral_velocity_change: 0.1
 measured:
   steps_per_row: 30
   criteria: 'every robot target of the walk test (falls == 0, velocity_rms <= 0.05, heading_error_max
@@ -5403,6 +5403,230 @@ measured:
       vl:
       - 0.0007
       - 0.2894
+  - condition: v+0.40_turn+0.26_side+0.10_from+0.06
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.1
+      side_step_other: 0.0647
+    metrics:
+      falls: 0
+      velocity_rms: 0.0181
+      heading_error_max: 0.0318
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0203
+      spacing_min: 0.2862
+      lateral_error_rms: 0.0156
+      lateral_error_rms_lip: 0.0056
+      lateral_step_mean: 0.0623
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0166
+      jump_lateral_error_rms: 0.0071
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.0647
+      - 0.1
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.1834
+      - 0.2835
+      dv: 0.2
+      dvl: 0.1001
+    measured:
+      dx:
+      - 0.102
+      - 0.1859
+      u_f:
+      - 0.0034
+      - 0.1224
+      dy:
+      - 0.0389
+      - 0.0861
+      v:
+      - 0.1829
+      - 0.4217
+      vl:
+      - 0.0003
+      - 0.2809
+  - condition: v+0.40_turn-0.26_side+0.10_from+0.06
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.1
+      side_step_other: 0.0647
+    metrics:
+      falls: 0
+      velocity_rms: 0.0158
+      heading_error_max: 0.0235
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0412
+      spacing_min: 0.2423
+      lateral_error_rms: 0.0188
+      lateral_error_rms_lip: 0.0081
+      lateral_step_mean: 0.0946
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0159
+      jump_lateral_error_rms: 0.008
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.0647
+      - 0.1
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.1834
+      - 0.2835
+      dv: 0.2
+      dvl: 0.1001
+    measured:
+      dx:
+      - 0.102
+      - 0.1688
+      u_f:
+      - 0.0034
+      - 0.0896
+      dy:
+      - 0.0389
+      - 0.1251
+      v:
+      - 0.1829
+      - 0.4261
+      vl:
+      - 0.0003
+      - 0.2856
+  - condition: v+0.70_turn+0.26_side+0.10_from+0.06
+    kind: side_change
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.1
+      side_step_other: 0.0647
+    metrics:
+      falls: 0
+      velocity_rms: 0.0206
+      heading_error_max: 0.0413
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.035
+      spacing_min: 0.3
+      lateral_error_rms: 0.0301
+      lateral_error_rms_lip: 0.0061
+      lateral_step_mean: 0.0507
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0177
+      jump_lateral_error_rms: 0.0062
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0647
+      - 0.1
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.1834
+      - 0.2835
+      dv: 0.2
+      dvl: 0.1001
+    measured:
+      dx:
+      - 0.1005
+      - 0.2983
+      u_f:
+      - 0.0034
+      - 0.1712
+      dy:
+      - 0.0337
+      - 0.0708
+      v:
+      - 0.1829
+      - 0.7251
+      vl:
+      - 0.0003
+      - 0.3015
+  - condition: v+0.70_turn-0.26_side+0.10_from+0.06
+    kind: side_change
+    command:
+      v: 0.7
+      dtheta: -0.26
+      side_step: 0.1
+      side_step_other: 0.0647
+    metrics:
+      falls: 0
+      velocity_rms: 0.0187
+      heading_error_max: 0.0355
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0483
+      spacing_min: 0.2275
+      lateral_error_rms: 0.0331
+      lateral_error_rms_lip: 0.0076
+      lateral_step_mean: 0.1127
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0176
+      jump_lateral_error_rms: 0.0082
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0647
+      - 0.1
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.1834
+      - 0.2835
+      dv: 0.2
+      dvl: 0.1001
+    measured:
+      dx:
+      - 0.1005
+      - 0.2812
+      u_f:
+      - 0.0034
+      - 0.1387
+      dy:
+      - 0.0388
+      - 0.1383
+      v:
+      - 0.1829
+      - 0.7285
+      vl:
+      - 0.0003
+      - 0.2887
   - condition: v+0.00_side+0.10_from+0.03
     kind: side_change
     command:
@@ -5459,116 +5683,229 @@ measured:
       vl:
       - 0.0001
       - 0.291
-  - condition: v+0.00_side+0.10_from-0.01
+  - condition: v+0.40_turn+0.26_side+0.10_from+0.03
     kind: side_change
     command:
-      v: 0.0
-      dtheta: 0.0
+      v: 0.4
+      dtheta: 0.26
       side_step: 0.1
-      side_step_other: -0.0058
+      side_step_other: 0.0295
     metrics:
       falls: 0
-      velocity_rms: 0.0083
-      heading_error_max: 0.0156
+      velocity_rms: 0.0179
+      heading_error_max: 0.032
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0156
-      spacing_min: 0.2179
-      lateral_error_rms: 0.0051
-      lateral_error_rms_lip: 0.0051
-      lateral_step_mean: 0.0294
+      spacing_error_max: 0.0236
+      spacing_min: 0.2615
+      lateral_error_rms: 0.017
+      lateral_error_rms_lip: 0.0063
+      lateral_step_mean: 0.0392
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0084
-      jump_lateral_error_rms: 0.0161
+      jump_velocity_rms: 0.0183
+      jump_lateral_error_rms: 0.0114
     pass: true
     failed: []
     lip:
       dx:
-      - 0.0
-      - 0.0
+      - 0.1058
+      - 0.1411
       u_f:
-      - 0.0
-      - 0.0
-      dy:
-      - 0.0058
-      - 0.1
-      v:
-      - 0.0
-      - 0.0
-      vl:
-      - 0.0164
-      - 0.2835
-      dv: 0.0
-      dvl: 0.3
-    measured:
-      dx:
-      - -0.0131
-      - 0.0274
-      u_f:
-      - -0.0159
-      - 0.0843
-      dy:
-      - 0.0015
-      - 0.0997
-      v:
-      - -0.0489
-      - 0.1844
-      vl:
-      - 0.0001
-      - 0.2954
-  - condition: v+0.00_side+0.10_from-0.04
-    kind: side_change
-    command:
-      v: 0.0
-      dtheta: 0.0
-      side_step: 0.1
-      side_step_other: -0.0411
-    metrics:
-      falls: 0
-      velocity_rms: 0.0086
-      heading_error_max: 0.0164
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0194
-      spacing_min: 0.1914
-      lateral_error_rms: 0.007
-      lateral_error_rms_lip: 0.007
-      lateral_step_mean: 0.0054
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0097
-      jump_lateral_error_rms: 0.022
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.0
-      - 0.0
-      u_f:
-      - 0.0
-      - 0.0
+      - -0.002
+      - 0.0705
       dy:
       - 0.0295
       - 0.1
       v:
-      - 0.0
-      - 0.0
+      - 0.2
+      - 0.4
       vl:
-      - 0.1165
+      - 0.0836
       - 0.2835
-      dv: 0.0
-      dvl: 0.4
+      dv: 0.2
+      dvl: 0.1999
     measured:
       dx:
-      - -0.0135
-      - 0.0274
+      - 0.1021
+      - 0.1861
       u_f:
-      - -0.0166
-      - 0.0844
+      - 0.0036
+      - 0.1213
       dy:
-      - 0.0065
-      - 0.0972
+      - 0.0116
+      - 0.0835
       v:
-      - -0.0495
-      - 0.1847
+      - 0.1832
+      - 0.4287
       vl:
+      - 0.0003
+      - 0.2851
+  - condition: v+0.40_turn-0.26_side+0.10_from+0.03
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.1
+      side_step_other: 0.0295
+    metrics:
+      falls: 0
+      velocity_rms: 0.0167
+      heading_error_max: 0.026
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0397
+      spacing_min: 0.2157
+      lateral_error_rms: 0.0178
+      lateral_error_rms_lip: 0.0076
+      lateral_step_mean: 0.0713
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0204
+      jump_lateral_error_rms: 0.0112
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.0295
+      - 0.1
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.0836
+      - 0.2835
+      dv: 0.2
+      dvl: 0.1999
+    measured:
+      dx:
+      - 0.1021
+      - 0.1711
+      u_f:
+      - 0.0036
+      - 0.096
+      dy:
+      - 0.0189
+      - 0.1222
+      v:
+      - 0.1832
+      - 0.4349
+      vl:
+      - 0.0003
+      - 0.2884
+  - condition: v+0.70_turn+0.26_side+0.10_from+0.03
+    kind: side_change
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.1
+      side_step_other: 0.0295
+    metrics:
+      falls: 0
+      velocity_rms: 0.0208
+      heading_error_max: 0.0418
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0403
+      spacing_min: 0.2747
+      lateral_error_rms: 0.0313
+      lateral_error_rms_lip: 0.0073
+      lateral_step_mean: 0.0304
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0196
+      jump_lateral_error_rms: 0.0119
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0295
+      - 0.1
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.0836
+      - 0.2835
+      dv: 0.2
+      dvl: 0.1999
+    measured:
+      dx:
+      - 0.1006
+      - 0.2981
+      u_f:
+      - 0.0036
+      - 0.17
+      dy:
       - 0.0007
-      - 0.2992
+      - 0.0688
+      v:
+      - 0.1832
+      - 0.7336
+      vl:
+      - 0.0003
+      - 0.3034
+  - condition: v+0.70_turn-0.26_side+0.10_from+0.03
+    kind: side_change
+    command:
+      v: 0.7
+      dtheta: -0.26
+      side_step: 0.1
+      side_step_other: 0.0295
+    metrics:
+      falls: 0
+      velocity_rms: 0.0196
+      heading_error_max: 0.0374
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.052
+      spacing_min: 0.1999
+      lateral_error_rms: 0.0321
+      lateral_error_rms_lip: 0.0073
+      lateral_step_mean: 0.0921
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0227
+      jump_lateral_error_rms: 0.0118
+    pass: false
+    failed:
+    - spacing_error_max
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0295
+      - 0.1
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.0836
+      - 0.2835
+      dv: 0.2
+      dvl: 0.1999
+    measured:
+      dx:
+      - 0.1006
+      - 0.2832
+      u_f:
+      - 0.0036
+      - 0.1496
+      dy:
+      - 0.0196
+      - 0.1358
+      v:
+      - 0.1832
+      - 0.7359
+      vl:
+      - 0.0003
+      - 0.2917
 source: szn walk-test --envelope szn_planner/config/robot_envelope.yaml
