@@ -22,6 +22,8 @@ pedestrian_tracker:
     max_abs_coordinate: 10000.0   # detections farther from the origin are dropped [m]
     silence_timeout: 0.5          # no detection this long at a snapshot: silence [s]
     time_reset_threshold: 2.0     # stamps going back more than this reset the tracker [s]
+    reset_confirmations: 3        # ... once this many in a row agree; fewer: outliers [-]
+    future_tolerance: 0.5         # stamps later than the node clock + this are dropped [s]
     record_margin: 1.0            # how late a snapshot may come after newer detections [s]
     fallback_period: 0.4          # snapshot timer while no LipState arrives; 0 disables [s]
     fallback_timeout: 1.0         # the timer takes over after this long without LipState [s]

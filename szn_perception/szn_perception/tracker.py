@@ -14,9 +14,12 @@ up to ``t`` only, whatever arrived later: replaying the same input gives the sam
 The history is the record track resampled at the walking-step period, oldest first, with
 a flag that says whether each sample was observed or filled.
 
-Bad input is dropped or contained and counted: non-finite or absurd rows, out-of-order and
-duplicate stamps, bursts of detections, teleports, silence. Times are in seconds,
-positions in metres in one fixed frame (``world``).
+Bad input is dropped or contained and counted: non-finite or absurd rows (a message with
+no valid row is dropped whole: it is no detection), out-of-order and duplicate stamps,
+stamps in the future of the caller's clock, single stamps far in the past (a reset needs
+``reset_confirmations`` consistent ones: a replay restarting), bursts of detections,
+teleports, silence. Times are in seconds, positions in metres in one fixed frame
+(``world``).
 """
 from __future__ import annotations
 
@@ -34,6 +37,10 @@ COUNTERS = (
     'invalid_detections',    # rows dropped: NaN/inf or beyond max_abs_coordinate
     'bad_stamps',            # messages dropped: non-finite stamp
     'out_of_order',          # messages dropped: stamp older than the newest seen
+    'future_stamps',         # messages dropped: stamp beyond the clock + future_tolerance
+    'stamp_outliers',        # messages dropped: stamp far before the newest, not (yet)
+                             # confirmed as a restart by reset_confirmations messages
+    'invalid_messages',      # messages dropped: rows, but none valid (all NaN, say)
     'duplicate_stamps',      # messages dropped: stamp equal to the newest seen
     'time_resets',           # stamps jumped back by more than time_reset_threshold
     'bursts',                # messages with more than max_detections rows (no births)
@@ -75,6 +82,8 @@ class TrackerConfig:
     max_abs_coordinate: float = 1.0e4   # rows farther than this from the origin are junk [m]
     silence_timeout: float = 0.5        # no detection for this long at a snapshot: silence [s]
     time_reset_threshold: float = 2.0   # stamps going back more than this reset the tracks [s]
+    reset_confirmations: int = 3        # ... once this many in a row agree (else dropped) [-]
+    future_tolerance: float = 0.5       # stamps beyond the clock + this are dropped [s]
     record_margin: float = 1.0          # records kept beyond what the history needs [s]
 
     def __post_init__(self) -> None:
@@ -82,12 +91,13 @@ class TrackerConfig:
                     'acceleration_noise', 'initial_velocity_std', 'gate_chi2',
                     'max_gate_distance', 'tentative_missing_time', 'max_missing_time',
                     'max_interp_gap', 'max_abs_coordinate', 'silence_timeout',
-                    'time_reset_threshold')
+                    'time_reset_threshold', 'future_tolerance')
         for name in positive:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise ValueError(f'{name} must be finite and > 0, not {value!r}')
-        for name in ('history_length', 'confirm_hits', 'max_detections', 'max_tracks'):
+        for name in ('history_length', 'confirm_hits', 'max_detections', 'max_tracks',
+                     'reset_confirmations'):
             if int(getattr(self, name)) < 1:
                 raise ValueError(f'{name} must be >= 1, not {getattr(self, name)!r}')
         if not (self.birth_min_distance >= 0 and self.record_margin >= 0):
@@ -163,6 +173,7 @@ class PedestrianTracker:
         self._events: dict[str, int] = {}  # counters raised by the call in progress
         self._tracks: list[_Track] = []
         self._stamps: list[float] = []     # accepted message stamps still kept [s]
+        self._restart: list[float] = []    # consecutive far-back stamps: a restart? [s]
         self._next_id = 1
         c = self.config
         # records older than this behind the newest stamp are never needed again [s]
@@ -175,43 +186,67 @@ class PedestrianTracker:
         return self._stamps[-1] if self._stamps else -math.inf
 
     # ------------------------------------------------------------------ input
-    def add_detections(self, stamp: float, positions) -> IngestResult:
-        """Ingest one detection message: ``positions`` is (n, 2) world x, y [m]."""
+    def add_detections(self, stamp: float, positions, now: float | None = None
+                       ) -> IngestResult:
+        """Ingest one detection message: ``positions`` is (n, 2) world x, y [m];
+        ``now`` the receiver's clock on the stamps' time base [s] (None: unknown)."""
         c = self.config
         self._events = {}
         self._count('messages')
         newest = self.newest_stamp
         if not math.isfinite(stamp):
             return self._dropped('bad_stamps')
+        # a stamp from the future is not adopted as the newest: it would make every
+        # good message after it look out of order
+        if now is not None and stamp > now + c.future_tolerance:
+            return self._dropped('future_stamps')
+        z = np.asarray(positions, dtype=np.float64)
+        if z.size == 0:
+            z = np.zeros((0, 2))
+        elif z.ndim != 2 or z.shape[1] != 2:
+            raise ValueError(f'positions must have shape (n, 2), not {z.shape}')
         if stamp < newest - c.time_reset_threshold:
+            if not self._restarted(stamp):
+                return self._dropped('stamp_outliers')
             self._count('time_resets')
             self.reset()
         elif stamp < newest:
             return self._dropped('out_of_order')
         elif stamp == newest:
             return self._dropped('duplicate_stamps')
-        z = np.asarray(positions, dtype=np.float64)
-        if z.size == 0:
-            z = np.zeros((0, 2))
-        elif z.ndim != 2 or z.shape[1] != 2:
-            raise ValueError(f'positions must have shape (n, 2), not {z.shape}')
-        self._stamps.append(stamp)
+        self._restart = []
         self._count('detections', len(z))
         with np.errstate(invalid='ignore'):
             ok = np.all(np.isfinite(z) & (np.abs(z) <= c.max_abs_coordinate), axis=1)
         if not ok.all():
             self._count('invalid_detections', int((~ok).sum()))
+            if not ok.any():
+                # rows but not one detection: the stamp says nothing about pedestrians
+                return self._dropped('invalid_messages')
             z = z[ok]
+        self._stamps.append(stamp)
         burst = len(z) > c.max_detections
         if burst:
             self._count('bursts')
         self._step(stamp, z, allow_births=not burst)
         return IngestResult(True, self._events)
 
+    def _restarted(self, stamp: float) -> bool:
+        """Whether a stamp far before the newest completes ``reset_confirmations``
+        consecutive, increasing, mutually close ones (a replay restarting) rather than
+        being a lone outlier (a stamp of 0, a glitch)."""
+        run = self._restart
+        if run and run[-1] < stamp <= run[-1] + self.config.time_reset_threshold:
+            run.append(stamp)
+        else:
+            self._restart = run = [stamp]
+        return len(run) >= self.config.reset_confirmations
+
     def reset(self) -> None:
         """Forget every track (ids keep counting up, so none is reused)."""
         self._tracks = []
         self._stamps = []
+        self._restart = []
 
     def _dropped(self, reason: str) -> IngestResult:
         self._count(reason)

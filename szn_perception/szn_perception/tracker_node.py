@@ -54,6 +54,10 @@ TRACKER_PARAMETERS = {
     'max_abs_coordinate': 'detections farther than this from the origin are dropped [m]',
     'silence_timeout': 'no detection for this long at a snapshot is reported as silence [s]',
     'time_reset_threshold': 'detection stamps going back more than this reset the tracker [s]',
+    'reset_confirmations': '... once this many consecutive messages agree on the new time; '
+                           'fewer are dropped as outliers (a stamp of 0, say)',
+    'future_tolerance': 'detections stamped later than the node clock plus this are dropped '
+                        '(not adopted as the newest stamp) [s]',
     'record_margin': 'how late a snapshot may come after newer detections [s]',
 }
 
@@ -62,6 +66,11 @@ WARN = {
     'invalid_detections': 'dropped {n} detection(s) with NaN/inf or absurd coordinates',
     'bad_stamps': 'dropped {n} detection message(s) with a non-finite stamp',
     'out_of_order': 'dropped {n} detection message(s) stamped before the newest',
+    'future_stamps': 'dropped {n} detection message(s) stamped more than future_tolerance '
+                     'after the node clock',
+    'stamp_outliers': 'dropped {n} detection message(s) stamped far before the newest (an '
+                      'outlier, not a restart)',
+    'invalid_messages': 'dropped {n} detection message(s) with no valid row',
     'duplicate_stamps': 'dropped {n} detection message(s) with a duplicate stamp',
     'time_resets': 'detection stamps jumped back {n} time(s): tracker reset',
     'bursts': '{n} burst message(s) with more than max_detections rows: no births from them',
@@ -128,6 +137,9 @@ class PedestrianTrackerNode(Node):
         self._warned: dict[str, float] = {}                 # kind -> steady time [s]
         self._unwarned: dict[str, int] = {}                 # kind -> count since
         self._diag_dirty: set[str] = set()
+        self._received = 0                                  # messages since the last report
+        self._diag_time = time.monotonic()
+        self._accepted_wall = -math.inf                     # steady time of the last accepted
         self.pub = self.create_publisher(PedestrianTrackArray, 'perception/pedestrian_tracks',
                                          RELIABLE)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', RELIABLE)
@@ -174,12 +186,22 @@ class PedestrianTrackerNode(Node):
         self._ingest(msg.header.stamp, msg.header.frame_id, z.reshape(-1, 2))
 
     def _ingest(self, stamp: Time, frame_id: str, xy: np.ndarray) -> None:
+        self._received += 1
         if frame_id not in ('', self.frame_id):
             self._raise('wrong_frame')
             return
-        result = self.tracker.add_detections(self._stamps.seconds(stamp), xy)
+        t = self._stamps.seconds(stamp)
+        result = self.tracker.add_detections(t, xy, self._clock_seconds())
+        if result.accepted:
+            self._accepted_wall = time.monotonic()
         self._report(result.events)
         self._flush()
+
+    def _clock_seconds(self) -> float | None:
+        """The node clock on the stamps' time base [s]; None before it runs (simulated
+        time before the first /clock)."""
+        now = self.get_clock().now()
+        return self._stamps.seconds(now.to_msg()) if now.nanoseconds else None
 
     def _on_odom(self, msg: Odometry) -> None:
         pos = msg.pose.pose.position
@@ -284,16 +306,31 @@ class PedestrianTrackerNode(Node):
                 self._warned[kind] = now
 
     def _publish_diagnostics(self) -> None:
+        """Counters, the input rate and the newest detection's age (node clock minus its
+        stamp); ERROR while no message has been accepted for silence_timeout (steady
+        time: silent, all NaN, wrong frame, bad stamps), WARN while bad input arrives."""
         status = DiagnosticStatus(name='pedestrian_tracker: tracking', hardware_id='mocap')
-        if self._diag_dirty:
+        now, wall = self._clock_seconds(), time.monotonic()
+        rate = self._received / max(wall - self._diag_time, 1e-9)
+        self._received, self._diag_time = 0, wall
+        age = now - self.tracker.newest_stamp if now is not None else math.nan
+        quiet = wall - self._accepted_wall
+        bad = ', '.join(sorted(self._diag_dirty))
+        if quiet > self.tracker.config.silence_timeout:
+            status.level = DiagnosticStatus.ERROR
+            status.message = 'no detection received' if math.isinf(quiet) else \
+                f'no detection for {quiet:.1f} s'
+            if bad:
+                status.message += f' (dropped: {bad})'
+        elif bad:
             status.level = DiagnosticStatus.WARN
-            status.message = 'bad input since last report: ' + ', '.join(
-                sorted(self._diag_dirty))
+            status.message = 'bad input since last report: ' + bad
         else:
             status.level = DiagnosticStatus.OK
             status.message = 'ok'
         self._diag_dirty = set()
-        totals = {**self.tracker.counters, **self.counters}
+        totals = {**self.tracker.counters, **self.counters,
+                  'input_rate_hz': f'{rate:.1f}', 'newest_detection_age_s': f'{age:.3f}'}
         status.values = [KeyValue(key=k, value=str(v)) for k, v in totals.items()]
         out = DiagnosticArray(status=[status])
         out.header.stamp = self.get_clock().now().to_msg()

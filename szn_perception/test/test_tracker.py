@@ -110,10 +110,52 @@ def test_out_of_order_and_duplicate_stamps_are_dropped_and_counted() -> None:
     after = tracker.snapshot(0.49, (0, 0))
     assert [t.track_id for t in after.tracks] == [t.track_id for t in before.tracks]
     np.testing.assert_array_equal(after.tracks[0].history, before.tracks[0].history)
-    # a big jump back (a replay restarting) resets instead of dropping forever
-    res = tracker.add_detections(-5.0, [[0.0, 0.0]])
-    assert res.accepted and res.events['time_resets'] == 1
-    assert tracker.snapshot(-5.0, (0, 0)).tracks == []
+    # a big jump back (a replay restarting) resets instead of dropping forever, once
+    # reset_confirmations (3) consecutive messages agree on the new time
+    res = [tracker.add_detections(-5.0 + 0.01 * k, [[0.0, 0.0]]) for k in range(3)]
+    assert [r.accepted for r in res] == [False, False, True]
+    assert res[0].events == {'messages': 1, 'stamp_outliers': 1}
+    assert res[2].events['time_resets'] == 1
+    assert tracker.snapshot(-4.98, (0, 0)).tracks == []
+
+
+@pytest.mark.parametrize('outlier', [1.5, 1000.0, 'zero'])
+def test_a_single_outlier_stamp_is_dropped_and_tracking_goes_on(outlier) -> None:
+    # issue 13 item 4: one PoseArray stamped +1.5 s, +1000 s or 0 among 100 Hz mocap
+    # made the next messages "out of order" or reset the tracker (blind steps)
+    t0 = 1000.0
+    walker = lambda t: [(0.5 * (t - t0), 1.0)]           # noqa: E731
+    tracker = PedestrianTracker()
+    for k in range(100):
+        t = t0 + k / RATE
+        assert tracker.add_detections(t, walker(t), now=t + 0.005).accepted
+    t = t0 + 1.0
+    stamp = 0.0 if outlier == 'zero' else t + outlier
+    bad = tracker.add_detections(stamp, [[9.0, 9.0]], now=t + 0.005)
+    assert not bad.accepted
+    assert bad.events == {'messages': 1, ('stamp_outliers' if outlier == 'zero'
+                                          else 'future_stamps'): 1}
+    # every good message after it is taken: no out-of-order run, no reset
+    for k in range(1, 201):
+        t = t0 + 1.0 + k / RATE
+        assert tracker.add_detections(t, walker(t), now=t + 0.005).accepted, k
+    for step in range(1, 6):                  # snapshots one step apart: none blind
+        snap = tracker.snapshot(t0 + 1.0 + 0.4 * step, (0.0, 0.0))
+        assert [tr.track_id for tr in snap.tracks] == [1]
+        assert snap.latest_detection_stamp >= t0 + 1.0 + 0.4 * step - 0.011
+    assert tracker.counters['time_resets'] == tracker.counters['out_of_order'] == 0
+
+
+def test_a_message_without_a_valid_row_is_no_detection() -> None:
+    tracker = PedestrianTracker()
+    _run(tracker, lambda t: [(1.0, 0.0)], 0.5)
+    res = tracker.add_detections(0.6, [[np.nan, 0.0], [np.inf, 1.0]])
+    assert not res.accepted
+    assert res.events == {'messages': 1, 'detections': 2, 'invalid_detections': 2,
+                          'invalid_messages': 1}
+    # the newest detection stays the last real one: its age grows while only NaN comes
+    assert tracker.snapshot(0.6, (0, 0)).latest_detection_stamp == pytest.approx(0.49)
+    assert tracker.add_detections(0.61, [[np.nan, 0.0], [1.0, 0.0]]).accepted
 
 
 def test_a_burst_of_200_detections_is_handled_fast_without_births() -> None:

@@ -250,3 +250,46 @@ def test_timer_snapshots_follow_simulated_time(harness) -> None:
     assert stamped, f'{len(h.tracks)} snapshots, none with a track'
     assert 500.0 < stamped[0].header.stamp.sec + stamped[0].header.stamp.nanosec * 1e-9 \
         <= sim + 1e-6
+
+
+@pytest.mark.parametrize('harness', [[Parameter('fallback_period', value=0.0),
+                                      Parameter('diagnostics_period', value=0.2)]],
+                         indirect=True)
+def test_outlier_stamps_do_not_blind_the_tracker(harness) -> None:
+    # issue 13 item 4: one PoseArray stamped +1.5 s (or +1000 s, or 0) among live mocap
+    h = harness
+    clock = h.node.get_clock()
+
+    def now() -> float:
+        return clock.now().nanoseconds * 1e-9
+
+    start, outliers, touchdowns = now(), [1.5, 1000.0, None], []
+    while now() < start + 2.4:
+        t = now()
+        h.mocap.publish(_poses(_time(t), [(0.5 * (t - start), 1.0)]))
+        if outliers and t > start + 0.5 + 0.4 * (3 - len(outliers)):
+            dt = outliers.pop(0)
+            h.mocap.publish(_poses(_time(0.0 if dt is None else t + dt), [(5.0, 5.0)]))
+        if t > start + 0.8 + 0.4 * len(touchdowns):
+            touchdowns.append(t)
+            h.lip.publish(_lip(_time(t)))
+        h.spin(0.01)
+    deadline = time.monotonic() + 5
+    while len(h.tracks) < len(touchdowns) and time.monotonic() < deadline:
+        h.spin(0.05)
+    assert len(h.tracks) == len(touchdowns) >= 4
+    for msg, t in zip(h.tracks, touchdowns):
+        # every snapshot sees the walker, from detections up to its touchdown
+        assert [tr.id for tr in msg.tracks] == [1], t - start
+        latest = msg.latest_detection_stamp.sec + msg.latest_detection_stamp.nanosec * 1e-9
+        assert t - 0.1 < latest <= t + 1e-6
+    h.spin(0.8)                                      # mocap silent for 0.8 s
+    values = _counters(h.diagnostics)
+    assert values['future_stamps'] == '2' and values['stamp_outliers'] == '1'
+    assert values['out_of_order'] == values['time_resets'] == '0'
+    assert float(values['newest_detection_age_s']) > 0.5
+    assert float(values['input_rate_hz']) == 0.0
+    last = h.diagnostics[-1].status[0]
+    assert last.level == DiagnosticStatus.ERROR and 'no detection for' in last.message
+    assert any(float(kv.value) > 20 for d in h.diagnostics for kv in d.status[0].values
+               if kv.key == 'input_rate_hz')
