@@ -173,11 +173,13 @@ def tilt(state: RobotState) -> tuple[float, float]:
 
 def simulate(name: str, schedule: Callable[[int], StepCommand], steps: int,
              push: tuple | None = None, params: ControllerParams | None = None,
-             on_step: Callable[[int], None] | None = None) -> Record:
+             on_step: Callable[[int], None] | None = None,
+             on_tick: Callable[[RobotState, WalkingController], None] | None = None) -> Record:
     """Walk ``steps`` steps with the command ``schedule(k)`` for step k; record touchdowns.
 
     ``push``: (step index, (sagittal, lateral) impulse [N s] in the heading frame), applied
-    over 0.1 s starting mid-step."""
+    over 0.1 s starting mid-step. ``on_tick(state, controller)`` sees every state right
+    after the controller's tick (its model holds that state)."""
     sim = DigitSim()
     ctl = WalkingController(params)
     rec = Record(name)
@@ -196,6 +198,8 @@ def simulate(name: str, schedule: Callable[[int], StepCommand], steps: int,
         t0 = time.perf_counter()
         targets, event = ctl.tick(state)
         rec.tick_s.append(time.perf_counter() - t0)
+        if on_tick is not None:
+            on_tick(state, ctl)
         sim.command(targets.effort, targets.position, targets.velocity, targets.kp,
                     targets.kd)
         if ctl.walking:
@@ -255,9 +259,11 @@ def simulate(name: str, schedule: Callable[[int], StepCommand], steps: int,
 
 
 def run_condition(cond: Condition, params: ControllerParams | None = None,
-                  on_step: Callable[[int], None] | None = None) -> Record:
+                  on_step: Callable[[int], None] | None = None,
+                  on_tick: Callable[[RobotState, WalkingController], None] | None = None
+                  ) -> Record:
     """Run one benchmark condition in-process."""
-    return simulate(cond.name, cond.command, cond.steps, cond.push, params, on_step)
+    return simulate(cond.name, cond.command, cond.steps, cond.push, params, on_step, on_tick)
 
 
 def _max(values) -> float:

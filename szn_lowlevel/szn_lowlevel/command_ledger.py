@@ -1,0 +1,77 @@
+"""What the low level did with the newest StepCommand (ROS-free), for its status topic.
+
+The actions match ``szn_msgs/LowLevelStatus.COMMAND_*`` (a test keeps them equal):
+none (no command, or the newest is older than the command timeout: stepping in place),
+accepted (inside the robot envelope), clamped (held to the envelope and executed) and
+refused (not finite, or the robot has fallen). A command that was clamped once stays
+clamped until the next one arrives: the clamp is re-evaluated at every tick against the
+command latched for the current step, which changes at each touchdown.
+"""
+from __future__ import annotations
+
+import math
+
+COMMAND_NONE, COMMAND_ACCEPTED, COMMAND_CLAMPED, COMMAND_REFUSED = 0, 1, 2, 3
+
+
+class CommandLedger:
+    """The action taken on the newest StepCommand and the counts since start."""
+
+    def __init__(self, timeout: float) -> None:
+        self.timeout = timeout          # a command older than this is not executed [s]
+        self.action = COMMAND_NONE
+        self.message = 'no StepCommand yet: stepping in place'
+        self.clamped = 0                # StepCommands held to the envelope [-]
+        self.refused = 0                # StepCommands refused [-]
+        self._received_at = -math.inf   # robot-clock time of the newest command [s]
+        self._newest_refused = False
+        self._newest_clamped = False
+        self._fall_reason = ''
+
+    def receive(self, now: float, problem: str = '') -> bool:
+        """A new StepCommand at robot time ``now`` [s]; ``problem`` says why it cannot be
+        executed ('' when it can). Returns whether it is to be executed."""
+        self._received_at = now
+        self._newest_clamped = False
+        reason = self._fall_reason or problem
+        self._newest_refused = bool(reason)
+        if reason:
+            self.refused += 1
+            self.action, self.message = COMMAND_REFUSED, f'StepCommand refused: {reason}'
+            return False
+        self.action, self.message = COMMAND_ACCEPTED, ''
+        return True
+
+    def fresh(self, now: float) -> bool:
+        """Whether the newest command is recent enough to be executed at ``now``."""
+        return now - self._received_at <= self.timeout
+
+    def held(self, now: float, notes: list[str]) -> None:
+        """The command for the next step was held to the envelope at ``now`` with
+        ``notes`` (empty: nothing clamped): the newest command, or the stepping-in-place
+        fallback when there is no fresh one."""
+        if self._fall_reason:
+            return
+        if not self.fresh(now):
+            self.action = COMMAND_NONE
+            self.message = 'no StepCommand within command_timeout: stepping in place'
+            if notes:
+                self.message += ', braking within the envelope: ' + '; '.join(notes)
+            return
+        if self._newest_refused:
+            return          # the previous command is still executed; the newest was refused
+        if notes:
+            if not self._newest_clamped:
+                self.clamped += 1
+                self._newest_clamped = True
+            self.action = COMMAND_CLAMPED
+            self.message = 'StepCommand held to the robot envelope: ' + '; '.join(notes)
+        elif not self._newest_clamped:
+            self.action, self.message = COMMAND_ACCEPTED, ''
+
+    def fall(self, now: float, reason: str) -> None:
+        """The robot fell at ``now``: the current command is dropped and every later one
+        is refused with ``reason``."""
+        self._fall_reason = reason
+        self.action = COMMAND_REFUSED if self.fresh(now) else COMMAND_NONE
+        self.message = f'{reason}: StepCommands are refused'
