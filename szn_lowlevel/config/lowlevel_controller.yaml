@@ -11,3 +11,13 @@ lowlevel_controller:
     model_path: ''              # empty: the packaged Digit-like model
     robot: envelope             # robot envelope every StepCommand is clamped into: 'envelope'
                                 # (szn_planner/config/robot_envelope.yaml, measured), 'paper' or a file
+    # fall detection (szn_lowlevel.fall_detector; defaults measured against normal walking)
+    fall_min_base_height: 0.6   # pelvis lower than this above the ground -> fallen [m]
+    fall_max_tilt: 0.4          # pelvis z axis further than this from vertical -> fallen [rad]
+    fall_contact_height: 0.05   # a sole within this of the ground is in contact [m]
+    fall_no_contact_duration: 0.2  # no foot in contact this long -> fallen [s]
+    fall_confirm_time: 0.01     # height / tilt beyond the bound this long -> fallen [s]
+    ground_height: 0.0          # world z of the ground [m]
+    fallen_damping: 5.0         # once fallen: joint damping only, no torque [N m s/rad]
+    state_timeout: 2.0          # no robot state this long (wall) -> status NO_STATE [s]
+    status_period: 0.5          # robot/lowlevel_status and /diagnostics at least this often [s]

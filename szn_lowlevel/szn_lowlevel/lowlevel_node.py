@@ -14,22 +14,39 @@ velocity change against the last latched command, heading change and lateral vel
 clamped into it with a throttled warning and still executed; a non-finite one is refused.
 The stepping-in-place fallback goes through the same clamp, so a planner that stops
 answering at speed brakes within the envelope's speed change per step.
+
+Every tick also feeds the fall detector (``szn_lowlevel.fall_detector``: pelvis height and
+tilt from the odometry, foot contact from the kinematics; thresholds are the ``fall_*``
+parameters). A fall is latched: from then on the joint command only damps the joints
+(zero torque and stiffness, ``fallen_damping``), no LipState or Footstep is published (the
+planner must not plan on a fallen robot) and every StepCommand is refused; one ERROR line
+says why. ``robot/lowlevel_status`` (szn_msgs/LowLevelStatus: walking / fallen / no state,
+what happened to the newest StepCommand, counters) is published at every touchdown,
+whenever the state or the command action changes and every ``status_period``; the same
+facts go to ``/diagnostics`` (diagnostic_msgs/DiagnosticArray; level ERROR when fallen).
 """
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import JointState
 
 from szn_cli.node_main import spin_node
-from szn_msgs.msg import Footstep, JointCommand, LipState, StepCommand as StepCommandMsg
+from szn_msgs.msg import (Footstep, JointCommand, LipState, LowLevelStatus,
+                          StepCommand as StepCommandMsg)
 
-from .controller import JOINT_NAMES, ControllerParams, StepCommand, WalkingController
+from .command_ledger import CommandLedger
+from .controller import (JOINT_NAMES, LEFT, RIGHT, ControllerParams, JointTargets, StepCommand,
+                         WalkingController)
+from .fall_detector import FallConfig, FallDetector, Observation, damping_targets, observe
 from szn_planner.robot_envelope import RobotEnvelope, resolve
 from szn_sim.robot import RobotState, base_rotation
 
@@ -76,7 +93,34 @@ class LowLevelController(Node):
             raise ValueError(f'robot envelope {self.envelope.name!r} was measured with '
                              f'{self.envelope.step_duration} s steps, this controller '
                              f'walks {params.step_duration} s')
+        defaults = FallConfig()
+        self.fall_config = FallConfig(     # ValueError: one FATAL line from spin_node
+            min_base_height=p('fall_min_base_height', defaults.min_base_height,
+                              'a pelvis lower than this above the ground is a fall [m]'),
+            max_tilt=p('fall_max_tilt', defaults.max_tilt, 'a pelvis z axis further than '
+                       'this from the vertical is a fall [rad]'),
+            contact_height=p('fall_contact_height', defaults.contact_height, 'a sole '
+                             'within this of the ground counts as in contact [m]'),
+            no_contact_duration=p('fall_no_contact_duration', defaults.no_contact_duration,
+                                  'no foot in contact for this long is a fall [s]'),
+            confirm_time=p('fall_confirm_time', defaults.confirm_time, 'height or tilt '
+                           'beyond its bound for this long is a fall [s]'),
+            ground_height=p('ground_height', defaults.ground_height,
+                            'world z of the ground [m]'))
+        self.fallen_damping = p('fallen_damping', 5.0, 'joint damping once fallen: no '
+                                'torque, no stiffness [N m s/rad]')
+        if not (math.isfinite(self.fallen_damping) and self.fallen_damping >= 0.0):
+            raise ValueError(f'fallen_damping must be finite and >= 0, not '
+                             f'{self.fallen_damping}')
+        self.state_timeout = p('state_timeout', 2.0, 'no robot state for this long (wall '
+                               'time): status STATE_NO_STATE [s]')
+        status_period = p('status_period', 0.5, 'status and /diagnostics at least this '
+                          'often (wall time) [s]')
         self.core = WalkingController(params, model_path or None)
+        self.detector = FallDetector(self.fall_config)
+        self.ledger = CommandLedger(self.command_timeout)
+        self._state_wall = -math.inf        # wall time of the newest valid robot state [s]
+        self._status_key: tuple | None = None
         self._joints: JointState | None = None
         self._odom: Odometry | None = None
         self._last_t = -math.inf
@@ -86,11 +130,18 @@ class LowLevelController(Node):
         self.cmd_pub = self.create_publisher(JointCommand, 'robot/joint_command', COMMAND_QOS)
         self.lip_pub = self.create_publisher(LipState, 'robot/lip_state', RELIABLE)
         self.foot_pub = self.create_publisher(Footstep, 'robot/footsteps', RELIABLE)
+        # volatile, reliable: default subscribers match
+        self.status_pub = self.create_publisher(LowLevelStatus, 'robot/lowlevel_status',
+                                                RELIABLE)
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', RELIABLE)
         self.create_subscription(JointState, 'robot/joint_states', self._on_joints,
                                  qos_profile_sensor_data)
         self.create_subscription(Odometry, 'robot/odom', self._on_odom, qos_profile_sensor_data)
         self.create_subscription(StepCommandMsg, 'planner/step_command', self._on_step_command,
                                  COMMAND_QOS)
+        # a steady clock: the status goes out even when simulation time stops
+        self.create_timer(status_period, self._publish_status,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
         e = self.envelope
         self.get_logger().info(
             f'lowlevel_controller ready: ALIP + passivity walking; commands held to the '
@@ -104,12 +155,15 @@ class LowLevelController(Node):
 
     # -- inputs -----------------------------------------------------------------------
     def _on_step_command(self, msg: StepCommandMsg) -> None:
-        if not (math.isfinite(msg.sagittal_velocity) and math.isfinite(msg.heading_change)
-                and math.isfinite(msg.lateral_velocity)):
-            self.get_logger().warn(
-                f'ignoring a non-finite StepCommand (v {msg.sagittal_velocity}, dtheta '
-                f'{msg.heading_change}, vl {msg.lateral_velocity})',
-                throttle_duration_sec=2.0)
+        finite = (math.isfinite(msg.sagittal_velocity) and math.isfinite(msg.heading_change)
+                  and math.isfinite(msg.lateral_velocity))
+        problem = '' if finite else (f'not finite (v {msg.sagittal_velocity}, dtheta '
+                                     f'{msg.heading_change}, vl {msg.lateral_velocity})')
+        if not self.ledger.receive(self._last_t, problem):
+            if not self.detector.fallen:
+                self.get_logger().warn(f'ignoring a StepCommand: {problem}',
+                                       throttle_duration_sec=2.0)
+            self._status_changed()
             return
         if msg.step_duration and abs(msg.step_duration - self.core.p.step_duration) > 1e-3:
             self.get_logger().warn(f'StepCommand step_duration {msg.step_duration} s differs '
@@ -166,13 +220,46 @@ class LowLevelController(Node):
         if state.t - self._last_t < self.min_period:
             return
         self._last_t = state.t
-        self.core.set_command(self._pending_command(state.t))
-        try:
-            targets, event = self.core.tick(state)
-        except (FloatingPointError, np.linalg.LinAlgError) as exc:
-            self.get_logger().error(f'controller failed, no command sent: {exc}',
-                                    throttle_duration_sec=2.0)
-            return
+        self._state_wall = time.monotonic()
+        if self.detector.fallen:
+            self.core.model.update(state)
+            self.detector.update(self._observe(state))
+            targets, event = damping_targets(state.q, self.fallen_damping), None
+        else:
+            self.core.set_command(self._pending_command(state.t))
+            try:
+                targets, event = self.core.tick(state)
+            except (FloatingPointError, np.linalg.LinAlgError) as exc:
+                self.get_logger().error(f'controller failed, no command sent: {exc}',
+                                        throttle_duration_sec=2.0)
+                return
+            if self.detector.update(self._observe(state)):   # the core's model holds state
+                targets, event = self._fall(state), None
+        self._send(targets, state)
+        if event is not None:
+            self._publish_touchdown(event)
+            self._publish_status()
+        else:
+            self._status_changed()
+
+    def _observe(self, state: RobotState) -> Observation:
+        """The fall detector's view of ``state`` (the core's model must hold it)."""
+        feet = [self.core.model.foot_pose(side)[0] for side in (LEFT, RIGHT)]
+        return observe(state.t, state.base_pos, state.base_quat, feet,
+                       self.fall_config.ground_height)
+
+    def _fall(self, state: RobotState) -> JointTargets:
+        """Latch the fall: the command is dropped, joints are only damped from now on."""
+        reason = self.detector.reason
+        self.ledger.fall(state.t, reason)
+        self.get_logger().error(
+            f'{reason} at t = {state.t:.3f} s (step {self.core.step_index}): the robot has '
+            f'fallen; joints damped ({self.fallen_damping} N m s/rad, no torque), no more '
+            f'steps, StepCommands refused until restart')
+        return damping_targets(state.q, self.fallen_damping)
+
+    def _send(self, targets: JointTargets, state: RobotState) -> None:
+        """Publish ``targets`` as the answer to ``state``."""
         msg = JointCommand(name=list(JOINT_NAMES), effort=targets.effort.tolist(),
                            position=targets.position.tolist(),
                            velocity=targets.velocity.tolist(), kp=targets.kp.tolist(),
@@ -181,8 +268,6 @@ class LowLevelController(Node):
         msg.tick = int(round(state.t / self.physics_dt)) if self.physics_dt > 0 else 0
         self.cmd_pub.publish(msg)
         self._last_msg = msg
-        if event is not None:
-            self._publish_touchdown(event)
 
     def _pending_command(self, now: float) -> StepCommand:
         """The command to latch at the next touchdown, held to the envelope against the
@@ -195,6 +280,7 @@ class LowLevelController(Node):
             desired = StepCommand(msg.sagittal_velocity, msg.heading_change,
                                   msg.lateral_velocity)
         held, notes = hold_to_envelope(self.envelope, desired, self.core.command)
+        self.ledger.held(now, notes)
         if notes:
             self.get_logger().warn(f'StepCommand held to the {self.envelope.name!r} robot '
                                    f'envelope: {"; ".join(notes)}', throttle_duration_sec=2.0)
@@ -212,6 +298,72 @@ class LowLevelController(Node):
                         side=int(ev.stance))
         foot.position.x, foot.position.y, foot.position.z = (float(v) for v in ev.foot)
         self.foot_pub.publish(foot)
+
+    # -- status -------------------------------------------------------------------------
+    def _robot_state(self) -> int:
+        if self.detector.fallen:
+            return LowLevelStatus.STATE_FALLEN
+        if time.monotonic() - self._state_wall > self.state_timeout:
+            return LowLevelStatus.STATE_NO_STATE
+        return LowLevelStatus.STATE_WALKING
+
+    def _status_changed(self) -> None:
+        """Publish the status when the state or the command action changed."""
+        if (self._robot_state(), self.ledger.action) != self._status_key:
+            self._publish_status()
+
+    def _publish_status(self) -> None:
+        """robot/lowlevel_status and /diagnostics, now."""
+        state, ledger, obs = self._robot_state(), self.ledger, self.detector.last
+        self._status_key = (state, ledger.action)
+        msg = LowLevelStatus(state=state, command=ledger.action,
+                             step_index=int(self.core.step_index),
+                             base_height=obs.base_height if obs else math.nan,
+                             tilt=obs.tilt if obs else math.nan,
+                             clamped_commands=ledger.clamped, refused_commands=ledger.refused)
+        if state == LowLevelStatus.STATE_FALLEN:
+            msg.message = (f'{self.detector.reason} at t = {self.detector.fall_time:.3f} s; '
+                           f'joints damped, StepCommands refused')
+        elif state == LowLevelStatus.STATE_NO_STATE:
+            msg.message = 'no valid robot state: no joint command sent'
+        else:
+            msg.message = ledger.message
+        if self._joints is not None and obs is not None:
+            msg.header.stamp = self._joints.header.stamp
+        msg.header.frame_id = 'world'
+        self.status_pub.publish(msg)
+        self.diag_pub.publish(diagnostics(msg, f'{self.get_name()}: walking controller',
+                                          self.envelope.name))
+
+
+STATE_WORDS = {LowLevelStatus.STATE_WALKING: 'walking', LowLevelStatus.STATE_FALLEN: 'fallen',
+               LowLevelStatus.STATE_NO_STATE: 'no robot state'}
+COMMAND_WORDS = {LowLevelStatus.COMMAND_NONE: 'none', LowLevelStatus.COMMAND_ACCEPTED: 'accepted',
+                 LowLevelStatus.COMMAND_CLAMPED: 'clamped',
+                 LowLevelStatus.COMMAND_REFUSED: 'refused'}
+
+
+def diagnostics(status: LowLevelStatus, name: str, hardware_id: str) -> DiagnosticArray:
+    """``status`` as a one-entry DiagnosticArray: ERROR when fallen, WARN without a robot
+    state or with a clamped or refused command, OK otherwise."""
+    if status.state == LowLevelStatus.STATE_FALLEN:
+        level = DiagnosticStatus.ERROR
+    elif status.state == LowLevelStatus.STATE_NO_STATE or status.command in (
+            LowLevelStatus.COMMAND_CLAMPED, LowLevelStatus.COMMAND_REFUSED):
+        level = DiagnosticStatus.WARN
+    else:
+        level = DiagnosticStatus.OK
+    state, command = STATE_WORDS[status.state], COMMAND_WORDS[status.command]
+    values = {'state': state, 'command': command, 'step_index': status.step_index,
+              'base_height [m]': f'{status.base_height:.3f}', 'tilt [rad]': f'{status.tilt:.3f}',
+              'clamped_commands': status.clamped_commands,
+              'refused_commands': status.refused_commands}
+    entry = DiagnosticStatus(level=level, name=name, hardware_id=hardware_id,
+                             message=status.message or f'{state}, command {command}',
+                             values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
+    out = DiagnosticArray(status=[entry])
+    out.header.stamp = status.header.stamp
+    return out
 
 
 def main(args=None) -> None:

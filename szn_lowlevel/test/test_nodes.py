@@ -1,19 +1,25 @@
 """The two nodes in lockstep: the robot steps, LipStates and footsteps come out."""
+import math
 import os
 import time
 
 import numpy as np
 import pytest
 import rclpy
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from nav_msgs.msg import Odometry
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
 
 from szn_lowlevel.benchmark import Condition, metrics
 from szn_planner.robot_envelope import RobotEnvelope
 from szn_lowlevel.graph_walk import run_condition_graph, touchdown_array
 from szn_lowlevel.lowlevel_node import LowLevelController
-from szn_msgs.msg import LipState, StepCommand
+from szn_msgs.msg import JointCommand, LipState, LowLevelStatus, StepCommand
 from szn_sim.bridge_node import DigitBridge
+from szn_sim.robot import JOINT_NAMES, STANDING_HIP_HEIGHT, standing_joint_positions
 
 
 def test_graph_walks_with_step_commands() -> None:
@@ -113,5 +119,146 @@ def test_bridge_rejects_an_unknown_mode() -> None:
     try:
         with pytest.raises(ValueError, match='lockstep'):
             DigitBridge(context=context, parameter_overrides=[Parameter('mode', value='x')])
+    finally:
+        rclpy.try_shutdown(context=context)
+
+
+# -- the status topic and the fallen state, fed synthetic robot states ---------------------
+def _robot_state(t: float, height: float = STANDING_HIP_HEIGHT, roll: float = 0.0):
+    """JointState + Odometry of a standing robot at time t (pelvis at ``height``, rolled
+    by ``roll`` about x), one stamp."""
+    stamp = Time(sec=int(t), nanosec=int(round((t - int(t)) * 1e9)))
+    js = JointState(name=list(JOINT_NAMES), position=standing_joint_positions().tolist(),
+                    velocity=[0.0] * len(JOINT_NAMES))
+    js.header.stamp = stamp
+    od = Odometry()
+    od.header.stamp = stamp
+    od.pose.pose.position.z = height
+    od.pose.pose.orientation.w = math.cos(roll / 2)
+    od.pose.pose.orientation.x = math.sin(roll / 2)
+    return js, od
+
+
+class _FakeRobot:
+    """A lowlevel_controller fed synthetic states, with everything it publishes recorded."""
+
+    def __init__(self, context, ns: str, overrides=()) -> None:
+        self.ctl = LowLevelController(context=context, namespace=ns,
+                                      parameter_overrides=list(overrides))
+        self.io = rclpy.create_node('fake_robot', context=context, namespace=ns)
+        reliable = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        self.status, self.lips, self.commands, self.diags = [], [], [], []
+        self.io.create_subscription(LowLevelStatus, 'robot/lowlevel_status',
+                                    self.status.append, 10)      # default QoS must match
+        self.io.create_subscription(LipState, 'robot/lip_state', self.lips.append, reliable)
+        self.io.create_subscription(JointCommand, 'robot/joint_command', self.commands.append,
+                                    reliable)
+        self.io.create_subscription(DiagnosticArray, '/diagnostics', self.diags.append, 10)
+        self.js_pub = self.io.create_publisher(JointState, 'robot/joint_states', reliable)
+        self.od_pub = self.io.create_publisher(Odometry, 'robot/odom', reliable)
+        self.cmd_pub = self.io.create_publisher(StepCommand, 'planner/step_command',
+                                                QoSProfile(depth=1,
+                                                           reliability=ReliabilityPolicy.RELIABLE))
+        self.executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.ctl)
+        self.executor.add_node(self.io)
+        self.t = 0.0
+
+    def run_until(self, cond, timeout: float = 60.0, **state) -> None:
+        """Publish one state per 2 ms of robot time (answered before the next) until
+        ``cond()``; fails after ``timeout`` wall seconds."""
+        deadline = time.monotonic() + timeout
+        while not cond():
+            assert time.monotonic() < deadline, 'timed out'
+            n = len(self.commands)
+            js, od = _robot_state(self.t, **state)
+            self.js_pub.publish(js)
+            self.od_pub.publish(od)
+            while len(self.commands) == n and time.monotonic() < deadline:
+                self.executor.spin_once(timeout_sec=0.05)
+            self.t = round(self.t + 0.002, 6)
+        self.executor.spin_once(timeout_sec=0.01)
+
+    def command(self, **fields) -> None:
+        self.cmd_pub.publish(StepCommand(step_duration=0.4, **fields))
+
+    def close(self) -> None:
+        self.executor.shutdown()
+        self.ctl.destroy_node()
+        self.io.destroy_node()
+
+
+def test_the_status_topic_says_what_happened_to_each_command() -> None:
+    """Item 1 of issue 13: a command held to the envelope is reported on
+    robot/lowlevel_status (COMMAND_CLAMPED with the clamp notes, counted), a non-finite
+    one as refused, one inside as accepted, none (or a stale one) as none."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        robot = _FakeRobot(context, f'/status_test_{os.getpid()}',
+                           [Parameter('command_timeout', value=0.2)])
+        last = lambda: robot.status[-1] if robot.status else None   # noqa: E731
+        robot.run_until(lambda: last() is not None and robot.t > 0.05)
+        assert last().state == LowLevelStatus.STATE_WALKING
+        assert last().command == LowLevelStatus.COMMAND_NONE
+        robot.command(sagittal_velocity=1.5, heading_change=0.5)
+        robot.run_until(lambda: last().command != LowLevelStatus.COMMAND_NONE)
+        s = last()
+        assert s.command == LowLevelStatus.COMMAND_CLAMPED, s
+        assert 'robot envelope' in s.message and '1.500 ->' in s.message, s.message
+        assert '0.500 ->' in s.message, s.message            # the heading change too
+        assert s.clamped_commands == 1 and s.refused_commands == 0
+        assert s.base_height == pytest.approx(STANDING_HIP_HEIGHT) and s.tilt == 0.0
+        robot.command(sagittal_velocity=math.nan)
+        robot.run_until(lambda: last().command == LowLevelStatus.COMMAND_REFUSED)
+        assert last().refused_commands == 1 and 'not finite' in last().message
+        robot.command(sagittal_velocity=0.1)
+        robot.run_until(lambda: last().command == LowLevelStatus.COMMAND_ACCEPTED)
+        assert last().clamped_commands == 1 and last().message == ''
+        robot.run_until(lambda: last().command == LowLevelStatus.COMMAND_NONE)  # 0.2 s later
+        assert 0.2 <= robot.t and 'stepping in place' in last().message
+        assert robot.diags and robot.diags[-1].status[0].level == DiagnosticStatus.OK
+        assert any(d.status[0].level == DiagnosticStatus.WARN for d in robot.diags)
+        robot.close()
+    finally:
+        rclpy.try_shutdown(context=context)
+
+
+def test_a_fallen_robot_is_damped_reported_and_stops_stepping() -> None:
+    """Item 2 of issue 13: after the first step a fallen state (pelvis 0.3 m up, rolled
+    1.2 rad) is declared a fall: LowLevelStatus FALLEN with the reason, /diagnostics ERROR,
+    a pure damping joint command, no LipState however long it lies, commands refused."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        robot = _FakeRobot(context, f'/fallen_test_{os.getpid()}')
+        robot.command(sagittal_velocity=0.2)
+        robot.run_until(lambda: robot.lips)          # step 0 starts after the weight shift
+        assert robot.commands[-1].kp[0] > 0 and not any(
+            s.state == LowLevelStatus.STATE_FALLEN for s in robot.status)
+        n_cmd = len(robot.commands)
+        fallen = lambda: robot.status and robot.status[-1].state == LowLevelStatus.STATE_FALLEN  # noqa: E731,E501
+        robot.run_until(fallen, height=0.3, roll=1.2)
+        t_fall = robot.t
+        s = robot.status[-1]
+        assert 'fall detected' in s.message and 'tilted 1.20 rad' in s.message, s.message
+        assert 'pelvis 0.30 m' in s.message
+        assert s.base_height == pytest.approx(0.3) and s.tilt == pytest.approx(1.2)
+        # the confirmation time: a few ticks of walking command, then damping only
+        assert len(robot.commands) - n_cmd <= 8
+        robot.run_until(lambda: robot.t > t_fall + 0.6, height=0.3, roll=1.2)
+        assert [m.step_index for m in robot.lips] == [0]      # no touchdown after the fall
+        after = robot.commands[-1]
+        assert max(after.kp) == 0.0 and max(map(abs, after.effort)) == 0.0
+        assert list(after.kd) == [5.0] * len(JOINT_NAMES)
+        assert max(map(abs, after.velocity)) == 0.0
+        robot.command(sagittal_velocity=0.3)
+        robot.run_until(lambda: robot.status[-1].refused_commands == 1, height=0.3, roll=1.2)
+        s = robot.status[-1]
+        assert s.state == LowLevelStatus.STATE_FALLEN
+        assert s.command == LowLevelStatus.COMMAND_REFUSED
+        assert robot.diags[-1].status[0].level == DiagnosticStatus.ERROR
+        assert 'fall detected' in robot.diags[-1].status[0].message
+        robot.close()
     finally:
         rclpy.try_shutdown(context=context)
