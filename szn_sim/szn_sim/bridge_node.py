@@ -12,6 +12,12 @@ base_link), ``robot/imu`` (sensor_msgs/Imu), ``robot/{left,right}_foot/wrench``
 Modes: ``lockstep`` (deterministic: the state of tick k is published and the simulation
 advances only when the command answering it arrives; its stamp or tick must match) and
 ``realtime`` (a wall-clock timer advances the simulation). Headless unless ``viewer``.
+
+Fault injection (tests, launch files): ``sim/push`` (geometry_msgs/Vector3Stamped, an
+impulse [N s] in world axes on the pelvis, spread over 0.1 s) pushes the robot now; the
+parameters ``push_time`` (simulation time [s]; negative: never), ``push_impulse`` ([x, y, z]
+[N s], world) and ``push_duration`` [s] schedule one push, e.g. ``push_time: 3.0,
+push_impulse: [0.0, 60.0, 0.0]`` knocks the walking robot over sideways.
 """
 from __future__ import annotations
 
@@ -68,6 +74,17 @@ class DigitBridge(Node):
         model_path = p('model_path', '', 'MJCF file; empty: the packaged digit_like.xml')
         self.viewer_on = p('viewer', False, 'open the MuJoCo viewer (needs a display)')
         self.publish_clock = p('publish_clock', True, 'publish simulation time on /clock')
+        self.push_time = p('push_time', -1.0, 'fault injection: push the pelvis at this '
+                           'simulation time [s]; negative: never')
+        self.push_impulse = np.asarray(p('push_impulse', [0.0, 0.0, 0.0], 'fault injection: '
+                                         'the scheduled push, world axes [N s]'), float)
+        self.push_duration = p('push_duration', 0.1, 'fault injection: the scheduled push '
+                               'is spread over this long [s]')
+        if (self.push_impulse.shape != (3,) or not np.all(np.isfinite(self.push_impulse))
+                or not self.push_duration > 0.0):
+            raise ValueError(f'push_impulse must be 3 finite numbers [N s] and push_duration '
+                             f'> 0 s, not {self.push_impulse.tolist()} and '
+                             f'{self.push_duration}')
         self.sim = DigitSim(model_path or None)
         self.substeps = max(1, int(round(1.0 / (rate * self.sim.dt))))
         self.last_command_t = -np.inf
@@ -138,6 +155,12 @@ class DigitBridge(Node):
         """One control period of physics (stale commands -> damping)."""
         if self.sim.data.time - self.last_command_t > self.command_timeout:
             self.sim.damp(self.damping)
+        if 0.0 <= self.push_time <= self.sim.data.time:
+            self.get_logger().info(f'fault injection: pushing the pelvis with '
+                                   f'{self.push_impulse.tolist()} N s at t = '
+                                   f'{self.sim.data.time:.3f} s')
+            self.sim.push(self.push_impulse, self.push_duration)
+            self.push_time = -1.0        # once
         self.sim.step(self.substeps)
         self.steps_taken += 1
         if self.viewer is not None and self.viewer.is_running():

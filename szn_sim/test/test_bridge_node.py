@@ -90,3 +90,33 @@ def test_realtime_mode_advances_on_its_own_and_damps_without_commands() -> None:
         bridge.destroy_node()
     finally:
         rclpy.try_shutdown(context=context)
+
+
+def test_a_scheduled_push_is_applied_once_at_its_time() -> None:
+    """Fault injection: push_time / push_impulse / push_duration push the pelvis once."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        bridge = DigitBridge(context=context, namespace=f'/bridge_push_{os.getpid()}',
+                             parameter_overrides=[
+                                 Parameter('mode', value='lockstep'),
+                                 Parameter('push_time', value=0.003),
+                                 Parameter('push_impulse', value=[0.0, 10.0, 0.0]),
+                                 Parameter('push_duration', value=0.05)])
+        bridge.advance()                                  # t 0 -> 0.002: not yet
+        assert bridge.sim.data.xfrc_applied[bridge.sim._base, 1] == 0.0
+        assert bridge.sim.data.qvel[1] == pytest.approx(0.0, abs=1e-3)
+        for _ in range(25):                               # through 0.05 s of push
+            bridge.advance()
+        # about 10 N s into a 48 kg robot standing on its feet: it moves to the left
+        assert bridge.sim.data.qvel[1] > 0.05
+        assert bridge.push_time < 0.0                     # once
+        for _ in range(5):                                # the push ends at 0.054 s
+            bridge.advance()
+        assert bridge.sim.data.xfrc_applied[bridge.sim._base, 1] == 0.0
+        bridge.destroy_node()
+        with pytest.raises(ValueError, match='push_impulse'):
+            DigitBridge(context=context, parameter_overrides=[
+                Parameter('push_impulse', value=[1.0, 2.0])])
+    finally:
+        rclpy.try_shutdown(context=context)
