@@ -1,32 +1,138 @@
-"""The entry point every szn node's console script shares (the Jazzy pattern)."""
+"""The entry point every szn node's console script shares.
+
+:func:`spin_node` owns the node's life: rclpy without its signal handlers, SIGINT and
+SIGTERM as a stop request that the spin loop sees between callbacks (rclpy's own handlers
+shut the context down under a running callback, which then failed with ``publisher's
+context is invalid`` or in ``take_message``), the node destroyed before the context, and
+a watchdog that ends a process whose stop hangs. Bad input at start (a parameter of the
+wrong type or out of range, a bad scenario or weight file: ValueError) is one FATAL line
+and exit code 2; parameter overrides that name no declared parameter are warned about.
+"""
 from __future__ import annotations
 
+import difflib
+import os
+import signal
+import sys
+import threading
 from typing import Callable
 
 import rclpy
-from rclpy.executors import ExternalShutdownException
+from rclpy.exceptions import InvalidParameterTypeException, \
+    InvalidParameterValueException, ParameterUninitializedException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.logging import get_logger
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+
+STOP_GRACE_S = 1.5      # a stop that takes longer than this after the signal is cut short
+SPIN_PERIOD_S = 0.1     # the longest the spin loop waits before it looks at the stop flag
+EXIT_BAD_INPUT = 2
+BAD_INPUT = (ValueError, InvalidParameterTypeException, InvalidParameterValueException,
+             ParameterUninitializedException)
+
+
+class StopRequest:
+    """SIGINT / SIGTERM as a flag, plus a watchdog thread.
+
+    The Python handler (run by the main thread between bytecodes) only sets the flag.
+    The signal's wakeup byte (written by the C-level handler, whatever the main thread is
+    doing) wakes the watchdog, which sets the flag too and, if the process is still
+    running ``grace`` seconds later, logs one line and exits it with code 0: the stop
+    was asked for, and a node must not outlive it."""
+
+    def __init__(self, name: str, grace: float = STOP_GRACE_S) -> None:
+        self.name, self.grace = name, grace
+        self.event = threading.Event()
+        self.finished = threading.Event()
+        self._read, write = os.pipe()
+        os.set_blocking(write, False)
+        self._previous = {sig: signal.signal(sig, self._handler)
+                          for sig in (signal.SIGINT, signal.SIGTERM)}
+        self._previous_fd = signal.set_wakeup_fd(write, warn_on_full_buffer=False)
+        threading.Thread(target=self._watch, name='stop-watchdog', daemon=True).start()
+
+    def _handler(self, signum, frame) -> None:
+        self.event.set()
+
+    def is_set(self) -> bool:
+        """Whether a stop was requested."""
+        return self.event.is_set()
+
+    def _watch(self) -> None:
+        try:
+            os.read(self._read, 1)
+        except OSError:
+            return
+        self.event.set()
+        if self.finished.wait(self.grace):
+            return
+        get_logger(self.name).error(f'still stopping {self.grace:g} s after the signal: '
+                                    'exiting without finishing the cleanup')
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(0)
+
+    def done(self) -> None:
+        """The process is about to exit normally: no watchdog, handlers as before."""
+        self.finished.set()
+        signal.set_wakeup_fd(self._previous_fd)
+        for sig, old in self._previous.items():
+            signal.signal(sig, old)
+
+
+def unknown_overrides(node: Node) -> list[str]:
+    """One warning per parameter override (``-p``, parameter file) of ``node`` that no
+    declared parameter takes, naming the closest declared name."""
+    if getattr(node, '_allow_undeclared_parameters', False):
+        return []
+    declared = set(node._parameters)
+    out = []
+    for name in sorted(set(getattr(node, '_parameter_overrides', {})) - declared):
+        if name.startswith('qos_overrides.'):
+            continue
+        close = difflib.get_close_matches(name, sorted(declared), n=1)
+        hint = f" (did you mean '{close[0]}'?)" if close else ''
+        out.append(f"parameter '{name}' is not a parameter of this node{hint}: ignored")
+    return out
 
 
 def spin_node(factory: Callable[[], Node], name: str, args=None) -> None:
-    """Init rclpy, build the node, spin until Ctrl-C or an external shutdown, clean up.
-
-    A ValueError while building the node (a bad parameter, scenario or weight file) is
-    reported as one FATAL line and exit code 2 instead of a traceback.
-    """
-    rclpy.init(args=args)
+    """Init rclpy, build the node, spin until SIGINT / SIGTERM or an external shutdown,
+    destroy the node, shut down; exit code 0 on a stop, 2 on bad input at start."""
+    stop = StopRequest(name)
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node = None
+    code = 0
     try:
         try:
             node = factory()
-        except ValueError as exc:
-            get_logger(name).fatal(str(exc))
-            raise SystemExit(2)
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
+        except BAD_INPUT as exc:
+            get_logger(name).fatal(_one_line(exc))
+            code = EXIT_BAD_INPUT
+        else:
+            for warning in unknown_overrides(node):
+                node.get_logger().warning(warning)
+            executor = SingleThreadedExecutor()
+            executor.add_node(node)
+            while not stop.is_set() and rclpy.ok():
+                executor.spin_once(timeout_sec=SPIN_PERIOD_S)
+            executor.remove_node(node)
+            executor.shutdown()
+    except ExternalShutdownException:
         pass
     finally:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+        stop.done()
+    if code:
+        raise SystemExit(code)
+
+
+def _one_line(exc: BaseException) -> str:
+    """An exception's message on one line (rclpy's parameter errors span several)."""
+    return ' '.join(str(exc).split()) or type(exc).__name__

@@ -1,0 +1,130 @@
+"""`spin_node`, the entry point of every node, on a small node run as a process: a wrong
+parameter type is one FATAL line and exit code 2, a misspelled override is warned about
+with the closest declared name, and a stop that hangs in a callback is cut short by the
+watchdog (exit 0, one line) instead of waiting for SIGKILL."""
+from __future__ import annotations
+
+import os
+import queue
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+
+NODE = r'''
+import sys, time
+from rclpy.node import Node
+from szn_cli.node_main import spin_node
+
+class Demo(Node):
+    def __init__(self):
+        super().__init__('demo')
+        self.horizon = self.declare_parameter('horizon', 8).value
+        self.declare_parameter('rate', 20.0)
+        print('horizon', self.horizon, flush=True)
+        if sys.argv[1] == 'hang':
+            self.create_timer(0.05, self.hang)
+
+    def hang(self):
+        print('hanging', flush=True)
+        while True:          # a callback that never returns (and swallows interrupts)
+            try:
+                time.sleep(100)
+            except BaseException:
+                pass
+
+spin_node(Demo, 'demo', sys.argv)
+'''
+
+
+def demo(mode: str, *ros_args: str) -> subprocess.Popen:
+    env = {**os.environ, 'ROS_DOMAIN_ID': str(100 + (os.getpid() + 71) % 100),
+           'PYTHONUNBUFFERED': '1'}
+    argv = [sys.executable, '-c', NODE, mode]
+    if ros_args:
+        argv += ['--ros-args', *ros_args]
+    return subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, env=env)
+
+
+class Lines:
+    """A process's output lines, read on a thread (a process that stays silent fails the
+    test at the timeout instead of blocking it)."""
+
+    def __init__(self, proc: subprocess.Popen) -> None:
+        self.proc, self.seen, self._queue = proc, [], queue.Queue()
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self) -> None:
+        for line in iter(self.proc.stdout.readline, ''):
+            self._queue.put(line)
+        self._queue.put(None)
+
+    def wait_for(self, pattern: str, timeout: float = 60.0) -> None:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            try:
+                line = self._queue.get(timeout=0.2)
+            except queue.Empty:
+                continue
+            if line is None:
+                break
+            self.seen.append(line)
+            if re.search(pattern, line):
+                return
+        raise AssertionError(f'no {pattern!r} in {self.seen}')
+
+    def rest(self, timeout: float = 30.0) -> str:
+        """Everything, once the process has exited."""
+        self.proc.wait(timeout=timeout)
+        while (line := self._queue.get(timeout=timeout)) is not None:
+            self.seen.append(line)
+        return ''.join(self.seen)
+
+
+def test_a_wrong_parameter_type_is_one_fatal_line_and_exit_2() -> None:
+    proc = demo('run', '-p', 'horizon:=abc')
+    out, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 2, out
+    assert 'Traceback' not in out
+    lines = out.strip().splitlines()
+    assert len(lines) == 1 and '[FATAL]' in lines[0] and 'horizon' in lines[0], out
+
+
+@pytest.mark.parametrize('override, hint', [
+    ('horizn:=2', "parameter 'horizn' is not a parameter of this node (did you mean "
+                  "'horizon'?): ignored"),
+    ('colour:=1', "parameter 'colour' is not a parameter of this node: ignored"),
+])
+def test_an_unknown_override_is_warned_about(override: str, hint: str) -> None:
+    proc = demo('run', '-p', override, '-p', 'rate:=5.0')
+    lines = Lines(proc)
+    try:
+        lines.wait_for('horizon 8')
+        lines.wait_for('is not a parameter', timeout=10)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        text = lines.rest()
+    assert hint in text and "'rate' is not a parameter" not in text   # declared: fine
+    assert proc.returncode == 0 and 'Traceback' not in text
+
+
+def test_a_stop_that_hangs_is_cut_short_by_the_watchdog() -> None:
+    proc = demo('hang')
+    lines = Lines(proc)
+    try:
+        lines.wait_for('hanging')
+        sent = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=30)
+        took = time.monotonic() - sent
+        out = lines.rest()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0 and took < 2.5, (took, out)
+    assert 'still stopping 1.5 s after the signal' in out and 'Traceback' not in out

@@ -1,0 +1,115 @@
+"""Every node of the graph stops cleanly on SIGINT and SIGTERM, every time: exit code 0
+within 2 s, no traceback (issue: 3 of 13 stops printed `RCLError: publisher's context is
+invalid` or `take_message` errors, and once the low level ignored SIGINT and SIGTERM).
+
+The six nodes run together as the short e2e scene's graph (so messages flow through every
+callback while the signal arrives), started from the launch file's own command lines on
+a private domain, and are signalled at a random moment after they appear in the graph:
+five rounds of SIGINT and two of SIGTERM (about 40 s here). A stop cut short by the
+watchdog of `spin_node` counts as a failure too.
+"""
+from __future__ import annotations
+
+import os
+import random
+import signal
+import subprocess
+import time
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+LAUNCH = ROOT / 'test' / 'data' / 'e2e_launch.yaml'
+NODES = ('digit_bridge', 'lowlevel_controller', 'crowd_sim', 'pedestrian_tracker',
+         'szn_prediction', 'szn_mpc')
+STOP_WITHIN_S = 2.0
+
+
+def graph_commands() -> dict[str, list[str]]:
+    """The node command lines `szn launch` would run for the e2e scene."""
+    from szn_cli.launch.spec import load
+    from szn_cli.launch_cmd import build_children
+    args = SimpleNamespace(only=None, exclude=None, viewer=False, record=None)
+    children, _ = build_children(load(LAUNCH), args, {})
+    return {c.name: c.argv for c in children}
+
+
+class Probe:
+    """An rclpy node on the test's domain that lists the graph's node names."""
+
+    def __init__(self, domain_id: int) -> None:
+        import rclpy
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context, domain_id=domain_id)
+        self.node = rclpy.create_node('shutdown_probe', context=self.context)
+
+    def wait_for_nodes(self, names: tuple[str, ...], procs, timeout: float = 120.0) -> None:
+        deadline = time.monotonic() + timeout
+        while True:
+            present = set(self.node.get_node_names())
+            if present >= set(names):
+                return
+            dead = {n: p.returncode for n, p in procs.items() if p.poll() is not None}
+            assert not dead, f'exited before the signal: {dead}'
+            assert time.monotonic() < deadline, f'never in the graph: {set(names) - present}'
+            time.sleep(0.1)
+
+    def close(self) -> None:
+        self.node.destroy_node()
+        self.context.try_shutdown()
+
+
+def run_round(commands: dict[str, list[str]], sig: int, tmp: Path, rng: random.Random):
+    """Start the graph, signal every node at once, return {node: (exit code, seconds to
+    exit, output)}."""
+    domain_id = rng.randint(100, 199)
+    env = {**os.environ, 'ROS_DOMAIN_ID': str(domain_id), 'OMP_NUM_THREADS': '1',
+           'PYTHONUNBUFFERED': '1'}
+    probe = Probe(domain_id)
+    procs, logs = {}, {}
+    try:
+        for name in NODES:
+            logs[name] = open(tmp / f'{name}.log', 'w+')
+            procs[name] = subprocess.Popen(commands[name], stdout=logs[name],
+                                           stderr=subprocess.STDOUT, env=env,
+                                           stdin=subprocess.DEVNULL, start_new_session=True)
+        probe.wait_for_nodes(NODES, procs)
+        time.sleep(rng.uniform(0.0, 1.5))      # anywhere in start-up or in the walk
+        sent = time.monotonic()
+        for p in procs.values():
+            p.send_signal(sig)
+        result = {}
+        for name, p in procs.items():
+            try:
+                p.wait(timeout=max(STOP_WITHIN_S + sent - time.monotonic(), 0.0) + 10.0)
+            except subprocess.TimeoutExpired:
+                pass
+            result[name] = [p.returncode, time.monotonic() - sent]
+    finally:
+        for p in procs.values():
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+        probe.close()
+    for name, log in logs.items():
+        log.seek(0)
+        result[name].append(log.read())
+        log.close()
+    return result
+
+
+@pytest.mark.parametrize('sig', [signal.SIGINT] * 5 + [signal.SIGTERM] * 2,
+                         ids=[f'sigint-{i}' for i in range(5)] + ['sigterm-0', 'sigterm-1'])
+def test_every_node_exits_0_soon_after_a_signal(sig: int, tmp_path: Path) -> None:
+    rng = random.Random()
+    result = run_round(graph_commands(), sig, tmp_path, rng)
+    bad = {name: (code, round(dt, 2), out[-1500:])
+           for name, (code, dt, out) in result.items()
+           if code != 0 or 'Traceback' in out or 'still stopping' in out}
+    assert not bad, bad
+    # wall time from the signal until each had exited (every node measured in turn, so a
+    # later one's figure includes the wait for the earlier ones)
+    slow = {name: round(dt, 2) for name, (_, dt, _) in result.items() if dt > STOP_WITHIN_S}
+    assert not slow, slow
