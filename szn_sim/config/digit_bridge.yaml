@@ -9,3 +9,6 @@ digit_bridge:
     model_path: ''              # empty: the packaged szn_sim/models/digit_like.xml
     viewer: false               # MuJoCo viewer (needs a display)
     publish_clock: true         # simulation time on /clock
+    push_time: -1.0             # fault injection: push the pelvis once at this sim time [s]; negative: never
+    push_impulse: [0.0, 0.0, 0.0]  # fault injection: the push's impulse, world axes [N s]
+    push_duration: 0.1          # fault injection: the push is spread over this time [s]
