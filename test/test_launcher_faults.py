@@ -116,3 +116,27 @@ def test_kill_9_of_the_launcher_stops_every_node_and_the_bag_is_closed(
     with BagReader(bag) as reader:                # not --recover: closed with its summary
         counts = {t.name: t.count for t in reader.summary.topics}
     assert '/mocap/pedestrians' in counts, counts
+
+
+def test_a_node_that_fails_at_start_is_given_up_and_the_launch_stops(tmp_path: Path) -> None:
+    # on sim time with no clock in the graph, so --duration can never fire: only the
+    # respawn limit ends this launch (it used to respawn the node forever)
+    launch_file = tmp_path / 'failing.yaml'
+    launch_file.write_text(SMALL_GRAPH.replace('use_sim_time: false', 'use_sim_time: true')
+                           + 'duration: 5.0\n')
+    t0 = time.monotonic()
+    p = subprocess.run(['szn', 'launch', str(launch_file), '--domain-id', str(domain()),
+                        '--set', 'pedestrian_tracker.warn_period=soon', '--timeout', '150',
+                        '--color', 'never'],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV,
+                       timeout=200)
+    took = time.monotonic() - t0
+    out = p.stdout
+    assert p.returncode == 4, out[-3000:]                 # a node failed
+    for delay in (1, 2, 4):                               # doubling from respawn_delay
+        assert f'pedestrian_tracker exited with 2; respawning in {delay} s' in out, out
+    assert 'stopping: pedestrian_tracker failed 4 times in a row, each within 10 s of its ' \
+        'start (last exit code 2): not respawned again' in out, out[-3000:]
+    assert out.count('started pedestrian_tracker') == 4 and took < 140, (took, out[-3000:])
+    assert re.search(r'exit codes: .*crowd_sim 0.*pedestrian_tracker 2', out), out[-3000:]
+    assert 'Traceback' not in out

@@ -159,7 +159,8 @@ def build_children(spec, args, sets: dict[str, dict[str, object]]):
         params.update(sets.get(node.name, {}))
         argv = command_line(found[node.executable], node, files, params)
         children.append(Child(node.name, argv, node.respawn, node.respawn_delay,
-                              node.required, wait_for=list(node.wait_for)))
+                              node.required, respawn_limit=node.respawn_limit,
+                              wait_for=list(node.wait_for)))
     recorder = None
     if args.record is not None:
         if not spec.record_topics:
@@ -233,7 +234,7 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
                 elif monitor.stats.reached and not args.keep_running:
                     reason = f'goal reached ({monitor.stats.reached_by})'
                 elif sup.failed:
-                    reason = f'required node {sup.failed} exited'
+                    reason = sup.failure
                 elif monitor.elapsed() >= duration:
                     reason = f'duration {duration:g} s reached'
                 elif args.timeout is not None and time.monotonic() - t_wall >= args.timeout:

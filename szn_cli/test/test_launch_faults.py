@@ -1,11 +1,13 @@
 """`szn launch` on faults, without a node graph: a fall (the low level's LowLevelStatus,
 the planner's ROBOT_FALLEN) in the summary and the exit code, arrival judged from the
-robot's position and never from the planner's word, --goal, the exit codes, and the
-record list's thinned topics."""
+robot's position and never from the planner's word, --goal, the exit codes, the record
+list's thinned topics, and the respawn limit with back-off."""
 from __future__ import annotations
 
+import io
 import os
 import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -15,6 +17,7 @@ from szn_cli.bag.timing import RateLimit
 from szn_cli.bag_cmd import parse_max_rates
 from szn_cli.launch.spec import Goal, LaunchError, load
 from szn_cli.launch.stats import RunStats
+from szn_cli.launch.supervisor import Child, Supervisor
 from szn_cli.launch_cmd import EXIT_FELL, EXIT_INTERRUPTED, EXIT_NODE_FAILED, \
     EXIT_NOT_REACHED, EXIT_REACHED, exit_code, parse_goal
 
@@ -194,3 +197,55 @@ def test_the_monitor_hears_a_fall_and_odometry_and_ignores_goal_reached() -> Non
         probe.destroy_node()
         monitor.destroy_node()
         context.try_shutdown()
+
+
+def python(code: str) -> list[str]:
+    return [sys.executable, '-u', '-c', code]
+
+
+def poll_until(sup, predicate, timeout: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        assert time.monotonic() < deadline, 'timed out'
+        sup.poll()
+        time.sleep(0.02)
+
+
+def test_a_node_failing_at_start_is_respawned_with_back_off_then_given_up() -> None:
+    out = io.StringIO()
+    sup = Supervisor(out)
+    bad = sup.add(Child('bad', python('raise SystemExit(2)'), respawn=True,
+                        respawn_delay=0.1, respawn_limit=2))
+    sup.start_all()
+    poll_until(sup, lambda: sup.failed is not None)
+    sup.stop()
+    text = out.getvalue()
+    assert bad.exits == [2, 2, 2] and bad.starts == 3 and sup.failed == 'bad'
+    assert 'bad exited with 2; respawning in 0.1 s' in text
+    assert 'bad exited with 2; respawning in 0.2 s' in text        # doubled
+    assert sup.failure == ('bad failed 3 times in a row, each within 10 s of its start '
+                           '(last exit code 2): not respawned again')
+    assert sup.failure in text
+
+
+def test_a_node_that_ran_a_while_before_it_died_is_respawned_again_and_again() -> None:
+    sup = Supervisor(io.StringIO())
+    flaky = sup.add(Child('flaky', python('import time; time.sleep(0.4)\nraise SystemExit(1)'),
+                          respawn=True, respawn_delay=0.05, respawn_limit=1,
+                          stable_after=0.2))
+    sup.start_all()
+    poll_until(sup, lambda: flaky.starts >= 4)
+    sup.stop()
+    assert sup.failed is None and flaky.exits[:3] == [1, 1, 1]
+
+
+def test_respawn_limit_in_launch_files(tmp_path: Path) -> None:
+    path = tmp_path / 'l.yaml'
+    path.write_text('nodes: [{package: a, executable: b, respawn: true, respawn_limit: 5}]\n')
+    assert load(path).nodes[0].respawn_limit == 5
+    path.write_text('nodes: [{package: a, executable: b}]\n')
+    assert load(path).nodes[0].respawn_limit == 3
+    for bad in ('-1', 'true', '2.5'):
+        path.write_text(f'nodes: [{{package: a, executable: b, respawn_limit: {bad}}}]\n')
+        with pytest.raises(LaunchError, match='respawn_limit'):
+            load(path)

@@ -20,7 +20,8 @@ the crowd scenario; see ``launch/paper_scene.yaml`` for a commented example::
         remappings: {robot/odom: /sim/odom}
         namespace: ''
         respawn: false
-        respawn_delay: 1.0            # [s]
+        respawn_delay: 1.0            # [s], doubled after each quick failure
+        respawn_limit: 3              # failures in a row (each < 10 s after the start)
         required: true                # its exit ends the launch (when not respawned)
         wait_for: [/mocap/pedestrians]  # start once these topics have a publisher
 
@@ -44,7 +45,8 @@ from typing import Any, Callable
 import yaml
 
 NODE_KEYS = {'package', 'executable', 'name', 'parameter_files', 'parameters', 'remappings',
-             'namespace', 'respawn', 'respawn_delay', 'required', 'args', 'wait_for'}
+             'namespace', 'respawn', 'respawn_delay', 'respawn_limit', 'required', 'args',
+             'wait_for'}
 TOP_KEYS = {'description', 'use_sim_time', 'goal', 'scenario', 'crowd_node', 'viewer',
             'record', 'nodes', 'duration', 'extends', 'set', 'node_options'}
 
@@ -66,6 +68,7 @@ class NodeSpec:
     namespace: str = ''
     respawn: bool = False
     respawn_delay: float = 1.0      # [s] wall time between an exit and the restart
+    respawn_limit: int = 3          # quick failures in a row that are still respawned
     required: bool = True
     args: list[str] = field(default_factory=list)
     wait_for: list[str] = field(default_factory=list)   # topics that must have a publisher
@@ -147,12 +150,15 @@ def _node(raw, index: int) -> NodeSpec:
         respawn=_expect(raw.get('respawn', False), bool, f'{where}.respawn'),
         respawn_delay=float(_expect(raw.get('respawn_delay', 1.0), (int, float),
                                     f'{where}.respawn_delay')),
+        respawn_limit=_expect(raw.get('respawn_limit', 3), int, f'{where}.respawn_limit'),
         required=_expect(raw.get('required', True), bool, f'{where}.required'),
         args=[str(a) for a in _expect(raw.get('args', []), list, f'{where}.args')],
         wait_for=[_expect(t, str, f'{where}.wait_for') for t in
                   _expect(raw.get('wait_for', []), list, f'{where}.wait_for')])
-    if spec.respawn_delay < 0:
-        raise LaunchError(f'{where}.respawn_delay must be >= 0')
+    if not 0 <= spec.respawn_delay < math.inf:
+        raise LaunchError(f'{where}.respawn_delay must be >= 0 [s]')
+    if spec.respawn_limit < 0 or isinstance(spec.respawn_limit, bool):
+        raise LaunchError(f'{where}.respawn_limit must be an integer >= 0')
     return spec
 
 

@@ -2,6 +2,10 @@
 prefix its output lines with a colored name, restart a crashed node when asked, and stop
 everything cleanly (SIGINT, then SIGTERM, then SIGKILL).
 
+A respawned node that keeps failing soon after its start (a bad weight file, a wrong
+parameter) is restarted with a doubling delay and given up after ``respawn_limit``
+failures in a row; a run of ``stable_after`` seconds counts as a good start again.
+
 Every child runs in its own session, so a Ctrl-C in the terminal reaches only the
 launcher, which then stops the children in order and waits for them (a node's clean
 shutdown may take a moment: rclpy destroys its node, the recorder closes its bag).
@@ -24,6 +28,7 @@ from dataclasses import dataclass, field
 from typing import Callable, TextIO
 
 COLORS = (36, 33, 32, 35, 34, 91, 92, 93, 94, 95, 96)   # ANSI foreground codes
+MAX_RESPAWN_DELAY = 30.0       # the back-off stops doubling here [s]
 RESET = '\033[0m'
 
 
@@ -36,12 +41,16 @@ class Child:
     respawn: bool = False
     respawn_delay: float = 1.0     # wall time between an exit and the restart [s]
     required: bool = True          # an exit without respawn ends the launch
+    respawn_limit: int = 3         # failures in a row (each within stable_after) respawned
+    stable_after: float = 10.0     # a run this long resets the failure count [s]
     wait_for: list[str] = field(default_factory=list)   # started by the caller when ready
     popen: subprocess.Popen | None = None
     restart_at: float | None = None    # time.monotonic() of a scheduled restart
     starts: int = 0
     exits: list[int] = field(default_factory=list)
     reader: threading.Thread | None = None
+    started_at: float | None = None    # clock() of the latest start
+    failures: int = 0                  # exits in a row soon after the start
 
     @property
     def pid(self) -> int | None:
@@ -96,6 +105,7 @@ class Supervisor:
         self.clock = clock
         self.children: list[Child] = []
         self.failed: str | None = None     # name of a required child that died
+        self.failure = ''                  # what happened to it, one line
         self.stopping = False
         self._lock = threading.Lock()
         self._width = 6
@@ -148,6 +158,7 @@ class Supervisor:
             return
         child.starts += 1
         child.restart_at = None
+        child.started_at = self.clock()
         self.say(f'started {child.name} (pid {child.popen.pid})')
         child.reader = threading.Thread(target=self._pump, args=(child, child.popen.stdout),
                                         daemon=True)
@@ -168,15 +179,27 @@ class Supervisor:
     def _after_exit(self, child: Child) -> None:
         if self.stopping:
             return
+        code = child.exits[-1]
+        ran = None if child.started_at is None else self.clock() - child.started_at
+        child.failures = child.failures + 1 if ran is None or ran < child.stable_after else 1
+        if child.respawn and child.failures <= child.respawn_limit:
+            delay = min(child.respawn_delay * 2 ** (child.failures - 1),
+                        max(MAX_RESPAWN_DELAY, child.respawn_delay))
+            child.restart_at = self.clock() + delay
+            self.say(f'{child.name} exited with {code}; respawning in {delay:g} s')
+            return
         if child.respawn:
-            child.restart_at = self.clock() + child.respawn_delay
-            self.say(f'{child.name} exited with {child.exits[-1]}; respawning in '
-                     f'{child.respawn_delay:g} s')
-        elif child.required and self.failed is None:
-            self.failed = child.name
-            self.say(f'{child.name} exited with {child.exits[-1]} (required, no respawn)')
+            what = (f'{child.name} failed {child.failures} times in a row, each within '
+                    f'{child.stable_after:g} s of its start (last exit code {code}): not '
+                    'respawned again')
         else:
-            self.say(f'{child.name} exited with {child.exits[-1]}')
+            what = f'{child.name} exited with {code}'
+        if child.required and self.failed is None:
+            self.failed = child.name
+            self.failure = what if child.respawn else f'required node {what}'
+            self.say(what + ('' if child.respawn else ' (required, no respawn)'))
+        else:
+            self.say(what)
 
     def poll(self) -> None:
         """Notice exits, schedule and perform restarts; call it often."""
