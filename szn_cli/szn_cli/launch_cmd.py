@@ -33,7 +33,6 @@ import sys
 import time
 from pathlib import Path
 
-import yaml
 
 HELP = 'start a node graph from a launch file (record, respawn, exit code = goal reached)'
 RECORDER = 'record'
@@ -90,16 +89,17 @@ def find_launch_file(name: str) -> Path:
 def parse_sets(items: list[str]) -> dict[str, dict[str, object]]:
     """``NODE.PARAM=VALUE`` options -> {node: {param: value}} (VALUE parsed as YAML)."""
     from szn_cli.launch.spec import LaunchError
+    from szn_cli.safe_yaml import YamlFileError, loads_yaml, short
     out: dict[str, dict[str, object]] = {}
     for item in items:
         key, sep, value = item.partition('=')
         node, dot, param = key.partition('.')
         if not (sep and dot and node and param):
-            raise LaunchError(f'--set {item!r}: expected NODE.PARAM=VALUE')
+            raise LaunchError(f'--set {short(item)}: expected NODE.PARAM=VALUE')
         try:
-            out.setdefault(node, {})[param] = yaml.safe_load(value)
-        except yaml.YAMLError as exc:
-            raise LaunchError(f'--set {item!r}: {exc}') from None
+            out.setdefault(node, {})[param] = loads_yaml(value, f'--set {short(item)}')
+        except YamlFileError as exc:
+            raise LaunchError(str(exc)) from None
     return out
 
 

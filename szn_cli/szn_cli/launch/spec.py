@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-import yaml
+from szn_cli.safe_yaml import YamlFileError, clip, load_yaml, short
 
 NODE_KEYS = {'package', 'executable', 'name', 'parameter_files', 'parameters', 'remappings',
              'namespace', 'respawn', 'respawn_delay', 'respawn_limit', 'required', 'args',
@@ -120,8 +120,13 @@ def _expect(value, kind, where: str):
     if not isinstance(value, kind):
         names = kind.__name__ if isinstance(kind, type) else '/'.join(k.__name__ for k in kind)
         raise LaunchError(f'{where}: expected {names}, got {type(value).__name__} '
-                          f'({value!r})')
+                          f'({short(value)})')
     return value
+
+
+def _keys(keys) -> str:
+    """Unknown keys for an error message (each and the list cut short)."""
+    return clip(', '.join(short(k, 40).strip("'") for k in sorted(keys, key=str)), 120)
 
 
 def _node(raw, index: int) -> NodeSpec:
@@ -129,7 +134,7 @@ def _node(raw, index: int) -> NodeSpec:
     _expect(raw, dict, where)
     extra = set(raw) - NODE_KEYS
     if extra:
-        raise LaunchError(f'{where}: unknown keys {", ".join(sorted(extra))} '
+        raise LaunchError(f'{where}: unknown keys {_keys(extra)} '
                           f'(allowed: {", ".join(sorted(NODE_KEYS))})')
     for key in ('package', 'executable'):
         if key not in raw:
@@ -169,7 +174,7 @@ def _goal(raw) -> Goal | None:
     pos = _expect(raw.get('position'), list, 'goal.position')
     if len(pos) != 2 or not all(isinstance(v, (int, float)) and math.isfinite(v)
                                 for v in pos):
-        raise LaunchError(f'goal.position must be two finite numbers [x, y] [m], got {pos}')
+        raise LaunchError(f'goal.position must be two finite numbers [x, y] [m], got {short(pos)}')
     tol = float(_expect(raw.get('tolerance', 0.5), (int, float), 'goal.tolerance'))
     if not tol > 0:
         raise LaunchError('goal.tolerance must be > 0 [m]')
@@ -182,15 +187,13 @@ def _raw(path: Path, seen: tuple[Path, ...] = ()) -> dict:
     if path.resolve() in seen:
         raise LaunchError(f'{path}: extends itself (through {", ".join(map(str, seen))})')
     try:
-        raw = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise LaunchError(f'cannot read {path}: {exc.strerror}') from None
-    except yaml.YAMLError as exc:
-        raise LaunchError(f'{path} is not valid YAML: {exc}') from None
+        raw = load_yaml(path)
+    except YamlFileError as exc:
+        raise LaunchError(str(exc)) from None
     _expect(raw, dict, str(path))
     extra = set(raw) - TOP_KEYS
     if extra:
-        raise LaunchError(f'{path}: unknown keys {", ".join(sorted(extra))} '
+        raise LaunchError(f'{path}: unknown keys {_keys(extra)} '
                           f'(allowed: {", ".join(sorted(TOP_KEYS))})')
     if 'extends' in raw:
         base_path = path.parent / _expect(raw['extends'], str, f'{path}: extends')
@@ -203,13 +206,13 @@ def _raw(path: Path, seen: tuple[Path, ...] = ()) -> dict:
                    if isinstance(n, dict)}
         for name, params in sets.items():
             if name not in by_name:
-                raise LaunchError(f'{path}: set: no node named {name!r} in {base_path}')
+                raise LaunchError(f'{path}: set: no node named {short(name)} in {base_path}')
             by_name[name]['parameters'] = {**(by_name[name].get('parameters') or {}),
                                            **_expect(params, dict, f'{path}: set.{name}')}
         options = _expect(raw.get('node_options', {}) or {}, dict, f'{path}: node_options')
         for name, keys in options.items():
             if name not in by_name:
-                raise LaunchError(f'{path}: node_options: no node named {name!r}')
+                raise LaunchError(f'{path}: node_options: no node named {short(name)}')
             by_name[name].update(_expect(keys, dict, f'{path}: node_options.{name}'))
         merged['nodes'] = nodes
         return merged
@@ -278,7 +281,7 @@ def resolve_file(name: str, base: Path, share: Callable[[str], Path]) -> Path:
     else:
         path = Path(name) if Path(name).is_absolute() else base / name
     if not path.is_file():
-        raise LaunchError(f'parameter file {name!r} not found ({path})')
+        raise LaunchError(f'parameter file {short(name)} not found ({clip(str(path), 120)})')
     return path
 
 
@@ -313,7 +316,7 @@ def parameter_value(value: Any) -> str:
         return json.dumps(value)       # a quoted YAML string: '1' stays a string
     if isinstance(value, (list, tuple)):
         return '[' + ', '.join(parameter_value(v) for v in value) + ']'
-    raise LaunchError(f'parameter value {value!r}: only bool, int, float, str and lists')
+    raise LaunchError(f'parameter value {short(value)}: only bool, int, float, str and lists')
 
 
 def command_line(executable: Path, node: NodeSpec, parameter_files: list[Path],
