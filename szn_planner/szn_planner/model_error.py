@@ -94,6 +94,13 @@ class ModelErrorGP:
 
 
 def load_model_error_gp(path: str | Path | None = None) -> ModelErrorGP:
-    """Load a model-error GP file (default: the shipped one); no pickle is ever loaded."""
-    with np.load(path or shipped_gp(), allow_pickle=False) as f:
-        return ModelErrorGP({k: f[k] for k in f.files})
+    """Load a model-error GP file (default: the shipped one); no pickle is ever loaded.
+    ValueError (one line, naming the file) for a missing, damaged or wrong file."""
+    from szn_cli.safe_npz import load_npz       # empty, cut, bad CRC, .npy: one line
+    path = Path(path or shipped_gp())
+    arrays = load_npz(path, 'model-error GP file')
+    try:
+        return ModelErrorGP(arrays)
+    except (KeyError, ValueError, TypeError, IndexError) as exc:
+        raise ValueError(f'{path} is not a model-error GP file ({FORMAT}): '
+                         f'{type(exc).__name__} {str(exc)[:100]}') from None

@@ -43,19 +43,21 @@ def save_weights(path: Path, model: str, params: dict[str, Any], card: dict) -> 
 
 def load_weights(path: Path) -> tuple[str, dict[str, np.ndarray], dict]:
     """Read a weight file: (model name, float64 parameters, card)."""
+    from szn_cli.safe_npz import load_npz       # empty, cut, bad CRC, .npy: one line
     path = Path(path)
-    if not path.is_file():
-        raise WeightFileError(f'weight file {path} does not exist')
     try:
-        with np.load(path, allow_pickle=False) as data:
-            model = str(data['__model__'])
-            raw = data['__card__']
-            card = json.loads(raw.tobytes().decode('utf-8') if raw.dtype == np.uint8
-                              else str(raw))
-            params = {k: data[k].astype(np.float64) for k in data.files
-                      if not k.startswith('__')}
-    except (KeyError, ValueError, OSError) as exc:
-        raise WeightFileError(f'{path} is not an SZN weight file: {exc}') from exc
+        data = load_npz(path, 'weight file')
+    except ValueError as exc:
+        raise WeightFileError(str(exc)) from None
+    try:
+        model = str(data['__model__'])
+        raw = data['__card__']
+        card = json.loads(raw.tobytes().decode('utf-8') if raw.dtype == np.uint8
+                          else str(raw))
+        params = {k: data[k].astype(np.float64) for k in data if not k.startswith('__')}
+    except (KeyError, ValueError, TypeError) as exc:
+        raise WeightFileError(f'{path} is not an SZN weight file: '
+                              f'{type(exc).__name__} {str(exc)[:100]}') from None
     _check(model, params, str(path))
     return model, params, card
 
