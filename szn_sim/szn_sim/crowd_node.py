@@ -25,6 +25,7 @@ from rclpy.time import Time
 from szn_cli.node_main import spin_node
 
 from .crowd import CROWD_KINDS, load_scenario, make_crowd
+from .crowd.scene import placement_warnings
 
 
 def yaw_of(q) -> float:
@@ -76,6 +77,8 @@ class CrowdSimNode(Node):
             raise ValueError(f'parameter robot_start must be [x, y], got {list(start)}')
         if all(math.isfinite(v) for v in start):
             scene = replace(scene, robot_start=(float(start[0]), float(start[1])))
+        for warning in placement_warnings(scene):
+            self.get_logger().warning(f'scenario {scene.name!r}: {warning}')
         if kind == 'replay' and visible:
             self.get_logger().warn('replay is non-reactive: the robot is invisible to it')
             visible = False

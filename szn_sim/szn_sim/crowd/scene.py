@@ -15,13 +15,17 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
-import yaml
+
+from szn_cli.safe_yaml import load_yaml, short
 
 ON_ARRIVAL = ('random', 'reverse', 'stop')
 # The crowd models (szn_sim.crowd.make_crowd); a scene may name the one it is written for.
 CROWD_KINDS = ('social_force', 'orca', 'replay', 'kinematic')
 # Keys a scenario file may carry that are not scene fields (read by other tools).
 IGNORED_KEYS = ('description', 'launch')
+# A scripted pedestrian starting closer than this to the robot touches it at once [m]
+# (the 0.5 m of the safety metrics: robot and person radii).
+ON_ROBOT = 0.5
 
 
 @dataclass(frozen=True)
@@ -172,9 +176,9 @@ def _check_scalar(name: str, value, minimum: float) -> float:
     try:
         v = float(value)
     except (TypeError, ValueError):
-        raise ValueError(f'{name}: expected a number, got {value!r}') from None
+        raise ValueError(f'{name}: expected a number, got {short(value)}') from None
     if not math.isfinite(v) or v < minimum:
-        raise ValueError(f'{name}: expected a finite number >= {minimum}, got {value!r}')
+        raise ValueError(f'{name}: expected a finite number >= {minimum}, got {short(value)}')
     return v
 
 
@@ -182,11 +186,44 @@ def _check_pair(name: str, value, positive: bool = False) -> tuple[float, float]
     try:
         a, b = (float(v) for v in value)
     except (TypeError, ValueError):
-        raise ValueError(f'{name}: expected two numbers [x, y], got {value!r}') from None
+        raise ValueError(f'{name}: expected two numbers [x, y], got {short(value)}') \
+            from None
     if not (math.isfinite(a) and math.isfinite(b)) or (positive and min(a, b) <= 0):
         raise ValueError(f'{name}: expected two finite{" positive" if positive else ""} '
-                         f'numbers, got {value!r}')
+                         f'numbers, got {short(value)}')
     return a, b
+
+
+def _list(name: str, value, what: str) -> list:
+    """A YAML list (None: empty); ValueError saying what it should hold."""
+    if value is None:
+        return []
+    if not isinstance(value, (list, tuple)):
+        raise ValueError(f'{name}: expected a list of {what}, got {short(value)}')
+    return list(value)
+
+
+def placement_warnings(scene: Scene) -> list[str]:
+    """Scripted pedestrians placed where a scene's author cannot have meant them: on the
+    robot's start (closer than ON_ROBOT: in contact from the first instant) or far outside
+    the area (farther from it than its diagonal)."""
+    out = []
+    lo, hi = scene.bounds
+    far = float(np.hypot(*scene.size))
+    start = None if scene.robot_start is None else np.asarray(scene.robot_start, float)
+    for i, p in enumerate(scene.pedestrians):
+        xy = np.asarray(p.start, float)
+        if start is not None and np.linalg.norm(xy - start) < ON_ROBOT:
+            out.append(f'pedestrians[{i}] starts {np.linalg.norm(xy - start):.2f} m from '
+                       f'the robot start: on the robot')
+        for label, point in [('start', xy)] + [(f'waypoint {j}', np.asarray(w, float))
+                                               for j, w in enumerate(p.waypoints)]:
+            outside = float(np.linalg.norm(point - np.clip(point, lo, hi)))
+            if outside > far:
+                out.append(f'pedestrians[{i}] {label} ({point[0]:.3g}, {point[1]:.3g}) is '
+                           f'{outside:.3g} m outside the {scene.size[0]:g} x '
+                           f'{scene.size[1]:g} m area')
+    return out
 
 
 def scenario_dirs() -> list[Path]:
@@ -220,9 +257,9 @@ def scene_from_dict(data: dict, name: str = '') -> Scene:
     if not isinstance(data, dict):
         raise ValueError(f'a scenario is a mapping of scene fields, got {type(data).__name__}')
     known = {f.name for f in fields(Scene)}
-    unknown = sorted(set(data) - known - set(IGNORED_KEYS))
+    unknown = sorted(map(str, set(data) - known - set(IGNORED_KEYS)))
     if unknown:
-        raise ValueError(f'unknown scenario keys {unknown}; known: {sorted(known)}')
+        raise ValueError(f'unknown scenario keys {short(unknown)}; known: {sorted(known)}')
     kwargs = {k: v for k, v in data.items() if k in known}
     kwargs.setdefault('name', name or Scene.name)
     for key in ('size', 'origin', 'robot_goal', 'robot_start', 'robot_start_y_range',
@@ -230,29 +267,36 @@ def scene_from_dict(data: dict, name: str = '') -> Scene:
         if isinstance(kwargs.get(key), list):
             kwargs[key] = tuple(kwargs[key])
     peds = []
-    for i, p in enumerate(kwargs.get('pedestrians') or ()):
+    for i, p in enumerate(_list('pedestrians', kwargs.get('pedestrians'),
+                                'pedestrians {start, waypoints, speed}')):
         if not isinstance(p, dict) or 'start' not in p:
             raise ValueError(f'pedestrians[{i}]: expected a mapping with start (and '
-                             f'waypoints, speed), got {p!r}')
-        extra = sorted(set(p) - {'start', 'waypoints', 'speed'})
+                             f'waypoints, speed), got {short(p)}')
+        extra = sorted(map(str, set(p) - {'start', 'waypoints', 'speed'}))
         if extra:
-            raise ValueError(f'pedestrians[{i}]: unknown keys {extra}')
+            raise ValueError(f'pedestrians[{i}]: unknown keys {short(extra)}')
+        where = f'pedestrians[{i}].waypoints'
         peds.append(PedestrianSpec(
-            start=tuple(p['start']),
-            waypoints=tuple(tuple(w) for w in p.get('waypoints') or ()),
+            start=_check_pair(f'pedestrians[{i}].start', p['start']),
+            waypoints=tuple(_check_pair(f'{where}[{j}] (a list of [x, y] points)', w)
+                            for j, w in enumerate(_list(where, p.get('waypoints'),
+                                                        '[x, y] points'))),
             speed=p.get('speed', PedestrianSpec.speed)))
     kwargs['pedestrians'] = tuple(peds)
-    kwargs['groups'] = tuple(tuple(int(i) for i in g) for g in kwargs.get('groups') or ())
+    groups = []
+    for k, g in enumerate(_list('groups', kwargs.get('groups'), 'index lists')):
+        members = _list(f'groups[{k}]', g, 'pedestrian indices')
+        if not all(isinstance(i, int) and not isinstance(i, bool) for i in members):
+            raise ValueError(f'groups[{k}]: expected pedestrian indices, got {short(g)}')
+        groups.append(tuple(members))
+    kwargs['groups'] = tuple(groups)
     return Scene(**kwargs)
 
 
 def load_scenario(name_or_path: str | Path) -> Scene:
     """Read a scenario YAML (a path, or a shipped name) into a :class:`Scene`."""
     path = resolve_scenario(name_or_path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding='utf-8'))
-    except yaml.YAMLError as exc:
-        raise ValueError(f'{path}: not valid YAML ({exc})') from None
+    data = load_yaml(path)      # bounded safe_load: a ValueError of one line
     try:
         return scene_from_dict(data or {}, name=path.stem)
     except ValueError as exc:
