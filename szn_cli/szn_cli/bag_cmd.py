@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import signal
 import sys
 import threading
@@ -39,7 +40,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                          description='Record topics to an MCAP file until Ctrl-C, SIGTERM '
                          'or --duration. Types are discovered from the graph; messages are '
                          'stored as received (CDR) with the wall receive time as log time.')
-    rec.add_argument('-o', '--output', type=Path, default=None,
+    rec.add_argument('-o', '--output', default=None,   # a str: a trailing '/' counts
                      help=f'bag file (default: {DEFAULT_OUT_DIR}/bag_<UTC time>.mcap)')
     what = rec.add_mutually_exclusive_group(required=True)
     what.add_argument('--topics', nargs='+', metavar='TOPIC', help='topics to record')
@@ -89,6 +90,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     info.add_argument('bag', type=Path, help='the .mcap file')
     info.add_argument('--json', action='store_true', help='print the summary as JSON')
     info.add_argument('--recover', action='store_true', help=RECOVER_HELP)
+    info.add_argument('--quick', action='store_true',
+                      help='read only the summary (default: read every chunk and check '
+                      'its CRC, which finds flipped bytes the summary cannot show)')
     info.set_defaults(_bag=run_info)
 
 
@@ -109,10 +113,15 @@ def run_info(args: argparse.Namespace) -> int:
     with BagReader(args.bag, recover=args.recover) as reader:
         if reader.damage:
             print(f'szn bag info: warning: recovered: {reader.damage}', file=sys.stderr)
-        if args.json:
-            print(json.dumps(summary_dict(reader.summary), indent=2))
+            check = 'not checked (recovered file)'
+        elif args.quick:
+            check = 'not checked (--quick)'
         else:
-            print(format_summary(reader.summary))
+            check = f'{reader.verify()} chunks read, CRCs ok'
+        if args.json:
+            print(json.dumps({**summary_dict(reader.summary), 'integrity': check}, indent=2))
+        else:
+            print(format_summary(reader.summary) + f'\nIntegrity:         {check}')
     return 0
 
 
@@ -169,8 +178,8 @@ def run_record(args: argparse.Namespace) -> int:
 
     from szn_cli.bag.mcap_io import BagWriter
     from szn_cli.bag.ros import BagRecorder, record
-    output = args.output or DEFAULT_OUT_DIR / time.strftime('bag_%Y%m%d_%H%M%S.mcap',
-                                                            time.gmtime())
+    output = Path(args.output) if args.output else DEFAULT_OUT_DIR / time.strftime(
+        'bag_%Y%m%d_%H%M%S.mcap', time.gmtime())
     if args.duration is not None and not args.duration > 0:
         print('szn bag record: error: --duration must be positive', file=sys.stderr)
         return 2
@@ -178,6 +187,10 @@ def run_record(args: argparse.Namespace) -> int:
         max_rates = parse_max_rates(args.max_rate)
     except ValueError as exc:
         print(f'szn bag record: error: {exc}', file=sys.stderr)
+        return 2
+    if (args.output or '').endswith(('/', os.sep)) or output.is_dir():
+        print(f'szn bag record: error: -o {args.output} is a directory: give the bag a file '
+              f'name, e.g. {output / "run.mcap"}', file=sys.stderr)
         return 2
     if Path(output).exists() and not args.overwrite:
         print(f'szn bag record: error: {output} exists (use --overwrite to replace it)',

@@ -37,8 +37,18 @@ class BagWriter:
     def __init__(self, path: str | Path, compression: str = 'zstd',
                  chunk_size: int = 1024 * 1024) -> None:
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._stream: IO[bytes] = open(self.path, 'wb')
+        if self.path.is_dir():
+            raise BagError(f'{self.path} is a directory: give the bag a file name, e.g. '
+                           f'{self.path / "run.mcap"}')
+        blocking = next((p for p in self.path.parents if p.exists()), None)
+        if blocking is not None and not blocking.is_dir():
+            raise BagError(f'cannot write {self.path}: {blocking} is a file, not a directory')
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._stream: IO[bytes] = open(self.path, 'wb')
+        except OSError as exc:
+            raise BagError(f'cannot write {self.path}: {exc.strerror or exc}'
+                           + (f' ({exc.filename})' if exc.filename else '')) from None
         self._writer = Writer(self._stream, chunk_size=chunk_size,
                               compression=CompressionType[compression.upper()])
         self._writer.start(profile=Profile.ROS2, library=LIBRARY)
@@ -233,6 +243,19 @@ class BagReader:
                 return  # the end of what a recovered file holds, reported at open
             raise BagError(f'{self.path}: corrupt data while reading messages '
                            f'({describe(exc)})') from None
+
+    def verify(self) -> int:
+        """Read every message, which checks every chunk's CRC and the message count
+        against the summary; returns the chunks checked. BagError on any damage (the
+        summary alone says nothing about the data behind it)."""
+        if self.damage:
+            raise BagError(f'{self.path}: recovered, nothing to verify against')
+        chunks = len(self._reader.get_summary().chunk_indexes)
+        count = sum(1 for _ in self.messages())
+        if count != self.summary.message_count:
+            raise BagError(f'{self.path}: {count} messages readable, the summary says '
+                           f'{self.summary.message_count}: the file is corrupt')
+        return chunks
 
     def close(self) -> None:
         """Close the file."""

@@ -1,0 +1,71 @@
+"""`szn bag` on bad paths and damaged bags: -o onto a directory, ending in '/', or under
+a file is one error line (an IsADirectoryError / FileExistsError traceback before), a
+missing directory is created, and `szn bag info` reads every chunk and checks its CRC,
+so a bag with flipped bytes is reported (it said the bag was fine)."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from szn_cli.bag import BagError
+from szn_cli.bag.mcap_io import BagReader, BagWriter
+
+ENV = {**os.environ, 'ROS_DOMAIN_ID': str(100 + (os.getpid() + 89) % 100)}
+
+
+def szn(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, '-m', 'szn_cli.main', *args], capture_output=True,
+                          text=True, timeout=120, env=ENV)
+
+
+def small_bag(path: Path, compression: str = 'none') -> Path:
+    with BagWriter(path, compression=compression) as writer:
+        writer.add_topic('/a', 'std_msgs/msg/String', 'string data\n')
+        for i in range(2000):
+            writer.write('/a', b'\x00\x01\x00\x00' + bytes([i % 256]) * 40, i * 1000)
+    return path
+
+
+@pytest.mark.parametrize('compression', ['none', 'zstd'])
+def test_info_finds_flipped_bytes_in_a_chunk(tmp_path: Path, compression: str) -> None:
+    good = small_bag(tmp_path / 'good.mcap', compression)
+    data = bytearray(good.read_bytes())
+    data[len(data) // 3] ^= 0xFF                  # inside the chunk, before the summary
+    bad = tmp_path / 'bad.mcap'
+    bad.write_bytes(bytes(data))
+    ok = szn('bag', 'info', str(good))
+    assert ok.returncode == 0 and 'Integrity:         1 chunks read, CRCs ok' in ok.stdout
+    proc = szn('bag', 'info', str(bad))
+    assert proc.returncode == 1 and 'Traceback' not in proc.stderr
+    assert proc.stderr.strip().splitlines() == [proc.stderr.strip()]
+    assert 'corrupt' in proc.stderr, proc.stderr
+    quick = szn('bag', 'info', '--quick', str(bad))      # what it said before: no check
+    assert quick.returncode == 0 and 'not checked (--quick)' in quick.stdout
+    with BagReader(bad) as reader, pytest.raises(BagError, match='corrupt'):
+        reader.verify()
+
+
+def test_record_refuses_a_directory_and_a_path_under_a_file(tmp_path: Path) -> None:
+    (tmp_path / 'plain_file').write_text('x')
+    cases = [([str(tmp_path), '--overwrite'], 2, 'is a directory: give the bag a file name'),
+             ([str(tmp_path / 'new') + '/'], 2, 'is a directory'),
+             ([str(tmp_path / 'plain_file' / 'run.mcap')], 1,
+              'plain_file is a file, not a directory')]
+    for output, code, message in cases:
+        proc = szn('bag', 'record', '-o', *output, '--topics', '/x', '--duration', '0.5')
+        assert proc.returncode == code and 'Traceback' not in proc.stderr, proc.stderr
+        lines = proc.stderr.strip().splitlines()
+        assert len(lines) == 1 and message in lines[0], proc.stderr
+    assert not (tmp_path / 'new').exists()
+
+
+def test_record_into_a_missing_directory_creates_it(tmp_path: Path) -> None:
+    out = tmp_path / 'missing' / 'deeper' / 'run.mcap'
+    proc = szn('bag', 'record', '-o', str(out), '--topics', '/x', '--duration', '0.5')
+    assert proc.returncode == 0, proc.stderr
+    with BagReader(out) as reader:
+        assert reader.verify() == 0 and reader.summary.message_count == 0
