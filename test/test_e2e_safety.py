@@ -1,10 +1,12 @@
-"""End to end: a scripted, non-reactive oncoming scene through the full graph, and the
-safety metrics of `szn launch --summary` (about a minute).
+"""End to end: scripted, non-reactive hardware-like scenes through the full graph meet the
+navigation targets, and the safety metrics of `szn launch --summary` (about a minute a
+scene).
 
 `launch/hw_oncoming_pair.yaml` runs crowd_sim with the kinematic crowd: the pair must
 keep its lines however close the MuJoCo robot comes, and the summary's safety metrics
 (continuous min distance, at-fault / passive intrusions, freezing, fallback rate) must be
-there and agree with each other and with the run's bag.
+there and agree with each other and with the run's bag. Each scene must reach its goal
+within 40 s without an at-fault intrusion, a fall or a stop longer than 2 s.
 """
 from __future__ import annotations
 
@@ -24,20 +26,36 @@ def _sec(stamp) -> float:
     return stamp.sec + 1e-9 * stamp.nanosec
 
 
+def assert_navigation_targets(p: subprocess.CompletedProcess, s: dict) -> None:
+    """The navigation issue's targets for a hardware-like scene through the full graph:
+    the goal within the scene's 40 s, no at-fault intrusion, no fall, no stop > 2 s."""
+    assert p.returncode == 0, p.stdout[-3000:]          # 0: reached (3: fell, 4: a node)
+    assert s['reached_goal'] and s['reached_at_s'] <= 40.0, s
+    assert not s['fell'], s
+    assert s['at_fault_intrusions'] == 0, s
+    assert s['longest_stop_s'] <= 2.0, s
+
+
+def run_scene(name: str, tmp_path: Path, record: bool = False) -> tuple:
+    """``szn launch launch/<name>.yaml`` headless on its own domain; the process, the
+    summary and the bag path."""
+    bag, summary = tmp_path / 'run.mcap', tmp_path / 'summary.json'
+    p = subprocess.run(
+        ['szn', 'launch', str(ROOT / 'launch' / f'{name}.yaml'), '--domain-id',
+         str(random.randint(100, 199)), '--summary', str(summary), '--timeout', '150',
+         '--headless', '--color', 'never'] + (['--record', str(bag)] if record else []),
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=200)
+    assert summary.is_file(), p.stdout[-3000:]
+    return p, json.loads(summary.read_text()), bag
+
+
 def test_oncoming_pair_walks_its_lines_and_the_summary_has_the_safety_metrics(
         tmp_path: Path) -> None:
     from szn_cli.bag.mcap_io import BagReader
     from szn_cli.bag.ros import decoded_messages
 
-    bag, summary = tmp_path / 'run.mcap', tmp_path / 'summary.json'
-    p = subprocess.run(
-        ['szn', 'launch', str(ROOT / 'launch' / 'hw_oncoming_pair.yaml'), '--domain-id',
-         str(random.randint(100, 199)), '--record', str(bag), '--summary', str(summary),
-         '--timeout', '150', '--headless', '--color', 'never'],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=200)
-    # whether the robot gets through is the planner's business; the run must end cleanly
-    assert p.returncode in (0, 1), p.stdout[-3000:]
-    s = json.loads(summary.read_text())
+    p, s, bag = run_scene('hw_oncoming_pair', tmp_path, record=True)
+    assert_navigation_targets(p, s)
     assert s['steps'] >= 10, s
     # about 20 mocap frames per second of the graph clock were evaluated
     assert s['mocap_frames'] >= 15 * s['graph_time_s'], s
@@ -69,3 +87,11 @@ def test_oncoming_pair_walks_its_lines_and_the_summary_has_the_safety_metrics(
                                         axis=1)))
             for ft, xy in frames if len(xy) and t[0] <= ft <= t[-1])
     assert abs(d - md) < 0.1, (d, md)
+
+
+def test_standing_group_beside_an_oncoming_pair_is_passed_without_freezing(
+        tmp_path: Path) -> None:
+    # the scene the robot used to stop in front of for 50+ steps: the route around the
+    # standing group, then the pair at 1.1 m/s
+    p, s, _ = run_scene('hw_standing_group_and_oncoming_pair', tmp_path)
+    assert_navigation_targets(p, s)

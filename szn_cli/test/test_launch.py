@@ -229,6 +229,18 @@ def test_run_stats_goal_distance_and_summary_line() -> None:
     assert d['fallback_rate'] == 0.0 and d['freezing_steps'] == 0
 
 
+def test_longest_stop_is_the_longest_run_of_freezing_steps_not_their_sum() -> None:
+    s = RunStats(goal=(10.0, 0.0))
+    x = 0.0
+    # walk, stand 2 steps, walk, stand 3 steps, walk: 5 freezing steps, longest 1.2 s
+    for k, moving in enumerate([1, 1, 0, 0, 1, 1, 0, 0, 0, 1, 1]):
+        x += 0.2 * moving
+        s.on_touchdown(k, x, 0.0, 0.4 * k)
+    d = s.as_dict()
+    assert d['freezing_steps'] == 5
+    assert d['longest_stop_s'] == pytest.approx(1.2)
+
+
 def test_run_stats_safety_metrics_from_stamped_streams() -> None:
     # the robot walks at 0.5 m/s from (0, 0) toward a person standing at (2, 0) and stops
     # at 1.4 m (t = 2.8 s), 0.6 m short; from t = 4 s the person walks into it at 1 m/s
@@ -250,9 +262,11 @@ def test_run_stats_safety_metrics_from_stamped_streams() -> None:
     assert d['at_fault_intrusions'] == 0 and d['passive_intrusions'] >= 1
     # the steps from the touchdowns at 2.8, 3.2, ..., 5.6 s made no progress
     assert d['freezing_steps'] == 8
+    assert d['longest_stop_s'] == pytest.approx(8 * 0.4)      # one stop of 8 steps
     assert d['fallback_rate'] == pytest.approx(3 / 16) and d['fallbacks'] == 3
     line = s.line()
-    assert 'intrusions at fault / passive: 0 / ' in line and 'freezing: 8 steps' in line
+    assert 'intrusions at fault / passive: 0 / ' in line
+    assert 'freezing: 8 steps (longest stop 3.2 s)' in line
     assert 'fallbacks: 19%' in line
     # the robot that keeps walking into the standing person instead is at fault
     s = RunStats()

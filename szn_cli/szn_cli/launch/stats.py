@@ -51,6 +51,8 @@ class RunStats:
     path_length: float = 0.0                     # of the touchdown CoM positions [m]
     fallbacks: int = 0                           # solves that sent a fallback step
     freezing_steps: int = 0                      # steps slower than 0.05 m/s before the goal
+    longest_stop: float = 0.0                    # longest run of freezing steps [s]
+    _stop_run: float = 0.0                       # the current run of freezing steps [s]
     safety: SafetyStream = field(default_factory=SafetyStream)
     _last_lip: tuple[float, float, float] | None = None     # x, y [m], stamp [s]
     _last_robot_stamp: float | None = None
@@ -77,7 +79,9 @@ class RunStats:
         """A LipState (``stamp``: its touchdown instant [s], default ``t``).
 
         A step whose CoM moved slower than 0.05 m/s from the previous touchdown, while
-        the goal was not yet reached, is a freezing step.
+        the goal was not yet reached, is a freezing step; consecutive ones make a stop,
+        and the longest stop is kept (a robot that yields for a step or two is fine, one
+        that stands for seconds in a crowd is frozen).
         """
         stamp = t if stamp is None else stamp
         self.touchdowns += 1
@@ -91,6 +95,10 @@ class RunStats:
                 self.path_length += moved
                 if stamp > lt and not self.reached and moved / (stamp - lt) < FREEZE_SPEED:
                     self.freezing_steps += 1
+                    self._stop_run += stamp - lt
+                    self.longest_stop = max(self.longest_stop, self._stop_run)
+                elif stamp > lt:
+                    self._stop_run = 0.0
             self._last_lip = (x, y, stamp)
             if not self._odometry:          # a graph without odometry: the touchdowns
                 if self.robot is None:
@@ -175,7 +183,7 @@ class RunStats:
             'safe': None if math.isinf(md) else md >= log.radius,
             'at_fault_intrusions': log.at_fault_intrusions,
             'passive_intrusions': log.passive_intrusions,
-            'freezing_steps': self.freezing_steps,
+            'freezing_steps': self.freezing_steps, 'longest_stop_s': self.longest_stop,
             'fallback_rate': self.fallback_rate, 'fallbacks': self.fallbacks,
             'mocap_frames': self.safety.frames,
             'solve_time_median_s': float(np.median(st)) if len(st) else None,
@@ -203,6 +211,7 @@ class RunStats:
                 + f" | intrusions at fault / passive: {d['at_fault_intrusions']} / "
                   f"{d['passive_intrusions']} steps"
                 + f" | freezing: {d['freezing_steps']} steps"
+                + (f" (longest stop {self.longest_stop:.1f} s)" if self.longest_stop else '')
                 + f" | fallbacks: {'-' if fr is None else f'{fr:.0%}'}"
                 + f" | median solve: {'-' if st is None else f'{1e3 * st:.1f} ms'}"
                 + f" | goal distance: {'-' if gd is None else f'{gd:.2f} m'}")
