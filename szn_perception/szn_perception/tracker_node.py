@@ -21,7 +21,8 @@ from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, \
+    qos_profile_sensor_data
 from rclpy.serialization import deserialize_message
 
 from szn_cli.node_main import spin_node
@@ -143,9 +144,16 @@ class PedestrianTrackerNode(Node):
         self.pub = self.create_publisher(PedestrianTrackArray, 'perception/pedestrian_tracks',
                                          RELIABLE)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', RELIABLE)
-        # raw: the detections are read straight from the CDR buffer (see cdr.py)
+        # raw: the detections are read straight from the CDR buffer (see cdr.py); best
+        # effort like any sensor, deeper than the sensor-data profile's 5 (50 ms at 100 Hz)
+        # so that a short stall of this process loses no frame; not deeper, so that an
+        # overloaded node drops old frames instead of lagging ever more behind
+        mocap_qos = QoSProfile(depth=self._declare(
+            'mocap_queue_depth', 20, 'detection messages queued while the node is busy '
+            '(best effort: older ones are lost beyond this)'),
+            reliability=ReliabilityPolicy.BEST_EFFORT, durability=DurabilityPolicy.VOLATILE)
         self.create_subscription(PoseArray, 'mocap/pedestrians', self._on_raw_detections,
-                                 qos_profile_sensor_data, raw=True)
+                                 mocap_qos, raw=True)
         self.create_subscription(Odometry, 'robot/odom', self._on_odom,
                                  qos_profile_sensor_data)
         self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
