@@ -28,6 +28,6 @@ pedestrian_tracker:
     fallback_period: 0.4          # snapshot timer while no LipState arrives; 0 disables [s]
     fallback_timeout: 1.0         # the timer takes over after this long without LipState [s]
     snapshot_wait: 0.02           # wait (steady) for a detection stamped >= the touchdown [s]
-    mocap_queue_depth: 20         # mocap messages queued while the node is busy [-]
+    mocap_queue_depth: 5          # mocap messages queued while the node is busy [-]
     warn_period: 5.0              # throttle of each kind of warning [s]
     diagnostics_period: 1.0       # period of /diagnostics; 0 disables [s]

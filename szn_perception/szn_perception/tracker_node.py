@@ -145,11 +145,11 @@ class PedestrianTrackerNode(Node):
                                          RELIABLE)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', RELIABLE)
         # raw: the detections are read straight from the CDR buffer (see cdr.py); best
-        # effort like any sensor, deeper than the sensor-data profile's 5 (50 ms at 100 Hz)
-        # so that a short stall of this process loses no frame; not deeper, so that an
-        # overloaded node drops old frames instead of lagging ever more behind
+        # effort like any sensor. A deeper queue did not lose fewer frames of a 4x replay
+        # on a loaded machine (the node's CPU is the limit there) and lets an overloaded
+        # node lag ever more behind, so the default is the sensor-data profile's 5
         mocap_qos = QoSProfile(depth=self._declare(
-            'mocap_queue_depth', 20, 'detection messages queued while the node is busy '
+            'mocap_queue_depth', 5, 'detection messages queued while the node is busy '
             '(best effort: older ones are lost beyond this)'),
             reliability=ReliabilityPolicy.BEST_EFFORT, durability=DurabilityPolicy.VOLATILE)
         self.create_subscription(PoseArray, 'mocap/pedestrians', self._on_raw_detections,
