@@ -43,4 +43,5 @@ szn_mpc:
     perception_max_age: 0.5     # newest detection older (or tracks vanished): slow [s]
     perception_stop_age: 2.0    # ... older than this: stop steps [s]
     stale_max_velocity: 0.2     # speed cap while perception is stale [m/s]
-    vanish_min_tracks: 3        # this many predicted -> none in one step: vanished
+    vanish_min_tracks: 3        # this many within vanish_radius -> none in a step: vanished
+    vanish_radius: 3.0          # "near" for vanish_min_tracks [m]

@@ -276,7 +276,7 @@ class MpcNode(Node):
         latest = _stamp_ns(prediction.latest_detection_stamp)
         age = (now - latest) * 1e-9 if latest else math.inf
         return PerceptionReport(now * 1e-9, age, len(prediction.predictions),
-                                self._tracker_note)
+                                tracker_note=self._tracker_note)
 
     def _solve(self, stamp: int, prediction: PedestrianPredictionArray | None,
                invalid: str = '') -> None:

@@ -8,10 +8,12 @@ die, and the planner would see an empty room and speed up. So at every touchdown
 
 - the age of the newest detection (the prediction's ``latest_detection_stamp`` against
   the node clock): beyond ``max_age`` perception is stale;
-- the number of predicted pedestrians: ``vanish_min_tracks`` or more dropping to none in
-  one step is what a perception failure does (an empty mocap stream ages no stamp, but
-  its tracks all die together after the tracker's coasting time); the room is then
-  unknown, not empty, until someone is predicted again.
+- the number of predicted pedestrians: ``vanish_min_tracks`` or more within
+  ``vanish_radius`` of the robot dropping to none in one step is what a perception
+  failure does (an empty mocap stream ages no stamp, but its tracks all die together
+  after the tracker's coasting time); people that near cannot walk out of the sensory
+  radius (4 m) in one step, as a group passing the robot at its edge does. The room is
+  then unknown, not empty, until someone is predicted again.
 
 Stale perception caps the speed (:func:`speed_capped`, within the robot's speed change
 per step, the remembered prediction extrapolated for the check); after ``stop_age`` (for
@@ -40,7 +42,8 @@ class PerceptionLimits:
     max_age: float = 0.5              # beyond this the command is speed-capped [s]
     stop_age: float = 2.0             # beyond this the command is a stop [s]
     stale_max_velocity: float = 0.2   # speed cap while stale [m/s]
-    vanish_min_tracks: int = 3        # this many predicted -> 0 in one step: vanished [-]
+    vanish_min_tracks: int = 3        # this many near -> none predicted in a step: vanished
+    vanish_radius: float = 3.0        # "near": predicted within this of the robot [m]
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.max_age) and 0 < self.max_age < self.stop_age
@@ -51,6 +54,8 @@ class PerceptionLimits:
             raise ValueError('stale_max_velocity must be finite and >= 0')
         if self.vanish_min_tracks < 1:
             raise ValueError('vanish_min_tracks must be >= 1')
+        if not (math.isfinite(self.vanish_radius) and self.vanish_radius > 0):
+            raise ValueError('vanish_radius must be finite and > 0')
 
 
 @dataclass(frozen=True)
@@ -61,6 +66,7 @@ class PerceptionReport:
     detection_age: float        # time minus the newest detection's stamp; inf: none [s]
     pedestrians: int            # pedestrians in this touchdown's prediction [-]
     tracker_note: str = ''      # the tracker's diagnostics message when it is not OK
+    near: int | None = None     # pedestrians within vanish_radius of the robot (None: all)
 
 
 @dataclass(frozen=True)
@@ -80,7 +86,7 @@ class PerceptionMonitor:
 
     def __init__(self, limits: PerceptionLimits) -> None:
         self.limits = limits
-        self._last_count = 0
+        self._last_near = 0
         self._last_time = -math.inf
         self._vanished_at: float | None = None     # node time of the vanish [s]
         self._vanished_count = 0
@@ -89,14 +95,13 @@ class PerceptionMonitor:
         """The verdict for the touchdown ``report`` describes."""
         lim = self.limits
         if report.time < self._last_time:          # the clock went back: a new run
-            self._vanished_at, self._last_count = None, 0
+            self._vanished_at, self._last_near = None, 0
         self._last_time = report.time
-        n = report.pedestrians
-        if n > 0:
+        if report.pedestrians > 0:
             self._vanished_at = None
-        elif self._last_count >= lim.vanish_min_tracks and self._vanished_at is None:
-            self._vanished_at, self._vanished_count = report.time, self._last_count
-        self._last_count = n
+        elif self._last_near >= lim.vanish_min_tracks and self._vanished_at is None:
+            self._vanished_at, self._vanished_count = report.time, self._last_near
+        self._last_near = report.pedestrians if report.near is None else report.near
         age = report.detection_age if not math.isnan(report.detection_age) else math.inf
         reasons, effective = [], age
         if age > lim.max_age:
@@ -105,8 +110,9 @@ class PerceptionMonitor:
         if self._vanished_at is not None:
             since = report.time - self._vanished_at
             effective = max(effective, lim.max_age + since)
-            reasons.append(f'all {self._vanished_count} tracks vanished at once {since:.1f} s '
-                           'ago: the room is unknown, not empty')
+            reasons.append(f'{self._vanished_count} tracks near the robot and all others '
+                           f'vanished at once {since:.1f} s ago: the room is unknown, not '
+                           'empty')
         if not reasons:
             return FRESH
         if report.tracker_note:

@@ -90,8 +90,12 @@ MPC_PARAMETERS = (
           'perception_max_age after it): stop steps [s]', (0.1, 60.0)),
     Param('stale_max_velocity', 0.2, 'speed cap while perception is stale, reached within '
           "the robot's speed change per step [m/s]", (0.0, 2.0)),
-    Param('vanish_min_tracks', 3, 'this many predicted pedestrians dropping to none in one '
-          'step is flagged as vanished tracks: the room is unknown, not empty', (1, 1000)),
+    Param('vanish_min_tracks', 3, 'this many pedestrians predicted within vanish_radius, '
+          'and then none at all in the next step, are vanished tracks (PERCEPTION_STALE): '
+          'the room is unknown, not empty', (1, 1000)),
+    Param('vanish_radius', 3.0, "... within this of the robot: nearer than the prediction's "
+          'sensory radius by more than a step of walking, so that people leaving it are no '
+          'vanish [m]', (0.1, 100.0)),
     Param('delay_compensation', True, 'the low level latches the newest command at a '
           'touchdown, so the command solved after touchdown q runs in step q + 1: plan from '
           'the LIP prediction of x_{q+1} under the command already sent for step q (false: '
@@ -177,7 +181,8 @@ def step_loop(planner: StepPlanner, values: dict) -> StepLoop:
     """The step loop around ``planner`` with ``szn_mpc`` parameter values."""
     v = {**defaults(MPC_PARAMETERS), **values}
     limits = PerceptionLimits(v['perception_max_age'], v['perception_stop_age'],
-                              v['stale_max_velocity'], v['vanish_min_tracks'])
+                              v['stale_max_velocity'], v['vanish_min_tracks'],
+                              v['vanish_radius'])
     return StepLoop(planner, v['delay_compensation'], v['goal_tolerance'],
                     v['max_goal_coordinate'], v['workspace_radius'], limits)
 

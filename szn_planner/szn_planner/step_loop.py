@@ -19,6 +19,7 @@ accepted with a warning.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -127,7 +128,9 @@ class StepLoop:
         ``invalid``: why the inputs cannot be used (a stop step is sent);
         ``perception``: how fresh that prediction is (None: trusted as it is)."""
         ego, step_index, stance_left = self.planning_state(td)
-        health = self.monitor.assess(perception) if perception is not None else None
+        health = None
+        if perception is not None:
+            health = self.monitor.assess(self._with_near(perception, td, pedestrians))
         if self.goal is None:
             plan = self.planner.stop_plan(ego, STATUS_NO_GOAL, 'no goal received')
         elif invalid:
@@ -153,6 +156,15 @@ class StepLoop:
         self.last_command = command
         self._plan, self._plan_first_step = plan, step_index
         return StepResult(command, plan)
+
+    def _with_near(self, report: PerceptionReport, td: Touchdown,
+                   pedestrians: Pedestrians | None) -> PerceptionReport:
+        """``report`` with the number of pedestrians predicted within vanish_radius."""
+        if pedestrians is None or not len(pedestrians) or not td.state.is_finite():
+            return report
+        d = np.hypot(*(pedestrians.positions - [td.state.x, td.state.y]).T)
+        near = int(np.count_nonzero(d <= self.monitor.limits.vanish_radius))
+        return dataclasses.replace(report, near=near)
 
     def _extrapolated(self, step_index: int) -> Pedestrians:
         """The remembered prediction seen at ``step_index`` (its last set repeats)."""

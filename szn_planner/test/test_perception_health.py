@@ -29,12 +29,14 @@ def loop(planner, **values):
     return out
 
 
-def standing(xy) -> Pedestrians:
-    gens = np.zeros((1, 7, 2, 4))
+def standing(*xys) -> Pedestrians:
+    """People standing at ``xys``, predicted as 0.3 m boxes."""
+    xy = np.asarray(xys, float).reshape(-1, 2)
+    k = len(xy)
+    gens = np.zeros((k, 7, 2, 4))
     gens[..., 0, 0] = gens[..., 1, 1] = 0.3
-    xy = np.asarray(xy, float)
-    return Pedestrians(np.array([3]), np.tile(xy, (1, 8, 1)), np.tile(xy, (1, 7, 1)), gens,
-                       xy[None].copy())
+    return Pedestrians(np.arange(3, 3 + k), np.repeat(xy[:, None], 8, 1),
+                       np.repeat(xy[:, None], 7, 1), gens, xy.copy())
 
 
 def walk(lp, steps, perception, peds=lambda q: Pedestrians.empty(), v0=0.6):
@@ -62,7 +64,7 @@ def test_monitor_flags_old_detections_and_vanished_tracks() -> None:
     # fresh again, then 5 tracks -> 0 in one step with fresh stamps (an empty stream)
     assert not m.assess(PerceptionReport(1.6, 0.01, 5)).stale
     h = m.assess(PerceptionReport(2.0, 0.01, 0))
-    assert h.stale and not h.stop and 'all 5 tracks vanished' in h.message
+    assert h.stale and not h.stop and '5 tracks near the robot' in h.message
     assert m.assess(PerceptionReport(2.4, 0.01, 0)).stale           # still unknown
     assert m.assess(PerceptionReport(3.6, 0.01, 0)).stop            # 1.6 s + 0.5 s > 2 s
     assert not m.assess(PerceptionReport(4.0, 0.01, 1)).stale       # someone again: fresh
@@ -72,6 +74,9 @@ def test_monitor_flags_old_detections_and_vanished_tracks() -> None:
     # two tracks dropping to none is below vanish_min_tracks
     m.assess(PerceptionReport(6.0, 0.01, 2))
     assert not m.assess(PerceptionReport(6.4, 0.01, 0)).stale
+    # a group of four at the edge of the sensory radius walking out of it together
+    m.assess(PerceptionReport(6.8, 0.01, 4, near=0))
+    assert not m.assess(PerceptionReport(7.2, 0.01, 0)).stale
     with pytest.raises(ValueError, match='perception'):
         PerceptionLimits(max_age=2.0, stop_age=1.0)
 
@@ -111,17 +116,28 @@ def test_old_detections_slow_the_robot_within_the_envelope_then_stop_it(planner)
 
 def test_vanished_tracks_keep_the_last_prediction_in_the_problem(planner) -> None:
     lp = loop(planner, delay_compensation=False)
-    person = standing((2.2, 0.0))             # right on the line to the goal
-    # the person is predicted at touchdowns 0-2, then nobody (the tracks died together)
-    res = walk(lp, 5, lambda q: (0.02, 5 if q < 3 else 0),
-               lambda q: person if q < 3 else Pedestrians.empty(), v0=0.3)
+    # one right on the line to the goal, two beside it
+    group = standing((2.2, 0.0), (2.0, 1.5), (2.0, -1.5))
+    # predicted at touchdowns 0-2, then nobody (the tracks died together)
+    res = walk(lp, 5, lambda q: (0.02, 3 if q < 3 else 0),
+               lambda q: group if q < 3 else Pedestrians.empty(), v0=0.3)
+    assert [r.plan.status for r in res[:3]] == [STATUS_OK] * 3
     assert res[3].plan.status == STATUS_PERCEPTION_STALE
-    assert 'vanished at once' in res[3].plan.message
-    # the remembered person is still in the problem and avoided
+    assert '3 tracks near the robot and all others vanished at once' in res[3].plan.message
+    # the remembered people are still in the problem and avoided
     for r in res[3:]:
-        assert r.plan.pedestrians_considered == 1
+        assert r.plan.pedestrians_considered == 3
         d = np.linalg.norm(r.plan.states[1:, :2] - [2.2, 0.0], axis=1)
         assert d.min() > 0.5, d
+
+
+def test_people_leaving_the_sensory_radius_together_are_no_vanish(planner) -> None:
+    lp = loop(planner, delay_compensation=False)
+    edge = standing((-3.6, 1.0), (-3.7, 0.0), (-3.6, -1.0))     # behind, 3.6-3.7 m away
+    res = walk(lp, 4, lambda q: (0.02, 3 if q < 2 else 0),
+               lambda q: edge if q < 2 else Pedestrians.empty())
+    assert all(r.plan.status != STATUS_PERCEPTION_STALE for r in res), \
+        [r.plan.message for r in res]
 
 
 def test_goals_are_validated(planner) -> None:
