@@ -29,8 +29,7 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.timer import Timer
-from std_msgs.msg import ColorRGBA
-from visualization_msgs.msg import Marker, MarkerArray
+from visualization_msgs.msg import MarkerArray
 
 from szn_cli.node_main import spin_node
 from szn_msgs.msg import Footstep, FootstepPlan, LipState, LowLevelStatus, \
@@ -41,10 +40,10 @@ from .lip import foot_positions
 from .mpc.scene import EgoState, Pedestrians, Plan
 from .perception_health import PerceptionReport
 from .pipeline import load_planner, MPC_PARAMETERS, step_loop
+from .plan_markers import plan_markers
 from .step_loop import Command, Touchdown
 from .networks import szn
 from .threads import one_blas_thread
-from .zonotope_vertices import vertices
 
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 COMMAND = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
@@ -348,7 +347,7 @@ class MpcNode(Node):
         st.header.stamp, st.header.frame_id = now, self.frame_id
         self.pub_status.publish(st)
         if self.pub_markers.get_subscription_count():   # drawing costs ~2 ms a step
-            self.pub_markers.publish(self._markers(fp, social))
+            self.pub_markers.publish(plan_markers(fp, social))
 
     def _footstep_plan(self, lip: LipState, plan: Plan, step_index: int,
                        stance: int) -> FootstepPlan:
@@ -371,30 +370,6 @@ class MpcNode(Node):
         fp.com_headings = [float(s[3]) for s in plan.states]
         fp.com_sagittal_velocities = [float(s[2]) for s in plan.states]
         return fp
-
-    def _markers(self, fp: FootstepPlan, social: ZonotopeSequence) -> MarkerArray:
-        out = MarkerArray(markers=[Marker(action=Marker.DELETEALL)])
-        path = Marker(header=fp.header, ns='com_path', id=0, type=Marker.LINE_STRIP)
-        path.scale.x = 0.03
-        path.color = ColorRGBA(r=0.1, g=0.4, b=1.0, a=1.0)
-        path.pose.orientation.w = 1.0
-        path.points = list(fp.com_waypoints)
-        feet = Marker(header=fp.header, ns='footsteps', id=1, type=Marker.CUBE_LIST)
-        feet.scale.x, feet.scale.y, feet.scale.z = 0.235, 0.08, 0.02
-        feet.color = ColorRGBA(r=0.1, g=0.1, b=0.1, a=0.8)
-        feet.pose.orientation.w = 1.0
-        feet.points = [f.position for f in fp.footsteps]
-        out.markers += [path, feet]
-        for i, z in enumerate(social.zonotopes):
-            m = Marker(header=fp.header, ns='social_zonotopes', id=10 + i,
-                       type=Marker.LINE_STRIP)
-            m.scale.x = 0.02
-            m.color = ColorRGBA(r=0.9, g=0.1, b=0.1, a=1.0 - 0.1 * i)
-            m.pose.orientation.w = 1.0
-            ring = vertices(np.asarray(z.center), np.asarray(z.generators).reshape(-1, 2).T)
-            m.points = [Point(x=float(x), y=float(y)) for x, y in np.vstack([ring, ring[:1]])]
-            out.markers.append(m)
-        return out
 
 
 def main(args=None) -> None:

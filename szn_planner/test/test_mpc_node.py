@@ -18,6 +18,7 @@ from szn_planner.geometry.zonotope import disc_generators
 from szn_planner.lip import clip_step, foot_for_velocity, step as lip_step
 from szn_planner import perception_health
 from szn_planner.mpc import scene
+from szn_planner.plan_markers import plan_markers
 
 
 def test_status_constants_match_the_message() -> None:
@@ -146,6 +147,12 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         assert math.isfinite(cmd.sagittal_velocity) and -0.1 <= cmd.sagittal_velocity <= 1.0
         assert abs(cmd.heading_change) <= math.radians(15) + 1e-9
         assert len(plan.com_waypoints) == 5 and len(plan.footsteps) == 4
+        social = ZonotopeSequence(zonotopes=[Zonotope(center=[1.0, 0.0],
+                                                      generators=[0.1, 0.0, 0.0, 0.1])])
+        markers = plan_markers(plan, social).markers
+        assert [m.ns for m in markers] == ['', 'com_path', 'footsteps', 'social_zonotopes']
+        assert len(markers[1].points) == 5 and len(markers[2].points) == 4
+        assert len(markers[3].points) == 5                  # a closed square
         assert [f.side for f in plan.footsteps] == [1, 0, 1, 0]
         assert plan.footsteps[0].time_from_start.nanosec == 400_000_000
         # the planned CoM stays out of the pedestrian's set (0.3 m box + personal space)
