@@ -1,5 +1,5 @@
 # lowlevel_controller: ALIP foot placement + passivity full-body control.
-lowlevel_controller:
+/**/lowlevel_controller:  # any namespace (-r __ns:=/robot1); a bare node-name key would be skipped there
   ros__parameters:
     control_rate: 500.0         # highest control rate [Hz]; ticks on every new state
     command_timeout: 1.0        # StepCommand older than this at a touchdown -> step in place [s]

@@ -1,7 +1,7 @@
 # Parameters of the pedestrian_tracker node (szn_perception); `ros2 run szn_perception
 # pedestrian_tracker --ros-args --params-file config/pedestrian_tracker.yaml`.
 # Floating-point values keep their decimal point (ROS parameters are typed).
-pedestrian_tracker:
+/**/pedestrian_tracker:  # any namespace (-r __ns:=/robot1); a bare node-name key would be skipped there
   ros__parameters:
     frame_id: "world"             # frame of the detections and the tracks
     step_duration: 0.4            # history sample period, the walking step [s]

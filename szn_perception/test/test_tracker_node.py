@@ -207,7 +207,7 @@ def test_output_does_not_depend_on_when_the_touchdown_arrives() -> None:
 
 def test_yaml_defaults_and_malformed_buffers() -> None:
     yaml_path = Path(__file__).resolve().parents[1] / 'config' / 'pedestrian_tracker.yaml'
-    params = yaml.safe_load(yaml_path.read_text())['pedestrian_tracker']['ros__parameters']
+    params = yaml.safe_load(yaml_path.read_text())['/**/pedestrian_tracker']['ros__parameters']
     context = rclpy.Context()
     rclpy.init(context=context)
     try:

@@ -1,7 +1,7 @@
 # Parameters of the szn_mpc node (szn_planner); `ros2 run szn_planner szn_mpc --ros-args
 # --params-file config/szn_mpc.yaml`. Values from the paper's parameter table where it
 # gives them; W3, W4, gamma and the time budget are ours.
-szn_mpc:
+/**/szn_mpc:  # any namespace (-r __ns:=/robot1); a bare node-name key would be skipped there
   ros__parameters:
     mode: "decoupled"           # decoupled | coupled | dcbf
     robot: "envelope"           # step bounds: envelope (the robot's walk-tested ones,

@@ -1,6 +1,6 @@
 # Parameters of the szn_prediction node (szn_planner); `ros2 run szn_planner szn_prediction
 # --ros-args --params-file config/szn_prediction.yaml`.
-szn_prediction:
+/**/szn_prediction:  # any namespace (-r __ns:=/robot1); a bare node-name key would be skipped there
   ros__parameters:
     weights: ""               # PPN weight file (.npz); empty: the shipped ppn_univ.npz
     sensory_radius: 4.0       # pedestrians farther than this from the robot are ignored [m]

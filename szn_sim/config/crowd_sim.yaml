@@ -1,6 +1,6 @@
 # Parameters of the crowd_sim node (szn_sim); `ros2 run szn_sim crowd_sim --ros-args
 # --params-file config/crowd_sim.yaml` (or `szn run szn_sim crowd_sim ...`).
-crowd_sim:
+/**/crowd_sim:  # any namespace (-r __ns:=/robot1); a bare node-name key would be skipped there
   ros__parameters:
     kind: "social_force"          # social_force | orca | replay (UNIV test, non-reactive)
     scenario: "paper_open_space"  # a path, or a name in szn_sim/config/scenarios

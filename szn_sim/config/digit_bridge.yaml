@@ -1,5 +1,5 @@
 # digit_bridge: the MuJoCo Digit-like robot (physics at the model's 0.5 ms timestep).
-digit_bridge:
+/**/digit_bridge:  # any namespace (-r __ns:=/robot1); a bare node-name key would be skipped there
   ros__parameters:
     mode: lockstep              # 'lockstep' (deterministic) or 'realtime'
     publish_rate: 500.0         # state publication / control rate [Hz]

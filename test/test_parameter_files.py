@@ -1,0 +1,60 @@
+"""The shipped parameter files apply to their node under any namespace.
+
+A file keyed by the bare node name (``szn_mpc:``) is skipped silently when the node runs
+namespaced (``-r __ns:=/robot1``, several robots on one network); the wildcard key
+``/**/szn_mpc:`` matches the node in every namespace, as ROS 2 users expect. Checked
+through rcl's own parser: a node constructed in a context whose arguments carry the file.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import rclpy
+import yaml
+from rclpy.node import Node
+
+ROOT = Path(__file__).resolve().parents[1]
+FILES = {
+    'lowlevel_controller': ROOT / 'szn_lowlevel/config/lowlevel_controller.yaml',
+    'pedestrian_tracker': ROOT / 'szn_perception/config/pedestrian_tracker.yaml',
+    'szn_mpc': ROOT / 'szn_planner/config/szn_mpc.yaml',
+    'szn_prediction': ROOT / 'szn_planner/config/szn_prediction.yaml',
+    'crowd_sim': ROOT / 'szn_sim/config/crowd_sim.yaml',
+    'digit_bridge': ROOT / 'szn_sim/config/digit_bridge.yaml',
+}
+
+
+def node_parameters(path: Path) -> tuple[str, dict]:
+    """The one key of a parameter file and its ros__parameters."""
+    data = yaml.safe_load(path.read_text())
+    assert isinstance(data, dict) and len(data) == 1, path
+    (key, body), = data.items()
+    return key, body['ros__parameters']
+
+
+@pytest.mark.parametrize('node', sorted(FILES))
+def test_parameter_file_is_keyed_for_every_namespace(node: str) -> None:
+    key, params = node_parameters(FILES[node])
+    assert key == f'/**/{node}', f'{FILES[node]}: key {key!r}, want "/**/{node}"'
+    assert params
+
+
+@pytest.mark.parametrize('namespace', ['', 'robot1', 'lab/robot2'])
+@pytest.mark.parametrize('node', sorted(FILES))
+def test_a_namespaced_node_takes_its_file(node: str, namespace: str, tmp_path: Path) -> None:
+    key, params = node_parameters(FILES[node])
+    # the shipped values equal the nodes' defaults, so change one to see it arrive
+    name, value = next((n, v) for n, v in params.items()
+                       if isinstance(v, (int, float)) and not isinstance(v, bool))
+    changed = value + 1
+    path = tmp_path / 'params.yaml'
+    path.write_text(yaml.safe_dump({key: {'ros__parameters': {name: changed}}}))
+    context = rclpy.Context()
+    rclpy.init(context=context, args=['--ros-args', '--params-file', str(path)])
+    try:
+        n = Node(node, namespace=namespace, context=context)
+        assert n.declare_parameter(name, value).value == changed, (node, namespace, name)
+        n.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)
