@@ -382,6 +382,61 @@ def test_play_skips_topics_whose_type_is_not_installed(tmp_path: Path) -> None:
         rclpy.shutdown(context=ctx)
 
 
+def test_definitions_compare_by_structure_not_by_comments() -> None:
+    from szn_cli.bag.definitions import definition_mismatch
+    installed = message_definition('szn_msgs/LipState')
+    assert definition_mismatch('szn_msgs/msg/LipState', installed) == ''
+    # comments and spacing do not change the bytes
+    reworded = installed.replace('# ', '#  note: ').replace('float64 x', 'float64   x')
+    assert definition_mismatch('szn_msgs/LipState', reworded) == ''
+    # a field the installed type has and the bag's lacks (LipState before side steps)
+    old = '\n'.join(line for line in installed.splitlines()
+                    if not line.startswith('float64 lateral_velocity'))
+    why = definition_mismatch('szn_msgs/LipState', old)
+    assert 'szn_msgs/LipState' in why and "installed has 'float64 lateral_velocity'" in why
+    # constants are not in the bytes (PlannerStatus gained two status codes)
+    assert definition_mismatch('szn_msgs/LipState', installed.replace(
+        'uint8 STANCE_RIGHT = 1', 'uint8 STANCE_RIGHT = 1\nuint8 STANCE_NONE = 2')) == ''
+    # a dependency that changed
+    header = installed.replace('string frame_id', 'string frame')
+    assert 'std_msgs/Header' in definition_mismatch('szn_msgs/LipState', header)
+
+
+def test_play_refuses_topics_recorded_with_another_definition(tmp_path: Path) -> None:
+    installed = message_definition('szn_msgs/LipState')
+    old = '\n'.join(line for line in installed.splitlines()
+                    if not line.startswith('float64 lateral_velocity'))
+    bag = tmp_path / 'stale.mcap'
+    with BagWriter(bag) as writer:
+        writer.add_topic('/ok', 'std_msgs/msg/String', message_definition('std_msgs/String'))
+        writer.add_topic('/robot/lip_state', 'szn_msgs/msg/LipState', old)
+        writer.write('/ok', serialize_message(String(data='a')), T0)
+        writer.write('/robot/lip_state', b'\x00\x01\x00\x00' + bytes(60), T0 + 1)
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    try:
+        with BagReader(bag) as reader:
+            player = BagPlayer(reader, PlayOptions(), context=ctx)
+            assert list(player.publishers_by_topic) == ['/ok']
+            assert 'another definition' in player.skipped['/robot/lip_state']
+            player.destroy_node()
+            with pytest.raises(BagError, match='cannot play /robot/lip_state.*migrate'):
+                BagPlayer(reader, PlayOptions(topics=['/robot/lip_state']), context=ctx)
+    finally:
+        rclpy.shutdown(context=ctx)
+
+
+@pytest.mark.parametrize('bag', sorted((Path(__file__).resolve().parents[2] / 'bags')
+                                       .glob('*.mcap')), ids=lambda p: p.name)
+def test_shipped_bags_match_the_installed_message_definitions(bag: Path) -> None:
+    from szn_cli.bag.definitions import definition_mismatch
+    with BagReader(bag) as reader:
+        topics = reader.summary.topics
+        assert topics
+        for t in topics:
+            assert definition_mismatch(t.type, t.definition) == '', (bag.name, t.name)
+
+
 def test_sigkilled_recorder_leaves_a_recoverable_bag(tmp_path: Path) -> None:
     bag = tmp_path / 'killed.mcap'
     pub = Ros('test_bag_kill')

@@ -88,3 +88,42 @@ def message_definition(name: str) -> str:
         parts.append(f'{SEPARATOR}\nMSG: {dep}\n{text}')
         stack.extend(reversed(field_types(text, dep.split('/')[0])))
     return '\n'.join(p.rstrip('\n') for p in parts) + '\n'
+
+
+def definition_structure(text: str, name: str) -> dict[str, tuple[str, ...]]:
+    """Type (``pkg/Type``) -> its field lines with comments and spacing removed, for a
+    full ``ros2msg`` definition of ``name``: what two definitions must share for the CDR
+    bytes written with one to decode as the other (the fields a RIHS01 type hash covers;
+    comments, constants and dependency order do not count)."""
+    sections: dict[str, tuple[str, ...]] = {}
+    current, lines = '/'.join(split_type(name)), []
+    for line in text.splitlines():
+        if line.startswith('MSG: '):
+            sections[current] = tuple(lines)
+            current, lines = '/'.join(split_type(line[5:].strip())), []
+        elif not line.startswith(SEPARATOR):
+            body = ' '.join(line.split('#', 1)[0].split())
+            if body and '=' not in body:      # a constant (``uint8 OK = 0``) is no field
+                lines.append(body)
+    sections[current] = tuple(lines)
+    return sections
+
+
+def definition_mismatch(name: str, recorded: str) -> str:
+    """'' when a bag's stored definition of type ``name`` has the installed structure,
+    else what differs (the first type, and a field only one side has)."""
+    mine = definition_structure(message_definition(name), name)
+    theirs = definition_structure(recorded, name)
+    for type_name in [t for t in mine if t in theirs] + sorted(set(mine) ^ set(theirs)):
+        a, b = mine.get(type_name), theirs.get(type_name)
+        if a == b:
+            continue
+        if a is None or b is None:
+            return f'{type_name} only in the {"bag" if a is None else "installed"} definition'
+        only_bag = [x for x in b if x not in a]
+        only_installed = [x for x in a if x not in b]
+        detail = '; '.join(part for part in (
+            f'bag has {only_bag[0]!r}' if only_bag else '',
+            f'installed has {only_installed[0]!r}' if only_installed else '') if part)
+        return f'{type_name}: {detail or "fields in another order"}'
+    return ''

@@ -24,7 +24,7 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSPro
 from rosgraph_msgs.msg import Clock
 
 from szn_cli.bag import BagError
-from szn_cli.bag.definitions import full_type_name, message_definition
+from szn_cli.bag.definitions import definition_mismatch, full_type_name, message_definition
 from szn_cli.bag.mcap_io import BagReader, BagWriter
 from szn_cli.bag.qos import INFINITE_NS, QosRecord, playback_profile, request_for_offers
 from szn_cli.bag.timing import PlaybackClock, RateLimit
@@ -211,6 +211,13 @@ class BagPlayer(Node):
                 if info.message_encoding != 'cdr':
                     raise BagError(f'{info.message_encoding!r}-encoded, not cdr')
                 cls = message_class(info.type)
+                # bytes recorded with another definition of the type decode as garbage
+                why = definition_mismatch(info.type, info.definition) if info.definition \
+                    else ''
+                if why:
+                    raise BagError(f'its {info.type} was recorded with another definition '
+                                   f'than the installed one ({why}); migrate the bag: '
+                                   'python tools/migrate_bag.py BAG')
             except BagError as exc:
                 if options.topics is not None:  # asked for by name: refuse
                     raise BagError(f'cannot play {name}: {exc}') from None
