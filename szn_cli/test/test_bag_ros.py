@@ -361,25 +361,33 @@ def test_record_use_sim_time_stamps_with_clock(tmp_path: Path) -> None:
     assert again.returncode == 1 and 'exists' in again.stderr  # never overwritten silently
 
 
-def test_play_skips_topics_whose_type_is_not_installed(tmp_path: Path) -> None:
-    bag = tmp_path / 'foreign.mcap'
+def _check_one_bad_topic(tmp_path: Path, topic: str, type_name: str, definition: str,
+                         skipped_because: str, refused: str) -> None:
+    """A bag with a good /ok topic and one bad ``topic``: playing everything skips the bad
+    one (saying ``skipped_because``); asking for it by name is a BagError ``refused``."""
+    bag = tmp_path / 'bad_topic.mcap'
     with BagWriter(bag) as writer:
         writer.add_topic('/ok', 'std_msgs/msg/String', message_definition('std_msgs/String'))
-        writer.add_topic('/foreign', 'szn_not_installed_msgs/msg/Thing', 'float64 x\n')
+        writer.add_topic(topic, type_name, definition)
         writer.write('/ok', serialize_message(String(data='a')), T0)
-        writer.write('/foreign', b'\x00\x01\x00\x00' + bytes(8), T0 + 1)
+        writer.write(topic, b'\x00\x01\x00\x00' + bytes(60), T0 + 1)
     ctx = rclpy.Context()
     rclpy.init(context=ctx)
     try:
         with BagReader(bag) as reader:
             player = BagPlayer(reader, PlayOptions(), context=ctx)
             assert list(player.publishers_by_topic) == ['/ok']
-            assert 'not an interface package' in player.skipped['/foreign']
+            assert skipped_because in player.skipped[topic]
             player.destroy_node()
-            with pytest.raises(BagError, match='cannot play /foreign'):
-                BagPlayer(reader, PlayOptions(topics=['/foreign']), context=ctx)
+            with pytest.raises(BagError, match=refused):
+                BagPlayer(reader, PlayOptions(topics=[topic]), context=ctx)
     finally:
         rclpy.shutdown(context=ctx)
+
+
+def test_play_skips_topics_whose_type_is_not_installed(tmp_path: Path) -> None:
+    _check_one_bad_topic(tmp_path, '/foreign', 'szn_not_installed_msgs/msg/Thing',
+                         'float64 x\n', 'not an interface package', 'cannot play /foreign')
 
 
 def test_definitions_compare_by_structure_not_by_comments() -> None:
@@ -406,24 +414,8 @@ def test_play_refuses_topics_recorded_with_another_definition(tmp_path: Path) ->
     installed = message_definition('szn_msgs/LipState')
     old = '\n'.join(line for line in installed.splitlines()
                     if not line.startswith('float64 lateral_velocity'))
-    bag = tmp_path / 'stale.mcap'
-    with BagWriter(bag) as writer:
-        writer.add_topic('/ok', 'std_msgs/msg/String', message_definition('std_msgs/String'))
-        writer.add_topic('/robot/lip_state', 'szn_msgs/msg/LipState', old)
-        writer.write('/ok', serialize_message(String(data='a')), T0)
-        writer.write('/robot/lip_state', b'\x00\x01\x00\x00' + bytes(60), T0 + 1)
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    try:
-        with BagReader(bag) as reader:
-            player = BagPlayer(reader, PlayOptions(), context=ctx)
-            assert list(player.publishers_by_topic) == ['/ok']
-            assert 'another definition' in player.skipped['/robot/lip_state']
-            player.destroy_node()
-            with pytest.raises(BagError, match='cannot play /robot/lip_state.*migrate'):
-                BagPlayer(reader, PlayOptions(topics=['/robot/lip_state']), context=ctx)
-    finally:
-        rclpy.shutdown(context=ctx)
+    _check_one_bad_topic(tmp_path, '/robot/lip_state', 'szn_msgs/msg/LipState', old,
+                         'another definition', 'cannot play /robot/lip_state.*migrate')
 
 
 @pytest.mark.parametrize('bag', sorted((Path(__file__).resolve().parents[2] / 'bags')
