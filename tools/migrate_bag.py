@@ -49,7 +49,7 @@ def _element_type(msg, field: str):
 def migrate(path: Path) -> dict[str, int]:
     from mcap_ros2.decoder import DecoderFactory
     from rclpy.serialization import serialize_message
-    from szn_cli.bag.definitions import message_definition
+    from szn_cli.bag.definitions import installed_type_hash, message_definition
     from szn_cli.bag.mcap_io import BagReader, BagWriter
     from szn_cli.bag.ros import message_class
 
@@ -59,7 +59,8 @@ def migrate(path: Path) -> dict[str, int]:
         convert = {}
         for t in reader.summary.topics:
             installed = message_definition(t.type)
-            writer.add_topic(t.name, t.type, installed, t.offered_qos)
+            writer.add_topic(t.name, t.type, installed, t.offered_qos,
+                             type_hash=installed_type_hash(t.type))
             if installed.strip() != t.definition.strip():
                 cls = message_class(t.type)
                 decoder = DecoderFactory().decoder_for('cdr', _Schema(t.type, t.definition))

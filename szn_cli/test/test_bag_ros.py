@@ -410,6 +410,21 @@ def test_definitions_compare_by_structure_not_by_comments() -> None:
     assert 'std_msgs/Header' in definition_mismatch('szn_msgs/LipState', header)
 
 
+def test_installed_type_hash_is_the_graphs() -> None:
+    from szn_cli.bag.definitions import installed_type_hash
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    try:
+        node = rclpy.create_node('hash_probe', context=ctx)
+        node.create_publisher(StepCommand, '/hash_probe', 1)
+        info, = node.get_publishers_info_by_topic('/hash_probe')
+        assert installed_type_hash('szn_msgs/msg/StepCommand') == str(info.topic_type_hash)
+        assert installed_type_hash('std_msgs/String').startswith('RIHS01_')
+        node.destroy_node()
+    finally:
+        rclpy.shutdown(context=ctx)
+
+
 def test_play_refuses_topics_recorded_with_another_definition(tmp_path: Path) -> None:
     installed = message_definition('szn_msgs/LipState')
     old = '\n'.join(line for line in installed.splitlines()
@@ -421,12 +436,19 @@ def test_play_refuses_topics_recorded_with_another_definition(tmp_path: Path) ->
 @pytest.mark.parametrize('bag', sorted((Path(__file__).resolve().parents[2] / 'bags')
                                        .glob('*.mcap')), ids=lambda p: p.name)
 def test_shipped_bags_match_the_installed_message_definitions(bag: Path) -> None:
-    from szn_cli.bag.definitions import definition_mismatch
+    from szn_cli.bag.definitions import definition_mismatch, installed_type_hash
     with BagReader(bag) as reader:
         topics = reader.summary.topics
         assert topics
         for t in topics:
             assert definition_mismatch(t.type, t.definition) == '', (bag.name, t.name)
+    # every channel carries the installed type's hash, as rosbag2 writes it
+    with bag.open('rb') as f:
+        summary = make_reader(f).get_summary()
+    for channel in summary.channels.values():
+        schema = summary.schemas[channel.schema_id]
+        assert channel.metadata.get('topic_type_hash') == installed_type_hash(schema.name), \
+            (bag.name, channel.topic)
 
 
 def test_sigkilled_recorder_leaves_a_recoverable_bag(tmp_path: Path) -> None:

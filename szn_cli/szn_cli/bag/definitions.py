@@ -8,6 +8,7 @@ registered in the ament index (resource type ``rosidl_interfaces``); nothing is 
 """
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
@@ -53,6 +54,20 @@ def msg_file(name: str) -> Path:
     if not path.is_file():
         raise BagError(f'{path} is listed in the ament index but missing')
     return path
+
+
+def installed_type_hash(name: str) -> str:
+    """The installed type's RIHS01 hash (``RIHS01_<hex>``, what rosbag2 stores as a
+    channel's ``topic_type_hash``) from the ``share/<pkg>/msg/<Type>.json`` type
+    description rosidl generates; '' when that file is missing or unreadable."""
+    package, message = split_type(name)
+    path = msg_file(name).with_suffix('.json')
+    try:
+        hashes = json.loads(path.read_text())['type_hashes']
+        return next((h['hash_string'] for h in hashes
+                     if h['type_name'] == f'{package}/msg/{message}'), '')
+    except (OSError, ValueError, KeyError, TypeError):
+        return ''
 
 
 def field_types(text: str, package: str) -> list[str]:

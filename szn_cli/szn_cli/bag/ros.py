@@ -24,7 +24,8 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSPro
 from rosgraph_msgs.msg import Clock
 
 from szn_cli.bag import BagError
-from szn_cli.bag.definitions import definition_mismatch, full_type_name, message_definition
+from szn_cli.bag.definitions import (definition_mismatch, full_type_name,
+                                     installed_type_hash, message_definition)
 from szn_cli.bag.mcap_io import BagReader, BagWriter
 from szn_cli.bag.qos import INFINITE_NS, QosRecord, playback_profile, request_for_offers
 from szn_cli.bag.timing import PlaybackClock, RateLimit
@@ -128,9 +129,12 @@ class BagRecorder(Node):
                 self._warn_once(topic, f'{topic} ({types[0]}) is not recorded: {exc}')
                 continue
             offers = [qos_record(info.qos_profile) for info in infos]
-            type_hash = infos[0].topic_type_hash  # version < 1: a publisher that sent none
+            # the publishers' hash (version < 1: one that sent none), else the installed
+            # type's: every channel carries one, as rosbag2 writes them
+            type_hash = infos[0].topic_type_hash
             self.writer.add_topic(topic, types[0], definition, offers,
-                                  type_hash=str(type_hash) if type_hash.version >= 1 else '')
+                                  type_hash=str(type_hash) if type_hash.version >= 1
+                                  else installed_type_hash(types[0]))
             self.create_subscription(cls, topic, partial(self._on_message, topic),
                                      rclpy_qos(request_for_offers(offers, RECORD_DEPTH)),
                                      raw=True)
