@@ -10,6 +10,8 @@ domain of their own, driven by a stand-in planner in this process.
   60 N s sideways push of the walking robot), is detected: LowLevelStatus STATE_FALLEN
   with the reason, ``/diagnostics`` ERROR, one ERROR log line, no LipState after it, the
   joints only damped (no torque, no stiffness), and later StepCommands refused.
+- The same push in the full graph under ``szn launch``: the launch stops at the fall with
+  exit code 3 and ``fell: yes`` in its summary.
 """
 from __future__ import annotations
 
@@ -208,3 +210,24 @@ def test_a_fall_is_detected_published_and_the_robot_damped(graph_factory) -> Non
     assert 'fault injection: pushing the pelvis' in logs['bridge']
     fall_lines = [line for line in logs['lowlevel'].splitlines() if 'fall detected' in line]
     assert len(fall_lines) == 1 and 'ERROR' in fall_lines[0], fall_lines
+
+
+def test_a_fall_in_the_full_graph_ends_the_launch_with_exit_code_3(tmp_path: Path) -> None:
+    # the whole onboard + simulated graph under szn launch: a 60 N s sideways push at
+    # 2 s knocks the robot over; the low level's status reaches the launcher, which stops
+    # the graph and says so (before: the run went on to its duration, 'reached goal: no')
+    import json
+    root = Path(__file__).resolve().parents[1]
+    summary = tmp_path / 'summary.json'
+    p = subprocess.run(
+        ['szn', 'launch', str(root / 'test' / 'data' / 'e2e_launch.yaml'), '--headless',
+         '--domain-id', str(random.randint(100, 199)), '--summary', str(summary),
+         '--timeout', '120', '--color', 'never', '--set', 'digit_bridge.push_time=2.0',
+         '--set', 'digit_bridge.push_impulse=[0.0, 60.0, 0.0]'],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=180)
+    assert p.returncode == 3, p.stdout[-3000:]
+    s = json.loads(summary.read_text())
+    assert s['fell'] and not s['reached_goal'] and 'fall detected' in s['fall_reported_by']
+    assert s['graph_time_s'] < 10.0, s          # stopped at the fall, not at the duration
+    assert 'fell: yes' in p.stdout and 'stopping: the robot fell' in p.stdout
+    assert 'Traceback' not in p.stdout
