@@ -17,11 +17,9 @@ lock:
 	@$(PYTHON) tools/setup_workspace.py --lock
 
 # Retrain the shipped SZN weights from ETH/UCY (UNIV held out) into szn_planner/weights
-# (the seeds are the ones shipped; the ESN's was chosen on the validation split). PPN
-# first: the ESNs train on its predictions of the neighbours (what the planner gives them).
+# (the seeds are the ones shipped; the ESN's was chosen on the validation split).
 weights: setup
-	@bash -c 'source env.sh && for m in "ppn --seed 0" "esn --seed 1 --neighbour-futures ppn" \
-	    "esn --no-stl --seed 1 --neighbour-futures ppn" "esn --no-neighbours --seed 1"; do \
+	@bash -c 'source env.sh && for m in "ppn --seed 0" "esn --seed 1" "esn --no-stl --seed 1"; do \
 	    szn train --model $$m --heldout univ --out szn_planner/weights || exit 1; done'
 
 # The paper's scene end to end, headless, in lockstep (~3 min here after setup): the bag,

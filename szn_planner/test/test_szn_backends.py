@@ -12,7 +12,7 @@ from szn_planner.networks.weights import init_params
 def _inputs(rng, model):
     if model == 'ppn':
         return [rng.normal(size=16), rng.normal(size=2), rng.normal(size=szn.N_Z)]
-    return [rng.normal(size=szn.N_NBR), rng.normal(size=2), rng.normal(size=2),
+    return [rng.normal(size=16), rng.normal(size=2), rng.normal(size=2),
             rng.normal(size=szn.N_Z)]
 
 
@@ -53,7 +53,7 @@ def test_three_backends_agree(model: str, seed: int) -> None:
 def test_numpy_backend_batches() -> None:
     params = init_params('esn', 0)
     rng = np.random.default_rng(5)
-    batch = [rng.normal(size=(4, n)) for n in (szn.N_NBR, 2, 2, szn.N_Z)]
+    batch = [rng.normal(size=(4, n)) for n in (16, 2, 2, szn.N_Z)]
     y = szn.esn_decode(params, NUMPY, *batch)
     for i in range(4):
         np.testing.assert_allclose(y[i], szn.esn_decode(params, NUMPY, *[b[i] for b in batch]),
@@ -77,4 +77,3 @@ def test_layer_sizes_follow_the_paper_table() -> None:
     esn = szn.param_shapes('esn')
     assert esn['D_latent.0.W'] == (128, 36) and esn['D_latent.3.W'] == (70, 128)
     assert esn['E_latent.2.W'] == (32, 50)  # 16-d z: mean and log-variance
-    assert esn['E_future.0.W'] == (64, szn.N_NBR)  # pooled neighbours, see szn.py

@@ -1,5 +1,4 @@
-"""Training of PPN and ESN (paper Sec. VI): L = a1 L_KL + a2 L_Z + a3 L_STL, Adam, plus
-the z = 0 prediction's displacement error (weight ``z0_weight``, see TrainConfig).
+"""Training of PPN and ESN (paper Sec. VI): L = a1 L_KL + a2 L_Z + a3 L_STL, Adam.
 
 Checkpoints are selected on the validation split (z = 0 ADE of the midpoints), never on
 test. Deterministic for a given seed, data and thread count.
@@ -19,7 +18,6 @@ from ..networks.backends import TORCH
 from ..networks.weights import init_params
 from .losses import ZonotopeLossConfig, decode, kl_divergence, midpoints, stl_losses, \
     zonotope_losses
-from .evaluate import ppn_summaries
 from .tensors import esn_arrays, ppn_arrays
 
 
@@ -38,14 +36,6 @@ class TrainConfig:
     alpha: tuple[float, float, float] = (1.0, 100.0, 1.0)   # KL, L_Z, L_STL
     endpoint_weight: float = 1.0     # PPN: PECNet's endpoint reconstruction loss
     rotate: bool = True              # augment: rotate each training sample by a random angle
-    neighbours: bool = True          # ESN only: False trains on a masked neighbour input
-    # ESN only: the neighbours' futures it is trained on, 'ground_truth' or 'ppn' (PPN's
-    # z = 0 prediction, what the planner gives it online)
-    neighbour_futures: str = 'ground_truth'
-    # weight of the z = 0 prediction's ADE (and PPN's endpoint error) next to the posterior
-    # sample's, the prediction the planner uses: ESN validation ADE 0.201 -> 0.167 m; PPN's
-    # did not change (0.2655 -> 0.2644 m), so `szn train` uses 0 for PPN
-    z0_weight: float = 1.0
     zonotope: ZonotopeLossConfig = field(default_factory=ZonotopeLossConfig)
 
     def as_dict(self) -> dict:
@@ -73,26 +63,15 @@ def _t(x: np.ndarray) -> torch.Tensor:
     return torch.as_tensor(np.ascontiguousarray(x), dtype=torch.float64)
 
 
-def prepare(cfg: TrainConfig, samples: SampleSet, ppn_params=None) -> dict[str, torch.Tensor]:
-    """The network inputs and targets of a split, as float64 tensors; ``ppn_params``:
-    the PPN whose predictions are the ESN's neighbour futures ('ppn')."""
+def prepare(cfg: TrainConfig, samples: SampleSet) -> dict[str, torch.Tensor]:
+    """The network inputs and targets of a split, as float64 tensors."""
     if cfg.model == 'ppn':
         a = ppn_arrays(samples)
         return {'past': _t(a.past), 'ego_next': _t(a.ego_next), 'future': _t(a.future),
                 'endpoint_offset': _t(a.endpoint_offset)}
-    a = esn_arrays(samples, esn_neighbour_futures(cfg, samples, ppn_params),
-                   neighbours=cfg.neighbours)
-    return {'nbr': _t(a.nbr), 'goal': _t(a.goal), 'ego_next': _t(a.ego_next),
+    a = esn_arrays(samples)
+    return {'nbr_future': _t(a.nbr_future), 'goal': _t(a.goal), 'ego_next': _t(a.ego_next),
             'future': _t(a.future)}
-
-
-def esn_neighbour_futures(cfg: TrainConfig, samples: SampleSet, ppn_params=None):
-    """The (P, 16) neighbour future summaries ESN trains on; None: the ground truth."""
-    if cfg.neighbour_futures == 'ground_truth':
-        return None
-    if cfg.neighbour_futures != 'ppn' or ppn_params is None:
-        raise ValueError("neighbour_futures 'ppn' needs PPN weights; or use 'ground_truth'")
-    return ppn_summaries(ppn_params, samples)
 
 
 def rotate_batch(batch: dict[str, torch.Tensor], generator: torch.Generator):
@@ -112,32 +91,31 @@ def rotate_batch(batch: dict[str, torch.Tensor], generator: torch.Generator):
     return {k: apply(v) for k, v in batch.items()}
 
 
-def decode_rows(cfg: TrainConfig, p, batch, z):
-    """Decode latent ``z`` for every row: (out70, endpoint or None)."""
-    if cfg.model == 'ppn':
-        endpoint, out = szn.ppn_decode(p, TORCH, batch['past'], batch['ego_next'], z)
-        return out, endpoint
-    return szn.esn_decode(p, TORCH, batch['nbr'], batch['goal'], batch['ego_next'], z), None
-
-
 def forward_train(cfg: TrainConfig, p, batch, generator: torch.Generator):
     """Posterior sample, decode; returns (out70, endpoint or None, mu, logvar)."""
     if cfg.model == 'ppn':
         mu, logvar = szn.ppn_encode(p, TORCH, batch['past'], batch['ego_next'],
                                     batch['endpoint_offset'])
     else:
-        mu, logvar = szn.esn_encode(p, TORCH, batch['nbr'], batch['goal'],
+        mu, logvar = szn.esn_encode(p, TORCH, batch['nbr_future'], batch['goal'],
                                     batch['ego_next'], batch['future'].flatten(-2))
     eps = torch.randn(mu.shape, generator=generator, dtype=mu.dtype)
-    out, endpoint = decode_rows(cfg, p, batch, mu + torch.exp(0.5 * logvar) * eps)
-    return out, endpoint, mu, logvar
+    z = mu + torch.exp(0.5 * logvar) * eps
+    if cfg.model == 'ppn':
+        endpoint, out = szn.ppn_decode(p, TORCH, batch['past'], batch['ego_next'], z)
+        return out, endpoint, mu, logvar
+    return szn.esn_decode(p, TORCH, batch['nbr_future'], batch['goal'], batch['ego_next'],
+                          z), None, mu, logvar
 
 
 def predict_mean(cfg: TrainConfig, p, data) -> torch.Tensor:
     """z = 0 prediction (70 outputs) for every row of ``data``."""
     with torch.no_grad():
-        z = torch.zeros(len(data['future']), szn.N_Z, dtype=torch.float64)
-        return decode_rows(cfg, p, data, z)[0]
+        n = len(data['future'])
+        z = torch.zeros(n, szn.N_Z, dtype=torch.float64)
+        if cfg.model == 'ppn':
+            return szn.ppn_decode(p, TORCH, data['past'], data['ego_next'], z)[1]
+        return szn.esn_decode(p, TORCH, data['nbr_future'], data['goal'], data['ego_next'], z)
 
 
 def loss_terms(cfg: TrainConfig, p, batch, generator) -> dict[str, torch.Tensor]:
@@ -151,13 +129,6 @@ def loss_terms(cfg: TrainConfig, p, batch, generator) -> dict[str, torch.Tensor]
             (endpoint - batch['future'][:, -1]).norm(dim=-1).mean()
     if cfg.model == 'esn' and cfg.stl:
         terms.update({k: a_stl * v for k, v in stl_losses(out).items()})
-    if cfg.z0_weight > 0:
-        out0, end0 = decode_rows(cfg, p, batch, torch.zeros_like(mu))
-        err = (decode(out0)[0] - midpoints(batch['future'])).norm(dim=-1)
-        terms['z0_ade'] = cfg.z0_weight * a_z * err.mean()
-        if end0 is not None:
-            terms['z0_endpoint'] = cfg.z0_weight * cfg.endpoint_weight * a_z * \
-                (end0 - batch['future'][:, -1]).norm(dim=-1).mean()
     return terms
 
 
@@ -167,16 +138,15 @@ def val_ade(cfg: TrainConfig, p, data) -> float:
 
 
 def train(cfg: TrainConfig, train_set: SampleSet, val_set: SampleSet,
-          progress: bool = True, ppn_params=None) -> tuple[dict[str, np.ndarray], dict]:
-    """Train one network; returns (best parameters by validation ADE, metrics).
-    ``ppn_params``: ESN with neighbour_futures 'ppn'."""
+          progress: bool = True) -> tuple[dict[str, np.ndarray], dict]:
+    """Train one network; returns (best parameters by validation ADE, metrics)."""
     torch.manual_seed(cfg.seed)
     generator = torch.Generator().manual_seed(cfg.seed)
     module = SZNModule(init_params(cfg.model, cfg.seed))
     optimiser = torch.optim.Adam(module.parameters(), lr=cfg.lr)
     schedule = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=max(cfg.epochs, 1),
                                                           eta_min=cfg.lr_final)
-    data, val = prepare(cfg, train_set, ppn_params), prepare(cfg, val_set, ppn_params)
+    data, val = prepare(cfg, train_set), prepare(cfg, val_set)
     n = len(data['future'])
     best = (float('inf'), module.numpy(), -1)
     history = []

@@ -7,7 +7,6 @@ SHIPPED = {
     'ppn': 'ppn_univ.npz',          # pedestrian prediction, UNIV held out
     'esn': 'esn_univ.npz',          # ego social network with the STL losses
     'esn_nostl': 'esn_univ_nostl.npz',  # the same without the STL losses (ablation)
-    'esn_nonbr': 'esn_univ_nonbr.npz',  # the same trained without neighbours (ablation)
 }
 
 
@@ -24,7 +23,7 @@ def weights_dir() -> Path:
 
 
 def resolve(model_or_path: str) -> Path:
-    """A shipped model name (a key of SHIPPED) or a path to a weight file."""
+    """A shipped model name ('ppn', 'esn', 'esn_nostl') or a path to a weight file."""
     if model_or_path in SHIPPED:
         return weights_dir() / SHIPPED[model_or_path]
     return Path(model_or_path)

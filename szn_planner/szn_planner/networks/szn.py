@@ -13,9 +13,9 @@ PPN, one pedestrian k:
   ..., g3_x, g3_y], zonotope i covering the step between future points i+1 and i+2.
 
 ESN, the ego:
-  ``nbr`` (20): the neighbours' relative positions, velocities and future paths, pooled
-  with weights that decay with distance (:mod:`szn_planner.networks.neighbours`: ground
-  truth futures in training, PPN outputs online; zeros with no neighbour);
+  ``nbr_future`` (16): the mean over neighbours of their future [7 zonotope centers,
+  endpoint] (ground truth midpoints and endpoint in training, PPN outputs online; zeros
+  with no neighbour);
   ``goal`` (2): the ego's final destination; ``ego_next`` (2); ``z`` (16).
   Returns 70 outputs, the ego's 7 social zonotopes, same layout.
 
@@ -28,14 +28,10 @@ Decisions where the paper's table is ambiguous (checked by ablation in the eval 
   (the last past point); the inputs stay ego-relative so that E_next's effect depends on
   where k is relative to the ego.
 - Hidden layers use ReLU; each MLP's last layer is linear.
-- ESN's E_future takes 20 inputs, not 16: the distance-weighted pool of the neighbours'
-  positions and velocities at t and their future offsets
-  (:mod:`szn_planner.networks.neighbours`), not the sum of their future paths, which the
-  trained ESN ignored.
-- Shipped PPN and ESN weights are coverage-calibrated: generators 3 and 4 of every step
-  are a constant axis-aligned box (see :mod:`szn_planner.learning.calibrate`).
-- Both nets are also trained on the error of their z = 0 prediction (what the planner
-  uses), next to the CVAE's posterior sample (``TrainConfig.z0_weight``).
+- ESN aggregates the neighbours by their mean, not the paper's sum (validation ADE, see
+  :func:`szn_planner.learning.tensors.esn_arrays`).
+- Shipped PPN weights are coverage-calibrated: generators 3 and 4 of every step are a
+  constant axis-aligned box (see :mod:`szn_planner.learning.calibrate`).
 """
 from __future__ import annotations
 
@@ -46,7 +42,6 @@ N_ZONO = 7        # zonotopes per agent (midpoints of the 8-step horizon)
 N_GEN = 4         # generators per zonotope
 ZONO_WIDTH = 2 + 2 * N_GEN
 N_OUT = N_ZONO * ZONO_WIDTH
-N_NBR = 20        # ESN's pooled neighbour input (networks/neighbours.py)
 
 ARCHITECTURES: dict[str, dict[str, list[int]]] = {
     'ppn': {
@@ -59,7 +54,7 @@ ARCHITECTURES: dict[str, dict[str, list[int]]] = {
     },
     'esn': {
         'E_goal': [2, 8, 16, 2],
-        'E_future': [N_NBR, 64, 32, 16],
+        'E_future': [16, 64, 32, 16],
         'E_nxt': [2, 64, 32, 2],
         'E_traj': [16, 64, 32, 16],
         'E_latent': [36, 8, 50, 2 * N_Z],
@@ -114,22 +109,22 @@ def ppn_decode(params, ops, past, ego_next, z):
     return end_offset + current, shift_centers(ops, out, current)
 
 
-def esn_condition(params, ops, nbr, goal, ego_next):
-    """F_cond = [E_future(pooled neighbours), E_goal(goal), E_next(ego_next)] (20)."""
-    return ops.cat([mlp(params, ops, 'E_future', nbr), mlp(params, ops, 'E_goal', goal),
+def esn_condition(params, ops, nbr_future, goal, ego_next):
+    """F_cond = [E_future(sum of neighbour futures), E_goal(goal), E_next(ego_next)] (20)."""
+    return ops.cat([mlp(params, ops, 'E_future', nbr_future), mlp(params, ops, 'E_goal', goal),
                     mlp(params, ops, 'E_nxt', ego_next)])
 
 
-def esn_encode(params, ops, nbr, goal, ego_next, future):
+def esn_encode(params, ops, nbr_future, goal, ego_next, future):
     """Training-time posterior q(z | ego future, condition): (mean, log-variance)."""
-    cond = esn_condition(params, ops, nbr, goal, ego_next)
+    cond = esn_condition(params, ops, nbr_future, goal, ego_next)
     h = mlp(params, ops, 'E_latent', ops.cat([mlp(params, ops, 'E_traj', future), cond]))
     return ops.take(h, 0, N_Z), ops.take(h, N_Z, 2 * N_Z)
 
 
-def esn_decode(params, ops, nbr, goal, ego_next, z):
+def esn_decode(params, ops, nbr_future, goal, ego_next, z):
     """The ego's 7 social zonotopes (70 outputs), ego-relative."""
-    cond = esn_condition(params, ops, nbr, goal, ego_next)
+    cond = esn_condition(params, ops, nbr_future, goal, ego_next)
     return mlp(params, ops, 'D_latent', ops.cat([cond, z]))
 
 
