@@ -1,9 +1,17 @@
 """A tiny synthetic ETH/UCY-format dataset, so the tests need no real data."""
+
 import json
+import os
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+# Test isolation: this package's tests talk DDS on a ROS domain of their own (colcon tests
+# the packages in parallel, and one package's LipStates reached another's planner node;
+# nor should a test ever reach a graph the user runs). Tests that need a domain per test
+# still set their own.
+os.environ['ROS_DOMAIN_ID'] = '24'
 
 
 def write_scene(path: Path, seed: int, n_peds: int = 12, n_frames: int = 40) -> None:

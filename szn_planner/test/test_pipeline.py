@@ -13,7 +13,8 @@ CONFIG = Path(__file__).resolve().parents[1] / 'config'
                                          ('szn_prediction', pipeline.PREDICTION_PARAMETERS)])
 def test_the_shipped_parameter_files_hold_the_table_defaults(node, table) -> None:
     # the bench runs the tables' defaults, the launch files the YAML: they must agree
-    values = yaml.safe_load((CONFIG / f'{node}.yaml').read_text())[f'/**/{node}']['ros__parameters']
+    text = (CONFIG / f'{node}.yaml').read_text()
+    values = yaml.safe_load(text)[f'/**/{node}']['ros__parameters']
     assert values == pipeline.defaults(table)
 
 
