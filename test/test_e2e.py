@@ -279,13 +279,15 @@ def by_touchdown(commands: list) -> dict[float, tuple]:
 
 
 def same_command(a: tuple, b: tuple) -> bool:
-    """Equal step, stance and touchdown stamp; velocity and heading change equal to 1e-6
-    (two runs sometimes differ in the last ~10 bits after some steps, with identical tracks
-    and predictions as far as we checked). The detection stamp is the newest mocap
+    """Equal step, stance and touchdown stamp; velocity and heading change equal to 1e-4
+    m/s and rad. Two runs sometimes differ in the last bits after some steps, with
+    identical tracks and predictions as far as we checked, and the SQP, which stops once no
+    control moves by 1e-3, carries that to up to 1.5e-6 (measured in CI); 1e-4 is far
+    below anything the low level executes. The detection stamp is the newest mocap
     message the tracker had received, so a best-effort message dropped by the transport in
     one run moves it; it must only lie in the 0.2 s before the touchdown."""
     return (a[0], a[3], a[4]) == (b[0], b[3], b[4]) and \
-        abs(a[1] - b[1]) <= 1e-6 and abs(a[2] - b[2]) <= 1e-6 and \
+        abs(a[1] - b[1]) <= 1e-4 and abs(a[2] - b[2]) <= 1e-4 and \
         all(a[4] - 0.2 <= s <= a[4] + 1e-9 for s in (a[5], b[5]))
 
 
