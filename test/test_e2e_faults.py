@@ -214,8 +214,10 @@ def test_a_fall_is_detected_published_and_the_robot_damped(graph_factory) -> Non
 
 def test_a_fall_in_the_full_graph_ends_the_launch_with_exit_code_3(tmp_path: Path) -> None:
     # the whole onboard + simulated graph under szn launch: a 60 N s sideways push at
-    # 2 s knocks the robot over; the low level's status reaches the launcher, which stops
-    # the graph and says so (before: the run went on to its duration, 'reached goal: no')
+    # 2 s knocks the robot over; the low level's status (directly, or through the planner's
+    # ROBOT_FALLEN status carrying its message, whichever arrives first) reaches the
+    # launcher, which stops the graph and says so (before: the run went on to its
+    # duration, 'reached goal: no')
     import json
     root = Path(__file__).resolve().parents[1]
     summary = tmp_path / 'summary.json'

@@ -45,8 +45,9 @@ def test_a_fall_reported_by_the_planner_counts_too_even_after_the_goal() -> None
     s = RunStats(goal=(1.0, 0.0), tolerance=0.4)
     s.on_robot(0.9, 0.0, 1.0)
     assert s.reached
-    s.on_status(ROBOT_FALLEN, float('nan'), 1.5)
-    assert s.fell and s.fell_at == 1.5 and s.fall_reason == 'planner'
+    s.on_status(ROBOT_FALLEN, float('nan'), 1.5, message='robot fallen: tilt 0.9 rad')
+    assert s.fell and s.fell_at == 1.5
+    assert s.fall_reason == 'planner: robot fallen: tilt 0.9 rad'
     assert s.statuses == {'robot_fallen': 1}
     assert exit_code(s, 'goal reached', True, False) == EXIT_FELL
 

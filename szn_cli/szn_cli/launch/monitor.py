@@ -81,7 +81,8 @@ class LaunchMonitor(Node):
         return self.elapsed()
 
     def _on_status(self, msg: PlannerStatus) -> None:
-        self.stats.on_status(msg.status, msg.solve_time, self._t(), int(msg.fallback))
+        self.stats.on_status(msg.status, msg.solve_time, self._t(), int(msg.fallback),
+                             msg.message)
 
     def _on_lip(self, msg: LipState) -> None:
         self.stats.on_touchdown(int(msg.step_index), msg.x, msg.y, self._t(),

@@ -107,8 +107,8 @@ class RunStats:
                 self._check_goal(x, y, t, 'touchdown CoM')
 
     def on_status(self, status: int, solve_time: float, t: float,
-                  fallback: int = FALLBACK_NONE) -> None:
-        """A PlannerStatus (``fallback``: its FALLBACK_* field)."""
+                  fallback: int = FALLBACK_NONE, message: str = '') -> None:
+        """A PlannerStatus (``fallback``: its FALLBACK_* field, ``message`` its text)."""
         name = STATUS_NAMES.get(status, str(status))
         self.statuses[name] = self.statuses.get(name, 0) + 1
         if math.isfinite(solve_time) and status not in (5, 6, 7):   # real solves only
@@ -117,7 +117,7 @@ class RunStats:
         if status == STATUS_GOAL_REACHED and self.planner_reached_at is None:
             self.planner_reached_at = t
         if status == STATUS_ROBOT_FALLEN:
-            self.on_fall(t, 'planner')
+            self.on_fall(t, 'planner' + (f': {message}' if message else ''))
 
     def on_lowlevel_status(self, state: int, t: float, message: str = '') -> None:
         """A LowLevelStatus (``state``: its STATE_* field, ``message`` its text)."""
