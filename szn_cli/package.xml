@@ -24,6 +24,7 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
+  <exec_depend>szn_util</exec_depend>
 
   <test_depend>python3-mcap-ros2-support</test_depend>
   <test_depend>python3-pytest</test_depend>

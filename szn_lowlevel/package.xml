@@ -11,6 +11,7 @@
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
+  <exec_depend>szn_util</exec_depend>
   <exec_depend>szn_cli</exec_depend>
   <exec_depend>szn_sim</exec_depend>
   <exec_depend>szn_planner</exec_depend>

@@ -33,20 +33,21 @@ import time
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import JointState
 
-from szn_cli.node_main import spin_node
 from szn_msgs.msg import (Footstep, JointCommand, LipState, LowLevelStatus,
                           StepCommand as StepCommandMsg)
+from szn_util.node_main import spin_node
+from szn_util.node_parameters import NodeParameters
 
 from .command_ledger import CommandLedger
 from .controller import (JOINT_NAMES, LEFT, RIGHT, ControllerParams, JointTargets, StepCommand,
                          WalkingController)
 from .fall_detector import FallConfig, FallDetector, Observation, damping_targets, observe
+from .lowlevel_parameters import LOWLEVEL_PARAMETERS, lowlevel_settings, LowLevelSettings
 from szn_planner.robot_envelope import RobotEnvelope, resolve
 from szn_sim.robot import RobotState, base_rotation
 
@@ -74,51 +75,26 @@ class LowLevelController(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__('lowlevel_controller', **kwargs)
-        p = self._declare
-        self.min_period = 1.0 / p('control_rate', 500.0, 'highest control rate [Hz]') - 1e-6
-        self.command_timeout = p('command_timeout', 1.0, 'a StepCommand older than this '
-                                 'at a touchdown is ignored: step in place [s]')
-        self.physics_dt = p('physics_timestep', 0.0005, 'simulator tick, to fill '
-                            'JointCommand.tick in lockstep [s]; 0: leave tick 0')
-        params = ControllerParams(
-            com_height=p('com_height', 0.95, 'ALIP H: CoM height [m]'),
-            step_duration=p('step_duration', 0.4, 'T [s]'),
-            step_width=p('step_width', 0.4, 'lateral foot spacing W [m]'),
-            clearance=p('swing_clearance', 0.10, 'swing apex above the ground [m]'))
-        model_path = p('model_path', '', 'MJCF file; empty: the packaged digit_like.xml')
-        robot = p('robot', 'envelope', "the robot envelope every command is held to: "
-                  "'envelope' (measured, shipped), 'paper' or a YAML file")
-        self.envelope = resolve(robot)      # ValueError: one FATAL line from spin_node
+        # one table; the live fall thresholds, damping and timeouts are rebuilt into a
+        # LowLevelSettings at start and for each accepted change (ValueError: one FATAL
+        # line from spin_node at start, a refusal with the reason at run time)
+        self.params = NodeParameters(self, LOWLEVEL_PARAMETERS, lowlevel_settings)
+        v = self.params.values
+        self.min_period = 1.0 / v['control_rate'] - 1e-6
+        self.physics_dt = v['physics_timestep']
+        params = ControllerParams(com_height=v['com_height'], step_duration=v['step_duration'],
+                                  step_width=v['step_width'], clearance=v['swing_clearance'])
+        model_path = v['model_path']
+        self.envelope = resolve(v['robot'])  # ValueError: one FATAL line from spin_node
         if abs(self.envelope.step_duration - params.step_duration) > 1e-9:
             raise ValueError(f'robot envelope {self.envelope.name!r} was measured with '
                              f'{self.envelope.step_duration} s steps, this controller '
                              f'walks {params.step_duration} s')
-        defaults = FallConfig()
-        self.fall_config = FallConfig(     # ValueError: one FATAL line from spin_node
-            min_base_height=p('fall_min_base_height', defaults.min_base_height,
-                              'a pelvis lower than this above the ground is a fall [m]'),
-            max_tilt=p('fall_max_tilt', defaults.max_tilt, 'a pelvis z axis further than '
-                       'this from the vertical is a fall [rad]'),
-            contact_height=p('fall_contact_height', defaults.contact_height, 'a sole '
-                             'within this of the ground counts as in contact [m]'),
-            no_contact_duration=p('fall_no_contact_duration', defaults.no_contact_duration,
-                                  'no foot in contact for this long is a fall [s]'),
-            confirm_time=p('fall_confirm_time', defaults.confirm_time, 'height or tilt '
-                           'beyond its bound for this long is a fall [s]'),
-            ground_height=p('ground_height', defaults.ground_height,
-                            'world z of the ground [m]'))
-        self.fallen_damping = p('fallen_damping', 5.0, 'joint damping once fallen: no '
-                                'torque, no stiffness [N m s/rad]')
-        if not (math.isfinite(self.fallen_damping) and self.fallen_damping >= 0.0):
-            raise ValueError(f'fallen_damping must be finite and >= 0, not '
-                             f'{self.fallen_damping}')
-        self.state_timeout = p('state_timeout', 2.0, 'no robot state for this long (wall '
-                               'time): status STATE_NO_STATE [s]')
-        status_period = p('status_period', 0.5, 'status and /diagnostics at least this '
-                          'often (wall time) [s]')
+        self.settings: LowLevelSettings = self.params.built
+        status_period = v['status_period']
         self.core = WalkingController(params, model_path or None)
-        self.detector = FallDetector(self.fall_config)
-        self.ledger = CommandLedger(self.command_timeout)
+        self.detector = FallDetector(self.settings.fall)
+        self.ledger = CommandLedger(self.settings.command_timeout)
         self._state_wall = -math.inf        # wall time of the newest valid robot state [s]
         self._status_key: tuple | None = None
         self._joints: JointState | None = None
@@ -149,9 +125,29 @@ class LowLevelController(Node):
             f'dv {e.velocity_change} m/s, dtheta {e.heading_change} rad, vl '
             f'{e.lateral_velocity} m/s per step)')
 
-    def _declare(self, name: str, default, description: str):
-        return self.declare_parameter(
-            name, default, ParameterDescriptor(description=description)).value
+    @property
+    def fall_config(self) -> FallConfig:
+        return self.settings.fall
+
+    @property
+    def fallen_damping(self) -> float:
+        return self.settings.fallen_damping
+
+    @property
+    def command_timeout(self) -> float:
+        return self.settings.command_timeout
+
+    @property
+    def state_timeout(self) -> float:
+        return self.settings.state_timeout
+
+    def _apply_parameter_changes(self) -> None:
+        """Live changes accepted since the last tick, applied before this one."""
+        change = self.params.take()
+        if change is not None:
+            self.settings = change.built
+            self.detector.config = self.settings.fall
+            self.ledger.timeout = self.settings.command_timeout
 
     # -- inputs -----------------------------------------------------------------------
     def _on_step_command(self, msg: StepCommandMsg) -> None:
@@ -211,6 +207,7 @@ class LowLevelController(Node):
                           q=q, dq=dq)
 
     def _maybe_tick(self) -> None:
+        self._apply_parameter_changes()
         state = self._state()
         if state is None:
             return

@@ -105,10 +105,22 @@ class PedestrianTracker:
         self._stamps: list[float] = []     # accepted message stamps still kept [s]
         self._restart: list[float] = []    # consecutive far-back stamps: a restart? [s]
         self._next_id = 1
-        c = self.config
-        # records older than this behind the newest stamp are never needed again [s]
-        self._keep = (c.history_length - 1) * c.step_duration + c.max_missing_time \
-            + c.record_margin
+        self._keep = self._record_span(self.config)
+
+    @staticmethod
+    def _record_span(c: TrackerConfig) -> float:
+        """Records older than this behind the newest stamp are never needed again [s]."""
+        return (c.history_length - 1) * c.step_duration + c.max_missing_time + c.record_margin
+
+    def reconfigure(self, config: TrackerConfig) -> None:
+        """Track on with ``config`` from the next message; the tracks are kept, so the
+        history's shape (``step_duration``, ``history_length``) cannot change."""
+        old = self.config
+        shape = (config.step_duration, config.history_length)
+        if shape != (old.step_duration, old.history_length):
+            raise ValueError('step_duration and history_length are fixed once tracking runs')
+        self.config = config
+        self._keep = self._record_span(config)
 
     @property
     def newest_stamp(self) -> float:

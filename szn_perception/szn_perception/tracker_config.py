@@ -1,8 +1,11 @@
-"""The tracker's parameters and the names of its diagnostic counters (ROS-free)."""
+"""The tracker's parameters (the config and the node's parameter table) and the names of its
+diagnostic counters (ROS-free)."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
+
+from szn_util.parameters import Param
 
 # Names of the diagnostic counters, in the order they are reported.
 COUNTERS = (
@@ -78,3 +81,63 @@ class TrackerConfig:
     def names(cls) -> tuple[str, ...]:
         """The parameter names, in declaration order."""
         return tuple(f.name for f in fields(cls))
+
+
+# The node's parameters that configure the tracker core: TrackerConfig's fields, in order,
+# with units and ranges. The history's shape (step_duration, history_length) is fixed
+# once tracks exist; every other field may change while the node runs.
+_D = TrackerConfig()
+INF = math.inf
+TRACKER_PARAMETERS = (
+    Param('step_duration', _D.step_duration, 'history sample period, the walking step [s]',
+          (0.05, 5.0)),
+    Param('history_length', _D.history_length, 'samples per track history, oldest first, '
+          'the last at the snapshot', (2, 100)),
+    Param('sensory_radius', _D.sensory_radius, 'only pedestrians this close to the robot '
+          'are published [m]', (0.1, 1e3), live=True),
+    Param('measurement_noise', _D.measurement_noise, 'std of a detection x and y [m]',
+          (1e-4, 10.0), live=True),
+    Param('acceleration_noise', _D.acceleration_noise, 'std of the white acceleration '
+          'driving the constant-velocity model [m/s^2/sqrt(Hz)]', (1e-3, 100.0), live=True),
+    Param('initial_velocity_std', _D.initial_velocity_std, 'prior std of a new track '
+          'velocity [m/s]', (1e-3, 100.0), live=True),
+    Param('gate_chi2', _D.gate_chi2, 'Mahalanobis gate (chi^2, 2 dof) of a detection to a '
+          'track', (0.1, 1e3), live=True),
+    Param('max_gate_distance', _D.max_gate_distance, 'hard cap of the gate whatever the '
+          'covariance [m]', (0.01, 100.0), live=True),
+    Param('confirm_hits', _D.confirm_hits, 'associated detections before a track is '
+          'confirmed and published', (1, 1000), live=True),
+    Param('tentative_missing_time', _D.tentative_missing_time, 'an unconfirmed track dies '
+          'after this long unseen [s]', (1e-3, 60.0), live=True),
+    Param('max_missing_time', _D.max_missing_time, 'a confirmed track dies after this long '
+          'unseen [s]', (1e-3, 600.0), live=True),
+    Param('max_interp_gap', _D.max_interp_gap, 'history samples in a gap between detections '
+          'longer than this are flagged not observed [s]', (1e-3, 60.0), live=True),
+    Param('max_detections', _D.max_detections, 'a message with more rows is a burst: it '
+          'updates tracks, no births', (1, 100000), live=True),
+    Param('max_tracks', _D.max_tracks, 'live tracks (tentative included) at most',
+          (1, 100000), live=True),
+    Param('birth_min_distance', _D.birth_min_distance, 'no new track this close to a live '
+          'one [m]', (0.0, 10.0), live=True),
+    Param('max_abs_coordinate', _D.max_abs_coordinate, 'detections farther than this from '
+          'the origin are dropped [m]', (1.0, 1e9), live=True),
+    Param('silence_timeout', _D.silence_timeout, 'no detection for this long at a snapshot '
+          'is reported as silence [s]', (1e-3, 600.0), live=True),
+    Param('time_reset_threshold', _D.time_reset_threshold, 'detection stamps going back '
+          'more than this reset the tracker [s]', (1e-3, 1e6), live=True),
+    Param('reset_confirmations', _D.reset_confirmations, '... once this many consecutive '
+          'messages agree on the new time; fewer are dropped as outliers (a stamp of 0, '
+          'say)', (1, 1000), live=True),
+    Param('future_tolerance', _D.future_tolerance, 'detections stamped later than the node '
+          'clock plus this are dropped (not adopted as the newest stamp) [s]', (1e-3, 1e6),
+          live=True),
+    Param('record_margin', _D.record_margin, 'how late a snapshot may come after newer '
+          'detections [s]', (0.0, 600.0), live=True),
+)
+
+
+def tracker_config(values: dict) -> TrackerConfig:
+    """The TrackerConfig of parameter values (other keys ignored); ValueError when they
+    break its rules."""
+    return replace(TrackerConfig(), **{k: values[k] for k in TrackerConfig.names()
+                                       if k in values})

@@ -18,49 +18,44 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Point, PoseArray, Vector3
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, \
-    qos_profile_sensor_data
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 
-from szn_cli.node_main import spin_node
 from szn_msgs.msg import LipState, PedestrianTrack, PedestrianTrackArray
+from szn_util import interfaces as ifc
+from szn_util.interfaces import publisher, subscription
+from szn_util.node_main import spin_node
+from szn_util.node_parameters import NodeParameters
+from szn_util.parameters import Param
+from szn_util.stamps import EpochSeconds
 
 from .cdr import read_pose_array_xy
-from .tracker import PedestrianTracker, Snapshot, TrackerConfig
+from .tracker import PedestrianTracker, Snapshot
+from .tracker_config import tracker_config, TRACKER_PARAMETERS
 
-RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-
-# Descriptions of the tracker parameters (TrackerConfig fields), with units.
-TRACKER_PARAMETERS = {
-    'step_duration': 'history sample period, the walking step [s]',
-    'history_length': 'samples per track history, oldest first, the last at the snapshot',
-    'sensory_radius': 'only pedestrians this close to the robot are published [m]',
-    'measurement_noise': 'std of a detection x and y [m]',
-    'acceleration_noise': 'std of the white acceleration driving the constant-velocity '
-                          'model [m/s^2/sqrt(Hz)]',
-    'initial_velocity_std': 'prior std of a new track velocity [m/s]',
-    'gate_chi2': 'Mahalanobis gate (chi^2, 2 dof) of a detection to a track',
-    'max_gate_distance': 'hard cap of the gate whatever the covariance [m]',
-    'confirm_hits': 'associated detections before a track is confirmed and published',
-    'tentative_missing_time': 'an unconfirmed track dies after this long unseen [s]',
-    'max_missing_time': 'a confirmed track dies after this long unseen [s]',
-    'max_interp_gap': 'history samples in a gap between detections longer than this are '
-                      'flagged not observed [s]',
-    'max_detections': 'a message with more rows is a burst: it updates tracks, no births',
-    'max_tracks': 'live tracks (tentative included) at most',
-    'birth_min_distance': 'no new track this close to a live one [m]',
-    'max_abs_coordinate': 'detections farther than this from the origin are dropped [m]',
-    'silence_timeout': 'no detection for this long at a snapshot is reported as silence [s]',
-    'time_reset_threshold': 'detection stamps going back more than this reset the tracker [s]',
-    'reset_confirmations': '... once this many consecutive messages agree on the new time; '
-                           'fewer are dropped as outliers (a stamp of 0, say)',
-    'future_tolerance': 'detections stamped later than the node clock plus this are dropped '
-                        '(not adopted as the newest stamp) [s]',
-    'record_margin': 'how late a snapshot may come after newer detections [s]',
-}
+# The node's own parameters; the tracker core's are tracker_config.TRACKER_PARAMETERS.
+NODE_PARAMETERS = (
+    Param('frame_id', 'world', 'frame of the detections and the tracks'),
+    Param('fallback_period', 0.4, 'take snapshots on this timer while no LipState arrives; '
+          '0 disables [s]', (0.0, 60.0)),
+    Param('fallback_timeout', 1.0, 'the timer takes over after this long without a '
+          'LipState [s]', (0.0, 600.0), live=True),
+    Param('snapshot_wait', 0.02, 'after a touchdown, wait at most this long (steady clock) '
+          'for a detection stamped at or after it, so that all detections up to it are in '
+          '[s]', (0.0, 600.0)),
+    Param('warn_period', 5.0, 'throttle of each kind of warning [s]', (0.0, 3600.0),
+          live=True),
+    Param('diagnostics_period', 1.0, 'period of /diagnostics; 0 disables [s]',
+          (0.0, 3600.0)),
+    # raw: the detections are read straight from the CDR buffer (see cdr.py); best
+    # effort like any sensor. A deeper queue did not lose fewer frames of a 4x replay
+    # on a loaded machine (the node's CPU is the limit there) and lets an overloaded
+    # node lag ever more behind, so the default is the sensor-data profile's 5
+    Param('mocap_queue_depth', 5, 'detection messages queued while the node is busy (best '
+          'effort: older ones are lost beyond this)', (1, 10000)),
+)
 
 # Counters that mean bad or suspicious input: each raises a throttled warning.
 WARN = {
@@ -87,51 +82,24 @@ WARN = {
 }
 
 
-class _Stamps:
-    """ROS stamps <-> float seconds from an epoch near the first stamp (exact to the ns).
-
-    Float seconds since 1970 would only resolve ~0.2 us; the epoch is the first stamp
-    rounded down to a multiple of 2^16 s, so it does not depend on which topic spoke first.
-    """
-
-    _ROUND = 1 << 16
-
-    def __init__(self) -> None:
-        self._epoch: int | None = None      # whole seconds
-
-    def seconds(self, t: Time) -> float:
-        if self._epoch is None:
-            self._epoch = t.sec - t.sec % self._ROUND
-        return (t.sec - self._epoch) + t.nanosec * 1e-9
-
-    def time(self, s: float) -> Time:
-        ns = (self._epoch or 0) * 1_000_000_000 + round(s * 1e9)
-        return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
-
-
 class PedestrianTrackerNode(Node):
     """Thin ROS wrapper around :class:`PedestrianTracker`."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__('pedestrian_tracker', **kwargs)
-        defaults = TrackerConfig()
-        config = TrackerConfig(**{name: self._declare(name, getattr(defaults, name), desc)
-                                  for name, desc in TRACKER_PARAMETERS.items()})
+        # one table: the core's config is built from it at start and for each live change
+        self.params = NodeParameters(self, TRACKER_PARAMETERS + NODE_PARAMETERS,
+                                     tracker_config)
+        config = self.params.built
         self.tracker = PedestrianTracker(config)
-        p = self._declare
-        self.frame_id = p('frame_id', 'world', 'frame of the detections and the tracks')
-        self.fallback_period = p('fallback_period', 0.4, 'take snapshots on this timer while '
-                                 'no LipState arrives; 0 disables [s]')
-        self.fallback_timeout = p('fallback_timeout', 1.0, 'the timer takes over after this '
-                                  'long without a LipState [s]')
-        self.snapshot_wait = p('snapshot_wait', 0.02, 'after a touchdown, wait at most this '
-                               'long (steady clock) for a detection stamped at or after it, '
-                               'so that all detections up to it are in [s]')
-        self.warn_period = p('warn_period', 5.0, 'throttle of each kind of warning [s]')
-        diag_period = p('diagnostics_period', 1.0, 'period of /diagnostics; 0 disables [s]')
+        v = self.params.values
+        self.frame_id = v['frame_id']
+        self.fallback_period = v['fallback_period']
+        self.snapshot_wait = v['snapshot_wait']
+        diag_period = v['diagnostics_period']
         self.counters = dict.fromkeys(('wrong_frame', 'malformed_messages', 'bad_robot_poses',
                                        'no_robot_pose', 'snapshots'), 0)
-        self._stamps = _Stamps()
+        self._stamps = EpochSeconds()
         self._odom: list[tuple[float, float, float]] = []   # (t, x, y), oldest first
         self._pending: list[tuple[Time, float, LipState, float]] = []
         self._last_lip: float | None = None                 # node-clock time [s]
@@ -141,22 +109,15 @@ class PedestrianTrackerNode(Node):
         self._received = 0                                  # messages since the last report
         self._diag_time = time.monotonic()
         self._accepted_wall = -math.inf                     # steady time of the last accepted
-        self.pub = self.create_publisher(PedestrianTrackArray, 'perception/pedestrian_tracks',
-                                         RELIABLE)
-        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', RELIABLE)
-        # raw: the detections are read straight from the CDR buffer (see cdr.py); best
-        # effort like any sensor. A deeper queue did not lose fewer frames of a 4x replay
-        # on a loaded machine (the node's CPU is the limit there) and lets an overloaded
-        # node lag ever more behind, so the default is the sensor-data profile's 5
-        mocap_qos = QoSProfile(depth=self._declare(
-            'mocap_queue_depth', 5, 'detection messages queued while the node is busy '
-            '(best effort: older ones are lost beyond this)'),
-            reliability=ReliabilityPolicy.BEST_EFFORT, durability=DurabilityPolicy.VOLATILE)
-        self.create_subscription(PoseArray, 'mocap/pedestrians', self._on_raw_detections,
-                                 mocap_qos, raw=True)
-        self.create_subscription(Odometry, 'robot/odom', self._on_odom,
-                                 qos_profile_sensor_data)
-        self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
+        self.pub = publisher(self, ifc.PEDESTRIAN_TRACKS)
+        self.diag_pub = publisher(self, ifc.DIAGNOSTICS)
+        # raw: the detections are read straight from the CDR buffer (see cdr.py)
+        mocap_qos = QoSProfile(depth=v['mocap_queue_depth'],
+                               reliability=ReliabilityPolicy.BEST_EFFORT,
+                               durability=DurabilityPolicy.VOLATILE)
+        subscription(self, ifc.MOCAP_PEDESTRIANS, self._on_raw_detections, mocap_qos, raw=True)
+        subscription(self, ifc.ROBOT_ODOM, self._on_odom)
+        subscription(self, ifc.LIP_STATE, self._on_lip)
         if self.fallback_period > 0:
             self.create_timer(self.fallback_period, self._on_fallback)
         # one-shot wait for late detections, armed by a touchdown (steady: it must expire
@@ -170,13 +131,24 @@ class PedestrianTrackerNode(Node):
             f'tracking in {self.frame_id!r}, radius {config.sensory_radius} m, '
             f'step {config.step_duration} s x {config.history_length}')
 
-    def _declare(self, name: str, default, description: str):
-        return self.declare_parameter(
-            name, default, ParameterDescriptor(description=description)).value
+    @property
+    def fallback_timeout(self) -> float:
+        return self.params['fallback_timeout']
+
+    @property
+    def warn_period(self) -> float:
+        return self.params['warn_period']
+
+    def _apply_parameter_changes(self) -> None:
+        """Live changes accepted since the last message, applied before this one."""
+        change = self.params.take()
+        if change is not None:
+            self.tracker.reconfigure(change.built)
 
     # ------------------------------------------------------------------ input
     def _on_raw_detections(self, data: bytes) -> None:
         """The subscription's callback: the serialized PoseArray, read without rclpy."""
+        self._apply_parameter_changes()
         fast = read_pose_array_xy(data)
         if fast is not None:
             self._ingest(Time(sec=fast.sec, nanosec=fast.nanosec), fast.frame_id, fast.xy)
@@ -225,6 +197,7 @@ class PedestrianTrackerNode(Node):
             self._odom.pop(0)
 
     def _on_lip(self, msg: LipState) -> None:
+        self._apply_parameter_changes()
         self._last_lip = self._now()
         self._pending.append((msg.header.stamp, self._stamps.seconds(msg.header.stamp), msg,
                               time.monotonic()))

@@ -17,7 +17,8 @@ from rosgraph_msgs.msg import Clock
 
 from szn_msgs.msg import LipState, PedestrianTrackArray
 from szn_perception.tracker import TrackerConfig
-from szn_perception.tracker_node import TRACKER_PARAMETERS, PedestrianTrackerNode
+from szn_perception.tracker_config import TRACKER_PARAMETERS
+from szn_perception.tracker_node import PedestrianTrackerNode
 
 
 def _time(t: float) -> Time:
@@ -216,7 +217,8 @@ def test_yaml_defaults_and_malformed_buffers() -> None:
                     for name in node._parameters
                     if name not in ('use_sim_time', 'start_type_description_service')}
         assert declared == params
-        assert tuple(TRACKER_PARAMETERS) == TrackerConfig.names()   # every field declared
+        # every config field declared
+        assert tuple(p.name for p in TRACKER_PARAMETERS) == TrackerConfig.names()
         for name in declared:
             assert node.describe_parameter(name).description, name
         # the raw subscription callback: a broken buffer is counted, never raised
@@ -293,3 +295,35 @@ def test_outlier_stamps_do_not_blind_the_tracker(harness) -> None:
     assert last.level == DiagnosticStatus.ERROR and 'no detection for' in last.message
     assert any(float(kv.value) > 20 for d in h.diagnostics for kv in d.status[0].values
                if kv.key == 'input_rate_hz')
+
+
+def test_live_gates_apply_at_the_next_message_and_the_history_shape_is_read_only() -> None:
+    from rclpy.parameter_client import AsyncParameterClient
+    h = _Harness([Parameter('use_sim_time', value=False)])
+    client = AsyncParameterClient(h.io, 'pedestrian_tracker')
+    try:
+        assert client.wait_for_services(5.0)
+
+        def set_(**values):
+            fut = client.set_parameters([Parameter(k, value=v) for k, v in values.items()])
+            deadline = time.monotonic() + 10
+            while not fut.done() and time.monotonic() < deadline:
+                h.spin(0.02)
+            return fut.result().results
+
+        for values, reason in [({'history_length': 4}, 'read-only'),
+                               ({'max_missing_time': -1.0}, 'out of range'),
+                               ({'fallback_period': 0.1}, 'read-only')]:
+            (r,) = set_(**values)
+            assert not r.successful and reason in r.reason, (values, r.reason)
+        assert all(r.successful for r in set_(sensory_radius=1.5, gate_chi2=20.0))
+        assert h.node.tracker.config.sensory_radius == 4.0     # not before the next message
+        h.mocap.publish(_poses(_time(100.0), [(1.0, 1.0)]))
+        deadline = time.monotonic() + 5
+        while h.node.tracker.counters['messages'] == 0 and time.monotonic() < deadline:
+            h.spin(0.02)
+        assert h.node.tracker.config.sensory_radius == 1.5
+        assert h.node.tracker.config.gate_chi2 == 20.0
+        assert h.node.tracker.config.history_length == 8
+    finally:
+        h.close()

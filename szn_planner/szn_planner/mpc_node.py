@@ -25,35 +25,27 @@ import numpy as np
 from builtin_interfaces.msg import Duration
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Point, PoseStamped
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.timer import Timer
-from visualization_msgs.msg import MarkerArray
 
-from szn_cli.node_main import spin_node
 from szn_msgs.msg import Footstep, FootstepPlan, LipState, LowLevelStatus, \
     PedestrianPredictionArray, PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, \
     ZonotopeSequence
+from szn_util import interfaces as ifc
+from szn_util.interfaces import publisher, subscription
+from szn_util.node_main import spin_node
+from szn_util.node_parameters import NodeParameters
+from szn_util.stamps import to_ns
 
-from .lip import foot_positions
+from .lip import foot_positions, LipParams
 from .mpc.scene import EgoState, Pedestrians, Plan
 from .perception_health import PerceptionReport
-from .pipeline import load_planner, MPC_PARAMETERS, step_loop
+from .pipeline import load_planner, loop_settings, LoopSettings, MPC_PARAMETERS, \
+    reconfigure, robot_lip, step_loop
 from .plan_markers import plan_markers
 from .step_loop import Command, Touchdown
 from .networks import szn
 from .threads import one_blas_thread
-
-RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-COMMAND = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
-GOAL = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                  durability=DurabilityPolicy.TRANSIENT_LOCAL)
-GOAL_VOLATILE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-
-
-def _stamp_ns(stamp) -> int:
-    return stamp.sec * 1_000_000_000 + stamp.nanosec
 
 
 class MpcNode(Node):
@@ -61,16 +53,15 @@ class MpcNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__('szn_mpc', **kwargs)
-        values = {prm.name: self._declare(prm.name, prm.default, prm.description, prm.range)
-                  for prm in MPC_PARAMETERS}
+        self._robot_lips: dict[str, LipParams] = {}
+        # every parameter from pipeline.MPC_PARAMETERS; building the loop settings
+        # validates the start values (a bad robot file: one FATAL line from spin_node)
+        # and each live change (refused with the reason)
+        self.params = NodeParameters(self, MPC_PARAMETERS, self._settings)
+        values = self.params.values
         mode = values['mode']
-        self.step_width = values['step_width']
-        self.prediction_timeout = values['prediction_timeout']
-        self.require_prediction = values['require_prediction']
         self.frame_id = values['frame_id']
-        # the robot profile, the weights and the GP are read here: a bad file is one
-        # FATAL line (ValueError) from spin_node
-        self.planner = load_planner(values)
+        self.planner = load_planner(values, self._robot_lip(values['robot']))
         self.loop = step_loop(self.planner, values)
         cfg = self.planner.cfg
         self._prediction: PedestrianPredictionArray | None = None
@@ -82,28 +73,23 @@ class MpcNode(Node):
         self._newest: LipState | None = None      # the newest touchdown received
         self._fallen: LowLevelStatus | None = None
         self._tracker_note = ''                   # the tracker's diagnostics when not OK
-        self.pub_cmd = self.create_publisher(StepCommand, 'planner/step_command', COMMAND)
-        self.pub_plan = self.create_publisher(FootstepPlan, 'planner/footstep_plan', RELIABLE)
-        self.pub_social = self.create_publisher(ZonotopeSequence, 'planner/social_zonotopes',
-                                                RELIABLE)
-        self.pub_status = self.create_publisher(PlannerStatus, 'planner/status', RELIABLE)
-        self.pub_markers = self.create_publisher(MarkerArray, 'visualization/planner', RELIABLE)
+        self.pub_cmd = publisher(self, ifc.STEP_COMMAND)
+        self.pub_plan = publisher(self, ifc.FOOTSTEP_PLAN)
+        self.pub_social = publisher(self, ifc.SOCIAL_ZONOTOPES)
+        self.pub_status = publisher(self, ifc.PLANNER_STATUS)
+        self.pub_markers = publisher(self, ifc.PLANNER_MARKERS)
         # latched goals (the launcher's, for a respawned planner) and plain reliable
         # volatile ones (`ros2 topic pub`, RViz), which a transient-local subscription
         # would not match; a latched goal that reaches both is taken once
-        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, GOAL)
-        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, GOAL_VOLATILE)
+        subscription(self, ifc.GOAL_POSE, self._on_goal)
+        subscription(self, ifc.GOAL_POSE, self._on_goal, ifc.GOAL_VOLATILE)
         self._last_goal_msg: PoseStamped | None = None
-        self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
-        self.create_subscription(PedestrianPredictionArray, 'prediction/pedestrians',
-                                 self._on_prediction, RELIABLE)
+        subscription(self, ifc.LIP_STATE, self._on_lip)
+        subscription(self, ifc.PEDESTRIAN_PREDICTIONS, self._on_prediction)
         if mode == 'coupled':
-            self.create_subscription(PedestrianTrackArray, 'perception/pedestrian_tracks',
-                                     self._on_tracks, RELIABLE)
-        self.create_subscription(LowLevelStatus, 'robot/lowlevel_status', self._on_lowlevel,
-                                 RELIABLE)
-        self.create_subscription(DiagnosticArray, '/diagnostics', self._on_diagnostics,
-                                 RELIABLE)
+            subscription(self, ifc.PEDESTRIAN_TRACKS, self._on_tracks)
+        subscription(self, ifc.LOWLEVEL_STATUS, self._on_lowlevel)
+        subscription(self, ifc.DIAGNOSTICS, self._on_diagnostics)
         # after a fall no touchdowns come: the fallen status is repeated once a step
         self._fallen_timer = self.create_timer(cfg.lip.step_duration, self._publish_fallen,
                                                autostart=False)
@@ -114,15 +100,33 @@ class MpcNode(Node):
             f"{lip.dx_bounds[1]:g} m, side step "
             f"{lip.lateral_step_bound if lip.lateral else 0:g} m")
 
-    def _declare(self, name: str, default, description: str, bounds=None):
-        desc = ParameterDescriptor(description=description)
-        if bounds is not None and isinstance(default, float):
-            desc.floating_point_range = [FloatingPointRange(from_value=float(bounds[0]),
-                                                            to_value=float(bounds[1]))]
-        elif bounds is not None:
-            desc.integer_range = [IntegerRange(from_value=int(bounds[0]),
-                                               to_value=int(bounds[1]), step=1)]
-        return self.declare_parameter(name, default, desc).value
+    def _robot_lip(self, robot: str) -> LipParams:
+        if robot not in self._robot_lips:
+            self._robot_lips[robot] = robot_lip(robot)
+        return self._robot_lips[robot]
+
+    def _settings(self, values: dict) -> LoopSettings:
+        return loop_settings(values, self._robot_lip(values['robot']))
+
+    def _apply_parameter_changes(self) -> None:
+        """Live parameter changes accepted since the last solve, applied before this one."""
+        change = self.params.take()
+        if change is not None:
+            reconfigure(self.loop, change.built)
+            self.get_logger().info('applied: ' + ', '.join(
+                f'{n} = {change.values[n]!r}' for n in sorted(change.names)))
+
+    @property
+    def prediction_timeout(self) -> float:
+        return self.params['prediction_timeout']
+
+    @property
+    def require_prediction(self) -> bool:
+        return self.params['require_prediction']
+
+    @property
+    def step_width(self) -> float:
+        return self.params['step_width']
 
     # -- inputs ------------------------------------------------------------------------
     def _on_goal(self, msg: PoseStamped) -> None:
@@ -151,12 +155,13 @@ class MpcNode(Node):
         self._publish_status(PlannerStatus.STATUS_INVALID_INPUT, message)
 
     def _on_lip(self, msg: LipState) -> None:
+        self._apply_parameter_changes()           # a new prediction_timeout, say
         while self._spent:                        # timers cancelled in their callbacks
             self.destroy_timer(self._spent.pop())
-        stamp = _stamp_ns(msg.header.stamp)
+        stamp = to_ns(msg.header.stamp)
         if self._fallen is not None or stamp in self._answered or stamp in self._pending:
             return
-        if self._newest is None or stamp > _stamp_ns(self._newest.header.stamp):
+        if self._newest is None or stamp > to_ns(self._newest.header.stamp):
             self._newest = msg
         # each touchdown waits for its own prediction or its own timeout: a newer
         # touchdown does not cancel an older one's solve (one command per touchdown)
@@ -164,17 +169,17 @@ class MpcNode(Node):
         self._deadlines[stamp] = self.create_timer(
             self.prediction_timeout, lambda: self._on_timeout(stamp))
         pred = self._prediction
-        if pred is not None and _stamp_ns(pred.header.stamp) >= stamp:
+        if pred is not None and to_ns(pred.header.stamp) >= stamp:
             self._solve_through(stamp, pred)
 
     def _on_tracks(self, msg: PedestrianTrackArray) -> None:
-        self._tracks[_stamp_ns(msg.header.stamp)] = msg
+        self._tracks[to_ns(msg.header.stamp)] = msg
         while len(self._tracks) > 4:
             self._tracks.pop(min(self._tracks))
 
     def _on_prediction(self, msg: PedestrianPredictionArray) -> None:
         self._prediction = msg
-        self._solve_through(_stamp_ns(msg.header.stamp), msg)
+        self._solve_through(to_ns(msg.header.stamp), msg)
 
     def _on_timeout(self, stamp: int) -> None:
         timer = self._deadlines.get(stamp)
@@ -224,7 +229,7 @@ class MpcNode(Node):
         if msg is None or not msg.predictions:
             return Pedestrians.empty()
         hist_by_id: dict[int, np.ndarray] = {}
-        tracks = self._tracks.get(_stamp_ns(msg.tracks_stamp))
+        tracks = self._tracks.get(to_ns(msg.tracks_stamp))
         if tracks is not None:
             for t in tracks.tracks:
                 h = np.array([[q.x, q.y] for q in t.history]).reshape(-1, 2)
@@ -272,13 +277,14 @@ class MpcNode(Node):
         now = self.get_clock().now().nanoseconds
         if now == 0:
             return None
-        latest = _stamp_ns(prediction.latest_detection_stamp)
+        latest = to_ns(prediction.latest_detection_stamp)
         age = (now - latest) * 1e-9 if latest else math.inf
         return PerceptionReport(now * 1e-9, age, len(prediction.predictions),
                                 tracker_note=self._tracker_note)
 
     def _solve(self, stamp: int, prediction: PedestrianPredictionArray | None,
                invalid: str = '') -> None:
+        self._apply_parameter_changes()
         lip = self._drop(stamp)
         td = Touchdown(EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading,
                                 lip.lateral_velocity), int(lip.step_index),
@@ -293,7 +299,7 @@ class MpcNode(Node):
                 report = self._perception(prediction)
         result = self.loop.on_touchdown(td, peds, invalid, report)
         newest = self._newest
-        if _stamp_ns(newest.header.stamp) > stamp:
+        if to_ns(newest.header.stamp) > stamp:
             # the low level latches the newest command at a touchdown: this one arrives
             # after the next touchdown, and that touchdown still gets its own command
             late = f'late: solved after the touchdown of step {newest.step_index}'

@@ -3,28 +3,30 @@
 Subscribes the tracker's PedestrianTrackArray, the ego LipState (its position) and the
 planner's FootstepPlan (its next CoM step conditions PPN through E_next, paper
 Sec. VI-A); publishes a PedestrianPredictionArray for every track snapshot, and a
-MarkerArray of the zonotope outlines for RViz / Foxglove.
+MarkerArray of the zonotope outlines for RViz / Foxglove. The live parameters (sensory
+radius, how many to predict, z mode, history needed, markers) change at the next snapshot.
 """
 from __future__ import annotations
 
 import numpy as np
 from geometry_msgs.msg import Point
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from szn_cli.node_main import spin_node
 from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, \
     PedestrianTrackArray, Zonotope, ZonotopeSequence
+from szn_util import interfaces as ifc
+from szn_util.interfaces import publisher, subscription
+from szn_util.node_main import spin_node
+from szn_util.node_parameters import NodeParameters
+from szn_util.stamps import to_seconds
 
 from .networks.shipped import resolve
-from .pipeline import load_predictor, PREDICTION_PARAMETERS
+from .pipeline import load_predictor, PREDICTION_PARAMETERS, predictor_settings, \
+    reconfigure_predictor
 from .prediction import TrackInput
 from .zonotope_vertices import vertices
-
-RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
 
 class PredictionNode(Node):
@@ -32,27 +34,23 @@ class PredictionNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__('szn_prediction', **kwargs)
-        values = {prm.name: self._declare(prm.name, prm.default, prm.description)
-                  for prm in PREDICTION_PARAMETERS}
+        self.params = NodeParameters(self, PREDICTION_PARAMETERS, predictor_settings)
+        values = self.params.values
         self.predictor = load_predictor(values)
         self.frame_id = values['frame_id']
-        self.publish_markers = values['publish_markers']
         self._lip: LipState | None = None
         self._plan: FootstepPlan | None = None
-        self.pub = self.create_publisher(PedestrianPredictionArray, 'prediction/pedestrians',
-                                         RELIABLE)
-        self.marker_pub = self.create_publisher(
-            MarkerArray, 'visualization/pedestrian_zonotopes', RELIABLE)
-        self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
-        self.create_subscription(FootstepPlan, 'planner/footstep_plan', self._on_plan, RELIABLE)
-        self.create_subscription(PedestrianTrackArray, 'perception/pedestrian_tracks',
-                                 self._on_tracks, RELIABLE)
+        self.pub = publisher(self, ifc.PEDESTRIAN_PREDICTIONS)
+        self.marker_pub = publisher(self, ifc.PEDESTRIAN_ZONOTOPE_MARKERS)
+        subscription(self, ifc.LIP_STATE, self._on_lip)
+        subscription(self, ifc.FOOTSTEP_PLAN, self._on_plan)
+        subscription(self, ifc.PEDESTRIAN_TRACKS, self._on_tracks)
         self.get_logger().info(f'PPN from {resolve(values["weights"] or "ppn")}, radius '
                                f'{self.predictor.sensory_radius} m')
 
-    def _declare(self, name: str, default, description: str):
-        return self.declare_parameter(
-            name, default, ParameterDescriptor(description=description)).value
+    @property
+    def publish_markers(self) -> bool:
+        return self.params['publish_markers']
 
     def _on_lip(self, msg: LipState) -> None:
         if np.isfinite(msg.x) and np.isfinite(msg.y):
@@ -79,6 +77,9 @@ class PredictionNode(Node):
         return np.zeros(2), False, 0
 
     def _on_tracks(self, msg: PedestrianTrackArray) -> None:
+        change = self.params.take()             # live changes, applied before this step
+        if change is not None:
+            reconfigure_predictor(self.predictor, change.built)
         if self._lip is None:
             self.get_logger().warn('no LipState yet: cannot place the ego, not predicting',
                                    throttle_duration_sec=5.0)
@@ -89,7 +90,7 @@ class PredictionNode(Node):
                              np.array(t.history_valid, dtype=bool)) for t in msg.tracks]
         stamp = msg.header.stamp
         result = self.predictor.predict(ego, ego_next, tracks,
-                                        time=stamp.sec + 1e-9 * stamp.nanosec)
+                                        time=to_seconds(stamp))
         if result.skipped:
             self.get_logger().warn(
                 'skipped tracks: ' + ', '.join(f'{k} ({v})' for k, v in

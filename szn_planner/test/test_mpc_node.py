@@ -68,8 +68,8 @@ class Graph:
         self.lip = self.io.create_publisher(LipState, 'robot/lip_state', 10)
         self.pred = self.io.create_publisher(PedestrianPredictionArray,
                                              'prediction/pedestrians', 10)
-        from szn_planner.mpc_node import GOAL
-        self.goal = self.io.create_publisher(PoseStamped, 'goal_pose', GOAL)
+        from szn_util.interfaces import GOAL_POSE
+        self.goal = self.io.create_publisher(PoseStamped, 'goal_pose', GOAL_POSE.qos)
         self.executor = rclpy.executors.SingleThreadedExecutor(context=context)
         self.executor.add_node(self.node)
         self.executor.add_node(self.io)
@@ -345,5 +345,69 @@ def test_old_detections_slow_the_robot_with_a_distinct_status(context) -> None:
         speeds = [c.sagittal_velocity for c in g.cmds]
         assert max(speeds[2:7]) <= 0.2 + 1e-9 and speeds[6] == pytest.approx(0.0), speeds
         assert speeds[7] > speeds[6]
+    finally:
+        g.close()
+
+
+def _set(g: Graph, client, **values):
+    """Set parameters through the node's parameter service (what `ros2 param set` calls);
+    the results, one per parameter."""
+    fut = client.set_parameters([Parameter(k, value=v) for k, v in values.items()])
+    assert g.spin_until(fut.done, 10.0), 'no answer from the parameter service'
+    return fut.result().results
+
+
+def test_live_parameters_apply_at_the_next_step_and_the_rest_are_refused(context) -> None:
+    from rclpy.parameter_client import AsyncParameterClient
+    g = Graph(context)
+    client = AsyncParameterClient(g.io, 'szn_mpc')
+    try:
+        assert client.wait_for_services(5.0)
+        fut = client.describe_parameters(['mode', 'safety_distance', 'on_infeasible'])
+        assert g.spin_until(fut.done, 10.0)
+        mode, safety, on_inf = fut.result().descriptors
+        assert mode.read_only and not safety.read_only
+        assert (safety.floating_point_range[0].from_value,
+                safety.floating_point_range[0].to_value) == (0.0, 3.0)
+        assert 'evade' in on_inf.additional_constraints
+        # refused, each with its reason, and nothing changes
+        for values, reason in [({'safety_distance': -1.0}, 'out of range'),
+                               ({'safety_distance': math.nan}, 'out of range'),
+                               ({'mode': 'bogus'}, 'read-only'),
+                               ({'horizon': 99}, 'read-only'),
+                               ({'on_infeasible': 'bogus'}, 'one of'),
+                               ({'w_goal': 'heavy'}, 'type'),
+                               ({'perception_stop_age': 0.3}, 'perception_max_age')]:
+            (result,) = _set(g, client, **values)
+            assert not result.successful and reason in result.reason, (values, result.reason)
+        assert g.node.get_parameter('safety_distance').value == 0.5
+        assert g.node.get_parameter('mode').value == 'decoupled'
+        # accepted: answered at once, applied at the next touchdown's solve
+        assert all(r.successful for r in _set(g, client, w_goal=5.0, safety_distance=0.8))
+        assert g.node.get_parameter('w_goal').value == 5.0
+        assert g.node.planner.cfg.w_goal == 3.0               # no step yet
+        goal = PoseStamped()
+        goal.header.frame_id = 'world'
+        goal.pose.position.x = 6.0
+        g.goal.publish(goal)
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(3.0)
+        g.lip.publish(_touchdown(3, index=5))
+        g.pred.publish(_prediction(3, [(11, (1.2, 0.05))]))
+        assert g.spin_until(lambda: g.status), 'no planner output'
+        cfg = g.node.planner.cfg
+        assert cfg.w_goal == 5.0 and cfg.safety_distance == 0.8
+        assert g.status[0].status == PlannerStatus.STATUS_OK, g.status[0].message
+        # the new distance holds: the planned CoM keeps 0.8 m from the pedestrian's
+        # 0.3 m box (the box's center 1.2 m ahead)
+        pts = np.array([[p.x, p.y] for p in g.plans[0].com_waypoints[1:]])
+        assert np.min(np.linalg.norm(pts - [1.2, 0.05], axis=1)) > 0.8 + 0.3
+        # a live step-loop parameter reaches the loop too
+        assert all(r.successful for r in _set(g, client, goal_tolerance=1.5))
+        g.set_clock(4.0)
+        g.lip.publish(_touchdown(4, index=6))
+        g.pred.publish(_prediction(4, []))
+        assert g.spin_until(lambda: len(g.status) >= 2)
+        assert g.node.loop.goal_tolerance == 1.5
     finally:
         g.close()

@@ -17,7 +17,9 @@ Fault injection (tests, launch files): ``sim/push`` (geometry_msgs/Vector3Stampe
 impulse [N s] in world axes on the pelvis, spread over 0.1 s) pushes the robot now; the
 parameters ``push_time`` (simulation time [s]; negative: never), ``push_impulse`` ([x, y, z]
 [N s], world) and ``push_duration`` [s] schedule one push, e.g. ``push_time: 3.0,
-push_impulse: [0.0, 60.0, 0.0]`` knocks the walking robot over sideways.
+push_impulse: [0.0, 60.0, 0.0]`` knocks the walking robot over sideways; they are live
+(``ros2 param set /digit_bridge push_time 12.0`` schedules a push in a running simulation),
+as are ``command_timeout`` and ``stale_damping``.
 """
 from __future__ import annotations
 
@@ -27,21 +29,52 @@ import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import UInt8MultiArray
 
-from szn_cli.node_main import spin_node
 from szn_msgs.msg import JointCommand
+from szn_util.node_main import spin_node
+from szn_util.node_parameters import NodeParameters
+from szn_util.parameters import Param
 
 from .robot import JOINT_NAMES, DigitSim, base_rotation
 
 COMMAND_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
 # Lockstep needs every state message delivered: reliable, like the command.
 LOCKSTEP_STATE_QOS = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE)
+
+
+BRIDGE_PARAMETERS = (
+    Param('mode', 'lockstep', "'lockstep' (deterministic) or 'realtime'",
+          choices=('lockstep', 'realtime')),
+    Param('publish_rate', 500.0, 'state publication / control rate [Hz]', (1.0, 2000.0)),
+    Param('command_timeout', 0.05, 'older commands (simulation time) are dropped for joint '
+          'damping [s]', (1e-3, 60.0), live=True),
+    Param('stale_damping', 5.0, 'joint damping when commands are stale [N m s/rad]',
+          (0.0, 1e3), live=True),
+    Param('lockstep_resend_period', 0.5, 'lockstep: re-publish the waiting state after this '
+          'much wall time [s]', (0.01, 60.0)),
+    Param('model_path', '', 'MJCF file; empty: the packaged digit_like.xml'),
+    Param('viewer', False, 'open the MuJoCo viewer (needs a display)'),
+    Param('publish_clock', True, 'publish simulation time on /clock'),
+    Param('push_time', -1.0, 'fault injection: push the pelvis at this simulation time [s]; '
+          'negative: never', (-1.0, 1e6), live=True),
+    Param('push_impulse', [0.0, 0.0, 0.0], 'fault injection: the scheduled push, world axes '
+          '[N s]', live=True),
+    Param('push_duration', 0.1, 'fault injection: the scheduled push is spread over this '
+          'long [s]', (1e-3, 10.0), live=True),
+)
+
+
+def _check_push(values: dict) -> dict:
+    impulse = np.asarray(values['push_impulse'], float)
+    if impulse.shape != (3,) or not np.all(np.isfinite(impulse)):
+        raise ValueError(f'push_impulse must be 3 finite numbers [N s], not '
+                         f'{list(values["push_impulse"])}')
+    return values
 
 
 def to_time(t: float) -> Time:
@@ -60,31 +93,15 @@ class DigitBridge(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__('digit_bridge', **kwargs)
-        p = self._declare
-        self.mode = p('mode', 'lockstep', "'lockstep' (deterministic) or 'realtime'")
-        if self.mode not in ('lockstep', 'realtime'):
-            raise ValueError(f"mode must be 'lockstep' or 'realtime', not {self.mode!r}")
-        rate = p('publish_rate', 500.0, 'state publication / control rate [Hz]')
-        self.command_timeout = p('command_timeout', 0.05, 'older commands (simulation time) '
-                                 'are dropped for joint damping [s]')
-        self.damping = p('stale_damping', 5.0, 'joint damping when commands are stale '
-                         '[N m s/rad]')
-        self.resend_period = p('lockstep_resend_period', 0.5, 'lockstep: re-publish the '
-                               'waiting state after this much wall time [s]')
-        model_path = p('model_path', '', 'MJCF file; empty: the packaged digit_like.xml')
-        self.viewer_on = p('viewer', False, 'open the MuJoCo viewer (needs a display)')
-        self.publish_clock = p('publish_clock', True, 'publish simulation time on /clock')
-        self.push_time = p('push_time', -1.0, 'fault injection: push the pelvis at this '
-                           'simulation time [s]; negative: never')
-        self.push_impulse = np.asarray(p('push_impulse', [0.0, 0.0, 0.0], 'fault injection: '
-                                         'the scheduled push, world axes [N s]'), float)
-        self.push_duration = p('push_duration', 0.1, 'fault injection: the scheduled push '
-                               'is spread over this long [s]')
-        if (self.push_impulse.shape != (3,) or not np.all(np.isfinite(self.push_impulse))
-                or not self.push_duration > 0.0):
-            raise ValueError(f'push_impulse must be 3 finite numbers [N s] and push_duration '
-                             f'> 0 s, not {self.push_impulse.tolist()} and '
-                             f'{self.push_duration}')
+        self.params = NodeParameters(self, BRIDGE_PARAMETERS, _check_push)
+        v = self.params.values
+        self.mode = v['mode']
+        rate = v['publish_rate']
+        self.resend_period = v['lockstep_resend_period']
+        model_path = v['model_path']
+        self.viewer_on = v['viewer']
+        self.publish_clock = v['publish_clock']
+        self._pushed = False             # the scheduled push happened
         self.sim = DigitSim(model_path or None)
         self.substeps = max(1, int(round(1.0 / (rate * self.sim.dt))))
         self.last_command_t = -np.inf
@@ -115,9 +132,26 @@ class DigitBridge(Node):
         self.get_logger().info(f'{self.mode} mode, physics {1.0 / self.sim.dt:.0f} Hz, state '
                                f'every {self.substeps} ticks')
 
-    def _declare(self, name: str, default, description: str):
-        return self.declare_parameter(
-            name, default, ParameterDescriptor(description=description)).value
+    # the live parameters, as of the last physics step
+    @property
+    def command_timeout(self) -> float:
+        return self.params['command_timeout']
+
+    @property
+    def damping(self) -> float:
+        return self.params['stale_damping']
+
+    @property
+    def push_time(self) -> float:
+        return self.params['push_time']
+
+    @property
+    def push_impulse(self) -> np.ndarray:
+        return np.asarray(self.params['push_impulse'], float)
+
+    @property
+    def push_duration(self) -> float:
+        return self.params['push_duration']
 
     # -- commands ---------------------------------------------------------------------
     def _on_command(self, msg: JointCommand) -> None:
@@ -153,14 +187,17 @@ class DigitBridge(Node):
     # -- simulation ---------------------------------------------------------------------
     def advance(self) -> None:
         """One control period of physics (stale commands -> damping)."""
+        change = self.params.take()
+        if change is not None and change.names & {'push_time', 'push_impulse', 'push_duration'}:
+            self._pushed = False         # a push set at run time is a new one
         if self.sim.data.time - self.last_command_t > self.command_timeout:
             self.sim.damp(self.damping)
-        if 0.0 <= self.push_time <= self.sim.data.time:
+        if not self._pushed and 0.0 <= self.push_time <= self.sim.data.time:
             self.get_logger().info(f'fault injection: pushing the pelvis with '
                                    f'{self.push_impulse.tolist()} N s at t = '
                                    f'{self.sim.data.time:.3f} s')
             self.sim.push(self.push_impulse, self.push_duration)
-            self.push_time = -1.0        # once
+            self._pushed = True          # once
         self.sim.step(self.substeps)
         self.steps_taken += 1
         if self.viewer is not None and self.viewer.is_running():

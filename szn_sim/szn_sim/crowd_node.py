@@ -5,9 +5,10 @@ Steps a :mod:`szn_sim.crowd` crowd (social force, ORCA or the UNIV replay) in fi
 /clock in lockstep, or a bag's) the crowd advances by simulated time, not wall time.
 Publishes the pedestrians as an anonymous ``geometry_msgs/PoseArray`` on
 ``mocap/pedestrians`` at ``rate`` with Gaussian noise, per-pedestrian and whole-frame
-dropout, stamped with the time of the crowd state. In visible mode the pedestrians react
-to the robot pose from ``robot/odom`` (nav_msgs/Odometry); in invisible mode (and always
-for a replay) they ignore it.
+dropout, stamped with the time of the crowd state; the noise, the dropouts and the
+shuffling are live parameters (fault injection in a running graph). In visible mode the
+pedestrians react to the robot pose from ``robot/odom`` (nav_msgs/Odometry); in invisible
+mode (and always for a replay) they ignore it.
 """
 from __future__ import annotations
 
@@ -17,12 +18,13 @@ from dataclasses import replace
 import numpy as np
 from geometry_msgs.msg import Pose, PoseArray
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from rclpy.time import Time
 
-from szn_cli.node_main import spin_node
+from szn_util.node_main import spin_node
+from szn_util.node_parameters import NodeParameters
+from szn_util.parameters import Param
 
 from .crowd import CROWD_KINDS, load_scenario, make_crowd
 from .crowd.scene import placement_warnings
@@ -33,45 +35,48 @@ def yaw_of(q) -> float:
     return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
+CROWD_PARAMETERS = (
+    Param('kind', 'social_force', 'crowd model', choices=tuple(CROWD_KINDS)),
+    Param('scenario', 'paper_open_space', 'scenario YAML: a path, or the name of one in '
+          'szn_sim/config/scenarios'),
+    Param('n_pedestrians', 30, 'pedestrians of a random scene (a scripted scenario brings '
+          'its own)', (0, 10000)),
+    Param('robot_visible', True, 'pedestrians react to the robot (replay: never)'),
+    Param('seed', 0, 'seed of the crowd, the robot start (if sampled) and the noise',
+          (0, 2 ** 31 - 1)),
+    Param('robot_start', [math.nan, math.nan], 'robot start [x, y] for the spawn clearance '
+          "[m]; NaN: the scenario's, or sampled from seed"),
+    Param('rate', 20.0, 'PoseArray publish rate [Hz] (of the node clock)', (0.1, 1000.0)),
+    Param('crowd_dt', 0.05, 'crowd step [s] of the node clock', (1e-3, 1.0)),
+    Param('position_noise', 0.01, 'std of the Gaussian noise on each published position [m]',
+          (0.0, 10.0), live=True),
+    Param('detection_dropout', 0.0, 'probability that a pedestrian is missing from a '
+          'message', (0.0, 1.0), live=True),
+    Param('frame_dropout', 0.0, 'probability that a whole message is not sent', (0.0, 1.0),
+          live=True),
+    Param('shuffle', True, 'publish the pedestrians in random order (anonymous detections)',
+          live=True),
+    Param('frame_id', 'world', 'frame of the published poses'),
+    Param('max_catch_up', 1.0, 'a clock jump longer than this [s] is skipped, not simulated',
+          (1e-3, 1e6)),
+    Param('data_dir', '', 'ETH/UCY folder for replay; empty: $SZN_DATA_DIR, else the shared '
+          'datasets'),
+)
+
+
 class CrowdSimNode(Node):
     """Thin ROS wrapper around :func:`szn_sim.crowd.make_crowd`."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__('crowd_sim', **kwargs)
-        p = self._declare
-        kind = p('kind', 'social_force', f'crowd model: one of {", ".join(CROWD_KINDS)}')
-        scenario = p('scenario', 'paper_open_space', 'scenario YAML: a path, or the name of '
-                     'one in szn_sim/config/scenarios')
-        n = p('n_pedestrians', 30, 'pedestrians of a random scene (a scripted scenario '
-              'brings its own)')
-        visible = p('robot_visible', True, 'pedestrians react to the robot (replay: never)')
-        seed = p('seed', 0, 'seed of the crowd, the robot start (if sampled) and the noise')
-        start = p('robot_start', [math.nan, math.nan], 'robot start [x, y] for the spawn '
-                  'clearance [m]; NaN: the scenario\'s, or sampled from seed')
-        rate = p('rate', 20.0, 'PoseArray publish rate [Hz] (of the node clock)')
-        self.crowd_dt = p('crowd_dt', 0.05, 'crowd step [s] of the node clock')
-        self.noise = p('position_noise', 0.01, 'std of the Gaussian noise on each '
-                       'published position [m]')
-        self.dropout = p('detection_dropout', 0.0, 'probability that a pedestrian is '
-                         'missing from a message')
-        self.frame_dropout = p('frame_dropout', 0.0, 'probability that a whole message is '
-                               'not sent')
-        self.shuffle = p('shuffle', True, 'publish the pedestrians in random order '
-                         '(anonymous detections)')
-        self.frame_id = p('frame_id', 'world', 'frame of the published poses')
-        self.max_catch_up = p('max_catch_up', 1.0, 'a clock jump longer than this [s] is '
-                              'skipped, not simulated')
-        data_dir = p('data_dir', '', 'ETH/UCY folder for replay; empty: $SZN_DATA_DIR, else '
-                     'the shared datasets')
-        for name, value, lo, hi in (('rate', rate, 0.0, math.inf),
-                                    ('crowd_dt', self.crowd_dt, 0.0, math.inf),
-                                    ('position_noise', self.noise, -1e-12, math.inf),
-                                    ('detection_dropout', self.dropout, -1e-12, 1.0),
-                                    ('frame_dropout', self.frame_dropout, -1e-12, 1.0),
-                                    ('max_catch_up', self.max_catch_up, 0.0, math.inf)):
-            if not (math.isfinite(value) and lo < value <= hi):
-                raise ValueError(f'parameter {name} = {value} is out of range')
-
+        self.params = NodeParameters(self, CROWD_PARAMETERS)
+        v = self.params.values
+        kind, scenario, n = v['kind'], v['scenario'], v['n_pedestrians']
+        visible, seed, start, rate = v['robot_visible'], v['seed'], v['robot_start'], v['rate']
+        self.crowd_dt = v['crowd_dt']
+        self.frame_id = v['frame_id']
+        self.max_catch_up = v['max_catch_up']
+        data_dir = v['data_dir']
         scene = load_scenario(scenario)
         if len(start) != 2:
             raise ValueError(f'parameter robot_start must be [x, y], got {list(start)}')
@@ -100,9 +105,22 @@ class CrowdSimNode(Node):
             f'{"visible" if visible else "invisible"}, start {self.crowd.scene.robot_start}, '
             f'goal {scene.robot_goal}')
 
-    def _declare(self, name: str, default, description: str):
-        return self.declare_parameter(
-            name, default, ParameterDescriptor(description=description)).value
+    # the live detection faults, as of the last published frame
+    @property
+    def noise(self) -> float:
+        return self.params['position_noise']
+
+    @property
+    def dropout(self) -> float:
+        return self.params['detection_dropout']
+
+    @property
+    def frame_dropout(self) -> float:
+        return self.params['frame_dropout']
+
+    @property
+    def shuffle(self) -> bool:
+        return self.params['shuffle']
 
     def _on_odom(self, msg: Odometry) -> None:
         pose, twist = msg.pose.pose, msg.twist.twist
@@ -122,6 +140,7 @@ class CrowdSimNode(Node):
         return self.get_clock().now().nanoseconds * 1e-9
 
     def _tick(self) -> None:
+        self.params.take()                 # live noise and dropout, from this frame on
         now = self._now()
         if self._t is None:
             self._t = now

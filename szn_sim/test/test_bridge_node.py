@@ -110,10 +110,20 @@ def test_a_scheduled_push_is_applied_once_at_its_time() -> None:
             bridge.advance()
         # about 10 N s into a 48 kg robot standing on its feet: it moves to the left
         assert bridge.sim.data.qvel[1] > 0.05
-        assert bridge.push_time < 0.0                     # once
+        assert bridge._pushed                             # once
         for _ in range(5):                                # the push ends at 0.054 s
             bridge.advance()
         assert bridge.sim.data.xfrc_applied[bridge.sim._base, 1] == 0.0
+        # a push scheduled at run time (ros2 param set): applied at its time, once more
+        assert bridge.set_parameters([Parameter('push_time', value=0.08)])[0].successful
+        assert bridge.set_parameters([Parameter('stale_damping', value=4.0)])[0].successful
+        while bridge.sim.data.time < 0.08 - 1e-9:        # not yet
+            bridge.advance()
+            assert bridge.sim.data.xfrc_applied[bridge.sim._base, 1] == 0.0
+        bridge.advance()
+        assert bridge.sim.data.xfrc_applied[bridge.sim._base, 1] > 0.0
+        (mode,) = bridge.set_parameters([Parameter('mode', value='realtime')])
+        assert not mode.successful and 'read-only' in mode.reason
         bridge.destroy_node()
         with pytest.raises(ValueError, match='push_impulse'):
             DigitBridge(context=context, parameter_overrides=[

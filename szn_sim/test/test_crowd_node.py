@@ -186,12 +186,15 @@ def test_noise_and_dropout_match_their_parameters(context) -> None:
 
 
 @pytest.mark.parametrize('params,match', [
-    ({'kind': 'walkers'}, 'unknown crowd kind'),
+    ({'kind': 'walkers'}, 'kind.*not one of'),
     ({'scenario': 'no_such_scene'}, 'unknown scenario'),
     ({'n_pedestrians': 0}, 'n_pedestrians'),
     ({'detection_dropout': 1.5}, 'detection_dropout'),
     ({'robot_start': [1.0]}, 'robot_start'),
 ])
 def test_bad_parameters_stop_the_node_with_a_clear_error(context, params, match) -> None:
-    with pytest.raises(ValueError, match=match):
+    # a range is rclpy's own check (InvalidParameterValueException); spin_node makes either
+    # one FATAL line
+    from rclpy.exceptions import InvalidParameterValueException
+    with pytest.raises((ValueError, InvalidParameterValueException), match=match):
         _node(context, **params)

@@ -18,7 +18,7 @@ import pytest
 NODE = r'''
 import sys, time
 from rclpy.node import Node
-from szn_cli.node_main import spin_node
+from szn_util.node_main import spin_node
 
 class Demo(Node):
     def __init__(self):

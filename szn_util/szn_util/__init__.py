@@ -1,0 +1,1 @@
+"""What every szn node shares: entry point, parameters, interface contract, stamps."""
