@@ -7,15 +7,18 @@ context is invalid`` or in ``take_message``), the node destroyed before the cont
 a watchdog that ends a process whose stop hangs. Bad input at start (a parameter of the
 wrong type or out of range, a bad scenario or weight file: ValueError) is one FATAL line
 and exit code 2; parameter overrides that name no declared parameter are warned about.
+With ``$SZN_PROFILE_DIR`` set, the spin loop is profiled (cProfile) into that folder, one
+``<node>.prof`` per node.
 """
 from __future__ import annotations
 
+import contextlib
 import difflib
 import os
 import signal
 import sys
 import threading
-from typing import Callable
+from typing import Callable, Iterator
 
 import rclpy
 from rclpy.exceptions import InvalidParameterTypeException, \
@@ -28,6 +31,7 @@ from rclpy.signals import SignalHandlerOptions
 STOP_GRACE_S = 1.5      # a stop that takes longer than this after the signal is cut short
 SPIN_PERIOD_S = 0.1     # the longest the spin loop waits before it looks at the stop flag
 EXIT_BAD_INPUT = 2
+PROFILE_ENV = 'SZN_PROFILE_DIR'
 BAD_INPUT = (ValueError, InvalidParameterTypeException, InvalidParameterValueException,
              ParameterUninitializedException)
 
@@ -118,8 +122,9 @@ def spin_node(factory: Callable[[], Node], name: str, args=None) -> None:
                 node.get_logger().warning(warning)
             executor = SingleThreadedExecutor()
             executor.add_node(node)
-            while not stop.is_set() and rclpy.ok():
-                executor.spin_once(timeout_sec=SPIN_PERIOD_S)
+            with _profiled(name):
+                while not stop.is_set() and rclpy.ok():
+                    executor.spin_once(timeout_sec=SPIN_PERIOD_S)
             executor.remove_node(node)
             executor.shutdown()
     except ExternalShutdownException:
@@ -131,6 +136,25 @@ def spin_node(factory: Callable[[], Node], name: str, args=None) -> None:
         stop.done()
     if code:
         raise SystemExit(code)
+
+
+@contextlib.contextmanager
+def _profiled(name: str) -> Iterator[None]:
+    """With ``$SZN_PROFILE_DIR`` set, cProfile the spin loop into ``<dir>/<name>.prof``
+    (``python -m pstats``, snakeviz): where a node spends its time in a real graph."""
+    folder = os.environ.get(PROFILE_ENV)
+    if not folder:
+        yield
+        return
+    import cProfile
+    profile = cProfile.Profile()
+    profile.enable()
+    try:
+        yield
+    finally:
+        profile.disable()
+        os.makedirs(folder, exist_ok=True)
+        profile.dump_stats(os.path.join(folder, f'{name}.prof'))
 
 
 def _one_line(exc: BaseException) -> str:
