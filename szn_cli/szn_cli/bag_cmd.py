@@ -1,5 +1,6 @@
-"""Record, replay and summarize MCAP bags (rosbag2's MCAP layout: profile ros2, ros2msg
-schemas, CDR messages), readable by the mcap CLI, Foxglove and `ros2 bag`.
+"""Record, replay and summarize MCAP bags in the layout ROS 2 Jazzy's rosbag2 writes
+(profile ros2, ros2msg schemas, CDR messages, each channel's QoS and type hash, the
+rosbag2 metadata record), readable by the mcap CLI, Foxglove and `ros2 bag info|play`.
 
   szn bag record -o out/run.mcap --topics /planner/step_command /robot/lip_state
   szn bag record --all --duration 30
@@ -86,7 +87,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
     info = sub.add_parser('info', help='summarize an MCAP bag',
                           description='Duration, start and end, and message count and type '
-                          'of every topic, like `ros2 bag info`.')
+                          'of every topic, like `ros2 bag info`, and whether the bag\'s '
+                          'rosbag2 metadata record (what `ros2 bag info` reads) agrees.')
     info.add_argument('bag', type=Path, help='the .mcap file')
     info.add_argument('--json', action='store_true', help='print the summary as JSON')
     info.add_argument('--recover', action='store_true', help=RECOVER_HELP)
@@ -118,6 +120,10 @@ def run_info(args: argparse.Namespace) -> int:
             check = 'not checked (--quick)'
         else:
             check = f'{reader.verify()} chunks read, CRCs ok'
+        summary = reader.summary
+        if summary.rosbag2 is not None and summary.rosbag2_problem:
+            print(f'szn bag info: warning: the rosbag2 metadata record disagrees with the '
+                  f'bag: {summary.rosbag2_problem}', file=sys.stderr)
         if args.json:
             print(json.dumps({**summary_dict(reader.summary), 'integrity': check}, indent=2))
         else:

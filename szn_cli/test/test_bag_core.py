@@ -1,18 +1,23 @@
 """The ROS-free bag core: type names and definitions, QoS metadata, MCAP writing and
-reading (also by the plain mcap + mcap_ros2 libraries), damaged files, playback timing."""
+reading (also by the plain mcap + mcap_ros2 libraries), the rosbag2 metadata record,
+damaged files, playback timing."""
+import os
 import sys
 from pathlib import Path
 
 import pytest
+import yaml
 from mcap.reader import NonSeekingReader, make_reader
+from mcap.writer import Writer
 from mcap_ros2.decoder import DecoderFactory
 from rclpy.serialization import serialize_message
 from std_msgs.msg import String
 from szn_msgs.msg import LipState, StepCommand
 
 from szn_cli.bag import BagError
-from szn_cli.bag.definitions import (field_types, full_type_name, message_definition,
-                                     msg_file, split_type)
+from szn_cli.bag.definitions import (field_types, full_type_name, installed_type_hash,
+                                     message_definition, msg_file, split_type)
+from szn_cli.bag.info import format_summary
 from szn_cli.bag.mcap_io import BagReader, BagWriter
 from szn_cli.bag.qos import (INFINITE_NS, QosRecord, decode_profiles, encode_profiles,
                              playback_profile, request_for_offers)
@@ -59,13 +64,24 @@ def test_definition_has_every_dependency_once_in_rosbag2_layout() -> None:
                                     'geometry_msgs/Vector3'})
 
 
-def test_qos_round_trip_in_rosbag2_integer_form() -> None:
+def test_qos_round_trip_in_jazzy_name_form() -> None:
     profiles = [QosRecord(reliability='best_effort', depth=5),
                 QosRecord(durability='transient_local', deadline_ns=1_500_000_000)]
     text = encode_profiles(profiles)
-    assert 'reliability: 2' in text and 'durability: 1' in text
+    # metadata version 9: policies by rmw name, as Jazzy's recorder writes them
+    assert 'reliability: best_effort' in text and 'durability: transient_local' in text
+    assert 'history: keep_last' in text and 'liveliness: automatic' in text
     assert 'sec: 9223372036' in text and 'nsec: 854775807' in text  # infinite, as rmw
     assert decode_profiles(text) == profiles
+    assert yaml.safe_load(encode_profiles([])) == []  # a list, never an empty string
+
+
+def test_qos_reads_the_integer_form_of_older_bags() -> None:
+    old = ('- history: 1\n  depth: 5\n  reliability: 2\n  durability: 1\n'
+           '  deadline:\n    sec: 1\n    nsec: 500000000\n  liveliness: 1\n')
+    (p,) = decode_profiles(old)
+    assert (p.history, p.reliability, p.durability, p.deadline_ns) == (
+        'keep_last', 'best_effort', 'transient_local', 1_500_000_000)
 
 
 def test_qos_reads_jazzy_string_form() -> None:
@@ -149,6 +165,147 @@ def test_other_tools_read_our_bags(tmp_path: Path, compression: str) -> None:
         _assert_same(ros_msg, msg)
         assert decode_profiles(channel.metadata['offered_qos_profiles'])[0].reliability == \
             'best_effort'
+
+
+# What Jazzy's rosbag2 (rosbag2_storage/yaml.hpp, metadata version 9) writes in its
+# BagMetadata YAML, level by level; its decoder reads these keys and ignores others.
+BAG_KEYS = {'version', 'storage_identifier', 'duration', 'starting_time', 'message_count',
+            'topics_with_message_count', 'compression_format', 'compression_mode',
+            'relative_file_paths', 'files', 'custom_data', 'ros_distro'}
+TOPIC_KEYS = {'name', 'type', 'serialization_format', 'offered_qos_profiles',
+              'type_description_hash'}
+FILE_KEYS = {'path', 'starting_time', 'duration', 'message_count'}
+QOS_KEYS = {'history', 'depth', 'reliability', 'durability', 'deadline', 'lifespan',
+            'liveliness', 'liveliness_lease_duration', 'avoid_ros_namespace_conventions'}
+
+
+def _rosbag2_record(path: Path) -> tuple[dict, object]:
+    """The parsed ``serialized_metadata`` of the file's one ``rosbag2`` metadata record
+    (found through the summary's metadata index, as rosbag2 finds it), and the summary."""
+    with open(path, 'rb') as f:
+        reader = make_reader(f)
+        summary = reader.get_summary()
+        assert [i.name for i in summary.metadata_indexes] == ['rosbag2']
+        (record,) = [m for m in reader.iter_metadata() if m.name == 'rosbag2']
+    assert set(record.metadata) == {'serialized_metadata'}
+    return yaml.safe_load(record.metadata['serialized_metadata']), summary
+
+
+def test_writer_closes_with_the_rosbag2_record_jazzy_reads(tmp_path: Path) -> None:
+    msgs = _write(tmp_path / 'b.mcap')
+    info, summary = _rosbag2_record(tmp_path / 'b.mcap')
+    assert set(info) == BAG_KEYS
+    assert (info['version'], info['storage_identifier']) == (9, 'mcap')
+    assert (info['compression_format'], info['compression_mode']) == ('', '')  # chunks
+    assert info['ros_distro'] == os.environ.get('ROS_DISTRO', '')
+    times = [t for _, _, t in msgs]
+    span = max(times) - min(times)
+    assert info['message_count'] == len(msgs)
+    assert info['starting_time'] == {'nanoseconds_since_epoch': min(times)}
+    assert info['duration'] == {'nanoseconds': span}
+    assert info['relative_file_paths'] == ['b.mcap']
+    (file_info,) = info['files']
+    assert set(file_info) == FILE_KEYS and file_info['path'] == 'b.mcap'
+    assert (file_info['message_count'], file_info['duration']) == (len(msgs), info['duration'])
+    channels = {c.topic: c for c in summary.channels.values()}
+    counts = {}
+    for entry in info['topics_with_message_count']:
+        meta = entry['topic_metadata']
+        assert set(meta) == TOPIC_KEYS and meta['serialization_format'] == 'cdr'
+        channel = channels[meta['name']]
+        assert meta['type'] == summary.schemas[channel.schema_id].name
+        # every channel carries the installed type's hash, and the record the same
+        assert meta['type_description_hash'] == channel.metadata['topic_type_hash'] == \
+            installed_type_hash(meta['type'])
+        (qos,) = meta['offered_qos_profiles']  # version 9: a YAML list, names
+        assert set(qos) == QOS_KEYS and qos['reliability'] == 'best_effort'
+        assert 'reliability: best_effort' in channel.metadata['offered_qos_profiles']
+        counts[meta['name']] = entry['message_count']
+    assert counts == {'/szn/step_command': 4, '/chatter': 4, '/szn/lip_state': 1}
+    assert counts == {name: summary.statistics.channel_message_counts[c.id]
+                      for name, c in channels.items()}
+    # written at close: after the last chunk of messages, as rosbag2 writes it
+    assert summary.metadata_indexes[0].offset > max(
+        c.chunk_start_offset for c in summary.chunk_indexes)
+
+
+def test_hash_only_for_definitions_with_the_installed_structure(tmp_path: Path) -> None:
+    installed = message_definition('szn_msgs/LipState')
+    stale = '\n'.join(line for line in installed.splitlines()
+                      if not line.startswith('float64 lateral_velocity'))
+    with BagWriter(tmp_path / 'h.mcap') as writer:
+        writer.add_topic('/now', 'szn_msgs/msg/LipState', installed)
+        writer.add_topic('/stale', 'szn_msgs/msg/LipState', stale)
+        writer.add_topic('/given', 'szn_msgs/msg/LipState', stale, type_hash='RIHS01_ab')
+        writer.add_topic('/foreign', 'szn_not_installed_msgs/msg/X', 'float64 x\n')
+    info, _ = _rosbag2_record(tmp_path / 'h.mcap')
+    hashes = {e['topic_metadata']['name']: e['topic_metadata']['type_description_hash']
+              for e in info['topics_with_message_count']}
+    assert hashes == {'/now': installed_type_hash('szn_msgs/LipState'), '/stale': '',
+                      '/given': 'RIHS01_ab', '/foreign': ''}
+    assert info['message_count'] == 0 and info['starting_time'] == {
+        'nanoseconds_since_epoch': 0}
+    with BagReader(tmp_path / 'h.mcap') as reader:
+        assert {t.name: t.type_hash for t in reader.summary.topics} == hashes
+
+
+def _plain_bag(path: Path, record: str | None) -> None:
+    """A bag written by the plain mcap library: one String message, and a rosbag2 record
+    with ``record`` as serialized_metadata (none when None)."""
+    with open(path, 'wb') as f:
+        writer = Writer(f)
+        writer.start(profile='ros2', library='test')
+        schema = writer.register_schema('std_msgs/msg/String', 'ros2msg',
+                                        message_definition('std_msgs/String').encode())
+        channel = writer.register_channel('/chatter', 'cdr', schema, metadata={
+            'offered_qos_profiles': encode_profiles([QosRecord()]),
+            'topic_type_hash': installed_type_hash('std_msgs/String')})
+        writer.add_message(channel, T0, serialize_message(String(data='x')), T0)
+        if record is not None:
+            writer.add_metadata('rosbag2', {'serialized_metadata': record})
+        writer.finish()
+
+
+def test_info_reads_the_record_and_says_when_a_bag_lacks_it(tmp_path: Path) -> None:
+    _write(tmp_path / 'ours.mcap')
+    with BagReader(tmp_path / 'ours.mcap') as reader:
+        s = reader.summary
+    assert s.rosbag2 is not None and s.rosbag2_problem == ''
+    assert {(t.name, t.type, t.message_count, t.type_hash) for t in s.rosbag2.topics} == \
+        {(t.name, t.type, t.count, t.type_hash) for t in s.topics}
+    text = format_summary(s)
+    assert f'ROS Distro:        {os.environ.get("ROS_DISTRO", "")}' in text
+    assert 'rosbag2 metadata:  version 9, 3 topics (3 with type hash), 9 messages; agrees' \
+        in text
+
+    _plain_bag(tmp_path / 'none.mcap', None)
+    with BagReader(tmp_path / 'none.mcap') as reader:
+        s = reader.summary
+    assert s.rosbag2 is None and 'no rosbag2 metadata record' in s.rosbag2_problem
+    assert 'rosbag2 metadata:  no rosbag2 metadata record' in format_summary(s)
+
+    # a record that miscounts, and one Jazzy's decoder could not read
+    good = yaml.safe_load(_record_text(tmp_path))
+    good['topics_with_message_count'][0]['message_count'] = 5
+    good['message_count'] = 5
+    _plain_bag(tmp_path / 'wrong.mcap', yaml.safe_dump(good))
+    with BagReader(tmp_path / 'wrong.mcap') as reader:
+        problem = reader.summary.rosbag2_problem
+    assert '5 messages, the summary has 1' in problem and '/chatter' in problem
+    del good['files']
+    _plain_bag(tmp_path / 'broken.mcap', yaml.safe_dump(good))
+    with BagReader(tmp_path / 'broken.mcap') as reader:
+        s = reader.summary
+    assert s.rosbag2 is None and 'malformed: the record lacks files' in s.rosbag2_problem
+
+
+def _record_text(tmp_path: Path) -> str:
+    """The serialized_metadata our writer gives the one-message bag of _plain_bag."""
+    with BagWriter(tmp_path / 'ref.mcap') as writer:
+        writer.add_topic('/chatter', 'std_msgs/msg/String', message_definition('std_msgs/String'),
+                         [QosRecord()])
+        writer.write('/chatter', serialize_message(String(data='x')), T0)
+        return writer.rosbag2_record()
 
 
 def test_whole_file_validates_with_crcs(tmp_path: Path) -> None:

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 import rclpy
+import yaml
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point, Vector3
 from mcap.reader import make_reader
@@ -158,10 +159,17 @@ def test_info_counts_and_types(recording) -> None:
         assert offer['durability'] == qos.durability.name.lower()
     # Receive times (log times) span the recording: N rounds 50 ms apart.
     assert 0.2 < info['duration_ns'] / 1e9 < 5.0
+    # the rosbag2 record `ros2 bag info` reads: every topic, its count and the graph's hash
+    assert info['rosbag2_problem'] == ''
+    record = {t['name']: t for t in info['rosbag2']['topics']}
+    assert {n: (t['message_count'], t['type_hash']) for n, t in record.items()} == {
+        n: (N, topics[n]['type_hash']) for n in topics}
+    assert all(t['type_hash'].startswith('RIHS01_') for t in topics.values())
     text = subprocess.run(['szn', 'bag', 'info', str(bag)], capture_output=True, text=True,
                           check=True).stdout
     assert f'Messages:          {N * len(TOPICS)}' in text
     assert 'Topic: /test_bag/tracks' in text and 'szn_msgs/msg/PedestrianTrackArray' in text
+    assert 'rosbag2 metadata:  version 9, 4 topics (4 with type hash)' in text
 
 
 def test_plain_mcap_reads_the_recording(recording) -> None:

@@ -142,3 +142,14 @@ def definition_mismatch(name: str, recorded: str) -> str:
             f'installed has {only_installed[0]!r}' if only_installed else '') if part)
         return f'{type_name}: {detail or "fields in another order"}'
     return ''
+
+
+def matching_installed_hash(name: str, definition: str) -> str:
+    """The installed type's RIHS01 hash when ``definition`` (a bag's full ``ros2msg``
+    text of type ``name``) has the installed structure, else '' (also when the type is not
+    installed): the hash then describes the bytes written with that definition, since
+    RIHS01 covers fields and nested types, not comments or constants."""
+    try:
+        return installed_type_hash(name) if not definition_mismatch(name, definition) else ''
+    except BagError:
+        return ''

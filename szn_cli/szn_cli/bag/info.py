@@ -30,6 +30,7 @@ def format_summary(s: BagSummary) -> str:
         f'Files:             {s.path}',
         f'Bag size:          {human_size(s.size_bytes)}',
         'Storage id:        mcap',
+        f'ROS Distro:        {s.rosbag2.ros_distro if s.rosbag2 else "(unknown)"}',
         f'Profile:           {s.profile or "(none)"}',
         f'Duration:          {s.duration_ns / 1e9:.3f}s',
     ]
@@ -47,7 +48,20 @@ def format_summary(s: BagSummary) -> str:
                      f'Serialization Format: {t.message_encoding}')
     if not s.topics:
         lines.append(f'{prefix}(no topics)')
+    lines.append(f'rosbag2 metadata:  {record_line(s)}')
     return '\n'.join(lines)
+
+
+def record_line(s: BagSummary) -> str:
+    """What the bag's ``rosbag2`` record says, or why it has none, in one line."""
+    if s.rosbag2 is None:
+        return s.rosbag2_problem or 'none'
+    r = s.rosbag2
+    hashed = sum(1 for t in r.topics if t.type_hash)
+    head = (f'version {r.version}, {len(r.topics)} topics ({hashed} with type hash), '
+            f'{r.message_count} messages')
+    return f'{head}; disagrees: {s.rosbag2_problem}' if s.rosbag2_problem else \
+        f'{head}; agrees with the summary'
 
 
 def summary_dict(s: BagSummary) -> dict:
@@ -60,5 +74,8 @@ def summary_dict(s: BagSummary) -> dict:
             'name': t.name, 'type': t.type, 'count': t.count,
             'message_encoding': t.message_encoding, 'schema_encoding': t.schema_encoding,
             'offered_qos_profiles': [asdict(q) for q in t.offered_qos],
+            'type_hash': t.type_hash,
         } for t in s.topics],
+        'rosbag2': None if s.rosbag2 is None else asdict(s.rosbag2),
+        'rosbag2_problem': s.rosbag2_problem,
     }

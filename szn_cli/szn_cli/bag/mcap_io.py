@@ -1,5 +1,6 @@
-"""Writing and reading MCAP files in the rosbag2 layout (profile ``ros2``, ``ros2msg``
-schemas, ``cdr`` messages, ``offered_qos_profiles`` channel metadata), ROS-free.
+"""Writing and reading MCAP files in the layout of ROS 2 Jazzy's rosbag2 (profile ``ros2``,
+``ros2msg`` schemas, ``cdr`` messages, ``offered_qos_profiles`` and ``topic_type_hash``
+channel metadata, the ``rosbag2`` metadata record written at close), ROS-free.
 
 Message payloads stay serialized bytes end to end: the recorder stores what DDS delivered
 and the player publishes those bytes, so nothing from a bag is ever executed.
@@ -7,7 +8,7 @@ and the player publishes those bytes, so nothing from a bag is ever executed.
 from __future__ import annotations
 
 import struct
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import IO, Iterable, Iterator
 
@@ -18,8 +19,10 @@ from mcap.writer import CompressionType, Writer
 from zstandard import ZstdError
 
 from szn_cli.bag import BagError
-from szn_cli.bag.definitions import full_type_name
-from szn_cli.bag.qos import QosRecord, decode_profiles, encode_profiles
+from szn_cli.bag.definitions import full_type_name, matching_installed_hash
+from szn_cli.bag.qos import QosRecord, decode_profiles, encode_profiles, profiles_form
+from szn_cli.bag.rosbag2_record import (RECORD_KEY, RECORD_NAME, RecordTopic, Rosbag2Record,
+                                        disagreements, parse_record, serialize_record)
 
 LIBRARY = 'szn bag (mcap python)'
 # What a damaged file makes the mcap library (or its decompressors) raise.
@@ -30,12 +33,14 @@ READ_ERRORS = (McapError, ZstdError, struct.error, EOFError, ValueError, KeyErro
 class BagWriter:
     """An MCAP file being written: topics first (add_topic), then messages (write).
 
-    Always close() it (or use it as a context manager): the summary section, which
-    indexes the messages and holds the counts, is written at close.
+    Always close() it (or use it as a context manager): the ``rosbag2`` metadata record
+    (counts and times of what was written, every topic's QoS and type hash; what `ros2 bag
+    info` reads) and the summary section, which indexes the messages and holds the counts,
+    are written at close. ``ros_distro`` goes into the record (default: $ROS_DISTRO).
     """
 
     def __init__(self, path: str | Path, compression: str = 'zstd',
-                 chunk_size: int = 1024 * 1024) -> None:
+                 chunk_size: int = 1024 * 1024, ros_distro: str | None = None) -> None:
         self.path = Path(path)
         if self.path.is_dir():
             raise BagError(f'{self.path} is a directory: give the bag a file name, e.g. '
@@ -54,25 +59,38 @@ class BagWriter:
         self._writer.start(profile=Profile.ROS2, library=LIBRARY)
         self._schemas: dict[str, int] = {}
         self._channels: dict[str, int] = {}
+        self._topics: dict[str, RecordTopic] = {}  # the record's entries, counts at 0
         self.counts: dict[str, int] = {}
+        self._first_ns: int | None = None
+        self._last_ns = 0
+        self._ros_distro = ros_distro
         self._closed = False
 
     def add_topic(self, topic: str, type_name: str, definition: str,
                   offered_qos: Iterable[QosRecord] = (), type_hash: str = '') -> None:
-        """Register a topic with its type's full ``ros2msg`` definition and the QoS its
-        publishers offered. A topic is registered once; later calls are ignored."""
+        """Register a topic with its type's full ``ros2msg`` definition, the QoS its
+        publishers offered and its type's RIHS01 hash. A topic is registered once; later
+        calls are ignored.
+
+        Without ``type_hash`` the channel gets the installed type's hash when
+        ``definition`` has the installed structure (the bytes then are the installed
+        type's), else none: a hash that does not describe the bytes would be worse."""
         if topic in self._channels:
             return
         type_name = full_type_name(type_name)
         if type_name not in self._schemas:
             self._schemas[type_name] = self._writer.register_schema(
                 name=type_name, encoding=SchemaEncoding.ROS2, data=definition.encode())
-        metadata = {'offered_qos_profiles': encode_profiles(list(offered_qos))}
-        if type_hash:
-            metadata['topic_type_hash'] = type_hash
+        type_hash = type_hash or matching_installed_hash(type_name, definition)
+        offered = tuple(offered_qos)
+        # both keys on every channel, as rosbag2 writes them (an unknown hash is '')
+        metadata = {'offered_qos_profiles': encode_profiles(list(offered)),
+                    'topic_type_hash': type_hash}
         self._channels[topic] = self._writer.register_channel(
             topic=topic, message_encoding=MessageEncoding.CDR,
             schema_id=self._schemas[type_name], metadata=metadata)
+        self._topics[topic] = RecordTopic(name=topic, type=type_name, message_count=0,
+                                          type_hash=type_hash, offered_qos=offered)
         self.counts[topic] = 0
 
     def flush(self) -> None:
@@ -94,17 +112,33 @@ class BagWriter:
         if channel is None:
             raise BagError(f'topic {topic} was not added to {self.path}')
         self.counts[topic] += 1
+        log_time_ns = int(log_time_ns)
+        self._first_ns = log_time_ns if self._first_ns is None else \
+            min(self._first_ns, log_time_ns)
+        self._last_ns = max(self._last_ns, log_time_ns)
         self._writer.add_message(
             channel_id=channel, log_time=int(log_time_ns), data=bytes(data),
             publish_time=int(log_time_ns if publish_time_ns is None else publish_time_ns),
             sequence=self.counts[topic])
 
+    def rosbag2_record(self) -> str:
+        """The ``serialized_metadata`` text of what was written so far."""
+        topics = [replace(t, message_count=self.counts[name])
+                  for name, t in self._topics.items()]
+        first = self._last_ns if self._first_ns is None else self._first_ns
+        return serialize_record(self.path.name, topics, first, self._last_ns,
+                                ros_distro=self._ros_distro)
+
     def close(self) -> None:
-        """Write the summary (indexes, statistics) and close the file; idempotent."""
+        """Write the ``rosbag2`` record after the last message (as rosbag2 does when it
+        closes a file), then the summary (indexes, statistics), and close the file;
+        idempotent."""
         if self._closed:
             return
         self._closed = True
         try:
+            self._writer.flush()   # the last chunk first: the record follows every message
+            self._writer.add_metadata(RECORD_NAME, {RECORD_KEY: self.rosbag2_record()})
             self._writer.finish()
         finally:
             self._stream.close()
@@ -128,6 +162,8 @@ class TopicInfo:
     definition: str
     offered_qos: list[QosRecord] = field(default_factory=list)
     qos_error: str = ''  # why offered_qos could not be parsed, if it could not
+    type_hash: str = ''  # the channel's topic_type_hash (RIHS01_...), '' when it has none
+    qos_form: str = ''  # 'names' or 'integers' (qos.profiles_form), '' without profiles
 
 
 @dataclass
@@ -142,6 +178,8 @@ class BagSummary:
     start_ns: int
     end_ns: int
     topics: list[TopicInfo]
+    rosbag2: Rosbag2Record | None = None  # the file's rosbag2 metadata record
+    rosbag2_problem: str = ''  # why there is none, or how it disagrees with the summary
 
     @property
     def duration_ns(self) -> int:
@@ -196,6 +234,32 @@ class BagReader:
             path=self.path, size_bytes=self.path.stat().st_size, profile=self.header.profile,
             library=self.header.library, message_count=stats.message_count,
             start_ns=stats.message_start_time, end_ns=stats.message_end_time, topics=topics)
+        self._read_record(summary)
+
+    def _read_record(self, summary) -> None:
+        """Parse the ``rosbag2`` record (found through the summary's metadata index, as
+        rosbag2 finds it) and compare it with the summary."""
+        s = self.summary
+        if not any(i.name == RECORD_NAME for i in summary.metadata_indexes):
+            s.rosbag2_problem = ('no rosbag2 metadata record (Jazzy\'s ros2 bag reads the '
+                                 'channels alone; tools/migrate_bag.py adds it)')
+            return
+        try:
+            texts = [m.metadata.get(RECORD_KEY) for m in self._reader.iter_metadata()
+                     if m.name == RECORD_NAME]
+        except READ_ERRORS as exc:
+            s.rosbag2_problem = f'rosbag2 metadata record unreadable ({describe(exc)})'
+            return
+        text = next((t for t in texts if t is not None), None)
+        if text is None:
+            s.rosbag2_problem = f'rosbag2 metadata record without {RECORD_KEY}'
+            return
+        try:
+            s.rosbag2 = parse_record(text)
+        except ValueError as exc:
+            s.rosbag2_problem = f'rosbag2 metadata record malformed: {exc}'
+            return
+        s.rosbag2_problem = '; '.join(disagreements(s.rosbag2, s))
 
     def _recover(self, problem: str) -> None:
         channels: dict[int, tuple] = {}
@@ -218,7 +282,8 @@ class BagReader:
         self.summary = BagSummary(
             path=self.path, size_bytes=self.path.stat().st_size, profile=self.header.profile,
             library=self.header.library, message_count=total, start_ns=start, end_ns=end,
-            topics=topics)
+            topics=topics,
+            rosbag2_problem='not read (recovered file)')
 
     def _linear(self, topics: list[str] | None = None, start_ns: int | None = None):
         self._stream.seek(0)
@@ -279,7 +344,8 @@ def _topic_info(channel, schema, count: int) -> TopicInfo:
         message_encoding=channel.message_encoding,
         schema_encoding=schema.encoding if schema else '',
         definition=schema.data.decode(errors='replace') if schema else '',
-        offered_qos=qos, qos_error=qos_error)
+        offered_qos=qos, qos_error=qos_error,
+        type_hash=channel.metadata.get('topic_type_hash', ''), qos_form=profiles_form(text))
 
 
 def describe(exc: BaseException) -> str:

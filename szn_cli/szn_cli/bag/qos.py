@@ -1,10 +1,11 @@
 """QoS profiles in a bag's channel metadata (``offered_qos_profiles``), ROS-free.
 
 rosbag2 stores, per topic, the QoS profiles its publishers offered, as a YAML list. Since
-metadata version 9 (Jazzy) policies are written as names ("reliable"); before that as the
-rmw enum integers. A reader learns the version from a ``rosbag2`` metadata record, and
-without one assumes the integer form, so we write integers (every rosbag2 release reads
-them) and read both forms.
+metadata version 9 (Jazzy) policies are written as their rmw names ("reliable"); before
+that as the rmw enum integers. A reader of an MCAP file learns the version from the
+file's ``rosbag2`` metadata record (``szn_cli.bag.rosbag2_record``) and, without one,
+assumes the integer form. Our bags carry a version 9 record, so we write names, as Jazzy's
+`ros2 bag record` does, and read both forms.
 """
 from __future__ import annotations
 
@@ -12,7 +13,8 @@ from dataclasses import dataclass, replace
 
 import yaml
 
-# rmw enum values (rmw/types.h), index = integer written by rosbag2 before version 9.
+# rmw enum values (rmw/types.h): index = the integer rosbag2 wrote before version 9,
+# name = what it writes since (rmw_qos_*_policy_to_str; 'unknown' for UNKNOWN).
 HISTORY = ('system_default', 'keep_last', 'keep_all', 'unknown')
 RELIABILITY = ('system_default', 'reliable', 'best_effort', 'unknown', 'best_available')
 DURABILITY = ('system_default', 'transient_local', 'volatile', 'unknown', 'best_available')
@@ -42,20 +44,43 @@ def _duration(ns: int) -> dict[str, int]:
     return {'sec': ns // 1_000_000_000, 'nsec': ns % 1_000_000_000}
 
 
-def encode_profiles(profiles: list[QosRecord]) -> str:
-    """The YAML text rosbag2 stores as ``offered_qos_profiles`` (integer policies)."""
-    items = [{
-        'history': HISTORY.index(p.history),
+def profile_items(profiles: list[QosRecord]) -> list[dict]:
+    """The profiles as rosbag2 (metadata version 9) serializes them: one mapping each,
+    policies by name, durations as ``{sec, nsec}``; what a version 9 ``rosbag2`` record
+    holds as a topic's ``offered_qos_profiles``."""
+    return [{
+        'history': p.history,
         'depth': int(p.depth),
-        'reliability': RELIABILITY.index(p.reliability),
-        'durability': DURABILITY.index(p.durability),
+        'reliability': p.reliability,
+        'durability': p.durability,
         'deadline': _duration(p.deadline_ns),
         'lifespan': _duration(p.lifespan_ns),
-        'liveliness': LIVELINESS.index(p.liveliness),
+        'liveliness': p.liveliness,
         'liveliness_lease_duration': _duration(p.liveliness_lease_duration_ns),
         'avoid_ros_namespace_conventions': bool(p.avoid_ros_namespace_conventions),
     } for p in profiles]
-    return yaml.safe_dump(items, sort_keys=False) if items else ''
+
+
+def encode_profiles(profiles: list[QosRecord]) -> str:
+    """The YAML text rosbag2 (Jazzy) stores as a channel's ``offered_qos_profiles``.
+
+    No profiles is ``[]``, an empty YAML list, not an empty string: a reader that parses
+    the text as a list of profiles gets an empty one either way."""
+    return yaml.safe_dump(profile_items(profiles), sort_keys=False)
+
+
+def profiles_form(text: str) -> str:
+    """'names' (version 9) or 'integers' (before) for the policies in an
+    ``offered_qos_profiles`` text, '' when it holds no profile (or is not one)."""
+    try:
+        items = yaml.safe_load(text) if text.strip() else None
+    except yaml.YAMLError:
+        return ''
+    if not (isinstance(items, list) and items and isinstance(items[0], dict)):
+        return ''
+    history = items[0].get('history')
+    return 'integers' if isinstance(history, int) and not isinstance(history, bool) \
+        else 'names'
 
 
 def _policy(value: object, names: tuple[str, ...]) -> str:
@@ -84,6 +109,11 @@ def decode_profiles(text: str) -> list[QosRecord]:
         items = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         raise ValueError(f'not YAML: {exc}') from None
+    return profiles_from_items(items)
+
+
+def profiles_from_items(items: object) -> list[QosRecord]:
+    """QosRecords of a parsed YAML list of profiles (either form); ValueError otherwise."""
     if not isinstance(items, list):
         raise ValueError('not a list of profiles')
     profiles = []
