@@ -7,13 +7,17 @@ Each message of a type whose recorded definition differs from the installed one 
 decoded with the definition stored in the bag (mcap_ros2's dynamic decoder), copied field
 by field into the installed type (fields the recording lacks keep their defaults: e.g.
 LipState.lateral_velocity 0, which is what a run without side steps had) and serialized
-again; every other message is copied as stored. Topics keep their recorded QoS. The file
-is replaced in place (written next to it first).
+again; every other message is copied as stored. Topics keep their recorded QoS (stored
+in the Jazzy form, policies by name) and get the installed type's hash; the new file
+closes with the rosbag2 metadata record `ros2 bag info` reads (BagWriter writes it), so
+migrating a bag without one adds it. The file is replaced in place (written next to it
+first).
 """
 from __future__ import annotations
 
 import argparse
 import sys
+import tempfile
 from pathlib import Path
 
 
@@ -53,28 +57,31 @@ def migrate(path: Path) -> dict[str, int]:
     from szn_cli.bag.mcap_io import BagReader, BagWriter
     from szn_cli.bag.ros import message_class
 
-    out = path.with_suffix('.migrating.mcap')
+    # written under the bag's own name (the rosbag2 record names its file) in a scratch
+    # directory beside it, then moved over it
     rewritten: dict[str, int] = {}
-    with BagReader(path) as reader, BagWriter(out) as writer:
-        convert = {}
-        for t in reader.summary.topics:
-            installed = message_definition(t.type)
-            writer.add_topic(t.name, t.type, installed, t.offered_qos,
-                             type_hash=installed_type_hash(t.type))
-            if installed.strip() != t.definition.strip():
-                cls = message_class(t.type)
-                decoder = DecoderFactory().decoder_for('cdr', _Schema(t.type, t.definition))
-                convert[t.name] = (cls, decoder)
-                rewritten[t.name] = 0
-        for topic, data, log_ns, pub_ns in reader.messages():
-            if topic in convert:
-                cls, decoder = convert[topic]
-                msg = cls()
-                _copy_into(decoder(data), msg)
-                data = serialize_message(msg)
-                rewritten[topic] += 1
-            writer.write(topic, data, log_ns, pub_ns)
-    out.replace(path)
+    with tempfile.TemporaryDirectory(dir=path.parent, prefix='.migrating_') as scratch:
+        out = Path(scratch) / path.name
+        with BagReader(path) as reader, BagWriter(out) as writer:
+            convert = {}
+            for t in reader.summary.topics:
+                installed = message_definition(t.type)
+                writer.add_topic(t.name, t.type, installed, t.offered_qos,
+                                 type_hash=installed_type_hash(t.type))
+                if installed.strip() != t.definition.strip():
+                    cls = message_class(t.type)
+                    decoder = DecoderFactory().decoder_for('cdr', _Schema(t.type, t.definition))
+                    convert[t.name] = (cls, decoder)
+                    rewritten[t.name] = 0
+            for topic, data, log_ns, pub_ns in reader.messages():
+                if topic in convert:
+                    cls, decoder = convert[topic]
+                    msg = cls()
+                    _copy_into(decoder(data), msg)
+                    data = serialize_message(msg)
+                    rewritten[topic] += 1
+                writer.write(topic, data, log_ns, pub_ns)
+        out.replace(path)
     return rewritten
 
 
@@ -95,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
     for bag in args.bags:
         counts = migrate(bag)
         print(f'{bag}: ' + (', '.join(f'{k} {v}' for k, v in counts.items())
-                            or 'nothing to migrate'))
+                            or 'every message as stored') + '; rewritten with the rosbag2 record')
     return 0
 
 

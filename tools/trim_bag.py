@@ -7,10 +7,10 @@
 --start is seconds after the bag's first message. The newest message of each --latched
 topic before the window (a transient-local goal, say) is copied to the window's start, so
 a replay of the cut bag still gets it. Messages are copied as stored (CDR), with their
-topics' types, definitions and recorded QoS. --retime TOPIC... sets those messages' log
-times to their header stamps: a recorder on the lockstep simulator's /clock logs a
-message some simulated milliseconds after it was published (the simulation runs on while
-the message travels), and a replay would deliver it that late.
+topics' types, definitions, type hashes and recorded QoS. --retime TOPIC... sets those
+messages' log times to their header stamps: a recorder on the lockstep simulator's
+/clock logs a message some simulated milliseconds after it was published (the simulation
+runs on while the message travels), and a replay would deliver it that late.
 """
 from __future__ import annotations
 
@@ -66,7 +66,8 @@ def main(argv: list[str] | None = None) -> int:
         with BagWriter(args.output) as writer:
             for name in topics:
                 i = infos[name]
-                writer.add_topic(name, i.type, i.definition, i.offered_qos)
+                writer.add_topic(name, i.type, i.definition, i.offered_qos,
+                                 type_hash=i.type_hash)
             for log_ns, topic, data in kept:
                 writer.write(topic, data, log_ns)
             counts = dict(writer.counts)

@@ -452,11 +452,31 @@ def test_shipped_bags_match_the_installed_message_definitions(bag: Path) -> None
             assert definition_mismatch(t.type, t.definition) == '', (bag.name, t.name)
     # every channel carries the installed type's hash, as rosbag2 writes it
     with bag.open('rb') as f:
-        summary = make_reader(f).get_summary()
+        mcap = make_reader(f)
+        summary = mcap.get_summary()
+        records = [m for m in mcap.iter_metadata() if m.name == 'rosbag2']
+    channels = {}
     for channel in summary.channels.values():
         schema = summary.schemas[channel.schema_id]
         assert channel.metadata.get('topic_type_hash') == installed_type_hash(schema.name), \
             (bag.name, channel.topic)
+        assert 'reliability: ' in channel.metadata['offered_qos_profiles']
+        channels[channel.topic] = (schema.name, summary.statistics.channel_message_counts.get(
+            channel.id, 0), channel.metadata['topic_type_hash'])
+    # and the rosbag2 record (what `ros2 bag info FILE` reads) lists the same topics,
+    # counts and hashes, with the summary's message count, start and duration
+    (record,) = records
+    info = yaml.safe_load(record.metadata['serialized_metadata'])
+    assert (info['version'], info['storage_identifier']) == (9, 'mcap'), bag.name
+    listed = {e['topic_metadata']['name']: (
+        e['topic_metadata']['type'], e['message_count'],
+        e['topic_metadata']['type_description_hash']) for e in info['topics_with_message_count']}
+    assert listed == channels, bag.name
+    stats = summary.statistics
+    assert info['message_count'] == stats.message_count
+    assert info['starting_time']['nanoseconds_since_epoch'] == stats.message_start_time
+    assert info['duration']['nanoseconds'] == stats.message_end_time - stats.message_start_time
+    assert info['relative_file_paths'] == [bag.name]
 
 
 def test_sigkilled_recorder_leaves_a_recoverable_bag(tmp_path: Path) -> None:
