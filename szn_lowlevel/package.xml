@@ -13,6 +13,8 @@
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
   <exec_depend>szn_cli</exec_depend>
+  <exec_depend>szn_description</exec_depend>
+  <!-- the simulator only for szn walk-test and the MuJoCo bench trial, never the node -->
   <exec_depend>szn_sim</exec_depend>
   <exec_depend>szn_planner</exec_depend>
   <exec_depend>std_msgs</exec_depend>

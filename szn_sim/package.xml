@@ -12,6 +12,7 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
+  <exec_depend>szn_description</exec_depend>
   <exec_depend>szn_cli</exec_depend>
   <exec_depend>szn_planner</exec_depend>
   <exec_depend>std_msgs</exec_depend>

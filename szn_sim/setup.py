@@ -14,8 +14,6 @@ setup(
         ('share/' + package_name + '/config', glob('config/*.yaml')),
         ('share/' + package_name + '/config/scenarios', glob('config/scenarios/*.yaml')),
     ],
-    # the MJCF model travels inside the Python package (szn_sim/models/)
-    package_data={package_name: ['models/*.xml']},
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='SZN-MPC maintainers',

@@ -1,7 +1,7 @@
 """One `szn bench` trial with the full-order robot: `szn bench --robot-model mujoco`.
 
 The paper's Experiment 2 as ``szn_sim.bench.episode.run_trial`` runs it at the ROM level,
-with the planner's LIP replaced by the MuJoCo Digit-like robot (``szn_sim.robot.DigitSim``,
+with the planner's LIP replaced by the MuJoCo Digit-like robot (``szn_sim.digit_sim.DigitSim``,
 2 kHz) walked by the ALIP controller (``WalkingController``, 500 Hz) in one loop, as
 ``szn_lowlevel.benchmark.simulate`` does. What stays the same as the ROM trial: the seed
 gives the same start and crowd, the planner, predictor and step loop are built by the same
@@ -47,7 +47,7 @@ from szn_sim.bench import episode
 from szn_sim.bench.episode import TrialResult, TrialSpec
 from szn_sim.crowd import make_crowd
 from szn_sim.crowd.scene import load_scenario, Scene
-from szn_sim.robot import DigitSim
+from szn_sim.digit_sim import DigitSim
 
 from szn_lowlevel.benchmark import CONTROL_PERIOD, FALL_COM_HEIGHT, FALL_TILT, tilt
 from szn_lowlevel.controller import (LEFT, ControllerParams, StepCommand, Touchdown,

@@ -18,7 +18,8 @@ from szn_lowlevel import alip
 from szn_lowlevel.controller import (LEFT, ControllerParams, StepCommand, WalkingController,
                                      step_width, wrap)
 from szn_lowlevel.kinematics import quat_to_mat
-from szn_sim.robot import DigitSim, RobotState
+from szn_description.robot import RobotState
+from szn_sim.digit_sim import DigitSim
 
 CONTROL_PERIOD = 0.002          # controller tick [s] (500 Hz)
 FALL_COM_HEIGHT = 0.6           # a fall: CoM below this [m] ...

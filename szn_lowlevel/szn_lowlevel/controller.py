@@ -33,7 +33,7 @@ import numpy as np
 from szn_lowlevel import alip
 from szn_lowlevel.kinematics import RobotModel, quat_to_mat, rot_z, yaw_of
 from szn_lowlevel.swing import smooth, swing_point
-from szn_sim.robot import JOINT_NAMES, STANDING_HIP_HEIGHT, RobotState
+from szn_description.robot import JOINT_NAMES, STANDING_HIP_HEIGHT, RobotState
 
 LEFT, RIGHT = 0, 1
 

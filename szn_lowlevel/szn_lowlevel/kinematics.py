@@ -6,7 +6,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from szn_sim.robot import FOOT_SITES, JOINT_NAMES, RobotState, load_model
+from szn_description.robot import FOOT_SITES, JOINT_NAMES, RobotState, load_model
 
 
 def quat_to_mat(q) -> np.ndarray:

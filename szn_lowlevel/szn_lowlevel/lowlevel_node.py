@@ -49,7 +49,7 @@ from .controller import (JOINT_NAMES, LEFT, RIGHT, ControllerParams, JointTarget
 from .fall_detector import FallConfig, FallDetector, Observation, damping_targets, observe
 from .lowlevel_parameters import LOWLEVEL_PARAMETERS, lowlevel_settings, LowLevelSettings
 from szn_planner.robot_envelope import RobotEnvelope, resolve
-from szn_sim.robot import RobotState, base_rotation
+from szn_description.robot import RobotState, base_rotation
 
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 COMMAND_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)

@@ -8,7 +8,8 @@ from scipy.integrate import solve_ivp
 from szn_lowlevel import alip
 from szn_lowlevel.kinematics import RobotModel, rot_z
 from szn_lowlevel.swing import swing_point
-from szn_sim.robot import DigitSim, standing_joint_positions
+from szn_description.robot import standing_joint_positions
+from szn_sim.digit_sim import DigitSim
 
 M, H, T = 48.0, 0.95, 0.4
 

@@ -19,7 +19,7 @@ from szn_lowlevel.graph_walk import run_condition_graph, touchdown_array
 from szn_lowlevel.lowlevel_node import LowLevelController
 from szn_msgs.msg import JointCommand, LipState, LowLevelStatus, StepCommand
 from szn_sim.bridge_node import DigitBridge
-from szn_sim.robot import JOINT_NAMES, STANDING_HIP_HEIGHT, standing_joint_positions
+from szn_description.robot import JOINT_NAMES, STANDING_HIP_HEIGHT, standing_joint_positions
 
 
 def test_graph_walks_with_step_commands() -> None:

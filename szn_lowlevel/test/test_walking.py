@@ -6,7 +6,7 @@ import pytest
 
 from szn_lowlevel.benchmark import Condition, check, metrics, run_condition, simulate
 from szn_lowlevel.controller import StepCommand, WalkingController
-from szn_sim.robot import DigitSim
+from szn_sim.digit_sim import DigitSim
 
 
 def test_walks_forward_at_the_commanded_touchdown_velocity() -> None:

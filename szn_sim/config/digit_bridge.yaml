@@ -6,7 +6,7 @@
     command_timeout: 0.05       # older joint commands -> joint damping only [s]
     stale_damping: 5.0          # joint damping for stale commands [N m s/rad]
     lockstep_resend_period: 0.5 # re-publish the waiting state after this wall time [s]
-    model_path: ''              # empty: the packaged szn_sim/models/digit_like.xml
+    model_path: ''              # empty: szn_description's digit_like.xml
     viewer: false               # MuJoCo viewer (needs a display)
     publish_clock: true         # simulation time on /clock
     push_time: -1.0             # fault injection: push the pelvis once at this sim time [s]; negative: never

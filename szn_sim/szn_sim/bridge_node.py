@@ -35,12 +35,13 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import UInt8MultiArray
 
+from szn_description.robot import JOINT_NAMES, base_rotation
 from szn_msgs.msg import JointCommand
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
 from szn_util.parameters import Param
 
-from .robot import JOINT_NAMES, DigitSim, base_rotation
+from .digit_sim import DigitSim
 
 COMMAND_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
 # Lockstep needs every state message delivered: reliable, like the command.
@@ -89,7 +90,7 @@ def tick_of(t: float, dt: float) -> int:
 
 
 class DigitBridge(Node):
-    """Thin ROS wrapper around :class:`szn_sim.robot.DigitSim`."""
+    """Thin ROS wrapper around :class:`szn_sim.digit_sim.DigitSim`."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__('digit_bridge', **kwargs)

@@ -12,7 +12,7 @@ from sensor_msgs.msg import JointState
 
 from szn_msgs.msg import JointCommand
 from szn_sim.bridge_node import DigitBridge, tick_of
-from szn_sim.robot import JOINT_NAMES
+from szn_description.robot import JOINT_NAMES
 
 
 def _command(js: JointState, tick: int, effort: float = 0.0) -> JointCommand:

@@ -1,36 +1,12 @@
-"""The Digit-like MJCF model and the DigitSim servo core."""
+"""The DigitSim servo core on the Digit-like model."""
 import math
 
 import mujoco
 import numpy as np
 import pytest
 
-from szn_sim.robot import (JOINT_NAMES, STANCE_WIDTH, DigitSim, load_model,
-                           standing_joint_positions)
-
-
-def test_model_matches_public_digit_facts() -> None:
-    m = load_model()
-    assert sum(m.body_mass) == pytest.approx(48.0, abs=0.5)
-    assert m.opt.timestep == 0.0005
-    assert m.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
-    assert m.opt.solver == mujoco.mjtSolver.mjSOL_NEWTON
-    assert m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
-    limits = {m.actuator(i).name: m.actuator_ctrlrange[i, 1] for i in range(m.nu)}
-    for side in ('left', 'right'):
-        assert limits[f'{side}_hip_roll'] == pytest.approx(126.7)
-        assert limits[f'{side}_hip_yaw'] == pytest.approx(79.2)
-        assert limits[f'{side}_hip_pitch'] == pytest.approx(216.9)
-        assert limits[f'{side}_knee'] == pytest.approx(231.3)
-        assert limits[f'{side}_ankle_pitch'] == pytest.approx(42.0)
-    # only the sole spheres touch the floor, with torsional friction and mu >= 0.8
-    floor = m.geom('floor').id
-    ct, ca = m.geom_contype, m.geom_conaffinity
-    touching = [g for g in range(m.ngeom) if g != floor
-                and (ct[g] & ca[floor] or ct[floor] & ca[g])
-                and m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE]
-    assert len(touching) == 8
-    assert all(m.geom_condim[g] == 4 and m.geom_friction[g, 0] >= 0.8 for g in touching)
+from szn_description.robot import JOINT_NAMES, STANCE_WIDTH, standing_joint_positions
+from szn_sim.digit_sim import DigitSim
 
 
 def test_standing_pose_com_and_feet() -> None:

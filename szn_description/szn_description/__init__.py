@@ -1,0 +1,1 @@
+"""The Digit-like robot description: the MJCF model, names, RobotState, standing pose."""
