@@ -6,6 +6,12 @@ run`), prefixed colored logs, respawn of crashed nodes, clean shutdown on Ctrl-C
   szn launch hw_stationary_and_approaching --set crowd_sim.seed=3 --summary out/s.json
   szn launch paper_scene --only crowd_sim digit_bridge      # one process group
   szn launch paper_scene --print                   # show the command lines, start nothing
+  szn launch szn_planner onboard.launch.yaml use_sim_time:=true   # as ros2 launch would
+
+A launch file is a scene of launch/ (goal, scenario, record, ...; it includes the
+packages' ROS 2 launch files for its nodes) or a ROS 2 launch file in the YAML format
+(share/<pkg>/launch/*.launch.yaml), given as a path, as package://PKG/launch/FILE or as
+PACKAGE FILE like ros2 launch, with launch arguments NAME:=VALUE.
 
 The launcher publishes the launch file's goal (or --goal X,Y) on /goal_pose and watches
 the run: it stops the graph when the robot's odometry is within the goal tolerance
@@ -45,7 +51,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--goal', default=None, metavar='X,Y',
                         help="navigation goal [m] instead of the launch file's (its frame "
                         'and tolerance are kept)')
-    parser.add_argument('launch_file', help='launch file (.yaml), or a name in ./launch/')
+    parser.add_argument('launch_file', help='launch file (.yaml), a name in ./launch/, '
+                        'package://PKG/launch/FILE.launch.yaml, or a package (then FILE)')
+    parser.add_argument('launch_args', nargs='*', metavar='[FILE] NAME:=VALUE',
+                        help="the launch file in the package's share/PKG/launch when "
+                        'launch_file is a package; launch arguments of a ROS 2 launch file')
     parser.add_argument('--record', type=Path, default=None, metavar='FILE.mcap',
                         help="record the launch file's `record` topics to this bag "
                         '(szn bag record, --use-sim-time when the graph runs on sim time)')
@@ -77,13 +87,30 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='print the command lines and exit')
 
 
-def find_launch_file(name: str) -> Path:
-    """A path, else ./launch/<name>[.yaml]."""
-    from szn_cli.launch.spec import LaunchError
-    for candidate in (Path(name), Path('launch') / name, Path('launch') / f'{name}.yaml'):
-        if candidate.is_file():
-            return candidate
-    raise LaunchError(f'launch file {name!r} not found (also looked in ./launch/)')
+def find_launch_file(name: str, rest: list[str] | None = None) -> tuple[Path, dict[str, str]]:
+    """The launch file and its launch arguments from the command line: ``FILE`` (a path,
+    else ./launch/<name>[.yaml], or ``package://PKG/FILE``) or ``PACKAGE FILE`` as
+    ``ros2 launch`` takes them (FILE in share/PACKAGE/launch), then ``NAME:=VALUE``."""
+    from szn_cli.launch.spec import LaunchError, ament_share, resolve_file
+    rest = list(rest or [])
+    if rest and ':=' not in rest[0]:
+        package, file = name, rest.pop(0)
+        path = resolve_file(f'package://{package}/launch/{file}', Path('.'), ament_share,
+                            what='launch file')
+    elif name.startswith('package://'):
+        path = resolve_file(name, Path('.'), ament_share, what='launch file')
+    else:
+        path = next((c for c in (Path(name), Path('launch') / name,
+                                 Path('launch') / f'{name}.yaml') if c.is_file()), None)
+        if path is None:
+            raise LaunchError(f'launch file {name!r} not found (also looked in ./launch/)')
+    arguments: dict[str, str] = {}
+    for item in rest:
+        key, sep, value = item.partition(':=')
+        if not (sep and key):
+            raise LaunchError(f'{item[:40]!r}: expected a launch argument NAME:=VALUE')
+        arguments[key] = value
+    return path, arguments
 
 
 def parse_sets(items: list[str]) -> dict[str, dict[str, object]]:
@@ -120,19 +147,10 @@ def parse_goal(text: str, base):
 
 def build_children(spec, args, sets: dict[str, dict[str, object]]):
     """(node Children, recorder Child or None) with their full command lines."""
-    from ament_index_python.packages import PackageNotFoundError, \
-        get_package_share_directory
-
-    from szn_cli.launch.spec import LaunchError, command_line, node_parameters, \
-        resolve_file
+    from szn_cli.launch.spec import LaunchError, ament_share, command_line, \
+        node_parameters, resolve_file
     from szn_cli.launch.supervisor import Child
     from szn_cli.run_cmd import executables
-
-    def share(pkg: str) -> Path:
-        try:
-            return Path(get_package_share_directory(pkg))
-        except (PackageNotFoundError, ValueError):
-            raise LaunchError(f'package {pkg!r} not found in the ament index') from None
 
     base = spec.path.resolve().parent
     unknown = sorted(set(sets) - {n.name for n in spec.nodes})
@@ -154,7 +172,7 @@ def build_children(spec, args, sets: dict[str, dict[str, object]]):
         if node.executable not in found:
             raise LaunchError(f'node {node.name}: no executable {node.executable!r} in '
                               f'{node.package} (has: {", ".join(sorted(found)) or "none"})')
-        files = [resolve_file(f, base, share) for f in node.parameter_files]
+        files = [resolve_file(f, base, ament_share) for f in node.parameter_files]
         params = node_parameters(spec, node, args.viewer, scenario)
         params.update(sets.get(node.name, {}))
         argv = command_line(found[node.executable], node, files, params)
@@ -180,7 +198,7 @@ def run(args: argparse.Namespace) -> int:
     """Start, watch, stop; the exit code says whether the goal was reached."""
     from szn_cli.launch.spec import LaunchError, load
     try:
-        spec = load(find_launch_file(args.launch_file))
+        spec = load(*find_launch_file(args.launch_file, args.launch_args))
         sets = parse_sets(args.set)
         if args.goal is not None:
             spec.goal = parse_goal(args.goal, spec.goal)
@@ -188,6 +206,8 @@ def run(args: argparse.Namespace) -> int:
     except LaunchError as exc:
         print(f'szn launch: error: {exc}', file=sys.stderr)
         return EXIT_USAGE
+    for warning in spec.warnings:
+        print(f'szn launch: warning: {warning}', file=sys.stderr)
     if args.dry_run:
         for child in children + ([recorder] if recorder else []):
             print(f'{child.name}: ' + ' '.join(child.argv))

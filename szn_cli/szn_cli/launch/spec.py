@@ -25,14 +25,30 @@ the crowd scenario; see ``launch/paper_scene.yaml`` for a commented example::
         required: true                # its exit ends the launch (when not respawned)
         wait_for: [/mocap/pedestrians]  # start once these topics have a publisher
 
+A scene takes its nodes from the ROS 2 launch files the packages install (the one
+description of the graph that ``ros2 launch`` runs too, read by ``ros_format``) with
+``include``, and lists only what is its own in ``nodes``::
+
+    include:
+      - package://szn_sim/launch/world.launch.yaml
+      - {file: package://szn_planner/launch/onboard.launch.yaml, arg: {namespace: ''}}
+
+Each include is read with the scene's ``use_sim_time`` as the launch argument
+``use_sim_time`` (unless its ``arg`` gives one) and one set of launch configurations for
+all of the scene's includes, as one ROS 2 launch file including them would have; the
+included nodes come first, in order, then ``nodes``.
+
 A launch file may ``extends: other.yaml`` (relative to itself): it then takes the other
 file's keys, replaces those it gives itself, ``set: {node: {param: value}}`` adds
-parameter overrides to nodes of the base and ``node_options: {node: {respawn_delay: 4}}``
-replaces node keys (``nodes`` itself replaces the whole list).
+parameter overrides to nodes of the base or of its includes and ``node_options: {node:
+{respawn_delay: 4}}`` replaces node keys (``nodes`` or ``include`` replace the whole list).
 
-Parameter files are paths relative to the launch file, absolute paths, or
+Parameter files and includes are paths relative to the launch file, absolute paths, or
 ``package://<package>/<path>`` in the package's share directory. Nothing from a launch
 file is executed: it names executables that the ament index lookup of ``szn run`` finds.
+
+``load`` also reads a ROS 2 launch file (``*.launch.yaml``, root key ``launch``) on its
+own, with launch arguments ``NAME:=VALUE``, as ``ros2 launch`` would start it.
 """
 from __future__ import annotations
 
@@ -42,13 +58,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+from szn_cli.launch import ros_format
 from szn_cli.safe_yaml import YamlFileError, clip, load_yaml, short
 
-NODE_KEYS = {'package', 'executable', 'name', 'parameter_files', 'parameters', 'remappings',
-             'namespace', 'respawn', 'respawn_delay', 'respawn_limit', 'required', 'args',
-             'wait_for'}
+NODE_KEYS = {'package', 'executable', 'name', 'node_name', 'parameter_files', 'parameters',
+             'remappings', 'namespace', 'respawn', 'respawn_delay', 'respawn_limit',
+             'required', 'args', 'wait_for'}
 TOP_KEYS = {'description', 'use_sim_time', 'goal', 'scenario', 'crowd_node', 'viewer',
-            'record', 'nodes', 'duration', 'extends', 'set', 'node_options'}
+            'record', 'nodes', 'include', 'duration', 'extends', 'set', 'node_options'}
 
 
 class LaunchError(ValueError):
@@ -61,7 +78,8 @@ class NodeSpec:
 
     package: str
     executable: str
-    name: str
+    name: str                       # log prefix, key of --only / --exclude / --set
+    node_name: str = ''             # ROS node name (-r __node:=); '' keeps the node's own
     parameter_files: list[str] = field(default_factory=list)
     parameters: dict[str, Any] = field(default_factory=dict)
     remappings: dict[str, str] = field(default_factory=dict)
@@ -100,6 +118,9 @@ class LaunchSpec:
     record_topics: list[str] = field(default_factory=list)
     record_rates: dict[str, float] = field(default_factory=dict)   # topic -> max [Hz]
     duration: float = math.inf      # default --duration [s of the graph clock]
+    # a scene gives every node use_sim_time; a ROS 2 launch file gives what it says
+    use_sim_time_to_every_node: bool = True
+    warnings: list[str] = field(default_factory=list)
 
     def node(self, name: str) -> NodeSpec | None:
         """The node with this name, or None."""
@@ -143,6 +164,7 @@ def _node(raw, index: int) -> NodeSpec:
         package=_expect(raw['package'], str, f'{where}.package'),
         executable=_expect(raw['executable'], str, f'{where}.executable'),
         name=_expect(raw.get('name', raw['executable']), str, f'{where}.name'),
+        node_name=_expect(raw.get('node_name', ''), str, f'{where}.node_name'),
         parameter_files=[_expect(f, str, f'{where}.parameter_files')
                          for f in _expect(raw.get('parameter_files', []), list,
                                           f'{where}.parameter_files')],
@@ -182,50 +204,103 @@ def _goal(raw) -> Goal | None:
                 _expect(raw.get('frame_id', 'world'), str, 'goal.frame_id'), tol)
 
 
-def _raw(path: Path, seen: tuple[Path, ...] = ()) -> dict:
-    """The launch file's mapping with ``extends`` and ``set`` resolved."""
-    if path.resolve() in seen:
-        raise LaunchError(f'{path}: extends itself (through {", ".join(map(str, seen))})')
+def ament_share(pkg: str) -> Path:
+    """A package's share directory from the ament index; LaunchError if it is not there."""
+    from ament_index_python.packages import PackageNotFoundError, \
+        get_package_share_directory
     try:
-        raw = load_yaml(path)
+        return Path(get_package_share_directory(pkg))
+    except (PackageNotFoundError, ValueError):
+        raise LaunchError(f'package {pkg!r} not found in the ament index (is the workspace '
+                          'built and sourced?)') from None
+
+
+def _read(path: Path):
+    try:
+        return load_yaml(path)
     except YamlFileError as exc:
         raise LaunchError(str(exc)) from None
+
+
+def is_ros_launch(raw) -> bool:
+    """Whether a file's document is a ROS 2 launch file (its root key ``launch``)."""
+    return isinstance(raw, dict) and ros_format.ROOT in raw
+
+
+def _includes(raw, path: Path, share: Callable[[str], Path], use_sim_time) -> list[dict]:
+    """The node mappings of a scene's ``include`` list (see the module docstring)."""
+    ctx = ros_format.Context(configurations={}, share=share)
+    nodes: list[dict] = []
+    for i, entry in enumerate(_expect(raw, list, f'{path}: include')):
+        where = f'{path}: include[{i}]'
+        if isinstance(entry, str):
+            entry = {'file': entry}
+        _expect(entry, dict, where)
+        extra = set(entry) - {'file', 'arg'}
+        if extra or 'file' not in entry:
+            raise LaunchError(f'{where}: expected a file, or {{file: FILE, arg: {{NAME: '
+                              'VALUE}}}}')
+        file = resolve_file(_expect(entry['file'], str, f'{where}.file'), path.parent, share,
+                            what='included launch file')
+        args = dict(_expect(entry.get('arg', {}) or {}, dict, f'{where}.arg'))
+        if use_sim_time is not None:
+            args.setdefault('use_sim_time', use_sim_time)
+        try:
+            for name, value in args.items():
+                ctx.configurations[str(name)] = ros_format.configuration_text(value)
+            nodes += ros_format.read(file, ctx)
+        except ros_format.FormatError as exc:
+            raise LaunchError(f'{exc} (included by {where})' if exc.located
+                              else f'{where}: {exc}') from None
+    return nodes
+
+
+def _raw(path: Path, share: Callable[[str], Path], seen: tuple[Path, ...] = ()) -> dict:
+    """The scene's mapping with ``extends``, ``include`` and ``set`` resolved."""
+    if path.resolve() in seen:
+        raise LaunchError(f'{path}: extends itself (through {", ".join(map(str, seen))})')
+    raw = _read(path)
     _expect(raw, dict, str(path))
+    if is_ros_launch(raw):
+        raise LaunchError(f'{path}: a ROS 2 launch file cannot be extended; include it')
     extra = set(raw) - TOP_KEYS
     if extra:
         raise LaunchError(f'{path}: unknown keys {_keys(extra)} '
                           f'(allowed: {", ".join(sorted(TOP_KEYS))})')
+    own = {k: v for k, v in raw.items()
+           if k not in ('extends', 'set', 'node_options', 'include')}
     if 'extends' in raw:
         base_path = path.parent / _expect(raw['extends'], str, f'{path}: extends')
-        base = _raw(base_path, seen + (path.resolve(),))
-        merged = {**base, **{k: v for k, v in raw.items()
-                             if k not in ('extends', 'set', 'node_options')}}
-        sets = _expect(raw.get('set', {}) or {}, dict, f'{path}: set')
-        nodes = [dict(n) for n in _expect(merged.get('nodes'), list, 'nodes')]
-        by_name = {n.get('name', n.get('executable')): n for n in nodes
-                   if isinstance(n, dict)}
-        for name, params in sets.items():
-            if name not in by_name:
-                raise LaunchError(f'{path}: set: no node named {short(name)} in {base_path}')
-            by_name[name]['parameters'] = {**(by_name[name].get('parameters') or {}),
-                                           **_expect(params, dict, f'{path}: set.{name}')}
-        options = _expect(raw.get('node_options', {}) or {}, dict, f'{path}: node_options')
-        for name, keys in options.items():
-            if name not in by_name:
-                raise LaunchError(f'{path}: node_options: no node named {short(name)}')
-            by_name[name].update(_expect(keys, dict, f'{path}: node_options.{name}'))
-        merged['nodes'] = nodes
+        merged = {**_raw(base_path, share, seen + (path.resolve(),)), **own}
+    elif ('set' in raw or 'node_options' in raw) and 'include' not in raw:
+        raise LaunchError(f'{path}: set and node_options need extends or include')
+    else:
+        merged = own
+    if 'include' in raw:
+        merged['nodes'] = _includes(raw['include'], path, share, merged.get('use_sim_time')) \
+            + list(_expect(raw.get('nodes', []) or [], list, 'nodes'))
+    if 'set' not in raw and 'node_options' not in raw:
         return merged
-    if 'set' in raw or 'node_options' in raw:
-        raise LaunchError(f'{path}: set and node_options need extends')
-    return raw
+    sets = _expect(raw.get('set', {}) or {}, dict, f'{path}: set')
+    nodes = [dict(n) for n in _expect(merged.get('nodes'), list, 'nodes')]
+    by_name = {n.get('name', n.get('executable')): n for n in nodes if isinstance(n, dict)}
+    for name, params in sets.items():
+        if name not in by_name:
+            raise LaunchError(f'{path}: set: no node named {short(name)} '
+                              f'(nodes: {", ".join(map(str, by_name))})')
+        by_name[name]['parameters'] = {**(by_name[name].get('parameters') or {}),
+                                       **_expect(params, dict, f'{path}: set.{name}')}
+    options = _expect(raw.get('node_options', {}) or {}, dict, f'{path}: node_options')
+    for name, keys in options.items():
+        if name not in by_name:
+            raise LaunchError(f'{path}: node_options: no node named {short(name)}')
+        by_name[name].update(_expect(keys, dict, f'{path}: node_options.{name}'))
+    merged['nodes'] = nodes
+    return merged
 
 
-def load(path: str | Path) -> LaunchSpec:
-    """Read and check a launch file; LaunchError with the offending key on any problem."""
-    path = Path(path)
-    raw = _raw(path)
-    nodes = [_node(n, i) for i, n in enumerate(_expect(raw.get('nodes'), list, 'nodes'))]
+def _nodes(raw_nodes, path: Path) -> list[NodeSpec]:
+    nodes = [_node(n, i) for i, n in enumerate(_expect(raw_nodes, list, 'nodes'))]
     if not nodes:
         raise LaunchError(f'{path}: no nodes')
     names = [n.name for n in nodes]
@@ -233,6 +308,24 @@ def load(path: str | Path) -> LaunchSpec:
     if dup:
         raise LaunchError(f'{path}: node names must be unique ({", ".join(dup)} repeated; '
                           "set 'name')")
+    return nodes
+
+
+def load(path: str | Path, arguments: dict[str, str] | None = None,
+         share: Callable[[str], Path] | None = None) -> LaunchSpec:
+    """Read and check a scene, or a ROS 2 launch file with its launch ``arguments``;
+    LaunchError with the offending key on any problem. ``share(pkg)`` finds a package's
+    share directory (default: the ament index)."""
+    path = Path(path)
+    share = share or ament_share
+    if str(path).endswith(ros_format.SUFFIX) or is_ros_launch(_read(path)):
+        return load_ros(path, arguments or {}, share)
+    if arguments:
+        given = ', '.join(f'{k}:={v}' for k, v in arguments.items())
+        raise LaunchError(f'launch arguments ({clip(given, 80)}) are for ROS 2 launch files; '
+                          f'{path} is a scene: use --set NODE.PARAM=VALUE')
+    raw = _raw(path, share)
+    nodes = _nodes(raw.get('nodes'), path)
     viewer = _expect(raw.get('viewer', {}) or {}, dict, 'viewer')
     duration = raw.get('duration', None)
     topics, rates = _record(raw.get('record', []) or [])
@@ -247,6 +340,30 @@ def load(path: str | Path) -> LaunchSpec:
         record_topics=topics, record_rates=rates,
         duration=math.inf if duration is None else float(
             _expect(duration, (int, float), 'duration')))
+
+
+def load_ros(path: Path, arguments: dict[str, str],
+             share: Callable[[str], Path]) -> LaunchSpec:
+    """A ROS 2 launch file as ``ros2 launch FILE NAME:=VALUE ...`` would start it: its
+    nodes, and the graph on sim time when its ``use_sim_time`` argument says so."""
+    ctx = ros_format.Context(configurations=dict(arguments), share=share)
+    try:
+        raw_nodes = ros_format.read(path, ctx)
+    except ros_format.FormatError as exc:
+        raise LaunchError(str(exc) if exc.located else f'{path}: {exc}') from None
+    use_sim_time = ros_format.configuration_bool(ctx.configurations.get('use_sim_time',
+                                                                        'false'))
+    if use_sim_time is None:
+        raise LaunchError(f'use_sim_time:={ctx.configurations["use_sim_time"]}: expected '
+                          'true or false')
+    unknown = sorted(set(arguments) - ctx.declared)
+    return LaunchSpec(
+        path=path, description=f'ROS 2 launch file {path.name}',
+        nodes=_nodes(raw_nodes, path), use_sim_time=use_sim_time,
+        use_sim_time_to_every_node=False,
+        warnings=[f'launch argument {name!r} is declared by no file it reads '
+                  f'(declared: {", ".join(sorted(ctx.declared)) or "none"})'
+                  for name in unknown])
 
 
 def _record(raw) -> tuple[list[str], dict[str, float]]:
@@ -272,24 +389,27 @@ def _record(raw) -> tuple[list[str], dict[str, float]]:
     return topics, rates
 
 
-def resolve_file(name: str, base: Path, share: Callable[[str], Path]) -> Path:
-    """A parameter file of a launch file: ``package://pkg/rel``, absolute, or relative to
-    the launch file's folder ``base``. ``share(pkg)`` gives a package's share directory."""
+def resolve_file(name: str, base: Path, share: Callable[[str], Path],
+                 what: str = 'parameter file') -> Path:
+    """A file a launch file names: ``package://pkg/rel``, absolute, or relative to the
+    launch file's folder ``base``. ``share(pkg)`` gives a package's share directory."""
     if name.startswith('package://'):
         pkg, _, rel = name[len('package://'):].partition('/')
         path = share(pkg) / rel
     else:
         path = Path(name) if Path(name).is_absolute() else base / name
     if not path.is_file():
-        raise LaunchError(f'parameter file {short(name)} not found ({clip(str(path), 120)})')
+        raise LaunchError(f'{what} {short(name)} not found ({clip(str(path), 120)})')
     return path
 
 
 def node_parameters(spec: LaunchSpec, node: NodeSpec, viewer: bool | None,
                     scenario: str | None = None) -> dict[str, Any]:
-    """Parameter overrides of one node: use_sim_time, the scenario (crowd node), the viewer
-    switch, then the node's own ``parameters`` (which win)."""
-    out: dict[str, Any] = {'use_sim_time': spec.use_sim_time}
+    """Parameter overrides of one node: use_sim_time (a scene's, to every node), the
+    scenario (crowd node), then the node's own ``parameters`` (which win), then the viewer
+    switch."""
+    out: dict[str, Any] = {'use_sim_time': spec.use_sim_time} \
+        if spec.use_sim_time_to_every_node else {}
     scenario = spec.scenario if scenario is None else scenario
     if node.name == spec.crowd_node and scenario:
         out['scenario'] = scenario
@@ -322,7 +442,8 @@ def parameter_value(value: Any) -> str:
 def command_line(executable: Path, node: NodeSpec, parameter_files: list[Path],
                  parameters: dict[str, Any]) -> list[str]:
     """argv of a node: the executable, its args, then --ros-args with the parameter files,
-    the overrides (``-p``, which win over every file), remappings and namespace."""
+    the overrides (``-p``, which win over every file), remappings, node name and
+    namespace."""
     argv = [str(executable), *node.args, '--ros-args']
     for f in parameter_files:
         argv += ['--params-file', str(f)]
@@ -330,6 +451,8 @@ def command_line(executable: Path, node: NodeSpec, parameter_files: list[Path],
         argv += ['-p', f'{name}:={parameter_value(value)}']
     for src, dst in node.remappings.items():
         argv += ['-r', f'{src}:={dst}']
+    if node.node_name:
+        argv += ['-r', f'__node:={node.node_name}']
     if node.namespace:
         argv += ['-r', f'__ns:={node.namespace}']
     return argv
