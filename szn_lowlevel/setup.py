@@ -12,6 +12,8 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', glob('config/*.yaml')),
+        # ROS 2 launch files (ros2 launch PKG FILE; the scenes of szn launch include them)
+        ('share/' + package_name + '/launch', glob('launch/*.launch.yaml')),
     ],
     # the shipped model-error GP (npz arrays + its JSON card) travels inside the package
     install_requires=['setuptools'],

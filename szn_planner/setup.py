@@ -14,6 +14,8 @@ setup(
         # trained weights (.npz) and their JSON cards, shipped so the stack runs without data
         ('share/' + package_name + '/weights', glob('weights/*')),
         ('share/' + package_name + '/config', glob('config/*.yaml')),
+        # ROS 2 launch files (ros2 launch PKG FILE; the scenes of szn launch include them)
+        ('share/' + package_name + '/launch', glob('launch/*.launch.yaml')),
     ],
     install_requires=['setuptools'],
     zip_safe=True,
