@@ -24,34 +24,19 @@ record:                          # what --record FILE.mcap records (szn bag reco
   - /planner/footstep_plan
   - /planner/social_zonotopes
   - /planner/status
-nodes:
-  - package: szn_sim
-    executable: digit_bridge
-    parameter_files: [package://szn_sim/config/digit_bridge.yaml]
-    parameters: {mode: lockstep, viewer: false, publish_clock: true, use_sim_time: false}
+# The nodes are the packages' ROS 2 launch files (what `ros2 launch` starts too); this
+# scene adds its crowd, the planner's tolerance and the bridge's start condition.
+include:
+  - package://szn_sim/launch/world.launch.yaml              # digit_bridge, crowd_sim
+  - package://szn_lowlevel/launch/lowlevel_controller.launch.yaml
+  - package://szn_planner/launch/onboard.launch.yaml        # tracker, prediction, planner
+set:
+  crowd_sim: {kind: social_force, n_pedestrians: 30, robot_visible: true, seed: 0,
+              robot_start: [0.0, 0.0]}
+  szn_mpc: {goal_tolerance: 0.3}
+node_options:
+  digit_bridge:
     # the simulation starts once the crowd and the onboard nodes are up (the crowd's
     # numba compile takes ~20 s the first time), so the robot never walks blind
     wait_for: [/mocap/pedestrians, /perception/pedestrian_tracks, /prediction/pedestrians,
                /planner/step_command]
-  - package: szn_lowlevel
-    executable: lowlevel_controller
-    parameter_files: [package://szn_lowlevel/config/lowlevel_controller.yaml]
-  - package: szn_sim
-    executable: crowd_sim
-    parameter_files: [package://szn_sim/config/crowd_sim.yaml]
-    parameters: {kind: social_force, n_pedestrians: 30, robot_visible: true, seed: 0,
-                 robot_start: [0.0, 0.0]}
-  - package: szn_perception
-    executable: pedestrian_tracker
-    parameter_files: [package://szn_perception/config/pedestrian_tracker.yaml]
-    respawn: true
-  - package: szn_planner
-    executable: szn_prediction
-    parameter_files: [package://szn_planner/config/szn_prediction.yaml]
-    respawn: true
-  - package: szn_planner
-    executable: szn_mpc
-    parameter_files: [package://szn_planner/config/szn_mpc.yaml]
-    parameters: {goal_tolerance: 0.3}
-    respawn: true
-    respawn_delay: 1.0

@@ -13,15 +13,12 @@
 # not when the test ran alone; cause not found).
 description: tracker + prediction + planner on a recorded mocap bag (sim time from the bag)
 use_sim_time: true
-nodes:
-  - package: szn_perception
-    executable: pedestrian_tracker
-    parameter_files: [package://szn_perception/config/pedestrian_tracker.yaml]
-  - package: szn_planner
-    executable: szn_prediction
-    parameter_files: [package://szn_planner/config/szn_prediction.yaml]
-    parameters: {calibration_coverage: 0.0}
-  - package: szn_planner
-    executable: szn_mpc
-    parameter_files: [package://szn_planner/config/szn_mpc.yaml]
-    parameters: {time_budget: 10.0, prediction_timeout: 1.0}
+include:
+  - package://szn_planner/launch/onboard.launch.yaml        # tracker, prediction, planner
+set:
+  szn_prediction: {calibration_coverage: 0.0}
+  szn_mpc: {time_budget: 10.0, prediction_timeout: 1.0}
+node_options:                    # not restarted: a replay with a crash in it is no replay
+  pedestrian_tracker: {respawn: false}
+  szn_prediction: {respawn: false}
+  szn_mpc: {respawn: false}
