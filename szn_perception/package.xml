@@ -12,6 +12,8 @@
   <license>Apache-2.0</license>
 
   <exec_depend>rclpy</exec_depend>
+  <!-- ros2 launch of the YAML launch files in share/<pkg>/launch (apt installs) -->
+  <exec_depend>ros2launch</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
