@@ -16,17 +16,14 @@ from geometry_msgs.msg import PoseArray, PoseStamped
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 
 from szn_msgs.msg import LipState, LowLevelStatus, PlannerStatus, StepCommand
+from szn_util import interfaces as ifc
+from szn_util.interfaces import publisher, subscription
+from szn_util.stamps import to_seconds
 
 from .spec import Goal
 from .stats import RunStats
-
-RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-COMMAND = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
-GOAL_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
 class LaunchMonitor(Node):
@@ -41,20 +38,15 @@ class LaunchMonitor(Node):
         self._goal_repeated = False
         if goal is not None:
             self.stats.goal, self.stats.tolerance = (goal.x, goal.y), goal.tolerance
-            self.goal_pub = self.create_publisher(PoseStamped, 'goal_pose', GOAL_QOS)
+            self.goal_pub = publisher(self, ifc.GOAL_POSE)
             self._publish_goal()
-        self.create_subscription(PlannerStatus, 'planner/status', self._on_status, RELIABLE)
-        self.create_subscription(LipState, 'robot/lip_state', self._on_lip, RELIABLE)
-        self.create_subscription(StepCommand, 'planner/step_command', self._on_command,
-                                 COMMAND)
-        self.create_subscription(Odometry, 'robot/odom', self._on_odom,
-                                 qos_profile_sensor_data)
+        subscription(self, ifc.PLANNER_STATUS, self._on_status)
+        subscription(self, ifc.LIP_STATE, self._on_lip)
+        subscription(self, ifc.STEP_COMMAND, self._on_command)
+        subscription(self, ifc.ROBOT_ODOM, self._on_odom)
         # best effort hears a reliable publisher too; the status repeats every second
-        self.create_subscription(LowLevelStatus, 'robot/lowlevel_status', self._on_lowlevel,
-                                 QoSProfile(depth=10,
-                                            reliability=ReliabilityPolicy.BEST_EFFORT))
-        self.create_subscription(PoseArray, 'mocap/pedestrians', self._on_mocap,
-                                 qos_profile_sensor_data)
+        subscription(self, ifc.LOWLEVEL_STATUS, self._on_lowlevel, ifc.ANY_RELIABILITY)
+        subscription(self, ifc.MOCAP_PEDESTRIANS, self._on_mocap)
 
     def _publish_goal(self) -> None:
         msg = PoseStamped()
@@ -86,7 +78,7 @@ class LaunchMonitor(Node):
 
     def _on_lip(self, msg: LipState) -> None:
         self.stats.on_touchdown(int(msg.step_index), msg.x, msg.y, self._t(),
-                                _stamp(msg.header.stamp))
+                                to_seconds(msg.header.stamp))
 
     def _on_lowlevel(self, msg: LowLevelStatus) -> None:
         self.stats.on_lowlevel_status(int(msg.state), self._t(), msg.message)
@@ -96,13 +88,8 @@ class LaunchMonitor(Node):
 
     def _on_odom(self, msg: Odometry) -> None:
         p = msg.pose.pose.position
-        self.stats.on_robot(p.x, p.y, self._t(), _stamp(msg.header.stamp))
+        self.stats.on_robot(p.x, p.y, self._t(), to_seconds(msg.header.stamp))
 
     def _on_mocap(self, msg: PoseArray) -> None:
         xy = np.array([(p.position.x, p.position.y) for p in msg.poses], float)
-        self.stats.on_pedestrians(xy.reshape(-1, 2), _stamp(msg.header.stamp))
-
-
-def _stamp(stamp) -> float:
-    """A builtin_interfaces/Time in seconds."""
-    return stamp.sec + 1e-9 * stamp.nanosec
+        self.stats.on_pedestrians(xy.reshape(-1, 2), to_seconds(msg.header.stamp))

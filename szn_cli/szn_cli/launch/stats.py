@@ -18,13 +18,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from szn_cli.safety import FALLBACK_NONE, FREEZE_SPEED, SafetyStream
+from szn_msgs.msg import LowLevelStatus, PlannerStatus
+from szn_util.interfaces import constant_names
 
-STATUS_GOAL_REACHED = 7       # szn_msgs/PlannerStatus.STATUS_GOAL_REACHED
-STATUS_ROBOT_FALLEN = 9       # szn_msgs/PlannerStatus.STATUS_ROBOT_FALLEN
-LOWLEVEL_STATE_FALLEN = 1     # szn_msgs/LowLevelStatus.STATE_FALLEN
-STATUS_NAMES = {0: 'ok', 1: 'infeasible', 2: 'timeout', 3: 'solver_error',
-                4: 'unsafe_solution', 5: 'invalid_input', 6: 'no_goal', 7: 'goal_reached',
-                8: 'perception_stale', 9: 'robot_fallen'}
+STATUS_GOAL_REACHED = PlannerStatus.STATUS_GOAL_REACHED
+STATUS_ROBOT_FALLEN = PlannerStatus.STATUS_ROBOT_FALLEN
+LOWLEVEL_STATE_FALLEN = LowLevelStatus.STATE_FALLEN
+STATUS_NAMES = constant_names(PlannerStatus, 'STATUS_')     # {0: 'ok', 1: 'infeasible', ...}
+# statuses of steps that were not solved (their solve_time and fallback say nothing)
+NOT_SOLVED = (PlannerStatus.STATUS_INVALID_INPUT, PlannerStatus.STATUS_NO_GOAL,
+              PlannerStatus.STATUS_GOAL_REACHED)
 
 
 @dataclass
@@ -111,7 +114,7 @@ class RunStats:
         """A PlannerStatus (``fallback``: its FALLBACK_* field, ``message`` its text)."""
         name = STATUS_NAMES.get(status, str(status))
         self.statuses[name] = self.statuses.get(name, 0) + 1
-        if math.isfinite(solve_time) and status not in (5, 6, 7):   # real solves only
+        if math.isfinite(solve_time) and status not in NOT_SOLVED:
             self.solve_times.append(solve_time)
             self.fallbacks += int(fallback != FALLBACK_NONE)
         if status == STATUS_GOAL_REACHED and self.planner_reached_at is None:
