@@ -18,6 +18,7 @@ record:                          # what --record FILE.mcap records (szn bag reco
   - /robot/footsteps
   - /robot/lowlevel_status         # walking / fallen, what happened to each command
   - {topic: /robot/odom, max_rate: 20}   # where the robot was (500 Hz thinned to 20 Hz)
+  - {topic: /robot/joint_states, max_rate: 30}   # with odom the full MuJoCo qpos (szn render)
   - /perception/pedestrian_tracks
   - /prediction/pedestrians
   - /planner/step_command
