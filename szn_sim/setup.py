@@ -31,6 +31,7 @@ setup(
         'szn.commands': [
             'bench = szn_sim.bench.bench_cmd',
             'plot = szn_sim.plot_cmd',
+            'render = szn_sim.render.cmd',
         ],
     },
 )
