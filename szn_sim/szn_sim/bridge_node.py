@@ -60,6 +60,8 @@ BRIDGE_PARAMETERS = (
           'much wall time [s]', (0.01, 60.0)),
     Param('model_path', '', 'MJCF file; empty: the packaged digit_like.xml'),
     Param('viewer', False, 'open the MuJoCo viewer (needs a display)'),
+    Param('record_video', '', 'film the simulation headless to this MP4 file (tracking '
+          'camera, 30 frames per simulated second; szn_sim.render); empty: no film'),
     Param('publish_clock', True, 'publish simulation time on /clock'),
     Param('push_time', -1.0, 'fault injection: push the pelvis at this simulation time [s]; '
           'negative: never', (-1.0, 1e6), live=True),
@@ -123,6 +125,11 @@ class DigitBridge(Node):
         if self.viewer_on:
             import mujoco.viewer
             self.viewer = mujoco.viewer.launch_passive(self.sim.model, self.sim.data)
+        self.video = None
+        if v['record_video']:
+            from .render.video import LiveRecorder
+            self.video = LiveRecorder(v['record_video'], model_path or None)
+            self.video.attach(self)          # the pedestrians of /mocap/pedestrians
         self.steps_taken = 0
         self._last_publish_wall = time.monotonic()
         if self.mode == 'lockstep':
@@ -203,6 +210,8 @@ class DigitBridge(Node):
         self.steps_taken += 1
         if self.viewer is not None and self.viewer.is_running():
             self.viewer.sync()
+        if self.video is not None:
+            self.video.record(self.sim.data)
 
     def _realtime_tick(self) -> None:
         self.advance()
