@@ -8,6 +8,7 @@
     lockstep_resend_period: 0.5 # re-publish the waiting state after this wall time [s]
     model_path: ''              # empty: szn_description's digit_like.xml
     viewer: false               # MuJoCo viewer (needs a display)
+    record_video: ''            # film the run headless to this MP4 (tracking camera); empty: no
     publish_clock: true         # simulation time on /clock
     push_time: -1.0             # fault injection: push the pelvis once at this sim time [s]; negative: never
     push_impulse: [0.0, 0.0, 0.0]  # fault injection: the push's impulse, world axes [N s]
