@@ -73,7 +73,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     play.add_argument('--clock', action='store_true',
                       help='publish the bag time on /clock (for nodes with use_sim_time)')
     play.add_argument('--clock-rate', type=float, default=40.0, metavar='HZ',
-                      help='/clock rate between messages with --clock (default 40)')
+                      help='/clock rate (wall time) with --clock (default 40, as rosbag2)')
+    play.add_argument('--clock-topics', nargs='+', metavar='TOPIC', default=[],
+                      help='with --clock, also publish /clock right before each message of '
+                      'these topics (rosbag2\'s --clock-topics)')
+    play.add_argument('--clock-topics-all', action='store_true',
+                      help='with --clock, also publish /clock right before every message')
     play.add_argument('-l', '--loop', action='store_true', help='play again and again')
     play.add_argument('--start-offset', type=float, default=0.0, metavar='S',
                       help='start S seconds (bag time) after the first message')
@@ -242,6 +247,7 @@ def run_play(args: argparse.Namespace) -> int:
     options = PlayOptions(rate=args.rate, topics=args.topics,
                           start_offset_s=max(args.start_offset, 0.0), loop=args.loop,
                           clock=args.clock, clock_rate_hz=args.clock_rate,
+                          clock_topics=None if args.clock_topics_all else args.clock_topics,
                           wait_for_subscribers_s=max(args.wait_for_subscribers, 0.0),
                           delay_s=max(args.delay, 0.0))
     with stop_on_signals() as stop, BagReader(args.bag, recover=args.recover) as reader, \

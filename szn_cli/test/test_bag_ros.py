@@ -245,9 +245,9 @@ def _play_in_thread(bag: Path, options: PlayOptions) -> tuple[threading.Thread, 
     return thread, result
 
 
-def test_timing_start_offset_and_clock(tmp_path: Path) -> None:
-    bag = tmp_path / 'timed.mcap'
-    _synthetic_bag(bag, [0.0, 1.0, 2.0, 3.0, 5.0, 7.0, 11.0])
+def _play_timed(bag: Path, options: PlayOptions) -> tuple[list, list, dict]:
+    """Play ``bag`` and hear its /test_bag/timed messages (wall arrival, data) and its
+    /clock values [ns]."""
     sub = Ros('test_bag_timing')
     arrivals: list[tuple[float, str]] = []
     clocks: list[int] = []
@@ -257,8 +257,6 @@ def test_timing_start_offset_and_clock(tmp_path: Path) -> None:
     sub.node.create_subscription(
         Clock, '/clock', lambda m: clocks.append(m.clock.sec * 10**9 + m.clock.nanosec),
         QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT))
-    options = PlayOptions(rate=10.0, start_offset_s=2.5, clock=True, clock_rate_hz=100.0,
-                          wait_for_subscribers_s=20.0)
     try:
         thread, result = _play_in_thread(bag, options)
         sub.spin_until(lambda: len(arrivals) == 4, 30.0)
@@ -266,16 +264,40 @@ def test_timing_start_offset_and_clock(tmp_path: Path) -> None:
         thread.join(timeout=20)
     finally:
         sub.close()
+    return arrivals, clocks, result
+
+
+def test_timing_start_offset_and_clock(tmp_path: Path) -> None:
+    bag = tmp_path / 'timed.mcap'
+    _synthetic_bag(bag, [0.0, 1.0, 2.0, 3.0, 5.0, 7.0, 11.0])
+    options = PlayOptions(rate=10.0, start_offset_s=2.5, clock=True, clock_rate_hz=50.0,
+                          wait_for_subscribers_s=20.0)
+    arrivals, clocks, result = _play_timed(bag, options)
     assert result['finished'] and result['published'] == 4
     assert [d for _, d in arrivals] == ['3', '4', '5', '6']  # 2.5 s offset skips 0, 1, 2
     gaps = [b - a for (a, _), (b, _) in zip(arrivals, arrivals[1:])]
     # Bag gaps 2, 2, 4 s at rate 10: 0.2, 0.2, 0.4 s, within scheduling jitter.
     for gap, want in zip(gaps, [0.2, 0.2, 0.4]):
         assert abs(gap - want) < 0.05, gaps
-    # /clock: the bag time, non-decreasing, within the played span, through each message.
-    assert clocks == sorted(clocks) and len(clocks) > 10
-    assert T0 + 2_500_000_000 <= clocks[0] and clocks[-1] == T0 + 11_000_000_000
-    assert {T0 + s * 10**9 for s in (3, 5, 7)} <= set(clocks)
+    # /clock: the bag time, non-decreasing, within the played span, at its rate (rosbag2's
+    # --clock): 8.5 bag s at rate 10 are 0.85 s of wall time, 50 Hz of it ~43 ticks (fewer
+    # when the machine is loaded: a late tick is not made up), not one per message on top
+    assert clocks == sorted(clocks)
+    assert T0 + 2_500_000_000 <= clocks[0] and clocks[-1] <= T0 + 11_000_000_000
+    assert 15 <= len(clocks) <= 50, len(clocks)
+    assert max(b - a for a, b in zip(clocks, clocks[1:])) < 1_500_000_000, clocks
+
+
+def test_clock_before_the_messages_of_clock_topics(tmp_path: Path) -> None:
+    bag = tmp_path / 'timed.mcap'
+    _synthetic_bag(bag, [0.0, 1.0, 2.0, 3.0, 5.0, 7.0, 11.0])
+    for topics in (['/test_bag/timed'], None):   # --clock-topics T, --clock-topics-all
+        options = PlayOptions(rate=10.0, start_offset_s=2.5, clock=True, clock_rate_hz=5.0,
+                              clock_topics=topics, wait_for_subscribers_s=20.0)
+        arrivals, clocks, result = _play_timed(bag, options)
+        assert result['finished'] and [d for _, d in arrivals] == ['3', '4', '5', '6']
+        assert clocks == sorted(clocks) and clocks[-1] == T0 + 11_000_000_000
+        assert {T0 + s * 10**9 for s in (3, 5, 7, 11)} <= set(clocks)
 
 
 def test_stop_event_ends_a_looping_play(tmp_path: Path) -> None:

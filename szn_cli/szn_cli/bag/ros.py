@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import partial
 from typing import Callable, Iterable, Iterator
 
@@ -183,7 +183,10 @@ class PlayOptions:
     start_offset_s: float = 0.0  # skip this much bag time from the first message [s]
     loop: bool = False
     clock: bool = False  # publish /clock from the bag time
-    clock_rate_hz: float = 40.0  # /clock rate between messages [Hz]
+    clock_rate_hz: float = 40.0  # /clock rate [Hz] (wall time)
+    # also publish /clock right before each message of these topics (rosbag2's
+    # --clock-topics); None: every topic (--clock-topics-all)
+    clock_topics: list[str] | None = field(default_factory=list)
     wait_for_subscribers_s: float = 0.0  # wait up to this long for every topic to be heard [s]
     delay_s: float = 0.0  # wall time between creating the publishers and the first message [s]
 
@@ -194,7 +197,13 @@ def _stamp(ns: int) -> Time:
 
 class BagPlayer(Node):
     """Republishes a bag's serialized messages with their recorded timing (scaled by the
-    rate) and each topic's recorded QoS; optionally publishes the bag time on /clock."""
+    rate) and each topic's recorded QoS; optionally publishes the bag time on /clock.
+
+    /clock goes out as rosbag2's player sends it: at ``clock_rate_hz`` of wall time, plus
+    right before each message of the ``clock_topics``. Every node with use_sim_time
+    wakes for each /clock, so a clock before every 100 Hz mocap message made each node
+    of a replay wake ~140 times a second, which a robot (no /clock at all) never does.
+    """
 
     def __init__(self, reader: BagReader, options: PlayOptions, **node_kwargs) -> None:
         super().__init__('szn_bag_player', start_parameter_services=False, **node_kwargs)
@@ -238,6 +247,9 @@ class BagPlayer(Node):
         self.start_ns = reader.summary.start_ns + int(round(options.start_offset_s * 1e9))
         self.published = 0
         self._last_clock_ns = -1
+        self._clock_due = 0.0                   # wall time of the next rate tick [s]
+        self._clock_triggers = None if options.clock_topics is None else {
+            absolute(t) for t in options.clock_topics}
 
     def wait_for_subscribers(self, stop: threading.Event) -> bool:
         """Wait (up to options.wait_for_subscribers_s) until every topic has a subscriber."""
@@ -255,19 +267,31 @@ class BagPlayer(Node):
             self._last_clock_ns = bag_ns
             self.clock_publisher.publish(Clock(clock=_stamp(bag_ns)))
 
+    def _clock_tick(self, clock: PlaybackClock, now: float, bag_ns: int) -> float:
+        """Publish /clock if a rate tick is due at wall time ``now`` (never past the next
+        message, ``bag_ns``); the wall time of the next tick."""
+        if self.clock_publisher is None:
+            return float('inf')
+        if now >= self._clock_due:
+            self._publish_clock(min(clock.bag_time(now), bag_ns))
+            period = 1.0 / self.options.clock_rate_hz
+            # on the tick grid; after a stall, from now (no burst of late ticks)
+            self._clock_due = max(self._clock_due + period, now + 0.5 * period)
+        return self._clock_due
+
     def _sleep_until(self, clock: PlaybackClock, bag_ns: int, stop: threading.Event) -> bool:
-        """Sleep until the message at ``bag_ns`` is due, publishing /clock meanwhile;
-        False when stopped."""
-        period = 1.0 / self.options.clock_rate_hz if self.clock_publisher else 0.1
+        """Sleep until the message at ``bag_ns`` is due, publishing /clock at its rate
+        meanwhile; False when stopped."""
         due = clock.wall_time(bag_ns)
         while True:
             if stop.is_set() or not self.context.ok():
                 return False
             now = time.monotonic()
             if now >= due:
+                self._clock_tick(clock, now, bag_ns)
                 return True
-            self._publish_clock(min(clock.bag_time(now), bag_ns))
-            time.sleep(min(due - now, period))
+            tick = self._clock_tick(clock, now, bag_ns)
+            time.sleep(max(0.0, min(due, tick, now + 0.1) - now))
 
     def play(self, stop: threading.Event,
              progress: Callable[[int], None] | None = None) -> bool:
@@ -279,12 +303,13 @@ class BagPlayer(Node):
         topics = list(self.publishers_by_topic)
         while True:
             clock = PlaybackClock(self.start_ns, time.monotonic(), self.options.rate)
-            self._last_clock_ns = -1
+            self._last_clock_ns, self._clock_due = -1, 0.0
             published_before = self.published
             for topic, data, log_ns, _ in self.reader.messages(topics, self.start_ns):
                 if not self._sleep_until(clock, log_ns, stop):
                     return False
-                self._publish_clock(log_ns)
+                if self._clock_triggers is None or topic in self._clock_triggers:
+                    self._publish_clock(log_ns)
                 self.publishers_by_topic[topic].publish(data)
                 self.published += 1
                 if progress is not None:
