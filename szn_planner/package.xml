@@ -16,6 +16,7 @@
   <exec_depend>ros2launch</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
+  <exec_depend>szn_perception</exec_depend>
   <exec_depend>szn_cli</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>

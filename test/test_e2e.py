@@ -35,6 +35,7 @@ ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).resolve().parent / 'data'
 MOCAP_BAG = ROOT / 'bags' / 'mocap_crowd30.mcap'
 REPLAY_LAUNCH = ROOT / 'launch' / 'replay_mocap.yaml'
+REPLAY_ONE_PROCESS = ROOT / 'launch' / 'replay_mocap_one_process.yaml'
 ENV = {**os.environ, 'OMP_NUM_THREADS': '1'}
 
 
@@ -230,10 +231,11 @@ class CommandProbe:
         self.context.try_shutdown()
 
 
-def replay(domain_id: int, garbage: bool = False) -> tuple[list, str, dict]:
+def replay(domain_id: int, garbage: bool = False, scene: Path = REPLAY_LAUNCH
+           ) -> tuple[list, str, dict]:
     """Tracker + prediction + planner on the mocap sample bag (played with --clock)."""
     probe = CommandProbe(domain_id)
-    graph = launch([str(REPLAY_LAUNCH), '--domain-id', str(domain_id), '--timeout', '100'],
+    graph = launch([str(scene), '--domain-id', str(domain_id), '--timeout', '100'],
                    start_new_session=True)
     sent: dict = {}
     try:
@@ -305,6 +307,20 @@ def test_mocap_bag_replay_gives_identical_step_commands() -> None:
     # the commands answer the bag's touchdowns, and pedestrians were in the problem
     assert {sec(c.lip_state_stamp) for c in first} <= {sec(m.header.stamp) for m in lips}
     assert any(c.detection_stamp.sec > 0 for c in first)
+
+
+def test_one_process_replay_gives_the_step_commands_of_three_processes() -> None:
+    """The onboard nodes in one process (onboard_process, one executor) answer the bag's
+    touchdowns with the commands the three processes give."""
+    three, out3, _ = replay(domain())
+    one, out1, _ = replay(domain(), scene=REPLAY_ONE_PROCESS)
+    assert 'started onboard_process' in out1 and 'started szn_mpc' not in out1
+    lips = read_bag(MOCAP_BAG, ['/robot/lip_state'])['/robot/lip_state']
+    a, b = by_touchdown(three), by_touchdown(one)
+    common = sorted(set(a) & set(b))
+    assert len(common) >= len(lips) - 1, (len(a), len(b), out1[-3000:])
+    differ = [(a[t], b[t]) for t in common if not same_command(a[t], b[t])]
+    assert not differ, differ[:3]
 
 
 def test_malformed_mocap_input_does_not_stop_the_graph() -> None:

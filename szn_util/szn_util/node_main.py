@@ -9,6 +9,10 @@ wrong type or out of range, a bad scenario or weight file: ValueError) is one FA
 and exit code 2; parameter overrides that name no declared parameter are warned about.
 With ``$SZN_PROFILE_DIR`` set, the spin loop is profiled (cProfile) into that folder, one
 ``<node>.prof`` per node.
+
+:func:`spin_nodes` does the same for several nodes in one process (the onboard graph's
+``onboard_process``): one context, one executor, each node keeping its own name,
+parameters and services, so ``ros2 node`` and ``ros2 param`` see every node as before.
 """
 from __future__ import annotations
 
@@ -18,12 +22,13 @@ import os
 import signal
 import sys
 import threading
-from typing import Callable, Iterator
+import time
+from typing import Callable, Iterator, Sequence
 
 import rclpy
 from rclpy.exceptions import InvalidParameterTypeException, \
     InvalidParameterValueException, ParameterUninitializedException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
 from rclpy.logging import get_logger
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
@@ -88,14 +93,18 @@ class StopRequest:
             signal.signal(sig, old)
 
 
-def unknown_overrides(node: Node) -> list[str]:
+def unknown_overrides(node: Node, declared_elsewhere: frozenset[str] = frozenset()
+                      ) -> list[str]:
     """One warning per parameter override (``-p``, parameter file) of ``node`` that no
-    declared parameter takes, naming the closest declared name."""
+    declared parameter takes, naming the closest declared name. ``declared_elsewhere``:
+    the parameters of the other nodes of the process (a ``-p`` reaches every node of
+    it, and is only wrong when none declares it)."""
     if getattr(node, '_allow_undeclared_parameters', False):
         return []
     declared = set(node._parameters)
     out = []
-    for name in sorted(set(getattr(node, '_parameter_overrides', {})) - declared):
+    for name in sorted(set(getattr(node, '_parameter_overrides', {})) - declared
+                       - declared_elsewhere):
         if name.startswith('qos_overrides.'):
             continue
         close = difflib.get_close_matches(name, sorted(declared), n=1)
@@ -107,30 +116,61 @@ def unknown_overrides(node: Node) -> list[str]:
 def spin_node(factory: Callable[[], Node], name: str, args=None) -> None:
     """Init rclpy, build the node, spin until SIGINT / SIGTERM or an external shutdown,
     destroy the node, shut down; exit code 0 on a stop, 2 on bad input at start."""
+    _spin([factory], name, args, SingleThreadedExecutor)
+
+
+def spin_nodes(factories: Sequence[Callable[[], Node]], name: str, args=None) -> None:
+    """:func:`spin_node` for several nodes in one process (``name``: the process, for its
+    log lines and profile), built in order and destroyed in reverse.
+
+    One executor for all of them: rclpy's EventsExecutor (``rclpy.experimental``, Jazzy),
+    which keeps its wait set in C++ instead of rebuilding it in Python at every wake, the
+    largest CPU cost of these nodes (measured on the mocap replay: the three nodes in one
+    process took 16 % of a core with it, 29-32 % with the SingleThreadedExecutor, the
+    same as three processes; rclpy's MultiThreadedExecutor, with a thread per node, 88 %
+    and latencies of a second). It is single-threaded like the SingleThreadedExecutor: a
+    node's callbacks never overlap, and a solve holds up the other nodes' callbacks while
+    it runs (the onboard launch file gives the tracker a mocap queue that outlasts one).
+    Found in testing: creating a timer while it spins can fire a running periodic ROS-time
+    timer once early (then skip its next period); one-shot timers, such as the planner's
+    prediction timeouts, fire on time. ``-p`` values reach every node, as in any ROS 2
+    process; one is reported unknown only when no node declares it."""
+    from rclpy.experimental import EventsExecutor
+    _spin(factories, name, args, EventsExecutor)
+
+
+def _spin(factories: Sequence[Callable[[], Node]], name: str, args,
+          make_executor: Callable[[], Executor]) -> None:
     stop = StopRequest(name)
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    node = None
+    nodes: list[Node] = []
     code = 0
     try:
         try:
-            node = factory()
+            for factory in factories:
+                nodes.append(factory())
         except BAD_INPUT as exc:
             get_logger(name).fatal(_one_line(exc))
             code = EXIT_BAD_INPUT
         else:
-            for warning in unknown_overrides(node):
-                node.get_logger().warning(warning)
-            executor = SingleThreadedExecutor()
-            executor.add_node(node)
+            for node in nodes:
+                others = frozenset().union(*(set(n._parameters) for n in nodes
+                                             if n is not node))
+                for warning in unknown_overrides(node, others):
+                    node.get_logger().warning(warning)
+            executor = make_executor()
+            for node in nodes:
+                executor.add_node(node)
             with _profiled(name):
                 while not stop.is_set() and rclpy.ok():
                     executor.spin_once(timeout_sec=SPIN_PERIOD_S)
-            executor.remove_node(node)
+            for node in nodes:
+                executor.remove_node(node)
             executor.shutdown()
     except ExternalShutdownException:
         pass
     finally:
-        if node is not None:
+        for node in reversed(nodes):
             node.destroy_node()
         rclpy.try_shutdown()
         stop.done()
@@ -141,13 +181,16 @@ def spin_node(factory: Callable[[], Node], name: str, args=None) -> None:
 @contextlib.contextmanager
 def _profiled(name: str) -> Iterator[None]:
     """With ``$SZN_PROFILE_DIR`` set, cProfile the spin loop into ``<dir>/<name>.prof``
-    (``python -m pstats``, snakeviz): where a node spends its time in a real graph."""
+    (``python -m pstats``, snakeviz): where a node spends its CPU in a real graph. The
+    timer is the thread's CPU time, so waiting in the executor counts as the idle time it
+    is and the profile adds up to the CPU the loop used (a wall-clock profile put ~80 %
+    of every node in ``wait``)."""
     folder = os.environ.get(PROFILE_ENV)
     if not folder:
         yield
         return
     import cProfile
-    profile = cProfile.Profile()
+    profile = cProfile.Profile(time.thread_time)
     profile.enable()
     try:
         yield

@@ -1,7 +1,10 @@
 """`spin_node`, the entry point of every node, on a small node run as a process: a wrong
 parameter type is one FATAL line and exit code 2, a misspelled override is warned about
 with the closest declared name, and a stop that hangs in a callback is cut short by the
-watchdog (exit 0, one line) instead of waiting for SIGKILL."""
+watchdog (exit 0, one line) instead of waiting for SIGKILL. `spin_nodes` (several nodes,
+one process, one executor): each node keeps its name and parameters, a -p value reaches
+the node that declares it and is unknown only when none does, the nodes talk, and SIGINT
+stops them all with exit 0."""
 from __future__ import annotations
 
 import os
@@ -41,10 +44,38 @@ spin_node(Demo, 'demo', sys.argv)
 '''
 
 
-def demo(mode: str, *ros_args: str) -> subprocess.Popen:
+NODES = r'''
+import sys
+from rclpy.node import Node
+from std_msgs.msg import String
+from szn_util.node_main import spin_nodes
+
+class Talker(Node):
+    def __init__(self):
+        super().__init__('talker')
+        self.alpha = self.declare_parameter('alpha', 1).value
+        self.pub = self.create_publisher(String, 'chatter', 10)
+        self.create_timer(0.05, lambda: self.pub.publish(String(data=f'alpha {self.alpha}')))
+
+class Listener(Node):
+    def __init__(self):
+        super().__init__('listener')
+        beta = self.declare_parameter('beta', 2).value
+        self.heard = 0
+        def on(msg):
+            self.heard += 1
+            if self.heard == 3:
+                print(self.get_fully_qualified_name(), msg.data, 'beta', beta, flush=True)
+        self.create_subscription(String, 'chatter', on, 10)
+
+spin_nodes([Talker, Listener], 'pair', sys.argv)
+'''
+
+
+def demo(mode: str, *ros_args: str, code: str = NODE) -> subprocess.Popen:
     env = {**os.environ, 'ROS_DOMAIN_ID': str(100 + (os.getpid() + 71) % 100),
            'PYTHONUNBUFFERED': '1'}
-    argv = [sys.executable, '-c', NODE, mode]
+    argv = [sys.executable, '-c', code, mode]
     if ros_args:
         argv += ['--ros-args', *ros_args]
     return subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -128,3 +159,18 @@ def test_a_stop_that_hangs_is_cut_short_by_the_watchdog() -> None:
             proc.kill()
     assert proc.returncode == 0 and took < 2.5, (took, out)
     assert 'still stopping 1.5 s after the signal' in out and 'Traceback' not in out
+
+
+def test_spin_nodes_runs_several_nodes_in_one_process() -> None:
+    proc = demo('run', '-p', 'alpha:=5', '-p', 'beta:=7', '-p', 'gamma:=1', '-r',
+                '__ns:=/robot1', code=NODES)
+    lines = Lines(proc)
+    try:
+        lines.wait_for(r'/robot1/listener alpha 5 beta 7')
+    finally:
+        proc.send_signal(signal.SIGINT)
+        text = lines.rest()
+    assert proc.returncode == 0 and 'Traceback' not in text, text
+    # alpha and beta are each declared by one node of the process: no warning for them
+    assert "'alpha' is not" not in text and "'beta' is not" not in text, text
+    assert text.count("parameter 'gamma' is not a parameter of this node") == 2, text
