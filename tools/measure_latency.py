@@ -3,6 +3,7 @@
 onboard perception + prediction + planner, on the shipped 30-pedestrian mocap bag.
 
   source env.sh && python tools/measure_latency.py [--bag bags/mocap_crowd30.mcap]
+                                                  [--one-process]
 
 Starts `szn launch launch/replay_mocap.yaml` with the robot's settings (0.2 s solve
 budget, 0.15 s prediction timeout) on a domain of its own, plays the bag in real time
@@ -13,7 +14,10 @@ the stages (touchdown -> tracks -> prediction -> command) are measured the same 
 the user + system time of the three node processes (/proc) from just before the playback
 to just after it, divided by the bag's duration (so the idle seconds around the playback
 count against them), in % of one core. Prints a table and writes JSON (--json, default
-out/latency/latency.json).
+out/latency/latency.json). --one-process runs the three nodes in one process
+(launch/replay_mocap_one_process.yaml, szn_planner's onboard_process), whose CPU is
+then the total. The bag's /clock is published as rosbag2 publishes it (`--clock`: 40 Hz,
+no /clock before each message), so the nodes do not wake for a clock a robot never has.
 """
 from __future__ import annotations
 
@@ -33,6 +37,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 NODES = ('pedestrian_tracker', 'szn_prediction', 'szn_mpc')
+ONE_PROCESS = ('onboard_process',)
 
 
 def cpu_seconds(pid: int) -> float:
@@ -54,7 +59,7 @@ class Listener:
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
         from szn_msgs.msg import LipState, PedestrianPredictionArray, PedestrianTrackArray, \
-            StepCommand
+            PlannerStatus, StepCommand
         self.context = rclpy.Context()
         rclpy.init(context=self.context, domain_id=domain_id)
         self.node = rclpy.create_node('latency_probe', context=self.context)
@@ -64,6 +69,7 @@ class Listener:
         self.tracks: dict[int, tuple[float, int, int]] = {}
         self.pred: dict[int, float] = {}
         self.cmd: dict[int, float] = {}
+        self.solve_times: list[float] = []     # PlannerStatus.solve_time [s]
         now = time.perf_counter
         self.mocap_sizes: list[int] = []
 
@@ -86,6 +92,9 @@ class Listener:
         self.node.create_subscription(
             StepCommand, 'planner/step_command',
             lambda m: self.cmd.setdefault(ns(m.lip_state_stamp), now()), rel)
+        self.node.create_subscription(
+            PlannerStatus, 'planner/status',
+            lambda m: self.solve_times.append(m.solve_time) if m.solve_time > 0 else None, rel)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self.running = True
@@ -116,13 +125,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--bag', type=Path, default=ROOT / 'bags' / 'mocap_crowd30.mcap')
     parser.add_argument('--json', type=Path, default=ROOT / 'out' / 'latency' /
                         'latency.json')
+    parser.add_argument('--one-process', action='store_true',
+                        help='the three nodes in one process (onboard_process)')
     args = parser.parse_args(argv)
+    if args.one_process:
+        scene, processes, target = 'replay_mocap_one_process.yaml', ONE_PROCESS, \
+            'onboard_process'
+    else:
+        scene, processes, target = 'replay_mocap.yaml', NODES, 'szn_mpc'
     domain_id = random.randint(100, 199)
     env = {**os.environ, 'OMP_NUM_THREADS': '1', 'ROS_DOMAIN_ID': str(domain_id)}
     listener = Listener(domain_id)
     graph = subprocess.Popen(
-        ['szn', 'launch', str(ROOT / 'launch' / 'replay_mocap.yaml'), '--set',
-         'szn_mpc.time_budget=0.2', '--set', 'szn_mpc.prediction_timeout=0.15'],
+        ['szn', 'launch', str(ROOT / 'launch' / scene), '--set',
+         f'{target}.time_budget=0.2', '--set', f'{target}.prediction_timeout=0.15'],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
         start_new_session=True)
     pids: dict[str, int] = {}
@@ -145,7 +161,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(''.join(log[-30:]), file=sys.stderr)
                 return 1
             time.sleep(0.2)
-        cpu0 = {n: cpu_seconds(pids[n]) for n in NODES}
+        cpu0 = {n: cpu_seconds(pids[n]) for n in processes}
         t0 = time.perf_counter()
         play = subprocess.run(['szn', 'bag', 'play', str(args.bag), '--clock', '--no-progress',
                                '--wait-for-subscribers', '10', '--delay', '2', '--topics',
@@ -153,7 +169,7 @@ def main(argv: list[str] | None = None) -> int:
                               env=env, capture_output=True, text=True)
         time.sleep(0.5)
         wall = time.perf_counter() - t0
-        cpu = {n: cpu_seconds(pids[n]) - cpu0[n] for n in NODES}
+        cpu = {n: cpu_seconds(pids[n]) - cpu0[n] for n in processes}
         if play.returncode != 0:
             print(play.stderr, file=sys.stderr)
             return 1
@@ -183,18 +199,20 @@ def main(argv: list[str] | None = None) -> int:
     with BagReader(args.bag) as reader:
         span = reader.summary.duration_ns * 1e-9
     result = {
-        'bag': str(args.bag), 'mocap_messages': len(listener.mocap),
+        'bag': str(args.bag), 'one_process': args.one_process,
+        'mocap_messages': len(listener.mocap),
         'detections_per_message_median': float(np.median(listener.mocap_sizes)),
         'tracks_per_snapshot_median': float(np.median(peds)),
         'mocap_to_step_command': stats_ms(end_to_end),
         **{k: stats_ms(v) for k, v in stages.items()},
+        'planner_solve_time': stats_ms(listener.solve_times or [0.0]),
         'cpu_percent_of_one_core': {n: 100.0 * c / span for n, c in cpu.items()},
         'cpu_percent_total': 100.0 * sum(cpu.values()) / span, 'cpu_seconds': cpu,
         'bag_duration_s': span, 'measured_wall_s': wall}
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps(result, indent=2) + '\n')
     print(f"{'latency [ms]':28s} {'n':>4s} {'p50':>7s} {'p99':>7s} {'max':>7s}")
-    for key in ('mocap_to_step_command', *stages):
+    for key in ('mocap_to_step_command', *stages, 'planner_solve_time'):
         s = result[key]
         print(f"{key:28s} {s['n']:4d} {s['p50_ms']:7.1f} {s['p99_ms']:7.1f} {s['max_ms']:7.1f}")
     print(f'CPU [% of one core] over the {span:.1f} s bag: ' + ', '.join(
