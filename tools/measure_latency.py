@@ -127,6 +127,8 @@ def main(argv: list[str] | None = None) -> int:
                         'latency.json')
     parser.add_argument('--one-process', action='store_true',
                         help='the three nodes in one process (onboard_process)')
+    parser.add_argument('--time-budget', type=float, default=0.2, metavar='S',
+                        help="the planner's time_budget [s] (default 0.2, the robot's)")
     args = parser.parse_args(argv)
     if args.one_process:
         scene, processes, target = 'replay_mocap_one_process.yaml', ONE_PROCESS, \
@@ -138,7 +140,8 @@ def main(argv: list[str] | None = None) -> int:
     listener = Listener(domain_id)
     graph = subprocess.Popen(
         ['szn', 'launch', str(ROOT / 'launch' / scene), '--set',
-         f'{target}.time_budget=0.2', '--set', f'{target}.prediction_timeout=0.15'],
+         f'{target}.time_budget={args.time_budget}', '--set',
+         f'{target}.prediction_timeout=0.15'],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
         start_new_session=True)
     pids: dict[str, int] = {}
