@@ -21,3 +21,9 @@
     fallen_damping: 5.0         # once fallen: joint damping only, no torque [N m s/rad]
     state_timeout: 2.0          # no robot state this long (wall) -> status NO_STATE [s]
     status_period: 0.5          # robot/lowlevel_status and /diagnostics at least this often [s]
+    # lockstep simulations only (the lockstep launch files set it): the command answering a
+    # touchdown is applied step_command_delay after it (robot time) and the simulation
+    # waits there for it, so runs are reproducible (szn_lowlevel.command_gate)
+    wait_for_step_command: false
+    step_command_delay: 0.05    # >= the mocap period, < the planner's prediction_timeout [s]
+    step_command_wait_limit: 10.0 # wall time after which the wait goes on without it [s]

@@ -24,6 +24,17 @@ says why. ``robot/lowlevel_status`` (szn_msgs/LowLevelStatus: walking / fallen /
 what happened to the newest StepCommand, counters) is published at every touchdown,
 whenever the state or the command action changes and every ``status_period``; the same
 facts go to ``/diagnostics`` (diagnostic_msgs/DiagnosticArray; level ERROR when fallen).
+
+With ``wait_for_step_command`` (lockstep simulations only: the launch files that run the
+bridge in lockstep set it) the command answering touchdown q is applied at one fixed
+instant of step q, ``step_command_delay`` after the touchdown, and the state of that
+instant is held unanswered until the command exists, so the simulated world waits for
+the planner and two runs of a scene walk alike (``szn_lowlevel.command_gate``). After
+``step_command_wait_limit`` seconds of wall time the low level goes on with what it has,
+with a warning and a status message, and waits again only once a command arrives. A
+state newer than the one held means the world does not wait (a robot, a realtime
+simulation): the wait is switched off for good, with an error, at the cost of that one
+unanswered state.
 """
 from __future__ import annotations
 
@@ -43,6 +54,7 @@ from szn_cli.node_main import spin_node
 from szn_msgs.msg import (Footstep, JointCommand, LipState, LowLevelStatus,
                           StepCommand as StepCommandMsg)
 
+from .command_gate import StepCommandGate
 from .command_ledger import CommandLedger
 from .controller import (JOINT_NAMES, LEFT, RIGHT, ControllerParams, JointTargets, StepCommand,
                          WalkingController)
@@ -67,6 +79,11 @@ def hold_to_envelope(envelope: RobotEnvelope, desired: StepCommand,
 def stamp_seconds(stamp) -> float:
     """builtin_interfaces/Time -> seconds."""
     return stamp.sec + 1e-9 * stamp.nanosec
+
+
+def stamp_ns(stamp) -> int:
+    """builtin_interfaces/Time -> integer nanoseconds (exact, for matching stamps)."""
+    return stamp.sec * 1_000_000_000 + stamp.nanosec
 
 
 class LowLevelController(Node):
@@ -116,6 +133,17 @@ class LowLevelController(Node):
                                'time): status STATE_NO_STATE [s]')
         status_period = p('status_period', 0.5, 'status and /diagnostics at least this '
                           'often (wall time) [s]')
+        wait = p('wait_for_step_command', False, 'lockstep simulation only: hold the state '
+                 'step_command_delay after each touchdown until the StepCommand answering '
+                 'that touchdown has arrived, so the simulation waits for the planner')
+        delay = p('step_command_delay', 0.05, 'with wait_for_step_command: the command '
+                  'answering a touchdown is applied this long after it (robot time), not '
+                  'on arrival; at least the mocap period, below the planner\'s '
+                  'prediction_timeout [s]')
+        wait_limit = p('step_command_wait_limit', 10.0, 'with wait_for_step_command: after '
+                       'this much wall time waiting go on without the command [s]')
+        # ValueError: one FATAL line from spin_node
+        self.gate = StepCommandGate(delay, wait_limit) if wait else None
         self.core = WalkingController(params, model_path or None)
         self.detector = FallDetector(self.fall_config)
         self.ledger = CommandLedger(self.command_timeout)
@@ -127,6 +155,8 @@ class LowLevelController(Node):
         self._command: StepCommandMsg | None = None
         self._command_received = -math.inf
         self._last_msg: JointCommand | None = None
+        self._held: RobotState | None = None     # the state held for the step's command
+        self._wait_note = ''                      # status message after a wait gave up
         self.cmd_pub = self.create_publisher(JointCommand, 'robot/joint_command', COMMAND_QOS)
         self.lip_pub = self.create_publisher(LipState, 'robot/lip_state', RELIABLE)
         self.foot_pub = self.create_publisher(Footstep, 'robot/footsteps', RELIABLE)
@@ -142,6 +172,10 @@ class LowLevelController(Node):
         # a steady clock: the status goes out even when simulation time stops
         self.create_timer(status_period, self._publish_status,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
+        # steady too: the wait's limit must run out while simulation time stands still
+        self._wait_timer = self.create_timer(
+            min(0.1, wait_limit), self._retry_held, autostart=False,
+            clock=Clock(clock_type=ClockType.STEADY_TIME)) if self.gate else None
         e = self.envelope
         self.get_logger().info(
             f'lowlevel_controller ready: ALIP + passivity walking; commands held to the '
@@ -159,19 +193,33 @@ class LowLevelController(Node):
                   and math.isfinite(msg.lateral_velocity))
         problem = '' if finite else (f'not finite (v {msg.sagittal_velocity}, dtheta '
                                      f'{msg.heading_change}, vl {msg.lateral_velocity})')
-        if not self.ledger.receive(self._last_t, problem):
+        accepted = self.ledger.receive(self._last_t, problem)
+        if not accepted:
             if not self.detector.fallen:
                 self.get_logger().warn(f'ignoring a StepCommand: {problem}',
                                        throttle_duration_sec=2.0)
             self._status_changed()
-            return
-        if msg.step_duration and abs(msg.step_duration - self.core.p.step_duration) > 1e-3:
+        elif msg.step_duration and abs(msg.step_duration - self.core.p.step_duration) > 1e-3:
             self.get_logger().warn(f'StepCommand step_duration {msg.step_duration} s differs '
                                    f'from this controller\'s {self.core.p.step_duration} s',
                                    throttle_duration_sec=10.0)
+        if self.gate is None:
+            if accepted:
+                self._apply(msg, self._last_t)
+            return
+        self._wait_note = ''
+        now, command = self.gate.receive(msg if accepted else None,
+                                         stamp_ns(msg.lip_state_stamp))
+        if now:
+            self._apply(command, self._last_t)
+        if self._held is not None:
+            self._retry_held()          # a refused answer releases the hold as well
+
+    def _apply(self, msg: StepCommandMsg, t: float) -> None:
+        """``msg`` is the newest command from robot time ``t`` on [s]."""
         self._command = msg
         # age is counted on the robot state's clock (simulation time in simulation)
-        self._command_received = self._last_t
+        self._command_received = t
 
     def _on_joints(self, msg: JointState) -> None:
         self._joints = msg
@@ -219,6 +267,59 @@ class LowLevelController(Node):
             return
         if state.t - self._last_t < self.min_period:
             return
+        if self.gate is not None and not self.detector.fallen and not self._gate_opens(state):
+            return
+        self._tick(state)
+
+    def _gate_opens(self, state: RobotState) -> bool:
+        """Whether ``state`` is answered now (False: held for the step's command)."""
+        held = self._held
+        if held is not None and state.t > held.t:
+            # the world went on without our answer: no lockstep simulation behind us
+            self.get_logger().error(
+                f'a robot state at t = {state.t:.3f} s came while the one at {held.t:.3f} s '
+                f'was held for a StepCommand: the robot does not wait (not a lockstep '
+                f'simulation); wait_for_step_command is switched off')
+            self.gate = None
+            self._end_hold()
+            return True
+        decision = self.gate.tick(state.t, time.monotonic())
+        if decision.command is not None:
+            self._apply(decision.command, state.t)
+        if not decision.proceed:
+            if held is None:
+                self._held = state
+                self._state_wall = time.monotonic()    # a held state is no missing state
+                self._wait_timer.reset()
+            return False
+        self._end_hold()
+        if decision.gave_up:
+            step = self.core.step_index
+            self._wait_note = (
+                f'no StepCommand answering the touchdown of step {step} within '
+                f'{self.gate.wait_limit:g} s (wall): going on with the previous command '
+                f'(stepping in place after command_timeout); waiting again once a '
+                f'StepCommand arrives')
+            self.get_logger().warn(f'lockstep: {self._wait_note}')
+            self._publish_status()
+        return True
+
+    def _end_hold(self) -> None:
+        self._held = None
+        if self._wait_timer is not None:
+            self._wait_timer.cancel()
+
+    def _retry_held(self) -> None:
+        """Answer the held state if its command came or the wait ran out."""
+        state = self._held
+        if state is None or self.gate is None:
+            self._end_hold()
+            return
+        if self._gate_opens(state):
+            self._tick(state)
+
+    def _tick(self, state: RobotState) -> None:
+        """One control period: the joint command answering ``state``."""
         self._last_t = state.t
         self._state_wall = time.monotonic()
         if self.detector.fallen:
@@ -237,6 +338,9 @@ class LowLevelController(Node):
                 targets, event = self._fall(state), None
         self._send(targets, state)
         if event is not None:
+            if self.gate is not None:
+                # before the LipState goes out: the planner's answer names this stamp
+                self.gate.touchdown(state.t, stamp_ns(self._joints.header.stamp))
             self._publish_touchdown(event)
             self._publish_status()
         else:
@@ -309,13 +413,13 @@ class LowLevelController(Node):
 
     def _status_changed(self) -> None:
         """Publish the status when the state or the command action changed."""
-        if (self._robot_state(), self.ledger.action) != self._status_key:
+        if (self._robot_state(), self.ledger.action, self._wait_note) != self._status_key:
             self._publish_status()
 
     def _publish_status(self) -> None:
         """robot/lowlevel_status and /diagnostics, now."""
         state, ledger, obs = self._robot_state(), self.ledger, self.detector.last
-        self._status_key = (state, ledger.action)
+        self._status_key = (state, ledger.action, self._wait_note)
         msg = LowLevelStatus(state=state, command=ledger.action,
                              step_index=int(self.core.step_index),
                              base_height=obs.base_height if obs else math.nan,
@@ -327,7 +431,9 @@ class LowLevelController(Node):
         elif state == LowLevelStatus.STATE_NO_STATE:
             msg.message = 'no valid robot state: no joint command sent'
         else:
-            msg.message = ledger.message
+            msg.message = '; '.join(m for m in ('lockstep: ' + self._wait_note
+                                                if self._wait_note else '', ledger.message)
+                                    if m)
         if self._joints is not None and obs is not None:
             msg.header.stamp = self._joints.header.stamp
         msg.header.frame_id = 'world'

@@ -262,3 +262,109 @@ def test_a_fallen_robot_is_damped_reported_and_stops_stepping() -> None:
         robot.close()
     finally:
         rclpy.try_shutdown(context=context)
+
+
+# -- lockstep: the world waits for the command answering each touchdown -------------------
+def _answer_time(robot: _FakeRobot, wait: float) -> float | None:
+    """Publish the next state; the wall seconds until it was answered (None: it was held
+    for ``wait`` seconds). Robot time advances only once a state is answered."""
+    n, start = len(robot.commands), time.monotonic()
+    js, od = _robot_state(robot.t)
+    robot.js_pub.publish(js)
+    robot.od_pub.publish(od)
+    return _spin_answered(robot, n, start, wait)
+
+
+def _spin_answered(robot: _FakeRobot, n: int, start: float, wait: float) -> float | None:
+    while len(robot.commands) == n and time.monotonic() - start < wait:
+        robot.executor.spin_once(timeout_sec=0.01)
+    if len(robot.commands) == n:
+        return None
+    robot.t = round(robot.t + 0.002, 6)
+    return time.monotonic() - start
+
+
+def test_lockstep_waits_at_the_fixed_instant_for_the_touchdowns_command() -> None:
+    """Issue 14, item 6: with wait_for_step_command the command answering touchdown q is
+    not used before touchdown q + step_command_delay, however early it arrives; the state
+    of that instant is held (the lockstep world waits) until it exists, an answer to an
+    older touchdown does not release it, and after step_command_wait_limit of wall time
+    the low level goes on (warning, status message) and does not wait at the next step."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        robot = _FakeRobot(context, f'/lockstep_test_{os.getpid()}', [
+            Parameter('wait_for_step_command', value=True),
+            Parameter('step_command_delay', value=0.05),
+            Parameter('step_command_wait_limit', value=1.0)])
+        while not robot.lips:                             # weight shift: nothing to wait for
+            assert _answer_time(robot, 5.0) is not None
+        td0 = robot.lips[0]
+        t0 = td0.header.stamp.sec + 1e-9 * td0.header.stamp.nanosec
+        # the answer comes early: kept until t0 + 0.05, used from then on
+        robot.command(sagittal_velocity=0.2, lip_state_stamp=td0.header.stamp)
+        while robot.t < t0 + 0.05 - 1e-6:
+            assert _answer_time(robot, 5.0) is not None
+            assert robot.ctl.core.pending.sagittal_velocity == 0.0, robot.t
+        assert _answer_time(robot, 5.0) is not None      # the fixed instant: no wait
+        assert robot.ctl.core.pending.sagittal_velocity == pytest.approx(0.2)
+        # step 1: no answer yet, so the state of touchdown 1 + 0.05 s is held ...
+        while len(robot.lips) < 2:
+            assert _answer_time(robot, 5.0) is not None
+        td1 = robot.lips[1]
+        t1 = td1.header.stamp.sec + 1e-9 * td1.header.stamp.nanosec
+        while robot.t < t1 + 0.05 - 1e-6:
+            assert _answer_time(robot, 5.0) is not None
+        n, start = len(robot.commands), time.monotonic()
+        assert _answer_time(robot, 0.2) is None
+        robot.command(sagittal_velocity=0.5, lip_state_stamp=td0.header.stamp)   # older
+        assert _spin_answered(robot, n, time.monotonic(), 0.3) is None
+        assert robot.ctl.core.pending.sagittal_velocity == pytest.approx(0.2)
+        # ... until its own answer arrives
+        robot.command(sagittal_velocity=0.35, lip_state_stamp=td1.header.stamp)
+        assert _spin_answered(robot, n, time.monotonic(), 0.3) is not None
+        assert time.monotonic() - start < 1.0          # released by the answer, not the limit
+        assert robot.ctl.core.pending.sagittal_velocity == pytest.approx(0.35)
+        # step 2: the planner is dead; after 1 s of wall time the low level goes on
+        while len(robot.lips) < 3:
+            assert _answer_time(robot, 5.0) is not None
+        while robot.t < t1 + 0.45 - 1e-6:
+            assert _answer_time(robot, 5.0) is not None
+        waited = _answer_time(robot, 5.0)
+        assert waited is not None and 1.0 <= waited < 2.0, waited
+        assert 'no StepCommand answering the touchdown of step 2' in robot.status[-1].message
+        # and does not wait again at step 3 (stepping in place after command_timeout)
+        while len(robot.lips) < 4:
+            assert _answer_time(robot, 5.0) is not None
+        while robot.t < t1 + 0.9:
+            waited = _answer_time(robot, 5.0)
+            assert waited is not None and waited < 0.5, (robot.t, waited)
+        assert all(math.isfinite(v) for v in robot.commands[-1].effort)
+        robot.close()
+    finally:
+        rclpy.try_shutdown(context=context)
+
+
+def test_a_robot_that_does_not_wait_switches_the_lockstep_wait_off() -> None:
+    """wait_for_step_command on a robot (or a realtime simulation) that keeps sending
+    states: the next state ends the wait at once, and no later state is held."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        robot = _FakeRobot(context, f'/lockstep_off_test_{os.getpid()}', [
+            Parameter('wait_for_step_command', value=True),
+            Parameter('step_command_wait_limit', value=30.0)])
+        while not robot.lips:
+            assert _answer_time(robot, 5.0) is not None
+        t0 = robot.lips[0].header.stamp.sec + 1e-9 * robot.lips[0].header.stamp.nanosec
+        while robot.t < t0 + 0.05 - 1e-6:
+            assert _answer_time(robot, 5.0) is not None
+        assert _answer_time(robot, 0.3) is None             # held: no answer
+        robot.t = round(robot.t + 0.002, 6)                 # the robot moved on regardless
+        assert _answer_time(robot, 2.0) is not None
+        assert robot.ctl.gate is None
+        while robot.t < t0 + 0.6:                           # step 1's instant passes too
+            assert _answer_time(robot, 2.0) is not None
+        robot.close()
+    finally:
+        rclpy.try_shutdown(context=context)
