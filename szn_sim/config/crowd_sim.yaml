@@ -16,4 +16,5 @@
     shuffle: true                 # random order in each message (anonymous detections)
     frame_id: "world"             # frame of the published poses
     max_catch_up: 1.0             # a clock jump longer than this [s] is skipped, not simulated
+    step_on_odometry: false       # lockstep: advance on robot/odom stamps, not a timer (reproducible)
     data_dir: ""                  # ETH/UCY folder for replay; empty: $SZN_DATA_DIR or shared/

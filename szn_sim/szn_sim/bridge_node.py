@@ -29,7 +29,8 @@ from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, \
+    qos_profile_sensor_data
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import UInt8MultiArray
@@ -42,6 +43,12 @@ from .robot import JOINT_NAMES, DigitSim, base_rotation
 COMMAND_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
 # Lockstep needs every state message delivered: reliable, like the command.
 LOCKSTEP_STATE_QOS = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE)
+# Lockstep odometry is also kept for late subscribers that ask for it (transient local,
+# 2 s of states): a crowd stepped on it (crowd_sim's step_on_odometry) must see every
+# state from t = 0 to be reproducible, and it may match this publisher only after the low
+# level has started the simulation. Volatile subscribers match it as before.
+LOCKSTEP_ODOM_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                               durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
 def to_time(t: float) -> Time:
@@ -90,7 +97,9 @@ class DigitBridge(Node):
         self.last_command_t = -np.inf
         state_qos = LOCKSTEP_STATE_QOS if self.mode == 'lockstep' else qos_profile_sensor_data
         self.joint_pub = self.create_publisher(JointState, 'robot/joint_states', state_qos)
-        self.odom_pub = self.create_publisher(Odometry, 'robot/odom', state_qos)
+        self.odom_pub = self.create_publisher(
+            Odometry, 'robot/odom',
+            LOCKSTEP_ODOM_QOS if self.mode == 'lockstep' else qos_profile_sensor_data)
         self.imu_pub = self.create_publisher(Imu, 'robot/imu', qos_profile_sensor_data)
         self.wrench_pubs = [self.create_publisher(WrenchStamped, f'robot/{s}_foot/wrench',
                                                   qos_profile_sensor_data)

@@ -8,6 +8,19 @@ Publishes the pedestrians as an anonymous ``geometry_msgs/PoseArray`` on
 dropout, stamped with the time of the crowd state. In visible mode the pedestrians react
 to the robot pose from ``robot/odom`` (nav_msgs/Odometry); in invisible mode (and always
 for a replay) they ignore it.
+
+With ``step_on_odometry`` (lockstep simulations: the launch files that run the bridge in
+lockstep set it) the crowd is advanced by the stamps of ``robot/odom`` instead of a
+timer: a lockstep bridge publishes one Odometry per simulated state, so the crowd steps
+on the fixed grid of multiples of ``crowd_dt``, each step sees the robot where the newest
+odometry at or before the step's start put it, and every ``rate`` instant is published,
+however late the messages are processed. A timer callback instead runs some wall-clock
+time after its simulated instant, by when the simulation has moved on, so which crowd
+states are published and which robot pose each step sees would change from run to run.
+The odometry is then subscribed reliably and transient local with a deep queue, as the
+lockstep bridge offers it: no state is lost (the simulation runs at most a step or so
+ahead of the crowd, since the low level waits for the planner, which waits for the
+mocap), and a crowd that matches the bridge late still starts from its first state.
 """
 from __future__ import annotations
 
@@ -19,7 +32,8 @@ from geometry_msgs.msg import Pose, PoseArray
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
-from rclpy.qos import qos_profile_sensor_data
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, \
+    qos_profile_sensor_data
 from rclpy.time import Time
 
 from szn_cli.node_main import spin_node
@@ -61,6 +75,9 @@ class CrowdSimNode(Node):
         self.frame_id = p('frame_id', 'world', 'frame of the published poses')
         self.max_catch_up = p('max_catch_up', 1.0, 'a clock jump longer than this [s] is '
                               'skipped, not simulated')
+        self.step_on_odometry = p('step_on_odometry', False, 'advance on the stamps of '
+                                  'robot/odom (a lockstep bridge: one per simulated state) '
+                                  'instead of a timer, so runs are reproducible')
         data_dir = p('data_dir', '', 'ETH/UCY folder for replay; empty: $SZN_DATA_DIR, else '
                      'the shared datasets')
         for name, value, lo, hi in (('rate', rate, 0.0, math.inf),
@@ -93,8 +110,22 @@ class CrowdSimNode(Node):
         self._robot: tuple[np.ndarray, np.ndarray] | None = None
         self._t: float | None = None  # node-clock time of the crowd state [s]
         self.pub = self.create_publisher(PoseArray, 'mocap/pedestrians', qos_profile_sensor_data)
-        self.create_subscription(Odometry, 'robot/odom', self._on_odom, qos_profile_sensor_data)
-        self.create_timer(1.0 / rate, self._tick)
+        if self.step_on_odometry:
+            self._dt_ns = int(round(self.crowd_dt * 1e9))
+            self._period_ns = int(round(1e9 / rate))
+            self._t_ns: int | None = None            # the crowd state's time [ns]
+            self._last_odom_ns: int | None = None    # stamp of the newest odometry [ns]
+            self._latest: tuple | None = None        # the newest odometry's (p, v)
+            # 2 s of a 500 Hz lockstep stream: no state is lost while the node is busy,
+            # and the bridge's transient-local history brings the states from t = 0 when
+            # this subscription matches after the simulation has started
+            self.create_subscription(Odometry, 'robot/odom', self._on_odom_step, QoSProfile(
+                depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                durability=DurabilityPolicy.TRANSIENT_LOCAL))
+        else:
+            self.create_subscription(Odometry, 'robot/odom', self._on_odom,
+                                     qos_profile_sensor_data)
+            self.create_timer(1.0 / rate, self._tick)
         self.get_logger().info(
             f'{kind} crowd of {len(self.crowd.ids)} in {scene.name!r}, robot '
             f'{"visible" if visible else "invisible"}, start {self.crowd.scene.robot_start}, '
@@ -105,18 +136,68 @@ class CrowdSimNode(Node):
             name, default, ParameterDescriptor(description=description)).value
 
     def _on_odom(self, msg: Odometry) -> None:
+        robot = self._robot_of(msg)
+        if robot is not None:
+            self._robot = robot
+
+    def _robot_of(self, msg: Odometry) -> tuple[np.ndarray, np.ndarray] | None:
+        """The robot's world position and velocity from ``msg`` (None: not finite)."""
         pose, twist = msg.pose.pose, msg.twist.twist
         p = np.array([pose.position.x, pose.position.y])
         v = np.array([twist.linear.x, twist.linear.y])
         if not (np.all(np.isfinite(p)) and np.all(np.isfinite(v))):
             self.get_logger().warn('ignoring an Odometry with a non-finite pose or twist',
                                    throttle_duration_sec=5.0)
-            return
+            return None
         if msg.child_frame_id not in ('', self.frame_id):
             # nav_msgs/Odometry gives the twist in the child (body) frame: rotate to world.
             c, s = math.cos(yaw_of(pose.orientation)), math.sin(yaw_of(pose.orientation))
             v = np.array([c * v[0] - s * v[1], s * v[0] + c * v[1]])
-        self._robot = (p, v)
+        return p, v
+
+    def _on_odom_step(self, msg: Odometry) -> None:
+        """``step_on_odometry``: advance the crowd to the newest grid instant at or before
+        this odometry's stamp; the step starting at instant g sees the robot of the newest
+        odometry stamped at or before g."""
+        robot = self._robot_of(msg)
+        if robot is None:
+            return
+        stamp, dt = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec, \
+            self._dt_ns
+        last = self._last_odom_ns
+        if last is not None and stamp <= last:
+            if stamp >= self._t_ns - dt:
+                return                      # a re-sent lockstep state, or one out of order
+            self.get_logger().warn(f'the odometry went back {(last - stamp) * 1e-9:.2f} s: '
+                                   'restarting the crowd\'s clock', throttle_duration_sec=5.0)
+            self._t_ns = None
+        if self._t_ns is not None and stamp - self._t_ns > self.max_catch_up * 1e9:
+            self.get_logger().warn(f'the odometry jumped {(stamp - self._t_ns) * 1e-9:.2f} s: '
+                                   'skipping ahead', throttle_duration_sec=5.0)
+            self._t_ns = None
+        self._last_odom_ns = stamp
+        if self._t_ns is None:
+            self._t_ns = stamp - stamp % dt
+            self._robot, self._latest = robot, robot
+            self._publish_at(self._t_ns, first=True)
+            return
+        while self._t_ns + dt <= stamp:
+            self.crowd.step(self.crowd_dt, *self._robot)
+            self._t_ns += dt
+            self._publish_at(self._t_ns)
+            # the next step starts at the new instant: the newest odometry before this one
+            # is at or before it (this one, stamped after the instant, is not)
+            self._robot = self._latest
+        if stamp == self._t_ns:
+            self._robot = robot
+        self._latest = robot
+
+    def _publish_at(self, t_ns: int, first: bool = False) -> None:
+        """Publish the crowd state of ``t_ns`` if it is the first at or after a ``rate``
+        instant (or the first state)."""
+        self._t = t_ns * 1e-9
+        if first or t_ns // self._period_ns != (t_ns - self._dt_ns) // self._period_ns:
+            self._publish()
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
@@ -141,6 +222,10 @@ class CrowdSimNode(Node):
                 self.crowd.step(self.crowd_dt, robot[0], robot[1])
                 robot = (robot[0] + self.crowd_dt * robot[1], robot[1])
             self._t += self.crowd_dt
+        self._publish()
+
+    def _publish(self) -> None:
+        """The current crowd on mocap/pedestrians, unless the whole frame drops out."""
         if self.noise_rng.random() < self.frame_dropout:
             return
         self.pub.publish(self.measurement())

@@ -195,3 +195,68 @@ def test_noise_and_dropout_match_their_parameters(context) -> None:
 def test_bad_parameters_stop_the_node_with_a_clear_error(context, params, match) -> None:
     with pytest.raises(ValueError, match=match):
         _node(context, **params)
+
+
+def _odometry_run(context, mode: str, visible: bool = True) -> list[tuple]:
+    """A visible crowd stepped on 0.6 s of a lockstep bridge's odometry (2 ms apart, the
+    robot walking at the pedestrians) delivered 'one_by_one' (each processed before the
+    next), in one 'burst' (a node busy elsewhere), or 'late' (the crowd matches the
+    bridge after 0.3 s of it: the bridge's transient-local history); what it published."""
+    from szn_sim.bridge_node import LOCKSTEP_ODOM_QOS
+    io = rclpy.create_node('crowd_odometry_io', context=context)
+    got: list[PoseArray] = []
+    io.create_subscription(PoseArray, 'mocap/pedestrians', got.append, rclpy.qos.QoSProfile(
+        depth=100, reliability=rclpy.qos.ReliabilityPolicy.BEST_EFFORT))
+    pub = io.create_publisher(Odometry, 'robot/odom', LOCKSTEP_ODOM_QOS)   # as the bridge
+    executor = rclpy.executors.SingleThreadedExecutor(context=context)
+    executor.add_node(io)
+
+    def publish(k: int) -> Odometry:
+        odom = Odometry()
+        odom.header.stamp.sec, odom.header.stamp.nanosec = 0, 2_000_000 * k
+        odom.pose.pose.position.x = 4.0 + 0.002 * k     # 1 m/s toward the pair
+        odom.pose.pose.orientation.w, odom.twist.twist.linear.x = 1.0, 1.0
+        pub.publish(odom)
+        if k in (0, 100):
+            pub.publish(odom)                           # a re-sent lockstep state
+        return odom
+
+    first = 150 if mode == 'late' else 0
+    for k in range(first):
+        publish(k)
+    node = _node(context, kind='orca', scenario='hw_oncoming_pair', step_on_odometry=True,
+                 position_noise=0.01, robot_start=[0.0, 0.0], robot_visible=visible)
+    try:
+        deadline = time.monotonic() + 10.0        # matched before the node runs a callback
+        while not (pub.get_subscription_count() and node.pub.get_subscription_count()) \
+                and time.monotonic() < deadline:
+            time.sleep(0.02)
+        assert pub.get_subscription_count() and node.pub.get_subscription_count()
+        executor.add_node(node)
+        for k in range(first, 301):
+            odom = publish(k)
+            if mode == 'one_by_one':
+                _spin_until(executor, lambda: node._last_odom_ns == odom.header.stamp.nanosec,
+                            timeout=2.0)
+        _spin_until(executor, lambda: len(got) >= 13)
+        return [(m.header.stamp.sec, m.header.stamp.nanosec,
+                 tuple((p.position.x, p.position.y) for p in m.poses)) for m in got]
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        io.destroy_node()
+
+
+def test_stepped_on_odometry_the_crowd_does_not_depend_on_message_timing(context) -> None:
+    """Issue 14, item 6: a timer-driven crowd steps whenever its callback runs after the
+    simulated instant and sees whatever robot pose arrived last, so two lockstep runs
+    differed; stepped on the odometry's stamps it publishes the same states, on the
+    0.05 s grid from 0, whenever the messages are processed, and from the first state
+    on even when it matches the bridge after the simulation has started."""
+    one_by_one = _odometry_run(context, 'one_by_one')
+    assert [(s, ns) for s, ns, _ in one_by_one] == [(0, 50_000_000 * k) for k in range(13)]
+    assert _odometry_run(context, 'burst') == one_by_one
+    assert _odometry_run(context, 'late') == one_by_one
+    # the robot's pose counts: walking at the pair it moved them (the noise is the same)
+    invisible = _odometry_run(context, 'one_by_one', visible=False)
+    assert invisible[0] == one_by_one[0] and invisible[-1] != one_by_one[-1]
