@@ -13,3 +13,4 @@
     calibration_window: 300   # observations per step behind the quantile
     frame_id: "world"         # frame of the published zonotopes
     publish_markers: true     # also publish visualization/pedestrian_zonotopes
+    input_wait: 0.0           # lockstep: wait (steady) for a snapshot's LipState and previous plan [s]

@@ -83,9 +83,10 @@ MPC_PARAMETERS = (
           'a physical place; status INVALID_INPUT) [m]', (1.0, 1e6)),
     Param('workspace_radius', 50.0, 'goals farther than this from the origin are accepted '
           'with a warning [m]', (0.0, 1e6)),
-    Param('perception_max_age', 0.5, 'newest pedestrian detection older than this (node '
-          'clock against the prediction\'s latest_detection_stamp), or the tracks vanished '
-          'all at once: status PERCEPTION_STALE and the speed capped [s]', (0.05, 10.0)),
+    Param('perception_max_age', 0.5, 'newest pedestrian detection older than this (the '
+          "solved touchdown's stamp against the prediction's latest_detection_stamp), or "
+          'the tracks vanished all at once: status PERCEPTION_STALE and the speed capped '
+          '[s]', (0.05, 10.0)),
     Param('perception_stop_age', 2.0, 'older than this (a vanish: this less '
           'perception_max_age after it): stop steps [s]', (0.1, 60.0)),
     Param('stale_max_velocity', 0.2, 'speed cap while perception is stale, reached within '
@@ -119,6 +120,10 @@ PREDICTION_PARAMETERS = (
           'their last 8'),
     Param('frame_id', 'world', 'frame of the published zonotopes'),
     Param('publish_markers', True, 'also publish visualization/pedestrian_zonotopes'),
+    Param('input_wait', 0.0, "lockstep simulations: a touchdown's snapshot waits at most "
+          'this long (steady clock) for its LipState and the plan made at the touchdown '
+          'before, which may be late while DDS discovery is still matching the nodes; 0: '
+          'predict at once with what is there [s]'),
 )
 
 

@@ -4,12 +4,24 @@ Subscribes the tracker's PedestrianTrackArray, the ego LipState (its position) a
 planner's FootstepPlan (its next CoM step conditions PPN through E_next, paper
 Sec. VI-A); publishes a PedestrianPredictionArray for every track snapshot, and a
 MarkerArray of the zonotope outlines for RViz / Foxglove.
+
+The inputs of a prediction are keyed by stamps, not "whatever came last": the ego of a
+snapshot taken at a touchdown is that touchdown's LipState (the tracker stamps the
+snapshot with it) and E_next comes from the plan made at the touchdown before it (the
+plan's stamp); other snapshots (the tracker's timer) take the newest of each. With
+``input_wait`` > 0 (lockstep simulations) a snapshot also waits, at most that long on the
+steady clock, until both have arrived: the topics come from three nodes, and at the
+start of a run, while DDS discovery is still matching them, either may be seconds late;
+in lockstep the world waits meanwhile, so two runs see the same inputs.
 """
 from __future__ import annotations
+
+import time
 
 import numpy as np
 from geometry_msgs.msg import Point
 from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import ColorRGBA
@@ -27,6 +39,10 @@ from .zonotope_vertices import vertices
 RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
 
+def _stamp_ns(stamp) -> int:
+    return stamp.sec * 1_000_000_000 + stamp.nanosec
+
+
 class PredictionNode(Node):
     """Thin ROS wrapper around :class:`PedestrianPredictor`."""
 
@@ -37,7 +53,13 @@ class PredictionNode(Node):
         self.predictor = load_predictor(values)
         self.frame_id = values['frame_id']
         self.publish_markers = values['publish_markers']
+        self.input_wait = values['input_wait']
+        if not (np.isfinite(self.input_wait) and self.input_wait >= 0.0):
+            raise ValueError(f'input_wait must be finite and >= 0 s, not {self.input_wait}')
+        self._plans: dict[int, FootstepPlan] = {}   # recent plans by stamp [ns]
+        self._queue: list[tuple[PedestrianTrackArray, float]] = []   # (snapshot, steady)
         self._lip: LipState | None = None
+        self._lips: dict[int, LipState] = {}       # recent touchdowns by stamp [ns]
         self._plan: FootstepPlan | None = None
         self.pub = self.create_publisher(PedestrianPredictionArray, 'prediction/pedestrians',
                                          RELIABLE)
@@ -47,6 +69,9 @@ class PredictionNode(Node):
         self.create_subscription(FootstepPlan, 'planner/footstep_plan', self._on_plan, RELIABLE)
         self.create_subscription(PedestrianTrackArray, 'perception/pedestrian_tracks',
                                  self._on_tracks, RELIABLE)
+        if self.input_wait > 0:
+            self.create_timer(min(0.05, self.input_wait), self._drain,
+                              clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f'PPN from {resolve(values["weights"] or "ppn")}, radius '
                                f'{self.predictor.sensory_radius} m')
 
@@ -57,18 +82,50 @@ class PredictionNode(Node):
     def _on_lip(self, msg: LipState) -> None:
         if np.isfinite(msg.x) and np.isfinite(msg.y):
             self._lip = msg
+            self._lips[_stamp_ns(msg.header.stamp)] = msg
+            while len(self._lips) > 8:
+                self._lips.pop(min(self._lips))
+            self._drain()
         else:
             self.get_logger().warn('ignoring a LipState with a non-finite position',
                                    throttle_duration_sec=5.0)
 
     def _on_plan(self, msg: FootstepPlan) -> None:
         self._plan = msg
+        self._plans[_stamp_ns(msg.header.stamp)] = msg
+        while len(self._plans) > 8:
+            self._plans.pop(min(self._plans))
+        self._drain()
 
-    def _ego_next(self) -> tuple[np.ndarray, bool, int]:
-        """The previous plan's step for the step starting now (decoupled SZN-MPC): the plan
-        made at touchdown q holds waypoints q..q+N; at touchdown q+1 the next step is
-        waypoint q+2 minus waypoint q+1."""
-        plan, lip = self._plan, self._lip
+    def _previous_touchdown(self, stamp: int) -> int | None:
+        """The stamp of the newest touchdown before ``stamp`` [ns] (None: none known)."""
+        return max((k for k in self._lips if k < stamp), default=None)
+
+    def _inputs_in(self, msg: PedestrianTrackArray) -> bool:
+        """Whether the LipState of ``msg``'s touchdown and the plan made at the touchdown
+        before it have arrived."""
+        stamp = _stamp_ns(msg.header.stamp)
+        if stamp not in self._lips:
+            return False
+        previous = self._previous_touchdown(stamp)
+        return previous is None or previous in self._plans
+
+    def _drain(self) -> None:
+        """Predict the queued snapshots whose inputs are in (or waited for), in order."""
+        now = time.monotonic()
+        while self._queue:
+            msg, received = self._queue[0]
+            if not self._inputs_in(msg) and now - received < self.input_wait:
+                return
+            self._queue.pop(0)
+            self._predict(msg)
+
+    def _ego_next(self, lip: LipState) -> tuple[np.ndarray, bool, int]:
+        """The previous plan's step for the step starting at ``lip`` (decoupled SZN-MPC):
+        the plan made at touchdown q holds waypoints q..q+N; at touchdown q+1 the next step
+        is waypoint q+2 minus waypoint q+1."""
+        previous = self._previous_touchdown(_stamp_ns(lip.header.stamp))
+        plan = self._plans.get(previous, self._plan)
         if plan is not None and lip is not None:
             i = lip.step_index - plan.first_step_index
             if 0 <= i < len(plan.com_waypoints) - 1:
@@ -79,12 +136,17 @@ class PredictionNode(Node):
         return np.zeros(2), False, 0
 
     def _on_tracks(self, msg: PedestrianTrackArray) -> None:
+        self._queue.append((msg, time.monotonic()))
+        self._drain()
+
+    def _predict(self, msg: PedestrianTrackArray) -> None:
         if self._lip is None:
             self.get_logger().warn('no LipState yet: cannot place the ego, not predicting',
                                    throttle_duration_sec=5.0)
             return
-        ego = np.array([self._lip.x, self._lip.y])
-        ego_next, next_valid, step_index = self._ego_next()
+        lip = self._lips.get(_stamp_ns(msg.header.stamp), self._lip)
+        ego = np.array([lip.x, lip.y])
+        ego_next, next_valid, step_index = self._ego_next(lip)
         tracks = [TrackInput(t.id, np.array([[q.x, q.y] for q in t.history]).reshape(-1, 2),
                              np.array(t.history_valid, dtype=bool)) for t in msg.tracks]
         stamp = msg.header.stamp

@@ -105,12 +105,83 @@ def test_prediction_node_round_trip(weights) -> None:
         # conditioning: the previous plan's step for the step that starts now
         node._plan = FootstepPlan(first_step_index=4, com_waypoints=[
             Point(x=0.0), Point(x=0.2), Point(x=0.5, y=0.1)])
-        node._lip = LipState(step_index=5)
-        step, valid, index = node._ego_next()
+        step, valid, index = node._ego_next(LipState(step_index=5))
         np.testing.assert_allclose(step, [0.3, 0.1])
         assert valid and index == 5
-        node._lip = LipState(step_index=9)              # the plan is too old
-        assert not node._ego_next()[1]
+        assert not node._ego_next(LipState(step_index=9))[1]   # the plan is too old
+        executor.shutdown()
+        node.destroy_node()
+        io.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)
+
+
+def _stamped(msg, t: float):
+    msg.header.stamp.sec, msg.header.stamp.nanosec = int(t), round((t % 1) * 1e9)
+    msg.header.frame_id = 'world'
+    return msg
+
+
+def test_a_snapshot_waits_for_its_touchdowns_lipstate_and_previous_plan(weights) -> None:
+    """Issue 14, item 6: with input_wait the prediction of the snapshot of touchdown q
+    waits for q's LipState and the plan made at touchdown q - 1 and conditions on that
+    plan, not on whatever plan came last; after input_wait it goes on with what it has."""
+    from szn_planner.prediction_node import PredictionNode
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        node = PredictionNode(context=context, parameter_overrides=[
+            Parameter('weights', value=str(weights)), Parameter('input_wait', value=1.0)])
+        io = rclpy.create_node('prediction_wait_io', context=context)
+        got = []
+        io.create_subscription(PedestrianPredictionArray, 'prediction/pedestrians',
+                               got.append, 10)
+        reliable = rclpy.qos.QoSProfile(depth=10,
+                                        reliability=rclpy.qos.ReliabilityPolicy.RELIABLE)
+        lip_pub = io.create_publisher(LipState, 'robot/lip_state', reliable)
+        plan_pub = io.create_publisher(FootstepPlan, 'planner/footstep_plan', reliable)
+        trk_pub = io.create_publisher(PedestrianTrackArray, 'perception/pedestrian_tracks',
+                                      reliable)
+        executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+        executor.add_node(io)
+
+        def spin(seconds: float) -> None:
+            end = time.monotonic() + seconds
+            while time.monotonic() < end:
+                executor.spin_once(timeout_sec=0.02)
+
+        deadline = time.monotonic() + 10
+        while not (lip_pub.get_subscription_count() and plan_pub.get_subscription_count()
+                   and trk_pub.get_subscription_count()) and time.monotonic() < deadline:
+            spin(0.05)
+        tracks = _stamped(PedestrianTrackArray(step_duration=0.4, sensory_radius=4.0), 7.0)
+        tracks.tracks.append(PedestrianTrack(
+            id=1, history=[Point(x=0.4 * k, y=1.0) for k in range(8)],
+            history_valid=[True] * 8))
+        # an old plan (made at touchdown 0, for steps 1..) is there; touchdown 1 is known
+        plan_pub.publish(_stamped(FootstepPlan(first_step_index=1, com_waypoints=[
+            Point(x=0.0), Point(x=0.1), Point(x=0.3), Point(x=0.6)]), 6.2))
+        lip_pub.publish(_stamped(LipState(x=0.1, step_index=1), 6.6))
+        trk_pub.publish(tracks)                      # touchdown 2's snapshot, before its LipState
+        spin(0.3)
+        assert not got, 'predicted without the touchdown\'s LipState'
+        lip_pub.publish(_stamped(LipState(x=0.3, step_index=2), 7.0))
+        spin(0.3)
+        assert not got, 'predicted without the plan of the touchdown before'
+        plan_pub.publish(_stamped(FootstepPlan(first_step_index=2, com_waypoints=[
+            Point(x=0.3), Point(x=0.5, y=0.05), Point(x=0.7)]), 6.6))
+        spin(0.3)
+        assert len(got) == 1
+        assert got[0].ego_next_step_valid and got[0].conditioned_step_index == 2
+        np.testing.assert_allclose(got[0].ego_next_step, [0.2, 0.05])  # old plan: (0.2, 0)
+        # touchdown 3: the plan of touchdown 2 never comes; after 1 s it predicts anyway
+        lip_pub.publish(_stamped(LipState(x=0.5, step_index=3), 7.4))
+        trk_pub.publish(_stamped(tracks, 7.4))
+        start = time.monotonic()
+        while len(got) < 2 and time.monotonic() - start < 3.0:
+            spin(0.02)
+        assert len(got) == 2 and 0.9 <= time.monotonic() - start < 2.0
         executor.shutdown()
         node.destroy_node()
         io.destroy_node()
