@@ -10,9 +10,10 @@ arrived says so (``late:`` in the status message). Commands are never NaN: a fai
 solve sends the planner core's fallback.
 
 The age of the newest detection behind each prediction (its ``latest_detection_stamp``
-on the node clock) and the tracker's ``/diagnostics`` go to the step loop, which slows
-or stops the robot on stale perception (``PERCEPTION_STALE``). Goals that are not a
-physical place are refused (``INVALID_INPUT``). After the low level reports a fall
+at the stamp of the touchdown it is solved for) and the tracker's ``/diagnostics`` go to
+the step loop, which slows or stops the robot on stale perception
+(``PERCEPTION_STALE``). Goals that are not a physical place are refused
+(``INVALID_INPUT``). After the low level reports a fall
 (``robot/lowlevel_status``) no StepCommand is sent and ``ROBOT_FALLEN`` is published once
 a step period until it walks again.
 """
@@ -77,6 +78,7 @@ class MpcNode(Node):
         self._tracks: dict[int, PedestrianTrackArray] = {}
         self._pending: dict[int, LipState] = {}   # touchdowns awaiting a solve, by stamp [ns]
         self._deadlines: dict[int, Timer] = {}       # their prediction timeouts
+        self._early: dict[int, int] = {}          # timeouts that fired before stamp + timeout
         self._spent: list[Timer] = []             # cancelled timers, destroyed later
         self._answered: deque[int] = deque(maxlen=64)   # stamps of commanded touchdowns
         self._newest: LipState | None = None      # the newest touchdown received
@@ -177,6 +179,18 @@ class MpcNode(Node):
         self._solve_through(_stamp_ns(msg.header.stamp), msg)
 
     def _on_timeout(self, stamp: int) -> None:
+        early = self._early.get(stamp, 0)
+        if stamp in self._pending and early < 4 and self.get_clock().now().nanoseconds < \
+                stamp + round(self.prediction_timeout * 1e9):
+            # the timer started when the touchdown was processed, on a node clock that may
+            # still lag the touchdown's stamp (a /clock not yet processed); the timeout is
+            # counted from the stamp, so that in lockstep it cannot run out before the
+            # simulation has passed the instant the low level waits at. The periodic timer
+            # fires again; a clock on another time base than the stamps still times out
+            # after five periods
+            self._early[stamp] = early + 1
+            return
+        self._early.pop(stamp, None)
         timer = self._deadlines.get(stamp)
         if timer is not None:
             timer.cancel()
@@ -260,16 +274,23 @@ class MpcNode(Node):
     def _drop(self, stamp: int) -> LipState:
         """Take a touchdown off the pending list and stop its timeout."""
         timer = self._deadlines.pop(stamp, None)
+        self._early.pop(stamp, None)
         if timer is not None:
             timer.cancel()
             self._spent.append(timer)
         self._answered.append(stamp)
         return self._pending.pop(stamp)
 
-    def _perception(self, prediction: PedestrianPredictionArray) -> PerceptionReport | None:
-        """How fresh the detections behind ``prediction`` are on the node clock (None
-        while the clock has not started: use_sim_time before the first /clock)."""
-        now = self.get_clock().now().nanoseconds
+    def _perception(self, prediction: PedestrianPredictionArray,
+                    touchdown: int) -> PerceptionReport | None:
+        """How fresh the detections behind ``prediction`` are at the touchdown stamped
+        ``touchdown`` [ns] it is solved for (at the prediction's own stamp when that is
+        later: a snapshot of the tracker's timer). Message stamps, not the node clock at
+        the solve, so that the same messages give the same verdict however late the solve
+        runs: a lockstep simulation moves on while the planning nodes work, by an amount
+        of simulated time that depends on the machine (in real time the two differ by
+        the ~30 ms from a touchdown to its solve). None for stamps of 0 (no clock yet)."""
+        now = max(touchdown, _stamp_ns(prediction.header.stamp))
         if now == 0:
             return None
         latest = _stamp_ns(prediction.latest_detection_stamp)
@@ -290,7 +311,7 @@ class MpcNode(Node):
             except ValueError as err:
                 invalid = str(err)
             if prediction is not None:
-                report = self._perception(prediction)
+                report = self._perception(prediction, stamp)
         result = self.loop.on_touchdown(td, peds, invalid, report)
         newest = self._newest
         if _stamp_ns(newest.header.stamp) > stamp:

@@ -7,7 +7,7 @@ die, and the planner would see an empty room and speed up. So at every touchdown
 :class:`PerceptionMonitor` judges
 
 - the age of the newest detection (the prediction's ``latest_detection_stamp`` against
-  the node clock): beyond ``max_age`` perception is stale;
+  the stamp of the touchdown the solve is for): beyond ``max_age`` perception is stale;
 - the number of predicted pedestrians: ``vanish_min_tracks`` or more within
   ``vanish_radius`` of the robot dropping to none in one step is what a perception
   failure does (an empty mocap stream ages no stamp, but its tracks all die together

@@ -247,6 +247,38 @@ def test_every_touchdown_gets_exactly_one_command_when_touchdowns_flood(context)
         g.close()
 
 
+def test_the_prediction_timeout_counts_from_the_touchdowns_stamp(context) -> None:
+    """Issue 14, item 6: the timeout's timer starts when the touchdown is processed, on a
+    node clock that may lag its stamp (a /clock not yet processed); a clock that then
+    jumps past the timer but not past stamp + prediction_timeout (in lockstep: the world
+    held at touchdown + 0.05 s for this very command) must not time the touchdown out."""
+    g = Graph(context)
+    try:
+        g.goal.publish(_goal(6.0, 0.0))
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(2.0, running=False)
+        g.lip.publish(_touchdown(3, index=0))       # stamped 3 s, the node clock at 2 s
+        assert g.spin_until(lambda: bool(g.node._pending), 5.0)
+        g.set_clock(3.125, running=False)           # past the timer, before 3 s + 0.15 s
+        g.spin_for(0.6)
+        assert not g.status, [(s.status, s.message) for s in g.status]
+        g.pred.publish(_prediction(3, [(11, (3.0, 2.0))]))
+        assert g.spin_until(lambda: len(g.status) == 1)
+        assert g.status[0].status == PlannerStatus.STATUS_OK, g.status[0].message
+        # a touchdown whose prediction never comes still times out at its stamp + 0.15 s
+        g.lip.publish(_touchdown(4, index=1))
+        assert g.spin_until(lambda: bool(g.node._pending), 5.0)
+        g.set_clock(4.125, running=False)
+        g.spin_for(0.4)
+        assert len(g.status) == 1
+        g.set_clock(4.375, running=False)
+        assert g.spin_until(lambda: len(g.status) == 2, 5.0)
+        assert g.status[1].status == PlannerStatus.STATUS_INVALID_INPUT
+        assert 'prediction' in g.status[1].message
+    finally:
+        g.close()
+
+
 def test_a_fall_stops_the_commands_and_is_reported_every_step(context) -> None:
     # issue 13 item 2, the planner side
     g = Graph(context)
