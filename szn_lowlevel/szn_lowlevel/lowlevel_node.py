@@ -24,6 +24,17 @@ says why. ``robot/lowlevel_status`` (szn_msgs/LowLevelStatus: walking / fallen /
 what happened to the newest StepCommand, counters) is published at every touchdown,
 whenever the state or the command action changes and every ``status_period``; the same
 facts go to ``/diagnostics`` (diagnostic_msgs/DiagnosticArray; level ERROR when fallen).
+
+With ``wait_for_step_command`` (lockstep simulations only: the launch files that run the
+bridge in lockstep set it) the command answering touchdown q is applied at one fixed
+instant of step q, ``step_command_delay`` after the touchdown, and the state of that
+instant is held unanswered until the command exists, so the simulated world waits for
+the planner and two runs of a scene walk alike (``szn_lowlevel.command_gate``). After
+``step_command_wait_limit`` seconds of wall time the low level goes on with what it has,
+with a warning and a status message, and waits again only once a command arrives. A
+state newer than the one held means the world does not wait (a robot, a realtime
+simulation): the wait is switched off for good, with an error, at the cost of that one
+unanswered state.
 """
 from __future__ import annotations
 
@@ -35,14 +46,17 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import JointState
 
 from szn_msgs.msg import (Footstep, JointCommand, LipState, LowLevelStatus,
                           StepCommand as StepCommandMsg)
+from szn_util import interfaces as ifc
+from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
+from szn_util.stamps import to_seconds
 
+from .command_gate import StepCommandGate
 from .command_ledger import CommandLedger
 from .controller import (JOINT_NAMES, LEFT, RIGHT, ControllerParams, JointTargets, StepCommand,
                          WalkingController)
@@ -50,9 +64,6 @@ from .fall_detector import FallConfig, FallDetector, Observation, damping_target
 from .lowlevel_parameters import LOWLEVEL_PARAMETERS, lowlevel_settings, LowLevelSettings
 from szn_planner.robot_envelope import RobotEnvelope, resolve
 from szn_description.robot import RobotState, base_rotation
-
-RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-COMMAND_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
 
 
 def hold_to_envelope(envelope: RobotEnvelope, desired: StepCommand,
@@ -65,9 +76,9 @@ def hold_to_envelope(envelope: RobotEnvelope, desired: StepCommand,
     return StepCommand(v, dtheta, vl), notes
 
 
-def stamp_seconds(stamp) -> float:
-    """builtin_interfaces/Time -> seconds."""
-    return stamp.sec + 1e-9 * stamp.nanosec
+def stamp_ns(stamp) -> int:
+    """builtin_interfaces/Time -> integer nanoseconds (exact, for matching stamps)."""
+    return stamp.sec * 1_000_000_000 + stamp.nanosec
 
 
 class LowLevelController(Node):
@@ -92,6 +103,9 @@ class LowLevelController(Node):
                              f'walks {params.step_duration} s')
         self.settings: LowLevelSettings = self.params.built
         status_period = v['status_period']
+        # ValueError: one FATAL line from spin_node
+        self.gate = StepCommandGate(v['step_command_delay'], v['step_command_wait_limit']) \
+            if v['wait_for_step_command'] else None
         self.core = WalkingController(params, model_path or None)
         self.detector = FallDetector(self.settings.fall)
         self.ledger = CommandLedger(self.settings.command_timeout)
@@ -103,21 +117,24 @@ class LowLevelController(Node):
         self._command: StepCommandMsg | None = None
         self._command_received = -math.inf
         self._last_msg: JointCommand | None = None
-        self.cmd_pub = self.create_publisher(JointCommand, 'robot/joint_command', COMMAND_QOS)
-        self.lip_pub = self.create_publisher(LipState, 'robot/lip_state', RELIABLE)
-        self.foot_pub = self.create_publisher(Footstep, 'robot/footsteps', RELIABLE)
+        self._held: RobotState | None = None     # the state held for the step's command
+        self._wait_note = ''                      # status message after a wait gave up
+        self.cmd_pub = publisher(self, ifc.JOINT_COMMAND)
+        self.lip_pub = publisher(self, ifc.LIP_STATE)
+        self.foot_pub = publisher(self, ifc.FOOTSTEPS)
         # volatile, reliable: default subscribers match
-        self.status_pub = self.create_publisher(LowLevelStatus, 'robot/lowlevel_status',
-                                                RELIABLE)
-        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', RELIABLE)
-        self.create_subscription(JointState, 'robot/joint_states', self._on_joints,
-                                 qos_profile_sensor_data)
-        self.create_subscription(Odometry, 'robot/odom', self._on_odom, qos_profile_sensor_data)
-        self.create_subscription(StepCommandMsg, 'planner/step_command', self._on_step_command,
-                                 COMMAND_QOS)
+        self.status_pub = publisher(self, ifc.LOWLEVEL_STATUS)
+        self.diag_pub = publisher(self, ifc.DIAGNOSTICS)
+        subscription(self, ifc.ROBOT_JOINT_STATES, self._on_joints)
+        subscription(self, ifc.ROBOT_ODOM, self._on_odom)
+        subscription(self, ifc.STEP_COMMAND, self._on_step_command)
         # a steady clock: the status goes out even when simulation time stops
         self.create_timer(status_period, self._publish_status,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
+        # steady too: the wait's limit must run out while simulation time stands still
+        self._wait_timer = self.create_timer(
+            min(0.1, v['step_command_wait_limit']), self._retry_held, autostart=False,
+            clock=Clock(clock_type=ClockType.STEADY_TIME)) if self.gate else None
         e = self.envelope
         self.get_logger().info(
             f'lowlevel_controller ready: ALIP + passivity walking; commands held to the '
@@ -155,19 +172,33 @@ class LowLevelController(Node):
                   and math.isfinite(msg.lateral_velocity))
         problem = '' if finite else (f'not finite (v {msg.sagittal_velocity}, dtheta '
                                      f'{msg.heading_change}, vl {msg.lateral_velocity})')
-        if not self.ledger.receive(self._last_t, problem):
+        accepted = self.ledger.receive(self._last_t, problem)
+        if not accepted:
             if not self.detector.fallen:
                 self.get_logger().warn(f'ignoring a StepCommand: {problem}',
                                        throttle_duration_sec=2.0)
             self._status_changed()
-            return
-        if msg.step_duration and abs(msg.step_duration - self.core.p.step_duration) > 1e-3:
+        elif msg.step_duration and abs(msg.step_duration - self.core.p.step_duration) > 1e-3:
             self.get_logger().warn(f'StepCommand step_duration {msg.step_duration} s differs '
                                    f'from this controller\'s {self.core.p.step_duration} s',
                                    throttle_duration_sec=10.0)
+        if self.gate is None:
+            if accepted:
+                self._apply(msg, self._last_t)
+            return
+        self._wait_note = ''
+        now, command = self.gate.receive(msg if accepted else None,
+                                         stamp_ns(msg.lip_state_stamp))
+        if now:
+            self._apply(command, self._last_t)
+        if self._held is not None:
+            self._retry_held()          # a refused answer releases the hold as well
+
+    def _apply(self, msg: StepCommandMsg, t: float) -> None:
+        """``msg`` is the newest command from robot time ``t`` on [s]."""
         self._command = msg
         # age is counted on the robot state's clock (simulation time in simulation)
-        self._command_received = self._last_t
+        self._command_received = t
 
     def _on_joints(self, msg: JointState) -> None:
         self._joints = msg
@@ -202,7 +233,7 @@ class LowLevelController(Node):
             self.get_logger().warn('non-finite or invalid robot state: no command sent',
                                    throttle_duration_sec=2.0)
             return None
-        return RobotState(t=stamp_seconds(js.header.stamp), base_pos=pos, base_quat=quat,
+        return RobotState(t=to_seconds(js.header.stamp), base_pos=pos, base_quat=quat,
                           base_linvel=base_rotation(quat) @ v_body, base_angvel=w_body,
                           q=q, dq=dq)
 
@@ -216,6 +247,59 @@ class LowLevelController(Node):
             return
         if state.t - self._last_t < self.min_period:
             return
+        if self.gate is not None and not self.detector.fallen and not self._gate_opens(state):
+            return
+        self._tick(state)
+
+    def _gate_opens(self, state: RobotState) -> bool:
+        """Whether ``state`` is answered now (False: held for the step's command)."""
+        held = self._held
+        if held is not None and state.t > held.t:
+            # the world went on without our answer: no lockstep simulation behind us
+            self.get_logger().error(
+                f'a robot state at t = {state.t:.3f} s came while the one at {held.t:.3f} s '
+                f'was held for a StepCommand: the robot does not wait (not a lockstep '
+                f'simulation); wait_for_step_command is switched off')
+            self.gate = None
+            self._end_hold()
+            return True
+        decision = self.gate.tick(state.t, time.monotonic())
+        if decision.command is not None:
+            self._apply(decision.command, state.t)
+        if not decision.proceed:
+            if held is None:
+                self._held = state
+                self._state_wall = time.monotonic()    # a held state is no missing state
+                self._wait_timer.reset()
+            return False
+        self._end_hold()
+        if decision.gave_up:
+            step = self.core.step_index
+            self._wait_note = (
+                f'no StepCommand answering the touchdown of step {step} within '
+                f'{self.gate.wait_limit:g} s (wall): going on with the previous command '
+                f'(stepping in place after command_timeout); waiting again once a '
+                f'StepCommand arrives')
+            self.get_logger().warn(f'lockstep: {self._wait_note}')
+            self._publish_status()
+        return True
+
+    def _end_hold(self) -> None:
+        self._held = None
+        if self._wait_timer is not None:
+            self._wait_timer.cancel()
+
+    def _retry_held(self) -> None:
+        """Answer the held state if its command came or the wait ran out."""
+        state = self._held
+        if state is None or self.gate is None:
+            self._end_hold()
+            return
+        if self._gate_opens(state):
+            self._tick(state)
+
+    def _tick(self, state: RobotState) -> None:
+        """One control period: the joint command answering ``state``."""
         self._last_t = state.t
         self._state_wall = time.monotonic()
         if self.detector.fallen:
@@ -234,6 +318,9 @@ class LowLevelController(Node):
                 targets, event = self._fall(state), None
         self._send(targets, state)
         if event is not None:
+            if self.gate is not None:
+                # before the LipState goes out: the planner's answer names this stamp
+                self.gate.touchdown(state.t, stamp_ns(self._joints.header.stamp))
             self._publish_touchdown(event)
             self._publish_status()
         else:
@@ -306,13 +393,13 @@ class LowLevelController(Node):
 
     def _status_changed(self) -> None:
         """Publish the status when the state or the command action changed."""
-        if (self._robot_state(), self.ledger.action) != self._status_key:
+        if (self._robot_state(), self.ledger.action, self._wait_note) != self._status_key:
             self._publish_status()
 
     def _publish_status(self) -> None:
         """robot/lowlevel_status and /diagnostics, now."""
         state, ledger, obs = self._robot_state(), self.ledger, self.detector.last
-        self._status_key = (state, ledger.action)
+        self._status_key = (state, ledger.action, self._wait_note)
         msg = LowLevelStatus(state=state, command=ledger.action,
                              step_index=int(self.core.step_index),
                              base_height=obs.base_height if obs else math.nan,
@@ -324,7 +411,9 @@ class LowLevelController(Node):
         elif state == LowLevelStatus.STATE_NO_STATE:
             msg.message = 'no valid robot state: no joint command sent'
         else:
-            msg.message = ledger.message
+            msg.message = '; '.join(m for m in ('lockstep: ' + self._wait_note
+                                                if self._wait_note else '', ledger.message)
+                                    if m)
         if self._joints is not None and obs is not None:
             msg.header.stamp = self._joints.header.stamp
         msg.header.frame_id = 'world'

@@ -44,6 +44,14 @@ LOWLEVEL_PARAMETERS = (
           'STATE_NO_STATE [s]', (0.01, 600.0), live=True),
     Param('status_period', 0.5, 'status and /diagnostics at least this often (wall time) '
           '[s]', (0.01, 600.0)),
+    Param('wait_for_step_command', False, 'lockstep simulation only: hold the state '
+          'step_command_delay after each touchdown until the StepCommand answering that '
+          'touchdown has arrived, so the simulation waits for the planner'),
+    Param('step_command_delay', 0.05, 'with wait_for_step_command: the command answering a '
+          'touchdown is applied this long after it (robot time), not on arrival; at least '
+          "the mocap period, below the planner's prediction_timeout [s]", (0.0, 1.0)),
+    Param('step_command_wait_limit', 10.0, 'with wait_for_step_command: after this much wall '
+          'time waiting go on without the command [s]', (0.01, 600.0)),
 )
 
 

@@ -5,11 +5,23 @@ planner's FootstepPlan (its next CoM step conditions PPN through E_next, paper
 Sec. VI-A); publishes a PedestrianPredictionArray for every track snapshot, and a
 MarkerArray of the zonotope outlines for RViz / Foxglove. The live parameters (sensory
 radius, how many to predict, z mode, history needed, markers) change at the next snapshot.
+
+The inputs of a prediction are keyed by stamps, not "whatever came last": the ego of a
+snapshot taken at a touchdown is that touchdown's LipState (the tracker stamps the
+snapshot with it) and E_next comes from the plan made at the touchdown before it (the
+plan's stamp); other snapshots (the tracker's timer) take the newest of each. With
+``input_wait`` > 0 (lockstep simulations) a snapshot also waits, at most that long on the
+steady clock, until both have arrived: the topics come from three nodes, and at the
+start of a run, while DDS discovery is still matching them, either may be seconds late;
+in lockstep the world waits meanwhile, so two runs see the same inputs.
 """
 from __future__ import annotations
 
+import time
+
 import numpy as np
 from geometry_msgs.msg import Point
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
@@ -20,7 +32,7 @@ from szn_util import interfaces as ifc
 from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
-from szn_util.stamps import to_seconds
+from szn_util.stamps import to_ns, to_seconds
 
 from .networks.shipped import resolve
 from .pipeline import load_predictor, PREDICTION_PARAMETERS, predictor_settings, \
@@ -38,13 +50,20 @@ class PredictionNode(Node):
         values = self.params.values
         self.predictor = load_predictor(values)
         self.frame_id = values['frame_id']
+        self.input_wait = values['input_wait']
+        self._plans: dict[int, FootstepPlan] = {}   # recent plans by stamp [ns]
+        self._queue: list[tuple[PedestrianTrackArray, float]] = []   # (snapshot, steady)
         self._lip: LipState | None = None
+        self._lips: dict[int, LipState] = {}       # recent touchdowns by stamp [ns]
         self._plan: FootstepPlan | None = None
         self.pub = publisher(self, ifc.PEDESTRIAN_PREDICTIONS)
         self.marker_pub = publisher(self, ifc.PEDESTRIAN_ZONOTOPE_MARKERS)
         subscription(self, ifc.LIP_STATE, self._on_lip)
         subscription(self, ifc.FOOTSTEP_PLAN, self._on_plan)
         subscription(self, ifc.PEDESTRIAN_TRACKS, self._on_tracks)
+        if self.input_wait > 0:
+            self.create_timer(min(0.05, self.input_wait), self._drain,
+                              clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f'PPN from {resolve(values["weights"] or "ppn")}, radius '
                                f'{self.predictor.sensory_radius} m')
 
@@ -55,18 +74,50 @@ class PredictionNode(Node):
     def _on_lip(self, msg: LipState) -> None:
         if np.isfinite(msg.x) and np.isfinite(msg.y):
             self._lip = msg
+            self._lips[to_ns(msg.header.stamp)] = msg
+            while len(self._lips) > 8:
+                self._lips.pop(min(self._lips))
+            self._drain()
         else:
             self.get_logger().warn('ignoring a LipState with a non-finite position',
                                    throttle_duration_sec=5.0)
 
     def _on_plan(self, msg: FootstepPlan) -> None:
         self._plan = msg
+        self._plans[to_ns(msg.header.stamp)] = msg
+        while len(self._plans) > 8:
+            self._plans.pop(min(self._plans))
+        self._drain()
 
-    def _ego_next(self) -> tuple[np.ndarray, bool, int]:
-        """The previous plan's step for the step starting now (decoupled SZN-MPC): the plan
-        made at touchdown q holds waypoints q..q+N; at touchdown q+1 the next step is
-        waypoint q+2 minus waypoint q+1."""
-        plan, lip = self._plan, self._lip
+    def _previous_touchdown(self, stamp: int) -> int | None:
+        """The stamp of the newest touchdown before ``stamp`` [ns] (None: none known)."""
+        return max((k for k in self._lips if k < stamp), default=None)
+
+    def _inputs_in(self, msg: PedestrianTrackArray) -> bool:
+        """Whether the LipState of ``msg``'s touchdown and the plan made at the touchdown
+        before it have arrived."""
+        stamp = to_ns(msg.header.stamp)
+        if stamp not in self._lips:
+            return False
+        previous = self._previous_touchdown(stamp)
+        return previous is None or previous in self._plans
+
+    def _drain(self) -> None:
+        """Predict the queued snapshots whose inputs are in (or waited for), in order."""
+        now = time.monotonic()
+        while self._queue:
+            msg, received = self._queue[0]
+            if not self._inputs_in(msg) and now - received < self.input_wait:
+                return
+            self._queue.pop(0)
+            self._predict(msg)
+
+    def _ego_next(self, lip: LipState) -> tuple[np.ndarray, bool, int]:
+        """The previous plan's step for the step starting at ``lip`` (decoupled SZN-MPC):
+        the plan made at touchdown q holds waypoints q..q+N; at touchdown q+1 the next step
+        is waypoint q+2 minus waypoint q+1."""
+        previous = self._previous_touchdown(to_ns(lip.header.stamp))
+        plan = self._plans.get(previous, self._plan)
         if plan is not None and lip is not None:
             i = lip.step_index - plan.first_step_index
             if 0 <= i < len(plan.com_waypoints) - 1:
@@ -77,6 +128,10 @@ class PredictionNode(Node):
         return np.zeros(2), False, 0
 
     def _on_tracks(self, msg: PedestrianTrackArray) -> None:
+        self._queue.append((msg, time.monotonic()))
+        self._drain()
+
+    def _predict(self, msg: PedestrianTrackArray) -> None:
         change = self.params.take()             # live changes, applied before this step
         if change is not None:
             reconfigure_predictor(self.predictor, change.built)
@@ -84,8 +139,9 @@ class PredictionNode(Node):
             self.get_logger().warn('no LipState yet: cannot place the ego, not predicting',
                                    throttle_duration_sec=5.0)
             return
-        ego = np.array([self._lip.x, self._lip.y])
-        ego_next, next_valid, step_index = self._ego_next()
+        lip = self._lips.get(to_ns(msg.header.stamp), self._lip)
+        ego = np.array([lip.x, lip.y])
+        ego_next, next_valid, step_index = self._ego_next(lip)
         tracks = [TrackInput(t.id, np.array([[q.x, q.y] for q in t.history]).reshape(-1, 2),
                              np.array(t.history_valid, dtype=bool)) for t in msg.tracks]
         stamp = msg.header.stamp

@@ -26,27 +26,23 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import UInt8MultiArray
 
 from szn_description.robot import JOINT_NAMES, base_rotation
 from szn_msgs.msg import JointCommand
+from szn_util import interfaces as ifc
+from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
 from szn_util.parameters import Param
+from szn_util.stamps import from_seconds
 
 from .digit_sim import DigitSim
-
-COMMAND_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
-# Lockstep needs every state message delivered: reliable, like the command.
-LOCKSTEP_STATE_QOS = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE)
-
 
 BRIDGE_PARAMETERS = (
     Param('mode', 'lockstep', "'lockstep' (deterministic) or 'realtime'",
@@ -80,12 +76,6 @@ def _check_push(values: dict) -> dict:
     return values
 
 
-def to_time(t: float) -> Time:
-    """Seconds -> builtin_interfaces/Time."""
-    sec = int(t)
-    return Time(sec=sec, nanosec=int(round((t - sec) * 1e9)))
-
-
 def tick_of(t: float, dt: float) -> int:
     """Physics tick number of simulation time t."""
     return int(round(t / dt))
@@ -108,19 +98,17 @@ class DigitBridge(Node):
         self.sim = DigitSim(model_path or None)
         self.substeps = max(1, int(round(1.0 / (rate * self.sim.dt))))
         self.last_command_t = -np.inf
-        state_qos = LOCKSTEP_STATE_QOS if self.mode == 'lockstep' else qos_profile_sensor_data
-        self.joint_pub = self.create_publisher(JointState, 'robot/joint_states', state_qos)
-        self.odom_pub = self.create_publisher(Odometry, 'robot/odom', state_qos)
-        self.imu_pub = self.create_publisher(Imu, 'robot/imu', qos_profile_sensor_data)
-        self.wrench_pubs = [self.create_publisher(WrenchStamped, f'robot/{s}_foot/wrench',
-                                                  qos_profile_sensor_data)
-                            for s in ('left', 'right')]
-        self.contact_pub = self.create_publisher(UInt8MultiArray, 'robot/foot_contact',
-                                                 qos_profile_sensor_data)
-        self.clock_pub = self.create_publisher(Clock, '/clock', 10)
-        self.create_subscription(JointCommand, 'robot/joint_command', self._on_command,
-                                 COMMAND_QOS)
-        self.create_subscription(Vector3Stamped, 'sim/push', self._on_push, 10)
+        lockstep = self.mode == 'lockstep'
+        self.joint_pub = publisher(self, ifc.ROBOT_JOINT_STATES,
+                                   ifc.LOCKSTEP_STATE if lockstep else None)
+        self.odom_pub = publisher(self, ifc.ROBOT_ODOM, ifc.LOCKSTEP_ODOM if lockstep else None)
+        self.imu_pub = publisher(self, ifc.ROBOT_IMU)
+        self.wrench_pubs = [publisher(self, t)
+                            for t in (ifc.ROBOT_LEFT_FOOT_WRENCH, ifc.ROBOT_RIGHT_FOOT_WRENCH)]
+        self.contact_pub = publisher(self, ifc.ROBOT_FOOT_CONTACT)
+        self.clock_pub = publisher(self, ifc.CLOCK)
+        subscription(self, ifc.JOINT_COMMAND, self._on_command)
+        subscription(self, ifc.SIM_PUSH, self._on_push)
         self.viewer = None
         if self.viewer_on:
             import mujoco.viewer
@@ -225,7 +213,7 @@ class DigitBridge(Node):
         """Publish every sensor message for the current instant (one stamp)."""
         self._last_publish_wall = time.monotonic()
         s = self.sim.state()
-        stamp = to_time(s.t)
+        stamp = from_seconds(s.t)
         if self.publish_clock:
             self.clock_pub.publish(Clock(clock=stamp))
         js = JointState(name=list(JOINT_NAMES), position=s.q.tolist(), velocity=s.dq.tolist(),

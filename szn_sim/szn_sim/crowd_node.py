@@ -9,6 +9,19 @@ dropout, stamped with the time of the crowd state; the noise, the dropouts and t
 shuffling are live parameters (fault injection in a running graph). In visible mode the
 pedestrians react to the robot pose from ``robot/odom`` (nav_msgs/Odometry); in invisible
 mode (and always for a replay) they ignore it.
+
+With ``step_on_odometry`` (lockstep simulations: the launch files that run the bridge in
+lockstep set it) the crowd is advanced by the stamps of ``robot/odom`` instead of a
+timer: a lockstep bridge publishes one Odometry per simulated state, so the crowd steps
+on the fixed grid of multiples of ``crowd_dt``, each step sees the robot where the newest
+odometry at or before the step's start put it, and every ``rate`` instant is published,
+however late the messages are processed. A timer callback instead runs some wall-clock
+time after its simulated instant, by when the simulation has moved on, so which crowd
+states are published and which robot pose each step sees would change from run to run.
+The odometry is then subscribed reliably and transient local with a deep queue, as the
+lockstep bridge offers it: no state is lost (the simulation runs at most a step or so
+ahead of the crowd, since the low level waits for the planner, which waits for the
+mocap), and a crowd that matches the bridge late still starts from its first state.
 """
 from __future__ import annotations
 
@@ -19,9 +32,10 @@ import numpy as np
 from geometry_msgs.msg import Pose, PoseArray
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
-from rclpy.qos import qos_profile_sensor_data
 from rclpy.time import Time
 
+from szn_util import interfaces as ifc
+from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
 from szn_util.parameters import Param
@@ -61,6 +75,8 @@ CROWD_PARAMETERS = (
           (1e-3, 1e6)),
     Param('data_dir', '', 'ETH/UCY folder for replay; empty: $SZN_DATA_DIR, else the shared '
           'datasets'),
+    Param('step_on_odometry', False, 'advance on the stamps of robot/odom (a lockstep '
+          'bridge: one per simulated state) instead of a timer, so runs are reproducible'),
 )
 
 
@@ -77,6 +93,8 @@ class CrowdSimNode(Node):
         self.frame_id = v['frame_id']
         self.max_catch_up = v['max_catch_up']
         data_dir = v['data_dir']
+        self.step_on_odometry = v['step_on_odometry']
+
         scene = load_scenario(scenario)
         if len(start) != 2:
             raise ValueError(f'parameter robot_start must be [x, y], got {list(start)}')
@@ -97,9 +115,20 @@ class CrowdSimNode(Node):
         self.noise_rng = np.random.default_rng([seed, 1])  # independent of the crowd's
         self._robot: tuple[np.ndarray, np.ndarray] | None = None
         self._t: float | None = None  # node-clock time of the crowd state [s]
-        self.pub = self.create_publisher(PoseArray, 'mocap/pedestrians', qos_profile_sensor_data)
-        self.create_subscription(Odometry, 'robot/odom', self._on_odom, qos_profile_sensor_data)
-        self.create_timer(1.0 / rate, self._tick)
+        self.pub = publisher(self, ifc.MOCAP_PEDESTRIANS)
+        if self.step_on_odometry:
+            self._dt_ns = int(round(self.crowd_dt * 1e9))
+            self._period_ns = int(round(1e9 / rate))
+            self._t_ns: int | None = None            # the crowd state's time [ns]
+            self._last_odom_ns: int | None = None    # stamp of the newest odometry [ns]
+            self._latest: tuple | None = None        # the newest odometry's (p, v)
+            # 2 s of a 500 Hz lockstep stream: no state is lost while the node is busy,
+            # and the bridge's transient-local history brings the states from t = 0 when
+            # this subscription matches after the simulation has started
+            subscription(self, ifc.ROBOT_ODOM, self._on_odom_step, ifc.LOCKSTEP_ODOM)
+        else:
+            subscription(self, ifc.ROBOT_ODOM, self._on_odom)
+            self.create_timer(1.0 / rate, self._tick)
         self.get_logger().info(
             f'{kind} crowd of {len(self.crowd.ids)} in {scene.name!r}, robot '
             f'{"visible" if visible else "invisible"}, start {self.crowd.scene.robot_start}, '
@@ -123,24 +152,73 @@ class CrowdSimNode(Node):
         return self.params['shuffle']
 
     def _on_odom(self, msg: Odometry) -> None:
+        robot = self._robot_of(msg)
+        if robot is not None:
+            self._robot = robot
+
+    def _robot_of(self, msg: Odometry) -> tuple[np.ndarray, np.ndarray] | None:
+        """The robot's world position and velocity from ``msg`` (None: not finite)."""
         pose, twist = msg.pose.pose, msg.twist.twist
         p = np.array([pose.position.x, pose.position.y])
         v = np.array([twist.linear.x, twist.linear.y])
         if not (np.all(np.isfinite(p)) and np.all(np.isfinite(v))):
             self.get_logger().warn('ignoring an Odometry with a non-finite pose or twist',
                                    throttle_duration_sec=5.0)
-            return
+            return None
         if msg.child_frame_id not in ('', self.frame_id):
             # nav_msgs/Odometry gives the twist in the child (body) frame: rotate to world.
             c, s = math.cos(yaw_of(pose.orientation)), math.sin(yaw_of(pose.orientation))
             v = np.array([c * v[0] - s * v[1], s * v[0] + c * v[1]])
-        self._robot = (p, v)
+        return p, v
+
+    def _on_odom_step(self, msg: Odometry) -> None:
+        """``step_on_odometry``: advance the crowd to the newest grid instant at or before
+        this odometry's stamp; the step starting at instant g sees the robot of the newest
+        odometry stamped at or before g."""
+        robot = self._robot_of(msg)
+        if robot is None:
+            return
+        stamp, dt = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec, \
+            self._dt_ns
+        last = self._last_odom_ns
+        if last is not None and stamp <= last:
+            if stamp >= self._t_ns - dt:
+                return                      # a re-sent lockstep state, or one out of order
+            self.get_logger().warn(f'the odometry went back {(last - stamp) * 1e-9:.2f} s: '
+                                   'restarting the crowd\'s clock', throttle_duration_sec=5.0)
+            self._t_ns = None
+        if self._t_ns is not None and stamp - self._t_ns > self.max_catch_up * 1e9:
+            self.get_logger().warn(f'the odometry jumped {(stamp - self._t_ns) * 1e-9:.2f} s: '
+                                   'skipping ahead', throttle_duration_sec=5.0)
+            self._t_ns = None
+        self._last_odom_ns = stamp
+        if self._t_ns is None:
+            self._t_ns = stamp - stamp % dt
+            self._robot, self._latest = robot, robot
+            self._publish_at(self._t_ns, first=True)
+            return
+        while self._t_ns + dt <= stamp:
+            self.crowd.step(self.crowd_dt, *self._robot)
+            self._t_ns += dt
+            self._publish_at(self._t_ns)
+            # the next step starts at the new instant: the newest odometry before this one
+            # is at or before it (this one, stamped after the instant, is not)
+            self._robot = self._latest
+        if stamp == self._t_ns:
+            self._robot = robot
+        self._latest = robot
+
+    def _publish_at(self, t_ns: int, first: bool = False) -> None:
+        """Publish the crowd state of ``t_ns`` if it is the first at or after a ``rate``
+        instant (or the first state)."""
+        self._t = t_ns * 1e-9
+        if first or t_ns // self._period_ns != (t_ns - self._dt_ns) // self._period_ns:
+            self._publish()
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
 
     def _tick(self) -> None:
-        self.params.take()                 # live noise and dropout, from this frame on
         now = self._now()
         if self._t is None:
             self._t = now
@@ -160,12 +238,17 @@ class CrowdSimNode(Node):
                 self.crowd.step(self.crowd_dt, robot[0], robot[1])
                 robot = (robot[0] + self.crowd_dt * robot[1], robot[1])
             self._t += self.crowd_dt
+        self._publish()
+
+    def _publish(self) -> None:
+        """The current crowd on mocap/pedestrians, unless the whole frame drops out."""
         if self.noise_rng.random() < self.frame_dropout:
             return
         self.pub.publish(self.measurement())
 
     def measurement(self) -> PoseArray:
         """The current crowd as a noisy, anonymous PoseArray stamped with its time."""
+        self.params.take()                 # live noise and dropout, from this frame on
         pos, vel = self.crowd.positions, self.crowd.velocities
         keep = self.noise_rng.random(len(pos)) >= self.dropout
         pos = pos[keep] + self.noise_rng.normal(0.0, self.noise, size=(int(keep.sum()), 2))

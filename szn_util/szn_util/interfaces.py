@@ -10,8 +10,8 @@ QoS follows what the ROS 2 tools expect of each kind of data:
 
 - measurements (mocap detections, odometry, IMU, wrenches, contacts): the sensor-data
   profile (best effort, depth 5), which any publisher matches; the bridge publishes the
-  robot state reliable in lockstep (every state must arrive), which best-effort
-  subscribers still hear;
+  robot state reliable in lockstep (every state must arrive; odometry also transient
+  local for a crowd stepped on it), which best-effort subscribers still hear;
 - commands (StepCommand, JointCommand): reliable, depth 1 (only the newest counts);
 - everything else (touchdowns, plans, predictions, statuses, markers): reliable, depth 10,
   volatile, the default of ``ros2 topic echo`` and RViz;
@@ -46,6 +46,12 @@ LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
 # lockstep: every robot state must reach the low level (the simulation waits for it)
 LOCKSTEP_STATE = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE)
+# Lockstep odometry is also kept for late subscribers that ask for it (transient local,
+# 2 s of 500 Hz states): a crowd stepped on it (crowd_sim's step_on_odometry) must see
+# every state from t = 0 to be reproducible, and it may match the bridge only after the
+# low level has started the simulation. Volatile subscribers match it as before.
+LOCKSTEP_ODOM = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
 # a subscriber that hears reliable and best-effort publishers alike
 ANY_RELIABILITY = QoSProfile(depth=10, reliability=ReliabilityPolicy.BEST_EFFORT)
 
