@@ -14,6 +14,8 @@ import rclpy
 import yaml
 from rclpy.node import Node
 
+from node_classes import construct, NODES
+
 ROOT = Path(__file__).resolve().parents[1]
 FILES = {
     'lowlevel_controller': ROOT / 'szn_lowlevel/config/lowlevel_controller.yaml',
@@ -60,29 +62,15 @@ def test_a_namespaced_node_takes_its_file(node: str, namespace: str, tmp_path: P
         rclpy.shutdown(context=context)
 
 
-NODES = {
-    'lowlevel_controller': ('szn_lowlevel.lowlevel_node', 'LowLevelController', {}),
-    'pedestrian_tracker': ('szn_perception.tracker_node', 'PedestrianTrackerNode', {}),
-    'szn_mpc': ('szn_planner.mpc_node', 'MpcNode', {}),
-    'szn_prediction': ('szn_planner.prediction_node', 'PredictionNode', {}),
-    'crowd_sim': ('szn_sim.crowd_node', 'CrowdSimNode', {'kind': 'kinematic'}),
-    'digit_bridge': ('szn_sim.bridge_node', 'DigitBridge', {'mode': 'realtime'}),
-}
-
-
 @pytest.mark.parametrize('node', sorted(NODES))
 def test_every_parameter_is_described_ranged_and_honest_about_being_live(node: str) -> None:
     # what `ros2 param describe` shows, and that `ros2 param set` of a read-only
     # parameter is refused (before: every set "succeeded" and changed nothing)
-    import importlib
     from rclpy.parameter import Parameter
-    module, cls, overrides = NODES[node]
     context = rclpy.Context()
     rclpy.init(context=context)
     try:
-        n = getattr(importlib.import_module(module), cls)(
-            context=context, parameter_overrides=[Parameter(k, value=v)
-                                                  for k, v in overrides.items()])
+        n = construct(node, context)
         _, params = node_parameters(FILES[node])
         read_only = []
         for name, value in params.items():
