@@ -75,3 +75,24 @@ class CommandLedger:
         self._fall_reason = reason
         self.action = COMMAND_REFUSED if self.fresh(now) else COMMAND_NONE
         self.message = f'{reason}: StepCommands are refused'
+
+
+def step_mismatch(step_index: int, stance: int, width: float, current_step: int,
+                  current_stance: int, gait_width: float, width_tolerance: float = 0.01) -> str:
+    """Why a StepCommand does not fit the walking state ('' when it does).
+
+    A command received during step q is latched at the touchdown that ends it, so it is
+    for step q + 1, whose stance foot is the other one (``stance`` / ``current_stance``:
+    0 left, 1 right, as ``szn_msgs`` STANCE_* and the controller's LEFT / RIGHT). The
+    planner's ``step_width`` should be the gait's: the low level walks its own width.
+    A mismatch is worth a warning (the planner planned another step than the one the
+    robot will take), not a refusal: the envelope already bounds what is executed."""
+    notes = []
+    if step_index != current_step + 1:
+        notes.append(f'for step {step_index}, the next step is {current_step + 1}')
+    elif stance != 1 - current_stance:
+        notes.append(f"stance {'right' if stance else 'left'}, step {step_index} stands on "
+                     f"the {'left' if current_stance else 'right'} foot")
+    if width > 0 and abs(width - gait_width) > width_tolerance:
+        notes.append(f'step_width {width:g} m, the gait walks {gait_width:g} m')
+    return '; '.join(notes)

@@ -57,7 +57,7 @@ from szn_util.node_parameters import NodeParameters
 from szn_util.stamps import to_seconds
 
 from .command_gate import StepCommandGate
-from .command_ledger import CommandLedger
+from .command_ledger import CommandLedger, step_mismatch
 from .controller import (JOINT_NAMES, LEFT, RIGHT, ControllerParams, JointTargets, StepCommand,
                          WalkingController)
 from .fall_detector import FallConfig, FallDetector, Observation, damping_targets, observe
@@ -178,10 +178,17 @@ class LowLevelController(Node):
                 self.get_logger().warn(f'ignoring a StepCommand: {problem}',
                                        throttle_duration_sec=2.0)
             self._status_changed()
-        elif msg.step_duration and abs(msg.step_duration - self.core.p.step_duration) > 1e-3:
-            self.get_logger().warn(f'StepCommand step_duration {msg.step_duration} s differs '
-                                   f'from this controller\'s {self.core.p.step_duration} s',
-                                   throttle_duration_sec=10.0)
+        else:
+            if msg.step_duration and abs(msg.step_duration - self.core.p.step_duration) > 1e-3:
+                self.get_logger().warn(f'StepCommand step_duration {msg.step_duration} s '
+                                       f'differs from this controller\'s '
+                                       f'{self.core.p.step_duration} s',
+                                       throttle_duration_sec=10.0)
+            if self.core.walking and (note := step_mismatch(
+                    int(msg.step_index), int(msg.stance_foot), msg.step_width,
+                    self.core.step_index, self.core.stance, self.core.p.step_width)):
+                self.get_logger().warn(f'StepCommand {note}: executed within the envelope',
+                                       throttle_duration_sec=5.0)
         if self.gate is None:
             if accepted:
                 self._apply(msg, self._last_t)
