@@ -25,5 +25,5 @@
     # touchdown is applied step_command_delay after it (robot time) and the simulation
     # waits there for it, so runs are reproducible (szn_lowlevel.command_gate)
     wait_for_step_command: false
-    step_command_delay: 0.05    # >= the mocap period, < the planner's prediction_timeout [s]
+    step_command_delay: 0.1     # the onboard latency's p99, rounded up; >= the mocap period, < prediction_timeout [s]
     step_command_wait_limit: 10.0 # wall time after which the wait goes on without it [s]

@@ -136,7 +136,7 @@ class LowLevelController(Node):
         wait = p('wait_for_step_command', False, 'lockstep simulation only: hold the state '
                  'step_command_delay after each touchdown until the StepCommand answering '
                  'that touchdown has arrived, so the simulation waits for the planner')
-        delay = p('step_command_delay', 0.05, 'with wait_for_step_command: the command '
+        delay = p('step_command_delay', 0.1, 'with wait_for_step_command: the command '
                   'answering a touchdown is applied this long after it (robot time), not '
                   'on arrival; at least the mocap period, below the planner\'s '
                   'prediction_timeout [s]')
@@ -144,6 +144,9 @@ class LowLevelController(Node):
                        'this much wall time waiting go on without the command [s]')
         # ValueError: one FATAL line from spin_node
         self.gate = StepCommandGate(delay, wait_limit) if wait else None
+        if wait and not delay < params.step_duration:
+            raise ValueError(f'step_command_delay ({delay} s) must be shorter than a step '
+                             f'({params.step_duration} s)')
         self.core = WalkingController(params, model_path or None)
         self.detector = FallDetector(self.fall_config)
         self.ledger = CommandLedger(self.command_timeout)

@@ -353,6 +353,7 @@ def test_a_robot_that_does_not_wait_switches_the_lockstep_wait_off() -> None:
     try:
         robot = _FakeRobot(context, f'/lockstep_off_test_{os.getpid()}', [
             Parameter('wait_for_step_command', value=True),
+            Parameter('step_command_delay', value=0.05),
             Parameter('step_command_wait_limit', value=30.0)])
         while not robot.lips:
             assert _answer_time(robot, 5.0) is not None
