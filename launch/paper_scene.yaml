@@ -36,22 +36,32 @@ nodes:
   - package: szn_lowlevel
     executable: lowlevel_controller
     parameter_files: [package://szn_lowlevel/config/lowlevel_controller.yaml]
+    # lockstep: the world waits for the planner's command at a fixed instant of each step
+    parameters: {wait_for_step_command: true}
   - package: szn_sim
     executable: crowd_sim
     parameter_files: [package://szn_sim/config/crowd_sim.yaml]
     parameters: {kind: social_force, n_pedestrians: 30, robot_visible: true, seed: 0,
-                 robot_start: [0.0, 0.0]}
+                 robot_start: [0.0, 0.0], step_on_odometry: true}
   - package: szn_perception
     executable: pedestrian_tracker
     parameter_files: [package://szn_perception/config/pedestrian_tracker.yaml]
+    # lockstep: a snapshot waits for the first detection stamped at or after its touchdown
+    # however slowly the crowd runs (the world waits meanwhile), and no mocap is lost
+    parameters: {snapshot_wait: 5.0, mocap_queue_depth: 50}
     respawn: true
   - package: szn_planner
     executable: szn_prediction
     parameter_files: [package://szn_planner/config/szn_prediction.yaml]
+    # lockstep: a snapshot's prediction waits for its touchdown's LipState and the plan of
+    # the touchdown before (late only while discovery matches the nodes at the start)
+    parameters: {input_wait: 5.0}
     respawn: true
   - package: szn_planner
     executable: szn_mpc
     parameter_files: [package://szn_planner/config/szn_mpc.yaml]
-    parameters: {goal_tolerance: 0.3}
+    # lockstep: the iteration limit ends a solve, not the wall clock (a slow machine must
+    # not change the result; the world waits for the command)
+    parameters: {goal_tolerance: 0.3, time_budget: 2.0}
     respawn: true
     respawn_delay: 1.0
