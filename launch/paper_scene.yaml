@@ -31,10 +31,19 @@ include:
   - package://szn_sim/launch/world.launch.yaml              # digit_bridge, crowd_sim
   - package://szn_lowlevel/launch/lowlevel_controller.launch.yaml
   - package://szn_planner/launch/onboard.launch.yaml        # tracker, prediction, planner
+# Lockstep: the world waits for the planner, so every run of a scene walks the same:
+# the low level waits for the command answering each touchdown at a fixed instant of the
+# step, the crowd steps on the lockstep odometry's stamps, a tracker snapshot waits for
+# the first detection stamped at or after its touchdown (no mocap lost), a prediction for
+# its touchdown's LipState and the plan before it, and the planner's solves end at the
+# iteration limit, not the wall clock (a slow machine must not change the result)
 set:
+  lowlevel_controller: {wait_for_step_command: true}
   crowd_sim: {kind: social_force, n_pedestrians: 30, robot_visible: true, seed: 0,
-              robot_start: [0.0, 0.0]}
-  szn_mpc: {goal_tolerance: 0.3}
+              robot_start: [0.0, 0.0], step_on_odometry: true}
+  pedestrian_tracker: {snapshot_wait: 5.0, mocap_queue_depth: 50}
+  szn_prediction: {input_wait: 5.0}
+  szn_mpc: {goal_tolerance: 0.3, time_budget: 2.0}
 node_options:
   digit_bridge:
     # the simulation starts once the crowd and the onboard nodes are up (the crowd's

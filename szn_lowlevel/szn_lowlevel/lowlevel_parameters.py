@@ -47,7 +47,7 @@ LOWLEVEL_PARAMETERS = (
     Param('wait_for_step_command', False, 'lockstep simulation only: hold the state '
           'step_command_delay after each touchdown until the StepCommand answering that '
           'touchdown has arrived, so the simulation waits for the planner'),
-    Param('step_command_delay', 0.05, 'with wait_for_step_command: the command answering a '
+    Param('step_command_delay', 0.1, 'with wait_for_step_command: the command answering a '
           'touchdown is applied this long after it (robot time), not on arrival; at least '
           "the mocap period, below the planner's prediction_timeout [s]", (0.0, 1.0)),
     Param('step_command_wait_limit', 10.0, 'with wait_for_step_command: after this much wall '
