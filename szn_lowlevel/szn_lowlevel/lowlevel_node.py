@@ -106,6 +106,9 @@ class LowLevelController(Node):
         # ValueError: one FATAL line from spin_node
         self.gate = StepCommandGate(v['step_command_delay'], v['step_command_wait_limit']) \
             if v['wait_for_step_command'] else None
+        if self.gate is not None and not v['step_command_delay'] < params.step_duration:
+            raise ValueError(f"step_command_delay ({v['step_command_delay']} s) must be "
+                             f'shorter than a step ({params.step_duration} s)')
         self.core = WalkingController(params, model_path or None)
         self.detector = FallDetector(self.settings.fall)
         self.ledger = CommandLedger(self.settings.command_timeout)
