@@ -269,6 +269,8 @@ def run_play(args: argparse.Namespace) -> int:
                         bar.reset(total=round(span, 3))
                     bar.update(position - bar.n)
                 finished = player.play(stop, progress)
+            if finished:
+                player.wait_for_delivery()
         finally:
             published = player.published
             player.destroy_node()

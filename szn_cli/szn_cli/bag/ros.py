@@ -317,6 +317,20 @@ class BagPlayer(Node):
             if not self.options.loop or stop.is_set() or self.published == published_before:
                 return not stop.is_set()
 
+    def wait_for_delivery(self, timeout_s: float = 2.0) -> bool:
+        """Wait until every reliable subscriber has acknowledged what was published, at
+        most ``timeout_s`` in all (rosbag2's --wait-for-all-acked): a player that exits at
+        once loses the last messages still in flight. True when all were acknowledged."""
+        from rclpy.duration import Duration
+        end = time.monotonic() + timeout_s
+        acked = True
+        for publisher in self.publishers_by_topic.values():
+            if publisher.qos_profile.reliability != ReliabilityPolicy.RELIABLE:
+                continue
+            left = max(0.0, end - time.monotonic())
+            acked = publisher.wait_for_all_acked(Duration(seconds=left)) and acked
+        return acked
+
 
 def _sleep(seconds: float, stop: threading.Event) -> bool:
     return not stop.wait(seconds)
