@@ -54,7 +54,7 @@ from szn_util import interfaces as ifc
 from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
-from szn_util.stamps import to_seconds
+from szn_util.stamps import to_ns, to_seconds
 
 from .command_gate import StepCommandGate
 from .command_ledger import CommandLedger, step_mismatch
@@ -74,11 +74,6 @@ def hold_to_envelope(envelope: RobotEnvelope, desired: StepCommand,
         desired.sagittal_velocity, desired.heading_change, desired.lateral_velocity,
         last_sagittal=latched.sagittal_velocity, last_lateral=latched.lateral_velocity)
     return StepCommand(v, dtheta, vl), notes
-
-
-def stamp_ns(stamp) -> int:
-    """builtin_interfaces/Time -> integer nanoseconds (exact, for matching stamps)."""
-    return stamp.sec * 1_000_000_000 + stamp.nanosec
 
 
 class LowLevelController(Node):
@@ -198,7 +193,7 @@ class LowLevelController(Node):
             return
         self._wait_note = ''
         now, command = self.gate.receive(msg if accepted else None,
-                                         stamp_ns(msg.lip_state_stamp))
+                                         to_ns(msg.lip_state_stamp))
         if now:
             self._apply(command, self._last_t)
         if self._held is not None:
@@ -330,7 +325,7 @@ class LowLevelController(Node):
         if event is not None:
             if self.gate is not None:
                 # before the LipState goes out: the planner's answer names this stamp
-                self.gate.touchdown(state.t, stamp_ns(self._joints.header.stamp))
+                self.gate.touchdown(state.t, to_ns(self._joints.header.stamp))
             self._publish_touchdown(event)
             self._publish_status()
         else:

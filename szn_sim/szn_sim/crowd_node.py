@@ -39,6 +39,7 @@ from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
 from szn_util.parameters import Param
+from szn_util.stamps import to_ns
 
 from .crowd import CROWD_KINDS, load_scenario, make_crowd
 from .crowd.scene import placement_warnings
@@ -178,8 +179,7 @@ class CrowdSimNode(Node):
         robot = self._robot_of(msg)
         if robot is None:
             return
-        stamp, dt = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec, \
-            self._dt_ns
+        stamp, dt = to_ns(msg.header.stamp), self._dt_ns
         last = self._last_odom_ns
         if last is not None and stamp <= last:
             if stamp >= self._t_ns - dt:
