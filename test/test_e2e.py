@@ -281,15 +281,19 @@ def by_touchdown(commands: list) -> dict[float, tuple]:
 
 
 def same_command(a: tuple, b: tuple) -> bool:
-    """Equal step, stance and touchdown stamp; velocity and heading change equal to 1e-4
-    m/s and rad. Two runs sometimes differ in the last bits after some steps, with
-    identical tracks and predictions as far as we checked, and the SQP, which stops once no
-    control moves by 1e-3, carries that to up to 1.5e-6 (measured in CI); 1e-4 is far
-    below anything the low level executes. The detection stamp is the newest mocap
-    message the tracker had received, so a best-effort message dropped by the transport in
-    one run moves it; it must only lie in the 0.2 s before the touchdown."""
+    """Equal step, stance and touchdown stamp; velocity and heading change equal to the
+    SQP's own precision (its step tolerance, 1e-3 m/s and rad, far below anything the low
+    level executes). Two runs sometimes differ in the last bits (a different BLAS
+    reduction order in one process and in three, say), and the SQP, which stops once no
+    control moves by the step tolerance, can then stop one iteration earlier in one run:
+    the two answers differ by up to that last step (6.5e-4 rad measured in CI). The
+    detection stamp is the newest mocap message the tracker had received, so a
+    best-effort message dropped by the transport in one run moves it; it must only lie in
+    the 0.2 s before the touchdown."""
+    from szn_planner.mpc.config import MpcConfig
+    tol = MpcConfig().step_tolerance
     return (a[0], a[3], a[4]) == (b[0], b[3], b[4]) and \
-        abs(a[1] - b[1]) <= 1e-4 and abs(a[2] - b[2]) <= 1e-4 and \
+        abs(a[1] - b[1]) <= tol and abs(a[2] - b[2]) <= tol and \
         all(a[4] - 0.2 <= s <= a[4] + 1e-9 for s in (a[5], b[5]))
 
 

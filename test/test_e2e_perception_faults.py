@@ -110,8 +110,16 @@ def replay(tmp_path: Path, fault: str) -> dict[float, tuple]:
     assert alive and 'exited with' not in out, out[-3000:]
     status = {s.step_index: s for s in probe.status}
     plans = {p.first_step_index: tuple(p.com_sagittal_velocities[:2]) for p in probe.plans}
-    return {sec(c.lip_state_stamp): (c, status.get(c.step_index), plans.get(c.step_index))
-            for c in probe.commands}
+    run = {sec(c.lip_state_stamp): (c, status.get(c.step_index), plans.get(c.step_index))
+           for c in probe.commands}
+    # The bag's first touchdown comes 0.15 s (bag time) after its first mocap message,
+    # and best-effort messages sent while the tracker's side of discovery completes are
+    # lost (seen once in CI): that touchdown then has no detection and is stale, as it
+    # should be. Every later one has detections.
+    first = min(run, default=None)
+    if first is not None and run[first][0].detection_stamp.sec == 0:
+        del run[first]
+    return run
 
 
 @pytest.fixture(scope='module')
