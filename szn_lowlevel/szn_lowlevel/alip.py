@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from szn_util.stance import LEFT
+
 GRAVITY = 9.81   # [m/s^2]
 
 
@@ -41,20 +43,20 @@ def placement(L_touchdown, L_desired, step_duration: float, mass: float, com_hei
 
 
 def lateral_momentum(step_width: float, step_duration: float, mass: float,
-                     com_height: float, stance_left: bool) -> float:
+                     com_height: float, stance: int) -> float:
     """Lateral L at the end of a periodic step of foot spacing ``step_width`` [m]:
-    +-(1/2) m H W l tanh(l T / 2); negative at the end of a left stance (the CoM then
-    moves toward the right foot)."""
+    +-(1/2) m H W l tanh(l T / 2); negative at the end of a left stance (``stance``
+    LEFT, :mod:`szn_util.stance`: the CoM then moves toward the right foot)."""
     lm = lam(com_height)
     mag = 0.5 * mass * com_height * step_width * lm * math.tanh(0.5 * lm * step_duration)
-    return -mag if stance_left else mag
+    return -mag if stance == LEFT else mag
 
 
 def sway_velocity(step_width: float, step_duration: float, com_height: float,
-                  stance_left: bool) -> float:
+                  stance: int) -> float:
     """Lateral CoM velocity [m/s] (to the left) at the end of a periodic step of foot
     spacing ``step_width``: the momentum of :func:`lateral_momentum` over m H."""
-    return lateral_momentum(step_width, step_duration, 1.0, com_height, stance_left) / com_height
+    return lateral_momentum(step_width, step_duration, 1.0, com_height, stance) / com_height
 
 
 def step_gain(step_duration: float, com_height: float) -> float:

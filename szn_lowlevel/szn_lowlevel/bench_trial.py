@@ -50,7 +50,7 @@ from szn_sim.crowd.scene import load_scenario, Scene
 from szn_sim.digit_sim import DigitSim
 
 from szn_lowlevel.benchmark import CONTROL_PERIOD, FALL_COM_HEIGHT, FALL_TILT, tilt
-from szn_lowlevel.controller import (LEFT, ControllerParams, StepCommand, Touchdown,
+from szn_lowlevel.controller import (ControllerParams, StepCommand, Touchdown,
                                      WalkingController)
 from szn_planner.robot_envelope import resolve as resolve_envelope, RobotEnvelope
 # the lowlevel_controller node's own clamp (the module imports rclpy: the bench runs in
@@ -261,7 +261,7 @@ class _Trial:
                                             {i: tr.history for i, tr in tracks.items()})
         x = EgoState(float(com[0]), float(com[1]), float(event.velocity), heading,
                      float(event.lateral_velocity))
-        result = self.loop.on_touchdown(PlannerTouchdown(x, q, event.stance == LEFT), peds)
+        result = self.loop.on_touchdown(PlannerTouchdown(x, q, event.stance), peds)
         plan = result.plan
         res.record_plan(plan)
         if spec.keep_frames:      # the storyboard's frame: robot, crowd and plan, this instant

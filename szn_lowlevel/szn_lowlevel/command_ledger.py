@@ -83,7 +83,7 @@ def step_mismatch(step_index: int, stance: int, width: float, current_step: int,
 
     A command received during step q is latched at the touchdown that ends it, so it is
     for step q + 1, whose stance foot is the other one (``stance`` / ``current_stance``:
-    0 left, 1 right, as ``szn_msgs`` STANCE_* and the controller's LEFT / RIGHT). The
+    0 left, 1 right: ``szn_util.stance``, as ``szn_msgs`` STANCE_*). The
     planner's ``step_width`` should be the gait's: the low level walks its own width.
     A mismatch is worth a warning (the planner planned another step than the one the
     robot will take), not a refusal: the envelope already bounds what is executed."""

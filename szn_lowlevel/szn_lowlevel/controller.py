@@ -34,8 +34,7 @@ from szn_lowlevel import alip
 from szn_lowlevel.kinematics import RobotModel, quat_to_mat, rot_z, yaw_of
 from szn_lowlevel.swing import smooth, swing_point
 from szn_description.robot import JOINT_NAMES, STANDING_HIP_HEIGHT, RobotState
-
-LEFT, RIGHT = 0, 1
+from szn_util.stance import LEFT, RIGHT
 
 
 def wrap(angle: float) -> float:
@@ -262,7 +261,7 @@ class WalkingController:
         instead of +-0.04 (0.4 m/s straight)."""
         return v_left - alip.sway_velocity(self.p.step_width + self.w_integral,
                                            self.p.step_duration, self.p.com_height,
-                                           ended_stance == LEFT)
+                                           ended_stance)
 
     def _event(self, state: RobotState, command: StepCommand,
                velocity: float | None = None, lateral: float | None = None) -> Touchdown:
@@ -390,7 +389,7 @@ class WalkingController:
         L_des = np.array([
             self.mass * p.com_height * v_des,
             alip.lateral_momentum(p.step_width + self.w_integral, p.step_duration, self.mass,
-                                  p.com_height, stance_left=(sw == LEFT))
+                                  p.com_height, stance=sw)
             + self.mass * p.com_height * vl_des])
         offset = alip.placement(L_pred, L_des, p.step_duration, self.mass, p.com_height)
         foot_h = x_pred - offset                  # swing foot relative to the stance foot

@@ -10,6 +10,7 @@ from szn_lowlevel.kinematics import RobotModel, rot_z
 from szn_lowlevel.swing import swing_point
 from szn_description.robot import standing_joint_positions
 from szn_sim.digit_sim import DigitSim
+from szn_util.stance import LEFT, RIGHT, other
 
 M, H, T = 48.0, 0.95, 0.4
 
@@ -36,8 +37,8 @@ def test_placement_reaches_the_desired_momentum_one_step_later() -> None:
 def test_lateral_momentum_gives_a_periodic_gait_of_width_w() -> None:
     W = 0.4
     # left stance: CoM W/2 to the right of the foot, moving left with the periodic momentum
-    L0 = -alip.lateral_momentum(W, T, M, H, stance_left=False)   # = + at a right stance end
-    L_end_target = alip.lateral_momentum(W, T, M, H, stance_left=True)
+    L0 = -alip.lateral_momentum(W, T, M, H, stance=RIGHT)   # = + at a right stance end
+    L_end_target = alip.lateral_momentum(W, T, M, H, stance=LEFT)
     x_end, L_end = alip.predict(-W / 2, -L_end_target, T, M, H)
     assert L_end == pytest.approx(L_end_target)
     assert x_end == pytest.approx(-W / 2)
@@ -95,24 +96,24 @@ def test_drift_spacing_matches_a_lip_walk_with_sway_and_drift() -> None:
     W = 0.4
     vl = [0.0, 0.15, 0.3, 0.3, 0.3, -0.1, -0.1, -0.1]      # beyond the sway, per touchdown
     # step 0: left stance, its foot placed (with the sway's momentum at its start) for vl[1]
-    left, com = True, 0.0
-    L = alip.lateral_momentum(W, T, 1.0, H, stance_left=False) + H * vl[0]
-    foot = com - alip.placement(L, alip.lateral_momentum(W, T, 1.0, H, stance_left=True)
+    stance, com = LEFT, 0.0
+    L = alip.lateral_momentum(W, T, 1.0, H, stance=RIGHT) + H * vl[0]
+    foot = com - alip.placement(L, alip.lateral_momentum(W, T, 1.0, H, stance=LEFT)
                                 + H * vl[1], T, 1.0, H)
     for q in range(len(vl) - 2):
         # the swing foot lands at the end of step q; placed for vl[q + 2] one step later
         x_end, L_end = alip.predict(com - foot, L, T, 1.0, H)
-        L_next = alip.lateral_momentum(W, T, 1.0, H, stance_left=not left) + H * vl[q + 2]
+        L_next = alip.lateral_momentum(W, T, 1.0, H, stance=other(stance)) + H * vl[q + 2]
         com = foot + x_end
         new_foot = com - alip.placement(L_end, L_next, T, 1.0, H)
         drift = alip.drift_spacing(vl[q], vl[q + 1], vl[q + 2], T, H)
         # the foot that lands is the right one after a left stance: W to the right
-        expected = -W + drift if left else W + drift
+        expected = -W + drift if stance == LEFT else W + drift
         assert new_foot - foot == pytest.approx(expected, abs=1e-9)
         # and the touchdown velocity beyond the sway is the commanded one
-        v_sway = alip.sway_velocity(W, T, H, stance_left=left)
+        v_sway = alip.sway_velocity(W, T, H, stance=stance)
         assert L_end / H - v_sway == pytest.approx(vl[q + 1], abs=1e-9)
-        foot, L, left = new_foot, L_end, not left
+        foot, L, stance = new_foot, L_end, other(stance)
     k = alip.step_gain(T, H)
     assert alip.drift_spacing(0.3, 0.3, 0.3, T, H) == pytest.approx(2 * k * 0.3)
     assert k == pytest.approx(0.176, abs=1e-3)

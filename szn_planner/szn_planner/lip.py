@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
+from szn_util.stance import LEFT
 
 GRAVITY = 9.81   # [m/s^2]
 NX, NU = 5, 3    # state (x, y, v, theta, vl), control (u_f, u_dtheta, u_l)
@@ -271,13 +272,14 @@ def kinematic_violation(p: LipParams, states, controls) -> float:
     return float(max(0.0, max(np.max(x) for x in viol)))
 
 
-def foot_positions(states, controls, step_width: float, first_left: bool) -> np.ndarray:
+def foot_positions(states, controls, step_width: float, first_stance: int) -> np.ndarray:
     """World positions (N, 2) of the stance feet the plan's steps are taken on: the CoM
     at each contact switch plus u_f along the heading, and across it the periodic sway's
-    half spacing (to the stance side) plus u_l."""
+    half spacing (to the stance side) plus u_l. ``first_stance``: the first step's stance
+    foot (:mod:`szn_util.stance`)."""
     states, controls = np.asarray(states), np.asarray(controls)
     n = len(controls)
-    side = np.where(np.arange(n) % 2 == 0, 1.0, -1.0) * (1.0 if first_left else -1.0)
+    side = np.where(np.arange(n) % 2 == 0, 1.0, -1.0) * (1.0 if first_stance == LEFT else -1.0)
     th = states[:n, 3]
     along, across = controls[:, 0], 0.5 * step_width * side + controls[:, 2]
     c, s = np.cos(th), np.sin(th)

@@ -37,6 +37,7 @@ from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
 from szn_util.stamps import to_ns
+from szn_util.stance import other
 
 from .lip import foot_positions, LipParams
 from .mpc.scene import EgoState, Pedestrians, Plan
@@ -307,9 +308,13 @@ class MpcNode(Node):
                invalid: str = '') -> None:
         self._apply_parameter_changes()
         lip = self._drop(stamp)
+        stance = int(lip.stance_foot)
+        if stance not in (LipState.STANCE_LEFT, LipState.STANCE_RIGHT):
+            invalid = invalid or (f'LipState.stance_foot {stance} is neither STANCE_LEFT (0) '
+                                  'nor STANCE_RIGHT (1)')
+            stance = LipState.STANCE_LEFT
         td = Touchdown(EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading,
-                                lip.lateral_velocity), int(lip.step_index),
-                       lip.stance_foot == LipState.STANCE_LEFT)
+                                lip.lateral_velocity), int(lip.step_index), stance)
         peds, report = None, None
         if not invalid and self.loop.goal is not None:
             try:
@@ -347,17 +352,16 @@ class MpcNode(Node):
         now = self.get_clock().now().to_msg()
         T = self.planner.cfg.lip.step_duration
         step_index = command.step_index
-        stance = StepCommand.STANCE_LEFT if command.stance_left else StepCommand.STANCE_RIGHT
         cmd = StepCommand(step_index=step_index, sagittal_velocity=command.sagittal_velocity,
                           lateral_velocity=command.lateral_velocity,
                           heading_change=command.heading_change, step_duration=T,
-                          step_width=self.step_width, stance_foot=stance,
+                          step_width=self.step_width, stance_foot=command.stance,
                           lip_state_stamp=lip.header.stamp)
         cmd.header.stamp, cmd.header.frame_id = now, self.frame_id
         if prediction is not None:
             cmd.detection_stamp = prediction.latest_detection_stamp
         self.pub_cmd.publish(cmd)
-        fp = self._footstep_plan(lip, plan, step_index, stance)
+        fp = self._footstep_plan(lip, plan, step_index, command.stance)
         self.pub_plan.publish(fp)
         social = ZonotopeSequence(agent_id=ZonotopeSequence.EGO_AGENT_ID, step_duration=T)
         social.header = fp.header
@@ -381,10 +385,9 @@ class MpcNode(Node):
         T = self.planner.cfg.lip.step_duration
         fp = FootstepPlan(first_step_index=step_index, step_duration=T)
         fp.header.stamp, fp.header.frame_id = lip.header.stamp, self.frame_id
-        side = stance
+        side = stance                               # Footstep.SIDE_* = szn_util.stance
         ahead = step_index - lip.step_index         # steps between the stamp and the plan
-        feet = foot_positions(plan.states, plan.controls, self.step_width,
-                              stance == Footstep.SIDE_LEFT)
+        feet = foot_positions(plan.states, plan.controls, self.step_width, stance)
         for q, (state, foot) in enumerate(zip(plan.states[:-1], feet)):
             th = state[3]
             pos = Point(x=float(foot[0]), y=float(foot[1]))
@@ -392,7 +395,7 @@ class MpcNode(Node):
             t = Duration(sec=int(t_s), nanosec=int(round((t_s % 1.0) * 1e9)))
             fp.footsteps.append(Footstep(step_index=step_index + q, position=pos,
                                          yaw=float(th), side=side, time_from_start=t))
-            side = Footstep.SIDE_RIGHT if side == Footstep.SIDE_LEFT else Footstep.SIDE_LEFT
+            side = other(side)
         fp.com_waypoints = [Point(x=float(s[0]), y=float(s[1])) for s in plan.states]
         fp.com_headings = [float(s[3]) for s in plan.states]
         fp.com_sagittal_velocities = [float(s[2]) for s in plan.states]

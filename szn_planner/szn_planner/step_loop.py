@@ -24,6 +24,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from szn_util.stance import other
 
 from .lip import LipParams, clip_step, foot_for_velocity, step as lip_step
 from .mpc.planner import StepPlanner
@@ -38,7 +39,7 @@ class Touchdown:
 
     state: EgoState            # achieved x_q
     step_index: int            # q, the step that starts here
-    stance_left: bool          # stance foot of step q
+    stance: int                # stance foot of step q (szn_util.stance LEFT / RIGHT)
 
 
 @dataclass(frozen=True)
@@ -50,7 +51,7 @@ class Command:
     sagittal_velocity: float
     lateral_velocity: float
     heading_change: float
-    stance_left: bool
+    stance: int                # stance foot of the step (szn_util.stance LEFT / RIGHT)
 
     def control(self, lip: LipParams, v: float, vl: float) -> np.ndarray:
         """The LIP control (u_f, u_dtheta, u_l) that executes this command from a step
@@ -92,21 +93,21 @@ class StepLoop:
         # plans among it, extrapolated, rather than in an empty room)
         self._remembered: tuple[Pedestrians, int] | None = None
 
-    def planning_state(self, td: Touchdown) -> tuple[EgoState, int, bool]:
+    def planning_state(self, td: Touchdown) -> tuple[EgoState, int, int]:
         """The state the plan starts from, the index and the stance foot of the step the
         command is for (see ``delay_compensation``)."""
         if not self.delay_compensation:
-            return td.state, td.step_index, td.stance_left
+            return td.state, td.step_index, td.stance
         sent = self.last_command
         if sent is None or sent.step_index != td.step_index:
             # no command for this step: the low level steps in place
-            sent = Command(td.step_index, 0.0, 0.0, 0.0, td.stance_left)
+            sent = Command(td.step_index, 0.0, 0.0, 0.0, td.stance)
         lip = self.planner.cfg.lip
         now = td.state
         if not now.is_finite():
-            return now, td.step_index + 1, not td.stance_left
+            return now, td.step_index + 1, other(td.stance)
         x1 = lip_step(lip, now.as_array(), sent.control(lip, now.v, now.vl), math=np)
-        return EgoState(*(float(c) for c in x1)), td.step_index + 1, not td.stance_left
+        return EgoState(*(float(c) for c in x1)), td.step_index + 1, other(td.stance)
 
     def conditioning_step(self, step_index: int) -> tuple[np.ndarray, bool]:
         """The robot's CoM step for step ``step_index`` in the last plan sent (PPN's
@@ -127,7 +128,7 @@ class StepLoop:
         ``pedestrians``: the prediction made at this touchdown (None: none came);
         ``invalid``: why the inputs cannot be used (a stop step is sent);
         ``perception``: how fresh that prediction is (None: trusted as it is)."""
-        ego, step_index, stance_left = self.planning_state(td)
+        ego, step_index, stance = self.planning_state(td)
         health = None
         if perception is not None:
             health = self.monitor.assess(self._with_near(perception, td, pedestrians))
@@ -152,7 +153,7 @@ class StepLoop:
         if not all(math.isfinite(c) for c in (v, vl, turn)):
             # the core never returns NaN; this guards the robot all the same
             v, vl, turn = 0.0, 0.0, 0.0
-        command = Command(step_index, v, vl, turn, stance_left)
+        command = Command(step_index, v, vl, turn, stance)
         self.last_command = command
         self._plan, self._plan_first_step = plan, step_index
         return StepResult(command, plan)

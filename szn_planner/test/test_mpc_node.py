@@ -202,6 +202,16 @@ def test_node_sends_stop_steps_without_goal_or_with_bad_input(context) -> None:
         assert g.spin_until(lambda: len(g.status) >= 3)
         assert g.status[2].status == PlannerStatus.STATUS_INVALID_INPUT
         assert 'prediction' in g.status[2].message
+        # a stance foot that is neither left nor right
+        g.set_clock(4.0)
+        bad = _touchdown(4, index=3)
+        bad.stance_foot = 7
+        g.lip.publish(bad)
+        g.pred.publish(_prediction(4, []))
+        assert g.spin_until(lambda: len(g.status) >= 4)
+        assert g.status[3].status == PlannerStatus.STATUS_INVALID_INPUT
+        assert 'stance_foot 7' in g.status[3].message
+        assert g.cmds[-1].stance_foot in (StepCommand.STANCE_LEFT, StepCommand.STANCE_RIGHT)
     finally:
         g.close()
 

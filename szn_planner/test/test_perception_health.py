@@ -46,7 +46,7 @@ def walk(lp, steps, perception, peds=lambda q: Pedestrians.empty(), v0=0.6):
     for q in range(steps):
         age, n = perception(q)
         report = PerceptionReport(q * T, age, n)
-        res = lp.on_touchdown(Touchdown(ego, q, q % 2 == 0), peds(q), perception=report)
+        res = lp.on_touchdown(Touchdown(ego, q, q % 2), peds(q), perception=report)
         out.append(res)
         s = res.plan.states[1]
         ego = EgoState(*(float(c) for c in s))
@@ -86,7 +86,7 @@ def test_fresh_perception_plans_as_without_the_monitor(planner) -> None:
     plain = loop(planner)
     ego = EgoState(0.0, 0.0, 0.6, 0.0)
     for q, res in enumerate(fresh):
-        ref = plain.on_touchdown(Touchdown(ego, q, q % 2 == 0), standing((3.0, 0.4)))
+        ref = plain.on_touchdown(Touchdown(ego, q, q % 2), standing((3.0, 0.4)))
         assert res.plan.status == ref.plan.status
         np.testing.assert_allclose(res.plan.states, ref.plan.states, atol=1e-9)
         ego = EgoState(*(float(c) for c in ref.plan.states[1]))

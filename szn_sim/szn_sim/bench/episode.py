@@ -27,6 +27,7 @@ from szn_planner.lip import LipParams, foot_positions, rollout, toward_goal_cont
 from szn_planner.model_error import load_model_error_gp
 from szn_planner.mpc.planner import gp_model_error
 from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, Pedestrians, STATUS_OK
+from szn_util.stance import LEFT
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
 from szn_planner.prediction import TrackInput
@@ -225,8 +226,8 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
             # at the previous one (none yet: it steps in place)
             executing = loop.last_command
             if executing is None or executing.step_index != step:
-                executing = Command(step, 0.0, 0.0, 0.0, step % 2 == 0)
-            result = loop.on_touchdown(Touchdown(EgoState(*x), step, step % 2 == 0), peds)
+                executing = Command(step, 0.0, 0.0, 0.0, step % 2)
+            result = loop.on_touchdown(Touchdown(EgoState(*x), step, step % 2), peds)
             if not loop.delay_compensation:
                 executing = result.command      # a low level that waits for the command
             plan = result.plan
@@ -278,7 +279,7 @@ def _frame(x, plan, crowd, peds) -> dict:
         f['ped_generators'] = peds.generators[:, 0].tolist()
     if plan is not None:
         f['plan'] = plan.states.tolist()
-        f['feet'] = foot_positions(plan.states, plan.controls, 0.4, True).tolist()
+        f['feet'] = foot_positions(plan.states, plan.controls, 0.4, LEFT).tolist()
         f['social_centers'] = np.asarray(plan.social_centers).tolist()
         f['social_generators'] = np.asarray(plan.social_generators).tolist()
         f['ego_generators'] = np.asarray(plan.ego_generators).tolist()
