@@ -28,7 +28,7 @@
     check_midpoints: true       # collision rows also half way through each step
     restart_violation: .inf     # second SQP start also when inside a later set by more [m]
     max_iterations: 8           # SQP iterations per solve
-    qp_solver: "daqp"           # CasADi conic plugin (daqp, qpoases, osqp, ...)
+    qp_solver: "daqp"           # daqp, or a CasADi conic plugin (qpoases, osqp, ...)
     model_error_gp: ""          # G_mu from a model-error GP: "" none, "shipped", or a path
     esn_weights: ""             # empty: the shipped esn_univ.npz
     ppn_weights: ""             # empty: the shipped ppn_univ.npz (coupled mode)

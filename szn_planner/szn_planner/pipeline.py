@@ -71,7 +71,8 @@ MPC_PARAMETERS = (
           'the first ends infeasible or (finite values) inside a later predicted set by '
           'more than this [m]', (0.0, INF), live=True),
     Param('max_iterations', 8, 'SQP iterations per solve', (1, 100), live=True),
-    Param('qp_solver', 'daqp', 'CasADi conic plugin for the QPs'),
+    Param('qp_solver', 'daqp', "QP solver: 'daqp' (DAQP's own package) or a CasADi "
+          'conic plugin (qpoases, osqp, casadi_daqp, ...)'),
     Param('model_error_gp', '', "model-error GP (.npz) for the G_mu generators: empty: none; "
           "'shipped': share/szn_planner/weights/model_error_gp.npz"),
     Param('esn_weights', '', 'ESN weights (.npz); empty: the shipped esn_univ'),

@@ -11,8 +11,8 @@ from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.planner import StepPlanner
 from szn_planner.lip import toward_goal_controls
 from szn_planner.mpc.scene import EgoState, FALLBACK_EVADE, FALLBACK_LEAST_VIOLATION, \
-    FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, Pedestrians, Plan, STATUS_INVALID_INPUT, \
-    STATUS_OK, STATUS_TIMEOUT
+    FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, FALLBACK_STOP, Pedestrians, Plan, STATUS_INFEASIBLE, \
+    STATUS_INVALID_INPUT, STATUS_OK, STATUS_TIMEOUT
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
 
@@ -318,3 +318,17 @@ def test_a_standing_group_in_the_way_is_walked_around_not_stood_before(nets) -> 
     clear = Pedestrians(np.arange(3), np.repeat(centers[:, :1], 8, axis=1) + [0, 3],
                         centers + [0, 3], gens, centers[:, -1] + [0, 3])
     np.testing.assert_array_equal(local_goal(p.cfg, [0.0, 0.0], GOAL, clear), GOAL)
+
+
+def test_an_infeasible_run_stops_once_its_violation_stops_decreasing(nets) -> None:
+    # a pedestrian's set that the first step cannot leave: the hard violation comes down
+    # to a plateau; the SQP stops there instead of using up its iterations, with the same
+    # verdict and violation as a run without the stall test
+    peds = standing_pedestrian([0.7, 0.1], half_width=0.8)
+    quick = planner(nets, on_infeasible='stop').solve(walking_ego(), GOAL, peds)
+    slow = planner(nets, on_infeasible='stop', stall_iterations=100).solve(
+        walking_ego(), GOAL, peds)
+    assert quick.status == slow.status == STATUS_INFEASIBLE
+    assert 'not decreasing over 2 iterations' in quick.message, quick.message
+    assert quick.iterations < slow.iterations
+    assert quick.message.split(' m ')[0] == slow.message.split(' m ')[0]   # 'violated by X'

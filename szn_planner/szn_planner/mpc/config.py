@@ -46,8 +46,17 @@ class MpcConfig:
     step_tolerance: float = 1e-3           # stop when no control moves more [m, rad]
     merit_tolerance: float = 1e-4          # ... or when a step improves the merit less (rel.)
     constraint_tolerance: float = 1e-6     # residual accepted as satisfied [m]
+    # an iterate that violates hard rows and whose violation has not come down by
+    # stall_tolerance over the last stall_iterations iterations is a local minimum of the
+    # violation: the run stops there as infeasible (and the second start or the fallback
+    # takes over) instead of spending the remaining iterations on it. In the benchmark the
+    # runs that ended feasible were feasible from their third iterate on, and the failing
+    # ones plateaued after one or two (see the README's onboard-cost section)
+    stall_iterations: int = 2
+    stall_tolerance: float = 5e-3          # [m]
     elastic_weight: float = 1e4            # L1 price of a violated constraint in a QP
-    qp_solver: str = 'daqp'                # any CasADi conic plugin: daqp, qpoases, osqp...
+    # 'daqp' (DAQP's own package) or a CasADi conic plugin (qpoases, osqp, casadi_daqp...)
+    qp_solver: str = 'daqp'
     # QP rows this far inside their bound are left out (the merit and the check keep all)
     row_activity_margin: float = 0.3       # [m]
     prune_distance: float = 0.5            # keep pedestrians that a plan can come this close to
@@ -111,6 +120,8 @@ class MpcConfig:
             raise ValueError('restart_violation must be >= 0 (inf: one start)')
         if self.max_iterations < 1:
             raise ValueError('max_iterations must be >= 1')
+        if self.stall_iterations < 1 or not self.stall_tolerance >= 0:
+            raise ValueError('stall_iterations must be >= 1 and stall_tolerance >= 0')
 
     @property
     def max_step_length(self) -> float:

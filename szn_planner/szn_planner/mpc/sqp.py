@@ -2,7 +2,7 @@
 
 Each iteration linearises the dynamics analytically and the network constraints by
 forward differences through the numpy forward pass (the same weights and arithmetic as
-training), solves the QP with a CasADi conic solver (DAQP by default), and accepts the
+training), solves the QP with DAQP (:mod:`.qp`; or a CasADi conic plugin), and accepts the
 step on the exact L1 merit function J + sum(price * violation). Every row is elastic
 inside a QP (a slack priced per group, ``ProblemLayout.price``); a plan is feasible when
 the hard groups' violations vanish, and the soft groups' violations are reported.
@@ -12,7 +12,6 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
 
 from ..lip import NU, NX, feasible_controls, rollout
@@ -21,6 +20,7 @@ from .constraint_sets import Block, DynamicsRows
 from .context import SolveContext
 from .layout import ProblemLayout
 from .objective import Objective
+from .qp import qp_backend
 from .scene import STATUS_INFEASIBLE, STATUS_OK, STATUS_SOLVER_ERROR, STATUS_TIMEOUT
 
 # trust region of one SQP step: x, y, v, theta, vl, then u_f, u_dtheta, u_l
@@ -48,12 +48,12 @@ class SqpResult:
 
 
 class SqpSolver:
-    """The SQP loop and the QP solvers it builds (one per row count, cached)."""
+    """The SQP loop over one QP backend (:mod:`.qp`)."""
 
     def __init__(self, cfg: MpcConfig, layout: ProblemLayout, constraint_sets: list) -> None:
         self.cfg, self.lo, self.sets = cfg, layout, constraint_sets
         self.dynamics = DynamicsRows(cfg, layout)
-        self._solvers: dict[int, ca.Function] = {}
+        self.qp = qp_backend(cfg.qp_solver)
 
     def evaluate(self, ctx: SolveContext, X, U, objective: Objective | None,
                  jacobian: bool = True) -> Linearization:
@@ -78,6 +78,7 @@ class SqpSolver:
         status, message, it = STATUS_SOLVER_ERROR, 'iteration limit', 0
         lin = self.evaluate(ctx, X, U, objective)
         tol = cfg.constraint_tolerance
+        hard = [L.hard_violation(lin.violation)]      # per iterate [m]
         for it in range(1, cfg.max_iterations + 1):
             if time.perf_counter() - t0 > cfg.time_budget:
                 status, message = STATUS_TIMEOUT, f'time budget {cfg.time_budget} s exceeded'
@@ -101,14 +102,21 @@ class SqpSolver:
                 decrease = lin.merit - trial.merit
                 X, U = X_new, U_new
                 lin = trial if trial.blocks else self.evaluate(ctx, X, U, objective)
-            feasible = L.hard_violation(lin.violation) <= tol
-            if not accepted or (feasible and decrease <= cfg.merit_tolerance * lin.merit):
+            hard.append(L.hard_violation(lin.violation))
+            feasible = hard[-1] <= tol
+            k = cfg.stall_iterations
+            stalled = not feasible and len(hard) > k and \
+                hard[-1 - k] - hard[-1] < cfg.stall_tolerance
+            if not accepted or stalled or \
+                    (feasible and decrease <= cfg.merit_tolerance * lin.merit):
                 if feasible:
                     status, message = STATUS_OK, ''
                 else:
                     status = STATUS_INFEASIBLE
-                    message = (f'constraints violated by {L.hard_violation(lin.violation):.3g}'
-                               f' m at convergence ({self.describe(lin.violation)})')
+                    how = f'not decreasing over {k} iterations' if stalled and accepted \
+                        else 'at convergence'
+                    message = (f'constraints violated by {hard[-1]:.3g} m {how} '
+                               f'({self.describe(lin.violation)})')
                 break
         else:
             if L.hard_violation(lin.violation) <= tol:
@@ -127,30 +135,12 @@ class SqpSolver:
         return ', '.join(parts) or 'none'
 
     # -- the QP ------------------------------------------------------------------------
-    def _solver(self, m: int) -> ca.Function:
-        if m not in self._solvers:
-            opts: dict = {'error_on_fail': False}
-            if self.cfg.qp_solver == 'qpoases':
-                opts['printLevel'] = 'none'
-            elif self.cfg.qp_solver == 'osqp':
-                opts['osqp'] = {'verbose': False}
-            n_z = self.lo.n_z
-            self._solvers[m] = ca.conic('step_qp', self.cfg.qp_solver,
-                                        {'h': ca.Sparsity.dense(n_z, n_z),
-                                         'a': ca.Sparsity.dense(m, n_z)}, opts)
-        return self._solvers[m]
-
     def _solve_qp(self, objective: Objective, lin: Linearization, X, U) -> np.ndarray:
         """One QP in the step dz (slacks are absolute, >= 0)."""
         cfg, lip, N, L = self.cfg, self.cfg.lip, self.cfg.horizon, self.lo
         A = np.concatenate([blk[0] for blk in lin.blocks])
         lba = np.concatenate([blk[1] for blk in lin.blocks])
         uba = np.concatenate([blk[2] for blk in lin.blocks])
-        m = len(A)
-        m_cap = 16 * ((m + 15) // 16)            # fewer distinct solver sizes to build
-        pad = m_cap - m                          # padding rows 0 * z in [-1, 1]
-        A = np.vstack([A, np.zeros((pad, L.n_z))])
-        lba, uba = np.concatenate([lba, -np.ones(pad)]), np.concatenate([uba, np.ones(pad)])
         w = L.pack(X, U)
         g = np.concatenate([objective.gradient(w), L.price])
         lbx = np.concatenate([-np.tile(TRUST[:NX], N), -np.tile(TRUST[NX:], N),
@@ -167,14 +157,9 @@ class SqpSolver:
         lbx[:L.n_w] = np.maximum(lbx[:L.n_w], lo_abs - w)
         ubx[:L.n_w] = np.minimum(ubx[:L.n_w], hi_abs - w)
         lbx[:L.n_w] = np.minimum(lbx[:L.n_w], ubx[:L.n_w])   # numerical safety
-        solver = self._solver(m_cap)
-        sol = solver(h=objective.H, g=g, a=A, lba=lba, uba=uba, lbx=lbx, ubx=ubx)
-        dz = np.asarray(sol['x']).reshape(-1)
-        if not solver.stats().get('success', True):
-            # every row is elastic, so the QP is feasible: a failure is numerical (e.g.
-            # dependent equalities), and its x is not a step
-            raise RuntimeError(f"{cfg.qp_solver} failed on the QP "
-                               f"({solver.stats().get('return_status')})")
+        # every row is elastic, so the QP is feasible: a failure is numerical (e.g.
+        # dependent equalities), and the solver's x is not a step
+        dz = self.qp(objective.H, g, A, lba, uba, lbx, ubx)
         if not np.all(np.isfinite(dz)):
             raise RuntimeError(f'{cfg.qp_solver} returned a non-finite step')
         return dz
