@@ -4,6 +4,7 @@ onboard perception + prediction + planner, on the shipped 30-pedestrian mocap ba
 
   source env.sh && python tools/measure_latency.py [--bag bags/mocap_crowd30.mcap]
                                                   [--one-process]
+  source env.sh && python tools/measure_latency.py --no-ros [--pause 0.4]
 
 Starts `szn launch launch/replay_mocap.yaml` with the robot's settings (0.2 s solve
 budget, 0.15 s prediction timeout) on a domain of its own, plays the bag in real time
@@ -16,8 +17,10 @@ to just after it, divided by the bag's duration (so the idle seconds around the 
 count against them), in % of one core. Prints a table and writes JSON (--json, default
 out/latency/latency.json). --one-process runs the three nodes in one process
 (launch/replay_mocap_one_process.yaml, szn_planner's onboard_process), whose CPU is
-then the total. The bag's /clock is published as rosbag2 publishes it (`--clock`: 40 Hz,
-no /clock before each message), so the nodes do not wake for a clock a robot never has.
+then the total. The bag's /clock is published as rosbag2 publishes it (`--clock`: 40
+Hz, no /clock before each message), so the nodes do not wake for a clock a robot never
+has. --no-ros times the solves alone: the bag's messages through the tracker, predictor
+and step-loop cores in this process, no graph (--pause: a sleep before each solve).
 """
 from __future__ import annotations
 
@@ -119,6 +122,67 @@ def stats_ms(values: list[float]) -> dict:
             'p99_ms': float(np.percentile(v, 99)), 'max_ms': float(v.max())}
 
 
+def solves_without_ros(bag: Path, pause: float, time_budget: float) -> int:
+    """The bag's messages through the cores of the three nodes in this process (the
+    tracker, PPN's predictor and the planner's step loop, as the nodes call them; no
+    transport, no executor): the solve time of each touchdown, and the slowest ones.
+    ``pause``: seconds of sleep before each solve (the graph's 0.4 s between touchdowns
+    lets the caches go cold)."""
+    from geometry_msgs.msg import PoseArray, PoseStamped
+    from rclpy.serialization import deserialize_message
+    from szn_cli.bag.mcap_io import BagReader
+    from szn_msgs.msg import LipState
+    from szn_perception.tracker import PedestrianTracker
+    from szn_perception.tracker_config import TrackerConfig
+    from szn_planner import pipeline
+    from szn_planner.mpc.scene import EgoState, Pedestrians
+    from szn_planner.prediction import TrackInput
+    from szn_planner.step_loop import Touchdown
+    from szn_planner.threads import one_blas_thread
+    from szn_util.stamps import to_seconds
+    one_blas_thread()
+    values = {'time_budget': time_budget}
+    loop = pipeline.step_loop(pipeline.load_planner(values), values)
+    predictor = pipeline.load_predictor({'calibration_coverage': 0.0})   # as the replay
+    tracker = PedestrianTracker(TrackerConfig())
+    rows = []
+    with BagReader(bag) as reader:
+        for topic, data, _, _ in reader.messages():
+            if topic == '/goal_pose':
+                g = deserialize_message(data, PoseStamped).pose.position
+                loop.set_goal(np.array([g.x, g.y]))
+            elif topic == '/mocap/pedestrians':
+                m = deserialize_message(data, PoseArray)
+                xy = np.array([(q.position.x, q.position.y) for q in m.poses]).reshape(-1, 2)
+                tracker.add_detections(to_seconds(m.header.stamp), xy)
+            elif topic == '/robot/lip_state':
+                lip = deserialize_message(data, LipState)
+                t = to_seconds(lip.header.stamp)
+                snap = tracker.snapshot(t, (lip.x, lip.y))
+                ego_next, _ = loop.conditioning_step(int(lip.step_index) + 1)
+                tracks = [TrackInput(k.track_id, k.history, k.history_valid)
+                          for k in snap.tracks]
+                pred = predictor.predict(np.array([lip.x, lip.y]), ego_next, tracks, time=t)
+                peds = Pedestrians.from_predictions(
+                    pred.predictions, {k.track_id: k.history for k in snap.tracks})
+                td = Touchdown(EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading,
+                                        lip.lateral_velocity), int(lip.step_index),
+                               int(lip.stance_foot))
+                if pause > 0:
+                    time.sleep(pause)
+                plan = loop.on_touchdown(td, peds).plan
+                rows.append((plan.solve_time, plan.iterations, len(peds), plan.message))
+    if not rows:
+        print(f'{bag}: no /robot/lip_state message: nothing to solve', file=sys.stderr)
+        return 1
+    s = stats_ms([r[0] for r in rows])
+    print(f"solve_time without ROS (pause {pause:g} s): n {s['n']}, p50 {s['p50_ms']:.1f} "
+          f"ms, p99 {s['p99_ms']:.1f} ms, max {s['max_ms']:.1f} ms; the slowest:")
+    for solve, its, n, message in sorted(rows, reverse=True)[:5]:
+        print(f'  {1e3 * solve:6.1f} ms  {its} iterations  {n} pedestrians  {message[:70]}')
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the measurement, print and write the results."""
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
@@ -129,7 +193,15 @@ def main(argv: list[str] | None = None) -> int:
                         help='the three nodes in one process (onboard_process)')
     parser.add_argument('--time-budget', type=float, default=0.2, metavar='S',
                         help="the planner's time_budget [s] (default 0.2, the robot's)")
+    parser.add_argument('--no-ros', action='store_true',
+                        help='only the solves: the bag through the nodes\' cores in this '
+                        'process, no graph')
+    parser.add_argument('--pause', type=float, default=0.0, metavar='S',
+                        help='with --no-ros: sleep this long before each solve (0.4: the '
+                        "graph's time between touchdowns)")
     args = parser.parse_args(argv)
+    if args.no_ros:
+        return solves_without_ros(args.bag, args.pause, args.time_budget)
     if args.one_process:
         scene, processes, target = 'replay_mocap_one_process.yaml', ONE_PROCESS, \
             'onboard_process'
