@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.qp import CasadiQp, DaqpQp, QpError, qp_backend
 
 
@@ -26,3 +27,9 @@ def test_an_infeasible_qp_raises() -> None:
     for backend in (qp_backend('daqp'), qp_backend('casadi_daqp')):
         with pytest.raises(QpError):
             backend(H, g, A, lba, [np.inf, 0.2], lbx, ubx)
+
+
+def test_an_unknown_solver_is_refused_with_the_choices() -> None:
+    with pytest.raises(ValueError, match="qp_solver must be 'daqp' or a CasADi conic"):
+        MpcConfig(qp_solver='bogus')
+    assert MpcConfig(qp_solver='osqp').qp_solver == 'osqp'

@@ -5,6 +5,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..lip import LipParams
+from .qp import check_qp_solver
 
 MODES = ('decoupled', 'coupled', 'dcbf')
 ON_INFEASIBLE = ('stop', 'least_violation', 'evade')
@@ -120,6 +121,7 @@ class MpcConfig:
             raise ValueError('restart_violation must be >= 0 (inf: one start)')
         if self.max_iterations < 1:
             raise ValueError('max_iterations must be >= 1')
+        check_qp_solver(self.qp_solver)
         if self.stall_iterations < 1 or not self.stall_tolerance >= 0:
             raise ValueError('stall_iterations must be >= 1 and stall_tolerance >= 0')
 

@@ -79,6 +79,18 @@ class CasadiQp:
         return np.asarray(sol['x']).reshape(-1)
 
 
+def check_qp_solver(name: str) -> None:
+    """ValueError unless ``name`` is 'daqp' or a CasADi conic plugin this CasADi has."""
+    if name == 'daqp':
+        return
+    import casadi as ca
+    plugin = 'daqp' if name == 'casadi_daqp' else name
+    if not ca.has_conic(plugin):
+        raise ValueError(f"qp_solver must be 'daqp' or a CasADi conic plugin (qpoases, "
+                         f"osqp, casadi_daqp, ...), not {name!r}")
+
+
 def qp_backend(name: str):
     """The backend called ``name`` (see the module docstring)."""
+    check_qp_solver(name)
     return DaqpQp() if name == 'daqp' else CasadiQp(name)
