@@ -254,9 +254,13 @@ def _play_timed(bag: Path, options: PlayOptions) -> tuple[list, list, dict]:
     sub.node.create_subscription(String, '/test_bag/timed',
                                  lambda m: arrivals.append((time.monotonic(), m.data)),
                                  RELIABLE)
+    # reliable (the player's /clock is): the player waits for the played topic's
+    # subscriber only, and a best-effort clock subscription still matching the player
+    # when the first tick goes out loses it (seen in CI under load); a reliable one gets
+    # it from the writer's history once matched
     sub.node.create_subscription(
         Clock, '/clock', lambda m: clocks.append(m.clock.sec * 10**9 + m.clock.nanosec),
-        QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT))
+        QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE))
     try:
         thread, result = _play_in_thread(bag, options)
         sub.spin_until(lambda: len(arrivals) == 4, 30.0)
@@ -292,8 +296,9 @@ def test_clock_before_the_messages_of_clock_topics(tmp_path: Path) -> None:
     bag = tmp_path / 'timed.mcap'
     _synthetic_bag(bag, [0.0, 1.0, 2.0, 3.0, 5.0, 7.0, 11.0])
     for topics in (['/test_bag/timed'], None):   # --clock-topics T, --clock-topics-all
+        # (0.5 s after the played topic's subscriber has matched: the /clock one too)
         options = PlayOptions(rate=10.0, start_offset_s=2.5, clock=True, clock_rate_hz=5.0,
-                              clock_topics=topics, wait_for_subscribers_s=20.0)
+                              clock_topics=topics, wait_for_subscribers_s=20.0, delay_s=0.5)
         arrivals, clocks, result = _play_timed(bag, options)
         assert result['finished'] and [d for _, d in arrivals] == ['3', '4', '5', '6']
         assert clocks == sorted(clocks) and clocks[-1] == T0 + 11_000_000_000
