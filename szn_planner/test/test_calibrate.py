@@ -1,9 +1,10 @@
-"""PPN coverage calibration: the baked-in box reaches the target on the calibration set."""
+"""PPN and ESN coverage calibration: the baked-in box reaches the target on the
+calibration set and leaves the centers alone."""
 import numpy as np
 
 from szn_planner.data.eth_ucy import load_split
 from szn_planner.geometry.zonotope import margin
-from szn_planner.learning.calibrate import calibrate_generators, smallest_box
+from szn_planner.learning.calibrate import calibrate_generators, smallest_box, z0_sets
 from szn_planner.learning.evaluate import midpoints, ppn_predict
 from szn_planner.networks.szn import decode_numpy
 from szn_planner.learning.tensors import ppn_arrays
@@ -28,6 +29,20 @@ def test_calibrated_weights_cover_the_target_fraction(tiny_data) -> None:
     c0, g0 = decode_numpy(raw)
     np.testing.assert_allclose(centers, c0)
     np.testing.assert_allclose(gens[..., :2], g0[..., :2])
+
+
+def test_esn_calibration_reaches_the_target_at_every_step(tiny_data) -> None:
+    val, _ = load_split(tiny_data, 'univ', 'val')
+    params = init_params('esn', 0)
+    calibrated, report = calibrate_generators(params, val, 0.85, 'esn')
+    centers, gens, mid = z0_sets('esn', calibrated, val)
+    inside = margin(centers, gens, mid) <= 0
+    assert np.all(inside.mean(0) >= 0.85)
+    assert min(report['val_coverage_after']) >= 0.85
+    c0, g0, _ = z0_sets('esn', params, val)
+    np.testing.assert_allclose(centers, c0)
+    np.testing.assert_allclose(gens[..., :2], g0[..., :2])
+    assert report['rows'] == len(val)
 
 
 def test_smallest_box_is_tight() -> None:

@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from szn_planner.learning.evaluate import stl_robustness_np
+from szn_planner.mpc.constraints import esn_first_zonotope, neighbour_summary
 from szn_planner.networks import szn
 from szn_planner.networks.backends import NUMPY
 from szn_planner.networks.shipped import SHIPPED, resolve
@@ -33,9 +34,27 @@ def test_shipped_ppn_is_calibrated_and_follows_a_walker() -> None:
 
 def test_shipped_esn_walks_toward_its_goal() -> None:
     _, params, _ = load_weights(resolve('esn'))
-    out = szn.esn_decode(params, NUMPY, np.zeros(16), np.array([6.0, 0.0]),
+    out = szn.esn_decode(params, NUMPY, np.zeros(params['E_future.0.W'].shape[1]),
+                         np.array([6.0, 0.0]),
                          np.array([0.35, 0.0]), np.zeros(szn.N_Z))
     centers, _ = szn.decode_numpy(out)
     assert np.all(np.diff(centers[:, 0]) > 0.1) and np.all(np.abs(centers[:, 1]) < 0.3)
     rho = stl_robustness_np(centers[None])
     assert rho['vel'][0] > 0 and rho['heading'][0] > 0
+
+
+def test_shipped_esn_sees_the_planner_s_neighbours() -> None:
+    """The planner builds the shipped ESN's neighbour input (of the kind its weights take)
+    from PPN's predictions; a person 1 m ahead walking at the ego moves the social path
+    by less than 1 mm: the shipped ESN ignores its neighbours (README, issue 15)."""
+    _, params, _ = load_weights(resolve('esn'))
+    goal, step = np.array([6.0, 0.0]), np.array([0.35, 0.0])
+    alone = esn_first_zonotope(params, np.zeros((1, 2)), step[None], goal, None)[2]
+    now = np.array([1.0, 0.0])
+    hist = now + np.arange(-7, 1)[:, None] * [-0.4, 0.0]
+    future = now + np.arange(1, 9)[:, None] * [-0.4, 0.0]
+    nbr = neighbour_summary(0.5 * (future[None, 1:] + future[None, :-1]), future[None, -1],
+                            hist[None])
+    crowded = esn_first_zonotope(params, np.zeros((1, 2)), step[None], goal, nbr)[2]
+    c_alone, c_crowded = szn.decode_numpy(alone[0])[0], szn.decode_numpy(crowded[0])[0]
+    assert np.abs(c_alone - c_crowded).max() < 1e-3

@@ -9,11 +9,11 @@ from szn_planner.networks.backends import CASADI, NUMPY, TORCH
 from szn_planner.networks.weights import init_params
 
 
-def _inputs(rng, model):
+def _inputs(rng, model, params):
     if model == 'ppn':
         return [rng.normal(size=16), rng.normal(size=2), rng.normal(size=szn.N_Z)]
-    return [rng.normal(size=16), rng.normal(size=2), rng.normal(size=2),
-            rng.normal(size=szn.N_Z)]
+    return [rng.normal(size=params['E_future.0.W'].shape[1]), rng.normal(size=2),
+            rng.normal(size=2), rng.normal(size=szn.N_Z)]
 
 
 def _decode(model, params, ops, args):
@@ -23,12 +23,18 @@ def _decode(model, params, ops, args):
     return szn.esn_decode(params, ops, *args)
 
 
-@pytest.mark.parametrize('model', ['ppn', 'esn'])
+@pytest.mark.parametrize('model,variant', [('ppn', {}), ('esn', {}),
+                                           ('ppn', {'linear_skip': True}),
+                                           ('esn', {'nbr_input': 'pooled', 'linear_skip': True})])
 @pytest.mark.parametrize('seed', [0, 1, 2])
-def test_three_backends_agree(model: str, seed: int) -> None:
+def test_three_backends_agree(model: str, variant: dict, seed: int) -> None:
     rng = np.random.default_rng(seed)
-    params = init_params(model, seed)
-    args = _inputs(rng, model)
+    params = init_params(model, seed, **variant)
+    if variant.get('linear_skip'):   # trained skips are not exactly constant velocity
+        for k in ('P_cv.0.W', 'S_cv.0.W'):
+            if k in params:
+                params[k] = params[k] + 0.1 * rng.normal(size=params[k].shape)
+    args = _inputs(rng, model, params)
     y_np = _decode(model, params, NUMPY, args)
     tparams = {k: torch.tensor(v) for k, v in params.items()}
     targs = [torch.tensor(a, requires_grad=True) for a in args]
@@ -77,3 +83,26 @@ def test_layer_sizes_follow_the_paper_table() -> None:
     esn = szn.param_shapes('esn')
     assert esn['D_latent.0.W'] == (128, 36) and esn['D_latent.3.W'] == (70, 128)
     assert esn['E_latent.2.W'] == (32, 50)  # 16-d z: mean and log-variance
+    assert esn['E_future.0.W'] == (64, 16)  # the mean of the neighbours' futures
+    assert szn.param_shapes('esn', 'pooled')['E_future.0.W'] == (64, szn.N_NBR)
+
+
+def test_linear_skips_start_at_constant_velocity() -> None:
+    """With the decoders' last layers zeroed, the skips alone give constant velocity: PPN
+    from the last displacement, ESN from the next step."""
+    rng = np.random.default_rng(1)
+    past = np.cumsum(rng.normal(scale=0.2, size=(8, 2)), 0)
+    v = past[-1] - past[-2]
+    ppn = init_params('ppn', 0, linear_skip=True)
+    esn = init_params('esn', 0, linear_skip=True)
+    for params, block in ((ppn, 'P_future'), (ppn, 'D_latent'), (esn, 'D_latent')):
+        last = len(szn.ARCHITECTURES['ppn' if params is ppn else 'esn'][block]) - 2
+        params[f'{block}.{last}.W'] *= 0
+        params[f'{block}.{last}.b'] *= 0
+    end, out = szn.ppn_decode(ppn, NUMPY, past.reshape(16), np.zeros(2), np.zeros(szn.N_Z))
+    k = np.arange(szn.N_ZONO)[:, None] + 1.5
+    np.testing.assert_allclose(szn.decode_numpy(out)[0], past[-1] + k * v, atol=1e-12)
+    np.testing.assert_allclose(end, past[-1] + 8 * v, atol=1e-12)
+    step = np.array([0.3, -0.1])
+    out = szn.esn_decode(esn, NUMPY, np.zeros(16), np.ones(2), step, np.zeros(szn.N_Z))
+    np.testing.assert_allclose(szn.decode_numpy(out)[0], k * step, atol=1e-12)

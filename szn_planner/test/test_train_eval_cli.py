@@ -43,7 +43,30 @@ def test_train_then_eval(tiny_data, tmp_path) -> None:
     assert (tmp_path / 'plots' / 'ppn_per_horizon_error.png').stat().st_size > 1000
 
 
-def test_clear_errors_for_bad_input(tmp_path) -> None:
+def test_esn_ablation_ppn_futures_and_neighbour_use(tiny_data, tmp_path) -> None:
+    out = tmp_path / 'w'
+    common = ['--data-dir', str(tiny_data), '--out', str(out), '--epochs', '1', '--quiet']
+    _szn('train', '--model', 'ppn', *common)
+    _szn('train', '--model', 'esn', '--no-neighbours', *common)
+    _szn('train', '--model', 'esn', '--neighbour-futures', 'ppn', *common)
+    _, _, ablation = load_weights(out / 'esn_univ_nonbr.npz')
+    assert ablation['config']['neighbours'] is False
+    _, params, card = load_weights(out / 'esn_univ.npz')
+    assert card['config']['neighbour_futures'] == 'ppn'
+    assert card['neighbour_ppn']['file'] == str(out / 'ppn_univ.npz')
+    assert min(card['calibration']['val_coverage_after']) >= 0.85
+    report = tmp_path / 'esn.json'
+    _szn('eval', '--model', str(out / 'esn_univ.npz'), '--data-dir', str(tiny_data),
+         '--json', str(report))
+    metrics = json.loads(report.read_text())['metrics']
+    for key in ('neighbour_use_gt', 'neighbour_use_ppn'):
+        use = metrics[key]
+        assert set(use) == {'crowded_fraction', 'all', 'crowded'}
+        assert use['all']['ade_masked'] > 0 and use['crowded']['n'] >= 0
+    assert len(metrics['z0_gt_neighbours']['coverage_per_horizon']) == 7
+
+
+def test_clear_errors_for_bad_input(tiny_data, tmp_path) -> None:
     proc = _szn('train', '--model', 'esn', '--data-dir', str(tmp_path), '--out',
                 str(tmp_path), check=False)
     assert proc.returncode == 2 and 'splits.json' in proc.stderr
@@ -51,3 +74,10 @@ def test_clear_errors_for_bad_input(tmp_path) -> None:
     assert proc.returncode == 2 and 'does not exist' in proc.stderr
     proc = _szn('train', '--model', 'ppn', '--no-stl', '--out', str(tmp_path), check=False)
     assert proc.returncode == 2 and 'ESN only' in proc.stderr
+    proc = _szn('train', '--model', 'esn', '--neighbour-futures', 'ppn', '--ppn',
+                str(tmp_path / 'none.npz'), '--data-dir', str(tiny_data), '--out',
+                str(tmp_path), check=False)
+    assert proc.returncode == 2 and 'does not exist' in proc.stderr
+    proc = _szn('train', '--model', 'esn', '--z0-weight', '-1', '--out', str(tmp_path),
+                check=False)
+    assert proc.returncode == 2 and '--z0-weight' in proc.stderr

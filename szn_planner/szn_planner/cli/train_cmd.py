@@ -26,22 +26,46 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_data_arguments(parser)
     parser.add_argument('--no-stl', action='store_true',
                         help='ESN: train without the STL locomotion losses')
+    parser.add_argument('--no-neighbours', action='store_true',
+                        help='ESN: train with the neighbour input masked (the ablation row '
+                             'of szn eval)')
+    parser.add_argument('--nbr-input', default='mean', choices=['mean', 'pooled'],
+                        help="ESN: E_future's neighbour input, 'mean' (the paper's, the "
+                             "neighbours' mean future path) or 'pooled' (distance-weighted "
+                             "positions, velocities and futures, networks/neighbours.py)")
+    parser.add_argument('--linear-skip', action='store_true',
+                        help='predict residuals on a learned linear extrapolation (PPN: of '
+                             'the past, P_cv; ESN: of the next step, S_cv; both initialised '
+                             'to constant velocity)')
+    parser.add_argument('--kl-warmup', type=int, default=0,
+                        help='epochs over which the KL weight ramps up from 0 (0: none)')
+    parser.add_argument('--z0-weight', type=float, default=None,
+                        help='weight of the z = 0 prediction\'s error in the loss, relative '
+                             'to the posterior sample\'s (default 0: the plain CVAE loss; '
+                             'ESN with 1: better validation, worse UNIV test ADE, README)')
+    parser.add_argument('--neighbour-futures', default='ground_truth',
+                        choices=['ground_truth', 'ppn'],
+                        help='ESN: train on the neighbours\' true futures or on PPN\'s z = 0 '
+                             'predictions of them (what the planner has online)')
+    parser.add_argument('--ppn', type=Path, default=None,
+                        help='PPN weights for --neighbour-futures ppn (default: OUT/'
+                             'ppn_HELDOUT.npz, else the shipped PPN)')
     parser.add_argument('--out', type=Path, required=True, help='output folder')
     parser.add_argument('--seed', type=int, default=0)
     parser.add_argument('--epochs', type=int, default=None,
-                        help='default: 500 (esn) / 150 (ppn), about 8 min each here')
+                        help='default: 500 (esn) / 150 (ppn), 5 to 7 min each here')
     parser.add_argument('--coverage', type=float, default=0.9,
-                        help='PPN: size each horizon step\'s calibration box so that this '
+                        help='size each horizon step\'s calibration box so that this '
                              'fraction of the validation ground-truth midpoints lies in the '
                              'z = 0 zonotopes (0 turns the calibration off)')
     parser.add_argument('--quiet', action='store_true', help='no progress bar')
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..data.eth_ucy import DataError, load_split
+    from ..data.eth_ucy import DataError, load_split, sha256_file
     from ..learning.calibrate import calibrate_generators
-    from ..learning.train import TrainConfig, train
-    from ..networks.weights import save_weights
+    from ..learning.train import TrainConfig, esn_neighbour_futures, train
+    from ..networks.weights import WeightFileError, save_weights
     from .common import default_data_dir, limit_threads
 
     limit_threads()
@@ -50,36 +74,51 @@ def run(args: argparse.Namespace) -> int:
     if epochs < 1:
         print('szn train: --epochs must be at least 1', file=sys.stderr)
         return 2
-    if args.no_stl and args.model != 'esn':
-        print('szn train: --no-stl applies to the ESN only', file=sys.stderr)
+    if (args.no_stl or args.no_neighbours) and args.model != 'esn':
+        print('szn train: --no-stl and --no-neighbours apply to the ESN only', file=sys.stderr)
         return 2
-    if not 0 <= args.coverage < 1:
+    z0_weight = args.z0_weight if args.z0_weight is not None else 0.0
+    if not z0_weight >= 0:
+        print('szn train: --z0-weight must be >= 0', file=sys.stderr)
+        return 2
+    coverage = args.coverage
+    if not 0 <= coverage < 1:
         print('szn train: --coverage must be in [0, 1)', file=sys.stderr)
         return 2
     cfg = TrainConfig(model=args.model, heldout=args.heldout, stl=not args.no_stl,
-                      epochs=epochs, seed=args.seed)
+                      neighbours=not args.no_neighbours, nbr_input=args.nbr_input,
+                      linear_skip=args.linear_skip, kl_warmup=args.kl_warmup,
+                      z0_weight=z0_weight,
+                      neighbour_futures=args.neighbour_futures, epochs=epochs, seed=args.seed)
     start = time.monotonic()
+    ppn = None
     try:
         train_set, train_report = load_split(data_dir, args.heldout, 'train')
         val_set, val_report = load_split(data_dir, args.heldout, 'val')
-    except DataError as exc:
+        if args.model == 'esn' and args.neighbour_futures == 'ppn':
+            ppn = _load_ppn(args.ppn or _default_ppn(args.out, args.heldout))
+    except (DataError, WeightFileError) as exc:
         print(f'szn train: {exc}', file=sys.stderr)
         return 2
     print(f'szn train: {args.model} on {args.heldout}-held-out: {len(train_set)} train / '
           f'{len(val_set)} val samples from {data_dir}')
-    params, metrics = train(cfg, train_set, val_set, progress=not args.quiet)
+    params, metrics = train(cfg, train_set, val_set, progress=not args.quiet,
+                            ppn_params=ppn and ppn[1])
     calibration = None
-    if args.model == 'ppn' and args.coverage > 0:
-        params, calibration = calibrate_generators(params, val_set, args.coverage)
-        print(f'szn train: box half-widths for {args.coverage:.0%} validation coverage: '
+    if coverage > 0:
+        params, calibration = calibrate_generators(
+            params, val_set, coverage, args.model,
+            esn_neighbour_futures(cfg, val_set, ppn and ppn[1]) if args.model == 'esn' else None)
+        print(f'szn train: box half-widths for {coverage:.0%} validation coverage: '
               + ', '.join(f'{r:.2f}' for r in calibration['box_half_width_m']) + ' m')
-    name = f'{args.model}_{args.heldout}' + ('_nostl' if args.model == 'esn' and args.no_stl
-                                             else '')
+    name = f'{args.model}_{args.heldout}' + ('_nostl' if args.no_stl else '') \
+        + ('_nonbr' if args.no_neighbours else '')
     card = {'model': args.model, 'config': cfg.as_dict(),
             'data': {'dir': str(data_dir), 'train': train_report.as_dict(),
                      'val': val_report.as_dict()},
             'validation': {k: v for k, v in metrics.items() if k != 'history'},
             'calibration': calibration,
+            'neighbour_ppn': ppn and {'file': str(ppn[0]), 'sha256': sha256_file(ppn[0])},
             'history': metrics['history'], 'wall_time_s': time.monotonic() - start}
     out = Path(args.out)
     save_weights(out / f'{name}.npz', args.model, params, card)
@@ -87,3 +126,20 @@ def run(args: argparse.Namespace) -> int:
     print(f'szn train: wrote {out / name}.npz (val ADE z=0 {metrics["val_ade_z0"]:.3f} m at '
           f'epoch {metrics["best_epoch"]}, {card["wall_time_s"]:.0f} s)')
     return 0
+
+
+def _default_ppn(out: Path, heldout: str) -> Path:
+    """The PPN trained into the same folder (make weights trains it first), else the
+    shipped one."""
+    from ..networks.shipped import resolve
+    here = Path(out) / f'ppn_{heldout}.npz'
+    return here if here.is_file() else resolve('ppn')
+
+
+def _load_ppn(path: Path):
+    """(path, PPN parameters); WeightFileError when the file holds no PPN."""
+    from ..networks.weights import WeightFileError, load_weights
+    model, params, _ = load_weights(path)
+    if model != 'ppn':
+        raise WeightFileError(f'{path} holds an {model!r} network, not a PPN')
+    return path, params

@@ -1,13 +1,16 @@
-"""Coverage calibration of PPN's zonotopes on the validation split.
+"""Coverage calibration of PPN's and ESN's zonotopes on the validation split.
 
 The shaping losses keep the generators near their target lengths d = (0.1, 0.1, 0.005,
 0.005) m, so the learned sets cover the ground truth only where the mean prediction is
 close. For the planner a predicted set must hold the pedestrian with a known
-probability. So, per horizon step i, PPN's two near-degenerate generators (3 and 4) are
-replaced by an axis-aligned box of half-width r_i, the smallest for which the chosen
-fraction of validation ground-truth midpoints lies in the z = 0 zonotope (the prediction
-the planner uses). The box is baked into the bias of P_future's last layer (its weight
-rows zeroed), so the same weight file gives calibrated sets in torch, numpy and CasADi.
+probability, and the ESN's social set should hold where people actually go. So, per
+horizon step i, the two near-degenerate generators (3 and 4) are replaced by an
+axis-aligned box of half-width r_i, the smallest for which the chosen fraction of
+validation ground-truth midpoints lies in the z = 0 zonotope (the prediction the
+planner uses; ESN with the ground-truth neighbour input it was trained on). The box is
+baked into the bias of the output layer (P_future's or D_latent's last, its weight rows
+zeroed), so the same weight file gives calibrated sets in torch, numpy and CasADi.
+Centers are untouched, so calibration leaves ADE / FDE as they were.
 """
 from __future__ import annotations
 
@@ -16,10 +19,11 @@ import numpy as np
 from ..data.eth_ucy import SampleSet
 from ..geometry.zonotope import margin
 from ..networks import szn
-from .evaluate import ppn_predict
-from .tensors import midpoints, ppn_arrays
+from .evaluate import esn_predict, ppn_predict
+from .tensors import esn_arrays, midpoints, ppn_arrays
 
 BOX_GENERATORS = (2, 3)   # generator columns replaced by the calibrated box
+OUTPUT_BLOCK = {'ppn': 'P_future', 'esn': 'D_latent'}   # the block whose last layer emits
 
 
 def with_box(gens: np.ndarray, r: float) -> np.ndarray:
@@ -46,19 +50,33 @@ def smallest_box(centers, gens, points, coverage: float, tol: float = 1e-4) -> f
     return hi
 
 
-def calibrate_generators(params: dict[str, np.ndarray], val_set: SampleSet,
-                         coverage: float) -> tuple[dict[str, np.ndarray], dict]:
-    """Calibrated copy of PPN ``params`` and a report (box sizes, coverage)."""
-    a = ppn_arrays(val_set)
-    _, out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))
+def z0_sets(model: str, params, samples: SampleSet, nbr_summary=None):
+    """z = 0 centers (R, 7, 2), generators (R, 7, 2, 4) and ground-truth midpoints of
+    every row of ``model`` (PPN: (ego, neighbour) pairs; ESN: egos, with the neighbour
+    futures ``nbr_summary``, default the ground truth)."""
+    if model == 'ppn':
+        a = ppn_arrays(samples)
+        out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))[1]
+    else:
+        a = esn_arrays(samples, nbr_summary, kind=szn.nbr_input_of(params))
+        out = esn_predict(params, a)
     centers, gens = szn.decode_numpy(out)
-    mid = midpoints(a.future)
+    return centers, gens, midpoints(a.future)
+
+
+def calibrate_generators(params: dict[str, np.ndarray], val_set: SampleSet,
+                         coverage: float, model: str = 'ppn', nbr_summary=None
+                         ) -> tuple[dict[str, np.ndarray], dict]:
+    """Calibrated copy of ``model``'s ``params`` and a report (box sizes, coverage);
+    ``nbr_summary``: ESN's neighbour futures (:func:`z0_sets`)."""
+    centers, gens, mid = z0_sets(model, params, val_set, nbr_summary)
     before = (margin(centers, gens, mid) <= 0).mean(0)
     radii = [smallest_box(centers[:, i], gens[:, i], mid[:, i], coverage)
              for i in range(szn.N_ZONO)]
     scaled = {k: v.copy() for k, v in params.items()}
-    last = len(szn.ARCHITECTURES['ppn']['P_future']) - 2
-    W, b = scaled[f'P_future.{last}.W'], scaled[f'P_future.{last}.b']
+    block = OUTPUT_BLOCK[model]
+    last = len(szn.ARCHITECTURES[model][block]) - 2
+    W, b = scaled[f'{block}.{last}.W'], scaled[f'{block}.{last}.b']
     for i, r in enumerate(radii):
         for col, value in zip(BOX_GENERATORS, ((r, 0.0), (0.0, r))):
             row = i * szn.ZONO_WIDTH + 2 + 2 * col

@@ -16,7 +16,7 @@ from ..geometry.zonotope import area, margin
 from ..networks import szn
 from ..networks.backends import NUMPY
 from .losses import stl_robustness
-from .tensors import ESNArrays, PPNArrays, esn_arrays, midpoints, ppn_arrays
+from .tensors import ESNArrays, PPNArrays, crowded, esn_arrays, midpoints, ppn_arrays
 
 
 def ppn_predict(params, a: PPNArrays, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -28,7 +28,7 @@ def ppn_predict(params, a: PPNArrays, z: np.ndarray) -> tuple[np.ndarray, np.nda
 
 def esn_predict(params, a: ESNArrays, z: np.ndarray | None = None) -> np.ndarray:
     z = np.zeros((len(a.goal), szn.N_Z)) if z is None else z
-    return szn.esn_decode(params, NUMPY, a.nbr_future, a.goal, a.ego_next, z)
+    return szn.esn_decode(params, NUMPY, a.nbr, a.goal, a.ego_next, z)
 
 
 def point_metrics(centers: np.ndarray, future: np.ndarray) -> dict:
@@ -40,8 +40,9 @@ def point_metrics(centers: np.ndarray, future: np.ndarray) -> dict:
 
 def zonotope_metrics(centers, gens, future) -> dict:
     inside = margin(centers, gens, midpoints(future)) <= 0
+    areas = area(gens)
     return {'coverage': float(inside.mean()), 'coverage_per_horizon': inside.mean(0).tolist(),
-            'mean_area_m2': float(area(gens).mean())}
+            'mean_area_m2': float(areas.mean()), 'area_per_horizon_m2': areas.mean(0).tolist()}
 
 
 def constant_velocity(past: np.ndarray) -> np.ndarray:
@@ -103,27 +104,55 @@ def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0,
     return metrics, dump
 
 
+def ppn_summaries(ppn_params, samples: SampleSet) -> np.ndarray:
+    """PPN's z = 0 [7 centers, endpoint] (P, 16) of every neighbour: the neighbour
+    futures the planner gives the ESN online."""
+    p = ppn_arrays(samples)
+    endpoint, out = ppn_predict(ppn_params, p, np.zeros((len(p.past), szn.N_Z)))
+    c_p, _ = szn.decode_numpy(out)
+    return np.concatenate([c_p, endpoint[:, None, :]], axis=1).reshape(-1, 16)
+
+
+def neighbour_use(params, samples: SampleSet, centers: np.ndarray) -> dict:
+    """ADE/FDE of the same weights with the neighbour input masked (zeros), overall and
+    on the crowded samples (a neighbour within 1.5 m at t or in the future window),
+    next to the unmasked ``centers``."""
+    masked, _ = szn.decode_numpy(esn_predict(params, esn_arrays(
+        samples, neighbours=False, kind=szn.nbr_input_of(params))))
+    near = crowded(samples)
+    out = {'crowded_fraction': float(near.mean())}
+    for name, rows in (('all', slice(None)), ('crowded', near)):
+        used = point_metrics(centers[rows], samples.future[rows])
+        off = point_metrics(masked[rows], samples.future[rows])
+        out[name] = {'n': used['n'], 'ade_used': used['ade'], 'ade_masked': off['ade'],
+                     'fde_used': used['fde'], 'fde_masked': off['fde'],
+                     'ade_reduction': 1.0 - used['ade'] / off['ade'] if off['ade'] else 0.0}
+    return out
+
+
 def evaluate_esn(params, samples: SampleSet, ppn_params=None) -> tuple:
     """ESN metrics at z = 0, conditioned on ground-truth neighbour futures and, when
-    ``ppn_params`` is given, on PPN's z = 0 predictions (what the planner has online)."""
-    a = esn_arrays(samples)
+    ``ppn_params`` is given, on PPN's z = 0 predictions (what the planner has online);
+    the neighbour use (:func:`neighbour_use`) with each."""
+    kind = szn.nbr_input_of(params)
+    a = esn_arrays(samples, kind=kind)
     centers, gens = szn.decode_numpy(esn_predict(params, a))
     rho = stl_robustness_np(centers)
     cv = constant_velocity(samples.past)
     metrics = {
         'z0_gt_neighbours': {**point_metrics(centers, a.future),
                              **zonotope_metrics(centers, gens, a.future)},
+        'neighbour_use_gt': neighbour_use(params, samples, centers),
         'stl': stl_summary(rho),
         'stl_ground_truth': stl_summary(stl_robustness_np(midpoints(a.future))),
         'constant_velocity': point_metrics(midpoints(cv), a.future),
     }
     if ppn_params is not None:
-        p = ppn_arrays(samples)
-        endpoint, out = ppn_predict(ppn_params, p, np.zeros((len(p.past), szn.N_Z)))
-        c_p, _ = szn.decode_numpy(out)
-        summary = np.concatenate([c_p, endpoint[:, None, :]], axis=1).reshape(-1, 16)
-        c_online, _ = szn.decode_numpy(esn_predict(params, esn_arrays(samples, summary)))
-        metrics['z0_ppn_neighbours'] = point_metrics(c_online, a.future)
+        online = esn_arrays(samples, ppn_summaries(ppn_params, samples), kind=kind)
+        c_online, g_online = szn.decode_numpy(esn_predict(params, online))
+        metrics['z0_ppn_neighbours'] = {**point_metrics(c_online, a.future),
+                                        **zonotope_metrics(c_online, g_online, a.future)}
+        metrics['neighbour_use_ppn'] = neighbour_use(params, samples, c_online)
     dump = {'centers': centers, 'generators': gens, 'gt_future': a.future,
             'stl_rho_vel': rho['vel'], 'stl_rho_heading': rho['heading']}
     return metrics, dump

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..data.eth_ucy import SampleSet
+from ..networks.neighbours import neighbour_input
 
 
 def midpoints(future):
@@ -42,7 +43,7 @@ class PPNArrays:
 
 @dataclass
 class ESNArrays:
-    nbr_future: np.ndarray  # (S, 16) sum over neighbours of future_summary
+    nbr: np.ndarray         # (S, 16 or 20) neighbour input (networks/neighbours.py)
     goal: np.ndarray        # (S, 2)
     ego_next: np.ndarray    # (S, 2)
     future: np.ndarray      # (S, 8, 2)
@@ -53,17 +54,31 @@ def ppn_arrays(s: SampleSet) -> PPNArrays:
                      future=s.nbr_future, owner=s.nbr_owner)
 
 
-def esn_arrays(s: SampleSet, nbr_summary: np.ndarray | None = None) -> ESNArrays:
+def esn_arrays(s: SampleSet, nbr_summary: np.ndarray | None = None,
+               neighbours: bool = True, kind: str = 'mean') -> ESNArrays:
     """ESN inputs; ``nbr_summary`` (P, 16) replaces the ground-truth neighbour futures
-    (e.g. with PPN predictions) when given.
+    (e.g. with PPN predictions) when given; ``neighbours`` False masks the neighbour
+    input (zeros, what the ESN gets with nobody around).
 
-    The neighbour input is the mean of the neighbours' future summaries (zeros with no
-    neighbour). The paper sums them; on the validation split the sum did worse (ESN z = 0
-    ADE 0.197 / 0.245 m for seeds 0 / 1, against 0.207 / 0.199 m for the mean).
+    The neighbour input is :func:`szn_planner.networks.neighbours.neighbour_input` of
+    kind ``kind`` ('mean', the shipped ESN's, or 'pooled') of the neighbours' positions
+    and last displacements at t and their future summaries.
     """
     summary = future_summary(s.nbr_future) if nbr_summary is None else nbr_summary
-    total = np.zeros((len(s), 16))
-    np.add.at(total, s.nbr_owner, summary)
-    count = np.maximum(s.n_neighbours, 1)[:, None]
-    return ESNArrays(nbr_future=total / count, goal=s.goal, ego_next=s.future[:, 0],
-                     future=s.future)
+    nbr = neighbour_input(kind, s.nbr_past[:, -1], s.nbr_past[:, -1] - s.nbr_past[:, -2],
+                          summary, s.nbr_owner, len(s))
+    if not neighbours:
+        nbr = np.zeros_like(nbr)
+    return ESNArrays(nbr=nbr, goal=s.goal, ego_next=s.future[:, 0], future=s.future)
+
+
+def crowded(s: SampleSet, distance: float = 1.5) -> np.ndarray:
+    """(S,) bool: a neighbour within ``distance`` of the ego at t or at any step of the
+    future window (ground truth)."""
+    near = np.zeros(len(s), bool)
+    if len(s.nbr_owner):
+        gap = np.concatenate([s.nbr_past[:, -1:], s.nbr_future], 1) - np.concatenate(
+            [np.zeros((len(s.nbr_owner), 1, 2)), s.future[s.nbr_owner]], 1)
+        close = (np.linalg.norm(gap, axis=-1) <= distance).any(-1)
+        near[s.nbr_owner[close]] = True
+    return near

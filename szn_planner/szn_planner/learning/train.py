@@ -1,4 +1,5 @@
-"""Training of PPN and ESN (paper Sec. VI): L = a1 L_KL + a2 L_Z + a3 L_STL, Adam.
+"""Training of PPN and ESN (paper Sec. VI): L = a1 L_KL + a2 L_Z + a3 L_STL, Adam, plus
+the z = 0 prediction's displacement error (weight ``z0_weight``, see TrainConfig).
 
 Checkpoints are selected on the validation split (z = 0 ADE of the midpoints), never on
 test. Deterministic for a given seed, data and thread count.
@@ -18,6 +19,7 @@ from ..networks.backends import TORCH
 from ..networks.weights import init_params
 from .losses import ZonotopeLossConfig, decode, kl_divergence, midpoints, stl_losses, \
     zonotope_losses
+from .evaluate import ppn_summaries
 from .tensors import esn_arrays, ppn_arrays
 
 
@@ -36,6 +38,20 @@ class TrainConfig:
     alpha: tuple[float, float, float] = (1.0, 100.0, 1.0)   # KL, L_Z, L_STL
     endpoint_weight: float = 1.0     # PPN: PECNet's endpoint reconstruction loss
     rotate: bool = True              # augment: rotate each training sample by a random angle
+    neighbours: bool = True          # ESN only: False trains on a masked neighbour input
+    nbr_input: str = 'mean'          # ESN only: E_future's input kind (szn.NBR_INPUTS)
+    linear_skip: bool = False        # residual on a learned linear extrapolation (szn.py)
+    # epochs over which the KL weight ramps linearly from 0 to alpha[0] (0: none); a PPN
+    # started at constant velocity (linear_skip) otherwise collapsed its posterior: z had
+    # no effect, best-of-20 = z = 0
+    kl_warmup: int = 0
+    # ESN only: the neighbours' futures it is trained on, 'ground_truth' or 'ppn' (PPN's
+    # z = 0 prediction, what the planner gives it online)
+    neighbour_futures: str = 'ground_truth'
+    # weight of the z = 0 prediction's ADE (and PPN's endpoint error) next to the posterior
+    # sample's, the prediction the planner uses: ESN validation ADE 0.201 -> 0.167 m but
+    # UNIV test 0.220 -> 0.256 m (README); PPN's did not change (0.2655 -> 0.2644 m)
+    z0_weight: float = 0.0
     zonotope: ZonotopeLossConfig = field(default_factory=ZonotopeLossConfig)
 
     def as_dict(self) -> dict:
@@ -63,15 +79,26 @@ def _t(x: np.ndarray) -> torch.Tensor:
     return torch.as_tensor(np.ascontiguousarray(x), dtype=torch.float64)
 
 
-def prepare(cfg: TrainConfig, samples: SampleSet) -> dict[str, torch.Tensor]:
-    """The network inputs and targets of a split, as float64 tensors."""
+def prepare(cfg: TrainConfig, samples: SampleSet, ppn_params=None) -> dict[str, torch.Tensor]:
+    """The network inputs and targets of a split, as float64 tensors; ``ppn_params``:
+    the PPN whose predictions are the ESN's neighbour futures ('ppn')."""
     if cfg.model == 'ppn':
         a = ppn_arrays(samples)
         return {'past': _t(a.past), 'ego_next': _t(a.ego_next), 'future': _t(a.future),
                 'endpoint_offset': _t(a.endpoint_offset)}
-    a = esn_arrays(samples)
-    return {'nbr_future': _t(a.nbr_future), 'goal': _t(a.goal), 'ego_next': _t(a.ego_next),
+    a = esn_arrays(samples, esn_neighbour_futures(cfg, samples, ppn_params),
+                   neighbours=cfg.neighbours, kind=cfg.nbr_input)
+    return {'nbr': _t(a.nbr), 'goal': _t(a.goal), 'ego_next': _t(a.ego_next),
             'future': _t(a.future)}
+
+
+def esn_neighbour_futures(cfg: TrainConfig, samples: SampleSet, ppn_params=None):
+    """The (P, 16) neighbour future summaries ESN trains on; None: the ground truth."""
+    if cfg.neighbour_futures == 'ground_truth':
+        return None
+    if cfg.neighbour_futures != 'ppn' or ppn_params is None:
+        raise ValueError("neighbour_futures 'ppn' needs PPN weights; or use 'ground_truth'")
+    return ppn_summaries(ppn_params, samples)
 
 
 def rotate_batch(batch: dict[str, torch.Tensor], generator: torch.Generator):
@@ -91,31 +118,32 @@ def rotate_batch(batch: dict[str, torch.Tensor], generator: torch.Generator):
     return {k: apply(v) for k, v in batch.items()}
 
 
+def decode_rows(cfg: TrainConfig, p, batch, z):
+    """Decode latent ``z`` for every row: (out70, endpoint or None)."""
+    if cfg.model == 'ppn':
+        endpoint, out = szn.ppn_decode(p, TORCH, batch['past'], batch['ego_next'], z)
+        return out, endpoint
+    return szn.esn_decode(p, TORCH, batch['nbr'], batch['goal'], batch['ego_next'], z), None
+
+
 def forward_train(cfg: TrainConfig, p, batch, generator: torch.Generator):
     """Posterior sample, decode; returns (out70, endpoint or None, mu, logvar)."""
     if cfg.model == 'ppn':
         mu, logvar = szn.ppn_encode(p, TORCH, batch['past'], batch['ego_next'],
                                     batch['endpoint_offset'])
     else:
-        mu, logvar = szn.esn_encode(p, TORCH, batch['nbr_future'], batch['goal'],
+        mu, logvar = szn.esn_encode(p, TORCH, batch['nbr'], batch['goal'],
                                     batch['ego_next'], batch['future'].flatten(-2))
     eps = torch.randn(mu.shape, generator=generator, dtype=mu.dtype)
-    z = mu + torch.exp(0.5 * logvar) * eps
-    if cfg.model == 'ppn':
-        endpoint, out = szn.ppn_decode(p, TORCH, batch['past'], batch['ego_next'], z)
-        return out, endpoint, mu, logvar
-    return szn.esn_decode(p, TORCH, batch['nbr_future'], batch['goal'], batch['ego_next'],
-                          z), None, mu, logvar
+    out, endpoint = decode_rows(cfg, p, batch, mu + torch.exp(0.5 * logvar) * eps)
+    return out, endpoint, mu, logvar
 
 
 def predict_mean(cfg: TrainConfig, p, data) -> torch.Tensor:
     """z = 0 prediction (70 outputs) for every row of ``data``."""
     with torch.no_grad():
-        n = len(data['future'])
-        z = torch.zeros(n, szn.N_Z, dtype=torch.float64)
-        if cfg.model == 'ppn':
-            return szn.ppn_decode(p, TORCH, data['past'], data['ego_next'], z)[1]
-        return szn.esn_decode(p, TORCH, data['nbr_future'], data['goal'], data['ego_next'], z)
+        z = torch.zeros(len(data['future']), szn.N_Z, dtype=torch.float64)
+        return decode_rows(cfg, p, data, z)[0]
 
 
 def loss_terms(cfg: TrainConfig, p, batch, generator) -> dict[str, torch.Tensor]:
@@ -129,6 +157,13 @@ def loss_terms(cfg: TrainConfig, p, batch, generator) -> dict[str, torch.Tensor]
             (endpoint - batch['future'][:, -1]).norm(dim=-1).mean()
     if cfg.model == 'esn' and cfg.stl:
         terms.update({k: a_stl * v for k, v in stl_losses(out).items()})
+    if cfg.z0_weight > 0:
+        out0, end0 = decode_rows(cfg, p, batch, torch.zeros_like(mu))
+        err = (decode(out0)[0] - midpoints(batch['future'])).norm(dim=-1)
+        terms['z0_ade'] = cfg.z0_weight * a_z * err.mean()
+        if end0 is not None:
+            terms['z0_endpoint'] = cfg.z0_weight * cfg.endpoint_weight * a_z * \
+                (end0 - batch['future'][:, -1]).norm(dim=-1).mean()
     return terms
 
 
@@ -138,15 +173,16 @@ def val_ade(cfg: TrainConfig, p, data) -> float:
 
 
 def train(cfg: TrainConfig, train_set: SampleSet, val_set: SampleSet,
-          progress: bool = True) -> tuple[dict[str, np.ndarray], dict]:
-    """Train one network; returns (best parameters by validation ADE, metrics)."""
+          progress: bool = True, ppn_params=None) -> tuple[dict[str, np.ndarray], dict]:
+    """Train one network; returns (best parameters by validation ADE, metrics).
+    ``ppn_params``: ESN with neighbour_futures 'ppn'."""
     torch.manual_seed(cfg.seed)
     generator = torch.Generator().manual_seed(cfg.seed)
-    module = SZNModule(init_params(cfg.model, cfg.seed))
+    module = SZNModule(init_params(cfg.model, cfg.seed, cfg.nbr_input, cfg.linear_skip))
     optimiser = torch.optim.Adam(module.parameters(), lr=cfg.lr)
     schedule = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=max(cfg.epochs, 1),
                                                           eta_min=cfg.lr_final)
-    data, val = prepare(cfg, train_set), prepare(cfg, val_set)
+    data, val = prepare(cfg, train_set, ppn_params), prepare(cfg, val_set, ppn_params)
     n = len(data['future'])
     best = (float('inf'), module.numpy(), -1)
     history = []
@@ -161,6 +197,8 @@ def train(cfg: TrainConfig, train_set: SampleSet, val_set: SampleSet,
             if cfg.rotate:
                 batch = rotate_batch(batch, generator)
             terms = loss_terms(cfg, module.params(), batch, generator)
+            if cfg.kl_warmup > 0:
+                terms['kl'] = terms['kl'] * min(1.0, (epoch + 1) / cfg.kl_warmup)
             loss = sum(terms.values())
             optimiser.zero_grad()
             loss.backward()

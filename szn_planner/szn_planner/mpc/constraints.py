@@ -13,6 +13,7 @@ from ..geometry.zonotope import containment_residual, disc_generators, facet_val
 from ..lip import personal_space_generators
 from ..networks import szn
 from ..networks.backends import NUMPY
+from ..networks.neighbours import neighbour_input
 
 
 def ego_shape(theta, social_generators, model_error, a: float, b: float,
@@ -40,24 +41,35 @@ def shape_extent(a: float, b: float, safety_distance: float = 0.0) -> float:
     return float(np.linalg.norm(S, axis=0).sum())
 
 
-def neighbour_summary(centers: np.ndarray, endpoints: np.ndarray) -> np.ndarray | None:
-    """ESN's neighbour input in world coordinates: the mean over pedestrians of
-    [7 centers, endpoint] (16); None with no pedestrian (ESN then gets zeros)."""
+def neighbour_summary(centers: np.ndarray, endpoints: np.ndarray,
+                      history: np.ndarray) -> np.ndarray | None:
+    """What ESN's neighbour input is built from, world frame, one row per pedestrian
+    (K, 20): [position at t, last displacement, 7 PPN centers, PPN endpoint]; None with
+    no pedestrian (ESN then gets zeros)."""
     if len(centers) == 0:
         return None
-    points = np.concatenate([centers, endpoints[:, None]], 1)   # (K, 8, 2)
-    return points.mean(0).reshape(16)
+    now = history[:, -1]
+    return np.concatenate([now, now - history[:, -2], centers.reshape(len(centers), 14),
+                           endpoints], 1)
 
 
 def esn_first_zonotope(esn_params, origin, step, goal, nbr_world):
     """ESN's first social zonotope for an ego at ``origin`` (B, 2) taking ``step``
     (B, 2): center relative to the origin (B, 2) and generators (B, 2, 4), plus the
-    whole output (B, 70) for the social path."""
+    whole output (B, 70) for the social path. ``nbr_world``: :func:`neighbour_summary`,
+    pooled relative to each origin by the function training uses (the kind the weights
+    take, szn.nbr_input_of)."""
     B = len(origin)
+    kind = szn.nbr_input_of(esn_params)
     if nbr_world is None:
-        nbr = np.zeros((B, 16))
+        nbr = np.zeros((B, szn.NBR_INPUTS[kind]))
     else:
-        nbr = nbr_world[None] - np.tile(origin, 8)
+        K = len(nbr_world)
+        position = nbr_world[None, :, 0:2] - origin[:, None]              # (B, K, 2)
+        velocity = np.broadcast_to(nbr_world[None, :, 2:4], position.shape)
+        summary = nbr_world[None, :, 4:] - np.tile(origin, 8)[:, None]    # (B, K, 16)
+        nbr = neighbour_input(kind, position.reshape(-1, 2), velocity.reshape(-1, 2),
+                              summary.reshape(-1, 16), np.repeat(np.arange(B), K), B)
     out = szn.esn_decode(esn_params, NUMPY, nbr, goal[None] - origin, step,
                          np.zeros((B, szn.N_Z)))
     centers, gens = szn.decode_numpy(out)

@@ -26,7 +26,7 @@ class SolveContext:
     goal: np.ndarray                   # (2,)
     peds: Pedestrians
     theta_goal: float                  # heading toward the goal, unwrapped near x0's
-    nbr: np.ndarray | None             # ESN's neighbour input (16,), None: no pedestrian
+    nbr: np.ndarray | None             # cs.neighbour_summary (K, 20), None: no pedestrian
     model_error: np.ndarray | None     # G_mu (N, 2, 2) or None
     active: np.ndarray                 # (K, N) bool: (pedestrian, step) pairs that can bind
     present: np.ndarray                # (P, 2) unit vectors from x0 to pedestrians near it
@@ -62,7 +62,7 @@ def build_context(cfg: MpcConfig, esn, model_error: ModelError | None, x0, goal,
     model-error generators a solve used (the check re-uses them), else from (X, U)."""
     N = cfg.horizon
     theta_goal = x0[3] + wrap(math.atan2(goal[1] - x0[1], goal[0] - x0[0]) - x0[3])
-    nbr = cs.neighbour_summary(peds.centers, peds.endpoints)
+    nbr = cs.neighbour_summary(peds.centers, peds.endpoints, peds.history)
     if G_mu is None:
         G_mu = model_error_generators(cfg, model_error, X, U)
     social: dict = {}

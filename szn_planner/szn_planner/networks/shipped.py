@@ -23,7 +23,7 @@ def weights_dir() -> Path:
 
 
 def resolve(model_or_path: str) -> Path:
-    """A shipped model name ('ppn', 'esn', 'esn_nostl') or a path to a weight file."""
+    """A shipped model name (a key of SHIPPED) or a path to a weight file."""
     if model_or_path in SHIPPED:
         return weights_dir() / SHIPPED[model_or_path]
     return Path(model_or_path)

@@ -13,9 +13,9 @@ PPN, one pedestrian k:
   ..., g3_x, g3_y], zonotope i covering the step between future points i+1 and i+2.
 
 ESN, the ego:
-  ``nbr_future`` (16): the mean over neighbours of their future [7 zonotope centers,
-  endpoint] (ground truth midpoints and endpoint in training, PPN outputs online; zeros
-  with no neighbour);
+  ``nbr`` (20): the neighbours' relative positions, velocities and future paths, pooled
+  with weights that decay with distance (:mod:`szn_planner.networks.neighbours`: ground
+  truth futures in training, PPN outputs online; zeros with no neighbour);
   ``goal`` (2): the ego's final destination; ``ego_next`` (2); ``z`` (16).
   Returns 70 outputs, the ego's 7 social zonotopes, same layout.
 
@@ -28,10 +28,14 @@ Decisions where the paper's table is ambiguous (checked by ablation in the eval 
   (the last past point); the inputs stay ego-relative so that E_next's effect depends on
   where k is relative to the ego.
 - Hidden layers use ReLU; each MLP's last layer is linear.
-- ESN aggregates the neighbours by their mean, not the paper's sum (validation ADE, see
-  :func:`szn_planner.learning.tensors.esn_arrays`).
-- Shipped PPN weights are coverage-calibrated: generators 3 and 4 of every step are a
-  constant axis-aligned box (see :mod:`szn_planner.learning.calibrate`).
+- ESN's E_future takes 20 inputs, not 16: the distance-weighted pool of the neighbours'
+  positions and velocities at t and their future offsets
+  (:mod:`szn_planner.networks.neighbours`), not the sum of their future paths, which the
+  trained ESN ignored.
+- Shipped PPN and ESN weights are coverage-calibrated: generators 3 and 4 of every step
+  are a constant axis-aligned box (see :mod:`szn_planner.learning.calibrate`).
+- Both nets are also trained on the error of their z = 0 prediction (what the planner
+  uses), next to the CVAE's posterior sample (``TrainConfig.z0_weight``).
 """
 from __future__ import annotations
 
@@ -42,6 +46,10 @@ N_ZONO = 7        # zonotopes per agent (midpoints of the 8-step horizon)
 N_GEN = 4         # generators per zonotope
 ZONO_WIDTH = 2 + 2 * N_GEN
 N_OUT = N_ZONO * ZONO_WIDTH
+N_NBR = 20        # ESN's pooled neighbour input (networks/neighbours.py)
+# ESN neighbour inputs (E_future's width): 'mean' the paper's kind (the mean of the
+# neighbours' future paths, 16), 'pooled' the distance-weighted pool of networks/neighbours
+NBR_INPUTS = {'mean': 16, 'pooled': N_NBR}
 
 ARCHITECTURES: dict[str, dict[str, list[int]]] = {
     'ppn': {
@@ -54,7 +62,7 @@ ARCHITECTURES: dict[str, dict[str, list[int]]] = {
     },
     'esn': {
         'E_goal': [2, 8, 16, 2],
-        'E_future': [16, 64, 32, 16],
+        'E_future': [16, 64, 32, 16],     # 16: 'mean'; 20 with nbr_input 'pooled'
         'E_nxt': [2, 64, 32, 2],
         'E_traj': [16, 64, 32, 16],
         'E_latent': [36, 8, 50, 2 * N_Z],
@@ -63,14 +71,32 @@ ARCHITECTURES: dict[str, dict[str, list[int]]] = {
 }
 
 
-def param_shapes(model: str) -> dict[str, tuple[int, ...]]:
-    """Name -> shape of every weight and bias of ``model`` ('ppn' or 'esn')."""
+def param_shapes(model: str, nbr_input: str = 'mean',
+                 linear_skip: bool = False) -> dict[str, tuple[int, ...]]:
+    """Name -> shape of every weight and bias of ``model`` ('ppn' or 'esn'; ESN with the
+    neighbour input ``nbr_input``, a key of NBR_INPUTS; PPN with ``linear_skip`` the
+    P_cv block, see :func:`ppn_decode`)."""
     shapes = {}
+    if model == 'ppn' and linear_skip:
+        shapes['P_cv.0.W'], shapes['P_cv.0.b'] = (16, 16), (16,)
+    if model == 'esn' and linear_skip:
+        shapes['S_cv.0.W'], shapes['S_cv.0.b'] = (14, 2), (14,)
     for block, dims in ARCHITECTURES[model].items():
+        if model == 'esn' and block == 'E_future':
+            dims = [NBR_INPUTS[nbr_input]] + dims[1:]
         for i, (n_in, n_out) in enumerate(zip(dims[:-1], dims[1:])):
             shapes[f'{block}.{i}.W'] = (n_out, n_in)
             shapes[f'{block}.{i}.b'] = (n_out,)
     return shapes
+
+
+def nbr_input_of(params: dict[str, Any]) -> str:
+    """The neighbour input kind (a key of NBR_INPUTS) an ESN's weights take."""
+    width = params['E_future.0.W'].shape[1]
+    for kind, n in NBR_INPUTS.items():
+        if n == width:
+            return kind
+    raise ValueError(f'ESN E_future takes {width} inputs, not one of {NBR_INPUTS}')
 
 
 def mlp(params: dict[str, Any], ops, block: str, x):
@@ -99,33 +125,88 @@ def ppn_encode(params, ops, past, ego_next, endpoint_offset):
     return ops.take(h, 0, N_Z), ops.take(h, N_Z, 2 * N_Z)
 
 
+def linear_extrapolation(params, ops, past):
+    """PPN's optional linear skip (block P_cv, one linear layer): offsets (16) from the
+    pedestrian's position at t of its 7 set centers and its endpoint, a linear function
+    of its past relative to that position. Initialised to constant velocity (the last
+    displacement, :func:`constant_velocity_skip`) and trained with the rest."""
+    current = ops.take(past, 14, 16)
+    return mlp(params, ops, 'P_cv', past - ops.cat([current] * 8))
+
+
 def ppn_decode(params, ops, past, ego_next, z):
-    """Endpoint (2) and the 70 zonotope outputs, both ego-relative."""
+    """Endpoint (2) and the 70 zonotope outputs, both ego-relative.
+
+    With the P_cv block (weights trained with ``linear_skip``) the decoder's endpoint and
+    centers are residuals on :func:`linear_extrapolation`; without it, as the paper."""
     cond = ppn_condition(params, ops, past, ego_next)
     end_offset = mlp(params, ops, 'D_latent', ops.cat([cond, z]))
+    skip = linear_extrapolation(params, ops, past) if 'P_cv.0.W' in params else None
+    if skip is not None:
+        end_offset = end_offset + ops.take(skip, 14, 16)
     out = mlp(params, ops, 'P_future',
               ops.cat([cond, mlp(params, ops, 'E_end', end_offset), end_offset]))
     current = ops.take(past, 14, 16)
+    if skip is not None:
+        return end_offset + current, shift_each_center(ops, out, ops.take(skip, 0, 14) +
+                                                       ops.cat([current] * N_ZONO))
     return end_offset + current, shift_centers(ops, out, current)
 
 
-def esn_condition(params, ops, nbr_future, goal, ego_next):
-    """F_cond = [E_future(sum of neighbour futures), E_goal(goal), E_next(ego_next)] (20)."""
-    return ops.cat([mlp(params, ops, 'E_future', nbr_future), mlp(params, ops, 'E_goal', goal),
+def constant_velocity_skip():
+    """P_cv weights (16, 16), bias (16,) of constant velocity: center i (the midpoint of
+    t+i+1 and t+i+2) at (i + 1.5) v, the endpoint at 8 v, v the last displacement."""
+    import numpy as np
+    W = np.zeros((16, 16))
+    for i, k in enumerate([j + 1.5 for j in range(N_ZONO)] + [8.0]):
+        # relative past: rows 12:14 hold p_{t-1} - p_t = -v
+        W[2 * i:2 * i + 2, 12:14] = -k * np.eye(2)
+    return W, np.zeros(16)
+
+
+def esn_condition(params, ops, nbr, goal, ego_next):
+    """F_cond = [E_future(pooled neighbours), E_goal(goal), E_next(ego_next)] (20)."""
+    return ops.cat([mlp(params, ops, 'E_future', nbr), mlp(params, ops, 'E_goal', goal),
                     mlp(params, ops, 'E_nxt', ego_next)])
 
 
-def esn_encode(params, ops, nbr_future, goal, ego_next, future):
+def esn_encode(params, ops, nbr, goal, ego_next, future):
     """Training-time posterior q(z | ego future, condition): (mean, log-variance)."""
-    cond = esn_condition(params, ops, nbr_future, goal, ego_next)
+    cond = esn_condition(params, ops, nbr, goal, ego_next)
     h = mlp(params, ops, 'E_latent', ops.cat([mlp(params, ops, 'E_traj', future), cond]))
     return ops.take(h, 0, N_Z), ops.take(h, N_Z, 2 * N_Z)
 
 
-def esn_decode(params, ops, nbr_future, goal, ego_next, z):
-    """The ego's 7 social zonotopes (70 outputs), ego-relative."""
-    cond = esn_condition(params, ops, nbr_future, goal, ego_next)
-    return mlp(params, ops, 'D_latent', ops.cat([cond, z]))
+def esn_decode(params, ops, nbr, goal, ego_next, z):
+    """The ego's 7 social zonotopes (70 outputs), ego-relative.
+
+    With the S_cv block (one linear layer of ``ego_next``, initialised to walking on at
+    the next step's velocity, :func:`next_step_skip`) the centers are residuals on it."""
+    cond = esn_condition(params, ops, nbr, goal, ego_next)
+    out = mlp(params, ops, 'D_latent', ops.cat([cond, z]))
+    if 'S_cv.0.W' in params:
+        out = shift_each_center(ops, out, mlp(params, ops, 'S_cv', ego_next))
+    return out
+
+
+def next_step_skip():
+    """S_cv weights (14, 2), bias (14,): center i (the midpoint of t+i+1 and t+i+2) at
+    (i + 1.5) times the next step's displacement."""
+    import numpy as np
+    W = np.zeros((14, 2))
+    for i in range(N_ZONO):
+        W[2 * i:2 * i + 2] = (i + 1.5) * np.eye(2)
+    return W, np.zeros(14)
+
+
+def shift_each_center(ops, out, offsets):
+    """Add offsets[2i:2i+2] to zonotope i's center of a 70-output block (14 offsets)."""
+    parts = []
+    for i in range(N_ZONO):
+        base = i * ZONO_WIDTH
+        parts += [ops.take(out, base, base + 2) + ops.take(offsets, 2 * i, 2 * i + 2),
+                  ops.take(out, base + 2, base + ZONO_WIDTH)]
+    return ops.cat(parts)
 
 
 def shift_centers(ops, out, offset):

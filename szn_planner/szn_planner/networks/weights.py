@@ -13,21 +13,30 @@ from typing import Any
 
 import numpy as np
 
-from .szn import ARCHITECTURES, param_shapes
+from .szn import ARCHITECTURES, constant_velocity_skip, nbr_input_of, \
+    next_step_skip, param_shapes
 
 
 class WeightFileError(ValueError):
     """A weight file is missing, malformed or for another architecture."""
 
 
-def init_params(model: str, seed: int) -> dict[str, np.ndarray]:
-    """PyTorch-default uniform initialisation (+-1/sqrt(fan_in)), reproducible from a seed."""
+def init_params(model: str, seed: int, nbr_input: str = 'mean',
+                linear_skip: bool = False) -> dict[str, np.ndarray]:
+    """PyTorch-default uniform initialisation (+-1/sqrt(fan_in)), reproducible from a seed
+    (ESN: ``nbr_input`` picks E_future's input, szn.NBR_INPUTS; ``linear_skip`` adds PPN's
+    P_cv / ESN's S_cv block, initialised to constant velocity)."""
     rng = np.random.default_rng(seed)
     params = {}
-    for name, shape in param_shapes(model).items():
-        fan_in = shape[1] if len(shape) == 2 else param_shapes(model)[name[:-1] + 'W'][1]
+    shapes = param_shapes(model, nbr_input)
+    for name, shape in shapes.items():
+        fan_in = shape[1] if len(shape) == 2 else shapes[name[:-1] + 'W'][1]
         bound = 1.0 / np.sqrt(fan_in)
         params[name] = rng.uniform(-bound, bound, size=shape)
+    if model == 'ppn' and linear_skip:
+        params['P_cv.0.W'], params['P_cv.0.b'] = constant_velocity_skip()
+    if model == 'esn' and linear_skip:
+        params['S_cv.0.W'], params['S_cv.0.b'] = next_step_skip()
     return params
 
 
@@ -65,7 +74,13 @@ def load_weights(path: Path) -> tuple[str, dict[str, np.ndarray], dict]:
 def _check(model: str, params: dict[str, np.ndarray], where: str) -> None:
     if model not in ARCHITECTURES:
         raise WeightFileError(f'{where}: unknown model {model!r}')
-    want = param_shapes(model)
+    kind = 'mean'
+    if model == 'esn' and getattr(params.get('E_future.0.W'), 'ndim', 0) == 2:
+        try:
+            kind = nbr_input_of(params)
+        except ValueError as exc:
+            raise WeightFileError(f'{where}: {exc}') from None
+    want = param_shapes(model, kind, linear_skip='P_cv.0.W' in params or 'S_cv.0.W' in params)
     if set(params) != set(want):
         raise WeightFileError(f'{where}: parameters do not match {model}: missing '
                               f'{sorted(set(want) - set(params))}, extra '

@@ -4,8 +4,10 @@
 steps, success within 1 m of the goal. Each trial seeds the start and the crowd from
 --seed + trial index, so every planner meets the same trials.
 
-Planners: decoupled and coupled SZN-MPC, DCBF-MPC, decoupled without the social cost
-(for the social-acceptability comparison), and two floors: a blind straight-line
+Planners: decoupled and coupled SZN-MPC, DCBF-MPC, decoupled without the social cost and
+decoupled with the ESN trained without the STL losses (decoupled_nosocial /
+decoupled_nostl: the paper's Experiment 1 (c), --plots draws social_metric.png), and two
+floors: a blind straight-line
 walker and an ORCA robot (holonomic RVO2 agent of radius 0.5 m capped at the robot's top
 speed; --orca-radius and --orca-max-speed change them). The MPC planners run the robot's
 pipeline (szn_planner.pipeline and step_loop: the nodes' parameter defaults, delay
@@ -150,7 +152,7 @@ def run(args: argparse.Namespace) -> int:
     from szn_sim.crowd import load_scenario, NON_REACTIVE
 
     from .episode import PLANNERS, TrialSpec
-    from .summary import four_panel, storyboard, summarize
+    from .summary import four_panel, social_violins, storyboard, summarize
 
     planners = [p.strip() for p in args.planners.split(',') if p.strip()]
     bad = [p for p in planners if p not in PLANNERS]
@@ -276,8 +278,9 @@ def run(args: argparse.Namespace) -> int:
     if args.plots:
         args.plots.mkdir(parents=True, exist_ok=True)
         four_panel(results, args.plots / 'benchmark.png', condition)
+        social_violins(results, args.plots / 'social_metric.png', condition)
         first = planners[0]
         story = _run(replace(specs[0], keep_frames=True), args.robot_model)  # trial 0
         storyboard(story, args.plots / f'storyboard_{first}.png')
-        print(f'wrote {args.plots}/benchmark.png and storyboard_{first}.png')
+        print(f'wrote {args.plots}/benchmark.png, social_metric.png and storyboard_{first}.png')
     return 0

@@ -32,7 +32,10 @@ from szn_planner.networks.weights import load_weights
 from szn_planner.prediction import TrackInput
 from szn_planner.step_loop import Command, Touchdown
 
-PLANNERS = ('decoupled', 'coupled', 'dcbf', 'decoupled_nosocial', 'straight', 'orca')
+PLANNERS = ('decoupled', 'coupled', 'dcbf', 'decoupled_nosocial', 'decoupled_nostl', 'straight',
+            'orca')
+# decoupled_nosocial: without the social cost; decoupled_nostl: with the ESN trained
+# without the STL losses (the shipped esn_univ_nostl); the paper's Experiment 1 (c)
 SAFE_DISTANCE = safety.SAFE_DISTANCE   # d of navigation safety (= DCBF r) [m]
 GOAL_RADIUS = 1.0          # success: CoM within this of the goal [m]
 HISTORY = 8
@@ -133,11 +136,12 @@ def _step_loop_for(spec: TrialSpec, lip: LipParams):
     if spec.model_error_gp:
         gp = spec.model_error_gp
         model_error = gp_model_error(load_model_error_gp(None if gp == 'shipped' else gp))
-    mode = 'decoupled' if spec.planner == 'decoupled_nosocial' else spec.planner
+    mode = 'decoupled' if spec.planner.startswith('decoupled') else spec.planner
     values = {'mode': mode, 'social_cost': spec.planner != 'decoupled_nosocial',
               'on_infeasible': spec.on_infeasible, 'time_budget': spec.time_budget,
               'robot': spec.robot, **spec.mpc}
-    planner = pipeline.load_planner(values, lip, _shipped_params('esn'),
+    esn = 'esn_nostl' if spec.planner == 'decoupled_nostl' else 'esn'
+    planner = pipeline.load_planner(values, lip, _shipped_params(esn),
                                     _shipped_params('ppn'), model_error)
     return pipeline.step_loop(planner, values)
 

@@ -99,6 +99,28 @@ def four_panel(results: dict[str, list[TrialResult]], path: Path, title: str) ->
     plt.close(fig)
 
 
+def social_violins(results: dict[str, list[TrialResult]], path: Path, title: str) -> None:
+    """The paper's Experiment 1 (c): the social metric (the plan's deviation from the ESN
+    path, cost_terms['social'], one value per solve) per MPC planner, as violins."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    data = {n: [m for t in r for m in t.social_metric] for n, r in results.items()}
+    data = {n: d for n, d in data.items() if d}
+    if not data:
+        return
+    fig, ax = plt.subplots(figsize=(1.8 + 1.6 * len(data), 4))
+    ax.violinplot(list(data.values()), showmedians=True)
+    ax.set_xticks(range(1, len(data) + 1), list(data), rotation=20, ha='right')
+    ax.set_ylabel('social metric (deviation from the ESN path)')
+    ax.set_title(title, fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def storyboard(trial: TrialResult, path: Path, panels: int = 4) -> None:
     """Snapshots of one trial like the paper's: robot (cyan) and its path, ROM CoM plan
     (blue), foot placements (x), ESN social zonotopes (red), pedestrians (green, faded
