@@ -36,6 +36,7 @@ def test_train_then_eval(tiny_data, tmp_path) -> None:
     metrics = json.loads(report.read_text())['metrics']
     assert 0 <= metrics['z0']['coverage'] <= 1
     assert metrics['best_of_20']['ade'] <= metrics['z0']['ade'] + 1e-6
+    assert 0 < metrics['sample_mean_of_20']['ade'] < 100     # the mean of the 20 samples
     with np.load(dump, allow_pickle=False) as d:
         assert d['centers'].shape[1:] == (7, 2) and d['generators'].shape[1:] == (7, 2, 4)
         assert len(d['scene']) == len(d['frame']) == len(d['ped_id'])
@@ -48,7 +49,7 @@ def test_esn_ablation_ppn_futures_and_neighbour_use(tiny_data, tmp_path) -> None
     common = ['--data-dir', str(tiny_data), '--out', str(out), '--epochs', '1', '--quiet']
     _szn('train', '--model', 'ppn', *common)
     _szn('train', '--model', 'esn', '--no-neighbours', *common)
-    _szn('train', '--model', 'esn', '--neighbour-futures', 'ppn', *common)
+    _szn('train', '--model', 'esn', '--neighbour-futures', 'ppn', '--coverage', '0.9', *common)
     _, _, ablation = load_weights(out / 'esn_univ_nonbr.npz')
     assert ablation['config']['neighbours'] is False
     _, params, card = load_weights(out / 'esn_univ.npz')

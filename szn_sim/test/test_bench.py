@@ -173,3 +173,18 @@ def test_the_bench_runs_the_robots_step_loop() -> None:
         np.testing.assert_allclose(run.frames[k]['plan'][0], run.frames[k + 1]['robot'],
                                    atol=1e-9)
     assert max(run.speeds[1:]) > 0.1
+
+
+def test_social_violins_draw_the_social_metric_per_planner(tmp_path) -> None:
+    """szn bench --plots: social_metric.png (the paper's Experiment 1 c); planners without
+    a social metric (the floors) are left out, nothing at all draws nothing."""
+    from types import SimpleNamespace
+
+    from szn_sim.bench.summary import social_violins
+    results = {'decoupled': [SimpleNamespace(social_metric=[0.1, 0.3, 9.0])],
+               'decoupled_nostl': [SimpleNamespace(social_metric=[0.2, 0.4])],
+               'straight': [SimpleNamespace(social_metric=[])]}
+    social_violins(results, tmp_path / 'social.png', 'a title')
+    assert (tmp_path / 'social.png').stat().st_size > 1000
+    social_violins({'straight': results['straight']}, tmp_path / 'none.png', 'x')
+    assert not (tmp_path / 'none.png').exists()

@@ -71,13 +71,14 @@ def run(args: argparse.Namespace) -> int:
     if model == 'ppn':
         metrics, dump = ev.evaluate_ppn(params, samples, seed=args.seed, progress=True)
     else:
-        metrics, dump = ev.evaluate_esn(params, samples, ppn)
+        metrics, dump = ev.evaluate_esn(params, samples, ppn,
+                                        card.get('config', {}).get('neighbours', True))
         if args.model == 'esn' and resolve('esn_nostl').is_file():
             metrics['without_stl_losses'], compare = ev.evaluate_esn(
                 load_weights(resolve('esn_nostl'))[1], samples)
         if args.model == 'esn' and resolve('esn_nonbr').is_file():
             metrics['without_neighbours'] = ev.evaluate_esn(
-                load_weights(resolve('esn_nonbr'))[1], samples, ppn)[0]
+                load_weights(resolve('esn_nonbr'))[1], samples, neighbours=False)[0]
     result['metrics'] = metrics
     print(json.dumps(_headline(model, metrics), indent=1))
     if args.json:
@@ -99,6 +100,7 @@ def _headline(model: str, m: dict) -> dict:
     if model == 'ppn':
         return {'ppn_z0': {k: m['z0'][k] for k in ('ade', 'fde', 'coverage', 'mean_area_m2')},
                 'ppn_best_of_20': m['best_of_20'],
+                'ppn_sample_mean_of_20': {k: m['sample_mean_of_20'][k] for k in ('ade', 'fde')},
                 'constant_velocity': {k: m['constant_velocity'][k] for k in ('ade', 'fde')}}
     out = {'esn_z0': {k: m['z0_gt_neighbours'][k] for k in ('ade', 'fde', 'coverage')},
            'stl_violation_rate': {k: v['violation_rate'] for k, v in m['stl'].items()},

@@ -1,6 +1,6 @@
 """Train PPN or ESN on an ETH/UCY leave-one-out split and write the weights.
 
-Writes DIR/<model>_<heldout>[_nostl].npz (float64 arrays, no pickle) and a JSON card
+Writes DIR/<model>_<heldout>[_nostl][_nonbr].npz (float64 arrays, no pickle) and a JSON card
 beside it with the full config, the SHA-256 of every data file read, the bad-data
 counts, the validation metrics of the selected checkpoint and the wall time. The
 checkpoint with the lowest validation ADE (z = 0) is kept; test data is never read.
@@ -8,6 +8,7 @@ checkpoint with the lowest validation ADE (z = 0) is kept; test data is never re
 Example:
   szn train --model esn --heldout univ --out out/weights
   szn train --model esn --no-stl --out out/weights     # the ablation without STL losses
+  szn train --model esn --no-neighbours --out out/weights  # the ablation without neighbours
 """
 from __future__ import annotations
 
@@ -36,13 +37,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--linear-skip', action='store_true',
                         help='predict residuals on a learned linear extrapolation (PPN: of '
                              'the past, P_cv; ESN: of the next step, S_cv; both initialised '
-                             'to constant velocity)')
+                             'to constant velocity; README, issue 15)')
+    parser.add_argument('--finetune', type=Path, default=None,
+                        help='start from these weights and train only a linear skip added '
+                             'at zero (PPN P_cv / ESN S_cv); the latent and the rest stay')
     parser.add_argument('--kl-warmup', type=int, default=0,
                         help='epochs over which the KL weight ramps up from 0 (0: none)')
     parser.add_argument('--z0-weight', type=float, default=None,
                         help='weight of the z = 0 prediction\'s error in the loss, relative '
-                             'to the posterior sample\'s (default 0: the plain CVAE loss; '
-                             'ESN with 1: better validation, worse UNIV test ADE, README)')
+                             'to the posterior sample\'s (default 0, the plain CVAE loss; '
+                             'README, issue 15)')
     parser.add_argument('--neighbour-futures', default='ground_truth',
                         choices=['ground_truth', 'ppn'],
                         help='ESN: train on the neighbours\' true futures or on PPN\'s z = 0 '
@@ -53,11 +57,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--out', type=Path, required=True, help='output folder')
     parser.add_argument('--seed', type=int, default=0)
     parser.add_argument('--epochs', type=int, default=None,
-                        help='default: 500 (esn) / 150 (ppn), 5 to 7 min each here')
-    parser.add_argument('--coverage', type=float, default=0.9,
+                        help='default: 500 (esn, about 7 min here) / 150 (ppn, 5.5 min)')
+    parser.add_argument('--coverage', type=float, default=None,
                         help='size each horizon step\'s calibration box so that this '
                              'fraction of the validation ground-truth midpoints lies in the '
-                             'z = 0 zonotopes (0 turns the calibration off)')
+                             'z = 0 zonotopes (0 turns the calibration off; default 0.9 for '
+                             'PPN, 0 for ESN: the shipped ESN is not calibrated, README)')
     parser.add_argument('--quiet', action='store_true', help='no progress bar')
 
 
@@ -77,17 +82,19 @@ def run(args: argparse.Namespace) -> int:
     if (args.no_stl or args.no_neighbours) and args.model != 'esn':
         print('szn train: --no-stl and --no-neighbours apply to the ESN only', file=sys.stderr)
         return 2
+    esn = args.model == 'esn'
     z0_weight = args.z0_weight if args.z0_weight is not None else 0.0
     if not z0_weight >= 0:
         print('szn train: --z0-weight must be >= 0', file=sys.stderr)
         return 2
-    coverage = args.coverage
+    coverage = args.coverage if args.coverage is not None else (0.0 if esn else 0.9)
     if not 0 <= coverage < 1:
         print('szn train: --coverage must be in [0, 1)', file=sys.stderr)
         return 2
     cfg = TrainConfig(model=args.model, heldout=args.heldout, stl=not args.no_stl,
                       neighbours=not args.no_neighbours, nbr_input=args.nbr_input,
                       linear_skip=args.linear_skip, kl_warmup=args.kl_warmup,
+                      finetune=str(args.finetune or ''),
                       z0_weight=z0_weight,
                       neighbour_futures=args.neighbour_futures, epochs=epochs, seed=args.seed)
     start = time.monotonic()

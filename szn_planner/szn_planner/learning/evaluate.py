@@ -81,10 +81,12 @@ def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0,
     best_fde = np.full(len(a.past), np.inf)
     best_end = np.full(len(a.past), np.inf)
     cover_any = np.zeros(len(a.past))
+    center_sum = np.zeros_like(centers)
     for _ in tqdm(range(n_best_of), desc='PPN best-of-%d' % n_best_of, unit='sample',
                   disable=not progress):
         e_k, out_k = ppn_predict(params, a, rng.standard_normal((len(a.past), szn.N_Z)))
         c_k, g_k = szn.decode_numpy(out_k)
+        center_sum += c_k
         err = np.linalg.norm(c_k - mid, axis=-1)
         best_ade = np.minimum(best_ade, err.mean(-1))
         best_fde = np.minimum(best_fde, err[:, -1])
@@ -97,6 +99,9 @@ def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0,
         f'best_of_{n_best_of}': {'ade': float(best_ade.mean()), 'fde': float(best_fde.mean()),
                                  'endpoint_fde': float(best_end.mean()),
                                  'coverage_best_sample': float(cover_any.mean())},
+        # the mean of the same samples, a deterministic alternative to z = 0 (issue 15)
+        f'sample_mean_of_{n_best_of}': point_metrics(center_sum / max(n_best_of, 1),
+                                                     a.future),
         'constant_velocity': point_metrics(midpoints(cv), a.future),
     }
     dump = {'centers': centers, 'generators': gens, 'endpoint': endpoint,
@@ -130,12 +135,14 @@ def neighbour_use(params, samples: SampleSet, centers: np.ndarray) -> dict:
     return out
 
 
-def evaluate_esn(params, samples: SampleSet, ppn_params=None) -> tuple:
+def evaluate_esn(params, samples: SampleSet, ppn_params=None, neighbours: bool = True) -> tuple:
     """ESN metrics at z = 0, conditioned on ground-truth neighbour futures and, when
     ``ppn_params`` is given, on PPN's z = 0 predictions (what the planner has online);
-    the neighbour use (:func:`neighbour_use`) with each."""
+    the neighbour use (:func:`neighbour_use`) with each. ``neighbours`` False: an ESN
+    trained without neighbours, whose z = 0 rows then get the masked input it was
+    trained on (the ablation row)."""
     kind = szn.nbr_input_of(params)
-    a = esn_arrays(samples, kind=kind)
+    a = esn_arrays(samples, kind=kind, neighbours=neighbours)
     centers, gens = szn.decode_numpy(esn_predict(params, a))
     rho = stl_robustness_np(centers)
     cv = constant_velocity(samples.past)
@@ -147,7 +154,7 @@ def evaluate_esn(params, samples: SampleSet, ppn_params=None) -> tuple:
         'stl_ground_truth': stl_summary(stl_robustness_np(midpoints(a.future))),
         'constant_velocity': point_metrics(midpoints(cv), a.future),
     }
-    if ppn_params is not None:
+    if ppn_params is not None and neighbours:
         online = esn_arrays(samples, ppn_summaries(ppn_params, samples), kind=kind)
         c_online, g_online = szn.decode_numpy(esn_predict(params, online))
         metrics['z0_ppn_neighbours'] = {**point_metrics(c_online, a.future),

@@ -45,6 +45,9 @@ class TrainConfig:
     # started at constant velocity (linear_skip) otherwise collapsed its posterior: z had
     # no effect, best-of-20 = z = 0
     kl_warmup: int = 0
+    # start from these weights (a file of the same model) and train only a linear skip
+    # added at zero (PPN's P_cv, ESN's S_cv): the rest, latent included, stays as it was
+    finetune: str = ''
     # ESN only: the neighbours' futures it is trained on, 'ground_truth' or 'ppn' (PPN's
     # z = 0 prediction, what the planner gives it online)
     neighbour_futures: str = 'ground_truth'
@@ -172,14 +175,38 @@ def val_ade(cfg: TrainConfig, p, data) -> float:
     return float((centers - midpoints(data['future'])).norm(dim=-1).mean())
 
 
+SKIP_BLOCKS = ('P_cv', 'S_cv')
+
+
+def initial_params(cfg: TrainConfig) -> dict[str, np.ndarray]:
+    """Random (seeded) parameters, or with ``finetune`` the named file's plus a linear
+    skip at zero (its outputs, and so its predictions, unchanged at the start)."""
+    if not cfg.finetune:
+        return init_params(cfg.model, cfg.seed, cfg.nbr_input, cfg.linear_skip)
+    from ..networks.weights import load_weights
+    model, params, _ = load_weights(cfg.finetune)
+    if model != cfg.model:
+        raise ValueError(f'{cfg.finetune} holds {model!r} weights, not {cfg.model!r}')
+    skip = init_params(cfg.model, 0, szn.nbr_input_of(params) if model == 'esn' else 'mean',
+                       linear_skip=True)
+    for name in skip:
+        if name.split('.')[0] in SKIP_BLOCKS and name not in params:
+            params[name] = np.zeros_like(skip[name])
+    return params
+
+
 def train(cfg: TrainConfig, train_set: SampleSet, val_set: SampleSet,
           progress: bool = True, ppn_params=None) -> tuple[dict[str, np.ndarray], dict]:
     """Train one network; returns (best parameters by validation ADE, metrics).
     ``ppn_params``: ESN with neighbour_futures 'ppn'."""
     torch.manual_seed(cfg.seed)
     generator = torch.Generator().manual_seed(cfg.seed)
-    module = SZNModule(init_params(cfg.model, cfg.seed, cfg.nbr_input, cfg.linear_skip))
-    optimiser = torch.optim.Adam(module.parameters(), lr=cfg.lr)
+    module = SZNModule(initial_params(cfg))
+    if cfg.finetune:
+        for name, p in module.params().items():
+            p.requires_grad_(name.split('.')[0] in SKIP_BLOCKS)
+    optimiser = torch.optim.Adam([p for p in module.parameters() if p.requires_grad],
+                                 lr=cfg.lr)
     schedule = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=max(cfg.epochs, 1),
                                                           eta_min=cfg.lr_final)
     data, val = prepare(cfg, train_set, ppn_params), prepare(cfg, val_set, ppn_params)

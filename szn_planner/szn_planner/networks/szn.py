@@ -13,9 +13,11 @@ PPN, one pedestrian k:
   ..., g3_x, g3_y], zonotope i covering the step between future points i+1 and i+2.
 
 ESN, the ego:
-  ``nbr`` (20): the neighbours' relative positions, velocities and future paths, pooled
-  with weights that decay with distance (:mod:`szn_planner.networks.neighbours`: ground
-  truth futures in training, PPN outputs online; zeros with no neighbour);
+  ``nbr`` (16 or 20, the kind the weights take, :func:`nbr_input_of`): 'mean' (16, the
+  shipped ESN's) the mean over neighbours of their future [7 zonotope centers,
+  endpoint]; 'pooled' (20) their relative positions, velocities and future paths,
+  pooled with weights that decay with distance (:mod:`szn_planner.networks.neighbours`;
+  both: ground truth futures in training, PPN outputs online; zeros with no neighbour);
   ``goal`` (2): the ego's final destination; ``ego_next`` (2); ``z`` (16).
   Returns 70 outputs, the ego's 7 social zonotopes, same layout.
 
@@ -28,14 +30,13 @@ Decisions where the paper's table is ambiguous (checked by ablation in the eval 
   (the last past point); the inputs stay ego-relative so that E_next's effect depends on
   where k is relative to the ego.
 - Hidden layers use ReLU; each MLP's last layer is linear.
-- ESN's E_future takes 20 inputs, not 16: the distance-weighted pool of the neighbours'
-  positions and velocities at t and their future offsets
-  (:mod:`szn_planner.networks.neighbours`), not the sum of their future paths, which the
-  trained ESN ignored.
+- ESN's E_future takes the mean, not the sum, of the neighbours' futures (validation
+  ADE); the distance-weighted pool ('pooled') did worse on UNIV (README, issue 15).
 - Shipped PPN and ESN weights are coverage-calibrated: generators 3 and 4 of every step
   are a constant axis-aligned box (see :mod:`szn_planner.learning.calibrate`).
-- Both nets are also trained on the error of their z = 0 prediction (what the planner
-  uses), next to the CVAE's posterior sample (``TrainConfig.z0_weight``).
+- The shipped ESN has the S_cv skip (:func:`esn_decode`) and was trained on the error of
+  its z = 0 prediction too (``TrainConfig.z0_weight``); weights without the optional
+  P_cv / S_cv blocks decode as the paper.
 """
 from __future__ import annotations
 

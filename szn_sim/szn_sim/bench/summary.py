@@ -101,20 +101,27 @@ def four_panel(results: dict[str, list[TrialResult]], path: Path, title: str) ->
 
 def social_violins(results: dict[str, list[TrialResult]], path: Path, title: str) -> None:
     """The paper's Experiment 1 (c): the social metric (the plan's deviation from the ESN
-    path, cost_terms['social'], one value per solve) per MPC planner, as violins."""
+    path, cost_terms['social'], one value per solve) per MPC planner, as violins, clipped
+    at the 99th percentile of all values (a few solves far from the path would flatten
+    the rest); the means over every value are in the labels."""
+    import textwrap
+
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
 
-    data = {n: [m for t in r for m in t.social_metric] for n, r in results.items()}
-    data = {n: d for n, d in data.items() if d}
+    data = {n: np.asarray([m for t in r for m in t.social_metric], float)
+            for n, r in results.items()}
+    data = {n: d for n, d in data.items() if len(d)}
     if not data:
         return
-    fig, ax = plt.subplots(figsize=(1.8 + 1.6 * len(data), 4))
-    ax.violinplot(list(data.values()), showmedians=True)
-    ax.set_xticks(range(1, len(data) + 1), list(data), rotation=20, ha='right')
-    ax.set_ylabel('social metric (deviation from the ESN path)')
-    ax.set_title(title, fontsize=8)
+    top = float(np.quantile(np.concatenate(list(data.values())), 0.99))
+    fig, ax = plt.subplots(figsize=(1.8 + 1.8 * len(data), 4.2))
+    ax.violinplot([np.minimum(d, top) for d in data.values()], showmedians=True)
+    ax.set_xticks(range(1, len(data) + 1),
+                  [f'{n}\nmean {d.mean():.3f}' for n, d in data.items()], fontsize=8)
+    ax.set_ylabel('social metric (deviation from the ESN path),\nclipped at the 99th percentile')
+    ax.set_title(textwrap.fill(title, 70), fontsize=7)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
