@@ -7,6 +7,7 @@ SHIPPED = {
     'ppn': 'ppn_univ.npz',          # pedestrian prediction, UNIV held out
     'esn': 'esn_univ.npz',          # ego social network with the STL losses
     'esn_nostl': 'esn_univ_nostl.npz',  # the same without the STL losses (ablation)
+    'esn_nonbr': 'esn_univ_nonbr.npz',  # the same trained without neighbours (ablation)
 }
 
 
