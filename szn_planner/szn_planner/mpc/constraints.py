@@ -63,6 +63,11 @@ def esn_first_zonotope(esn_params, origin, step, goal, nbr_world):
     kind = szn.nbr_input_of(esn_params)
     if nbr_world is None:
         nbr = np.zeros((B, szn.NBR_INPUTS[kind]))
+    elif kind == 'mean':
+        # the mean of the ego-relative summaries is the world mean minus the origin: one
+        # row per origin instead of one per (origin, pedestrian) pair (the reach rows
+        # call this at every evaluation; the general path made solves 60 % slower)
+        nbr = nbr_world[:, 4:].mean(0)[None] - np.tile(origin, 8)
     else:
         K = len(nbr_world)
         position = nbr_world[None, :, 0:2] - origin[:, None]              # (B, K, 2)
