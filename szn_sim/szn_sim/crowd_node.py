@@ -26,11 +26,13 @@ mocap), and a crowd that matches the bridge late still starts from its first sta
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import replace
 
 import numpy as np
 from geometry_msgs.msg import Pose, PoseArray
 from nav_msgs.msg import Odometry
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.time import Time
 
@@ -78,7 +80,14 @@ CROWD_PARAMETERS = (
           'datasets'),
     Param('step_on_odometry', False, 'advance on the stamps of robot/odom (a lockstep '
           'bridge: one per simulated state) instead of a timer, so runs are reproducible'),
+    Param('mocap_match_wait', 2.0, 'step_on_odometry: hold the first frame until '
+          'mocap/pedestrians has a subscriber, at most this long (wall time) [s]; 0: no wait',
+          (0.0, 60.0)),
 )
+
+# after the first subscriber has matched, the subscriber's own side of discovery may still
+# be completing: a best-effort frame sent then is lost [s, wall]
+MATCH_GRACE_S = 0.2
 
 
 class CrowdSimNode(Node):
@@ -127,6 +136,17 @@ class CrowdSimNode(Node):
             # and the bridge's transient-local history brings the states from t = 0 when
             # this subscription matches after the simulation has started
             subscription(self, ifc.ROBOT_ODOM, self._on_odom_step, ifc.LOCKSTEP_ODOM)
+            # the first frame waits for a mocap subscriber: a best-effort frame sent while
+            # the tracker is still matching is lost in one run and not in another (seen: a
+            # tracker that missed the frames at 0.05-0.15 s started its tracks otherwise,
+            # and the two runs' plans differed from step 3 on); the odometry that arrives
+            # meanwhile is held and stepped on in order once the wait is over
+            self._held: list[Odometry] | None = [] if v['mocap_match_wait'] > 0 else None
+            self._hold_until = time.monotonic() + v['mocap_match_wait']
+            self._matched_at: float | None = None
+            if self._held is not None:
+                self._hold_timer = self.create_timer(
+                    0.02, self._release_held, clock=Clock(clock_type=ClockType.STEADY_TIME))
         else:
             subscription(self, ifc.ROBOT_ODOM, self._on_odom)
             self.create_timer(1.0 / rate, self._tick)
@@ -173,6 +193,33 @@ class CrowdSimNode(Node):
         return p, v
 
     def _on_odom_step(self, msg: Odometry) -> None:
+        """The lockstep odometry: held until the first frame may go out, then stepped on."""
+        if self._held is not None:
+            self._held.append(msg)
+            self._release_held()
+            return
+        self._step_on(msg)
+
+    def _release_held(self) -> None:
+        """Step on the held odometry once mocap/pedestrians has had a subscriber for
+        MATCH_GRACE_S, or once mocap_match_wait is over (with a warning)."""
+        if self._held is None:
+            return
+        now = time.monotonic()
+        if self._matched_at is None and self.pub.get_subscription_count() > 0:
+            self._matched_at = now
+        matched = self._matched_at is not None and now - self._matched_at >= MATCH_GRACE_S
+        if not matched and now < self._hold_until:
+            return
+        if not matched:
+            self.get_logger().warn('no subscriber on mocap/pedestrians within '
+                                   'mocap_match_wait: publishing anyway')
+        held, self._held = self._held, None
+        self._hold_timer.cancel()
+        for msg in held:
+            self._step_on(msg)
+
+    def _step_on(self, msg: Odometry) -> None:
         """``step_on_odometry``: advance the crowd to the newest grid instant at or before
         this odometry's stamp; the step starting at instant g sees the robot of the newest
         odometry stamped at or before g."""

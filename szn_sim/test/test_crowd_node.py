@@ -263,3 +263,39 @@ def test_stepped_on_odometry_the_crowd_does_not_depend_on_message_timing(context
     # the robot's pose counts: walking at the pair it moved them (the noise is the same)
     invisible = _odometry_run(context, 'one_by_one', visible=False)
     assert invisible[0] == one_by_one[0] and invisible[-1] != one_by_one[-1]
+
+
+def test_a_lockstep_crowd_holds_its_first_frame_until_mocap_has_a_subscriber(context) -> None:
+    """A best-effort frame published before the tracker has matched is lost in one run
+    and not in the other: the lockstep crowd waits for a subscriber, then publishes every
+    frame from the first state on."""
+    from szn_util.interfaces import LOCKSTEP_ODOM as LOCKSTEP_ODOM_QOS
+    io = rclpy.create_node('crowd_hold_io', context=context)
+    pub = io.create_publisher(Odometry, 'robot/odom', LOCKSTEP_ODOM_QOS)
+    node = _node(context, kind='orca', scenario='hw_oncoming_pair', step_on_odometry=True,
+                 robot_start=[0.0, 0.0])
+    executor = rclpy.executors.SingleThreadedExecutor(context=context)
+    executor.add_node(io)
+    executor.add_node(node)
+    try:
+        deadline = time.monotonic() + 10.0
+        while not pub.get_subscription_count() and time.monotonic() < deadline:
+            time.sleep(0.02)
+        for k in range(200):                       # 0.4 s of 2 ms states, nobody listening
+            odom = Odometry()
+            odom.header.stamp.nanosec = 2_000_000 * k
+            odom.pose.pose.orientation.w = 1.0
+            pub.publish(odom)
+        _spin_until(executor, lambda: node._held is not None and len(node._held) == 200, 5.0)
+        assert node._held is not None and len(node._held) == 200 and node._t_ns is None
+        got: list[PoseArray] = []
+        io.create_subscription(PoseArray, 'mocap/pedestrians', got.append,
+                               rclpy.qos.QoSProfile(depth=100, reliability=(
+                                   rclpy.qos.ReliabilityPolicy.BEST_EFFORT)))
+        _spin_until(executor, lambda: len(got) >= 8, 10.0)
+        stamps = [m.header.stamp.nanosec for m in got]
+        assert stamps[:8] == [50_000_000 * k for k in range(8)], stamps
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        io.destroy_node()
