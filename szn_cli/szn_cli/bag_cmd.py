@@ -137,13 +137,24 @@ def run_info(args: argparse.Namespace) -> int:
 
 
 @contextmanager
-def stop_on_signals() -> Iterator[threading.Event]:
+def stop_on_signals(exit_after: float | None = None) -> Iterator[threading.Event]:
     """An event set by SIGINT and SIGTERM while the block runs (handlers restored after),
-    so loops finish their current message and files are closed properly."""
+    so loops finish their current message and files are closed properly. With
+    ``exit_after`` [s], a process still running that long after the first signal exits
+    (code 0, one line on stderr): a recorder whose ROS teardown hangs must not outlive
+    the launcher that asked it to stop."""
     stop = threading.Event()
     previous = {}
 
+    def exit_later() -> None:
+        time.sleep(exit_after)
+        print(f'szn: still stopping {exit_after:g} s after the signal: exiting',
+              file=sys.stderr, flush=True)
+        os._exit(0)
+
     def handler(signum, frame) -> None:
+        if exit_after is not None and not stop.is_set():
+            threading.Thread(target=exit_later, name='stop-watchdog', daemon=True).start()
         stop.set()
 
     for sig in (signal.SIGINT, signal.SIGTERM):
@@ -183,6 +194,9 @@ def parse_max_rates(items: list[str]) -> dict[str, float]:
     return out
 
 
+RECORD_STOP_GRACE_S = 5.0
+
+
 def run_record(args: argparse.Namespace) -> int:
     """`szn bag record`."""
     from rclpy.executors import SingleThreadedExecutor
@@ -207,7 +221,9 @@ def run_record(args: argparse.Namespace) -> int:
         print(f'szn bag record: error: {output} exists (use --overwrite to replace it)',
               file=sys.stderr)
         return 1
-    with stop_on_signals() as stop, ros_context() as context, \
+    # the bag is closed as soon as the recording stops, before the ROS teardown, and a
+    # stop that still runs RECORD_STOP_GRACE_S after the signal ends the process
+    with stop_on_signals(RECORD_STOP_GRACE_S) as stop, ros_context() as context, \
             BagWriter(output, compression=args.compression) as writer:
         recorder = BagRecorder(writer, args.topics or (), args.all, context=context,
                                use_sim_time=args.use_sim_time, max_rates=max_rates)
@@ -218,6 +234,7 @@ def run_record(args: argparse.Namespace) -> int:
             record(recorder, executor, stop, args.duration)
         finally:
             missing, dropped = recorder.missing(), recorder.dropped
+            writer.close()
             executor.shutdown()
             recorder.destroy_node()
     total = sum(writer.counts.values())

@@ -69,3 +69,23 @@ def test_record_into_a_missing_directory_creates_it(tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stderr
     with BagReader(out) as reader:
         assert reader.verify() == 0 and reader.summary.message_count == 0
+
+
+def test_a_stop_that_hangs_after_the_signal_is_cut_short() -> None:
+    """The recorder's stop (stop_on_signals with exit_after): a process whose teardown
+    still runs that long after SIGTERM exits, so it cannot outlive its launcher."""
+    import subprocess
+    import sys
+    import time
+    script = ('import os, signal, time\n'
+              'from szn_cli.bag_cmd import stop_on_signals\n'
+              'with stop_on_signals(0.3) as stop:\n'
+              '    os.kill(os.getpid(), signal.SIGTERM)\n'
+              '    time.sleep(0.1)\n'
+              '    assert stop.is_set()\n'
+              '    time.sleep(30)            # a teardown that hangs\n')
+    t0 = time.monotonic()
+    p = subprocess.run([sys.executable, '-c', script], capture_output=True, text=True,
+                       timeout=20)
+    assert p.returncode == 0 and time.monotonic() - t0 < 10, (p.returncode, p.stderr)
+    assert 'still stopping 0.3 s after the signal' in p.stderr
