@@ -280,6 +280,12 @@ def by_touchdown(commands: list) -> dict[float, tuple]:
     return {sec(c.lip_state_stamp): command_key(c) for c in commands}
 
 
+def step_tolerance() -> float:
+    """The SQP's step tolerance: two runs' commands agree to it (see same_command)."""
+    from szn_planner.mpc.config import MpcConfig
+    return MpcConfig().step_tolerance
+
+
 def same_command(a: tuple, b: tuple) -> bool:
     """Equal step, stance and touchdown stamp; velocity and heading change equal to the
     SQP's own precision (its step tolerance, 1e-3 m/s and rad, far below anything the low
@@ -290,8 +296,7 @@ def same_command(a: tuple, b: tuple) -> bool:
     detection stamp is the newest mocap message the tracker had received, so a
     best-effort message dropped by the transport in one run moves it; it must only lie in
     the 0.2 s before the touchdown."""
-    from szn_planner.mpc.config import MpcConfig
-    tol = MpcConfig().step_tolerance
+    tol = step_tolerance()
     return (a[0], a[3], a[4]) == (b[0], b[3], b[4]) and \
         abs(a[1] - b[1]) <= tol and abs(a[2] - b[2]) <= tol and \
         all(a[4] - 0.2 <= s <= a[4] + 1e-9 for s in (a[5], b[5]))

@@ -19,7 +19,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from test_e2e import DATA, domain, launch, read_bag, sec
+from test_e2e import DATA, domain, launch, read_bag, sec, step_tolerance
 
 SCENE = DATA / 'lockstep_replay.yaml'
 
@@ -46,8 +46,7 @@ def _run(tmp_path: Path, name: str) -> tuple[dict, dict, str]:
 
 def _equal(a: tuple, b: tuple) -> bool:
     """Equal to the SQP's step tolerance (see the module docstring)."""
-    from szn_planner.mpc.config import MpcConfig
-    tol = MpcConfig().step_tolerance
+    tol = step_tolerance()
     return all(abs(x - y) <= tol for x, y in zip(a, b))
 
 

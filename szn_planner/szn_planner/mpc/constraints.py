@@ -66,7 +66,7 @@ def esn_first_zonotope(esn_params, origin, step, goal, nbr_world):
     elif kind == 'mean':
         # the mean of the ego-relative summaries is the world mean minus the origin: one
         # row per origin instead of one per (origin, pedestrian) pair (the reach rows
-        # call this at every evaluation; the general path made solves 60 % slower)
+        # call this at every evaluation of every SQP iteration)
         nbr = nbr_world[:, 4:].mean(0)[None] - np.tile(origin, 8)
     else:
         K = len(nbr_world)
