@@ -21,7 +21,7 @@ lock:
 # 27 min of CPU here (the cards' wall times: PPN 5.1, ESN 7.9, ESN without STL losses 6.7,
 # ESN without neighbours 7.5 min).
 weights: setup
-	@bash -c 'source env.sh && for m in "ppn --seed 0" "esn --seed 1" "esn --no-stl --seed 1" \
+	@bash -c 'source env.sh && for m in "ppn --seed 0 --point-head" "esn --seed 1" "esn --no-stl --seed 1" \
 	    "esn --no-neighbours --seed 1"; do \
 	    szn train --model $$m --heldout univ --out szn_planner/weights || exit 1; done'
 

@@ -123,7 +123,8 @@ PREDICTION_PARAMETERS = (
           'predicted [m]', (0.1, 100.0), live=True),
     Param('max_pedestrians', 30, 'predict at most this many, nearest first', (0, 1000),
           live=True),
-    Param('z_mode', 'zero', "'zero': the mean prediction; 'sampled': z ~ N(0, I)",
+    Param('z_mode', 'zero', "'zero': the mean prediction (PPN's point head where it has one); "
+          "'sampled': z ~ N(0, I)",
           choices=('zero', 'sampled'), live=True),
     Param('seed', 0, 'seed of the latent samples in sampled mode', (0, 2 ** 31 - 1)),
     Param('min_valid_history', 4, 'skip tracks with fewer observed (not filled) samples in '

@@ -112,9 +112,11 @@ class PedestrianPredictor:
             return result
         past = np.stack([u[2].reshape(16) for u in usable])
         nxt = np.broadcast_to(ego_next, (len(usable), 2))
-        z = np.zeros((len(usable), szn.N_Z)) if self.z_mode == 'zero' else \
-            self._rng.standard_normal((len(usable), szn.N_Z))
-        endpoint, out = szn.ppn_decode(self.params, NUMPY, past, nxt, z)
+        if self.z_mode == 'zero':
+            endpoint, out = szn.ppn_mean(self.params, NUMPY, past, nxt)
+        else:
+            endpoint, out = szn.ppn_decode(self.params, NUMPY, past, nxt,
+                                           self._rng.standard_normal((len(usable), szn.N_Z)))
         centers, gens = szn.decode_numpy(out)
         for i, (_, tid, _) in enumerate(usable):
             result.predictions.append(Prediction(tid, centers[i] + ego_xy, gens[i].copy(),

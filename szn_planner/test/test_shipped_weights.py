@@ -25,7 +25,7 @@ def test_shipped_ppn_is_calibrated_and_follows_a_walker() -> None:
     assert min(card['calibration']['val_coverage_after']) >= 0.9
     # a pedestrian 2 m ahead of the ego walking +x at 1 m/s
     past = (np.array([2.0, 0.0]) + np.arange(-7, 1)[:, None] * [0.4, 0.0]).reshape(16)
-    end, out = szn.ppn_decode(params, NUMPY, past, np.array([0.3, 0.0]), np.zeros(szn.N_Z))
+    end, out = szn.ppn_mean(params, NUMPY, past, np.array([0.3, 0.0]))
     centers, _ = szn.decode_numpy(out)
     truth = 2.0 + 0.4 * (np.arange(1, 8) + 0.5)         # midpoints at constant velocity
     assert np.all(np.abs(centers[:, 0] - truth) < 0.5 + 0.1 * np.arange(7))

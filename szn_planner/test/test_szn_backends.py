@@ -106,3 +106,56 @@ def test_linear_skips_start_at_constant_velocity() -> None:
     step = np.array([0.3, -0.1])
     out = szn.esn_decode(esn, NUMPY, np.zeros(16), np.ones(2), step, np.zeros(szn.N_Z))
     np.testing.assert_allclose(szn.decode_numpy(out)[0], k * step, atol=1e-12)
+
+
+@pytest.mark.parametrize('seed', [0, 1])
+def test_the_planner_s_ppn_prediction_agrees_across_backends(seed: int) -> None:
+    """ppn_mean with a point head: torch, numpy and CasADi to 1e-9, and its gradient
+    with respect to the ego's next step (coupled mode differentiates it)."""
+    rng = np.random.default_rng(seed)
+    params = init_params('ppn', seed, point_head=True)
+    past, nxt = rng.normal(size=16), rng.normal(size=2)
+
+    def run(ops, p, a, b):
+        end, out = szn.ppn_mean(p, ops, a, b)
+        return ops.cat([end, out])
+    y_np = run(NUMPY, params, past, nxt)
+    tparams = {k: torch.tensor(v) for k, v in params.items()}
+    t_nxt = torch.tensor(nxt, requires_grad=True)
+    y_t = run(TORCH, tparams, torch.tensor(past), t_nxt)
+    s_past, s_nxt = ca.SX.sym('past', 16), ca.SX.sym('nxt', 2)
+    y_sym = run(CASADI, params, s_past, s_nxt)
+    y_ca = np.asarray(ca.Function('f', [s_past, s_nxt], [y_sym])(past, nxt)).ravel()
+    np.testing.assert_allclose(y_t.detach().numpy(), y_np, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(y_ca, y_np, rtol=0, atol=1e-9)
+    w = rng.normal(size=len(y_np))
+    (torch.tensor(w) @ y_t).backward()
+    grad = ca.Function('g', [s_past, s_nxt], [ca.gradient(ca.dot(ca.DM(w), y_sym), s_nxt)])
+    np.testing.assert_allclose(np.asarray(grad(past, nxt)).ravel(), t_nxt.grad.numpy(),
+                               rtol=0, atol=1e-9)
+
+
+def test_the_point_head_sets_the_centers_and_keeps_the_cvae_generators() -> None:
+    """With its last layer at zero the point head is constant velocity; ppn_mean's
+    centers and endpoint are the head's, its generators the CVAE's z = 0 ones, and a
+    PPN without a head gives the CVAE's z = 0 decode."""
+    rng = np.random.default_rng(2)
+    past = np.cumsum(rng.normal(scale=0.2, size=(8, 2)), 0)
+    v = past[-1] - past[-2]
+    params = init_params('ppn', 0, point_head=True)
+    last = len(szn.POINT_HEAD) - 2
+    params[f'P_point.{last}.W'] *= 0
+    params[f'P_point.{last}.b'] *= 0
+    nxt = np.array([0.3, 0.1])
+    end, out = szn.ppn_mean(params, NUMPY, past.reshape(16), nxt)
+    centers, gens = szn.decode_numpy(out)
+    k = np.arange(szn.N_ZONO)[:, None] + 1.5
+    np.testing.assert_allclose(centers, past[-1] + k * v, atol=1e-12)
+    np.testing.assert_allclose(end, past[-1] + 8 * v, atol=1e-12)
+    cvae_end, cvae_out = szn.ppn_decode(params, NUMPY, past.reshape(16), nxt,
+                                        np.zeros(szn.N_Z))
+    np.testing.assert_allclose(gens, szn.decode_numpy(cvae_out)[1], atol=0)
+    assert not np.allclose(centers, szn.decode_numpy(cvae_out)[0])
+    plain = {n: a for n, a in params.items() if not n.startswith('P_point.')}
+    np.testing.assert_allclose(szn.ppn_mean(plain, NUMPY, past.reshape(16), nxt)[1],
+                               cvae_out, atol=0)

@@ -82,3 +82,32 @@ def test_clear_errors_for_bad_input(tiny_data, tmp_path) -> None:
     proc = _szn('train', '--model', 'esn', '--z0-weight', '-1', '--out', str(tmp_path),
                 check=False)
     assert proc.returncode == 2 and '--z0-weight' in proc.stderr
+
+
+def test_point_head_on_a_trained_cvae(tiny_data, tmp_path) -> None:
+    """--point-head --cvae FILE trains only P_point: every CVAE weight but the calibrated
+    box rows is the file's, the card keeps the CVAE's config and names its source, and
+    szn eval reports the head's z = 0 next to the CVAE's."""
+    common = ['--data-dir', str(tiny_data), '--epochs', '1', '--quiet']
+    _szn('train', '--model', 'ppn', '--out', str(tmp_path / 'a'), *common)
+    source = tmp_path / 'a' / 'ppn_univ.npz'
+    _szn('train', '--model', 'ppn', '--point-head', '--cvae', str(source),
+         '--out', str(tmp_path / 'b'), *common)
+    _, cvae, _ = load_weights(source)
+    _, params, card = load_weights(tmp_path / 'b' / 'ppn_univ.npz')
+    assert {k for k in params if k.startswith('P_point.')}
+    assert card['cvae_from']['file'] == str(source) and card['point_head']['val_ade'] > 0
+    assert card['config']['epochs'] == 1
+    for name, value in cvae.items():
+        if not name.startswith('P_future.3.'):          # the calibration's output layer
+            np.testing.assert_array_equal(params[name], value, err_msg=name)
+    report = tmp_path / 'ppn.json'
+    _szn('eval', '--model', str(tmp_path / 'b' / 'ppn_univ.npz'), '--data-dir', str(tiny_data),
+         '--json', str(report))
+    metrics = json.loads(report.read_text())['metrics']
+    assert metrics['cvae_z0']['ade'] > 0 and metrics['z0']['ade'] != metrics['cvae_z0']['ade']
+    proc = _szn('train', '--model', 'ppn', '--cvae', str(source), '--out', str(tmp_path),
+                check=False)
+    assert proc.returncode == 2 and '--point-head' in proc.stderr
+    proc = _szn('train', '--model', 'esn', '--point-head', '--out', str(tmp_path), check=False)
+    assert proc.returncode == 2 and 'PPN only' in proc.stderr

@@ -7,7 +7,8 @@ probability, and the ESN's social set should hold where people actually go. So, 
 horizon step i, the two near-degenerate generators (3 and 4) are replaced by an
 axis-aligned box of half-width r_i, the smallest for which the chosen fraction of
 validation ground-truth midpoints lies in the z = 0 zonotope (the prediction the
-planner uses; ESN with the ground-truth neighbour input it was trained on). The box is
+planner uses: PPN's :func:`szn.ppn_mean`, centred on its point head where it has one;
+ESN with the ground-truth neighbour input it was trained on). The box is
 baked into the bias of the output layer (P_future's or D_latent's last, its weight rows
 zeroed), so the same weight file gives calibrated sets in torch, numpy and CasADi.
 Centers are untouched, so calibration leaves ADE / FDE as they were.
@@ -19,7 +20,7 @@ import numpy as np
 from ..data.eth_ucy import SampleSet
 from ..geometry.zonotope import margin
 from ..networks import szn
-from .evaluate import esn_predict, ppn_predict
+from .evaluate import esn_predict, ppn_predict_mean
 from .tensors import esn_arrays, midpoints, ppn_arrays
 
 BOX_GENERATORS = (2, 3)   # generator columns replaced by the calibrated box
@@ -56,7 +57,7 @@ def z0_sets(model: str, params, samples: SampleSet, nbr_summary=None):
     futures ``nbr_summary``, default the ground truth)."""
     if model == 'ppn':
         a = ppn_arrays(samples)
-        out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))[1]
+        out = ppn_predict_mean(params, a)[1]
     else:
         a = esn_arrays(samples, nbr_summary, kind=szn.nbr_input_of(params))
         out = esn_predict(params, a)

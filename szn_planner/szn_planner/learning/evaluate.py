@@ -26,6 +26,11 @@ def ppn_predict(params, a: PPNArrays, z: np.ndarray) -> tuple[np.ndarray, np.nda
     return szn.ppn_decode(params, NUMPY, past, nxt, z)
 
 
+def ppn_predict_mean(params, a: PPNArrays) -> tuple[np.ndarray, np.ndarray]:
+    """The planner's prediction (:func:`szn.ppn_mean`): endpoints and 70 outputs."""
+    return szn.ppn_mean(params, NUMPY, a.past, a.ego_next)
+
+
 def esn_predict(params, a: ESNArrays, z: np.ndarray | None = None) -> np.ndarray:
     z = np.zeros((len(a.goal), szn.N_Z)) if z is None else z
     return szn.esn_decode(params, NUMPY, a.nbr, a.goal, a.ego_next, z)
@@ -73,7 +78,7 @@ def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0,
     """Metrics and per-row predictions of PPN on every (ego, neighbour) pair."""
     from tqdm import tqdm
     a = ppn_arrays(samples)
-    endpoint, out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))
+    endpoint, out = ppn_predict_mean(params, a)
     centers, gens = szn.decode_numpy(out)
     mid = midpoints(a.future)
     rng = np.random.default_rng(seed)
@@ -104,6 +109,11 @@ def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0,
                                                      a.future),
         'constant_velocity': point_metrics(midpoints(cv), a.future),
     }
+    if 'P_point.0.W' in params:     # 'z0' is the point head's; the CVAE's own z = 0 too
+        cvae_end, cvae_out = ppn_predict(params, a, np.zeros((len(a.past), szn.N_Z)))
+        metrics['cvae_z0'] = {
+            **point_metrics(szn.decode_numpy(cvae_out)[0], a.future),
+            'endpoint_fde': float(np.linalg.norm(cvae_end - a.future[:, -1], axis=-1).mean())}
     dump = {'centers': centers, 'generators': gens, 'endpoint': endpoint,
             'gt_future': a.future, 'owner': a.owner, 'nbr_ped_id': samples.nbr_ped_id}
     return metrics, dump
@@ -112,8 +122,7 @@ def evaluate_ppn(params, samples: SampleSet, n_best_of: int = 20, seed: int = 0,
 def ppn_summaries(ppn_params, samples: SampleSet) -> np.ndarray:
     """PPN's z = 0 [7 centers, endpoint] (P, 16) of every neighbour: the neighbour
     futures the planner gives the ESN online."""
-    p = ppn_arrays(samples)
-    endpoint, out = ppn_predict(ppn_params, p, np.zeros((len(p.past), szn.N_Z)))
+    endpoint, out = ppn_predict_mean(ppn_params, ppn_arrays(samples))
     c_p, _ = szn.decode_numpy(out)
     return np.concatenate([c_p, endpoint[:, None, :]], axis=1).reshape(-1, 16)
 

@@ -180,7 +180,7 @@ class ZonotopeAvoidRows:
         K, V = len(peds), len(variants)
         past = np.tile(ctx.ppn_past, (V, 1))
         nxt = np.repeat(np.array(variants), K, axis=0)
-        _, out = szn.ppn_decode(self.ppn, NUMPY, past, nxt, np.zeros((V * K, szn.N_Z)))
+        _, out = szn.ppn_mean(self.ppn, NUMPY, past, nxt)
         centers, gens = szn.decode_numpy(out)
         centers = centers.reshape(V, K, szn.N_ZONO, 2)[..., :N, :] + x0[:2]
         gens = gens.reshape(V, K, szn.N_ZONO, 2, szn.N_GEN)[..., :N, :, :]

@@ -11,6 +11,8 @@ PPN, one pedestrian k:
   ``z`` (16): latent sample (0 for the mean prediction).
   Returns the endpoint (2) at t+8 and 70 outputs = 7 zonotopes x [c_x, c_y, g0_x, g0_y,
   ..., g3_x, g3_y], zonotope i covering the step between future points i+1 and i+2.
+  The prediction the planner uses is :func:`ppn_mean`: the z = 0 sets, centred on the
+  optional point head P_point where the weights have one.
 
 ESN, the ego:
   ``nbr`` (16 or 20, the kind the weights take, :func:`nbr_input_of`): 'mean' (16, the
@@ -34,9 +36,10 @@ Decisions where the paper's table is ambiguous (checked by ablation in the eval 
   ADE); the distance-weighted pool ('pooled') did worse on UNIV (README, issue 15).
 - Shipped PPN and ESN weights are coverage-calibrated: generators 3 and 4 of every step
   are a constant axis-aligned box (see :mod:`szn_planner.learning.calibrate`).
-- The shipped ESN has the S_cv skip (:func:`esn_decode`) and was trained on the error of
-  its z = 0 prediction too (``TrainConfig.z0_weight``); weights without the optional
-  P_cv / S_cv blocks decode as the paper.
+- The shipped PPN has a deterministic point head (P_point, :func:`ppn_point`) beside
+  the CVAE: the CVAE's z = 0 centers were worse than constant velocity on UNIV (README,
+  issue 15). The CVAE and its samples are the paper's.
+- Weights without the optional P_point, P_cv or S_cv blocks decode as the paper.
 """
 from __future__ import annotations
 
@@ -48,6 +51,11 @@ N_GEN = 4         # generators per zonotope
 ZONO_WIDTH = 2 + 2 * N_GEN
 N_OUT = N_ZONO * ZONO_WIDTH
 N_NBR = 20        # ESN's pooled neighbour input (networks/neighbours.py)
+# PPN's optional point head: [past relative to its last point (16), that point (2), the
+# ego's next step (2)] -> offsets of the 7 centers and the endpoint from constant velocity
+POINT_HEAD = [20, 128, 128, 16]
+# the steps after t at which the centers (midpoints of t+i+1, t+i+2) and the endpoint lie
+CV_STEPS = [i + 1.5 for i in range(7)] + [8.0]
 # ESN neighbour inputs (E_future's width): 'mean' the paper's kind (the mean of the
 # neighbours' future paths, 16), 'pooled' the distance-weighted pool of networks/neighbours
 NBR_INPUTS = {'mean': 16, 'pooled': N_NBR}
@@ -72,12 +80,16 @@ ARCHITECTURES: dict[str, dict[str, list[int]]] = {
 }
 
 
-def param_shapes(model: str, nbr_input: str = 'mean',
-                 linear_skip: bool = False) -> dict[str, tuple[int, ...]]:
+def param_shapes(model: str, nbr_input: str = 'mean', linear_skip: bool = False,
+                 point_head: bool = False) -> dict[str, tuple[int, ...]]:
     """Name -> shape of every weight and bias of ``model`` ('ppn' or 'esn'; ESN with the
     neighbour input ``nbr_input``, a key of NBR_INPUTS; PPN with ``linear_skip`` the
-    P_cv block, see :func:`ppn_decode`)."""
+    P_cv block, see :func:`ppn_decode`, with ``point_head`` the P_point block,
+    :func:`ppn_point`)."""
     shapes = {}
+    if model == 'ppn' and point_head:
+        for i, (n_in, n_out) in enumerate(zip(POINT_HEAD[:-1], POINT_HEAD[1:])):
+            shapes[f'P_point.{i}.W'], shapes[f'P_point.{i}.b'] = (n_out, n_in), (n_out,)
     if model == 'ppn' and linear_skip:
         shapes['P_cv.0.W'], shapes['P_cv.0.b'] = (16, 16), (16,)
     if model == 'esn' and linear_skip:
@@ -154,12 +166,39 @@ def ppn_decode(params, ops, past, ego_next, z):
     return end_offset + current, shift_centers(ops, out, current)
 
 
+def ppn_point(params, ops, past, ego_next):
+    """The point head P_point: offsets (16) from pedestrian k's position at t of its 7
+    set centers and its endpoint, residuals on constant velocity (:data:`CV_STEPS` times
+    the last displacement). Trained on the displacement error alone, after and apart
+    from the CVAE (:mod:`szn_planner.learning.point_head`)."""
+    current = ops.take(past, 14, 16)
+    velocity = current - ops.take(past, 12, 14)
+    residual = mlp(params, ops, 'P_point',
+                   ops.cat([past - ops.cat([current] * 8), current, ego_next]))
+    return residual + ops.cat([k * velocity for k in CV_STEPS])
+
+
+def ppn_mean(params, ops, past, ego_next):
+    """The prediction the planner uses: endpoint (2) and 70 outputs, ego-relative.
+
+    The CVAE's z = 0 sets (:func:`ppn_decode`); with a point head their centers and the
+    endpoint are the head's (:func:`ppn_point`), the generators stay the CVAE's."""
+    current = ops.take(past, 14, 16)
+    zero = 0.0 * ops.cat([current] * (N_Z // 2))     # a zero latent of the inputs' kind
+    endpoint, out = ppn_decode(params, ops, past, ego_next, zero)
+    if 'P_point.0.W' not in params:
+        return endpoint, out
+    point = ppn_point(params, ops, past, ego_next)
+    centers = ops.take(point, 0, 14) + ops.cat([current] * N_ZONO)
+    return ops.take(point, 14, 16) + current, with_centers(ops, out, centers)
+
+
 def constant_velocity_skip():
     """P_cv weights (16, 16), bias (16,) of constant velocity: center i (the midpoint of
     t+i+1 and t+i+2) at (i + 1.5) v, the endpoint at 8 v, v the last displacement."""
     import numpy as np
     W = np.zeros((16, 16))
-    for i, k in enumerate([j + 1.5 for j in range(N_ZONO)] + [8.0]):
+    for i, k in enumerate(CV_STEPS):
         # relative past: rows 12:14 hold p_{t-1} - p_t = -v
         W[2 * i:2 * i + 2, 12:14] = -k * np.eye(2)
     return W, np.zeros(16)
@@ -206,6 +245,16 @@ def shift_each_center(ops, out, offsets):
     for i in range(N_ZONO):
         base = i * ZONO_WIDTH
         parts += [ops.take(out, base, base + 2) + ops.take(offsets, 2 * i, 2 * i + 2),
+                  ops.take(out, base + 2, base + ZONO_WIDTH)]
+    return ops.cat(parts)
+
+
+def with_centers(ops, out, centers):
+    """A 70-output block with zonotope i's center replaced by centers[2i:2i+2] (14)."""
+    parts = []
+    for i in range(N_ZONO):
+        base = i * ZONO_WIDTH
+        parts += [ops.take(centers, 2 * i, 2 * i + 2),
                   ops.take(out, base + 2, base + ZONO_WIDTH)]
     return ops.cat(parts)
 

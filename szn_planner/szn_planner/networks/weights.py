@@ -21,14 +21,18 @@ class WeightFileError(ValueError):
     """A weight file is missing, malformed or for another architecture."""
 
 
-def init_params(model: str, seed: int, nbr_input: str = 'mean',
-                linear_skip: bool = False) -> dict[str, np.ndarray]:
+def init_params(model: str, seed: int, nbr_input: str = 'mean', linear_skip: bool = False,
+                point_head: bool = False) -> dict[str, np.ndarray]:
     """PyTorch-default uniform initialisation (+-1/sqrt(fan_in)), reproducible from a seed
     (ESN: ``nbr_input`` picks E_future's input, szn.NBR_INPUTS; ``linear_skip`` adds PPN's
-    P_cv / ESN's S_cv block, initialised to constant velocity)."""
+    P_cv / ESN's S_cv block, initialised to constant velocity; ``point_head`` PPN's
+    P_point, drawn after the rest so that the other blocks do not depend on it)."""
     rng = np.random.default_rng(seed)
     params = {}
     shapes = param_shapes(model, nbr_input)
+    if point_head:
+        shapes.update({k: v for k, v in param_shapes(model, point_head=True).items()
+                       if k.startswith('P_point.')})
     for name, shape in shapes.items():
         fan_in = shape[1] if len(shape) == 2 else shapes[name[:-1] + 'W'][1]
         bound = 1.0 / np.sqrt(fan_in)
@@ -80,7 +84,8 @@ def _check(model: str, params: dict[str, np.ndarray], where: str) -> None:
             kind = nbr_input_of(params)
         except ValueError as exc:
             raise WeightFileError(f'{where}: {exc}') from None
-    want = param_shapes(model, kind, linear_skip='P_cv.0.W' in params or 'S_cv.0.W' in params)
+    want = param_shapes(model, kind, linear_skip='P_cv.0.W' in params or 'S_cv.0.W' in params,
+                        point_head='P_point.0.W' in params)
     if set(params) != set(want):
         raise WeightFileError(f'{where}: parameters do not match {model}: missing '
                               f'{sorted(set(want) - set(params))}, extra '
