@@ -17,11 +17,12 @@ lock:
 	@$(PYTHON) tools/setup_workspace.py --lock
 
 # Retrain the shipped SZN weights from ETH/UCY (UNIV held out) into szn_planner/weights
-# (the seeds are the ones shipped; the ESN's was chosen on the validation split). About
-# 27 min of CPU here (the cards' wall times: PPN 5.1, ESN 7.9, ESN without STL losses 6.7,
-# ESN without neighbours 7.5 min).
+# (the seeds are the ones shipped; the ESN's was chosen on the validation split; every set
+# calibrated to 90 % coverage). 29 min of CPU here (user + sys: PPN 5.5, ESN 8.2, ESN
+# without STL losses 7.2, ESN without neighbours 7.9 min); the outputs are the shipped
+# files bit for bit.
 weights: setup
-	@bash -c 'source env.sh && for m in "ppn --seed 0 --point-head" "esn --seed 1" "esn --no-stl --seed 1" \
+	@bash -c 'source env.sh && for m in "ppn --seed 0" "esn --seed 1" "esn --no-stl --seed 1" \
 	    "esn --no-neighbours --seed 1"; do \
 	    szn train --model $$m --heldout univ --out szn_planner/weights || exit 1; done'
 

@@ -32,6 +32,16 @@ def test_shipped_ppn_is_calibrated_and_follows_a_walker() -> None:
     assert np.all(np.abs(centers[:, 1]) < 0.5)
 
 
+@pytest.mark.parametrize('name', ['esn', 'esn_nostl', 'esn_nonbr'])
+def test_shipped_esns_are_calibrated(name: str) -> None:
+    """The social sets hold 90 % of the validation midpoints at every step (issue 15's
+    coverage target is >= 80 % on test; README)."""
+    _, _, card = load_weights(resolve(name))
+    assert min(card['calibration']['val_coverage_after']) >= 0.9
+    radii = card['calibration']['box_half_width_m']
+    assert all(a < b for a, b in zip(radii, radii[1:])), 'sets grow along the horizon'
+
+
 def test_shipped_esn_walks_toward_its_goal() -> None:
     _, params, _ = load_weights(resolve('esn'))
     out = szn.esn_decode(params, NUMPY, np.zeros(params['E_future.0.W'].shape[1]),
