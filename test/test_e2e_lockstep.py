@@ -6,13 +6,13 @@ twice for 6 s of simulated time (about 15 steps, 25-40 s of wall time each here)
 the low level waited for the planner at a fixed instant of each step, the crowd stepped
 on its timer and the tracker gave up on late mocap after 20 ms, the two runs differed
 from the second step on (paths by up to 7.6 cm); now every touchdown's LipState and every
-StepCommand answer the same touchdowns and detections, with equal values: bit for bit in
-most runs, and to 1e-15 in the others. In those (about one in three here and in CI) the
-tracker's first tracks were born differently (ids shifted by one, histories up to 4 cm
-apart in the first 2 s: which mocap frames it had processed when the first snapshot was
-taken), the predictions differed by up to 2 cm and the commands by 1e-15. The values are
-compared to the SQP's step tolerance (1e-3 m, m/s, rad; a last-bit difference can stop
-one run's SQP an iteration earlier), far below what the runs differed by before.
+StepCommand answer the same touchdowns and detections, with equal values. About one pair
+of runs in three used to differ by 1e-15 (the tracker's first tracks born otherwise: the
+crowd's first frames went out once the launcher's monitor had subscribed, sometimes before
+the tracker had); the lockstep crowd now waits for the tracker (``mocap_wait_for_node``)
+and 6 of 6 runs gave bit-identical predictions. The values are still compared to the
+SQP's step tolerance (1e-3 m, m/s, rad; a last-bit difference can stop one run's SQP an
+iteration earlier), far below what the runs differed by before.
 """
 from __future__ import annotations
 

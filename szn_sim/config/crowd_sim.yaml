@@ -17,5 +17,6 @@
     frame_id: "world"             # frame of the published poses
     max_catch_up: 1.0             # a clock jump longer than this [s] is skipped, not simulated
     step_on_odometry: false       # lockstep: advance on robot/odom stamps, not a timer (reproducible)
-    mocap_match_wait: 2.0         # lockstep: first frame waits for a mocap subscriber, at most [s]
+    mocap_match_wait: 2.0         # lockstep: first frame waits for the tracker's subscription, at most [s]
+    mocap_wait_for_node: "pedestrian_tracker"   # lockstep: whose subscription; "": anyone's
     data_dir: ""                  # ETH/UCY folder for replay; empty: $SZN_DATA_DIR or shared/

@@ -81,8 +81,11 @@ CROWD_PARAMETERS = (
     Param('step_on_odometry', False, 'advance on the stamps of robot/odom (a lockstep '
           'bridge: one per simulated state) instead of a timer, so runs are reproducible'),
     Param('mocap_match_wait', 2.0, 'step_on_odometry: hold the first frame until '
-          'mocap/pedestrians has a subscriber, at most this long (wall time) [s]; 0: no wait',
-          (0.0, 60.0)),
+          'mocap_wait_for_node has subscribed to mocap/pedestrians, at most this long (wall '
+          'time, from the first odometry) [s]; 0: no wait', (0.0, 60.0)),
+    Param('mocap_wait_for_node', 'pedestrian_tracker', 'step_on_odometry: the node (name, or '
+          '/namespace/name) whose mocap/pedestrians subscription the first frame waits for; '
+          'empty: any subscriber'),
 )
 
 # after the first subscriber has matched, the subscriber's own side of discovery may still
@@ -136,14 +139,19 @@ class CrowdSimNode(Node):
             # and the bridge's transient-local history brings the states from t = 0 when
             # this subscription matches after the simulation has started
             subscription(self, ifc.ROBOT_ODOM, self._on_odom_step, ifc.LOCKSTEP_ODOM)
-            # the first frame waits for a mocap subscriber: a best-effort frame sent while
-            # the tracker is still matching is lost in one run and not in another (seen: a
-            # tracker that missed the frames at 0.05-0.15 s started its tracks otherwise,
-            # and the two runs' plans differed from step 3 on); the odometry that arrives
-            # meanwhile is held and stepped on in order once the wait is over
+            # the first frame waits for the tracker's subscription: a best-effort frame
+            # sent while the tracker is still matching is lost in one run and not in
+            # another (a tracker that missed the frames at 0.05-0.15 s starts its tracks
+            # otherwise, and two runs' plans differ). Any subscriber is not enough: the
+            # recorder or the launcher's summary may match first. The odometry that
+            # arrives meanwhile is held and stepped on in order once the wait is over
             self._held: list[Odometry] | None = [] if v['mocap_match_wait'] > 0 else None
-            self._hold_until = time.monotonic() + v['mocap_match_wait']
+            # the wait counts from the first odometry: the launcher may start the bridge
+            # seconds after this node, and nothing is held before it
+            self._match_wait = v['mocap_match_wait']
+            self._hold_until: float | None = None
             self._matched_at: float | None = None
+            self._wait_for = v['mocap_wait_for_node'].strip()
             if self._held is not None:
                 self._hold_timer = self.create_timer(
                     0.02, self._release_held, clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -200,20 +208,43 @@ class CrowdSimNode(Node):
             return
         self._step_on(msg)
 
+    def _awaited_subscriber(self) -> bool:
+        """Whether mocap_wait_for_node (any node when empty) subscribes mocap/pedestrians."""
+        if self.pub.get_subscription_count() == 0:
+            return False
+        if not self._wait_for:
+            return True
+        for info in self.get_subscriptions_info_by_topic(self.pub.topic_name):
+            full = info.node_namespace.rstrip('/') + '/' + info.node_name
+            if self._wait_for in (info.node_name, full):
+                return True
+        return False
+
     def _release_held(self) -> None:
-        """Step on the held odometry once mocap/pedestrians has had a subscriber for
+        """Step on the held odometry once the awaited subscriber has been there for
         MATCH_GRACE_S, or once mocap_match_wait is over (with a warning)."""
         if self._held is None:
             return
         now = time.monotonic()
-        if self._matched_at is None and self.pub.get_subscription_count() > 0:
+        if self._matched_at is None and self._awaited_subscriber():
             self._matched_at = now
         matched = self._matched_at is not None and now - self._matched_at >= MATCH_GRACE_S
+        if self._hold_until is None:
+            if not self._held:
+                return
+            self._hold_until = now + self._match_wait
         if not matched and now < self._hold_until:
             return
+        who = repr(self._wait_for) if self._wait_for else 'any node'
         if not matched:
-            self.get_logger().warn('no subscriber on mocap/pedestrians within '
-                                   'mocap_match_wait: publishing anyway')
+            seen = sorted(i.node_namespace.rstrip('/') + '/' + i.node_name for i in
+                          self.get_subscriptions_info_by_topic(self.pub.topic_name))
+            self.get_logger().warn(f'no subscription of {who} on mocap/pedestrians within '
+                                   f'mocap_match_wait (subscribed: {seen or "nobody"}): '
+                                   'publishing anyway')
+        else:
+            self.get_logger().info(f'mocap/pedestrians: {who} subscribed, the first frame '
+                                   f'goes out ({len(self._held)} odometry states held)')
         held, self._held = self._held, None
         self._hold_timer.cancel()
         for msg in held:

@@ -228,7 +228,8 @@ def _odometry_run(context, mode: str, visible: bool = True) -> list[tuple]:
     for k in range(first):
         publish(k)
     node = _node(context, kind='orca', scenario='hw_oncoming_pair', step_on_odometry=True,
-                 position_noise=0.01, robot_start=[0.0, 0.0], robot_visible=visible)
+                 position_noise=0.01, robot_start=[0.0, 0.0], robot_visible=visible,
+                 mocap_wait_for_node='')
     try:
         deadline = time.monotonic() + 10.0        # matched before the node runs a callback
         while not (pub.get_subscription_count() and node.pub.get_subscription_count()) \
@@ -265,15 +266,16 @@ def test_stepped_on_odometry_the_crowd_does_not_depend_on_message_timing(context
     assert invisible[0] == one_by_one[0] and invisible[-1] != one_by_one[-1]
 
 
-def test_a_lockstep_crowd_holds_its_first_frame_until_mocap_has_a_subscriber(context) -> None:
+def test_a_lockstep_crowd_holds_its_first_frame_until_the_tracker_subscribes(context) -> None:
     """A best-effort frame published before the tracker has matched is lost in one run
-    and not in the other: the lockstep crowd waits for a subscriber, then publishes every
-    frame from the first state on."""
+    and not in the other: the lockstep crowd waits for the tracker's subscription (another
+    subscriber, such as a recorder, is not enough), then publishes every frame from the
+    first state on."""
     from szn_util.interfaces import LOCKSTEP_ODOM as LOCKSTEP_ODOM_QOS
     io = rclpy.create_node('crowd_hold_io', context=context)
     pub = io.create_publisher(Odometry, 'robot/odom', LOCKSTEP_ODOM_QOS)
     node = _node(context, kind='orca', scenario='hw_oncoming_pair', step_on_odometry=True,
-                 robot_start=[0.0, 0.0])
+                 robot_start=[0.0, 0.0], mocap_match_wait=20.0)
     executor = rclpy.executors.SingleThreadedExecutor(context=context)
     executor.add_node(io)
     executor.add_node(node)
@@ -288,13 +290,58 @@ def test_a_lockstep_crowd_holds_its_first_frame_until_mocap_has_a_subscriber(con
             pub.publish(odom)
         _spin_until(executor, lambda: node._held is not None and len(node._held) == 200, 5.0)
         assert node._held is not None and len(node._held) == 200 and node._t_ns is None
+        best_effort = rclpy.qos.QoSProfile(depth=100, reliability=(
+            rclpy.qos.ReliabilityPolicy.BEST_EFFORT))
+        recorder: list[PoseArray] = []
+        io.create_subscription(PoseArray, 'mocap/pedestrians', recorder.append, best_effort)
+        _spin_until(executor, lambda: node.pub.get_subscription_count() > 0, 5.0)
+        _spin_until(executor, lambda: False, 0.5)    # 2.5 x the grace: still held
+        assert node._held is not None and not recorder
+        tracker = rclpy.create_node('pedestrian_tracker', context=context)
+        executor.add_node(tracker)
         got: list[PoseArray] = []
-        io.create_subscription(PoseArray, 'mocap/pedestrians', got.append,
-                               rclpy.qos.QoSProfile(depth=100, reliability=(
-                                   rclpy.qos.ReliabilityPolicy.BEST_EFFORT)))
+        tracker.create_subscription(PoseArray, 'mocap/pedestrians', got.append, best_effort)
         _spin_until(executor, lambda: len(got) >= 8, 10.0)
+        tracker.destroy_node()
         stamps = [m.header.stamp.nanosec for m in got]
         assert stamps[:8] == [50_000_000 * k for k in range(8)], stamps
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        io.destroy_node()
+
+
+def test_the_lockstep_wait_counts_from_the_first_odometry(context) -> None:
+    """The launcher may start the bridge seconds after the crowd: the wait for the
+    tracker starts with the first held state, and once it is over the crowd publishes
+    anyway (nobody to wait for here)."""
+    from szn_util.interfaces import LOCKSTEP_ODOM as LOCKSTEP_ODOM_QOS
+    io = rclpy.create_node('crowd_wait_io', context=context)
+    pub = io.create_publisher(Odometry, 'robot/odom', LOCKSTEP_ODOM_QOS)
+    got: list[PoseArray] = []
+    io.create_subscription(PoseArray, 'mocap/pedestrians', got.append,
+                           rclpy.qos.QoSProfile(depth=100, reliability=(
+                               rclpy.qos.ReliabilityPolicy.BEST_EFFORT)))
+    node = _node(context, kind='orca', scenario='hw_oncoming_pair', step_on_odometry=True,
+                 robot_start=[0.0, 0.0], mocap_match_wait=0.5)
+    executor = rclpy.executors.SingleThreadedExecutor(context=context)
+    executor.add_node(io)
+    executor.add_node(node)
+    try:
+        _spin_until(executor, lambda: False, 1.0)      # twice the wait, no odometry yet
+        assert node._held == [] and not got
+        deadline = time.monotonic() + 10.0
+        while not pub.get_subscription_count() and time.monotonic() < deadline:
+            time.sleep(0.02)
+        for k in range(30):
+            odom = Odometry()
+            odom.header.stamp.nanosec = 2_000_000 * k
+            odom.pose.pose.orientation.w = 1.0
+            pub.publish(odom)
+        _spin_until(executor, lambda: bool(node._held), 2.0)
+        assert node._held, 'the first states are held, not published at once'
+        _spin_until(executor, lambda: len(got) >= 1, 5.0)
+        assert node._held is None and got[0].header.stamp.nanosec == 0
     finally:
         executor.shutdown()
         node.destroy_node()
