@@ -18,9 +18,9 @@ lock:
 
 # Retrain the shipped SZN weights from ETH/UCY (UNIV held out) into szn_planner/weights
 # (the seeds are the ones shipped; the ESN's was chosen on the validation split; every set
-# calibrated to 90 % coverage). 29 min of CPU here (user + sys: PPN 5.5, ESN 8.2, ESN
-# without STL losses 7.2, ESN without neighbours 7.9 min); the outputs are the shipped
-# files bit for bit.
+# calibrated to 90 % coverage). 29 min of CPU here (user + sys: PPN 5.5 with an optional
+# point head's 17 s that this recipe does not train, ESN 8.2, ESN without STL losses 7.2,
+# ESN without neighbours 7.9 min); the outputs are the shipped files bit for bit.
 weights: setup
 	@bash -c 'source env.sh && for m in "ppn --seed 0" "esn --seed 1" "esn --no-stl --seed 1" \
 	    "esn --no-neighbours --seed 1"; do \

@@ -266,6 +266,19 @@ def test_stepped_on_odometry_the_crowd_does_not_depend_on_message_timing(context
     assert invisible[0] == one_by_one[0] and invisible[-1] != one_by_one[-1]
 
 
+def _publish_standing_odometry(pub, n: int) -> None:
+    """Once ``pub`` has matched the crowd: n lockstep states 2 ms apart from t = 0, the
+    robot standing at the origin."""
+    deadline = time.monotonic() + 10.0
+    while not pub.get_subscription_count() and time.monotonic() < deadline:
+        time.sleep(0.02)
+    for k in range(n):
+        odom = Odometry()
+        odom.header.stamp.nanosec = 2_000_000 * k
+        odom.pose.pose.orientation.w = 1.0
+        pub.publish(odom)
+
+
 def test_a_lockstep_crowd_holds_its_first_frame_until_the_tracker_subscribes(context) -> None:
     """A best-effort frame published before the tracker has matched is lost in one run
     and not in the other: the lockstep crowd waits for the tracker's subscription (another
@@ -280,14 +293,7 @@ def test_a_lockstep_crowd_holds_its_first_frame_until_the_tracker_subscribes(con
     executor.add_node(io)
     executor.add_node(node)
     try:
-        deadline = time.monotonic() + 10.0
-        while not pub.get_subscription_count() and time.monotonic() < deadline:
-            time.sleep(0.02)
-        for k in range(200):                       # 0.4 s of 2 ms states, nobody listening
-            odom = Odometry()
-            odom.header.stamp.nanosec = 2_000_000 * k
-            odom.pose.pose.orientation.w = 1.0
-            pub.publish(odom)
+        _publish_standing_odometry(pub, 200)       # 0.4 s of 2 ms states, nobody listening
         _spin_until(executor, lambda: node._held is not None and len(node._held) == 200, 5.0)
         assert node._held is not None and len(node._held) == 200 and node._t_ns is None
         best_effort = rclpy.qos.QoSProfile(depth=100, reliability=(
@@ -330,14 +336,7 @@ def test_the_lockstep_wait_counts_from_the_first_odometry(context) -> None:
     try:
         _spin_until(executor, lambda: False, 1.0)      # twice the wait, no odometry yet
         assert node._held == [] and not got
-        deadline = time.monotonic() + 10.0
-        while not pub.get_subscription_count() and time.monotonic() < deadline:
-            time.sleep(0.02)
-        for k in range(30):
-            odom = Odometry()
-            odom.header.stamp.nanosec = 2_000_000 * k
-            odom.pose.pose.orientation.w = 1.0
-            pub.publish(odom)
+        _publish_standing_odometry(pub, 30)
         _spin_until(executor, lambda: bool(node._held), 2.0)
         assert node._held, 'the first states are held, not published at once'
         _spin_until(executor, lambda: len(got) >= 1, 5.0)

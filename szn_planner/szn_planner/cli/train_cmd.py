@@ -9,7 +9,7 @@ Example:
   szn train --model esn --heldout univ --out out/weights
   szn train --model esn --no-stl --out out/weights     # the ablation without STL losses
   szn train --model esn --no-neighbours --out out/weights  # the ablation without neighbours
-  szn train --model ppn --point-head --out out/weights  # the shipped PPN: CVAE + point head
+  szn train --model ppn --point-head --out out/weights  # CVAE + point head (not shipped)
   szn train --model ppn --point-head --cvae szn_planner/weights/ppn_univ.npz --out DIR
                                              # only a point head, on a trained PPN's CVAE
 """
@@ -46,8 +46,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              'at zero (PPN P_cv / ESN S_cv); the latent and the rest stay')
     parser.add_argument('--point-head', action='store_true',
                         help='PPN: train a deterministic point head (P_point) after the CVAE '
-                             'for the z = 0 centers and endpoint the planner uses (the '
-                             'shipped PPN\'s; README, issue 15)')
+                             'for the z = 0 centers and endpoint the planner uses (not in '
+                             'the shipped PPN; README, issue 15)')
     parser.add_argument('--cvae', type=Path, default=None,
                         help='PPN with --point-head: take the CVAE from this trained PPN file '
                              'instead of training it; only the point head is trained')

@@ -138,13 +138,17 @@ def ppn_encode(params, ops, past, ego_next, endpoint_offset):
     return ops.take(h, 0, N_Z), ops.take(h, N_Z, 2 * N_Z)
 
 
+def relative_past(ops, past):
+    """PPN's past (16) relative to its last point, the pedestrian's position at t."""
+    return past - ops.cat([ops.take(past, 14, 16)] * 8)
+
+
 def linear_extrapolation(params, ops, past):
     """PPN's optional linear skip (block P_cv, one linear layer): offsets (16) from the
     pedestrian's position at t of its 7 set centers and its endpoint, a linear function
     of its past relative to that position. Initialised to constant velocity (the last
     displacement, :func:`constant_velocity_skip`) and trained with the rest."""
-    current = ops.take(past, 14, 16)
-    return mlp(params, ops, 'P_cv', past - ops.cat([current] * 8))
+    return mlp(params, ops, 'P_cv', relative_past(ops, past))
 
 
 def ppn_decode(params, ops, past, ego_next, z):
@@ -173,8 +177,7 @@ def ppn_point(params, ops, past, ego_next):
     from the CVAE (:mod:`szn_planner.learning.point_head`)."""
     current = ops.take(past, 14, 16)
     velocity = current - ops.take(past, 12, 14)
-    residual = mlp(params, ops, 'P_point',
-                   ops.cat([past - ops.cat([current] * 8), current, ego_next]))
+    residual = mlp(params, ops, 'P_point', ops.cat([relative_past(ops, past), current, ego_next]))
     return residual + ops.cat([k * velocity for k in CV_STEPS])
 
 
@@ -239,14 +242,9 @@ def next_step_skip():
     return W, np.zeros(14)
 
 
-def shift_each_center(ops, out, offsets):
-    """Add offsets[2i:2i+2] to zonotope i's center of a 70-output block (14 offsets)."""
-    parts = []
-    for i in range(N_ZONO):
-        base = i * ZONO_WIDTH
-        parts += [ops.take(out, base, base + 2) + ops.take(offsets, 2 * i, 2 * i + 2),
-                  ops.take(out, base + 2, base + ZONO_WIDTH)]
-    return ops.cat(parts)
+def centers_of(ops, out):
+    """The 7 zonotope centers of a 70-output block, flattened (14)."""
+    return ops.cat([ops.take(out, i * ZONO_WIDTH, i * ZONO_WIDTH + 2) for i in range(N_ZONO)])
 
 
 def with_centers(ops, out, centers):
@@ -259,14 +257,14 @@ def with_centers(ops, out, centers):
     return ops.cat(parts)
 
 
+def shift_each_center(ops, out, offsets):
+    """Add offsets[2i:2i+2] to zonotope i's center of a 70-output block (14 offsets)."""
+    return with_centers(ops, out, centers_of(ops, out) + offsets)
+
+
 def shift_centers(ops, out, offset):
     """Add a 2-vector to every zonotope center of a 70-output block."""
-    parts = []
-    for i in range(N_ZONO):
-        base = i * ZONO_WIDTH
-        parts += [ops.take(out, base, base + 2) + offset,
-                  ops.take(out, base + 2, base + ZONO_WIDTH)]
-    return ops.cat(parts)
+    return shift_each_center(ops, out, ops.cat([offset] * N_ZONO))
 
 
 def touchdown_centers(centers):
