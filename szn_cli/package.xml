@@ -17,15 +17,14 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <!-- mcap, mcap-ros2-support, zstandard: pinned in requirements.txt (PyPI) -->
-  <exec_depend>python3-mcap</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>python3-zstandard</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
 
+  <exec_depend>szn_bench</exec_depend>
   <test_depend>python3-mcap-ros2-support</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>std_msgs</test_depend>

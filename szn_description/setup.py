@@ -13,6 +13,9 @@ setup(
         ('share/' + package_name, ['package.xml']),
         # for tools outside Python: $(find-pkg-share szn_description)/models/digit_like.xml
         ('share/' + package_name + '/models', glob(package_name + '/models/*.xml')),
+        # the robot envelope (what the low level was measured to walk) and the model-error
+        # GP of the planner's LIP (npz arrays + its JSON card)
+        ('share/' + package_name + '/config', glob('config/*')),
     ],
     # the model also travels inside the Python package, where load_model finds it
     package_data={package_name: ['models/*.xml']},
@@ -21,7 +24,7 @@ setup(
     maintainer='SZN-MPC maintainers',
     maintainer_email='maintainers@szn-mpc.dev',
     description='The Digit-like robot description: MJCF model, joint and site names, '
-                'RobotState, the standing pose.',
+                'RobotState, the standing pose, the robot envelope and the model-error GP.',
     license='Apache-2.0',
     extras_require={'test': ['pytest']},
 )

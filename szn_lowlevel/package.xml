@@ -14,11 +14,7 @@
   <exec_depend>ros2launch</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
-  <exec_depend>szn_cli</exec_depend>
   <exec_depend>szn_description</exec_depend>
-  <!-- the simulator only for szn walk-test and the MuJoCo bench trial, never the node -->
-  <exec_depend>szn_sim</exec_depend>
-  <exec_depend>szn_planner</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
@@ -27,12 +23,9 @@
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
-  <exec_depend>python3-sklearn</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
-  <!-- mujoco (and scikit-learn) come from PyPI: requirements.txt pins them -->
+  <!-- mujoco comes from PyPI: requirements.txt pins it -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -15,7 +15,6 @@ setup(
         # ROS 2 launch files (ros2 launch PKG FILE; the scenes of szn launch include them)
         ('share/' + package_name + '/launch', glob('launch/*.launch.yaml')),
     ],
-    # the shipped model-error GP (npz arrays + its JSON card) travels inside the package
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='SZN-MPC maintainers',
@@ -26,14 +25,6 @@ setup(
     entry_points={
         'console_scripts': [
             'lowlevel_controller = szn_lowlevel.lowlevel_node:main',
-        ],
-        'szn.commands': [
-            'walk-test = szn_lowlevel.cli.walk_test_cmd',
-            'train-gp = szn_lowlevel.cli.train_gp_cmd',
-        ],
-        # `szn bench --robot-model mujoco` (szn_sim cannot import szn_lowlevel: a cycle)
-        'szn.robot_models': [
-            'mujoco = szn_lowlevel.bench_trial:run_trial',
         ],
     },
 )

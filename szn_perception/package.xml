@@ -17,7 +17,6 @@
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
-  <exec_depend>szn_cli</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>

@@ -16,8 +16,6 @@
   <exec_depend>ros2launch</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
-  <exec_depend>szn_perception</exec_depend>
-  <exec_depend>szn_cli</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
@@ -28,6 +26,7 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
 
+  <exec_depend>szn_description</exec_depend>
   <test_depend>python3-pytest</test_depend>
 
   <export>

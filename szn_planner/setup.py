@@ -28,7 +28,6 @@ setup(
         'console_scripts': [
             'szn_prediction = szn_planner.prediction_node:main',
             'szn_mpc = szn_planner.mpc_node:main',
-            'onboard_process = szn_planner.onboard_process:main',
         ],
         'szn.commands': [
             'train = szn_planner.cli.train_cmd',

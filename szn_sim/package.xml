@@ -15,7 +15,6 @@
   <exec_depend>szn_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
   <exec_depend>szn_description</exec_depend>
-  <exec_depend>szn_cli</exec_depend>
   <exec_depend>szn_planner</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>

@@ -29,7 +29,6 @@ setup(
             'digit_bridge = szn_sim.bridge_node:main',
         ],
         'szn.commands': [
-            'bench = szn_sim.bench.bench_cmd',
             'plot = szn_sim.plot_cmd',
             'render = szn_sim.render.cmd',
         ],

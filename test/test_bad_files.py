@@ -1,7 +1,7 @@
 """Broken weight and model-error GP files give one clear line and a non-zero exit, never
 a traceback: zero bytes, cut short, a flipped byte (bad CRC), a ``.npy`` renamed ``.npz``,
 the wrong kind of file, missing (EOFError, BadZipFile, TypeError, KeyError and
-FileNotFoundError tracebacks before). Checked at the loaders (szn_cli.safe_npz,
+FileNotFoundError tracebacks before). Checked at the loaders (szn_util.safe_npz,
 load_weights, load_model_error_gp), at `szn eval --model` and at the nodes' parameters
 (`weights:=`, `esn_weights:=`, `model_error_gp:=`)."""
 from __future__ import annotations
@@ -44,7 +44,7 @@ KINDS = ['empty', 'cut', 'crc', 'npy', 'missing', 'dir']
 
 @pytest.mark.parametrize('kind', KINDS)
 def test_load_npz_says_what_is_wrong_in_one_line(tmp_path: Path, kind: str) -> None:
-    from szn_cli.safe_npz import NpzFileError, load_npz
+    from szn_util.safe_npz import NpzFileError, load_npz
     with pytest.raises(NpzFileError) as info:
         load_npz(broken(tmp_path, PPN, kind), 'weight file')
     text = str(info.value)
@@ -56,7 +56,7 @@ def test_load_npz_says_what_is_wrong_in_one_line(tmp_path: Path, kind: str) -> N
 
 @pytest.mark.parametrize('kind', KINDS)
 def test_load_weights_and_the_gp_refuse_broken_files(tmp_path: Path, kind: str) -> None:
-    from szn_planner.model_error import load_model_error_gp
+    from szn_description.model_error import load_model_error_gp
     from szn_planner.networks.weights import WeightFileError, load_weights
     with pytest.raises(WeightFileError):
         load_weights(broken(tmp_path, PPN, kind))
@@ -66,7 +66,7 @@ def test_load_weights_and_the_gp_refuse_broken_files(tmp_path: Path, kind: str) 
 
 
 def test_the_wrong_kind_of_file_is_named(tmp_path: Path) -> None:
-    from szn_planner.model_error import load_model_error_gp
+    from szn_description.model_error import load_model_error_gp
     from szn_planner.networks.weights import WeightFileError, load_weights
     with pytest.raises(ValueError, match='is not a model-error GP file'):
         load_model_error_gp(PPN)                   # a weight file given as the GP

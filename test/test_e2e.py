@@ -33,9 +33,9 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).resolve().parent / 'data'
-MOCAP_BAG = ROOT / 'bags' / 'mocap_crowd30.mcap'
-REPLAY_LAUNCH = ROOT / 'launch' / 'replay_mocap.yaml'
-REPLAY_ONE_PROCESS = ROOT / 'launch' / 'replay_mocap_one_process.yaml'
+MOCAP_BAG = ROOT / 'szn_bringup' / 'bags' / 'mocap_crowd30.mcap'
+REPLAY_LAUNCH = ROOT / 'szn_bringup' / 'scenes' / 'replay_mocap.yaml'
+REPLAY_ONE_PROCESS = ROOT / 'szn_bringup' / 'scenes' / 'replay_mocap_one_process.yaml'
 ENV = {**os.environ, 'OMP_NUM_THREADS': '1'}
 
 
@@ -50,8 +50,8 @@ def launch(args: list[str], **kw) -> subprocess.Popen:
 
 
 def read_bag(path: Path, topics: list[str]) -> dict[str, list]:
-    from szn_cli.bag.mcap_io import BagReader
-    from szn_cli.bag.ros import decoded_messages
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.ros import decoded_messages
     out: dict[str, list] = {t: [] for t in topics}
     with BagReader(path) as reader:
         present = [t.name for t in reader.summary.topics if t.name in topics]

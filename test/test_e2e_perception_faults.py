@@ -2,7 +2,8 @@
 (issue 13 items 3 and 4; about a minute per replay here).
 
 The shipped mocap bag (30 pedestrians, 13 s, the robot's touchdowns and the goal) is
-copied with a fault in the mocap stream and replayed through `launch/replay_mocap.yaml`:
+copied with a fault in the mocap stream and replayed through
+`szn_bringup/scenes/replay_mocap.yaml`:
 
 - mocap silent, all NaN, or empty for 5 s mid-run: the planner answers PERCEPTION_STALE,
   commands no more than the stale speed cap and less than in the clean replay, stops,
@@ -35,7 +36,7 @@ def faulty_bag(path: Path, fault: str) -> None:
     its mocap stream."""
     from geometry_msgs.msg import PoseArray
     from rclpy.serialization import deserialize_message, serialize_message
-    from szn_cli.bag.mcap_io import BagReader, BagWriter
+    from szn_util.bag.mcap_io import BagReader, BagWriter
     outliers = dict(OUTLIERS)
     with BagReader(MOCAP_BAG) as reader, BagWriter(path) as writer:
         for t in reader.summary.topics:

@@ -2,7 +2,7 @@
 navigation targets, and the safety metrics of `szn launch --summary` (about a minute a
 scene).
 
-`launch/hw_oncoming_pair.yaml` runs crowd_sim with the kinematic crowd: the pair must
+`szn_bringup/scenes/hw_oncoming_pair.yaml` runs crowd_sim with the kinematic crowd: the pair must
 keep its lines however close the MuJoCo robot comes, and the summary's safety metrics
 (continuous min distance, at-fault / passive intrusions, freezing, fallback rate) must be
 there and agree with each other and with the run's bag. Each scene must reach its goal
@@ -41,7 +41,7 @@ def run_scene(name: str, tmp_path: Path, record: bool = False) -> tuple:
     summary and the bag path."""
     bag, summary = tmp_path / 'run.mcap', tmp_path / 'summary.json'
     p = subprocess.run(
-        ['szn', 'launch', str(ROOT / 'launch' / f'{name}.yaml'), '--domain-id',
+        ['szn', 'launch', str(ROOT / 'szn_bringup' / 'scenes' / f'{name}.yaml'), '--domain-id',
          str(random.randint(100, 199)), '--summary', str(summary), '--timeout', '150',
          '--headless', '--color', 'never'] + (['--record', str(bag)] if record else []),
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=200)
@@ -51,8 +51,8 @@ def run_scene(name: str, tmp_path: Path, record: bool = False) -> tuple:
 
 def test_oncoming_pair_walks_its_lines_and_the_summary_has_the_safety_metrics(
         tmp_path: Path) -> None:
-    from szn_cli.bag.mcap_io import BagReader
-    from szn_cli.bag.ros import decoded_messages
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.ros import decoded_messages
 
     p, s, bag = run_scene('hw_oncoming_pair', tmp_path, record=True)
     assert_navigation_targets(p, s)

@@ -1,5 +1,5 @@
 """The packages' ROS 2 launch files (``<pkg>/launch/*.launch.yaml``, installed to
-``share/<pkg>/launch``) and the scenes of `szn launch` (``launch/*.yaml``) that include
+``share/<pkg>/launch``) and the scenes of `szn launch` (``szn_bringup/scenes/*.yaml``) that include
 them: one description of the node graph for ``ros2 launch`` and `szn launch`.
 
 - every node executable has its launch file, installed as written, plus the onboard
@@ -29,11 +29,11 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
-SCENES = sorted((ROOT / 'launch').glob('*.yaml'))
-NODE_PACKAGES = ('szn_perception', 'szn_planner', 'szn_lowlevel', 'szn_sim')
+SCENES = sorted((ROOT / 'szn_bringup' / 'scenes').glob('*.yaml'))
+NODE_PACKAGES = ('szn_perception', 'szn_planner', 'szn_lowlevel', 'szn_sim', 'szn_bringup')
 LAUNCH_FILES = sorted(p for pkg in NODE_PACKAGES for p in (ROOT / pkg / 'launch').glob('*'))
 GRAPHS = {
-    ('szn_planner', 'onboard.launch.yaml'): ['pedestrian_tracker', 'szn_prediction', 'szn_mpc'],
+    ('szn_bringup', 'onboard.launch.yaml'): ['pedestrian_tracker', 'szn_prediction', 'szn_mpc'],
     ('szn_sim', 'world.launch.yaml'): ['digit_bridge', 'crowd_sim'],
 }
 ENV = {**os.environ, 'OMP_NUM_THREADS': '1'}
@@ -323,7 +323,7 @@ def test_szn_launch_starts_an_installed_launch_file_as_ros2_launch_would() -> No
     from rcl_interfaces.srv import GetParameters
     from rclpy.executors import SingleThreadedExecutor
     domain = random.randint(100, 199)
-    proc = subprocess.Popen(['szn', 'launch', 'szn_planner', 'onboard.launch.yaml',
+    proc = subprocess.Popen(['szn', 'launch', 'szn_bringup', 'onboard.launch.yaml',
                              'namespace:=robot1', 'use_sim_time:=false', '--timeout', '120',
                              '--domain-id', str(domain), '--color', 'never'],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,

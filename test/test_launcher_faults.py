@@ -90,7 +90,7 @@ class Output:
 
 def test_kill_9_of_the_launcher_stops_every_node_and_the_bag_is_closed(
         tmp_path: Path) -> None:
-    from szn_cli.bag.mcap_io import BagReader
+    from szn_util.bag.mcap_io import BagReader
     launch_file, bag = tmp_path / 'small.yaml', tmp_path / 'run.mcap'
     launch_file.write_text(SMALL_GRAPH)
     p = subprocess.Popen(['szn', 'launch', str(launch_file), '--domain-id', str(domain()),

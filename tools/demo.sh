@@ -15,8 +15,8 @@ out=out/demo
 mkdir -p "$out"
 # a domain of its own, so that other ROS graphs on this host cannot cross-talk with it
 domain=${SZN_DEMO_DOMAIN_ID:-$((100 + RANDOM % 100))}
-echo "demo: szn launch launch/paper_scene.yaml (ROS_DOMAIN_ID $domain; node logs in $out/launch.log)"
-szn launch launch/paper_scene.yaml --headless --domain-id "$domain" \
+echo "demo: szn launch szn_bringup/scenes/paper_scene.yaml (ROS_DOMAIN_ID $domain; node logs in $out/launch.log)"
+szn launch szn_bringup/scenes/paper_scene.yaml --headless --domain-id "$domain" \
     --record "$out/paper_scene.mcap" --summary "$out/summary.json" --timeout 480 --color never \
     > "$out/launch.log" 2>&1 &
 pid=$!

@@ -2,11 +2,11 @@
 """Latency from a mocap message to the StepCommand it influences, and the CPU use of the
 onboard perception + prediction + planner, on the shipped 30-pedestrian mocap bag.
 
-  source env.sh && python tools/measure_latency.py [--bag bags/mocap_crowd30.mcap]
+  source env.sh && python tools/measure_latency.py [--bag szn_bringup/bags/mocap_crowd30.mcap]
                                                   [--one-process]
   source env.sh && python tools/measure_latency.py --no-ros [--pause 0.4]
 
-Starts `szn launch launch/replay_mocap.yaml` with the robot's settings (0.2 s solve
+Starts `szn launch szn_bringup/scenes/replay_mocap.yaml` with the robot's settings (0.2 s solve
 budget, 0.15 s prediction timeout) on a domain of its own, plays the bag in real time
 with --clock, and listens. For each touchdown: the newest detection message the tracker
 used (PedestrianTrackArray.latest_detection_stamp) is matched with its arrival (wall
@@ -16,8 +16,8 @@ the user + system time of the three node processes (/proc) from just before the 
 to just after it, divided by the bag's duration (so the idle seconds around the playback
 count against them), in % of one core. Prints a table and writes JSON (--json, default
 out/latency/latency.json). --one-process runs the three nodes in one process
-(launch/replay_mocap_one_process.yaml, szn_planner's onboard_process), whose CPU is
-then the total. The bag's /clock is published as rosbag2 publishes it (`--clock`: 40
+(szn_bringup/scenes/replay_mocap_one_process.yaml, szn_bringup's onboard_process), whose
+CPU is then the total. The bag's /clock is published as rosbag2 publishes it (`--clock`: 40
 Hz, no /clock before each message), so the nodes do not wake for a clock a robot never
 has. --no-ros times the solves alone: the bag's messages through the tracker, predictor
 and step-loop cores in this process, no graph (--pause: a sleep before each solve).
@@ -130,7 +130,7 @@ def solves_without_ros(bag: Path, pause: float, time_budget: float) -> int:
     lets the caches go cold)."""
     from geometry_msgs.msg import PoseArray, PoseStamped
     from rclpy.serialization import deserialize_message
-    from szn_cli.bag.mcap_io import BagReader
+    from szn_util.bag.mcap_io import BagReader
     from szn_msgs.msg import LipState
     from szn_perception.tracker import PedestrianTracker
     from szn_perception.tracker_config import TrackerConfig
@@ -186,7 +186,8 @@ def solves_without_ros(bag: Path, pause: float, time_budget: float) -> int:
 def main(argv: list[str] | None = None) -> int:
     """Run the measurement, print and write the results."""
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    parser.add_argument('--bag', type=Path, default=ROOT / 'bags' / 'mocap_crowd30.mcap')
+    parser.add_argument('--bag', type=Path,
+                        default=ROOT / 'szn_bringup' / 'bags' / 'mocap_crowd30.mcap')
     parser.add_argument('--json', type=Path, default=ROOT / 'out' / 'latency' /
                         'latency.json')
     parser.add_argument('--one-process', action='store_true',
@@ -211,7 +212,7 @@ def main(argv: list[str] | None = None) -> int:
     env = {**os.environ, 'OMP_NUM_THREADS': '1', 'ROS_DOMAIN_ID': str(domain_id)}
     listener = Listener(domain_id)
     graph = subprocess.Popen(
-        ['szn', 'launch', str(ROOT / 'launch' / scene), '--set',
+        ['szn', 'launch', str(ROOT / 'szn_bringup' / 'scenes' / scene), '--set',
          f'{target}.time_budget={args.time_budget}', '--set',
          f'{target}.prediction_timeout=0.15'],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
@@ -270,7 +271,7 @@ def main(argv: list[str] | None = None) -> int:
     if not end_to_end:
         print('no command could be matched to its detections', file=sys.stderr)
         return 1
-    from szn_cli.bag.mcap_io import BagReader
+    from szn_util.bag.mcap_io import BagReader
     with BagReader(args.bag) as reader:
         span = reader.summary.duration_ns * 1e-9
     result = {

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Rewrite a bag's messages of types that gained fields into the installed definitions.
 
-  python tools/migrate_bag.py bags/mocap_crowd30.mcap [more.mcap ...]
+  python tools/migrate_bag.py szn_bringup/bags/mocap_crowd30.mcap [more.mcap ...]
 
 Each message of a type whose recorded definition differs from the installed one is
 decoded with the definition stored in the bag (mcap_ros2's dynamic decoder), copied field
@@ -44,7 +44,7 @@ def _copy_into(src, dst) -> None:
 
 def _element_type(msg, field: str):
     """The class of the elements of a sequence field of an rclpy message."""
-    from szn_cli.bag.ros import message_class
+    from szn_util.bag.ros import message_class
     spec = msg.get_fields_and_field_types()[field]
     inner = spec[spec.index('<') + 1:spec.rindex('>')] if '<' in spec else spec.split('[')[0]
     return message_class(inner)
@@ -53,9 +53,9 @@ def _element_type(msg, field: str):
 def migrate(path: Path) -> dict[str, int]:
     from mcap_ros2.decoder import DecoderFactory
     from rclpy.serialization import serialize_message
-    from szn_cli.bag.definitions import installed_type_hash, message_definition
-    from szn_cli.bag.mcap_io import BagReader, BagWriter
-    from szn_cli.bag.ros import message_class
+    from szn_util.bag.definitions import installed_type_hash, message_definition
+    from szn_util.bag.mcap_io import BagReader, BagWriter
+    from szn_util.bag.ros import message_class
 
     # written under the bag's own name (the rosbag2 record names its file) in a scratch
     # directory beside it, then moved over it

@@ -29,7 +29,7 @@ from szn_planner.networks import szn
 from szn_planner.networks.shipped import resolve
 from szn_planner.prediction import PedestrianPredictor
 from szn_planner.set_calibration import distance_to_zonotope, OnlineSetCalibration
-from szn_sim.bench.episode import _histories
+from szn_bench.episode import _histories
 from szn_sim.crowd import make_crowd
 from szn_sim.crowd.scene import Scene
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Cut a time window and a topic subset out of an MCAP bag (to make the sample bags).
 
-  python tools/trim_bag.py out/run.mcap bags/mocap_crowd30.mcap --start 8 --length 12 \
+  python tools/trim_bag.py out/run.mcap szn_bringup/bags/mocap_crowd30.mcap --start 8 --length 12 \
       --topics /mocap/pedestrians /robot/lip_state /goal_pose --latched /goal_pose
 
 --start is seconds after the bag's first message. The newest message of each --latched
@@ -40,7 +40,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--retime', nargs='*', default=[],
                         help='topics (stamped messages) logged at their header stamp')
     args = parser.parse_args(argv)
-    from szn_cli.bag.mcap_io import BagReader, BagWriter
+    from szn_util.bag.mcap_io import BagReader, BagWriter
     with BagReader(args.bag) as reader:
         infos = {t.name: t for t in reader.summary.topics}
         topics = args.topics or sorted(infos)

@@ -105,7 +105,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Dispatch to the subcommand; a BagError is one clear line on stderr and exit 1."""
-    from szn_cli.bag import BagError
+    from szn_util.bag import BagError
     try:
         return args._bag(args)
     except BagError as exc:
@@ -115,8 +115,8 @@ def run(args: argparse.Namespace) -> int:
 
 def run_info(args: argparse.Namespace) -> int:
     """`szn bag info`."""
-    from szn_cli.bag.info import format_summary, summary_dict
-    from szn_cli.bag.mcap_io import BagReader
+    from szn_cli.bag_info import format_summary, summary_dict
+    from szn_util.bag.mcap_io import BagReader
     with BagReader(args.bag, recover=args.recover) as reader:
         if reader.damage:
             print(f'szn bag info: warning: recovered: {reader.damage}', file=sys.stderr)
@@ -201,8 +201,8 @@ def run_record(args: argparse.Namespace) -> int:
     """`szn bag record`."""
     from rclpy.executors import SingleThreadedExecutor
 
-    from szn_cli.bag.mcap_io import BagWriter
-    from szn_cli.bag.ros import BagRecorder, record
+    from szn_util.bag.mcap_io import BagWriter
+    from szn_util.bag.ros import BagRecorder, record
     output = Path(args.output) if args.output else DEFAULT_OUT_DIR / time.strftime(
         'bag_%Y%m%d_%H%M%S.mcap', time.gmtime())
     if args.duration is not None and not args.duration > 0:
@@ -253,8 +253,8 @@ def run_play(args: argparse.Namespace) -> int:
     """`szn bag play`."""
     from tqdm import tqdm
 
-    from szn_cli.bag.mcap_io import BagReader
-    from szn_cli.bag.ros import BagPlayer, PlayOptions
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.ros import BagPlayer, PlayOptions
     if not (args.rate > 0 and args.rate != float('inf')):
         print('szn bag play: error: --rate must be a positive number', file=sys.stderr)
         return 2

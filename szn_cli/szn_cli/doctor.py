@@ -23,6 +23,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Callable
 
+from szn_util.workspace import default_data_dir, workspace_root
+
 HELP = 'check the installation and say how to fix what is broken'
 
 OK, WARN, FAIL = 'ok', 'warn', 'fail'
@@ -40,14 +42,6 @@ class Check:
     status: str
     detail: str
     fix: str = ''
-
-
-def workspace_root() -> Path | None:
-    """The workspace root from ``SZN_WORKSPACE`` (set by env.sh), if it looks like one."""
-    root = os.environ.get('SZN_WORKSPACE')
-    if root and (Path(root) / 'env.sh').is_file():
-        return Path(root)
-    return None
 
 
 def check_python(version: tuple[int, ...] = tuple(sys.version_info)) -> Check:
@@ -204,13 +198,6 @@ def check_packages(root: Path | None) -> list[Check]:
         else:
             checks.append(Check(f'package {name}', OK, str(prefix)))
     return checks
-
-
-def default_data_dir(root: Path | None) -> Path | None:
-    """``SZN_DATA_DIR``, else ``../shared/datasets/eth_ucy`` next to the workspace."""
-    if os.environ.get('SZN_DATA_DIR'):
-        return Path(os.environ['SZN_DATA_DIR'])
-    return root.parent / 'shared' / 'datasets' / 'eth_ucy' if root else None
 
 
 def check_dataset(data_dir: Path | None) -> Check:

@@ -1,12 +1,12 @@
 """Start a node graph from a launch file: every node its own process (found like `szn
 run`), prefixed colored logs, respawn of crashed nodes, clean shutdown on Ctrl-C/SIGTERM.
 
-  szn launch launch/paper_scene.yaml --record out/demo.mcap --duration 60
+  szn launch szn_bringup/scenes/paper_scene.yaml --record out/demo.mcap --duration 60
   szn launch paper_scene --viewer                  # a name in ./launch/
   szn launch hw_stationary_and_approaching --set crowd_sim.seed=3 --summary out/s.json
   szn launch paper_scene --only crowd_sim digit_bridge      # one process group
   szn launch paper_scene --print                   # show the command lines, start nothing
-  szn launch szn_planner onboard.launch.yaml use_sim_time:=true   # as ros2 launch would
+  szn launch szn_bringup onboard.launch.yaml use_sim_time:=true   # as ros2 launch would
 
 A launch file is a scene of launch/ (goal, scenario, record, ...; it includes the
 packages' ROS 2 launch files for its nodes) or a ROS 2 launch file in the YAML format
@@ -87,9 +87,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='print the command lines and exit')
 
 
+def _scenes_dir() -> Path | None:
+    """The installed scenes of szn_bringup, None when it is not built."""
+    from szn_cli.launch.spec import ament_share, LaunchError
+    try:
+        return ament_share('szn_bringup') / 'scenes'
+    except LaunchError:          # not built or not sourced: paths only
+        return None
+
+
 def find_launch_file(name: str, rest: list[str] | None = None) -> tuple[Path, dict[str, str]]:
     """The launch file and its launch arguments from the command line: ``FILE`` (a path,
-    else ./launch/<name>[.yaml], or ``package://PKG/FILE``) or ``PACKAGE FILE`` as
+    else a scene of szn_bringup (share/szn_bringup/scenes/<name>[.yaml]), or
+    ``package://PKG/FILE``) or ``PACKAGE FILE`` as
     ``ros2 launch`` takes them (FILE in share/PACKAGE/launch), then ``NAME:=VALUE``."""
     from szn_cli.launch.spec import LaunchError, ament_share, resolve_file
     rest = list(rest or [])
@@ -100,10 +110,12 @@ def find_launch_file(name: str, rest: list[str] | None = None) -> tuple[Path, di
     elif name.startswith('package://'):
         path = resolve_file(name, Path('.'), ament_share, what='launch file')
     else:
-        path = next((c for c in (Path(name), Path('launch') / name,
-                                 Path('launch') / f'{name}.yaml') if c.is_file()), None)
+        scenes = _scenes_dir()
+        candidates = [Path(name)] + ([scenes / name, scenes / f'{name}.yaml'] if scenes else [])
+        path = next((c for c in candidates if c.is_file()), None)
         if path is None:
-            raise LaunchError(f'launch file {name!r} not found (also looked in ./launch/)')
+            where = f' (nor a scene in {scenes})' if scenes else ''
+            raise LaunchError(f'launch file {name!r} not found{where}')
     arguments: dict[str, str] = {}
     for item in rest:
         key, sep, value = item.partition(':=')
@@ -116,7 +128,7 @@ def find_launch_file(name: str, rest: list[str] | None = None) -> tuple[Path, di
 def parse_sets(items: list[str]) -> dict[str, dict[str, object]]:
     """``NODE.PARAM=VALUE`` options -> {node: {param: value}} (VALUE parsed as YAML)."""
     from szn_cli.launch.spec import LaunchError
-    from szn_cli.safe_yaml import YamlFileError, loads_yaml, short
+    from szn_util.safe_yaml import YamlFileError, loads_yaml, short
     out: dict[str, dict[str, object]] = {}
     for item in items:
         key, sep, value = item.partition('=')

@@ -14,15 +14,15 @@ from rclpy.serialization import serialize_message
 from std_msgs.msg import String
 from szn_msgs.msg import LipState, StepCommand
 
-from szn_cli.bag import BagError
-from szn_cli.bag.definitions import (field_types, full_type_name, installed_type_hash,
-                                     message_definition, msg_file, split_type)
-from szn_cli.bag.info import format_summary
-from szn_cli.bag.mcap_io import BagReader, BagWriter
-from szn_cli.bag.qos import (INFINITE_NS, QosRecord, decode_profiles, encode_profiles,
-                             playback_profile, request_for_offers)
-from szn_cli.bag.timing import PlaybackClock
-from szn_cli.bag.types import message_class
+from szn_util.bag import BagError
+from szn_util.bag.definitions import (field_types, full_type_name, installed_type_hash,
+                                      message_definition, msg_file, split_type)
+from szn_cli.bag_info import format_summary
+from szn_util.bag.mcap_io import BagReader, BagWriter
+from szn_util.bag.qos import (INFINITE_NS, QosRecord, decode_profiles, encode_profiles,
+                              playback_profile, request_for_offers)
+from szn_util.bag.timing import PlaybackClock
+from szn_util.bag.types import message_class
 
 T0 = 1_700_000_000_000_000_000  # a log time [ns]
 

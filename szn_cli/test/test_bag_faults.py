@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from szn_cli.bag import BagError
-from szn_cli.bag.mcap_io import BagReader, BagWriter
+from szn_util.bag import BagError
+from szn_util.bag.mcap_io import BagReader, BagWriter
 
 ENV = {**os.environ, 'ROS_DOMAIN_ID': str(100 + (os.getpid() + 89) % 100)}
 

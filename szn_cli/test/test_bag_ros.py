@@ -23,11 +23,11 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Header, String
 from szn_msgs.msg import PedestrianTrack, PedestrianTrackArray, StepCommand
 
-from szn_cli.bag import BagError
-from szn_cli.bag.definitions import message_definition
-from szn_cli.bag.mcap_io import BagReader, BagWriter
-from szn_cli.bag.qos import QosRecord
-from szn_cli.bag.ros import BagPlayer, decoded_messages, PlayOptions
+from szn_util.bag import BagError
+from szn_util.bag.definitions import message_definition
+from szn_util.bag.mcap_io import BagReader, BagWriter
+from szn_util.bag.qos import QosRecord
+from szn_util.bag.ros import BagPlayer, decoded_messages, PlayOptions
 
 RELIABLE = QoSProfile(depth=50)
 SENSOR = QoSProfile(depth=50, reliability=ReliabilityPolicy.BEST_EFFORT)
@@ -426,7 +426,7 @@ def test_play_skips_topics_whose_type_is_not_installed(tmp_path: Path) -> None:
 
 
 def test_definitions_compare_by_structure_not_by_comments() -> None:
-    from szn_cli.bag.definitions import definition_mismatch
+    from szn_util.bag.definitions import definition_mismatch
     installed = message_definition('szn_msgs/LipState')
     assert definition_mismatch('szn_msgs/msg/LipState', installed) == ''
     # comments and spacing do not change the bytes
@@ -446,7 +446,7 @@ def test_definitions_compare_by_structure_not_by_comments() -> None:
 
 
 def test_installed_type_hash_is_the_graphs() -> None:
-    from szn_cli.bag.definitions import installed_type_hash
+    from szn_util.bag.definitions import installed_type_hash
     ctx = rclpy.Context()
     rclpy.init(context=ctx)
     try:
@@ -468,10 +468,12 @@ def test_play_refuses_topics_recorded_with_another_definition(tmp_path: Path) ->
                          'another definition', 'cannot play /robot/lip_state.*migrate')
 
 
-@pytest.mark.parametrize('bag', sorted((Path(__file__).resolve().parents[2] / 'bags')
-                                       .glob('*.mcap')), ids=lambda p: p.name)
+SHIPPED_BAGS = Path(__file__).resolve().parents[2] / 'szn_bringup' / 'bags'
+
+
+@pytest.mark.parametrize('bag', sorted(SHIPPED_BAGS.glob('*.mcap')), ids=lambda p: p.name)
 def test_shipped_bags_match_the_installed_message_definitions(bag: Path) -> None:
-    from szn_cli.bag.definitions import definition_mismatch, installed_type_hash
+    from szn_util.bag.definitions import definition_mismatch, installed_type_hash
     with BagReader(bag) as reader:
         topics = reader.summary.topics
         assert topics

@@ -18,7 +18,7 @@ from szn_cli.launch.spec import LaunchError, command_line, load, node_parameters
 from szn_cli.launch.stats import RunStats
 from szn_cli.launch.supervisor import Child, Supervisor
 
-LAUNCH_DIR = Path(__file__).resolve().parents[2] / 'launch'
+LAUNCH_DIR = Path(__file__).resolve().parents[2] / 'szn_bringup' / 'scenes'
 
 
 def write(tmp_path: Path, name: str, text: str) -> Path:
@@ -34,6 +34,18 @@ nodes:
   - {package: pkg_a, executable: node_a, parameters: {x: 1.0, mode: fast}}
   - {package: pkg_b, executable: node_b, name: second, remappings: {a: b}, respawn: true}
 """
+
+
+def test_a_scene_is_found_by_name_in_the_installed_bringup(tmp_path, monkeypatch) -> None:
+    from szn_cli.launch_cmd import find_launch_file
+    monkeypatch.chdir(tmp_path)                 # anywhere, not the source tree
+    for name in ('paper_scene', 'paper_scene.yaml'):
+        path, arguments = find_launch_file(name)
+        assert path.parts[-3:] == ('szn_bringup', 'scenes', 'paper_scene.yaml')
+        assert path.read_bytes() == (LAUNCH_DIR / 'paper_scene.yaml').read_bytes()
+        assert arguments == {}
+    with pytest.raises(LaunchError, match=r"'no_such_scene' not found \(nor a scene in "):
+        find_launch_file('no_such_scene')
 
 
 def test_the_shipped_paper_scene_parses_with_the_paper_goal() -> None:
@@ -61,7 +73,7 @@ def test_the_oncoming_scenes_run_the_non_reactive_crowd(scene: str) -> None:
     crowd = spec.node('crowd_sim').parameters
     assert crowd['kind'] == 'kinematic' and crowd['robot_visible'] is False
     assert crowd['robot_start'] == [0.0, 0.0]
-    scenario = LAUNCH_DIR.parent / 'szn_sim' / 'config' / 'scenarios' / f'{scene}.yaml'
+    scenario = LAUNCH_DIR.parents[1] / 'szn_sim' / 'config' / 'scenarios' / f'{scene}.yaml'
     assert 'crowd: kinematic' in scenario.read_text()
 
 

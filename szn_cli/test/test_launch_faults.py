@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from szn_cli.bag.timing import RateLimit
+from szn_util.bag.timing import RateLimit
 from szn_cli.bag_cmd import parse_max_rates
 from szn_cli.launch.spec import Goal, LaunchError, load
 from szn_cli.launch.stats import RunStats
@@ -21,7 +21,7 @@ from szn_cli.launch.supervisor import Child, Supervisor
 from szn_cli.launch_cmd import EXIT_FELL, EXIT_INTERRUPTED, EXIT_NODE_FAILED, \
     EXIT_NOT_REACHED, EXIT_REACHED, exit_code, parse_goal
 
-LAUNCH_DIR = Path(__file__).resolve().parents[2] / 'launch'
+LAUNCH_DIR = Path(__file__).resolve().parents[2] / 'szn_bringup' / 'scenes'
 STATE_FALLEN, STATE_WALKING = 1, 0           # szn_msgs/LowLevelStatus
 GOAL_REACHED, ROBOT_FALLEN = 7, 9            # szn_msgs/PlannerStatus
 

@@ -1,5 +1,5 @@
 """Hostile launch files give one short line and exit code 2, quickly: invalid UTF-8,
-20,000 nested levels, an alias bomb, huge values and keys (szn_cli.safe_yaml, used by
+20,000 nested levels, an alias bomb, huge values and keys (szn_util.safe_yaml, used by
 the launch-file loader)."""
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from szn_cli.launch.spec import LaunchError, load
-from szn_cli.safe_yaml import YamlFileError, load_yaml, loads_yaml, short
+from szn_util.safe_yaml import YamlFileError, load_yaml, loads_yaml, short
 
 NODE = 'nodes: [{package: a, executable: b}]\n'
 # nine levels of ten references: 1e9 entries once expanded

@@ -10,7 +10,7 @@
     swing_clearance: 0.10       # swing apex [m]
     model_path: ''              # empty: the packaged Digit-like model
     robot: envelope             # robot envelope every StepCommand is clamped into: 'envelope'
-                                # (szn_planner/config/robot_envelope.yaml, measured), 'paper' or a file
+                                # (szn_description/config/robot_envelope.yaml, measured), 'paper' or a file
     # fall detection (szn_lowlevel.fall_detector; defaults measured against normal walking)
     fall_min_base_height: 0.6   # pelvis lower than this above the ground -> fallen [m]
     fall_max_tilt: 0.4          # pelvis z axis further than this from vertical -> fallen [rad]

@@ -7,7 +7,7 @@ joint states and odometry, so foot contact comes from the kinematics: a foot cou
 contact while its sole frame is within ``contact_height`` of the ground.
 
 The defaults have margin over normal walking, measured in-process
-(``python -m szn_lowlevel.fall_margins``: 40-step runs at -0.3, 0, 0.4, 0.7 and 1.0 m/s,
+(``python -m szn_bench.walking.fall_margins``: 40-step runs at -0.3, 0, 0.4, 0.7 and 1.0 m/s,
 +-0.26 rad turns at 0.4 m/s, +-0.1 m side steps at 0 and 0.4 m/s, a turn with a side step,
 the walk test's 6 N s pushes and the 30 N s lateral and 40 N s forward pushes the robot
 still recovers from): the pelvis stayed above 0.873 m walking and 0.866 m through the

@@ -62,7 +62,7 @@ from .controller import (JOINT_NAMES, LEFT, RIGHT, ControllerParams, JointTarget
                          WalkingController)
 from .fall_detector import FallConfig, FallDetector, Observation, damping_targets, observe
 from .lowlevel_parameters import LOWLEVEL_PARAMETERS, lowlevel_settings, LowLevelSettings
-from szn_planner.robot_envelope import RobotEnvelope, resolve
+from szn_description.robot_envelope import RobotEnvelope, resolve
 from szn_description.robot import RobotState, base_rotation
 
 

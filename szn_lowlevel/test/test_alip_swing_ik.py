@@ -8,8 +8,7 @@ from scipy.integrate import solve_ivp
 from szn_lowlevel import alip
 from szn_lowlevel.kinematics import RobotModel, rot_z
 from szn_lowlevel.swing import swing_point
-from szn_description.robot import standing_joint_positions
-from szn_sim.digit_sim import DigitSim
+from szn_description.robot import load_model, standing_joint_positions
 from szn_util.stance import LEFT, RIGHT, other
 
 M, H, T = 48.0, 0.95, 0.4
@@ -71,17 +70,18 @@ def test_swing_trajectory_ends_and_apex() -> None:
 
 
 def test_leg_ik_recovers_a_reachable_foot_pose() -> None:
-    sim = DigitSim()
+    import mujoco
+    mj = load_model()
+    data = mujoco.MjData(mj)
     rng = np.random.default_rng(0)
     q_true = standing_joint_positions() + rng.uniform(-0.2, 0.2, 12)
-    sim.data.qpos[:7] = (0, 0, 0, 1, 0, 0, 0)
-    sim.data.qpos[7:] = q_true
-    import mujoco
-    mujoco.mj_kinematics(sim.model, sim.data)
+    data.qpos[:7] = (0, 0, 0, 1, 0, 0, 0)
+    data.qpos[7:] = q_true
+    mujoco.mj_kinematics(mj, data)
     model = RobotModel()
     for side, name in enumerate(('left_foot', 'right_foot')):
-        p = sim.data.site(name).xpos.copy()
-        R = sim.data.site(name).xmat.reshape(3, 3).copy()
+        p = data.site(name).xpos.copy()
+        R = data.site(name).xmat.reshape(3, 3).copy()
         q, dq, res = model.leg_ik(side, p, R, standing_joint_positions()[6 * side:6 * side + 6],
                                   np.array([0.1, 0, 0]), np.zeros(3), iterations=15)
         assert res < 1e-6

@@ -5,7 +5,7 @@
   ros__parameters:
     mode: "decoupled"           # decoupled | coupled | dcbf
     robot: "envelope"           # step bounds: envelope (the robot's walk-tested ones,
-                                # szn_planner/config/robot_envelope.yaml) | paper | FILE
+                                # szn_description/config/robot_envelope.yaml) | paper | FILE
     min_velocity: -0.1          # backward no faster than this, whatever the robot allows [m/s]
     horizon: 4                  # N walking steps
     w_goal: 3.0                 # W1: terminal (x, y, v) toward (goal, v_terminal)

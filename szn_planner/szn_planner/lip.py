@@ -37,7 +37,7 @@ class LipParams:
     """LIP constants and the kinematic bounds the planner keeps (SI units).
 
     The defaults are the paper's table (no side steps); :meth:`from_envelope` takes the
-    bounds a robot was walk-tested within (:mod:`szn_planner.robot_envelope`)."""
+    bounds a robot was walk-tested within (:mod:`szn_description.robot_envelope`)."""
 
     com_height: float = 0.95            # H [m]; set to the simulated robot's CoM height
     step_duration: float = 0.4          # T [s]
@@ -69,7 +69,7 @@ class LipParams:
 
     @classmethod
     def from_envelope(cls, envelope) -> 'LipParams':
-        """The bounds of a :class:`szn_planner.robot_envelope.RobotEnvelope`."""
+        """The bounds of a :class:`szn_description.robot_envelope.RobotEnvelope`."""
         return cls(com_height=envelope.com_height, step_duration=envelope.step_duration,
                    v_bounds=tuple(envelope.sagittal_velocity),
                    dx_bounds=tuple(envelope.sagittal_step),

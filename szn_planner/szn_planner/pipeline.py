@@ -74,7 +74,7 @@ MPC_PARAMETERS = (
     Param('qp_solver', 'daqp', "QP solver: 'daqp' (DAQP's own package) or a CasADi "
           'conic plugin (qpoases, osqp, casadi_daqp, ...)'),
     Param('model_error_gp', '', "model-error GP (.npz) for the G_mu generators: empty: none; "
-          "'shipped': share/szn_planner/weights/model_error_gp.npz"),
+          "'shipped': share/szn_description/config/model_error_gp.npz"),
     Param('esn_weights', '', 'ESN weights (.npz); empty: the shipped esn_univ'),
     Param('ppn_weights', '', 'PPN weights for the coupled mode; empty: shipped'),
     Param('goal_tolerance', 0.3, 'stop within this of the goal [m]', (0.01, 10.0), live=True),
@@ -141,8 +141,8 @@ PREDICTION_PARAMETERS = (
 
 def robot_lip(robot: str) -> LipParams:
     """The LIP bounds of a robot profile: 'envelope', 'paper' or an envelope file
-    (:mod:`.robot_envelope`); ValueError with one line if it cannot be read."""
-    from .robot_envelope import resolve
+    (:mod:`szn_description.robot_envelope`); ValueError with one line if it cannot be read."""
+    from szn_description.robot_envelope import resolve
     return LipParams.from_envelope(resolve(robot))
 
 
@@ -174,7 +174,7 @@ def load_planner(values: dict, lip: LipParams | None = None, esn=None, ppn=None,
                  model_error=None) -> StepPlanner:
     """The step planner of ``szn_mpc`` parameter values; ``esn``/``ppn`` weights and the
     ``model_error`` function may be passed in already loaded."""
-    from .model_error import load_model_error_gp
+    from szn_description.model_error import load_model_error_gp
     from .networks.shipped import resolve
     from .networks.weights import load_weights
     v = {**defaults(MPC_PARAMETERS), **values}

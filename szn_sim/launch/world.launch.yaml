@@ -1,7 +1,7 @@
 # ROS 2 launch file (YAML format) of the simulated world: the MuJoCo robot (digit_bridge,
 # the graph's /clock) and the crowd (crowd_sim, pedestrians as mocap on /mocap/pedestrians).
 # The robot's side runs beside it: szn_lowlevel lowlevel_controller.launch.yaml and
-# szn_planner onboard.launch.yaml, all with use_sim_time:=true.
+# szn_bringup onboard.launch.yaml, all with use_sim_time:=true.
 #   ros2 launch szn_sim world.launch.yaml
 # The crowd's scene is crowd_sim.yaml's (the paper's open space); the scenes of
 # `szn launch` (launch/*.yaml) include this file and set their own.

@@ -1,7 +1,7 @@
 """Draw the storyboard of a recorded run (the paper's snapshot figure) from an MCAP bag.
 
   szn plot out/demo/paper_scene.mcap                      # 4 steps spread over the run
-  szn plot bags/demo_paper_scene.mcap --steps 10 30 50 70 -o out/plots/story.png
+  szn plot szn_bringup/bags/demo_paper_scene.mcap --steps 10 30 50 70 -o out/plots/story.png
 
 Each panel shows, at one touchdown: the robot's CoM path and the footsteps taken so far,
 its CoM plan and planned footsteps, its social zonotopes (red), the pedestrians (green,
@@ -40,7 +40,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def summary(run) -> dict:
     """The run's summary from its bag (reached goal by the last touchdown's position)."""
     import numpy as np
-    from szn_cli.launch.stats import STATUS_GOAL_REACHED
+    from szn_msgs.msg import PlannerStatus
     from szn_sim.storyboard import min_distance
     last = run.frames[-1].robot if run.frames else None
     goal_d = (math.hypot(last[0] - run.goal[0], last[1] - run.goal[1])
@@ -49,7 +49,7 @@ def summary(run) -> dict:
     st = np.asarray(run.solve_times)
     steps = run.frames[-1].step - run.frames[0].step if run.frames else 0
     return {'steps': steps, 'final_goal_distance_m': goal_d,
-            'goal_reached_status': STATUS_GOAL_REACHED in run.statuses,
+            'goal_reached_status': PlannerStatus.STATUS_GOAL_REACHED in run.statuses,
             'min_pedestrian_distance_m': None if math.isinf(md) else md,
             'solve_time_median_s': float(np.median(st)) if len(st) else None,
             'solve_time_p99_s': float(np.percentile(st, 99)) if len(st) else None,
@@ -58,9 +58,9 @@ def summary(run) -> dict:
 
 def run(args: argparse.Namespace) -> int:
     """Read, draw, print the summary."""
-    from szn_cli.bag import BagError
-    from szn_cli.bag.mcap_io import BagReader
-    from szn_cli.bag.ros import decoded_messages
+    from szn_util.bag import BagError
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.ros import decoded_messages
     from szn_sim.storyboard import TOPICS, collect, draw, pick_steps
 
     try:

@@ -1,6 +1,6 @@
 """The storyboard of a recorded run (the paper's snapshot figure) from a bag's messages.
 
-:func:`collect` turns decoded messages (``szn_cli.bag.ros.decoded_messages``) into one
+:func:`collect` turns decoded messages (``szn_util.bag.ros.decoded_messages``) into one
 :class:`Frame` per touchdown: the robot's CoM, the footsteps taken so far, the planner's
 CoM plan, planned footsteps and social zonotopes for that step, PPN's zonotopes of the
 pedestrians and the mocap detections at the touchdown. :func:`draw` plots chosen frames.

@@ -130,3 +130,13 @@ def test_a_scheduled_push_is_applied_once_at_its_time() -> None:
                 Parameter('push_impulse', value=[1.0, 2.0])])
     finally:
         rclpy.try_shutdown(context=context)
+
+
+def test_bridge_rejects_an_unknown_mode() -> None:
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        with pytest.raises(ValueError, match='lockstep'):
+            DigitBridge(context=context, parameter_overrides=[Parameter('mode', value='x')])
+    finally:
+        rclpy.try_shutdown(context=context)

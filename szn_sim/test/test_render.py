@@ -16,7 +16,7 @@ from szn_sim.render.run_data import IncompleteRun, associate, collect
 
 DATA = Path(__file__).resolve().parent / 'data'
 SHORT_BAG = DATA / 'render_short.mcap'    # 1.2 s of a paper_scene run (tools/trim_bag.py)
-DEMO_BAG = Path(__file__).resolve().parents[2] / 'bags' / 'demo_paper_scene.mcap'
+DEMO_BAG = Path(__file__).resolve().parents[2] / 'szn_bringup' / 'bags' / 'demo_paper_scene.mcap'
 
 
 def stamp(t: float) -> NS:
@@ -99,8 +99,8 @@ def test_missing_topics_and_joints_are_named() -> None:
 def _bag_truth(t: float):
     """From the bag's own messages, read here without szn_sim.render: the base position
     at t (odometry interpolated) and the detections of the mocap message stamped t."""
-    from szn_cli.bag.mcap_io import BagReader
-    from szn_cli.bag.ros import decoded_messages
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.ros import decoded_messages
     base_t, base, peds = [], [], None
     with BagReader(SHORT_BAG) as reader:
         for topic, msg, _ in decoded_messages(reader, ['/robot/odom', '/mocap/pedestrians']):
@@ -237,7 +237,7 @@ def test_an_incomplete_bag_is_one_line_naming_what_is_missing(tmp_path: Path) ->
 
 
 def test_a_bag_without_pedestrians_is_named(tmp_path: Path) -> None:
-    from szn_cli.bag.mcap_io import BagReader, BagWriter
+    from szn_util.bag.mcap_io import BagReader, BagWriter
     from szn_sim.render import cmd
     cut = tmp_path / 'robot_only.mcap'
     with BagReader(SHORT_BAG) as reader, BagWriter(cut) as writer:

@@ -3,7 +3,7 @@
 (it is not on the package index this workspace installs from).
 
 The packages install their node graphs as such files (``share/<pkg>/launch``), so
-``ros2 launch szn_planner onboard.launch.yaml`` works on an apt install of ROS 2; the
+``ros2 launch szn_bringup onboard.launch.yaml`` works on an apt install of ROS 2; the
 scenes in ``launch/`` include the same files, so the graph is described once. This module
 reads the subset of the format those files use, with the meaning ``ros2 launch`` gives it,
 and turns every ``node`` into the node mapping of a `szn launch` scene
@@ -64,7 +64,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
-from szn_cli.safe_yaml import YamlFileError, clip, load_yaml, loads_yaml, short
+from szn_util.safe_yaml import YamlFileError, clip, load_yaml, loads_yaml, short
 
 ROOT = 'launch'
 SUFFIX = '.launch.yaml'

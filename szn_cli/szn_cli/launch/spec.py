@@ -2,7 +2,7 @@
 
 A launch file lists the nodes (package, executable, parameter files, parameter overrides,
 remappings, respawn), the global ``use_sim_time``, the goal the launcher publishes and
-the crowd scenario; see ``launch/paper_scene.yaml`` for a commented example::
+the crowd scenario; see ``szn_bringup/scenes/paper_scene.yaml`` for a commented example::
 
     description: one line
     use_sim_time: true
@@ -31,7 +31,7 @@ description of the graph that ``ros2 launch`` runs too, read by ``ros_format``) 
 
     include:
       - package://szn_sim/launch/world.launch.yaml
-      - {file: package://szn_planner/launch/onboard.launch.yaml, arg: {namespace: ''}}
+      - {file: package://szn_bringup/launch/onboard.launch.yaml, arg: {namespace: ''}}
 
 Each include is read with the scene's ``use_sim_time`` as the launch argument
 ``use_sim_time`` (unless its ``arg`` gives one) and one set of launch configurations for
@@ -59,7 +59,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from szn_cli.launch import ros_format
-from szn_cli.safe_yaml import YamlFileError, clip, load_yaml, short
+from szn_util.safe_yaml import YamlFileError, clip, load_yaml, short
 
 NODE_KEYS = {'package', 'executable', 'name', 'node_name', 'parameter_files', 'parameters',
              'remappings', 'namespace', 'respawn', 'respawn_delay', 'respawn_limit',

@@ -2,7 +2,7 @@
 from a bag's messages by `szn plot`, so both print the same one-line summary.
 
 The safety metrics (continuous minimum distance, at-fault and passive intrusions,
-freezing steps, fallback rate) are :mod:`szn_cli.safety`'s, the ones `szn bench` reports.
+freezing steps, fallback rate) are :mod:`szn_bench.safety`'s, the ones `szn bench` reports.
 
 Arrival is decided from where the robot is, never from the planner's word: its odometry,
 or, in a graph without odometry (a mocap replay), the measured CoM at each touchdown. The
@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from szn_cli.safety import FALLBACK_NONE, FREEZE_SPEED, SafetyStream
+from szn_bench.safety import FALLBACK_NONE, FREEZE_SPEED, SafetyStream
 from szn_msgs.msg import LowLevelStatus, PlannerStatus
 from szn_util.interfaces import constant_names
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 def default_data_dir() -> Path:
     """$SZN_DATA_DIR, else ../shared/datasets/eth_ucy beside the workspace (as szn doctor)."""
-    from szn_cli.doctor import default_data_dir as doctor_default, workspace_root
+    from szn_util.workspace import default_data_dir as doctor_default, workspace_root
     return doctor_default(workspace_root() or Path.cwd()) or Path('eth_ucy')
 
 

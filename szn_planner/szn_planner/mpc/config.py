@@ -52,7 +52,7 @@ class MpcConfig:
     # violation: the run stops there as infeasible (and the second start or the fallback
     # takes over) instead of spending the remaining iterations on it. In the benchmark the
     # runs that ended feasible were feasible from their third iterate on, and the failing
-    # ones plateaued after one or two (launch/README.md, "Latency and CPU")
+    # ones plateaued after one or two (szn_bringup/scenes/README.md, "Latency and CPU")
     stall_iterations: int = 2
     stall_tolerance: float = 5e-3          # [m]
     elastic_weight: float = 1e4            # L1 price of a violated constraint in a QP

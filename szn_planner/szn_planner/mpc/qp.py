@@ -8,7 +8,7 @@ for CasADi's DAQP plugin, ...). Both run the same DAQP algorithm for ``daqp``, b
 CasADi route copies every dense matrix into CasADi's sparse format at each call: on the
 planner's QPs (41 variables, 48-80 rows) it took 0.71 ms median per QP against 0.11 ms
 for the direct call, with solutions equal to 1.3e-5 (measured on the QPs of one
-benchmark trial; launch/README.md, "Latency and CPU").
+benchmark trial; szn_bringup/scenes/README.md, "Latency and CPU").
 """
 from __future__ import annotations
 

@@ -56,7 +56,7 @@ def save_weights(path: Path, model: str, params: dict[str, Any], card: dict) -> 
 
 def load_weights(path: Path) -> tuple[str, dict[str, np.ndarray], dict]:
     """Read a weight file: (model name, float64 parameters, card)."""
-    from szn_cli.safe_npz import load_npz       # empty, cut, bad CRC, .npy: one line
+    from szn_util.safe_npz import load_npz       # empty, cut, bad CRC, .npy: one line
     path = Path(path)
     try:
         data = load_npz(path, 'weight file')

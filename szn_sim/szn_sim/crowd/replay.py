@@ -31,7 +31,7 @@ SPLIT = 'test'
 
 def default_data_dir() -> Path | None:
     """The ETH/UCY folder ``szn doctor`` checks: $SZN_DATA_DIR or the shared datasets."""
-    from szn_cli.doctor import default_data_dir as doctor_default, workspace_root
+    from szn_util.workspace import default_data_dir as doctor_default, workspace_root
     return doctor_default(workspace_root())
 
 

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from szn_cli.safe_yaml import load_yaml, short
+from szn_util.safe_yaml import load_yaml, short
 
 ON_ARRIVAL = ('random', 'reverse', 'stop')
 # The crowd models (szn_sim.crowd.make_crowd); a scene may name the one it is written for.

@@ -12,7 +12,7 @@ newest plan's footsteps (blue), the robot's social zonotopes (the ESN path, red)
 predicted zonotopes of the nearest pedestrians (their colour), the goal (gold) and the
 path walked (cyan); a tracking camera and an orthographic top view side by side, the
 simulation time and the planner's status burned in. The bags `szn launch` records have
-what it needs (launch/paper_scene.yaml's `record` list); a bag without the robot's or
+what it needs (szn_bringup/scenes/paper_scene.yaml's `record` list); a bag without the robot's or
 the pedestrians' topics is one error line naming them.
 """
 from __future__ import annotations
@@ -81,8 +81,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def read_run(path: Path, recover: bool = False):
     """The RecordedRun of a bag; BagError or IncompleteRun say what is wrong with it."""
-    from szn_cli.bag.mcap_io import BagReader
-    from szn_cli.bag.ros import decoded_messages
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.ros import decoded_messages
     from szn_sim.render.run_data import (TOPICS, IncompleteRun, collect, describe_missing,
                                          missing_topics)
     with BagReader(path, recover=recover) as reader:
@@ -196,7 +196,7 @@ def run(args: argparse.Namespace) -> int:
 
     import mujoco
 
-    from szn_cli.bag import BagError
+    from szn_util.bag import BagError
     from szn_sim.render.run_data import IncompleteRun
     from szn_sim.render.scene import Overlays
     from szn_sim.render.video import VideoError, VideoWriter

@@ -1,6 +1,6 @@
 """A recorded run as arrays for rendering, from a bag's decoded messages (ROS-free).
 
-:func:`collect` reads (topic, message, log time) tuples, as ``szn_cli.bag.ros.
+:func:`collect` reads (topic, message, log time) tuples, as ``szn_util.bag.ros.
 decoded_messages`` yields them, into a :class:`RecordedRun`; messages are duck-typed, so
 tests build them from ``SimpleNamespace``. Every time is the message's header stamp (the
 simulation clock in lockstep runs), never the log time: the recorder logs a message some

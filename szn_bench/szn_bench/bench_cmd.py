@@ -1,0 +1,283 @@
+"""`szn bench`: the paper's Experiment 2 at the ROM level (no ROS needed).
+
+14 x 14 m open space, goal (6, 12), start (0, U[0, 13]) with heading 0, at most 100
+steps, success within 1 m of the goal. Each trial seeds the start and the crowd from
+--seed + trial index, so every planner meets the same trials.
+
+Planners: decoupled and coupled SZN-MPC, DCBF-MPC, decoupled without the social cost and
+decoupled with the ESN trained without the STL losses (decoupled_nosocial /
+decoupled_nostl: the paper's Experiment 1 (c), --plots draws social_metric.png), and two
+floors: a blind straight-line
+walker and an ORCA robot (holonomic RVO2 agent of radius 0.5 m capped at the robot's top
+speed; --orca-radius and --orca-max-speed change them). The MPC planners run the robot's
+pipeline (szn_planner.pipeline and step_loop: the nodes' parameter defaults, delay
+compensation, the command executed one touchdown later, as the low level latches it);
+--robot picks the step bounds (default: the envelope our MuJoCo robot was walk-tested
+within; 'paper' for the paper's reproduction rows).
+
+--scenario NAME runs a scene of szn_sim/config/scenarios (or a YAML path) instead: its
+area, start, goal and pedestrians (scripted ones walk their routes) and the crowd model it
+names (e.g. kinematic: non-reactive), unless --crowd is given. Trials then vary only what
+the scene leaves random (a sampled start, random pedestrians or goals): a fully scripted
+scene with a fixed start and a non-reactive crowd repeats one trial.
+
+Safety (szn_bench.safety; robot and pedestrians move linearly between touchdowns): min
+distance is continuous; safe = never closer than 0.5 m; at-fault = share of trials with a
+step within 0.5 m of someone while walking toward them at > 0.1 m/s (passive: only other
+intrusions, in the JSON); freeze = steps slower than 0.05 m/s per trial (mean); fallb =
+share of the solves that sent a fallback step.
+
+--robot-model mujoco runs each trial with the full-order robot instead of the LIP: the
+MuJoCo Digit-like model walked by the ALIP low level in-process (szn_bench.mujoco_trial),
+every command held to the robot envelope
+as the lowlevel_controller holds it; the table then shows the falls (a fall ends a trial,
+neither safe nor reached). Only the MPC planners run there.
+
+Examples:
+  szn bench                                   # 20 trials, 30 pedestrians, social force
+  szn bench --trials 200 --jobs 2 --json out/bench.json --plots out/bench
+  szn bench --crowd orca --invisible --planners decoupled,dcbf,straight
+  szn bench --scenario hw_oncoming_pair --trials 5 --planners decoupled,dcbf
+  szn bench --robot-model mujoco --planners decoupled --trials 20
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+HELP = "the paper's planner benchmark (ROM level): SZN-MPC vs DCBF-MPC and floors"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from .episode import PLANNERS
+    parser.add_argument('--trials', type=int, default=20, help='trials per planner')
+    parser.add_argument('--pedestrians', type=int, default=30,
+                        help='crowd size (5 to 30; a scripted --scenario brings its own)')
+    parser.add_argument('--crowd', default=None,
+                        choices=['social_force', 'orca', 'replay', 'kinematic'],
+                        help='pedestrian simulator (default social_force, or the one the '
+                             '--scenario names; replay: UNIV test trajectories, kinematic: '
+                             'straight routes at constant speed; both never react to the '
+                             'robot)')
+    parser.add_argument('--scenario', default='', metavar='NAME',
+                        help='a scene of szn_sim/config/scenarios or a YAML path (default: '
+                             "the paper's 14 x 14 m open space); trials vary only what it "
+                             'leaves random (its sampled start, random pedestrians or goals)')
+    parser.add_argument('--invisible', action='store_true',
+                        help='the crowd ignores the robot (always so for replay)')
+    parser.add_argument('--sf-factor', type=float, default=None,
+                        help="social force: strength of the pedestrians' mutual repulsion "
+                             '(pysocialforce social_force.factor; default 10, calibrated so '
+                             'that close passes are as rare as in the UNIV data; the '
+                             "library's own is 5.1)")
+    parser.add_argument('--planners', default='decoupled,dcbf,straight,orca',
+                        help=f'comma-separated, from {",".join(PLANNERS)}')
+    parser.add_argument('--on-infeasible', default='evade',
+                        choices=['evade', 'stop', 'least_violation'],
+                        help='MPC planners, failed solve and no safe shifted plan: the step '
+                             'that keeps the most clearance from the predicted sets '
+                             "(default), a stop step, or the least-violation plan's first "
+                             'step when that step is collision-free')
+    parser.add_argument('--safety-distance', type=float, default=0.5,
+                        help="SZN planners: the robot's collision set covers a disc of this "
+                             'radius (d of navigation safety) [m]; 0: personal space alone')
+    parser.add_argument('--set-coverage', type=float, default=0.9,
+                        help='online calibration: inflate the first two predicted pedestrian '
+                             'sets so that this fraction of the recent observed positions '
+                             'fell inside them (0: PPN\'s sets as they are)')
+    parser.add_argument('--robot', default='envelope',
+                        help="the robot's step bounds: 'envelope' (what the MuJoCo robot was "
+                             'walk-tested within: speed, speed change, turn, side step), '
+                             "'paper' (the paper's table: 0.2 m steps, no side steps) or an "
+                             'envelope YAML file (szn walk-test --envelope)')
+    parser.add_argument('--step-length', type=float, default=None,
+                        help="override the profile's |Delta x_loc| bound per 0.4 s step [m] "
+                             "(the paper's table: 0.2, a mean speed of 0.5 m/s)")
+    parser.add_argument('--orca-max-speed', type=float, default=None,
+                        help="speed cap of the ORCA robot floor [m/s] (default: the robot "
+                             "profile's top speed; pedestrians walk 1.0-1.4)")
+    parser.add_argument('--orca-radius', type=float, default=0.5,
+                        help='radius of the ORCA robot floor [m] (pedestrians are 0.3 in its '
+                             'model: 0.5 keeps 0.8 m from their centers; 0.3 only 0.6 m, '
+                             'which real reactions eat into)')
+    parser.add_argument('--model-error-gp', default='',
+                        help="G_mu from a model-error GP: 'shipped' or a .npz (default none)")
+    parser.add_argument('--max-steps', type=int, default=100)
+    parser.add_argument('--robot-model', default='rom', metavar='NAME',
+                        help="what walks: 'rom' (the planner's LIP, exactly) or 'mujoco' "
+                             '(the MuJoCo robot walked by the ALIP low level)')
+    parser.add_argument('--seed', type=int, default=0, help='seed of trial 0')
+    parser.add_argument('--jobs', type=int, default=1, help='trials in parallel processes')
+    parser.add_argument('--json', type=Path, default=None, help='write metrics and trials')
+    parser.add_argument('--plots', type=Path, default=None,
+                        help='folder for the 4-panel figure and a storyboard')
+
+
+# --robot-model: name -> (module, its trial function), imported only when asked for (the
+# MuJoCo trial brings mujoco and the low level).
+ROBOT_MODELS = {'rom': ('szn_bench.episode', 'run_trial'),
+                'mujoco': ('szn_bench.mujoco_trial', 'run_trial')}
+
+
+def robot_model_trial(name: str):
+    """The trial function of a --robot-model ('rom': the planner's LIP, 'mujoco': the
+    MuJoCo robot and the ALIP low level); a one-line ValueError for any other name."""
+    if name not in ROBOT_MODELS:
+        raise ValueError(f'no robot model {name!r} (choose from {", ".join(ROBOT_MODELS)})')
+    from importlib import import_module
+    module, function = ROBOT_MODELS[name]
+    return getattr(import_module(module), function)
+
+
+def _run(spec, robot_model: str = 'rom'):
+    return robot_model_trial(robot_model)(spec)
+
+
+def run(args: argparse.Namespace) -> int:
+    import os
+    os.environ.setdefault('OMP_NUM_THREADS', '1')
+    from concurrent.futures import ProcessPoolExecutor
+    from functools import partial
+
+    from tqdm import tqdm
+
+    from szn_planner.threads import one_blas_thread
+
+    from szn_sim.crowd import load_scenario, NON_REACTIVE
+
+    from .episode import PLANNERS, TrialSpec
+    from .summary import four_panel, social_violins, storyboard, summarize
+
+    planners = [p.strip() for p in args.planners.split(',') if p.strip()]
+    bad = [p for p in planners if p not in PLANNERS]
+    if bad or not planners:
+        print(f'unknown planner(s) {bad}; choose from {", ".join(PLANNERS)}', file=sys.stderr)
+        return 2
+    try:
+        robot_model_trial(args.robot_model)
+    except (ImportError, ValueError) as err:
+        print(f'szn bench: --robot-model: {err}', file=sys.stderr)
+        return 2
+    if not 1 <= args.pedestrians <= 60 or args.trials < 1 or args.jobs < 1:
+        print('need 1..60 pedestrians, --trials >= 1 and --jobs >= 1', file=sys.stderr)
+        return 2
+    scene = None
+    if args.scenario:
+        try:
+            scene = load_scenario(args.scenario)
+        except ValueError as err:
+            print(f'szn bench: {err}', file=sys.stderr)
+            return 2
+    crowd = args.crowd or (scene.crowd if scene is not None and scene.crowd else
+                           'social_force')
+    if scene is not None and scene.scripted:
+        if crowd == 'replay':
+            print(f'--crowd replay: scene {scene.name!r} scripts its pedestrians',
+                  file=sys.stderr)
+            return 2
+        args.pedestrians = len(scene.pedestrians)
+    params = {}
+    if args.sf_factor is not None:
+        if crowd != 'social_force' or args.sf_factor <= 0:
+            print('--sf-factor needs --crowd social_force and a value > 0', file=sys.stderr)
+            return 2
+        params['forces'] = {'social_force': {'factor': args.sf_factor}}
+    if not 0.0 <= args.safety_distance <= 2.0:
+        print('--safety-distance must be in [0, 2] m', file=sys.stderr)
+        return 2
+    if args.step_length is not None and not 0.05 <= args.step_length <= 0.6:
+        print('--step-length must be in [0.05, 0.6] m', file=sys.stderr)
+        return 2
+    try:
+        from szn_planner.pipeline import robot_lip
+        lip = robot_lip(args.robot)
+    except ValueError as err:
+        print(f'szn bench: --robot: {err}', file=sys.stderr)
+        return 2
+    if args.orca_max_speed is None:
+        args.orca_max_speed = lip.v_bounds[1]     # the floor walks as fast as the robot
+    if not 0.05 <= args.orca_max_speed <= 3.0 or not 0.05 <= args.orca_radius <= 2.0:
+        print('--orca-max-speed must be in [0.05, 3] m/s and --orca-radius in [0.05, 2] m',
+              file=sys.stderr)
+        return 2
+    if not 0.0 <= args.set_coverage < 1.0:
+        print('--set-coverage must be in [0, 1)', file=sys.stderr)
+        return 2
+    mpc = {'safety_distance': args.safety_distance}
+    visible = not args.invisible and crowd not in NON_REACTIVE
+    one_blas_thread()
+    specs = [TrialSpec(p, crowd, args.pedestrians, visible, args.seed + i,
+                       args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible,
+                       model_error_gp=args.model_error_gp, mpc=mpc,
+                       set_coverage=args.set_coverage, orca_max_speed=args.orca_max_speed,
+                       orca_radius=args.orca_radius, step_length=args.step_length,
+                       robot=args.robot,
+                       scenario=args.scenario)
+             for p in planners for i in range(args.trials)]
+    results: dict[str, list] = {p: [] for p in planners}
+    # a bar redrawn every 0.1 s fills a log file with thousands of lines
+    bar = dict(desc='trials', unit='trial', mininterval=0.1 if sys.stderr.isatty() else 30.0)
+    try:
+        if args.jobs == 1:
+            for spec in tqdm(specs, **bar):
+                results[spec.planner].append(_run(spec, args.robot_model))
+        else:
+            trial = partial(_run, robot_model=args.robot_model)
+            with ProcessPoolExecutor(args.jobs, initializer=one_blas_thread) as pool:
+                for spec, res in tqdm(zip(specs, pool.map(trial, specs)), total=len(specs),
+                                      **bar):
+                    results[spec.planner].append(res)
+    except (ImportError, FileNotFoundError, ValueError) as err:
+        print(f'szn bench: {err}', file=sys.stderr)
+        return 1
+    condition = ((f'scenario {scene.name}, ' if scene is not None else '')
+                 + f'{crowd}{"" if args.sf_factor is None else f" x{args.sf_factor}"}, '
+                 f'{args.pedestrians} pedestrians, {"visible" if visible else "invisible"} robot'
+                 f', {args.on_infeasible} fallback, safety distance {args.safety_distance} m, '
+                 f'set coverage {args.set_coverage}'
+                 + f', robot {args.robot} (v <= {lip.v_bounds[1]:g} m/s, step '
+                 f'{args.step_length or lip.dx_bounds[1]:g} m, side step '
+                 f'{lip.lateral_step_bound if lip.lateral else 0:g} m)'
+                 + (f', ORCA robot r {args.orca_radius} m {args.orca_max_speed} m/s'
+                    if 'orca' in planners else ''))
+    if args.robot_model != 'rom':
+        condition += f', robot model {args.robot_model}'
+    summary = {p: summarize(results[p]) for p in planners}
+    falls = any('fall_rate' in s for s in summary.values())
+    print(f'\n{condition}, {args.trials} trials')
+    print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
+          f'{"p99":>8s} {"safe":>5s} {"min d":>6s} {"at-fault":>8s} {"freeze":>6s} '
+          f'{"fallb":>5s} {"social":>7s}' + (f' {"falls":>5s}' if falls else ''))
+    for p, s in summary.items():
+        st, so = s['steps_to_goal'], s['solve_time_s']
+        fb = s['fallback_rate']
+        print(f'{p:20s} {s["success_rate"]:7.0%} {st.get("median", float("nan")):6.1f} '
+              f'{s["velocity"].get("median", float("nan")):6.2f} '
+              f'{so.get("median", float("nan")) * 1e3:8.1f}ms '
+              f'{so.get("p99", float("nan")) * 1e3:6.1f}ms {s["safe_rate"]:5.0%} '
+              f'{s["min_distance_m"].get("median", float("nan")):6.2f} '
+              f'{s["at_fault_rate"]:8.0%} '
+              f'{s["freezing_steps_per_trial"].get("mean", float("nan")):6.1f} '
+              + (f'{"-":>5s} ' if fb is None else f'{fb:5.0%} ')
+              + f'{s["social_metric"].get("mean", float("nan")):7.3f}'
+              + (f' {s.get("fall_rate", 0.0):5.0%}' if falls else ''))
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(
+            {'condition': condition, 'args': {k: str(v) for k, v in vars(args).items()
+                                              if k != 'func'},
+             'summary': summary,
+             'trials': {p: [t.to_json() for t in results[p]] for p in planners}}, indent=1))
+        print(f'wrote {args.json}')
+    if args.plots:
+        args.plots.mkdir(parents=True, exist_ok=True)
+        four_panel(results, args.plots / 'benchmark.png', condition)
+        social_violins(results, args.plots / 'social_metric.png', condition)
+        first = planners[0]
+        story = _run(replace(specs[0], keep_frames=True), args.robot_model)  # trial 0
+        storyboard(story, args.plots / f'storyboard_{first}.png')
+        print(f'wrote {args.plots}/benchmark.png, social_metric.png and storyboard_{first}.png')
+    return 0

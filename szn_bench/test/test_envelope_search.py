@@ -1,0 +1,114 @@
+"""The envelope search: the shipped envelope's measured rows, jump rows judged after the
+jump, and the search logic on a stand-in robot."""
+import math
+
+import pytest
+
+from szn_bench.walking import envelope_search as es
+from szn_bench.walking.envelope_search import Case, HOLD, JUMP_AT, _inside, evaluate
+from szn_bench.walking.walk_test import simulate
+from szn_description.robot_envelope import resolve, shipped_path
+
+
+def test_shipped_envelope_was_measured() -> None:
+    env = resolve('envelope')
+    assert shipped_path().is_file()
+    assert env.source.startswith('szn walk-test --envelope')
+    rows = env.measured['rows']
+    assert len(rows) > 20 and all({'condition', 'metrics', 'pass'} <= set(r) for r in rows)
+    # the bounds come from passing rows: the top speed turned the heading bound both ways
+    v_hi, turn = env.sagittal_velocity[1], env.heading_change
+    by_name = {r['condition']: r for r in rows}
+    for sign in (1, -1):
+        assert by_name[f'v{v_hi:+.2f}_turn{sign * turn:+.2f}']['pass']
+    assert env.lateral and turn > 0.1 and env.velocity_change > 0
+    # the side step's change bound was measured while the top speed turns both ways (a
+    # 0.4 m/s reversal of vl there made the heading diverge and the robot fall)
+    k = 0.5 * env.lateral_step / env.lateral_velocity
+    changes = {(r['command']['v'], r['command']['dtheta']): r for r in rows
+               if r['kind'] == 'side_change' and r['pass'] and r['command']['side_step_other']
+               == pytest.approx(env.lateral_step - 2 * k * env.lateral_velocity_change,
+                                abs=1e-3)}
+    assert {(v_hi, turn), (v_hi, -turn), (0.0, 0.0)} <= set(changes), sorted(changes)
+    # and every row whose commands lie inside the bounds passed
+    k = 0.5 * env.lateral_step / env.lateral_velocity
+    bounds = {'v': env.sagittal_velocity, 'dv': env.velocity_change, 'turn': turn,
+              'side': env.lateral_step, 'dvl': env.lateral_velocity_change}
+    inside = 0
+    for r in rows:
+        c = r['command']
+        case = Case(r['condition'], r['kind'], c['v'], c['dtheta'], c['side_step'],
+                    c.get('v_other'), c.get('side_step_other'))
+        if _inside(case, bounds):
+            inside += 1
+            assert r['pass'], r['condition']
+    assert inside >= 10 and k == pytest.approx(0.176, abs=1e-3)
+    k = math.tanh(0.5 * math.sqrt(9.81 / 0.95) * 0.4) / math.sqrt(9.81 / 0.95)
+    assert env.lateral_step == pytest.approx(2 * k * env.lateral_velocity, abs=1e-3)
+
+
+def test_envelope_rows_jump_in_one_step_and_are_judged_on_every_step_after() -> None:
+    case = Case('jump', 'speed_change', 0.4, velocity_other=0.2, steps=JUMP_AT + 6)
+    v = [case.command(k).sagittal_velocity for k in range(JUMP_AT + HOLD + 1)]
+    assert v[:3] == [0.2, 0.2, 0.2]                   # ramped (0.2 per step) to 0.2
+    assert v[JUMP_AT - 1] == 0.2 and v[JUMP_AT] == 0.4 and v[JUMP_AT + HOLD] == 0.2
+    side = Case('side', 'side', 0.0, lateral_step=0.2)
+    assert side.command(10).lateral_velocity == pytest.approx(0.567, abs=1e-3)
+    assert side.command(0).lateral_velocity == pytest.approx(0.2)
+    row = evaluate(case, simulate(case.name, case.command, case.steps))
+    assert row['pass'] and row['failed'] == []
+    assert row['metrics']['jump_velocity_rms'] <= 0.05
+    # the LIP quantities of the commands: the jump 0.2 -> 0.4 puts the foot behind the CoM
+    k = 0.176
+    assert row['lip']['dx'][1] == pytest.approx(2 * k * 0.4, abs=2e-3)
+    assert row['lip']['u_f'][0] < 0 < row['lip']['u_f'][1]
+    assert row['lip']['dv'] == pytest.approx(0.2)
+    assert row['measured']['dx'][1] > 0.12
+    bounds = {'v': (0.0, 1.0), 'dv': 0.2, 'turn': 0.2, 'side': 0.1, 'dvl': 0.3}
+    assert _inside(case, bounds) and not _inside(case, {**bounds, 'dv': 0.1})
+
+
+class _FakeRobot:
+    """A stand-in for the MuJoCo walks: passes a row when its commands lie within a known
+    capability (turning and side-stepping shrink with speed)."""
+
+    def __init__(self) -> None:
+        self.ran: list = []
+
+    def passes(self, case) -> bool:
+        self.ran.append(case.name)
+        v = max(abs(case.velocity), abs(case.velocity_other or 0.0))
+        turn_ok = abs(case.heading_change) <= (0.35 if v <= 0.4 else 0.3 if v <= 0.9 else 0.1)
+        side_ok = abs(case.lateral_step) <= (0.25 if v <= 0.4 else 0.15)
+        if case.lateral_other is not None:
+            side_ok &= abs(case.lateral_step - case.lateral_other) <= 0.2 + 1e-9
+        if case.velocity_other is not None:
+            side_ok &= abs(case.velocity - case.velocity_other) <= 0.2 + 1e-9
+        if case.heading_change and case.lateral_step and v > 0.4:
+            side_ok &= abs(case.lateral_step) <= 0.1
+        if case.velocity < -0.2 and case.heading_change:
+            turn_ok = False                   # it cannot turn walking backward fast
+        return -0.3 <= case.velocity <= 1.2 and turn_ok and side_ok
+
+
+def test_search_logic_trades_speed_for_turning_and_shrinks_corners(monkeypatch) -> None:
+    robot = _FakeRobot()
+    search = es.Search()
+
+    def run(case):
+        if case.name not in search.rows:
+            ok = robot.passes(case)
+            lip = {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}
+            search.rows[case.name] = (case, {'pass': ok, 'lip': lip})
+        return search.rows[case.name][1]['pass']
+    monkeypatch.setattr(search, 'run', run)
+    b = search.measure()
+    # 1.2 m/s straight, but only 0.9 m/s turns 15 degrees (0.26 rad) per step
+    # backward it walks 0.3 m/s straight, but turns only at 0.2 m/s
+    assert b['v_straight'] == 1.2 and b['v'] == (-0.2, 0.9)
+    assert b['turn'] == 0.3                  # what 0.9 m/s turns (standing: 0.35)
+    assert b['side'] == 0.1                  # the corners (turning at 0.9 m/s) shrink it
+    assert b['dv'] == 0.2 and b['vl'] == pytest.approx(0.1 / (2 * 0.1763), abs=1e-3)
+    assert b['dvl'] <= 2 * b['vl'] and len(robot.ran) == len(set(robot.ran))   # each once
+    env = search.envelope(b, 'fake', 'pytest')
+    assert env.sagittal_velocity == (-0.2, 0.9) and env.lateral_step == pytest.approx(0.1)

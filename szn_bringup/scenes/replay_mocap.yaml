@@ -1,0 +1,24 @@
+# The onboard perception + prediction + planner on a recorded mocap bag (no robot, no
+# crowd): the bag supplies the pedestrian detections, the touchdowns (LipState) and the
+# goal, and its clock (`szn bag play --clock`) is the graph's time.
+#   szn launch szn_bringup/scenes/replay_mocap.yaml &
+#   szn bag play szn_bringup/bags/mocap_crowd30.mcap --clock --wait-for-subscribers 10 \
+#       --topics /mocap/pedestrians /robot/lip_state /goal_pose
+# Replays are deterministic: the tracker snapshots at the bag's touchdowns, the planner
+# waits up to 1 s of bag time for each touchdown's prediction and has a 10 s solve budget
+# (wall time; the robot's 0.2 s would make a loaded machine's replay differ), and the
+# prediction's online set calibration is off (its quantiles remember the last ~10 steps'
+# misses, so any small difference between two runs persists: with it on, the two replays
+# of the e2e test differed by ~1e-3 m/s from the 40th step on when the whole suite ran,
+# not when the test ran alone; cause not found).
+description: tracker + prediction + planner on a recorded mocap bag (sim time from the bag)
+use_sim_time: true
+include:
+  - package://szn_bringup/launch/onboard.launch.yaml        # tracker, prediction, planner
+set:
+  szn_prediction: {calibration_coverage: 0.0}
+  szn_mpc: {time_budget: 10.0, prediction_timeout: 1.0}
+node_options:                    # not restarted: a replay with a crash in it is no replay
+  pedestrian_tracker: {respawn: false}
+  szn_prediction: {respawn: false}
+  szn_mpc: {respawn: false}

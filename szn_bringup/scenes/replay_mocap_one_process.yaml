@@ -1,0 +1,15 @@
+# szn_bringup/scenes/replay_mocap.yaml with the three onboard nodes in one process (onboard_process,
+# szn_bringup's onboard_process.launch.yaml): the same nodes, names and parameters.
+#   szn launch szn_bringup/scenes/replay_mocap_one_process.yaml &
+#   szn bag play szn_bringup/bags/mocap_crowd30.mcap --clock --wait-for-subscribers 10 \
+#       --topics /mocap/pedestrians /robot/lip_state /goal_pose
+# The overrides of replay_mocap.yaml are -p values of the process: each reaches the node
+# that declares it (calibration_coverage szn_prediction, the other two szn_mpc).
+description: tracker + prediction + planner in one process on a recorded mocap bag
+use_sim_time: true
+include:
+  - package://szn_bringup/launch/onboard_process.launch.yaml
+set:
+  onboard_process: {calibration_coverage: 0.0, time_budget: 10.0, prediction_timeout: 1.0}
+node_options:                    # not restarted: a replay with a crash in it is no replay
+  onboard_process: {respawn: false}

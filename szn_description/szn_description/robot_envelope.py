@@ -1,0 +1,256 @@
+"""The robot envelope: the step commands the robot was measured to walk (ROS-free, no
+MuJoCo). It is part of the robot's description: the planner plans inside it and the low
+level holds every command to it, both from this one file and this one clamp.
+
+A :class:`RobotEnvelope` bounds the step-to-step LIP quantities of ``szn_planner.lip`` (SI
+units; the LIP of H = ``com_height``, T = ``step_duration``): the touchdown velocity along
+the heading v, the CoM step dx = k (v_q + v_{q+1}), the stance foot ahead of the CoM at
+touchdown u_f, the speed change |v_{q+1} - v_q| and heading change |dtheta| per step, the
+side step's lateral velocity |vl| beyond the periodic sway, its step |dy| = k |vl_q +
+vl_{q+1}| and its change |vl_{q+1} - vl_q| per step. ``szn walk-test --envelope OUT.yaml``
+measures one (``szn_bench.walking.envelope_search``); the planner keeps its commands inside it
+(``szn_planner.lip.LipParams.from_envelope``) and the ``lowlevel_controller`` clamps every
+command into it (:meth:`RobotEnvelope.clamp`).
+
+Files are YAML, read with ``yaml.safe_load`` only and at most :data:`MAX_FILE_BYTES`;
+every problem is a one-line ``ValueError`` naming the file and the field.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+MAX_FILE_BYTES = 1 << 20          # an envelope file is a few kB; refuse anything near 1 MiB
+PACKAGE = 'szn_description'
+SHIPPED = 'config/robot_envelope.yaml'
+PAIRS = ('sagittal_velocity', 'sagittal_step', 'sagittal_foot')
+# bounds on magnitudes: >= 0; the change bounds may be .inf (no bound, as in the paper)
+MAGNITUDES = ('velocity_change', 'heading_change', 'lateral_velocity', 'lateral_step',
+              'lateral_velocity_change')
+UNBOUNDED_OK = ('velocity_change', 'lateral_velocity_change')
+
+
+@dataclass(frozen=True)
+class RobotEnvelope:
+    """What the robot walks within its tracking targets and without a fall (SI units)."""
+
+    name: str
+    step_duration: float                       # T [s]
+    com_height: float                          # H [m]
+    sagittal_velocity: tuple[float, float]     # v at a touchdown [m/s]
+    sagittal_step: tuple[float, float]         # dx per step [m]
+    sagittal_foot: tuple[float, float]         # u_f: stance foot ahead of the CoM [m]
+    velocity_change: float                     # |v_{q+1} - v_q| per step [m/s]
+    heading_change: float                      # |dtheta| per step [rad]
+    lateral_velocity: float                    # |vl| beyond the sway [m/s]
+    lateral_step: float                        # |dy| per step [m]
+    lateral_velocity_change: float             # |vl_{q+1} - vl_q| per step [m/s]
+    # the walk-test rows behind it: condition, commands, metrics, pass
+    measured: dict = field(default_factory=dict, compare=False, hash=False)
+    source: str = ''                           # the command that produced it
+
+    def __post_init__(self) -> None:
+        _validate(self)
+
+    @property
+    def lateral(self) -> bool:
+        """Whether the envelope allows side steps at all."""
+        return self.lateral_velocity > 0.0 and self.lateral_step > 0.0
+
+    def clamp(self, sagittal_velocity: float, heading_change: float,
+              lateral_velocity: float, last_sagittal: float | None = None,
+              last_lateral: float | None = None) -> tuple[tuple[float, float, float],
+                                                          list[str]]:
+        """A step command held to the envelope: ((v, dtheta, vl), what was clamped).
+
+        The speed change and lateral-velocity change are taken against the last latched
+        command (``last_*``; None: none yet, only the absolute bounds apply). Non-finite
+        values are the caller's to refuse: they raise ValueError here."""
+        values = (sagittal_velocity, heading_change, lateral_velocity)
+        if not all(math.isfinite(v) for v in values):
+            raise ValueError(f'step command is not finite: {values}')
+        notes: list[str] = []
+        v = _clip(sagittal_velocity, *self.sagittal_velocity, 'v', notes)
+        if last_sagittal is not None and math.isfinite(self.velocity_change):
+            v = _clip(v, last_sagittal - self.velocity_change,
+                      last_sagittal + self.velocity_change, 'v change', notes)
+            # the change bound never pushes v out of the speed range (the last command may
+            # lie outside it, e.g. after the envelope was changed): the range wins
+            v = min(max(v, self.sagittal_velocity[0]), self.sagittal_velocity[1])
+        dtheta = _clip(heading_change, -self.heading_change, self.heading_change, 'dtheta',
+                       notes)
+        vl = _clip(lateral_velocity, -self.lateral_velocity, self.lateral_velocity, 'vl',
+                   notes)
+        if last_lateral is not None and math.isfinite(self.lateral_velocity_change):
+            vl = _clip(vl, last_lateral - self.lateral_velocity_change,
+                       last_lateral + self.lateral_velocity_change, 'vl change', notes)
+            vl = min(max(vl, -self.lateral_velocity), self.lateral_velocity)
+        return (v, dtheta, vl), notes
+
+    # -- files ------------------------------------------------------------------------
+    def to_dict(self) -> dict:
+        """Plain YAML-safe mapping (tuples as lists)."""
+        out = asdict(self)
+        for name in PAIRS:
+            out[name] = [float(x) for x in out[name]]
+        return out
+
+    def save(self, path: str | Path) -> Path:
+        """Write the envelope as YAML; returns the path."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        text = ('# Robot envelope (szn_description.robot_envelope.RobotEnvelope), SI units; '
+                'produced by the command in "source".\n'
+                + yaml.safe_dump(self.to_dict(), sort_keys=False, width=100))
+        path.write_text(text)
+        return path
+
+    @classmethod
+    def from_dict(cls, doc: Any, where: str = 'envelope') -> 'RobotEnvelope':
+        """Build from a mapping (as ``yaml.safe_load`` gives it); one-line ValueErrors."""
+        if not isinstance(doc, dict):
+            raise ValueError(f'{where}: expected a mapping of envelope fields, got '
+                             f'{type(doc).__name__}')
+        names = [f.name for f in fields(cls)]
+        unknown = sorted(set(map(str, doc)) - set(names))
+        if unknown:
+            raise ValueError(f'{where}: unknown field(s) {", ".join(unknown)}')
+        required = [n for n in names if n not in ('measured', 'source')]
+        missing = [n for n in required if n not in doc]
+        if missing:
+            raise ValueError(f'{where}: missing field(s) {", ".join(missing)}')
+        kw: dict[str, Any] = {}
+        for name in names:
+            if name not in doc:
+                continue
+            value = doc[name]
+            if name in PAIRS:
+                if (not isinstance(value, (list, tuple)) or len(value) != 2
+                        or not all(_is_number(x) for x in value)):
+                    raise ValueError(f'{where}: field {name} must be a [low, high] pair of '
+                                     f'numbers, got {value!r}')
+                value = (float(value[0]), float(value[1]))
+            elif name in ('name', 'source'):
+                if not isinstance(value, str):
+                    raise ValueError(f'{where}: field {name} must be a string')
+            elif name == 'measured':
+                if not isinstance(value, dict):
+                    raise ValueError(f'{where}: field measured must be a mapping')
+            else:
+                if not _is_number(value):
+                    raise ValueError(f'{where}: field {name} must be a number, got '
+                                     f'{value!r}')
+                value = float(value)
+            kw[name] = value
+        try:
+            return cls(**kw)
+        except ValueError as exc:
+            raise ValueError(f'{where}: {exc}') from None
+
+    @classmethod
+    def load(cls, path: str | Path) -> 'RobotEnvelope':
+        """Read an envelope YAML file (safe_load only, size-capped)."""
+        path = Path(path)
+        try:
+            size = path.stat().st_size
+        except OSError as exc:
+            raise ValueError(f'{path}: cannot read the envelope file ({exc.strerror})') from None
+        if size > MAX_FILE_BYTES:
+            raise ValueError(f'{path}: {size} bytes, more than an envelope file may hold '
+                             f'({MAX_FILE_BYTES})')
+        try:
+            doc = yaml.safe_load(path.read_text())
+        except (yaml.YAMLError, UnicodeDecodeError) as exc:
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            raise ValueError(f'{path}: not valid YAML ({first})') from None
+        return cls.from_dict(doc, str(path))
+
+
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+NOTE_TOLERANCE = 1e-6   # a value this close to a bound is held to it without a warning
+
+
+def _clip(value: float, lo: float, hi: float, what: str, notes: list[str]) -> float:
+    clipped = min(max(value, lo), hi)
+    # a planner at a bound computes it in its own floats: a last-digit excess is no news
+    if abs(clipped - value) > NOTE_TOLERANCE:
+        notes.append(f'{what} {value:.3f} -> {clipped:.3f}')
+    return clipped
+
+
+def _validate(env: RobotEnvelope) -> None:
+    """One-line ValueErrors with the field name (the dataclass is frozen: checked once)."""
+    if not isinstance(env.name, str) or not env.name:
+        raise ValueError('field name must be a non-empty string')
+    for name in ('step_duration', 'com_height'):
+        value = getattr(env, name)
+        if not _is_number(value) or not math.isfinite(value) or value <= 0:
+            raise ValueError(f'field {name} must be finite and > 0, got {value!r}')
+    for name in PAIRS:
+        pair = getattr(env, name)
+        if (not isinstance(pair, tuple) or len(pair) != 2
+                or not all(_is_number(x) and math.isfinite(x) for x in pair)):
+            raise ValueError(f'field {name} must be a finite (low, high) pair, got {pair!r}')
+        if pair[0] > pair[1]:
+            raise ValueError(f'field {name}: low {pair[0]} above high {pair[1]}')
+    for name in MAGNITUDES:
+        value = getattr(env, name)
+        if not _is_number(value) or math.isnan(value):
+            raise ValueError(f'field {name} must be a number, got {value!r}')
+        if value < 0:
+            raise ValueError(f'field {name} is a bound on a magnitude: must be >= 0, '
+                             f'got {value}')
+        if math.isinf(value) and name not in UNBOUNDED_OK:
+            raise ValueError(f'field {name} must be finite, got {value}')
+    if not isinstance(env.measured, dict):
+        raise ValueError('field measured must be a mapping')
+    if not isinstance(env.source, str):
+        raise ValueError('field source must be a string')
+
+
+# The SZN-MPC paper's parameter table: no side steps, no speed-change bound.
+PAPER = RobotEnvelope(
+    name='paper', step_duration=0.4, com_height=0.95,
+    sagittal_velocity=(-0.1, 1.0), sagittal_step=(-0.2, 0.2), sagittal_foot=(-0.1, 0.4),
+    velocity_change=math.inf, heading_change=math.radians(15.0),
+    lateral_velocity=0.0, lateral_step=0.0, lateral_velocity_change=0.0,
+    source="the SZN-MPC paper's parameter table")
+
+
+def shipped_path(relative: str = SHIPPED) -> Path:
+    """A file this package ships (default: ``robot_envelope.yaml``): the installed share
+    folder's, else the one next to the sources (a source checkout)."""
+    try:
+        from ament_index_python.packages import (PackageNotFoundError,
+                                                 get_package_share_directory)
+        try:
+            path = Path(get_package_share_directory(PACKAGE)) / relative
+            if path.is_file():
+                return path
+        except PackageNotFoundError:
+            pass
+    except ImportError:           # no ROS in this environment: the source tree only
+        pass
+    return Path(__file__).resolve().parents[1] / relative
+
+
+def resolve(name_or_path: str | Path) -> RobotEnvelope:
+    """'envelope' (the shipped, measured file), 'paper' (:data:`PAPER`) or a YAML path."""
+    text = str(name_or_path).strip()
+    if text == 'paper':
+        return PAPER
+    if text == 'envelope':
+        return RobotEnvelope.load(shipped_path())
+    if not text:
+        raise ValueError("robot envelope: empty name (use 'envelope', 'paper' or a path)")
+    return RobotEnvelope.load(Path(text).expanduser())
+
+
+__all__ = ['MAX_FILE_BYTES', 'PAPER', 'RobotEnvelope', 'resolve', 'shipped_path']

@@ -1,0 +1,108 @@
+"""The robot envelope: file round trip, one-line errors for bad files, the paper's table
+and the clamp."""
+import dataclasses
+import math
+
+import pytest
+
+from szn_description.robot_envelope import MAX_FILE_BYTES, PAPER, RobotEnvelope, resolve
+
+ENV = RobotEnvelope(
+    name='test', step_duration=0.4, com_height=0.95, sagittal_velocity=(-0.2, 1.2),
+    sagittal_step=(-0.07, 0.42), sagittal_foot=(-0.1, 0.3), velocity_change=0.4,
+    heading_change=0.3, lateral_velocity=0.5, lateral_step=0.18,
+    lateral_velocity_change=0.4, measured={'rows': [{'condition': 'v+1.20', 'pass': True}]},
+    source='pytest')
+
+GOOD = ENV.to_dict()
+
+
+def _write(tmp_path, text: str):
+    path = tmp_path / 'env.yaml'
+    path.write_text(text)
+    return path
+
+
+def test_round_trip(tmp_path) -> None:
+    path = ENV.save(tmp_path / 'sub' / 'env.yaml')
+    back = RobotEnvelope.load(path)
+    assert back == ENV and back.measured == ENV.measured and back.source == 'pytest'
+    assert isinstance(back.sagittal_velocity, tuple)
+    assert resolve(str(path)) == ENV
+    # the paper's unbounded speed change survives YAML as .inf
+    paper = RobotEnvelope.load(PAPER.save(tmp_path / 'paper.yaml'))
+    assert paper == PAPER and math.isinf(paper.velocity_change) and not paper.lateral
+
+
+def test_paper_profile_is_the_papers_table() -> None:
+    assert resolve('paper') is PAPER
+    assert PAPER.sagittal_velocity == (-0.1, 1.0) and PAPER.sagittal_step == (-0.2, 0.2)
+    assert PAPER.sagittal_foot == (-0.1, 0.4)
+    assert PAPER.heading_change == pytest.approx(math.radians(15.0))
+    assert PAPER.lateral_velocity == PAPER.lateral_step == PAPER.lateral_velocity_change == 0
+
+
+@pytest.mark.parametrize('text, words', [
+    ('- 1\n- 2\n', ['mapping']),
+    ('name: x\n', ['missing', 'step_duration']),
+    ('{}'.format({**GOOD, 'color': 'red'}), ['unknown', 'color']),
+    ('{}'.format({**GOOD, 'heading_change': '.nan'}).replace("'.nan'", '.nan'),
+     ['heading_change', 'number']),
+    ('{}'.format({**GOOD, 'step_duration': '.inf'}).replace("'.inf'", '.inf'),
+     ['step_duration', 'finite']),
+    ('{}'.format({**GOOD, 'lateral_step': -0.1}), ['lateral_step', '>= 0']),
+    ('{}'.format({**GOOD, 'lateral_velocity': '.inf'}).replace("'.inf'", '.inf'),
+     ['lateral_velocity', 'finite']),
+    ('{}'.format({**GOOD, 'sagittal_velocity': [1.0, -1.0]}), ['sagittal_velocity', 'above']),
+    ('{}'.format({**GOOD, 'sagittal_foot': [0.1]}), ['sagittal_foot', 'pair']),
+    ('{}'.format({**GOOD, 'com_height': 'tall'}), ['com_height', 'number']),
+    ('{}'.format({**GOOD, 'measured': [1, 2]}), ['measured', 'mapping']),
+    ('name: [unclosed\n', ['not valid YAML']),
+    ('!!python/object/apply:os.system ["echo hi"]\n', ['not valid YAML']),
+])
+def test_bad_files_give_one_line_value_errors(tmp_path, text, words) -> None:
+    path = _write(tmp_path, text)
+    with pytest.raises(ValueError) as info:
+        RobotEnvelope.load(path)
+    message = str(info.value)
+    assert '\n' not in message and str(path) in message
+    for w in words:
+        assert w in message
+
+
+def test_missing_and_oversized_files_are_refused(tmp_path) -> None:
+    with pytest.raises(ValueError, match='cannot read'):
+        RobotEnvelope.load(tmp_path / 'none.yaml')
+    big = _write(tmp_path, '#' * (MAX_FILE_BYTES + 1))
+    with pytest.raises(ValueError, match='more than an envelope file may hold'):
+        resolve(str(big))
+    with pytest.raises(ValueError, match='empty'):
+        resolve('  ')
+
+
+def test_constructor_validates_too() -> None:
+    with pytest.raises(ValueError, match='heading_change'):
+        dataclasses.replace(ENV, heading_change=-0.1)
+    with pytest.raises(ValueError, match='velocity_change'):
+        dataclasses.replace(ENV, velocity_change=math.nan)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        ENV.heading_change = 1.0
+
+
+def test_clamp_holds_each_bound_and_keeps_good_commands() -> None:
+    (v, dtheta, vl), notes = ENV.clamp(0.5, 0.1, 0.2, last_sagittal=0.4, last_lateral=0.1)
+    assert (v, dtheta, vl) == (0.5, 0.1, 0.2) and notes == []
+    (v, dtheta, vl), notes = ENV.clamp(5.0, -0.9, 2.0)
+    assert (v, dtheta, vl) == (1.2, -0.3, 0.5) and len(notes) == 3
+    # speed change and lateral-velocity change against the last latched command
+    (v, _, vl), notes = ENV.clamp(1.2, 0.0, -0.5, last_sagittal=0.2, last_lateral=0.3)
+    assert v == pytest.approx(0.6) and vl == pytest.approx(-0.1)
+    assert any('v change' in n for n in notes) and any('vl change' in n for n in notes)
+    # the paper has no speed-change bound and no side steps
+    (v, _, vl), _ = PAPER.clamp(1.0, 0.0, 0.3, last_sagittal=0.0, last_lateral=0.0)
+    assert v == 1.0 and vl == 0.0
+    with pytest.raises(ValueError, match='finite'):
+        ENV.clamp(math.nan, 0.0, 0.0)
+    # a last-digit excess over a bound is held to it silently
+    (v, _, vl), notes = ENV.clamp(1.2 + 1e-12, 0.0, 0.5 + 1e-12)
+    assert (v, vl) == (1.2, 0.5) and notes == []

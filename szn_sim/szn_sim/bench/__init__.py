@@ -1,1 +1,0 @@
-"""The ROM-level planner benchmark (paper Experiment 2): trials, metrics, figures."""
