@@ -135,7 +135,8 @@ def solves_without_ros(bag: Path, pause: float, time_budget: float) -> int:
     from szn_perception.tracker import PedestrianTracker
     from szn_perception.tracker_config import TrackerConfig
     from szn_planner import pipeline
-    from szn_planner.mpc.scene import EgoState, Pedestrians
+    from szn_planner.mpc.scene import EgoState
+    from szn_planner.onboard import OnboardPipeline
     from szn_planner.prediction import TrackInput
     from szn_planner.step_loop import Touchdown
     from szn_planner.threads import one_blas_thread
@@ -143,7 +144,8 @@ def solves_without_ros(bag: Path, pause: float, time_budget: float) -> int:
     one_blas_thread()
     values = {'time_budget': time_budget}
     loop = pipeline.step_loop(pipeline.load_planner(values), values)
-    predictor = pipeline.load_predictor({'calibration_coverage': 0.0})   # as the replay
+    onboard = OnboardPipeline(pipeline.load_predictor({'calibration_coverage': 0.0}),
+                              loop)                                      # as the replay
     tracker = PedestrianTracker(TrackerConfig())
     rows = []
     with BagReader(bag) as reader:
@@ -159,19 +161,17 @@ def solves_without_ros(bag: Path, pause: float, time_budget: float) -> int:
                 lip = deserialize_message(data, LipState)
                 t = to_seconds(lip.header.stamp)
                 snap = tracker.snapshot(t, (lip.x, lip.y))
-                ego_next, _ = loop.conditioning_step(int(lip.step_index) + 1)
                 tracks = [TrackInput(k.track_id, k.history, k.history_valid)
                           for k in snap.tracks]
-                pred = predictor.predict(np.array([lip.x, lip.y]), ego_next, tracks, time=t)
-                peds = Pedestrians.from_predictions(
-                    pred.predictions, {k.track_id: k.history for k in snap.tracks})
                 td = Touchdown(EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading,
                                         lip.lateral_velocity), int(lip.step_index),
                                int(lip.stance_foot))
                 if pause > 0:
                     time.sleep(pause)
-                plan = loop.on_touchdown(td, peds).plan
-                rows.append((plan.solve_time, plan.iterations, len(peds), plan.message))
+                result = onboard.on_touchdown(td, tracks, time=t)
+                plan = result.plan
+                rows.append((plan.solve_time, plan.iterations, len(result.pedestrians),
+                             plan.message))
     if not rows:
         print(f'{bag}: no /robot/lip_state message: nothing to solve', file=sys.stderr)
         return 1

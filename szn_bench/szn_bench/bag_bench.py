@@ -5,7 +5,7 @@ Publishes geometry_msgs/PoseArray (30 poses) at 100 Hz and a StepCommand every 0
 (drops, file size), the recorder's CPU use, and how closely `szn bag play` reproduces the
 recorded inter-message gaps at rate 1. Prints numbers; asserts nothing.
 
-  source env.sh && python szn_cli/benchmarks/bench_bag.py --seconds 10
+  source env.sh && python -m szn_bench.bag_bench --seconds 10
 """
 import argparse
 import os

@@ -22,16 +22,17 @@ from dataclasses import asdict, dataclass, field, replace
 import numpy as np
 
 from szn_bench import safety
+from szn_description.model_error import load_model_error_gp
 from szn_planner import pipeline
 from szn_planner.lip import LipParams, foot_positions, rollout, toward_goal_controls
-from szn_description.model_error import load_model_error_gp
 from szn_planner.mpc.planner import gp_model_error
-from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, Pedestrians, STATUS_OK
-from szn_util.stance import LEFT
+from szn_planner.mpc.scene import EgoState, FALLBACK_NONE, STATUS_OK
 from szn_planner.networks.shipped import resolve
 from szn_planner.networks.weights import load_weights
+from szn_planner.onboard import OnboardPipeline
 from szn_planner.prediction import TrackInput
 from szn_planner.step_loop import Command, Touchdown
+from szn_util.stance import LEFT
 
 PLANNERS = ('decoupled', 'coupled', 'dcbf', 'decoupled_nosocial', 'decoupled_nostl', 'straight',
             'orca')
@@ -129,7 +130,7 @@ def robot_lip(spec: TrialSpec) -> LipParams:
     return lip
 
 
-def _step_loop_for(spec: TrialSpec, lip: LipParams):
+def step_loop_for(spec: TrialSpec, lip: LipParams):
     """The szn_mpc pipeline of an MPC planner name (None for the floors)."""
     if spec.planner in ('straight', 'orca'):
         return None
@@ -147,7 +148,7 @@ def _step_loop_for(spec: TrialSpec, lip: LipParams):
     return pipeline.step_loop(planner, values)
 
 
-def _histories(log: list[dict[int, np.ndarray]], ids) -> dict[int, TrackInput]:
+def histories(log: list[dict[int, np.ndarray]], ids) -> dict[int, TrackInput]:
     """8-step histories of the given ids, oldest first; missing early samples repeat
     the first one seen and are flagged unobserved."""
     tracks = {}
@@ -205,10 +206,13 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
                        **spec.crowd_params)
     goal = np.asarray(scene.robot_goal, dtype=float)
     x = np.array([scene.robot_start[0], scene.robot_start[1], 0.0, 0.0, 0.0])
-    loop = _step_loop_for(spec, lip)
+    loop = step_loop_for(spec, lip)
+    onboard = None
     if loop is not None:
         loop.set_goal(goal)
-    predictor = pipeline.load_predictor({'calibration_coverage': spec.set_coverage}, T)
+        onboard = OnboardPipeline(
+            pipeline.load_predictor({'calibration_coverage': spec.set_coverage}, T), loop)
+        sensory_radius = onboard.predictor.sensory_radius
     res = TrialResult(spec=asdict(spec), reached=False, steps=0, start=x[:2].tolist(),
                       goal=goal.tolist())
     log: list[dict[int, np.ndarray]] = [dict(zip(crowd.ids.tolist(), crowd.positions))]
@@ -218,23 +222,20 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     safety_log = safety.SafetyLog()
     for step in range(spec.max_steps):
         ids = crowd.ids
-        near = ids[np.linalg.norm(crowd.positions - x[:2], axis=1) <= predictor.sensory_radius]
-        tracks = _histories(log, near.tolist())
         plan, peds = None, None
-        if loop is not None:
-            ego_next, _ = loop.conditioning_step(step)
-            pred = predictor.predict(x[:2], ego_next, list(tracks.values()), time=step * T)
-            peds = Pedestrians.from_predictions(
-                pred.predictions, {i: t.history for i, t in tracks.items()})
+        if onboard is not None:
+            near = ids[np.linalg.norm(crowd.positions - x[:2], axis=1) <= sensory_radius]
+            tracks = histories(log, near.tolist())
             # the low level executes the command latched at this touchdown: the one sent
             # at the previous one (none yet: it steps in place)
             executing = loop.last_command
             if executing is None or executing.step_index != step:
                 executing = Command(step, 0.0, 0.0, 0.0, step % 2)
-            result = loop.on_touchdown(Touchdown(EgoState(*x), step, step % 2), peds)
+            result = onboard.on_touchdown(Touchdown(EgoState(*x), step, step % 2),
+                                          list(tracks.values()), time=step * T)
             if not loop.delay_compensation:
                 executing = result.command      # a low level that waits for the command
-            plan = result.plan
+            plan, peds = result.plan, result.pedestrians
             x_next = rollout(lip, x, executing.control(lip, x[2], x[4])[None])[1]
             res.record_plan(plan)
         elif spec.planner == 'straight':
@@ -249,7 +250,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
                                0.0])
         robot_vel = (x_next[:2] - x[:2]) / T
         if spec.keep_frames:       # robot and crowd at the same instant, the plan from it
-            res.frames.append(_frame(x, plan, crowd, peds))
+            res.frames.append(frame(x, plan, crowd, peds))
         before = crowd.ids, crowd.positions
         crowd.step(T, x[:2], robot_vel)
         # the robot walks linearly from x to x_next, the pedestrians between their rows
@@ -267,7 +268,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
             res.reached = True
             break
     if spec.keep_frames:
-        res.frames.append(_frame(x, None, crowd, None))
+        res.frames.append(frame(x, None, crowd, None))
     res.min_distance = safety_log.min_distance
     res.at_fault_intrusions = safety_log.at_fault_intrusions
     res.passive_intrusions = safety_log.passive_intrusions
@@ -275,7 +276,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     return res
 
 
-def _frame(x, plan, crowd, peds) -> dict:
+def frame(x, plan, crowd, peds) -> dict:
     """What the storyboard draws of one step (before the crowd moves)."""
     f = {'robot': x.tolist(), 'pedestrians': crowd.positions.tolist()}
     if peds is not None and len(peds):   # PPN's set for the end of the first step

@@ -35,24 +35,23 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from szn_bench import safety
-from szn_planner import pipeline
-from szn_planner.lip import LipParams
-from szn_planner.mpc.scene import EgoState, Pedestrians
-from szn_planner.step_loop import Touchdown as PlannerTouchdown
-from szn_bench import episode
+from szn_bench import episode, safety
 from szn_bench.episode import TrialResult, TrialSpec
-from szn_sim.crowd import make_crowd
-from szn_sim.crowd.scene import load_scenario, Scene
-from szn_sim.digit_sim import DigitSim
-
 from szn_bench.walking.walk_test import CONTROL_PERIOD, FALL_COM_HEIGHT, FALL_TILT, tilt
+from szn_description.robot_envelope import resolve as resolve_envelope, RobotEnvelope
 from szn_lowlevel.controller import (ControllerParams, StepCommand, Touchdown,
                                      WalkingController)
-from szn_description.robot_envelope import resolve as resolve_envelope, RobotEnvelope
 # the lowlevel_controller node's own clamp (the module imports rclpy: the bench runs in
 # the workspace's ROS environment)
 from szn_lowlevel.lowlevel_node import hold_to_envelope
+from szn_planner import pipeline
+from szn_planner.lip import LipParams
+from szn_planner.mpc.scene import EgoState
+from szn_planner.onboard import OnboardPipeline
+from szn_planner.step_loop import Touchdown as PlannerTouchdown
+from szn_sim.crowd import make_crowd
+from szn_sim.crowd.scene import load_scenario, Scene
+from szn_sim.digit_sim import DigitSim
 
 SAMPLE_TICKS = 10          # the CoM is sampled every 10 ticks (50 Hz) for the safety metrics
 CROWD_TICKS = 50           # the crowd advances every 50 ticks (0.1 s, its max sub-step)
@@ -197,10 +196,10 @@ class _Trial:
         self.goal = np.asarray(scene.robot_goal, dtype=float)
         # the ROM trial starts at heading 0 (episode.run_trial's x_0)
         self.frame = SceneFrame(tuple(float(c) for c in scene.robot_start), 0.0)
-        self.loop = episode._step_loop_for(spec, self.lip)
-        self.loop.set_goal(self.goal)
-        self.predictor = pipeline.load_predictor(
-            {'calibration_coverage': spec.set_coverage}, T)
+        loop = episode.step_loop_for(spec, self.lip)
+        loop.set_goal(self.goal)
+        self.onboard = OnboardPipeline(
+            pipeline.load_predictor({'calibration_coverage': spec.set_coverage}, T), loop)
         mpc = {**pipeline.defaults(pipeline.MPC_PARAMETERS), **spec.mpc}
         self.personal_space = (mpc['personal_space_a'], mpc['personal_space_b'])
         self.res = RobotTrialResult(spec=asdict(spec), reached=False, steps=0,
@@ -250,20 +249,18 @@ class _Trial:
         if q >= spec.max_steps:
             return True
         self.log.append(dict(zip(ids.tolist(), positions)))
-        near = ids[np.linalg.norm(positions - com, axis=1) <= self.predictor.sensory_radius]
-        tracks = episode._histories(self.log, near.tolist())
-        ego_next, _ = self.loop.conditioning_step(q)
-        pred = self.predictor.predict(com, ego_next, list(tracks.values()), time=t)
-        peds = Pedestrians.from_predictions(pred.predictions,
-                                            {i: tr.history for i, tr in tracks.items()})
+        near = ids[np.linalg.norm(positions - com, axis=1)
+                   <= self.onboard.predictor.sensory_radius]
+        tracks = episode.histories(self.log, near.tolist())
         x = EgoState(float(com[0]), float(com[1]), float(event.velocity), heading,
                      float(event.lateral_velocity))
-        result = self.loop.on_touchdown(PlannerTouchdown(x, q, event.stance), peds)
-        plan = result.plan
+        result = self.onboard.on_touchdown(PlannerTouchdown(x, q, event.stance),
+                                           list(tracks.values()), time=t)
+        plan, peds = result.plan, result.pedestrians
         res.record_plan(plan)
         if spec.keep_frames:      # the storyboard's frame: robot, crowd and plan, this instant
-            res.frames.append(episode._frame(x.as_array(), plan,
-                                             SimpleNamespace(positions=positions), peds))
+            res.frames.append(episode.frame(x.as_array(), plan,
+                                            SimpleNamespace(positions=positions), peds))
         cmd = result.command
         # held to the envelope against the command latched for the current step, as the
         # lowlevel_controller holds it; the controller latches it at the next touchdown

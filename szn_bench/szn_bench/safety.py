@@ -1,9 +1,8 @@
 """Navigation-safety metrics of a robot walking among pedestrians (ROS-free, numpy only).
 
-One implementation for the ROM benchmark (`szn bench`, ``szn_bench``) and for the live
-graph's run summary (`szn launch --summary`, :class:`szn_cli.launch.stats.RunStats`). It
-lives in szn_cli because szn_sim depends on szn_cli (``szn_sim/package.xml``), so szn_cli
-cannot import szn_sim.
+One implementation for the benchmarks (`szn bench` with either robot model) and for the
+live graph's run summary (`szn launch --summary`, :class:`szn_cli.launch.stats.RunStats`,
+the command line above this package).
 
 Between two sample instants the robot and every pedestrian move linearly; the metrics of
 such an interval are exact (closed form, no sub-sampling):

@@ -6,7 +6,7 @@
 # file (szn_lowlevel lowlevel_controller.launch.yaml): it is bound to the robot's joints
 # (the simulator's, or the hardware's), while this graph runs the same against the
 # simulator, the robot or a recorded bag (szn_bringup/scenes/replay_mocap.yaml replays mocap through
-# it with no low level). The scenes of `szn launch` (launch/*.yaml) include this file.
+# it with no low level). The scenes of `szn launch` (szn_bringup/scenes/*.yaml) include this file.
 launch:
   - arg:
       name: use_sim_time

@@ -2,13 +2,13 @@
 run`), prefixed colored logs, respawn of crashed nodes, clean shutdown on Ctrl-C/SIGTERM.
 
   szn launch szn_bringup/scenes/paper_scene.yaml --record out/demo.mcap --duration 60
-  szn launch paper_scene --viewer                  # a name in ./launch/
+  szn launch paper_scene --viewer                  # a scene of szn_bringup
   szn launch hw_stationary_and_approaching --set crowd_sim.seed=3 --summary out/s.json
   szn launch paper_scene --only crowd_sim digit_bridge      # one process group
   szn launch paper_scene --print                   # show the command lines, start nothing
   szn launch szn_bringup onboard.launch.yaml use_sim_time:=true   # as ros2 launch would
 
-A launch file is a scene of launch/ (goal, scenario, record, ...; it includes the
+A launch file is a scene (szn_bringup/scenes: goal, scenario, record, ...; it includes the
 packages' ROS 2 launch files for its nodes) or a ROS 2 launch file in the YAML format
 (share/<pkg>/launch/*.launch.yaml), given as a path, as package://PKG/launch/FILE or as
 PACKAGE FILE like ros2 launch, with launch arguments NAME:=VALUE.
@@ -51,7 +51,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--goal', default=None, metavar='X,Y',
                         help="navigation goal [m] instead of the launch file's (its frame "
                         'and tolerance are kept)')
-    parser.add_argument('launch_file', help='launch file (.yaml), a name in ./launch/, '
+    parser.add_argument('launch_file', help='launch file (.yaml), a scene of szn_bringup, '
                         'package://PKG/launch/FILE.launch.yaml, or a package (then FILE)')
     parser.add_argument('launch_args', nargs='*', metavar='[FILE] NAME:=VALUE',
                         help="the launch file in the package's share/PKG/launch when "

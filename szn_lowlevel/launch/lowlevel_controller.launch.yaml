@@ -1,8 +1,8 @@
 # ROS 2 launch file (YAML format) of the lowlevel_controller node, onboard the robot: ALIP
 # foot placement and joint control that walk each StepCommand.
 #   ros2 launch szn_lowlevel lowlevel_controller.launch.yaml use_sim_time:=true
-# The scenes of `szn launch` (launch/*.yaml in the repository), which start the
-# robot side with onboard.launch.yaml (szn_planner) beside it,
+# The scenes of `szn launch` (szn_bringup/scenes/*.yaml), which start the
+# robot side with onboard.launch.yaml (szn_bringup) beside it,
 # include this file: it is the one description of how the node is started
 # (szn_cli/szn_cli/launch/ros_format.py reads it for szn launch).
 launch:

@@ -1,7 +1,7 @@
 # ROS 2 launch file (YAML format) of the pedestrian_tracker node: anonymous mocap detections
 # to one PedestrianTrackArray per walking step.
 #   ros2 launch szn_perception pedestrian_tracker.launch.yaml use_sim_time:=true
-# onboard.launch.yaml (szn_planner) and the scenes of `szn launch` (launch/*.yaml in the repository)
+# onboard.launch.yaml (szn_bringup) and the scenes of `szn launch` (szn_bringup/scenes/*.yaml)
 # include this file: it is the one description of how the node is started
 # (szn_cli/szn_cli/launch/ros_format.py reads it for szn launch).
 launch:

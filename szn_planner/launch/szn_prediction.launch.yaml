@@ -1,7 +1,7 @@
 # ROS 2 launch file (YAML format) of the szn_prediction node: PPN reachable sets of the
 # tracked pedestrians, one PedestrianPredictionArray per walking step.
 #   ros2 launch szn_planner szn_prediction.launch.yaml use_sim_time:=true
-# onboard.launch.yaml and the scenes of `szn launch` (launch/*.yaml in the repository)
+# onboard.launch.yaml and the scenes of `szn launch` (szn_bringup/scenes/*.yaml)
 # include this file: it is the one description of how the node is started
 # (szn_cli/szn_cli/launch/ros_format.py reads it for szn launch).
 launch:

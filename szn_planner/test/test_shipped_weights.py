@@ -56,7 +56,7 @@ def test_shipped_esn_walks_toward_its_goal() -> None:
 def test_shipped_esn_sees_the_planner_s_neighbours() -> None:
     """The planner builds the shipped ESN's neighbour input (of the kind its weights take)
     from PPN's predictions; a person 1 m ahead walking at the ego moves the social path
-    by less than 1 mm: the shipped ESN ignores its neighbours (README, issue 15)."""
+    by less than 1 mm: the shipped ESN ignores its neighbours (docs/experiments, issue 15)."""
     _, params, _ = load_weights(resolve('esn'))
     goal, step = np.array([6.0, 0.0]), np.array([0.35, 0.0])
     alone = esn_first_zonotope(params, np.zeros((1, 2)), step[None], goal, None)[2]

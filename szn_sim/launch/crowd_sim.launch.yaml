@@ -1,7 +1,7 @@
 # ROS 2 launch file (YAML format) of the crowd_sim node: simulated pedestrians published
 # like mocap on /mocap/pedestrians (its scene: crowd_sim.yaml's scenario parameter).
 #   ros2 launch szn_sim crowd_sim.launch.yaml use_sim_time:=true
-# world.launch.yaml and the scenes of `szn launch` (launch/*.yaml in the repository)
+# world.launch.yaml and the scenes of `szn launch` (szn_bringup/scenes/*.yaml)
 # include this file: it is the one description of how the node is started
 # (szn_cli/szn_cli/launch/ros_format.py reads it for szn launch).
 launch:

@@ -1,7 +1,7 @@
 # ROS 2 launch file (YAML format) of the digit_bridge node: the MuJoCo Digit-like robot,
 # joint commands in, joint states, odometry and (it is the simulation's clock) /clock out.
 #   ros2 launch szn_sim digit_bridge.launch.yaml mode:=realtime viewer:=true
-# world.launch.yaml and the scenes of `szn launch` (launch/*.yaml in the repository)
+# world.launch.yaml and the scenes of `szn launch` (szn_bringup/scenes/*.yaml)
 # include this file: it is the one description of how the node is started
 # (szn_cli/szn_cli/launch/ros_format.py reads it for szn launch).
 launch:

@@ -4,7 +4,7 @@
 # szn_bringup onboard.launch.yaml, all with use_sim_time:=true.
 #   ros2 launch szn_sim world.launch.yaml
 # The crowd's scene is crowd_sim.yaml's (the paper's open space); the scenes of
-# `szn launch` (launch/*.yaml) include this file and set their own.
+# `szn launch` (szn_bringup/scenes/*.yaml) include this file and set their own.
 launch:
   - arg:
       name: use_sim_time

@@ -40,14 +40,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--linear-skip', action='store_true',
                         help='predict residuals on a learned linear extrapolation (PPN: of '
                              'the past, P_cv; ESN: of the next step, S_cv; both initialised '
-                             'to constant velocity; README, issue 15)')
+                             'to constant velocity; docs/experiments, issue 15)')
     parser.add_argument('--finetune', type=Path, default=None,
                         help='start from these weights and train only a linear skip added '
                              'at zero (PPN P_cv / ESN S_cv); the latent and the rest stay')
     parser.add_argument('--point-head', action='store_true',
                         help='PPN: train a deterministic point head (P_point) after the CVAE '
                              'for the z = 0 centers and endpoint the planner uses (not in '
-                             'the shipped PPN; README, issue 15)')
+                             'the shipped PPN; docs/experiments, issue 15)')
     parser.add_argument('--cvae', type=Path, default=None,
                         help='PPN with --point-head: take the CVAE from this trained PPN file '
                              'instead of training it; only the point head is trained')
@@ -56,7 +56,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--z0-weight', type=float, default=None,
                         help='weight of the z = 0 prediction\'s error in the loss, relative '
                              'to the posterior sample\'s (default 0, the plain CVAE loss; '
-                             'README, issue 15)')
+                             'docs/experiments, issue 15)')
     parser.add_argument('--neighbour-futures', default='ground_truth',
                         choices=['ground_truth', 'ppn'],
                         help='ESN: train on the neighbours\' true futures or on PPN\'s z = 0 '

@@ -33,12 +33,12 @@ Decisions where the paper's table is ambiguous (checked by ablation in the eval 
   where k is relative to the ego.
 - Hidden layers use ReLU; each MLP's last layer is linear.
 - ESN's E_future takes the mean, not the sum, of the neighbours' futures (validation
-  ADE); the distance-weighted pool ('pooled') did worse on UNIV (README, issue 15).
+  ADE); the distance-weighted pool ('pooled') did worse on UNIV (docs/experiments, issue 15).
 - Shipped PPN and ESN weights are coverage-calibrated: generators 3 and 4 of every step
   are a constant axis-aligned box (see :mod:`szn_planner.learning.calibrate`).
 - PPN may carry a deterministic point head (P_point, :func:`ppn_point`) beside the
   CVAE, for the z = 0 centers (the CVAE's are worse than constant velocity on UNIV);
-  the shipped PPN has none (README, issue 15: the planner reached the goal less often).
+  the shipped PPN has none (docs/experiments, issue 15: the planner reached the goal less often).
 - Weights without the optional P_point, P_cv or S_cv blocks decode as the paper.
 """
 from __future__ import annotations
