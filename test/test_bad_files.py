@@ -15,7 +15,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 WEIGHTS = ROOT / 'szn_planner' / 'weights'
-PPN, GP = WEIGHTS / 'ppn_univ.npz', WEIGHTS / 'model_error_gp.npz'
+PPN = WEIGHTS / 'ppn_univ.npz'
+GP = ROOT / 'szn_description' / 'config' / 'model_error_gp.npz'
 ENV = {**os.environ, 'OMP_NUM_THREADS': '1', 'ROS_DOMAIN_ID': '177'}
 
 
