@@ -8,7 +8,7 @@ from szn_planner.data.eth_ucy import load_split
 from szn_planner.learning.evaluate import evaluate_esn, neighbour_use
 from szn_planner.learning.tensors import crowded, esn_arrays, future_summary
 from szn_planner.learning.train import TrainConfig, loss_terms, prepare
-from szn_planner.mpc.constraints import esn_first_zonotope, neighbour_summary
+from szn_planner.mpc.shapes import esn_first_zonotope, neighbour_summary
 from szn_planner.networks import szn
 from szn_planner.networks.backends import NUMPY
 from szn_planner.networks.neighbours import pooled_neighbours

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from szn_planner.learning.evaluate import stl_robustness_np
-from szn_planner.mpc.constraints import esn_first_zonotope, neighbour_summary
+from szn_planner.mpc.shapes import esn_first_zonotope, neighbour_summary
 from szn_planner.networks import szn
 from szn_planner.networks.backends import NUMPY
 from szn_planner.networks.shipped import SHIPPED, resolve

@@ -17,7 +17,7 @@ from ..geometry.zonotope import facet_values
 from ..lip import NX
 from ..networks import szn
 from ..networks.backends import NUMPY
-from . import constraints as cs
+from . import shapes
 from .config import MpcConfig
 from .context import SolveContext
 from .layout import ProblemLayout
@@ -93,7 +93,7 @@ class ReachRows:
 
     def social_step(self, ctx: SolveContext, origins, steps):
         """ESN's first zonotope for a batch of (origin, step): (B, 2), (B, 2, 4)."""
-        c0, g0, _ = cs.esn_first_zonotope(self.esn, origins, steps, ctx.goal, ctx.nbr)
+        c0, g0, _ = shapes.esn_first_zonotope(self.esn, origins, steps, ctx.goal, ctx.nbr)
         return c0, g0
 
     def evaluate(self, ctx: SolveContext, X, jacobian: bool, blocks: list[Block],
@@ -120,8 +120,8 @@ class ReachRows:
         n_var = c0.shape[1]
         mu = ctx.model_error
         mu = None if mu is None else np.repeat(mu, n_var, axis=0)
-        gens = cs.ego_shape(theta.reshape(-1), g0.reshape(N * n_var, 2, -1), mu, a, b)
-        res = cs.reach_residual(c0.reshape(-1, 2), gens, step.reshape(-1, 2))
+        gens = shapes.ego_shape(theta.reshape(-1), g0.reshape(N * n_var, 2, -1), mu, a, b)
+        res = shapes.reach_residual(c0.reshape(-1, 2), gens, step.reshape(-1, 2))
         res = res.reshape(N, n_var, -1)
         violation[:N] = np.maximum(violation[:N], np.maximum(res[:, 0].max(-1), 0.0))
         if not jacobian:
@@ -191,14 +191,14 @@ class ZonotopeAvoidRows:
 
     def ego_generators(self, ctx: SolveContext, X) -> np.ndarray:
         """The robot's collision set [G_ESN, S, G_mu] of each step (N, 2, n)
-        (:func:`constraints.ego_shape` with the safety distance)."""
+        (:func:`.shapes.ego_shape` with the safety distance)."""
         cfg, N = self.cfg, self.cfg.horizon
         a, b = cfg.personal_space
         if cfg.avoid_with_social_generators and self.reach is not None:
             _, social = self.reach.social_step(ctx, X[:N, :2], X[1:, :2] - X[:N, :2])
         else:
             social = np.zeros((N, 2, 0))
-        return cs.ego_shape(X[1:, 3], social, ctx.model_error, a, b, cfg.safety_distance)
+        return shapes.ego_shape(X[1:, 3], social, ctx.model_error, a, b, cfg.safety_distance)
 
     def _summed_sets(self, ctx: SolveContext, X, centers, gens):
         """(A, b, G) of every (pedestrian, set) Minkowski sum, (K, N, ...)."""
@@ -206,7 +206,7 @@ class ZonotopeAvoidRows:
             return self._cache[1]
         ego = self.ego_generators(ctx, X)
         ego = np.broadcast_to(ego[None], (len(centers),) + ego.shape)
-        sets = cs.avoid_halfspace(centers, gens, ego)
+        sets = shapes.avoid_halfspace(centers, gens, ego)
         self._cache = (ctx, sets) if self.fixed_sets else None
         return sets
 
@@ -257,8 +257,8 @@ class ZonotopeAvoidRows:
             if variants is not None:   # PPN's dependence on the first step (coupled)
                 vc, vg = variants
                 for j in range(2):
-                    vj, _ = cs.avoid_faces(vc[j + 1][k_idx, j_idx], vg[j + 1][k_idx, j_idx],
-                                           ego[j_idx], p)
+                    vj, _ = shapes.avoid_faces(vc[j + 1][k_idx, j_idx],
+                                               vg[j + 1][k_idx, j_idx], ego[j_idx], p)
                     A[:, L.ix(1, j)] -= (vj[rng, face] - g) / FD_STEP
             A[rng, L.avoid_slack(0) + q_idx] = -1.0
             near = g < self.cfg.row_activity_margin + 2 * self.cfg.max_step_length

@@ -11,7 +11,7 @@ import numpy as np
 
 from ..lip import LipParams, control_ranges, delta_x, wrap
 from ..networks import szn
-from . import constraints as cs
+from . import shapes
 from .config import MpcConfig
 from .scene import Pedestrians
 
@@ -26,7 +26,7 @@ class SolveContext:
     goal: np.ndarray                   # (2,)
     peds: Pedestrians
     theta_goal: float                  # heading toward the goal, unwrapped near x0's
-    nbr: np.ndarray | None             # cs.neighbour_summary (K, 20), None: no pedestrian
+    nbr: np.ndarray | None             # shapes.neighbour_summary (K, 20), None: no pedestrian
     model_error: np.ndarray | None     # G_mu (N, 2, 2) or None
     active: np.ndarray                 # (K, N) bool: (pedestrian, step) pairs that can bind
     present: np.ndarray                # (P, 2) unit vectors from x0 to pedestrians near it
@@ -62,12 +62,12 @@ def build_context(cfg: MpcConfig, esn, model_error: ModelError | None, x0, goal,
     model-error generators a solve used (the check re-uses them), else from (X, U)."""
     N = cfg.horizon
     theta_goal = x0[3] + wrap(math.atan2(goal[1] - x0[1], goal[0] - x0[0]) - x0[3])
-    nbr = cs.neighbour_summary(peds.centers, peds.endpoints, peds.history)
+    nbr = shapes.neighbour_summary(peds.centers, peds.endpoints, peds.history)
     if G_mu is None:
         G_mu = model_error_generators(cfg, model_error, X, U)
     social: dict = {}
     if cfg.mode != 'dcbf':
-        _, _, out = cs.esn_first_zonotope(esn, x0[None, :2], X[1:2, :2] - x0[:2], goal, nbr)
+        _, _, out = shapes.esn_first_zonotope(esn, x0[None, :2], X[1:2, :2] - x0[:2], goal, nbr)
         centers, gens = szn.decode_numpy(out[0])
         social['social_centers'] = centers + x0[:2]
         social['social_generators'] = gens
@@ -76,10 +76,10 @@ def build_context(cfg: MpcConfig, esn, model_error: ModelError | None, x0, goal,
     # (pedestrian, step) pairs a plan can reach (others cannot be active): the CoM moves
     # at most max_step_length a step; a zonotope reaches at most the sum of its
     # generators' lengths from its center (the robot's personal-space box or safety
-    # octagon: cs.shape_extent; its social generators, when used, are bounded by 1 m)
+    # octagon: shapes.shape_extent; its social generators, when used, are bounded by 1 m)
     if len(peds) and prune:
         reach = cfg.max_step_length * np.arange(1, N + 1) + cfg.prune_distance
-        ego_extent = cs.shape_extent(*cfg.personal_space, cfg.safety_distance) \
+        ego_extent = shapes.shape_extent(*cfg.personal_space, cfg.safety_distance) \
             + (1.0 if cfg.avoid_with_social_generators else 0)
         if G_mu is not None:
             ego_extent += float(np.linalg.norm(G_mu, axis=1).sum(-1).max())

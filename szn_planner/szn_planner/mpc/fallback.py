@@ -8,7 +8,7 @@ import numpy as np
 from ..geometry.zonotope import facet_values, halfspace
 from ..lip import LipParams, NU, clip_step, control_ranges, feasible_controls, \
     feasible_rollouts, rollout, stop_controls
-from . import constraints as cs
+from . import shapes
 from .config import MpcConfig
 from .context import least_approach
 from .scene import EgoState, FALLBACK_EVADE, FALLBACK_STOP, Pedestrians, Plan
@@ -59,19 +59,20 @@ def clearance(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.ndarray:
     if d > 0 and np.hypot(a, b) <= d:
         # the robot's set is the octagon alone, whatever the heading: one half-space
         # form per (pedestrian, step) serves every candidate
-        ego = cs.ego_shape(np.zeros(N), np.zeros((N, 2, 0)), None, a, b, d)
+        ego = shapes.ego_shape(np.zeros(N), np.zeros((N, 2, 0)), None, a, b, d)
         G = np.concatenate([gens, np.broadcast_to(ego, (K,) + ego.shape)], -1)
         A, bb = halfspace(centers, G)                                  # (K, N, m, 2)
         for p, j in points:
             vals = facet_values(A[None, :, j], bb[None, :, j], G[None, :, j], p[:, None])
             out = np.minimum(out, vals.max(-1).min(1))
         return out
-    ego = cs.ego_shape(X[:, 1:, 3], np.zeros((C, N, 2, 0)), None, a, b, d)
+    ego = shapes.ego_shape(X[:, 1:, 3], np.zeros((C, N, 2, 0)), None, a, b, d)
     ego_k = np.broadcast_to(ego[:, None], (C, K) + ego.shape[1:])
     for p, j in points:
         point = np.broadcast_to(p[:, None], (C, K, N, 2))
-        vals, _ = cs.avoid_faces(np.broadcast_to(centers[:, j], (C,) + centers.shape),
-                                 np.broadcast_to(gens[:, j], (C,) + gens.shape), ego_k, point)
+        vals, _ = shapes.avoid_faces(np.broadcast_to(centers[:, j], (C,) + centers.shape),
+                                     np.broadcast_to(gens[:, j], (C,) + gens.shape), ego_k,
+                                     point)
         out = np.minimum(out, vals.max(-1).min(1))
     return out
 

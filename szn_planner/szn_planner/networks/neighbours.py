@@ -1,7 +1,7 @@
 """ESN's neighbour input (the table's E_future input), built here for training and online.
 
 Training (:func:`szn_planner.learning.tensors.esn_arrays`) and the planner
-(:func:`szn_planner.mpc.constraints.esn_first_zonotope`) both call
+(:func:`szn_planner.mpc.shapes.esn_first_zonotope`) both call
 :func:`pooled_neighbours`, so the network sees one definition of its social input.
 
 Per neighbour j of an ego row, everything relative to the ego's position at t (world

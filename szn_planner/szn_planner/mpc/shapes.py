@@ -1,8 +1,13 @@
-"""The planners' constraints as exact numpy functions of a plan, batched.
+"""The sets the planners' constraints are about, as exact batched numpy functions of
+positions: the robot's set (personal space, safety disc, model error), ESN's first social
+zonotope (and the neighbour input it is built from), and the residuals of a step inside a
+reach set and of the CoM outside a pedestrian's Minkowski-summed set.
 
-The SQP linearises these (by forward differences: the ReLU networks are piecewise
-linear, so a 1e-6 step is exact away from kinks) and the independent safety check
-re-evaluates them on the returned plan, so the solver and the check share one
+They know nothing of the decision vector: the constraint sets (:mod:`.constraint_sets`)
+turn them into QP rows and slack-group violations (linearised by forward differences:
+the ReLU networks are piecewise linear, so a 1e-6 step is exact away from kinks), the
+per-solve context (:mod:`.context`) and the evasive fallback (:mod:`.fallback`) call
+them directly, so the solver, the independent check and the fallback share one
 definition.
 """
 from __future__ import annotations
@@ -101,8 +106,3 @@ def avoid_faces(ped_centers, ped_generators, ego_generators, point):
     clear of pedestrian k iff the largest value is > 0 (paper Prop. 1, constraint avoid)."""
     A, b, G = avoid_halfspace(ped_centers, ped_generators, ego_generators)
     return facet_values(A, b, G, point), A
-
-
-def dcbf_h(point, ped_point, radius: float):
-    """h(p_ego, p_k) = |p_ego - p_k| / r - 1 (paper eq. cbf_h)."""
-    return np.linalg.norm(point - ped_point, axis=-1) / radius - 1.0
