@@ -332,3 +332,18 @@ def test_an_infeasible_run_stops_once_its_violation_stops_decreasing(nets) -> No
     assert 'not decreasing over 2 iterations' in quick.message, quick.message
     assert quick.iterations < slow.iterations
     assert quick.message.split(' m ')[0] == slow.message.split(' m ')[0]   # 'violated by X'
+
+
+@pytest.mark.parametrize('mode', ['decoupled', 'coupled', 'dcbf'])
+def test_the_slack_groups_give_every_mode_the_same_layout(nets, mode) -> None:
+    # reach (DCBF: reserved, in no row), collision, present: 2N + 1 slacks in that order,
+    # hard as the config says, priced elastic_weight when hard, soft_weight when soft
+    p = planner(nets, mode=mode, hard_steps=2, soft_reach=False)
+    L, N = p.problem.layout, p.cfg.horizon
+    assert [s.slack_group.size for s in L.owners] == [N, N, 1]
+    assert L.owners[1] is p.problem.collision and L.n_s == 2 * N + 1
+    np.testing.assert_array_equal(L.hard, [True] * N + [True, True, False, False] + [True])
+    np.testing.assert_array_equal(L.price, np.where(L.hard, 1e4, 1e3))
+    assert L.slack(p.problem.collision.slack_group, 0) == L.n_w + N
+    p = planner(nets, mode=mode)                     # the defaults: hard step 1, present
+    assert np.flatnonzero(p.problem.layout.hard).tolist() == [N, 2 * N]

@@ -3,8 +3,9 @@
 It re-evaluates the LIP map, the kinematic bounds and every constraint set on the plan,
 with a context of its own in which no pedestrian is pruned (the solver prunes pairs it
 cannot reach and leaves far-inactive rows out of its QPs), and it writes nothing into
-the solver's state. Hard rows that fail are problems (the plan is not sent); soft rows'
-violations are reported.
+the solver's state. It asks each set's slack group which of its slacks are hard and
+counts them over the checked steps: hard slacks that fail are problems (the plan is not
+sent), in the words of the set that owns them; soft slacks' violations are reported.
 """
 from __future__ import annotations
 
@@ -14,9 +15,8 @@ import numpy as np
 
 from ..lip import kinematic_violation, rollout
 from .config import MpcConfig
-from .constraint_sets import ZonotopeAvoidRows
+from .constraint_sets import StepProblem
 from .context import ModelError, build_context
-from .layout import ProblemLayout
 from .scene import Pedestrians, Plan
 
 
@@ -26,14 +26,15 @@ class Verification:
     soft_violation: float = 0.0                         # largest soft-row violation [m]
 
 
-def verify(cfg: MpcConfig, layout: ProblemLayout, constraint_sets: list, esn,
-           model_error: ModelError | None, plan: Plan, peds: Pedestrians, goal,
-           steps: int | None = None, check_reach: bool = True,
-           G_mu: np.ndarray | None = None) -> Verification:
-    """Check ``plan`` against every pedestrian; collision and reach rows only over the
-    first ``steps`` steps (default all); ``check_reach`` False skips the reach rows (a
-    fallback plan is not asked to follow the social path); ``G_mu``: the model-error
-    generators the solve used (fixed within a solve), else derived from the plan."""
+def verify(cfg: MpcConfig, problem: StepProblem, esn, model_error: ModelError | None,
+           plan: Plan, peds: Pedestrians, goal, steps: int | None = None,
+           check_reach: bool = True, G_mu: np.ndarray | None = None) -> Verification:
+    """Check ``plan`` against every pedestrian; the per-step slack groups (collision and
+    reach rows) only over the first ``steps`` steps (default all); ``check_reach`` False
+    skips the reach rows (a fallback plan is not asked to follow the social path);
+    ``G_mu``: the model-error generators the solve used (fixed within a solve), else
+    derived from the plan. Problems come step by step (in the order of the sets within a
+    step), then those of the groups for the whole plan."""
     tol, N = cfg.constraint_tolerance, cfg.horizon
     X, U = plan.states, plan.controls
     if not (np.all(np.isfinite(X)) and np.all(np.isfinite(U))) \
@@ -47,31 +48,25 @@ def verify(cfg: MpcConfig, layout: ProblemLayout, constraint_sets: list, esn,
         problems.append(f'kinematic bounds violated by {kin:.3g}')
     ctx = build_context(cfg, esn, model_error, X[0], np.asarray(goal, dtype=np.float64),
                         peds, X, U, prune=False, G_mu=G_mu)
-    violation = np.zeros(layout.n_s)
-    for s in constraint_sets:
-        s.evaluate(ctx, X, False, [], violation)
+    L = problem.layout
+    violation = np.zeros(L.n_s)
+    for s in problem.sets:
+        s.evaluate(ctx, L, X, False, [], violation)
     n = N if steps is None else min(steps, N)
-    if not check_reach:
-        violation[:N] = 0.0
-    violation[n:N] = 0.0
-    violation[N + n:2 * N] = 0.0
-    hard = layout.hard
-    for q in range(n):
-        if hard[q] and violation[q] > tol:
-            problems.append(f'step {q + 1} outside the social zonotope by {violation[q]:.3g} m')
-        if hard[N + q] and violation[N + q] > tol:
-            problems.append(_collision_problem(cfg, constraint_sets, ctx, X, q,
-                                               violation[N + q]))
-    if hard[-1] and violation[-1] > tol:
-        problems.append(f'the first step approaches a pedestrian within '
-                        f'{cfg.safety_distance + cfg.present_margin:.2f} m by '
-                        f'{violation[-1]:.3g} m too much')
-    return Verification(problems, layout.soft_violation(violation))
-
-
-def _collision_problem(cfg, constraint_sets, ctx, X, q: int, amount: float) -> str:
-    if cfg.mode == 'dcbf':
-        return f'DCBF condition violated by {amount:.3g} at step {q + 1}'
-    avoid = next(s for s in constraint_sets if isinstance(s, ZonotopeAvoidRows))
-    k = int(np.argmin(avoid.clearance(ctx, X)[:, q]))
-    return f'step {q + 1} inside pedestrian {int(ctx.peds.ids[k])}\'s set by {amount:.3g} m'
+    counted = np.zeros(L.n_s, bool)        # the slacks this check is about
+    by_step: list[list[str]] = [[] for _ in range(n)]
+    whole_plan: list[str] = []
+    for s in L.owners:
+        if s is problem.reach and not check_reach:
+            continue
+        group = s.slack_group
+        own = L.slacks(group)
+        checked = range(min(n, group.size) if group.per_step else group.size)
+        counted[own.start:own.start + len(checked)] = True
+        for i in checked:
+            amount = violation[own][i]
+            if group.hard[i] and amount > tol:
+                words = s.problem(ctx, X, i, amount)
+                (by_step[i] if group.per_step else whole_plan).append(words)
+    problems += [words for step in by_step for words in step] + whole_plan
+    return Verification(problems, L.soft_violation(np.where(counted, violation, 0.0)))

@@ -1,11 +1,18 @@
 """The planners' constraint sets, one class each: LIP dynamics and bounds, ESN reach,
-zonotope collision avoidance, DCBF, and the present.
+zonotope collision avoidance, DCBF, the present and the approach rows; and
+:class:`StepProblem`, the sets of one planner mode and the layout of z they give.
 
-Each set evaluates its rows exactly at a plan (X, U) and returns their violation per
-slack group (``ProblemLayout``); with ``jacobian`` it also returns its linearised QP rows
-``(A, lower, upper)`` over the step dz. The SQP (:mod:`.sqp`) linearises them, and the
-independent check (:mod:`.check`) evaluates the same functions on the returned plan
-with every pedestrian kept, so the solver and the check share one definition.
+Each set (but the dynamics, equalities without slack) owns its rows and the
+:class:`~.layout.SlackGroup` they are elastic by (``slack_group``: how many slacks,
+which are hard, their price, from the config), or prices its rows by another set's
+group (``slack_group`` None). It evaluates its rows exactly at a plan X and writes
+their violation into its group's range of the violation vector (n_s,); with
+``jacobian`` it also appends its linearised QP rows ``(A, lower, upper)`` over the step
+dz. A group-owning set also words a violated slack: ``label`` for the SQP's message,
+``problem`` for the independent check. The SQP (:mod:`.sqp`) linearises the sets, and
+the check (:mod:`.check`) evaluates the same functions on the returned plan with every
+pedestrian kept and asks each set's group which hard slacks fail, so the solver and the
+check share one definition.
 """
 from __future__ import annotations
 
@@ -20,7 +27,7 @@ from ..networks.backends import NUMPY
 from . import shapes
 from .config import MpcConfig
 from .context import SolveContext
-from .layout import ProblemLayout
+from .layout import ProblemLayout, SlackGroup
 
 FD_STEP = 1e-6                      # forward-difference step [m, rad]
 Block = tuple[np.ndarray, np.ndarray, np.ndarray]    # (rows over z, lower, upper)
@@ -88,17 +95,25 @@ class ReachRows:
     """p_{q+1} - p_q inside Z(ESN center, [G_ESN, G_PS(theta_{q+1}), G_mu]) (paper
     constraint reach)."""
 
-    def __init__(self, cfg: MpcConfig, layout: ProblemLayout, esn) -> None:
-        self.cfg, self.lo, self.esn = cfg, layout, esn
+    def __init__(self, cfg: MpcConfig, esn) -> None:
+        self.cfg, self.esn = cfg, esn
+        # one slack per step; hard unless soft_reach
+        self.slack_group = SlackGroup.priced(cfg, [not cfg.soft_reach] * cfg.horizon)
+
+    def label(self, q: int) -> str:
+        return f'reach at step {q + 1}'
+
+    def problem(self, ctx: SolveContext, X, q: int, amount: float) -> str:
+        return f'step {q + 1} outside the social zonotope by {amount:.3g} m'
 
     def social_step(self, ctx: SolveContext, origins, steps):
         """ESN's first zonotope for a batch of (origin, step): (B, 2), (B, 2, 4)."""
         c0, g0, _ = shapes.esn_first_zonotope(self.esn, origins, steps, ctx.goal, ctx.nbr)
         return c0, g0
 
-    def evaluate(self, ctx: SolveContext, X, jacobian: bool, blocks: list[Block],
-                 violation: np.ndarray) -> None:
-        cfg, N, h, L = self.cfg, self.cfg.horizon, FD_STEP, self.lo
+    def evaluate(self, ctx: SolveContext, L: ProblemLayout, X, jacobian: bool,
+                 blocks: list[Block], violation: np.ndarray) -> None:
+        cfg, N, h = self.cfg, self.cfg.horizon, FD_STEP
         a, b = cfg.personal_space
         n_esn = 5 if jacobian else 1
         # ESN variants: base, then p_q.x, p_q.y, p_{q+1}.x, p_{q+1}.y moved by h; theta_{q+1}
@@ -123,7 +138,8 @@ class ReachRows:
         gens = shapes.ego_shape(theta.reshape(-1), g0.reshape(N * n_var, 2, -1), mu, a, b)
         res = shapes.reach_residual(c0.reshape(-1, 2), gens, step.reshape(-1, 2))
         res = res.reshape(N, n_var, -1)
-        violation[:N] = np.maximum(violation[:N], np.maximum(res[:, 0].max(-1), 0.0))
+        own = violation[L.slacks(self.slack_group)]
+        own[:] = np.maximum(own, np.maximum(res[:, 0].max(-1), 0.0))
         if not jacobian:
             return
         n_r = res.shape[-1]
@@ -136,7 +152,7 @@ class ReachRows:
             A[q, :, L.ix(q + 1, 0)] = jac[q, 2]
             A[q, :, L.ix(q + 1, 1)] = jac[q, 3]
             A[q, :, L.ix(q + 1, 3)] = jac[q, 4]
-            A[q, :, L.reach_slack(q)] = -1.0
+            A[q, :, L.slack(self.slack_group, q)] = -1.0
         A, base = A.reshape(N * n_r, L.n_z), res[:, 0].reshape(-1)
         near = base > -cfg.row_activity_margin   # far-inactive rows left out
         blocks.append((A[near], np.full(int(near.sum()), -np.inf), -base[near]))
@@ -152,9 +168,9 @@ class ZonotopeAvoidRows:
     present). The max over facets is non-smooth: each evaluation keeps the facet that is
     largest at the iterate (a half-plane that separates the robot from the set)."""
 
-    def __init__(self, cfg: MpcConfig, layout: ProblemLayout, ppn=None,
-                 reach: ReachRows | None = None) -> None:
-        self.cfg, self.lo, self.ppn, self.reach = cfg, layout, ppn, reach
+    def __init__(self, cfg: MpcConfig, ppn=None, reach: ReachRows | None = None) -> None:
+        self.cfg, self.ppn, self.reach = cfg, ppn, reach
+        self.slack_group = collision_slacks(cfg)
         a, b = cfg.personal_space
         # the summed sets stay the same over a solve when neither the pedestrians' sets
         # (PPN inside the NLP) nor the robot's (a heading-dependent box, ESN generators)
@@ -210,6 +226,14 @@ class ZonotopeAvoidRows:
         self._cache = (ctx, sets) if self.fixed_sets else None
         return sets
 
+    def label(self, q: int) -> str:
+        return f'collision at step {q + 1}'
+
+    def problem(self, ctx: SolveContext, X, q: int, amount: float) -> str:
+        """Names the pedestrian whose set step q + 1 comes deepest into."""
+        k = int(np.argmin(self.clearance(ctx, X)[:, q]))
+        return f'step {q + 1} inside pedestrian {int(ctx.peds.ids[k])}\'s set by {amount:.3g} m'
+
     def clearance(self, ctx: SolveContext, X) -> np.ndarray:
         """Clearance (K, N) of each step's checked points from each pedestrian's set: the
         largest facet value, > 0 outside [m]."""
@@ -224,9 +248,9 @@ class ZonotopeAvoidRows:
             out = np.minimum(out, facet_values(A[:, j], b[:, j], G[:, j], p).max(-1))
         return out
 
-    def evaluate(self, ctx: SolveContext, X, jacobian: bool, blocks: list[Block],
-                 violation: np.ndarray) -> None:
-        N, L = self.cfg.horizon, self.lo
+    def evaluate(self, ctx: SolveContext, L: ProblemLayout, X, jacobian: bool,
+                 blocks: list[Block], violation: np.ndarray) -> None:
+        N = self.cfg.horizon
         if not ctx.active.any():
             return
         centers, gens, variants = self.predictions(ctx, X, jacobian)
@@ -260,11 +284,11 @@ class ZonotopeAvoidRows:
                     vj, _ = shapes.avoid_faces(vc[j + 1][k_idx, j_idx],
                                                vg[j + 1][k_idx, j_idx], ego[j_idx], p)
                     A[:, L.ix(1, j)] -= (vj[rng, face] - g) / FD_STEP
-            A[rng, L.avoid_slack(0) + q_idx] = -1.0
+            A[rng, L.slack(self.slack_group, 0) + q_idx] = -1.0
             near = g < self.cfg.row_activity_margin + 2 * self.cfg.max_step_length
             blocks.append((A[near], np.full(int(near.sum()), -np.inf), g[near]))
-        sl = slice(N, 2 * N)
-        violation[sl] = np.maximum(violation[sl], np.maximum(worst, 0.0))
+        own = violation[L.slacks(self.slack_group)]
+        own[:] = np.maximum(own, np.maximum(worst, 0.0))
 
 
 class DcbfRows:
@@ -272,17 +296,29 @@ class DcbfRows:
     DCBF-MPC baseline, paper Sec. IX-C), with p_{k,0} its position now and then PPN's
     centers."""
 
-    def __init__(self, cfg: MpcConfig, layout: ProblemLayout) -> None:
-        self.cfg, self.lo = cfg, layout
+    def __init__(self, cfg: MpcConfig) -> None:
+        self.cfg = cfg
+        self.slack_group = collision_slacks(cfg)
+
+    def ego_generators(self, ctx: SolveContext, X) -> None:
+        """None: the barrier keeps a distance between points, the robot has no set."""
+        return None
+
+    def label(self, q: int) -> str:
+        return f'collision at step {q + 1}'
+
+    def problem(self, ctx: SolveContext, X, q: int, amount: float) -> str:
+        return f'DCBF condition violated by {amount:.3g} at step {q + 1}'
 
     def points(self, ctx: SolveContext) -> np.ndarray:
         """Pedestrian points p_{k,q}, q = 0..N (K, N+1, 2)."""
         peds, N = ctx.peds, self.cfg.horizon
         return np.concatenate([peds.positions[:, None], peds.centers[:, :N]], 1)
 
-    def evaluate(self, ctx: SolveContext, X, jacobian: bool, blocks: list[Block],
-                 violation: np.ndarray) -> None:
-        cfg, N, L = self.cfg, self.cfg.horizon, self.lo
+    def evaluate(self, ctx: SolveContext, L: ProblemLayout, X, jacobian: bool,
+                 blocks: list[Block], violation: np.ndarray) -> None:
+        cfg, N = self.cfg, self.cfg.horizon
+        own = violation[L.slacks(self.slack_group)]
         K = len(ctx.peds)
         if not K:
             return
@@ -293,7 +329,7 @@ class DcbfRows:
             n_now = np.maximum(np.linalg.norm(d_now, axis=1), 1e-9)
             n_next = np.maximum(np.linalg.norm(d_next, axis=1), 1e-9)
             val = (n_next / r - 1.0) - keep * (n_now / r - 1.0)
-            violation[N + q] = max(violation[N + q], -float(val.min()))
+            own[q] = max(own[q], -float(val.min()))
             if not jacobian:
                 continue
             A = np.zeros((K, L.n_z))
@@ -302,43 +338,70 @@ class DcbfRows:
             if q > 0:
                 A[:, L.ix(q, 0)] = keep * d_now[:, 0] / (r * n_now)
                 A[:, L.ix(q, 1)] = keep * d_now[:, 1] / (r * n_now)
-            A[:, L.avoid_slack(q)] = -1.0
+            A[:, L.slack(self.slack_group, q)] = -1.0
             blocks.append((A, np.full(K, -np.inf), val))
 
 
-class ApproachRows:
-    """The robot may not walk toward a pedestrian who is near it: during step q its CoM
-    may approach each pedestrian within safety_distance + present_margin of it at most
-    present_approach_speed (on average over the step). Step 1 takes the pedestrians'
-    present positions, whatever their predicted sets say (a set that moves on can clear
-    a plan that walks into a person standing there): hard rows, and when the bounds do
-    not let the robot brake or step aside that much in one step they ask for the least
-    approach the bounds allow (``SolveContext.present_allowance``). Later steps take
-    where the pedestrians are predicted to be when the step starts
-    (:func:`szn_planner.networks.szn.touchdown_centers`): soft rows of that step's
-    collision group, which make the robot slow down in time for a person walking at it."""
+class PresentRows:
+    """The first step may not walk toward a pedestrian who is near the robot now: its
+    CoM may approach each pedestrian within safety_distance + present_margin of x_0 at
+    most present_approach_speed (on average over the step), whatever the predicted sets
+    say (a set that moves on can clear a plan that walks into a person standing there).
+    When the bounds do not let the robot brake or step aside that much in one step the
+    rows ask for the least approach the bounds allow (``SolveContext.present_allowance``).
+    One hard slack for the whole plan."""
 
-    def __init__(self, cfg: MpcConfig, layout: ProblemLayout) -> None:
-        self.cfg, self.lo = cfg, layout
+    def __init__(self, cfg: MpcConfig) -> None:
+        self.cfg = cfg
+        self.slack_group = SlackGroup.priced(cfg, [True], per_step=False)
+
+    def label(self, i: int) -> str:
+        return 'approaching a pedestrian near the robot now'
+
+    def problem(self, ctx: SolveContext, X, i: int, amount: float) -> str:
+        cfg = self.cfg
+        return (f'the first step approaches a pedestrian within '
+                f'{cfg.safety_distance + cfg.present_margin:.2f} m by {amount:.3g} m too much')
 
     def approach(self, ctx: SolveContext, X) -> np.ndarray:
         """How far the first step moves toward each near pedestrian, minus the allowance
         (P,) [m]; <= 0 holds."""
         return ctx.present @ (X[1, :2] - ctx.x0[:2]) - ctx.present_allowance
 
-    def evaluate(self, ctx: SolveContext, X, jacobian: bool, blocks: list[Block],
-                 violation: np.ndarray) -> None:
-        L, N, cfg = self.lo, self.cfg.horizon, self.cfg
-        if len(ctx.present):
-            val = self.approach(ctx, X)
-            violation[-1] = max(violation[-1], float(np.max(val)), 0.0)
-            if jacobian:
-                A = np.zeros((len(val), L.n_z))
-                A[:, L.ix(1, 0)], A[:, L.ix(1, 1)] = ctx.present[:, 0], ctx.present[:, 1]
-                A[:, L.present_slack] = -1.0
-                blocks.append((A, np.full(len(val), -np.inf), -val))
+    def evaluate(self, ctx: SolveContext, L: ProblemLayout, X, jacobian: bool,
+                 blocks: list[Block], violation: np.ndarray) -> None:
+        if not len(ctx.present):
+            return
+        own = violation[L.slacks(self.slack_group)]
+        val = self.approach(ctx, X)
+        own[0] = max(own[0], float(np.max(val)), 0.0)
+        if jacobian:
+            A = np.zeros((len(val), L.n_z))
+            A[:, L.ix(1, 0)], A[:, L.ix(1, 1)] = ctx.present[:, 0], ctx.present[:, 1]
+            A[:, L.slack(self.slack_group, 0)] = -1.0
+            blocks.append((A, np.full(len(val), -np.inf), -val))
+
+
+class ApproachRows:
+    """The later steps' counterpart of :class:`PresentRows`: during the step from x_q to
+    x_{q+1} (q >= 1) the CoM may approach at most at present_approach_speed each
+    pedestrian predicted within safety_distance + present_margin of x_q when that step
+    starts (:func:`szn_planner.networks.szn.touchdown_centers`). Rows of that step's
+    collision group (the ``collision`` set's slacks: soft unless ``hard_steps`` reaches
+    the step), which make the robot slow down in time for a person walking at it."""
+
+    slack_group = None
+
+    def __init__(self, cfg: MpcConfig, collision) -> None:
+        self.cfg = cfg
+        self.group = collision.slack_group
+
+    def evaluate(self, ctx: SolveContext, L: ProblemLayout, X, jacobian: bool,
+                 blocks: list[Block], violation: np.ndarray) -> None:
+        N, cfg = self.cfg.horizon, self.cfg
         if N < 2 or not len(ctx.peds):
             return
+        shared = violation[L.slacks(self.group)]
         limit = cfg.present_approach_speed * cfg.lip.step_duration
         reach = cfg.safety_distance + cfg.present_margin
         starts = szn.touchdown_centers(ctx.peds.centers)          # at x_1 .. x_7 [m]
@@ -350,11 +413,58 @@ class ApproachRows:
                 continue
             u = rel[near] / np.maximum(dist[near], 1e-9)[:, None]
             val = u @ (X[q + 1, :2] - X[q, :2]) - limit
-            violation[N + q] = max(violation[N + q], float(np.max(val)), 0.0)
+            shared[q] = max(shared[q], float(np.max(val)), 0.0)
             if jacobian:
                 A = np.zeros((len(val), L.n_z))
                 for j in range(2):
                     A[:, L.ix(q + 1, j)] = u[:, j]
                     A[:, L.ix(q, j)] = -u[:, j]
-                A[:, L.avoid_slack(q)] = -1.0
+                A[:, L.slack(self.group, q)] = -1.0
                 blocks.append((A, np.full(len(val), -np.inf), -val))
+
+
+class ReservedSlacks:
+    """DCBF-MPC's stand-in for the reach group: N slacks priced like the reach slacks and
+    in no row (each QP holds them at 0), so that the DCBF planner has the SZN planners'
+    slack layout although it has no reach rows. They are not free to drop: without them
+    DAQP's iterates move in the last digits (38 of 2,375 QPs of a 12-trial DCBF
+    benchmark, the QP step by up to 1e-9), and with them the baseline's plans."""
+
+    def __init__(self, cfg: MpcConfig) -> None:
+        self.slack_group = SlackGroup.priced(cfg, [not cfg.soft_reach] * cfg.horizon)
+
+    def label(self, q: int) -> str:
+        return f'unused slack {q + 1}'
+
+    def problem(self, ctx: SolveContext, X, q: int, amount: float) -> str:
+        return f'unused slack {q + 1} is {amount:.3g}'
+
+    def evaluate(self, ctx: SolveContext, L: ProblemLayout, X, jacobian: bool,
+                 blocks: list[Block], violation: np.ndarray) -> None:
+        return None
+
+
+def collision_slacks(cfg: MpcConfig) -> SlackGroup:
+    """The collision group: one slack per step, hard for the first ``hard_steps``."""
+    return SlackGroup.priced(cfg, np.arange(cfg.horizon) < cfg.hard_steps)
+
+
+class StepProblem:
+    """The constraint sets of one planner mode, in the order the SQP evaluates them and
+    stacks their QP rows, and the layout of z their slack groups give. This is where
+    the mode picks the collision rows: SZN-MPC (decoupled, coupled) has ESN's reach rows
+    and the zonotope avoidance rows, DCBF-MPC the barrier rows; every mode has the
+    present and the approach rows."""
+
+    def __init__(self, cfg: MpcConfig, esn=None, ppn=None) -> None:
+        self.collision: ZonotopeAvoidRows | DcbfRows
+        if cfg.mode == 'dcbf':
+            self.reach: ReachRows | None = None
+            self.collision = DcbfRows(cfg)
+            sets: list = [ReservedSlacks(cfg), self.collision]
+        else:
+            self.reach = ReachRows(cfg, esn)
+            self.collision = ZonotopeAvoidRows(cfg, ppn, self.reach)
+            sets = [self.reach, self.collision]
+        self.sets = sets + [PresentRows(cfg), ApproachRows(cfg, self.collision)]
+        self.layout = ProblemLayout(cfg, self.sets)

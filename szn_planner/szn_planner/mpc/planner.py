@@ -3,12 +3,12 @@
 One solver for the three (:mod:`.sqp`): sequential quadratic programming on the
 multiple-shooting problem over the step-to-step LIP (:mod:`szn_planner.lip`, with side
 steps when the robot's bounds allow them). The modes differ only in their constraint
-sets (:mod:`.constraint_sets`): SZN-MPC keeps each step inside ESN's social reach set
-and the CoM outside every pedestrian's PPN zonotope grown by the robot's safety
-octagon, at each step's end and middle (coupled: PPN inside the NLP, conditioned on the
-planned first step); DCBF-MPC keeps the discrete-time barrier condition instead. All
-three keep the present rows: the first step does not walk into a person who is already
-near the robot.
+sets, which :class:`.constraint_sets.StepProblem` picks: SZN-MPC keeps each step inside
+ESN's social reach set and the CoM outside every pedestrian's PPN zonotope grown by the
+robot's safety octagon, at each step's end and middle (coupled: PPN inside the NLP,
+conditioned on the planned first step); DCBF-MPC keeps the discrete-time barrier
+condition instead. All three keep the present rows: the first step does not walk into a
+person who is already near the robot.
 
 Hard rows (the first step's collision rows, the present) decide feasibility; the later
 steps' collision rows and the reach rows are exact-penalty soft rows, kept whenever the
@@ -26,10 +26,9 @@ import numpy as np
 from ..lip import rollout, toward_goal_controls
 from .check import Verification, verify
 from .config import MpcConfig
-from .constraint_sets import ApproachRows, DcbfRows, ReachRows, ZonotopeAvoidRows
+from .constraint_sets import StepProblem
 from .context import ModelError, build_context
 from .fallback import evasive_plan, shifted_controls, stop_plan
-from .layout import ProblemLayout
 from .objective import build_objective, cost_terms
 from .route import local_goal
 from .scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, \
@@ -74,16 +73,8 @@ class StepPlanner:
     @cfg.setter
     def cfg(self, config: MpcConfig) -> None:
         self._cfg = config
-        self.layout = ProblemLayout(config)
-        sets: list = []
-        if config.mode == 'dcbf':
-            sets.append(DcbfRows(config, self.layout))
-        else:
-            reach = ReachRows(config, self.layout, self.esn)
-            sets += [reach, ZonotopeAvoidRows(config, self.layout, self.ppn, reach)]
-        sets.append(ApproachRows(config, self.layout))
-        self.constraint_sets = sets
-        self.sqp = SqpSolver(config, self.layout, sets)
+        self.problem = StepProblem(config, self.esn, self.ppn)
+        self.sqp = SqpSolver(config, self.problem)
 
     def reset(self) -> None:
         """Forget the previous plan (warm start and fallback)."""
@@ -125,8 +116,8 @@ class StepPlanner:
               steps: int | None = None, G_mu: np.ndarray | None = None) -> Verification:
         """The independent check of a plan against every pedestrian
         (:func:`.check.verify`): the hard rows it violates and its soft violation."""
-        return verify(self.cfg, self.layout, self.constraint_sets, self.esn, self.model_error,
-                      plan, peds, goal, steps, check_reach, G_mu)
+        return verify(self.cfg, self.problem, self.esn, self.model_error, plan, peds, goal,
+                      steps, check_reach, G_mu)
 
     def verify(self, plan: Plan, peds: Pedestrians, goal, check_reach: bool = True,
                steps: int | None = None, G_mu: np.ndarray | None = None) -> list[str]:
@@ -149,7 +140,7 @@ class StepPlanner:
         U = self._warm_controls(ego, goal)
         X = rollout(cfg.lip, x0, U)
         ctx = build_context(cfg, self.esn, self.model_error, x0, goal, peds, X, U)
-        objective = build_objective(cfg, self.layout, ctx)
+        objective = build_objective(cfg, self.problem.layout, ctx)
         res = self.sqp.solve(ctx, objective, U, t0)
         if self._restart(res):
             start = evasive_plan(cfg, ego, peds, goal, res.status, '')
@@ -159,11 +150,12 @@ class StepPlanner:
         plan = Plan(X.copy(), U.copy(), res.status, FALLBACK_NONE, res.message,
                     iterations=res.iterations, cost_terms=cost_terms(cfg, ctx, X),
                     pedestrians_considered=int(ctx.active.any(1).sum()))
-        if cfg.mode != 'dcbf':
-            avoid = self.constraint_sets[1]
+        if ctx.social_centers is not None:           # the social path (SZN-MPC)
             plan.social_centers = ctx.social_centers
             plan.social_generators = ctx.social_generators
-            plan.ego_generators = avoid.ego_generators(ctx, X)
+        robot_set = self.problem.collision.ego_generators(ctx, X)   # None with DCBF
+        if robot_set is not None:
+            plan.ego_generators = robot_set
         if len(peds):
             pts = np.concatenate([peds.positions[:, None], peds.centers[:, :cfg.horizon]], 1)
             d = np.linalg.norm(X[1:, None, :2] - pts[:, 1:].swapaxes(0, 1), axis=-1)
@@ -180,10 +172,10 @@ class StepPlanner:
 
     def _restart(self, res: SqpResult) -> bool:
         """Whether a first SQP run is worth a second start (see restart_violation)."""
-        N, L = self.cfg.horizon, self.layout
+        L, collision = self.problem.layout, self.problem.collision.slack_group
         if res.status not in (STATUS_OK, STATUS_INFEASIBLE, STATUS_SOLVER_ERROR):
             return False                         # out of time
-        soft = res.violation[N:2 * N][~L.hard[N:2 * N]]
+        soft = res.violation[L.slacks(collision)][~collision.hard]
         return res.status != STATUS_OK or float(soft.max(initial=0.0)) > \
             self.cfg.restart_violation
 

@@ -4,8 +4,9 @@ Each iteration linearises the dynamics analytically and the network constraints 
 forward differences through the numpy forward pass (the same weights and arithmetic as
 training), solves the QP with DAQP (:mod:`.qp`; or a CasADi conic plugin), and accepts the
 step on the exact L1 merit function J + sum(price * violation). Every row is elastic
-inside a QP (a slack priced per group, ``ProblemLayout.price``); a plan is feasible when
-the hard groups' violations vanish, and the soft groups' violations are reported.
+inside a QP (a slack of its constraint set's group, priced by ``ProblemLayout.price``); a
+plan is feasible when the hard slacks' violations vanish, and the soft slacks' violations
+are reported.
 """
 from __future__ import annotations
 
@@ -16,9 +17,8 @@ import numpy as np
 
 from ..lip import NU, NX, feasible_controls, rollout
 from .config import MpcConfig
-from .constraint_sets import Block, DynamicsRows
+from .constraint_sets import Block, DynamicsRows, StepProblem
 from .context import SolveContext
-from .layout import ProblemLayout
 from .objective import Objective
 from .qp import qp_backend
 from .scene import STATUS_INFEASIBLE, STATUS_OK, STATUS_SOLVER_ERROR, STATUS_TIMEOUT
@@ -33,7 +33,7 @@ class Linearization:
 
     blocks: list[Block]
     merit: float
-    violation: np.ndarray      # (n_s,) per slack group [m]
+    violation: np.ndarray      # (n_s,) per slack [m]
 
 
 @dataclass
@@ -50,21 +50,21 @@ class SqpResult:
 class SqpSolver:
     """The SQP loop over one QP backend (:mod:`.qp`)."""
 
-    def __init__(self, cfg: MpcConfig, layout: ProblemLayout, constraint_sets: list) -> None:
-        self.cfg, self.lo, self.sets = cfg, layout, constraint_sets
-        self.dynamics = DynamicsRows(cfg, layout)
+    def __init__(self, cfg: MpcConfig, problem: StepProblem) -> None:
+        self.cfg, self.lo, self.sets = cfg, problem.layout, problem.sets
+        self.dynamics = DynamicsRows(cfg, problem.layout)
         self.qp = qp_backend(cfg.qp_solver)
 
     def evaluate(self, ctx: SolveContext, X, U, objective: Objective | None,
                  jacobian: bool = True) -> Linearization:
-        """Rows at (X, U) (when ``jacobian``), the violation per slack group and the
-        exact L1 merit (J + priced violations; J is 0 without an objective)."""
+        """Rows at (X, U) (when ``jacobian``), the violation per slack and the exact L1
+        merit (J + priced violations; J is 0 without an objective)."""
         blocks: list[Block] = []
         if jacobian:
             blocks.append(self.dynamics.rows(X, U))
         violation = np.zeros(self.lo.n_s)
         for s in self.sets:
-            s.evaluate(ctx, X, jacobian, blocks, violation)
+            s.evaluate(ctx, self.lo, X, jacobian, blocks, violation)
         cost = 0.0 if objective is None else objective.value(self.lo.pack(X, U))
         return Linearization(blocks, cost + float(self.lo.price @ violation), violation)
 
@@ -124,14 +124,13 @@ class SqpSolver:
         return SqpResult(X, U, status, message, it, lin.violation, lin.merit)
 
     def describe(self, violation: np.ndarray) -> str:
-        """Which hard groups are violated, e.g. 'collision at step 1, present'."""
-        N, L, tol = self.cfg.horizon, self.lo, self.cfg.constraint_tolerance
-        parts = [f'reach at step {q + 1}' for q in range(N)
-                 if L.hard[q] and violation[q] > tol]
-        parts += [f'collision at step {q + 1}' for q in range(N)
-                  if L.hard[N + q] and violation[N + q] > tol]
-        if violation[-1] > tol:
-            parts.append('approaching a pedestrian near the robot now')
+        """Which hard slacks are violated, in the words of the sets that own them, e.g.
+        'collision at step 1, approaching a pedestrian near the robot now'."""
+        L, tol = self.lo, self.cfg.constraint_tolerance
+        parts = []
+        for s in L.owners:
+            group, own = s.slack_group, violation[L.slacks(s.slack_group)]
+            parts += [s.label(i) for i in range(group.size) if group.hard[i] and own[i] > tol]
         return ', '.join(parts) or 'none'
 
     # -- the QP ------------------------------------------------------------------------
