@@ -12,12 +12,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from domains import domain
 
 ROOT = Path(__file__).resolve().parents[1]
 WEIGHTS = ROOT / 'szn_planner' / 'weights'
 PPN = WEIGHTS / 'ppn_univ.npz'
 GP = ROOT / 'szn_description' / 'config' / 'model_error_gp.npz'
-ENV = {**os.environ, 'OMP_NUM_THREADS': '1', 'ROS_DOMAIN_ID': '177'}
+ENV = {**os.environ, 'OMP_NUM_THREADS': '1', 'ROS_DOMAIN_ID': str(domain())}
 
 
 def broken(tmp_path: Path, source: Path, kind: str) -> Path:

@@ -16,13 +16,13 @@ domain of their own, driven by a stand-in planner in this process.
 from __future__ import annotations
 
 import os
-import random
 import signal
 import subprocess
 import time
 from pathlib import Path
 
 import pytest
+from domains import domain
 
 ENV = {**os.environ, 'OMP_NUM_THREADS': '1'}
 WALL_TIMEOUT = 150.0        # [s] a loaded 2-core machine runs the lockstep pair slowly
@@ -51,7 +51,7 @@ class Graph:
 
         from szn_msgs.msg import JointCommand, LipState, LowLevelStatus, StepCommand
 
-        self.domain = random.randint(100, 199)
+        self.domain = domain()
         self.env = {**ENV, 'ROS_DOMAIN_ID': str(self.domain)}
         self.logs: dict[str, Path] = {}
         self.procs: list[subprocess.Popen] = []
@@ -223,7 +223,7 @@ def test_a_fall_in_the_full_graph_ends_the_launch_with_exit_code_3(tmp_path: Pat
     summary = tmp_path / 'summary.json'
     p = subprocess.run(
         ['szn', 'launch', str(root / 'test' / 'data' / 'e2e_launch.yaml'), '--headless',
-         '--domain-id', str(random.randint(100, 199)), '--summary', str(summary),
+         '--domain-id', str(domain()), '--summary', str(summary),
          '--timeout', '120', '--color', 'never', '--set', 'digit_bridge.push_time=2.0',
          '--set', 'digit_bridge.push_impulse=[0.0, 60.0, 0.0]'],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=180)

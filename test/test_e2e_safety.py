@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import json
 import os
-import random
 import subprocess
 from pathlib import Path
+from domains import domain
 
 import numpy as np
 
@@ -42,7 +42,7 @@ def run_scene(name: str, tmp_path: Path, record: bool = False) -> tuple:
     bag, summary = tmp_path / 'run.mcap', tmp_path / 'summary.json'
     p = subprocess.run(
         ['szn', 'launch', str(ROOT / 'szn_bringup' / 'scenes' / f'{name}.yaml'), '--domain-id',
-         str(random.randint(100, 199)), '--summary', str(summary), '--timeout', '150',
+         str(domain()), '--summary', str(summary), '--timeout', '150',
          '--headless', '--color', 'never'] + (['--record', str(bag)] if record else []),
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=200)
     assert summary.is_file(), p.stdout[-3000:]

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import random
 import re
 import signal
 import subprocess
@@ -26,6 +25,7 @@ import time
 from pathlib import Path
 
 import pytest
+from domains import domain as new_domain
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -322,7 +322,7 @@ def test_szn_launch_starts_an_installed_launch_file_as_ros2_launch_would() -> No
     import rclpy
     from rcl_interfaces.srv import GetParameters
     from rclpy.executors import SingleThreadedExecutor
-    domain = random.randint(100, 199)
+    domain = new_domain()
     proc = subprocess.Popen(['szn', 'launch', 'szn_bringup', 'onboard.launch.yaml',
                              'namespace:=robot1', 'use_sim_time:=false', '--timeout', '120',
                              '--domain-id', str(domain), '--color', 'never'],

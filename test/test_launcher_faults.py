@@ -12,13 +12,13 @@ wall clock), so it takes seconds, not the minute of a walking scene.
 from __future__ import annotations
 
 import os
-import random
 import re
 import signal
 import subprocess
 import threading
 import time
 from pathlib import Path
+from domains import domain
 
 ROOT = Path(__file__).resolve().parents[1]
 WALKERS = ROOT / 'test' / 'data' / 'e2e_walkers.yaml'
@@ -39,11 +39,6 @@ nodes:
     parameter_files: [package://szn_perception/config/pedestrian_tracker.yaml]
     respawn: true
 """
-
-
-def domain() -> int:
-    """A ROS domain for one test (100..199; 0 stays the users')."""
-    return random.randint(100, 199)
 
 
 def alive(pid: int) -> bool:

@@ -19,6 +19,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
+from domains import domain
 
 ROOT = Path(__file__).resolve().parents[1]
 LAUNCH = ROOT / 'test' / 'data' / 'e2e_launch.yaml'
@@ -64,7 +65,7 @@ class Probe:
 def run_round(commands: dict[str, list[str]], sig: int, tmp: Path, rng: random.Random):
     """Start the graph, signal every node at once, return {node: (exit code, seconds to
     exit, output)}."""
-    domain_id = rng.randint(100, 199)
+    domain_id = domain()
     env = {**os.environ, 'ROS_DOMAIN_ID': str(domain_id), 'OMP_NUM_THREADS': '1',
            'PYTHONUNBUFFERED': '1'}
     probe = Probe(domain_id)

@@ -3,6 +3,7 @@ import os
 import signal
 import subprocess
 import threading
+from domains import domain
 
 
 def test_szn_run_lists_and_finds_the_prediction_node() -> None:
@@ -17,7 +18,7 @@ def test_szn_run_lists_and_finds_the_prediction_node() -> None:
 def test_a_node_given_a_wrong_parameter_type_says_so_in_one_line() -> None:
     proc = subprocess.run(['szn', 'run', 'szn_planner', 'szn_mpc', '--ros-args', '-p',
                            'horizon:=abc'], capture_output=True, text=True, timeout=120,
-                          env={**os.environ, 'ROS_DOMAIN_ID': '173'})
+                          env={**os.environ, 'ROS_DOMAIN_ID': str(domain())})
     out = (proc.stdout + proc.stderr).strip().splitlines()
     assert proc.returncode == 2 and len(out) == 1, out
     assert '[FATAL]' in out[0] and "'horizon'" in out[0] and 'INTEGER' in out[0]
@@ -26,7 +27,7 @@ def test_a_node_given_a_wrong_parameter_type_says_so_in_one_line() -> None:
 def test_a_misspelled_parameter_is_warned_about_with_the_closest_name() -> None:
     proc = subprocess.Popen(['szn', 'run', 'szn_planner', 'szn_mpc', '--ros-args', '-p',
                              'horizn:=2'], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True, env={**os.environ, 'ROS_DOMAIN_ID': '174'})
+                            text=True, env={**os.environ, 'ROS_DOMAIN_ID': str(domain())})
     seen = []
     guard = threading.Timer(90.0, proc.kill)     # no warning ever: fail, do not hang
     guard.start()

@@ -14,7 +14,7 @@ import pytest
 from szn_util.bag import BagError
 from szn_util.bag.mcap_io import BagReader, BagWriter
 
-ENV = {**os.environ, 'ROS_DOMAIN_ID': str(100 + (os.getpid() + 89) % 100)}
+ENV = {**os.environ, 'ROS_DOMAIN_ID': str(200 + (os.getpid() + 89) % 15)}
 
 
 def szn(*args: str) -> subprocess.CompletedProcess:

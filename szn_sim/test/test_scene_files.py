@@ -80,7 +80,7 @@ def test_crowd_sim_given_a_bad_scenario_is_one_fatal_line(tmp_path: Path) -> Non
     path = scenario(tmp_path, 'pedestrians:\n  - {start: [2.0, 1.0], waypoints: [3.0, -0.3]}\n')
     proc = subprocess.run(['szn', 'run', 'szn_sim', 'crowd_sim', '--ros-args', '-p',
                            f'scenario:={path}'], capture_output=True, text=True, timeout=120,
-                          env={**os.environ, 'ROS_DOMAIN_ID': '178'})
+                          env={**os.environ, 'ROS_DOMAIN_ID': '230'})
     out = (proc.stdout + proc.stderr).strip().splitlines()
     assert proc.returncode == 2 and len(out) == 1 and '[FATAL]' in out[0], out
     assert 'waypoints[0]' in out[0]

@@ -73,7 +73,7 @@ spin_nodes([Talker, Listener], 'pair', sys.argv)
 
 
 def demo(mode: str, *ros_args: str, code: str = NODE) -> subprocess.Popen:
-    env = {**os.environ, 'ROS_DOMAIN_ID': str(100 + (os.getpid() + 71) % 100),
+    env = {**os.environ, 'ROS_DOMAIN_ID': str(215 + (os.getpid() + 71) % 15),
            'PYTHONUNBUFFERED': '1'}
     argv = [sys.executable, '-c', code, mode]
     if ros_args:
