@@ -27,6 +27,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from szn_util.parameters import param, validate
+
 from .lip import LipParams, clip_step, foot_for_velocity, rollout, step as lip_step
 from .mpc.scene import Plan
 
@@ -37,25 +39,39 @@ STATUS_ROBOT_FALLEN = 9
 
 @dataclass(frozen=True)
 class PerceptionLimits:
-    """How old the newest detection may be and what stale perception allows."""
+    """How old the newest detection may be and what stale perception allows: the
+    ``szn_mpc`` parameters ``perception_max_age``, ``perception_stop_age``,
+    ``stale_max_velocity``, ``vanish_min_tracks`` and ``vanish_radius``, declared here."""
 
-    max_age: float = 0.5              # beyond this the command is speed-capped [s]
-    stop_age: float = 2.0             # beyond this the command is a stop [s]
-    stale_max_velocity: float = 0.2   # speed cap while stale [m/s]
-    vanish_min_tracks: int = 3        # this many near -> none predicted in a step: vanished
-    vanish_radius: float = 3.0        # "near": predicted within this of the robot [m]
+    # beyond this the command is speed-capped
+    max_age: float = param(
+        0.5, 'newest pedestrian detection older than this (the solved touchdown'
+        "'s stamp against the prediction's latest_detection_stamp), or the tracks vanished "
+        'all at once: status PERCEPTION_STALE and the speed capped [s]', (0.05, 10.0),
+        live=True, name='perception_max_age')
+    # beyond this the command is a stop (max_age < stop_age)
+    stop_age: float = param(2.0, 'older than this (a vanish: this less perception_max_age '
+                            'after it): stop steps [s]', (0.1, 60.0), live=True,
+                            name='perception_stop_age')
+    stale_max_velocity: float = param(0.2, 'speed cap while perception is stale, reached '
+                                      "within the robot's speed change per step [m/s]",
+                                      (0.0, 2.0), live=True)
+    # this many near -> none predicted in a step: vanished
+    vanish_min_tracks: int = param(3, 'this many pedestrians predicted within vanish_radius, '
+                                   'and then none at all in the next step, are vanished '
+                                   'tracks (PERCEPTION_STALE): the room is unknown, not '
+                                   'empty', (1, 1000), live=True)
+    # "near": predicted within this of the robot
+    vanish_radius: float = param(3.0, "... within this of the robot: nearer than the "
+                                 "prediction's sensory radius by more than a step of "
+                                 'walking, so that people leaving it are no vanish [m]',
+                                 (0.1, 100.0), live=True)
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.max_age) and 0 < self.max_age < self.stop_age
-                and math.isfinite(self.stop_age)):
-            raise ValueError('perception ages must be finite with 0 < perception_max_age '
-                             f'< perception_stop_age, not {self.max_age}, {self.stop_age}')
-        if not (math.isfinite(self.stale_max_velocity) and self.stale_max_velocity >= 0):
-            raise ValueError('stale_max_velocity must be finite and >= 0')
-        if self.vanish_min_tracks < 1:
-            raise ValueError('vanish_min_tracks must be >= 1')
-        if not (math.isfinite(self.vanish_radius) and self.vanish_radius > 0):
-            raise ValueError('vanish_radius must be finite and > 0')
+        validate(self)              # the parameters' ranges, declared above
+        if not self.max_age < self.stop_age:
+            raise ValueError('perception_max_age must be below perception_stop_age, not '
+                             f'{self.max_age} >= {self.stop_age}')
 
 
 @dataclass(frozen=True)

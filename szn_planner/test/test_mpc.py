@@ -1,5 +1,6 @@
 """The step planners: plans are feasible, verified, avoid pedestrians; failures fall back."""
 import dataclasses
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -7,6 +8,7 @@ import pytest
 from szn_planner import lip as cs
 from szn_planner.lip import LipParams
 from szn_planner.mpc.fallback import clearance
+from szn_planner.mpc import sqp
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.planner import StepPlanner
 from szn_planner.lip import toward_goal_controls
@@ -100,11 +102,14 @@ def test_invalid_input_gives_a_stop_step(nets) -> None:
     assert plan.status == STATUS_INVALID_INPUT and 'not finite' in plan.message
 
 
-def test_timeout_falls_back_to_the_shifted_previous_plan(nets) -> None:
+def test_timeout_falls_back_to_the_shifted_previous_plan(nets, monkeypatch) -> None:
     p = planner(nets)
     first = p.solve(walking_ego(), GOAL, Pedestrians.empty())
     assert first.status == STATUS_OK
-    p.cfg = MpcConfig(time_budget=0.0)
+    p.cfg = MpcConfig(time_budget=1e-3)          # the least budget szn_mpc allows ...
+    # ... spent before the first iteration: the SQP's clock runs a second ahead
+    clock = sqp.time.perf_counter
+    monkeypatch.setattr(sqp, 'time', SimpleNamespace(perf_counter=lambda: clock() + 1.0))
     second = p.solve(EgoState(*first.states[1]), GOAL, Pedestrians.empty())
     assert second.status == STATUS_TIMEOUT and second.fallback == FALLBACK_SHIFTED_PLAN
     np.testing.assert_allclose(second.controls[:3], first.controls[1:])
@@ -115,6 +120,11 @@ def test_config_rejects_nonsense() -> None:
         MpcConfig(mode='fast')
     with pytest.raises(ValueError, match='dcbf_gamma'):
         MpcConfig(dcbf_gamma=0.0)
+    # the szn_mpc parameter's range (mpc.config declares both)
+    with pytest.raises(ValueError, match=r'parameter safety_distance: 3.5 is outside \[0, 3\]'):
+        MpcConfig(safety_distance=3.5)
+    with pytest.raises(ValueError, match='hard_steps'):
+        MpcConfig(horizon=2, hard_steps=3)
     with pytest.raises(ValueError, match='ESN'):
         StepPlanner(MpcConfig(), None)
 
@@ -243,7 +253,7 @@ def test_the_robot_does_not_walk_into_a_person_next_to_it_whatever_the_predictio
     # a person 0.6 m ahead whose predicted sets are far away (a stale or wrong prediction):
     # the sets alone let the robot walk on at 0.5 m/s into them; the present rows brake
     peds = pedestrian_with_sets([0.6, 0.0], np.tile([5.0, 5.0], (7, 1)), 0.1)
-    blind = planner(nets, present_approach_speed=10.0, route_clearance=0.0).solve(
+    blind = planner(nets, present_approach_speed=2.0, route_clearance=0.0).solve(
         walking_ego(), GOAL, peds)
     assert blind.status == STATUS_OK and blind.states[1, 0] > 0.15
     p = planner(nets, route_clearance=0.0)

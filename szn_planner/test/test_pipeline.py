@@ -5,6 +5,8 @@ import pytest
 import yaml
 
 from szn_planner import pipeline
+from szn_planner.mpc.config import MpcConfig
+from szn_planner.perception_health import PerceptionLimits
 
 CONFIG = Path(__file__).resolve().parents[1] / 'config'
 
@@ -28,6 +30,44 @@ def test_mpc_config_follows_the_parameters() -> None:
         pipeline.mpc_config({'robot': 'paper', 'mode': 'fast'})
     with pytest.raises(ValueError):
         pipeline.mpc_config({'robot': '/nonexistent/envelope.yaml'})
+
+
+def _other_value(p):
+    """A value of parameter ``p`` other than its default, inside its range or choices."""
+    if p.choices is not None:
+        return next(c for c in p.choices if c != p.default)
+    if isinstance(p.default, bool):
+        return not p.default
+    if isinstance(p.default, str):
+        return p.default + 'x'
+    low, high = p.range
+    value = (low + p.default) / 2 if p.default > low else min(high, p.default + 1)
+    return type(p.default)(value) if type(p.default)(value) != p.default else high
+
+
+def test_every_config_parameter_reaches_its_config() -> None:
+    # the configs are built from the values by name (szn_util.parameters.from_values):
+    # each parameter of MpcConfig, PerceptionLimits and LoopSettings lands in its field
+    from szn_util.parameters import declared
+    lip = pipeline.robot_lip('paper')
+    for cls, part in ((MpcConfig, lambda s: s.config),
+                      (PerceptionLimits, lambda s: s.perception),
+                      (pipeline.LoopSettings, lambda s: s)):
+        for field_name, p in declared(cls):
+            value = 'osqp' if p.name == 'qp_solver' else _other_value(p)
+            values = {p.name: value}
+            if p.name == 'perception_max_age':
+                values['perception_stop_age'] = 10.0
+            if p.name == 'hard_steps':
+                values['horizon'] = 7
+            settings = pipeline.loop_settings(values, lip)
+            assert getattr(part(settings), field_name) == value, (cls.__name__, p.name)
+    # derived: the personal space from its two parameters, the LIP's backward speed
+    cfg = pipeline.mpc_config({'personal_space_a': 0.5, 'personal_space_b': 0.1,
+                               'min_velocity': 0.0}, lip)
+    assert cfg.personal_space == (0.5, 0.1) and cfg.lip.v_bounds == (0.0, lip.v_bounds[1])
+    assert pipeline.mpc_config({}, lip).personal_space == (
+        pipeline.PlannerInputs.personal_space_a, pipeline.PlannerInputs.personal_space_b)
 
 
 def test_predictor_follows_the_parameters() -> None:

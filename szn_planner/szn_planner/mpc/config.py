@@ -1,8 +1,18 @@
-"""Parameters of the step planners (paper Table "SZN-MPC Parameters" and Sec. VIII)."""
+"""Parameters of the step planners (paper Table "SZN-MPC Parameters" and Sec. VIII).
+
+The fields declared with :func:`szn_util.parameters.param` are the ``szn_mpc`` node's
+parameters of the same name (``szn_planner.pipeline.MPC_PARAMETERS`` is built from them):
+their default, range or choices, description and live flag are declared here once, and
+:class:`MpcConfig` checks its values against them. The other fields are the planner's own
+constants, or derived from other parameters (``lip`` from ``robot`` and ``min_velocity``,
+``personal_space`` from ``personal_space_a`` and ``_b``: ``pipeline.mpc_config``).
+"""
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+
+from szn_util.parameters import param, validate
 
 from ..lip import LipParams
 from .qp import check_qp_solver
@@ -15,16 +25,24 @@ ON_INFEASIBLE = ('stop', 'least_violation', 'evade')
 class MpcConfig:
     """Everything a solve needs besides the scene. Units: m, s, rad."""
 
-    mode: str = 'decoupled'
-    horizon: int = 4                       # N walking steps
+    mode: str = param('decoupled', 'planner', choices=MODES)
+    horizon: int = param(4, 'planning horizon N [steps]', (1, 7))   # ESN predicts 7 sets
     lip: LipParams = field(default_factory=LipParams)
-    w_goal: float = 3.0                    # W1: terminal (x, y, v) toward (goal, v_terminal)
-    w_goal_heading: float = 1.0            # W2: terminal heading toward theta_G(x_0)
-    w_social: float = 1.0                  # W3: planned step midpoints to ESN centers [1/m^2]
-    w_social_heading: float = 0.5          # W4: heading to the social heading [1/rad^2]
-    social_cost: bool = True               # Experiment 1 compares with and without
-    v_terminal: float = 0.0                # [m/s]
-    personal_space: tuple[float, float] = (0.3, 0.2)   # a (along heading), b (across) [m]
+    # W1: terminal (x, y, v) toward (goal, v_terminal)
+    w_goal: float = param(3.0, 'W1: terminal position/velocity weight', (0.0, 1e4), live=True)
+    # W2: terminal heading toward theta_G(x_0)
+    w_goal_heading: float = param(1.0, 'W2: terminal heading weight', (0.0, 1e4), live=True)
+    # W3: planned step midpoints to ESN centers [1/m^2]
+    w_social: float = param(1.0, 'W3: social path tracking weight [1/m^2]', (0.0, 1e4),
+                            live=True)
+    # W4: heading to the social heading [1/rad^2]
+    w_social_heading: float = param(0.5, 'W4: social heading weight', (0.0, 1e4), live=True)
+    # Experiment 1 compares with and without
+    social_cost: bool = param(True, 'track the ESN social path (SZN modes)', live=True)
+    v_terminal: float = param(0.0, 'terminal sagittal velocity [m/s]', (-1.0, 2.0), live=True)
+    # a (along heading), b (across) [m]: the parameters personal_space_a and _b
+    # (szn_planner.pipeline.PlannerInputs takes its defaults from here)
+    personal_space: tuple[float, float] = (0.3, 0.2)
     # The robot's set in the collision check is Z(CoM, [G_PS, G_mu]); the paper also adds
     # the ESN generators (its Z_mink is centered on the ESN center, ours on the planned
     # CoM, where the robot will be); True adds them as the paper does.
@@ -33,17 +51,26 @@ class MpcConfig:
     # DCBF's r use 0.5 m): the robot's collision set also covers the disc of radius d, so
     # a plan clear of a pedestrian's predicted set keeps d from every point of it (with
     # a = 0.3, b = 0.2 the box is inside that disc); 0 checks the personal space alone
-    safety_distance: float = 0.5
-    dcbf_gamma: float = 0.3                # 0 < gamma <= 1 in h_{q+1} >= (1 - gamma) h_q
-    dcbf_radius: float = 0.5               # r of h = |p_ego - p_k| / r - 1 [m]
+    safety_distance: float = param(
+        0.5, "navigation-safety distance d: the robot's collision set covers a disc of "
+        'this radius [m]; 0: the personal-space box alone', (0.0, 3.0), live=True)
+    # 0 < gamma <= 1 in h_{q+1} >= (1 - gamma) h_q
+    dcbf_gamma: float = param(0.3, 'DCBF decay rate gamma in (0, 1]', (1e-3, 1.0), live=True)
+    # r of h = |p_ego - p_k| / r - 1 [m]
+    dcbf_radius: float = param(0.5, 'DCBF safety radius r [m]', (0.0, 5.0), live=True)
     # after a failed solve the shifted previous plan is sent if it is still collision-free;
     # else 'evade' sends the step (inside the bounds) that keeps the most clearance from
     # the predicted sets, 'stop' a stop step, 'least_violation' the first step of the
     # solver's least-violation plan when that step alone is collision-free. 'evade' is
     # the default: in the benchmark a robot stopped in a crowd's path is walked into
-    on_infeasible: str = 'evade'
-    time_budget: float = 0.2               # wall time of one solve before the fallback [s]
-    max_iterations: int = 8                # SQP iterations
+    on_infeasible: str = param(
+        'evade', "after a failed solve, when the shifted plan is not collision-free: 'evade' "
+        "(the step that keeps the most clearance from the predicted sets), 'stop' or "
+        "'least_violation'", choices=ON_INFEASIBLE, live=True)
+    # wall time of one solve before the fallback
+    time_budget: float = param(0.2, 'solve time before the fallback is sent [s]',
+                               (1e-3, 10.0), live=True)
+    max_iterations: int = param(8, 'SQP iterations per solve', (1, 100), live=True)
     step_tolerance: float = 1e-3           # stop when no control moves more [m, rad]
     merit_tolerance: float = 1e-4          # ... or when a step improves the merit less (rel.)
     constraint_tolerance: float = 1e-6     # residual accepted as satisfied [m]
@@ -57,7 +84,8 @@ class MpcConfig:
     stall_tolerance: float = 5e-3          # [m]
     elastic_weight: float = 1e4            # L1 price of a violated constraint in a QP
     # 'daqp' (DAQP's own package) or a CasADi conic plugin (qpoases, osqp, casadi_daqp...)
-    qp_solver: str = 'daqp'
+    qp_solver: str = param('daqp', "QP solver: 'daqp' (DAQP's own package) or a CasADi "
+                           'conic plugin (qpoases, osqp, casadi_daqp, ...)')
     # QP rows this far inside their bound are left out (the merit and the check keep all)
     row_activity_margin: float = 0.3       # [m]
     prune_distance: float = 0.5            # keep pedestrians that a plan can come this close to
@@ -67,23 +95,32 @@ class MpcConfig:
     # rows of the first hard_steps steps and the present rows are hard; the collision rows
     # of later steps (their sets are wide and a later solve revisits them) and, with
     # soft_reach, the ESN reach rows are soft. hard_steps = horizon and soft_reach false is
-    # the paper's all-hard problem
-    hard_steps: int = 1
-    soft_reach: bool = True
+    # the paper's all-hard problem (hard_steps <= horizon)
+    hard_steps: int = param(1, 'collision rows of the first this many steps are hard; '
+                            'later ones are exact-penalty soft rows (horizon: all hard, as '
+                            'in the paper)', (1, 7), live=True)
+    soft_reach: bool = param(True, 'the ESN reach rows are soft rows (false: hard, the '
+                             'paper)', live=True)
     soft_weight: float = 1e3
     # collision rows also at the middle of each step (the CoM half way between touchdowns
     # against the set that holds the pedestrian over the whole step), not only at its end
-    check_midpoints: bool = True
+    check_midpoints: bool = param(True, 'collision rows also half way through each step',
+                                  live=True)
     # the present: a pedestrian whose current position is within safety_distance +
     # present_margin of the robot's CoM may not be approached faster than
     # present_approach_speed during the first step, whatever its predicted sets say
-    present_margin: float = 0.3            # [m]
+    present_margin: float = param(0.3, 'a pedestrian within safety_distance + this of the '
+                                  'robot now may not be approached during the first step '
+                                  '[m]', (0.0, 3.0), live=True)
     # the SQP is local: when its plan is infeasible (and, with a finite value here, when
     # it is clear at step 1 but inside a later predicted set by more than this [m]), a
     # second start from the evasive fallback's best candidate is solved too and the
     # better plan kept. inf (the default): restart only infeasible solves; 0.05 m took
     # 17 % of solves into a second start without a safer outcome (20 trials)
-    restart_violation: float = math.inf
+    restart_violation: float = param(
+        math.inf, 'a second SQP start from the evasive step when the first ends infeasible '
+        'or (finite values) inside a later predicted set by more than this [m]',
+        (0.0, math.inf), live=True)
     # the route around standing pedestrians (mpc.route): the horizon aims at a local goal
     # on the shortest path that keeps route_clearance from everyone predicted slower than
     # route_standing_speed, when the straight line to the goal does not [m, m/s, m]; 0:
@@ -91,36 +128,20 @@ class MpcConfig:
     route_clearance: float = 0.8
     route_standing_speed: float = 0.3
     route_cell: float = 0.2
-    present_approach_speed: float = 0.05   # [m/s]
+    present_approach_speed: float = param(0.05, '... faster than this, on average over the '
+                                          'step [m/s]', (0.0, 2.0), live=True)
 
     def __post_init__(self) -> None:
-        if self.mode not in MODES:
-            raise ValueError(f'mode must be one of {MODES}, not {self.mode!r}')
-        if self.on_infeasible not in ON_INFEASIBLE:
-            raise ValueError(f'on_infeasible must be one of {ON_INFEASIBLE}, '
-                             f'not {self.on_infeasible!r}')
-        if not 1 <= self.horizon <= 7:
-            raise ValueError('horizon must be 1..7 steps (ESN predicts 7 zonotopes)')
-        if not 0.0 < self.dcbf_gamma <= 1.0:
-            raise ValueError('dcbf_gamma must be in (0, 1]')
-        for name in ('w_goal', 'w_goal_heading', 'w_social', 'w_social_heading',
-                     'dcbf_radius', 'safety_distance', 'time_budget', 'elastic_weight'):
-            value = getattr(self, name)
-            if not math.isfinite(value) or value < 0:
-                raise ValueError(f'{name} must be finite and >= 0, not {value}')
+        validate(self)              # the parameters' ranges and choices, declared above
         if not 1 <= self.hard_steps <= self.horizon:
             raise ValueError(f'hard_steps must be 1..horizon ({self.horizon})')
         if not 0.05 <= self.route_cell <= 1.0:
             raise ValueError(f'route_cell must be in [0.05, 1] m, not {self.route_cell}')
-        for name in ('soft_weight', 'present_margin', 'present_approach_speed',
-                     'route_clearance', 'route_standing_speed'):
+        for name in ('elastic_weight', 'soft_weight', 'route_clearance',
+                     'route_standing_speed'):
             value = getattr(self, name)
             if not math.isfinite(value) or value < 0:
                 raise ValueError(f'{name} must be finite and >= 0, not {value}')
-        if math.isnan(self.restart_violation) or self.restart_violation < 0:
-            raise ValueError('restart_violation must be >= 0 (inf: one start)')
-        if self.max_iterations < 1:
-            raise ValueError('max_iterations must be >= 1')
         check_qp_solver(self.qp_solver)
         if self.stall_iterations < 1 or not self.stall_tolerance >= 0:
             raise ValueError('stall_iterations must be >= 1 and stall_tolerance >= 0')
