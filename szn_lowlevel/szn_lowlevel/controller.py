@@ -34,6 +34,7 @@ from szn_lowlevel import alip
 from szn_lowlevel.kinematics import RobotModel, quat_to_mat, rot_z, yaw_of
 from szn_lowlevel.swing import smooth, swing_point
 from szn_description.robot import JOINT_NAMES, STANDING_HIP_HEIGHT, RobotState
+from szn_util.parameters import param, validate
 from szn_util.stance import LEFT, RIGHT
 
 
@@ -73,12 +74,16 @@ class Gains:
 
 @dataclass
 class ControllerParams:
-    """Constants of the walking controller (SI units)."""
+    """Constants of the walking controller (SI units). The fields declared with
+    :func:`~szn_util.parameters.param` are ``lowlevel_controller`` parameters
+    (``clearance`` is ``swing_clearance``), checked against their ranges."""
 
-    com_height: float = 0.95          # ALIP H [m]; the model's CoM height when walking
-    step_duration: float = 0.4        # T [s]
-    step_width: float = 0.4           # W, lateral foot spacing [m]
-    clearance: float = 0.10           # swing apex above the ground [m]
+    # the model's CoM height when walking
+    com_height: float = param(0.95, 'ALIP H: CoM height [m]', (0.3, 2.0))
+    step_duration: float = param(0.4, 'T [s]', (0.1, 2.0))
+    step_width: float = param(0.4, 'lateral foot spacing W [m]', (0.05, 1.0))
+    clearance: float = param(0.10, 'swing apex above the ground [m]', (0.0, 0.5),
+                             name='swing_clearance')
     hip_height: float = STANDING_HIP_HEIGHT   # torso (hip axis) height over the stance foot [m]
     start_duration: float = 0.3       # initial weight shift onto the left foot [s]
     freeze_phase: float = 0.8         # swing target frozen after this fraction of the step [-]
@@ -101,6 +106,9 @@ class ControllerParams:
     stance: Gains = field(default_factory=Gains)
     swing: Gains = field(default_factory=lambda: Gains(
         kp=(800.0, 300.0, 1000.0, 800.0, 60.0, 30.0), kd=(20.0, 8.0, 25.0, 20.0, 1.5, 0.8)))
+
+    def __post_init__(self) -> None:
+        validate(self)
 
 
 @dataclass

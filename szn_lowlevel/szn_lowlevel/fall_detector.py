@@ -30,33 +30,35 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from szn_util.parameters import param, validate
+
 
 @dataclass(frozen=True)
 class FallConfig:
-    """Thresholds of :class:`FallDetector` (SI units); see the module docstring."""
+    """Thresholds of :class:`FallDetector` (SI units); see the module docstring. Each is a
+    live ``lowlevel_controller`` parameter (``fall_`` + the field's name; the ground's is
+    ``ground_height``), declared here and checked against its range."""
 
-    min_base_height: float = 0.60       # pelvis below this above the ground: fallen [m]
-    max_tilt: float = 0.40              # pelvis z axis further than this from vertical [rad]
-    contact_height: float = 0.05        # a sole within this of the ground is in contact [m]
-    no_contact_duration: float = 0.20   # no foot in contact for this long: fallen [s]
-    confirm_time: float = 0.01          # height / tilt beyond the bound this long [s]
-    ground_height: float = 0.0          # world z of the ground [m]
+    min_base_height: float = param(0.60, 'a pelvis lower than this above the ground is a '
+                                   'fall [m]', (0.01, 5.0), live=True,
+                                   name='fall_min_base_height')
+    max_tilt: float = param(0.40, 'a pelvis z axis further than this from the vertical is a '
+                            'fall [rad]', (0.01, 3.14), live=True, name='fall_max_tilt')
+    contact_height: float = param(0.05, 'a sole within this of the ground counts as in '
+                                  'contact [m]', (1e-3, 1.0), live=True,
+                                  name='fall_contact_height')
+    no_contact_duration: float = param(0.20, 'no foot in contact for this long is a fall [s]',
+                                       (1e-3, 60.0), live=True,
+                                       name='fall_no_contact_duration')
+    confirm_time: float = param(0.01, 'height or tilt beyond its bound for this long is a '
+                                'fall [s]', (0.0, 10.0), live=True, name='fall_confirm_time')
+    ground_height: float = param(0.0, 'world z of the ground [m]', (-1e3, 1e3), live=True)
 
     def __post_init__(self) -> None:
-        for name in ('min_base_height', 'max_tilt', 'contact_height', 'no_contact_duration',
-                     'confirm_time', 'ground_height'):
-            value = getattr(self, name)
-            if not math.isfinite(value):
-                raise ValueError(f'fall detector: {name} must be finite, not {value}')
-        for name in ('min_base_height', 'contact_height', 'no_contact_duration'):
-            if getattr(self, name) <= 0.0:
-                raise ValueError(f'fall detector: {name} must be > 0, not {getattr(self, name)}')
-        if not 0.0 < self.max_tilt < math.pi:
-            raise ValueError(f'fall detector: max_tilt must lie in (0, pi) rad, not '
-                             f'{self.max_tilt}')
-        if self.confirm_time < 0.0:
-            raise ValueError(f'fall detector: confirm_time must be >= 0, not '
-                             f'{self.confirm_time}')
+        try:
+            validate(self)
+        except ValueError as exc:
+            raise ValueError(f'fall detector: {exc}') from None
 
 
 def tilt_of(quat) -> float:

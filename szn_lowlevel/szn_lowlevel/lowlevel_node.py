@@ -58,10 +58,11 @@ from szn_util.stamps import to_ns, to_seconds
 
 from .command_gate import StepCommandGate
 from .command_ledger import CommandLedger, step_mismatch
-from .controller import (JOINT_NAMES, LEFT, RIGHT, ControllerParams, JointTargets, StepCommand,
+from .controller import (JOINT_NAMES, LEFT, RIGHT, JointTargets, StepCommand,
                          WalkingController)
 from .fall_detector import FallConfig, FallDetector, Observation, damping_targets, observe
-from .lowlevel_parameters import LOWLEVEL_PARAMETERS, lowlevel_settings, LowLevelSettings
+from .lowlevel_parameters import controller_params, LOWLEVEL_PARAMETERS, lowlevel_settings, \
+    LowLevelSettings
 from szn_description.robot_envelope import RobotEnvelope, resolve
 from szn_description.robot import RobotState, base_rotation
 
@@ -88,8 +89,7 @@ class LowLevelController(Node):
         v = self.params.values
         self.min_period = 1.0 / v['control_rate'] - 1e-6
         self.physics_dt = v['physics_timestep']
-        params = ControllerParams(com_height=v['com_height'], step_duration=v['step_duration'],
-                                  step_width=v['step_width'], clearance=v['swing_clearance'])
+        params = controller_params(v)
         model_path = v['model_path']
         self.envelope = resolve(v['robot'])  # ValueError: one FATAL line from spin_node
         if abs(self.envelope.step_duration - params.step_duration) > 1e-9:

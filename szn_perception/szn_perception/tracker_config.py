@@ -1,11 +1,10 @@
-"""The tracker's parameters (the config and the node's parameter table) and the names of its
-diagnostic counters (ROS-free)."""
+"""The tracker's parameters (the config, the node's own settings and their parameter
+table) and the names of its diagnostic counters (ROS-free)."""
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, fields
 
-from szn_util.parameters import Param
+from szn_util.parameters import from_values, param, table, validate
 
 # Names of the diagnostic counters, in the order they are reported.
 COUNTERS = (
@@ -36,46 +35,61 @@ COUNTERS = (
 
 @dataclass(frozen=True)
 class TrackerConfig:
-    """Tracker parameters (SI units); the node's YAML mirrors these names."""
+    """Tracker parameters (SI units): each field is the ``pedestrian_tracker`` parameter of
+    its name, declared here (:func:`szn_util.parameters.param`) and checked against its
+    range. The history's shape (step_duration, history_length) is fixed once tracks
+    exist; every other field may change while the node runs."""
 
-    step_duration: float = 0.4          # history sample period (the walking step) [s]
-    history_length: int = 8             # samples per history, the last at the snapshot [-]
-    sensory_radius: float = 4.0         # only tracks this close to the robot are output [m]
-    measurement_noise: float = 0.02     # std of a detection's x and y [m]
-    acceleration_noise: float = 1.0     # std of the white acceleration noise [m/s^2/sqrt(Hz)]
-    initial_velocity_std: float = 1.5   # prior std of a new track's velocity [m/s]
-    gate_chi2: float = 13.8             # Mahalanobis gate, chi^2 2 dof (99.9 %) [-]
-    max_gate_distance: float = 2.0      # hard cap on the gate whatever the covariance [m]
-    confirm_hits: int = 3               # associated detections to confirm a track [-]
-    tentative_missing_time: float = 0.25  # a tentative track dies after this unseen [s]
-    max_missing_time: float = 1.0       # a confirmed track dies after this unseen [s]
-    max_interp_gap: float = 0.2         # history samples in larger gaps are not valid [s]
-    max_detections: int = 100           # more rows than this in one message: a burst [-]
-    max_tracks: int = 200               # live tracks (tentative included) at most [-]
-    birth_min_distance: float = 0.2     # no birth this close to a live track [m]
-    max_abs_coordinate: float = 1.0e4   # rows farther than this from the origin are junk [m]
-    silence_timeout: float = 0.5        # no detection for this long at a snapshot: silence [s]
-    time_reset_threshold: float = 2.0   # stamps going back more than this reset the tracks [s]
-    reset_confirmations: int = 3        # ... once this many in a row agree (else dropped) [-]
-    future_tolerance: float = 0.5       # stamps beyond the clock + this are dropped [s]
-    record_margin: float = 1.0          # records kept beyond what the history needs [s]
+    step_duration: float = param(0.4, 'history sample period, the walking step [s]',
+                                 (0.05, 5.0))
+    history_length: int = param(8, 'samples per track history, oldest first, the last at '
+                                'the snapshot', (2, 100))
+    sensory_radius: float = param(4.0, 'only pedestrians this close to the robot are '
+                                  'published [m]', (0.1, 1e3), live=True)
+    measurement_noise: float = param(0.02, 'std of a detection x and y [m]', (1e-4, 10.0),
+                                     live=True)
+    acceleration_noise: float = param(1.0, 'std of the white acceleration driving the '
+                                      'constant-velocity model [m/s^2/sqrt(Hz)]',
+                                      (1e-3, 100.0), live=True)
+    initial_velocity_std: float = param(1.5, 'prior std of a new track velocity [m/s]',
+                                        (1e-3, 100.0), live=True)
+    # 13.8: 99.9 % of chi^2 with 2 dof
+    gate_chi2: float = param(13.8, 'Mahalanobis gate (chi^2, 2 dof) of a detection to a '
+                             'track', (0.1, 1e3), live=True)
+    max_gate_distance: float = param(2.0, 'hard cap of the gate whatever the covariance [m]',
+                                     (0.01, 100.0), live=True)
+    confirm_hits: int = param(3, 'associated detections before a track is confirmed and '
+                              'published', (1, 1000), live=True)
+    tentative_missing_time: float = param(0.25, 'an unconfirmed track dies after this long '
+                                          'unseen [s]', (1e-3, 60.0), live=True)
+    max_missing_time: float = param(1.0, 'a confirmed track dies after this long unseen [s]',
+                                    (1e-3, 600.0), live=True)
+    max_interp_gap: float = param(0.2, 'history samples in a gap between detections longer '
+                                  'than this are flagged not observed [s]', (1e-3, 60.0),
+                                  live=True)
+    max_detections: int = param(100, 'a message with more rows is a burst: it updates '
+                                'tracks, no births', (1, 100000), live=True)
+    max_tracks: int = param(200, 'live tracks (tentative included) at most', (1, 100000),
+                            live=True)
+    birth_min_distance: float = param(0.2, 'no new track this close to a live one [m]',
+                                      (0.0, 10.0), live=True)
+    max_abs_coordinate: float = param(1.0e4, 'detections farther than this from the origin '
+                                      'are dropped [m]', (1.0, 1e9), live=True)
+    silence_timeout: float = param(0.5, 'no detection for this long at a snapshot is '
+                                   'reported as silence [s]', (1e-3, 600.0), live=True)
+    time_reset_threshold: float = param(2.0, 'detection stamps going back more than this '
+                                        'reset the tracker [s]', (1e-3, 1e6), live=True)
+    reset_confirmations: int = param(3, '... once this many consecutive messages agree on '
+                                     'the new time; fewer are dropped as outliers (a stamp '
+                                     'of 0, say)', (1, 1000), live=True)
+    future_tolerance: float = param(0.5, 'detections stamped later than the node clock plus '
+                                    'this are dropped (not adopted as the newest stamp) [s]',
+                                    (1e-3, 1e6), live=True)
+    record_margin: float = param(1.0, 'how late a snapshot may come after newer detections '
+                                 '[s]', (0.0, 600.0), live=True)
 
     def __post_init__(self) -> None:
-        positive = ('step_duration', 'sensory_radius', 'measurement_noise',
-                    'acceleration_noise', 'initial_velocity_std', 'gate_chi2',
-                    'max_gate_distance', 'tentative_missing_time', 'max_missing_time',
-                    'max_interp_gap', 'max_abs_coordinate', 'silence_timeout',
-                    'time_reset_threshold', 'future_tolerance')
-        for name in positive:
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f'{name} must be finite and > 0, not {value!r}')
-        for name in ('history_length', 'confirm_hits', 'max_detections', 'max_tracks',
-                     'reset_confirmations'):
-            if int(getattr(self, name)) < 1:
-                raise ValueError(f'{name} must be >= 1, not {getattr(self, name)!r}')
-        if not (self.birth_min_distance >= 0 and self.record_margin >= 0):
-            raise ValueError('birth_min_distance and record_margin must be >= 0')
+        validate(self)
 
     @classmethod
     def names(cls) -> tuple[str, ...]:
@@ -83,61 +97,44 @@ class TrackerConfig:
         return tuple(f.name for f in fields(cls))
 
 
-# The node's parameters that configure the tracker core: TrackerConfig's fields, in order,
-# with units and ranges. The history's shape (step_duration, history_length) is fixed
-# once tracks exist; every other field may change while the node runs.
-_D = TrackerConfig()
-INF = math.inf
-TRACKER_PARAMETERS = (
-    Param('step_duration', _D.step_duration, 'history sample period, the walking step [s]',
-          (0.05, 5.0)),
-    Param('history_length', _D.history_length, 'samples per track history, oldest first, '
-          'the last at the snapshot', (2, 100)),
-    Param('sensory_radius', _D.sensory_radius, 'only pedestrians this close to the robot '
-          'are published [m]', (0.1, 1e3), live=True),
-    Param('measurement_noise', _D.measurement_noise, 'std of a detection x and y [m]',
-          (1e-4, 10.0), live=True),
-    Param('acceleration_noise', _D.acceleration_noise, 'std of the white acceleration '
-          'driving the constant-velocity model [m/s^2/sqrt(Hz)]', (1e-3, 100.0), live=True),
-    Param('initial_velocity_std', _D.initial_velocity_std, 'prior std of a new track '
-          'velocity [m/s]', (1e-3, 100.0), live=True),
-    Param('gate_chi2', _D.gate_chi2, 'Mahalanobis gate (chi^2, 2 dof) of a detection to a '
-          'track', (0.1, 1e3), live=True),
-    Param('max_gate_distance', _D.max_gate_distance, 'hard cap of the gate whatever the '
-          'covariance [m]', (0.01, 100.0), live=True),
-    Param('confirm_hits', _D.confirm_hits, 'associated detections before a track is '
-          'confirmed and published', (1, 1000), live=True),
-    Param('tentative_missing_time', _D.tentative_missing_time, 'an unconfirmed track dies '
-          'after this long unseen [s]', (1e-3, 60.0), live=True),
-    Param('max_missing_time', _D.max_missing_time, 'a confirmed track dies after this long '
-          'unseen [s]', (1e-3, 600.0), live=True),
-    Param('max_interp_gap', _D.max_interp_gap, 'history samples in a gap between detections '
-          'longer than this are flagged not observed [s]', (1e-3, 60.0), live=True),
-    Param('max_detections', _D.max_detections, 'a message with more rows is a burst: it '
-          'updates tracks, no births', (1, 100000), live=True),
-    Param('max_tracks', _D.max_tracks, 'live tracks (tentative included) at most',
-          (1, 100000), live=True),
-    Param('birth_min_distance', _D.birth_min_distance, 'no new track this close to a live '
-          'one [m]', (0.0, 10.0), live=True),
-    Param('max_abs_coordinate', _D.max_abs_coordinate, 'detections farther than this from '
-          'the origin are dropped [m]', (1.0, 1e9), live=True),
-    Param('silence_timeout', _D.silence_timeout, 'no detection for this long at a snapshot '
-          'is reported as silence [s]', (1e-3, 600.0), live=True),
-    Param('time_reset_threshold', _D.time_reset_threshold, 'detection stamps going back '
-          'more than this reset the tracker [s]', (1e-3, 1e6), live=True),
-    Param('reset_confirmations', _D.reset_confirmations, '... once this many consecutive '
-          'messages agree on the new time; fewer are dropped as outliers (a stamp of 0, '
-          'say)', (1, 1000), live=True),
-    Param('future_tolerance', _D.future_tolerance, 'detections stamped later than the node '
-          'clock plus this are dropped (not adopted as the newest stamp) [s]', (1e-3, 1e6),
-          live=True),
-    Param('record_margin', _D.record_margin, 'how late a snapshot may come after newer '
-          'detections [s]', (0.0, 600.0), live=True),
-)
+# The node's parameters that configure the tracker core: TrackerConfig's fields, in order.
+TRACKER_PARAMETERS = table(TrackerConfig)
+
+
+@dataclass(frozen=True)
+class TrackerNodeSettings:
+    """The ``pedestrian_tracker`` parameters the node reads itself."""
+
+    frame_id: str = param('world', 'frame of the detections and the tracks')
+    fallback_period: float = param(0.4, 'take snapshots on this timer while no LipState '
+                                   'arrives; 0 disables [s]', (0.0, 60.0))
+    fallback_timeout: float = param(1.0, 'the timer takes over after this long without a '
+                                    'LipState [s]', (0.0, 600.0), live=True)
+    snapshot_wait: float = param(0.02, 'after a touchdown, wait at most this long (steady '
+                                 'clock) for a detection stamped at or after it, so that all '
+                                 'detections up to it are in [s]', (0.0, 600.0))
+    warn_period: float = param(5.0, 'throttle of each kind of warning [s]', (0.0, 3600.0),
+                               live=True)
+    diagnostics_period: float = param(1.0, 'period of /diagnostics; 0 disables [s]',
+                                      (0.0, 3600.0))
+    # raw: the detections are read straight from the CDR buffer (see cdr.py); best
+    # effort like any sensor. A deeper queue did not lose fewer frames of a 4x replay
+    # on a loaded machine (the node's CPU is the limit there) and lets an overloaded
+    # node lag ever more behind, so the default is the sensor-data profile's 5
+    mocap_queue_depth: int = param(5, 'detection messages queued while the node is busy '
+                                   '(best effort: older ones are lost beyond this)',
+                                   (1, 10000))
+
+    def __post_init__(self) -> None:
+        validate(self)
+
+
+# The node's own parameters, and its whole table (the core's first).
+NODE_PARAMETERS = table(TrackerNodeSettings)
+PEDESTRIAN_TRACKER_PARAMETERS = TRACKER_PARAMETERS + NODE_PARAMETERS
 
 
 def tracker_config(values: dict) -> TrackerConfig:
     """The TrackerConfig of parameter values (other keys ignored); ValueError when they
     break its rules."""
-    return replace(TrackerConfig(), **{k: values[k] for k in TrackerConfig.names()
-                                       if k in values})
+    return from_values(TrackerConfig, values)

@@ -28,34 +28,11 @@ from szn_util import interfaces as ifc
 from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
-from szn_util.parameters import Param
 from szn_util.stamps import EpochSeconds
 
 from .cdr import read_pose_array_xy
 from .tracker import PedestrianTracker, Snapshot
-from .tracker_config import tracker_config, TRACKER_PARAMETERS
-
-# The node's own parameters; the tracker core's are tracker_config.TRACKER_PARAMETERS.
-NODE_PARAMETERS = (
-    Param('frame_id', 'world', 'frame of the detections and the tracks'),
-    Param('fallback_period', 0.4, 'take snapshots on this timer while no LipState arrives; '
-          '0 disables [s]', (0.0, 60.0)),
-    Param('fallback_timeout', 1.0, 'the timer takes over after this long without a '
-          'LipState [s]', (0.0, 600.0), live=True),
-    Param('snapshot_wait', 0.02, 'after a touchdown, wait at most this long (steady clock) '
-          'for a detection stamped at or after it, so that all detections up to it are in '
-          '[s]', (0.0, 600.0)),
-    Param('warn_period', 5.0, 'throttle of each kind of warning [s]', (0.0, 3600.0),
-          live=True),
-    Param('diagnostics_period', 1.0, 'period of /diagnostics; 0 disables [s]',
-          (0.0, 3600.0)),
-    # raw: the detections are read straight from the CDR buffer (see cdr.py); best
-    # effort like any sensor. A deeper queue did not lose fewer frames of a 4x replay
-    # on a loaded machine (the node's CPU is the limit there) and lets an overloaded
-    # node lag ever more behind, so the default is the sensor-data profile's 5
-    Param('mocap_queue_depth', 5, 'detection messages queued while the node is busy (best '
-          'effort: older ones are lost beyond this)', (1, 10000)),
-)
+from .tracker_config import PEDESTRIAN_TRACKER_PARAMETERS, tracker_config
 
 # Counters that mean bad or suspicious input: each raises a throttled warning.
 WARN = {
@@ -88,8 +65,7 @@ class PedestrianTrackerNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__('pedestrian_tracker', **kwargs)
         # one table: the core's config is built from it at start and for each live change
-        self.params = NodeParameters(self, TRACKER_PARAMETERS + NODE_PARAMETERS,
-                                     tracker_config)
+        self.params = NodeParameters(self, PEDESTRIAN_TRACKER_PARAMETERS, tracker_config)
         config = self.params.built
         self.tracker = PedestrianTracker(config)
         v = self.params.values
