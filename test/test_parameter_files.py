@@ -1,4 +1,5 @@
-"""The shipped parameter files apply to their node under any namespace.
+"""The shipped parameter files apply to their node under any namespace and hold its
+table's parameters and defaults.
 
 A file keyed by the bare node name (``szn_mpc:``) is skipped silently when the node runs
 namespaced (``-r __ns:=/robot1``, several robots on one network); the wildcard key
@@ -7,6 +8,8 @@ through rcl's own parser: a node constructed in a context whose arguments carry 
 """
 from __future__ import annotations
 
+import importlib.util
+import math
 from pathlib import Path
 
 import pytest
@@ -27,6 +30,13 @@ FILES = {
 }
 
 
+# tools/parameter_tables.py: {node: its table} and the Markdown of them
+_spec = importlib.util.spec_from_file_location('parameter_tables',
+                                               ROOT / 'tools' / 'parameter_tables.py')
+parameter_tables = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(parameter_tables)
+
+
 def node_parameters(path: Path) -> tuple[str, dict]:
     """The one key of a parameter file and its ros__parameters."""
     data = yaml.safe_load(path.read_text())
@@ -40,6 +50,42 @@ def test_parameter_file_is_keyed_for_every_namespace(node: str) -> None:
     key, params = node_parameters(FILES[node])
     assert key == f'/**/{node}', f'{FILES[node]}: key {key!r}, want "/**/{node}"'
     assert params
+
+
+def _same(a, b) -> bool:
+    """Equal values of one type (NaN equal to NaN: a 'not given' default)."""
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if type(a) is not type(b):
+        return False
+    return a == b or (isinstance(a, float) and math.isnan(a) and math.isnan(b))
+
+
+@pytest.mark.parametrize('node', sorted(FILES))
+def test_the_shipped_parameter_files_hold_the_table_defaults(node: str) -> None:
+    # the files are written for their readers, the tables declare the parameters (the
+    # bench runs the tables' defaults, the launch files the YAML): the same names, and
+    # each value the default, of the default's type (ROS parameters are typed)
+    from szn_util.parameters import defaults
+    _, params = node_parameters(FILES[node])
+    table = defaults(parameter_tables.node_table(node))
+    assert sorted(params) == sorted(table), (node, set(params) ^ set(table))
+    wrong = {n: (params[n], table[n]) for n in table if not _same(params[n], table[n])}
+    assert not wrong, f'{FILES[node]}: (file, table) {wrong}'
+
+
+def test_the_tables_render_as_markdown(capsys) -> None:
+    assert parameter_tables.main(['szn_mpc']) == 0
+    lines = capsys.readouterr().out.splitlines()
+    names = [p.name for p in parameter_tables.node_table('szn_mpc')]
+    assert len(lines) == 2 + len(names)
+    assert [line.split(' | ')[0] for line in lines[2:]] == [f'| `{n}`' for n in names]
+    assert '| `safety_distance` | `0.5` | [0, 3] | yes |' in '\n'.join(lines)
+    assert parameter_tables.main([]) == 0
+    out = capsys.readouterr().out
+    assert all(f'### {node}\n' in out for node in FILES)
+    assert parameter_tables.main(['no_such_node']) == 2
+    assert 'no node no_such_node' in capsys.readouterr().err
 
 
 @pytest.mark.parametrize('namespace', ['', 'robot1', 'lab/robot2'])
