@@ -21,6 +21,15 @@ names (e.g. kinematic: non-reactive), unless --crowd is given. Trials then vary 
 the scene leaves random (a sampled start, random pedestrians or goals): a fully scripted
 scene with a fixed start and a non-reactive crowd repeats one trial.
 
+Planner parameters: --set szn_mpc.NAME=VALUE and --set szn_prediction.NAME=VALUE (VALUE in
+YAML, repeatable) set any parameter of the two nodes that a trial runs, checked against
+the nodes' own tables (szn_planner.pipeline: type, range, choices, and the configs built
+from them); --safety-distance, --on-infeasible, --robot, --model-error-gp (szn_mpc) and
+--set-coverage (szn_prediction calibration_coverage) are short forms of the same. The
+planner's name decides szn_mpc's mode and social_cost; the parameters only a node uses
+(frames, markers, waiting for or requiring a prediction, the step width sent to the low
+level) are refused.
+
 Safety (szn_bench.safety; robot and pedestrians move linearly between touchdowns): min
 distance is continuous; safe = never closer than 0.5 m; at-fault = share of trials with a
 step within 0.5 m of someone while walking toward them at > 0.1 m/s (passive: only other
@@ -39,6 +48,7 @@ Examples:
   szn bench --crowd orca --invisible --planners decoupled,dcbf,straight
   szn bench --scenario hw_oncoming_pair --trials 5 --planners decoupled,dcbf
   szn bench --robot-model mujoco --planners decoupled --trials 20
+  szn bench --set szn_mpc.horizon=5 --set szn_prediction.sensory_radius=5.0
 """
 from __future__ import annotations
 
@@ -50,9 +60,47 @@ from pathlib import Path
 
 HELP = "the paper's planner benchmark (ROM level): SZN-MPC vs DCBF-MPC and floors"
 
+# The nodes a trial runs the parameters of (--set NODE.NAME=VALUE).
+NODES = ('szn_mpc', 'szn_prediction')
+# Their parameters a trial does not take from --set, and why.
+NOT_SET = {
+    'szn_mpc': {'mode': 'the planner follows --planners',
+                'social_cost': 'the planner follows --planners (decoupled_nosocial)',
+                'frame_id': 'the bench has no frames',
+                'step_width': 'the bench sends no StepCommand to a low level',
+                'prediction_timeout': 'the bench predicts every touchdown before its solve',
+                'require_prediction': 'the bench predicts every touchdown before its solve'},
+    'szn_prediction': {'frame_id': 'the bench has no frames',
+                       'publish_markers': 'the bench publishes nothing',
+                       'input_wait': 'the bench predicts every touchdown before its solve'},
+}
+# The planner flags: short forms of --set NODE.NAME (their defaults: the table's).
+FLAGS = {'safety_distance': ('szn_mpc', 'safety_distance'),
+         'on_infeasible': ('szn_mpc', 'on_infeasible'),
+         'robot': ('szn_mpc', 'robot'),
+         'model_error_gp': ('szn_mpc', 'model_error_gp'),
+         'set_coverage': ('szn_prediction', 'calibration_coverage')}
+
+
+def _tables() -> dict:
+    """{node: {name: Param}} of the nodes a trial runs."""
+    from szn_planner.pipeline import MPC_PARAMETERS, PREDICTION_PARAMETERS
+    from szn_util.parameters import by_name
+    return {'szn_mpc': by_name(MPC_PARAMETERS),
+            'szn_prediction': by_name(PREDICTION_PARAMETERS)}
+
+
+def _allowed(p) -> str:
+    """A parameter's range or choices as the help shows them."""
+    if p.choices is not None:
+        return '{' + ','.join(p.choices) + '}'
+    return f'[{p.range[0]:g}, {p.range[1]:g}]' if p.range is not None else ''
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     from .episode import PLANNERS
+    tables = _tables()
+    mpc, prediction = tables['szn_mpc'], tables['szn_prediction']
     parser.add_argument('--trials', type=int, default=20, help='trials per planner')
     parser.add_argument('--pedestrians', type=int, default=30,
                         help='crowd size (5 to 30; a scripted --scenario brings its own)')
@@ -75,24 +123,34 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "library's own is 5.1)")
     parser.add_argument('--planners', default='decoupled,dcbf,straight,orca',
                         help=f'comma-separated, from {",".join(PLANNERS)}')
-    parser.add_argument('--on-infeasible', default='evade',
-                        choices=['evade', 'stop', 'least_violation'],
-                        help='MPC planners, failed solve and no safe shifted plan: the step '
-                             'that keeps the most clearance from the predicted sets '
-                             "(default), a stop step, or the least-violation plan's first "
-                             'step when that step is collision-free')
-    parser.add_argument('--safety-distance', type=float, default=0.5,
-                        help="SZN planners: the robot's collision set covers a disc of this "
-                             'radius (d of navigation safety) [m]; 0: personal space alone')
-    parser.add_argument('--set-coverage', type=float, default=0.9,
-                        help='online calibration: inflate the first two predicted pedestrian '
-                             'sets so that this fraction of the recent observed positions '
-                             'fell inside them (0: PPN\'s sets as they are)')
-    parser.add_argument('--robot', default='envelope',
-                        help="the robot's step bounds: 'envelope' (what the MuJoCo robot was "
-                             'walk-tested within: speed, speed change, turn, side step), '
-                             "'paper' (the paper's table: 0.2 m steps, no side steps) or an "
-                             'envelope YAML file (szn walk-test --envelope)')
+    parser.add_argument('--set', action='append', default=[], metavar='NODE.NAME=VALUE',
+                        help='a parameter of szn_mpc or szn_prediction for every trial '
+                             '(VALUE in YAML, checked against the node\'s table; repeatable), '
+                             'e.g. szn_mpc.horizon=5; szn_mpc.esn_weights and ppn_weights '
+                             'replace the shipped networks (not decoupled_nostl\'s ESN)')
+    p = mpc['on_infeasible']
+    parser.add_argument('--on-infeasible', default=None, metavar=_allowed(p),
+                        help='szn_mpc on_infeasible: MPC planners, failed solve and no safe '
+                             'shifted plan: the step that keeps the most clearance from the '
+                             "predicted sets, a stop step, or the least-violation plan's "
+                             f'first step when that step is collision-free (default {p.default})')
+    p = mpc['safety_distance']
+    parser.add_argument('--safety-distance', type=float, default=None,
+                        help="szn_mpc safety_distance: the robot's collision set covers a disc "
+                             f'of this radius (d of navigation safety) [m], in {_allowed(p)}; '
+                             f'0: personal space alone (default {p.default:g})')
+    p = prediction['calibration_coverage']
+    parser.add_argument('--set-coverage', type=float, default=None,
+                        help='szn_prediction calibration_coverage: inflate the first '
+                             'predicted pedestrian sets so that this fraction of the recent '
+                             f'observed positions fell inside them, in {_allowed(p)} (0: '
+                             f"PPN's sets as they are; default {p.default:g})")
+    parser.add_argument('--robot', default=None,
+                        help="szn_mpc robot, the robot's step bounds: 'envelope' (what the "
+                             'MuJoCo robot was walk-tested within: speed, speed change, turn, '
+                             "side step), 'paper' (the paper's table: 0.2 m steps, no side "
+                             'steps) or an envelope YAML file (szn walk-test --envelope); '
+                             f"default {mpc['robot'].default}")
     parser.add_argument('--step-length', type=float, default=None,
                         help="override the profile's |Delta x_loc| bound per 0.4 s step [m] "
                              "(the paper's table: 0.2, a mean speed of 0.5 m/s)")
@@ -103,8 +161,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='radius of the ORCA robot floor [m] (pedestrians are 0.3 in its '
                              'model: 0.5 keeps 0.8 m from their centers; 0.3 only 0.6 m, '
                              'which real reactions eat into)')
-    parser.add_argument('--model-error-gp', default='',
-                        help="G_mu from a model-error GP: 'shipped' or a .npz (default none)")
+    parser.add_argument('--model-error-gp', default=None,
+                        help="szn_mpc model_error_gp: G_mu from a model-error GP: 'shipped' "
+                             'or a .npz (default none)')
     parser.add_argument('--max-steps', type=int, default=100)
     parser.add_argument('--robot-model', default='rom', metavar='NAME',
                         help="what walks: 'rom' (the planner's LIP, exactly) or 'mujoco' "
@@ -132,6 +191,78 @@ def robot_model_trial(name: str):
     return getattr(import_module(module), function)
 
 
+def parse_sets(items: list[str], tables: dict) -> dict[str, dict]:
+    """``--set NODE.NAME=VALUE`` options -> {node: {name: value}} (VALUE parsed as YAML,
+    typed as the parameter's default; a later one wins); ValueError (one line) for a node
+    the bench does not run, a name its table lacks or the bench does not take, a value
+    that is no YAML, of the wrong type or outside the parameter's range or choices."""
+    from szn_util.parameters import check, coerce
+    from szn_util.safe_yaml import loads_yaml, short, YamlFileError
+    out: dict[str, dict] = {node: {} for node in NODES}
+    for item in items:
+        key, sep, text = item.partition('=')
+        node, dot, name = key.partition('.')
+        where = f'--set {short(item)}'
+        if not (sep and dot and node and name):
+            raise ValueError(f'{where}: expected NODE.NAME=VALUE')
+        if node not in tables:
+            raise ValueError(f'{where}: a trial runs the parameters of '
+                             f'{" and ".join(NODES)}, not of {short(node)}')
+        if name not in tables[node]:
+            raise ValueError(f'{where}: {node} has no parameter {short(name)}')
+        if name in NOT_SET[node]:
+            raise ValueError(f'{where}: not taken by the bench ({NOT_SET[node][name]})')
+        try:
+            out[node][name] = coerce(tables[node][name], loads_yaml(text, where))
+            check(tables[node].values(), {name: out[node][name]})
+        except YamlFileError as err:
+            raise ValueError(str(err)) from None
+        except ValueError as err:
+            raise ValueError(f'{where}: {err}') from None
+    return out
+
+
+def planner_parameters(args: argparse.Namespace):
+    """The ``szn_mpc`` and ``szn_prediction`` values of ``--set`` and the planner flags
+    and the robot's LIP bounds: ({name: value}, {name: value}, LipParams), checked as the
+    nodes check them (each value against its table entry: type, range, choices; then the
+    configs built from them all: the rules between parameters, the robot file); ValueError
+    (one line) otherwise. Only the values given are returned."""
+    from szn_planner import pipeline
+    from szn_util.parameters import check, coerce
+    tables = _tables()
+    values = parse_sets(args.set, tables)
+    for flag, (node, name) in FLAGS.items():
+        given = getattr(args, flag)
+        if given is None:
+            continue
+        option = '--' + flag.replace('_', '-')
+        if name in values[node]:
+            raise ValueError(f'{option} and --set {node}.{name}: give one of them')
+        try:
+            values[node][name] = coerce(tables[node][name], given)
+            check(tables[node].values(), {name: values[node][name]})
+        except ValueError as err:
+            raise ValueError(f'{option}: {err}') from None
+    mpc, prediction = values['szn_mpc'], values['szn_prediction']
+    robot = mpc.get('robot', tables['szn_mpc']['robot'].default)
+    try:
+        lip = pipeline.robot_lip(robot)
+    except ValueError as err:
+        what = '--robot' if args.robot is not None else 'szn_mpc robot'
+        raise ValueError(f'{what}: {err}') from None
+    try:
+        pipeline.loop_settings(mpc, lip)
+    except ValueError as err:
+        raise ValueError(f'szn_mpc: {err}') from None
+    try:
+        pipeline.predictor_inputs(prediction)
+        pipeline.predictor_settings(prediction)
+    except ValueError as err:
+        raise ValueError(f'szn_prediction: {err}') from None
+    return mpc, prediction, lip
+
+
 def _run(spec, robot_model: str = 'rom'):
     return robot_model_trial(robot_model)(spec)
 
@@ -148,7 +279,7 @@ def run(args: argparse.Namespace) -> int:
 
     from szn_sim.crowd import load_scenario, NON_REACTIVE
 
-    from .episode import PLANNERS, TrialSpec
+    from .episode import MPC_DEFAULTS, PLANNERS, PREDICTION_DEFAULTS, TrialSpec
     from .summary import four_panel, social_violins, storyboard, summarize
 
     planners = [p.strip() for p in args.planners.split(',') if p.strip()]
@@ -185,37 +316,38 @@ def run(args: argparse.Namespace) -> int:
             print('--sf-factor needs --crowd social_force and a value > 0', file=sys.stderr)
             return 2
         params['forces'] = {'social_force': {'factor': args.sf_factor}}
-    if not 0.0 <= args.safety_distance <= 2.0:
-        print('--safety-distance must be in [0, 2] m', file=sys.stderr)
-        return 2
     if args.step_length is not None and not 0.05 <= args.step_length <= 0.6:
         print('--step-length must be in [0.05, 0.6] m', file=sys.stderr)
         return 2
     try:
-        from szn_planner.pipeline import robot_lip
-        lip = robot_lip(args.robot)
+        mpc, prediction, lip = planner_parameters(args)
     except ValueError as err:
-        print(f'szn bench: --robot: {err}', file=sys.stderr)
+        print(f'szn bench: {err}', file=sys.stderr)
         return 2
+    # the trial spec's own fields for these; the args record the values that ran
+    args.on_infeasible = mpc.pop('on_infeasible', MPC_DEFAULTS['on_infeasible'])
+    args.robot = mpc.pop('robot', MPC_DEFAULTS['robot'])
+    args.model_error_gp = mpc.pop('model_error_gp', MPC_DEFAULTS['model_error_gp'])
+    time_budget = mpc.pop('time_budget', MPC_DEFAULTS['time_budget'])
+    args.set_coverage = prediction.pop('calibration_coverage',
+                                       PREDICTION_DEFAULTS['calibration_coverage'])
+    # the safety distance is always in the trial's mpc values (as the records have it)
+    args.safety_distance = mpc.pop('safety_distance', MPC_DEFAULTS['safety_distance'])
+    mpc = {'safety_distance': args.safety_distance, **mpc}
     if args.orca_max_speed is None:
         args.orca_max_speed = lip.v_bounds[1]     # the floor walks as fast as the robot
     if not 0.05 <= args.orca_max_speed <= 3.0 or not 0.05 <= args.orca_radius <= 2.0:
         print('--orca-max-speed must be in [0.05, 3] m/s and --orca-radius in [0.05, 2] m',
               file=sys.stderr)
         return 2
-    if not 0.0 <= args.set_coverage < 1.0:
-        print('--set-coverage must be in [0, 1)', file=sys.stderr)
-        return 2
-    mpc = {'safety_distance': args.safety_distance}
     visible = not args.invisible and crowd not in NON_REACTIVE
     one_blas_thread()
     specs = [TrialSpec(p, crowd, args.pedestrians, visible, args.seed + i,
                        args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible,
-                       model_error_gp=args.model_error_gp, mpc=mpc,
+                       model_error_gp=args.model_error_gp, time_budget=time_budget, mpc=mpc,
                        set_coverage=args.set_coverage, orca_max_speed=args.orca_max_speed,
                        orca_radius=args.orca_radius, step_length=args.step_length,
-                       robot=args.robot,
-                       scenario=args.scenario)
+                       robot=args.robot, scenario=args.scenario, prediction=prediction)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
     # a bar redrawn every 0.1 s fills a log file with thousands of lines
@@ -245,6 +377,8 @@ def run(args: argparse.Namespace) -> int:
                     if 'orca' in planners else ''))
     if args.robot_model != 'rom':
         condition += f', robot model {args.robot_model}'
+    if args.set:
+        condition += ', ' + ', '.join(args.set)
     summary = {p: summarize(results[p]) for p in planners}
     falls = any('fall_rate' in s for s in summary.values())
     print(f'\n{condition}, {args.trials} trials')

@@ -40,10 +40,20 @@ PLANNERS = ('decoupled', 'coupled', 'dcbf', 'decoupled_nosocial', 'decoupled_nos
 SAFE_DISTANCE = safety.SAFE_DISTANCE   # d of navigation safety (= DCBF r) [m]
 GOAL_RADIUS = 1.0          # success: CoM within this of the goal [m]
 HISTORY = 8
+# the nodes' parameter defaults (szn_planner.pipeline's tables): what a trial runs unless
+# its spec says otherwise
+MPC_DEFAULTS = pipeline.defaults(pipeline.MPC_PARAMETERS)
+PREDICTION_DEFAULTS = pipeline.defaults(pipeline.PREDICTION_PARAMETERS)
 
 
 @dataclass
 class TrialSpec:
+    """One trial. ``on_infeasible``, ``model_error_gp``, ``time_budget`` and ``robot`` are
+    the ``szn_mpc`` parameters of those names and ``set_coverage`` is ``szn_prediction``'s
+    ``calibration_coverage`` (defaults: the tables'); ``mpc`` and ``prediction`` hold any
+    other parameter values of the two nodes (``mode`` and ``social_cost`` follow the
+    planner's name)."""
+
     planner: str
     crowd: str = 'social_force'
     pedestrians: int = 30
@@ -52,17 +62,38 @@ class TrialSpec:
     max_steps: int = 100
     keep_frames: bool = False      # store per-step states for the storyboard
     crowd_params: dict = field(default_factory=dict)   # passed to make_crowd
-    on_infeasible: str = 'evade'                       # szn_mpc on_infeasible
-    model_error_gp: str = ''                           # '' none, 'shipped' or a path
-    time_budget: float = 0.2                           # szn_mpc time_budget [s]
+    on_infeasible: str = MPC_DEFAULTS['on_infeasible']
+    model_error_gp: str = MPC_DEFAULTS['model_error_gp']   # '' none, 'shipped' or a path
+    time_budget: float = MPC_DEFAULTS['time_budget']       # [s]
     mpc: dict = field(default_factory=dict)            # other szn_mpc parameters
-    set_coverage: float = 0.9      # online calibration of the first 2 predicted sets; 0 off
-    robot: str = 'envelope'        # step bounds: 'envelope', 'paper' or an envelope file
+    # online calibration of the first predicted sets; 0 off
+    set_coverage: float = PREDICTION_DEFAULTS['calibration_coverage']
+    robot: str = MPC_DEFAULTS['robot']   # step bounds: 'envelope', 'paper' or an envelope file
     step_length: float | None = None   # overrides the profile's |Delta x_loc| bound [m]
     # the ORCA robot floor's speed cap [m/s] (None: the robot profile's top speed)
     orca_max_speed: float | None = None
     orca_radius: float = 0.5       # ... and its radius (pedestrians: 0.3) [m]
     scenario: str = ''             # a scene name or path (szn_sim.crowd); '' the paper's
+    prediction: dict = field(default_factory=dict)     # other szn_prediction parameters
+
+    def record(self) -> dict:
+        """The spec as a trial's result records it: its fields, ``prediction`` only when
+        it holds values (the records of trials without keep their earlier form)."""
+        d = asdict(self)
+        if not d['prediction']:
+            del d['prediction']
+        return d
+
+    def mpc_values(self) -> dict:
+        """The ``szn_mpc`` parameter values of the trial (the rest: the defaults)."""
+        mode = 'decoupled' if self.planner.startswith('decoupled') else self.planner
+        return {'mode': mode, 'social_cost': self.planner != 'decoupled_nosocial',
+                'on_infeasible': self.on_infeasible, 'time_budget': self.time_budget,
+                'robot': self.robot, **self.mpc}
+
+    def prediction_values(self) -> dict:
+        """The ``szn_prediction`` parameter values of the trial (the rest: the defaults)."""
+        return {**self.prediction, 'calibration_coverage': self.set_coverage}
 
 
 @dataclass
@@ -137,13 +168,13 @@ def _step_loop_for(spec: TrialSpec, lip: LipParams):
     if spec.model_error_gp:
         gp = spec.model_error_gp
         model_error = gp_model_error(load_model_error_gp(None if gp == 'shipped' else gp))
-    mode = 'decoupled' if spec.planner.startswith('decoupled') else spec.planner
-    values = {'mode': mode, 'social_cost': spec.planner != 'decoupled_nosocial',
-              'on_infeasible': spec.on_infeasible, 'time_budget': spec.time_budget,
-              'robot': spec.robot, **spec.mpc}
-    esn = 'esn_nostl' if spec.planner == 'decoupled_nostl' else 'esn'
-    planner = pipeline.load_planner(values, lip, _shipped_params(esn),
-                                    _shipped_params('ppn'), model_error)
+    values = spec.mpc_values()
+    # the shipped networks, read once per process, unless szn_mpc's esn_weights or
+    # ppn_weights name others (decoupled_nostl is the shipped ESN trained without STL)
+    esn = None if values.get('esn_weights') and spec.planner != 'decoupled_nostl' else \
+        _shipped_params('esn_nostl' if spec.planner == 'decoupled_nostl' else 'esn')
+    ppn = None if values.get('ppn_weights') else _shipped_params('ppn')
+    planner = pipeline.load_planner(values, lip, esn, ppn, model_error)
     return pipeline.step_loop(planner, values)
 
 
@@ -208,12 +239,12 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None) -> TrialResult:
     loop = _step_loop_for(spec, lip)
     if loop is not None:
         loop.set_goal(goal)
-    predictor = pipeline.load_predictor({'calibration_coverage': spec.set_coverage}, T)
-    res = TrialResult(spec=asdict(spec), reached=False, steps=0, start=x[:2].tolist(),
+    predictor = pipeline.load_predictor(spec.prediction_values(), T)
+    res = TrialResult(spec=spec.record(), reached=False, steps=0, start=x[:2].tolist(),
                       goal=goal.tolist())
     log: list[dict[int, np.ndarray]] = [dict(zip(crowd.ids.tolist(), crowd.positions))]
     robot_vel = np.zeros(2)
-    params = {**pipeline.defaults(pipeline.MPC_PARAMETERS), **spec.mpc}
+    params = {**MPC_DEFAULTS, **spec.mpc}
     a, b = params['personal_space_a'], params['personal_space_b']
     safety_log = safety.SafetyLog()
     for step in range(spec.max_steps):

@@ -30,7 +30,7 @@ import math
 import os
 import time
 from bisect import bisect_right
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from types import SimpleNamespace
 
 import numpy as np
@@ -199,11 +199,10 @@ class _Trial:
         self.frame = SceneFrame(tuple(float(c) for c in scene.robot_start), 0.0)
         self.loop = episode._step_loop_for(spec, self.lip)
         self.loop.set_goal(self.goal)
-        self.predictor = pipeline.load_predictor(
-            {'calibration_coverage': spec.set_coverage}, T)
-        mpc = {**pipeline.defaults(pipeline.MPC_PARAMETERS), **spec.mpc}
+        self.predictor = pipeline.load_predictor(spec.prediction_values(), T)
+        mpc = {**episode.MPC_DEFAULTS, **spec.mpc}
         self.personal_space = (mpc['personal_space_a'], mpc['personal_space_b'])
-        self.res = RobotTrialResult(spec=asdict(spec), reached=False, steps=0,
+        self.res = RobotTrialResult(spec=spec.record(), reached=False, steps=0,
                                     start=list(self.frame.origin), goal=self.goal.tolist())
         self.ctl: WalkingController | None = None
         self.frames: list[CrowdFrame] = []

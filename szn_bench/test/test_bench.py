@@ -24,9 +24,10 @@ def test_every_planner_walks_a_short_trial(planner) -> None:
 
 
 def test_trials_are_deterministic() -> None:
-    # (a time budget a loaded machine cannot hit: a timeout would change the plan)
+    # (the largest time budget szn_mpc allows, which a loaded machine does not hit: a
+    # timeout would change the plan)
     spec = TrialSpec('decoupled', 'social_force', pedestrians=8, seed=5, max_steps=5,
-                     time_budget=30.0)
+                     time_budget=10.0)
     a, b = run_trial(spec), run_trial(spec)
     assert a.speeds == b.speeds and a.min_distance == b.min_distance
     assert a.statuses == b.statuses
@@ -188,3 +189,79 @@ def test_social_violins_draw_the_social_metric_per_planner(tmp_path) -> None:
     assert (tmp_path / 'social.png').stat().st_size > 1000
     social_violins({'straight': results['straight']}, tmp_path / 'none.png', 'x')
     assert not (tmp_path / 'none.png').exists()
+
+
+def _bench_args(argv: list[str]):
+    import argparse
+
+    from szn_bench import bench_cmd
+    parser = argparse.ArgumentParser()
+    bench_cmd.add_arguments(parser)
+    return parser.parse_args(argv)
+
+
+def test_planner_parameters_are_checked_by_the_nodes_tables() -> None:
+    from szn_bench.bench_cmd import planner_parameters
+    mpc, prediction, lip = planner_parameters(_bench_args([
+        '--set', 'szn_mpc.horizon=5', '--set', 'szn_mpc.w_goal=2', '--set',
+        'szn_prediction.z_mode=sampled', '--set', 'szn_mpc.restart_violation=.inf',
+        '--safety-distance', '2.5', '--robot', 'paper', '--set-coverage', '0']))
+    # the flags are short forms of --set; their ranges are the tables' ([0, 3] m here)
+    assert mpc == {'horizon': 5, 'w_goal': 2.0, 'restart_violation': math.inf,
+                   'safety_distance': 2.5, 'robot': 'paper'}
+    assert isinstance(mpc['w_goal'], float)
+    assert prediction == {'z_mode': 'sampled', 'calibration_coverage': 0.0}
+    assert lip.dx_bounds == (-0.2, 0.2)
+    assert planner_parameters(_bench_args([])) == ({}, {}, planner_parameters(
+        _bench_args(['--robot', 'envelope']))[2])
+
+
+@pytest.mark.parametrize('argv, error', [
+    (['--set', 'szn_mpc.horizon'], 'expected NODE.NAME=VALUE'),
+    (['--set', 'crowd_sim.seed=3'], 'runs the parameters of szn_mpc and szn_prediction'),
+    (['--set', 'lowlevel_controller.step_width=0.3'], 'not of'),
+    (['--set', 'szn_mpc.no_such=1'], 'szn_mpc has no parameter'),
+    (['--set', 'szn_mpc.mode=dcbf'], 'not taken by the bench (the planner follows'),
+    (['--set', 'szn_prediction.frame_id=map'], 'not taken by the bench'),
+    (['--set', 'szn_mpc.horizon=9'], 'parameter horizon: 9 is outside [1, 7]'),
+    (['--set', 'szn_mpc.horizon=4.5'], 'parameter horizon: expected int'),
+    (['--set', 'szn_mpc.on_infeasible=run'], "'run' is not one of"),
+    (['--set', 'szn_mpc.w_goal=[1'], 'not valid YAML'),
+    (['--set', 'szn_mpc.min_velocity=1.5'], "min_velocity must be finite and <= the robot's"),
+    (['--set', 'szn_mpc.perception_stop_age=0.2'], 'perception_max_age must be below'),
+    (['--set', 'szn_prediction.calibration_coverage=0.9995'], 'outside [0, 0.999]'),
+    (['--safety-distance', '3.5'], '--safety-distance: parameter safety_distance: 3.5'),
+    (['--set-coverage', '1.0'], '--set-coverage: parameter calibration_coverage'),
+    (['--on-infeasible', 'run'], '--on-infeasible: parameter on_infeasible'),
+    (['--robot', '/nonexistent/envelope.yaml'], '--robot: '),
+    (['--safety-distance', '0.4', '--set', 'szn_mpc.safety_distance=0.3'], 'give one'),
+])
+def test_a_bad_planner_parameter_is_one_line_and_exit_2(argv, error, capsys) -> None:
+    from command_line import main
+    # (should one pass, it runs one short trial)
+    assert main(['bench', '--planners', 'decoupled', '--trials', '1', '--max-steps', '1',
+                 '--pedestrians', '5'] + argv) == 2
+    err = capsys.readouterr().err
+    assert error in err and err.count('\n') == 1, err
+
+
+def test_set_values_reach_the_trials(tmp_path) -> None:
+    from command_line import main
+    out = tmp_path / 'b.json'
+    assert main(['bench', '--trials', '1', '--pedestrians', '5', '--max-steps', '2',
+                 '--crowd', 'orca', '--planners', 'decoupled', '--robot', 'paper',
+                 '--set', 'szn_mpc.horizon=3', '--set', 'szn_mpc.time_budget=5.0',
+                 '--set', 'szn_prediction.sensory_radius=3.0', '--json', str(out)]) == 0
+    data = json.loads(out.read_text())
+    spec = data['trials']['decoupled'][0]['spec']
+    assert spec['mpc'] == {'safety_distance': 0.5, 'horizon': 3}
+    assert spec['time_budget'] == 5.0 and spec['robot'] == 'paper'
+    assert spec['prediction'] == {'sensory_radius': 3.0}
+    assert 'szn_mpc.horizon=3' in data['condition']
+    # a trial without szn_prediction values records its spec without the key
+    assert 'prediction' not in TrialSpec('decoupled').record()
+    from szn_bench.episode import _step_loop_for, robot_lip
+    spec = TrialSpec('decoupled', robot='paper', mpc={'horizon': 3, 'w_goal': 2.0},
+                     prediction={'sensory_radius': 3.0})
+    loop = _step_loop_for(spec, robot_lip(spec))
+    assert loop.planner.cfg.horizon == 3 and loop.planner.cfg.w_goal == 2.0
