@@ -260,8 +260,8 @@ def test_set_values_reach_the_trials(tmp_path) -> None:
     assert 'szn_mpc.horizon=3' in data['condition']
     # a trial without szn_prediction values records its spec without the key
     assert 'prediction' not in TrialSpec('decoupled').record()
-    from szn_bench.episode import _step_loop_for, robot_lip
+    from szn_bench.episode import robot_lip, step_loop_for
     spec = TrialSpec('decoupled', robot='paper', mpc={'horizon': 3, 'w_goal': 2.0},
                      prediction={'sensory_radius': 3.0})
-    loop = _step_loop_for(spec, robot_lip(spec))
+    loop = step_loop_for(spec, robot_lip(spec))
     assert loop.planner.cfg.horizon == 3 and loop.planner.cfg.w_goal == 2.0
