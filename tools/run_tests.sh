@@ -5,7 +5,8 @@
 # Two streams run side by side, one per core, each on its own ROS domains:
 #   A: szn_bench's tests (MuJoCo walking, in-process and deterministic: they use one core
 #      whatever else runs), then the lockstep graphs of test/ (the world waits for the
-#      planner, so load changes their wall time, never their result);
+#      planner, so load changes their wall time, never their result) and the node
+#      shutdown times (measured while B only replays in real time);
 #   B: every other package's tests one package at a time, then the rest of test/ (the
 #      real-time replays of the shipped bag, mostly waiting on the bag's clock, and the
 #      conventions, bootstrap and fault checks).
@@ -15,8 +16,10 @@ cd "$(dirname "$0")/.."
 # shellcheck disable=SC1091
 source env.sh || exit 1
 
-# The CPU-bound graphs of test/: their own stream beside the real-time ones.
-LOCKSTEP_TESTS=(test/test_e2e_scenes.py test/test_e2e_safety.py test/test_e2e_faults.py)
+# The CPU-bound graphs of test/ and the shutdown timing: their own stream beside the
+# real-time replays.
+LOCKSTEP_TESTS=(test/test_e2e_scenes.py test/test_e2e_safety.py test/test_e2e_faults.py
+                test/test_node_shutdown.py)
 SLOW_PACKAGE=szn_bench
 
 start=$(date +%s)
