@@ -88,6 +88,17 @@ def test_the_tables_render_as_markdown(capsys) -> None:
     assert 'no node no_such_node' in capsys.readouterr().err
 
 
+def test_the_readmes_document_every_node_as_it_declares_its_parameters() -> None:
+    # each node's table is in a package README exactly as rendered from the declaration
+    # (rewrite them with `python tools/parameter_tables.py --update`)
+    blocks = {node: (readme, table) for readme, found in parameter_tables.readme_blocks().items()
+              for node, table in found}
+    assert sorted(blocks) == sorted(FILES), sorted(blocks)
+    stale = [f'{readme.relative_to(ROOT)}: {node}' for node, (readme, table) in blocks.items()
+             if table != parameter_tables.render([node])]
+    assert not stale, f'run tools/parameter_tables.py --update: {stale}'
+
+
 @pytest.mark.parametrize('namespace', ['', 'robot1', 'lab/robot2'])
 @pytest.mark.parametrize('node', sorted(FILES))
 def test_a_namespaced_node_takes_its_file(node: str, namespace: str, tmp_path: Path) -> None:

@@ -45,8 +45,9 @@ class PlannerInputs:
     and the model-error GP (:func:`load_planner`)."""
 
     robot: str = param('envelope', "the step bounds: 'envelope' (what the robot was "
-                       "walk-tested within, config/robot_envelope.yaml), 'paper' (the "
-                       "paper's table: 0.2 m steps, no side steps) or an envelope YAML file")
+                       "walk-tested within, szn_description's config/robot_envelope.yaml), "
+                       "'paper' (the paper's table: 0.2 m steps, no side steps) or an "
+                       'envelope YAML file')
     min_velocity: float = param(
         -0.1, 'the planner walks backward no faster than this even where the robot'
         "'s envelope allows more (the paper's v_loc bound; backing away from people kept the "
