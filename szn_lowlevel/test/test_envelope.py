@@ -1,18 +1,16 @@
 """The low level's guard: every command held to the robot envelope."""
+from dataclasses import replace
+
 import pytest
 
-from szn_description.robot_envelope import RobotEnvelope
+from szn_description.robot_envelope import PAPER
 from szn_lowlevel.controller import StepCommand
 from szn_lowlevel.lowlevel_node import hold_to_envelope
 
-ENV = RobotEnvelope(
-    name='test', step_duration=0.4, com_height=0.95, sagittal_velocity=(-0.2, 1.2),
-    sagittal_step=(-0.07, 0.42), sagittal_foot=(-0.1, 0.3), velocity_change=0.4,
-    heading_change=0.3, lateral_velocity=0.5, lateral_step=0.18,
-    lateral_velocity_change=0.4, measured={'rows': [{'condition': 'v+1.20', 'pass': True}]},
-    source='pytest')
-
-GOOD = ENV.to_dict()
+# the paper's table with a speed-change bound, a wider turn and side steps
+ENV = replace(PAPER, name='test', sagittal_velocity=(-0.2, 1.2), velocity_change=0.4,
+              heading_change=0.3, lateral_velocity=0.5, lateral_step=0.18,
+              lateral_velocity_change=0.4)
 
 
 def test_node_guard_holds_commands_to_the_envelope() -> None:
