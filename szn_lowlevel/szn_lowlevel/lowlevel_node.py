@@ -9,9 +9,10 @@ each touchdown it publishes the achieved ``robot/lip_state`` (szn_msgs/LipState)
 footstep taken (``robot/footsteps``, szn_msgs/Footstep).
 
 Every command is held to the robot envelope (parameter ``robot``: 'envelope', the measured
-``szn_description/config/robot_envelope.yaml``; 'paper'; or a file): speed, speed change and lateral
-velocity change against the last latched command, heading change and lateral velocity are
-clamped into it with a throttled warning and still executed; a non-finite one is refused.
+``szn_description/config/robot_envelope.yaml``; 'paper'; or a file): speed, speed change
+and lateral velocity change against the last latched command, heading change and lateral
+velocity are clamped into it with a throttled warning and still executed; a non-finite one
+is refused.
 The stepping-in-place fallback goes through the same clamp, so a planner that stops
 answering at speed brakes within the envelope's speed change per step.
 
