@@ -377,7 +377,9 @@ def test_record_use_sim_time_stamps_with_clock(tmp_path: Path) -> None:
         proc = _record(bag, ['--use-sim-time', '--topics', '/test_bag/sim'], pub,
                        [clock, chatter])
         chatter.publish(String(data='before any clock'))  # no time on the bag's clock
-        pub.spin_until(lambda: False, 0.1)
+        # the recorder must have taken it before the first /clock comes (a loaded machine
+        # can leave both waiting in its executor, which may then take the clock first)
+        pub.spin_until(lambda: False, 1.0)
         for k, t in enumerate(sim):
             clock.publish(Clock(clock=Time(sec=t // 10**9, nanosec=t % 10**9)))
             pub.spin_until(lambda: False, 0.1)
@@ -533,9 +535,17 @@ def test_sigkilled_recorder_leaves_a_recoverable_bag(tmp_path: Path) -> None:
 def test_ctrl_c_stops_a_looping_play_cleanly(tmp_path: Path) -> None:
     bag = tmp_path / 'loop.mcap'
     _synthetic_bag(bag, [0.0, 0.1, 0.2])
+    sub = Ros('test_bag_loop_listener')
+    got: list = []
+    sub.node.create_subscription(String, '/test_bag/timed', got.append, SENSOR)
     proc = _szn('bag', 'play', str(bag), '--loop', '--rate', '2')
-    time.sleep(2.5)  # start-up, then a few passes of 0.1 s
-    assert proc.poll() is None, proc.communicate()
+    try:
+        # past its start-up (however long the machine takes), a few passes of 0.1 s
+        looped = sub.spin_until(lambda: len(got) >= 4, 60.0, proc)
+    finally:
+        sub.close()
+    assert looped and proc.poll() is None, proc.communicate() if proc.poll() is not None \
+        else got
     out, err = _stop(proc, signal.SIGINT)
     assert 'stopped, published' in err
     assert int(err.rsplit('published ', 1)[1].split()[0]) >= 3
