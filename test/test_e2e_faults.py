@@ -224,9 +224,9 @@ def test_a_fall_in_the_full_graph_ends_the_launch_with_exit_code_3(tmp_path: Pat
     p = subprocess.run(
         ['szn', 'launch', str(root / 'test' / 'data' / 'e2e_launch.yaml'), '--headless',
          '--domain-id', str(domain()), '--summary', str(summary),
-         '--timeout', '120', '--color', 'never', '--set', 'digit_bridge.push_time=2.0',
+         '--timeout', '300', '--color', 'never', '--set', 'digit_bridge.push_time=2.0',
          '--set', 'digit_bridge.push_impulse=[0.0, 60.0, 0.0]'],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=180)
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=360)
     assert p.returncode == 3, p.stdout[-3000:]
     s = json.loads(summary.read_text())
     assert s['fell'] and not s['reached_goal'] and 'fall detected' in s['fall_reported_by']

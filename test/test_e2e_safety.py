@@ -37,14 +37,15 @@ def assert_navigation_targets(p: subprocess.CompletedProcess, s: dict) -> None:
 
 
 def run_scene(name: str, tmp_path: Path, record: bool = False) -> tuple:
-    """``szn launch launch/<name>.yaml`` headless on its own domain; the process, the
-    summary and the bag path."""
+    """``szn launch szn_bringup/scenes/<name>.yaml`` headless on its own domain (a wall
+    limit of 300 s: the lockstep world runs slower while the other test stream runs); the
+    process, the summary and the bag path."""
     bag, summary = tmp_path / 'run.mcap', tmp_path / 'summary.json'
     p = subprocess.run(
         ['szn', 'launch', str(ROOT / 'szn_bringup' / 'scenes' / f'{name}.yaml'), '--domain-id',
-         str(domain()), '--summary', str(summary), '--timeout', '150',
+         str(domain()), '--summary', str(summary), '--timeout', '300',
          '--headless', '--color', 'never'] + (['--record', str(bag)] if record else []),
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=200)
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=360)
     assert summary.is_file(), p.stdout[-3000:]
     return p, json.loads(summary.read_text()), bag
 

@@ -29,6 +29,11 @@ import pytest
 from domains import domain
 from test_e2e import CommandProbe, DATA, ENV, launch, read_bag, sec, step_tolerance
 
+# Wall-time limit of one run of the scene (25 s of simulated time). The lockstep world
+# runs as fast as the machine lets it: about 90 s here with the other stream idle, but
+# 12.5 s of simulated time took 100 s with both streams busy (load about 8)
+WALL_TIMEOUT = 300
+
 
 @dataclass
 class SceneRun:
@@ -54,18 +59,18 @@ def scene_runs(tmp_path_factory) -> tuple[SceneRun, SceneRun]:
     scene = str(DATA / 'e2e_launch.yaml')
     bag, summary = tmp / 'one.mcap', tmp / 'one.json'
     p = launch([scene, '--domain-id', str(domain()), '--record', str(bag), '--summary',
-                str(summary), '--timeout', '100', '--headless'])
-    out, _ = p.communicate(timeout=150)
+                str(summary), '--timeout', str(WALL_TIMEOUT), '--headless'])
+    out, _ = p.communicate(timeout=WALL_TIMEOUT + 60)
     one = SceneRun(out, p.returncode, bag,
                    json.loads(summary.read_text()) if summary.is_file() else {})
     d = str(domain())
     sim_side = ['crowd_sim', 'digit_bridge']
     bag, summary = tmp / 'groups.mcap', tmp / 'groups.json'
-    common = [scene, '--domain-id', d, '--timeout', '100']
+    common = [scene, '--domain-id', d, '--timeout', str(WALL_TIMEOUT)]
     onboard = launch([*common, '--exclude', *sim_side, '--record', str(bag), '--summary',
                       str(summary)])
     simulator = launch([*common, '--only', *sim_side, '--headless'])
-    out_onboard, _ = onboard.communicate(timeout=150)
+    out_onboard, _ = onboard.communicate(timeout=WALL_TIMEOUT + 60)
     out_sim, _ = simulator.communicate(timeout=60)
     groups = SceneRun(out_onboard, onboard.returncode, bag,
                       json.loads(summary.read_text()) if summary.is_file() else {},
@@ -150,7 +155,7 @@ def test_killed_planner_is_respawned_while_the_low_level_steps_in_place(
     bag, d = tmp_path / 'run.mcap', domain()
     probe = CommandProbe(d, use_sim_time=False)
     p = launch([str(DATA / 'e2e_respawn.yaml'), '--domain-id', str(d), '--record',
-                str(bag), '--timeout', '100'])
+                str(bag), '--timeout', str(WALL_TIMEOUT)])
     lines: list[str] = []
     pids: list[int] = []
 
@@ -170,7 +175,7 @@ def test_killed_planner_is_respawned_while_the_low_level_steps_in_place(
             time.sleep(0.05)
         assert len(probe.commands) >= 3 and pids, ''.join(lines)[-3000:]
         os.kill(pids[0], signal.SIGKILL)
-        p.wait(timeout=150)
+        p.wait(timeout=WALL_TIMEOUT + 60)
     finally:
         probe.close()
     reader.join(timeout=5)
