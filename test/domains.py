@@ -1,9 +1,9 @@
 """ROS domains for the workspace tests: every graph a test starts gets a domain of its own.
 
 Graphs of other tests or of a user on this host must never cross-talk with a test's graph
-(0 stays the users'). `tools/run_tests.sh` runs two pytest streams at once and gives each
-a disjoint range in ``SZN_TEST_DOMAINS`` (``LOW-HIGH``, inclusive); within a stream, no
-domain is handed out twice until the range is used up.
+(0 stays the users'). Within one pytest process no domain is handed out twice until the
+range is used up; a runner that starts several pytest processes at once gives each a
+disjoint range in ``SZN_TEST_DOMAINS`` (``LOW-HIGH``, inclusive; default 100-199).
 """
 from __future__ import annotations
 

@@ -38,7 +38,7 @@ def assert_navigation_targets(p: subprocess.CompletedProcess, s: dict) -> None:
 
 def run_scene(name: str, tmp_path: Path, record: bool = False) -> tuple:
     """``szn launch szn_bringup/scenes/<name>.yaml`` headless on its own domain (a wall
-    limit of 300 s: the lockstep world runs slower while the other test stream runs); the
+    limit of 300 s: the lockstep world runs slower on a loaded machine); the
     process, the summary and the bag path."""
     bag, summary = tmp_path / 'run.mcap', tmp_path / 'summary.json'
     p = subprocess.run(

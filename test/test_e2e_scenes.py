@@ -30,8 +30,8 @@ from domains import domain
 from test_e2e import CommandProbe, DATA, ENV, launch, read_bag, sec, step_tolerance
 
 # Wall-time limit of one run of the scene (25 s of simulated time). The lockstep world
-# runs as fast as the machine lets it: about 90 s here with the other stream idle, but
-# 12.5 s of simulated time took 100 s with both streams busy (load about 8)
+# runs as fast as the machine lets it: about 90 s here at load 2-3, but 12.5 s of
+# simulated time took 100 s with a second test stream on the other core (load about 8)
 WALL_TIMEOUT = 300
 
 

@@ -3,7 +3,7 @@
 # planner). The lockstep world first waits 0.5 s (wall) for the dead planner's command,
 # then walks on without it, as fast as the machine allows: the test needs the planner
 # gone for more than 1.5 s of simulated time, which 5 s of wall time missed (1.45 s) with
-# both cores busy (make test runs two streams).
+# both cores busy.
 extends: e2e_launch.yaml
 description: e2e test, the planner respawns 8 s after a crash
 duration: 30.0
