@@ -15,8 +15,6 @@
   <exec_depend>python3-numpy</exec_depend>
   <!-- mujoco comes from PyPI: requirements.txt pins it -->
 
-  <exec_depend>szn_util</exec_depend>
-  <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
   <test_depend>ament_flake8</test_depend>

@@ -58,7 +58,7 @@ def test_load_npz_says_what_is_wrong_in_one_line(tmp_path: Path, kind: str) -> N
 
 @pytest.mark.parametrize('kind', KINDS)
 def test_load_weights_and_the_gp_refuse_broken_files(tmp_path: Path, kind: str) -> None:
-    from szn_description.model_error import load_model_error_gp
+    from szn_planner.model_error import load_model_error_gp
     from szn_planner.networks.weights import WeightFileError, load_weights
     with pytest.raises(WeightFileError):
         load_weights(broken(tmp_path, PPN, kind))
@@ -68,7 +68,7 @@ def test_load_weights_and_the_gp_refuse_broken_files(tmp_path: Path, kind: str) 
 
 
 def test_the_wrong_kind_of_file_is_named(tmp_path: Path) -> None:
-    from szn_description.model_error import load_model_error_gp
+    from szn_planner.model_error import load_model_error_gp
     from szn_planner.networks.weights import WeightFileError, load_weights
     with pytest.raises(ValueError, match='is not a model-error GP file'):
         load_model_error_gp(PPN)                   # a weight file given as the GP

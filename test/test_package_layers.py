@@ -2,8 +2,8 @@
 module imports itself back through others.
 
 The layers are the paper's block diagram (README, "Architecture"): messages; what every
-node shares; the robot's description; perception, planning and walking control as peers;
-the simulator; the experiment harnesses and the bringup; the `szn` command on top. Imports
+node shares and the robot's description, as peers; perception, planning and walking
+control as peers; the simulator; the experiment harnesses and the bringup; the `szn` command on top. Imports
 are read from the sources (every ``import``, also those inside functions and under
 ``TYPE_CHECKING``, and the modules named in ``import_module('...')`` calls), so a lazy
 import that dodges a cycle at run time still counts.
@@ -21,8 +21,7 @@ from catkin_pkg.package import parse_package
 ROOT = Path(__file__).resolve().parents[1]
 LAYERS = (
     ('szn_msgs',),
-    ('szn_util',),
-    ('szn_description',),
+    ('szn_util', 'szn_description'),
     ('szn_perception', 'szn_planner', 'szn_lowlevel'),
     ('szn_sim',),
     ('szn_bench', 'szn_bringup'),

@@ -22,7 +22,7 @@ from dataclasses import asdict, dataclass, field, replace
 import numpy as np
 
 from szn_bench import safety
-from szn_description.model_error import load_model_error_gp
+from szn_planner.model_error import load_model_error_gp
 from szn_planner import pipeline
 from szn_planner.lip import LipParams, foot_positions, rollout, toward_goal_controls
 from szn_planner.mpc.planner import gp_model_error

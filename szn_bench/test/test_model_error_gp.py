@@ -7,7 +7,7 @@ from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel, WhiteKernel
 
 from szn_bench.walking.model_error_fit import fit, save_gp
-from szn_description.model_error import load_model_error_gp, ModelErrorGP, OUTPUTS, shipped_gp
+from szn_planner.model_error import load_model_error_gp, ModelErrorGP, OUTPUTS, shipped_gp
 
 
 def _data(n=60, seed=0):

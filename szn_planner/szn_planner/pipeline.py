@@ -199,7 +199,7 @@ def load_planner(values: dict, lip: LipParams | None = None, esn=None, ppn=None,
                  model_error=None) -> StepPlanner:
     """The step planner of ``szn_mpc`` parameter values; ``esn``/``ppn`` weights and the
     ``model_error`` function may be passed in already loaded."""
-    from szn_description.model_error import load_model_error_gp
+    from .model_error import load_model_error_gp
     from .networks.shipped import resolve
     from .networks.weights import load_weights
     v = {**defaults(MPC_PARAMETERS), **values}

@@ -145,7 +145,7 @@ def test_least_violation_fallback_sends_a_safe_first_step(nets) -> None:
 
 
 def test_model_error_gp_adds_world_axis_generators(nets) -> None:
-    from szn_description.model_error import load_model_error_gp
+    from szn_planner.model_error import load_model_error_gp
     from szn_planner.mpc.planner import gp_model_error
     gp = load_model_error_gp()                                # the shipped one
     calls = []

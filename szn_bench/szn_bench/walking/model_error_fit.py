@@ -9,7 +9,7 @@ command: u_f = foot_for_velocity(v_q, v_cmd).
 Fit: scikit-learn's GaussianProcessRegressor (constant * anisotropic RBF + white noise,
 normalised targets), one per output. Stored as npz arrays only (no pickle): the training
 inputs, the normalisation, the kernel hyperparameters and alpha;
-``szn_description.model_error.load_model_error_gp`` rebuilds the predictor with numpy alone.
+``szn_planner.model_error.load_model_error_gp`` rebuilds the predictor with numpy alone.
 """
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 # the file format and its numpy reader live with the planner, which loads the GP
-from szn_description.model_error import FORMAT, OUTPUTS
+from szn_planner.model_error import FORMAT, OUTPUTS
 
 SKIP_STEPS = 3            # start transient excluded from the data [steps]
 

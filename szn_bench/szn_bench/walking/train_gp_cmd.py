@@ -38,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
     import numpy as np
     from tqdm import tqdm
 
-    from szn_description.model_error import INPUTS, ModelErrorGP, OUTPUTS
+    from szn_planner.model_error import INPUTS, ModelErrorGP, OUTPUTS
 
     from .model_error_fit import collect, fit, save_gp
     if min(args.runs, args.heldout_runs) < 1 or args.steps < 10 or args.max_train < 10:

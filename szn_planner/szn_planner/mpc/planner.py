@@ -38,7 +38,7 @@ from .sqp import SqpResult, SqpSolver
 
 
 def gp_model_error(gp) -> ModelError:
-    """The planner's ``model_error`` from a :class:`szn_description.model_error.ModelErrorGP`."""
+    """The planner's ``model_error`` from a :class:`szn_planner.model_error.ModelErrorGP`."""
     def mean(v: float, v_next: float, dtheta: float) -> tuple[float, float]:
         sag, lat = gp.predict_mean([v, v_next, dtheta])[0]
         return float(sag), float(lat)

@@ -1,4 +1,5 @@
 """Reader of the model-error GP of the planner's LIP (G_mu, paper Sec. VII-B), numpy only.
+The GP file is part of the robot's description (``szn_description/config/``).
 
 The GP is fitted by ``szn train-gp`` (szn_bench: walking runs of the MuJoCo robot,
 scikit-learn) and stored as npz arrays only (training inputs, normalisation, kernel
@@ -23,8 +24,8 @@ SHIPPED = 'config/model_error_gp.npz'
 
 def shipped_gp() -> Path:
     """The GP shipped with the robot description (share/szn_description/config/
-    model_error_gp.npz), else the one next to the sources (a source checkout)."""
-    from .robot_envelope import shipped_path
+    model_error_gp.npz), else the one next to its sources (a source checkout)."""
+    from szn_description.robot_envelope import shipped_path
     return shipped_path(SHIPPED)
 
 
