@@ -3,10 +3,10 @@ module imports itself back through others.
 
 The layers are the paper's block diagram (README, "Architecture"): messages; what every
 node shares and the robot's description, as peers; perception, planning and walking
-control as peers; the simulator; the experiment harnesses and the bringup; the `szn` command on top. Imports
-are read from the sources (every ``import``, also those inside functions and under
-``TYPE_CHECKING``, and the modules named in ``import_module('...')`` calls), so a lazy
-import that dodges a cycle at run time still counts.
+control as peers; the simulator; the experiment harnesses and the bringup; the `szn`
+command on top. Imports are read from the sources (every ``import``, also those inside
+functions and under ``TYPE_CHECKING``, and the modules named in ``import_module('...')``
+calls), so a lazy import that dodges a cycle at run time still counts.
 """
 from __future__ import annotations
 
