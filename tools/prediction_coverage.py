@@ -29,7 +29,7 @@ from szn_planner.networks import szn
 from szn_planner.networks.shipped import resolve
 from szn_planner.prediction import PedestrianPredictor
 from szn_planner.set_calibration import distance_to_zonotope, OnlineSetCalibration
-from szn_bench.episode import _histories
+from szn_bench.episode import histories
 from szn_sim.crowd import make_crowd
 from szn_sim.crowd.scene import Scene
 
@@ -61,7 +61,7 @@ def run(args: argparse.Namespace) -> None:
         pending = []
         for step in range(args.steps):
             near = crowd.ids[np.linalg.norm(crowd.positions - x[:2], axis=1) <= 4.0]
-            tracks = _histories(log, near.tolist())
+            tracks = histories(log, near.tolist())
             if tracks:
                 res = predictor.predict(x[:2], np.zeros(2), list(tracks.values()),
                                         time=step * T)

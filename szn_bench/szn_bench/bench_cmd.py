@@ -98,7 +98,7 @@ def _allowed(p) -> str:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from .episode import PLANNERS
+    from .trial import PLANNERS
     tables = _tables()
     mpc, prediction = tables['szn_mpc'], tables['szn_prediction']
     parser.add_argument('--trials', type=int, default=20, help='trials per planner')
@@ -279,7 +279,7 @@ def run(args: argparse.Namespace) -> int:
 
     from szn_sim.crowd import load_scenario, NON_REACTIVE
 
-    from .episode import MPC_DEFAULTS, PLANNERS, PREDICTION_DEFAULTS, TrialSpec
+    from .trial import MPC_DEFAULTS, PLANNERS, PREDICTION_DEFAULTS, TrialSpec
     from .summary import four_panel, social_violins, storyboard, summarize
 
     planners = [p.strip() for p in args.planners.split(',') if p.strip()]

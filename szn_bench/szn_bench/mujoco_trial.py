@@ -1,12 +1,12 @@
-"""One `szn bench` trial with the full-order robot: `szn bench --robot-model mujoco`.
+"""The full-order robot model of `szn bench --robot-model mujoco`.
 
-The paper's Experiment 2 as ``szn_bench.episode.run_trial`` runs it at the ROM level,
-with the planner's LIP replaced by the MuJoCo Digit-like robot (``szn_sim.digit_sim.DigitSim``,
-2 kHz) walked by the ALIP controller (``WalkingController``, 500 Hz) in one loop, as
-``szn_bench.walking.walk_test.simulate`` does. What stays the same as the ROM trial: the seed
-gives the same start and crowd, the planner, predictor and step loop are built by the same
-functions from the nodes' parameter defaults, and the pedestrians are perceived from their
-true positions at the touchdowns (8-step histories). What the robot adds:
+The paper's Experiment 2 in the trial loop of ``szn_bench.episode.run_trial``, with the
+planner's LIP replaced by :class:`MujocoRobot`: the MuJoCo Digit-like robot
+(``szn_sim.digit_sim.DigitSim``, 2 kHz) walked by the ALIP controller
+(``WalkingController``, 500 Hz), as ``szn_bench.walking.walk_test.simulate`` walks it. The
+loop is the ROM trial's: the seed gives the same start and crowd, the same onboard
+pipeline plans each step, and the pedestrians are perceived from their true positions at
+the touchdowns (8-step histories). What the robot adds:
 
 - the planner sees the achieved LIP state of each touchdown (CoM, touchdown velocity along
   the heading, heading, side-step velocity beyond the sway), not the LIP's prediction;
@@ -27,16 +27,15 @@ The planner, the predictor, the crowd and every metric work in the scene's frame
 from __future__ import annotations
 
 import math
-import os
 import time
 from bisect import bisect_right
 from dataclasses import dataclass, field
-from types import SimpleNamespace
 
 import numpy as np
 
 from szn_bench import episode, safety
-from szn_bench.episode import TrialResult, TrialSpec
+from szn_bench.robot_model import CrowdFrame, CrowdInput, RobotTouchdown, StepMotion
+from szn_bench.trial import TrialResult, TrialSpec
 from szn_bench.walking.walk_test import CONTROL_PERIOD, FALL_COM_HEIGHT, FALL_TILT, tilt
 from szn_description.robot_envelope import resolve as resolve_envelope, RobotEnvelope
 from szn_lowlevel.controller import (ControllerParams, StepCommand, Touchdown,
@@ -44,13 +43,9 @@ from szn_lowlevel.controller import (ControllerParams, StepCommand, Touchdown,
 # the lowlevel_controller node's own clamp (the module imports rclpy: the bench runs in
 # the workspace's ROS environment)
 from szn_lowlevel.lowlevel_node import hold_to_envelope
-from szn_planner import pipeline
 from szn_planner.lip import LipParams
 from szn_planner.mpc.scene import EgoState
-from szn_planner.onboard import OnboardPipeline
-from szn_planner.step_loop import Touchdown as PlannerTouchdown
-from szn_sim.crowd import make_crowd
-from szn_sim.crowd.scene import load_scenario, Scene
+from szn_planner.step_loop import Command, Touchdown as PlannerTouchdown
 from szn_sim.digit_sim import DigitSim
 
 SAMPLE_TICKS = 10          # the CoM is sampled every 10 ticks (50 Hz) for the safety metrics
@@ -102,25 +97,6 @@ class SceneFrame:
         return (theta + self.heading + math.pi) % (2.0 * math.pi) - math.pi
 
 
-@dataclass
-class CrowdFrame:
-    """The crowd at controller tick ``tick`` (counted from step 0's start)."""
-
-    tick: int
-    ids: np.ndarray
-    positions: np.ndarray
-
-
-def crowd_between(a: CrowdFrame, b: CrowdFrame, tick: float) -> tuple[np.ndarray, np.ndarray]:
-    """Ids and positions at ``tick`` between frames ``a`` and ``b``: the pedestrians in both
-    interpolated linearly (the crowd's own resolution), the others as ``a`` has them."""
-    i0, i1 = safety.pairs_by_id(a.ids, b.ids)
-    s = 0.0 if b.tick == a.tick else (tick - a.tick) / (b.tick - a.tick)
-    pos = a.positions.copy()
-    pos[i0] = a.positions[i0] + s * (b.positions[i1] - a.positions[i0])
-    return a.ids.copy(), pos
-
-
 def gait_velocity(t: np.ndarray, xy: np.ndarray, at: float,
                   window: float = GAIT_WINDOW) -> np.ndarray:
     """Mean CoM velocity over ``window`` centred on ``at`` (clipped to the samples) [m/s]:
@@ -168,119 +144,67 @@ def safety_log(sample_ticks: list[int], samples: np.ndarray, frames: list[CrowdF
     return log
 
 
-class _Trial:
-    """The state of one trial between controller ticks (see :func:`run_trial`)."""
+class MujocoRobot:
+    """The MuJoCo Digit-like robot walked by the ALIP controller, one walking step per
+    :meth:`step` (the trial loop's robot model, ``szn_bench.robot_model``)."""
 
-    def __init__(self, spec: TrialSpec, lip: LipParams | None,
-                 envelope: RobotEnvelope | None, params: ControllerParams | None) -> None:
+    result_type = RobotTrialResult
+
+    def __init__(self, spec: TrialSpec, frame: SceneFrame, lip: LipParams | None = None,
+                 envelope: RobotEnvelope | None = None,
+                 params: ControllerParams | None = None) -> None:
         if spec.planner in ROM_PLANNERS:
             raise ValueError(f'planner {spec.planner!r} is a ROM-level floor; the mujoco '
                              'robot model runs the MPC planners')
-        self.spec = spec
-        self.lip = lip or episode.robot_lip(spec)
+        lip = lip or episode.robot_lip(spec)
         self.envelope = envelope or resolve_envelope(spec.robot)
         self.params = params or ControllerParams()
         T = self.params.step_duration
-        for what, value in (('the planner', self.lip.step_duration),
+        for what, value in (('the planner', lip.step_duration),
                             (f'robot envelope {self.envelope.name!r}',
                              self.envelope.step_duration)):
             if abs(value - T) > 1e-9:
                 raise ValueError(f'{what} steps {value} s, the controller walks {T} s')
-        # the same start and crowd as the ROM trial of this seed
-        rng = np.random.default_rng(spec.seed)
-        scene = (load_scenario(spec.scenario) if spec.scenario else Scene.paper()) \
-            .with_robot_start(rng)
-        visible = spec.visible and spec.crowd != 'replay'
-        self.crowd = make_crowd(spec.crowd, spec.pedestrians, rng, scene,
-                                robot_visible=visible, **spec.crowd_params)
-        self.goal = np.asarray(scene.robot_goal, dtype=float)
-        # the ROM trial starts at heading 0 (episode.run_trial's x_0)
-        self.frame = SceneFrame(tuple(float(c) for c in scene.robot_start), 0.0)
-        loop = episode.step_loop_for(spec, self.lip)
-        loop.set_goal(self.goal)
-        self.onboard = OnboardPipeline(
-            pipeline.load_predictor(spec.prediction_values(), T), loop)
-        mpc = {**episode.MPC_DEFAULTS, **spec.mpc}
-        self.personal_space = (mpc['personal_space_a'], mpc['personal_space_b'])
-        self.res = RobotTrialResult(spec=spec.record(), reached=False, steps=0,
-                                    start=list(self.frame.origin), goal=self.goal.tolist())
+        self.frame = frame
         self.ctl: WalkingController | None = None
-        self.frames: list[CrowdFrame] = []
+        self.commands: list[list[float]] = []   # what the controller latched, q >= 1
+        self.clamped = 0
+        self.fell, self.fall_tick = False, None
+        self.end = 0                  # the last tick walked [controller ticks]
+        self.sample_ticks: list[int] = []
+        self.samples: list[np.ndarray] = []      # the CoM every SAMPLE_TICKS (scene frame)
         self.touchdown_ticks: list[int] = []
-        self.log: list[dict[int, np.ndarray]] = []   # the crowd at each touchdown
-        self.last_com = np.zeros(2)
-        self.last_tick = 0
+        self.crowd_inputs: list[CrowdInput] = []
+        self.last_com, self.last_tick = np.zeros(2), 0
+        self._walk = None
+        self._t_wall = 0.0
+        self.wall_time = 0.0
 
-    def crowd_now(self, k: int) -> tuple[np.ndarray, np.ndarray]:
-        """The crowd's ids and positions at tick ``k``: its frame there, or (a touchdown
-        off the 0.1 s grid, which 0.4 s steps do not give) interpolated toward the crowd's
-        state, which is one frame ahead."""
-        last = self.frames[-1]
-        if last.tick == k:
-            return last.ids, last.positions
-        ahead = CrowdFrame(last.tick + CROWD_TICKS, self.crowd.ids, self.crowd.positions)
-        return crowd_between(last, ahead, k)
+    def start(self) -> RobotTouchdown | None:
+        self._t_wall = time.perf_counter()
+        self._walk = self._ticks()
+        return next(self._walk, None)
 
-    def touchdown(self, event: Touchdown, k: int, com: np.ndarray) -> bool:
-        """One touchdown at tick ``k``, the CoM at ``com`` (scene frame): the metrics of the
-        step that ended, then the plan and the command for the next step, clamped into the
-        envelope and handed to the controller. True when the trial ends here."""
-        res, spec = self.res, self.spec
-        q = event.step_index
-        t = k * CONTROL_PERIOD
-        self.touchdown_ticks.append(k)
-        heading = self.frame.angle(event.heading)
-        ids, positions = self.crowd_now(k)
-        if q >= 1:                # the step that ended here
-            c = event.command     # what the controller latched for it
-            res.commands.append([c.sagittal_velocity, c.heading_change, c.lateral_velocity])
-            d = float(np.linalg.norm(com - self.last_com))
-            res.speeds.append(d / ((k - self.last_tick) * CONTROL_PERIOD))  # mean, as ROM's
-            res.path_length += d
-            res.steps = q
-            res.touchdown_min_distance = min(res.touchdown_min_distance,
-                                             safety.nearest_distance(com, positions))
-            res.intrusions += safety.personal_space_intrusions(com, heading, positions,
-                                                               *self.personal_space)
-        self.last_com, self.last_tick = com, k
-        if q >= 1 and np.linalg.norm(com - self.goal) <= episode.GOAL_RADIUS:
-            res.reached = True
-            return True
-        if q >= spec.max_steps:
-            return True
-        self.log.append(dict(zip(ids.tolist(), positions)))
-        near = ids[np.linalg.norm(positions - com, axis=1)
-                   <= self.onboard.predictor.sensory_radius]
-        tracks = episode.histories(self.log, near.tolist())
-        x = EgoState(float(com[0]), float(com[1]), float(event.velocity), heading,
-                     float(event.lateral_velocity))
-        result = self.onboard.on_touchdown(PlannerTouchdown(x, q, event.stance),
-                                           list(tracks.values()), time=t)
-        plan, peds = result.plan, result.pedestrians
-        res.record_plan(plan)
-        if spec.keep_frames:      # the storyboard's frame: robot, crowd and plan, this instant
-            res.frames.append(episode.frame(x.as_array(), plan,
-                                            SimpleNamespace(positions=positions), peds))
-        cmd = result.command
-        # held to the envelope against the command latched for the current step, as the
-        # lowlevel_controller holds it; the controller latches it at the next touchdown
+    def step(self, command: Command | None, crowd) -> StepMotion:
+        """Hold ``command`` to the envelope against the command latched for the current
+        step, as the lowlevel_controller holds it, and walk to the next touchdown, where
+        the controller latches it."""
         held, notes = hold_to_envelope(
-            self.envelope, StepCommand(cmd.sagittal_velocity, cmd.heading_change,
-                                       cmd.lateral_velocity), self.ctl.command)
-        res.clamped += bool(notes)
+            self.envelope, StepCommand(command.sagittal_velocity, command.heading_change,
+                                       command.lateral_velocity), self.ctl.command)
+        self.clamped += bool(notes)
         self.ctl.set_command(held)
-        return False
+        self.crowd_inputs = []
+        touchdown = next(self._walk, None)
+        return StepMotion(self.crowd_inputs, touchdown)
 
-    def run(self) -> RobotTrialResult:
-        """Walk until the goal, ``max_steps`` steps or a fall."""
-        res = self.res
+    def _ticks(self):
+        """The controller's loop at 500 Hz: yields each touchdown (the caller sets the
+        next command before resuming); returns at a fall."""
         sim = DigitSim()
         self.ctl = ctl = WalkingController(self.params)
         n_sub = int(round(CONTROL_PERIOD / sim.dt))
         tick, tick0 = 0, None     # tick0: step 0 starts (after the weight shift): t = 0
-        sample_ticks: list[int] = []
-        samples: list[np.ndarray] = []
-        t_wall = time.perf_counter()
         while True:
             state = sim.state()
             targets, event = ctl.tick(state)
@@ -289,44 +213,59 @@ class _Trial:
             if event is not None and tick0 is None:
                 tick0 = tick      # the trial starts with step 0, as the ROM's
             if tick0 is not None:
-                k = tick - tick0
-                on_grid = k % CROWD_TICKS == 0
+                k = self.end = tick - tick0
                 com_w, vel_w = sim.com()
                 com, vel = self.frame.point(com_w), self.frame.vector(vel_w)
                 if k % SAMPLE_TICKS == 0:
-                    sample_ticks.append(k)
-                    samples.append(com)
-                if on_grid:
-                    self.frames.append(CrowdFrame(k, self.crowd.ids, self.crowd.positions))
-                if event is not None and self.touchdown(event, k, com):
-                    break
-                if on_grid:
-                    # the robot at the start of the 0.1 s moving at its CoM velocity (the
-                    # ROM passes the step's mean velocity over 0.4 s)
-                    self.crowd.step(CROWD_TICKS * CONTROL_PERIOD, com, vel)
+                    self.sample_ticks.append(k)
+                    self.samples.append(com)
+                if event is not None:
+                    yield self._touchdown(event, k, com)
+                if k % CROWD_TICKS == 0:
+                    # the robot at the start of the 0.1 s moving at its CoM velocity
+                    self.crowd_inputs.append(CrowdInput(k, CROWD_TICKS,
+                                                        CROWD_TICKS * CONTROL_PERIOD, com, vel))
             sim.step(n_sub)
             tick += 1
             com_w, _ = sim.com()
-            roll, pitch = tilt(state)         # as benchmark.simulate judges a fall
+            roll, pitch = tilt(state)         # as walk_test.simulate judges a fall
             if com_w[2] < FALL_COM_HEIGHT or abs(roll) > FALL_TILT or abs(pitch) > FALL_TILT:
-                res.fell = True
-                res.fall_time = (tick - tick0) * CONTROL_PERIOD if tick0 is not None else 0.0
-                break
-        res.wall_time = time.perf_counter() - t_wall
-        end = tick - tick0 if tick0 is not None else 0
-        res.sim_time = end * CONTROL_PERIOD
-        # the crowd was stepped at its last frame: the samples up to the end lie between
-        # that frame and the crowd's present state
-        if self.frames and self.frames[-1].tick < end:
-            self.frames.append(CrowdFrame(self.frames[-1].tick + CROWD_TICKS,
-                                          self.crowd.ids, self.crowd.positions))
-        log = safety_log(sample_ticks, np.asarray(samples, dtype=float).reshape(-1, 2),
-                         self.frames, self.touchdown_ticks)
-        res.min_distance = log.min_distance
-        res.at_fault_intrusions = log.at_fault_intrusions
-        res.passive_intrusions = log.passive_intrusions
-        res.freezing_steps = safety.freezing_steps(res.speeds)   # the trial ends at the goal
-        return res
+                self.fell = True
+                self.fall_tick = tick - tick0 if tick0 is not None else 0
+                self.end = self.fall_tick
+                return
+
+    def _touchdown(self, event: Touchdown, k: int, com: np.ndarray) -> RobotTouchdown:
+        """The planner's view of the touchdown at tick ``k``, the CoM at ``com``."""
+        q = event.step_index
+        self.touchdown_ticks.append(k)
+        speed = distance = 0.0
+        if q >= 1:                # the step that ended here
+            c = event.command     # what the controller latched for it
+            self.commands.append([c.sagittal_velocity, c.heading_change, c.lateral_velocity])
+            distance = float(np.linalg.norm(com - self.last_com))
+            speed = distance / ((k - self.last_tick) * CONTROL_PERIOD)   # mean, as ROM's
+        self.last_com, self.last_tick = com, k
+        x = EgoState(float(com[0]), float(com[1]), float(event.velocity),
+                     self.frame.angle(event.heading), float(event.lateral_velocity))
+        return RobotTouchdown(k, k * CONTROL_PERIOD, PlannerTouchdown(x, q, event.stance),
+                              step_speed=speed, step_distance=distance)
+
+    def judge(self, frames: list[CrowdFrame]) -> safety.SafetyLog:
+        """The CoM at 50 Hz among the crowd's 0.1 s frames (:func:`safety_log`)."""
+        return safety_log(self.sample_ticks,
+                          np.asarray(self.samples, dtype=float).reshape(-1, 2), frames,
+                          self.touchdown_ticks)
+
+    def finish(self, result: RobotTrialResult) -> None:
+        """The fall, the latched commands, the clamps and the times."""
+        result.fell = self.fell
+        if self.fell:
+            result.fall_time = self.fall_tick * CONTROL_PERIOD
+        result.commands = self.commands
+        result.clamped = self.clamped
+        result.sim_time = self.end * CONTROL_PERIOD
+        result.wall_time = time.perf_counter() - self._t_wall
 
 
 def run_trial(spec: TrialSpec, lip: LipParams | None = None,
@@ -339,5 +278,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None,
     profile, as the ``lowlevel_controller``'s ``robot`` parameter); ``params``: the
     controller's constants (default: the node's). ValueError for a planner the robot does
     not run (the ROM-level floors) or step durations that disagree."""
-    os.environ.setdefault('OMP_NUM_THREADS', '1')
-    return _Trial(spec, lip, envelope, params).run()
+    scene, _ = episode.trial_scene(spec)
+    # the robot's origin is the scene's start, its +x the heading 0 every scene starts with
+    frame = SceneFrame(tuple(float(c) for c in scene.robot_start), 0.0)
+    return episode.run_trial(spec, lip, MujocoRobot(spec, frame, lip, envelope, params))

@@ -8,7 +8,7 @@ import numpy as np
 
 from szn_bench.safety import fallback_rate
 
-from .episode import TrialResult
+from .trial import TrialResult
 
 
 def _stats(values) -> dict:

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from szn_bench.episode import PLANNERS, run_trial, TrialResult, TrialSpec
+from szn_bench.episode import run_trial
+from szn_bench.trial import PLANNERS, TrialResult, TrialSpec
 from szn_bench.summary import summarize
 
 

@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 
 from szn_bench import mujoco_trial
-from szn_bench.mujoco_trial import (CrowdFrame, SceneFrame, gait_velocity, run_trial, safety_log)
+from szn_bench.mujoco_trial import SceneFrame, gait_velocity, run_trial, safety_log
+from szn_bench.robot_model import CrowdFrame
 from szn_lowlevel.controller import ControllerParams, Gains
 from szn_description.robot_envelope import PAPER
 from szn_bench import bench_cmd
-from szn_bench.episode import TrialSpec
+from szn_bench.trial import TrialSpec
 from szn_bench.summary import summarize
 
 # the planner keeps the paper's bounds (v up to 1.0 m/s, no speed-change bound); the low
@@ -26,8 +27,9 @@ def test_a_short_mujoco_trial_walks_toward_the_goal_within_the_envelope() -> Non
     res = run_trial(spec, envelope=TIGHT)
     assert not res.fell and math.isnan(res.fall_time)
     assert res.steps == 12 and not res.reached          # 12 steps do not reach the goal
-    # planned at every touchdown 0..11, one speed per step walked
-    assert len(res.solve_times) == len(res.statuses) == len(res.frames) == 12
+    # planned at every touchdown 0..11 (a storyboard frame each, and one of the last
+    # touchdown), one speed per step walked
+    assert len(res.solve_times) == len(res.statuses) == len(res.frames) - 1 == 12
     assert len(res.speeds) == len(res.commands) == 12
     assert all(np.isfinite(res.solve_times)) and min(res.solve_times) > 0
     assert all(np.isfinite(res.speeds))
