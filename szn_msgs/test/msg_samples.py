@@ -30,11 +30,13 @@ def samples() -> dict[str, object]:
         'PedestrianTrack': track,
         'PedestrianTrackArray': m.PedestrianTrackArray(
             header=_header(12), step_duration=0.4, sensory_radius=4.0,
-            latest_detection_stamp=Time(sec=12, nanosec=390_000_000), tracks=[track, track]),
+            latest_detection_stamp=Time(sec=12, nanosec=390_000_000), dropped_detections=98,
+            nearest_dropped_distance=16.2, tracks=[track, track]),
         'PedestrianPredictionArray': m.PedestrianPredictionArray(
             header=_header(12), tracks_stamp=Time(sec=12, nanosec=400_000_000),
             latest_detection_stamp=Time(sec=12, nanosec=390_000_000),
-            conditioned_step_index=30, ego_next_step=[0.31, 0.02], ego_next_step_valid=True,
+            dropped_detections=98, nearest_dropped_distance=16.2, conditioned_step_index=30,
+            ego_next_step=[0.31, 0.02], ego_next_step_valid=True,
             predictions=[seq]),
         'LipState': m.LipState(header=_header(13), x=1.5, y=-2.0, sagittal_velocity=0.62,
                                heading=0.35, step_index=31,

@@ -16,7 +16,7 @@
     tentative_missing_time: 0.25  # an unconfirmed track dies after this long unseen [s]
     max_missing_time: 1.0         # a confirmed track dies after this long unseen [s]
     max_interp_gap: 0.2           # history samples in longer detection gaps: not observed [s]
-    max_detections: 100           # more rows in one message: a burst (no births) [-]
+    max_detections: 100           # more rows: only this many nearest the robot tracked [-]
     max_tracks: 200               # live tracks at most, tentative included [-]
     birth_min_distance: 0.2       # no new track this close to a live one [m]
     max_abs_coordinate: 10000.0   # detections farther from the origin are dropped [m]

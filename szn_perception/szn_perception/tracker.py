@@ -17,81 +17,29 @@ a flag that says whether each sample was observed or filled.
 Bad input is dropped or contained and counted: non-finite or absurd rows (a message with
 no valid row is dropped whole: it is no detection), out-of-order and duplicate stamps,
 stamps in the future of the caller's clock, single stamps far in the past (a reset needs
-``reset_confirmations`` consistent ones: a replay restarting), bursts of detections,
-teleports, silence. Times are in seconds, positions in metres in one fixed frame
-(``world``).
+``reset_confirmations`` consistent ones: a replay restarting), teleports, silence. A
+message with more than ``max_detections`` rows (a crowd, or clutter) is tracked in its
+``max_detections`` rows nearest the robot; the rest are counted, and every snapshot says
+how many were left out in the step before it and how near the nearest of them was, so
+that the planner can tell a complete view of its surroundings from a partial one. Times
+are in seconds, positions in metres in one fixed frame (``world``).
 """
 from __future__ import annotations
 
 import math
 from bisect import bisect_left, bisect_right
-from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from .tracker_config import COUNTERS, TrackerConfig
+from .tracker_types import TrackState, DroppedDetections, IngestResult, Snapshot, TrackSnapshot
 
-__all__ = ['COUNTERS', 'IngestResult', 'PedestrianTracker', 'Snapshot', 'TrackerConfig',
-           'TrackSnapshot']
+__all__ = ['COUNTERS', 'DroppedDetections', 'IngestResult', 'PedestrianTracker', 'Snapshot',
+           'TrackerConfig', 'TrackSnapshot']
 
 # Cost of a pair outside the gate; feasible costs (chi^2 + 2 ln S) are far below.
 _INFEASIBLE = 1e6
-
-
-@dataclass
-class TrackSnapshot:
-    """One confirmed pedestrian at a snapshot time (world frame)."""
-
-    track_id: int               # stable public id, from 1, never reused [-]
-    position: np.ndarray        # (2,) filtered position at the snapshot time [m]
-    velocity: np.ndarray        # (2,) filtered velocity [m/s]
-    history: np.ndarray         # (n, 2) positions one step apart, oldest first, last = position
-    history_valid: np.ndarray   # (n,) bool: observed (True) or filled (False)
-    last_seen: float            # time of the last detection associated with it [s]
-
-
-@dataclass
-class Snapshot:
-    """The tracker's answer for one walking step."""
-
-    stamp: float                            # the snapshot time [s]
-    latest_detection_stamp: float           # newest detection message used, NaN if none [s]
-    tracks: list[TrackSnapshot] = field(default_factory=list)   # sorted by id
-    events: dict[str, int] = field(default_factory=dict)        # counters raised by this call
-
-
-@dataclass
-class IngestResult:
-    """What happened to one detection message."""
-
-    accepted: bool                          # False: dropped whole (stamp problems)
-    events: dict[str, int] = field(default_factory=dict)        # counters raised by it
-
-
-class _Track:
-    """Filter state and record of one track (internal)."""
-
-    __slots__ = ('public_id', 'hits', 'confirm_time', 'x', 'P', 'last_seen', 'dead_time',
-                 'rec_t', 'rec_x')
-
-    def __init__(self, t: float, z: np.ndarray, r: float, v_var: float) -> None:
-        self.public_id = 0                          # 0 until confirmed
-        self.hits = 1
-        self.confirm_time = math.inf
-        self.x = np.array([z[0], z[1], 0.0, 0.0])   # px, py, vx, vy
-        self.P = np.array([r, 0.0, v_var])          # per-axis cov. (pp, pv, vv)
-        self.last_seen = t
-        self.dead_time = math.inf
-        self.rec_t = [t]                            # update times [s]
-        self.rec_x = [self.x.copy()]                # posterior states at those times
-
-    def prune(self, before: float) -> None:
-        """Forget records older than ``before`` but always keep the newest."""
-        k = min(bisect_right(self.rec_t, before), len(self.rec_t) - 1)
-        if k > 0:
-            del self.rec_t[:k]
-            del self.rec_x[:k]
 
 
 class PedestrianTracker:
@@ -101,8 +49,10 @@ class PedestrianTracker:
         self.config = config or TrackerConfig()
         self.counters = dict.fromkeys(COUNTERS, 0)
         self._events: dict[str, int] = {}  # counters raised by the call in progress
-        self._tracks: list[_Track] = []
+        self._tracks: list[TrackState] = []
         self._stamps: list[float] = []     # accepted message stamps still kept [s]
+        # (stamp, rows left out) of the accepted messages over max_detections, oldest first
+        self._left_out: list[tuple[float, DroppedDetections]] = []
         self._restart: list[float] = []    # consecutive far-back stamps: a restart? [s]
         self._next_id = 1
         self._keep = self._record_span(self.config)
@@ -128,10 +78,12 @@ class PedestrianTracker:
         return self._stamps[-1] if self._stamps else -math.inf
 
     # ------------------------------------------------------------------ input
-    def add_detections(self, stamp: float, positions, now: float | None = None
-                       ) -> IngestResult:
+    def add_detections(self, stamp: float, positions, now: float | None = None,
+                       robot_xy=None) -> IngestResult:
         """Ingest one detection message: ``positions`` is (n, 2) world x, y [m];
-        ``now`` the receiver's clock on the stamps' time base [s] (None: unknown)."""
+        ``now`` the receiver's clock on the stamps' time base [s] (None: unknown);
+        ``robot_xy`` the robot's position at the stamp [m] (None: unknown), which
+        decides the rows kept of a message over ``max_detections``."""
         c = self.config
         self._events = {}
         self._count('messages')
@@ -167,11 +119,30 @@ class PedestrianTracker:
                 return self._dropped('invalid_messages')
             z = z[ok]
         self._stamps.append(stamp)
-        burst = len(z) > c.max_detections
-        if burst:
-            self._count('bursts')
-        self._step(stamp, z, allow_births=not burst)
+        if len(z) > c.max_detections:
+            z = self._nearest_rows(stamp, z, robot_xy)
+        self._step(stamp, z)
         return IngestResult(True, self._events)
+
+    def _nearest_rows(self, stamp: float, z: np.ndarray, robot_xy) -> np.ndarray:
+        """The ``max_detections`` rows of ``z`` nearest the robot (the first ones while
+        its position is unknown); the others are counted and remembered for the
+        snapshots. The people near the robot are the ones it can walk into: dropping the
+        whole message instead left a large crowd's nearest people untracked."""
+        n = self.config.max_detections
+        robot = None if robot_xy is None else np.asarray(robot_xy, dtype=np.float64)
+        if robot is None or robot.shape != (2,) or not np.all(np.isfinite(robot)):
+            order, dist = np.arange(len(z)), None
+        else:
+            dist = np.hypot(*(z - robot).T)
+            order = np.argsort(dist, kind='stable')     # stable: ties keep message order
+        kept, left = order[:n], order[n:]
+        # unknown robot position: the rows left out may be anyone, the nearest included
+        nearest = 0.0 if dist is None else float(dist[left[0]])
+        self._count('bursts')
+        self._count('burst_detections_dropped', len(left))
+        self._left_out.append((stamp, DroppedDetections(len(left), nearest)))
+        return z[np.sort(kept)]
 
     def _restarted(self, stamp: float) -> bool:
         """Whether a stamp far before the newest completes ``reset_confirmations``
@@ -188,6 +159,7 @@ class PedestrianTracker:
         """Forget every track (ids keep counting up, so none is reused)."""
         self._tracks = []
         self._stamps = []
+        self._left_out = []
         self._restart = []
 
     def _dropped(self, reason: str) -> IngestResult:
@@ -195,7 +167,7 @@ class PedestrianTracker:
         return IngestResult(False, self._events)
 
     # ------------------------------------------------------------- processing
-    def _step(self, t: float, z: np.ndarray, allow_births: bool) -> None:
+    def _step(self, t: float, z: np.ndarray) -> None:
         """One message at time ``t``: retire, associate, update, give birth, forget."""
         self._retire(t)
         live = [tr for tr in self._tracks if tr.dead_time == math.inf]
@@ -212,12 +184,14 @@ class PedestrianTracker:
         z = self._clear_of_tracks(t, z[free], live)
         if n_missed and len(z):
             self._count('possible_teleports', min(n_missed, len(z)))
-        if len(z) and allow_births:
+        if len(z):
             self._births(t, z, live)
         horizon = t - self._keep
         for tr in self._tracks:
             tr.prune(horizon)
         del self._stamps[:max(0, bisect_right(self._stamps, horizon) - 1)]
+        while self._left_out and self._left_out[0][0] < horizon:
+            self._left_out.pop(0)
 
     def _retire(self, t: float) -> None:
         """Mark tracks dead at ``t``; forget dead tentative ones at once (no snapshot lists
@@ -236,7 +210,7 @@ class PedestrianTracker:
                 kept.append(tr)
         self._tracks = kept
 
-    def _predicted(self, group: list[_Track], t: float):
+    def _predicted(self, group: list[TrackState], t: float):
         """Predicted states (m, 4) and per-axis covariances (m, 3) of ``group`` at ``t``."""
         X = np.array([tr.x for tr in group])
         P = np.array([tr.P for tr in group])
@@ -249,7 +223,8 @@ class PedestrianTracker:
         X[:, :2] += X[:, 2:] * dt[:, None]
         return X, cov
 
-    def _associate(self, group: list[_Track], t: float, z: np.ndarray) -> list[tuple[int, int]]:
+    def _associate(self, group: list[TrackState], t: float, z: np.ndarray
+                   ) -> list[tuple[int, int]]:
         """Gated Hungarian assignment of detections ``z`` to ``group``, then the updates.
 
         Returns the (track, detection) index pairs that were assigned.
@@ -275,7 +250,7 @@ class PedestrianTracker:
         self._update(group, t, ti, z[dj], X[ti], cov[ti], S[ti])
         return list(zip(ti.tolist(), dj.tolist()))
 
-    def _update(self, group: list[_Track], t: float, idx: np.ndarray, z: np.ndarray,
+    def _update(self, group: list[TrackState], t: float, idx: np.ndarray, z: np.ndarray,
                 X: np.ndarray, cov: np.ndarray, S: np.ndarray) -> None:
         """Kalman updates of ``group[idx]`` with detections ``z`` (predicted X, cov, S)."""
         k0, k1 = cov[:, 0] / S, cov[:, 1] / S                   # gains, position / velocity
@@ -294,7 +269,7 @@ class PedestrianTracker:
             if not tr.public_id and tr.hits >= confirm_hits:
                 self._confirm(tr, t)
 
-    def _clear_of_tracks(self, t: float, z: np.ndarray, live: list[_Track]) -> np.ndarray:
+    def _clear_of_tracks(self, t: float, z: np.ndarray, live: list[TrackState]) -> np.ndarray:
         """Unassigned detections ``z`` not within birth_min_distance of a live track.
 
         The others are a track's own detection that fell just outside its gate, or a
@@ -310,7 +285,7 @@ class PedestrianTracker:
             self._count('births_suppressed', int(near.sum()))
         return z[~near]
 
-    def _births(self, t: float, z: np.ndarray, live: list[_Track]) -> None:
+    def _births(self, t: float, z: np.ndarray, live: list[TrackState]) -> None:
         """Start tentative tracks on unassigned detections ``z`` (already clear of others)."""
         c = self.config
         room = max(0, c.max_tracks - len(live))
@@ -318,13 +293,13 @@ class PedestrianTracker:
             self._count('births_refused', len(z) - room)
             z = z[:room]
         for row in z:
-            tr = _Track(t, row, c.measurement_noise ** 2, c.initial_velocity_std ** 2)
+            tr = TrackState(t, row, c.measurement_noise ** 2, c.initial_velocity_std ** 2)
             self._tracks.append(tr)
             self._count('births')
             if c.confirm_hits <= 1:
                 self._confirm(tr, t)
 
-    def _confirm(self, tr: _Track, t: float) -> None:
+    def _confirm(self, tr: TrackState, t: float) -> None:
         tr.public_id = self._next_id
         tr.confirm_time = t
         self._next_id += 1
@@ -347,7 +322,7 @@ class PedestrianTracker:
         if self.newest_stamp - stamp > c.record_margin:
             self._count('late_snapshots')
         out = Snapshot(stamp, latest if math.isfinite(latest) else math.nan,
-                       events=self._events)
+                       events=self._events, dropped=self._dropped_before(stamp))
         sample_t = stamp - c.step_duration * np.arange(c.history_length - 1, -1, -1)
         for tr in self._tracks:
             if tr.confirm_time > stamp:
@@ -390,6 +365,15 @@ class PedestrianTracker:
         hist[early] = rx[0, :2] + rx[-1, 2:] * (ts[early] - rt[0])[:, None]
         valid[early] = False
         return hist, valid
+
+    def _dropped_before(self, stamp: float) -> DroppedDetections:
+        """Rows left out of the messages stamped in (stamp - step_duration, stamp]: a
+        function of the stamps, so that replays agree whenever the snapshots come."""
+        total = DroppedDetections()
+        for t, dropped in self._left_out:
+            if stamp - self.config.step_duration < t <= stamp:
+                total = total.merged(dropped)
+        return total
 
     def _latest_before(self, stamp: float) -> float:
         """Newest accepted message stamp at or before ``stamp`` (-inf if none kept)."""

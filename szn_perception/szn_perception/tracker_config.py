@@ -19,7 +19,9 @@ COUNTERS = (
     'invalid_messages',      # messages dropped: rows, but none valid (all NaN, say)
     'duplicate_stamps',      # messages dropped: stamp equal to the newest seen
     'time_resets',           # stamps jumped back by more than time_reset_threshold
-    'bursts',                # messages with more than max_detections rows (no births)
+    'bursts',                # messages with more than max_detections rows
+    'burst_detections_dropped',  # rows of those beyond the max_detections nearest the
+                             # robot: left untracked
     'possible_teleports',    # a confirmed track missed while a detection fell outside
                              # every gate (a jump, or a birth during an occlusion)
     'births_suppressed',     # unassigned detections next to a live track (gate misses,
@@ -67,8 +69,9 @@ class TrackerConfig:
     max_interp_gap: float = param(0.2, 'history samples in a gap between detections longer '
                                   'than this are flagged not observed [s]', (1e-3, 60.0),
                                   live=True)
-    max_detections: int = param(100, 'a message with more rows is a burst: it updates '
-                                'tracks, no births', (1, 100000), live=True)
+    max_detections: int = param(100, 'of a message with more rows only this many nearest '
+                                'the robot are tracked; the rest are counted and reported '
+                                'in every track array', (1, 100000), live=True)
     max_tracks: int = param(200, 'live tracks (tentative included) at most', (1, 100000),
                             live=True)
     birth_min_distance: float = param(0.2, 'no new track this close to a live one [m]',

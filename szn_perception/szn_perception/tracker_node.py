@@ -46,7 +46,8 @@ WARN = {
     'invalid_messages': 'dropped {n} detection message(s) with no valid row',
     'duplicate_stamps': 'dropped {n} detection message(s) with a duplicate stamp',
     'time_resets': 'detection stamps jumped back {n} time(s): tracker reset',
-    'bursts': '{n} burst message(s) with more than max_detections rows: no births from them',
+    'bursts': '{n} message(s) with more than max_detections rows: only the max_detections '
+              'nearest the robot tracked',
     'possible_teleports': '{n} detection(s) outside every gate while a confirmed track '
                           'missed (a jump?): they may start new tracks',
     'births_refused': 'refused {n} birth(s): max_tracks live tracks',
@@ -79,6 +80,7 @@ class PedestrianTrackerNode(Node):
         self._odom: list[tuple[float, float, float]] = []   # (t, x, y), oldest first
         self._pending: list[tuple[Time, float, LipState, float]] = []
         self._last_lip: float | None = None                 # node-clock time [s]
+        self._lip_xy: tuple[float, float] | None = None     # newest finite touchdown [m]
         self._warned: dict[str, float] = {}                 # kind -> steady time [s]
         self._unwarned: dict[str, int] = {}                 # kind -> count since
         self._diag_dirty: set[str] = set()
@@ -147,7 +149,11 @@ class PedestrianTrackerNode(Node):
             self._raise('wrong_frame')
             return
         t = self._stamps.seconds(stamp)
-        result = self.tracker.add_detections(t, xy, self._clock_seconds())
+        # the robot's position picks the rows kept of a crowd beyond max_detections (the
+        # odometry search is only worth it then)
+        robot = self._robot_xy(t, None) or self._lip_xy \
+            if len(xy) > self.tracker.config.max_detections else None
+        result = self.tracker.add_detections(t, xy, self._clock_seconds(), robot)
         if result.accepted:
             self._accepted_wall = time.monotonic()
         self._report(result.events)
@@ -175,6 +181,8 @@ class PedestrianTrackerNode(Node):
     def _on_lip(self, msg: LipState) -> None:
         self._apply_parameter_changes()
         self._last_lip = self._now()
+        if math.isfinite(msg.x) and math.isfinite(msg.y):
+            self._lip_xy = (msg.x, msg.y)
         self._pending.append((msg.header.stamp, self._stamps.seconds(msg.header.stamp), msg,
                               time.monotonic()))
         self._flush()
@@ -203,7 +211,8 @@ class PedestrianTrackerNode(Node):
         self._wait_timer.cancel()
 
     def _robot_xy(self, t: float, lip: LipState | None):
-        """Robot position for the radius: the touchdown's LIP position, else odometry.
+        """Robot position for the radius (and, for a detection message, the rows kept of
+        a crowd beyond max_detections): the touchdown's LIP position, else odometry.
 
         The touchdown's own position is exact at its stamp, is what szn_prediction takes
         as the ego, and does not depend on when odometry happened to arrive (replay). The
@@ -235,6 +244,8 @@ class PedestrianTrackerNode(Node):
         out.header.frame_id = self.frame_id
         if math.isfinite(snap.latest_detection_stamp):
             out.latest_detection_stamp = self._stamps.time(snap.latest_detection_stamp)
+        out.dropped_detections = snap.dropped.count
+        out.nearest_dropped_distance = snap.dropped.nearest
         for tr in snap.tracks:
             px, py = (float(v) for v in tr.position)
             vx, vy = (float(v) for v in tr.velocity)

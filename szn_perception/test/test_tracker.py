@@ -4,7 +4,8 @@ import time
 import numpy as np
 import pytest
 
-from szn_perception.tracker import COUNTERS, PedestrianTracker, TrackerConfig
+from szn_perception.tracker import COUNTERS, DroppedDetections, PedestrianTracker, \
+    TrackerConfig
 
 RATE = 100.0            # mocap rate of the scenarios [Hz]
 
@@ -158,7 +159,7 @@ def test_a_message_without_a_valid_row_is_no_detection() -> None:
     assert tracker.add_detections(0.61, [[np.nan, 0.0], [1.0, 0.0]]).accepted
 
 
-def test_a_burst_of_200_detections_is_handled_fast_without_births() -> None:
+def test_a_burst_of_200_detections_is_handled_fast_and_its_nearest_rows_tracked() -> None:
     rng = np.random.default_rng(3)
     start = rng.uniform(-6, 6, (30, 2))
     vel = rng.normal(0, 0.7, (30, 2))
@@ -168,14 +169,53 @@ def test_a_burst_of_200_detections_is_handled_fast_without_births() -> None:
            if np.linalg.norm(tr.position) <= 4.0}
     junk = np.vstack([start + vel * 1.0, rng.uniform(-8, 8, (170, 2))])
     t0 = time.perf_counter()
-    res = tracker.add_detections(1.0, junk)
+    res = tracker.add_detections(1.0, junk, robot_xy=(0.0, 0.0))
     elapsed = time.perf_counter() - t0
     assert elapsed < 0.25, f'a 200-row burst took {elapsed * 1e3:.0f} ms'
-    assert res.events['bursts'] == 1 and 'births' not in res.events
+    assert res.events['bursts'] == 1 and res.events['burst_detections_dropped'] == 100
+    # the 100 nearest rows were tracked: no row nearer than the nearest one left out
+    d = np.sort(np.hypot(*junk.T))
+    assert tracker.snapshot(1.0, (0, 0)).dropped == DroppedDetections(100, d[100])
     _run(tracker, lambda t: start + vel * t, 0.5, t0=1.01, noise=0.01)
     snap = tracker.snapshot(1.5, (0, 0))
-    assert tracker.counters['births'] == 30
     assert ids <= {tr.track_id for tr in snap.tracks}
+    # the junk was born tentative, never confirmed: only the 30 walkers have ids
+    assert tracker.counters['confirmed'] == 30 and snap.dropped == DroppedDetections()
+
+
+def test_a_large_crowd_far_away_does_not_blind_the_tracker_to_the_people_near() -> None:
+    # issue 23: 200 detections in every message, an oncoming pair and 198 people standing
+    # 16 m away; every message is over max_detections (100)
+    far = np.stack([16.0 + 0.5 * (np.arange(198) % 18), 0.5 * (np.arange(198) // 18) - 2.5],
+                   axis=1)
+
+    def crowd(t):
+        pair = np.array([[4.0 - 1.2 * t, 0.35], [4.0 - 1.2 * t, -0.35]])
+        return np.vstack([far, pair])
+
+    tracker = PedestrianTracker()
+    for k in range(100):                                      # 1 s at 100 Hz
+        t = k / RATE
+        tracker.add_detections(t, crowd(t), robot_xy=(0.0, 0.0))
+    snap = tracker.snapshot(0.99, (0.0, 0.0))
+    assert len(snap.tracks) == 2, snap.tracks                 # the pair, within 4 m
+    np.testing.assert_allclose(sorted(tr.position[1] for tr in snap.tracks), [-0.35, 0.35],
+                               atol=0.05)
+    # what was left out: the 100 farthest rows of each message in the last step (40
+    # messages, stamped 0.60 .. 0.99), the nearest of them farther than the sensory radius
+    assert snap.dropped.count == 100 * 40
+    assert 16.0 < snap.dropped.nearest < 30.0
+    assert tracker.counters['bursts'] == 100
+    assert tracker.counters['burst_detections_dropped'] == 10000
+
+
+def test_without_a_robot_position_the_rows_left_out_may_be_near() -> None:
+    tracker = PedestrianTracker(TrackerConfig(max_detections=2))
+    res = tracker.add_detections(0.0, [[5.0, 0.0], [6.0, 0.0], [0.1, 0.0]])
+    assert res.events['burst_detections_dropped'] == 1
+    # the first rows (message order) are kept; how near the others are is unknown: 0
+    assert tracker.snapshot(0.0, (0.0, 0.0)).dropped == DroppedDetections(1, 0.0)
+    assert tracker.snapshot(0.5, (0.0, 0.0)).dropped == DroppedDetections()   # a step on
 
 
 def test_history_is_exact_for_a_straight_constant_velocity_walker() -> None:

@@ -79,6 +79,18 @@ class _Harness:
         rclpy.shutdown(context=self.context)
 
 
+# the touchdown tests' harness: no timer snapshots, diagnostics five times a second
+TOUCHDOWNS_ONLY = [Parameter('fallback_period', value=0.0),
+                   Parameter('diagnostics_period', value=0.2)]
+
+
+def _odometry(stamp: Time, x: float) -> Odometry:
+    msg = Odometry()
+    msg.header.stamp = stamp
+    msg.pose.pose.position.x = x
+    return msg
+
+
 @pytest.fixture
 def harness(request):
     h = _Harness(request.param)
@@ -86,15 +98,10 @@ def harness(request):
     h.close()
 
 
-@pytest.mark.parametrize('harness', [[Parameter('fallback_period', value=0.0),
-                                      Parameter('diagnostics_period', value=0.2)]],
-                         indirect=True)
+@pytest.mark.parametrize('harness', [TOUCHDOWNS_ONLY], indirect=True)
 def test_touchdown_snapshot_lists_the_nearby_tracks(harness) -> None:
     h = harness
-    odom = Odometry()
-    odom.header.stamp = _time(100.0)
-    odom.pose.pose.position.x = 20.0                     # touchdowns use their LIP position
-    h.odom.publish(odom)
+    h.odom.publish(_odometry(_time(100.0), 20.0))        # touchdowns use their LIP position
     for k in range(101):                                 # 1 s of mocap at 100 Hz
         t = 100.0 + k / 100
         h.mocap.publish(_poses(_time(t), _walkers(t)))
@@ -141,6 +148,40 @@ def test_touchdown_snapshot_lists_the_nearby_tracks(harness) -> None:
     assert values['out_of_order'] == '1' and values['bursts'] == '1'
     # the NaN rows made some report a warning
     assert any(d.status[0].level == DiagnosticStatus.WARN for d in h.diagnostics)
+
+
+@pytest.mark.parametrize('harness', [TOUCHDOWNS_ONLY], indirect=True)
+def test_a_crowd_beyond_max_detections_keeps_the_people_near_the_robot(harness) -> None:
+    # issue 23 item 1: 200 detections a message (max_detections 100): 198 people standing
+    # 16 m and more from the robot, listed first, and a pair walking at it
+    h = harness
+    h.odom.publish(_odometry(_time(100.0), 10.0))        # the robot, from odometry
+    h.spin(0.05)
+    far = [(26.0 + 0.5 * (k % 18), 0.5 * (k // 18) - 2.5) for k in range(198)]
+    for k in range(101):                                 # 1 s at 100 Hz
+        t = 100.0 + k / 100
+        x = 13.0 - 1.2 * (t - 100.0)
+        h.mocap.publish(_poses(_time(t), far + [(x, 0.35), (x, -0.35)]))
+        h.spin(0.003)
+    lip = LipState(x=10.0, y=0.0)
+    lip.header.stamp, lip.header.frame_id = _time(100.995), 'world'
+    h.lip.publish(lip)
+    deadline = time.monotonic() + 5
+    while not (h.tracks and h.diagnostics) and time.monotonic() < deadline:
+        h.spin(0.05)
+    assert h.tracks, 'no PedestrianTrackArray received'
+    msg = h.tracks[0]
+    assert sorted(t.position.y for t in msg.tracks) == \
+        [pytest.approx(-0.35, abs=0.05), pytest.approx(0.35, abs=0.05)], msg.tracks
+    # the messages of the step before the touchdown each left their 100 farthest rows out
+    # (best effort: a few may have been lost on the way)
+    assert 30 * 100 <= msg.dropped_detections <= 40 * 100 and \
+        msg.dropped_detections % 100 == 0, msg.dropped_detections
+    assert 16.0 <= msg.nearest_dropped_distance < 30.0
+    values = _counters(h.diagnostics)
+    assert int(values['bursts']) > 0 and int(values['burst_detections_dropped']) > 0
+    status = h.diagnostics[-1].status[0]
+    assert status.level == DiagnosticStatus.WARN and 'bursts' in status.message
 
 
 def _counters(diagnostics) -> dict:
@@ -254,9 +295,7 @@ def test_timer_snapshots_follow_simulated_time(harness) -> None:
         <= sim + 1e-6
 
 
-@pytest.mark.parametrize('harness', [[Parameter('fallback_period', value=0.0),
-                                      Parameter('diagnostics_period', value=0.2)]],
-                         indirect=True)
+@pytest.mark.parametrize('harness', [TOUCHDOWNS_ONLY], indirect=True)
 def test_outlier_stamps_do_not_blind_the_tracker(harness) -> None:
     # issue 13 item 4: one PoseArray stamped +1.5 s (or +1000 s, or 0) among live mocap
     h = harness

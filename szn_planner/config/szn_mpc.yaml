@@ -45,3 +45,4 @@
     stale_max_velocity: 0.2     # speed cap while perception is stale [m/s]
     vanish_min_tracks: 3        # this many within vanish_radius -> none in a step: vanished
     vanish_radius: 3.0          # "near" for vanish_min_tracks [m]
+    dropped_detection_radius: 5.0   # the tracker left detections out this near: slow [m]

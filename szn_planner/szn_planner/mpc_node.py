@@ -10,9 +10,9 @@ arrived says so (``late:`` in the status message). Commands are never NaN: a fai
 solve sends the planner core's fallback.
 
 The age of the newest detection behind each prediction (its ``latest_detection_stamp``
-at the stamp of the touchdown it is solved for) and the tracker's ``/diagnostics`` go to
-the step loop, which slows or stops the robot on stale perception
-(``PERCEPTION_STALE``). Goals that are not a physical place are refused
+at the stamp of the touchdown it is solved for), the detections the tracker left out of
+it and the tracker's ``/diagnostics`` go to the step loop, which slows or stops the robot
+on stale perception (``PERCEPTION_STALE``). Goals that are not a physical place are refused
 (``INVALID_INPUT``). After the low level reports a fall
 (``robot/lowlevel_status``) no StepCommand is sent and ``ROBOT_FALLEN`` is published once
 a step period until it walks again.
@@ -302,7 +302,9 @@ class MpcNode(Node):
         latest = to_ns(prediction.latest_detection_stamp)
         age = (now - latest) * 1e-9 if latest else math.inf
         return PerceptionReport(now * 1e-9, age, len(prediction.predictions),
-                                tracker_note=self._tracker_note)
+                                tracker_note=self._tracker_note,
+                                dropped_detections=int(prediction.dropped_detections),
+                                nearest_dropped=prediction.nearest_dropped_distance)
 
     def _solve(self, stamp: int, prediction: PedestrianPredictionArray | None,
                invalid: str = '') -> None:

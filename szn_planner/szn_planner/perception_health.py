@@ -13,7 +13,12 @@ die, and the planner would see an empty room and speed up. So at every touchdown
   failure does (an empty mocap stream ages no stamp, but its tracks all die together
   after the tracker's coasting time); people that near cannot walk out of the sensory
   radius (4 m) in one step, as a group passing the robot at its edge does. The room is
-  then unknown, not empty, until someone is predicted again.
+  then unknown, not empty, until someone is predicted again;
+- the detections the tracker left untracked (a crowd beyond its ``max_detections``: it
+  keeps the ones nearest the robot): when the nearest of them was within
+  ``dropped_detection_radius`` of the robot, people the robot may reach are missing from
+  the prediction, however fresh its stamp. Farther ones (a large crowd far off) leave
+  the view around the robot complete.
 
 Stale perception caps the speed (:func:`speed_capped`, within the robot's speed change
 per step, the remembered prediction extrapolated for the check); after ``stop_age`` (for
@@ -66,6 +71,12 @@ class PerceptionLimits:
                                  "prediction's sensory radius by more than a step of "
                                  'walking, so that people leaving it are no vanish [m]',
                                  (0.1, 100.0), live=True)
+    # the prediction's sensory radius (4 m) plus a step of walking by the robot and a
+    # pedestrian: someone left out farther than this cannot enter a plan's first steps
+    dropped_detection_radius: float = param(
+        5.0, 'the tracker left detections untracked (more than its max_detections), the '
+        'nearest within this of the robot: PERCEPTION_STALE, speed capped [m]',
+        (0.0, 1000.0), live=True)
 
     def __post_init__(self) -> None:
         validate(self)              # the parameters' ranges, declared above
@@ -83,6 +94,8 @@ class PerceptionReport:
     pedestrians: int            # pedestrians in this touchdown's prediction [-]
     tracker_note: str = ''      # the tracker's diagnostics message when it is not OK
     near: int | None = None     # pedestrians within vanish_radius of the robot (None: all)
+    dropped_detections: int = 0     # detections the tracker left untracked [-]
+    nearest_dropped: float = math.inf   # the nearest of them to the robot (0: unknown) [m]
 
 
 @dataclass(frozen=True)
@@ -123,6 +136,11 @@ class PerceptionMonitor:
         if age > lim.max_age:
             reasons.append('no detection received' if math.isinf(age) else
                            f'newest detection {age:.2f} s old (limit {lim.max_age:g} s)')
+        if report.dropped_detections and \
+                not report.nearest_dropped > lim.dropped_detection_radius:
+            reasons.append(f'the tracker left {report.dropped_detections} detections '
+                           f'untracked, the nearest {report.nearest_dropped:.1f} m from the '
+                           f'robot (limit {lim.dropped_detection_radius:g} m)')
         if self._vanished_at is not None:
             since = report.time - self._vanished_at
             effective = max(effective, lim.max_age + since)

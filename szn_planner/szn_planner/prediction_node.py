@@ -157,6 +157,8 @@ class PredictionNode(Node):
         out.header.frame_id = self.frame_id
         out.tracks_stamp = msg.header.stamp
         out.latest_detection_stamp = msg.latest_detection_stamp
+        out.dropped_detections = msg.dropped_detections
+        out.nearest_dropped_distance = msg.nearest_dropped_distance
         out.conditioned_step_index = step_index
         out.ego_next_step = ego_next.tolist()
         out.ego_next_step_valid = next_valid

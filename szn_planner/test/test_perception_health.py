@@ -81,6 +81,37 @@ def test_monitor_flags_old_detections_and_vanished_tracks() -> None:
         PerceptionLimits(max_age=2.0, stop_age=1.0)
 
 
+def test_detections_the_tracker_left_out_near_the_robot_make_perception_stale() -> None:
+    # issue 23 item 1: a crowd beyond the tracker's max_detections; fresh stamps all along
+    m = PerceptionMonitor(PerceptionLimits(dropped_detection_radius=5.0))
+    far = m.assess(PerceptionReport(0.0, 0.01, 2, dropped_detections=4000,
+                                    nearest_dropped=16.0))
+    assert not far.stale                    # everyone within 5 m is tracked
+    h = m.assess(PerceptionReport(0.4, 0.01, 2, dropped_detections=40, nearest_dropped=3.2,
+                                  tracker_note='bad input since last report: bursts'))
+    assert h.stale and not h.stop
+    assert 'the tracker left 40 detections untracked, the nearest 3.2 m from the robot' \
+        in h.message and 'tracker: bad input since last report: bursts' in h.message
+    # the robot's position was unknown to the tracker (0), or the distance is not finite
+    for nearest in (0.0, math.nan):
+        assert m.assess(PerceptionReport(0.8, 0.01, 2, dropped_detections=1,
+                                         nearest_dropped=nearest)).stale
+    assert not m.assess(PerceptionReport(1.2, 0.01, 2)).stale       # nothing dropped
+
+
+def test_detections_left_out_near_the_robot_cap_its_speed(planner) -> None:
+    lp = loop(planner, delay_compensation=False)
+    ego, v = EgoState(0.0, 0.0, 0.6, 0.0), []
+    for q in range(4):
+        report = PerceptionReport(q * T, 0.02, 1, dropped_detections=50, nearest_dropped=2.0)
+        res = lp.on_touchdown(Touchdown(ego, q, q % 2), standing((3.0, 2.0)),
+                              perception=report)
+        assert res.plan.status == STATUS_PERCEPTION_STALE, res.plan.message
+        v.append(res.command.sagittal_velocity)
+        ego = EgoState(*(float(c) for c in res.plan.states[1]))
+    assert v[-1] <= 0.2 + 1e-9, v
+
+
 def test_fresh_perception_plans_as_without_the_monitor(planner) -> None:
     fresh = walk(loop(planner), 4, lambda q: (0.02, 1), lambda q: standing((3.0, 0.4)))
     plain = loop(planner)
