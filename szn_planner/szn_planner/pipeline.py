@@ -30,7 +30,7 @@ from szn_util.parameters import defaults, from_values, param, table, validate
 from .lip import LipParams
 from .mpc.config import MpcConfig
 from .mpc.planner import gp_model_error, StepPlanner
-from .prediction import PedestrianPredictor
+from .prediction import PedestrianPredictor, YoungTracks
 from .perception_health import PerceptionLimits
 from .set_calibration import OnlineSetCalibration
 from .step_loop import StepLoop
@@ -143,8 +143,17 @@ class PredictorSettings:
     z_mode: str = param('zero', "'zero': the mean prediction (PPN's point head where it has "
                         "one); 'sampled': z ~ N(0, I)", choices=('zero', 'sampled'),
                         live=True)
-    min_valid_history: int = param(4, 'skip tracks with fewer observed (not filled) samples '
-                                   'in their last 8', (1, 8), live=True)
+    min_valid_history: int = param(4, 'tracks with fewer observed (not filled) samples in '
+                                   'their last 8 are too young for PPN', (1, 8), live=True)
+    young_track_radius: float = param(
+        4.0, 'a track too young for PPN within this of the robot gets a conservative '
+        'prediction (standing, may walk off at young_track_speed), farther ones are '
+        'skipped; 0: skip them all [m]', (0.0, 100.0), live=True)
+    young_track_speed: float = param(1.4, "the conservative prediction's walking speed: set "
+                                     'i is the disc reached by the end of step i + 2 [m/s]',
+                                     (0.0, 5.0), live=True)
+    young_track_margin: float = param(0.1, "added to the conservative sets' radius: the new "
+                                      "track's position error [m]", (0.0, 2.0), live=True)
 
     def __post_init__(self) -> None:
         validate(self)
@@ -261,7 +270,8 @@ def load_predictor(values: dict, step_duration: float = 0.4) -> PedestrianPredic
                                sensory_radius=live.sensory_radius,
                                max_pedestrians=live.max_pedestrians, z_mode=live.z_mode,
                                seed=inputs.seed, min_valid_history=live.min_valid_history,
-                               calibration=calibration)
+                               calibration=calibration, young=young_tracks(live),
+                               step_duration=step_duration)
 
 
 def predictor_inputs(values: dict) -> PredictorInputs:
@@ -283,3 +293,10 @@ def reconfigure_predictor(predictor: PedestrianPredictor, settings: PredictorSet
     predictor.max_pedestrians = settings.max_pedestrians
     predictor.z_mode = settings.z_mode
     predictor.min_valid_history = settings.min_valid_history
+    predictor.young = young_tracks(settings)
+
+
+def young_tracks(settings: PredictorSettings) -> YoungTracks:
+    """How the predictor treats tracks too young for PPN, of its settings."""
+    return YoungTracks(settings.young_track_radius, settings.young_track_speed,
+                       settings.young_track_margin)

@@ -10,7 +10,9 @@ from rclpy.parameter import Parameter
 from szn_msgs.msg import FootstepPlan, LipState, PedestrianPredictionArray, PedestrianTrack, \
     PedestrianTrackArray
 from szn_planner.networks.weights import init_params, save_weights
-from szn_planner.prediction import PedestrianPredictor, TrackInput
+from szn_planner.prediction import conservative_sets, PedestrianPredictor, TrackInput, \
+    YoungTracks
+from szn_planner.set_calibration import distance_to_zonotope, OnlineSetCalibration
 from szn_planner.zonotope_vertices import vertices
 
 
@@ -27,7 +29,9 @@ def _walker(tid, start, step=(0.4, 0.0)):
 
 
 def test_predictor_filters_and_orders(weights) -> None:
-    pred = PedestrianPredictor(weights, sensory_radius=4.0, max_pedestrians=2)
+    # young tracks (fewer than 4 observed samples) only within 1 m
+    pred = PedestrianPredictor(weights, sensory_radius=4.0, max_pedestrians=2,
+                               young=YoungTracks(radius=1.0))
     bad = TrackInput(9, np.full((8, 2), np.nan), np.ones(8, bool))
     short = TrackInput(8, np.zeros((3, 2)), np.ones(3, bool))
     unseen = TrackInput(7, np.zeros((8, 2)) + 1.0, np.zeros(8, bool))
@@ -45,6 +49,39 @@ def test_predictor_filters_and_orders(weights) -> None:
                                res.predictions[0].centers + [5.0, -2.0], atol=1e-12)
     with pytest.raises(ValueError, match='finite'):
         pred.predict([np.nan, 0.0], [0.0, 0.0], tracks)
+
+
+def test_a_young_track_near_the_robot_gets_a_conservative_set_from_its_first_sample(
+        weights) -> None:
+    # issue 23 item 2: one observed sample (the tracker fills the rest), 0.6 m from the
+    # robot: it used to be skipped until 4 samples were observed (about 2 s)
+    pred = PedestrianPredictor(weights, young=YoungTracks(radius=4.0, speed=1.4, margin=0.1))
+    new = TrackInput(5, np.full((8, 2), [0.6, 0.1]), np.array([False] * 7 + [True]))
+    far = TrackInput(6, np.full((8, 2), [4.5, 0.0]), np.array([False] * 7 + [True]))
+    res = pred.predict([0.0, 0.0], [0.3, 0.0], [_walker(1, (3.0, 0)), new, far])
+    assert [p.track_id for p in res.predictions] == [5, 1]           # nearest first
+    assert res.skipped == {6: 'only 1 observed samples'}            # beyond 4 m: not yet
+    young, ppn = res.predictions
+    assert young.conservative and not ppn.conservative
+    # standing where seen; set i holds every point reachable by the end of step i + 2
+    np.testing.assert_allclose(young.centers, np.full((7, 2), [0.6, 0.1]))
+    angles = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    for i, (c, g) in enumerate(zip(young.centers, young.generators)):
+        r = 0.1 + 1.4 * 0.4 * (i + 2)
+        ring = c + r * np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        assert max(distance_to_zonotope(c, g, p) for p in ring) < 1e-9
+        assert min(np.linalg.norm(vertices(c, g) - c, axis=1)) < r * 1.09   # not much more
+    # with the online calibration the young track's sets carry as many generators as
+    # PPN's inflated ones (one message, one generator count) and are not scored
+    cal = PedestrianPredictor(weights, calibration=OnlineSetCalibration(0.9, 2))
+    res = cal.predict([0.0, 0.0], [0.3, 0.0], [_walker(1, (3.0, 0)), new], time=0.0)
+    assert {p.generators.shape for p in res.predictions} == {(7, 2, 8)}
+    assert set(cal.calibration._records[-1][1]) == {1}
+    # without a PPN-aged track at all
+    alone = cal.predict([0.0, 0.0], [0.3, 0.0], [new], time=0.4)
+    assert alone.predictions[0].generators.shape == (7, 2, 8)
+    c, g = conservative_sets([1.0, 2.0], 1.0, 0.0, 0.5)
+    assert c.shape == (7, 2) and g.shape == (7, 2, 4)
 
 
 def test_predictor_rejects_an_esn_file(tmp_path) -> None:
