@@ -36,13 +36,14 @@ def assert_navigation_targets(p: subprocess.CompletedProcess, s: dict) -> None:
     assert s['longest_stop_s'] <= 2.0, s
 
 
-def run_scene(name: str, tmp_path: Path, record: bool = False) -> tuple:
-    """``szn launch szn_bringup/scenes/<name>.yaml`` headless on its own domain (a wall
-    limit of 300 s: the lockstep world runs slower on a loaded machine); the
-    process, the summary and the bag path."""
+def run_scene(name: str | Path, tmp_path: Path, record: bool = False) -> tuple:
+    """``szn launch szn_bringup/scenes/<name>.yaml`` (or the scene file ``name``)
+    headless on its own domain (a wall limit of 300 s: the lockstep world runs slower on
+    a loaded machine); the process, the summary and the bag path."""
     bag, summary = tmp_path / 'run.mcap', tmp_path / 'summary.json'
+    scene = name if isinstance(name, Path) else ROOT / 'szn_bringup' / 'scenes' / f'{name}.yaml'
     p = subprocess.run(
-        ['szn', 'launch', str(ROOT / 'szn_bringup' / 'scenes' / f'{name}.yaml'), '--domain-id',
+        ['szn', 'launch', str(scene), '--domain-id',
          str(domain()), '--summary', str(summary), '--timeout', '300',
          '--headless', '--color', 'never'] + (['--record', str(bag)] if record else []),
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV, timeout=360)
