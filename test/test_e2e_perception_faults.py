@@ -36,7 +36,8 @@ def faulty_bag(path: Path, fault: str) -> None:
     its mocap stream."""
     from geometry_msgs.msg import PoseArray
     from rclpy.serialization import deserialize_message, serialize_message
-    from szn_util.bag.mcap_io import BagReader, BagWriter
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.mcap_writer import BagWriter
     outliers = dict(OUTLIERS)
     with BagReader(MOCAP_BAG) as reader, BagWriter(path) as writer:
         for t in reader.summary.topics:

@@ -135,3 +135,32 @@ def test_a_node_that_fails_at_start_is_given_up_and_the_launch_stops(tmp_path: P
     assert out.count('started pedestrian_tracker') == 4 and took < 140, (took, out[-3000:])
     assert re.search(r'exit codes: .*crowd_sim 0.*pedestrian_tracker 2', out), out[-3000:]
     assert 'Traceback' not in out
+
+
+def test_a_recording_that_fills_the_disk_is_reported_incomplete(tmp_path: Path) -> None:
+    # a file-size limit on the launcher and its children stands in for a full disk: the
+    # recorder's bag hits it within seconds; the launch goes on, then says so
+    import json
+    import resource
+
+    from szn_util.bag.mcap_io import BagReader
+    limit = 15_000             # [B]; the 12 s write about 35 kB
+    launch_file, bag = tmp_path / 'small.yaml', tmp_path / 'run.mcap'
+    summary = tmp_path / 'summary.json'
+    launch_file.write_text(SMALL_GRAPH + 'duration: 12.0\n')
+    p = subprocess.run(['szn', 'launch', str(launch_file), '--domain-id', str(domain()),
+                        '--record', str(bag), '--summary', str(summary), '--timeout', '120',
+                        '--color', 'never'],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=ENV,
+                       timeout=200, preexec_fn=lambda: resource.setrlimit(
+                           resource.RLIMIT_FSIZE, (limit, limit)))
+    out = p.stdout
+    assert p.returncode == 5, out[-3000:]                 # the recording is incomplete
+    assert 'Traceback' not in out, out[-3000:]
+    assert re.search(r'summary: .*recording INCOMPLETE \(recorder exit 1\)', out), out[-3000:]
+    errors = [line for line in out.splitlines() if 'szn bag record: error' in line]
+    assert len(errors) == 1 and 'messages kept' in errors[0], out[-3000:]
+    assert json.loads(summary.read_text())['recording_complete'] is False
+    with BagReader(bag) as reader:                        # readable, no --recover
+        assert reader.summary.message_count > 0 and not reader.damage
+    assert bag.stat().st_size <= limit

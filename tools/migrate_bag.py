@@ -54,7 +54,8 @@ def migrate(path: Path) -> dict[str, int]:
     from mcap_ros2.decoder import DecoderFactory
     from rclpy.serialization import serialize_message
     from szn_util.bag.definitions import installed_type_hash, message_definition
-    from szn_util.bag.mcap_io import BagReader, BagWriter
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.mcap_writer import BagWriter
     from szn_util.bag.ros import message_class
 
     # written under the bag's own name (the rosbag2 record names its file) in a scratch

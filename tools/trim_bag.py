@@ -40,7 +40,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--retime', nargs='*', default=[],
                         help='topics (stamped messages) logged at their header stamp')
     args = parser.parse_args(argv)
-    from szn_util.bag.mcap_io import BagReader, BagWriter
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.mcap_writer import BagWriter
     with BagReader(args.bag) as reader:
         infos = {t.name: t for t in reader.summary.topics}
         topics = args.topics or sorted(infos)

@@ -40,7 +40,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     rec = sub.add_parser('record', help='record topics to an MCAP file',
                          description='Record topics to an MCAP file until Ctrl-C, SIGTERM '
                          'or --duration. Types are discovered from the graph; messages are '
-                         'stored as received (CDR) with the wall receive time as log time.')
+                         'stored as received (CDR) with the wall receive time as log time. '
+                         'Exit code: 0 recorded and closed; 1 the file could not take more '
+                         '(a full disk, a file-size limit: the bag ends, readable, at its '
+                         'last complete chunk, and the one error line says how many messages '
+                         'it kept); 2 a bad option or an output path that cannot be a bag.')
     rec.add_argument('-o', '--output', default=None,   # a str: a trailing '/' counts
                      help=f'bag file (default: {DEFAULT_OUT_DIR}/bag_<UTC time>.mcap)')
     what = rec.add_mutually_exclusive_group(required=True)
@@ -201,7 +205,8 @@ def run_record(args: argparse.Namespace) -> int:
     """`szn bag record`."""
     from rclpy.executors import SingleThreadedExecutor
 
-    from szn_util.bag.mcap_io import BagWriter
+    from szn_util.bag import BagError
+    from szn_util.bag.mcap_writer import BagWriter
     from szn_util.bag.ros import BagRecorder, record
     output = Path(args.output) if args.output else DEFAULT_OUT_DIR / time.strftime(
         'bag_%Y%m%d_%H%M%S.mcap', time.gmtime())
@@ -220,11 +225,15 @@ def run_record(args: argparse.Namespace) -> int:
     if Path(output).exists() and not args.overwrite:
         print(f'szn bag record: error: {output} exists (use --overwrite to replace it)',
               file=sys.stderr)
-        return 1
+        return 2
+    try:
+        writer = BagWriter(output, compression=args.compression)
+    except BagError as exc:           # an output path that cannot be a bag: a usage error
+        print(f'szn bag record: error: {exc}', file=sys.stderr)
+        return 2
     # the bag is closed as soon as the recording stops, before the ROS teardown, and a
     # stop that still runs RECORD_STOP_GRACE_S after the signal ends the process
-    with stop_on_signals(RECORD_STOP_GRACE_S) as stop, ros_context() as context, \
-            BagWriter(output, compression=args.compression) as writer:
+    with stop_on_signals(RECORD_STOP_GRACE_S) as stop, ros_context() as context, writer:
         recorder = BagRecorder(writer, args.topics or (), args.all, context=context,
                                use_sim_time=args.use_sim_time, max_rates=max_rates)
         executor = SingleThreadedExecutor(context=context)
@@ -234,9 +243,16 @@ def run_record(args: argparse.Namespace) -> int:
             record(recorder, executor, stop, args.duration)
         finally:
             missing, dropped = recorder.missing(), recorder.dropped
-            writer.close()
+            try:
+                writer.close()
+            except BagError as exc:    # the disk filled up while the last chunk was written
+                recorder.failure = str(exc)
             executor.shutdown()
             recorder.destroy_node()
+    if recorder.failure:
+        print(f'szn bag record: error: {recorder.failure}; the recording is incomplete',
+              file=sys.stderr)
+        return 1
     total = sum(writer.counts.values())
     print(f'szn bag record: wrote {total} messages on {len(writer.counts)} topics to '
           f'{output}', file=sys.stderr)

@@ -26,7 +26,9 @@ distance to the nearest pedestrian, median solve time).
 Exit code: 0 the robot reached the goal (or, with no goal, a clean stop); 1 it did not
 (duration, timeout, every node exited); 2 a bad launch file or option; 3 the robot fell;
 4 a node failed (a required node exited without respawn, or a node kept failing at start
-past its respawn limit); 130 interrupted before the goal.
+past its respawn limit); 5 the --record bag is incomplete (the recorder failed, e.g. a full
+disk: the bag ends, readable, at its last complete chunk); 130 interrupted before the goal.
+Precedence: 3, 5, 0, 4, 130, 1.
 """
 from __future__ import annotations
 
@@ -43,7 +45,7 @@ from pathlib import Path
 HELP = 'start a node graph from a launch file (record, respawn, exit code = goal reached)'
 RECORDER = 'record'
 EXIT_REACHED, EXIT_NOT_REACHED, EXIT_USAGE, EXIT_FELL, EXIT_NODE_FAILED = 0, 1, 2, 3, 4
-EXIT_INTERRUPTED = 130
+EXIT_RECORDING_INCOMPLETE, EXIT_INTERRUPTED = 5, 130
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -286,24 +288,33 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
             monitor.destroy_node()
     stats = monitor.stats
     summary = stats.as_dict()
+    # the recorder exits 0 only when it closed the bag in full
+    recording_complete = None if recorder is None else recorder.exits == [0]
     summary.update(reason=reason, wall_time_s=time.monotonic() - t_wall,
                    graph_time_s=monitor.elapsed(), launch_file=str(spec.path),
                    bag=str(args.record) if args.record else None,
+                   recording_complete=recording_complete,
                    respawns={c.name: c.starts - 1 for c in children if c.starts > 1},
                    exit_codes={c.name: c.exits for c in sup.children})
     if args.summary is not None:
         args.summary.parent.mkdir(parents=True, exist_ok=True)
         args.summary.write_text(json.dumps(summary, indent=2, default=_json_default) + '\n')
+    incomplete = '' if recording_complete is not False else \
+        f' | recording INCOMPLETE (recorder exit {_exit_text(recorder)})'
     print(f'summary: {stats.line()} | {summary["graph_time_s"]:.1f} s graph time, '
-          f'{summary["wall_time_s"]:.0f} s wall', flush=True)
-    return exit_code(stats, reason, spec.goal is not None, sup.failed is not None)
+          f'{summary["wall_time_s"]:.0f} s wall{incomplete}', flush=True)
+    return exit_code(stats, reason, spec.goal is not None, sup.failed is not None,
+                     recording_complete is not False)
 
 
-def exit_code(stats, reason: str, has_goal: bool, node_failed: bool) -> int:
-    """The launcher's exit code (see the module docstring) from the run's stats and the
-    reason it stopped."""
+def exit_code(stats, reason: str, has_goal: bool, node_failed: bool,
+              recording_complete: bool = True) -> int:
+    """The launcher's exit code (see the module docstring) from the run's stats, the
+    reason it stopped and whether the bag asked for was closed in full."""
     if stats.fell:
         return EXIT_FELL
+    if not recording_complete:
+        return EXIT_RECORDING_INCOMPLETE
     if stats.reached:
         return EXIT_REACHED
     if node_failed:

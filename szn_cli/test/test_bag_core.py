@@ -18,7 +18,8 @@ from szn_util.bag import BagError
 from szn_util.bag.definitions import (field_types, full_type_name, installed_type_hash,
                                       message_definition, msg_file, split_type)
 from szn_cli.bag_info import format_summary
-from szn_util.bag.mcap_io import BagReader, BagWriter
+from szn_util.bag.mcap_io import BagReader
+from szn_util.bag.mcap_writer import BagWriter
 from szn_util.bag.qos import (INFINITE_NS, QosRecord, decode_profiles, encode_profiles,
                               playback_profile, request_for_offers)
 from szn_util.bag.timing import PlaybackClock

@@ -12,7 +12,8 @@ from pathlib import Path
 import pytest
 
 from szn_util.bag import BagError
-from szn_util.bag.mcap_io import BagReader, BagWriter
+from szn_util.bag.mcap_io import BagReader
+from szn_util.bag.mcap_writer import BagWriter
 
 ENV = {**os.environ, 'ROS_DOMAIN_ID': str(200 + (os.getpid() + 89) % 15)}
 
@@ -50,10 +51,11 @@ def test_info_finds_flipped_bytes_in_a_chunk(tmp_path: Path, compression: str) -
 
 
 def test_record_refuses_a_directory_and_a_path_under_a_file(tmp_path: Path) -> None:
+    # every output path that cannot be a bag is a usage error: exit 2
     (tmp_path / 'plain_file').write_text('x')
     cases = [([str(tmp_path), '--overwrite'], 2, 'is a directory: give the bag a file name'),
              ([str(tmp_path / 'new') + '/'], 2, 'is a directory'),
-             ([str(tmp_path / 'plain_file' / 'run.mcap')], 1,
+             ([str(tmp_path / 'plain_file' / 'run.mcap')], 2,
               'plain_file is a file, not a directory')]
     for output, code, message in cases:
         proc = szn('bag', 'record', '-o', *output, '--topics', '/x', '--duration', '0.5')

@@ -9,6 +9,7 @@ import threading
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import rclpy
 import yaml
@@ -25,7 +26,8 @@ from szn_msgs.msg import PedestrianTrack, PedestrianTrackArray, StepCommand
 
 from szn_util.bag import BagError
 from szn_util.bag.definitions import message_definition
-from szn_util.bag.mcap_io import BagReader, BagWriter
+from szn_util.bag.mcap_io import BagReader
+from szn_util.bag.mcap_writer import BagWriter
 from szn_util.bag.qos import QosRecord
 from szn_util.bag.ros import BagPlayer, decoded_messages, PlayOptions
 
@@ -395,7 +397,7 @@ def test_record_use_sim_time_stamps_with_clock(tmp_path: Path) -> None:
     assert got == [(str(k), t) for k, t in enumerate(sim)]
     again = subprocess.run(['szn', 'bag', 'record', '-o', str(bag), '--topics', '/x'],
                            capture_output=True, text=True, timeout=30)
-    assert again.returncode == 1 and 'exists' in again.stderr  # never overwritten silently
+    assert again.returncode == 2 and 'exists' in again.stderr  # never overwritten silently
 
 
 def _check_one_bad_topic(tmp_path: Path, topic: str, type_name: str, definition: str,
@@ -549,3 +551,47 @@ def test_ctrl_c_stops_a_looping_play_cleanly(tmp_path: Path) -> None:
     out, err = _stop(proc, signal.SIGINT)
     assert 'stopped, published' in err
     assert int(err.rsplit('published ', 1)[1].split()[0]) >= 3
+
+
+def test_a_full_disk_ends_the_bag_readable_at_its_last_chunk(tmp_path: Path) -> None:
+    """A file-size limit (as a full disk) while recording: one line, exit 1, and a bag
+    that `mcap` and `szn bag info` read to its end without --recover."""
+    import resource
+
+    limit = 300_000                                       # [B]
+    bag = tmp_path / 'full.mcap'
+    pub = Ros('test_bag_full')
+    rng = np.random.default_rng(0)
+    try:
+        chatter = pub.node.create_publisher(String, '/test_bag/full', RELIABLE)
+        proc = subprocess.Popen(
+            ['szn', 'bag', 'record', '-o', str(bag), '--compression', 'none', '--topics',
+             '/test_bag/full'], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+            preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit)))
+        assert pub.spin_until(lambda: proc.poll() is not None
+                              or chatter.get_subscription_count() > 0, 30.0)
+        sent = []
+        # 4 KB of text 25 times a second: the 1 s chunks fill the limit in about 3 s
+        for k in range(250):
+            if proc.poll() is not None:
+                break
+            sent.append(f'{k:05d}' + ''.join(rng.choice(list('abcdefgh'), 4000)))
+            chatter.publish(String(data=sent[-1]))
+            pub.spin_until(lambda: False, 0.04)
+        _, err = proc.communicate(timeout=20)
+    finally:
+        pub.close()
+    assert proc.returncode == 1, err
+    assert 'Traceback' not in err
+    lines = [line for line in err.splitlines() if line.startswith('szn bag record: error')]
+    assert len(lines) == 1 and 'File too large' in lines[0] and 'incomplete' in lines[0], err
+    kept = int(lines[0].split(' messages kept')[0].rsplit(' ', 1)[1])
+    assert 0 < kept < len(sent)
+    assert bag.stat().st_size <= limit
+    with open(bag, 'rb') as f:                            # the reference reader, no errors
+        got = [m.data for _, _, m in make_reader(f).iter_messages()]
+    assert len(got) == kept
+    with BagReader(bag) as reader:                        # no --recover needed
+        assert reader.summary.message_count == kept
+        texts = [deserialize_message(d, String).data for _, d, _, _ in reader.messages()]
+    assert texts == sent[:kept]

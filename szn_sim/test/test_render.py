@@ -237,7 +237,8 @@ def test_an_incomplete_bag_is_one_line_naming_what_is_missing(tmp_path: Path) ->
 
 
 def test_a_bag_without_pedestrians_is_named(tmp_path: Path) -> None:
-    from szn_util.bag.mcap_io import BagReader, BagWriter
+    from szn_util.bag.mcap_io import BagReader
+    from szn_util.bag.mcap_writer import BagWriter
     from szn_sim.render import cmd
     cut = tmp_path / 'robot_only.mcap'
     with BagReader(SHORT_BAG) as reader, BagWriter(cut) as writer:

@@ -1,153 +1,32 @@
-"""Writing and reading MCAP files in the layout of ROS 2 Jazzy's rosbag2 (profile ``ros2``,
+"""Reading MCAP files in the layout of ROS 2 Jazzy's rosbag2 (profile ``ros2``,
 ``ros2msg`` schemas, ``cdr`` messages, ``offered_qos_profiles`` and ``topic_type_hash``
-channel metadata, the ``rosbag2`` metadata record written at close), ROS-free.
+channel metadata, the ``rosbag2`` metadata record), ROS-free; damaged files are refused
+with the reason or recovered up to the damage. Writing: ``szn_util.bag.mcap_writer``.
 
-Message payloads stay serialized bytes end to end: the recorder stores what DDS delivered
-and the player publishes those bytes, so nothing from a bag is ever executed.
+Message payloads stay serialized bytes end to end: the player publishes the bytes the
+recorder stored, so nothing from a bag is ever executed.
 """
 from __future__ import annotations
 
 import struct
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Iterable, Iterator
 
 from mcap.exceptions import McapError
 from mcap.reader import NonSeekingReader, SeekingReader
-from mcap.well_known import MessageEncoding, Profile, SchemaEncoding
-from mcap.writer import CompressionType, Writer
+from mcap.records import Chunk
+from mcap.stream_reader import StreamReader, breakup_chunk
 from zstandard import ZstdError
 
 from szn_util.bag import BagError
-from szn_util.bag.definitions import full_type_name, matching_installed_hash
-from szn_util.bag.qos import QosRecord, decode_profiles, encode_profiles, profiles_form
-from szn_util.bag.rosbag2_record import (METADATA_VERSION, RECORD_KEY, RECORD_NAME, RecordTopic,
-                                         Rosbag2Record, STORAGE_ID, parse_record, serialize_record)
+from szn_util.bag.qos import QosRecord, decode_profiles, profiles_form
+from szn_util.bag.rosbag2_record import (METADATA_VERSION, RECORD_KEY, RECORD_NAME,
+                                         Rosbag2Record, STORAGE_ID, parse_record)
 
-LIBRARY = 'szn bag (mcap python)'
 # What a damaged file makes the mcap library (or its decompressors) raise.
 READ_ERRORS = (McapError, ZstdError, struct.error, EOFError, ValueError, KeyError, OSError,
                RuntimeError)
-
-
-class BagWriter:
-    """An MCAP file being written: topics first (add_topic), then messages (write).
-
-    Always close() it (or use it as a context manager): the ``rosbag2`` metadata record
-    (counts and times of what was written, every topic's QoS and type hash; what `ros2 bag
-    info` reads) and the summary section, which indexes the messages and holds the counts,
-    are written at close. ``ros_distro`` goes into the record (default: $ROS_DISTRO).
-    """
-
-    def __init__(self, path: str | Path, compression: str = 'zstd',
-                 chunk_size: int = 1024 * 1024, ros_distro: str | None = None) -> None:
-        self.path = Path(path)
-        if self.path.is_dir():
-            raise BagError(f'{self.path} is a directory: give the bag a file name, e.g. '
-                           f'{self.path / "run.mcap"}')
-        blocking = next((p for p in self.path.parents if p.exists()), None)
-        if blocking is not None and not blocking.is_dir():
-            raise BagError(f'cannot write {self.path}: {blocking} is a file, not a directory')
-        try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._stream: IO[bytes] = open(self.path, 'wb')
-        except OSError as exc:
-            raise BagError(f'cannot write {self.path}: {exc.strerror or exc}'
-                           + (f' ({exc.filename})' if exc.filename else '')) from None
-        self._writer = Writer(self._stream, chunk_size=chunk_size,
-                              compression=CompressionType[compression.upper()])
-        self._writer.start(profile=Profile.ROS2, library=LIBRARY)
-        self._schemas: dict[str, int] = {}
-        self._channels: dict[str, int] = {}
-        self._topics: dict[str, RecordTopic] = {}  # the record's entries, counts at 0
-        self.counts: dict[str, int] = {}
-        self._first_ns: int | None = None
-        self._last_ns = 0
-        self._ros_distro = ros_distro
-        self._closed = False
-
-    def add_topic(self, topic: str, type_name: str, definition: str,
-                  offered_qos: Iterable[QosRecord] = (), type_hash: str = '') -> None:
-        """Register a topic with its type's full ``ros2msg`` definition, the QoS its
-        publishers offered and its type's RIHS01 hash. A topic is registered once; later
-        calls are ignored.
-
-        Without ``type_hash`` the channel gets the installed type's hash when
-        ``definition`` has the installed structure (the bytes then are the installed
-        type's), else none: a hash that does not describe the bytes would be worse."""
-        if topic in self._channels:
-            return
-        type_name = full_type_name(type_name)
-        if type_name not in self._schemas:
-            self._schemas[type_name] = self._writer.register_schema(
-                name=type_name, encoding=SchemaEncoding.ROS2, data=definition.encode())
-        type_hash = type_hash or matching_installed_hash(type_name, definition)
-        offered = tuple(offered_qos)
-        # both keys on every channel, as rosbag2 writes them (an unknown hash is '')
-        metadata = {'offered_qos_profiles': encode_profiles(list(offered)),
-                    'topic_type_hash': type_hash}
-        self._channels[topic] = self._writer.register_channel(
-            topic=topic, message_encoding=MessageEncoding.CDR,
-            schema_id=self._schemas[type_name], metadata=metadata)
-        self._topics[topic] = RecordTopic(name=topic, type=type_name, message_count=0,
-                                          type_hash=type_hash, offered_qos=offered)
-        self.counts[topic] = 0
-
-    def flush(self) -> None:
-        """End the chunk in progress and push everything to the file, so that a process
-        killed later loses nothing written before (readable with BagReader recover)."""
-        if not self._closed:
-            self._writer.flush()
-
-    def has_topic(self, topic: str) -> bool:
-        """Whether add_topic was called for this topic."""
-        return topic in self._channels
-
-    def write(self, topic: str, data: bytes, log_time_ns: int,
-              publish_time_ns: int | None = None) -> None:
-        """Append one serialized (CDR) message; times in ns since the Unix epoch."""
-        if self._closed:
-            raise BagError(f'{self.path} is already closed')
-        channel = self._channels.get(topic)
-        if channel is None:
-            raise BagError(f'topic {topic} was not added to {self.path}')
-        self.counts[topic] += 1
-        log_time_ns = int(log_time_ns)
-        self._first_ns = log_time_ns if self._first_ns is None else \
-            min(self._first_ns, log_time_ns)
-        self._last_ns = max(self._last_ns, log_time_ns)
-        self._writer.add_message(
-            channel_id=channel, log_time=int(log_time_ns), data=bytes(data),
-            publish_time=int(log_time_ns if publish_time_ns is None else publish_time_ns),
-            sequence=self.counts[topic])
-
-    def rosbag2_record(self) -> str:
-        """The ``serialized_metadata`` text of what was written so far."""
-        topics = [replace(t, message_count=self.counts[name])
-                  for name, t in self._topics.items()]
-        first = self._last_ns if self._first_ns is None else self._first_ns
-        return serialize_record(self.path.name, topics, first, self._last_ns,
-                                ros_distro=self._ros_distro)
-
-    def close(self) -> None:
-        """Write the ``rosbag2`` record after the last message (as rosbag2 does when it
-        closes a file), then the summary (indexes, statistics), and close the file;
-        idempotent."""
-        if self._closed:
-            return
-        self._closed = True
-        try:
-            self._writer.flush()   # the last chunk first: the record follows every message
-            self._writer.add_metadata(RECORD_NAME, {RECORD_KEY: self.rosbag2_record()})
-            self._writer.finish()
-        finally:
-            self._stream.close()
-
-    def __enter__(self) -> 'BagWriter':
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
 
 @dataclass
@@ -191,14 +70,17 @@ class BagReader:
     """An MCAP bag opened for reading. Every failure is a BagError that says what is
     wrong with the file (missing, not MCAP, truncated, corrupt).
 
-    A file without a readable summary (a recorder killed before it could close) is an
-    error unless ``recover``: then the file is read linearly up to the first damaged
-    record, ``damage`` says what stopped the scan, and messages come in file order (the
-    recorder's receive order)."""
+    A complete file without a summary section (a bag the writer ended early, on a full
+    disk) is read by scanning it (``scanned``), as MCAP readers do. A file whose summary
+    is unreadable or missing because the file is cut short (a recorder killed before it
+    could close) is an error unless ``recover``: then the file is read linearly up to the
+    first damaged record and ``damage`` says what stopped the scan. Scanned and recovered
+    files give their messages in file order (the recorder's receive order)."""
 
     def __init__(self, path: str | Path, recover: bool = False) -> None:
         self.path = Path(path)
         self.damage = ''
+        self.scanned = False      # read by scanning: no summary section
         if not self.path.is_file():
             raise BagError(f'{self.path}: no such file')
         self._stream: IO[bytes] = open(self.path, 'rb')
@@ -215,13 +97,15 @@ class BagReader:
                 'it has no summary section (statistics and index)'
         except READ_ERRORS as exc:
             summary, problem = None, f'its summary is unreadable ({describe(exc)})'
+        if summary is None and not problem.startswith('its summary') and self._scan(''):
+            return                # complete to its footer: no damage, nothing recovered
         if problem and not recover:
             self._stream.close()
             raise BagError(f'{self.path}: {problem}: it is truncated or corrupt, e.g. a '
                            'recording killed before it could close; --recover reads the '
                            'messages before the damage')
         if problem:
-            self._recover(problem)
+            self._scan(problem)
         else:
             self._from_summary(summary)
 
@@ -261,7 +145,10 @@ class BagReader:
             return
         s.rosbag2_problem = '; '.join(disagreements(s.rosbag2, s))
 
-    def _recover(self, problem: str) -> None:
+    def _scan(self, problem: str) -> bool:
+        """The summary from reading every message in file order; ``problem``: why the
+        file is read this way ('' a complete file without a summary). False when the
+        scan stopped at damage and ``problem`` is '' (nothing is set then)."""
         channels: dict[int, tuple] = {}
         counts: dict[int, int] = {}
         start = end = 0
@@ -274,16 +161,21 @@ class BagReader:
                 end = max(end, message.log_time)
                 total += 1
         except READ_ERRORS as exc:
+            if not problem:
+                return False
             self.damage = f'{problem}; scan stopped at {describe(exc)}'
         else:
             self.damage = problem
+        self.scanned = not problem
         topics = [_topic_info(channel, schema, counts[cid])
                   for cid, (channel, schema) in sorted(channels.items())]
         self.summary = BagSummary(
             path=self.path, size_bytes=self.path.stat().st_size, profile=self.header.profile,
             library=self.header.library, message_count=total, start_ns=start, end_ns=end,
             topics=topics,
-            rosbag2_problem='not read (recovered file)')
+            rosbag2_problem='not read (a file without a summary section)' if self.scanned
+            else 'not read (recovered file)')
+        return True
 
     def _linear(self, topics: list[str] | None = None, start_ns: int | None = None):
         self._stream.seek(0)
@@ -296,7 +188,7 @@ class BagReader:
         order when recovered), from ``start_ns`` on, optionally only on some topics."""
         wanted = None if topics is None else list(topics)
         try:
-            if self.damage:
+            if self.damage or self.scanned:
                 source = self._linear(wanted, start_ns)
             else:
                 source = self._reader.iter_messages(
@@ -315,6 +207,16 @@ class BagReader:
         summary alone says nothing about the data behind it)."""
         if self.damage:
             raise BagError(f'{self.path}: recovered, nothing to verify against')
+        if self.scanned:          # no summary to check against: the chunks' CRCs
+            self._stream.seek(0)
+            reader = StreamReader(self._stream, skip_magic=False, emit_chunks=True)
+            try:
+                chunks = [r for r in reader.records if isinstance(r, Chunk)]
+                for chunk in chunks:
+                    breakup_chunk(chunk, validate_crc=True)
+            except READ_ERRORS as exc:
+                raise BagError(f'{self.path}: corrupt data ({describe(exc)})') from None
+            return len(chunks)
         chunks = len(self._reader.get_summary().chunk_indexes)
         count = sum(1 for _ in self.messages())
         if count != self.summary.message_count:

@@ -26,7 +26,8 @@ from rosgraph_msgs.msg import Clock
 from szn_util.bag import BagError
 from szn_util.bag.definitions import (definition_mismatch, full_type_name, installed_type_hash,
                                       message_definition)
-from szn_util.bag.mcap_io import BagReader, BagWriter
+from szn_util.bag.mcap_io import BagReader
+from szn_util.bag.mcap_writer import BagWriter
 from szn_util.bag.qos import INFINITE_NS, QosRecord, playback_profile, request_for_offers
 from szn_util.bag.timing import PlaybackClock, RateLimit
 from szn_util.bag.types import message_class
@@ -97,11 +98,12 @@ class BagRecorder(Node):
         self.record_all = record_all
         self.rate_limit = RateLimit({absolute(t): hz for t, hz in (max_rates or {}).items()})
         self.subscribed: dict[str, str] = {}  # topic -> type
+        self.failure = ''    # why the bag stopped taking messages (a full disk); '' none
         self._warned: set[str] = set()
         # Steady clock: under use_sim_time a ROS-clock timer would wait for /clock.
         steady = RosClock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(discovery_period_s, self.discover, clock=steady)
-        self.create_timer(flush_period_s, writer.flush, clock=steady)
+        self.create_timer(flush_period_s, lambda: self._write(writer.flush), clock=steady)
         self.discover()
 
     def _warn_once(self, key: str, text: str) -> None:
@@ -153,7 +155,17 @@ class BagRecorder(Node):
         if not self.rate_limit.keep(topic, received):
             return
         source = info.get('source_timestamp', 0) if isinstance(info, dict) else 0
-        self.writer.write(topic, data, received, source or received)
+        self._write(lambda: self.writer.write(topic, data, received, source or received))
+
+    def _write(self, call) -> None:
+        """A writer call; a bag that cannot take more (the writer has closed it at its
+        last complete chunk) ends the recording: :func:`record` returns."""
+        if self.failure:
+            return
+        try:
+            call()
+        except BagError as exc:
+            self.failure = str(exc)
 
     def missing(self) -> list[str]:
         """Requested topics never subscribed (never seen with a publisher)."""
@@ -162,10 +174,10 @@ class BagRecorder(Node):
 
 def record(recorder: BagRecorder, executor, stop: threading.Event,
            duration_s: float | None = None, on_tick: Callable[[], None] | None = None) -> None:
-    """Spin the recorder until ``stop`` is set, the context shuts down, or ``duration_s``
-    (wall clock) has passed."""
+    """Spin the recorder until ``stop`` is set, the context shuts down, ``duration_s``
+    (wall clock) has passed or the bag cannot take more (``recorder.failure``)."""
     end = None if duration_s is None else time.monotonic() + duration_s
-    while not stop.is_set() and recorder.context.ok():
+    while not stop.is_set() and recorder.context.ok() and not recorder.failure:
         remaining = None if end is None else end - time.monotonic()
         if remaining is not None and remaining <= 0:
             break
