@@ -79,7 +79,8 @@ class Graph:
         self.executor.add_node(self.node)
         # the low level first, and the bridge (whose lockstep starts the clock) once this
         # node and the low level see each other: no touchdown is missed
-        self._start('lowlevel', 'szn_lowlevel', 'lowlevel_controller', [])
+        self._start('lowlevel', 'szn_lowlevel', 'lowlevel_controller',
+                    ['-p', 'planner_node:=fault_test_planner'])
         self.spin_until(lambda: (self.node.count_publishers('robot/lowlevel_status') > 0
                                  and self.node.count_subscribers('planner/step_command') > 0),
                         'the low level on the graph', started=False)

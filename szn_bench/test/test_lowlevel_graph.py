@@ -61,7 +61,8 @@ def test_no_command_steps_in_place_and_bad_commands_are_ignored() -> None:
         ns = f'/lowlevel_test_{os.getpid()}'      # no cross-talk with other graphs here
         bridge = DigitBridge(context=context, namespace=ns,
                              parameter_overrides=[Parameter('mode', value='lockstep')])
-        ctl = LowLevelController(context=context, namespace=ns)
+        ctl = LowLevelController(context=context, namespace=ns, parameter_overrides=[
+            Parameter('planner_node', value='lowlevel_test_io')])
         io = rclpy.create_node('lowlevel_test_io', context=context, namespace=ns)
         lips = []
         io.create_subscription(LipState, 'robot/lip_state', lips.append,

@@ -20,6 +20,8 @@
     ground_height: 0.0          # world z of the ground [m]
     fallen_damping: 5.0         # once fallen: joint damping only, no torque [N m s/rad]
     state_timeout: 2.0          # no robot state this long (wall) -> status NO_STATE [s]
+    planner_node: szn_mpc       # only this node's StepCommands are executed (paired by publisher GID)
+    state_node: digit_bridge    # only this node's joint states and odometry are the robot state
     status_period: 0.5          # robot/lowlevel_status and /diagnostics at least this often [s]
     # lockstep simulations only (the lockstep launch files set it): the command answering a
     # touchdown is applied step_command_delay after it (robot time) and the simulation

@@ -36,6 +36,14 @@ with a warning and a status message, and waits again only once a command arrives
 state newer than the one held means the world does not wait (a robot, a realtime
 simulation): the wait is switched off for good, with an error, at the cost of that one
 unanswered state.
+
+Only the trusted sources are heard: StepCommands from the planner node ``planner_node``
+(its publisher GID, paired as :mod:`szn_util.source_guard` says), robot states from the
+node ``state_node``; other publishers on those topics are logged once each, their
+messages dropped, and named in the status message and ``/diagnostics`` (WARN) while they
+are in the graph. The command subscription keeps every sample until it is taken
+(reliable, keep all), so another publisher's commands cannot overwrite the planner's
+answer to a touchdown before the low level reads it.
 """
 from __future__ import annotations
 
@@ -43,7 +51,6 @@ import math
 import time
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
@@ -52,10 +59,11 @@ from sensor_msgs.msg import JointState
 from szn_msgs.msg import (Footstep, JointCommand, LipState, LowLevelStatus,
                           StepCommand as StepCommandMsg)
 from szn_util import interfaces as ifc
-from szn_util.interfaces import publisher, subscription
+from szn_util.interfaces import publisher
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
-from szn_util.stamps import to_ns, to_seconds
+from szn_util.sourced import GUARDED_COMMAND, SourcedSubscription
+from szn_util.stamps import to_ns
 
 from .command_gate import StepCommandGate
 from .command_ledger import CommandLedger, step_mismatch
@@ -64,8 +72,10 @@ from .controller import (JOINT_NAMES, LEFT, RIGHT, JointTargets, StepCommand,
 from .fall_detector import FallConfig, FallDetector, Observation, damping_targets, observe
 from .lowlevel_parameters import controller_params, LOWLEVEL_PARAMETERS, lowlevel_settings, \
     LowLevelSettings
+from .lowlevel_status import diagnostics, status_message
+from .state_input import robot_state
 from szn_description.robot_envelope import RobotEnvelope, resolve
-from szn_description.robot import RobotState, base_rotation
+from szn_description.robot import RobotState
 
 
 def hold_to_envelope(envelope: RobotEnvelope, desired: StepCommand,
@@ -124,9 +134,13 @@ class LowLevelController(Node):
         # volatile, reliable: default subscribers match
         self.status_pub = publisher(self, ifc.LOWLEVEL_STATUS)
         self.diag_pub = publisher(self, ifc.DIAGNOSTICS)
-        subscription(self, ifc.ROBOT_JOINT_STATES, self._on_joints)
-        subscription(self, ifc.ROBOT_ODOM, self._on_odom)
-        subscription(self, ifc.STEP_COMMAND, self._on_step_command)
+        # the trusted sources only (see the module docstring)
+        self.sources = (
+            SourcedSubscription(self, ifc.ROBOT_JOINT_STATES, self._on_joints,
+                                v['state_node']),
+            SourcedSubscription(self, ifc.ROBOT_ODOM, self._on_odom, v['state_node']),
+            SourcedSubscription(self, ifc.STEP_COMMAND, self._on_step_command,
+                                v['planner_node'], GUARDED_COMMAND))
         # a steady clock: the status goes out even when simulation time stops
         self.create_timer(status_period, self._publish_status,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -216,32 +230,12 @@ class LowLevelController(Node):
 
     # -- control ----------------------------------------------------------------------
     def _state(self) -> RobotState | None:
-        js, od = self._joints, self._odom
-        if js is None or od is None or js.header.stamp != od.header.stamp:
+        if self._joints is None or self._odom is None:
             return None
-        try:
-            index = {n: i for i, n in enumerate(js.name)}
-            order = [index[n] for n in JOINT_NAMES]
-            q = np.asarray(js.position, float)[order]
-            dq = np.asarray(js.velocity, float)[order]
-        except (KeyError, IndexError):
-            self.get_logger().warn('joint_states lacks some joints of the model',
-                                   throttle_duration_sec=5.0)
-            return None
-        pose, tw = od.pose.pose, od.twist.twist
-        quat = np.array([pose.orientation.w, pose.orientation.x, pose.orientation.y,
-                         pose.orientation.z])
-        pos = np.array([pose.position.x, pose.position.y, pose.position.z])
-        v_body = np.array([tw.linear.x, tw.linear.y, tw.linear.z])
-        w_body = np.array([tw.angular.x, tw.angular.y, tw.angular.z])
-        values = np.concatenate([q, dq, quat, pos, v_body, w_body])
-        if not np.all(np.isfinite(values)) or abs(np.linalg.norm(quat) - 1.0) > 1e-3:
-            self.get_logger().warn('non-finite or invalid robot state: no command sent',
-                                   throttle_duration_sec=2.0)
-            return None
-        return RobotState(t=to_seconds(js.header.stamp), base_pos=pos, base_quat=quat,
-                          base_linvel=base_rotation(quat) @ v_body, base_angvel=w_body,
-                          q=q, dq=dq)
+        state, problem = robot_state(self._joints, self._odom)
+        if problem:
+            self.get_logger().warn(problem, throttle_duration_sec=2.0)
+        return state
 
     def _maybe_tick(self) -> None:
         self._apply_parameter_changes()
@@ -399,63 +393,27 @@ class LowLevelController(Node):
 
     def _status_changed(self) -> None:
         """Publish the status when the state or the command action changed."""
-        if (self._robot_state(), self.ledger.action, self._wait_note) != self._status_key:
+        if (self._robot_state(), self.ledger.action, self._wait_note,
+                self._sources_note()) != self._status_key:
             self._publish_status()
 
     def _publish_status(self) -> None:
         """robot/lowlevel_status and /diagnostics, now."""
         state, ledger, obs = self._robot_state(), self.ledger, self.detector.last
-        self._status_key = (state, ledger.action, self._wait_note)
-        msg = LowLevelStatus(state=state, command=ledger.action,
-                             step_index=int(self.core.step_index),
-                             base_height=obs.base_height if obs else math.nan,
-                             tilt=obs.tilt if obs else math.nan,
-                             clamped_commands=ledger.clamped, refused_commands=ledger.refused)
-        if state == LowLevelStatus.STATE_FALLEN:
-            msg.message = (f'{self.detector.reason} at t = {self.detector.fall_time:.3f} s; '
-                           f'joints damped, StepCommands refused')
-        elif state == LowLevelStatus.STATE_NO_STATE:
-            msg.message = 'no valid robot state: no joint command sent'
-        else:
-            msg.message = '; '.join(m for m in ('lockstep: ' + self._wait_note
-                                                if self._wait_note else '', ledger.message)
-                                    if m)
+        sources = self._sources_note()
+        self._status_key = (state, ledger.action, self._wait_note, sources)
+        msg = status_message(state, ledger, self.detector, int(self.core.step_index),
+                             self._wait_note, sources)
         if self._joints is not None and obs is not None:
             msg.header.stamp = self._joints.header.stamp
         msg.header.frame_id = 'world'
         self.status_pub.publish(msg)
         self.diag_pub.publish(diagnostics(msg, f'{self.get_name()}: walking controller',
-                                          self.envelope.name))
+                                          self.envelope.name, sources))
 
-
-STATE_WORDS = {LowLevelStatus.STATE_WALKING: 'walking', LowLevelStatus.STATE_FALLEN: 'fallen',
-               LowLevelStatus.STATE_NO_STATE: 'no robot state'}
-COMMAND_WORDS = {LowLevelStatus.COMMAND_NONE: 'none', LowLevelStatus.COMMAND_ACCEPTED: 'accepted',
-                 LowLevelStatus.COMMAND_CLAMPED: 'clamped',
-                 LowLevelStatus.COMMAND_REFUSED: 'refused'}
-
-
-def diagnostics(status: LowLevelStatus, name: str, hardware_id: str) -> DiagnosticArray:
-    """``status`` as a one-entry DiagnosticArray: ERROR when fallen, WARN without a robot
-    state or with a clamped or refused command, OK otherwise."""
-    if status.state == LowLevelStatus.STATE_FALLEN:
-        level = DiagnosticStatus.ERROR
-    elif status.state == LowLevelStatus.STATE_NO_STATE or status.command in (
-            LowLevelStatus.COMMAND_CLAMPED, LowLevelStatus.COMMAND_REFUSED):
-        level = DiagnosticStatus.WARN
-    else:
-        level = DiagnosticStatus.OK
-    state, command = STATE_WORDS[status.state], COMMAND_WORDS[status.command]
-    values = {'state': state, 'command': command, 'step_index': status.step_index,
-              'base_height [m]': f'{status.base_height:.3f}', 'tilt [rad]': f'{status.tilt:.3f}',
-              'clamped_commands': status.clamped_commands,
-              'refused_commands': status.refused_commands}
-    entry = DiagnosticStatus(level=level, name=name, hardware_id=hardware_id,
-                             message=status.message or f'{state}, command {command}',
-                             values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
-    out = DiagnosticArray(status=[entry])
-    out.header.stamp = status.header.stamp
-    return out
+    def _sources_note(self) -> str:
+        """The publishers other than the trusted ones on the inputs ('' when none)."""
+        return '; '.join(n for n in (s.note() for s in self.sources) if n)
 
 
 def main(args=None) -> None:

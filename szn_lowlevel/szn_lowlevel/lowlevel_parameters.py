@@ -45,6 +45,12 @@ class LowLevelNodeSettings:
     model_path: str = param('', 'MJCF file; empty: the packaged digit_like.xml')
     robot: str = param('envelope', "the robot envelope every command is held to: 'envelope' "
                        "(measured, shipped), 'paper' or a YAML file")
+    planner_node: str = param('szn_mpc', 'the node whose StepCommands are executed (its '
+                              'publisher, paired by GID); others are ignored and reported; '
+                              'relative names are in this node\'s namespace')
+    state_node: str = param('digit_bridge', 'the node whose joint states and odometry are '
+                            'the robot state (the simulator, or the hardware driver); '
+                            'others are ignored and reported')
     status_period: float = param(0.5, 'status and /diagnostics at least this often (wall '
                                  'time) [s]', (0.01, 600.0))
     wait_for_step_command: bool = param(

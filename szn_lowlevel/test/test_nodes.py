@@ -49,8 +49,11 @@ class _FakeRobot:
     """A lowlevel_controller fed synthetic states, with everything it publishes recorded."""
 
     def __init__(self, context, ns: str, overrides=()) -> None:
+        # this test's node plays both the robot and the planner
+        sources = [Parameter('planner_node', value='fake_robot'),
+                   Parameter('state_node', value='fake_robot')]
         self.ctl = LowLevelController(context=context, namespace=ns,
-                                      parameter_overrides=list(overrides))
+                                      parameter_overrides=sources + list(overrides))
         self.io = rclpy.create_node('fake_robot', context=context, namespace=ns)
         reliable = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
         self.status, self.lips, self.commands, self.diags = [], [], [], []

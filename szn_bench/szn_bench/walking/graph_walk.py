@@ -44,7 +44,9 @@ def run_condition_graph(cond: Condition, params=None,
     rclpy.init(context=context)
     nodes = []
     try:
-        overrides = [Parameter(k, value=v) for k, v in (extra_parameters or {}).items()]
+        # the stand-in planner below is the node whose commands the low level executes
+        overrides = [Parameter(k, value=v) for k, v in
+                     {'planner_node': 'walk_test_planner', **(extra_parameters or {})}.items()]
         # a namespace of our own: other graphs on this host must not cross-talk with ours
         ns = f'/walk_test_{os.getpid()}_{next(_RUNS)}'
         bridge = DigitBridge(context=context, namespace=ns,
