@@ -38,6 +38,9 @@
     require_prediction: true    # no fresh prediction -> stop step (false: plan without)
     delay_compensation: true    # command for step q+1 from the LIP prediction of x_{q+1}
     frame_id: "world"
+    prediction_node: szn_prediction     # only this node's predictions are used (paired by publisher GID)
+    lowlevel_node: lowlevel_controller  # only this node's touchdowns and status are used
+    tracker_node: pedestrian_tracker    # coupled mode: only this node's tracks are used
     max_goal_coordinate: 10000.0  # goals with a coordinate beyond this are refused [m]
     workspace_radius: 50.0      # goals farther from the origin: accepted with a warning [m]
     perception_max_age: 0.5     # newest detection older (or tracks vanished): slow [s]

@@ -16,37 +16,40 @@ the step loop, which slows or stops the robot on stale perception
 (``INVALID_INPUT``). After the low level reports a fall
 (``robot/lowlevel_status``) no StepCommand is sent and ``ROBOT_FALLEN`` is published once
 a step period until it walks again.
+
+Touchdowns and falls are taken only from the node ``lowlevel_node``, predictions only from
+``prediction_node`` (and tracks from ``tracker_node``), each paired by its publisher's
+GID (:mod:`szn_util.sourced`): another publisher on those topics is logged once, its
+messages dropped, and named in every PlannerStatus message and in this node's
+``/diagnostics`` entry (WARN) while it is in the graph.
 """
 from __future__ import annotations
 
 import math
 from collections import deque
 
-import numpy as np
-from builtin_interfaces.msg import Duration
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import Point, PoseStamped
+from geometry_msgs.msg import PoseStamped
 from rclpy.node import Node
 from rclpy.timer import Timer
 
-from szn_msgs.msg import Footstep, FootstepPlan, LipState, LowLevelStatus, \
-    PedestrianPredictionArray, PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, \
-    ZonotopeSequence
+from szn_msgs.msg import LipState, LowLevelStatus, PedestrianPredictionArray, \
+    PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, ZonotopeSequence
 from szn_util import interfaces as ifc
 from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
+from szn_util.sourced import sources_diagnostics, sources_note, SourcedSubscription
 from szn_util.stamps import to_ns
-from szn_util.stance import other
 
-from .lip import foot_positions, LipParams
-from .mpc.scene import EgoState, Pedestrians, Plan
+from .lip import LipParams
+from .mpc.scene import EgoState, Plan
+from .mpc_messages import footstep_plan, pedestrians_of
 from .perception_health import PerceptionReport
 from .pipeline import load_planner, loop_settings, LoopSettings, MPC_PARAMETERS, \
     reconfigure, robot_lip, step_loop
 from .plan_markers import plan_markers
 from .step_loop import Command, Touchdown
-from .networks import szn
 from .threads import one_blas_thread
 
 
@@ -87,11 +90,17 @@ class MpcNode(Node):
         subscription(self, ifc.GOAL_POSE, self._on_goal)
         subscription(self, ifc.GOAL_POSE, self._on_goal, ifc.GOAL_VOLATILE)
         self._last_goal_msg: PoseStamped | None = None
-        subscription(self, ifc.LIP_STATE, self._on_lip)
-        subscription(self, ifc.PEDESTRIAN_PREDICTIONS, self._on_prediction)
+        # touchdowns, predictions, tracks and falls from the trusted nodes only
+        lowlevel = values['lowlevel_node']
+        self.sources = [
+            SourcedSubscription(self, ifc.LIP_STATE, self._on_lip, lowlevel),
+            SourcedSubscription(self, ifc.PEDESTRIAN_PREDICTIONS, self._on_prediction,
+                                values['prediction_node']),
+            SourcedSubscription(self, ifc.LOWLEVEL_STATUS, self._on_lowlevel, lowlevel)]
         if mode == 'coupled':
-            subscription(self, ifc.PEDESTRIAN_TRACKS, self._on_tracks)
-        subscription(self, ifc.LOWLEVEL_STATUS, self._on_lowlevel)
+            self.sources.append(SourcedSubscription(
+                self, ifc.PEDESTRIAN_TRACKS, self._on_tracks, values['tracker_node']))
+        self.pub_diag = publisher(self, ifc.DIAGNOSTICS)
         subscription(self, ifc.DIAGNOSTICS, self._on_diagnostics)
         # after a fall no touchdowns come: the fallen status is repeated once a step
         self._fallen_timer = self.create_timer(cfg.lip.step_duration, self._publish_fallen,
@@ -239,38 +248,6 @@ class MpcNode(Node):
                              int(msg.step_index))
 
     # -- solve -------------------------------------------------------------------------
-    def _pedestrians(self, msg: PedestrianPredictionArray | None) -> Pedestrians:
-        """Message -> core input; raises ValueError on malformed zonotopes."""
-        if msg is None or not msg.predictions:
-            return Pedestrians.empty()
-        hist_by_id: dict[int, np.ndarray] = {}
-        tracks = self._tracks.get(to_ns(msg.tracks_stamp))
-        if tracks is not None:
-            for t in tracks.tracks:
-                h = np.array([[q.x, q.y] for q in t.history]).reshape(-1, 2)
-                if len(h) >= 8:
-                    hist_by_id[t.id] = h[-8:]
-        ids, hist, centers, gens = [], [], [], []
-        n_gen = None          # PPN's 4, or 8 after the prediction node's online calibration
-        for seq in msg.predictions:
-            if len(seq.zonotopes) < szn.N_ZONO:
-                raise ValueError(f'pedestrian {seq.agent_id}: {len(seq.zonotopes)} zonotopes, '
-                                 f'expected {szn.N_ZONO}')
-            c = np.array([z.center for z in seq.zonotopes[:szn.N_ZONO]], dtype=float)
-            g = [np.asarray(z.generators, dtype=float) for z in seq.zonotopes[:szn.N_ZONO]]
-            n_gen = len(g[0]) // 2 if n_gen is None else n_gen
-            if n_gen < szn.N_GEN or any(len(x) != 2 * n_gen for x in g):
-                raise ValueError(f'pedestrian {seq.agent_id}: expected {n_gen} generators '
-                                 f'(at least {szn.N_GEN}) in every zonotope of the message')
-            ids.append(seq.agent_id)
-            centers.append(c)
-            gens.append(np.stack([x.reshape(n_gen, 2).T for x in g]))
-            # without the track (decoupled, DCBF) the first center stands in for "now"
-            hist.append(hist_by_id.get(seq.agent_id, np.repeat(c[:1], 8, axis=0)))
-        centers = np.stack(centers)
-        return Pedestrians(np.array(ids, np.int64), np.stack(hist), centers, np.stack(gens),
-                           centers[:, -1].copy())
-
     def _solve_through(self, stamp: int, prediction: PedestrianPredictionArray | None,
                        invalid: str = '') -> None:
         """Solve every pending touchdown stamped up to ``stamp`` [ns], oldest first."""
@@ -318,7 +295,7 @@ class MpcNode(Node):
         peds, report = None, None
         if not invalid and self.loop.goal is not None:
             try:
-                peds = self._pedestrians(prediction)
+                peds = pedestrians_of(prediction, self._tracks)
             except ValueError as err:
                 invalid = str(err)
             if prediction is not None:
@@ -346,7 +323,17 @@ class MpcNode(Node):
                            fallback=PlannerStatus.FALLBACK_STOP, message=message,
                            min_pedestrian_clearance=math.inf)
         st.header.stamp, st.header.frame_id = self.get_clock().now().to_msg(), self.frame_id
+        self._send_status(st)
+
+    def _send_status(self, st: PlannerStatus) -> None:
+        """Publish ``st`` with the note on foreign publishers of the inputs, and the same
+        note as this node's ``/diagnostics`` entry (WARN while there is one)."""
+        note = sources_note(self.sources)
+        if note:
+            st.message = f'{st.message}; {note}' if st.message else note
         self.pub_status.publish(st)
+        self.pub_diag.publish(sources_diagnostics(f'{self.get_name()}: input sources',
+                                                  note, st.header.stamp))
 
     def _publish(self, lip: LipState, prediction, plan: Plan, command: Command) -> None:
         now = self.get_clock().now().to_msg()
@@ -361,7 +348,8 @@ class MpcNode(Node):
         if prediction is not None:
             cmd.detection_stamp = prediction.latest_detection_stamp
         self.pub_cmd.publish(cmd)
-        fp = self._footstep_plan(lip, plan, step_index, command.stance)
+        fp = footstep_plan(lip, plan, step_index, command.stance, self.step_width,
+                           self.planner.cfg.lip.step_duration, self.frame_id)
         self.pub_plan.publish(fp)
         social = ZonotopeSequence(agent_id=ZonotopeSequence.EGO_AGENT_ID, step_duration=T)
         social.header = fp.header
@@ -376,30 +364,9 @@ class MpcNode(Node):
                            min_pedestrian_clearance=plan.min_clearance,
                            pedestrians_considered=plan.pedestrians_considered)
         st.header.stamp, st.header.frame_id = now, self.frame_id
-        self.pub_status.publish(st)
+        self._send_status(st)
         if self.pub_markers.get_subscription_count():   # drawing costs ~2 ms a step
             self.pub_markers.publish(plan_markers(fp, social))
-
-    def _footstep_plan(self, lip: LipState, plan: Plan, step_index: int,
-                       stance: int) -> FootstepPlan:
-        T = self.planner.cfg.lip.step_duration
-        fp = FootstepPlan(first_step_index=step_index, step_duration=T)
-        fp.header.stamp, fp.header.frame_id = lip.header.stamp, self.frame_id
-        side = stance                               # Footstep.SIDE_* = szn_util.stance
-        ahead = step_index - lip.step_index         # steps between the stamp and the plan
-        feet = foot_positions(plan.states, plan.controls, self.step_width, stance)
-        for q, (state, foot) in enumerate(zip(plan.states[:-1], feet)):
-            th = state[3]
-            pos = Point(x=float(foot[0]), y=float(foot[1]))
-            t_s = (q + ahead) * T
-            t = Duration(sec=int(t_s), nanosec=int(round((t_s % 1.0) * 1e9)))
-            fp.footsteps.append(Footstep(step_index=step_index + q, position=pos,
-                                         yaw=float(th), side=side, time_from_start=t))
-            side = other(side)
-        fp.com_waypoints = [Point(x=float(s[0]), y=float(s[1])) for s in plan.states]
-        fp.com_headings = [float(s[3]) for s in plan.states]
-        fp.com_sagittal_velocities = [float(s[2]) for s in plan.states]
-        return fp
 
 
 def main(args=None) -> None:

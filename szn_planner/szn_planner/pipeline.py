@@ -98,6 +98,13 @@ class MpcNodeSettings:
     require_prediction: bool = param(True, 'without a fresh prediction send a stop step '
                                      '(true) or plan with no pedestrians (false)', live=True)
     frame_id: str = param('world', 'frame of goals, plans and zonotopes')
+    prediction_node: str = param('szn_prediction', 'the node whose predictions are used (its '
+                                 'publisher, paired by GID); others are ignored and reported; '
+                                 "relative names are in this node's namespace")
+    lowlevel_node: str = param('lowlevel_controller', 'the node whose touchdowns (LipState) '
+                               'and status (falls) are used; others are ignored and reported')
+    tracker_node: str = param('pedestrian_tracker', 'coupled mode: the node whose tracks are '
+                              'used; others are ignored and reported')
     delay_compensation: bool = param(
         True, 'the low level latches the newest command at a touchdown, so the command '
         'solved after touchdown q runs in step q + 1: plan from the LIP prediction of '

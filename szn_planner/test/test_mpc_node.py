@@ -53,8 +53,10 @@ class Graph:
 
     def __init__(self, context, mode='decoupled', **params):
         from szn_planner.mpc_node import MpcNode
+        # the test node plays the low level, the prediction and the tracker
+        sources = {f'{n}_node': 'mpc_test_io' for n in ('lowlevel', 'prediction', 'tracker')}
         params = {'mode': mode, 'robot': 'paper', 'time_budget': 10.0, 'use_sim_time': True,
-                  **params}
+                  **sources, **params}
         self.node = MpcNode(context=context, parameter_overrides=[
             Parameter(k, value=v) for k, v in params.items()])
         self.io = rclpy.create_node('mpc_test_io', context=context)

@@ -24,8 +24,10 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import time
-from typing import Any, Callable
+from typing import Any, Callable, Iterable
 
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.callback_groups import CallbackGroup
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
@@ -208,3 +210,19 @@ class SourcedSubscription(Waitable):
         """Remove from the node and free the rcl subscription."""
         self.node.remove_waitable(self)
         self.handle.destroy_when_not_in_use()
+
+
+def sources_note(subscriptions: Iterable[SourcedSubscription]) -> str:
+    """The notes of ``subscriptions`` in one line ('' when no topic has one)."""
+    return '; '.join(n for n in (s.note() for s in subscriptions) if n)
+
+
+def sources_diagnostics(name: str, note: str, stamp: Time) -> DiagnosticArray:
+    """A one-entry ``/diagnostics`` message named ``name``: WARN with ``note`` (from
+    :func:`sources_note`), OK 'trusted sources only' without."""
+    level = DiagnosticStatus.WARN if note else DiagnosticStatus.OK
+    entry = DiagnosticStatus(level=level, name=name, message=note or 'trusted sources only',
+                             values=[KeyValue(key='foreign publishers', value=note or 'none')])
+    out = DiagnosticArray(status=[entry])
+    out.header.stamp = stamp
+    return out

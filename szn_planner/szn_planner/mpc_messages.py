@@ -1,0 +1,75 @@
+"""The szn_mpc node's message conversions (no node): a prediction message to the planner
+core's :class:`~szn_planner.mpc.scene.Pedestrians`, a plan to a FootstepPlan."""
+from __future__ import annotations
+
+import numpy as np
+from builtin_interfaces.msg import Duration
+from geometry_msgs.msg import Point
+
+from szn_msgs.msg import Footstep, FootstepPlan, LipState, PedestrianPredictionArray, \
+    PedestrianTrackArray
+from szn_util.stamps import to_ns
+from szn_util.stance import other
+
+from .lip import foot_positions
+from .mpc.scene import Pedestrians, Plan
+from .networks import szn
+
+
+def pedestrians_of(msg: PedestrianPredictionArray | None,
+                   tracks_by_stamp: dict[int, PedestrianTrackArray]) -> Pedestrians:
+    """A prediction message as the planner core's input, with the histories of its
+    tracks (``tracks_by_stamp``: the tracker's snapshots by stamp [ns], empty without
+    them); raises ValueError on malformed zonotopes."""
+    if msg is None or not msg.predictions:
+        return Pedestrians.empty()
+    hist_by_id: dict[int, np.ndarray] = {}
+    tracks = tracks_by_stamp.get(to_ns(msg.tracks_stamp))
+    if tracks is not None:
+        for t in tracks.tracks:
+            h = np.array([[q.x, q.y] for q in t.history]).reshape(-1, 2)
+            if len(h) >= 8:
+                hist_by_id[t.id] = h[-8:]
+    ids, hist, centers, gens = [], [], [], []
+    n_gen = None          # PPN's 4, or 8 after the prediction node's online calibration
+    for seq in msg.predictions:
+        if len(seq.zonotopes) < szn.N_ZONO:
+            raise ValueError(f'pedestrian {seq.agent_id}: {len(seq.zonotopes)} zonotopes, '
+                             f'expected {szn.N_ZONO}')
+        c = np.array([z.center for z in seq.zonotopes[:szn.N_ZONO]], dtype=float)
+        g = [np.asarray(z.generators, dtype=float) for z in seq.zonotopes[:szn.N_ZONO]]
+        n_gen = len(g[0]) // 2 if n_gen is None else n_gen
+        if n_gen < szn.N_GEN or any(len(x) != 2 * n_gen for x in g):
+            raise ValueError(f'pedestrian {seq.agent_id}: expected {n_gen} generators '
+                             f'(at least {szn.N_GEN}) in every zonotope of the message')
+        ids.append(seq.agent_id)
+        centers.append(c)
+        gens.append(np.stack([x.reshape(n_gen, 2).T for x in g]))
+        # without the track (decoupled, DCBF) the first center stands in for "now"
+        hist.append(hist_by_id.get(seq.agent_id, np.repeat(c[:1], 8, axis=0)))
+    centers = np.stack(centers)
+    return Pedestrians(np.array(ids, np.int64), np.stack(hist), centers, np.stack(gens),
+                       centers[:, -1].copy())
+
+
+def footstep_plan(lip: LipState, plan: Plan, step_index: int, stance: int,
+                  step_width: float, T: float, frame_id: str) -> FootstepPlan:
+    """``plan``, solved from touchdown ``lip`` for step ``step_index`` on the ``stance``
+    foot, as a FootstepPlan: the feet ``step_width`` [m] apart, steps of ``T`` [s]."""
+    fp = FootstepPlan(first_step_index=step_index, step_duration=T)
+    fp.header.stamp, fp.header.frame_id = lip.header.stamp, frame_id
+    side = stance                               # Footstep.SIDE_* = szn_util.stance
+    ahead = step_index - lip.step_index         # steps between the stamp and the plan
+    feet = foot_positions(plan.states, plan.controls, step_width, stance)
+    for q, (state, foot) in enumerate(zip(plan.states[:-1], feet)):
+        th = state[3]
+        pos = Point(x=float(foot[0]), y=float(foot[1]))
+        t_s = (q + ahead) * T
+        t = Duration(sec=int(t_s), nanosec=int(round((t_s % 1.0) * 1e9)))
+        fp.footsteps.append(Footstep(step_index=step_index + q, position=pos,
+                                     yaw=float(th), side=side, time_from_start=t))
+        side = other(side)
+    fp.com_waypoints = [Point(x=float(s[0]), y=float(s[1])) for s in plan.states]
+    fp.com_headings = [float(s[3]) for s in plan.states]
+    fp.com_sagittal_velocities = [float(s[2]) for s in plan.states]
+    return fp
