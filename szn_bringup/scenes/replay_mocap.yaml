@@ -17,7 +17,8 @@ include:
   - package://szn_bringup/launch/onboard.launch.yaml        # tracker, prediction, planner
 set:
   szn_prediction: {calibration_coverage: 0.0}
-  szn_mpc: {time_budget: 10.0, prediction_timeout: 1.0}
+  # the bag player publishes the touchdowns: the planner's trusted source of them
+  szn_mpc: {time_budget: 10.0, prediction_timeout: 1.0, lowlevel_node: szn_bag_player}
 node_options:                    # not restarted: a replay with a crash in it is no replay
   pedestrian_tracker: {respawn: false}
   szn_prediction: {respawn: false}

@@ -10,6 +10,8 @@ use_sim_time: true
 include:
   - package://szn_bringup/launch/onboard_process.launch.yaml
 set:
-  onboard_process: {calibration_coverage: 0.0, time_budget: 10.0, prediction_timeout: 1.0}
+  # the bag player publishes the touchdowns: the planner's trusted source of them
+  onboard_process: {calibration_coverage: 0.0, time_budget: 10.0, prediction_timeout: 1.0,
+                    lowlevel_node: szn_bag_player}
 node_options:                    # not restarted: a replay with a crash in it is no replay
   onboard_process: {respawn: false}

@@ -244,13 +244,17 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
         sup.add(child)
     t_wall = time.monotonic()
     with stop_on_signals() as stop, ros_context() as context:
-        monitor = LaunchMonitor(spec.goal, spec.use_sim_time, context=context)
+        # the touchdowns come from the scene's low level, or in a replay (a scene without
+        # one) from the bag player
+        trusted = {} if spec.node('lowlevel_controller') else {'robot/lip_state':
+                                                               'szn_bag_player'}
+        monitor = LaunchMonitor(spec.goal, spec.use_sim_time, trusted, context=context)
         executor = SingleThreadedExecutor(context=context)
         executor.add_node(monitor)
         sup.say(f'{spec.path}: {spec.description} ({len(children)} nodes, ROS_DOMAIN_ID '
                 f'{os.environ.get("ROS_DOMAIN_ID", "0")})')
         sup.start_all()
-        reason = ''
+        reason, foreign = '', ''
         try:
             while not reason:
                 executor.spin_once(timeout_sec=0.05)
@@ -275,6 +279,9 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
                              for c in children):
                     reason = 'every node exited'
             sup.say(f'stopping: {reason}')
+            foreign = monitor.sources_note()
+            if foreign:
+                sup.say(f'ignored (not a trusted source): {foreign}')
             sup.stop([c for c in sup.children if c is not recorder])
             if recorder is not None:
                 sup.stop([recorder])
@@ -286,7 +293,8 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
             monitor.destroy_node()
     stats = monitor.stats
     summary = stats.as_dict()
-    summary.update(reason=reason, wall_time_s=time.monotonic() - t_wall,
+    summary.update(reason=reason, foreign_publishers=foreign,
+                   wall_time_s=time.monotonic() - t_wall,
                    graph_time_s=monitor.elapsed(), launch_file=str(spec.path),
                    bag=str(args.record) if args.record else None,
                    respawns={c.name: c.starts - 1 for c in children if c.starts > 1},

@@ -8,6 +8,12 @@ arrival), ``robot/lowlevel_status`` (a fall), ``robot/lip_state`` (steps),
 to fill a :class:`RunStats`. Odometry, detections and touchdowns reach the
 safety metrics with their header stamps (one clock: the simulation's in lockstep), so
 the robot's position at a detection's instant is interpolated, not "the latest one".
+
+Arrival and falls are judged only from the sources the launcher trusts (``trusted``: the
+node expected to publish each of odometry, the low level's status, the planner's status
+and the touchdowns, paired by publisher GID, :mod:`szn_util.sourced`): another node's
+odometry at the goal or FALLEN status is dropped, logged once and listed by
+:meth:`LaunchMonitor.sources_note` for the summary.
 """
 from __future__ import annotations
 
@@ -20,16 +26,23 @@ from rclpy.parameter import Parameter
 from szn_msgs.msg import LipState, LowLevelStatus, PlannerStatus, StepCommand
 from szn_util import interfaces as ifc
 from szn_util.interfaces import publisher, subscription
+from szn_util.sourced import sources_note, SourcedSubscription
 from szn_util.stamps import to_seconds
 
 from .spec import Goal
 from .stats import RunStats
 
 
+# The node each judged topic is trusted from, unless the launcher says otherwise.
+TRUSTED = {ifc.PLANNER_STATUS.name: 'szn_mpc', ifc.LIP_STATE.name: 'lowlevel_controller',
+           ifc.ROBOT_ODOM.name: 'digit_bridge', ifc.LOWLEVEL_STATUS.name: 'lowlevel_controller'}
+
+
 class LaunchMonitor(Node):
     """Goal publisher and run watcher of `szn launch`."""
 
-    def __init__(self, goal: Goal | None, use_sim_time: bool, **kwargs) -> None:
+    def __init__(self, goal: Goal | None, use_sim_time: bool,
+                 trusted: dict[str, str] | None = None, **kwargs) -> None:
         super().__init__('szn_launch_monitor', parameter_overrides=[
             Parameter('use_sim_time', value=use_sim_time)], **kwargs)
         self.stats = RunStats()
@@ -40,12 +53,17 @@ class LaunchMonitor(Node):
             self.stats.goal, self.stats.tolerance = (goal.x, goal.y), goal.tolerance
             self.goal_pub = publisher(self, ifc.GOAL_POSE)
             self._publish_goal()
-        subscription(self, ifc.PLANNER_STATUS, self._on_status)
-        subscription(self, ifc.LIP_STATE, self._on_lip)
+        trusted = {**TRUSTED, **(trusted or {})}
+        self.sources = [
+            SourcedSubscription(self, ifc.PLANNER_STATUS, self._on_status,
+                                trusted[ifc.PLANNER_STATUS.name]),
+            SourcedSubscription(self, ifc.LIP_STATE, self._on_lip, trusted[ifc.LIP_STATE.name]),
+            SourcedSubscription(self, ifc.ROBOT_ODOM, self._on_odom,
+                                trusted[ifc.ROBOT_ODOM.name]),
+            # best effort hears a reliable publisher too; the status repeats every second
+            SourcedSubscription(self, ifc.LOWLEVEL_STATUS, self._on_lowlevel,
+                                trusted[ifc.LOWLEVEL_STATUS.name], ifc.ANY_RELIABILITY)]
         subscription(self, ifc.STEP_COMMAND, self._on_command)
-        subscription(self, ifc.ROBOT_ODOM, self._on_odom)
-        # best effort hears a reliable publisher too; the status repeats every second
-        subscription(self, ifc.LOWLEVEL_STATUS, self._on_lowlevel, ifc.ANY_RELIABILITY)
         subscription(self, ifc.MOCAP_PEDESTRIANS, self._on_mocap)
 
     def _publish_goal(self) -> None:
@@ -55,6 +73,10 @@ class LaunchMonitor(Node):
         msg.pose.position.x, msg.pose.position.y = self._goal.x, self._goal.y
         msg.pose.orientation.w = 1.0
         self.goal_pub.publish(msg)
+
+    def sources_note(self) -> str:
+        """The foreign publishers of the judged topics and dropped messages ('' none)."""
+        return sources_note(self.sources)
 
     def elapsed(self) -> float:
         """Graph time since the clock started [s] (0 before the first /clock)."""
