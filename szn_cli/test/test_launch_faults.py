@@ -160,7 +160,10 @@ def test_the_monitor_hears_a_fall_and_odometry_and_ignores_goal_reached() -> Non
     from szn_cli.launch.monitor import LaunchMonitor
     context = rclpy.Context()
     rclpy.init(context=context, domain_id=100 + (os.getpid() + 53) % 100)
-    monitor = LaunchMonitor(Goal(2.0, 0.0, tolerance=0.3), False, context=context)
+    from szn_cli.launch.monitor import TRUSTED
+    # the probe plays the bridge, the low level and the planner
+    monitor = LaunchMonitor(Goal(2.0, 0.0, tolerance=0.3), False,
+                            {topic: 'fault_probe' for topic in TRUSTED}, context=context)
     probe = rclpy.create_node('fault_probe', context=context)
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(monitor)
