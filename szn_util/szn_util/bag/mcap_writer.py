@@ -8,7 +8,7 @@ Message payloads stay serialized bytes end to end: the recorder stores what DDS 
 from __future__ import annotations
 
 import os
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Iterable
 
@@ -57,14 +57,24 @@ class _RecordFile:
     def flush(self) -> None:
         """Nothing is buffered here."""
 
-    def cut(self) -> None:
-        """Drop what follows the last complete write."""
-        os.ftruncate(self._file.fileno(), self.good)
-        self._file.seek(self.good)
-        self.offset = self.good
+    def cut(self, offset: int) -> None:
+        """Drop what follows ``offset`` (a record boundary)."""
+        os.ftruncate(self._file.fileno(), offset)
+        self._file.seek(offset)
+        self.offset = self.good = offset
 
     def close(self) -> None:
         self._file.close()
+
+
+@dataclass
+class _EndPoint:
+    """A place in the data section the file can be ended at, and what it holds there."""
+
+    offset: int                       # [B]
+    counts: dict[str, int]            # messages per topic before it
+    span: tuple[int | None, int]      # their first and last log times [ns]
+    has_record: bool                  # the rosbag2 record is among them
 
 
 class BagWriter:
@@ -108,9 +118,11 @@ class BagWriter:
         self._last_ns = 0
         self._ros_distro = ros_distro
         self._closed = False
-        self.saved: dict[str, int] = {}   # messages per topic in complete chunks on disk
-        self._saved_span = (None, 0)       # their first and last log times [ns]
+        self.saved: dict[str, int] = {}   # after a write error: the messages the file kept
         self.error = ''                    # why writing stopped early ('' it did not)
+        self._record_written = False
+        # where the file can be ended: the header, then after each chunk
+        self._ends = [_EndPoint(self._stream.good, {}, (None, 0), False)]
 
     def add_topic(self, topic: str, type_name: str, definition: str,
                   offered_qos: Iterable[QosRecord] = (), type_hash: str = '') -> None:
@@ -167,52 +179,71 @@ class BagWriter:
             publish_time=int(log_time_ns if publish_time_ns is None else publish_time_ns),
             sequence=self.counts[topic]))
 
-    def _guarded(self, call) -> None:
-        """Run a writer call; when it wrote a chunk, every message so far is on disk; when
-        the file refused bytes, end the file at its last complete chunk."""
+    def _guarded(self, call, data_section: bool = True) -> None:
+        """Run a writer call. When it wrote records of the data section (a chunk with its
+        index, the rosbag2 record), the end of them is a point the file can be ended at,
+        holding every message so far; when the file refused bytes, end the file at the
+        latest such point that leaves room for the ending."""
         good = self._stream.good
         try:
             call()
         except OSError as exc:
-            if self._stream.good != good:  # the chunk record made it, its index did not
-                self._save()
+            if data_section and self._stream.good != good:   # the chunk, not its index
+                self._mark()
             raise self._salvage(exc) from None
-        if self._stream.good != good:
-            self._save()
+        if data_section and self._stream.good != good:
+            self._mark()
 
-    def _save(self) -> None:
-        """Every message so far is in a complete chunk on disk."""
-        self.saved = dict(self.counts)
-        self._saved_span = (self._first_ns, self._last_ns)
+    def _mark(self) -> None:
+        self._ends.append(_EndPoint(self._stream.good, dict(self.counts),
+                                    (self._first_ns, self._last_ns), self._record_written))
 
     def _salvage(self, exc: OSError) -> BagWriteError:
-        """Cut the file back to its last complete record and end it there: the
-        ``rosbag2`` record of what it holds, the data end and the footer if they fit,
-        else the data end and the footer alone, else nothing more."""
+        """Cut the file back to the latest end point and end it there: the ``rosbag2``
+        record of what it holds (unless written already), the data end and the footer if
+        they fit, else the data end and the footer alone; where neither fits, an earlier
+        point (a file-size limit can leave a few bytes of room only)."""
         self._closed = True
-        tail = RecordBuilder()
-        Metadata(RECORD_NAME, {RECORD_KEY: self._record(self.saved, *self._saved_span)}
-                 ).write(tail)
         end = RecordBuilder()
         DataEnd(0).write(end)
         Footer(0, 0, 0).write(end)
         ending = end.end() + MCAP0_MAGIC
-        for data in (tail.end() + ending, ending):
-            try:
-                self._stream.cut()
-                self._stream.write(data)
+        kept = _EndPoint(0, {}, (None, 0), False)
+        for point in reversed(self._ends):
+            tail = RecordBuilder()
+            if not point.has_record:
+                Metadata(RECORD_NAME, {RECORD_KEY: self._record(point.counts, *point.span)}
+                         ).write(tail)
+            if self._end_at(point.offset, (tail.end() + ending, ending)):
+                kept = point
                 break
-            except OSError:
-                continue
+        else:
+            self._end_at(0, ())          # not even the header: an empty file
         try:
-            self._stream.cut()
             self._stream.close()
         except OSError:
             pass
-        kept, lost = sum(self.saved.values()), sum(self.counts.values()) - sum(self.saved.values())
+        self.saved = kept.counts
+        n_kept = sum(kept.counts.values())
         self.error = (f'cannot write {self.path}: {exc.strerror or exc}; the bag ends at its '
-                      f'last complete chunk: {kept} messages kept, {lost} lost')
+                      f'last complete chunk: {n_kept} messages kept, '
+                      f'{sum(self.counts.values()) - n_kept} lost')
         return BagWriteError(self.error)
+
+    def _end_at(self, offset: int, endings) -> bool:
+        """Cut the file at ``offset`` and append the first of ``endings`` that fits."""
+        for data in endings:
+            try:
+                self._stream.cut(offset)
+                self._stream.write(data)
+                return True
+            except OSError:
+                continue
+        try:
+            self._stream.cut(offset)
+        except OSError:
+            pass
+        return False
 
     def rosbag2_record(self) -> str:
         """The ``serialized_metadata`` text of what was written so far."""
@@ -236,7 +267,9 @@ class BagWriter:
             self._guarded(self._writer.flush)
             self._guarded(lambda: self._writer.add_metadata(
                 RECORD_NAME, {RECORD_KEY: self.rosbag2_record()}))
-            self._guarded(self._writer.finish)
+            self._record_written = True
+            self._ends[-1].has_record = True
+            self._guarded(self._writer.finish, data_section=False)
             self._closed = True
             self._stream.close()
         except BagWriteError:
