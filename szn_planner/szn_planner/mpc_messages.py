@@ -1,6 +1,9 @@
-"""The szn_mpc node's message conversions (no node): a prediction message to the planner
-core's :class:`~szn_planner.mpc.scene.Pedestrians`, a plan to a FootstepPlan."""
+"""The szn_mpc node's message checks and conversions (no node): a touchdown it refuses,
+a prediction message to the planner core's :class:`~szn_planner.mpc.scene.Pedestrians`, a
+plan to a FootstepPlan."""
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from builtin_interfaces.msg import Duration
@@ -16,11 +19,48 @@ from .mpc.scene import Pedestrians, Plan
 from .networks import szn
 
 
+def touchdown_problem(lip: LipState, now_ns: int, max_lead: float) -> str:
+    """Why a touchdown cannot be planned from ('' it can): a non-finite state, or a stamp
+    more than ``max_lead`` [s] ahead of the node's clock ``now_ns`` (0: no clock yet, not
+    checked). Such a state answered with a step would have the low level walk on it."""
+    bad = [name for name in ('x', 'y', 'sagittal_velocity', 'lateral_velocity', 'heading')
+           if not math.isfinite(getattr(lip, name))]
+    if bad:
+        return f'non-finite {", ".join(bad)}'
+    lead = (to_ns(lip.header.stamp) - now_ns) * 1e-9
+    if now_ns > 0 and lead > max_lead:
+        return f'stamped {lead:.3g} s ahead of this node\'s clock (limit {max_lead:g} s)'
+    return ''
+
+
+def nearest_predictions(msg: PedestrianPredictionArray, position, limit: int
+                        ) -> tuple[list, int]:
+    """The ``limit`` predicted pedestrians whose first set is nearest ``position`` (x, y)
+    [m], in the message's order, and how many were left out: a message the size of a
+    crowd (thousands) would take seconds to solve among; a non-finite center counts as
+    far."""
+    seqs = list(msg.predictions)
+    if len(seqs) <= limit:
+        return seqs, 0
+    px, py = float(position[0]), float(position[1])
+
+    def distance(seq) -> float:
+        if not seq.zonotopes:
+            return math.inf
+        c = seq.zonotopes[0].center
+        d = math.hypot(c[0] - px, c[1] - py)
+        return d if math.isfinite(d) else math.inf
+    keep = sorted(sorted(range(len(seqs)), key=lambda i: distance(seqs[i]))[:limit])
+    return [seqs[i] for i in keep], len(seqs) - limit
+
+
 def pedestrians_of(msg: PedestrianPredictionArray | None,
-                   tracks_by_stamp: dict[int, PedestrianTrackArray]) -> Pedestrians:
+                   tracks_by_stamp: dict[int, PedestrianTrackArray],
+                   predictions: list | None = None) -> Pedestrians:
     """A prediction message as the planner core's input, with the histories of its
     tracks (``tracks_by_stamp``: the tracker's snapshots by stamp [ns], empty without
-    them); raises ValueError on malformed zonotopes."""
+    them); ``predictions``: the message's pedestrians to take (default: all); raises
+    ValueError on malformed zonotopes."""
     if msg is None or not msg.predictions:
         return Pedestrians.empty()
     hist_by_id: dict[int, np.ndarray] = {}
@@ -32,7 +72,7 @@ def pedestrians_of(msg: PedestrianPredictionArray | None,
                 hist_by_id[t.id] = h[-8:]
     ids, hist, centers, gens = [], [], [], []
     n_gen = None          # PPN's 4, or 8 after the prediction node's online calibration
-    for seq in msg.predictions:
+    for seq in msg.predictions if predictions is None else predictions:
         if len(seq.zonotopes) < szn.N_ZONO:
             raise ValueError(f'pedestrian {seq.agent_id}: {len(seq.zonotopes)} zonotopes, '
                              f'expected {szn.N_ZONO}')

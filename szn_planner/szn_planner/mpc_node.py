@@ -44,7 +44,8 @@ from szn_util.stamps import to_ns
 
 from .lip import LipParams
 from .mpc.scene import EgoState, Plan
-from .mpc_messages import footstep_plan, pedestrians_of
+from .mpc_messages import footstep_plan, nearest_predictions, pedestrians_of, \
+    touchdown_problem
 from .perception_health import PerceptionReport
 from .pipeline import load_planner, loop_settings, LoopSettings, MPC_PARAMETERS, \
     reconfigure, robot_lip, step_loop
@@ -173,6 +174,14 @@ class MpcNode(Node):
         stamp = to_ns(msg.header.stamp)
         if self._fallen is not None or stamp in self._answered or stamp in self._pending:
             return
+        problem = touchdown_problem(msg, self.get_clock().now().nanoseconds,
+                                    self.params['max_stamp_lead'])
+        if problem:               # not a touchdown to answer, nor the newest one
+            message = f'touchdown of step {msg.step_index} refused: {problem}; no command sent'
+            self.get_logger().error(message, throttle_duration_sec=2.0)
+            self._publish_status(PlannerStatus.STATUS_INVALID_INPUT, message,
+                                 int(msg.step_index))
+            return
         if self._newest is None or stamp > to_ns(self._newest.header.stamp):
             self._newest = msg
         # each touchdown waits for its own prediction or its own timeout: a newer
@@ -294,15 +303,24 @@ class MpcNode(Node):
             stance = LipState.STANCE_LEFT
         td = Touchdown(EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading,
                                 lip.lateral_velocity), int(lip.step_index), stance)
-        peds, report = None, None
+        peds, report, left_out = None, None, 0
         if not invalid and self.loop.goal is not None:
             try:
-                peds = pedestrians_of(prediction, self._tracks)
+                kept = None
+                if prediction is not None:
+                    kept, left_out = nearest_predictions(
+                        prediction, (lip.x, lip.y), self.params['max_predicted_pedestrians'])
+                peds = pedestrians_of(prediction, self._tracks, kept)
             except ValueError as err:
                 invalid = str(err)
             if prediction is not None:
                 report = self._perception(prediction, stamp)
         result = self.loop.on_touchdown(td, peds, invalid, report)
+        if left_out and peds is not None:
+            note = (f'{left_out} of {len(prediction.predictions)} predicted pedestrians left '
+                    f'out (the nearest {len(peds)} planned around: max_predicted_pedestrians)')
+            result.plan.message = f'{result.plan.message}; {note}' if result.plan.message \
+                else note
         newest = self._newest
         if to_ns(newest.header.stamp) > stamp:
             # the low level latches the newest command at a touchdown: this one arrives

@@ -105,6 +105,13 @@ class MpcNodeSettings:
                                'and status (falls) are used; others are ignored and reported')
     tracker_node: str = param('pedestrian_tracker', 'coupled mode: the node whose tracks are '
                               'used; others are ignored and reported')
+    max_stamp_lead: float = param(1.0, 'a touchdown (LipState) stamped further ahead of '
+                                  "this node's clock is refused with STATUS_INVALID_INPUT, "
+                                  'no command sent [s]', (0.0, 1000.0), live=True)
+    # szn_prediction sends at most its own max_pedestrians (30)
+    max_predicted_pedestrians: int = param(
+        30, 'a prediction with more pedestrians: plan among the nearest this many, the '
+        'rest reported in the status [-]', (1, 1000), live=True)
     delay_compensation: bool = param(
         True, 'the low level latches the newest command at a touchdown, so the command '
         'solved after touchdown q runs in step q + 1: plan from the LIP prediction of '

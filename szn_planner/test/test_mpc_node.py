@@ -455,3 +455,51 @@ def test_live_parameters_apply_at_the_next_step_and_the_rest_are_refused(context
         assert g.node.loop.goal_tolerance == 1.5
     finally:
         g.close()
+
+
+def test_touchdowns_it_cannot_plan_from_get_a_status_and_no_command(context) -> None:
+    # a NaN state and one stamped 1000 s ahead used to be answered with stop steps the low
+    # level ran, and the future stamp made every later solve "late"
+    g = Graph(context)
+    try:
+        g.goal.publish(_goal(6.0, 0.0))
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(2.0)
+        g.lip.publish(_touchdown(2, x=float('nan'), index=1))
+        g.lip.publish(_touchdown(1002, index=2))
+        assert g.spin_until(lambda: len(g.status) >= 2)
+        g.spin_for(0.5)                  # beyond the prediction timeout: still nothing sent
+        assert not g.cmds, g.cmds
+        first, second = g.status[:2]
+        assert first.status == second.status == PlannerStatus.STATUS_INVALID_INPUT
+        assert 'refused: non-finite x' in first.message, first.message
+        assert 'refused: stamped 1e+03 s ahead' in second.message, second.message
+        # the next touchdown is answered, on time
+        g.set_clock(3.0)
+        g.lip.publish(_touchdown(3, index=2))
+        g.pred.publish(_prediction(3, []))
+        assert g.spin_until(lambda: g.cmds)
+        st = g.status[-1]
+        assert len(g.cmds) == 1 and st.status == PlannerStatus.STATUS_OK, st.message
+        assert 'late' not in st.message
+    finally:
+        g.close()
+
+
+def test_a_prediction_of_a_whole_crowd_is_planned_among_its_nearest(context) -> None:
+    # 2,000 predicted pedestrians used to make a 10.8 s solve
+    g = Graph(context)
+    try:
+        g.goal.publish(_goal(6.0, 0.0))
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(3.0, running=False)
+        far = [(100 + i, (20.0 + 0.1 * (i % 40), 0.1 * (i // 40))) for i in range(1999)]
+        g.lip.publish(_touchdown(3, index=5))
+        g.pred.publish(_prediction(3, [(11, (1.0, 0.05))] + far))
+        assert g.spin_until(lambda: g.status and g.cmds)
+        st = g.status[0]
+        assert '1970 of 2000 predicted pedestrians left out' in st.message, st.message
+        assert st.pedestrians_considered >= 1               # the near one is among them
+        assert st.solve_time < 2.0, st.solve_time
+    finally:
+        g.close()
