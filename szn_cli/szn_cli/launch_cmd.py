@@ -36,6 +36,7 @@ import argparse
 import json
 import math
 import os
+import shlex
 import signal
 import sys
 import time
@@ -224,7 +225,7 @@ def run(args: argparse.Namespace) -> int:
         print(f'szn launch: warning: {warning}', file=sys.stderr)
     if args.dry_run:
         for child in children + ([recorder] if recorder else []):
-            print(f'{child.name}: ' + ' '.join(child.argv))
+            print(f'{child.name}: ' + shlex.join(child.argv))    # pasteable into a shell
         return 0
     if args.domain_id is not None:
         os.environ['ROS_DOMAIN_ID'] = str(args.domain_id)
@@ -298,6 +299,7 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
     # the recorder exits 0 only when it closed the bag in full
     recording_complete = None if recorder is None else recorder.exits == [0]
     summary.update(reason=reason, foreign_publishers=foreign,
+                   clock_jumps=monitor.clock.jumps,
                    wall_time_s=time.monotonic() - t_wall,
                    graph_time_s=monitor.elapsed(), launch_file=str(spec.path),
                    bag=str(args.record) if args.record else None,

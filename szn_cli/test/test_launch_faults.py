@@ -116,6 +116,18 @@ def test_goal_option_from_the_command_line() -> None:
     assert '3 the robot fell' in help_text and '--goal X,Y' in help_text
 
 
+def test_print_gives_command_lines_a_shell_reads_back() -> None:
+    import shlex
+    proc = subprocess.run([sys.executable, '-m', 'szn_cli.main', 'launch', 'paper_scene',
+                           '--print'], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    crowd = next(line for line in proc.stdout.splitlines() if line.startswith('crowd_sim: '))
+    argv = shlex.split(crowd.split(': ', 1)[1])
+    # a value with a space is one word (it used to print unquoted: two words in a shell)
+    assert 'robot_start:=[0.0, 0.0]' in argv, argv
+    assert argv[argv.index('robot_start:=[0.0, 0.0]') - 1] == '-p'
+
+
 def test_the_shipped_launch_files_record_where_the_robot_was_and_its_status() -> None:
     for name in ('paper_scene', 'hw_crossing', 'hw_oncoming_pair'):
         spec = load(LAUNCH_DIR / f'{name}.yaml')
@@ -196,6 +208,61 @@ def test_the_monitor_hears_a_fall_and_odometry_and_ignores_goal_reached() -> Non
         spin_until(lambda: monitor.stats.reached, 'odometry at the goal',
                    lambda: odom_pub.publish(near))
         assert monitor.stats.reached_by == 'robot odometry'
+    finally:
+        executor.shutdown()
+        probe.destroy_node()
+        monitor.destroy_node()
+        context.try_shutdown()
+
+
+def test_graph_clock_jumps_are_not_elapsed_time() -> None:
+    from szn_cli.launch.graph_clock import GraphClock
+    clock = GraphClock()
+    readings = [(10.0, 0.0), (10.5, 0.5), (11.0, 1.0),        # real time
+                (111.0, 1.05),                                # one /clock 100 s ahead
+                (11.1, 1.1), (11.6, 1.6),                     # back to the true clock
+                (13.6, 1.7)]                                  # lockstep at 20x: counted
+    notes = [clock.update(g, w) for g, w in readings]
+    assert clock.elapsed == pytest.approx(1.0 + 0.5 + 2.0)
+    assert [bool(n) for n in notes] == [False, False, False, True, True, False, False]
+    assert 'jumped ahead 100 s' in notes[3] and 'went back 99.9 s' in notes[4]
+    assert clock.jumps == [notes[3], notes[4]]
+
+
+def test_one_clock_message_far_ahead_does_not_end_the_run() -> None:
+    """The launcher's node on sim time, a real /clock over DDS (a private domain)."""
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rosgraph_msgs.msg import Clock
+
+    from szn_cli.launch.monitor import LaunchMonitor
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=100 + (os.getpid() + 59) % 100)
+    monitor = LaunchMonitor(None, True, context=context)
+    probe = rclpy.create_node('clock_probe', context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(monitor)
+    executor.add_node(probe)
+    pub = probe.create_publisher(Clock, '/clock', 10)
+
+    def tick(t: float, until) -> None:
+        deadline = time.monotonic() + 20.0
+        msg = Clock()
+        msg.clock.sec, msg.clock.nanosec = int(t), int(round((t % 1.0) * 1e9))
+        while not until():
+            assert time.monotonic() < deadline, f'the monitor never read /clock {t}'
+            pub.publish(msg)
+            executor.spin_once(timeout_sec=0.05)
+            monitor.elapsed()            # as the launcher's loop reads it
+    try:
+        now = lambda: monitor.get_clock().now().nanoseconds * 1e-9   # noqa: E731
+        for t in (2.0, 2.1, 2.2):
+            tick(t, lambda: abs(now() - t) < 1e-6)
+        tick(102.35, lambda: now() > 100.0)        # one clock message 100 s ahead
+        assert monitor.elapsed() == pytest.approx(0.2, abs=1e-6)   # was 100.35: the end
+        tick(2.3, lambda: abs(now() - 2.3) < 1e-6)
+        assert monitor.elapsed() == pytest.approx(0.3, abs=1e-6)
+        assert len(monitor.clock.jumps) == 2, monitor.clock.jumps
     finally:
         executor.shutdown()
         probe.destroy_node()

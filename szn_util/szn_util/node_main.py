@@ -29,9 +29,12 @@ import rclpy
 from rclpy.exceptions import InvalidParameterTypeException, \
     InvalidParameterValueException, ParameterUninitializedException
 from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
+from rclpy.impl.implementation_singleton import rclpy_implementation
 from rclpy.logging import get_logger
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
+
+RCLError = rclpy_implementation.RCLError
 
 STOP_GRACE_S = 1.5      # a stop that takes longer than this after the signal is cut short
 SPIN_PERIOD_S = 0.1     # the longest the spin loop waits before it looks at the stop flag
@@ -142,7 +145,12 @@ def spin_nodes(factories: Sequence[Callable[[], Node]], name: str, args=None) ->
 def _spin(factories: Sequence[Callable[[], Node]], name: str, args,
           make_executor: Callable[[], Executor]) -> None:
     stop = StopRequest(name)
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    except RCLError as exc:       # --ros-args rcl cannot parse (-p 'horizon:=[1,')
+        get_logger(name).fatal(f'bad command-line arguments: {_one_line(exc)}')
+        stop.done()
+        raise SystemExit(EXIT_BAD_INPUT) from None
     nodes: list[Node] = []
     code = 0
     try:

@@ -126,6 +126,17 @@ def test_a_wrong_parameter_type_is_one_fatal_line_and_exit_2() -> None:
     assert len(lines) == 1 and '[FATAL]' in lines[0] and 'horizon' in lines[0], out
 
 
+def test_a_malformed_override_is_one_fatal_line_and_exit_2() -> None:
+    # rcl cannot parse it: rclpy.init raised a 17-line RCLError traceback
+    proc = demo('run', '-p', 'horizon:=[1,')
+    out, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 2, out
+    assert 'Traceback' not in out
+    fatal = [line for line in out.strip().splitlines() if '[FATAL]' in line]
+    assert len(fatal) == 1 and 'bad command-line arguments' in fatal[0], out
+    assert "'-p horizon:=[1,'" in fatal[0], out
+
+
 @pytest.mark.parametrize('override, hint', [
     ('horizn:=2', "parameter 'horizn' is not a parameter of this node (did you mean "
                   "'horizon'?): ignored"),

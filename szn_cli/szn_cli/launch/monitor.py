@@ -17,6 +17,8 @@ odometry at the goal or FALLEN status is dropped, logged once and listed by
 """
 from __future__ import annotations
 
+import time
+
 import numpy as np
 from geometry_msgs.msg import PoseArray, PoseStamped
 from nav_msgs.msg import Odometry
@@ -29,6 +31,7 @@ from szn_util.interfaces import publisher, subscription
 from szn_util.sourced import sources_note, SourcedSubscription
 from szn_util.stamps import to_seconds
 
+from .graph_clock import GraphClock
 from .spec import Goal
 from .stats import RunStats
 
@@ -46,7 +49,7 @@ class LaunchMonitor(Node):
         super().__init__('szn_launch_monitor', parameter_overrides=[
             Parameter('use_sim_time', value=use_sim_time)], **kwargs)
         self.stats = RunStats()
-        self.t0: float | None = None        # graph time of the first clock reading [s]
+        self.clock = GraphClock()           # elapsed graph time, jumps not counted
         self._goal = goal
         self._goal_repeated = False
         if goal is not None:
@@ -79,17 +82,19 @@ class LaunchMonitor(Node):
         return sources_note(self.sources)
 
     def elapsed(self) -> float:
-        """Graph time since the clock started [s] (0 before the first /clock)."""
+        """Graph time since the clock started [s] (0 before the first /clock), counting
+        only plausible advances of the clock (:class:`GraphClock`); a jump is logged once."""
         now = self.get_clock().now().nanoseconds * 1e-9
         if now == 0.0:
             return 0.0
-        if self.t0 is None:
-            self.t0 = now
-        if not self._goal_repeated and now - self.t0 >= 1.0 and self._goal is not None:
+        jump = self.clock.update(now, time.monotonic())
+        if jump:
+            self.get_logger().warn(jump)
+        if not self._goal_repeated and self.clock.elapsed >= 1.0 and self._goal is not None:
             # once more on the running clock: a sim-time recorder drops the first one
             self._goal_repeated = True
             self._publish_goal()
-        return now - self.t0
+        return self.clock.elapsed
 
     def _t(self) -> float:
         return self.elapsed()
