@@ -387,7 +387,9 @@ class LowLevelController(Node):
     def _robot_state(self) -> int:
         if self.detector.fallen:
             return LowLevelStatus.STATE_FALLEN
-        if time.monotonic() - self._state_wall > self.state_timeout:
+        # a lockstep hold is a state kept on purpose: the world waits with it
+        holding = self.gate is not None and self.gate.waiting
+        if time.monotonic() - self._state_wall > self.state_timeout and not holding:
             return LowLevelStatus.STATE_NO_STATE
         return LowLevelStatus.STATE_WALKING
 

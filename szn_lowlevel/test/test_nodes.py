@@ -205,7 +205,8 @@ def test_lockstep_waits_at_the_fixed_instant_for_the_touchdowns_command() -> Non
         robot = _FakeRobot(context, f'/lockstep_test_{os.getpid()}', [
             Parameter('wait_for_step_command', value=True),
             Parameter('step_command_delay', value=0.05),
-            Parameter('step_command_wait_limit', value=1.0)])
+            Parameter('step_command_wait_limit', value=1.0),
+            Parameter('state_timeout', value=0.3), Parameter('status_period', value=0.1)])
         while not robot.lips:                             # weight shift: nothing to wait for
             assert _answer_time(robot, 5.0) is not None
         td0 = robot.lips[0]
@@ -239,9 +240,15 @@ def test_lockstep_waits_at_the_fixed_instant_for_the_touchdowns_command() -> Non
             assert _answer_time(robot, 5.0) is not None
         while robot.t < t1 + 0.45 - 1e-6:
             assert _answer_time(robot, 5.0) is not None
+        before = len(robot.status)
         waited = _answer_time(robot, 5.0)
         assert waited is not None and 1.0 <= waited < 2.0, waited
         assert 'no StepCommand answering the touchdown of step 2' in robot.status[-1].message
+        # the held state is a valid one: never "no robot state" while holding it (the
+        # statuses of that second of waiting)
+        held = robot.status[before:]
+        assert len(held) >= 5 and all(s.state != s.STATE_NO_STATE for s in held), \
+            [s.state for s in held]
         # and does not wait again at step 3 (stepping in place after command_timeout)
         while len(robot.lips) < 4:
             assert _answer_time(robot, 5.0) is not None

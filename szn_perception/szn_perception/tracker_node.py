@@ -87,6 +87,8 @@ class PedestrianTrackerNode(Node):
         self._received = 0                                  # messages since the last report
         self._diag_time = time.monotonic()
         self._accepted_wall = -math.inf                     # steady time of the last accepted
+        self._accepted_clock = -math.inf                    # ... and node-clock time [s]
+        self._diag_clock = self._now()                      # node clock at the last report
         self.pub = publisher(self, ifc.PEDESTRIAN_TRACKS)
         self.diag_pub = publisher(self, ifc.DIAGNOSTICS)
         # raw: the detections are read straight from the CDR buffer (see cdr.py)
@@ -155,7 +157,7 @@ class PedestrianTrackerNode(Node):
             if len(xy) > self.tracker.config.max_detections else None
         result = self.tracker.add_detections(t, xy, self._clock_seconds(), robot)
         if result.accepted:
-            self._accepted_wall = time.monotonic()
+            self._accepted_wall, self._accepted_clock = time.monotonic(), self._now()
         self._report(result.events)
         self._flush()
 
@@ -282,7 +284,7 @@ class PedestrianTrackerNode(Node):
         rate = self._received / max(wall - self._diag_time, 1e-9)
         self._received, self._diag_time = 0, wall
         age = now - self.tracker.newest_stamp if now is not None else math.nan
-        quiet = wall - self._accepted_wall
+        quiet = self._quiet(wall)
         bad = ', '.join(sorted(self._diag_dirty))
         if quiet > self.tracker.config.silence_timeout:
             status.level = DiagnosticStatus.ERROR
@@ -306,6 +308,24 @@ class PedestrianTrackerNode(Node):
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
+
+    def _quiet(self, wall: float) -> float:
+        """Time since a detection message was accepted [s] (:func:`silence`)."""
+        clock, last = self._now(), self._diag_clock
+        self._diag_clock = clock
+        return silence(clock, self._accepted_clock, last, wall, self._accepted_wall)
+
+
+def silence(clock: float, accepted_clock: float, last_report_clock: float, wall: float,
+            accepted_wall: float) -> float:
+    """Time since the last accepted detection message [s]: on the node's clock, which is
+    the simulation's in a simulation (a lockstep world runs slower than the wall clock: 5 s
+    of its silence are not 130 s), or on the steady clock while the node's clock has stood
+    still since the last report (a simulation that stopped, no clock yet) or nothing was
+    accepted on it."""
+    if clock <= last_report_clock or math.isinf(accepted_clock):
+        return wall - accepted_wall
+    return clock - accepted_clock
 
 
 def main(args=None) -> None:

@@ -366,3 +366,13 @@ def test_live_gates_apply_at_the_next_message_and_the_history_shape_is_read_only
         assert h.node.tracker.config.history_length == 8
     finally:
         h.close()
+
+
+def test_silence_is_graph_time_while_the_graph_clock_runs() -> None:
+    from szn_perception.tracker_node import silence
+    # lockstep: 5 s of simulated silence took 131.9 s of wall time
+    assert silence(15.0, 10.0, 14.9, 1131.9, 1000.0) == pytest.approx(5.0)
+    # the simulation stopped (its clock stands): the wall clock counts
+    assert silence(15.0, 10.0, 15.0, 1131.9, 1000.0) == pytest.approx(131.9)
+    # never accepted on the node clock: the wall clock (inf: never at all)
+    assert silence(15.0, -math.inf, 14.0, 1131.9, -math.inf) == math.inf
