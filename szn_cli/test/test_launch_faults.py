@@ -219,14 +219,19 @@ def test_graph_clock_jumps_are_not_elapsed_time() -> None:
     from szn_cli.launch.graph_clock import GraphClock
     clock = GraphClock()
     readings = [(10.0, 0.0), (10.5, 0.5), (11.0, 1.0),        # real time
-                (111.0, 1.05),                                # one /clock 100 s ahead
-                (11.1, 1.1), (11.6, 1.6),                     # back to the true clock
+                (111.0, 1.05), (111.0, 1.06), (111.0, 1.07),   # one /clock 100 s ahead
+                (11.1, 1.1), (11.6, 1.6),                     # the true clock again
                 (13.6, 1.7)]                                  # lockstep at 20x: counted
     notes = [clock.update(g, w) for g, w in readings]
-    assert clock.elapsed == pytest.approx(1.0 + 0.5 + 2.0)
-    assert [bool(n) for n in notes] == [False, False, False, True, True, False, False]
-    assert 'jumped ahead 100 s' in notes[3] and 'went back 99.9 s' in notes[4]
-    assert clock.jumps == [notes[3], notes[4]]
+    assert clock.elapsed == pytest.approx(1.0 + 0.1 + 0.5 + 2.0)
+    assert [bool(n) for n in notes] == [False, False, False, True] + [False] * 5
+    assert 'jumped ahead 100 s' in notes[3] and clock.jumps == [notes[3]]
+    # a clock that restarted at 0 and runs on: trusted after three advancing readings,
+    # the jump back not counted
+    for g, w in ((0.0, 2.0), (0.1, 2.1), (0.2, 2.2), (0.3, 2.3), (0.5, 2.5)):
+        clock.update(g, w)
+    assert clock.elapsed == pytest.approx(3.6 + 0.1 + 0.2)
+    assert len(clock.jumps) == 2 and 'went back 13.6 s' in clock.jumps[1]
 
 
 def test_one_clock_message_far_ahead_does_not_end_the_run() -> None:
@@ -262,7 +267,7 @@ def test_one_clock_message_far_ahead_does_not_end_the_run() -> None:
         assert monitor.elapsed() == pytest.approx(0.2, abs=1e-6)   # was 100.35: the end
         tick(2.3, lambda: abs(now() - 2.3) < 1e-6)
         assert monitor.elapsed() == pytest.approx(0.3, abs=1e-6)
-        assert len(monitor.clock.jumps) == 2, monitor.clock.jumps
+        assert len(monitor.clock.jumps) == 1, monitor.clock.jumps
     finally:
         executor.shutdown()
         probe.destroy_node()

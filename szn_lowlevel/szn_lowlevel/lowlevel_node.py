@@ -285,6 +285,8 @@ class LowLevelController(Node):
         return True
 
     def _end_hold(self) -> None:
+        if self._held is not None:
+            self._state_wall = time.monotonic()   # answered now: as fresh as a new state
         self._held = None
         if self._wait_timer is not None:
             self._wait_timer.cancel()

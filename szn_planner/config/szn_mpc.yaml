@@ -41,7 +41,7 @@
     prediction_node: szn_prediction     # only this node's predictions are used (paired by publisher GID)
     lowlevel_node: lowlevel_controller  # only this node's touchdowns and status are used
     tracker_node: pedestrian_tracker    # coupled mode: only this node's tracks are used
-    max_stamp_lead: 1.0         # a touchdown stamped further ahead of the clock: refused [s]
+    max_stamp_lead: 10.0        # a touchdown stamped further ahead of the clock: refused [s]
     max_predicted_pedestrians: 30  # plan among the nearest this many predicted [-]
     max_goal_coordinate: 10000.0  # goals with a coordinate beyond this are refused [m]
     workspace_radius: 50.0      # goals farther from the origin: accepted with a warning [m]

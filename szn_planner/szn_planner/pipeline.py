@@ -105,7 +105,9 @@ class MpcNodeSettings:
                                'and status (falls) are used; others are ignored and reported')
     tracker_node: str = param('pedestrian_tracker', 'coupled mode: the node whose tracks are '
                               'used; others are ignored and reported')
-    max_stamp_lead: float = param(1.0, 'a touchdown (LipState) stamped further ahead of '
+    # a planner busy for seconds may take a touchdown before the /clock messages queued
+    # beside it: the node clock lags, so the bound is loose; it catches absurd stamps
+    max_stamp_lead: float = param(10.0, 'a touchdown (LipState) stamped further ahead of '
                                   "this node's clock is refused with STATUS_INVALID_INPUT, "
                                   'no command sent [s]', (0.0, 1000.0), live=True)
     # szn_prediction sends at most its own max_pedestrians (30)

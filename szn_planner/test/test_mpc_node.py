@@ -466,7 +466,7 @@ def test_touchdowns_it_cannot_plan_from_get_a_status_and_no_command(context) -> 
         g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
         g.set_clock(2.0)
         g.lip.publish(_touchdown(2, x=float('nan'), index=1))
-        g.lip.publish(_touchdown(1002, index=2))
+        g.lip.publish(_touchdown(1002, index=2))         # max_stamp_lead: 10 s
         assert g.spin_until(lambda: len(g.status) >= 2)
         g.spin_for(0.5)                  # beyond the prediction timeout: still nothing sent
         assert not g.cmds, g.cmds
@@ -478,8 +478,8 @@ def test_touchdowns_it_cannot_plan_from_get_a_status_and_no_command(context) -> 
         g.set_clock(3.0)
         g.lip.publish(_touchdown(3, index=2))
         g.pred.publish(_prediction(3, []))
-        assert g.spin_until(lambda: g.cmds)
-        st = g.status[-1]
+        assert g.spin_until(lambda: g.cmds and len(g.status) >= 3)
+        st = g.status[2]
         assert len(g.cmds) == 1 and st.status == PlannerStatus.STATUS_OK, st.message
         assert 'late' not in st.message
     finally:
