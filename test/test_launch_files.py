@@ -38,32 +38,54 @@ GRAPHS = {
 }
 ENV = {**os.environ, 'OMP_NUM_THREADS': '1'}
 
-# The real format, as the Jazzy front ends parse it (launch_yaml's Entity.get_attr checks
-# types without coercion; Action.parse reads if/unless; ExecuteProcess.parse and
-# launch_ros Node.parse read the node's keys; an unread key is an error). 'sub': a string
-# the parser reads as a substitution template; 'text': a string read as is; 'list': a
-# list of mappings (sub-entities).
+# The real format, as the Jazzy front ends parse it (launch 3.4.3, launch_ros 0.26.6; read
+# from their sources and checked with them, docs/results.md "The launch files under the
+# real ros2 launch"): launch_yaml's Entity.get_attr checks a YAML value's type without
+# coercing it, and the type is str unless the parser asks for another; Action.parse reads
+# if/unless, ExecuteProcess.parse and launch_ros Node.parse the node's keys; an unread key
+# is an error. 'sub': a string the parser reads as a substitution template; 'text': a
+# string read as is; 'list': a list of mappings (sub-entities); 'bool_text': a string
+# (substituted) that launch coerces to a boolean when the node starts (respawn); 'bool',
+# 'int', 'float': a YAML value of that type (float: >= 0).
 COMMON = {'if': 'sub', 'unless': 'sub'}
 REAL_ACTIONS: dict[str, dict[str, str]] = {
     'arg': {'name': 'text', 'default': 'sub', 'description': 'text', 'choice': 'list',
             **COMMON},
-    'let': {'name': 'text', 'value': 'sub', **COMMON},
-    'include': {'file': 'sub', 'arg': 'list', 'let': 'list', **COMMON},
+    'let': {'name': 'sub', 'value': 'sub', **COMMON},
+    'include': {'file': 'sub', 'arg': 'list', **COMMON},
     'node': {'pkg': 'sub', 'exec': 'sub', 'name': 'sub', 'namespace': 'sub', 'args': 'sub',
-             'ros_args': 'sub', 'exec_name': 'sub', 'param': 'list', 'remap': 'list',
-             'output': 'text', 'respawn': 'bool', 'respawn_delay': 'float',
-             'launch-prefix': 'sub', 'cwd': 'sub', 'shell': 'bool', 'env': 'list', **COMMON},
+             'ros_args': 'sub', 'exec_name': 'sub', 'node-name': 'sub', 'param': 'list',
+             'remap': 'list', 'output': 'sub', 'respawn': 'bool_text',
+             'respawn_delay': 'float', 'respawn_max_retries': 'int', 'launch-prefix': 'sub',
+             'cwd': 'sub', 'on_exit': 'text', 'shell': 'bool', 'emulate_tty': 'bool',
+             'sigterm_timeout': 'float', 'sigkill_timeout': 'float', 'env': 'list',
+             **COMMON},
     'group': {'scoped': 'bool', 'forwarding': 'bool', 'keep': 'list', 'children': 'list',
               **COMMON},
 }
 REAL_ENTITIES = {
-    ('node', 'param'): ({'from': 'sub'}, {'name': 'sub', 'value': 'value', 'param': 'list'}),
+    ('node', 'param'): ({'from': 'sub', 'allow_substs': 'bool'},
+                        {'name': 'sub', 'type': 'text', 'value': 'value', 'param': 'list'}),
     ('node', 'remap'): ({'from': 'sub', 'to': 'sub'},),
     ('node', 'env'): ({'name': 'sub', 'value': 'sub'},),
     ('include', 'arg'): ({'name': 'sub', 'value': 'sub'},),
-    ('include', 'let'): ({'name': 'sub', 'value': 'sub'},),
+    ('group', 'keep'): ({'name': 'sub', 'value': 'sub'},),
     ('arg', 'choice'): ({'value': 'text'},),
 }
+
+
+def launch_bool(text: str) -> bool | None:
+    """What launch makes of a boolean attribute's text when the action runs
+    (launch.utilities.type_utils.coerce_to_type(text, bool)): '1' / '0', else a YAML 1.1
+    boolean; None where launch raises (ValueError: Cannot convert value)."""
+    text = {'1': 'true', '0': 'false'}.get(text, text)
+    try:
+        value = yaml.safe_load(text) if text else None
+    except yaml.YAMLError:
+        return None
+    return value if isinstance(value, bool) else None
+
+
 # substitutions of launch and launch_ros in Jazzy -> (least, most) arguments
 REAL_SUBSTITUTIONS = {'var': (1, 1), 'env': (1, 2), 'optenv': (1, 2), 'find-pkg-share': (1, 1),
                       'find-pkg-prefix': (1, 1), 'find-exec': (1, 1), 'dirname': (0, 0),
@@ -111,13 +133,29 @@ def value_problems(value, kind: str, where: str) -> list[str]:
             return [f'{where}: a string attribute holds {type(value).__name__} {value!r} '
                     '(launch_yaml does not coerce: quote it)']
         return [f'{where}: {p}' for p in substitution_problems(value)] if kind == 'sub' else []
+    if kind == 'bool_text':
+        if not isinstance(value, str):
+            return [f'{where}: a string attribute holds {type(value).__name__} {value!r} '
+                    "(launch_yaml reads it as text: quote it, 'true')"]
+        if '$(' not in value and launch_bool(value) is None:
+            return [f'{where}: launch cannot make a boolean of {value!r}']
+        return [f'{where}: {p}' for p in substitution_problems(value)]
     if kind == 'bool':
-        # a string passes launch_yaml's check and is then truthy: 'false' would respawn
+        # a string passes launch_yaml's check and reaches the action as a (truthy) string
         return [] if isinstance(value, bool) else [f'{where}: expected a YAML boolean']
+    if kind == 'int':
+        return [] if isinstance(value, int) else [f'{where}: expected a YAML int']
     if kind == 'float':
-        return [] if isinstance(value, float) else [f'{where}: expected a YAML float']
+        # an int fails launch_yaml's check, a string ExecuteProcess.parse's '< 0.0'
+        return [] if isinstance(value, float) and value >= 0.0 else \
+            [f'{where}: expected a YAML float >= 0']
     if kind == 'value':
+        # a scalar, or a list whose items are one scalar type (launch's type check and
+        # parse_if_substitutions refuse a mixed or nested list)
         items = value if isinstance(value, list) else [value]
+        if not items or not all(type(v) is type(items[0]) and
+                                isinstance(v, (bool, int, float, str)) for v in items):
+            return [f'{where}: a parameter value is a scalar or a list of one scalar type']
         return [p for v in items if isinstance(v, str)
                 for p in value_problems(v, 'sub', where)]
     if not (isinstance(value, list) and value and all(isinstance(e, dict) for e in value)):
@@ -218,8 +256,15 @@ def test_launch_files_keep_the_real_formats_rules(path: Path) -> None:
 @pytest.mark.parametrize('text, expected', [
     ('description: x\nnodes: []\n', "one root key 'launch'"),        # a szn scene
     ('launch:\n  - arg: {name: a, default: false}\n', 'a string attribute holds bool'),
-    ('launch:\n  - node: {exec: e, respawn: "false"}\n', 'expected a YAML boolean'),
+    # launch 3.4.3: "Attribute 'respawn' of Entity 'node' expected to be of type str"
+    ('launch:\n  - node: {exec: e, respawn: true}\n', 'a string attribute holds bool'),
+    ('launch:\n  - node: {exec: e, respawn: maybe}\n', 'launch cannot make a boolean'),
     ('launch:\n  - node: {exec: e, respawn_delay: 1}\n', 'expected a YAML float'),
+    ('launch:\n  - node: {exec: e, respawn_delay: "1.0"}\n', 'expected a YAML float'),
+    ('launch:\n  - node: {exec: e, output: true}\n', 'a string attribute holds bool'),
+    ('launch:\n  - include: {file: f, let: [{name: a, value: b}]}\n',
+     "unknown attribute 'let'"),
+    ('launch:\n  - node: {exec: e, param: [{name: a, value: [1, 2.0]}]}\n', 'one scalar type'),
     ('launch:\n  - node: {exec: e, executable: x}\n', "unknown attribute 'executable'"),
     ('launch:\n  - node: {exec: $(var a}\n', 'unclosed $('),
     ('launch:\n  - node: {exec: $(find-package-share a)}\n', 'unknown substitution'),
@@ -230,6 +275,27 @@ def test_launch_files_keep_the_real_formats_rules(path: Path) -> None:
 def test_the_format_check_finds_what_the_real_format_rejects(text: str, expected: str) -> None:
     problems = format_problems(yaml.safe_load(text), Path('x.launch.yaml'))
     assert any(expected in p for p in problems), problems
+
+
+def test_installed_launch_files_parse_in_the_real_front_end() -> None:
+    """The decisive check where the real tools are there (an apt install of Jazzy; the
+    wheels of `make setup` have no launch package, so CI skips it): launch_yaml's parser
+    reads every installed file (Node.parse type-checks each attribute) and launch makes a
+    boolean of every respawn, as ``ros2 launch`` does before it starts a node."""
+    pytest.importorskip('launch_ros.actions', reason='the launch / launch_ros packages of '
+                        'ROS 2 are not installed here (not on the package index of make setup)')
+    from launch.frontend import Parser
+    from launch.utilities.type_utils import coerce_to_type
+    for path in LAUNCH_FILES:
+        pkg = path.parent.parent.name
+        installed = ROOT / 'install' / pkg / 'share' / pkg / 'launch' / path.name
+        root, parser = Parser.load(str(installed))
+        parser.parse_description(root)         # includes are parsed as files of their own
+    for path in LAUNCH_FILES:
+        for node in raw_nodes(path):
+            if '$(' not in node.get('respawn', '$('):
+                # what ExecuteLocal.prepare does with it (a ValueError if it cannot)
+                assert isinstance(coerce_to_type(node['respawn'], bool), bool)
 
 
 def scene_chain(path: Path) -> list[dict]:
@@ -304,7 +370,7 @@ def test_a_scene_starts_the_nodes_of_the_launch_files_it_includes(scene: Path) -
         node = spec.node(name)
         options = {k for raw in chain for k in (raw.get('node_options') or {}).get(name, {})}
         if 'respawn' not in options:
-            assert node.respawn == source.get('respawn', False), name
+            assert node.respawn == launch_bool(source.get('respawn', 'false')), name
 
 
 def node_names(node, wanted: set[str], timeout: float) -> set[str]:

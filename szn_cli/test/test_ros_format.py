@@ -45,7 +45,7 @@ launch:
       name: alpha
       namespace: $(var namespace)
       output: screen
-      respawn: true
+      respawn: 'true'
       respawn_delay: 2.5
       param:
         - from: $(find-pkg-share pkg_a)/config/p.yaml
@@ -91,6 +91,39 @@ def test_a_node_reads_as_ros2_launch_starts_it(tmp_path: Path, share) -> None:
     assert node['remappings'] == {'input': '/robot/input'}
     assert ctx.configurations == {'namespace': 'robot1', 'mode': 'slow',
                                   'use_sim_time': 'false'}     # given values kept
+
+
+@pytest.mark.parametrize('text, expected', [
+    # how launch 3.4.3 coerces respawn's text (coerce_to_type(text, bool)), checked with it
+    ("'true'", True), ("'True'", True), ("'TRUE'", True), ("'yes'", True), ("'on'", True),
+    ("'1'", True), ("' true'", True), ("'false'", False), ("'off'", False), ("'0'", False),
+    ('$(var r)', False),
+])
+def test_respawn_is_text_that_launch_makes_a_boolean(tmp_path: Path, share, text: str,
+                                                     expected: bool) -> None:
+    path = write(tmp_path, 'r.launch.yaml', 'launch:\n  - arg: {name: r, default: "0"}\n'
+                 f'  - node: {{pkg: pkg_a, exec: e, respawn: {text}}}\n')
+    (node,) = ros_format.read(path, Context(configurations={}, share=share))
+    assert node['respawn'] is expected
+
+
+def test_args_split_as_launch_splits_a_command_line(tmp_path: Path, share) -> None:
+    # ExecuteProcess._parse_cmdline of launch 3.4.3 gives these (checked with it): a
+    # substitution's value is one argument, text around it joins it
+    path = write(tmp_path, 'a.launch.yaml', """
+launch:
+  - let: {name: a, value: x y}
+  - let: {name: b, value: z}
+  - node: {pkg: pkg_a, exec: e1, args: '--flag value'}
+  - node: {pkg: pkg_a, exec: e2, args: '$(var a) $(var b)'}
+  - node: {pkg: pkg_a, exec: e3, args: 'pre$(var a)post tail'}
+  - node: {pkg: pkg_a, exec: e4, args: ' $(var b)'}
+  - node: {pkg: pkg_a, exec: e5, args: 'one  two   three'}
+""")
+    nodes = ros_format.read(path, Context(configurations={}, share=share))
+    assert [n['args'] for n in nodes] == [['--flag', 'value'], ['x y', 'z'],
+                                          ['prex ypost', 'tail'], ['', 'z'],
+                                          ['one', 'two', 'three']]
 
 
 def test_the_command_line_is_files_then_values_then_remaps_name_and_namespace(
@@ -141,9 +174,28 @@ launch:
     ('launch:\n  - node: {pkg: p, exec: e, if: $(var x)}\n', 'attribute if is not one'),
     ('launch:\n  - node: {pkg: p, exec: e, ros_args: -r a:=b}\n', 'attribute ros_args'),
     ('launch:\n  - node: {exec: e}\n', "missing 'pkg'"),
-    ('launch:\n  - node: {pkg: p, exec: e, respawn: "false"}\n', 'must be a YAML boolean'),
-    ('launch:\n  - node: {pkg: p, exec: e, respawn: true, respawn_delay: 1}\n',
+    # launch_yaml reads respawn as text: a YAML boolean is its TypeError
+    ('launch:\n  - node: {pkg: p, exec: e, respawn: true}\n', 'respawn is read as text'),
+    ('launch:\n  - node: {pkg: p, exec: e, respawn: maybe}\n', 'must be true or false'),
+    ('launch:\n  - node: {pkg: p, exec: e, respawn: "2"}\n', 'must be true or false'),
+    ('launch:\n  - node: {pkg: p, exec: e, respawn: ""}\n', 'must be true or false'),
+    ('launch:\n  - node: {pkg: p, exec: e, respawn: "true", respawn_delay: 1}\n',
      'must be a YAML float'),
+    ('launch:\n  - node: {pkg: p, exec: e, respawn: "true", respawn_delay: "1.0"}\n',
+     'must be a YAML float'),
+    ('launch:\n  - node: {pkg: p, exec: e, respawn: "true", respawn_delay: -1.0}\n',
+     'must be finite and >= 0'),
+    ('launch:\n  - node: {pkg: p, exec: e, output: true}\n', 'output must be a string'),
+    ('launch:\n  - arg: {name: x, default: "", description: 3}\n',
+     'description must be a string'),
+    ('launch:\n  - node: {pkg: p, exec: e, param: [{name: a, value: [1, 2.0]}]}\n',
+     'items of one type'),
+    ('launch:\n  - node: {pkg: p, exec: e, param: [{name: a, value: [1, a]}]}\n',
+     'items of one type'),
+    ('launch:\n  - node: {pkg: p, exec: e, param: [{name: a, value: [[1]]}]}\n',
+     'a scalar or a list of scalars'),
+    ('launch:\n  - node: {pkg: p, exec: e, param: [{name: a, value: null}]}\n',
+     'a parameter value is a scalar'),
     ('launch:\n  - arg: {name: x, default: false}\n', 'default must be a string'),
     ('launch:\n  - node: {pkg: p, exec: e, param: [{name: a, value: 1}, {from: /f.yaml}]}\n',
      'parameter file after a single value'),

@@ -20,7 +20,7 @@ launch:
       namespace: $(var namespace)
       output: screen
       # back 1 s after a crash (szn launch doubles the delay after quick failures)
-      respawn: true
+      respawn: 'true'                 # text: the front end reads respawn as a string
       respawn_delay: 1.0
       param:
         - from: $(find-pkg-share szn_planner)/config/szn_mpc.yaml

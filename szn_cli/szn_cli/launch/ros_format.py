@@ -23,15 +23,18 @@ construct, never a guess. The subset::
           namespace: $(var namespace)         # relative: made absolute, as launch_ros does
           output: screen                      # accepted; szn launch prints every node
           args: 'TEXT'                        # command-line arguments before --ros-args
-          respawn: true                       # a YAML boolean
-          respawn_delay: 1.0                  # a YAML float [s]
+          respawn: 'true'                     # text: 'true' / 'false' (1 / 0, yes / no)
+          respawn_delay: 1.0                  # a YAML float >= 0 [s]
           param:                              # files first, then single values
             - from: $(find-pkg-share pkg)/config/file.yaml
             - {name: use_sim_time, value: $(var use_sim_time)}
           remap: [{from: A, to: B}]
 
-Substitutions: ``$(var N)``, ``$(find-pkg-share P)``, ``$(env N [DEFAULT])``,
-``$(optenv N [DEFAULT])`` and ``$(dirname)`` (the folder of the file being read).
+Every attribute has the type the real front end gives it (``ros_types``: launch_yaml
+checks types and never coerces, so ``respawn: true`` is refused there and here, and
+``respawn: 'true'`` is read). Substitutions: ``$(var N)``, ``$(find-pkg-share P)``,
+``$(env N [DEFAULT])``, ``$(optenv N [DEFAULT])`` and ``$(dirname)`` (the folder of the
+file being read).
 
 Semantics kept from ``launch`` / ``launch_ros``:
 
@@ -57,14 +60,16 @@ them and add ``wait_for`` (``node_options``).
 """
 from __future__ import annotations
 
-import os
-import re
-import shlex
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import Any
 
 from szn_util.safe_yaml import YamlFileError, clip, load_yaml, loads_yaml, short
+
+# the grammar and the typed attributes; re-exported, spec.py and the tests use them here
+from szn_cli.launch.ros_types import (  # noqa: F401
+    SUBSTITUTIONS, Context, FormatError, Sub, Template, boolean_text, command_line,
+    configuration_bool, configuration_text, has_substitution, nonnegative_float,
+    parse_template)
 
 ROOT = 'launch'
 SUFFIX = '.launch.yaml'
@@ -78,189 +83,6 @@ ACTION_KEYS: dict[str, set[str]] = {
              'respawn_delay', 'output', 'args'},
 }
 OUTPUTS = {'screen', 'log', 'both', 'own_log'}
-# substitution name -> (least, most) arguments
-SUBSTITUTIONS: dict[str, tuple[int, int]] = {
-    'var': (1, 1), 'find-pkg-share': (1, 1), 'env': (1, 2), 'optenv': (1, 2),
-    'dirname': (0, 0),
-}
-IDENTIFIER = re.compile(r'[A-Za-z][A-Za-z0-9_-]*')
-
-
-class FormatError(ValueError):
-    """A construct of a ROS 2 launch file that this reader does not read, or that the
-    real format does not accept; the message names it, and the file once ``located``."""
-
-    def __init__(self, message: str, located: bool = False) -> None:
-        super().__init__(message)
-        self.located = located
-
-
-def _plural(n: int) -> str:
-    return f'{n} argument' + ('' if n == 1 else 's')
-
-
-# ---------------------------------------------------------------------------------------
-# substitutions: $(name arg arg) with the launch front end's grammar (launch/frontend/
-# grammar.lark): arguments are separated by one space, may be substitutions themselves or
-# quoted text; outside $(...) a backslash escapes the next character, and quote characters
-# and a '$' that does not open a substitution need one
-
-@dataclass
-class Sub:
-    """One ``$(name args)``; each argument is a template (list of str and Sub)."""
-
-    name: str
-    args: list[list[str | Sub]] = field(default_factory=list)
-
-
-Template = list  # of str and Sub
-
-
-def parse_template(text: str) -> Template:
-    """The parts of a substitution template, text and ``Sub``; FormatError on bad syntax
-    or an unknown substitution."""
-    parts, i = _parse_parts(text, 0, top=True)
-    if i != len(text):
-        raise FormatError(f'unexpected {text[i]!r} at character {i + 1} of {short(text)}')
-    return parts
-
-
-def _parse_parts(text: str, i: int, top: bool) -> tuple[Template, int]:
-    """Text and substitutions from ``i`` up to the end (top level) or to the space or
-    ')' that ends a substitution argument."""
-    parts: Template = []
-    buf: list[str] = []
-    while i < len(text):
-        c = text[i]
-        if c == '\\' and i + 1 < len(text):
-            buf.append(text[i + 1])
-            i += 2
-        elif text.startswith('$(', i):
-            if buf:
-                parts.append(''.join(buf))
-                buf = []
-            sub, i = _parse_sub(text, i)
-            parts.append(sub)
-        elif c == '$':
-            raise FormatError(f"a '$' that opens no $(...) needs a backslash: {short(text)}")
-        elif c in '\'"':
-            if top:
-                raise FormatError(f'a quote character needs a backslash: {short(text)}')
-            end = text.find(c, i + 1)
-            if end < 0:
-                raise FormatError(f'unclosed quote in {short(text)}')
-            if '$(' in text[i + 1:end]:
-                raise FormatError(f'szn launch reads no substitution inside quotes: '
-                                  f'{short(text)}')
-            buf.append(text[i + 1:end])
-            i = end + 1
-        elif not top and c in ' ()':
-            if c == '(':
-                raise FormatError(f"an unescaped '(' in a substitution argument: "
-                                  f'{short(text)}')
-            break
-        else:
-            buf.append(c)
-            i += 1
-    if buf:
-        parts.append(''.join(buf))
-    return parts, i
-
-
-def _parse_sub(text: str, i: int) -> tuple[Sub, int]:
-    start = i
-    i += 2
-    match = IDENTIFIER.match(text, i)
-    if not match:
-        raise FormatError(f'a substitution needs a name after $( in {short(text)}')
-    name = match.group()
-    i = match.end()
-    args: list[Template] = []
-    while i < len(text) and text[i] == ' ':
-        arg, i = _parse_parts(text, i + 1, top=False)
-        if not arg:
-            raise FormatError(f'an empty argument (two spaces?) in {short(text[start:])}')
-        args.append(arg)
-    if i >= len(text) or text[i] != ')':
-        raise FormatError(f'unclosed $( in {short(text)}')
-    if name not in SUBSTITUTIONS:
-        raise FormatError(f'substitution $({name}) is not one szn launch reads '
-                          f'(it reads {", ".join(f"$({n})" for n in SUBSTITUTIONS)})')
-    least, most = SUBSTITUTIONS[name]
-    if not least <= len(args) <= most:
-        want = _plural(least) if least == most else f'{least} to {most} arguments'
-        raise FormatError(f'$({name}) takes {want}, got {len(args)}: {short(text)}')
-    return Sub(name, args), i + 1
-
-
-def has_substitution(parts: Template) -> bool:
-    """Whether a parsed template contains a substitution (its value is then read as YAML
-    where a parameter value is concerned)."""
-    return any(isinstance(p, Sub) for p in parts)
-
-
-@dataclass
-class Context:
-    """What substitutions see: the launch configurations (one mapping for the whole run,
-    as in ``launch``), the file being read, and how to find a package's share folder."""
-
-    configurations: dict[str, str]
-    share: Callable[[str], Path]
-    environ: Mapping[str, str] = field(default_factory=lambda: os.environ)
-    file: Path = Path('.')
-    declared: set[str] = field(default_factory=set)
-    depth: int = 0
-
-    def evaluate(self, parts: Template) -> str:
-        """A parsed template's text."""
-        return ''.join(p if isinstance(p, str) else self._sub(p) for p in parts)
-
-    def text(self, value: Any, what: str) -> str:
-        """A string attribute (the format's ``str`` type), substituted."""
-        if not isinstance(value, str):
-            raise FormatError(f'{what} must be a string (quote it), got '
-                              f'{type(value).__name__} {short(value)}')
-        return self.evaluate(parse_template(value))
-
-    def _sub(self, sub: Sub) -> str:
-        args = [self.evaluate(a) for a in sub.args]
-        if sub.name == 'var':
-            if args[0] not in self.configurations:
-                raise FormatError(f'$(var {args[0]}): no launch argument {args[0]!r} is '
-                                  'set (declare it with arg, or pass NAME:=VALUE)')
-            return self.configurations[args[0]]
-        if sub.name == 'find-pkg-share':
-            try:
-                return str(self.share(args[0]))
-            except (LookupError, ValueError) as exc:    # LaunchError is a ValueError
-                raise FormatError(f'$(find-pkg-share {args[0]}): {exc}') from None
-        if sub.name in ('env', 'optenv'):
-            if args[0] in self.environ:
-                return self.environ[args[0]]
-            if len(args) == 2:
-                return args[1]
-            if sub.name == 'optenv':
-                return ''
-            raise FormatError(f'$(env {args[0]}): the environment variable is not set')
-        return str(self.file.resolve().parent)      # dirname
-
-
-def configuration_text(value: Any) -> str:
-    """A launch configuration (always text in ``launch``) from a YAML value of a scene:
-    booleans as ``true``/``false``, numbers and strings as written."""
-    if isinstance(value, bool):
-        return 'true' if value else 'false'
-    if isinstance(value, (int, float, str)):
-        return str(value)
-    raise FormatError(f'a launch argument value must be a string, number or boolean, got '
-                      f'{short(value)}')
-
-
-def configuration_bool(text: str) -> bool | None:
-    """A launch configuration read as a boolean the way launch conditions read one
-    (true/false, 1/0, any case), or None."""
-    low = text.strip().lower()
-    return True if low in ('true', '1') else False if low in ('false', '0') else None
 
 
 # ---------------------------------------------------------------------------------------
@@ -336,8 +158,9 @@ def read(path: Path, ctx: Context) -> list[dict]:
             if kind == 'arg':
                 _arg(attrs, where, ctx)
             elif kind == 'let':
-                ctx.configurations[_name(attrs, where)] = ctx.text(attrs.get('value'),
-                                                                   f'{where}.value')
+                # let's name is a substitution template in launch, an arg's is not
+                name = _name(attrs, where, ctx)
+                ctx.configurations[name] = ctx.text(attrs.get('value'), f'{where}.value')
             elif kind == 'include':
                 nodes += _include(attrs, where, ctx)
             else:
@@ -351,15 +174,20 @@ def read(path: Path, ctx: Context) -> list[dict]:
     return nodes
 
 
-def _name(attrs: dict, where: str) -> str:
+def _name(attrs: dict, where: str, ctx: Context | None = None) -> str:
+    """A ``name`` attribute: a non-empty string, substituted where ``ctx`` is given (``let``
+    and an include's ``arg`` substitute it, ``arg`` reads it as is)."""
     name = attrs.get('name')
     if not isinstance(name, str) or not name:
         raise FormatError(f'{where}.name: expected a non-empty string, got {short(name)}')
-    return name
+    return ctx.text(name, f'{where}.name') if ctx else name
 
 
 def _arg(attrs: dict, where: str, ctx: Context) -> None:
     name = _name(attrs, where)
+    if not isinstance(attrs.get('description', ''), str):
+        raise FormatError(f'{where}.description must be a string, got '
+                          f'{short(attrs["description"])}')
     ctx.declared.add(name)
     if name in ctx.configurations:
         return
@@ -378,7 +206,7 @@ def _include(attrs: dict, where: str, ctx: Context) -> list[dict]:
                           'reads it against its working folder: start it with '
                           '$(find-pkg-share PKG) or $(dirname)')
     for j, entity in enumerate(_entities(attrs, 'arg', where, {'name', 'value'})):
-        name = _name(entity, f'{where}.arg[{j}]')
+        name = _name(entity, f'{where}.arg[{j}]', ctx)
         ctx.configurations[name] = ctx.text(entity.get('value'),
                                             f'{where}.arg[{j}].value')
     if not target.is_file():
@@ -392,24 +220,48 @@ def _include(attrs: dict, where: str, ctx: Context) -> list[dict]:
         ctx.depth -= 1
 
 
+SCALARS = (bool, int, float, str)
+
+
+def _uniform(values: list, what: str) -> list:
+    """A list parameter as launch_ros takes one: non-empty, every item one scalar type
+    (launch's type check and ``parse_if_substitutions`` refuse a mixed list)."""
+    if not values or not all(type(v) is type(values[0]) and isinstance(v, SCALARS)
+                             for v in values):
+        raise FormatError(f'{what}: a list parameter needs items of one type (bool, int, '
+                          f'float or str), got {short(values)}')
+    return values
+
+
 def _parameter_value(value: Any, what: str, ctx: Context) -> Any:
     """A ``param`` value with launch_ros's meaning (see the module docstring)."""
     if isinstance(value, list):
-        return [_parameter_value(v, what, ctx) for v in value]
-    if isinstance(value, bool) or isinstance(value, (int, float)):
+        return _uniform([_parameter_item(v, what, ctx) for v in value], what)
+    result = _parameter_item(value, what, ctx)
+    return _uniform(result, what) if isinstance(result, list) else result
+
+
+def _parameter_item(value: Any, what: str, ctx: Context) -> Any:
+    """A scalar of a ``param`` value: YAML scalars keep their type, plain text stays text,
+    text with a substitution is substituted and read as YAML (as launch_ros's
+    ``evaluate_parameter_dict`` reads it: a scalar, or a list of one scalar type)."""
+    if isinstance(value, SCALARS) and not isinstance(value, str):
         return value
     if not isinstance(value, str):
         raise FormatError(f'{what}: a parameter value is a scalar or a list of scalars, '
                           f'got {short(value)}')
     parts = parse_template(value)
-    if not has_substitution(parts):
-        return ctx.evaluate(parts)
     text = ctx.evaluate(parts)
+    if not has_substitution(parts) or not text:
+        return text
     try:
         loaded = loads_yaml(text, what)
     except YamlFileError as exc:
         raise FormatError(str(exc)) from None
-    return '' if loaded is None else loaded
+    if not isinstance(loaded, (*SCALARS, list)):
+        raise FormatError(f'{what}: {short(text)} reads as YAML {type(loaded).__name__}, '
+                          'not a scalar or a list of scalars')
+    return loaded
 
 
 def _namespace(text: str) -> str:
@@ -434,20 +286,15 @@ def _node(attrs: dict, where: str, ctx: Context) -> dict:
     if 'output' in attrs and ctx.text(attrs['output'], f'{where}.output') not in OUTPUTS:
         raise FormatError(f'{where}.output must be one of {", ".join(sorted(OUTPUTS))}')
     if 'args' in attrs:
-        node['args'] = shlex.split(ctx.text(attrs['args'], f'{where}.args'))
-    respawn = attrs.get('respawn', False)
-    if not isinstance(respawn, bool):
-        raise FormatError(f'{where}.respawn must be a YAML boolean (true / false; a string '
-                          f'such as "false" is truthy to launch), got {short(respawn)}')
+        node['args'] = command_line(attrs['args'], f'{where}.args', ctx)
+    respawn = ('respawn' in attrs
+               and boolean_text(attrs['respawn'], f'{where}.respawn', ctx))
     node['respawn'] = respawn
     if 'respawn_delay' in attrs or respawn:
         # launch restarts at once without a delay; a node the file does not respawn keeps
         # szn launch's default, for a scene that turns respawn on
-        delay = attrs.get('respawn_delay', 0.0)
-        if not isinstance(delay, float) or not 0 <= delay < float('inf'):
-            raise FormatError(f'{where}.respawn_delay must be a YAML float >= 0 [s] (1.0, '
-                              f'not 1), got {short(delay)}')
-        node['respawn_delay'] = delay
+        node['respawn_delay'] = nonnegative_float(attrs.get('respawn_delay', 0.0),
+                                                  f'{where}.respawn_delay')
     files: list[str] = []
     parameters: dict[str, Any] = {}
     for j, entity in enumerate(_entities(attrs, 'param', where, {'from', 'name', 'value'})):
