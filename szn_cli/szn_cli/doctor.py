@@ -241,7 +241,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of `szn doctor`."""
     parser.add_argument('--data-dir', type=Path, default=None,
                         help='ETH/UCY folder to check (default: $SZN_DATA_DIR, else '
-                             '../shared/datasets/eth_ucy beside the workspace)')
+                             'the splits shipped in data/eth_ucy)')
     parser.add_argument('--json', action='store_true', help='print the results as JSON')
 
 

@@ -19,4 +19,4 @@
     step_on_odometry: false       # lockstep: advance on robot/odom stamps, not a timer (reproducible)
     mocap_match_wait: 2.0         # lockstep: first frame waits for the tracker's subscription, at most [s]
     mocap_wait_for_node: "pedestrian_tracker"   # lockstep: whose subscription; "": anyone's
-    data_dir: ""                  # ETH/UCY folder for replay; empty: $SZN_DATA_DIR or shared/
+    data_dir: ""                  # ETH/UCY folder for replay; empty: $SZN_DATA_DIR or data/eth_ucy

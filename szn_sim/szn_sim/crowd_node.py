@@ -76,8 +76,8 @@ CROWD_PARAMETERS = (
     Param('frame_id', 'world', 'frame of the published poses'),
     Param('max_catch_up', 1.0, 'a clock jump longer than this [s] is skipped, not simulated',
           (1e-3, 1e6)),
-    Param('data_dir', '', 'ETH/UCY folder for replay; empty: $SZN_DATA_DIR, else the shared '
-          'datasets'),
+    Param('data_dir', '', 'ETH/UCY folder for replay; empty: $SZN_DATA_DIR, else the '
+          "workspace's data/eth_ucy"),
     Param('step_on_odometry', False, 'advance on the stamps of robot/odom (a lockstep '
           'bridge: one per simulated state) instead of a timer, so runs are reproducible'),
     Param('mocap_match_wait', 2.0, 'step_on_odometry: hold the first frame until '

@@ -301,10 +301,9 @@ def test_replay_crops_to_the_area_and_thins_to_n(tmp_path) -> None:
         make_crowd('replay', 5, _rng(), robot_visible=False, data_dir=tmp_path / 'none')
 
 
-@pytest.mark.skipif(default_data_dir() is None or
-                    not (default_data_dir() / 'splits.json').is_file(),
-                    reason='the ETH/UCY data is not on this machine')
 def test_replay_of_the_real_univ_test_split() -> None:
+    # the UNIV test split ships in data/eth_ucy: the default folder holds it
+    assert (default_data_dir() / 'splits.json').is_file(), default_data_dir()
     for n in (5, 30):
         crowd = make_crowd('replay', n, _rng(n), Scene.paper(), robot_visible=False)
         assert crowd.source.endswith(('students001.txt', 'students003.txt'))

@@ -13,8 +13,12 @@ def workspace_root() -> Path | None:
     return None
 
 
+# the ETH/UCY splits shipped in the repository (data/eth_ucy/README.md: origin, citations)
+DATA_DIR = Path('data') / 'eth_ucy'
+
+
 def default_data_dir(root: Path | None) -> Path | None:
-    """``SZN_DATA_DIR``, else ``../shared/datasets/eth_ucy`` next to the workspace."""
+    """``SZN_DATA_DIR``, else the ETH/UCY splits the workspace ships (``data/eth_ucy``)."""
     if os.environ.get('SZN_DATA_DIR'):
         return Path(os.environ['SZN_DATA_DIR'])
-    return root.parent / 'shared' / 'datasets' / 'eth_ucy' if root else None
+    return root / DATA_DIR if root else None

@@ -6,7 +6,8 @@ from pathlib import Path
 
 
 def default_data_dir() -> Path:
-    """$SZN_DATA_DIR, else ../shared/datasets/eth_ucy beside the workspace (as szn doctor)."""
+    """$SZN_DATA_DIR, else the workspace's data/eth_ucy (as szn doctor); the current
+    folder stands for the workspace where env.sh was not sourced."""
     from szn_util.workspace import default_data_dir as doctor_default, workspace_root
     return doctor_default(workspace_root() or Path.cwd()) or Path('eth_ucy')
 
@@ -14,7 +15,7 @@ def default_data_dir() -> Path:
 def add_data_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--data-dir', type=Path, default=None,
                         help='ETH/UCY folder with splits.json (default: $SZN_DATA_DIR, else '
-                             '../shared/datasets/eth_ucy beside the workspace)')
+                             'the splits shipped in data/eth_ucy)')
     parser.add_argument('--heldout', default='univ',
                         choices=['eth', 'hotel', 'univ', 'zara1', 'zara2'],
                         help='leave-one-out split: the scene held out for testing')

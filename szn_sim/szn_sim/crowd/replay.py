@@ -29,10 +29,11 @@ HELD_OUT = 'univ'
 SPLIT = 'test'
 
 
-def default_data_dir() -> Path | None:
-    """The ETH/UCY folder ``szn doctor`` checks: $SZN_DATA_DIR or the shared datasets."""
+def default_data_dir() -> Path:
+    """The ETH/UCY folder ``szn doctor`` checks: $SZN_DATA_DIR, else the workspace's
+    data/eth_ucy (the current folder where env.sh was not sourced, as szn eval)."""
     from szn_util.workspace import default_data_dir as doctor_default, workspace_root
-    return doctor_default(workspace_root())
+    return doctor_default(workspace_root() or Path.cwd())
 
 
 class ReplayCrowd(Crowd):
@@ -85,9 +86,6 @@ class ReplayCrowd(Crowd):
     @staticmethod
     def _test_files(data_dir) -> list[Path]:
         root = Path(data_dir) if data_dir else default_data_dir()
-        if root is None:
-            raise ValueError('replay needs the ETH/UCY data: pass data_dir or set '
-                             'SZN_DATA_DIR')
         try:
             return split_files(root, HELD_OUT, SPLIT)
         except DataError as exc:
