@@ -8,4 +8,4 @@ goal: {position: [5.72, 1.18], frame_id: world, tolerance: 0.4}   # [m]
 scenario: hw_crossing
 duration: 40.0                   # [s of simulation time]
 set:
-  crowd_sim: {robot_start: [0.0, 0.0], robot_visible: true}
+  crowd_sim: {robot_visible: true}

@@ -11,4 +11,4 @@ goal: {position: [5.72, 1.18], frame_id: world, tolerance: 0.4}   # [m]
 scenario: hw_oncoming_group
 duration: 40.0                   # [s of simulation time]
 set:
-  crowd_sim: {kind: kinematic, robot_start: [0.0, 0.0], robot_visible: false}
+  crowd_sim: {kind: kinematic, robot_visible: false}

@@ -40,7 +40,7 @@ include:
 set:
   lowlevel_controller: {wait_for_step_command: true}
   crowd_sim: {kind: social_force, n_pedestrians: 30, robot_visible: true, seed: 0,
-              robot_start: [0.0, 0.0], step_on_odometry: true}
+              step_on_odometry: true}
   pedestrian_tracker: {snapshot_wait: 5.0, mocap_queue_depth: 50}
   szn_prediction: {input_wait: 5.0}
   szn_mpc: {goal_tolerance: 0.3, time_budget: 2.0}

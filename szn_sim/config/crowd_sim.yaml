@@ -6,8 +6,8 @@
     scenario: "paper_open_space"  # a path, or a name in szn_sim/config/scenarios
     n_pedestrians: 30             # pedestrians of a random scene (scripted scenarios bring theirs)
     robot_visible: true           # pedestrians react to the robot (replay: never)
-    seed: 0                       # crowd, sampled robot start and noise
-    robot_start: [.nan, .nan]     # [x, y] [m]; NaN: the scenario's, or sampled from seed
+    seed: 0                       # crowd and noise
+    robot_start: [.nan, .nan]     # [x, y] [m]; NaN: where digit_bridge spawns the robot (szn_sim/spawn.py)
     rate: 20.0                    # PoseArray rate [Hz] of the node clock (sim time if use_sim_time)
     crowd_dt: 0.05                # crowd step [s] of the node clock
     position_noise: 0.01          # std of the Gaussian position noise [m]

@@ -45,6 +45,7 @@ from szn_util.stamps import to_ns
 
 from .crowd import CROWD_KINDS, load_scenario, make_crowd
 from .crowd.scene import placement_warnings
+from .spawn import SPAWN_XY
 
 
 def yaw_of(q) -> float:
@@ -59,10 +60,10 @@ CROWD_PARAMETERS = (
     Param('n_pedestrians', 30, 'pedestrians of a random scene (a scripted scenario brings '
           'its own)', (0, 10000)),
     Param('robot_visible', True, 'pedestrians react to the robot (replay: never)'),
-    Param('seed', 0, 'seed of the crowd, the robot start (if sampled) and the noise',
+    Param('seed', 0, 'seed of the crowd and the noise',
           (0, 2 ** 31 - 1)),
     Param('robot_start', [math.nan, math.nan], 'robot start [x, y] for the spawn clearance '
-          "[m]; NaN: the scenario's, or sampled from seed"),
+          "[m]; NaN: where digit_bridge spawns the robot (szn_sim.spawn)"),
     Param('rate', 20.0, 'PoseArray publish rate [Hz] (of the node clock)', (0.1, 1000.0)),
     Param('crowd_dt', 0.05, 'crowd step [s] of the node clock', (1e-3, 1.0)),
     Param('position_noise', 0.01, 'std of the Gaussian noise on each published position [m]',
@@ -111,8 +112,12 @@ class CrowdSimNode(Node):
         scene = load_scenario(scenario)
         if len(start) != 2:
             raise ValueError(f'parameter robot_start must be [x, y], got {list(start)}')
-        if all(math.isfinite(v) for v in start):
-            scene = replace(scene, robot_start=(float(start[0]), float(start[1])))
+        # the robot this crowd surrounds is digit_bridge's: its spawn is the start unless
+        # the parameter names another (a scenario's own or sampled start would put the
+        # crowd around a place where no robot stands)
+        finite = all(math.isfinite(v) for v in start)
+        scene = replace(scene, robot_start=(float(start[0]), float(start[1])) if finite
+                        else SPAWN_XY)
         for warning in placement_warnings(scene):
             self.get_logger().warning(f'scenario {scene.name!r}: {warning}')
         if kind == 'replay' and visible:

@@ -14,6 +14,8 @@ from szn_description.robot import (CONTACT_FORCE_THRESHOLD, FOOT_BODIES, JOINT_N
                                    RobotState, STANDING_HIP_HEIGHT, load_model,
                                    standing_joint_positions)
 
+from .spawn import SPAWN_XY, SPAWN_YAW
+
 
 class DigitSim:
     """MuJoCo physics with a held per-joint torque + PD servo, stepped at the model timestep."""
@@ -40,8 +42,9 @@ class DigitSim:
         """Standing pose, at rest, soles on the ground; commands cleared (damping only)."""
         mujoco.mj_resetData(self.model, self.data)
         q = standing_joint_positions() if joint_positions is None else joint_positions
-        self.data.qpos[:3] = (0.0, 0.0, STANDING_HIP_HEIGHT)
-        self.data.qpos[3:7] = (1.0, 0.0, 0.0, 0.0)
+        self.data.qpos[:3] = (*SPAWN_XY, STANDING_HIP_HEIGHT)
+        # the heading as a quaternion (w, x, y, z) about +z
+        self.data.qpos[3:7] = (np.cos(SPAWN_YAW / 2), 0.0, 0.0, np.sin(SPAWN_YAW / 2))
         self.data.qpos[self._qadr] = q
         mujoco.mj_forward(self.model, self.data)
         self.effort = np.zeros(self.n)

@@ -185,6 +185,22 @@ def test_noise_and_dropout_match_their_parameters(context) -> None:
         node.destroy_node()
 
 
+def test_the_crowd_of_the_world_launch_file_is_built_around_the_bridges_spawn(context) -> None:
+    # world.launch.yaml starts crowd_sim with its parameter file only: its crowd must
+    # surround the robot where digit_bridge stands it, not a start of its own (it was the
+    # paper scenario's sampled (0, 8.28) while the robot stood at (0, 0))
+    from pathlib import Path
+    from szn_sim.digit_sim import DigitSim
+    config = Path(__file__).resolve().parents[1] / 'config' / 'crowd_sim.yaml'
+    node = CrowdSimNode(context=context, cli_args=['--ros-args', '--params-file', str(config)])
+    try:
+        spawn = DigitSim().state().base_pos[:2]
+        assert node.crowd.scene.robot_start == pytest.approx(tuple(spawn), abs=1e-9)
+        assert tuple(spawn) == pytest.approx((0.0, 0.0))
+    finally:
+        node.destroy_node()
+
+
 @pytest.mark.parametrize('params,match', [
     ({'kind': 'walkers'}, 'kind.*not one of'),
     ({'scenario': 'no_such_scene'}, 'unknown scenario'),
