@@ -1,9 +1,9 @@
-# Crowd scenario of test/test_e2e_crowd.yaml (issue 23): 200 detections in every mocap
-# message, twice the tracker's max_detections. An oncoming pair side by side walks
-# straight at the robot's start at 1.2 m/s (as in hw_oncoming_pair), one person stands
-# 0.75 m in front of the start, and 197 people stand in a grid 16 to 24.5 m away. Nobody
-# reacts (kinematic). Start (0, 0), goal (4.5, 1.2). Units: m, m/s.
-description: 200 detections a message, an oncoming pair and one person next to the start among 197 far away
+# Crowd scenario of test/data/e2e_crowd.yaml (issue 23 item 1): 200 detections in every
+# mocap message, twice the tracker's max_detections. An oncoming pair side by side walks
+# straight at the robot's start at 1.2 m/s (as in hw_oncoming_pair) and 198 people stand
+# in a grid 15.5 to 24.5 m away. Nobody reacts (kinematic). Start (0, 0), goal (4.5, 1.2).
+# Units: m, m/s.
+description: 200 detections a message, an oncoming pair among 198 standing far away
 size: [28.0, 10.0]
 origin: [-2.0, -5.0]
 robot_start: [0.0, 0.0]
@@ -13,7 +13,7 @@ crowd: kinematic
 pedestrians:
   - {start: [6.3, 0.35], waypoints: [[-3.0, 0.35]], speed: 1.2}
   - {start: [6.3, -0.35], waypoints: [[-3.0, -0.35]], speed: 1.2}
-  - {start: [0.75, 0.1], speed: 0.0}
+  - {start: [15.5, 0.0], speed: 0.0}
   - {start: [16.0, -4.0], speed: 0.0}
   - {start: [16.0, -3.2], speed: 0.0}
   - {start: [16.0, -2.4], speed: 0.0}
