@@ -61,6 +61,16 @@ def _xy(value, name: str) -> np.ndarray:
     return a
 
 
+def _robot(value, n: int, name: str) -> np.ndarray:
+    """A robot point or velocity as (n, 2) rows: one (2,) for every row, or (n, 2)."""
+    a = np.asarray(value, dtype=float)
+    if a.shape == (n, 2):
+        return a
+    if a.size != 2:
+        raise ValueError(f'{name}: expected (2,) or ({n}, 2), got shape {a.shape}')
+    return np.broadcast_to(a.reshape(2), (n, 2))
+
+
 def closest_approach(rel0, rel_velocity, duration: float) -> tuple[np.ndarray, np.ndarray]:
     """Closest approach of points whose relative position is ``rel0 + rel_velocity t``.
 
@@ -84,6 +94,8 @@ def interval_safety(r0, r1, p0, p1, duration: float, robot_velocity=None,
     ``p1[i]`` ((n, 2), same rows) in ``duration`` seconds. The velocity tested for fault
     is ``robot_velocity`` if given, else (r1 - r0) / duration; ``duration`` 0 evaluates
     the single instant (then give ``robot_velocity``, else the robot counts as standing).
+    ``r0``, ``r1`` and ``robot_velocity`` may also be (n, 2), one robot per row: the
+    fault search (``szn_bench.fault_search``) judges many candidate steps at once.
 
     At fault: f(t) = v_r . rel(t) - fault_speed |rel(t)| > 0 somewhere on the sub-interval
     where |rel(t)| <= radius (rel = pedestrian - robot; f > 0 is the velocity condition
@@ -92,21 +104,21 @@ def interval_safety(r0, r1, p0, p1, duration: float, robot_velocity=None,
     closed form: with s = rel(t) . b, f' = 0 where s |b| / sqrt(s^2 + h^2) = v_r . b /
     fault_speed, h = |rel0 x b|.
     """
-    r0, r1 = np.asarray(r0, float).reshape(2), np.asarray(r1, float).reshape(2)
     p0, p1 = _xy(p0, 'p0'), _xy(p1, 'p1')
     if p0.shape != p1.shape:
         raise ValueError(f'p0 {p0.shape} and p1 {p1.shape} must hold the same rows')
+    n = len(p0)
+    r0, r1 = _robot(r0, n, 'r0'), _robot(r1, n, 'r1')
     if not duration >= 0:
         raise ValueError(f'duration {duration}: expected >= 0 s')
-    n = len(p0)
     if duration > 0:
         b = ((p1 - p0) - (r1 - r0)) / duration
         vr = (r1 - r0) / duration
     else:
         b = np.zeros((n, 2))
-        vr = np.zeros(2)
+        vr = np.zeros((n, 2))
     if robot_velocity is not None:
-        vr = np.asarray(robot_velocity, float).reshape(2)
+        vr = _robot(robot_velocity, n, 'robot_velocity')
     a = p0 - r0
     dist, _ = closest_approach(a, b, duration)
     inside = dist <= radius
@@ -122,11 +134,11 @@ def interval_safety(r0, r1, p0, p1, duration: float, robot_velocity=None,
 
     def f(t: np.ndarray) -> np.ndarray:
         rel = a + b * t[:, None]
-        return rel @ vr - fault_speed * np.linalg.norm(rel, axis=1)
+        return np.einsum('ij,ij->i', rel, vr) - fault_speed * np.linalg.norm(rel, axis=1)
 
     best = np.maximum(f(lo), f(hi))
     if fault_speed > 0:
-        c = (b @ vr) / fault_speed
+        c = np.einsum('ij,ij->i', b, vr) / fault_speed
         h = np.sqrt(np.maximum(aa * bb - ab * ab, 0.0))
         ok = moving & (c * c < bb)
         s = np.where(ok, c * h / np.sqrt(np.where(ok, bb - c * c, 1.0)), 0.0)
@@ -164,6 +176,50 @@ def pairs_by_nearest(p0, p1, gate: float) -> tuple[np.ndarray, np.ndarray]:
     return np.array(i0, int), np.array(i1, int)
 
 
+@dataclass(frozen=True)
+class IntervalPart:
+    """Pedestrians of one interval judged alike: ``where`` 'both' (seen in both frames:
+    moving from ``p0`` to ``p1`` over the interval), 'start' or 'end' (seen in that frame
+    only: judged at its instant alone, ``p0`` = ``p1``). ``rows``: their rows in the
+    first frame ('both', 'start') or the second ('end')."""
+
+    where: str
+    rows: np.ndarray
+    p0: np.ndarray
+    p1: np.ndarray
+
+    def safety(self, r0, r1, duration: float, robot_velocity, radius: float = SAFE_DISTANCE,
+               fault_speed: float = FAULT_SPEED) -> IntervalSafety:
+        """:func:`interval_safety` of these pedestrians and a robot moving from ``r0`` to
+        ``r1`` at ``robot_velocity`` over ``duration`` (each (2,) or one row per
+        pedestrian row)."""
+        if self.where == 'both':
+            return interval_safety(r0, r1, self.p0, self.p1, duration, robot_velocity,
+                                   radius, fault_speed)
+        r = r0 if self.where == 'start' else r1
+        return interval_safety(r, r, self.p0, self.p1, 0.0, robot_velocity, radius,
+                               fault_speed)
+
+
+def interval_parts(p0, p1, pairs=None) -> list[IntervalPart]:
+    """The pedestrians of an interval between two frames (rows of ``p0`` and ``p1``) as
+    the judge evaluates them: those ``pairs`` (i0, i1) make the same pedestrian (default:
+    the same row index, equal row counts) move between their rows; one seen in a single
+    frame is judged at that frame's instant alone."""
+    p0, p1 = _xy(p0, 'p0'), _xy(p1, 'p1')
+    if pairs is None:
+        if len(p0) != len(p1):
+            raise ValueError('frames of different sizes need pairs')
+        pairs = (np.arange(len(p0)), np.arange(len(p1)))
+    i0, i1 = (np.asarray(i, int) for i in pairs)
+    parts = [IntervalPart('both', i0, p0[i0], p1[i1])]
+    for where, p, rows in (('start', p0, i0), ('end', p1, i1)):
+        alone = np.setdiff1d(np.arange(len(p)), rows)
+        if len(alone):
+            parts.append(IntervalPart(where, alone, p[alone], p[alone]))
+    return parts
+
+
 @dataclass
 class SafetyLog:
     """Accumulates interval metrics over a run, by walking step."""
@@ -184,22 +240,11 @@ class SafetyLog:
         frame's instant alone.
         """
         r0, r1 = np.asarray(r0, float).reshape(2), np.asarray(r1, float).reshape(2)
-        p0, p1 = _xy(p0, 'p0'), _xy(p1, 'p1')
-        if pairs is None:
-            if len(p0) != len(p1):
-                raise ValueError('frames of different sizes need pairs')
-            pairs = (np.arange(len(p0)), np.arange(len(p1)))
-        i0, i1 = (np.asarray(i, int) for i in pairs)
         vr = (r1 - r0) / duration if duration > 0 else np.zeros(2)
         if robot_velocity is not None:
             vr = np.asarray(robot_velocity, float).reshape(2)
-        parts = [interval_safety(r0, r1, p0[i0], p1[i1], duration, vr, self.radius,
-                                 self.fault_speed)]
-        for p, r, rows in ((p0, r0, i0), (p1, r1, i1)):
-            alone = np.setdiff1d(np.arange(len(p)), rows)
-            if len(alone):
-                parts.append(interval_safety(r, r, p[alone], p[alone], 0.0, vr,
-                                             self.radius, self.fault_speed))
+        parts = [part.safety(r0, r1, duration, vr, self.radius, self.fault_speed)
+                 for part in interval_parts(p0, p1, pairs)]
         for part in parts:
             self.min_distance = min(self.min_distance, part.min_distance)
             if part.at_fault.any():
