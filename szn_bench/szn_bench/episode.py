@@ -28,7 +28,9 @@ import numpy as np
 from szn_bench import safety
 from szn_bench.robot_model import CrowdFrame, RobotModel, crowd_between
 from szn_bench.rom_robots import LipRobot, OrcaRobot, StraightWalker
-from szn_bench.trial import GOAL_RADIUS, HISTORY, MPC_DEFAULTS, TrialResult, TrialSpec
+from szn_bench.oracle import check_oracle, OraclePredictor
+from szn_bench.trial import CrowdSnapshot, FAULT_HISTORY, FaultWindow, GOAL_RADIUS, HISTORY, \
+    MPC_DEFAULTS, TrialResult, TrialSpec
 from szn_planner import pipeline
 from szn_planner.lip import LipParams, foot_positions
 from szn_planner.model_error import load_model_error_gp
@@ -38,6 +40,11 @@ from szn_planner.networks.weights import load_weights
 from szn_planner.onboard import OnboardPipeline
 from szn_planner.prediction import TrackInput
 from szn_util.stance import LEFT
+
+
+# a FaultWindow keeps the pedestrians this close to the robot at the at-fault step's start
+# (the robot moves at most 4 steps of ~0.3 m in the window, a person ~1 m per step) [m]
+WINDOW_RADIUS = 6.0
 
 
 @lru_cache(maxsize=None)
@@ -149,21 +156,23 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None,
     goal = np.asarray(scene.robot_goal, dtype=float)
     start = [float(c) for c in scene.robot_start]
     robot = robot or rom_robot(spec, lip, start, goal)
+    world = _CrowdTrack(crowd)
     loop = step_loop_for(spec, lip)
     onboard = None
     if loop is not None:
         loop.set_goal(goal)
-        onboard = OnboardPipeline(pipeline.load_predictor(spec.prediction_values(), T), loop)
+        onboard = OnboardPipeline(predictor_for(spec, T, world), loop)
     res = robot.result_type(spec=spec.record(), reached=False, steps=0, start=start,
                             goal=goal.tolist())
     params = {**MPC_DEFAULTS, **spec.mpc}
     personal_space = params['personal_space_a'], params['personal_space_b']
-    world = _CrowdTrack(crowd)
     log: list[dict[int, np.ndarray]] = []      # the crowd at each touchdown
+    touchdowns: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []   # state, ids, positions
     td = robot.start()
     while td is not None:
         q, xy = td.step_index, td.position
         ids, positions = world.at(td.tick)
+        touchdowns.append((td.touchdown.state.as_array(), ids, positions))
         if q >= 1:                # the step that ended here
             res.steps = q
             res.speeds.append(td.step_speed)
@@ -199,8 +208,49 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None,
     res.at_fault_intrusions = safety_log.at_fault_intrusions
     res.passive_intrusions = safety_log.passive_intrusions
     res.freezing_steps = safety.freezing_steps(res.speeds)  # the loop ends at the goal
+    if spec.fault_windows:
+        res.fault_windows = [fault_window(touchdowns, s, T)
+                             for s in sorted(safety_log.at_fault_steps)
+                             if s + 1 < len(touchdowns)]
     robot.finish(res)
     return res
+
+
+def predictor_for(spec: TrialSpec, step_duration: float, world: '_CrowdTrack'):
+    """The pedestrian predictor of a trial: szn_prediction's PPN (``spec.predictor``
+    'ppn') or the crowd's true future ('oracle', :mod:`szn_bench.oracle`)."""
+    values = spec.prediction_values()
+    if spec.predictor == 'ppn':
+        return pipeline.load_predictor(values, step_duration)
+    check_oracle(spec.planner, spec.visible, spec.crowd)
+    live = pipeline.predictor_settings(values)
+    return OraclePredictor(lambda: world.crowd, step_duration, live.sensory_radius,
+                           live.max_pedestrians)
+
+
+def fault_window(touchdowns, step: int, step_duration: float,
+                 radius: float = WINDOW_RADIUS) -> FaultWindow:
+    """The :class:`FaultWindow` of at-fault step ``step`` from the (state, ids,
+    positions) of every touchdown: the pedestrians within ``radius`` of the robot at the
+    step's start at any of the window's touchdowns."""
+    first = max(0, step - FAULT_HISTORY)
+    rows = touchdowns[first:step + 2]
+    centre = rows[step - first][0][:2]
+    near = set()
+    for _, ids, positions in rows:
+        close = np.linalg.norm(positions - centre, axis=1) <= radius
+        near.update(ids[close].tolist())
+    crowd = [CrowdSnapshot([int(i) for i in ids if i in near],
+                           [p.tolist() for i, p in zip(ids, positions) if i in near])
+             for _, ids, positions in rows]
+    (x0, ids0, p0), (x1, ids1, p1) = touchdowns[step], touchdowns[step + 1]
+    parts = safety.interval_parts(p0, p1, safety.pairs_by_id(ids0, ids1))
+    at_fault = set()
+    for part in parts:
+        hit = part.rows[part.safety(x0[:2], x1[:2], step_duration,
+                                    (x1[:2] - x0[:2]) / step_duration).at_fault]
+        at_fault.update((ids1 if part.where == 'end' else ids0)[hit].tolist())
+    return FaultWindow(step, first, [r[0].tolist() for r in rows], crowd, sorted(at_fault))
 
 
 def trial_scene(spec: TrialSpec):

@@ -17,6 +17,8 @@ PLANNERS = ('decoupled', 'coupled', 'dcbf', 'decoupled_nosocial', 'decoupled_nos
 SAFE_DISTANCE = safety.SAFE_DISTANCE   # d of navigation safety (= DCBF r) [m]
 GOAL_RADIUS = 1.0          # success: CoM within this of the goal [m]
 HISTORY = 8
+PREDICTORS = ('ppn', 'oracle')
+FAULT_HISTORY = 3          # touchdowns before an at-fault step a FaultWindow starts at
 # the nodes' parameter defaults (szn_planner.pipeline's tables): what a trial runs unless
 # its spec says otherwise
 MPC_DEFAULTS = pipeline.defaults(pipeline.MPC_PARAMETERS)
@@ -52,13 +54,24 @@ class TrialSpec:
     orca_radius: float = 0.5       # ... and its radius (pedestrians: 0.3) [m]
     scenario: str = ''             # a scene name or path (szn_sim.crowd); '' the paper's
     prediction: dict = field(default_factory=dict)     # other szn_prediction parameters
+    # the pedestrian sets the planner avoids: 'ppn' (szn_prediction's) or 'oracle' (the
+    # crowd's true future, szn_bench.oracle)
+    predictor: str = 'ppn'
+    fault_windows: bool = False    # record a FaultWindow of every at-fault step
+
+    def __post_init__(self) -> None:
+        if self.predictor not in PREDICTORS:
+            raise ValueError(f'predictor {self.predictor!r}: choose from '
+                             f'{", ".join(PREDICTORS)}')
 
     def record(self) -> dict:
         """The spec as a trial's result records it: its fields, ``prediction`` only when
-        it holds values (the records of trials without keep their earlier form)."""
+        it holds values, ``predictor`` when it is not PPN and ``fault_windows`` when set
+        (the records of trials without keep their earlier form)."""
         d = asdict(self)
-        if not d['prediction']:
-            del d['prediction']
+        for name, plain in (('prediction', {}), ('predictor', 'ppn'), ('fault_windows', False)):
+            if d[name] == plain:
+                del d[name]
         return d
 
     def mpc_values(self) -> dict:
@@ -71,6 +84,28 @@ class TrialSpec:
     def prediction_values(self) -> dict:
         """The ``szn_prediction`` parameter values of the trial (the rest: the defaults)."""
         return {**self.prediction, 'calibration_coverage': self.set_coverage}
+
+
+@dataclass
+class CrowdSnapshot:
+    """The pedestrians at one touchdown: stable ids and positions (scene frame) [m]."""
+
+    ids: list[int]
+    positions: list[list[float]]
+
+
+@dataclass
+class FaultWindow:
+    """What the fault decomposition (``szn_bench.fault_report``) needs of one at-fault
+    step ``step``: the robot's true LIP state (x, y, v, theta, vl) and the crowd near it
+    at touchdowns ``first`` .. ``step`` + 1 (``first`` = ``step`` - FAULT_HISTORY, or 0),
+    and the ids of the pedestrians the step intruded on at fault."""
+
+    step: int
+    first: int
+    states: list[list[float]]
+    crowd: list[CrowdSnapshot]
+    pedestrians: list[int]
 
 
 @dataclass
@@ -94,6 +129,7 @@ class TrialResult:
     social_metric: list = field(default_factory=list)   # ESN-path deviation per step
     path_length: float = 0.0
     frames: list = field(default_factory=list)
+    fault_windows: list[FaultWindow] = field(default_factory=list)   # spec.fault_windows
 
     def record_plan(self, plan) -> None:
         """One solve's outcome: its time, status, fallback and, for an optimal SZN plan,
