@@ -171,6 +171,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--seed', type=int, default=0, help='seed of trial 0')
     parser.add_argument('--jobs', type=int, default=1, help='trials in parallel processes')
     parser.add_argument('--json', type=Path, default=None, help='write metrics and trials')
+    parser.add_argument('--predictor', default='ppn', choices=['ppn', 'oracle'],
+                        help="the sets the MPC planners avoid: 'ppn' (szn_prediction's) or "
+                             "'oracle' (the pedestrians' true future, grown by the tracker's "
+                             'noise; needs a crowd that does not react to the robot)')
+    parser.add_argument('--fault-report', type=Path, default=None, metavar='FILE.json',
+                        help='decompose every at-fault step (unavoidable within the '
+                             'envelope / avoided by the oracle / the rest; reruns the trials '
+                             'with one with --predictor oracle) and write it here')
     parser.add_argument('--plots', type=Path, default=None,
                         help='folder for the 4-panel figure and a storyboard')
 
@@ -270,17 +278,15 @@ def _run(spec, robot_model: str = 'rom'):
 def run(args: argparse.Namespace) -> int:
     import os
     os.environ.setdefault('OMP_NUM_THREADS', '1')
-    from concurrent.futures import ProcessPoolExecutor
     from functools import partial
-
-    from tqdm import tqdm
 
     from szn_planner.threads import one_blas_thread
 
     from szn_sim.crowd import load_scenario, NON_REACTIVE
 
     from .trial import MPC_DEFAULTS, PLANNERS, PREDICTION_DEFAULTS, TrialSpec
-    from .summary import four_panel, social_violins, storyboard, summarize
+    from .parallel import parallel_map
+    from .summary import four_panel, print_table, social_violins, storyboard, summarize
 
     planners = [p.strip() for p in args.planners.split(',') if p.strip()]
     bad = [p for p in planners if p not in PLANNERS]
@@ -341,27 +347,28 @@ def run(args: argparse.Namespace) -> int:
               file=sys.stderr)
         return 2
     visible = not args.invisible and crowd not in NON_REACTIVE
+    try:
+        from .fault_report import check_options
+        check_options(planners, args.predictor, args.fault_report is not None,
+                      args.robot_model, visible, crowd)
+    except ValueError as err:
+        print(f'szn bench: {err}', file=sys.stderr)
+        return 2
     one_blas_thread()
     specs = [TrialSpec(p, crowd, args.pedestrians, visible, args.seed + i,
                        args.max_steps, crowd_params=params, on_infeasible=args.on_infeasible,
                        model_error_gp=args.model_error_gp, time_budget=time_budget, mpc=mpc,
                        set_coverage=args.set_coverage, orca_max_speed=args.orca_max_speed,
                        orca_radius=args.orca_radius, step_length=args.step_length,
-                       robot=args.robot, scenario=args.scenario, prediction=prediction)
+                       robot=args.robot, scenario=args.scenario, prediction=prediction,
+                       predictor=args.predictor, fault_windows=args.fault_report is not None)
              for p in planners for i in range(args.trials)]
     results: dict[str, list] = {p: [] for p in planners}
-    # a bar redrawn every 0.1 s fills a log file with thousands of lines
-    bar = dict(desc='trials', unit='trial', mininterval=0.1 if sys.stderr.isatty() else 30.0)
     try:
-        if args.jobs == 1:
-            for spec in tqdm(specs, **bar):
-                results[spec.planner].append(_run(spec, args.robot_model))
-        else:
-            trial = partial(_run, robot_model=args.robot_model)
-            with ProcessPoolExecutor(args.jobs, initializer=one_blas_thread) as pool:
-                for spec, res in tqdm(zip(specs, pool.map(trial, specs)), total=len(specs),
-                                      **bar):
-                    results[spec.planner].append(res)
+        done = parallel_map(partial(_run, robot_model=args.robot_model), specs, args.jobs,
+                            'trials', 'trial')
+        for spec, res in zip(specs, done):
+            results[spec.planner].append(res)
     except (ImportError, FileNotFoundError, ValueError) as err:
         print(f'szn bench: {err}', file=sys.stderr)
         return 1
@@ -377,27 +384,12 @@ def run(args: argparse.Namespace) -> int:
                     if 'orca' in planners else ''))
     if args.robot_model != 'rom':
         condition += f', robot model {args.robot_model}'
+    if args.predictor != 'ppn':
+        condition += f', predictor {args.predictor}'
     if args.set:
         condition += ', ' + ', '.join(args.set)
     summary = {p: summarize(results[p]) for p in planners}
-    falls = any('fall_rate' in s for s in summary.values())
-    print(f'\n{condition}, {args.trials} trials')
-    print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
-          f'{"p99":>8s} {"safe":>5s} {"min d":>6s} {"at-fault":>8s} {"freeze":>6s} '
-          f'{"fallb":>5s} {"social":>7s}' + (f' {"falls":>5s}' if falls else ''))
-    for p, s in summary.items():
-        st, so = s['steps_to_goal'], s['solve_time_s']
-        fb = s['fallback_rate']
-        print(f'{p:20s} {s["success_rate"]:7.0%} {st.get("median", float("nan")):6.1f} '
-              f'{s["velocity"].get("median", float("nan")):6.2f} '
-              f'{so.get("median", float("nan")) * 1e3:8.1f}ms '
-              f'{so.get("p99", float("nan")) * 1e3:6.1f}ms {s["safe_rate"]:5.0%} '
-              f'{s["min_distance_m"].get("median", float("nan")):6.2f} '
-              f'{s["at_fault_rate"]:8.0%} '
-              f'{s["freezing_steps_per_trial"].get("mean", float("nan")):6.1f} '
-              + (f'{"-":>5s} ' if fb is None else f'{fb:5.0%} ')
-              + f'{s["social_metric"].get("mean", float("nan")):7.3f}'
-              + (f' {s.get("fall_rate", 0.0):5.0%}' if falls else ''))
+    print_table(summary, f'{condition}, {args.trials} trials')
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(
@@ -406,6 +398,11 @@ def run(args: argparse.Namespace) -> int:
              'summary': summary,
              'trials': {p: [t.to_json() for t in results[p]] for p in planners}}, indent=1))
         print(f'wrote {args.json}')
+    if args.fault_report:
+        from .fault_report import report_bench
+        report_bench(specs, [r for p in planners for r in results[p]],
+                     f'{condition}, {args.trials} trials', args.jobs, args.fault_report,
+                     args.plots)
     if args.plots:
         args.plots.mkdir(parents=True, exist_ok=True)
         four_panel(results, args.plots / 'benchmark.png', condition)

@@ -65,6 +65,28 @@ def summarize(trials: list[TrialResult]) -> dict:
     return out
 
 
+def print_table(summary: dict[str, dict], title: str) -> None:
+    """The `szn bench` table: one row of :func:`summarize`'s metrics per planner."""
+    falls = any('fall_rate' in s for s in summary.values())
+    print(f'\n{title}')
+    print(f'{"planner":20s} {"success":>7s} {"steps":>6s} {"v med":>6s} {"solve med":>10s} '
+          f'{"p99":>8s} {"safe":>5s} {"min d":>6s} {"at-fault":>8s} {"freeze":>6s} '
+          f'{"fallb":>5s} {"social":>7s}' + (f' {"falls":>5s}' if falls else ''))
+    for p, s in summary.items():
+        st, so = s['steps_to_goal'], s['solve_time_s']
+        fb = s['fallback_rate']
+        print(f'{p:20s} {s["success_rate"]:7.0%} {st.get("median", float("nan")):6.1f} '
+              f'{s["velocity"].get("median", float("nan")):6.2f} '
+              f'{so.get("median", float("nan")) * 1e3:8.1f}ms '
+              f'{so.get("p99", float("nan")) * 1e3:6.1f}ms {s["safe_rate"]:5.0%} '
+              f'{s["min_distance_m"].get("median", float("nan")):6.2f} '
+              f'{s["at_fault_rate"]:8.0%} '
+              f'{s["freezing_steps_per_trial"].get("mean", float("nan")):6.1f} '
+              + (f'{"-":>5s} ' if fb is None else f'{fb:5.0%} ')
+              + f'{s["social_metric"].get("mean", float("nan")):7.3f}'
+              + (f' {s.get("fall_rate", 0.0):5.0%}' if falls else ''))
+
+
 def four_panel(results: dict[str, list[TrialResult]], path: Path, title: str) -> None:
     """Velocity, steps to goal, solve frequency and minimum distance per planner."""
     import matplotlib
