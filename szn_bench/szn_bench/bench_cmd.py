@@ -42,6 +42,10 @@ every command held to the robot envelope
 as the lowlevel_controller holds it; the table then shows the falls (a fall ends a trial,
 neither safe nor reached). Only the MPC planners run there.
 
+--predictor oracle gives the MPC planners the crowd's true future as the sets (a crowd that
+does not react to the robot only); --fault-report FILE.json splits every at-fault step into
+unavoidable within the envelope / avoided by the oracle / the rest (szn_bench.fault_report).
+
 Examples:
   szn bench                                   # 20 trials, 30 pedestrians, social force
   szn bench --trials 200 --jobs 2 --json out/bench.json --plots out/bench
@@ -49,6 +53,7 @@ Examples:
   szn bench --scenario hw_oncoming_pair --trials 5 --planners decoupled,dcbf
   szn bench --robot-model mujoco --planners decoupled --trials 20
   szn bench --set szn_mpc.horizon=5 --set szn_prediction.sensory_radius=5.0
+  szn bench --crowd replay --planners decoupled,dcbf --fault-report out/faults.json
 """
 from __future__ import annotations
 

@@ -13,6 +13,13 @@ the nodes' parameter defaults (``szn_planner.pipeline``); the floors (blind walk
 robot) are ROM robots that walk by themselves, acting on the present without the planner's
 one-step delay.
 
+The predictor is the trial's (``TrialSpec.predictor``): PPN from the ``szn_prediction``
+parameters, as the node runs it, or the oracle (``szn_bench.oracle``: the non-reactive
+crowd's true future as the sets, in PPN's place in the same pipeline). With
+``TrialSpec.fault_windows`` the result keeps a :class:`~szn_bench.trial.FaultWindow` of
+every at-fault step (the robot's states and the crowd near it from 3 touchdowns before),
+what ``szn bench --fault-report`` decomposes.
+
 Robot models: the ROM robots (``szn_bench.rom_robots``: the planner's LIP with the robot
 profile's bounds, and the floors) and the MuJoCo robot with the ALIP low level
 (``szn_bench.mujoco_trial``). Each judges safety at its own resolution (``judge``).

@@ -20,6 +20,7 @@ and the ROM robot; so does the report.
 from __future__ import annotations
 
 import json
+import textwrap
 import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -214,7 +215,7 @@ def plot_report(report: FaultReport, path: Path) -> None:
         ax.barh(names, n, left=left, color=colour, label=labels[c])
         left = [a + b for a, b in zip(left, n)]
     ax.set_xlabel('at-fault steps')
-    ax.set_title(report.condition, fontsize=7)
+    ax.set_title('\n'.join(textwrap.wrap(report.condition, 110)), fontsize=7)
     ax.legend(fontsize=7, loc='lower right')
     fig.tight_layout()
     fig.savefig(path, dpi=120)

@@ -224,3 +224,30 @@ def replay_escape(lip: LipParams, x0, controls, crowd: list[CrowdSnapshot]) -> n
                                           lip.step_duration)[0]))
         x = xn
     return np.array(faults)
+
+
+def sample_escape(lip: LipParams, x0, crowd: list[CrowdSnapshot], n: int = 20_000,
+                  seed: int = 0) -> SearchResult:
+    """The grid's check: ``n`` random step sequences from ``x0`` through ``crowd``, each
+    control uniform in its step's feasible box (half of them pushed to the box's corners,
+    where escapes tend to lie); an escape if one has no at-fault step. Finds what falls
+    between :func:`find_escape`'s grid points, with no guarantee either."""
+    rng = np.random.default_rng(seed)
+    X = np.repeat(np.asarray(x0, float).reshape(1, 5), n, 0)
+    U = np.zeros((n, 0, 3))
+    alive = np.ones(n, bool)
+    b = lip.heading_change_bound
+    for j in range(len(crowd) - 1):
+        (f_lo, f_hi), (l_lo, l_hi) = control_ranges(lip, X[:, 2], X[:, 4], xp=np)
+        a = rng.uniform(size=(n, 3))
+        corner = rng.uniform(size=n) < 0.5
+        a[corner] = np.round(a[corner])
+        u = np.stack([f_lo + a[:, 0] * (f_hi - f_lo), (2 * a[:, 1] - 1) * b,
+                      l_lo + a[:, 2] * (l_hi - l_lo)], 1)
+        Xn = np.stack(step(lip, X.T, u.T, math=np), 1)
+        alive &= ~at_fault_steps(X[:, :2], Xn[:, :2], crowd[j], crowd[j + 1],
+                                 lip.step_duration)
+        X, U = Xn, np.concatenate([U, u[:, None]], 1)
+    hit = np.flatnonzero(alive)
+    return SearchResult(bool(len(hit)), U[hit[0]].tolist() if len(hit) else [],
+                        n * (len(crowd) - 1))

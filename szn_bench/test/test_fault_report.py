@@ -7,7 +7,8 @@ import pytest
 
 from szn_bench.episode import run_trial
 from szn_bench.fault_report import decompose
-from szn_bench.fault_search import at_fault_steps, find_escape, replay_escape
+from szn_bench.fault_search import at_fault_steps, find_escape, replay_escape, \
+    sample_escape
 from szn_bench.oracle import check_oracle, OraclePredictor, tracker_noise
 from szn_bench.trial import CrowdSnapshot, TrialSpec
 from szn_planner import pipeline
@@ -74,6 +75,7 @@ def test_a_robot_that_cannot_stop_in_time_is_unavoidably_at_fault() -> None:
     crowd = _rails(1.3, 1.3, 2)
     res = find_escape(lip, x0, crowd)
     assert not res.avoidable and not res.escape and res.candidates > 0
+    assert not sample_escape(lip, x0, crowd, n=2000).avoidable
     # random sequences inside the bounds agree: every one is at fault in some step
     rng = np.random.default_rng(0)
     for _ in range(300):
@@ -103,6 +105,8 @@ def test_an_escape_is_found_and_replays_without_fault(robot, gap) -> None:
     res = find_escape(lip, x0, crowd)
     assert res.avoidable and len(res.escape) == 3
     assert not replay_escape(lip, x0, res.escape, crowd).any()
+    sampled = sample_escape(lip, x0, crowd, n=2000)      # the grid's check finds one too
+    assert sampled.avoidable and not replay_escape(lip, x0, sampled.escape, crowd).any()
 
 
 def test_the_report_classifies_the_head_on_scene(tmp_path) -> None:
