@@ -60,8 +60,9 @@ def test_the_shipped_paper_scene_parses_with_the_paper_goal() -> None:
     hw = load(LAUNCH_DIR / 'hw_stationary_and_approaching.yaml')
     assert (hw.goal.x, hw.goal.y) == (5.72, 1.18)
     assert hw.scenario == 'hw_stationary_and_approaching'
-    # extends keeps the base's nodes and adds the set parameters
-    assert hw.node('crowd_sim').parameters['robot_start'] == [0.0, 0.0]
+    # extends keeps the base's nodes and adds the set parameters (no robot_start: the
+    # crowd is built around the bridge's spawn)
+    assert 'robot_start' not in hw.node('crowd_sim').parameters
     assert hw.node('crowd_sim').parameters['kind'] == 'social_force'
 
 
@@ -72,7 +73,9 @@ def test_the_oncoming_scenes_run_the_non_reactive_crowd(scene: str) -> None:
     assert spec.scenario == scene and (spec.goal.x, spec.goal.y) == (5.72, 1.18)
     crowd = spec.node('crowd_sim').parameters
     assert crowd['kind'] == 'kinematic' and crowd['robot_visible'] is False
-    assert crowd['robot_start'] == [0.0, 0.0]
+    # the crowd is built around the bridge's spawn (crowd_sim's robot_start NaN): one
+    # source of truth for the start, not a copy in each scene
+    assert 'robot_start' not in crowd
     scenario = LAUNCH_DIR.parents[1] / 'szn_sim' / 'config' / 'scenarios' / f'{scene}.yaml'
     assert 'crowd: kinematic' in scenario.read_text()
 

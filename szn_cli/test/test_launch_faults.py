@@ -116,16 +116,20 @@ def test_goal_option_from_the_command_line() -> None:
     assert '3 the robot fell' in help_text and '--goal X,Y' in help_text
 
 
-def test_print_gives_command_lines_a_shell_reads_back() -> None:
+def test_print_gives_command_lines_a_shell_reads_back(tmp_path: Path) -> None:
     import shlex
-    proc = subprocess.run([sys.executable, '-m', 'szn_cli.main', 'launch', 'paper_scene',
+    scene = tmp_path / 'spaces.yaml'
+    scene.write_text('description: a value with a space\nnodes:\n  - {package: szn_sim, '
+                     "executable: crowd_sim, parameters: {robot_start: [1.0, 2.0], "
+                     "frame_id: 'my world'}}\n")
+    proc = subprocess.run([sys.executable, '-m', 'szn_cli.main', 'launch', str(scene),
                            '--print'], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0, proc.stderr
     crowd = next(line for line in proc.stdout.splitlines() if line.startswith('crowd_sim: '))
     argv = shlex.split(crowd.split(': ', 1)[1])
     # a value with a space is one word (it used to print unquoted: two words in a shell)
-    assert 'robot_start:=[0.0, 0.0]' in argv, argv
-    assert argv[argv.index('robot_start:=[0.0, 0.0]') - 1] == '-p'
+    for value in ('robot_start:=[1.0, 2.0]', 'frame_id:="my world"'):
+        assert value in argv and argv[argv.index(value) - 1] == '-p', argv
 
 
 def test_the_shipped_launch_files_record_where_the_robot_was_and_its_status() -> None:
