@@ -8,7 +8,7 @@
     z_mode: "zero"            # "zero": mean prediction; "sampled": z ~ N(0, I)
     seed: 0                   # seed of the latent samples in sampled mode
     min_valid_history: 4      # fewer observed samples in their last 8: too young for PPN
-    young_track_radius: 4.0   # young tracks this near: conservative sets; farther: skipped [m]
+    young_track_radius: 1.5   # young tracks this near: conservative sets; farther: skipped [m]
     young_track_speed: 1.4    # the conservative sets grow at this walking speed [m/s]
     young_track_margin: 0.1   # plus this position error [m]
     calibration_coverage: 0.9 # online calibration of the first sets; 0: PPN's sets as they are

@@ -161,8 +161,11 @@ class PredictorSettings:
                         live=True)
     min_valid_history: int = param(4, 'tracks with fewer observed (not filled) samples in '
                                    'their last 8 are too young for PPN', (1, 8), live=True)
+    # 1.5 m: someone who can reach the robot's personal space within a step or two. With
+    # the whole sensory radius (4 m) every person entering it blocked the robot with sets
+    # up to 4.6 m wide for 1.6 s: the demo took 43.3 s instead of 24.7 s, 19 % fallbacks
     young_track_radius: float = param(
-        4.0, 'a track too young for PPN within this of the robot gets a conservative '
+        1.5, 'a track too young for PPN within this of the robot gets a conservative '
         'prediction (standing, may walk off at young_track_speed), farther ones are '
         'skipped; 0: skip them all [m]', (0.0, 100.0), live=True)
     young_track_speed: float = param(1.4, "the conservative prediction's walking speed: set "

@@ -64,7 +64,7 @@ def conservative_sets(position, speed: float, margin: float, step_duration: floa
 class YoungTracks:
     """How tracks too young for PPN are predicted (:func:`conservative_sets`)."""
 
-    radius: float = 4.0        # within this of the robot: conservative sets; else skipped [m]
+    radius: float = 1.5        # within this of the robot: conservative sets; else skipped [m]
     speed: float = 1.4         # walking speed the sets grow at [m/s]
     margin: float = 0.1        # added to every set's radius: the track's position error [m]
 
