@@ -192,8 +192,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None,
                 res.reached = True
         if res.reached or q >= spec.max_steps:
             if spec.keep_frames:
-                res.frames.append(frame(td.touchdown.state.as_array(), None,
-                                        _Positions(positions), None))
+                res.frames.append(frame(td.touchdown.state.as_array(), None, positions, None))
             break
         log.append(dict(zip(ids.tolist(), positions)))
         plan = peds = command = None
@@ -205,8 +204,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None,
             plan, peds, command = result.plan, result.pedestrians, result.command
             res.record_plan(plan)
         if spec.keep_frames:      # robot, crowd and plan at this instant
-            res.frames.append(frame(td.touchdown.state.as_array(), plan,
-                                    _Positions(positions), peds))
+            res.frames.append(frame(td.touchdown.state.as_array(), plan, positions, peds))
         motion = robot.step(command, crowd)
         world.advance(motion)
         td = motion.touchdown
@@ -276,16 +274,10 @@ def trial_scene(spec: TrialSpec):
     return scene, crowd
 
 
-class _Positions:
-    """A crowd's positions as :func:`frame` reads them."""
-
-    def __init__(self, positions: np.ndarray) -> None:
-        self.positions = positions
-
-
-def frame(x, plan, crowd, peds) -> dict:
-    """What the storyboard draws of one step (before the crowd moves)."""
-    f = {'robot': x.tolist(), 'pedestrians': crowd.positions.tolist()}
+def frame(x, plan, positions: np.ndarray, peds) -> dict:
+    """What the storyboard draws of one step (before the crowd moves): the robot's state
+    ``x``, the pedestrians' ``positions``, the plan and the prediction."""
+    f = {'robot': x.tolist(), 'pedestrians': positions.tolist()}
     if peds is not None and len(peds):   # PPN's set for the end of the first step
         f['ped_centers'] = peds.centers[:, 0].tolist()
         f['ped_generators'] = peds.generators[:, 0].tolist()
