@@ -65,8 +65,12 @@ def test_a_crowd_of_200_is_tracked_near_the_robot_and_the_pair_avoided(crowd_run
     dropped = [m for m in topics['/perception/pedestrian_tracks'] if sec(m.header.stamp) > 1]
     assert dropped and all(m.dropped_detections > 0 and m.dropped_detections % 100 == 0
                            and m.nearest_dropped_distance > 11.0 for m in dropped)
-    # farther than the planner's dropped_detection_radius (5 m): no stale perception
-    assert not any('untracked' in st.message for st in topics['/planner/status'])
+    # farther than the planner's dropped_detection_radius (5 m): no stale perception once
+    # the tracker knows where the robot is (a mocap message before the first robot pose
+    # leaves it not knowing which rows are near: stale, rightly, in the first second)
+    untracked = [st for st in topics['/planner/status'] if 'untracked' in st.message]
+    assert all('no robot position' in st.message and sec(st.header.stamp) <= 1.0
+               for st in untracked), [(sec(st.header.stamp), st.message) for st in untracked]
 
 
 def test_a_person_next_to_the_start_is_planned_around_from_the_first_touchdown(

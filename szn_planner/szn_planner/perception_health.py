@@ -138,9 +138,11 @@ class PerceptionMonitor:
                            f'newest detection {age:.2f} s old (limit {lim.max_age:g} s)')
         if report.dropped_detections and \
                 not report.nearest_dropped > lim.dropped_detection_radius:
+            where = (f'the nearest {report.nearest_dropped:.1f} m from the robot (limit '
+                     f'{lim.dropped_detection_radius:g} m)' if report.nearest_dropped > 0
+                     else "which ones unknown: the tracker had no robot position")
             reasons.append(f'the tracker left {report.dropped_detections} detections '
-                           f'untracked, the nearest {report.nearest_dropped:.1f} m from the '
-                           f'robot (limit {lim.dropped_detection_radius:g} m)')
+                           f'untracked, {where}')
         if self._vanished_at is not None:
             since = report.time - self._vanished_at
             effective = max(effective, lim.max_age + since)

@@ -94,8 +94,9 @@ def test_detections_the_tracker_left_out_near_the_robot_make_perception_stale() 
         in h.message and 'tracker: bad input since last report: bursts' in h.message
     # the robot's position was unknown to the tracker (0), or the distance is not finite
     for nearest in (0.0, math.nan):
-        assert m.assess(PerceptionReport(0.8, 0.01, 2, dropped_detections=1,
-                                         nearest_dropped=nearest)).stale
+        h = m.assess(PerceptionReport(0.8, 0.01, 2, dropped_detections=1,
+                                      nearest_dropped=nearest))
+        assert h.stale and 'the tracker had no robot position' in h.message, h.message
     assert not m.assess(PerceptionReport(1.2, 0.01, 2)).stale       # nothing dropped
 
 
