@@ -56,6 +56,18 @@ def test_a_short_mujoco_trial_walks_toward_the_goal_within_the_envelope() -> Non
     assert res.to_json()['fell'] is False
 
 
+def test_the_planners_commands_never_trigger_the_low_levels_guard() -> None:
+    # planner and low level on the shipped envelope: the planner plans from the robot's
+    # measured touchdowns (which lag its commands), yet inside the bounds the guard holds
+    # each command to against the one before, so the guard never clamps
+    spec = TrialSpec('decoupled', pedestrians=8, seed=4, max_steps=14)
+    res = run_trial(spec)
+    assert not res.fell and res.steps == 14
+    assert res.clamped == 0
+    cmds = np.array(res.commands)
+    assert cmds[:, 0].max() > 0.3                     # it walked, speeding up
+
+
 def test_a_fall_ends_the_trial_unsafe_and_unreached() -> None:
     # a stance leg with almost no stiffness collapses in the first steps
     weak = ControllerParams(stance=Gains(kp=(30.0,) * 6, kd=(1.0,) * 6))

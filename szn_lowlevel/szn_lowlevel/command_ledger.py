@@ -5,7 +5,10 @@ none (no command, or the newest is older than the command timeout: stepping in p
 accepted (inside the robot envelope), clamped (held to the envelope and executed) and
 refused (not finite, or the robot has fallen). A command that was clamped once stays
 clamped until the next one arrives: the clamp is re-evaluated at every tick against the
-command latched for the current step, which changes at each touchdown.
+command latched for the current step, which changes at each touchdown. A clamp is a
+fault of the planner (it plans inside the same envelope with the same clamp): it is
+counted and reported once per command (:meth:`CommandLedger.held` says when), and the
+status keeps saying it until the next command.
 """
 from __future__ import annotations
 
@@ -26,6 +29,7 @@ class CommandLedger:
         self._received_at = -math.inf   # robot-clock time of the newest command [s]
         self._newest_refused = False
         self._newest_clamped = False
+        self._braking_reported = False  # the stale-command fallback's clamp was reported
         self._fall_reason = ''
 
     def receive(self, now: float, problem: str = '') -> bool:
@@ -46,28 +50,36 @@ class CommandLedger:
         """Whether the newest command is recent enough to be executed at ``now``."""
         return now - self._received_at <= self.timeout
 
-    def held(self, now: float, notes: list[str]) -> None:
+    def held(self, now: float, notes: list[str]) -> str:
         """The command for the next step was held to the envelope at ``now`` with
         ``notes`` (empty: nothing clamped): the newest command, or the stepping-in-place
-        fallback when there is no fresh one."""
+        fallback when there is no fresh one. Returns what to report now ('' when
+        nothing new): the first clamp of each command, the first braking clamp of each
+        stretch without a fresh command."""
         if self._fall_reason:
-            return
+            return ''
         if not self.fresh(now):
             self.action = COMMAND_NONE
             self.message = 'no StepCommand within command_timeout: stepping in place'
             if notes:
                 self.message += ', braking within the envelope: ' + '; '.join(notes)
-            return
+                if not self._braking_reported:
+                    self._braking_reported = True
+                    return self.message
+            return ''
+        self._braking_reported = False
         if self._newest_refused:
-            return          # the previous command is still executed; the newest was refused
+            return ''       # the previous command is still executed; the newest was refused
         if notes:
+            self.action = COMMAND_CLAMPED
+            self.message = 'StepCommand held to the robot envelope: ' + '; '.join(notes)
             if not self._newest_clamped:
                 self.clamped += 1
                 self._newest_clamped = True
-            self.action = COMMAND_CLAMPED
-            self.message = 'StepCommand held to the robot envelope: ' + '; '.join(notes)
+                return self.message
         elif not self._newest_clamped:
             self.action, self.message = COMMAND_ACCEPTED, ''
+        return ''
 
     def fall(self, now: float, reason: str) -> None:
         """The robot fell at ``now``: the current command is dropped and every later one

@@ -11,8 +11,10 @@ footstep taken (``robot/footsteps``, szn_msgs/Footstep).
 Every command is held to the robot envelope (parameter ``robot``: 'envelope', the measured
 ``szn_description/config/robot_envelope.yaml``; 'paper'; or a file): speed, speed change
 and lateral velocity change against the last latched command, heading change and lateral
-velocity are clamped into it with a throttled warning and still executed; a non-finite one
-is refused.
+velocity are clamped into it and still executed; a non-finite one is refused. The
+planner holds its commands with the same clamp against the same command, so a clamp
+here is a fault: counted, warned once per command, and kept in the status and
+``/diagnostics`` until the next command.
 The stepping-in-place fallback goes through the same clamp, so a planner that stops
 answering at speed brakes within the envelope's speed change per step.
 
@@ -366,10 +368,10 @@ class LowLevelController(Node):
             desired = StepCommand(msg.sagittal_velocity, msg.heading_change,
                                   msg.lateral_velocity)
         held, notes = hold_to_envelope(self.envelope, desired, self.core.command)
-        self.ledger.held(now, notes)
-        if notes:
-            self.get_logger().warn(f'StepCommand held to the {self.envelope.name!r} robot '
-                                   f'envelope: {"; ".join(notes)}', throttle_duration_sec=2.0)
+        # once per command (the ledger counts it; the status and /diagnostics keep it)
+        if report := self.ledger.held(now, notes):
+            self.get_logger().warn(f'{report} (the {self.envelope.name!r} envelope; '
+                                   f'{self.ledger.clamped} clamped so far)')
         return held
 
     def _publish_touchdown(self, ev) -> None:

@@ -1,5 +1,7 @@
-"""A StepCommand that does not fit the walking state is named (the low level warns)."""
-from szn_lowlevel.command_ledger import step_mismatch
+"""A StepCommand that does not fit the walking state is named (the low level warns); a
+clamped one is reported once."""
+from szn_lowlevel.command_ledger import (COMMAND_ACCEPTED, COMMAND_CLAMPED, CommandLedger,
+                                         step_mismatch)
 from szn_lowlevel.controller import LEFT, RIGHT
 from szn_msgs.msg import StepCommand
 
@@ -19,3 +21,25 @@ def test_a_late_command_a_wrong_foot_and_another_width_are_named() -> None:
     assert 'stance left' in step_mismatch(6, LEFT, 0.4, 5, LEFT, 0.4)
     note = step_mismatch(6, RIGHT, 0.3, 5, LEFT, 0.4)
     assert note == 'step_width 0.3 m, the gait walks 0.4 m'
+
+
+def test_a_clamp_is_reported_once_per_command() -> None:
+    # the guard re-evaluates the newest command at every tick (500 Hz): a clamped command
+    # is one fault, said once, counted once, and kept in the status until the next one
+    book = CommandLedger(timeout=1.0)
+    assert book.receive(0.0)
+    assert book.held(0.0, []) == ''
+    assert book.receive(0.1)
+    first = book.held(0.1, ['vl change 0.142 -> 0.178'])
+    assert 'held to the robot envelope' in first and 'vl change 0.142 -> 0.178' in first
+    assert [book.held(0.1 + 0.002 * i, ['vl change 0.142 -> 0.178'])
+            for i in range(1, 400)] == [''] * 399
+    assert book.clamped == 1 and book.action == COMMAND_CLAMPED
+    assert book.receive(0.9)                 # the next command, clamped as well: reported
+    assert book.held(0.9, ['v change 0.500 -> 0.400']) != '' and book.clamped == 2
+    assert book.receive(1.3)
+    assert book.held(1.3, []) == '' and book.action == COMMAND_ACCEPTED
+    # stepping in place without a fresh command brakes within the envelope: said once
+    assert book.held(2.4, ['v change 0.000 -> 0.200']) != ''
+    assert book.held(2.5, ['v change 0.000 -> 0.200']) == ''
+    assert book.clamped == 2

@@ -22,10 +22,11 @@ Everything here works on floats / numpy arrays; :func:`step` also on CasADi symb
 from __future__ import annotations
 
 import math as _math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
+from szn_description.robot_envelope import RobotEnvelope
 from szn_util.stance import LEFT
 
 GRAVITY = 9.81   # [m/s^2]
@@ -51,6 +52,10 @@ class LipParams:
     lateral_velocity_bound: float = 0.0                  # |vl| [m/s]; 0: no side steps
     lateral_step_bound: float = 0.0                      # |dy| per step [m]
     lateral_velocity_change_bound: float = _math.inf     # |vl_{q+1} - vl_q| [m/s]
+    # the robot envelope these bounds were taken from (:meth:`from_envelope`): the one
+    # whose clamp the low level's guard applies, and so the one :meth:`hold_command`
+    # applies (None: an envelope of these very bounds)
+    envelope: RobotEnvelope | None = field(default=None, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         for name in ('com_height', 'step_duration'):
@@ -78,7 +83,34 @@ class LipParams:
                    velocity_change_bound=envelope.velocity_change,
                    lateral_velocity_bound=envelope.lateral_velocity,
                    lateral_step_bound=envelope.lateral_step,
-                   lateral_velocity_change_bound=envelope.lateral_velocity_change)
+                   lateral_velocity_change_bound=envelope.lateral_velocity_change,
+                   envelope=envelope)
+
+    @cached_property
+    def robot_envelope(self) -> RobotEnvelope:
+        """The envelope the low level holds this planner's commands to: the one these
+        bounds came from, else one of these bounds."""
+        if self.envelope is not None:
+            return self.envelope
+        return RobotEnvelope(
+            name='lip', step_duration=self.step_duration, com_height=self.com_height,
+            sagittal_velocity=self.v_bounds, sagittal_step=self.dx_bounds,
+            sagittal_foot=self.foot_bounds, velocity_change=self.velocity_change_bound,
+            heading_change=self.heading_change_bound,
+            lateral_velocity=self.lateral_velocity_bound if self.lateral else 0.0,
+            lateral_step=self.lateral_step_bound if self.lateral else 0.0,
+            lateral_velocity_change=self.lateral_velocity_change_bound)
+
+    def hold_command(self, sagittal_velocity: float, heading_change: float,
+                     lateral_velocity: float, last_sagittal: float | None,
+                     last_lateral: float | None) -> tuple[tuple[float, float, float],
+                                                          list[str]]:
+        """A step command held to the robot envelope exactly as the low level's guard
+        holds it (:meth:`RobotEnvelope.clamp`, the same function, bounds and reference:
+        the command latched for the step before): ((v, dtheta, vl), what was clamped)."""
+        return self.robot_envelope.clamp(sagittal_velocity, heading_change, lateral_velocity,
+                                         last_sagittal=last_sagittal,
+                                         last_lateral=last_lateral)
 
     # cached: the LIP map runs thousands of times a solve on plain floats
     @cached_property

@@ -56,9 +56,16 @@ class Command:
     def control(self, lip: LipParams, v: float, vl: float) -> np.ndarray:
         """The LIP control (u_f, u_dtheta, u_l) that executes this command from a step
         starting at velocities (v, vl), inside the bounds."""
-        return clip_step(lip, (foot_for_velocity(lip, v, self.sagittal_velocity),
-                               self.heading_change,
-                               foot_for_velocity(lip, vl, self.lateral_velocity)), v, vl)
+        return clip_step(lip, self.executed_control(lip, v, vl), v, vl)
+
+    def executed_control(self, lip: LipParams, v: float, vl: float) -> np.ndarray:
+        """The LIP control that reaches this command's velocities from (v, vl), as the low
+        level executes it: its guard holds a command to the envelope against the command
+        before it, not against the velocities the robot reached, so nothing here is
+        clipped (a lagging robot still aims at the command)."""
+        return np.array([foot_for_velocity(lip, v, self.sagittal_velocity),
+                         self.heading_change,
+                         foot_for_velocity(lip, vl, self.lateral_velocity)])
 
 
 @dataclass
@@ -87,6 +94,8 @@ class StepLoop:
         self.monitor = PerceptionMonitor(perception or PerceptionLimits())
         self.goal: np.ndarray | None = None
         self.last_command: Command | None = None
+        self.held_count = 0                 # commands this loop held to the envelope [-]
+        self.held_notes: list[str] = []     # what the newest command's hold changed
         self._plan: Plan | None = None
         self._plan_first_step = 0
         # the last non-empty prediction and the step it was made at (stale perception
@@ -98,16 +107,28 @@ class StepLoop:
         command is for (see ``delay_compensation``)."""
         if not self.delay_compensation:
             return td.state, td.step_index, td.stance
-        sent = self.last_command
-        if sent is None or sent.step_index != td.step_index:
+        sent = self.latched_before(td.step_index + 1)
+        if sent is None:
             # no command for this step: the low level steps in place
             sent = Command(td.step_index, 0.0, 0.0, 0.0, td.stance)
         lip = self.planner.cfg.lip
         now = td.state
         if not now.is_finite():
             return now, td.step_index + 1, other(td.stance)
-        x1 = lip_step(lip, now.as_array(), sent.control(lip, now.v, now.vl), math=np)
+        # x_{q+1} reaches the sent command's velocities exactly: the next command's change
+        # per step is then bounded against what the low level's guard bounds it against
+        x1 = lip_step(lip, now.as_array(), sent.executed_control(lip, now.v, now.vl),
+                      math=np)
         return EgoState(*(float(c) for c in x1)), td.step_index + 1, other(td.stance)
+
+    def latched_before(self, step_index: int) -> Command | None:
+        """The command this loop sent for the step before ``step_index``, which the low
+        level executes then and bounds the next one's change against (None: none was
+        sent; the low level steps in place from a command this loop does not know)."""
+        sent = self.last_command
+        if sent is not None and sent.step_index == step_index - 1:
+            return sent
+        return None
 
     def conditioning_step(self, step_index: int) -> tuple[np.ndarray, bool]:
         """The robot's CoM step for step ``step_index`` in the last plan sent (PPN's
@@ -153,6 +174,16 @@ class StepLoop:
         if not all(math.isfinite(c) for c in (v, vl, turn)):
             # the core never returns NaN; this guards the robot all the same
             v, vl, turn = 0.0, 0.0, 0.0
+        # held by the guard's own function against the command the guard will compare it
+        # with, so the low level never has to clamp it: a plan outside the envelope (an
+        # SQP's last-digit excess, or a bug) is held here and counted
+        before = self.latched_before(step_index)
+        (v, turn, vl), notes = self.planner.cfg.lip.hold_command(
+            v, turn, vl, None if before is None else before.sagittal_velocity,
+            None if before is None else before.lateral_velocity)
+        self.held_notes = notes
+        if notes:
+            self.held_count += 1
         command = Command(step_index, v, vl, turn, stance)
         self.last_command = command
         self._plan, self._plan_first_step = plan, step_index
