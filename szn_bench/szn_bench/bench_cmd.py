@@ -384,7 +384,7 @@ def run(args: argparse.Namespace) -> int:
                  f'set coverage {args.set_coverage}'
                  + f', robot {args.robot} (v <= {lip.v_bounds[1]:g} m/s, step '
                  f'{args.step_length or lip.dx_bounds[1]:g} m, side step '
-                 f'{lip.lateral_step_bound if lip.lateral else 0:g} m)'
+                 f'{lip.lateral_peak_bounds[1]:g} m)'
                  + (f', ORCA robot r {args.orca_radius} m {args.orca_max_speed} m/s'
                     if 'orca' in planners else ''))
     if args.robot_model != 'rom':

@@ -85,7 +85,8 @@ class _FakeRobot:
         if case.velocity_other is not None:
             side_ok &= abs(case.velocity - case.velocity_other) <= 0.2 + 1e-9
         if case.heading_change and case.lateral_step and v > 0.4:
-            side_ok &= abs(case.lateral_step) <= 0.1
+            # turning and side-stepping above 0.4 m/s: less the faster (0.1 m at 0.9 m/s)
+            side_ok &= abs(case.lateral_step) <= 0.1 + 0.5 * (0.9 - v) + 1e-9
         if case.velocity < -0.2 and case.heading_change:
             turn_ok = False                   # it cannot turn walking backward fast
         return -0.3 <= case.velocity <= 1.2 and turn_ok and side_ok
@@ -112,3 +113,59 @@ def test_search_logic_trades_speed_for_turning_and_shrinks_corners(monkeypatch) 
     assert b['dvl'] <= 2 * b['vl'] and len(robot.ran) == len(set(robot.ran))   # each once
     env = search.envelope(b, 'fake', 'pytest')
     assert env.sagittal_velocity == (-0.2, 0.9) and env.lateral_step == pytest.approx(0.1)
+    # slow walking side-steps wider: 0.2 m up to 0.4 m/s; 0.25 m passes at 0.4 m/s, but
+    # the linear fall halfway to the top speed (0.175 m at 0.65 m/s, turning) is more
+    # than this robot's 0.15 m above 0.4 m/s
+    assert b['slow_side'] == 0.2
+    assert not search.rows['v+0.65_turn+0.30_side+0.17'][1]['pass']
+    assert search.rows['v+0.40_turn-0.30_side+0.25'][1]['pass']
+    assert env.lateral_slow_speed == 0.4 and env.lateral_slow_step == pytest.approx(0.2)
+    assert env.lateral_slow_velocity == pytest.approx(0.2 / (2 * 0.1763), abs=1e-3)
+    assert env.lateral_bounds(0.3)[1] == pytest.approx(0.2)
+    assert env.lateral_bounds(0.9)[1] == pytest.approx(0.1)
+    # a robot whose side step drops at once above 0.4 m/s keeps the box
+    robot2 = _FakeRobot()
+    strict = robot2.passes
+
+    def steep(case):
+        v = max(abs(case.velocity), abs(case.velocity_other or 0.0))
+        if case.heading_change and case.lateral_step and v > 0.4:
+            return abs(case.lateral_step) <= 0.1 + 1e-9 and strict(case)
+        return strict(case)
+    search2 = es.Search()
+
+    def run2(case):
+        if case.name not in search2.rows:
+            lip = {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}
+            search2.rows[case.name] = (case, {'pass': steep(case), 'lip': lip})
+        return search2.rows[case.name][1]['pass']
+    monkeypatch.setattr(search2, 'run', run2)
+    b2 = search2.measure()
+    assert b2['side'] == 0.1 and b2['slow_side'] == 0.1
+    assert search2.envelope(b2, 'fake', 'pytest').lateral_slope == 0.0
+
+
+def test_an_earlier_searchs_rows_are_reused_not_walked_again(monkeypatch) -> None:
+    robot, walked = _FakeRobot(), []
+
+    def searcher():
+        search = es.Search()
+
+        def run(case):
+            if case.name not in search.rows:
+                walked.append(case.name)
+                search.rows[case.name] = (case, {
+                    'condition': case.name, 'kind': case.kind, 'command': case.describe(),
+                    'pass': robot.passes(case), 'lip': {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}})
+            return search.rows[case.name][1]['pass']
+        monkeypatch.setattr(search, 'run', run)
+        return search
+    first = searcher()
+    bounds = first.measure()
+    measured = first.envelope(bounds, 'fake', 'pytest').measured
+    n = len(walked)
+    again = searcher()
+    assert again.preload(measured) == n
+    assert again.measure() == bounds and len(walked) == n       # nothing walked again
+    with pytest.raises(ValueError, match='steps each'):
+        es.Search(steps=20).preload(measured)

@@ -7,10 +7,17 @@ units; the LIP of H = ``com_height``, T = ``step_duration``): the touchdown velo
 the heading v, the CoM step dx = k (v_q + v_{q+1}), the stance foot ahead of the CoM at
 touchdown u_f, the speed change |v_{q+1} - v_q| and heading change |dtheta| per step, the
 side step's lateral velocity |vl| beyond the periodic sway, its step |dy| = k |vl_q +
-vl_{q+1}| and its change |vl_{q+1} - vl_q| per step. ``szn walk-test --envelope OUT.yaml``
-measures one (``szn_bench.walking.envelope_search``); the planner keeps its commands inside it
-(``szn_planner.lip.LipParams.from_envelope``) and the ``lowlevel_controller`` clamps every
-command into it (:meth:`RobotEnvelope.clamp`).
+vl_{q+1}| and its change |vl_{q+1} - vl_q| per step. The side step may be wider when the
+robot walks slowly (a box is too coarse: at the top speed with turns it side-steps less
+than standing): up to ``lateral_slow_velocity`` (step ``lateral_slow_step``) at speeds
+|v| <= ``lateral_slow_speed``, falling linearly in |v| to ``lateral_velocity``
+(``lateral_step``) at the top speed max |sagittal_velocity|
+(:meth:`RobotEnvelope.lateral_bounds`); ``lateral_velocity`` and ``lateral_step`` hold at
+every speed, so a reader that knows only them stays inside the measured envelope.
+``szn walk-test --envelope OUT.yaml`` measures one (``szn_bench.walking.envelope_search``);
+the planner keeps its commands inside it (``szn_planner.lip.LipParams.from_envelope``) and
+holds each with :meth:`RobotEnvelope.clamp`, the very clamp the ``lowlevel_controller``'s
+guard applies to every command it receives.
 
 Files are YAML, read with ``yaml.safe_load`` only and at most :data:`MAX_FILE_BYTES`;
 every problem is a one-line ``ValueError`` naming the file and the field.
@@ -30,7 +37,10 @@ SHIPPED = 'config/robot_envelope.yaml'
 PAIRS = ('sagittal_velocity', 'sagittal_step', 'sagittal_foot')
 # bounds on magnitudes: >= 0; the change bounds may be .inf (no bound, as in the paper)
 MAGNITUDES = ('velocity_change', 'heading_change', 'lateral_velocity', 'lateral_step',
-              'lateral_velocity_change')
+              'lateral_velocity_change', 'lateral_slow_speed', 'lateral_slow_velocity',
+              'lateral_slow_step')
+OPTIONAL = ('lateral_slow_speed', 'lateral_slow_velocity', 'lateral_slow_step', 'measured',
+            'source')
 UNBOUNDED_OK = ('velocity_change', 'lateral_velocity_change')
 
 
@@ -49,6 +59,10 @@ class RobotEnvelope:
     lateral_velocity: float                    # |vl| beyond the sway [m/s]
     lateral_step: float                        # |dy| per step [m]
     lateral_velocity_change: float             # |vl_{q+1} - vl_q| per step [m/s]
+    # the wider side step of slow walking (0: none; see the module docstring)
+    lateral_slow_speed: float = 0.0            # |v| up to which it holds [m/s]
+    lateral_slow_velocity: float = 0.0         # |vl| bound there [m/s]
+    lateral_slow_step: float = 0.0             # |dy| bound there [m]
     # the walk-test rows behind it: condition, commands, metrics, pass
     measured: dict = field(default_factory=dict, compare=False, hash=False)
     source: str = ''                           # the command that produced it
@@ -59,7 +73,37 @@ class RobotEnvelope:
     @property
     def lateral(self) -> bool:
         """Whether the envelope allows side steps at all."""
-        return self.lateral_velocity > 0.0 and self.lateral_step > 0.0
+        return (max(self.lateral_velocity, self.lateral_slow_velocity) > 0.0
+                and max(self.lateral_step, self.lateral_slow_step) > 0.0)
+
+    @property
+    def lateral_slope(self) -> float:
+        """How fast the |vl| bound falls with |v| between ``lateral_slow_speed`` and the
+        top speed [-] (0: a box)."""
+        wide = self.lateral_slow_velocity - self.lateral_velocity
+        if wide <= 0.0:
+            return 0.0
+        return wide / (self.top_speed - self.lateral_slow_speed)
+
+    @property
+    def top_speed(self) -> float:
+        """max |v| of the speed range [m/s]."""
+        return max(abs(self.sagittal_velocity[0]), abs(self.sagittal_velocity[1]))
+
+    def lateral_bounds(self, sagittal_velocity: float) -> tuple[float, float]:
+        """(|vl| bound [m/s], |dy| bound [m]) for a step that ends at the sagittal
+        velocity ``sagittal_velocity``: the slow side step, falling linearly in |v| to the
+        box's at the top speed (concave in v: a convex set of (v, vl), linear rows for a
+        QP)."""
+        slope = self.lateral_slope
+        if slope == 0.0:
+            return self.lateral_velocity, self.lateral_step
+        share = min(max((self.top_speed - abs(sagittal_velocity))
+                        / (self.top_speed - self.lateral_slow_speed), 0.0), 1.0)
+        return (self.lateral_velocity + share * (self.lateral_slow_velocity
+                                                 - self.lateral_velocity),
+                self.lateral_step + share * max(self.lateral_slow_step - self.lateral_step,
+                                                0.0))
 
     def clamp(self, sagittal_velocity: float, heading_change: float,
               lateral_velocity: float, last_sagittal: float | None = None,
@@ -83,12 +127,13 @@ class RobotEnvelope:
             v = min(max(v, self.sagittal_velocity[0]), self.sagittal_velocity[1])
         dtheta = _clip(heading_change, -self.heading_change, self.heading_change, 'dtheta',
                        notes)
-        vl = _clip(lateral_velocity, -self.lateral_velocity, self.lateral_velocity, 'vl',
-                   notes)
+        # the side step's bound at the speed this step ends with (held above)
+        vb = self.lateral_bounds(v)[0]
+        vl = _clip(lateral_velocity, -vb, vb, 'vl', notes)
         if last_lateral is not None and math.isfinite(self.lateral_velocity_change):
             vl = _clip(vl, last_lateral - self.lateral_velocity_change,
                        last_lateral + self.lateral_velocity_change, 'vl change', notes)
-            vl = min(max(vl, -self.lateral_velocity), self.lateral_velocity)
+            vl = min(max(vl, -vb), vb)
         return (v, dtheta, vl), notes
 
     # -- files ------------------------------------------------------------------------
@@ -119,7 +164,7 @@ class RobotEnvelope:
         unknown = sorted(set(map(str, doc)) - set(names))
         if unknown:
             raise ValueError(f'{where}: unknown field(s) {", ".join(unknown)}')
-        required = [n for n in names if n not in ('measured', 'source')]
+        required = [n for n in names if n not in OPTIONAL]
         missing = [n for n in required if n not in doc]
         if missing:
             raise ValueError(f'{where}: missing field(s) {", ".join(missing)}')
@@ -209,6 +254,13 @@ def _validate(env: RobotEnvelope) -> None:
                              f'got {value}')
         if math.isinf(value) and name not in UNBOUNDED_OK:
             raise ValueError(f'field {name} must be finite, got {value}')
+    if env.lateral_slow_velocity > env.lateral_velocity:
+        if not env.lateral_slow_speed < env.top_speed:
+            raise ValueError(f'field lateral_slow_speed ({env.lateral_slow_speed}) must be '
+                             f'below the top speed {env.top_speed}')
+        if env.lateral_slow_step < env.lateral_step:
+            raise ValueError(f'field lateral_slow_step ({env.lateral_slow_step}) must be at '
+                             f'least lateral_step ({env.lateral_step})')
     if not isinstance(env.measured, dict):
         raise ValueError('field measured must be a mapping')
     if not isinstance(env.source, str):

@@ -106,3 +106,39 @@ def test_clamp_holds_each_bound_and_keeps_good_commands() -> None:
     # a last-digit excess over a bound is held to it silently
     (v, _, vl), notes = ENV.clamp(1.2 + 1e-12, 0.0, 0.5 + 1e-12)
     assert (v, vl) == (1.2, 0.5) and notes == []
+
+
+SLOW = dataclasses.replace(ENV, name='slow', sagittal_velocity=(-0.3, 0.7),
+                           lateral_velocity=0.28, lateral_step=0.1, lateral_slow_speed=0.4,
+                           lateral_slow_velocity=0.71, lateral_slow_step=0.25,
+                           lateral_velocity_change=math.inf)
+
+
+def test_slow_walking_side_steps_wider_falling_linearly_to_the_top_speed() -> None:
+    assert SLOW.lateral_bounds(0.0) == SLOW.lateral_bounds(-0.3) == (0.71, 0.25)
+    assert SLOW.lateral_bounds(0.4) == pytest.approx((0.71, 0.25))
+    assert SLOW.lateral_bounds(0.7) == pytest.approx((0.28, 0.1))
+    assert SLOW.lateral_bounds(0.55) == pytest.approx((0.495, 0.175))
+    # the clamp takes the bound at the speed the command ends the step with
+    (v, _, vl), notes = SLOW.clamp(0.3, 0.0, 0.9)
+    assert vl == pytest.approx(0.71) and notes == ['vl 0.900 -> 0.710']
+    (v, _, vl), notes = SLOW.clamp(0.9, 0.0, 0.6)
+    assert v == 0.7 and vl == pytest.approx(0.28) and len(notes) == 2
+    assert SLOW.clamp(0.55, 0.0, -0.49)[1] == []
+    # a box has no slope; a box reader's bounds (lateral_velocity) hold at every speed
+    assert ENV.lateral_slope == 0.0 and ENV.lateral_bounds(0.0) == (ENV.lateral_velocity,
+                                                                    ENV.lateral_step)
+    assert all(SLOW.lateral_bounds(v)[0] >= SLOW.lateral_velocity for v in (-0.3, 0.2, 0.7))
+
+
+def test_the_slow_side_step_is_optional_in_files_and_checked(tmp_path) -> None:
+    doc = SLOW.to_dict()
+    path = tmp_path / 'slow.yaml'
+    SLOW.save(path)
+    assert RobotEnvelope.load(path) == SLOW
+    box = {k: v for k, v in doc.items() if not k.startswith('lateral_slow')}
+    assert RobotEnvelope.from_dict(box).lateral_slope == 0.0      # older files: a box
+    with pytest.raises(ValueError, match='lateral_slow_speed'):
+        RobotEnvelope.from_dict({**doc, 'lateral_slow_speed': 0.7})
+    with pytest.raises(ValueError, match='lateral_slow_step'):
+        RobotEnvelope.from_dict({**doc, 'lateral_slow_step': 0.05})

@@ -52,6 +52,12 @@ class LipParams:
     lateral_velocity_bound: float = 0.0                  # |vl| [m/s]; 0: no side steps
     lateral_step_bound: float = 0.0                      # |dy| per step [m]
     lateral_velocity_change_bound: float = _math.inf     # |vl_{q+1} - vl_q| [m/s]
+    # slow walking side-steps wider (RobotEnvelope.lateral_bounds): |vl_{q+1}| <= the slow
+    # bound at |v_{q+1}| <= lateral_slow_speed, falling linearly to lateral_velocity_bound
+    # at the top speed (0: the box of the bounds above)
+    lateral_slow_speed: float = 0.0                      # [m/s]
+    lateral_slow_velocity_bound: float = 0.0             # |vl| [m/s]
+    lateral_slow_step_bound: float = 0.0                 # |dy| [m]
     # the robot envelope these bounds were taken from (:meth:`from_envelope`): the one
     # whose clamp the low level's guard applies, and so the one :meth:`hold_command`
     # applies (None: an envelope of these very bounds)
@@ -67,7 +73,8 @@ class LipParams:
                 raise ValueError(f'LipParams.{name} must be a finite (low, high) pair')
         for name in ('heading_change_bound', 'velocity_change_bound',
                      'lateral_velocity_bound', 'lateral_step_bound',
-                     'lateral_velocity_change_bound'):
+                     'lateral_velocity_change_bound', 'lateral_slow_speed',
+                     'lateral_slow_velocity_bound', 'lateral_slow_step_bound'):
             value = getattr(self, name)
             if _math.isnan(value) or value < 0:
                 raise ValueError(f'LipParams.{name} must be >= 0, not {value}')
@@ -84,6 +91,9 @@ class LipParams:
                    lateral_velocity_bound=envelope.lateral_velocity,
                    lateral_step_bound=envelope.lateral_step,
                    lateral_velocity_change_bound=envelope.lateral_velocity_change,
+                   lateral_slow_speed=envelope.lateral_slow_speed,
+                   lateral_slow_velocity_bound=envelope.lateral_slow_velocity,
+                   lateral_slow_step_bound=envelope.lateral_slow_step,
                    envelope=envelope)
 
     @cached_property
@@ -99,7 +109,10 @@ class LipParams:
             heading_change=self.heading_change_bound,
             lateral_velocity=self.lateral_velocity_bound if self.lateral else 0.0,
             lateral_step=self.lateral_step_bound if self.lateral else 0.0,
-            lateral_velocity_change=self.lateral_velocity_change_bound)
+            lateral_velocity_change=self.lateral_velocity_change_bound,
+            lateral_slow_speed=self.lateral_slow_speed,
+            lateral_slow_velocity=self.lateral_slow_velocity_bound if self.lateral else 0.0,
+            lateral_slow_step=self.lateral_slow_step_bound if self.lateral else 0.0)
 
     def hold_command(self, sagittal_velocity: float, heading_change: float,
                      lateral_velocity: float, last_sagittal: float | None,
@@ -131,7 +144,40 @@ class LipParams:
     @property
     def lateral(self) -> bool:
         """Whether the robot may side-step (both lateral bounds > 0)."""
-        return self.lateral_velocity_bound > 0 and self.lateral_step_bound > 0
+        return (max(self.lateral_velocity_bound, self.lateral_slow_velocity_bound) > 0
+                and max(self.lateral_step_bound, self.lateral_slow_step_bound) > 0)
+
+    @property
+    def top_speed(self) -> float:
+        """max |v| of the speed bounds [m/s]."""
+        return max(abs(self.v_bounds[0]), abs(self.v_bounds[1]))
+
+    @cached_property
+    def lateral_slope(self) -> float:
+        """How fast the |vl| bound falls with |v| above ``lateral_slow_speed`` [-] (0: a
+        box). The robot envelope's top speed, not a tightened ``v_bounds``', sets it."""
+        return self.robot_envelope.lateral_slope if self.lateral else 0.0
+
+    @property
+    def lateral_peak_bounds(self) -> tuple[float, float]:
+        """(|vl|, |dy|) bounds at the slowest speed: the widest side step [m/s, m]."""
+        if not self.lateral:
+            return 0.0, 0.0
+        return (max(self.lateral_velocity_bound, self.lateral_slow_velocity_bound),
+                max(self.lateral_step_bound, self.lateral_slow_step_bound))
+
+    def lateral_velocity_limit(self, v, xp=None):
+        """|vl_{q+1}| bound [m/s] for a step ending at sagittal velocity ``v`` (floats, or
+        arrays with ``xp`` = numpy): :meth:`RobotEnvelope.lateral_bounds`, written as the
+        min of the peak and the line through the box's bound at the top speed."""
+        peak = self.lateral_peak_bounds[0]
+        slope = self.lateral_slope
+        if slope == 0.0:
+            return peak if xp is None else xp.full_like(xp.asarray(v, float), peak)
+        top = self.robot_envelope.top_speed
+        speed = abs(v) if xp is None else xp.abs(v)
+        line = self.lateral_velocity_bound + slope * (top - speed)
+        return min(peak, line) if xp is None else xp.minimum(peak, line)
 
     @property
     def step_gain(self) -> float:
@@ -141,8 +187,7 @@ class LipParams:
     @property
     def max_step_length(self) -> float:
         """The farthest the CoM can move in one step under the bounds [m]."""
-        return _math.hypot(max(abs(b) for b in self.dx_bounds),
-                           self.lateral_step_bound if self.lateral else 0.0)
+        return _math.hypot(max(abs(b) for b in self.dx_bounds), self.lateral_peak_bounds[1])
 
 
 def delta_x(p: LipParams, v, u_f):
@@ -201,28 +246,44 @@ def _axis_range(p: LipParams, v, v_bounds, dv: float, d_bounds, foot_bounds, xp=
     return lo, mx(lo, hi)
 
 
-def control_ranges(p: LipParams, v, vl=0.0, xp=None):
-    """((u_f lo, hi), (u_l lo, hi)) inside the bounds for a step starting at (v, vl)
-    (floats, or arrays with ``xp`` = numpy)."""
-    sag = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds, p.foot_bounds,
-                      xp)
+def _lateral_range(p: LipParams, vl, v_next, xp=None):
+    """The lateral foot offsets (lo, hi) for a step starting at vl and ending at the
+    sagittal velocity ``v_next`` (its |vl| bound, :meth:`LipParams.lateral_velocity_limit`).
+    Without side steps vl goes to 0."""
     if not p.lateral:
         u0 = foot_for_velocity(p, vl, 0.0)       # no side steps: vl goes to 0
-        return sag, (u0, u0)
-    vb, db = p.lateral_velocity_bound, p.lateral_step_bound
-    lat = _axis_range(p, vl, (-vb, vb), p.lateral_velocity_change_bound, (-db, db),
-                      (-_math.inf, _math.inf), xp)
-    return sag, lat
+        return u0, u0
+    vb, db = p.lateral_velocity_limit(v_next, xp), p.lateral_peak_bounds[1]
+    return _axis_range(p, vl, (-vb, vb), p.lateral_velocity_change_bound, (-db, db),
+                       (-_math.inf, _math.inf), xp)
+
+
+def control_ranges(p: LipParams, v, vl=0.0, xp=None):
+    """((u_f lo, hi), (u_l lo, hi)) inside the bounds for a step starting at (v, vl)
+    (floats, or arrays with ``xp`` = numpy). The lateral range holds for every u_f of
+    the sagittal one (its |vl| bound at the fastest v_{q+1} they reach); :func:`clip_step`
+    takes it at the v_{q+1} of the chosen u_f."""
+    sag = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds, p.foot_bounds,
+                      xp)
+    if p.lateral_slope == 0.0:
+        fastest = 0.0
+    else:
+        ends = (next_velocity(p, v, sag[0]), next_velocity(p, v, sag[1]))
+        fastest = (max(abs(ends[0]), abs(ends[1])) if xp is None
+                   else xp.maximum(xp.abs(ends[0]), xp.abs(ends[1])))
+    return sag, _lateral_range(p, vl, fastest, xp)
 
 
 def clip_step(p: LipParams, control, v: float, vl: float = 0.0) -> np.ndarray:
     """One control (u_f, u_dtheta, u_l) inside the bounds, given the velocities it meets."""
-    (f_lo, f_hi), (l_lo, l_hi) = control_ranges(p, v, vl)
+    f_lo, f_hi = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds,
+                             p.foot_bounds)
+    # plain floats: np.clip on scalars costs ~5 us a call, and this runs per candidate step
+    u_f = min(max(float(control[0]), f_lo), f_hi)
+    l_lo, l_hi = _lateral_range(p, vl, next_velocity(p, v, u_f))
     u_l = float(control[2]) if len(control) > 2 else 0.0
     bound = p.heading_change_bound
-    # plain floats: np.clip on scalars costs ~5 us a call, and this runs per candidate step
-    return np.array([min(max(float(control[0]), f_lo), f_hi),
-                     min(max(float(control[1]), -bound), bound),
+    return np.array([u_f, min(max(float(control[1]), -bound), bound),
                      min(max(u_l, l_lo), l_hi)])
 
 
@@ -247,11 +308,14 @@ def feasible_rollouts(p: LipParams, x0, U) -> tuple[np.ndarray, np.ndarray]:
     bound = p.heading_change_bound
     for q in range(N):
         v, vl = X[:, q, 2], X[:, q, 4]
-        (f_lo, f_hi), (l_lo, l_hi) = control_ranges(p, v, vl, xp=np)
+        f_lo, f_hi = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds,
+                                 p.foot_bounds, np)
         for j, vel in ((0, v), (2, vl)):
             stop = np.isnan(U[:, q, j])
             U[stop, q, j] = foot_for_velocity(p, vel[stop], 0.0)
         U[:, q, 0] = np.minimum(np.maximum(U[:, q, 0], f_lo), f_hi)
+        # the side step's range at the speed the sagittal control ends the step with
+        l_lo, l_hi = _lateral_range(p, vl, next_velocity(p, v, U[:, q, 0]), np)
         U[:, q, 1] = np.clip(U[:, q, 1], -bound, bound)
         U[:, q, 2] = np.minimum(np.maximum(U[:, q, 2], l_lo), l_hi)
         X[:, q + 1] = np.stack(step(p, X[:, q].T, U[:, q].T, math=np), 1)
@@ -292,8 +356,8 @@ def kinematic_violation(p: LipParams, states, controls) -> float:
     u_f, u_dth = controls[:, 0], controls[:, 1]
     dx = delta_x(p, v[:-1], u_f)
     dy = delta_x(p, vl[:-1], controls[:, 2])
-    vb = p.lateral_velocity_bound if p.lateral else 0.0
-    db = p.lateral_step_bound if p.lateral else 0.0
+    vb = p.lateral_velocity_limit(v[1:], np) if p.lateral else 0.0
+    db = p.lateral_peak_bounds[1]
     viol = [p.v_bounds[0] - v[1:], v[1:] - p.v_bounds[1],
             p.foot_bounds[0] - u_f, u_f - p.foot_bounds[1],
             np.abs(u_dth) - p.heading_change_bound,

@@ -111,7 +111,7 @@ class MpcNode(Node):
             f"{mode} planner, N = {cfg.horizon}, budget {cfg.time_budget} s, robot "
             f"{values['robot']!r}: v {lip.v_bounds[0]:g}..{lip.v_bounds[1]:g} m/s, step "
             f"{lip.dx_bounds[1]:g} m, side step "
-            f"{lip.lateral_step_bound if lip.lateral else 0:g} m")
+            f"{lip.lateral_peak_bounds[1]:g} m")
 
     def _robot_lip(self, robot: str) -> LipParams:
         if robot not in self._robot_lips:

@@ -1,13 +1,18 @@
 """The planner plans inside the very bounds the low level's guard enforces: the shipped
 envelope, its clamp (``RobotEnvelope.clamp``) and its reference, the command latched for
 the step before (not the velocity the robot reached)."""
+import dataclasses
+
 import numpy as np
 import pytest
 
 from szn_description.robot_envelope import resolve
 from szn_planner import pipeline
-from szn_planner.lip import LipParams, foot_for_velocity, step as lip_step
-from szn_planner.mpc.scene import EgoState
+from szn_planner.lip import (LipParams, clip_step, foot_for_velocity, kinematic_violation,
+                             next_velocity, step as lip_step)
+from szn_planner.mpc.config import MpcConfig
+from szn_planner.mpc.planner import StepPlanner
+from szn_planner.mpc.scene import EgoState, Pedestrians
 from szn_planner.step_loop import Touchdown
 
 ENVELOPE = resolve('envelope')
@@ -59,3 +64,46 @@ def test_a_command_outside_the_envelope_is_held_by_the_guards_clamp() -> None:
     held, notes = lip.hold_command(0.7, 0.0, 0.0, 0.0, 0.0)
     assert held[0] == pytest.approx(ENVELOPE.velocity_change) and len(notes) == 1
     assert (held, notes) == ENVELOPE.clamp(0.7, 0.0, 0.0, last_sagittal=0.0, last_lateral=0.0)
+
+
+SLOW = dataclasses.replace(
+    ENVELOPE, name='slow', sagittal_velocity=(-0.3, 0.7), velocity_change=0.4,
+    lateral_velocity=0.28, lateral_step=0.1, lateral_slow_speed=0.4,
+    lateral_slow_velocity=0.71, lateral_slow_step=0.25, lateral_velocity_change=0.3)
+
+
+def test_the_planners_side_step_bound_falls_with_speed_as_the_guards() -> None:
+    lip = LipParams.from_envelope(SLOW)
+    v = np.linspace(-0.3, 0.7, 41)
+    np.testing.assert_allclose(lip.lateral_velocity_limit(v, np),
+                               [SLOW.lateral_bounds(x)[0] for x in v])
+    assert lip.lateral_velocity_limit(0.55) == pytest.approx(SLOW.lateral_bounds(0.55)[0])
+    # whatever is asked, a clipped step ends inside what the guard lets through
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        v0, vl0 = rng.uniform(-0.3, 0.7), rng.uniform(-0.7, 0.7) * 0.5
+        u = clip_step(lip, (rng.uniform(-0.3, 0.5), 0.0, rng.uniform(-0.5, 0.5)), v0, vl0)
+        v1, vl1 = next_velocity(lip, v0, u[0]), next_velocity(lip, vl0, u[2])
+        _, notes = SLOW.clamp(v1, 0.0, vl1, last_sagittal=v0, last_lateral=vl0)
+        assert notes == [], (v0, vl0, v1, vl1, notes)
+    # a plan that side-steps 0.25 m at its top speed is a violation
+    X = np.array([[0, 0, 0.7, 0, 0.0], [0, 0, 0.7, 0, 0.5]])
+    U = np.array([[foot_for_velocity(lip, 0.7, 0.7), 0.0, foot_for_velocity(lip, 0.0, 0.5)]])
+    assert kinematic_violation(lip, X, U) == pytest.approx(0.5 - 0.28)
+
+
+def test_the_sqp_plans_wide_side_steps_only_when_slow() -> None:
+    lip = LipParams.from_envelope(SLOW)
+    planner = StepPlanner(MpcConfig(mode='dcbf', lip=lip, time_budget=10.0))
+    # a goal to the left: standing, it side-steps wider than the box allows at speed
+    plan = planner.solve(EgoState(0.0, 0.0, 0.0, 0.0, 0.0), np.array([0.0, 3.0]),
+                         Pedestrians.empty(), 0.3)
+    assert kinematic_violation(lip, plan.states, plan.controls) < 1e-6
+    assert np.abs(plan.states[1:, 4]).max() > SLOW.lateral_velocity + 0.05
+    # at the top speed, the same goal: the side step stays within the bound at each speed
+    planner.reset()
+    plan = planner.solve(EgoState(0.0, 0.0, 0.7, 0.0, 0.0), np.array([0.5, 3.0]),
+                         Pedestrians.empty(), 0.3)
+    v, vl = plan.states[1:, 2], plan.states[1:, 4]
+    assert np.all(np.abs(vl) <= lip.lateral_velocity_limit(v, np) + 1e-6), (v, vl)
+    assert kinematic_violation(lip, plan.states, plan.controls) < 1e-6

@@ -20,7 +20,13 @@ Each row is a short in-process walk (``benchmark.simulate``) of one command sche
   v_max - dv <-> v_max and v_min <-> v_min + dv);
 - ``side_change``: the side step's vl jumps by dvl in one step (between d_max - 2 k dvl and
   d_max; beyond vl_max that is a reversal), back and again, standing and while turning
-  both ways at 0.4 m/s and at v_max.
+  both ways at 0.4 m/s and at v_max;
+- ``slow_side``: slow walking side-steps wider than the corners at v_max allow (a box is
+  too coarse): up the side-step ladder above d_max, each rung d at |v| <= SLOW_SPEED
+  standing, at SLOW_SPEED turning both ways, at the backward top speed (also turning),
+  changing by dvl (standing and turning at SLOW_SPEED), and the linear fall to d_max at
+  v_max checked halfway (the mean of d and d_max at the mean speed, turning both ways).
+  The last rung that passes is the envelope's ``lateral_slow_step``.
 
 A row passes when every walk-test target that describes the robot passes (falls, v rms,
 heading error, step duration, spacing, lateral error, torque saturation; the tick time and
@@ -55,13 +61,14 @@ HOLD = 6                          # steps between jumps [-]
 FORWARD = (0.0, 0.5, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.8, 2.0)    # [m/s], ascending
 BACKWARD = (-0.1, -0.2, -0.3, -0.4, -0.5, -0.6, -0.8, -1.0)          # [m/s], descending
 SPEED_LADDER = tuple(round(2.0 - 0.1 * i, 1) for i in range(17))     # 2.0 .. 0.4, descending
-SPEED_CHANGES = (0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.8)      # [m/s per step]
+SPEED_CHANGES = (0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.8)   # [m/s per step]
 TURN_SPEEDS = (0.0, 0.4)          # the last is the hardest (ladder there) [m/s]
 TURNS = (0.1, 0.15, 0.2, 0.26, 0.3, 0.35, 0.4, 0.5)                  # [rad per step]
 TURN_FLOOR = 0.26                 # the paper's 15 degrees per step (a rung of TURNS) [rad]
 SIDE_SPEEDS = (0.0, 0.4)          # the last is the hardest (ladder there) [m/s]
 SIDE_STEPS = (0.05, 0.1, 0.15, 0.2, 0.25, 0.3)                       # [m per step]
 SIDE_CHANGES = (0.1, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.2)              # [m/s per step]
+SLOW_SPEED = 0.4                  # |v| up to which the wider slow side step holds [m/s]
 # the metrics that describe the robot (not the machine running the simulation)
 ROBOT_TARGETS = tuple(k for k in TARGETS if k not in ('tick_median_ms', 'real_time_factor'))
 # the lateral displacement is judged against the LIP with the step's start velocity turned
@@ -185,6 +192,23 @@ class Search:
         self.on_row = on_row
         self.on_step = on_step
 
+    def preload(self, measured: dict) -> int:
+        """Take the rows of an earlier search (an envelope file's ``measured``, walked by
+        the same controller with as many steps per row) as walked; returns how many.
+        ValueError when its rows have another length."""
+        if measured.get('steps_per_row') != self.steps:
+            raise ValueError(f"the earlier rows have {measured.get('steps_per_row')} steps "
+                             f'each, this search {self.steps}')
+        n = 0
+        for row in measured.get('rows', []):
+            c = row['command']
+            case = self.case(row['kind'], c['v'], c['dtheta'], c['side_step'],
+                             c.get('v_other'), c.get('side_step_other'))
+            if case.name == row['condition'] and case.name not in self.rows:
+                self.rows[case.name] = (case, row)
+                n += 1
+        return n
+
     def run(self, case: Case) -> bool:
         """Walk one row (cached by name); True when it passes."""
         if case.name not in self.rows:
@@ -261,8 +285,35 @@ class Search:
         if side > 0:
             dvl = self.ladder([x for x in SIDE_CHANGES if x <= 2 * vl + 1e-9],
                               lambda x: self._side_changes(x, side, v_hi, turn)) or 0.0
+        slow = self._slow_side(side, turn, v_lo, v_hi, dvl) if side > 0 else 0.0
         return {'v': (v_lo, v_hi), 'v_straight': v_straight, 'dv': dv, 'turn': turn,
-                'side': side, 'vl': vl, 'dvl': dvl}
+                'side': side, 'vl': vl, 'dvl': dvl, 'slow_side': slow}
+
+    def _slow_side(self, side: float, turn: float, v_lo: float, v_hi: float,
+                   dvl: float) -> float:
+        """The widest side step of slow walking (see the module docstring; ``side`` when
+        no wider rung passes)."""
+        if not SLOW_SPEED < v_hi:
+            return side
+        v_mid = round(0.5 * (SLOW_SPEED + v_hi), 2)
+        k2 = 2 * lateral_gain()
+
+        def rung(d: float) -> list[Case]:
+            cases = [self.case('side', v, 0.0, x) for v in SIDE_SPEEDS for x in (d, -d)]
+            turns = (turn, -turn) if turn > 0 else (0.0,)
+            d_mid = round(0.5 * (d + side), 4)
+            for x in (d, -d):
+                cases += [self.case('slow_side', SLOW_SPEED, t, x) for t in turns if t]
+                if v_lo < 0:
+                    cases += [self.case('slow_side', v_lo, t, x) for t in (0.0,) + turns]
+                cases += [self.case('slow_side', v_mid, t, x * d_mid / d) for t in turns]
+            if dvl > 0:
+                d_other = round(d - k2 * dvl, 4)
+                cases += [self.case('side_change', v, t, d, d_other=d_other)
+                          for v, t in ((0.0, 0.0),) + tuple((SLOW_SPEED, t) for t in turns)]
+            return cases
+
+        return self.ladder([x for x in SIDE_STEPS if x > side + 1e-9], rung) or side
 
     def _side_changes(self, dvl: float, side: float, v_hi: float, turn: float) -> list[Case]:
         """The rows of one rung of the side-step change ladder: standing, and while
@@ -332,6 +383,8 @@ class Search:
                for key in ('dx', 'u_f')}
         k = lateral_gain()
         rows = [_plain(row) for _, row in self.rows.values()]
+        slow = bounds.get('slow_side', 0.0)
+        wider = slow > bounds['side'] + 1e-9
         return RobotEnvelope(
             name=name, step_duration=0.4, com_height=0.95,
             # not rounded: a bound rounded inward would clamp the very commands that passed
@@ -342,6 +395,9 @@ class Search:
             lateral_velocity=float(bounds['vl']),
             lateral_step=float(2 * k * bounds['vl']),
             lateral_velocity_change=float(bounds['dvl']),
+            lateral_slow_speed=SLOW_SPEED if wider else 0.0,
+            lateral_slow_velocity=float(slow / (2 * k)) if wider else 0.0,
+            lateral_slow_step=float(slow) if wider else 0.0,
             measured={'steps_per_row': self.steps,
                       'criteria': 'every robot target of the walk test (' + ', '.join(
                           f'{key} {TARGETS[key][0]} {TARGETS[key][1]}'
@@ -368,7 +424,19 @@ def _inside(case: Case, b: dict) -> bool:
            if case.lateral_other is not None else 0)
     return (all(b['v'][0] - eps <= v <= b['v'][1] + eps for v in vs)
             and dv <= b['dv'] + eps and abs(case.heading_change) <= b['turn'] + eps
-            and all(abs(d) <= b['side'] + eps for d in ds) and dvl <= b['dvl'] + eps)
+            and all(abs(d) <= _side_bound(b, v) + eps for d in ds for v in vs)
+            and dvl <= b['dvl'] + eps)
+
+
+def _side_bound(b: dict, v: float) -> float:
+    """The side-step bound of the bounds ``b`` at speed v: the slow one up to SLOW_SPEED,
+    falling linearly to the box's at the top speed (``RobotEnvelope.lateral_bounds``)."""
+    slow, side = b.get('slow_side', 0.0), b['side']
+    top = max(abs(b['v'][0]), abs(b['v'][1]))
+    if slow <= side or not SLOW_SPEED < top:
+        return side
+    share = min(max((top - abs(v)) / (top - SLOW_SPEED), 0.0), 1.0)
+    return side + share * (slow - side)
 
 
 def _plain(row: dict) -> dict:

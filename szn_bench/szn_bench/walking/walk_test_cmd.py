@@ -67,6 +67,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='steps per envelope row (default 36)')
     parser.add_argument('--envelope-name', default='mujoco_digit_like',
                         help='the name written into the envelope file')
+    parser.add_argument('--envelope-resume', type=Path, default=None, metavar='EARLIER.yaml',
+                        help='reuse the rows of an earlier envelope file (walked by the same '
+                        'controller code with as many steps per row) instead of walking them '
+                        'again; only the rows it lacks are walked')
 
 
 def _cell(fmt: str, value, ok: bool | None) -> str:
@@ -120,15 +124,26 @@ def run_envelope(args: argparse.Namespace) -> int:
                        file=sys.stderr)
 
         search = Search(steps, on_row=on_row, on_step=on_step)
+        if args.envelope_resume is not None:
+            from szn_description.robot_envelope import RobotEnvelope
+            try:
+                reused = search.preload(RobotEnvelope.load(args.envelope_resume).measured)
+            except ValueError as exc:
+                print(f'szn walk-test: --envelope-resume: {exc}', file=sys.stderr)
+                return 2
+            tqdm.write(f'{reused} rows reused from {args.envelope_resume}', file=sys.stderr)
         bounds = search.measure()
     source = (f'szn walk-test --envelope {args.envelope}'
-              + (f' --envelope-steps {steps}' if args.envelope_steps else ''))
+              + (f' --envelope-steps {steps}' if args.envelope_steps else '')
+              + (f' --envelope-resume {args.envelope_resume}' if args.envelope_resume
+                 else ''))
     env = search.envelope(bounds, args.envelope_name, source)
     print(f'envelope ({len(search.rows)} rows of {steps} steps; '
           f'{sum(r["pass"] for _, r in search.rows.values())} pass)')
     for key in ('sagittal_velocity', 'sagittal_step', 'sagittal_foot', 'velocity_change',
                 'heading_change', 'lateral_velocity', 'lateral_step',
-                'lateral_velocity_change'):
+                'lateral_velocity_change', 'lateral_slow_speed', 'lateral_slow_velocity',
+                'lateral_slow_step'):
         print(f'  {key:24s} {getattr(env, key)}')
     print(f'wrote {env.save(args.envelope)}')
     return 0

@@ -35,8 +35,10 @@ Block = tuple[np.ndarray, np.ndarray, np.ndarray]    # (rows over z, lower, uppe
 
 class DynamicsRows:
     """x_{q+1} = Phi(x_q, u_q) linearised at the rollout (equalities, no slack), and the
-    bounds that are linear in (v, u): sagittal and lateral step length, and the speed
-    changes per step. Box bounds on single variables are the QP's variable bounds."""
+    bounds that are linear in (v, u): sagittal and lateral step length, the speed
+    changes per step, and the side step's bound falling with the speed (|vl| + slope |v|
+    <= its value at the top speed, four rows; none for a box). Box bounds on single
+    variables are the QP's variable bounds."""
 
     def __init__(self, cfg: MpcConfig, layout: ProblemLayout) -> None:
         self.cfg, self.lo = cfg, layout
@@ -46,10 +48,13 @@ class DynamicsRows:
         wT = lip.omega * lip.step_duration
         ch, sh = math.cosh(wT), math.sinh(wT)
         a_v, b_u = sh / lip.omega, 1.0 - ch
-        per = NX + 4
+        per = NX + 8
         A = np.zeros((per * N, L.n_z))
-        lo, hi = np.zeros(per * N), np.zeros(per * N)
-        db = lip.lateral_step_bound if lip.lateral else 0.0
+        lo, hi = np.full(per * N, -np.inf), np.full(per * N, np.inf)
+        db = lip.lateral_peak_bounds[1]
+        slope = lip.lateral_slope
+        reach = (lip.lateral_velocity_bound + slope * lip.robot_envelope.top_speed
+                 if slope > 0.0 else np.inf)
         for q in range(N):
             _, _, v, th, vl = X[q]
             dx = a_v * v + b_u * U[q, 0]
@@ -66,6 +71,7 @@ class DynamicsRows:
             if q > 0:
                 A[r:r + NX, L.ix(q, 0):L.ix(q, 0) + NX] = -jx
             A[r:r + NX, L.iu(q, 0):L.iu(q, 0) + 3] = -ju
+            lo[r:r + NX] = hi[r:r + NX] = 0.0       # the rollout satisfies the dynamics
             # step lengths, linear in (v_q, u): sagittal, then lateral
             for row, (j_v, j_u, d, bounds) in enumerate(
                     ((2, 0, dx, lip.dx_bounds), (4, 2, dy, (-db, db)))):
@@ -82,6 +88,12 @@ class DynamicsRows:
                     A[k, L.ix(q, j)] = -1.0
                 dv = X[q + 1, j] - X[q, j]
                 lo[k], hi[k] = -bound - dv, bound - dv
+            # the side step's speed-dependent bound at touchdown q + 1 (inf: a box)
+            for row, (s_l, s_v) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
+                k = r + NX + 4 + row
+                A[k, L.ix(q + 1, 4)] = s_l
+                A[k, L.ix(q + 1, 2)] = s_v * slope
+                hi[k] = reach - (s_l * X[q + 1, 4] + s_v * slope * X[q + 1, 2])
         keep = np.isfinite(lo) | np.isfinite(hi)
         if not lip.lateral:
             # vl is held at 0 by its box and the dynamics: lateral step and speed-change

@@ -146,7 +146,7 @@ class SqpSolver:
                               np.zeros(L.n_s)])
         ubx = np.concatenate([np.tile(TRUST[:NX], N), np.tile(TRUST[NX:], N),
                               np.full(L.n_s, np.inf)])
-        vl = lip.lateral_velocity_bound if lip.lateral else 0.0
+        vl = lip.lateral_peak_bounds[0]     # slower: DynamicsRows' speed-dependent rows
         lo_abs = np.concatenate([np.tile([-np.inf, -np.inf, lip.v_bounds[0], -np.inf, -vl], N),
                                  np.tile([lip.foot_bounds[0], -lip.heading_change_bound,
                                           -np.inf], N)])
