@@ -69,8 +69,9 @@ def test_the_planners_commands_never_trigger_the_low_levels_guard() -> None:
 
 
 def test_a_fall_ends_the_trial_unsafe_and_unreached() -> None:
-    # a stance leg with almost no stiffness collapses in the first steps
-    weak = ControllerParams(stance=Gains(kp=(30.0,) * 6, kd=(1.0,) * 6))
+    # a swing leg with almost no stiffness cannot place its foot: a fall in the first
+    # steps (the stance leg's feed-forward carries the weight whatever its stiffness)
+    weak = ControllerParams(swing=Gains(kp=(5.0,) * 6, kd=(0.5,) * 6))
     res = run_trial(TrialSpec('decoupled', pedestrians=5, seed=3, max_steps=12,
                               robot='paper'), params=weak)
     assert res.fell and 0.0 <= res.fall_time < 12 * 0.4
