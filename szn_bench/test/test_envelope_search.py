@@ -169,3 +169,23 @@ def test_an_earlier_searchs_rows_are_reused_not_walked_again(monkeypatch) -> Non
     assert again.measure() == bounds and len(walked) == n       # nothing walked again
     with pytest.raises(ValueError, match='steps each'):
         es.Search(steps=20).preload(measured)
+
+
+def test_a_top_speed_that_cannot_side_step_at_its_corners_gives_way(monkeypatch) -> None:
+    # turning 15 degrees with any side step fails above 0.85 m/s: 0.9 m/s turns, but its
+    # corners leave no side step, so the top speed is 0.8 m/s (side step 0.15 m there)
+    robot = _FakeRobot()
+    search = es.Search()
+
+    def run(case):
+        if case.name not in search.rows:
+            v = max(abs(case.velocity), abs(case.velocity_other or 0.0))
+            ok = robot.passes(case) and not (case.heading_change and case.lateral_step
+                                             and v > 0.85)
+            search.rows[case.name] = (case, {'pass': ok,
+                                             'lip': {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}})
+        return search.rows[case.name][1]['pass']
+    monkeypatch.setattr(search, 'run', run)
+    b = search.measure()
+    assert search.rows['v+0.90_turn+0.26'][1]['pass'] and b['v'][1] == 0.8
+    assert b['side'] == 0.15 and b['turn'] == 0.3

@@ -56,6 +56,7 @@ SIDE_SPEEDS = (0.0, 0.4)          # the last is the hardest (ladder there) [m/s]
 SIDE_STEPS = (0.05, 0.1, 0.15, 0.2, 0.25, 0.3)                       # [m per step]
 SIDE_CHANGES = (0.1, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.2)              # [m/s per step]
 SLOW_SPEED = 0.4                  # |v| up to which the wider slow side step holds [m/s]
+SIDE_FLOOR = 0.1                  # the top speed's corners must side-step this much [m]
 
 
 class Search:
@@ -134,20 +135,30 @@ class Search:
         # the paper's planner does; the heading bound is what that speed turns
         floor = min(turn, TURN_FLOOR)
         measured_at = max(TURN_SPEEDS)              # where ``turn`` was measured
-        v_hi = min(v_straight, measured_at)         # it turns there (or cannot turn at all)
+        turn_there = turn
+        # side steps: the ladder at 0.4 m/s, standing as much; the corners shrink it below
+        side_alone = self._both_signs(SIDE_STEPS, lambda x, v: self.case('side', v, 0.0, x),
+                                      SIDE_SPEEDS)
+        # a top speed whose corners (turning 15 degrees with a side step) allow less than
+        # SIDE_FLOOR of side step is no use among people: the next slower one that turns
+        side = 0.0
+        candidates = [x for x in SPEED_LADDER if measured_at < x <= v_straight + 1e-9]
         if floor == 0.0:
-            v_hi = v_straight
-        for v in [x for x in SPEED_LADDER if measured_at < x <= v_straight + 1e-9]:
-            if floor > 0.0 and self._turns(v, floor):
+            candidates = []
+        for v in candidates + [None]:
+            if v is None:                           # none faster: where the turn was measured
+                v_hi = v_straight if floor == 0.0 else min(v_straight, measured_at)
+                turn = turn_there
+            elif self._turns(v, floor):
                 v_hi = v
-                turn = self.ladder([x for x in TURNS if floor - 1e-9 <= x <= turn + 1e-9],
+                turn = self.ladder([x for x in TURNS if floor - 1e-9 <= x <= turn_there + 1e-9],
                                    lambda x: [self.case('turn', v, x),
                                               self.case('turn', v, -x)]) or 0.0
+            else:
+                continue
+            side = self._corners(v_hi, turn, side_alone)
+            if side >= min(SIDE_FLOOR, side_alone) - 1e-9:
                 break
-        # side steps: the ladder at 0.4 m/s, standing as much; then the corners shrink it
-        side = self._both_signs(SIDE_STEPS, lambda x, v: self.case('side', v, 0.0, x),
-                                SIDE_SPEEDS)
-        side = self._corners(v_hi, turn, side)
         v_lo = self._backward_corners(v_lo, turn, side)
         vl = side / (2.0 * lateral_gain())
         # one-step changes at the final bounds: start / stop, top-speed and top-backward-
