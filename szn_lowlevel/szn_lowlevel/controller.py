@@ -95,11 +95,12 @@ class ControllerParams:
     # high one lets the wide step of a 0.2 m side step (0.61 m) and a push recovery through.
     lateral_bounds: tuple = (0.15, 0.70)
     # touchdown momentum lost at the foot exchange, as a share of the predicted touchdown
-    # velocity (sagittal; lateral: the drift beyond the sway): the placement asks for
-    # v_cmd + share x v_touchdown, so a commanded jump is tracked in the step it is for
-    # (fitted: without it the robot settles at 0.72 v_des and v_{q+1} ~ v_des - 0.3 v_q)
+    # velocity along the heading: the placement asks for v_cmd + share x v_touchdown, so a
+    # commanded jump is tracked in the step it is for (fitted: without it the robot
+    # settles at 0.72 v_des and v_{q+1} ~ v_des - 0.3 v_q). Not for the side step's drift:
+    # there the same share made turning 15 degrees against a 0.1 m side step miss the
+    # spacing target (0.051 m; 0.033 m without), and its integrator suffices
     velocity_feedforward: float = 0.3     # [-]
-    lateral_feedforward: float = 0.3      # [-]
     velocity_ki: float = 0.5          # velocity integrator gain per step [-]
     velocity_integral_limit: float = 0.5   # [m/s]
     lateral_ki: float = 0.3           # lateral (side-step) velocity integrator gain per step [-]
@@ -395,20 +396,16 @@ class WalkingController:
         # heading change, only at the touchdown)
         self._swing_placed_for = self.pending.sagittal_velocity
         self._lateral_placed_for[2] = self.pending.lateral_velocity
-        # the velocities predicted at this step's touchdown (lateral: beyond the sway of
-        # the stance that ends there): the foot exchange loses a share of them, which the
-        # feed-forward restores, so the integrators learn only what is left and a jump of
-        # the command needs no relearning
+        # the velocity predicted at this step's touchdown: the foot exchange loses a share
+        # of it, which the feed-forward restores, so the integrator learns only what is
+        # left and a jump of the command needs no relearning
         mh = self.mass * p.com_height
-        sway = alip.lateral_momentum(p.step_width + self.w_integral, p.step_duration,
-                                     self.mass, p.com_height, stance=1 - sw)
-        v_td, vl_td = L_pred[0] / mh, (L_pred[1] - sway) / mh
-        v_des = (self._swing_placed_for + p.velocity_feedforward * v_td + self.v_integral)
+        v_des = (self._swing_placed_for + p.velocity_feedforward * L_pred[0] / mh
+                 + self.v_integral)
         # lateral: the periodic sway (the width integrator corrects its spacing) plus the
-        # side step's drift, m H vl (its feed-forward and integrator remove the drift's
-        # bias): the LIP is linear, so the two superpose
-        vl_des = (self.pending.lateral_velocity + p.lateral_feedforward * vl_td
-                  + self.l_integral)
+        # side step's drift, m H vl (its integrator removes the drift's bias): the LIP is
+        # linear, so the two superpose
+        vl_des = self.pending.lateral_velocity + self.l_integral
         L_des = np.array([
             mh * v_des,
             alip.lateral_momentum(p.step_width + self.w_integral, p.step_duration, self.mass,
