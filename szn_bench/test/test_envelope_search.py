@@ -33,7 +33,8 @@ def test_shipped_envelope_was_measured() -> None:
     # and every row whose commands lie inside the bounds passed
     k = 0.5 * env.lateral_step / env.lateral_velocity
     bounds = {'v': env.sagittal_velocity, 'dv': env.velocity_change, 'turn': turn,
-              'side': env.lateral_step, 'dvl': env.lateral_velocity_change}
+              'side': env.lateral_step, 'dvl': env.lateral_velocity_change,
+              'slow_side': env.lateral_slow_step}
     inside = 0
     for r in rows:
         c = r['command']
