@@ -95,12 +95,15 @@ class ControllerParams:
     # high one lets the wide step of a 0.2 m side step (0.61 m) and a push recovery through.
     lateral_bounds: tuple = (0.15, 0.70)
     # touchdown momentum lost at the foot exchange, as a share of the predicted touchdown
-    # velocity along the heading: the placement asks for v_cmd + share x v_touchdown, so a
-    # commanded jump is tracked in the step it is for (fitted: without it the robot
-    # settles at 0.72 v_des and v_{q+1} ~ v_des - 0.3 v_q). Not for the side step's drift:
-    # there the same share made turning 15 degrees against a 0.1 m side step miss the
-    # spacing target (0.051 m; 0.033 m without), and its integrator suffices
-    velocity_feedforward: float = 0.3     # [-]
+    # velocity along the step's heading: the placement asks for v_cmd + share x
+    # v_touchdown, so a commanded jump is tracked in the step it is for (fitted: without it
+    # the robot settles at 0.72 v_des and v_{q+1} ~ v_des - 0.3 v_q; 0.3 tracks jumps of
+    # 0.4-0.5 m/s per step within the walk-test targets). Off (0) in the shipped gait: the
+    # envelope is measured for the gait without it (docs/results.md, the agile low level)
+    velocity_feedforward: float = param(
+        0.0, 'share of the predicted touchdown velocity the placement adds to the command '
+        '(the momentum the foot exchange loses; 0: off, the measured envelope\'s gait) [-]',
+        (0.0, 1.0))
     velocity_ki: float = 0.5          # velocity integrator gain per step [-]
     velocity_integral_limit: float = 0.5   # [m/s]
     lateral_ki: float = 0.3           # lateral (side-step) velocity integrator gain per step [-]
@@ -399,9 +402,13 @@ class WalkingController:
         # the velocity predicted at this step's touchdown: the foot exchange loses a share
         # of it, which the feed-forward restores, so the integrator learns only what is
         # left and a jump of the command needs no relearning
+        # along the heading of this step (its stance foot's, the frame LipState measures v
+        # in): in the next step's frame a turn would mix the periodic sway (0.33 m/s) into
+        # it, one sign for left turns and the other for right ones
         mh = self.mass * p.com_height
-        v_des = (self._swing_placed_for + p.velocity_feedforward * L_pred[0] / mh
-                 + self.v_integral)
+        dth = theta_next - self.theta
+        v_td = (math.cos(dth) * L_pred[0] - math.sin(dth) * L_pred[1]) / mh
+        v_des = self._swing_placed_for + p.velocity_feedforward * v_td + self.v_integral
         # lateral: the periodic sway (the width integrator corrects its spacing) plus the
         # side step's drift, m H vl (its integrator removes the drift's bias): the LIP is
         # linear, so the two superpose
