@@ -18,7 +18,6 @@ from szn_util import interfaces as ifc
 ROOT = Path(__file__).resolve().parents[1]
 # (node, topic, 'pub' | 'sub') -> why the QoS differs from the table's
 DELIBERATE = {
-    ('szn_mpc', '/goal_pose', 'sub'): 'the second, volatile subscription (ros2 topic pub)',
     ('pedestrian_tracker', '/mocap/pedestrians', 'sub'): 'depth is mocap_queue_depth',
     ('digit_bridge', '/robot/joint_states', 'pub'): 'lockstep: reliable (realtime: sensor)',
     ('digit_bridge', '/robot/odom', 'pub'): 'lockstep: reliable (realtime: sensor)',

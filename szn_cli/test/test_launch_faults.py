@@ -329,3 +329,40 @@ def test_respawn_limit_in_launch_files(tmp_path: Path) -> None:
         path.write_text(f'nodes: [{{package: a, executable: b, respawn_limit: {bad}}}]\n')
         with pytest.raises(LaunchError, match='respawn_limit'):
             load(path)
+
+
+def test_a_goal_subscription_that_matches_later_gets_the_goal() -> None:
+    """The planner subscribes the goal volatile (issue 24 item 4), which receives no
+    history: the launcher sends its goal again to each subscription that matches later,
+    so a planner started or respawned after it still gets the goal."""
+    import rclpy
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.executors import SingleThreadedExecutor
+
+    from szn_cli.launch.monitor import LaunchMonitor
+    from szn_util import interfaces as ifc
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=100 + (os.getpid() + 61) % 100)
+    monitor = LaunchMonitor(Goal(2.5, -1.0, tolerance=0.3), False, context=context)
+    probe = rclpy.create_node('late_planner', context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(monitor)
+    executor.add_node(probe)
+    try:
+        deadline = time.monotonic() + 1.0             # the goal is out before it matches
+        while time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        got: list[PoseStamped] = []
+        probe.create_subscription(PoseStamped, ifc.GOAL_POSE.name, got.append,
+                                  ifc.GOAL_POSE.qos)
+        deadline = time.monotonic() + 20.0
+        while not got and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        assert got, 'a volatile subscription matched after the goal never got it'
+        assert (got[0].pose.position.x, got[0].pose.position.y) == (2.5, -1.0)
+        assert ifc.GOAL_POSE.qos.durability == rclpy.qos.DurabilityPolicy.VOLATILE
+    finally:
+        executor.shutdown()
+        probe.destroy_node()
+        monitor.destroy_node()
+        context.try_shutdown()

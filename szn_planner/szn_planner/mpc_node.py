@@ -85,11 +85,9 @@ class MpcNode(Node):
         self.pub_social = publisher(self, ifc.SOCIAL_ZONOTOPES)
         self.pub_status = publisher(self, ifc.PLANNER_STATUS)
         self.pub_markers = publisher(self, ifc.PLANNER_MARKERS)
-        # latched goals (the launcher's, for a respawned planner) and plain reliable
-        # volatile ones (`ros2 topic pub`, RViz), which a transient-local subscription
-        # would not match; a latched goal that reaches both is taken once
+        # reliable volatile: matches the launcher's latched goal and plain volatile ones
+        # (`ros2 topic pub`, RViz) alike, with no incompatible-QoS warning for either
         subscription(self, ifc.GOAL_POSE, self._on_goal)
-        subscription(self, ifc.GOAL_POSE, self._on_goal, ifc.GOAL_VOLATILE)
         self._last_goal_msg: PoseStamped | None = None
         # touchdowns, predictions, tracks and falls from the trusted nodes only
         lowlevel = values['lowlevel_node']
@@ -143,7 +141,7 @@ class MpcNode(Node):
 
     # -- inputs ------------------------------------------------------------------------
     def _on_goal(self, msg: PoseStamped) -> None:
-        if msg == self._last_goal_msg:             # the same message on both subscriptions
+        if msg == self._last_goal_msg:     # the launcher's copy for a new subscription
             return
         self._last_goal_msg = msg
         goal = (msg.pose.position.x, msg.pose.position.y)

@@ -70,8 +70,8 @@ class Graph:
         self.lip = self.io.create_publisher(LipState, 'robot/lip_state', 10)
         self.pred = self.io.create_publisher(PedestrianPredictionArray,
                                              'prediction/pedestrians', 10)
-        from szn_util.interfaces import GOAL_POSE
-        self.goal = self.io.create_publisher(PoseStamped, 'goal_pose', GOAL_POSE.qos)
+        from szn_util.interfaces import LATCHED    # as the launcher publishes it
+        self.goal = self.io.create_publisher(PoseStamped, 'goal_pose', LATCHED)
         self.executor = rclpy.executors.SingleThreadedExecutor(context=context)
         self.executor.add_node(self.node)
         self.executor.add_node(self.io)
@@ -353,6 +353,38 @@ def test_goals_from_a_default_qos_publisher_are_validated(context) -> None:
         pub.publish(_goal(100.0, -100.0))
         assert g.spin_until(lambda: g.node.loop.goal[0] == 100.0)
         assert len(g.status) == 4
+    finally:
+        g.close()
+
+
+def test_one_goal_subscription_matches_latched_and_volatile_publishers(context) -> None:
+    # issue 24 item 4: each `ros2 topic pub /goal_pose` logged "offering incompatible QoS"
+    # (a transient-local subscription beside the volatile one). A publisher's
+    # incompatible-QoS event fires when a subscription it meets requests more than it
+    # offers; the planner's side of the same mismatch is the warning in its log
+    from rclpy.event_handler import PublisherEventCallbacks
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    g = Graph(context)
+    incompatible = []
+    try:
+        subs = [s for s in g.node.subscriptions if s.topic_name == '/goal_pose']
+        assert len(subs) == 1
+        pubs = {}
+        for durability, x in ((DurabilityPolicy.VOLATILE, 1.0),
+                              (DurabilityPolicy.TRANSIENT_LOCAL, 2.0)):
+            qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=durability)
+            pubs[x] = g.io.create_publisher(
+                PoseStamped, 'goal_pose', qos, event_callbacks=PublisherEventCallbacks(
+                    incompatible_qos=lambda st, d=durability: incompatible.append(d)))
+        for x, pub in pubs.items():
+            assert g.spin_until(lambda: pub.get_subscription_count() > 0, 10.0), x
+            pub.publish(_goal(x, 0.0))
+            assert g.spin_until(lambda: g.node.loop.goal is not None and
+                                g.node.loop.goal[0] == x, 10.0), (x, g.node.loop.goal)
+        g.spin_for(0.5)                       # events are taken by the executor too
+        assert incompatible == []
+        assert all(p.get_subscription_count() == 1 for p in pubs.values())
     finally:
         g.close()
 

@@ -15,9 +15,13 @@ QoS follows what the ROS 2 tools expect of each kind of data:
 - commands (StepCommand, JointCommand): reliable, depth 1 (only the newest counts);
 - everything else (touchdowns, plans, predictions, statuses, markers): reliable, depth 10,
   volatile, the default of ``ros2 topic echo`` and RViz;
-- the goal: ``goal_pose`` is published latched by the launcher (a respawned planner gets
-  it) and subscribed both latched and volatile (``ros2 topic pub`` and RViz's 2D Goal
-  Pose tool publish volatile, which a transient-local subscription does not match).
+- the goal: ``goal_pose`` is subscribed reliable and volatile, as Nav2 subscribes it: a
+  volatile subscription matches both volatile publishers (``ros2 topic pub``, RViz's 2D
+  Goal Pose tool) and transient-local ones, where a transient-local subscription would
+  refuse the volatile ones with an incompatible-QoS warning. The launcher publishes it
+  latched (a recorder or ``ros2 topic echo`` started later still gets it) and once more
+  to each subscription that matches later (a respawned planner), since a volatile
+  subscription receives no history.
 """
 from __future__ import annotations
 
@@ -97,7 +101,7 @@ PEDESTRIAN_PREDICTIONS = Topic('prediction/pedestrians', PedestrianPredictionArr
                                RELIABLE, "PPN's reachable sets of each tracked pedestrian")
 PEDESTRIAN_ZONOTOPE_MARKERS = Topic('visualization/pedestrian_zonotopes', MarkerArray,
                                     RELIABLE, 'the predicted sets as RViz line strips')
-GOAL_POSE = Topic('goal_pose', PoseStamped, LATCHED, 'the navigation goal, world frame')
+GOAL_POSE = Topic('goal_pose', PoseStamped, RELIABLE, 'the navigation goal, world frame')
 STEP_COMMAND = Topic('planner/step_command', StepCommand, COMMAND,
                      'the next step: velocities at its end [m/s], heading change [rad]')
 FOOTSTEP_PLAN = Topic('planner/footstep_plan', FootstepPlan, RELIABLE,
@@ -110,13 +114,12 @@ PLANNER_MARKERS = Topic('visualization/planner', MarkerArray, RELIABLE,
                         'the plan, footsteps and social sets for RViz')
 
 ALL = tuple(v for v in dict(globals()).values() if isinstance(v, Topic))
-# The goal's second subscription: what volatile publishers (ros2 topic pub, RViz) offer.
-GOAL_VOLATILE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
 
-def publisher(node: Node, topic: Topic, qos: QoSProfile | None = None):
-    """``node``'s publisher of ``topic`` (its table QoS unless ``qos``)."""
-    return node.create_publisher(topic.type, topic.name, qos or topic.qos)
+def publisher(node: Node, topic: Topic, qos: QoSProfile | None = None, **kwargs):
+    """``node``'s publisher of ``topic`` (its table QoS unless ``qos``; ``kwargs`` to
+    ``create_publisher``: event callbacks, say)."""
+    return node.create_publisher(topic.type, topic.name, qos or topic.qos, **kwargs)
 
 
 def subscription(node: Node, topic: Topic, callback: Callable, qos: QoSProfile | None = None,

@@ -1,7 +1,8 @@
 """The launcher's own node: publishes the goal and watches the run.
 
-Publishes ``goal_pose`` (geometry_msgs/PoseStamped, reliable, transient local: a planner
-that starts or restarts later still gets it) and listens to ``planner/status``
+Publishes ``goal_pose`` (geometry_msgs/PoseStamped, reliable, transient local, and again
+to every subscription that matches later: the planner subscribes volatile, so a planner
+that starts or restarts later gets it from that copy) and listens to ``planner/status``
 (GOAL_REACHED, noted; ROBOT_FALLEN), ``robot/odom`` (the robot within the goal tolerance:
 arrival), ``robot/lowlevel_status`` (a fall), ``robot/lip_state`` (steps),
 ``planner/step_command`` and ``mocap/pedestrians`` (distance to the nearest pedestrian)
@@ -22,6 +23,7 @@ import time
 import numpy as np
 from geometry_msgs.msg import PoseArray, PoseStamped
 from nav_msgs.msg import Odometry
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
@@ -54,7 +56,10 @@ class LaunchMonitor(Node):
         self._goal_repeated = False
         if goal is not None:
             self.stats.goal, self.stats.tolerance = (goal.x, goal.y), goal.tolerance
-            self.goal_pub = publisher(self, ifc.GOAL_POSE)
+            self._goal_msg: PoseStamped | None = None
+            self.goal_pub = publisher(self, ifc.GOAL_POSE, ifc.LATCHED,
+                                      event_callbacks=PublisherEventCallbacks(
+                                          matched=self._on_goal_matched))
             self._publish_goal()
         trusted = {**TRUSTED, **(trusted or {})}
         self.sources = [
@@ -75,7 +80,14 @@ class LaunchMonitor(Node):
         msg.header.stamp = self.get_clock().now().to_msg()
         msg.pose.position.x, msg.pose.position.y = self._goal.x, self._goal.y
         msg.pose.orientation.w = 1.0
+        self._goal_msg = msg
         self.goal_pub.publish(msg)
+
+    def _on_goal_matched(self, status) -> None:
+        """A new subscription of the goal (a volatile one gets no history): the goal
+        once more, the same message, which a planner that already has it ignores."""
+        if status.current_count_change > 0 and self._goal_msg is not None:
+            self.goal_pub.publish(self._goal_msg)
 
     def sources_note(self) -> str:
         """The foreign publishers of the judged topics and dropped messages ('' none)."""
