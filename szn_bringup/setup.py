@@ -27,7 +27,7 @@ setup(
     extras_require={'test': ['pytest']},
     entry_points={
         'console_scripts': [
-            'onboard_process = szn_bringup.onboard_process:main',
+            'onboard_process = szn_bringup.entry:onboard_process',
         ],
     },
 )

@@ -24,7 +24,7 @@ setup(
     extras_require={'test': ['pytest']},
     entry_points={
         'console_scripts': [
-            'lowlevel_controller = szn_lowlevel.lowlevel_node:main',
+            'lowlevel_controller = szn_lowlevel.entry:lowlevel_controller',
         ],
     },
 )

@@ -24,7 +24,7 @@ setup(
     extras_require={'test': ['pytest']},
     entry_points={
         'console_scripts': [
-            'pedestrian_tracker = szn_perception.tracker_node:main',
+            'pedestrian_tracker = szn_perception.entry:pedestrian_tracker',
         ],
     },
 )

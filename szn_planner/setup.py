@@ -26,8 +26,8 @@ setup(
     extras_require={'test': ['pytest']},
     entry_points={
         'console_scripts': [
-            'szn_prediction = szn_planner.prediction_node:main',
-            'szn_mpc = szn_planner.mpc_node:main',
+            'szn_prediction = szn_planner.entry:szn_prediction',
+            'szn_mpc = szn_planner.entry:szn_mpc',
         ],
         'szn.commands': [
             'train = szn_planner.cli.train_cmd',

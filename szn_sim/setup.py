@@ -25,8 +25,8 @@ setup(
     extras_require={'test': ['pytest']},
     entry_points={
         'console_scripts': [
-            'crowd_sim = szn_sim.crowd_node:main',
-            'digit_bridge = szn_sim.bridge_node:main',
+            'crowd_sim = szn_sim.entry:crowd_sim',
+            'digit_bridge = szn_sim.entry:digit_bridge',
         ],
         'szn.commands': [
             'plot = szn_sim.plot_cmd',

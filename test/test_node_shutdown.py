@@ -5,8 +5,10 @@ invalid` or `take_message` errors, and once the low level ignored SIGINT and SIG
 The six nodes run together as the short e2e scene's graph (so messages flow through every
 callback while the signal arrives), started from the launch file's own command lines on
 a private domain, and are signalled at a random moment after they appear in the graph:
-five rounds of SIGINT and two of SIGTERM (about 40 s here). A stop cut short by the
-watchdog of `spin_node` counts as a failure too.
+five rounds of SIGINT and two of SIGTERM (about 40 s here); two more rounds signal at a
+random moment of the start (1-8 s after the processes were started: imports, rclpy,
+construction; issue 24 item 6: a Ctrl-C in crowd_sim's first seconds was cut short by the
+watchdog). A stop cut short by the watchdog of `spin_node` counts as a failure too.
 """
 from __future__ import annotations
 
@@ -62,9 +64,10 @@ class Probe:
         self.context.try_shutdown()
 
 
-def run_round(commands: dict[str, list[str]], sig: int, tmp: Path, rng: random.Random):
-    """Start the graph, signal every node at once, return {node: (exit code, seconds to
-    exit, output)}."""
+def run_round(commands: dict[str, list[str]], sig: int, tmp: Path, rng: random.Random,
+              at_start: bool = False):
+    """Start the graph, signal every node at once (``at_start``: while they start),
+    return {node: (exit code, seconds to exit, output)}."""
     domain_id = domain()
     env = {**os.environ, 'ROS_DOMAIN_ID': str(domain_id), 'OMP_NUM_THREADS': '1',
            'PYTHONUNBUFFERED': '1'}
@@ -76,8 +79,11 @@ def run_round(commands: dict[str, list[str]], sig: int, tmp: Path, rng: random.R
             procs[name] = subprocess.Popen(commands[name], stdout=logs[name],
                                            stderr=subprocess.STDOUT, env=env,
                                            stdin=subprocess.DEVNULL, start_new_session=True)
-        probe.wait_for_nodes(NODES, procs)
-        time.sleep(rng.uniform(0.0, 1.5))      # anywhere in start-up or in the walk
+        if at_start:
+            time.sleep(rng.uniform(1.0, 8.0))  # importing, building, matching
+        else:
+            probe.wait_for_nodes(NODES, procs)
+            time.sleep(rng.uniform(0.0, 1.5))  # anywhere in start-up or in the walk
         sent = time.monotonic()
         for p in procs.values():
             p.send_signal(sig)
@@ -101,11 +107,14 @@ def run_round(commands: dict[str, list[str]], sig: int, tmp: Path, rng: random.R
     return result
 
 
-@pytest.mark.parametrize('sig', [signal.SIGINT] * 5 + [signal.SIGTERM] * 2,
-                         ids=[f'sigint-{i}' for i in range(5)] + ['sigterm-0', 'sigterm-1'])
-def test_every_node_exits_0_soon_after_a_signal(sig: int, tmp_path: Path) -> None:
+@pytest.mark.parametrize('sig, at_start', [(signal.SIGINT, False)] * 5
+                         + [(signal.SIGTERM, False)] * 2 + [(signal.SIGINT, True)] * 2,
+                         ids=[f'sigint-{i}' for i in range(5)] + ['sigterm-0', 'sigterm-1']
+                         + ['sigint-at-start-0', 'sigint-at-start-1'])
+def test_every_node_exits_0_soon_after_a_signal(sig: int, at_start: bool,
+                                                tmp_path: Path) -> None:
     rng = random.Random()
-    result = run_round(graph_commands(), sig, tmp_path, rng)
+    result = run_round(graph_commands(), sig, tmp_path, rng, at_start)
     bad = {name: (code, round(dt, 2), out[-1500:])
            for name, (code, dt, out) in result.items()
            if code != 0 or 'Traceback' in out or 'still stopping' in out}

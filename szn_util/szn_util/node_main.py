@@ -1,14 +1,15 @@
 """The entry point every szn node's console script shares.
 
 :func:`spin_node` owns the node's life: rclpy without its signal handlers, SIGINT and
-SIGTERM as a stop request that the spin loop sees between callbacks (rclpy's own handlers
-shut the context down under a running callback, which then failed with ``publisher's
-context is invalid`` or in ``take_message``), the node destroyed before the context, and
-a watchdog that ends a process whose stop hangs. Bad input at start (a parameter of the
-wrong type or out of range, a bad scenario or weight file: ValueError) is one FATAL line
-and exit code 2; parameter overrides that name no declared parameter are warned about.
-With ``$SZN_PROFILE_DIR`` set, the spin loop is profiled (cProfile) into that folder, one
-``<node>.prof`` per node.
+SIGTERM through :mod:`szn_util.stop` (while the node starts, a stop unwinds the start and
+exits 0 at once; once it spins, a stop request that the spin loop sees between callbacks,
+since rclpy's own handlers shut the context down under a running callback, which then
+failed with ``publisher's context is invalid`` or in ``take_message``), the node
+destroyed before the context, and a watchdog that ends a process whose stop hangs. Bad
+input at start (a parameter of the wrong type or out of range, a bad scenario or weight
+file: ValueError) is one FATAL line and exit code 2; parameter overrides that name no
+declared parameter are warned about. With ``$SZN_PROFILE_DIR`` set, the spin loop is
+profiled (cProfile) into that folder, one ``<node>.prof`` per node.
 
 :func:`spin_nodes` does the same for several nodes in one process (the onboard graph's
 ``onboard_process``): one context, one executor, each node keeping its own name,
@@ -19,9 +20,6 @@ from __future__ import annotations
 import contextlib
 import difflib
 import os
-import signal
-import sys
-import threading
 import time
 from typing import Callable, Iterator, Sequence
 
@@ -34,66 +32,15 @@ from rclpy.logging import get_logger
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
+from .stop import install, StopDuringStart, stopped_while_starting
+
 RCLError = rclpy_implementation.RCLError
 
-STOP_GRACE_S = 1.5      # a stop that takes longer than this after the signal is cut short
 SPIN_PERIOD_S = 0.1     # the longest the spin loop waits before it looks at the stop flag
 EXIT_BAD_INPUT = 2
 PROFILE_ENV = 'SZN_PROFILE_DIR'
 BAD_INPUT = (ValueError, InvalidParameterTypeException, InvalidParameterValueException,
              ParameterUninitializedException)
-
-
-class StopRequest:
-    """SIGINT / SIGTERM as a flag, plus a watchdog thread.
-
-    The Python handler (run by the main thread between bytecodes) only sets the flag.
-    The signal's wakeup byte (written by the C-level handler, whatever the main thread is
-    doing) wakes the watchdog, which sets the flag too and, if the process is still
-    running ``grace`` seconds later, logs one line and exits it with code 0: the stop
-    was asked for, and a node must not outlive it."""
-
-    def __init__(self, name: str, grace: float = STOP_GRACE_S) -> None:
-        self.name, self.grace = name, grace
-        self.event = threading.Event()
-        self.finished = threading.Event()
-        self._read, write = os.pipe()
-        os.set_blocking(write, False)
-        self._previous = {sig: signal.signal(sig, self._handler)
-                          for sig in (signal.SIGINT, signal.SIGTERM)}
-        self._previous_fd = signal.set_wakeup_fd(write, warn_on_full_buffer=False)
-        threading.Thread(target=self._watch, name='stop-watchdog', daemon=True).start()
-
-    def _handler(self, signum, frame) -> None:
-        self.event.set()
-
-    def is_set(self) -> bool:
-        """Whether a stop was requested."""
-        return self.event.is_set()
-
-    def _watch(self) -> None:
-        try:
-            os.read(self._read, 1)
-        except OSError:
-            return
-        self.event.set()
-        if self.finished.wait(self.grace):
-            return
-        get_logger(self.name).error(f'still stopping {self.grace:g} s after the signal: '
-                                    'exiting without finishing the cleanup')
-        for stream in (sys.stdout, sys.stderr):
-            try:
-                stream.flush()
-            except (OSError, ValueError):
-                pass
-        os._exit(0)
-
-    def done(self) -> None:
-        """The process is about to exit normally: no watchdog, handlers as before."""
-        self.finished.set()
-        signal.set_wakeup_fd(self._previous_fd)
-        for sig, old in self._previous.items():
-            signal.signal(sig, old)
 
 
 def unknown_overrides(node: Node, declared_elsewhere: frozenset[str] = frozenset()
@@ -144,16 +91,15 @@ def spin_nodes(factories: Sequence[Callable[[], Node]], name: str, args=None) ->
 
 def _spin(factories: Sequence[Callable[[], Node]], name: str, args,
           make_executor: Callable[[], Executor]) -> None:
-    stop = StopRequest(name)
-    try:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    except RCLError as exc:       # --ros-args rcl cannot parse (-p 'horizon:=[1,')
-        get_logger(name).fatal(f'bad command-line arguments: {_one_line(exc)}')
-        stop.done()
-        raise SystemExit(EXIT_BAD_INPUT) from None
+    stop = install(name)
     nodes: list[Node] = []
     code = 0
     try:
+        try:
+            rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+        except RCLError as exc:       # --ros-args rcl cannot parse (-p 'horizon:=[1,')
+            get_logger(name).fatal(f'bad command-line arguments: {_one_line(exc)}')
+            raise SystemExit(EXIT_BAD_INPUT) from None
         try:
             for factory in factories:
                 nodes.append(factory())
@@ -169,6 +115,7 @@ def _spin(factories: Sequence[Callable[[], Node]], name: str, args,
             executor = make_executor()
             for node in nodes:
                 executor.add_node(node)
+            stop.started()
             with _profiled(name):
                 while not stop.is_set() and rclpy.ok():
                     executor.spin_once(timeout_sec=SPIN_PERIOD_S)
@@ -177,13 +124,30 @@ def _spin(factories: Sequence[Callable[[], Node]], name: str, args,
             executor.shutdown()
     except ExternalShutdownException:
         pass
+    except StopDuringStart:
+        code = -1
     finally:
+        stop.started()                # no signal raises inside the cleanup
         for node in reversed(nodes):
             node.destroy_node()
         rclpy.try_shutdown()
-        stop.done()
-    if code:
+        _destroy_default_context()
+        if code == -1:
+            stopped_while_starting(name)
+        else:
+            stop.done()
+    if code > 0:
         raise SystemExit(code)
+
+
+def _destroy_default_context() -> None:
+    """Finalise the default context (its DDS participant goes away, shared-memory ports
+    included) now, not whenever the interpreter's teardown collects it: a node process
+    ends with ``os._exit`` (:func:`szn_util.stop.exit_process`), which skips that."""
+    try:
+        rclpy.get_default_context().destroy()
+    except (RCLError, RuntimeError):
+        pass
 
 
 @contextlib.contextmanager

@@ -31,6 +31,18 @@ class Demo(Node):
         print('horizon', self.horizon, flush=True)
         if sys.argv[1] == 'hang':
             self.create_timer(0.05, self.hang)
+        if sys.argv[1] == 'slow_start':       # a numba compile, say: seconds of Python
+            print('building', flush=True)
+            end = time.monotonic() + 30.0
+            while time.monotonic() < end:
+                sum(range(1000))
+
+    def destroy_node(self):
+        if sys.argv[1] == 'hang_in_destroy':    # a C call that holds the interpreter lock
+            import re
+            print('destroying', flush=True)
+            re.match(r'(x+x+)+y', 'x' * 60)
+        super().destroy_node()
 
     def hang(self):
         print('hanging', flush=True)
@@ -170,6 +182,87 @@ def test_a_stop_that_hangs_is_cut_short_by_the_watchdog() -> None:
             proc.kill()
     assert proc.returncode == 0 and took < 2.5, (took, out)
     assert 'still stopping 1.5 s after the signal' in out and 'Traceback' not in out
+
+
+def _stop_took(proc: subprocess.Popen, ready: str) -> tuple[int, float, str]:
+    """SIGINT once ``ready`` is printed: (exit code, seconds to the exit, the output)."""
+    lines = Lines(proc)
+    try:
+        lines.wait_for(ready)
+        time.sleep(0.3)
+        sent = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=30)
+        took = time.monotonic() - sent
+        return proc.returncode, took, lines.rest()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+
+
+def test_a_stop_while_the_node_is_built_ends_it_at_once() -> None:
+    # issue 24 item 6: a Ctrl-C during crowd_sim's numba compile waited for the
+    # construction and was cut short by the watchdog ('still stopping 1.5 s after the
+    # signal', 3 of 3)
+    code, took, out = _stop_took(demo('slow_start'), 'building')
+    assert code == 0 and took < 1.0, (code, took, out)
+    assert 'stopped while starting' in out and 'still stopping' not in out, out
+    assert 'Traceback' not in out
+
+
+SLOW_IMPORT = r'''
+import sys
+sys.path.insert(0, sys.argv[1])
+from szn_util.stop import node_entry
+node_entry('slow_node_module', 'slow_node')()
+'''
+
+
+def test_a_stop_while_the_node_module_imports_ends_it_at_once(tmp_path) -> None:
+    # a console script's imports (numpy, rclpy, torch) take seconds under load; a signal
+    # then was a KeyboardInterrupt traceback (SIGINT) or a kill (SIGTERM)
+    (tmp_path / 'slow_node_module.py').write_text(
+        "import time\nprint('importing', flush=True)\ntime.sleep(30)\n"
+        "def main():\n    print('never', flush=True)\n")
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        proc = subprocess.Popen([sys.executable, '-c', SLOW_IMPORT, str(tmp_path)],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                env={**os.environ, 'PYTHONUNBUFFERED': '1'})
+        lines = Lines(proc)
+        try:
+            lines.wait_for('importing')
+            sent = time.monotonic()
+            proc.send_signal(sig)
+            proc.wait(timeout=30)
+            took, out = time.monotonic() - sent, lines.rest()
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+        assert proc.returncode == 0 and took < 1.0, (sig, took, out)
+        assert 'stopped while starting' in out and 'Traceback' not in out, out
+        assert 'never' not in out
+
+
+def test_a_stop_that_hangs_holding_the_interpreter_lock_is_ended_too() -> None:
+    # issue 23 item 10: szn_mpc needed SIGKILL at a stop. The watchdog is Python and
+    # needs the interpreter lock; a main thread that blocks in a C call holding it after
+    # the signal (here a regular expression that backtracks for ever) kept it from
+    # running, and the SIGTERM that followed only set the flag again
+    proc = demo('hang_in_destroy')
+    lines = Lines(proc)
+    try:
+        lines.wait_for('horizon 8')
+        time.sleep(0.3)
+        sent = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=15)
+        took, out = time.monotonic() - sent, lines.rest()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert 'destroying' in out and took < 5.0, (took, out)
+    # faulthandler's backstop: every thread's stack, then exit code 1
+    assert proc.returncode == 1 and 'destroy_node' in out, (proc.returncode, out)
 
 
 def test_spin_nodes_runs_several_nodes_in_one_process() -> None:
