@@ -18,7 +18,8 @@
     personal_space_b: 0.2       # personal space across the heading [m]
     dcbf_gamma: 0.3             # DCBF decay, h_{q+1} >= (1 - gamma) h_q
     dcbf_radius: 0.5            # DCBF radius r [m]
-    time_budget: 0.2            # after this the fallback is sent [s]
+    time_budget: 0.2            # after this the fallback is sent [s]; sim time with use_sim_time
+    time_budget_wall_limit: 5.0  # use_sim_time: at most this much wall time per solve [s]
     on_infeasible: "evade"      # failed solve, shifted plan unsafe: evade | stop | least_violation
     safety_distance: 0.5        # collision set covers a disc of this radius, d [m]
     hard_steps: 1               # collision rows of the first steps that are hard (4: all)

@@ -17,6 +17,10 @@ on stale perception (``PERCEPTION_STALE``). Goals that are not a physical place 
 (``robot/lowlevel_status``) no StepCommand is sent and ``ROBOT_FALLEN`` is published once
 a step period until it walks again.
 
+Each solve's budget is ``time_budget`` of the node's clock: wall time, or with
+``use_sim_time`` simulated time at the pace of the last simulated step
+(:mod:`szn_planner.mpc.budget`); a stop request ends a solve at its next SQP iteration.
+
 Touchdowns and falls are taken only from the node ``lowlevel_node``, predictions only from
 ``prediction_node`` (and tracks from ``tracker_node``), each paired by its publisher's
 GID (:mod:`szn_util.sourced`): another publisher on those topics is logged once, its
@@ -41,8 +45,10 @@ from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
 from szn_util.sourced import sources_diagnostics, sources_note, SourcedSubscription
 from szn_util.stamps import to_ns
+from szn_util.stop import stop_requested
 
 from .lip import LipParams
+from .mpc.budget import SolveBudgets
 from .mpc.scene import EgoState, Plan
 from .mpc_messages import footstep_plan, nearest_predictions, pedestrians_of, \
     touchdown_problem
@@ -78,6 +84,8 @@ class MpcNode(Node):
         self._spent: list[Timer] = []             # cancelled timers, destroyed later
         self._answered: deque[int] = deque(maxlen=64)   # stamps of commanded touchdowns
         self._newest: LipState | None = None      # the newest touchdown received
+        self.budgets = SolveBudgets(bool(self.get_parameter('use_sim_time').value),
+                                    stop_requested)
         self._fallen: LowLevelStatus | None = None
         self._tracker_note = ''                   # the tracker's diagnostics when not OK
         self.pub_cmd = publisher(self, ifc.STEP_COMMAND)
@@ -105,8 +113,10 @@ class MpcNode(Node):
         self._fallen_timer = self.create_timer(cfg.lip.step_duration, self._publish_fallen,
                                                autostart=False)
         lip = cfg.lip
+        clock = (f' of simulated time (at most {values["time_budget_wall_limit"]:g} s of '
+                 'wall time)') if self.budgets.sim_time else ''
         self.get_logger().info(
-            f"{mode} planner, N = {cfg.horizon}, budget {cfg.time_budget} s, robot "
+            f"{mode} planner, N = {cfg.horizon}, budget {cfg.time_budget} s{clock}, robot "
             f"{values['robot']!r}: v {lip.v_bounds[0]:g}..{lip.v_bounds[1]:g} m/s, step "
             f"{lip.dx_bounds[1]:g} m, side step "
             f"{lip.lateral_step_bound if lip.lateral else 0:g} m")
@@ -182,6 +192,7 @@ class MpcNode(Node):
             return
         if self._newest is None or stamp > to_ns(self._newest.header.stamp):
             self._newest = msg
+            self.budgets.touchdown(stamp)      # the simulation's pace
         # each touchdown waits for its own prediction or its own timeout: a newer
         # touchdown does not cancel an older one's solve (one command per touchdown)
         self._pending[stamp] = msg
@@ -313,7 +324,9 @@ class MpcNode(Node):
                 invalid = str(err)
             if prediction is not None:
                 report = self._perception(prediction, stamp)
-        result = self.loop.on_touchdown(td, peds, invalid, report)
+        budget = self.budgets.budget(self.planner.cfg.time_budget,
+                                     self.params['time_budget_wall_limit'])
+        result = self.loop.on_touchdown(td, peds, invalid, report, budget)
         if left_out and peds is not None:
             note = (f'{left_out} of {len(prediction.predictions)} predicted pedestrians left '
                     f'out (the nearest {len(peds)} planned around: max_predicted_pedestrians)')

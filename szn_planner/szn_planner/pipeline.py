@@ -110,6 +110,12 @@ class MpcNodeSettings:
     max_stamp_lead: float = param(10.0, 'a touchdown (LipState) stamped further ahead of '
                                   "this node's clock is refused with STATUS_INVALID_INPUT, "
                                   'no command sent [s]', (0.0, 1000.0), live=True)
+    # a lockstep world waits for the command: without a limit a stopped world (or a
+    # /clock that stands) would let one solve run on; below the low level's 10 s
+    # step_command_wait_limit
+    time_budget_wall_limit: float = param(
+        5.0, 'with use_sim_time: the most wall time one solve may take, however slowly the '
+        'simulation runs [s]', (1e-3, 60.0), live=True)
     # szn_prediction sends at most its own max_pedestrians (30)
     max_predicted_pedestrians: int = param(
         30, 'a prediction with more pedestrians: plan among the nearest this many, the '

@@ -27,6 +27,7 @@ import numpy as np
 from szn_util.stance import other
 
 from .lip import LipParams, clip_step, foot_for_velocity, step as lip_step
+from .mpc.budget import SolveBudget
 from .mpc.planner import StepPlanner
 from .mpc.scene import EgoState, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_NO_GOAL
 from .perception_health import PerceptionHealth, PerceptionLimits, PerceptionMonitor, \
@@ -122,12 +123,13 @@ class StepLoop:
         return np.zeros(2), False
 
     def on_touchdown(self, td: Touchdown, pedestrians: Pedestrians | None,
-                     invalid: str = '', perception: PerceptionReport | None = None
-                     ) -> StepResult:
+                     invalid: str = '', perception: PerceptionReport | None = None,
+                     budget: SolveBudget | None = None) -> StepResult:
         """The command for the next step to execute and the plan behind it.
         ``pedestrians``: the prediction made at this touchdown (None: none came);
         ``invalid``: why the inputs cannot be used (a stop step is sent);
-        ``perception``: how fresh that prediction is (None: trusted as it is)."""
+        ``perception``: how fresh that prediction is (None: trusted as it is);
+        ``budget``: the solve's (None: the planner's ``time_budget`` of wall time)."""
         ego, step_index, stance = self.planning_state(td)
         health = None
         if perception is not None:
@@ -146,7 +148,7 @@ class StepLoop:
                 peds = self._extrapolated(td.step_index)
             if step_index != td.step_index:
                 peds = peds.advanced()
-            plan = self.planner.solve(ego, self.goal, peds, self.goal_tolerance)
+            plan = self.planner.solve(ego, self.goal, peds, self.goal_tolerance, budget)
             if health is not None and health.stale:
                 plan = self._stale_plan(ego, plan, peds, health)
         v, vl, turn = plan.next_velocity, plan.next_lateral_velocity, plan.heading_change

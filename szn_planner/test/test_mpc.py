@@ -8,7 +8,7 @@ import pytest
 from szn_planner import lip as cs
 from szn_planner.lip import LipParams
 from szn_planner.mpc.fallback import clearance
-from szn_planner.mpc import sqp
+from szn_planner.mpc import budget
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.planner import StepPlanner
 from szn_planner.lip import toward_goal_controls
@@ -108,8 +108,8 @@ def test_timeout_falls_back_to_the_shifted_previous_plan(nets, monkeypatch) -> N
     assert first.status == STATUS_OK
     p.cfg = MpcConfig(time_budget=1e-3)          # the least budget szn_mpc allows ...
     # ... spent before the first iteration: the SQP's clock runs a second ahead
-    clock = sqp.time.perf_counter
-    monkeypatch.setattr(sqp, 'time', SimpleNamespace(perf_counter=lambda: clock() + 1.0))
+    clock = budget.time.perf_counter
+    monkeypatch.setattr(budget, 'time', SimpleNamespace(perf_counter=lambda: clock() + 1.0))
     second = p.solve(EgoState(*first.states[1]), GOAL, Pedestrians.empty())
     assert second.status == STATUS_TIMEOUT and second.fallback == FALLBACK_SHIFTED_PLAN
     np.testing.assert_allclose(second.controls[:3], first.controls[1:])

@@ -357,6 +357,34 @@ def test_goals_from_a_default_qos_publisher_are_validated(context) -> None:
         g.close()
 
 
+def test_on_sim_time_the_budget_follows_the_pace_of_the_simulation(context) -> None:
+    # issue 24 item 3: with use_sim_time the budget is simulated time. 1 ms of wall time
+    # (the least time_budget) times out a solve; the same 1 ms of simulated time, in a
+    # world whose clock advanced 1 ms between two touchdowns 1.5 s of wall time apart
+    # (a lockstep world that waits), is 1.5 s of wall time: no timeout
+    g = Graph(context, time_budget=1e-3, time_budget_wall_limit=5.0)
+    try:
+        g.goal.publish(_goal(6.0, 0.0))
+        assert g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(3.0, running=False)
+        g.lip.publish(_touchdown(3, index=0))
+        g.pred.publish(_prediction(3, []))
+        assert g.spin_until(lambda: len(g.status) == 1)
+        assert g.status[0].status == PlannerStatus.STATUS_TIMEOUT, g.status[0].message
+        assert 'of simulated time' in g.status[0].message
+        g.spin_for(1.5)
+        second = _touchdown(3, index=1)
+        second.header.stamp.nanosec = 1_000_000
+        g.lip.publish(second)
+        g.pred.publish(_prediction(4, []))
+        assert g.spin_until(lambda: len(g.status) == 2)
+        assert g.status[1].status == PlannerStatus.STATUS_OK, g.status[1].message
+        sim, wall = g.node.budgets.pace
+        assert sim == pytest.approx(1e-3) and wall > 1.4
+    finally:
+        g.close()
+
+
 def test_one_goal_subscription_matches_latched_and_volatile_publishers(context) -> None:
     # issue 24 item 4: each `ros2 topic pub /goal_pose` logged "offering incompatible QoS"
     # (a transient-local subscription beside the volatile one). A publisher's

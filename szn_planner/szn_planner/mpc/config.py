@@ -67,8 +67,12 @@ class MpcConfig:
         'evade', "after a failed solve, when the shifted plan is not collision-free: 'evade' "
         "(the step that keeps the most clearance from the predicted sets), 'stop' or "
         "'least_violation'", choices=ON_INFEASIBLE, live=True)
-    # wall time of one solve before the fallback
-    time_budget: float = param(0.2, 'solve time before the fallback is sent [s]',
+    # of the node's clock: wall time, or with use_sim_time simulated time at the pace of
+    # the last simulated step (szn_planner.mpc.budget); the core counts wall time
+    time_budget: float = param(0.2, "solve time before the fallback is sent, of the node's "
+                               'clock: wall time, or with use_sim_time simulated time, '
+                               'converted to wall time at the pace of the last simulated '
+                               'step (at least this, at most time_budget_wall_limit) [s]',
                                (1e-3, 10.0), live=True)
     max_iterations: int = param(8, 'SQP iterations per solve', (1, 100), live=True)
     step_tolerance: float = 1e-3           # stop when no control moves more [m, rad]

@@ -24,6 +24,7 @@ import time
 import numpy as np
 
 from ..lip import rollout, toward_goal_controls
+from .budget import SolveBudget
 from .check import Verification, verify
 from .config import MpcConfig
 from .constraint_sets import StepProblem
@@ -82,8 +83,9 @@ class StepPlanner:
 
     # -- public ------------------------------------------------------------------------
     def solve(self, ego: EgoState, goal, pedestrians: Pedestrians,
-              goal_tolerance: float = 0.0) -> Plan:
-        """Plan N steps from ``ego`` toward ``goal`` (x, y) among ``pedestrians``."""
+              goal_tolerance: float = 0.0, budget: SolveBudget | None = None) -> Plan:
+        """Plan N steps from ``ego`` toward ``goal`` (x, y) among ``pedestrians``, the
+        SQP within ``budget`` (default: ``cfg.time_budget`` of wall time)."""
         t0 = time.perf_counter()
         goal = np.asarray(goal, dtype=np.float64)
         try:
@@ -101,7 +103,7 @@ class StepPlanner:
             return self._finish(plan, t0, keep=False)
         aim = local_goal(self.cfg, ego.as_array(), goal, pedestrians)
         try:
-            plan = self._optimise(ego, aim, pedestrians, t0)
+            plan = self._optimise(ego, aim, pedestrians, t0, budget)
         except (RuntimeError, np.linalg.LinAlgError, FloatingPointError) as err:
             plan = Plan(np.zeros((0, 5)), np.zeros((0, 3)), STATUS_SOLVER_ERROR,
                         FALLBACK_NONE, f'solver error: {err}')
@@ -134,17 +136,18 @@ class StepPlanner:
         return evasive_plan(self.cfg, ego, peds, goal, status, message, failed)
 
     # -- the solve -----------------------------------------------------------------------
-    def _optimise(self, ego: EgoState, goal: np.ndarray, peds: Pedestrians, t0: float) -> Plan:
+    def _optimise(self, ego: EgoState, goal: np.ndarray, peds: Pedestrians, t0: float,
+                  budget: SolveBudget | None) -> Plan:
         cfg = self.cfg
         x0 = ego.as_array()
         U = self._warm_controls(ego, goal)
         X = rollout(cfg.lip, x0, U)
         ctx = build_context(cfg, self.esn, self.model_error, x0, goal, peds, X, U)
         objective = build_objective(cfg, self.problem.layout, ctx)
-        res = self.sqp.solve(ctx, objective, U, t0)
+        res = self.sqp.solve(ctx, objective, U, t0, budget)
         if self._restart(res):
             start = evasive_plan(cfg, ego, peds, goal, res.status, '')
-            second = self.sqp.solve(ctx, objective, start.controls, t0)
+            second = self.sqp.solve(ctx, objective, start.controls, t0, budget)
             res = min(res, second, key=self._rank)
         X, U = res.X, res.U
         plan = Plan(X.copy(), U.copy(), res.status, FALLBACK_NONE, res.message,

@@ -10,12 +10,12 @@ are reported.
 """
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..lip import NU, NX, feasible_controls, rollout
+from .budget import SolveBudget
 from .config import MpcConfig
 from .constraint_sets import Block, DynamicsRows, StepProblem
 from .context import SolveContext
@@ -69,8 +69,10 @@ class SqpSolver:
         return Linearization(blocks, cost + float(self.lo.price @ violation), violation)
 
     def solve(self, ctx: SolveContext, objective: Objective, U0: np.ndarray,
-              t0: float) -> SqpResult:
-        """Iterate from the controls ``U0`` until converged, stuck, or out of time."""
+              t0: float, budget: SolveBudget | None = None) -> SqpResult:
+        """Iterate from the controls ``U0`` until converged, stuck, or out of ``budget``
+        (counted from ``t0``, perf_counter; default: ``time_budget`` of wall time)."""
+        budget = budget or SolveBudget(self.cfg.time_budget)
         cfg, lip, N, L = self.cfg, self.cfg.lip, self.cfg.horizon, self.lo
         x0 = ctx.x0
         U = U0
@@ -80,8 +82,9 @@ class SqpSolver:
         tol = cfg.constraint_tolerance
         hard = [L.hard_violation(lin.violation)]      # per iterate [m]
         for it in range(1, cfg.max_iterations + 1):
-            if time.perf_counter() - t0 > cfg.time_budget:
-                status, message = STATUS_TIMEOUT, f'time budget {cfg.time_budget} s exceeded'
+            over = budget.exceeded(t0)
+            if over:
+                status, message = STATUS_TIMEOUT, over
                 break
             dz = self._solve_qp(objective, lin, X, U)
             dU = dz[L.n_w - N * NU:L.n_w].reshape(N, NU)
