@@ -127,7 +127,7 @@ def _spin(factories: Sequence[Callable[[], Node]], name: str, args,
     except StopDuringStart:
         code = -1
     finally:
-        stop.started()                # no signal raises inside the cleanup
+        stop.hold()                   # no signal raises inside the cleanup
         for node in reversed(nodes):
             node.destroy_node()
         rclpy.try_shutdown()

@@ -5,7 +5,9 @@ its nodes are built: a crowd's numba compile, a planner's CasADi functions, seco
 loaded machine) a stop request raises :class:`StopDuringStart` in the main thread, which
 unwinds the start at once and ends the process with exit code 0: nothing has run yet
 that needs finishing, and waiting for the start to end made a Ctrl-C in the first seconds
-of a graph a 1.5 s watchdog exit. Once the node spins (:meth:`StopRequest.started`), a
+of a graph a 1.5 s watchdog exit. A main thread inside a long C call (an LLVM compile)
+runs no signal handler; the watchdog then ends the process ``START_GRACE_S`` after the
+signal, with the same line and exit code. Once the node spins (:meth:`StopRequest.started`), a
 stop request only sets a flag that the spin loop and long callbacks (:func:`stop_requested`:
 the planner's solve) look at, so that no callback is cut off half way (rclpy's own handlers
 shut the context down under a running callback, which then failed with ``publisher's
@@ -38,6 +40,7 @@ import time
 from typing import Callable, NoReturn
 
 STOP_GRACE_S = 1.5      # a stop that takes longer than this after the signal is cut short
+START_GRACE_S = 0.3     # ... and one while the process starts (nothing to finish there)
 BACKSTOP_S = 2.0        # ... and if the watchdog cannot run, this much later still [s]
 _current: 'StopRequest | None' = None
 
@@ -57,7 +60,8 @@ class StopRequest:
         self.name, self.grace = name, grace
         self.event = threading.Event()
         self.finished = threading.Event()
-        self._starting = True
+        self._starting = True       # a signal raises StopDuringStart
+        self._spinning = False      # the node spins (a stop has work to finish)
         self._armed = False
         self._read, write = os.pipe()
         os.set_blocking(write, False)
@@ -86,8 +90,12 @@ class StopRequest:
             signal.setitimer(signal.ITIMER_REAL, self.grace + 2 * BACKSTOP_S)
 
     def started(self) -> None:
-        """The node spins: from now on a stop request is a flag (:meth:`is_set`). Also
-        what cleanup code calls first, so that no signal raises inside it."""
+        """The node spins: from now on a stop request is a flag (:meth:`is_set`)."""
+        self._starting = False
+        self._spinning = True
+
+    def hold(self) -> None:
+        """No signal raises from here on (what cleanup code calls first)."""
         self._starting = False
 
     def is_set(self) -> bool:
@@ -101,16 +109,22 @@ class StopRequest:
             return
         self.event.set()
         self.arm_backstops()
+        if not self._spinning:
+            # starting: the main thread may be inside a long C call (an LLVM compile),
+            # where the handler cannot run; nothing has run that needs finishing
+            if self.finished.wait(START_GRACE_S):
+                _disarm()
+                return
+            if not self._spinning:
+                log_line(self.name, 'INFO', 'stopped while starting')
+                _flush()
+                os._exit(0)
         if self.finished.wait(self.grace):
             _disarm()                    # done() may have run before the arming
             return
         log_line(self.name, 'ERROR', f'still stopping {self.grace:g} s after the signal: '
                  'exiting without finishing the cleanup')
-        for stream in (sys.stdout, sys.stderr):
-            try:
-                stream.flush()
-            except (OSError, ValueError):
-                pass
+        _flush()
         os._exit(0)
 
     def done(self) -> None:
@@ -124,6 +138,14 @@ class StopRequest:
             signal.signal(sig, old)
         if _current is self:
             _current = None
+
+
+def _flush() -> None:
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            pass
 
 
 def _disarm() -> None:
@@ -177,11 +199,7 @@ def exit_process(code: int) -> NoReturn:
     try:
         atexit._run_exitfuncs()
     finally:
-        for stream in (sys.stdout, sys.stderr):
-            try:
-                stream.flush()
-            except (OSError, ValueError):
-                pass
+        _flush()
         os._exit(code)
 
 
