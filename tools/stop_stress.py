@@ -91,9 +91,8 @@ class Driver:
             for k in range(12):
                 seq = ZonotopeSequence(agent_id=k + 1, step_duration=0.4)
                 xy = [1.0 + 0.5 * (k % 4), -1.5 + 1.0 * (k // 4)]
-                seq.zonotopes = [Zonotope(center=xy, generators=[0.3, 0.0, 0.0, 0.3,
-                                                               0.0, 0.0, 0.0, 0.0])
-                                 for _ in range(7)]
+                box = [0.3, 0.0, 0.0, 0.3, 0.0, 0.0, 0.0, 0.0]      # 4 generators
+                seq.zonotopes = [Zonotope(center=xy, generators=box) for _ in range(7)]
                 pred.predictions.append(seq)
             pred_pub.publish(pred)
             self.step += 1
