@@ -126,6 +126,10 @@ def _spin(factories: Sequence[Callable[[], Node]], name: str, args,
         pass
     except StopDuringStart:
         code = -1
+    except Exception:
+        if not stop.cut_the_start():
+            raise
+        code = -1
     finally:
         stop.hold()                   # no signal raises inside the cleanup
         for node in reversed(nodes):

@@ -102,6 +102,13 @@ class StopRequest:
         """Whether a stop was requested."""
         return self.event.is_set()
 
+    def cut_the_start(self) -> bool:
+        """Whether an exception of the start is the stop's: a stop was requested before
+        the node spun. StopDuringStart raised inside code that reports errors its own way
+        arrives as another exception (a pybind11 module's ``ImportError: initialization
+        failed``, the ``RuntimeError`` of a class body's ``__set_name__``)."""
+        return self.event.is_set() and not self._spinning
+
     def _watch(self) -> None:
         try:
             os.read(self._read, 1)
@@ -209,12 +216,16 @@ def node_entry(module: str, name: str, function: str = 'main') -> Callable[[], N
     the process with :func:`exit_process`; a stop before the node spins ends it with exit
     code 0 and one line."""
     def main() -> None:
-        install(name)
+        stop = install(name)
         code = 0
         try:
             entry = getattr(importlib.import_module(module), function)
             entry()
         except StopDuringStart:
+            stopped_while_starting(name)
+        except Exception:
+            if not stop.cut_the_start():
+                raise
             stopped_while_starting(name)
         except SystemExit as exc:        # spin_node's exit code for bad input
             code = exc.code if isinstance(exc.code, int) else 1

@@ -218,12 +218,23 @@ node_entry('slow_node_module', 'slow_node')()
 '''
 
 
-def test_a_stop_while_the_node_module_imports_ends_it_at_once(tmp_path) -> None:
+SLOW_MODULES = {
+    'plain': "import time\nprint('importing', flush=True)\ntime.sleep(30)\n",
+    # where Python turns the stop's exception into another one (as a pybind11 module's
+    # init turns it into 'ImportError: initialization failed'): lowlevel_controller
+    # stopped 0.3-0.7 s after its start printed that traceback, 2 of 10
+    'wrapped': "import time\nclass Slow:\n    def __set_name__(self, owner, name):\n"
+               "        print('importing', flush=True)\n        time.sleep(30)\n"
+               "class Settings:\n    rate = Slow()\n",
+}
+
+
+@pytest.mark.parametrize('kind', sorted(SLOW_MODULES))
+def test_a_stop_while_the_node_module_imports_ends_it_at_once(tmp_path, kind: str) -> None:
     # a console script's imports (numpy, rclpy, torch) take seconds under load; a signal
     # then was a KeyboardInterrupt traceback (SIGINT) or a kill (SIGTERM)
     (tmp_path / 'slow_node_module.py').write_text(
-        "import time\nprint('importing', flush=True)\ntime.sleep(30)\n"
-        "def main():\n    print('never', flush=True)\n")
+        SLOW_MODULES[kind] + "def main():\n    print('never', flush=True)\n")
     for sig in (signal.SIGINT, signal.SIGTERM):
         proc = subprocess.Popen([sys.executable, '-c', SLOW_IMPORT, str(tmp_path)],
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
