@@ -26,7 +26,8 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <!-- mujoco, pysocialforce, pyrvo and scikit-learn come from PyPI: requirements.txt pins them -->
+  <!-- mujoco, pysocialforce, pyrvo, scikit-learn and ray (only for the ray option) come from PyPI:
+       requirements.txt pins them -->
 
   <test_depend>python3-pytest</test_depend>
 
