@@ -46,9 +46,14 @@ neither safe nor reached). Only the MPC planners run there.
 does not react to the robot only); --fault-report FILE.json splits every at-fault step into
 unavoidable within the envelope / avoided by the oracle / the rest (szn_bench.fault_report).
 
+--jobs N runs the trials in N local processes; --ray [ADDRESS] runs them as Ray tasks, on
+a local Ray instance or the cluster whose head is at ADDRESS (szn_bench.parallel): the
+same trials, seeds and JSON either way (the solve times aside).
+
 Examples:
   szn bench                                   # 20 trials, 30 pedestrians, social force
   szn bench --trials 200 --jobs 2 --json out/bench.json --plots out/bench
+  szn bench --trials 200 --ray 192.168.1.10:6379 --json out/bench.json
   szn bench --crowd orca --invisible --planners decoupled,dcbf,straight
   szn bench --scenario hw_oncoming_pair --trials 5 --planners decoupled,dcbf
   szn bench --robot-model mujoco --planners decoupled --trials 20
@@ -63,48 +68,15 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
+from .bench_parameters import allowed, node_tables, planner_parameters
+
 HELP = "the paper's planner benchmark (ROM level): SZN-MPC vs DCBF-MPC and floors"
-
-# The nodes a trial runs the parameters of (--set NODE.NAME=VALUE).
-NODES = ('szn_mpc', 'szn_prediction')
-# Their parameters a trial does not take from --set, and why.
-NOT_SET = {
-    'szn_mpc': {'mode': 'the planner follows --planners',
-                'social_cost': 'the planner follows --planners (decoupled_nosocial)',
-                'frame_id': 'the bench has no frames',
-                'step_width': 'the bench sends no StepCommand to a low level',
-                'prediction_timeout': 'the bench predicts every touchdown before its solve',
-                'require_prediction': 'the bench predicts every touchdown before its solve'},
-    'szn_prediction': {'frame_id': 'the bench has no frames',
-                       'publish_markers': 'the bench publishes nothing',
-                       'input_wait': 'the bench predicts every touchdown before its solve'},
-}
-# The planner flags: short forms of --set NODE.NAME (their defaults: the table's).
-FLAGS = {'safety_distance': ('szn_mpc', 'safety_distance'),
-         'on_infeasible': ('szn_mpc', 'on_infeasible'),
-         'robot': ('szn_mpc', 'robot'),
-         'model_error_gp': ('szn_mpc', 'model_error_gp'),
-         'set_coverage': ('szn_prediction', 'calibration_coverage')}
-
-
-def _tables() -> dict:
-    """{node: {name: Param}} of the nodes a trial runs."""
-    from szn_planner.pipeline import MPC_PARAMETERS, PREDICTION_PARAMETERS
-    from szn_util.parameters import by_name
-    return {'szn_mpc': by_name(MPC_PARAMETERS),
-            'szn_prediction': by_name(PREDICTION_PARAMETERS)}
-
-
-def _allowed(p) -> str:
-    """A parameter's range or choices as the help shows them."""
-    if p.choices is not None:
-        return '{' + ','.join(p.choices) + '}'
-    return f'[{p.range[0]:g}, {p.range[1]:g}]' if p.range is not None else ''
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from . import parallel
     from .trial import PLANNERS
-    tables = _tables()
+    tables = node_tables()
     mpc, prediction = tables['szn_mpc'], tables['szn_prediction']
     parser.add_argument('--trials', type=int, default=20, help='trials per planner')
     parser.add_argument('--pedestrians', type=int, default=30,
@@ -134,7 +106,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              'e.g. szn_mpc.horizon=5; szn_mpc.esn_weights and ppn_weights '
                              'replace the shipped networks (not decoupled_nostl\'s ESN)')
     p = mpc['on_infeasible']
-    parser.add_argument('--on-infeasible', default=None, metavar=_allowed(p),
+    parser.add_argument('--on-infeasible', default=None, metavar=allowed(p),
                         help='szn_mpc on_infeasible: MPC planners, failed solve and no safe '
                              'shifted plan: the step that keeps the most clearance from the '
                              "predicted sets, a stop step, or the least-violation plan's "
@@ -142,13 +114,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     p = mpc['safety_distance']
     parser.add_argument('--safety-distance', type=float, default=None,
                         help="szn_mpc safety_distance: the robot's collision set covers a disc "
-                             f'of this radius (d of navigation safety) [m], in {_allowed(p)}; '
+                             f'of this radius (d of navigation safety) [m], in {allowed(p)}; '
                              f'0: personal space alone (default {p.default:g})')
     p = prediction['calibration_coverage']
     parser.add_argument('--set-coverage', type=float, default=None,
                         help='szn_prediction calibration_coverage: inflate the first '
                              'predicted pedestrian sets so that this fraction of the recent '
-                             f'observed positions fell inside them, in {_allowed(p)} (0: '
+                             f'observed positions fell inside them, in {allowed(p)} (0: '
                              f"PPN's sets as they are; default {p.default:g})")
     parser.add_argument('--robot', default=None,
                         help="szn_mpc robot, the robot's step bounds: 'envelope' (what the "
@@ -174,7 +146,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="what walks: 'rom' (the planner's LIP, exactly) or 'mujoco' "
                              '(the MuJoCo robot walked by the ALIP low level)')
     parser.add_argument('--seed', type=int, default=0, help='seed of trial 0')
-    parser.add_argument('--jobs', type=int, default=1, help='trials in parallel processes')
+    parallel.add_arguments(parser, 'trials')
     parser.add_argument('--json', type=Path, default=None, help='write metrics and trials')
     parser.add_argument('--predictor', default='ppn', choices=['ppn', 'oracle'],
                         help="the sets the MPC planners avoid: 'ppn' (szn_prediction's) or "
@@ -204,78 +176,6 @@ def robot_model_trial(name: str):
     return getattr(import_module(module), function)
 
 
-def parse_sets(items: list[str], tables: dict) -> dict[str, dict]:
-    """``--set NODE.NAME=VALUE`` options -> {node: {name: value}} (VALUE parsed as YAML,
-    typed as the parameter's default; a later one wins); ValueError (one line) for a node
-    the bench does not run, a name its table lacks or the bench does not take, a value
-    that is no YAML, of the wrong type or outside the parameter's range or choices."""
-    from szn_util.parameters import check, coerce
-    from szn_util.safe_yaml import loads_yaml, short, YamlFileError
-    out: dict[str, dict] = {node: {} for node in NODES}
-    for item in items:
-        key, sep, text = item.partition('=')
-        node, dot, name = key.partition('.')
-        where = f'--set {short(item)}'
-        if not (sep and dot and node and name):
-            raise ValueError(f'{where}: expected NODE.NAME=VALUE')
-        if node not in tables:
-            raise ValueError(f'{where}: a trial runs the parameters of '
-                             f'{" and ".join(NODES)}, not of {short(node)}')
-        if name not in tables[node]:
-            raise ValueError(f'{where}: {node} has no parameter {short(name)}')
-        if name in NOT_SET[node]:
-            raise ValueError(f'{where}: not taken by the bench ({NOT_SET[node][name]})')
-        try:
-            out[node][name] = coerce(tables[node][name], loads_yaml(text, where))
-            check(tables[node].values(), {name: out[node][name]})
-        except YamlFileError as err:
-            raise ValueError(str(err)) from None
-        except ValueError as err:
-            raise ValueError(f'{where}: {err}') from None
-    return out
-
-
-def planner_parameters(args: argparse.Namespace):
-    """The ``szn_mpc`` and ``szn_prediction`` values of ``--set`` and the planner flags
-    and the robot's LIP bounds: ({name: value}, {name: value}, LipParams), checked as the
-    nodes check them (each value against its table entry: type, range, choices; then the
-    configs built from them all: the rules between parameters, the robot file); ValueError
-    (one line) otherwise. Only the values given are returned."""
-    from szn_planner import pipeline
-    from szn_util.parameters import check, coerce
-    tables = _tables()
-    values = parse_sets(args.set, tables)
-    for flag, (node, name) in FLAGS.items():
-        given = getattr(args, flag)
-        if given is None:
-            continue
-        option = '--' + flag.replace('_', '-')
-        if name in values[node]:
-            raise ValueError(f'{option} and --set {node}.{name}: give one of them')
-        try:
-            values[node][name] = coerce(tables[node][name], given)
-            check(tables[node].values(), {name: values[node][name]})
-        except ValueError as err:
-            raise ValueError(f'{option}: {err}') from None
-    mpc, prediction = values['szn_mpc'], values['szn_prediction']
-    robot = mpc.get('robot', tables['szn_mpc']['robot'].default)
-    try:
-        lip = pipeline.robot_lip(robot)
-    except ValueError as err:
-        what = '--robot' if args.robot is not None else 'szn_mpc robot'
-        raise ValueError(f'{what}: {err}') from None
-    try:
-        pipeline.loop_settings(mpc, lip)
-    except ValueError as err:
-        raise ValueError(f'szn_mpc: {err}') from None
-    try:
-        pipeline.predictor_inputs(prediction)
-        pipeline.predictor_settings(prediction)
-    except ValueError as err:
-        raise ValueError(f'szn_prediction: {err}') from None
-    return mpc, prediction, lip
-
-
 def _run(spec, robot_model: str = 'rom'):
     return robot_model_trial(robot_model)(spec)
 
@@ -283,15 +183,12 @@ def _run(spec, robot_model: str = 'rom'):
 def run(args: argparse.Namespace) -> int:
     import os
     os.environ.setdefault('OMP_NUM_THREADS', '1')
-    from functools import partial
-
     from szn_planner.threads import one_blas_thread
 
     from szn_sim.crowd import load_scenario, NON_REACTIVE
 
     from .trial import MPC_DEFAULTS, PLANNERS, PREDICTION_DEFAULTS, TrialSpec
-    from .parallel import parallel_map
-    from .summary import four_panel, print_table, social_violins, storyboard, summarize
+    from .parallel import from_args, session, WorkersError
 
     planners = [p.strip() for p in args.planners.split(',') if p.strip()]
     bad = [p for p in planners if p not in PLANNERS]
@@ -303,8 +200,13 @@ def run(args: argparse.Namespace) -> int:
     except (ImportError, ValueError) as err:
         print(f'szn bench: --robot-model: {err}', file=sys.stderr)
         return 2
-    if not 1 <= args.pedestrians <= 60 or args.trials < 1 or args.jobs < 1:
-        print('need 1..60 pedestrians, --trials >= 1 and --jobs >= 1', file=sys.stderr)
+    if not 1 <= args.pedestrians <= 60 or args.trials < 1:
+        print('need 1..60 pedestrians and --trials >= 1', file=sys.stderr)
+        return 2
+    try:
+        workers = from_args(args)
+    except ValueError as err:
+        print(f'szn bench: {err}', file=sys.stderr)
         return 2
     scene = None
     if args.scenario:
@@ -368,9 +270,26 @@ def run(args: argparse.Namespace) -> int:
                        robot=args.robot, scenario=args.scenario, prediction=prediction,
                        predictor=args.predictor, fault_windows=args.fault_report is not None)
              for p in planners for i in range(args.trials)]
+    try:
+        with session(workers):
+            return _trials(args, specs, planners, scene, crowd, visible, lip, workers)
+    except WorkersError as err:
+        print(f'szn bench: {err}', file=sys.stderr)
+        return 2
+
+
+def _trials(args: argparse.Namespace, specs: list, planners: list[str], scene, crowd: str,
+            visible: bool, lip, workers) -> int:
+    """Run the trials on ``workers``, print the table, write the JSON, the fault report
+    and the plots."""
+    from functools import partial
+
+    from .parallel import parallel_map
+    from .summary import four_panel, print_table, social_violins, storyboard, summarize
+
     results: dict[str, list] = {p: [] for p in planners}
     try:
-        done = parallel_map(partial(_run, robot_model=args.robot_model), specs, args.jobs,
+        done = parallel_map(partial(_run, robot_model=args.robot_model), specs, workers,
                             'trials', 'trial')
         for spec, res in zip(specs, done):
             results[spec.planner].append(res)
@@ -406,7 +325,7 @@ def run(args: argparse.Namespace) -> int:
     if args.fault_report:
         from .fault_report import report_bench
         report_bench(specs, [r for p in planners for r in results[p]],
-                     f'{condition}, {args.trials} trials', args.jobs, args.fault_report,
+                     f'{condition}, {args.trials} trials', workers, args.fault_report,
                      args.plots)
     if args.plots:
         args.plots.mkdir(parents=True, exist_ok=True)

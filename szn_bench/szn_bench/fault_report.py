@@ -25,6 +25,7 @@ import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
+from szn_bench.parallel import Workers
 from szn_bench.fault_search import COARSE, find_escape, SearchGrid
 from szn_bench.trial import FAULT_HISTORY, FaultWindow, TrialResult, TrialSpec
 
@@ -128,16 +129,17 @@ def _oracle_trial(spec: TrialSpec) -> TrialResult:
 
 
 def decompose(specs: list[TrialSpec], results: list[TrialResult], condition: str,
-              jobs: int = 1, grid: SearchGrid = COARSE) -> FaultReport:
+              workers: Workers = Workers(), grid: SearchGrid = COARSE) -> FaultReport:
     """The report of bench trials run with ``fault_windows`` (``results[i]`` of
-    ``specs[i]``): the oracle reruns of the trials with an event, then the searches."""
+    ``specs[i]``): the oracle reruns of the trials with an event, then the searches, on
+    ``workers`` (default: in this process)."""
     from szn_bench.parallel import parallel_map
     report = FaultReport(condition, grid)
     faulty = [i for i, r in enumerate(results) if r.fault_windows]
-    oracle = dict(zip(faulty, parallel_map(_oracle_trial, [specs[i] for i in faulty], jobs,
+    oracle = dict(zip(faulty, parallel_map(_oracle_trial, [specs[i] for i in faulty], workers,
                                            'oracle reruns', 'trial')))
     items = [(i, w) for i in faulty for w in results[i].fault_windows]
-    searched = parallel_map(search_event, [(specs[i], w, grid) for i, w in items], jobs,
+    searched = parallel_map(search_event, [(specs[i], w, grid) for i, w in items], workers,
                             'escape searches', 'event')
     for spec, res in zip(specs, results):
         s = report.planners.setdefault(spec.planner, PlannerFaults())
@@ -165,10 +167,10 @@ def decompose(specs: list[TrialSpec], results: list[TrialResult], condition: str
 
 
 def report_bench(specs: list[TrialSpec], results: list[TrialResult], condition: str,
-                 jobs: int, path: Path, plots: Path | None = None) -> FaultReport:
+                 workers: Workers, path: Path, plots: Path | None = None) -> FaultReport:
     """:func:`decompose` a bench's trials, print the table, write the JSON to ``path``
     and, with ``plots``, the figure ``fault_decomposition.png`` there."""
-    report = decompose(specs, results, condition, jobs)
+    report = decompose(specs, results, condition, workers)
     print_report(report)
     write_report(report, path)
     print(f'wrote {path}')

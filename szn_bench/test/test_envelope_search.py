@@ -112,3 +112,31 @@ def test_search_logic_trades_speed_for_turning_and_shrinks_corners(monkeypatch) 
     assert b['dvl'] <= 2 * b['vl'] and len(robot.ran) == len(set(robot.ran))   # each once
     env = search.envelope(b, 'fake', 'pytest')
     assert env.sagittal_velocity == (-0.2, 0.9) and env.lateral_step == pytest.approx(0.1)
+
+
+def test_search_on_a_pool_records_the_rows_of_the_serial_search(monkeypatch) -> None:
+    from concurrent.futures import ThreadPoolExecutor
+
+    def searched(pool):
+        robot = _FakeRobot()
+
+        def walk_row(case, on_step=None):
+            return {'pass': robot.passes(case), 'lip': {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}}
+        monkeypatch.setattr(es, 'walk_row', walk_row)
+        order: list = []
+        walked: list = []
+        search = es.Search(on_row=lambda case, row: order.append(case.name),
+                           on_steps=walked.append, pool=pool)
+        bounds = search.measure()
+        env = search.envelope(bounds, 'fake', 'pytest')
+        return robot.ran, order, list(search.rows), bounds, env.to_dict(), walked
+
+    ran, order, rows, bounds, env, walked = searched(None)
+    assert ran == order == rows
+    with ThreadPoolExecutor(4) as pool:
+        pool.capacity = 4
+        ran4, order4, rows4, bounds4, env4, walked4 = searched(pool)
+    assert (order4, rows4, bounds4, env4) == (order, rows, bounds, env)
+    # the rungs ahead ran beside the ones asked for, each once; only the asked-for count
+    assert len(ran4) > len(ran) and len(set(ran4)) == len(ran4) and set(ran) <= set(ran4)
+    assert walked4 == [es.STEPS] * len(rows)

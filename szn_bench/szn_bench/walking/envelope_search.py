@@ -44,6 +44,7 @@ from typing import Callable
 import numpy as np
 
 from szn_lowlevel import alip
+from szn_bench.parallel import Lookahead
 from szn_bench.walking.walk_test import (RAMP, SETTLE_STEPS, TARGETS, TURN_START, check,
                                          lateral_gain, metrics, simulate)
 from szn_lowlevel.controller import StepCommand
@@ -175,25 +176,58 @@ def evaluate(case: Case, rec) -> dict:
     return row
 
 
+def walk_row(case: Case, on_step: Callable[[int], None] | None = None) -> dict:
+    """Walk one row in this process and :func:`evaluate` it (``on_step(k)`` after each
+    step k); the work item the search runs, in this process or on its pool's workers."""
+    return evaluate(case, simulate(case.name, case.command, case.steps, on_step=on_step))
+
+
 class Search:
-    """Runs the rows (each once), remembers them, and builds the envelope."""
+    """Runs the rows (each once), remembers them, and builds the envelope.
+
+    With a ``pool`` (an executor of :meth:`szn_bench.parallel.Workers.pool`) the rows walk
+    on its workers, and the search starts the rows it may ask for next before it needs
+    them (the rungs of a ladder ahead, every row of a check); it records only the rows it
+    asks for, in the order it asks, so the rows and the envelope are those of the search
+    in one process."""
 
     def __init__(self, steps: int = STEPS, on_row: Callable[[Case, dict], None] | None = None,
-                 on_step: Callable[[int], None] | None = None) -> None:
+                 on_steps: Callable[[int], None] | None = None, pool=None) -> None:
         self.steps = steps
         self.rows: dict[str, tuple[Case, dict]] = {}
         self.on_row = on_row
-        self.on_step = on_step
+        self.on_steps = on_steps          # n more steps walked (of the rows recorded)
+        self.ahead = None if pool is None else Lookahead(walk_row, pool, lambda c: c.name)
 
     def run(self, case: Case) -> bool:
         """Walk one row (cached by name); True when it passes."""
         if case.name not in self.rows:
-            rec = simulate(case.name, case.command, case.steps, on_step=self.on_step)
-            row = evaluate(case, rec)
+            if self.ahead is None:
+                step = None if self.on_steps is None else (lambda k: self.on_steps(1))
+                row = walk_row(case, step)
+            else:
+                row = self.ahead.get(case)
+                if self.on_steps is not None:
+                    self.on_steps(case.steps)
             self.rows[case.name] = (case, row)
             if self.on_row is not None:
                 self.on_row(case, row)
         return self.rows[case.name][1]['pass']
+
+    def passes(self, cases: list[Case]) -> bool:
+        """Whether every row passes (started together; stops at the first miss)."""
+        self.start_ahead([cases], idle=False)
+        return all(self.run(c) for c in cases)
+
+    def start_ahead(self, groups: list[list[Case]], idle: bool = True) -> None:
+        """Start walking the groups' rows not yet recorded on the pool (``idle``: in
+        order, while it has idle workers); nothing without a pool."""
+        if self.ahead is not None:
+            new = [[c for c in cases if c.name not in self.rows] for cases in groups]
+            if idle:
+                self.ahead.start_ahead(new)
+            else:
+                self.ahead.start(c for cases in new for c in cases)
 
     def case(self, kind: str, v: float, dtheta: float = 0.0, d: float = 0.0,
              v_other: float | None = None, d_other: float | None = None) -> Case:
@@ -214,8 +248,10 @@ class Search:
         """The last value of an ascending ladder whose rows all pass (None: the first
         misses); stops at the first miss."""
         best = None
-        for x in values:
-            if not all(self.run(c) for c in make(x)):    # stops at the first miss
+        values = list(values)
+        for i, x in enumerate(values):
+            self.start_ahead([make(y) for y in values[i:]])
+            if not self.passes(make(x)):    # stops at the first miss
                 break
             best = x
         return best
@@ -237,7 +273,11 @@ class Search:
         v_hi = min(v_straight, measured_at)         # it turns there (or cannot turn at all)
         if floor == 0.0:
             v_hi = v_straight
-        for v in [x for x in SPEED_LADDER if measured_at < x <= v_straight + 1e-9]:
+        speeds = [x for x in SPEED_LADDER if measured_at < x <= v_straight + 1e-9]
+        for i, v in enumerate(speeds):
+            if floor > 0.0:
+                self.start_ahead([[self.case('turn', u, s * floor) for s in (1, -1)]
+                                  for u in speeds[i:]])
             if floor > 0.0 and self._turns(v, floor):
                 v_hi = v
                 turn = self.ladder([x for x in TURNS if floor - 1e-9 <= x <= turn + 1e-9],
@@ -278,7 +318,7 @@ class Search:
         return cases
 
     def _turns(self, v: float, x: float) -> bool:
-        return all(self.run(c) for c in (self.case('turn', v, x), self.case('turn', v, -x)))
+        return self.passes([self.case('turn', v, x), self.case('turn', v, -x)])
 
     def _both_signs(self, ladder, make: Callable[[float, float], Case], speeds) -> float:
         """The largest rung that passes, both signs, at every speed of ``speeds``: the
@@ -286,7 +326,7 @@ class Search:
         best = self.ladder(ladder, lambda x: [make(x, speeds[-1]), make(-x, speeds[-1])])
         best = best or 0.0
         for v in speeds[:-1]:
-            while best > 0 and not all(self.run(make(s * best, v)) for s in (1, -1)):
+            while best > 0 and not self.passes([make(s * best, v) for s in (1, -1)]):
                 best = _notch_down(ladder, best)
         return best
 
@@ -300,7 +340,7 @@ class Search:
                 for v in sorted({0.4, v_hi}):
                     cases += [self.case('combo', v, turn, side),
                               self.case('combo', v, turn, -side)]
-            if all(self.run(c) for c in cases):
+            if self.passes(cases):
                 return side
             side = _notch_down(SIDE_STEPS, side)
         return 0.0
@@ -318,7 +358,7 @@ class Search:
             if turn > 0 and side > 0:
                 cases += [self.case('combo', v_lo, turn, side),
                           self.case('combo', v_lo, turn, -side)]
-            if all(self.run(c) for c in cases):
+            if self.passes(cases):
                 return v_lo
             v_lo = min([x for x in BACKWARD if x > v_lo + 1e-9], default=0.0)
         return 0.0
@@ -385,4 +425,4 @@ def _plain(row: dict) -> dict:
     return None if math.isnan(x) else round(x, 4)
 
 
-__all__ = ['Case', 'Search', 'evaluate']
+__all__ = ['Case', 'Search', 'evaluate', 'walk_row']

@@ -8,7 +8,8 @@ d / (2 k) ramped like the speed; --grid: also every speed x turn-rate pair); 150
 (--quick: 16). Prints the issue's metrics against its targets; --json writes them, --plots
 draws heading tracking, velocity tracking and the CoM path with the footprints per
 condition. --envelope OUT.yaml measures what the robot walks within the targets
-(``szn_description.robot_envelope``) and writes it.
+(``szn_description.robot_envelope``) and writes it; --jobs N or --ray [ADDRESS] walk its
+rows in parallel processes or as Ray tasks (szn_bench.parallel), the same rows and file.
 
 Modes: in-process (controller core + MuJoCo in one loop: fast, deterministic) and graph
 (the digit_bridge and lowlevel_controller nodes in lockstep, talking over ROS topics).
@@ -18,6 +19,7 @@ Example:
   szn walk-test --json out/walk_test/results.json --plots out/walk_test
   szn walk-test --mode graph --quick --conditions v0.4
   szn walk-test --envelope szn_description/config/robot_envelope.yaml
+  szn walk-test --envelope out/envelope.yaml --ray 192.168.1.10:6379
 """
 from __future__ import annotations
 
@@ -67,6 +69,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='steps per envelope row (default 36)')
     parser.add_argument('--envelope-name', default='mujoco_digit_like',
                         help='the name written into the envelope file')
+    from szn_bench import parallel
+    parallel.add_arguments(parser, '--envelope: the rows')
 
 
 def _cell(fmt: str, value, ok: bool | None) -> str:
@@ -89,23 +93,44 @@ def format_table(results: list[dict]) -> str:
 
 
 def run_envelope(args: argparse.Namespace) -> int:
-    """``--envelope``: the envelope search with a progress bar, its rows and the file."""
-    from tqdm import tqdm
+    """``--envelope``: the envelope search with a progress bar, its rows and the file; on
+    ``--jobs`` processes or ``--ray`` workers, the same rows and file."""
+    from szn_bench.parallel import from_args, WorkersError
 
-    from .envelope_search import STEPS, Search
+    from .envelope_search import STEPS
     steps = args.envelope_steps or STEPS
     if steps < 20:
         print('szn walk-test: --envelope-steps must be at least 20 (ramp, jumps, settling)',
               file=sys.stderr)
         return 2
+    try:
+        workers = from_args(args)
+    except ValueError as err:
+        print(f'szn walk-test: {err}', file=sys.stderr)
+        return 2
+    try:
+        if workers.serial:
+            return _search(args, steps, None)
+        with workers.pool() as pool:
+            return _search(args, steps, pool)
+    except WorkersError as err:
+        print(f'szn walk-test: {err}', file=sys.stderr)
+        return 2
+
+
+def _search(args: argparse.Namespace, steps: int, pool) -> int:
+    """The envelope search (on ``pool``'s workers, or in this process for None)."""
+    from tqdm import tqdm
+
+    from .envelope_search import Search
     expected_rows = 100                # about what the search runs (103 here); grows if needed
     with tqdm(total=expected_rows * steps, unit='step', disable=args.quiet,
               file=sys.stderr) as bar:
         done = [0]
 
-        def on_step(k: int) -> None:
-            bar.update(1)
-            done[0] += 1
+        def on_steps(n: int) -> None:
+            bar.update(n)
+            done[0] += n
             if done[0] > bar.total:
                 bar.total = done[0] + steps
                 bar.refresh()
@@ -119,7 +144,7 @@ def run_envelope(args: argparse.Namespace) -> int:
                        f'{"pass" if row["pass"] else "MISS " + ",".join(row["failed"])}',
                        file=sys.stderr)
 
-        search = Search(steps, on_row=on_row, on_step=on_step)
+        search = Search(steps, on_row=on_row, on_steps=on_steps, pool=pool)
         bounds = search.measure()
     source = (f'szn walk-test --envelope {args.envelope}'
               + (f' --envelope-steps {steps}' if args.envelope_steps else ''))
@@ -140,6 +165,10 @@ def run(args: argparse.Namespace) -> int:
     from .walk_test import TARGETS, default_conditions, metrics
     if args.envelope is not None:
         return run_envelope(args)
+    if args.jobs is not None or args.ray is not None:
+        print('szn walk-test: --jobs and --ray run the --envelope search (the conditions '
+              'run in this process)', file=sys.stderr)
+        return 2
     steps = QUICK_STEPS if args.quick else args.steps
     if steps < 2:
         print('szn walk-test: --steps must be at least 2', file=sys.stderr)
