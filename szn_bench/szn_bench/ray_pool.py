@@ -146,7 +146,8 @@ def connect(address: str, cpus: int | None) -> Iterator[RayExecutor]:
             if address:
                 ray.init(address=f'{host}:{port}', logging_level=logging.WARNING)
             else:
-                ray.init(num_cpus=cpus, include_dashboard=False,
+                # 'local': a new instance, not one a `ray start` left on this machine
+                ray.init(address='local', num_cpus=cpus, include_dashboard=False,
                          object_store_memory=LOCAL_OBJECT_STORE,
                          logging_level=logging.WARNING)
         except WorkersError:
@@ -160,8 +161,9 @@ def connect(address: str, cpus: int | None) -> Iterator[RayExecutor]:
         if capacity < 1:
             raise WorkersError('--ray: the Ray cluster has no CPUs')
         pool = RayExecutor(capacity)
-        print(f'Ray: {cluster_line()} ({"the cluster at " + address if address else "local"})',
-              file=sys.stderr)
+        if owned:                          # once, by whoever joined it
+            print(f'Ray: {cluster_line()} '
+                  f'({"the cluster at " + address if address else "local"})', file=sys.stderr)
         yield pool
     finally:
         if pool is not None:

@@ -2,6 +2,7 @@
 tasks on a local Ray instance (2 CPUs, no dashboard) give what --jobs 1 gives; a head that
 is not there fails in one line; nothing but --ray imports Ray."""
 import json
+import os
 import socket
 import subprocess
 import sys
@@ -21,9 +22,16 @@ WHERE = {'jobs', 'ray', 'json'}
 @pytest.fixture(scope='module')
 def local_ray():
     """The local instance `--ray` starts, of 2 CPUs, for this module (its `szn` runs join
-    it rather than each starting one: a start takes ~8 s here)."""
-    with ray_pool.connect('', 2) as pool:
-        yield pool
+    it rather than each starting one: a start takes ~8 s here). It starts even where
+    RAY_ADDRESS names a cluster (as a `ray start` on this machine makes Ray's own default
+    join it, and refuse num_cpus)."""
+    os.environ['RAY_ADDRESS'] = '127.0.0.1:1'
+    try:
+        with ray_pool.connect('', 2) as pool:
+            assert ray_pool.cluster_line() == '2 CPUs on 1 node'
+            yield pool
+    finally:
+        del os.environ['RAY_ADDRESS']
 
 
 @pytest.fixture
