@@ -5,7 +5,7 @@ or Ray tasks (``--ray [ADDRESS]``: a local Ray instance, or the cluster whose he
 ADDRESS); :meth:`Workers.pool` opens a :class:`concurrent.futures.Executor` for either,
 and :func:`parallel_map` runs a list through it. The work function and its items are the
 same in every case, so every trial takes the one code path, whichever runs it. Ray is
-imported only when it is asked for (``szn_bench.ray_pool``).
+imported only when a Ray pool opens (``szn_bench.ray_pool``).
 """
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Callable, Iterable, Iterator, TypeVar
 
-from .ray_pool import WorkersError   # Ray itself is imported only when a pool opens
+from .ray_pool import connect, WorkersError   # Ray itself: only when a Ray pool opens
 
 __all__ = ['Lookahead', 'Workers', 'WorkersError', 'add_arguments', 'from_args',
            'parallel_map', 'session']
@@ -40,12 +40,6 @@ class Workers:
         """Whether the items run in this process, in order."""
         return self.ray is None and (self.jobs or 1) == 1
 
-    def describe(self) -> str:
-        """Where they run, for a log line."""
-        if self.ray is None:
-            return f'{self.jobs or 1} process{"es" if (self.jobs or 1) > 1 else ""}'
-        return 'a local Ray instance' if not self.ray else f'the Ray cluster at {self.ray}'
-
     @contextmanager
     def pool(self) -> Iterator[Executor]:
         """An executor whose ``submit(fn, item)`` runs ``fn(item)`` with one BLAS thread:
@@ -60,7 +54,6 @@ class Workers:
                 pool.capacity = self.jobs or 1
                 yield pool
             return
-        from .ray_pool import connect
         with connect(self.ray, self.jobs) as pool:
             yield pool
 
