@@ -42,6 +42,7 @@ COLUMNS = (('falls', 'falls', '{:d}'), ('v rms', 'velocity_rms', '{:.3f}'),
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from szn_bench import parallel
     parser.add_argument('--mode', choices=['inprocess', 'graph'], default='inprocess',
                         help='in-process loop (default) or the two nodes in lockstep')
     parser.add_argument('--steps', type=int, default=150, help='steps per condition')
@@ -69,7 +70,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='steps per envelope row (default 36)')
     parser.add_argument('--envelope-name', default='mujoco_digit_like',
                         help='the name written into the envelope file')
-    from szn_bench import parallel
     parallel.add_arguments(parser, '--envelope: the rows')
 
 
