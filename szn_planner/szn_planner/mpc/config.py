@@ -128,6 +128,9 @@ class MpcConfig:
     route_clearance: float = 0.8
     route_standing_speed: float = 0.3
     route_cell: float = 0.2
+    # the route's grid edges near the previous solve's path cost this much less, so the
+    # other way around a group must be that much shorter to take over (mpc.route)
+    route_hysteresis: float = 0.25
     present_approach_speed: float = param(0.05, '... faster than this, on average over the '
                                           'step [m/s]', (0.0, 2.0), live=True)
 
@@ -137,6 +140,8 @@ class MpcConfig:
             raise ValueError(f'hard_steps must be 1..horizon ({self.horizon})')
         if not 0.05 <= self.route_cell <= 1.0:
             raise ValueError(f'route_cell must be in [0.05, 1] m, not {self.route_cell}')
+        if not 0.0 <= self.route_hysteresis <= 0.9:
+            raise ValueError(f'route_hysteresis must be in [0, 0.9], not {self.route_hysteresis}')
         for name in ('elastic_weight', 'soft_weight', 'route_clearance',
                      'route_standing_speed'):
             value = getattr(self, name)

@@ -30,7 +30,7 @@ from .constraint_sets import StepProblem
 from .context import ModelError, build_context
 from .fallback import evasive_plan, shifted_controls, stop_plan
 from .objective import build_objective, cost_terms
-from .route import local_goal
+from .route import local_goal, RouteMemory
 from .scene import EgoState, FALLBACK_LEAST_VIOLATION, FALLBACK_NONE, FALLBACK_SHIFTED_PLAN, \
     Pedestrians, Plan, STATUS_GOAL_REACHED, STATUS_INFEASIBLE, STATUS_INVALID_INPUT, \
     STATUS_OK, STATUS_SOLVER_ERROR, STATUS_UNSAFE_SOLUTION
@@ -64,6 +64,7 @@ class StepPlanner:
         self.ppn = ppn_params
         self.model_error = model_error
         self.previous: Plan | None = None
+        self.route = RouteMemory()      # the route around standing people, kept stable
         self.cfg = config
 
     @property
@@ -77,8 +78,9 @@ class StepPlanner:
         self.sqp = SqpSolver(config, self.problem)
 
     def reset(self) -> None:
-        """Forget the previous plan (warm start and fallback)."""
+        """Forget the previous plan (warm start and fallback) and route."""
         self.previous = None
+        self.route.clear()
 
     # -- public ------------------------------------------------------------------------
     def solve(self, ego: EgoState, goal, pedestrians: Pedestrians,
@@ -99,7 +101,7 @@ class StepPlanner:
         if np.hypot(goal[0] - ego.x, goal[1] - ego.y) <= goal_tolerance:
             plan = self.stop_plan(ego, STATUS_GOAL_REACHED, 'within the goal tolerance')
             return self._finish(plan, t0, keep=False)
-        aim = local_goal(self.cfg, ego.as_array(), goal, pedestrians)
+        aim = local_goal(self.cfg, ego.as_array(), goal, pedestrians, self.route)
         try:
             plan = self._optimise(ego, aim, pedestrians, t0)
         except (RuntimeError, np.linalg.LinAlgError, FloatingPointError) as err:
