@@ -97,3 +97,13 @@ def test_standing_group_beside_an_oncoming_pair_is_passed_without_freezing(
     # standing group, then the pair at 1.1 m/s
     p, s, _ = run_scene('hw_standing_group_and_oncoming_pair', tmp_path)
     assert_navigation_targets(p, s)
+
+
+def test_a_standing_group_beside_the_line_to_the_goal_does_not_freeze_the_robot(
+        tmp_path: Path) -> None:
+    # issue 22.5: three people standing 1.3 m beside the line to the goal, a pair walking
+    # at the robot along it; after the pair, the robot once wandered toward the group and
+    # stood still 4 m short of the goal. The route around standing people holds its side
+    p, s, _ = run_scene('hw_group_beside_line', tmp_path)
+    assert_navigation_targets(p, s)
+    assert s['freezing_steps'] <= 2, s
