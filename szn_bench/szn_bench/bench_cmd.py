@@ -54,6 +54,7 @@ Examples:
   szn bench --robot-model mujoco --planners decoupled --trials 20
   szn bench --set szn_mpc.horizon=5 --set szn_prediction.sensory_radius=5.0
   szn bench --crowd replay --planners decoupled,dcbf --fault-report out/faults.json
+  szn bench --density-sweep 10,30,60,120 --planners decoupled --trials 10 --out out/density
 """
 from __future__ import annotations
 
@@ -108,7 +109,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     mpc, prediction = tables['szn_mpc'], tables['szn_prediction']
     parser.add_argument('--trials', type=int, default=20, help='trials per planner')
     parser.add_argument('--pedestrians', type=int, default=30,
-                        help='crowd size (5 to 30; a scripted --scenario brings its own)')
+                        help='crowd size (1 to 120; a scripted --scenario brings its own)')
     parser.add_argument('--crowd', default=None,
                         choices=['social_force', 'orca', 'replay', 'kinematic'],
                         help='pedestrian simulator (default social_force, or the one the '
@@ -186,6 +187,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              'with one with --predictor oracle) and write it here')
     parser.add_argument('--plots', type=Path, default=None,
                         help='folder for the 4-panel figure and a storyboard')
+    parser.add_argument('--density-sweep', default=None, metavar='N,N,...',
+                        help='crowd density and cost growth: --trials trials of each planner '
+                             'with each of these crowd sizes (e.g. 10,30,60,120) in the '
+                             "paper's 14 x 14 m; solve time p50 / p99, touchdowns without a "
+                             'command and safety per size, into --out (szn_bench.density)')
+    parser.add_argument('--out', type=Path, default=None, metavar='DIR',
+                        help='--density-sweep: folder for density.json and density.png')
 
 
 # --robot-model: name -> (module, its trial function), imported only when asked for (the
@@ -276,6 +284,21 @@ def planner_parameters(args: argparse.Namespace):
     return mpc, prediction, lip
 
 
+def _density_sweep(args: argparse.Namespace, specs: list, counts: list[int], condition: str,
+                   step_duration: float) -> int:
+    """--density-sweep: szn_bench.density's sweep of each planner's first trial spec."""
+    from .density import print_table, run_sweep, write
+    try:
+        results = run_sweep(specs, counts, args.trials, args.jobs, step_duration)
+    except (ImportError, FileNotFoundError, ValueError) as err:
+        print(f'szn bench: {err}', file=sys.stderr)
+        return 1
+    print_table(results, condition)
+    js, png = write(results, args.out, condition)
+    print(f'wrote {js} and {png}')
+    return 0
+
+
 def _run(spec, robot_model: str = 'rom'):
     return robot_model_trial(robot_model)(spec)
 
@@ -303,8 +326,25 @@ def run(args: argparse.Namespace) -> int:
     except (ImportError, ValueError) as err:
         print(f'szn bench: --robot-model: {err}', file=sys.stderr)
         return 2
-    if not 1 <= args.pedestrians <= 60 or args.trials < 1 or args.jobs < 1:
-        print('need 1..60 pedestrians, --trials >= 1 and --jobs >= 1', file=sys.stderr)
+    if not 1 <= args.pedestrians <= 120 or args.trials < 1 or args.jobs < 1:
+        print('need 1..120 pedestrians, --trials >= 1 and --jobs >= 1', file=sys.stderr)
+        return 2
+    counts = None
+    if args.density_sweep is not None:
+        from .density import parse_counts
+        try:
+            counts = parse_counts(args.density_sweep)
+        except ValueError as err:
+            print(f'szn bench: {err}', file=sys.stderr)
+            return 2
+        if args.out is None or args.scenario or args.robot_model != 'rom' \
+                or args.fault_report or args.json or args.plots:
+            print('szn bench: --density-sweep needs --out DIR and runs the ROM in the '
+                  "paper's open space (no --scenario, --robot-model, --fault-report, --json "
+                  'or --plots)', file=sys.stderr)
+            return 2
+    elif args.out is not None:
+        print('szn bench: --out is the folder of --density-sweep', file=sys.stderr)
         return 2
     scene = None
     if args.scenario:
@@ -368,6 +408,12 @@ def run(args: argparse.Namespace) -> int:
                        robot=args.robot, scenario=args.scenario, prediction=prediction,
                        predictor=args.predictor, fault_windows=args.fault_report is not None)
              for p in planners for i in range(args.trials)]
+    if counts is not None:
+        condition = (f'{crowd}, {"visible" if visible else "invisible"} robot, '
+                     f'{args.on_infeasible} fallback, robot {args.robot}, '
+                     f'{args.trials} trials per size' + ''.join(f', {s}' for s in args.set))
+        return _density_sweep(args, specs[::args.trials], counts, condition,
+                              lip.step_duration)
     results: dict[str, list] = {p: [] for p in planners}
     try:
         done = parallel_map(partial(_run, robot_model=args.robot_model), specs, args.jobs,

@@ -27,6 +27,7 @@ profile's bounds, and the floors) and the MuJoCo robot with the ALIP low level
 from __future__ import annotations
 
 import os
+import time
 from dataclasses import replace
 from functools import lru_cache
 
@@ -200,8 +201,11 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None,
             near = ids[np.linalg.norm(positions - xy, axis=1)
                        <= onboard.predictor.sensory_radius]
             tracks = histories(log, near.tolist())
+            t0 = time.perf_counter()
             result = onboard.on_touchdown(td.touchdown, list(tracks.values()), time=td.time)
+            res.touchdown_times.append(time.perf_counter() - t0)
             plan, peds, command = result.plan, result.pedestrians, result.command
+            res.pedestrians_planned.append(len(peds))
             res.record_plan(plan)
         if spec.keep_frames:      # robot, crowd and plan at this instant
             res.frames.append(frame(td.touchdown.state.as_array(), plan, positions, peds))

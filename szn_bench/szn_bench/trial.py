@@ -117,6 +117,10 @@ class TrialResult:
     goal: list
     speeds: list = field(default_factory=list)          # CoM speed of each step [m/s]
     solve_times: list = field(default_factory=list)     # [s]
+    # per touchdown: prediction + solve wall time [s] and the pedestrians predicted for
+    # the solve (the ROM trial loop records them)
+    touchdown_times: list = field(default_factory=list)
+    pedestrians_planned: list = field(default_factory=list)
     statuses: list = field(default_factory=list)
     fallbacks: list = field(default_factory=list)
     # safety (szn_bench.safety): robot and pedestrians move linearly between touchdowns
