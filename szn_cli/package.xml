@@ -22,6 +22,7 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
+  <exec_depend>action_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
 
   <exec_depend>szn_bench</exec_depend>

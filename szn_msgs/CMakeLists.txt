@@ -6,6 +6,7 @@ find_package(rosidl_default_generators REQUIRED)
 find_package(builtin_interfaces REQUIRED)
 find_package(std_msgs REQUIRED)
 find_package(geometry_msgs REQUIRED)
+find_package(action_msgs REQUIRED)
 
 # One .msg per idea; every field carries a comment with its SI unit
 # (test/test_msg_comments.py enforces it).
@@ -23,10 +24,15 @@ set(msg_files
   "msg/JointCommand.msg"
   "msg/LowLevelStatus.msg"
 )
+# Goals as an action, as nav2_msgs/NavigateToPose (goal, result, feedback in one file).
+set(action_files
+  "action/NavigateToGoal.action"
+)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   ${msg_files}
-  DEPENDENCIES builtin_interfaces std_msgs geometry_msgs
+  ${action_files}
+  DEPENDENCIES builtin_interfaces std_msgs geometry_msgs action_msgs
 )
 
 ament_export_dependencies(rosidl_default_runtime)

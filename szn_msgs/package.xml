@@ -6,7 +6,8 @@
   <description>
     Interfaces of the SZN-MPC bipedal social navigation stack: 2-D zonotopes and their
     sequences, pedestrian tracks and predictions, the step-to-step LIP state, step
-    commands, footstep plans, planner status and joint commands.
+    commands, footstep plans, planner status and joint commands; the NavigateToGoal
+    action.
   </description>
   <maintainer email="maintainers@szn-mpc.dev">SZN-MPC maintainers</maintainer>
   <license>Apache-2.0</license>
@@ -17,6 +18,7 @@
   <depend>builtin_interfaces</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>action_msgs</depend>
 
   <exec_depend>rosidl_default_runtime</exec_depend>
 

@@ -15,6 +15,7 @@
   <!-- ros2 launch of the YAML launch files in share/<pkg>/launch (apt installs) -->
   <exec_depend>ros2launch</exec_depend>
   <exec_depend>szn_msgs</exec_depend>
+  <exec_depend>action_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>

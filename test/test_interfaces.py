@@ -1,5 +1,6 @@
-"""One interface contract: every topic a node publishes or subscribes is an entry of
-szn_util.interfaces (name, type, QoS), and node code spells no topic name itself.
+"""One interface contract: every topic a node publishes or subscribes and every action it
+serves is an entry of szn_util.interfaces (name, type, QoS), and node code spells no topic
+name itself.
 
 Each node is constructed in-process (default namespace) and its endpoints compared
 with the table; the few places where a node deliberately requests another QoS than the
@@ -53,10 +54,31 @@ def test_every_endpoint_is_in_the_interface_table(node: str) -> None:
         rclpy.shutdown(context=context)
 
 
+@pytest.mark.parametrize('node', sorted(NODES))
+def test_every_action_server_is_in_the_interface_table(node: str) -> None:
+    # the servers' names are the table's (the call sites spell none: test below); their
+    # types are checked here, on the node's own waitables (a graph query by node name
+    # also finds nodes of that name other tests or graphs left on the domain)
+    from rclpy.action import ActionServer
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        n = construct(node, context)
+        types = [w._action_type for w in n.waitables if isinstance(w, ActionServer)]
+        assert all(t in [a.type for a in ifc.ACTIONS] for t in types), (node, types)
+        # the planner serves the goal action; no other node serves one
+        assert types == ([ifc.NAVIGATE_TO_GOAL.type] if node == 'szn_mpc' else []), types
+        n.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)
+
+
 def test_node_modules_spell_no_topic_name() -> None:
     # a topic name literal in a create_publisher / create_subscription call bypasses the
     # table (tests and tools may still spell them)
-    call = re.compile(r"create_(publisher|subscription)\([^)]*'[a-z_/]+'", re.S)
-    offenders = [str(p.relative_to(ROOT)) for p in ROOT.glob('szn_*/szn_*/**/*_node.py')
-                 if call.search(p.read_text())]
+    call = re.compile(r"(create_(publisher|subscription)|ActionServer)\([^)]*'[a-z_/]+'",
+                      re.S)
+    offenders = [str(p.relative_to(ROOT)) for p in
+                 [*ROOT.glob('szn_*/szn_*/**/*_node.py'),
+                  *ROOT.glob('szn_*/szn_*/**/*_server.py')] if call.search(p.read_text())]
     assert offenders == []

@@ -1,6 +1,6 @@
 """The szn_mpc node's message checks and conversions (no node): a touchdown it refuses,
-a prediction message to the planner core's :class:`~szn_planner.mpc.scene.Pedestrians`, a
-plan to a FootstepPlan."""
+a prediction message to the planner core's :class:`~szn_planner.mpc.scene.Pedestrians`
+and to a perception report, a plan to a FootstepPlan."""
 from __future__ import annotations
 
 import math
@@ -17,6 +17,7 @@ from szn_util.stance import other
 from .lip import foot_positions
 from .mpc.scene import Pedestrians, Plan
 from .networks import szn
+from .perception_health import PerceptionReport
 
 
 def touchdown_problem(lip: LipState, now_ns: int, max_lead: float) -> str:
@@ -90,6 +91,27 @@ def pedestrians_of(msg: PedestrianPredictionArray | None,
     centers = np.stack(centers)
     return Pedestrians(np.array(ids, np.int64), np.stack(hist), centers, np.stack(gens),
                        centers[:, -1].copy())
+
+
+def perception_report(prediction: PedestrianPredictionArray, touchdown: int,
+                      tracker_note: str = '') -> PerceptionReport | None:
+    """How fresh the detections behind ``prediction`` are at the touchdown stamped
+    ``touchdown`` [ns] it is solved for (at the prediction's own stamp when that is
+    later: a snapshot of the tracker's timer); ``tracker_note``: the tracker's
+    diagnostics when not OK. Message stamps, not the node clock at the solve, so that the
+    same messages give the same verdict however late the solve runs: a lockstep
+    simulation moves on while the planning nodes work, by an amount of simulated time
+    that depends on the machine (in real time the two differ by the ~30 ms from a
+    touchdown to its solve). None for stamps of 0 (no clock yet)."""
+    now = max(touchdown, to_ns(prediction.header.stamp))
+    if now == 0:
+        return None
+    latest = to_ns(prediction.latest_detection_stamp)
+    age = (now - latest) * 1e-9 if latest else math.inf
+    return PerceptionReport(now * 1e-9, age, len(prediction.predictions),
+                            tracker_note=tracker_note,
+                            dropped_detections=int(prediction.dropped_detections),
+                            nearest_dropped=prediction.nearest_dropped_distance)
 
 
 def footstep_plan(lip: LipState, plan: Plan, step_index: int, stance: int,

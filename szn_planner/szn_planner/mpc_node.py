@@ -13,7 +13,10 @@ The age of the newest detection behind each prediction (its ``latest_detection_s
 at the stamp of the touchdown it is solved for), the detections the tracker left out of
 it and the tracker's ``/diagnostics`` go to the step loop, which slows or stops the robot
 on stale perception (``PERCEPTION_STALE``). Goals that are not a physical place are refused
-(``INVALID_INPUT``). After the low level reports a fall
+(``INVALID_INPUT``). Goals also come through the ``navigate_to_goal`` action
+(szn_msgs/NavigateToGoal: feedback at each touchdown, cancel, preemption;
+:mod:`.goal_server`); a goal on ``goal_pose`` preempts an action goal unless it names the
+same place. After the low level reports a fall
 (``robot/lowlevel_status``) no StepCommand is sent and ``ROBOT_FALLEN`` is published once
 a step period until it walks again.
 
@@ -39,14 +42,15 @@ from szn_util import interfaces as ifc
 from szn_util.interfaces import publisher, subscription
 from szn_util.node_main import spin_node
 from szn_util.node_parameters import NodeParameters
+from szn_util.parameters import by_name
 from szn_util.sourced import sources_diagnostics, sources_note, SourcedSubscription
 from szn_util.stamps import to_ns
 
+from .goal_server import GoalActionServer
 from .lip import LipParams
 from .mpc.scene import EgoState, Plan
 from .mpc_messages import footstep_plan, nearest_predictions, pedestrians_of, \
-    touchdown_problem
-from .perception_health import PerceptionReport
+    perception_report, touchdown_problem
 from .pipeline import load_planner, loop_settings, LoopSettings, MPC_PARAMETERS, \
     reconfigure, robot_lip, step_loop
 from .plan_markers import plan_markers
@@ -91,6 +95,9 @@ class MpcNode(Node):
         subscription(self, ifc.GOAL_POSE, self._on_goal)
         subscription(self, ifc.GOAL_POSE, self._on_goal, ifc.GOAL_VOLATILE)
         self._last_goal_msg: PoseStamped | None = None
+        self.goal_action = GoalActionServer(
+            self, self.loop, self.frame_id, by_name(MPC_PARAMETERS)['goal_tolerance'].range,
+            self._refuse_goal)
         # touchdowns, predictions, tracks and falls from the trusted nodes only
         lowlevel = values['lowlevel_node']
         self.sources = [
@@ -112,6 +119,10 @@ class MpcNode(Node):
             f"{values['robot']!r}: v {lip.v_bounds[0]:g}..{lip.v_bounds[1]:g} m/s, step "
             f"{lip.dx_bounds[1]:g} m, side step "
             f"{lip.lateral_step_bound if lip.lateral else 0:g} m")
+
+    def destroy_node(self) -> None:
+        self.goal_action.destroy()       # Node.destroy_node leaves action servers alone
+        super().destroy_node()
 
     def _robot_lip(self, robot: str) -> LipParams:
         if robot not in self._robot_lips:
@@ -150,11 +161,14 @@ class MpcNode(Node):
         if msg.header.frame_id and msg.header.frame_id != self.frame_id:
             self._refuse_goal(f'frame {msg.header.frame_id!r}, expected {self.frame_id!r}')
             return
+        if self.goal_action.names_active_goal(*goal):      # a copy of the action goal
+            return
         try:
             warning = self.loop.set_goal(goal)
         except ValueError as err:
             self._refuse_goal(str(err))
             return
+        self.goal_action.preempt(f'a goal on goal_pose ({goal[0]:.2f}, {goal[1]:.2f})')
         if warning:
             self.get_logger().warn(warning)
         self.get_logger().info(f'goal ({goal[0]:.2f}, {goal[1]:.2f})')
@@ -241,6 +255,7 @@ class MpcNode(Node):
                                         'step commands until it walks again')
                 for stamp in list(self._pending):
                     self._drop(stamp)
+                self.goal_action.on_fall(msg.message or 'no detail')
                 self._fallen_timer.reset()
                 self._publish_fallen()
         elif msg.state == LowLevelStatus.STATE_WALKING and self._fallen is not None:
@@ -273,25 +288,6 @@ class MpcNode(Node):
         self._answered.append(stamp)
         return self._pending.pop(stamp)
 
-    def _perception(self, prediction: PedestrianPredictionArray,
-                    touchdown: int) -> PerceptionReport | None:
-        """How fresh the detections behind ``prediction`` are at the touchdown stamped
-        ``touchdown`` [ns] it is solved for (at the prediction's own stamp when that is
-        later: a snapshot of the tracker's timer). Message stamps, not the node clock at
-        the solve, so that the same messages give the same verdict however late the solve
-        runs: a lockstep simulation moves on while the planning nodes work, by an amount
-        of simulated time that depends on the machine (in real time the two differ by
-        the ~30 ms from a touchdown to its solve). None for stamps of 0 (no clock yet)."""
-        now = max(touchdown, to_ns(prediction.header.stamp))
-        if now == 0:
-            return None
-        latest = to_ns(prediction.latest_detection_stamp)
-        age = (now - latest) * 1e-9 if latest else math.inf
-        return PerceptionReport(now * 1e-9, age, len(prediction.predictions),
-                                tracker_note=self._tracker_note,
-                                dropped_detections=int(prediction.dropped_detections),
-                                nearest_dropped=prediction.nearest_dropped_distance)
-
     def _solve(self, stamp: int, prediction: PedestrianPredictionArray | None,
                invalid: str = '') -> None:
         self._apply_parameter_changes()
@@ -314,7 +310,7 @@ class MpcNode(Node):
             except ValueError as err:
                 invalid = str(err)
             if prediction is not None:
-                report = self._perception(prediction, stamp)
+                report = perception_report(prediction, stamp, self._tracker_note)
         result = self.loop.on_touchdown(td, peds, invalid, report)
         if left_out and peds is not None:
             note = (f'{left_out} of {len(prediction.predictions)} predicted pedestrians left '
@@ -332,6 +328,9 @@ class MpcNode(Node):
             self.get_logger().warn(f'step {result.command.step_index}: {result.plan.message}',
                                    throttle_duration_sec=2.0)
         self._publish(lip, prediction, result.plan, result.command)
+        self.goal_action.on_touchdown(lip, None if peds is None else peds.history[:, -1],
+                                      result.plan.status, result.plan.message,
+                                      result.command.step_index)
 
     # -- outputs -----------------------------------------------------------------------
     def _publish_status(self, status: int, message: str, step_index: int | None = None

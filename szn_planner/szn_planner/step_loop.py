@@ -15,7 +15,8 @@ perception is always fresh) the loop judges whether the prediction can be truste
 perception plans among the last non-empty prediction extrapolated, caps the speed and,
 beyond the stop limit, stops (:mod:`.perception_health`). Goals are checked by
 :meth:`StepLoop.set_goal`: non-physical ones are refused, ones beyond the workspace
-accepted with a warning.
+accepted with a warning. A goal may bring its own tolerance (the NavigateToGoal action's):
+the planner then stops within the smaller of it and ``goal_tolerance``.
 """
 from __future__ import annotations
 
@@ -86,6 +87,8 @@ class StepLoop:
         self.workspace_radius = workspace_radius
         self.monitor = PerceptionMonitor(perception or PerceptionLimits())
         self.goal: np.ndarray | None = None
+        self.goal_own_tolerance: float | None = None   # the goal's tolerance [m], if any
+        self.no_goal_reason = 'no goal received'        # the stop step's message without one
         self.last_command: Command | None = None
         self._plan: Plan | None = None
         self._plan_first_step = 0
@@ -133,7 +136,7 @@ class StepLoop:
         if perception is not None:
             health = self.monitor.assess(self._with_near(perception, td, pedestrians))
         if self.goal is None:
-            plan = self.planner.stop_plan(ego, STATUS_NO_GOAL, 'no goal received')
+            plan = self.planner.stop_plan(ego, STATUS_NO_GOAL, self.no_goal_reason)
         elif invalid:
             plan = self.planner.stop_plan(ego, STATUS_INVALID_INPUT, invalid)
         elif health is not None and health.stop:
@@ -146,7 +149,7 @@ class StepLoop:
                 peds = self._extrapolated(td.step_index)
             if step_index != td.step_index:
                 peds = peds.advanced()
-            plan = self.planner.solve(ego, self.goal, peds, self.goal_tolerance)
+            plan = self.planner.solve(ego, self.goal, peds, self.stop_tolerance)
             if health is not None and health.stale:
                 plan = self._stale_plan(ego, plan, peds, health)
         v, vl, turn = plan.next_velocity, plan.next_lateral_velocity, plan.heading_change
@@ -189,11 +192,23 @@ class StepLoop:
         self.planner.previous = capped         # the warm start of the next solve: what ran
         return capped
 
-    def set_goal(self, goal) -> str:
-        """A new goal (x, y) [m]. Raises ValueError (one line) for a goal that is not a
-        physical place (not finite, a coordinate beyond ``max_goal_coordinate``) and
-        keeps the previous one; returns a warning for a goal beyond the workspace (''
-        when none)."""
+    @property
+    def stop_tolerance(self) -> float:
+        """The planner stops when its predicted CoM is within this of the goal [m]: the
+        ``goal_tolerance``, or the goal's own tolerance when that is smaller."""
+        own = self.goal_own_tolerance
+        return self.goal_tolerance if own is None else min(own, self.goal_tolerance)
+
+    def clear_goal(self, reason: str) -> None:
+        """No goal from now on: the next commands are stop steps, their message
+        ``reason``."""
+        self.goal, self.goal_own_tolerance, self.no_goal_reason = None, None, reason
+
+    def set_goal(self, goal, tolerance: float | None = None) -> str:
+        """A new goal (x, y) [m], with its own ``tolerance`` [m] (None: ``goal_tolerance``
+        alone). Raises ValueError (one line) for a goal that is not a physical place (not
+        finite, a coordinate beyond ``max_goal_coordinate``) and keeps the previous one;
+        returns a warning for a goal beyond the workspace ('' when none)."""
         goal = np.asarray(goal, dtype=np.float64)
         if goal.shape != (2,) or not np.all(np.isfinite(goal)):
             raise ValueError('goal must be a finite (x, y)')
@@ -201,7 +216,7 @@ class StepLoop:
             raise ValueError(f'goal ({goal[0]:.3g}, {goal[1]:.3g}) has a coordinate beyond '
                              f'max_goal_coordinate {self.max_goal_coordinate:g} m: not a '
                              'physical place')
-        self.goal = goal
+        self.goal, self.goal_own_tolerance = goal, tolerance
         distance = float(np.hypot(*goal))
         if distance > self.workspace_radius:
             return (f'goal ({goal[0]:.2f}, {goal[1]:.2f}) is {distance:.1f} m from the origin, '

@@ -14,6 +14,16 @@ import pytest
 os.environ['ROS_DOMAIN_ID'] = '24'
 
 
+@pytest.fixture
+def context():
+    """An rclpy context of its own for a test's nodes."""
+    import rclpy
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    yield ctx
+    rclpy.shutdown(context=ctx)
+
+
 def write_scene(path: Path, seed: int, n_peds: int = 12, n_frames: int = 40) -> None:
     """Pedestrians walking straight lines with small noise, in the dataset's format."""
     rng = np.random.default_rng(seed)

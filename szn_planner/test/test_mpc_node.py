@@ -103,14 +103,6 @@ class Graph:
         self.io.destroy_node()
 
 
-@pytest.fixture
-def context():
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.shutdown(context=ctx)
-
-
 def _touchdown(sec, x=0.0, y=0.0, v=0.3, heading=0.0, index=0) -> LipState:
     msg = LipState(x=x, y=y, sagittal_velocity=v, heading=heading, step_index=index,
                    stance_foot=LipState.STANCE_LEFT)

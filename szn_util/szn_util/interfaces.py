@@ -18,6 +18,9 @@ QoS follows what the ROS 2 tools expect of each kind of data:
 - the goal: ``goal_pose`` is published latched by the launcher (a respawned planner gets
   it) and subscribed both latched and volatile (``ros2 topic pub`` and RViz's 2D Goal
   Pose tool publish volatile, which a transient-local subscription does not match).
+
+Actions are entries too (:class:`Action`): ``navigate_to_goal`` takes goals with
+feedback and cancel, with rclpy's default QoS for each of its services and topics.
 """
 from __future__ import annotations
 
@@ -35,6 +38,7 @@ from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import UInt8MultiArray
 from visualization_msgs.msg import MarkerArray
 
+from szn_msgs.action import NavigateToGoal
 from szn_msgs.msg import Footstep, FootstepPlan, JointCommand, LipState, LowLevelStatus, \
     PedestrianPredictionArray, PedestrianTrackArray, PlannerStatus, StepCommand, \
     ZonotopeSequence
@@ -112,6 +116,20 @@ PLANNER_MARKERS = Topic('visualization/planner', MarkerArray, RELIABLE,
 ALL = tuple(v for v in dict(globals()).values() if isinstance(v, Topic))
 # The goal's second subscription: what volatile publishers (ros2 topic pub, RViz) offer.
 GOAL_VOLATILE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+
+
+@dataclass(frozen=True)
+class Action:
+    """One action of the graph (rclpy's default QoS for its services and topics)."""
+
+    name: str
+    type: Any
+    description: str
+
+
+NAVIGATE_TO_GOAL = Action('navigate_to_goal', NavigateToGoal,
+                          'walk to a goal: feedback at each touchdown, cancel, preemption')
+ACTIONS = (NAVIGATE_TO_GOAL,)
 
 
 def publisher(node: Node, topic: Topic, qos: QoSProfile | None = None):
