@@ -25,6 +25,7 @@
   <exec_depend>action_msgs</exec_depend>
   <exec_depend>szn_util</exec_depend>
 
+  <exec_depend>szn_planner</exec_depend>
   <exec_depend>szn_bench</exec_depend>
   <test_depend>python3-mcap-ros2-support</test_depend>
   <test_depend>python3-pytest</test_depend>

@@ -84,6 +84,8 @@ def test_short_lockstep_scene_reaches_the_goal_keeping_distance(
     assert run.returncode == 0, run.out[-3000:]
     s = run.summary
     assert s['reached_goal'] and s['steps'] >= 5
+    # judged by the planner's navigate_to_goal result (the launcher runs the planner)
+    assert s['goal_outcome'] == 'reached' and s['reached_by'].startswith('navigate_to_goal')
     assert s['min_pedestrian_distance_m'] >= 0.5, s
     msgs = read_bag(run.bag, ['/planner/step_command', '/robot/lip_state', '/goal_pose'])
     cmds, lips = msgs['/planner/step_command'], msgs['/robot/lip_state']
@@ -107,6 +109,10 @@ def test_simulator_and_onboard_process_groups_joined_by_the_dds_domain(scene_run
     assert 'started digit_bridge' not in run.out
     assert 'started szn_mpc' in run.out and 'started szn_mpc' not in run.simulator_out
     assert 'reached goal: yes' in run.out.splitlines()[-1]
+    # the onboard group (it runs the planner) by the action's result, the simulator group
+    # by the odometry
+    assert run.summary['reached_by'].startswith('navigate_to_goal'), run.summary
+    assert 'goal reached (robot odometry)' in run.simulator_out
 
 
 def _touchdowns(bag: Path) -> tuple[dict, dict]:

@@ -13,21 +13,26 @@ packages' ROS 2 launch files for its nodes) or a ROS 2 launch file in the YAML f
 (share/<pkg>/launch/*.launch.yaml), given as a path, as package://PKG/launch/FILE or as
 PACKAGE FILE like ros2 launch, with launch arguments NAME:=VALUE.
 
-The launcher publishes the launch file's goal (or --goal X,Y) on /goal_pose and watches
-the run: it stops the graph when the robot's odometry is within the goal tolerance
-(unless --keep-running; the planner's GOAL_REACHED is only noted: it is judged on a
-predicted CoM), when the robot falls (the low level's LowLevelStatus or the planner's
-ROBOT_FALLEN), after --duration seconds of the graph's clock (simulation time with
-use_sim_time), after --timeout seconds of wall time, when a required node exits without
-respawn, or when a respawned node keeps failing at start (its respawn limit). It then
-logs every node's exit code and prints a one-line summary (reached goal, fell, steps,
-distance to the nearest pedestrian, median solve time).
+The launcher sends the launch file's goal (or --goal X,Y) through the planner's
+navigate_to_goal action (szn_msgs/NavigateToGoal) when it runs the planner (szn_mpc), and
+publishes it on /goal_pose (the bag's record of it, and the goal of a planner another
+launcher runs), and watches the run: it stops the graph when the action's result says the
+goal was reached (the measured CoM at a touchdown within the goal tolerance; a launcher
+without the planner: the robot's odometry within it) unless --keep-running, when the goal
+was refused or cancelled (the result's reason is logged), when the robot falls (the low
+level's LowLevelStatus or the planner's ROBOT_FALLEN), after --duration seconds of the
+graph's clock (simulation time with use_sim_time), after --timeout seconds of wall time,
+when a required node exits without respawn, or when a respawned node keeps failing at
+start (its respawn limit). It then logs every node's exit code and prints a one-line
+summary (reached goal, fell, steps, distance to the nearest pedestrian, median solve
+time).
 
 Exit code: 0 the robot reached the goal (or, with no goal, a clean stop); 1 it did not
-(duration, timeout, every node exited); 2 a bad launch file or option; 3 the robot fell;
-4 a node failed (a required node exited without respawn, or a node kept failing at start
-past its respawn limit); 5 the --record bag is incomplete (the recorder failed, e.g. a full
-disk: the bag ends, readable, at its last complete chunk); 130 interrupted before the goal.
+(duration, timeout, every node exited, the goal refused or cancelled); 2 a bad launch file
+or option; 3 the robot fell; 4 a node failed (a required node exited without respawn, or a
+node kept failing at start past its respawn limit); 5 the --record bag is incomplete (the
+recorder failed, e.g. a full disk: the bag ends, readable, at its last complete chunk);
+130 interrupted before the goal.
 Precedence: 3, 5, 0, 4, 130, 1.
 """
 from __future__ import annotations
@@ -251,7 +256,10 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
         # one) from the bag player
         trusted = {} if spec.node('lowlevel_controller') else {'robot/lip_state':
                                                                'szn_bag_player'}
-        monitor = LaunchMonitor(spec.goal, spec.use_sim_time, trusted, context=context)
+        planner = next((c for c in children if c.name == 'szn_mpc'), None)
+        monitor = LaunchMonitor(spec.goal, spec.use_sim_time, trusted,
+                                goal_action=planner is not None, context=context)
+        planner_starts = 0
         executor = SingleThreadedExecutor(context=context)
         executor.add_node(monitor)
         sup.say(f'{spec.path}: {spec.description} ({len(children)} nodes, ROS_DOMAIN_ID '
@@ -262,6 +270,11 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
             while not reason:
                 executor.spin_once(timeout_sec=0.05)
                 sup.poll()
+                if planner is not None and planner.starts != planner_starts:
+                    if planner_starts:
+                        monitor.planner_restarted()
+                    planner_starts = planner.starts
+                monitor.send_goal()
                 for child in sup.waiting():
                     if not stop.is_set() and all(monitor.count_publishers(t) > 0
                                                  for t in child.wait_for):
@@ -272,6 +285,9 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
                     reason = f'the robot fell ({monitor.stats.fall_reason})'
                 elif monitor.stats.reached and not args.keep_running:
                     reason = f'goal reached ({monitor.stats.reached_by})'
+                elif monitor.stats.goal_outcome in ('refused', 'cancelled'):
+                    reason = (f'goal {monitor.stats.goal_outcome} '
+                              f'({monitor.stats.goal_outcome_reason})')
                 elif sup.failed:
                     reason = sup.failure
                 elif monitor.elapsed() >= duration:

@@ -244,6 +244,24 @@ def test_run_stats_goal_distance_and_summary_line() -> None:
     assert d['fallback_rate'] == 0.0 and d['freezing_steps'] == 0
 
 
+def test_with_the_goal_action_its_result_decides_arrival_not_the_odometry() -> None:
+    s = RunStats(goal=(3.0, 0.0), tolerance=0.4, arrival_from_action=True)
+    s.on_robot(2.9, 0.0, 5.0)                # odometry inside the tolerance: not judged
+    assert not s.reached and s.goal_distance() == pytest.approx(0.1)
+    s.on_goal_result('reached', 'the CoM at a touchdown is 0.31 m from the goal', 5.4)
+    assert s.reached and s.reached_at == 5.4
+    assert s.reached_by == 'navigate_to_goal: the CoM at a touchdown is 0.31 m from the goal'
+    d = s.as_dict()
+    assert d['reached_goal'] and d['goal_outcome'] == 'reached'
+    assert s.line().startswith('reached goal: yes (at 5.4 s)')
+    fell = RunStats(goal=(3.0, 0.0), arrival_from_action=True)
+    fell.on_goal_result('fell', 'the low level reports a fall: tilt', 2.0)
+    assert fell.fell and not fell.reached and 'navigate_to_goal' in fell.fall_reason
+    refused = RunStats(goal=(3.0, 0.0), arrival_from_action=True)
+    refused.on_goal_result('refused', "frame 'map', expected 'world'", 0.1)
+    assert not refused.reached and refused.as_dict()['goal_outcome_reason'].startswith('frame')
+
+
 def test_longest_stop_is_the_longest_run_of_freezing_steps_not_their_sum() -> None:
     s = RunStats(goal=(10.0, 0.0))
     x = 0.0

@@ -109,6 +109,8 @@ class GoalActionServer:
             return CancelResponse.REJECT
         active.progress.cancelling = True
         self.loop.clear_goal('goal cancelled (navigate_to_goal)')
+        self.node.get_logger().info('navigate_to_goal: cancel accepted: the next command is '
+                                    'a stop step')
         return CancelResponse.ACCEPT
 
     def _finish(self, outcome: int, reason: str) -> None:

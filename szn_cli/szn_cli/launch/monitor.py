@@ -1,7 +1,14 @@
-"""The launcher's own node: publishes the goal and watches the run.
+"""The launcher's own node: sends the goal and watches the run.
 
-Publishes ``goal_pose`` (geometry_msgs/PoseStamped, reliable, transient local: a planner
-that starts or restarts later still gets it) and listens to ``planner/status``
+When the launcher runs the planner (``goal_action``) it sends the goal through the
+planner's ``navigate_to_goal`` action (szn_msgs/NavigateToGoal) and its result decides
+arrival (:meth:`RunStats.on_goal_result`); the goal is sent again to a respawned planner
+(:meth:`LaunchMonitor.planner_restarted`) and when a request stays unanswered for
+``GOAL_RESPONSE_TIMEOUT`` (a server not yet discovering the launcher). It also publishes
+``goal_pose`` (geometry_msgs/PoseStamped, reliable, transient local), the record of the
+run's goal in a bag and the goal of a planner another launcher runs (the planner keeps
+its action goal when the topic names the same place); a launcher without the planner
+judges arrival from odometry. It listens to ``planner/status``
 (GOAL_REACHED, noted; ROBOT_FALLEN), ``robot/odom`` (the robot within the goal tolerance:
 arrival), ``robot/lowlevel_status`` (a fall), ``robot/lip_state`` (steps),
 ``planner/step_command`` and ``mocap/pedestrians`` (distance to the nearest pedestrian)
@@ -22,14 +29,18 @@ import time
 import numpy as np
 from geometry_msgs.msg import PoseArray, PoseStamped
 from nav_msgs.msg import Odometry
+from rclpy.action import ActionClient
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.task import Future
 
+from szn_msgs.action import NavigateToGoal
 from szn_msgs.msg import LipState, LowLevelStatus, PlannerStatus, StepCommand
 from szn_util import interfaces as ifc
 from szn_util.interfaces import publisher, subscription
 from szn_util.sourced import sources_note, SourcedSubscription
 from szn_util.stamps import to_seconds
+from szn_planner.goal_action import OUTCOME_NAMES
 
 from .graph_clock import GraphClock
 from .spec import Goal
@@ -39,23 +50,33 @@ from .stats import RunStats
 # The node each judged topic is trusted from, unless the launcher says otherwise.
 TRUSTED = {ifc.PLANNER_STATUS.name: 'szn_mpc', ifc.LIP_STATE.name: 'lowlevel_controller',
            ifc.ROBOT_ODOM.name: 'digit_bridge', ifc.LOWLEVEL_STATUS.name: 'lowlevel_controller'}
+GOAL_RESPONSE_TIMEOUT = 5.0     # an unanswered goal request is sent again after this [s]
 
 
 class LaunchMonitor(Node):
     """Goal publisher and run watcher of `szn launch`."""
 
     def __init__(self, goal: Goal | None, use_sim_time: bool,
-                 trusted: dict[str, str] | None = None, **kwargs) -> None:
+                 trusted: dict[str, str] | None = None, goal_action: bool = False,
+                 **kwargs) -> None:
         super().__init__('szn_launch_monitor', parameter_overrides=[
             Parameter('use_sim_time', value=use_sim_time)], **kwargs)
         self.stats = RunStats()
         self.clock = GraphClock()           # elapsed graph time, jumps not counted
         self._goal = goal
         self._goal_repeated = False
+        self._client: ActionClient | None = None
+        self._request: Future | None = None       # the goal request awaiting its answer
+        self._requested_at = 0.0                  # time.monotonic() of that request
+        self._handle = None                       # the accepted goal's ClientGoalHandle
+        self.goal_feedback: NavigateToGoal.Feedback | None = None   # the latest
         if goal is not None:
             self.stats.goal, self.stats.tolerance = (goal.x, goal.y), goal.tolerance
             self.goal_pub = publisher(self, ifc.GOAL_POSE)
             self._publish_goal()
+            if goal_action:
+                self.stats.arrival_from_action = True
+                self._client = ActionClient(self, NavigateToGoal, ifc.NAVIGATE_TO_GOAL.name)
         trusted = {**TRUSTED, **(trusted or {})}
         self.sources = [
             SourcedSubscription(self, ifc.PLANNER_STATUS, self._on_status,
@@ -76,6 +97,63 @@ class LaunchMonitor(Node):
         msg.pose.position.x, msg.pose.position.y = self._goal.x, self._goal.y
         msg.pose.orientation.w = 1.0
         self.goal_pub.publish(msg)
+
+    def destroy_node(self) -> None:
+        if self._client is not None:      # Node.destroy_node leaves action clients alone
+            self._client.destroy()
+        super().destroy_node()
+
+    def _goal_msg(self) -> NavigateToGoal.Goal:
+        msg = NavigateToGoal.Goal(tolerance=float(self._goal.tolerance))
+        msg.pose.header.frame_id = self._goal.frame_id
+        msg.pose.header.stamp = self.get_clock().now().to_msg()
+        msg.pose.pose.position.x, msg.pose.pose.position.y = self._goal.x, self._goal.y
+        msg.pose.pose.orientation.w = 1.0
+        return msg
+
+    def send_goal(self) -> None:
+        """Send the goal through the action when the server is there and no request is
+        pending, or again when one has waited ``GOAL_RESPONSE_TIMEOUT``; once its result
+        came, nothing more. Called by the launcher's loop."""
+        if self._client is None or self.stats.goal_outcome is not None or \
+                self._handle is not None:
+            return
+        waited = time.monotonic() - self._requested_at
+        if self._request is not None and waited < GOAL_RESPONSE_TIMEOUT:
+            return
+        if not self._client.server_is_ready():
+            return
+        request = self._client.send_goal_async(self._goal_msg(),
+                                               feedback_callback=self._on_feedback)
+        self._request, self._requested_at = request, time.monotonic()
+        request.add_done_callback(lambda f: self._on_goal_response(f, request))
+
+    def planner_restarted(self) -> None:
+        """The planner was respawned: its goals went with the old process; send again."""
+        self._request, self._handle = None, None
+
+    def _on_goal_response(self, future: Future, request: Future) -> None:
+        if request is not self._request:          # superseded by a later request
+            return
+        handle = future.result()
+        self._request = None
+        if not handle.accepted:
+            self.stats.on_goal_result('refused', 'the goal request was rejected', self._t())
+            return
+        self._handle = handle
+        handle.get_result_async().add_done_callback(
+            lambda f: self._on_goal_result(f, handle))
+
+    def _on_goal_result(self, future: Future, handle) -> None:
+        if handle is not self._handle:            # a goal of a planner since restarted
+            return
+        result = future.result().result
+        outcome = OUTCOME_NAMES.get(result.outcome, str(result.outcome))
+        self.stats.on_goal_result(outcome, result.reason, self._t())
+        self.get_logger().info(f'navigate_to_goal: {outcome}: {result.reason}')
+
+    def _on_feedback(self, msg) -> None:
+        self.goal_feedback = msg.feedback
 
     def sources_note(self) -> str:
         """The foreign publishers of the judged topics and dropped messages ('' none)."""

@@ -4,9 +4,12 @@ from a bag's messages by `szn plot`, so both print the same one-line summary.
 The safety metrics (continuous minimum distance, at-fault and passive intrusions,
 freezing steps, fallback rate) are :mod:`szn_bench.safety`'s, the ones `szn bench` reports.
 
-Arrival is decided from where the robot is, never from the planner's word: its odometry,
-or, in a graph without odometry (a mocap replay), the measured CoM at each touchdown. The
-planner's GOAL_REACHED (its predicted next CoM within its own tolerance) is only noted.
+Arrival is decided from where the robot is, never from the planner's predictions: when the
+goal was sent through the planner's navigate_to_goal action, by the action's result (the
+measured CoM at a touchdown within the tolerance, :meth:`RunStats.on_goal_result`);
+otherwise (a bag, a process group without the planner) from its odometry, or, in a graph
+without odometry (a mocap replay), the measured CoM at each touchdown. The planner's
+GOAL_REACHED (its predicted next CoM within its own tolerance) is only noted.
 A fall is what the low level (LowLevelStatus STATE_FALLEN) or the planner
 (STATUS_ROBOT_FALLEN) reports, whichever comes first.
 """
@@ -60,6 +63,9 @@ class RunStats:
     _last_lip: tuple[float, float, float] | None = None     # x, y [m], stamp [s]
     _last_robot_stamp: float | None = None
     _odometry: bool = False                      # an odometry message has arrived
+    arrival_from_action: bool = False            # the goal action's result decides arrival
+    goal_outcome: str | None = None              # that result: reached, fell, cancelled, ...
+    goal_outcome_reason: str = ''
 
     def on_robot(self, x: float, y: float, t: float, stamp: float | None = None) -> None:
         """A robot position (odometry) at graph time ``t``; ``stamp`` [s] is the message's
@@ -151,8 +157,18 @@ class RunStats:
         """Fraction of the solves that sent a fallback step (None without solves)."""
         return self.fallbacks / len(self.solve_times) if self.solve_times else None
 
+    def on_goal_result(self, outcome: str, reason: str, t: float) -> None:
+        """The navigate_to_goal action's result at graph time ``t``: ``outcome`` (reached,
+        fell, cancelled, refused) and its ``reason``."""
+        self.goal_outcome, self.goal_outcome_reason = outcome, reason
+        if outcome == 'reached' and not self.reached:
+            self.reached, self.reached_by, self.reached_at = \
+                True, f'navigate_to_goal: {reason}', t
+        elif outcome == 'fell':
+            self.on_fall(t, f'planner (navigate_to_goal): {reason}')
+
     def _check_goal(self, x: float, y: float, t: float, by: str) -> None:
-        if self.goal is None or self.reached:
+        if self.goal is None or self.reached or self.arrival_from_action:
             return
         if math.hypot(x - self.goal[0], y - self.goal[1]) <= self.tolerance:
             self.reached, self.reached_by, self.reached_at = True, by, t
@@ -196,7 +212,8 @@ class RunStats:
             'final_goal_distance_m': None if math.isinf(self.goal_distance())
             else self.goal_distance(),
             'start': list(self.start) if self.start else None,
-            'path_length_m': self.path_length}
+            'path_length_m': self.path_length,
+            'goal_outcome': self.goal_outcome, 'goal_outcome_reason': self.goal_outcome_reason}
 
     def line(self) -> str:
         """The one-line summary."""
