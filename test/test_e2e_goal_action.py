@@ -19,38 +19,23 @@ import time
 
 import pytest
 from domains import domain
-from test_e2e import DATA, launch
+from test_e2e import CommandProbe, DATA, launch
 
 WALL_TIMEOUT = 240      # the graph's start (about 20 s) and 8 s of lockstep time, loaded
 
 
-class GoalClient:
-    """A test-side node on the graph's domain: the ActionClient, touchdowns and commands."""
+class GoalClient(CommandProbe):
+    """The test's probe node on the graph's domain (its StepCommands in ``commands``)
+    with the ActionClient and the touchdowns."""
 
     def __init__(self, domain_id: int) -> None:
-        import rclpy
         from rclpy.action import ActionClient
-        from rclpy.executors import SingleThreadedExecutor
         from szn_msgs.action import NavigateToGoal
-        from szn_msgs.msg import LipState, StepCommand
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=domain_id)
-        self.node = rclpy.create_node('e2e_goal_client', context=self.context)
+        from szn_msgs.msg import LipState
+        super().__init__(domain_id, use_sim_time=False)
         self.client = ActionClient(self.node, NavigateToGoal, 'navigate_to_goal')
         self.lips: list = []
-        self.commands: list = []
         self.node.create_subscription(LipState, 'robot/lip_state', self.lips.append, 50)
-        self.node.create_subscription(StepCommand, 'planner/step_command',
-                                      self.commands.append, 50)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self.running = True
-        self.thread = threading.Thread(target=self._spin, daemon=True)
-        self.thread.start()
-
-    def _spin(self) -> None:
-        while self.running:
-            self.executor.spin_once(timeout_sec=0.05)
 
     def send(self, x: float, y: float, tolerance: float, frame: str = 'world'):
         """Send a goal: (goal handle, result future, the feedback list it fills)."""
@@ -66,12 +51,10 @@ class GoalClient:
         return handle, handle.get_result_async(), feedback
 
     def close(self) -> None:
-        import rclpy
-        self.running = False
-        self.thread.join(timeout=5)
-        self.executor.shutdown()
-        self.node.destroy_node()
-        rclpy.shutdown(context=self.context)
+        self.running = False               # the spin thread first, then the client
+        self.thread.join(timeout=2)
+        self.client.destroy()
+        super().close()
 
 
 def wait(cond, timeout: float) -> bool:
