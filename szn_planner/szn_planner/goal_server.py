@@ -96,9 +96,13 @@ class GoalActionServer:
             handle.canceled()
         else:                                  # fell, or preempted without a cancel
             handle.abort()
-        log = self.node.get_logger().info if ending.outcome == OUTCOME_REACHED else \
-            self.node.get_logger().warn
-        log(f'navigate_to_goal: {OUTCOME_NAMES[ending.outcome]}: {ending.reason}')
+        # one logging call site per severity: rclpy refuses a call site whose severity
+        # changes (ValueError), which here would replace the result by an empty one
+        text = f'navigate_to_goal: {OUTCOME_NAMES[ending.outcome]}: {ending.reason}'
+        if ending.outcome == OUTCOME_REACHED:
+            self.node.get_logger().info(text)
+        else:
+            self.node.get_logger().warn(text)
         return _result(ending)
 
     def _on_cancel(self, handle: ServerGoalHandle) -> CancelResponse:

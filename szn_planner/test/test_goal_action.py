@@ -136,6 +136,16 @@ def test_an_action_goal_is_reached_with_feedback_at_each_touchdown(context) -> N
         _step(g, 5, 1.7, 3)
         g.spin_for(0.2)
         assert len(c.feedback) == 2 and g.node.loop.goal is not None
+        # the next goal on the same node ends otherwise (a cancel): its result is complete
+        handle, result = c.send(6.0, 0.0)
+        cancel = handle.cancel_goal_async()
+        assert g.spin_until(cancel.done, 5.0)
+        _step(g, 6, 1.8, 4)
+        assert g.spin_until(result.done, 5.0), 'no result'
+        r = result.result()
+        assert r.status == GoalStatus.STATUS_CANCELED
+        assert r.result.outcome == NavigateToGoal.Result.OUTCOME_CANCELLED
+        assert r.result.reason == 'a stop step was sent for step 5', r.result.reason
     finally:
         g.close()
 
