@@ -110,9 +110,9 @@ def test_simulator_and_onboard_process_groups_joined_by_the_dds_domain(scene_run
     assert 'started szn_mpc' in run.out and 'started szn_mpc' not in run.simulator_out
     assert 'reached goal: yes' in run.out.splitlines()[-1]
     # the onboard group (it runs the planner) by the action's result, the simulator group
-    # by the odometry
+    # by the planner's rule on the touchdowns
     assert run.summary['reached_by'].startswith('navigate_to_goal'), run.summary
-    assert 'goal reached (robot odometry)' in run.simulator_out
+    assert 'goal reached (touchdown CoM)' in run.simulator_out
 
 
 def _touchdowns(bag: Path) -> tuple[dict, dict]:

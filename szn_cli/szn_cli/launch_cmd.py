@@ -18,7 +18,7 @@ navigate_to_goal action (szn_msgs/NavigateToGoal) when it runs the planner (szn_
 publishes it on /goal_pose (the bag's record of it, and the goal of a planner another
 launcher runs), and watches the run: it stops the graph when the action's result says the
 goal was reached (the measured CoM at a touchdown within the goal tolerance; a launcher
-without the planner: the robot's odometry within it) unless --keep-running, when the goal
+without the planner judges by the same rule on the touchdowns) unless --keep-running, when the goal
 was refused or cancelled (the result's reason is logged), when the robot falls (the low
 level's LowLevelStatus or the planner's ROBOT_FALLEN), after --duration seconds of the
 graph's clock (simulation time with use_sim_time), after --timeout seconds of wall time,
@@ -258,7 +258,8 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
                                                                'szn_bag_player'}
         planner = next((c for c in children if c.name == 'szn_mpc'), None)
         monitor = LaunchMonitor(spec.goal, spec.use_sim_time, trusted,
-                                goal_action=planner is not None, context=context)
+                                goal_action=planner is not None,
+                                arrival='touchdown', context=context)
         planner_starts = 0
         executor = SingleThreadedExecutor(context=context)
         executor.add_node(monitor)

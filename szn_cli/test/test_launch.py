@@ -245,7 +245,7 @@ def test_run_stats_goal_distance_and_summary_line() -> None:
 
 
 def test_with_the_goal_action_its_result_decides_arrival_not_the_odometry() -> None:
-    s = RunStats(goal=(3.0, 0.0), tolerance=0.4, arrival_from_action=True)
+    s = RunStats(goal=(3.0, 0.0), tolerance=0.4, arrival_from='action')
     s.on_robot(2.9, 0.0, 5.0)                # odometry inside the tolerance: not judged
     assert not s.reached and s.goal_distance() == pytest.approx(0.1)
     s.on_goal_result('reached', 'the CoM at a touchdown is 0.31 m from the goal', 5.4)
@@ -254,10 +254,16 @@ def test_with_the_goal_action_its_result_decides_arrival_not_the_odometry() -> N
     d = s.as_dict()
     assert d['reached_goal'] and d['goal_outcome'] == 'reached'
     assert s.line().startswith('reached goal: yes (at 5.4 s)')
-    fell = RunStats(goal=(3.0, 0.0), arrival_from_action=True)
+    fell = RunStats(goal=(3.0, 0.0), arrival_from='action')
     fell.on_goal_result('fell', 'the low level reports a fall: tilt', 2.0)
     assert fell.fell and not fell.reached and 'navigate_to_goal' in fell.fall_reason
-    refused = RunStats(goal=(3.0, 0.0), arrival_from_action=True)
+    # without the planner: the CoM at a touchdown, not the odometry, as the planner judges
+    world = RunStats(goal=(3.0, 0.0), tolerance=0.4, arrival_from='touchdown')
+    world.on_robot(2.7, 0.0, 5.0)
+    assert not world.reached
+    world.on_touchdown(9, 2.65, 0.0, 5.2)
+    assert world.reached and world.reached_by == 'touchdown CoM' and world.reached_at == 5.2
+    refused = RunStats(goal=(3.0, 0.0), arrival_from='action')
     refused.on_goal_result('refused', "frame 'map', expected 'world'", 0.1)
     assert not refused.reached and refused.as_dict()['goal_outcome_reason'].startswith('frame')
 

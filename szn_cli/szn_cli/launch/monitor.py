@@ -7,10 +7,11 @@ arrival (:meth:`RunStats.on_goal_result`); the goal is sent again to a respawned
 ``GOAL_RESPONSE_TIMEOUT`` (a server not yet discovering the launcher). It also publishes
 ``goal_pose`` (geometry_msgs/PoseStamped, reliable, transient local), the record of the
 run's goal in a bag and the goal of a planner another launcher runs (the planner keeps
-its action goal when the topic names the same place); a launcher without the planner
-judges arrival from odometry. It listens to ``planner/status``
-(GOAL_REACHED, noted; ROBOT_FALLEN), ``robot/odom`` (the robot within the goal tolerance:
-arrival), ``robot/lowlevel_status`` (a fall), ``robot/lip_state`` (steps),
+its action goal when the topic names the same place); without the action, ``arrival``
+says what decides (:attr:`RunStats.arrival_from`: the launcher's world group judges by
+the planner's rule on the touchdowns, so that both groups stop at the same touchdown).
+It listens to ``planner/status`` (GOAL_REACHED, noted; ROBOT_FALLEN), ``robot/odom``
+(the robot's position), ``robot/lowlevel_status`` (a fall), ``robot/lip_state`` (steps),
 ``planner/step_command`` and ``mocap/pedestrians`` (distance to the nearest pedestrian)
 to fill a :class:`RunStats`. Odometry, detections and touchdowns reach the
 safety metrics with their header stamps (one clock: the simulation's in lockstep), so
@@ -58,7 +59,7 @@ class LaunchMonitor(Node):
 
     def __init__(self, goal: Goal | None, use_sim_time: bool,
                  trusted: dict[str, str] | None = None, goal_action: bool = False,
-                 **kwargs) -> None:
+                 arrival: str = 'position', **kwargs) -> None:
         super().__init__('szn_launch_monitor', parameter_overrides=[
             Parameter('use_sim_time', value=use_sim_time)], **kwargs)
         self.stats = RunStats()
@@ -74,8 +75,8 @@ class LaunchMonitor(Node):
             self.stats.goal, self.stats.tolerance = (goal.x, goal.y), goal.tolerance
             self.goal_pub = publisher(self, ifc.GOAL_POSE)
             self._publish_goal()
+            self.stats.arrival_from = 'action' if goal_action else arrival
             if goal_action:
-                self.stats.arrival_from_action = True
                 self._client = ActionClient(self, NavigateToGoal, ifc.NAVIGATE_TO_GOAL.name)
         trusted = {**TRUSTED, **(trusted or {})}
         self.sources = [

@@ -6,9 +6,11 @@ freezing steps, fallback rate) are :mod:`szn_bench.safety`'s, the ones `szn benc
 
 Arrival is decided from where the robot is, never from the planner's predictions: when the
 goal was sent through the planner's navigate_to_goal action, by the action's result (the
-measured CoM at a touchdown within the tolerance, :meth:`RunStats.on_goal_result`);
-otherwise (a bag, a process group without the planner) from its odometry, or, in a graph
-without odometry (a mocap replay), the measured CoM at each touchdown. The planner's
+measured CoM at a touchdown within the tolerance, :meth:`RunStats.on_goal_result`); in a
+process group without the planner (the world of a split run) by the same rule on the
+touchdowns, so that both launchers stop at the same touchdown; otherwise (a bag) from its
+odometry, or, in a graph without odometry (a mocap replay), the measured CoM at each
+touchdown. The planner's
 GOAL_REACHED (its predicted next CoM within its own tolerance) is only noted.
 A fall is what the low level (LowLevelStatus STATE_FALLEN) or the planner
 (STATUS_ROBOT_FALLEN) reports, whichever comes first.
@@ -63,7 +65,9 @@ class RunStats:
     _last_lip: tuple[float, float, float] | None = None     # x, y [m], stamp [s]
     _last_robot_stamp: float | None = None
     _odometry: bool = False                      # an odometry message has arrived
-    arrival_from_action: bool = False            # the goal action's result decides arrival
+    # what decides arrival: 'position' (odometry, else the touchdowns), 'touchdown' (the
+    # CoM at a touchdown, the planner's rule) or 'action' (the navigate_to_goal result)
+    arrival_from: str = 'position'
     goal_outcome: str | None = None              # that result: reached, fell, cancelled, ...
     goal_outcome_reason: str = ''
 
@@ -74,7 +78,8 @@ class RunStats:
             return
         self._odometry = True
         self._position(x, y, t, stamp)
-        self._check_goal(x, y, t, 'robot odometry')
+        if self.arrival_from == 'position':
+            self._check_goal(x, y, t, 'robot odometry')
 
     def _position(self, x: float, y: float, t: float, stamp: float | None) -> None:
         self.robot = (x, y)
@@ -113,6 +118,8 @@ class RunStats:
                 if self.robot is None:
                     self._position(x, y, t, stamp)
                 self.robot = (x, y)
+            if self.arrival_from == 'touchdown' or (self.arrival_from == 'position' and
+                                                    not self._odometry):
                 self._check_goal(x, y, t, 'touchdown CoM')
 
     def on_status(self, status: int, solve_time: float, t: float,
@@ -168,7 +175,7 @@ class RunStats:
             self.on_fall(t, f'planner (navigate_to_goal): {reason}')
 
     def _check_goal(self, x: float, y: float, t: float, by: str) -> None:
-        if self.goal is None or self.reached or self.arrival_from_action:
+        if self.goal is None or self.reached:
             return
         if math.hypot(x - self.goal[0], y - self.goal[1]) <= self.tolerance:
             self.reached, self.reached_by, self.reached_at = True, by, t
