@@ -22,6 +22,9 @@ QoS follows what the ROS 2 tools expect of each kind of data:
   latched (a recorder or ``ros2 topic echo`` started later still gets it) and once more
   to each subscription that matches later (a respawned planner), since a volatile
   subscription receives no history.
+
+Actions are entries too (:class:`Action`): ``navigate_to_goal`` takes goals with
+feedback and cancel, with rclpy's default QoS for each of its services and topics.
 """
 from __future__ import annotations
 
@@ -39,6 +42,7 @@ from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import UInt8MultiArray
 from visualization_msgs.msg import MarkerArray
 
+from szn_msgs.action import NavigateToGoal
 from szn_msgs.msg import Footstep, FootstepPlan, JointCommand, LipState, LowLevelStatus, \
     PedestrianPredictionArray, PedestrianTrackArray, PlannerStatus, StepCommand, \
     ZonotopeSequence
@@ -114,6 +118,20 @@ PLANNER_MARKERS = Topic('visualization/planner', MarkerArray, RELIABLE,
                         'the plan, footsteps and social sets for RViz')
 
 ALL = tuple(v for v in dict(globals()).values() if isinstance(v, Topic))
+
+
+@dataclass(frozen=True)
+class Action:
+    """One action of the graph (rclpy's default QoS for its services and topics)."""
+
+    name: str
+    type: Any
+    description: str
+
+
+NAVIGATE_TO_GOAL = Action('navigate_to_goal', NavigateToGoal,
+                          'walk to a goal: feedback at each touchdown, cancel, preemption')
+ACTIONS = (NAVIGATE_TO_GOAL,)
 
 
 def publisher(node: Node, topic: Topic, qos: QoSProfile | None = None, **kwargs):

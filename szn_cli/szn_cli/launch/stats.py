@@ -4,9 +4,14 @@ from a bag's messages by `szn plot`, so both print the same one-line summary.
 The safety metrics (continuous minimum distance, at-fault and passive intrusions,
 freezing steps, fallback rate) are :mod:`szn_bench.safety`'s, the ones `szn bench` reports.
 
-Arrival is decided from where the robot is, never from the planner's word: its odometry,
-or, in a graph without odometry (a mocap replay), the measured CoM at each touchdown. The
-planner's GOAL_REACHED (its predicted next CoM within its own tolerance) is only noted.
+Arrival is decided from where the robot is, never from the planner's predictions: when the
+goal was sent through the planner's navigate_to_goal action, by the action's result (the
+measured CoM at a touchdown within the tolerance, :meth:`RunStats.on_goal_result`); in a
+process group without the planner (the world of a split run) by the same rule on the
+touchdowns, so that both launchers stop at the same touchdown; otherwise (a bag) from its
+odometry, or, in a graph without odometry (a mocap replay), the measured CoM at each
+touchdown. The planner's
+GOAL_REACHED (its predicted next CoM within its own tolerance) is only noted.
 A fall is what the low level (LowLevelStatus STATE_FALLEN) or the planner
 (STATUS_ROBOT_FALLEN) reports, whichever comes first.
 """
@@ -60,6 +65,11 @@ class RunStats:
     _last_lip: tuple[float, float, float] | None = None     # x, y [m], stamp [s]
     _last_robot_stamp: float | None = None
     _odometry: bool = False                      # an odometry message has arrived
+    # what decides arrival: 'position' (odometry, else the touchdowns), 'touchdown' (the
+    # CoM at a touchdown, the planner's rule) or 'action' (the navigate_to_goal result)
+    arrival_from: str = 'position'
+    goal_outcome: str | None = None              # that result: reached, fell, cancelled, ...
+    goal_outcome_reason: str = ''
 
     def on_robot(self, x: float, y: float, t: float, stamp: float | None = None) -> None:
         """A robot position (odometry) at graph time ``t``; ``stamp`` [s] is the message's
@@ -68,7 +78,8 @@ class RunStats:
             return
         self._odometry = True
         self._position(x, y, t, stamp)
-        self._check_goal(x, y, t, 'robot odometry')
+        if self.arrival_from == 'position':
+            self._check_goal(x, y, t, 'robot odometry')
 
     def _position(self, x: float, y: float, t: float, stamp: float | None) -> None:
         self.robot = (x, y)
@@ -107,6 +118,8 @@ class RunStats:
                 if self.robot is None:
                     self._position(x, y, t, stamp)
                 self.robot = (x, y)
+            if self.arrival_from == 'touchdown' or (self.arrival_from == 'position' and
+                                                    not self._odometry):
                 self._check_goal(x, y, t, 'touchdown CoM')
 
     def on_status(self, status: int, solve_time: float, t: float,
@@ -150,6 +163,16 @@ class RunStats:
     def fallback_rate(self) -> float | None:
         """Fraction of the solves that sent a fallback step (None without solves)."""
         return self.fallbacks / len(self.solve_times) if self.solve_times else None
+
+    def on_goal_result(self, outcome: str, reason: str, t: float) -> None:
+        """The navigate_to_goal action's result at graph time ``t``: ``outcome`` (reached,
+        fell, cancelled, refused) and its ``reason``."""
+        self.goal_outcome, self.goal_outcome_reason = outcome, reason
+        if outcome == 'reached' and not self.reached:
+            self.reached, self.reached_by, self.reached_at = \
+                True, f'navigate_to_goal: {reason}', t
+        elif outcome == 'fell':
+            self.on_fall(t, f'planner (navigate_to_goal): {reason}')
 
     def _check_goal(self, x: float, y: float, t: float, by: str) -> None:
         if self.goal is None or self.reached:
@@ -196,7 +219,8 @@ class RunStats:
             'final_goal_distance_m': None if math.isinf(self.goal_distance())
             else self.goal_distance(),
             'start': list(self.start) if self.start else None,
-            'path_length_m': self.path_length}
+            'path_length_m': self.path_length,
+            'goal_outcome': self.goal_outcome, 'goal_outcome_reason': self.goal_outcome_reason}
 
     def line(self) -> str:
         """The one-line summary."""
