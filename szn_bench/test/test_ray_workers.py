@@ -15,7 +15,7 @@ from szn_bench.walking import envelope_search as es
 
 # what depends on the machine's speed, not on the trial (and the options naming where the
 # trials ran and where the JSON went)
-TIMING = {'solve_times', 'solve_time_s', 'frequency_hz', 'wall_time'}
+TIMING = {'solve_times', 'solve_time_s', 'frequency_hz', 'wall_time', 'touchdown_times'}
 WHERE = {'jobs', 'ray', 'json'}
 
 

@@ -119,10 +119,11 @@ class StepLoop:
         now = td.state
         if not now.is_finite():
             return now, td.step_index + 1, other(td.stance)
-        # x_{q+1} reaches the sent command's velocities exactly: the next command's change
-        # per step is then bounded against what the low level's guard bounds it against
-        x1 = lip_step(lip, now.as_array(), sent.executed_control(lip, now.v, now.vl),
-                      math=np)
+        # x_{q+1} from the measured state with the sent command's feasible step: a robot
+        # that lags its command is predicted where it will be (predicting the command's
+        # velocities exactly put hw_oncoming_pair's robot 2 at-fault steps into the pair);
+        # the guard's reference, the latched command, bounds the outgoing command below
+        x1 = lip_step(lip, now.as_array(), sent.control(lip, now.v, now.vl), math=np)
         return EgoState(*(float(c) for c in x1)), td.step_index + 1, other(td.stance)
 
     def latched_before(self, step_index: int) -> Command | None:

@@ -5,7 +5,7 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 
 from szn_msgs.msg import LowLevelStatus, PedestrianPredictionArray, PlannerStatus
-from test_mpc_node import _goal, _prediction, _touchdown, context, Graph  # noqa: F401
+from test_mpc_node import _goal, _prediction, _touchdown, Graph
 
 
 def test_forged_predictions_and_falls_are_ignored_and_reported(context) -> None:  # noqa: F811

@@ -112,6 +112,9 @@ def _spin(factories: Sequence[Callable[[], Node]], name: str, args,
                                              if n is not node))
                 for warning in unknown_overrides(node, others):
                     node.get_logger().warning(warning)
+            # from here a stop is a flag: rclpy's executor interrupted half-built fails in
+            # its __del__ (no _sigint_gc), and the loop below sees the flag at once
+            stop.hold()
             executor = make_executor()
             for node in nodes:
                 executor.add_node(node)
