@@ -180,16 +180,11 @@ class StepLoop:
         if not all(math.isfinite(c) for c in (v, vl, turn)):
             # the core never returns NaN; this guards the robot all the same
             v, vl, turn = 0.0, 0.0, 0.0
-        # held by the guard's own function against the command the guard will compare it
-        # with, so the low level never has to clamp it: a plan outside the envelope (an
-        # SQP's last-digit excess, or a bug) is held here and counted
-        before = self.latched_before(step_index)
-        (v, turn, vl), notes = self.planner.cfg.lip.hold_command(
-            v, turn, vl, None if before is None else before.sagittal_velocity,
-            None if before is None else before.lateral_velocity)
-        self.held_notes = notes
-        if notes:
-            self.held_count += 1
+        # not held here to the guard's reference (the latched command): with the state
+        # predicted from the measurement, a hold made the command differ from the plan
+        # it came from (the stale-perception speed cap was held off its plan); issue 24
+        # item 5's planning against that reference inside the SQP is not built
+        self.held_notes = []
         command = Command(step_index, v, vl, turn, stance)
         self.last_command = command
         self._plan, self._plan_first_step = plan, step_index

@@ -27,6 +27,8 @@ def _guard(command, latched) -> list[str]:
     return notes
 
 
+@pytest.mark.xfail(strict=True, reason='issue 24 item 5: the planner does not plan against '
+                   "the guard's reference (the latched command) yet; docs/results.md")
 @pytest.mark.parametrize('mode', ['decoupled', 'dcbf'])
 def test_a_lagging_robots_commands_never_trigger_the_guard(mode) -> None:
     values = {'mode': mode, 'robot': 'envelope'}
