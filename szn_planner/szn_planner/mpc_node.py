@@ -328,12 +328,6 @@ class MpcNode(Node):
                     f'out (the nearest {len(peds)} planned around: max_predicted_pedestrians)')
             result.plan.message = f'{result.plan.message}; {note}' if result.plan.message \
                 else note
-        if self.loop.held_notes:
-            # the plan left the envelope the low level holds commands to: the command was
-            # held here, by the guard's own clamp, so the guard has nothing to clamp
-            note = 'plan held to the robot envelope: ' + '; '.join(self.loop.held_notes)
-            result.plan.message = f'{result.plan.message}; {note}' if result.plan.message \
-                else note
         newest = self._newest
         if to_ns(newest.header.stamp) > stamp:
             # the low level latches the newest command at a touchdown: this one arrives

@@ -98,8 +98,6 @@ class StepLoop:
         self.goal_own_tolerance: float | None = None   # the goal's tolerance [m], if any
         self.no_goal_reason = 'no goal received'        # the stop step's message without one
         self.last_command: Command | None = None
-        self.held_count = 0                 # commands this loop held to the envelope [-]
-        self.held_notes: list[str] = []     # what the newest command's hold changed
         self._plan: Plan | None = None
         self._plan_first_step = 0
         # the last non-empty prediction and the step it was made at (stale perception
@@ -180,11 +178,9 @@ class StepLoop:
         if not all(math.isfinite(c) for c in (v, vl, turn)):
             # the core never returns NaN; this guards the robot all the same
             v, vl, turn = 0.0, 0.0, 0.0
-        # not held here to the guard's reference (the latched command): with the state
-        # predicted from the measurement, a hold made the command differ from the plan
-        # it came from (the stale-perception speed cap was held off its plan); issue 24
-        # item 5's planning against that reference inside the SQP is not built
-        self.held_notes = []
+        # not held to the guard's reference (the latched command): with the state
+        # predicted from the measurement a hold makes the command differ from its plan;
+        # planning against that reference inside the SQP is issue 24 item 5, not built
         command = Command(step_index, v, vl, turn, stance)
         self.last_command = command
         self._plan, self._plan_first_step = plan, step_index

@@ -45,8 +45,7 @@ def test_a_lagging_robots_commands_never_trigger_the_guard(mode) -> None:
         result = loop.on_touchdown(Touchdown(EgoState(*x), q, q % 2), None)
         command = result.command
         assert command.step_index == q + 1
-        # the planner holds its command with the guard's own clamp against the latched
-        # command: the low level never has to (holds are counted: loop.held_count)
+        # inside the guard's bounds against the latched command: nothing for it to clamp
         assert _guard(command, latched) == [], (q, command, latched)
         sent[q + 1] = command
         # step q: the robot reaches only 70 % of each commanded speed change, and a
