@@ -8,7 +8,9 @@ in the graph and walking) and signals every node at once as ``szn launch`` does 
 stop: SIGINT, SIGTERM after ``--sigint-wait`` s, SIGKILL after ``--sigterm-wait`` s more.
 ``--busy N`` runs N busy-loop processes beside the graph (a loaded machine). Prints one
 line per round and a table per node: stops, exits after SIGINT alone, needing SIGTERM or
-SIGKILL, the watchdog's ``still stopping`` lines, tracebacks, and the slowest exit.
+SIGKILL, stops the watchdog cut short (in the node's code; in rclpy's DDS teardown, which
+Fast DDS blocks for seconds under load: not counted as unclean), tracebacks, and the
+slowest exit.
 
     flock /tmp/szn-heavy.lock python tools/stop_stress.py --rounds 20 --busy 6
 
@@ -29,6 +31,8 @@ import sys
 import time
 from pathlib import Path
 from types import SimpleNamespace
+
+from szn_util.stop import stop_cut
 
 ROOT = Path(__file__).resolve().parents[1]
 LAUNCH = ROOT / 'test' / 'data' / 'e2e_launch.yaml'
@@ -197,7 +201,7 @@ def main(argv: list[str] | None = None) -> int:
                            'nodes': res})
             bad = {n: (r['code'], r['seconds'], r['by']) for n, r in res.items()
                    if r['code'] != 0 or r['by'] != 'SIGINT' or r['seconds'] > 2.0
-                   or 'still stopping' in r['output'] or 'Traceback' in r['output']}
+                   or stop_cut(r['output']) == 'elsewhere' or 'Traceback' in r['output']}
             solves = f', {res["szn_mpc"]["solves"]} solves' if args.planner_only else ''
             print(f'round {i + 1}: signal at {delay:.1f} s, load {os.getloadavg()[0]:.1f}, '
                   f'slowest {max(r["seconds"] for r in res.values()):.2f} s{solves}'
@@ -208,15 +212,16 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         for p in loops:
             p.terminate()
-    print(f'{"node":22s} stops  SIGINT  SIGTERM  SIGKILL  code!=0  watchdog  traceback  '
-          'slowest [s]')
+    print(f'{"node":22s} stops  SIGINT  SIGTERM  SIGKILL  code!=0  watchdog  dds_cut  '
+          'traceback  slowest [s]')
     for n in commands:
         rs = [r['nodes'][n] for r in rounds]
         print(f'{n:22s} {len(rs):5d} {sum(r["by"] == "SIGINT" for r in rs):7d} '
               f'{sum(r["by"] == "SIGTERM" for r in rs):8d} '
               f'{sum(r["by"] == "SIGKILL" for r in rs):8d} '
               f'{sum(r["code"] != 0 for r in rs):8d} '
-              f'{sum("still stopping" in r["output"] for r in rs):9d} '
+              f'{sum(stop_cut(r["output"]) == "elsewhere" for r in rs):9d} '
+              f'{sum(stop_cut(r["output"]) == "dds_teardown" for r in rs):8d} '
               f'{sum("Traceback" in r["output"] for r in rs):10d} '
               f'{max(r["seconds"] for r in rs):11.2f}')
     if args.json:
@@ -224,7 +229,7 @@ def main(argv: list[str] | None = None) -> int:
             for res in r['nodes'].values():
                 res['output'] = res['output'][-2000:]
         args.json.write_text(json.dumps(rounds, indent=1))
-    clean = all(r['by'] == 'SIGINT' and r['code'] == 0 and 'still stopping' not in r['output']
+    clean = all(r['by'] == 'SIGINT' and r['code'] == 0 and stop_cut(r['output']) != 'elsewhere'
                 for rd in rounds for r in rd['nodes'].values())
     return 0 if clean else 1
 

@@ -15,14 +15,21 @@ context is invalid``).
 
 In both phases a watchdog thread, woken by the signal's wakeup byte whatever the main
 thread is doing, ends a process that is still running ``grace`` seconds after the signal
-(one line, exit code 0: the stop was asked for, and a node must not outlive it). The
-watchdog needs the interpreter lock, and its line needs the output pipe; a main thread
-blocked inside a C call that holds the lock, or a pipe nobody reads, would keep it from
-ending the process, and the SIGTERM that follows a SIGINT only sets the flag again. So at
-the signal the watchdog also arms two backstops that need neither: ``faulthandler`` (a C
-thread) prints every thread's stack, to show where the process hung, and exits with code 1
-``BACKSTOP_S`` after the grace; the kernel's SIGALRM (default action: terminate) ends the
-process ``2 * BACKSTOP_S`` after it whatever happens.
+(one line, exit code 0: the stop was asked for, and a node must not outlive it). Its line
+says where the main thread was; a stop still inside rclpy's teardown of a node's DDS
+entities (Fast DDS blocks there for seconds when a whole graph stops at once on a loaded
+machine) is a warning, anything else an error. The watchdog writes its line to the file
+descriptor itself, not through rclpy's logger, whose lock a node being destroyed holds.
+
+The watchdog needs the interpreter lock, which a main thread inside one long C call keeps
+(rclpy destroys DDS entities without releasing it), and the SIGTERM that follows a SIGINT
+only sets the flag again. So at the signal it also arms backstops that need no Python:
+:class:`szn_util.hard_exit.HardExit` prints one line and ends the process with exit code 0
+``HARD_EXIT_MARGIN_S`` after the grace, from a C library thread; where that is not
+available (not Linux), ``faulthandler`` (a C thread) prints every thread's stack and exits
+with code 1 ``BACKSTOP_S`` after the grace (with the hard exit it prints the stacks just
+before it, without exiting). The kernel's SIGALRM (default action:
+terminate) ends the process ``2 * BACKSTOP_S`` after the grace whatever happens.
 
 This module imports nothing heavy, so that a console script can install the handlers
 before it imports the node's module (:func:`node_entry`).
@@ -39,9 +46,15 @@ import threading
 import time
 from typing import Callable, NoReturn
 
+from .hard_exit import HardExit
+
 STOP_GRACE_S = 1.5      # a stop that takes longer than this after the signal is cut short
 START_GRACE_S = 0.3     # ... and one while the process starts (nothing to finish there)
-BACKSTOP_S = 2.0        # ... and if the watchdog cannot run, this much later still [s]
+HARD_EXIT_MARGIN_S = 0.3    # ... and if the watchdog cannot run, this much later (exit 0)
+BACKSTOP_S = 2.0        # ... and without the hard exit, this much later still [s]
+# where rclpy's destroy calls run: a main thread in one of them is in the DDS teardown
+_RCLPY_TEARDOWN = ('publisher.py', 'subscription.py', 'service.py', 'client.py',
+                   'timer.py', 'node.py', 'context.py', 'server.py', 'guard_condition.py')
 _current: 'StopRequest | None' = None
 
 
@@ -63,11 +76,15 @@ class StopRequest:
         self._starting = True       # a signal raises StopDuringStart
         self._spinning = False      # the node spins (a stop has work to finish)
         self._armed = False
+        self._arm_lock = threading.RLock()
+        self._hard_exit = HardExit()
         self._read, write = os.pipe()
         os.set_blocking(write, False)
         self._previous = {sig: signal.signal(sig, self._handler)
                           for sig in (signal.SIGINT, signal.SIGTERM)}
         self._previous_fd = signal.set_wakeup_fd(write, warn_on_full_buffer=False)
+        self._previous_unraisable = sys.unraisablehook
+        sys.unraisablehook = self._unraisable
         threading.Thread(target=self._watch, name='stop-watchdog', daemon=True).start()
 
     def _handler(self, signum, frame) -> None:
@@ -78,14 +95,43 @@ class StopRequest:
             self._starting = False          # once: the unwinding is not interrupted again
             raise StopDuringStart(signal.Signals(signum).name)
 
+    def _unraisable(self, unraisable) -> None:
+        """StopDuringStart raised where Python ignores exceptions (a weakref callback of
+        importlib's module locks, a ``__del__``) is no error: the start goes on, and the
+        stop flag or the watchdog ends it. Anything else goes to the previous hook."""
+        if isinstance(unraisable.exc_value, StopDuringStart):
+            return
+        self._previous_unraisable(unraisable)
+
     def arm_backstops(self) -> None:
         """Arm the backstops (idempotent enough: the handler and the watchdog both do, at
         the signal, whichever runs first; later the main thread may block in a C call that
         holds the interpreter lock, or on a full output pipe, and neither could)."""
-        if self._armed:
-            return
-        self._armed = True
-        faulthandler.dump_traceback_later(self.grace + BACKSTOP_S, exit=True)
+        # the lock makes a handler that comes second wait until the first caller has
+        # armed everything: the main thread may go on into a C call that holds the
+        # interpreter lock, and a watchdog thread half way through would never finish
+        with self._arm_lock:
+            if self._armed:
+                return
+            self._armed = True
+            self._arm()
+
+    def _arm(self) -> None:
+        if self._spinning:
+            after = self.grace + HARD_EXIT_MARGIN_S
+            line = _console_line('WARN', self.name, time.time() + after,
+                                 f'still stopping {after:g} s after the signal inside a C '
+                                 'call that holds the interpreter lock (rclpy destroying '
+                                 'DDS entities, or a hang): exiting')
+        else:
+            after = START_GRACE_S + HARD_EXIT_MARGIN_S
+            line = _console_line('INFO', self.name, time.time() + after,
+                                 'stopped while starting (inside a C call)')
+        if self._hard_exit.arm(after, line):
+            # every thread's stack just before it: where the C call was
+            faulthandler.dump_traceback_later(max(after - 0.01, 0.01), exit=False)
+        else:
+            faulthandler.dump_traceback_later(self.grace + BACKSTOP_S, exit=True)
         if signal.getsignal(signal.SIGALRM) == signal.SIG_DFL:
             signal.setitimer(signal.ITIMER_REAL, self.grace + 2 * BACKSTOP_S)
 
@@ -120,31 +166,74 @@ class StopRequest:
             # starting: the main thread may be inside a long C call (an LLVM compile),
             # where the handler cannot run; nothing has run that needs finishing
             if self.finished.wait(START_GRACE_S):
-                _disarm()
+                self._disarm()
                 return
             if not self._spinning:
-                log_line(self.name, 'INFO', 'stopped while starting')
                 _flush()
+                _write_line('INFO', self.name, 'stopped while starting')
                 os._exit(0)
         if self.finished.wait(self.grace):
-            _disarm()                    # done() may have run before the arming
+            self._disarm()               # done() may have run before the arming
             return
-        log_line(self.name, 'ERROR', f'still stopping {self.grace:g} s after the signal: '
-                 'exiting without finishing the cleanup')
+        calls = _main_thread_calls()
+        where = ' < '.join(calls) or 'unknown'
         _flush()
+        if calls and calls[0].split(':')[0] in _RCLPY_TEARDOWN:
+            _write_line('WARN', self.name, f'the DDS teardown was still running '
+                        f'{self.grace:g} s after the signal: exiting without it (other '
+                        f"nodes may list this node's topics until its DDS lease ends; at "
+                        f'{where})')
+        else:
+            _write_line('ERROR', self.name, f'still stopping {self.grace:g} s after the '
+                        f'signal: exiting without finishing the cleanup (at {where})')
         os._exit(0)
+
+    def _disarm(self) -> None:
+        """Cancel the backstops (the process ends normally)."""
+        self._hard_exit.cancel()
+        faulthandler.cancel_dump_traceback_later()
+        if signal.getsignal(signal.SIGALRM) == signal.SIG_DFL:
+            signal.setitimer(signal.ITIMER_REAL, 0.0)
 
     def done(self) -> None:
         """The process is about to exit normally: no watchdog, handlers as before."""
         global _current
         self._starting = False
         self.finished.set()
-        _disarm()
+        self._disarm()
         signal.set_wakeup_fd(self._previous_fd)
+        sys.unraisablehook = self._previous_unraisable
         for sig, old in self._previous.items():
             signal.signal(sig, old)
         if _current is self:
             _current = None
+
+
+def _main_thread_calls(depth: int = 4) -> list[str]:
+    """Where the main thread is, innermost call first (``file:line function``): what a
+    stop that ran out of time was waiting for."""
+    frame = sys._current_frames().get(threading.main_thread().ident)
+    calls = []
+    while frame is not None and len(calls) < depth:
+        code = frame.f_code
+        calls.append(f'{os.path.basename(code.co_filename)}:{frame.f_lineno} {code.co_name}')
+        frame = frame.f_back
+    return calls
+
+
+def _console_line(level: str, name: str, stamp: float, message: str) -> str:
+    """One line in rclpy's default console format."""
+    return f'[{level}] [{stamp:.9f}] [{name}]: {message}'
+
+
+def _write_line(level: str, name: str, message: str) -> None:
+    """One console line straight to stderr's file descriptor: no lock of rclpy's logger
+    (which a node being destroyed holds) and no Python stream buffer."""
+    line = _console_line(level, name, time.time(), message) + '\n'
+    try:
+        os.write(2, line.encode('utf-8', 'replace'))
+    except OSError:
+        pass
 
 
 def _flush() -> None:
@@ -153,13 +242,6 @@ def _flush() -> None:
             stream.flush()
         except (OSError, ValueError):
             pass
-
-
-def _disarm() -> None:
-    """Cancel the watchdog's backstops (the process ends normally)."""
-    faulthandler.cancel_dump_traceback_later()
-    if signal.getsignal(signal.SIGALRM) == signal.SIG_DFL:
-        signal.setitimer(signal.ITIMER_REAL, 0.0)
 
 
 def install(name: str, grace: float = STOP_GRACE_S) -> StopRequest:
@@ -184,8 +266,31 @@ def log_line(name: str, level: str, message: str) -> None:
         logger = sys.modules['rclpy.logging'].get_logger(name)
         getattr(logger, level.lower())(message)
     else:
-        print(f'[{level}] [{time.time():.9f}] [{name}]: {message}', file=sys.stderr,
-              flush=True)
+        print(_console_line(level, name, time.time(), message), file=sys.stderr, flush=True)
+
+
+def stop_cut(output: str) -> str | None:
+    """Whether a node's console output shows a stop cut short by the watchdog, and where:
+    ``'dds_teardown'`` (inside rclpy's destroy of the node's DDS entities), ``'elsewhere'``
+    (the node's own code or a hang), None (not cut). For tests and stress tools that stop
+    graphs. The watchdog's line names where the main thread was; the hard exit's line
+    follows faulthandler's stacks, where the main thread's ends in ``<module>``, innermost
+    call first."""
+    lines = output.splitlines()
+    if any('[ERROR]' in line and 'still stopping' in line for line in lines):
+        return 'elsewhere'
+    if any('DDS teardown was still running' in line for line in lines):
+        return 'dds_teardown'
+    if not any('inside a C call that holds the interpreter lock' in line for line in lines):
+        return None
+    for block in output.split('\n\n'):
+        frames = [line.strip() for line in block.splitlines()
+                  if line.strip().startswith('File ')]
+        if frames and frames[-1].endswith('in <module>'):
+            innermost = frames[0]
+            in_rclpy = '/rclpy/' in innermost and ' in destroy' in innermost
+            return 'dds_teardown' if in_rclpy else 'elsewhere'
+    return 'elsewhere'          # no stack to show it was the teardown
 
 
 def stopped_while_starting(name: str) -> None:

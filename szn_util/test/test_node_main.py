@@ -257,8 +257,9 @@ def test_a_stop_while_the_node_module_imports_ends_it_at_once(tmp_path, kind: st
 def test_a_stop_that_hangs_holding_the_interpreter_lock_is_ended_too() -> None:
     # issue 23 item 10: szn_mpc needed SIGKILL at a stop. The watchdog is Python and
     # needs the interpreter lock; a main thread that blocks in a C call holding it after
-    # the signal (here a regular expression that backtracks for ever) kept it from
-    # running, and the SIGTERM that followed only set the flag again
+    # the signal (here a regular expression that backtracks for ever; in a graph, rclpy
+    # destroying DDS entities) kept it from running, and the SIGTERM that followed only
+    # set the flag again
     proc = demo('hang_in_destroy')
     lines = Lines(proc)
     try:
@@ -271,9 +272,11 @@ def test_a_stop_that_hangs_holding_the_interpreter_lock_is_ended_too() -> None:
     finally:
         if proc.poll() is None:
             proc.kill()
-    assert 'destroying' in out and took < 5.0, (took, out)
-    # faulthandler's backstop: every thread's stack, then exit code 1
-    assert proc.returncode == 1 and 'destroy_node' in out, (proc.returncode, out)
+    # the hard exit from a C library thread: every thread's stack (faulthandler), one
+    # line, exit code 0, grace + 0.3 s after the signal (a launcher must not see a crash)
+    assert 'destroying' in out and took < 2.5, (took, out)
+    assert proc.returncode == 0 and 'destroy_node' in out, (proc.returncode, out)
+    assert 'still stopping 1.8 s after the signal inside a C call' in out, out
 
 
 def test_spin_nodes_runs_several_nodes_in_one_process() -> None:
