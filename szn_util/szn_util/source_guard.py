@@ -17,6 +17,12 @@ again. Two publishers with the trusted name and none paired yet is ambiguous: ne
 trusted until one leaves. Within the paired publisher, DDS sequence numbers only grow:
 a gap is counted (messages the reader lost), a number that does not grow is dropped.
 
+A publisher the graph lists before it knows its node (rmw has the DDS endpoint but not
+yet the ``ros_discovery_info`` message that names its node: ``_NODE_NAME_UNKNOWN_``, for
+a few milliseconds after a node starts) is *unresolved*: neither paired nor reported, and
+its messages are pending (:attr:`Verdict.pending`), for the caller to hold and ask again
+once the graph names the node, instead of dropping a trusted node's first messages.
+
 What this cannot do: a process that names its node like the trusted one before the
 trusted node publishes is paired instead of it, and a forger on the network that writes
 raw RTPS with the trusted writer's GUID is not detectable at this level; both need
@@ -28,6 +34,7 @@ from dataclasses import dataclass, field
 from typing import Iterable
 
 GID_SIZE = 16           # bytes of an rmw_gid_t's data in Jazzy [-]
+UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'    # rmw's node name of an endpoint not yet resolved
 
 
 @dataclass(frozen=True)
@@ -36,6 +43,11 @@ class Endpoint:
 
     gid: bytes          # the endpoint GID (GID_SIZE bytes)
     node: str           # the fully qualified name of the node that owns it, e.g. '/szn_mpc'
+
+    @property
+    def unresolved(self) -> bool:
+        """Whether the graph does not know this publisher's node yet."""
+        return self.node.rsplit('/', 1)[-1] == UNKNOWN_NODE
 
     def label(self) -> str:
         """``node (gid 01.0f.2a.…)`` for logs and status messages."""
@@ -62,6 +74,7 @@ class Verdict:
     trusted: bool
     reason: str = ''        # why not ('' when trusted)
     lost: int = 0           # messages of the paired publisher missed before this one [-]
+    pending: bool = False   # from a publisher whose node the graph does not name yet
 
 
 @dataclass
@@ -72,6 +85,7 @@ class SourceGuard:
     trusted_node: str                   # fully qualified, e.g. '/robot1/szn_mpc'
     paired: Endpoint | None = None
     foreign: dict[bytes, Endpoint] = field(default_factory=dict)   # in the graph now
+    unresolved: dict[bytes, Endpoint] = field(default_factory=dict)   # node not known yet
     reported: set[bytes] = field(default_factory=set)   # foreign GIDs already reported
     dropped: int = 0                    # messages not from the paired publisher [-]
     lost: int = 0                       # paired messages missed (sequence gaps) [-]
@@ -82,6 +96,8 @@ class SourceGuard:
         reported before, each once in the guard's life."""
         publishers = list(publishers)
         gids = {p.gid for p in publishers}
+        self.unresolved = {p.gid: p for p in publishers if p.unresolved}
+        publishers = [p for p in publishers if not p.unresolved]
         if self.paired is not None and self.paired.gid not in gids:
             self.paired, self._last_sequence = None, None      # the trusted node left
         named = [p for p in publishers if p.node == self.trusted_node]
@@ -95,7 +111,11 @@ class SourceGuard:
 
     def admit(self, gid: bytes, sequence: int) -> Verdict:
         """Whether a message from ``gid`` with DDS publication sequence number
-        ``sequence`` (0: unknown) is to be used."""
+        ``sequence`` (0: unknown) is to be used; pending while its publisher is
+        unresolved (neither used nor counted as dropped)."""
+        if gid in self.unresolved:
+            return Verdict(False, f'from {gid_text(gid)}, whose node the graph does not '
+                                  'name yet', pending=True)
         if self.paired is None or gid != self.paired.gid:
             self.dropped += 1
             who = self.foreign.get(gid)

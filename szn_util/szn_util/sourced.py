@@ -15,6 +15,13 @@ a GID the guard does not know, and every ``GRAPH_PERIOD`` of wall time, so that 
 publisher is reported even before it sends anything, and a respawned trusted node is
 paired again.
 
+A message from a publisher the graph lists without its node yet (the few milliseconds
+between DDS discovery and rmw's node information, when a node has just started) is held,
+not dropped, and the graph read again every ``PENDING_RETRY`` of steady time until it
+names the node: then the held messages are admitted or dropped as any other, in arrival
+order; after ``PENDING_LIMIT`` still unnamed they are dropped and counted. A trusted
+node's first message (a lockstep graph's first touchdown) is not lost to that race.
+
 Every message is taken as soon as the wait set wakes: with a keep-all reliable history
 (:data:`GUARDED_COMMAND`) a foreign publisher's messages queue beside the trusted one's
 instead of overwriting it.
@@ -24,11 +31,13 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import time
+from collections import deque
 from typing import Any, Callable, Iterable
 
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.callback_groups import CallbackGroup
+from rclpy.clock import Clock, ClockType
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -40,6 +49,9 @@ from .interfaces import Topic
 from .source_guard import Endpoint, GID_SIZE, qualified, SourceGuard, Verdict
 
 GRAPH_PERIOD = 1.0      # [s] of wall time between graph reads without a new GID
+PENDING_RETRY = 0.01    # [s] between graph reads while messages of an unnamed node wait
+PENDING_LIMIT = 2.0     # [s] a message waits for the graph to name its publisher's node
+PENDING_MAX = 1000      # messages held at most (the oldest go first) [-]
 RCL_RET_OK = 0
 RCL_RET_SUBSCRIPTION_TAKE_FAILED = 401
 # Commands the receiver must not lose to other traffic: keep every sample until taken
@@ -138,6 +150,13 @@ class SourcedSubscription(Waitable):
         self._index: int | None = None
         self._ready = False
         self._graph_read = -float('inf')
+        self._pending: deque[tuple[float, Any, bytes, int]] = deque(maxlen=PENDING_MAX)
+        # steady time: under use_sim_time a lockstep clock stands still until the held
+        # message (the first touchdown, say) is used
+        self._retry = node.create_timer(PENDING_RETRY, self._release_pending,
+                                        callback_group=self.callback_group,
+                                        clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._retry.cancel()
         node.add_waitable(self)
         self.read_graph()
 
@@ -162,6 +181,33 @@ class SourcedSubscription(Waitable):
                           or time.monotonic() - self._graph_read > GRAPH_PERIOD):
             self.read_graph()
         return self.guard.admit(gid, sequence)
+
+    def _release_pending(self) -> None:
+        """The retry timer: the held messages that the graph now shows trusted go to the
+        callback."""
+        for msg in self._drain_pending():
+            self.callback(msg)
+
+    def _drain_pending(self) -> list:
+        """Read the graph again for the held messages; return the trusted ones in arrival
+        order, drop the others and those that waited ``PENDING_LIMIT``."""
+        self.read_graph()
+        now = time.monotonic()
+        kept: deque[tuple[float, Any, bytes, int]] = deque(maxlen=PENDING_MAX)
+        trusted = []
+        for held in self._pending:
+            since, msg, gid, sequence = held
+            verdict = self.guard.admit(gid, sequence)
+            if verdict.pending and now - since < PENDING_LIMIT:
+                kept.append(held)
+            elif verdict.pending:
+                self.guard.dropped += 1
+            elif verdict.trusted:
+                trusted.append(msg)
+        self._pending = kept
+        if not kept:
+            self._retry.cancel()
+        return trusted
 
     def note(self) -> str:
         """The foreign publishers and dropped messages, for a status message ('' none)."""
@@ -195,10 +241,15 @@ class SourcedSubscription(Waitable):
     def take_data(self) -> list:
         """Every message waiting, the trusted ones in arrival order."""
         self._ready = False
-        trusted = []
+        # held messages first: a publisher's messages reach the guard in their order
+        trusted = self._drain_pending() if self._pending else []
         while (taken := take_sourced(self.handle, self.topic.type)) is not None:
             msg, gid, sequence = taken
-            if self.admit(gid, sequence).trusted:
+            verdict = self.admit(gid, sequence)
+            if verdict.pending:
+                self._pending.append((time.monotonic(), msg, gid, sequence))
+                self._retry.reset()
+            elif verdict.trusted:
                 trusted.append(msg)
         return trusted
 
@@ -209,6 +260,7 @@ class SourcedSubscription(Waitable):
     def destroy(self) -> None:
         """Remove from the node and free the rcl subscription."""
         self.node.remove_waitable(self)
+        self.node.destroy_timer(self._retry)
         self.handle.destroy_when_not_in_use()
 
 

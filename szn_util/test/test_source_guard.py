@@ -106,3 +106,74 @@ def test_the_subscription_takes_each_messages_publisher_gid_from_rcl() -> None:
             n.destroy_node()
     finally:
         rclpy.try_shutdown(context=context)
+
+
+UNNAMED = Endpoint(PLANNER.gid, '/_NODE_NAMESPACE_UNKNOWN_/_NODE_NAME_UNKNOWN_')
+
+
+def test_a_publisher_the_graph_does_not_name_yet_is_pending_not_foreign() -> None:
+    # rmw lists a new endpoint before the ros_discovery_info message that names its node
+    # arrives: the trusted node's first messages were dropped as foreign (a lockstep
+    # graph then waited 10 s for a touchdown it had thrown away)
+    guard = SourceGuard('/t', '/szn_mpc')
+    assert guard.update([UNNAMED]) == []                     # not reported
+    assert guard.paired is None and guard.foreign == {}
+    v = guard.admit(PLANNER.gid, 1)
+    assert v.pending and not v.trusted and guard.dropped == 0
+    guard.update([PLANNER])
+    assert guard.paired == PLANNER and guard.admit(PLANNER.gid, 1).trusted
+    assert guard.note() == ''
+
+
+def test_the_subscription_holds_a_message_until_the_graph_names_its_publisher() -> None:
+    from szn_msgs.msg import StepCommand
+    from szn_util import interfaces as ifc
+    from szn_util.sourced import GUARDED_COMMAND, SourcedSubscription
+
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        ns = '/source_guard_pending'
+        planner_node, listener = (rclpy.create_node(n, context=context, namespace=ns)
+                                  for n in ('szn_mpc', 'listener'))
+        planner = planner_node.create_publisher(StepCommand, 'planner/step_command',
+                                                ifc.COMMAND)
+        # the graph names no node until `named` (as in the moments after a node starts)
+        real, named = listener.get_publishers_info_by_topic, []
+
+        def graph(topic):
+            infos = real(topic)
+            for info in infos if not named else ():
+                info.node_name = '_NODE_NAME_UNKNOWN_'
+                info.node_namespace = '_NODE_NAMESPACE_UNKNOWN_'
+            return infos
+        listener.get_publishers_info_by_topic = graph
+        got = []
+        sub = SourcedSubscription(listener, ifc.STEP_COMMAND, got.append, 'szn_mpc',
+                                  GUARDED_COMMAND)
+        executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        for n in (planner_node, listener):
+            executor.add_node(n)
+        deadline = time.monotonic() + 10
+        while not sub.guard.unresolved and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+            sub.read_graph()
+        assert sub.guard.paired is None and not sub.guard.foreign
+        for i in range(3):
+            planner.publish(StepCommand(step_index=i))
+        end = time.monotonic() + 0.3
+        while time.monotonic() < end:
+            executor.spin_once(timeout_sec=0.05)
+        assert got == [] and len(sub._pending) == 3
+        named.append(True)
+        deadline = time.monotonic() + 5
+        while len(got) < 3 and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)      # no more messages: the retry timer
+        assert [m.step_index for m in got] == [0, 1, 2]
+        assert sub.guard.dropped == 0 and sub.guard.paired.node == ns + '/szn_mpc'
+        executor.shutdown()
+        sub.destroy()
+        for n in (planner_node, listener):
+            n.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=context)
