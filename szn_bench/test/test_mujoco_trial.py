@@ -56,8 +56,6 @@ def test_a_short_mujoco_trial_walks_toward_the_goal_within_the_envelope() -> Non
     assert res.to_json()['fell'] is False
 
 
-@pytest.mark.xfail(strict=True, reason='issue 24 item 5: the planner does not plan against '
-                   "the guard's reference (the latched command) yet; docs/results.md")
 def test_the_planners_commands_never_trigger_the_low_levels_guard() -> None:
     # planner and low level on the shipped envelope: the planner plans from the robot's
     # measured touchdowns (which lag its commands), yet inside the bounds the guard holds

@@ -231,22 +231,70 @@ def wrap(angle):
     return (angle + np.pi) % (2 * np.pi) - np.pi
 
 
-def _axis_range(p: LipParams, v, v_bounds, dv: float, d_bounds, foot_bounds, xp=None):
+@dataclass(frozen=True)
+class FirstStepWindow:
+    """Where the velocities at the end of the first planned step may lie because of the
+    command the low level executes before it: its guard holds each command's speed and
+    lateral-velocity change against the command latched for the step before
+    (:meth:`szn_description.robot_envelope.RobotEnvelope.clamp`), not against the
+    velocities the robot reached. A plan whose first step ends inside this window (and
+    inside the bounds from the state it starts at) is a command the guard passes as it
+    is. [m/s]"""
+
+    sagittal: tuple[float, float]
+    lateral: tuple[float, float]
+    latched: tuple[float, float] = (0.0, 0.0)     # the latched command's (v, vl)
+
+    @classmethod
+    def after(cls, p: 'LipParams', sagittal_velocity: float,
+              lateral_velocity: float) -> 'FirstStepWindow':
+        """The window after a latched command of these velocities [m/s]."""
+        dv, dvl = p.velocity_change_bound, p.lateral_velocity_change_bound
+        return cls((sagittal_velocity - dv, sagittal_velocity + dv),
+                   (lateral_velocity - dvl, lateral_velocity + dvl),
+                   (sagittal_velocity, lateral_velocity))
+
+
+def next_velocity_range(v, v_bounds, dv: float, window: tuple[float, float] | None,
+                        xp=None):
+    """(lo, hi) of one axis' velocity at the end of a step that starts at ``v``: inside
+    ``v_bounds``, within ``dv`` of v and inside ``window`` when given. Where the window and
+    v's range are apart (a robot lagging its command by more than two changes) it is the
+    window's end nearest v's range: the low level's guard would hold the command there."""
+    mx, mn = (max, min) if xp is None else (xp.maximum, xp.minimum)
+    v_lo, v_hi = mx(v_bounds[0], v - dv), mn(v_bounds[1], v + dv)
+    if window is None:
+        return v_lo, v_hi
+    w_lo, w_hi = mx(window[0], v_bounds[0]), mn(window[1], v_bounds[1])
+    if xp is None:
+        if max(v_lo, w_lo) <= min(v_hi, w_hi):
+            return max(v_lo, w_lo), min(v_hi, w_hi)
+        end = w_hi if w_hi < v_lo else w_lo
+        return end, end
+    apart = xp.maximum(v_lo, w_lo) > xp.minimum(v_hi, w_hi)
+    end = xp.where(w_hi < v_lo, w_hi, w_lo)
+    return (xp.where(apart, end, xp.maximum(v_lo, w_lo)),
+            xp.where(apart, end, xp.minimum(v_hi, w_hi)))
+
+
+def _axis_range(p: LipParams, v, v_bounds, dv: float, d_bounds, foot_bounds, xp=None,
+                window: tuple[float, float] | None = None):
     """The foot offsets of one axis that keep the step, the next velocity and its change
     inside their bounds, given the velocity v the step starts with (lo <= hi, or the
-    nearest single value when the bounds cannot all hold). On floats, or on arrays with
+    nearest single value when the bounds cannot all hold), the next velocity also inside
+    ``window`` when given (a :class:`FirstStepWindow` axis). On floats, or on arrays with
     ``xp`` = numpy."""
     mx, mn = (max, min) if xp is None else (xp.maximum, xp.minimum)
     b = 1.0 - p.cosh_wt                                         # d(dx)/d(u) < 0
     a = delta_x(p, v, 0.0)
-    v_hi = mn(v_bounds[1], v + dv)
-    v_lo = mx(v_bounds[0], v - dv)
+    v_lo, v_hi = next_velocity_range(v, v_bounds, dv, window, xp)
     lo = mx(mx(foot_bounds[0], (d_bounds[1] - a) / b), foot_for_velocity(p, v, v_hi))
     hi = mn(mn(foot_bounds[1], (d_bounds[0] - a) / b), foot_for_velocity(p, v, v_lo))
     return lo, mx(lo, hi)
 
 
-def _lateral_range(p: LipParams, vl, v_next, xp=None):
+def _lateral_range(p: LipParams, vl, v_next, xp=None,
+                   window: FirstStepWindow | None = None):
     """The lateral foot offsets (lo, hi) for a step starting at vl and ending at the
     sagittal velocity ``v_next`` (its |vl| bound, :meth:`LipParams.lateral_velocity_limit`).
     Without side steps vl goes to 0."""
@@ -255,49 +303,57 @@ def _lateral_range(p: LipParams, vl, v_next, xp=None):
         return u0, u0
     vb, db = p.lateral_velocity_limit(v_next, xp), p.lateral_peak_bounds[1]
     return _axis_range(p, vl, (-vb, vb), p.lateral_velocity_change_bound, (-db, db),
-                       (-_math.inf, _math.inf), xp)
+                       (-_math.inf, _math.inf), xp,
+                       window.lateral if window is not None else None)
 
 
-def control_ranges(p: LipParams, v, vl=0.0, xp=None):
+def control_ranges(p: LipParams, v, vl=0.0, xp=None, window: FirstStepWindow | None = None):
     """((u_f lo, hi), (u_l lo, hi)) inside the bounds for a step starting at (v, vl)
-    (floats, or arrays with ``xp`` = numpy). The lateral range holds for every u_f of
-    the sagittal one (its |vl| bound at the fastest v_{q+1} they reach); :func:`clip_step`
+    (floats, or arrays with ``xp`` = numpy), ending inside ``window`` when given (the
+    first step after a latched command). The lateral range holds for every u_f of the
+    sagittal one (its |vl| bound at the fastest v_{q+1} they reach); :func:`clip_step`
     takes it at the v_{q+1} of the chosen u_f."""
     sag = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds, p.foot_bounds,
-                      xp)
+                      xp, window.sagittal if window is not None else None)
     if p.lateral_slope == 0.0:
         fastest = 0.0
     else:
         ends = (next_velocity(p, v, sag[0]), next_velocity(p, v, sag[1]))
         fastest = (max(abs(ends[0]), abs(ends[1])) if xp is None
                    else xp.maximum(xp.abs(ends[0]), xp.abs(ends[1])))
-    return sag, _lateral_range(p, vl, fastest, xp)
+    return sag, _lateral_range(p, vl, fastest, xp, window)
 
 
-def clip_step(p: LipParams, control, v: float, vl: float = 0.0) -> np.ndarray:
-    """One control (u_f, u_dtheta, u_l) inside the bounds, given the velocities it meets."""
+def clip_step(p: LipParams, control, v: float, vl: float = 0.0,
+              window: FirstStepWindow | None = None) -> np.ndarray:
+    """One control (u_f, u_dtheta, u_l) inside the bounds, given the velocities it meets
+    (and ending inside ``window`` when given)."""
     f_lo, f_hi = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds,
-                             p.foot_bounds)
+                             p.foot_bounds, None,
+                             window.sagittal if window is not None else None)
     # plain floats: np.clip on scalars costs ~5 us a call, and this runs per candidate step
     u_f = min(max(float(control[0]), f_lo), f_hi)
-    l_lo, l_hi = _lateral_range(p, vl, next_velocity(p, v, u_f))
+    l_lo, l_hi = _lateral_range(p, vl, next_velocity(p, v, u_f), None, window)
     u_l = float(control[2]) if len(control) > 2 else 0.0
     bound = p.heading_change_bound
     return np.array([u_f, min(max(float(control[1]), -bound), bound),
                      min(max(u_l, l_lo), l_hi)])
 
 
-def feasible_controls(p: LipParams, U, v0: float, vl0: float = 0.0) -> np.ndarray:
-    """Controls clipped step by step into the bounds, given the velocities they meet."""
+def feasible_controls(p: LipParams, U, v0: float, vl0: float = 0.0,
+                      window: FirstStepWindow | None = None) -> np.ndarray:
+    """Controls clipped step by step into the bounds, given the velocities they meet
+    (the first step's end inside ``window`` when given)."""
     U = np.array(U, dtype=np.float64)
     v, vl = v0, vl0
     for q in range(len(U)):
-        U[q] = clip_step(p, U[q], v, vl)
+        U[q] = clip_step(p, U[q], v, vl, window if q == 0 else None)
         v, vl = next_velocity(p, v, U[q, 0]), next_velocity(p, vl, U[q, 2])
     return U
 
 
-def feasible_rollouts(p: LipParams, x0, U) -> tuple[np.ndarray, np.ndarray]:
+def feasible_rollouts(p: LipParams, x0, U, window: FirstStepWindow | None = None
+                      ) -> tuple[np.ndarray, np.ndarray]:
     """:func:`feasible_controls` and :func:`rollout` for a batch of plans from one state:
     controls (C, N, 3) -> (clipped controls, states (C, N+1, 5)), vectorised over C. A
     NaN u_f or u_l asks for that axis' velocity to go to 0 (a stop step on it)."""
@@ -308,28 +364,32 @@ def feasible_rollouts(p: LipParams, x0, U) -> tuple[np.ndarray, np.ndarray]:
     bound = p.heading_change_bound
     for q in range(N):
         v, vl = X[:, q, 2], X[:, q, 4]
+        first = window if q == 0 else None
         f_lo, f_hi = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds,
-                                 p.foot_bounds, np)
+                                 p.foot_bounds, np,
+                                 first.sagittal if first is not None else None)
         for j, vel in ((0, v), (2, vl)):
             stop = np.isnan(U[:, q, j])
             U[stop, q, j] = foot_for_velocity(p, vel[stop], 0.0)
         U[:, q, 0] = np.minimum(np.maximum(U[:, q, 0], f_lo), f_hi)
         # the side step's range at the speed the sagittal control ends the step with
-        l_lo, l_hi = _lateral_range(p, vl, next_velocity(p, v, U[:, q, 0]), np)
+        l_lo, l_hi = _lateral_range(p, vl, next_velocity(p, v, U[:, q, 0]), np, first)
         U[:, q, 1] = np.clip(U[:, q, 1], -bound, bound)
         U[:, q, 2] = np.minimum(np.maximum(U[:, q, 2], l_lo), l_hi)
         X[:, q + 1] = np.stack(step(p, X[:, q].T, U[:, q].T, math=np), 1)
     return U, X
 
 
-def stop_controls(p: LipParams, v: float, vl: float, horizon: int) -> np.ndarray:
-    """Steps that bring v and vl toward 0 as fast as the bounds allow, no turning."""
+def stop_controls(p: LipParams, v: float, vl: float, horizon: int,
+                  window: FirstStepWindow | None = None) -> np.ndarray:
+    """Steps that bring v and vl toward 0 as fast as the bounds allow (the first one's
+    end inside ``window`` when given), no turning."""
     v = v if _math.isfinite(v) else 0.0
     vl = vl if _math.isfinite(vl) else 0.0
     U = np.zeros((horizon, NU))
     for q in range(horizon):
         U[q] = clip_step(p, (foot_for_velocity(p, v, 0.0), 0.0, foot_for_velocity(p, vl, 0.0)),
-                         v, vl)
+                         v, vl, window if q == 0 else None)
         v, vl = next_velocity(p, v, U[q, 0]), next_velocity(p, vl, U[q, 2])
     return U
 
@@ -349,8 +409,12 @@ def toward_goal_controls(p: LipParams, x0, goal, horizon: int, v_desired: float 
     return U
 
 
-def kinematic_violation(p: LipParams, states, controls) -> float:
-    """Largest violation of the bounds by a plan (0 when inside) [m, m/s, rad]."""
+def kinematic_violation(p: LipParams, states, controls,
+                        window: FirstStepWindow | None = None) -> float:
+    """Largest violation of the bounds by a plan (0 when inside) [m, m/s, rad]; with
+    ``window``, the first step's end outside it counts too (where the window and the
+    state's range are apart, the window's nearest end is the one feasible value, and the
+    state's change bound is not counted for that step)."""
     states, controls = np.asarray(states), np.asarray(controls)
     v, vl = states[:, 2], states[:, 4]
     u_f, u_dth = controls[:, 0], controls[:, 1]
@@ -365,7 +429,20 @@ def kinematic_violation(p: LipParams, states, controls) -> float:
             p.dx_bounds[0] - dx, dx - p.dx_bounds[1],
             np.abs(vl[1:]) - vb, np.abs(dy) - db,
             np.abs(np.diff(vl)) - p.lateral_velocity_change_bound]
-    return float(max(0.0, max(np.max(x) for x in viol)))
+    if window is not None and len(controls):
+        # the first step's change is bounded by the window as well as by the state (and
+        # by the window alone where they are apart): its change rows are replaced
+        lo, hi = next_velocity_range(v[0], p.v_bounds, p.velocity_change_bound,
+                                     window.sagittal)
+        viol[5] = viol[5][1:]
+        viol.append(np.array([lo - v[1], v[1] - hi]))
+        if p.lateral:
+            vb1 = p.lateral_velocity_limit(v[1])
+            lo, hi = next_velocity_range(vl[0], (-vb1, vb1),
+                                         p.lateral_velocity_change_bound, window.lateral)
+            viol[10] = viol[10][1:]
+            viol.append(np.array([lo - vl[1], vl[1] - hi]))
+    return float(max(0.0, max(np.max(x, initial=0.0) for x in viol)))
 
 
 def foot_positions(states, controls, step_width: float, first_stance: int) -> np.ndarray:

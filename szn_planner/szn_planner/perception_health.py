@@ -34,7 +34,8 @@ import numpy as np
 
 from szn_util.parameters import param, validate
 
-from .lip import LipParams, clip_step, foot_for_velocity, rollout, step as lip_step
+from .lip import clip_step, FirstStepWindow, foot_for_velocity, LipParams, rollout, \
+    step as lip_step
 from .mpc.scene import Plan
 
 # szn_msgs/PlannerStatus values the planner core (mpc.scene) does not produce itself
@@ -158,10 +159,12 @@ class PerceptionMonitor:
         return PerceptionHealth(True, stop, f"perception stale: {'; '.join(reasons)}: {action}")
 
 
-def speed_capped(lip: LipParams, plan: Plan, v_cap: float) -> Plan:
+def speed_capped(lip: LipParams, plan: Plan, v_cap: float,
+                 window: FirstStepWindow | None = None) -> Plan:
     """``plan`` walked no faster than ``v_cap``: each step's speed is the plan's or the
-    cap, whichever is lower, reached no faster than the robot's speed change per step;
-    headings and side steps are the plan's."""
+    cap, whichever is lower, reached no faster than the robot's speed change per step
+    (the first step's end inside ``window`` when given); headings and side steps are the
+    plan's."""
     X, U = plan.states, plan.controls
     if not len(U):
         return plan
@@ -173,6 +176,6 @@ def speed_capped(lip: LipParams, plan: Plan, v_cap: float) -> Plan:
         target = min(float(X[q + 1, 2]), max(v_cap, v - dv))
         u = (foot_for_velocity(lip, v, target), U[q, 1],
              foot_for_velocity(lip, vl, float(X[q + 1, 4])))
-        controls[q] = clip_step(lip, u, v, vl)
+        controls[q] = clip_step(lip, u, v, vl, window if q == 0 else None)
         state = lip_step(lip, state, controls[q], math=np)
     return dataclasses.replace(plan, states=rollout(lip, X[0], controls), controls=controls)

@@ -27,12 +27,16 @@ from dataclasses import dataclass
 import numpy as np
 from szn_util.stance import other
 
-from .lip import LipParams, clip_step, foot_for_velocity, step as lip_step
+from .lip import clip_step, FirstStepWindow, foot_for_velocity, LipParams, step as lip_step
 from .mpc.budget import SolveBudget
 from .mpc.planner import StepPlanner
 from .mpc.scene import EgoState, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_NO_GOAL
 from .perception_health import PerceptionHealth, PerceptionLimits, PerceptionMonitor, \
     PerceptionReport, speed_capped, STATUS_PERCEPTION_STALE
+
+# how far the guard's clamp may move a command planned inside its bounds (the rounding of
+# the LIP map between foot placement and velocity) before the planner reports it [m/s]
+GUARD_ROUNDING = 1e-6
 
 
 @dataclass(frozen=True)
@@ -104,25 +108,42 @@ class StepLoop:
         # plans among it, extrapolated, rather than in an empty room)
         self._remembered: tuple[Pedestrians, int] | None = None
 
-    def planning_state(self, td: Touchdown) -> tuple[EgoState, int, int]:
+    def planning_state(self, td: Touchdown
+                       ) -> tuple[EgoState, int, int, FirstStepWindow | None]:
         """The state the plan starts from, the index and the stance foot of the step the
-        command is for (see ``delay_compensation``)."""
+        command is for (see ``delay_compensation``), and where the first planned step must
+        end after the command the low level executes before it (None: not known)."""
         if not self.delay_compensation:
-            return td.state, td.step_index, td.stance
+            return td.state, td.step_index, td.stance, None
         sent = self.latched_before(td.step_index + 1)
         if sent is None:
             # no command for this step: the low level steps in place
-            sent = Command(td.step_index, 0.0, 0.0, 0.0, td.stance)
+            sent = self._in_place(td.step_index, td.stance)
         lip = self.planner.cfg.lip
+        # the guard holds the outgoing command's speed changes against the latched one,
+        # whatever the robot reached: the plan keeps inside them (issue 24 item 5)
+        window = FirstStepWindow.after(lip, sent.sagittal_velocity, sent.lateral_velocity)
         now = td.state
         if not now.is_finite():
-            return now, td.step_index + 1, other(td.stance)
+            return now, td.step_index + 1, other(td.stance), window
         # x_{q+1} from the measured state with the sent command's feasible step: a robot
         # that lags its command is predicted where it will be (predicting the command's
-        # velocities exactly put hw_oncoming_pair's robot 2 at-fault steps into the pair);
-        # the guard's reference, the latched command, bounds the outgoing command below
+        # velocities exactly put hw_oncoming_pair's robot 2 at-fault steps into the pair)
         x1 = lip_step(lip, now.as_array(), sent.control(lip, now.v, now.vl), math=np)
-        return EgoState(*(float(c) for c in x1)), td.step_index + 1, other(td.stance)
+        return EgoState(*(float(c) for c in x1)), td.step_index + 1, other(td.stance), window
+
+    def _in_place(self, step_index: int, stance: int) -> Command:
+        """The command the low level latches for ``step_index`` when none came for it: a
+        stop, held by its guard against the one before (from the last command this loop
+        sent, one step in place after another; a stand-still if it sent none)."""
+        last = self.last_command
+        if last is None or last.step_index >= step_index:
+            return Command(step_index, 0.0, 0.0, 0.0, stance)
+        envelope = self.planner.cfg.lip.robot_envelope
+        v, vl = last.sagittal_velocity, last.lateral_velocity
+        for _ in range(min(step_index - last.step_index, 100)):
+            (v, _, vl), _ = envelope.clamp(0.0, 0.0, 0.0, last_sagittal=v, last_lateral=vl)
+        return Command(step_index, v, vl, 0.0, stance)
 
     def latched_before(self, step_index: int) -> Command | None:
         """The command this loop sent for the step before ``step_index``, which the low
@@ -153,16 +174,17 @@ class StepLoop:
         ``invalid``: why the inputs cannot be used (a stop step is sent);
         ``perception``: how fresh that prediction is (None: trusted as it is);
         ``budget``: the solve's (None: the planner's ``time_budget`` of wall time)."""
-        ego, step_index, stance = self.planning_state(td)
+        ego, step_index, stance, window = self.planning_state(td)
         health = None
         if perception is not None:
             health = self.monitor.assess(self._with_near(perception, td, pedestrians))
         if self.goal is None:
-            plan = self.planner.stop_plan(ego, STATUS_NO_GOAL, self.no_goal_reason)
+            plan = self.planner.stop_plan(ego, STATUS_NO_GOAL, self.no_goal_reason, window)
         elif invalid:
-            plan = self.planner.stop_plan(ego, STATUS_INVALID_INPUT, invalid)
+            plan = self.planner.stop_plan(ego, STATUS_INVALID_INPUT, invalid, window)
         elif health is not None and health.stop:
-            plan = self.planner.stop_plan(ego, STATUS_PERCEPTION_STALE, health.message)
+            plan = self.planner.stop_plan(ego, STATUS_PERCEPTION_STALE, health.message,
+                                          window)
         else:
             peds = pedestrians if pedestrians is not None else Pedestrians.empty()
             if len(peds):
@@ -171,16 +193,23 @@ class StepLoop:
                 peds = self._extrapolated(td.step_index)
             if step_index != td.step_index:
                 peds = peds.advanced()
-            plan = self.planner.solve(ego, self.goal, peds, self.stop_tolerance, budget)
+            plan = self.planner.solve(ego, self.goal, peds, self.stop_tolerance, budget,
+                                      window)
             if health is not None and health.stale:
-                plan = self._stale_plan(ego, plan, peds, health)
+                plan = self._stale_plan(ego, plan, peds, health, window)
         v, vl, turn = plan.next_velocity, plan.next_lateral_velocity, plan.heading_change
         if not all(math.isfinite(c) for c in (v, vl, turn)):
             # the core never returns NaN; this guards the robot all the same
             v, vl, turn = 0.0, 0.0, 0.0
-        # not held to the guard's reference (the latched command): with the state
-        # predicted from the measurement a hold makes the command differ from its plan;
-        # planning against that reference inside the SQP is issue 24 item 5, not built
+        if window is not None:
+            # planned inside the window of the latched command, so the guard's own clamp
+            # changes it by rounding at most; sent clamped, the guard has nothing to hold
+            (v, turn, vl), notes = self.planner.cfg.lip.hold_command(v, turn, vl,
+                                                                     *window.latched)
+            moved = abs(v - plan.next_velocity) + abs(vl - plan.next_lateral_velocity)
+            if notes and moved > GUARD_ROUNDING:
+                plan.message = (plan.message + '; ' if plan.message else '') + \
+                    "command held to the guard's bounds: " + ', '.join(notes)
         command = Command(step_index, v, vl, turn, stance)
         self.last_command = command
         self._plan, self._plan_first_step = plan, step_index
@@ -205,14 +234,16 @@ class StepLoop:
         return peds
 
     def _stale_plan(self, ego: EgoState, plan: Plan, peds: Pedestrians,
-                    health: PerceptionHealth) -> Plan:
+                    health: PerceptionHealth, window: FirstStepWindow | None = None
+                    ) -> Plan:
         """The solved plan at the stale speed cap, if it still passes the check."""
         capped = speed_capped(self.planner.cfg.lip, plan,
-                              self.monitor.limits.stale_max_velocity)
+                              self.monitor.limits.stale_max_velocity, window)
         detail = f' (solve: {plan.message})' if plan.message else ''
-        if self.planner.verify(capped, peds, self.goal, check_reach=False):
+        if self.planner.verify(capped, peds, self.goal, check_reach=False, window=window):
             return self.planner.stop_plan(ego, STATUS_PERCEPTION_STALE, health.message +
-                                          '; the capped plan failed the check: stop' + detail)
+                                          '; the capped plan failed the check: stop' + detail,
+                                          window)
         capped.status, capped.message = STATUS_PERCEPTION_STALE, health.message + detail
         self.planner.previous = capped         # the warm start of the next solve: what ran
         return capped

@@ -8,8 +8,9 @@ import pytest
 
 from szn_description.robot_envelope import resolve
 from szn_planner import pipeline
-from szn_planner.lip import (LipParams, clip_step, foot_for_velocity, kinematic_violation,
-                             next_velocity, step as lip_step)
+from szn_planner.lip import (FirstStepWindow, LipParams, clip_step, feasible_rollouts,
+                             foot_for_velocity, kinematic_violation, next_velocity,
+                             next_velocity_range, rollout, step as lip_step)
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.planner import StepPlanner
 from szn_planner.mpc.scene import EgoState, Pedestrians
@@ -27,8 +28,6 @@ def _guard(command, latched) -> list[str]:
     return notes
 
 
-@pytest.mark.xfail(strict=True, reason='issue 24 item 5: the planner does not plan against '
-                   "the guard's reference (the latched command) yet; docs/results.md")
 @pytest.mark.parametrize('mode', ['decoupled', 'dcbf'])
 def test_a_lagging_robots_commands_never_trigger_the_guard(mode) -> None:
     values = {'mode': mode, 'robot': 'envelope'}
@@ -109,3 +108,62 @@ def test_the_sqp_plans_wide_side_steps_only_when_slow() -> None:
     v, vl = plan.states[1:, 2], plan.states[1:, 4]
     assert np.all(np.abs(vl) <= lip.lateral_velocity_limit(v, np) + 1e-6), (v, vl)
     assert kinematic_violation(lip, plan.states, plan.controls) < 1e-6
+
+
+def test_the_first_step_window_follows_the_guards_reference() -> None:
+    lip = LipParams.from_envelope(ENVELOPE)
+    dv = ENVELOPE.velocity_change
+    window = FirstStepWindow.after(lip, 0.5, 0.0)
+    # overlapping: the robot lags (0.35 m/s reached, 0.5 commanded): both bounds hold
+    lo, hi = next_velocity_range(0.35, lip.v_bounds, dv, window.sagittal)
+    assert (lo, hi) == pytest.approx((0.5 - dv, 0.35 + dv))
+    # apart (lagging by more than two changes): the window's nearest end, what the
+    # guard would hold the command to
+    assert next_velocity_range(0.0, lip.v_bounds, dv, window.sagittal) == \
+        pytest.approx((0.5 - dv, 0.5 - dv))
+    # a robot within two changes of its command: every clipped first step ends where
+    # the guard lets it through unchanged (farther apart, the step-length bounds may
+    # keep the robot from the window; the guard then holds the command)
+    rng = np.random.default_rng(7)
+    for _ in range(300):
+        vref = rng.uniform(*lip.v_bounds)
+        v0 = min(max(vref + rng.uniform(-2.0, 2.0) * dv, lip.v_bounds[0]), lip.v_bounds[1])
+        # side steps well inside the lateral bounds (at the bound the step-length bound
+        # and the velocity bound of this envelope do not both hold)
+        vb = 0.5 * ENVELOPE.lateral_velocity
+        vlref = rng.uniform(-vb, vb)
+        vl0 = min(max(vlref + rng.uniform(-2.0, 2.0) * ENVELOPE.lateral_velocity_change,
+                      -vb), vb)
+        w = FirstStepWindow.after(lip, vref, vlref)
+        u = clip_step(lip, (rng.uniform(-0.3, 0.5), 0.0, rng.uniform(-0.3, 0.3)), v0, vl0, w)
+        v1, vl1 = next_velocity(lip, v0, u[0]), next_velocity(lip, vl0, u[2])
+        _, notes = ENVELOPE.clamp(v1, 0.0, vl1, last_sagittal=vref, last_lateral=vlref)
+        assert notes == [], (v0, vref, v1, vl0, vlref, vl1, notes)
+    # the batch rollout agrees with the single step
+    U, X = feasible_rollouts(lip, np.array([0, 0, 0.35, 0, 0]),
+                             np.array([[[foot_for_velocity(lip, 0.35, 0.0), 0, 0]] * 3]),
+                             window)
+    assert X[0, 1, 2] == pytest.approx(0.5 - dv)          # no faster stop than the guard's
+    assert kinematic_violation(lip, X[0], U[0], window) < 1e-9
+    assert kinematic_violation(lip, X[0], U[0]) < 1e-9     # and inside the state's bound
+    # a plan that brakes harder than the window is a violation only with the window
+    U2 = np.array([[foot_for_velocity(lip, 0.35, 0.35 - dv), 0.0, 0.0]])     # one step
+    X2 = rollout(lip, X[0, 0], U2)
+    assert kinematic_violation(lip, X2, U2) < 1e-9
+    assert kinematic_violation(lip, X2, U2, window) == pytest.approx(0.5 - dv - (0.35 - dv))
+
+
+def test_a_step_without_a_command_is_latched_as_the_guards_step_in_place() -> None:
+    values = {'mode': 'decoupled', 'robot': 'envelope'}
+    loop = pipeline.step_loop(pipeline.load_planner(values), values)
+    loop.set_goal((3.0, 0.0))
+    for q in range(6):                       # speeds up to 0.6 m/s or more
+        loop.on_touchdown(Touchdown(EgoState(0.4 * q, 0.0, 0.2 * q, 0.0, 0.0), q, q % 2),
+                          None)
+    last = loop.last_command
+    assert last.sagittal_velocity > 0.4
+    # two touchdowns later without an answer in between: the low level stepped in place
+    # twice from the last command, each step a stop held to the envelope
+    held = loop._in_place(last.step_index + 2, 0)
+    dv = ENVELOPE.velocity_change
+    assert held.sagittal_velocity == pytest.approx(max(last.sagittal_velocity - 2 * dv, 0.0))

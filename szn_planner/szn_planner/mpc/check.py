@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..lip import kinematic_violation, rollout
+from ..lip import FirstStepWindow, kinematic_violation, rollout
 from .config import MpcConfig
 from .constraint_sets import StepProblem
 from .context import ModelError, build_context
@@ -28,12 +28,14 @@ class Verification:
 
 def verify(cfg: MpcConfig, problem: StepProblem, esn, model_error: ModelError | None,
            plan: Plan, peds: Pedestrians, goal, steps: int | None = None,
-           check_reach: bool = True, G_mu: np.ndarray | None = None) -> Verification:
+           check_reach: bool = True, G_mu: np.ndarray | None = None,
+           window: FirstStepWindow | None = None) -> Verification:
     """Check ``plan`` against every pedestrian; the per-step slack groups (collision and
     reach rows) only over the first ``steps`` steps (default all); ``check_reach`` False
     skips the reach rows (a fallback plan is not asked to follow the social path);
     ``G_mu``: the model-error generators the solve used (fixed within a solve), else
-    derived from the plan. Problems come step by step (in the order of the sets within a
+    derived from the plan; ``window``: where the first step must end after the latched
+    command (the low level's guard). Problems come step by step (in the order of the sets within a
     step), then those of the groups for the whole plan."""
     tol, N = cfg.constraint_tolerance, cfg.horizon
     X, U = plan.states, plan.controls
@@ -43,11 +45,11 @@ def verify(cfg: MpcConfig, problem: StepProblem, esn, model_error: ModelError | 
     problems = []
     if np.max(np.abs(rollout(cfg.lip, X[0], U) - X)) > 1e-9:
         problems.append('states do not follow the LIP model')
-    kin = kinematic_violation(cfg.lip, X, U)
+    kin = kinematic_violation(cfg.lip, X, U, window)
     if kin > tol:
         problems.append(f'kinematic bounds violated by {kin:.3g}')
     ctx = build_context(cfg, esn, model_error, X[0], np.asarray(goal, dtype=np.float64),
-                        peds, X, U, prune=False, G_mu=G_mu)
+                        peds, X, U, prune=False, G_mu=G_mu, window=window)
     L = problem.layout
     violation = np.zeros(L.n_s)
     for s in problem.sets:

@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from ..geometry.zonotope import facet_values
-from ..lip import NX
+from ..lip import FirstStepWindow, next_velocity_range, NX
 from ..networks import szn
 from ..networks.backends import NUMPY
 from . import shapes
@@ -43,7 +43,10 @@ class DynamicsRows:
     def __init__(self, cfg: MpcConfig, layout: ProblemLayout) -> None:
         self.cfg, self.lo = cfg, layout
 
-    def rows(self, X: np.ndarray, U: np.ndarray) -> Block:
+    def rows(self, X: np.ndarray, U: np.ndarray,
+             window: FirstStepWindow | None = None) -> Block:
+        """The rows at the plan (X, U); ``window``: where the first step's velocities may
+        end after the latched command (the low level's guard)."""
         lip, N, L = self.cfg.lip, self.cfg.horizon, self.lo
         wT = lip.omega * lip.step_duration
         ch, sh = math.cosh(wT), math.sinh(wT)
@@ -79,15 +82,21 @@ class DynamicsRows:
                     A[r + NX + row, L.ix(q, j_v)] = a_v
                 A[r + NX + row, L.iu(q, j_u)] = b_u
                 lo[r + NX + row], hi[r + NX + row] = bounds[0] - d, bounds[1] - d
-            # speed changes |v_{q+1} - v_q|, |vl_{q+1} - vl_q| (inf: rows that never bind)
+            # speed changes |v_{q+1} - v_q|, |vl_{q+1} - vl_q| (inf: rows that never bind);
+            # the first step's also inside the window of the latched command
             for row, (j, bound) in enumerate(((2, lip.velocity_change_bound),
                                               (4, lip.lateral_velocity_change_bound))):
                 k = r + NX + 2 + row
                 A[k, L.ix(q + 1, j)] = 1.0
                 if q > 0:
                     A[k, L.ix(q, j)] = -1.0
-                dv = X[q + 1, j] - X[q, j]
-                lo[k], hi[k] = -bound - dv, bound - dv
+                    dv = X[q + 1, j] - X[q, j]
+                    lo[k], hi[k] = -bound - dv, bound - dv
+                else:
+                    axis = None if window is None else \
+                        (window.sagittal if j == 2 else window.lateral)
+                    v_lo, v_hi = next_velocity_range(X[0, j], (-np.inf, np.inf), bound, axis)
+                    lo[k], hi[k] = v_lo - X[1, j], v_hi - X[1, j]
             # the side step's speed-dependent bound at touchdown q + 1 (inf: a box)
             for row, (s_l, s_v) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
                 k = r + NX + 4 + row

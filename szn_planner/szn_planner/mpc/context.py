@@ -9,7 +9,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..lip import LipParams, control_ranges, delta_x, wrap
+from ..lip import control_ranges, delta_x, FirstStepWindow, LipParams, wrap
 from ..networks import szn
 from . import shapes
 from .config import MpcConfig
@@ -39,6 +39,9 @@ class SolveContext:
     social_generators: np.ndarray | None = None   # (7, 2, 4)
     theta_social: float = 0.0          # heading toward the social path's step N
     ppn_past: np.ndarray | None = None  # (K, 16) PPN's input, coupled mode
+    # where the first step's velocities must end after the latched command (the low
+    # level's guard holds each command against it); None: no command latched
+    window: FirstStepWindow | None = None
 
 
 def model_error_generators(cfg: MpcConfig, model_error: ModelError | None, X, U):
@@ -56,7 +59,8 @@ def model_error_generators(cfg: MpcConfig, model_error: ModelError | None, X, U)
 
 def build_context(cfg: MpcConfig, esn, model_error: ModelError | None, x0, goal,
                   peds: Pedestrians, X, U, prune: bool = True,
-                  G_mu: np.ndarray | None = None) -> SolveContext:
+                  G_mu: np.ndarray | None = None,
+                  window: FirstStepWindow | None = None) -> SolveContext:
     """The context of a solve from ``x0`` with warm start (X, U); ``prune`` False keeps
     every (pedestrian, step) pair (the independent check); ``G_mu`` given: the
     model-error generators a solve used (the check re-uses them), else from (X, U)."""
@@ -93,22 +97,24 @@ def build_context(cfg: MpcConfig, esn, model_error: ModelError | None, x0, goal,
     near = dist_now < cfg.safety_distance + cfg.present_margin
     present = rel[near] / np.maximum(dist_now[near], 1e-9)[:, None]
     allowance = np.maximum(cfg.present_approach_speed * cfg.lip.step_duration,
-                           least_approach(cfg.lip, x0, present) + 1e-6)
+                           least_approach(cfg.lip, x0, present, window) + 1e-6)
     ppn_past = (peds.history - x0[:2]).reshape(len(peds), 16) \
         if cfg.mode == 'coupled' and len(peds) else None
     return SolveContext(x0=x0, goal=goal, peds=peds, theta_goal=float(theta_goal), nbr=nbr,
                         model_error=G_mu, active=active, present=present,
                         present_ids=peds.ids[near], present_allowance=allowance,
-                        ppn_past=ppn_past, **social)
+                        ppn_past=ppn_past, window=window, **social)
 
 
-def least_approach(lip: LipParams, x0, directions: np.ndarray) -> np.ndarray:
+def least_approach(lip: LipParams, x0, directions: np.ndarray,
+                   window: FirstStepWindow | None = None) -> np.ndarray:
     """The least a first step from x0 can move along each unit vector (P, 2) [m]: the
     step's displacement spans a box in the heading frame (its sagittal and lateral
     ranges under the bounds), and a linear function is least at one of its corners."""
     if not len(directions):
         return np.zeros(0)
-    (f_lo, f_hi), (l_lo, l_hi) = control_ranges(lip, float(x0[2]), float(x0[4]))
+    (f_lo, f_hi), (l_lo, l_hi) = control_ranges(lip, float(x0[2]), float(x0[4]),
+                                                window=window)
     dx = np.array([delta_x(lip, x0[2], f_hi), delta_x(lip, x0[2], f_lo)])   # low, high
     dy = np.array([delta_x(lip, x0[4], l_hi), delta_x(lip, x0[4], l_lo)])
     c, s = math.cos(x0[3]), math.sin(x0[3])

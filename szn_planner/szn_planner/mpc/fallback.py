@@ -1,13 +1,15 @@
 """What the planner sends when a solve fails: the shifted previous plan if it is still
 safe, else by ``on_infeasible``: the evasive step, a stop step, or the least-violation
-plan's first step. Every fallback is finite and inside the kinematic bounds."""
+plan's first step. Every fallback is finite and inside the kinematic bounds, its first
+step inside the window of the latched command when one is given
+(:class:`~szn_planner.lip.FirstStepWindow`)."""
 from __future__ import annotations
 
 import numpy as np
 
 from ..geometry.zonotope import facet_values, halfspace
-from ..lip import LipParams, NU, clip_step, control_ranges, feasible_controls, \
-    feasible_rollouts, rollout, stop_controls
+from ..lip import clip_step, control_ranges, feasible_controls, feasible_rollouts, \
+    FirstStepWindow, LipParams, NU, rollout, stop_controls
 from . import shapes
 from .config import MpcConfig
 from .context import least_approach
@@ -25,18 +27,19 @@ EVADE_PRESENT_WEIGHT = 10.0         # score per metre of approach toward a perso
 
 
 def stop_plan(lip: LipParams, horizon: int, ego: EgoState, status: int,
-              message: str) -> Plan:
+              message: str, window: FirstStepWindow | None = None) -> Plan:
     """A plan of stop steps from ``ego`` (finite even for a non-finite state)."""
     x0 = ego.as_array() if ego.is_finite() else np.array(
         [np.nan_to_num(ego.x), np.nan_to_num(ego.y), 0.0, np.nan_to_num(ego.theta), 0.0])
-    U = stop_controls(lip, x0[2], x0[4], horizon)
+    U = stop_controls(lip, x0[2], x0[4], horizon, window)
     return Plan(rollout(lip, x0, U), U, status, FALLBACK_STOP, message)
 
 
-def shifted_controls(lip: LipParams, previous: Plan, ego: EgoState) -> np.ndarray:
+def shifted_controls(lip: LipParams, previous: Plan, ego: EgoState,
+                     window: FirstStepWindow | None = None) -> np.ndarray:
     """The previous plan's controls one step on (the last repeated), clipped for ego."""
     return feasible_controls(lip, np.vstack([previous.controls[1:], previous.controls[-1:]]),
-                             ego.v, ego.vl)
+                             ego.v, ego.vl, window)
 
 
 def clearance(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.ndarray:
@@ -77,7 +80,8 @@ def clearance(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.ndarray:
     return out
 
 
-def present_approach(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.ndarray:
+def present_approach(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians,
+                     window: FirstStepWindow | None = None) -> np.ndarray:
     """How far each plan's first step (C,) approaches, beyond the allowance, the nearest
     pedestrians who are within safety_distance + present_margin now [m] (0: none)."""
     if not len(peds):
@@ -90,13 +94,14 @@ def present_approach(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.nda
         return np.zeros(len(X))
     u = rel[near] / np.maximum(dist[near], 1e-9)[:, None]
     limit = np.maximum(cfg.present_approach_speed * cfg.lip.step_duration,
-                       least_approach(cfg.lip, X[0, 0], u) + 1e-6)
+                       least_approach(cfg.lip, X[0, 0], u, window) + 1e-6)
     toward = (X[:, 1, :2] - x0) @ u.T - limit                          # (C, P)
     return np.maximum(toward.max(1), 0.0)
 
 
 def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status: int,
-                 message: str, failed: Plan | None = None) -> Plan:
+                 message: str, failed: Plan | None = None,
+                 window: FirstStepWindow | None = None) -> Plan:
     """The fallback ``on_infeasible: evade``. Candidates inside the bounds: a grid of
     first steps (forward, turning and, on a robot that can, side steps; the stop step
     among them), each followed by stop steps or held for the horizon, and the solver's
@@ -107,11 +112,11 @@ def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status:
     lip, N = cfg.lip, cfg.horizon
     x0 = ego.as_array()
     v, vl = ego.v, ego.vl
-    (f_lo, f_hi), (l_lo, l_hi) = control_ranges(lip, v, vl)
+    (f_lo, f_hi), (l_lo, l_hi) = control_ranges(lip, v, vl, window=window)
     sides = EVADE_SIDE if lip.lateral else np.zeros(1)
-    firsts = [stop_controls(lip, v, vl, 1)[0]] + [
+    firsts = [stop_controls(lip, v, vl, 1, window)[0]] + [
         clip_step(lip, (f_lo + f * (f_hi - f_lo), t * lip.heading_change_bound,
-                        l_lo + s * (l_hi - l_lo)), v, vl)
+                        l_lo + s * (l_hi - l_lo)), v, vl, window)
         for f in EVADE_FOOT for t in EVADE_TURN for s in sides]
     firsts = np.array(firsts)
     # each first step held for the horizon, or followed by steps that aim v and vl at 0
@@ -123,9 +128,9 @@ def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status:
     if failed is not None and failed.controls.shape == (N, NU) \
             and np.all(np.isfinite(failed.controls)):
         plans.append(failed.controls[None])
-    U, X = feasible_rollouts(lip, x0, np.concatenate(plans))
+    U, X = feasible_rollouts(lip, x0, np.concatenate(plans), window)
     clear = clearance(cfg, X, peds)                                        # (C, N)
-    approach = present_approach(cfg, X, peds)                             # (C,)
+    approach = present_approach(cfg, X, peds, window)                     # (C,)
     to_goal = np.linalg.norm(X[:, -1, :2] - np.asarray(goal, float), axis=1)
     score = 10.0 * np.minimum(clear[:, 0], 0.0) - EVADE_PRESENT_WEIGHT * approach \
         + np.minimum(clear, EVADE_CLEARANCE_CAP).sum(1) - EVADE_GOAL_WEIGHT * to_goal

@@ -23,7 +23,7 @@ import time
 
 import numpy as np
 
-from ..lip import rollout, toward_goal_controls
+from ..lip import feasible_controls, FirstStepWindow, rollout, toward_goal_controls
 from .budget import SolveBudget
 from .check import Verification, verify
 from .config import MpcConfig
@@ -85,9 +85,12 @@ class StepPlanner:
 
     # -- public ------------------------------------------------------------------------
     def solve(self, ego: EgoState, goal, pedestrians: Pedestrians,
-              goal_tolerance: float = 0.0, budget: SolveBudget | None = None) -> Plan:
+              goal_tolerance: float = 0.0, budget: SolveBudget | None = None,
+              window: FirstStepWindow | None = None) -> Plan:
         """Plan N steps from ``ego`` toward ``goal`` (x, y) among ``pedestrians``, the
-        SQP within ``budget`` (default: ``cfg.time_budget`` of wall time)."""
+        SQP within ``budget`` (default: ``cfg.time_budget`` of wall time); ``window``:
+        where the first step's velocities must end after the command the low level has
+        latched (its guard holds the next command against that one), None: none."""
         t0 = time.perf_counter()
         goal = np.asarray(goal, dtype=np.float64)
         try:
@@ -96,59 +99,66 @@ class StepPlanner:
             pedestrians.validate()
         except ValueError as err:
             plan = stop_plan(self.cfg.lip, self.cfg.horizon, ego, STATUS_INVALID_INPUT,
-                             str(err))
+                             str(err), window)
             return self._finish(plan, t0)
         if not self.cfg.lip.lateral:
             ego = dataclasses.replace(ego, vl=0.0)   # the paper's model has no side steps
         if np.hypot(goal[0] - ego.x, goal[1] - ego.y) <= goal_tolerance:
-            plan = self.stop_plan(ego, STATUS_GOAL_REACHED, 'within the goal tolerance')
+            plan = self.stop_plan(ego, STATUS_GOAL_REACHED, 'within the goal tolerance',
+                                  window)
             return self._finish(plan, t0, keep=False)
         aim = local_goal(self.cfg, ego.as_array(), goal, pedestrians, self.route)
         try:
-            plan = self._optimise(ego, aim, pedestrians, t0, budget)
+            plan = self._optimise(ego, aim, pedestrians, t0, budget, window)
         except (RuntimeError, np.linalg.LinAlgError, FloatingPointError) as err:
             plan = Plan(np.zeros((0, 5)), np.zeros((0, 3)), STATUS_SOLVER_ERROR,
                         FALLBACK_NONE, f'solver error: {err}')
         if plan.status != STATUS_OK:
-            plan = self._fallback(ego, pedestrians, aim, plan)
+            plan = self._fallback(ego, pedestrians, aim, plan, window)
         if not np.array_equal(aim, goal):
             plan.message = (plan.message + '; ' if plan.message else '') + \
                 f'around standing pedestrians via ({aim[0]:.2f}, {aim[1]:.2f})'
         return self._finish(plan, t0)
 
     def check(self, plan: Plan, peds: Pedestrians, goal, check_reach: bool = True,
-              steps: int | None = None, G_mu: np.ndarray | None = None) -> Verification:
+              steps: int | None = None, G_mu: np.ndarray | None = None,
+              window: FirstStepWindow | None = None) -> Verification:
         """The independent check of a plan against every pedestrian
         (:func:`.check.verify`): the hard rows it violates and its soft violation."""
         return verify(self.cfg, self.problem, self.esn, self.model_error, plan, peds, goal,
-                      steps, check_reach, G_mu)
+                      steps, check_reach, G_mu, window)
 
     def verify(self, plan: Plan, peds: Pedestrians, goal, check_reach: bool = True,
-               steps: int | None = None, G_mu: np.ndarray | None = None) -> list[str]:
+               steps: int | None = None, G_mu: np.ndarray | None = None,
+               window: FirstStepWindow | None = None) -> list[str]:
         """The hard rows a plan violates (empty: safe to send)."""
-        return self.check(plan, peds, goal, check_reach, steps, G_mu).problems
+        return self.check(plan, peds, goal, check_reach, steps, G_mu, window).problems
 
-    def stop_plan(self, ego: EgoState, status: int, message: str) -> Plan:
+    def stop_plan(self, ego: EgoState, status: int, message: str,
+                  window: FirstStepWindow | None = None) -> Plan:
         """A plan of stop steps from ``ego`` (finite even for a non-finite state)."""
-        return stop_plan(self.cfg.lip, self.cfg.horizon, ego, status, message)
+        return stop_plan(self.cfg.lip, self.cfg.horizon, ego, status, message, window)
 
     def evasive_plan(self, ego: EgoState, peds: Pedestrians, goal, status: int,
-                     message: str, failed: Plan | None = None) -> Plan:
+                     message: str, failed: Plan | None = None,
+                     window: FirstStepWindow | None = None) -> Plan:
         """The evasive fallback (:func:`.fallback.evasive_plan`)."""
-        return evasive_plan(self.cfg, ego, peds, goal, status, message, failed)
+        return evasive_plan(self.cfg, ego, peds, goal, status, message, failed, window)
 
     # -- the solve -----------------------------------------------------------------------
     def _optimise(self, ego: EgoState, goal: np.ndarray, peds: Pedestrians, t0: float,
-                  budget: SolveBudget | None) -> Plan:
+                  budget: SolveBudget | None, window: FirstStepWindow | None) -> Plan:
         cfg = self.cfg
         x0 = ego.as_array()
-        U = self._warm_controls(ego, goal)
+        U = feasible_controls(cfg.lip, self._warm_controls(ego, goal), ego.v, ego.vl,
+                              window)
         X = rollout(cfg.lip, x0, U)
-        ctx = build_context(cfg, self.esn, self.model_error, x0, goal, peds, X, U)
+        ctx = build_context(cfg, self.esn, self.model_error, x0, goal, peds, X, U,
+                            window=window)
         objective = build_objective(cfg, self.problem.layout, ctx)
         res = self.sqp.solve(ctx, objective, U, t0, budget)
         if self._restart(res):
-            start = evasive_plan(cfg, ego, peds, goal, res.status, '')
+            start = evasive_plan(cfg, ego, peds, goal, res.status, '', window=window)
             second = self.sqp.solve(ctx, objective, start.controls, t0, budget)
             res = min(res, second, key=self._rank)
         X, U = res.X, res.U
@@ -166,7 +176,7 @@ class StepPlanner:
             d = np.linalg.norm(X[1:, None, :2] - pts[:, 1:].swapaxes(0, 1), axis=-1)
             plan.min_clearance = float(d.min())
         if plan.status == STATUS_OK:
-            check = self.check(plan, peds, goal, G_mu=ctx.model_error)
+            check = self.check(plan, peds, goal, G_mu=ctx.model_error, window=window)
             plan.soft_violation = check.soft_violation
             if check.problems:
                 plan.status, plan.message = STATUS_UNSAFE_SOLUTION, '; '.join(check.problems)
@@ -196,28 +206,30 @@ class StepPlanner:
             return shifted_controls(self.cfg.lip, prev, ego)
         return toward_goal_controls(self.cfg.lip, ego.as_array(), goal, self.cfg.horizon)
 
-    def _fallback(self, ego: EgoState, peds: Pedestrians, goal, failed: Plan) -> Plan:
+    def _fallback(self, ego: EgoState, peds: Pedestrians, goal, failed: Plan,
+                  window: FirstStepWindow | None = None) -> Plan:
         """The shifted previous plan if it is still safe, else by ``on_infeasible``: the
         least-violation plan (when its first step is safe), the evasive step, or a
         stop-in-place step."""
         cfg, status, message = self.cfg, failed.status, failed.message
         prev = self.previous
         if prev is not None and prev.controls.shape == (cfg.horizon, 3):
-            U = shifted_controls(cfg.lip, prev, ego)
+            U = shifted_controls(cfg.lip, prev, ego, window)
             shifted = Plan(rollout(cfg.lip, ego.as_array(), U), U, status,
                            FALLBACK_SHIFTED_PLAN, message)
-            if not self.verify(shifted, peds, goal, check_reach=False):
+            if not self.verify(shifted, peds, goal, check_reach=False, window=window):
                 return shifted
         if cfg.on_infeasible == 'least_violation' and status == STATUS_INFEASIBLE \
                 and failed.controls.shape == (cfg.horizon, 3) \
-                and not self.verify(failed, peds, goal, check_reach=False, steps=1):
+                and not self.verify(failed, peds, goal, check_reach=False, steps=1,
+                                    window=window):
             failed.fallback = FALLBACK_LEAST_VIOLATION
             return failed
         if cfg.on_infeasible == 'evade':
             plan = self.evasive_plan(ego, peds, goal, status, message,
-                                     failed if len(failed.controls) else None)
+                                     failed if len(failed.controls) else None, window)
         else:
-            plan = self.stop_plan(ego, status, message)
+            plan = self.stop_plan(ego, status, message, window)
         plan.iterations = failed.iterations
         return plan
 

@@ -61,7 +61,7 @@ class SqpSolver:
         merit (J + priced violations; J is 0 without an objective)."""
         blocks: list[Block] = []
         if jacobian:
-            blocks.append(self.dynamics.rows(X, U))
+            blocks.append(self.dynamics.rows(X, U, ctx.window))
         violation = np.zeros(self.lo.n_s)
         for s in self.sets:
             s.evaluate(ctx, self.lo, X, jacobian, blocks, violation)
@@ -94,7 +94,7 @@ class SqpSolver:
                 break
             accepted = False
             for alpha in (1.0, 0.5, 0.25):    # backtracking on the exact L1 merit
-                U_new = feasible_controls(lip, U + alpha * dU, x0[2], x0[4])
+                U_new = feasible_controls(lip, U + alpha * dU, x0[2], x0[4], ctx.window)
                 X_new = rollout(lip, x0, U_new)
                 # the full step is usually taken: linearise there at once
                 trial = self.evaluate(ctx, X_new, U_new, objective, alpha == 1.0)
