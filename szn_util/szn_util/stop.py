@@ -52,9 +52,6 @@ STOP_GRACE_S = 1.5      # a stop that takes longer than this after the signal is
 START_GRACE_S = 0.3     # ... and one while the process starts (nothing to finish there)
 HARD_EXIT_MARGIN_S = 0.3    # ... and if the watchdog cannot run, this much later (exit 0)
 BACKSTOP_S = 2.0        # ... and without the hard exit, this much later still [s]
-# where rclpy's destroy calls run: a main thread in one of them is in the DDS teardown
-_RCLPY_TEARDOWN = ('publisher.py', 'subscription.py', 'service.py', 'client.py',
-                   'timer.py', 'node.py', 'context.py', 'server.py', 'guard_condition.py')
 _current: 'StopRequest | None' = None
 
 
@@ -121,8 +118,9 @@ class StopRequest:
             after = self.grace + HARD_EXIT_MARGIN_S
             line = _console_line('WARN', self.name, time.time() + after,
                                  f'still stopping {after:g} s after the signal inside a C '
-                                 'call that holds the interpreter lock (rclpy destroying '
-                                 'DDS entities, or a hang): exiting')
+                                 "call that holds the interpreter lock (rclpy's teardown "
+                                 'of DDS entities, context or logging, or a hang): '
+                                 'exiting')
         else:
             after = START_GRACE_S + HARD_EXIT_MARGIN_S
             line = _console_line('INFO', self.name, time.time() + after,
@@ -175,11 +173,11 @@ class StopRequest:
         if self.finished.wait(self.grace):
             self._disarm()               # done() may have run before the arming
             return
-        calls = _main_thread_calls()
+        calls, in_rclpy = _main_thread_calls()
         where = ' < '.join(calls) or 'unknown'
         _flush()
-        if calls and calls[0].split(':')[0] in _RCLPY_TEARDOWN:
-            _write_line('WARN', self.name, f'the DDS teardown was still running '
+        if in_rclpy:
+            _write_line('WARN', self.name, f"rclpy's teardown was still running "
                         f'{self.grace:g} s after the signal: exiting without it (other '
                         f"nodes may list this node's topics until its DDS lease ends; at "
                         f'{where})')
@@ -209,16 +207,19 @@ class StopRequest:
             _current = None
 
 
-def _main_thread_calls(depth: int = 4) -> list[str]:
+def _main_thread_calls(depth: int = 4) -> tuple[list[str], bool]:
     """Where the main thread is, innermost call first (``file:line function``): what a
-    stop that ran out of time was waiting for."""
+    stop that ran out of time was waiting for; and whether the innermost call is one of
+    rclpy's (its teardown: DDS entities, the context, its logging)."""
     frame = sys._current_frames().get(threading.main_thread().ident)
+    in_rclpy = frame is not None and \
+        f'{os.sep}rclpy{os.sep}' in frame.f_code.co_filename
     calls = []
     while frame is not None and len(calls) < depth:
         code = frame.f_code
         calls.append(f'{os.path.basename(code.co_filename)}:{frame.f_lineno} {code.co_name}')
         frame = frame.f_back
-    return calls
+    return calls, in_rclpy
 
 
 def _console_line(level: str, name: str, stamp: float, message: str) -> str:
@@ -271,7 +272,8 @@ def log_line(name: str, level: str, message: str) -> None:
 
 def stop_cut(output: str) -> str | None:
     """Whether a node's console output shows a stop cut short by the watchdog, and where:
-    ``'dds_teardown'`` (inside rclpy's destroy of the node's DDS entities), ``'elsewhere'``
+    ``'dds_teardown'`` (inside rclpy's teardown: the node's DDS entities, the context,
+    its logging), ``'elsewhere'``
     (the node's own code or a hang), None (not cut). For tests and stress tools that stop
     graphs. The watchdog's line names where the main thread was; the hard exit's line
     follows faulthandler's stacks, where the main thread's ends in ``<module>``, innermost
@@ -279,7 +281,7 @@ def stop_cut(output: str) -> str | None:
     lines = output.splitlines()
     if any('[ERROR]' in line and 'still stopping' in line for line in lines):
         return 'elsewhere'
-    if any('DDS teardown was still running' in line for line in lines):
+    if any("rclpy's teardown was still running" in line for line in lines):
         return 'dds_teardown'
     if not any('inside a C call that holds the interpreter lock' in line for line in lines):
         return None
@@ -287,9 +289,9 @@ def stop_cut(output: str) -> str | None:
         frames = [line.strip() for line in block.splitlines()
                   if line.strip().startswith('File ')]
         if frames and frames[-1].endswith('in <module>'):
-            innermost = frames[0]
-            in_rclpy = '/rclpy/' in innermost and ' in destroy' in innermost
-            return 'dds_teardown' if in_rclpy else 'elsewhere'
+            # a C call made from rclpy: destroying DDS entities, the context's shutdown,
+            # its logging's finalisation (seen in CI: 1.8 s in rcl_logging_fini)
+            return 'dds_teardown' if '/rclpy/' in frames[0] else 'elsewhere'
     return 'elsewhere'          # no stack to show it was the teardown
 
 

@@ -54,7 +54,8 @@ Thread 0x00007f2 (most recent call first):
   File "/x/szn_util/node_main.py", line 139 in _spin
   File "/x/bin/digit_bridge", line 33 in <module>
 [WARN] [1.0] [digit_bridge]: still stopping 1.8 s after the signal inside a C call that \
-holds the interpreter lock (rclpy destroying DDS entities, or a hang): exiting
+holds the interpreter lock (rclpy's teardown of DDS entities, context or logging, or a \
+hang): exiting
 '''
 
 
@@ -62,10 +63,13 @@ holds the interpreter lock (rclpy destroying DDS entities, or a hang): exiting
     ('[INFO] [1.0] [a]: ready\n', None),
     ('[ERROR] [1.0] [a]: still stopping 1.5 s after the signal: exiting without finishing '
      'the cleanup (at demo.py:3 hang < node_main.py:124 _spin)\n', 'elsewhere'),
-    ("[WARN] [1.0] [a]: the DDS teardown was still running 1.5 s after the signal: "
+    ("[WARN] [1.0] [a]: rclpy's teardown was still running 1.5 s after the signal: "
      "exiting without it (at service.py:123 destroy < node.py:1883 destroy_service)\n",
      'dds_teardown'),
     (MAIN_IN_RCLPY, 'dds_teardown'),
+    # CI: 1.8 s in the context's logging finalisation (rcl_logging_fini)
+    (MAIN_IN_RCLPY.replace('rclpy/publisher.py", line 105 in destroy',
+                           'rclpy/context.py", line 176 in _logging_fini'), 'dds_teardown'),
     (MAIN_IN_RCLPY.replace('/venv/site-packages/rclpy/publisher.py", line 105 in destroy',
                            '/x/my_node.py", line 12 in solve'), 'elsewhere'),
 ])
