@@ -124,10 +124,10 @@ def test_every_node_exits_0_soon_after_a_signal(sig: int, at_start: bool,
     # Fast DDS blocks rclpy's teardown of a node's entities for seconds, holding the
     # interpreter lock, when a whole graph stops at once on a loaded machine (4 of 22
     # rounds here with two busy loops beside the graph); the node still exits 0 in time
-    dds_cuts = [name for name, (_, _, out) in result.items()
-                if stop_cut(out) == 'dds_teardown']
-    if dds_cuts:    # measured, not a failure: shown with -rP / -s
-        print(f'DDS teardown cut short in {dds_cuts}')
+    rclpy_cuts = [name for name, (_, _, out) in result.items()
+                  if stop_cut(out) == 'rclpy_teardown']
+    if rclpy_cuts:  # measured, not a failure: shown with -rP / -s
+        print(f'rclpy teardown cut short in {rclpy_cuts}')
     if bad:     # the whole tail (pytest's assertion repr cuts the middle: the stack)
         report = '\n'.join(f'{name}: exit {code} after {dt} s\n{out}'
                            for name, (code, dt, out) in bad.items())

@@ -8,7 +8,7 @@ in the graph and walking) and signals every node at once as ``szn launch`` does 
 stop: SIGINT, SIGTERM after ``--sigint-wait`` s, SIGKILL after ``--sigterm-wait`` s more.
 ``--busy N`` runs N busy-loop processes beside the graph (a loaded machine). Prints one
 line per round and a table per node: stops, exits after SIGINT alone, needing SIGTERM or
-SIGKILL, stops the watchdog cut short (in the node's code; in rclpy's DDS teardown, which
+SIGKILL, stops the watchdog cut short (in the node's code; in rclpy's teardown, which
 Fast DDS blocks for seconds under load: not counted as unclean), tracebacks, and the
 slowest exit.
 
@@ -212,7 +212,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         for p in loops:
             p.terminate()
-    print(f'{"node":22s} stops  SIGINT  SIGTERM  SIGKILL  code!=0  watchdog  dds_cut  '
+    print(f'{"node":22s} stops  SIGINT  SIGTERM  SIGKILL  code!=0  watchdog  rclpy_cut  '
           'traceback  slowest [s]')
     for n in commands:
         rs = [r['nodes'][n] for r in rounds]
@@ -221,7 +221,7 @@ def main(argv: list[str] | None = None) -> int:
               f'{sum(r["by"] == "SIGKILL" for r in rs):8d} '
               f'{sum(r["code"] != 0 for r in rs):8d} '
               f'{sum(stop_cut(r["output"]) == "elsewhere" for r in rs):9d} '
-              f'{sum(stop_cut(r["output"]) == "dds_teardown" for r in rs):8d} '
+              f'{sum(stop_cut(r["output"]) == "rclpy_teardown" for r in rs):10d} '
               f'{sum("Traceback" in r["output"] for r in rs):10d} '
               f'{max(r["seconds"] for r in rs):11.2f}')
     if args.json:

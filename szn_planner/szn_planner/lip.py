@@ -243,7 +243,7 @@ class FirstStepWindow:
 
     sagittal: tuple[float, float]
     lateral: tuple[float, float]
-    latched: tuple[float, float] = (0.0, 0.0)     # the latched command's (v, vl)
+    latched: tuple[float, float]        # the latched command's (v, vl)
 
     @classmethod
     def after(cls, p: 'LipParams', sagittal_velocity: float,
@@ -422,26 +422,25 @@ def kinematic_violation(p: LipParams, states, controls,
     dy = delta_x(p, vl[:-1], controls[:, 2])
     vb = p.lateral_velocity_limit(v[1:], np) if p.lateral else 0.0
     db = p.lateral_peak_bounds[1]
+    dv = np.abs(np.diff(v)) - p.velocity_change_bound
+    dvl = np.abs(np.diff(vl)) - p.lateral_velocity_change_bound
     viol = [p.v_bounds[0] - v[1:], v[1:] - p.v_bounds[1],
             p.foot_bounds[0] - u_f, u_f - p.foot_bounds[1],
             np.abs(u_dth) - p.heading_change_bound,
-            np.abs(np.diff(v)) - p.velocity_change_bound,
             p.dx_bounds[0] - dx, dx - p.dx_bounds[1],
-            np.abs(vl[1:]) - vb, np.abs(dy) - db,
-            np.abs(np.diff(vl)) - p.lateral_velocity_change_bound]
+            np.abs(vl[1:]) - vb, np.abs(dy) - db]
     if window is not None and len(controls):
         # the first step's change is bounded by the window as well as by the state (and
         # by the window alone where they are apart): its change rows are replaced
         lo, hi = next_velocity_range(v[0], p.v_bounds, p.velocity_change_bound,
                                      window.sagittal)
-        viol[5] = viol[5][1:]
-        viol.append(np.array([lo - v[1], v[1] - hi]))
+        dv = np.r_[lo - v[1], v[1] - hi, dv[1:]]
         if p.lateral:
             vb1 = p.lateral_velocity_limit(v[1])
             lo, hi = next_velocity_range(vl[0], (-vb1, vb1),
                                          p.lateral_velocity_change_bound, window.lateral)
-            viol[10] = viol[10][1:]
-            viol.append(np.array([lo - vl[1], vl[1] - hi]))
+            dvl = np.r_[lo - vl[1], vl[1] - hi, dvl[1:]]
+    viol += [dv, dvl]
     return float(max(0.0, max(np.max(x, initial=0.0) for x in viol)))
 
 

@@ -177,8 +177,9 @@ class SourcedSubscription(Waitable):
     def admit(self, gid: bytes, sequence: int) -> Verdict:
         """The guard's verdict on a message, the graph read again for an unknown GID."""
         known = self.guard.paired is not None and gid == self.guard.paired.gid
-        if not known and (gid not in self.guard.foreign
-                          or time.monotonic() - self._graph_read > GRAPH_PERIOD):
+        # an unresolved publisher's messages wait for the retry timer's graph reads
+        seen = gid in self.guard.foreign or gid in self.guard.unresolved
+        if not known and (not seen or time.monotonic() - self._graph_read > GRAPH_PERIOD):
             self.read_graph()
         return self.guard.admit(gid, sequence)
 

@@ -16,10 +16,11 @@ context is invalid``).
 In both phases a watchdog thread, woken by the signal's wakeup byte whatever the main
 thread is doing, ends a process that is still running ``grace`` seconds after the signal
 (one line, exit code 0: the stop was asked for, and a node must not outlive it). Its line
-says where the main thread was; a stop still inside rclpy's teardown of a node's DDS
-entities (Fast DDS blocks there for seconds when a whole graph stops at once on a loaded
-machine) is a warning, anything else an error. The watchdog writes its line to the file
-descriptor itself, not through rclpy's logger, whose lock a node being destroyed holds.
+says where the main thread was; a stop still inside rclpy's teardown (a node's DDS
+entities, where Fast DDS blocks for seconds when a whole graph stops at once on a loaded
+machine, the context, its logging) is a warning, anything else an error. The watchdog
+writes its line to the file descriptor itself, not through rclpy's logger, whose lock a
+node being destroyed holds.
 
 The watchdog needs the interpreter lock, which a main thread inside one long C call keeps
 (rclpy destroys DDS entities without releasing it), and the SIGTERM that follows a SIGINT
@@ -272,17 +273,16 @@ def log_line(name: str, level: str, message: str) -> None:
 
 def stop_cut(output: str) -> str | None:
     """Whether a node's console output shows a stop cut short by the watchdog, and where:
-    ``'dds_teardown'`` (inside rclpy's teardown: the node's DDS entities, the context,
-    its logging), ``'elsewhere'``
-    (the node's own code or a hang), None (not cut). For tests and stress tools that stop
-    graphs. The watchdog's line names where the main thread was; the hard exit's line
-    follows faulthandler's stacks, where the main thread's ends in ``<module>``, innermost
-    call first."""
+    ``'rclpy_teardown'`` (inside rclpy's teardown: the node's DDS entities, the context,
+    its logging), ``'elsewhere'`` (the node's own code or a hang), None (not cut). For
+    tests and stress tools that stop graphs. The watchdog's line names where the main
+    thread was; the hard exit's line follows faulthandler's stacks, where the main
+    thread's ends in ``<module>``, innermost call first."""
     lines = output.splitlines()
     if any('[ERROR]' in line and 'still stopping' in line for line in lines):
         return 'elsewhere'
     if any("rclpy's teardown was still running" in line for line in lines):
-        return 'dds_teardown'
+        return 'rclpy_teardown'
     if not any('inside a C call that holds the interpreter lock' in line for line in lines):
         return None
     for block in output.split('\n\n'):
@@ -291,7 +291,7 @@ def stop_cut(output: str) -> str | None:
         if frames and frames[-1].endswith('in <module>'):
             # a C call made from rclpy: destroying DDS entities, the context's shutdown,
             # its logging's finalisation (seen in CI: 1.8 s in rcl_logging_fini)
-            return 'dds_teardown' if '/rclpy/' in frames[0] else 'elsewhere'
+            return 'rclpy_teardown' if '/rclpy/' in frames[0] else 'elsewhere'
     return 'elsewhere'          # no stack to show it was the teardown
 
 

@@ -65,11 +65,11 @@ hang): exiting
      'the cleanup (at demo.py:3 hang < node_main.py:124 _spin)\n', 'elsewhere'),
     ("[WARN] [1.0] [a]: rclpy's teardown was still running 1.5 s after the signal: "
      "exiting without it (at service.py:123 destroy < node.py:1883 destroy_service)\n",
-     'dds_teardown'),
-    (MAIN_IN_RCLPY, 'dds_teardown'),
+     'rclpy_teardown'),
+    (MAIN_IN_RCLPY, 'rclpy_teardown'),
     # CI: 1.8 s in the context's logging finalisation (rcl_logging_fini)
     (MAIN_IN_RCLPY.replace('rclpy/publisher.py", line 105 in destroy',
-                           'rclpy/context.py", line 176 in _logging_fini'), 'dds_teardown'),
+                           'rclpy/context.py", line 176 in _logging_fini'), 'rclpy_teardown'),
     (MAIN_IN_RCLPY.replace('/venv/site-packages/rclpy/publisher.py", line 105 in destroy',
                            '/x/my_node.py", line 12 in solve'), 'elsewhere'),
 ])
