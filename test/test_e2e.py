@@ -22,6 +22,7 @@ import subprocess
 import sys
 import threading
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
@@ -71,10 +72,17 @@ class CommandProbe:
         # on the bag's clock, so that the injected stamps are near the real ones
         self.node = rclpy.create_node('e2e_probe', context=self.context, parameter_overrides=[
             Parameter('use_sim_time', value=use_sim_time)])
+        from szn_msgs.msg import FootstepPlan, PlannerStatus
         self.commands: list = []
-        self.node.create_subscription(
-            StepCommand, 'planner/step_command', self.commands.append,
-            QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE))
+        self.status: list = []
+        self.plans: list = []
+        reliable = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        self.node.create_subscription(StepCommand, 'planner/step_command',
+                                      self.commands.append, reliable)
+        self.node.create_subscription(PlannerStatus, 'planner/status', self.status.append,
+                                      reliable)
+        self.node.create_subscription(FootstepPlan, 'planner/footstep_plan',
+                                      self.plans.append, reliable)
         self.bad_pub = self.node.create_publisher(PoseArray, 'mocap/pedestrians',
                                                   qos_profile_sensor_data)
         self.executor = SingleThreadedExecutor(context=self.context)
@@ -132,31 +140,44 @@ class CommandProbe:
         self.context.try_shutdown()
 
 
-def replay(domain_id: int, garbage: bool = False, scene: Path = REPLAY_LAUNCH
-           ) -> tuple[list, str, dict]:
-    """Tracker + prediction + planner on the mocap sample bag (played with --clock)."""
+@dataclass
+class Replay:
+    """What the probe heard during one replay of a bag through the onboard graph, the
+    launcher's output, and how many malformed messages of each kind were mixed in."""
+
+    commands: list
+    status: list
+    plans: list
+    out: str
+    sent: dict
+
+
+def replay(domain_id: int, garbage: bool = False, scene: Path = REPLAY_LAUNCH,
+           bag: Path = MOCAP_BAG) -> Replay:
+    """Tracker + prediction + planner on a mocap bag (the shipped one unless ``bag``),
+    played with --clock at the bag's rate; the graph stopped by a Ctrl-C, which every
+    node must obey at once."""
     probe = CommandProbe(domain_id)
     graph = launch([str(scene), '--domain-id', str(domain_id), '--timeout', '100'],
                    start_new_session=True)
     sent: dict = {}
     try:
         probe.wait_for_publishers(['/perception/pedestrian_tracks', '/prediction/pedestrians',
-                                   '/planner/step_command'], timeout=60)
+                                   '/planner/step_command', '/planner/status',
+                                   '/planner/footstep_plan'], timeout=60)
         stop = threading.Event()
         injector = None
         if garbage:
             injector = threading.Thread(target=lambda: sent.update(probe.inject_garbage(stop)))
             injector.start()
         play = subprocess.run(
-            # half speed: the tracker's best-effort mocap queue (5 deep) must not overflow
-            # on this loaded 2-core machine, or the replays see different detections
-            ['szn', 'bag', 'play', str(MOCAP_BAG), '--clock', '--no-progress', '--rate', '0.5',
+            ['szn', 'bag', 'play', str(bag), '--clock', '--no-progress',
              '--wait-for-subscribers', '10', '--delay', '2', '--topics', '/mocap/pedestrians',
              '/robot/lip_state', '/goal_pose'],
             capture_output=True, text=True, timeout=90,
             env={**ENV, 'ROS_DOMAIN_ID': str(domain_id)})
         assert play.returncode == 0, play.stderr
-        time.sleep(1.0)                       # the last touchdown's solve
+        time.sleep(1.5)                       # the last touchdown's solve
         stop.set()
         if injector is not None:
             injector.join()
@@ -169,7 +190,7 @@ def replay(domain_id: int, garbage: bool = False, scene: Path = REPLAY_LAUNCH
     # a clean stop: every node ended on SIGINT (no escalation), the launcher says 130
     assert graph.returncode == 130 and 'SIGTERM to' not in out, out[-3000:]
     assert 'stopping: interrupted' in out
-    return list(probe.commands), out, sent
+    return Replay(list(probe.commands), list(probe.status), list(probe.plans), out, sent)
 
 
 def command_key(c) -> tuple:
@@ -203,14 +224,9 @@ def same_command(a: tuple, b: tuple) -> bool:
         all(a[4] - 0.2 <= s <= a[4] + 1e-9 for s in (a[5], b[5]))
 
 
-@pytest.fixture(scope='module')
-def clean_replays() -> list[tuple[list, str, dict]]:
-    """Two replays of the mocap bag through the three onboard processes."""
-    return [replay(domain()), replay(domain())]
-
-
 def test_mocap_bag_replay_gives_identical_step_commands(clean_replays) -> None:
-    (first, out1, _), (second, out2, _) = clean_replays
+    first, second = clean_replays[0].commands, clean_replays[1].commands
+    out1 = clean_replays[0].out
     lips = read_bag(MOCAP_BAG, ['/robot/lip_state'])['/robot/lip_state']
     assert len(first) >= len(lips) - 1 >= 10, out1[-3000:]
     a, b = by_touchdown(first), by_touchdown(second)
@@ -227,8 +243,9 @@ def test_mocap_bag_replay_gives_identical_step_commands(clean_replays) -> None:
 def test_one_process_replay_gives_the_step_commands_of_three_processes(clean_replays) -> None:
     """The onboard nodes in one process (onboard_process, one executor) answer the bag's
     touchdowns with the commands the three processes give."""
-    three = clean_replays[0][0]
-    one, out1, _ = replay(domain(), scene=REPLAY_ONE_PROCESS)
+    three = clean_replays[0].commands
+    run = replay(domain(), scene=REPLAY_ONE_PROCESS)
+    one, out1 = run.commands, run.out
     assert 'started onboard_process' in out1 and 'started szn_mpc' not in out1
     lips = read_bag(MOCAP_BAG, ['/robot/lip_state'])['/robot/lip_state']
     a, b = by_touchdown(three), by_touchdown(one)
@@ -239,7 +256,8 @@ def test_one_process_replay_gives_the_step_commands_of_three_processes(clean_rep
 
 
 def test_malformed_mocap_input_does_not_stop_the_graph() -> None:
-    cmds, out, sent = replay(domain(), garbage=True)
+    run = replay(domain(), garbage=True)
+    cmds, out, sent = run.commands, run.out, run.sent
     lips = read_bag(MOCAP_BAG, ['/robot/lip_state'])['/robot/lip_state']
     assert min(sent.values()) >= 5, sent
     assert 'exited with' not in out, out[-3000:]

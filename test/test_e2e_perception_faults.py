@@ -1,9 +1,10 @@
 """End to end: perception faults through the real tracker, prediction and planner nodes
-(issue 13 items 3 and 4; about a minute per replay here).
+(issue 13 items 3 and 4; about 30 s per replay here).
 
 The shipped mocap bag (30 pedestrians, 13 s, the robot's touchdowns and the goal) is
 copied with a fault in the mocap stream and replayed through
-`szn_bringup/scenes/replay_mocap.yaml`:
+`szn_bringup/scenes/replay_mocap.yaml` (test_e2e's replay; the clean replay it is
+compared with is the determinism test's, conftest.clean_replays):
 
 - mocap silent, all NaN, or empty for 5 s mid-run: the planner answers PERCEPTION_STALE,
   commands no more than the stale speed cap and less than in the clean replay, stops,
@@ -15,14 +16,12 @@ copied with a fault in the mocap stream and replayed through
 from __future__ import annotations
 
 import math
-import signal
-import subprocess
-import time
 from pathlib import Path
 
 import pytest
+from domains import domain
 
-from test_e2e import CommandProbe, ENV, MOCAP_BAG, REPLAY_LAUNCH, domain, launch, sec
+from test_e2e import MOCAP_BAG, replay, Replay, sec
 
 FAULT_ON, FAULT_OFF = 16.0, 21.0        # bag time of the 5 s fault [s]
 OUTLIERS = {16.0: 1.5, 18.0: 1000.0, 20.0: None}    # bag time: stamp offset (None: 0)
@@ -68,71 +67,42 @@ def faulty_bag(path: Path, fault: str) -> None:
                 writer.write(topic, extra, log_ns + 1, pub_ns + 1)
 
 
-class Probe(CommandProbe):
-    """test_e2e's probe, also collecting PlannerStatus and FootstepPlans."""
-
-    def __init__(self, domain_id: int) -> None:
-        from rclpy.qos import QoSProfile, ReliabilityPolicy
-        from szn_msgs.msg import FootstepPlan, PlannerStatus
-        super().__init__(domain_id)
-        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
-        self.status: list = []
-        self.plans: list = []
-        self.node.create_subscription(PlannerStatus, 'planner/status', self.status.append,
-                                      qos)
-        self.node.create_subscription(FootstepPlan, 'planner/footstep_plan',
-                                      self.plans.append, qos)
-
-
-def replay(tmp_path: Path, fault: str) -> dict[float, tuple]:
+def by_touchdown(run: Replay) -> dict[float, tuple]:
     """{touchdown stamp: (command, status, (v at the plan's start, v commanded))} of a
-    replay of the bag with ``fault``."""
-    bag = tmp_path / f'{fault}.mcap'
-    faulty_bag(bag, fault)
-    d = domain()
-    probe = Probe(d)
-    graph = launch([str(REPLAY_LAUNCH), '--domain-id', str(d), '--timeout', '150'],
-                   start_new_session=True)
-    try:
-        probe.wait_for_publishers(['/planner/step_command', '/planner/status',
-                                   '/planner/footstep_plan'], timeout=60)
-        play = subprocess.run(
-            ['szn', 'bag', 'play', str(bag), '--clock', '--no-progress', '--rate', '0.5',
-             '--wait-for-subscribers', '10', '--delay', '2', '--topics', '/mocap/pedestrians',
-             '/robot/lip_state', '/goal_pose'],
-            capture_output=True, text=True, timeout=120,
-            env={**ENV, 'ROS_DOMAIN_ID': str(d)})
-        assert play.returncode == 0, play.stderr
-        time.sleep(1.5)                       # the last touchdown's solve
-        alive = graph.poll() is None
-    finally:
-        graph.send_signal(signal.SIGINT)
-        out, _ = graph.communicate(timeout=30)
-        probe.close()
-    assert alive and 'exited with' not in out, out[-3000:]
-    status = {s.step_index: s for s in probe.status}
-    plans = {p.first_step_index: tuple(p.com_sagittal_velocities[:2]) for p in probe.plans}
-    run = {sec(c.lip_state_stamp): (c, status.get(c.step_index), plans.get(c.step_index))
-           for c in probe.commands}
+    replay."""
+    status = {s.step_index: s for s in run.status}
+    plans = {p.first_step_index: tuple(p.com_sagittal_velocities[:2]) for p in run.plans}
+    out = {sec(c.lip_state_stamp): (c, status.get(c.step_index), plans.get(c.step_index))
+           for c in run.commands}
     # The bag's first touchdown comes 0.15 s (bag time) after its first mocap message,
     # and best-effort messages sent while the tracker's side of discovery completes are
     # lost (seen once in CI): that touchdown then has no detection and is stale, as it
     # should be. Every later one has detections.
-    first = min(run, default=None)
-    if first is not None and run[first][0].detection_stamp.sec == 0:
-        del run[first]
-    return run
+    first = min(out, default=None)
+    if first is not None and out[first][0].detection_stamp.sec == 0:
+        del out[first]
+    return out
+
+
+def faulty_replay(tmp_path: Path, fault: str) -> dict[float, tuple]:
+    """:func:`by_touchdown` of a replay of the bag with ``fault``."""
+    bag = tmp_path / f'{fault}.mcap'
+    faulty_bag(bag, fault)
+    run = replay(domain(), bag=bag)
+    assert 'exited with' not in run.out, run.out[-3000:]
+    return by_touchdown(run)
 
 
 @pytest.fixture(scope='module')
-def clean(tmp_path_factory) -> dict[float, tuple]:
-    return replay(tmp_path_factory.mktemp('clean'), 'none')
+def clean(clean_replays) -> dict[float, tuple]:
+    """The clean replay the determinism test made (conftest.clean_replays)."""
+    return by_touchdown(clean_replays[0])
 
 
 @pytest.mark.parametrize('fault', ['silent', 'nan', 'empty'])
 def test_a_perception_outage_slows_then_stops_the_robot_and_recovers(
         tmp_path: Path, clean, fault: str) -> None:
-    run = replay(tmp_path, fault)
+    run = faulty_replay(tmp_path, fault)
     assert len(run) >= 30 and all(st is not None and v is not None
                                   for _, st, v in run.values()), len(run)
     assert all(math.isfinite(c.sagittal_velocity) for c, _, _ in run.values())
@@ -167,7 +137,7 @@ def test_a_perception_outage_slows_then_stops_the_robot_and_recovers(
 
 
 def test_outlier_stamps_leave_the_tracker_on_the_crowd(tmp_path: Path, clean) -> None:
-    run = replay(tmp_path, 'outliers')
+    run = faulty_replay(tmp_path, 'outliers')
     assert len(run) >= 30, len(run)
     assert all(st is not None and st.status != STATUS_PERCEPTION_STALE
                for _, st, _ in run.values()), [st.message for _, st, _ in run.values() if st]

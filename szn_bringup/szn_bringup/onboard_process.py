@@ -13,6 +13,13 @@ with its threads, its executor waking for the same /clock, its interpreter.
 (``ros2 launch szn_bringup onboard_process.launch.yaml`` passes the installed files.) A
 ``-p`` value reaches every node of the process that declares it; a value for one node
 only goes in a parameter file keyed by that node's name.
+
+The process runs on rclpy's EventsExecutor (:func:`szn_util.node_main.spin_nodes`), which
+resumes a waiting coroutine at once, again and again: while a ``navigate_to_goal`` goal
+is active, szn_mpc's execute callback waits for its end and the process takes a whole
+core (measured: docs/results.md, "Executors"). Send goals on ``goal_pose`` to this
+process, or run the three processes (``onboard.launch.yaml``; szn_mpc alone runs on the
+SingleThreadedExecutor for this reason).
 """
 from __future__ import annotations
 

@@ -240,7 +240,7 @@ def run(args: argparse.Namespace) -> int:
 
 def supervise(spec, children, recorder, duration: float, args) -> int:
     """The launcher's main loop (see the module docstring for when it stops)."""
-    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.experimental import EventsExecutor
 
     from szn_cli.bag_cmd import ros_context, stop_on_signals
     from szn_cli.launch.monitor import LaunchMonitor
@@ -261,7 +261,9 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
                                 goal_action=planner is not None,
                                 arrival='touchdown', context=context)
         planner_starts = 0
-        executor = SingleThreadedExecutor(context=context)
+        # the EventsExecutor (as the nodes: szn_util.node_main.spin_node): the monitor
+        # hears the lockstep odometry at 500 Hz of simulated time
+        executor = EventsExecutor(context=context)
         executor.add_node(monitor)
         sup.say(f'{spec.path}: {spec.description} ({len(children)} nodes, ROS_DOMAIN_ID '
                 f'{os.environ.get("ROS_DOMAIN_ID", "0")})')

@@ -401,4 +401,4 @@ class MpcNode(Node):
 
 def main(args=None) -> None:
     one_blas_thread()
-    spin_node(MpcNode, 'szn_mpc', args)
+    spin_node(MpcNode, 'szn_mpc', args, awaits=True)    # the goal action's execute

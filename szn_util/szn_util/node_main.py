@@ -63,30 +63,46 @@ def unknown_overrides(node: Node, declared_elsewhere: frozenset[str] = frozenset
     return out
 
 
-def spin_node(factory: Callable[[], Node], name: str, args=None) -> None:
+def spin_node(factory: Callable[[], Node], name: str, args=None,
+              awaits: bool = False) -> None:
     """Init rclpy, build the node, spin until SIGINT / SIGTERM or an external shutdown,
-    destroy the node, shut down; exit code 0 on a stop, 2 on bad input at start."""
-    _spin([factory], name, args, SingleThreadedExecutor)
+    destroy the node, shut down; exit code 0 on a stop, 2 on bad input at start.
+
+    The executor is rclpy's EventsExecutor (see :func:`spin_nodes`): the wait set rebuilt
+    at every wake is most of the CPU of a node on a 500 Hz stream (the lockstep
+    simulation's bridge and low level: the short e2e scene took 49 s of wall time and
+    58 s of CPU with it, 61-73 s and 97-111 s with the SingleThreadedExecutor,
+    docs/results.md, "Executors"). ``awaits``: the node
+    runs coroutines that await futures (an action server's execute callback); the
+    EventsExecutor resumes such a coroutine at once, again and again, while it waits (a
+    whole core for as long as a goal is active, measured), so that node gets the
+    SingleThreadedExecutor, which resumes it only when the executor wakes."""
+    _spin([factory], name, args, SingleThreadedExecutor if awaits else _events_executor)
+
+
+def _events_executor() -> Executor:
+    from rclpy.experimental import EventsExecutor
+    return EventsExecutor()
 
 
 def spin_nodes(factories: Sequence[Callable[[], Node]], name: str, args=None) -> None:
     """:func:`spin_node` for several nodes in one process (``name``: the process, for its
-    log lines and profile), built in order and destroyed in reverse.
+    log lines and profile), built in order and destroyed in reverse, on one executor.
 
-    One executor for all of them: rclpy's EventsExecutor (``rclpy.experimental``, Jazzy),
-    which keeps its wait set in C++ instead of rebuilding it in Python at every wake, the
-    largest CPU cost of these nodes (measured on the mocap replay: the three nodes in one
-    process took 16 % of a core with it, 29-32 % with the SingleThreadedExecutor, the
-    same as three processes; rclpy's MultiThreadedExecutor, with a thread per node, 88 %
-    and latencies of a second). It is single-threaded like the SingleThreadedExecutor: a
-    node's callbacks never overlap, and a solve holds up the other nodes' callbacks while
-    it runs (the onboard launch file gives the tracker a mocap queue that outlasts one).
-    Found in testing: creating a timer while it spins can fire a running periodic ROS-time
-    timer once early (then skip its next period); one-shot timers, such as the planner's
-    prediction timeouts, fire on time. ``-p`` values reach every node, as in any ROS 2
-    process; one is reported unknown only when no node declares it."""
-    from rclpy.experimental import EventsExecutor
-    _spin(factories, name, args, EventsExecutor)
+    rclpy's EventsExecutor (``rclpy.experimental``, Jazzy) keeps its wait set in C++
+    instead of rebuilding it in Python at every wake, the largest CPU cost of these nodes
+    (measured on the mocap replay: the three onboard nodes in one process took 16 % of a
+    core with it, 29-32 % with the SingleThreadedExecutor, the same as three processes;
+    rclpy's MultiThreadedExecutor, with a thread per node, 88 % and latencies of a
+    second). Both are single-threaded: a node's callbacks never overlap, and a solve holds
+    up the other nodes' callbacks while it runs (the onboard launch file gives the tracker
+    a mocap queue that outlasts one). Found in testing: creating a timer while it spins
+    can fire a running periodic ROS-time timer once early (then skip its next period);
+    one-shot timers, such as the planner's prediction timeouts, fire on time. A coroutine
+    that awaits (szn_mpc's goal action) keeps it busy while it waits: see
+    :func:`spin_node`. ``-p`` values reach every node, as in any ROS 2 process; one is
+    reported unknown only when no node declares it."""
+    _spin(factories, name, args, _events_executor)
 
 
 def _spin(factories: Sequence[Callable[[], Node]], name: str, args,
