@@ -47,6 +47,7 @@ import threading
 import time
 from typing import Callable, NoReturn
 
+from .glfw_library import use_packaged_glfw
 from .hard_exit import HardExit
 
 STOP_GRACE_S = 1.5      # a stop that takes longer than this after the signal is cut short
@@ -324,6 +325,7 @@ def node_entry(module: str, name: str, function: str = 'main') -> Callable[[], N
     code 0 and one line."""
     def main() -> None:
         stop = install(name)
+        use_packaged_glfw()           # no pyGLFW probe process at `import mujoco`
         code = 0
         try:
             entry = getattr(importlib.import_module(module), function)
