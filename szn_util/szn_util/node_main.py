@@ -70,8 +70,8 @@ def spin_node(factory: Callable[[], Node], name: str, args=None,
 
     The executor is rclpy's EventsExecutor (see :func:`spin_nodes`): the wait set rebuilt
     at every wake is most of the CPU of a node on a 500 Hz stream (the lockstep
-    simulation's bridge and low level: the short e2e scene took 49 s of wall time and
-    58 s of CPU with it, 61-73 s and 97-111 s with the SingleThreadedExecutor,
+    simulation's bridge and low level: the short e2e scene took 51 s of wall time and
+    63 s of CPU with it, 66 s and 112 s with the SingleThreadedExecutor,
     docs/results.md, "Executors"). ``awaits``: the node
     runs coroutines that await futures (an action server's execute callback); the
     EventsExecutor resumes such a coroutine at once, again and again, while it waits (a
