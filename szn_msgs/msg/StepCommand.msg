@@ -11,6 +11,12 @@
 # average). In the LIP both axes obey the same step-to-step map, so the CoM displacement over
 # step q in step q's heading frame is k (v_q + v_{q+1}) along and k (vl_q + vl_{q+1}) across,
 # with k = tanh(omega T / 2) / omega (szn_planner.lip); 0 walks without side steps.
+#
+# The braking branch of the solve (szn_planner.mpc.braking): the steps after step q that
+# stop the robot as hard as its envelope allows, clear of every pedestrian's non-reactive
+# set until at rest. Element i is step q + 1 + i, defined as the fields above are for step
+# q; the three arrays have the same length, 0 when the robot is at rest after step q. A
+# low level that has no fresh command at a touchdown can walk them in order.
 
 uint8 STANCE_LEFT = 0  # the left foot is the stance foot [-]
 uint8 STANCE_RIGHT = 1  # the right foot is the stance foot [-]
@@ -25,3 +31,6 @@ float64 step_width  # desired lateral distance between the two feet [m]
 uint8 stance_foot  # stance foot of step q (STANCE_LEFT or STANCE_RIGHT) [-]
 builtin_interfaces/Time lip_state_stamp  # header stamp of the LipState the command was planned from [s]
 builtin_interfaces/Time detection_stamp  # newest pedestrian detection stamp behind the prediction used [s]
+float64[] braking_sagittal_velocity  # braking step q + 1 + i: desired CoM velocity along its heading at the touchdown ending it [m/s]
+float64[] braking_lateral_velocity  # braking step q + 1 + i: desired CoM velocity to the left at the touchdown ending it, beyond the sway [m/s]
+float64[] braking_heading_change  # braking step q + 1 + i: heading change over it [rad]

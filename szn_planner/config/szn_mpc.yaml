@@ -25,6 +25,7 @@
     soft_reach: true            # ESN reach rows are exact-penalty soft rows (false: hard)
     present_margin: 0.3         # people within d + this now are not approached in step 1 [m]
     present_approach_speed: 0.05  # ... faster than this [m/s]
+    braking: true               # hard braking branch clear of the non-reactive sets
     check_midpoints: true       # collision rows also half way through each step
     restart_violation: .inf     # second SQP start also when inside a later set by more [m]
     max_iterations: 8           # SQP iterations per solve
@@ -40,7 +41,7 @@
     frame_id: "world"
     prediction_node: szn_prediction     # only this node's predictions are used (paired by publisher GID)
     lowlevel_node: lowlevel_controller  # only this node's touchdowns and status are used
-    tracker_node: pedestrian_tracker    # coupled mode: only this node's tracks are used
+    tracker_node: pedestrian_tracker    # only this node's tracks are used
     max_stamp_lead: 10.0        # a touchdown stamped further ahead of the clock: refused [s]
     max_predicted_pedestrians: 30  # plan among the nearest this many predicted [-]
     max_goal_coordinate: 10000.0  # goals with a coordinate beyond this are refused [m]

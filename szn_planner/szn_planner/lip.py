@@ -169,18 +169,24 @@ def _axis_range(p: LipParams, v, v_bounds, dv: float, d_bounds, foot_bounds, xp=
     return lo, mx(lo, hi)
 
 
+def axis_range(p: LipParams, v, lateral: bool, xp=None):
+    """(lo, hi) of u_f (``lateral`` False) or u_l for a step starting at velocity v on
+    that axis (the two axes' bounds are independent)."""
+    if not lateral:
+        return _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds,
+                           p.foot_bounds, xp)
+    if not p.lateral:
+        u0 = foot_for_velocity(p, v, 0.0)        # no side steps: vl goes to 0
+        return u0, u0
+    vb, db = p.lateral_velocity_bound, p.lateral_step_bound
+    return _axis_range(p, v, (-vb, vb), p.lateral_velocity_change_bound, (-db, db),
+                       (-_math.inf, _math.inf), xp)
+
+
 def control_ranges(p: LipParams, v, vl=0.0, xp=None):
     """((u_f lo, hi), (u_l lo, hi)) inside the bounds for a step starting at (v, vl)
     (floats, or arrays with ``xp`` = numpy)."""
-    sag = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds, p.foot_bounds,
-                      xp)
-    if not p.lateral:
-        u0 = foot_for_velocity(p, vl, 0.0)       # no side steps: vl goes to 0
-        return sag, (u0, u0)
-    vb, db = p.lateral_velocity_bound, p.lateral_step_bound
-    lat = _axis_range(p, vl, (-vb, vb), p.lateral_velocity_change_bound, (-db, db),
-                      (-_math.inf, _math.inf), xp)
-    return sag, lat
+    return axis_range(p, v, False, xp), axis_range(p, vl, True, xp)
 
 
 def clip_step(p: LipParams, control, v: float, vl: float = 0.0) -> np.ndarray:

@@ -98,9 +98,10 @@ class MpcNode(Node):
             SourcedSubscription(self, ifc.PEDESTRIAN_PREDICTIONS, self._on_prediction,
                                 values['prediction_node']),
             SourcedSubscription(self, ifc.LOWLEVEL_STATUS, self._on_lowlevel, lowlevel)]
-        if mode == 'coupled':
-            self.sources.append(SourcedSubscription(
-                self, ifc.PEDESTRIAN_TRACKS, self._on_tracks, values['tracker_node']))
+        # the tracks' histories: PPN's input in the coupled mode, and in every mode the
+        # positions now and the non-reactive sets of the braking branch
+        self.sources.append(SourcedSubscription(
+            self, ifc.PEDESTRIAN_TRACKS, self._on_tracks, values['tracker_node']))
         self.pub_diag = publisher(self, ifc.DIAGNOSTICS)
         subscription(self, ifc.DIAGNOSTICS, self._on_diagnostics)
         # after a fall no touchdowns come: the fallen status is repeated once a step
@@ -363,7 +364,10 @@ class MpcNode(Node):
                           lateral_velocity=command.lateral_velocity,
                           heading_change=command.heading_change, step_duration=T,
                           step_width=self.step_width, stance_foot=command.stance,
-                          lip_state_stamp=lip.header.stamp)
+                          lip_state_stamp=lip.header.stamp,
+                          braking_sagittal_velocity=[b[0] for b in command.braking],
+                          braking_lateral_velocity=[b[1] for b in command.braking],
+                          braking_heading_change=[b[2] for b in command.braking])
         cmd.header.stamp, cmd.header.frame_id = now, self.frame_id
         if prediction is not None:
             cmd.detection_stamp = prediction.latest_detection_stamp

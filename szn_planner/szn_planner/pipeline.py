@@ -103,8 +103,9 @@ class MpcNodeSettings:
                                  "relative names are in this node's namespace")
     lowlevel_node: str = param('lowlevel_controller', 'the node whose touchdowns (LipState) '
                                'and status (falls) are used; others are ignored and reported')
-    tracker_node: str = param('pedestrian_tracker', 'coupled mode: the node whose tracks are '
-                              'used; others are ignored and reported')
+    tracker_node: str = param('pedestrian_tracker', 'the node whose tracks (histories: the '
+                              'positions now, the non-reactive sets, coupled PPN) are used; '
+                              'others are ignored and reported')
     # a planner busy for seconds may take a touchdown before the /clock messages queued
     # beside it: the node clock lags, so the bound is loose; it catches absurd stamps
     max_stamp_lead: float = param(10.0, 'a touchdown (LipState) stamped further ahead of '

@@ -27,6 +27,7 @@ import numpy as np
 from szn_util.stance import other
 
 from .lip import LipParams, clip_step, foot_for_velocity, step as lip_step
+from .mpc.braking import attach_branch
 from .mpc.planner import StepPlanner
 from .mpc.scene import EgoState, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_NO_GOAL
 from .perception_health import PerceptionHealth, PerceptionLimits, PerceptionMonitor, \
@@ -52,6 +53,9 @@ class Command:
     lateral_velocity: float
     heading_change: float
     stance: int                # stance foot of the step (szn_util.stance LEFT / RIGHT)
+    # the braking branch after this step (mpc.braking): (v, vl, dtheta) of each step until
+    # at rest, defined as the three fields above are for this step
+    braking: tuple[tuple[float, float, float], ...] = ()
 
     def control(self, lip: LipParams, v: float, vl: float) -> np.ndarray:
         """The LIP control (u_f, u_dtheta, u_l) that executes this command from a step
@@ -65,6 +69,15 @@ class Command:
 class StepResult:
     command: Command
     plan: Plan
+
+
+def braking_steps(plan: Plan) -> tuple[tuple[float, float, float], ...]:
+    """The plan's braking branch as (v, vl, dtheta) per step; () when it is not finite
+    (the core never returns one; the robot is guarded all the same)."""
+    B, U = plan.braking_states, plan.braking_controls
+    if len(U) != len(B) - 1 or not (np.all(np.isfinite(B)) and np.all(np.isfinite(U))):
+        return ()
+    return tuple((float(b[2]), float(b[4]), float(u[1])) for b, u in zip(B[1:], U))
 
 
 class StepLoop:
@@ -153,7 +166,7 @@ class StepLoop:
         if not all(math.isfinite(c) for c in (v, vl, turn)):
             # the core never returns NaN; this guards the robot all the same
             v, vl, turn = 0.0, 0.0, 0.0
-        command = Command(step_index, v, vl, turn, stance)
+        command = Command(step_index, v, vl, turn, stance, braking_steps(plan))
         self.last_command = command
         self._plan, self._plan_first_step = plan, step_index
         return StepResult(command, plan)
@@ -186,6 +199,7 @@ class StepLoop:
             return self.planner.stop_plan(ego, STATUS_PERCEPTION_STALE, health.message +
                                           '; the capped plan failed the check: stop' + detail)
         capped.status, capped.message = STATUS_PERCEPTION_STALE, health.message + detail
+        attach_branch(self.planner.cfg.lip, capped)     # the branch of the capped step
         self.planner.previous = capped         # the warm start of the next solve: what ran
         return capped
 

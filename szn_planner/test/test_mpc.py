@@ -253,10 +253,10 @@ def test_the_robot_does_not_walk_into_a_person_next_to_it_whatever_the_predictio
     # a person 0.6 m ahead whose predicted sets are far away (a stale or wrong prediction):
     # the sets alone let the robot walk on at 0.5 m/s into them; the present rows brake
     peds = pedestrian_with_sets([0.6, 0.0], np.tile([5.0, 5.0], (7, 1)), 0.1)
-    blind = planner(nets, present_approach_speed=2.0, route_clearance=0.0).solve(
-        walking_ego(), GOAL, peds)
+    blind = planner(nets, present_approach_speed=2.0, route_clearance=0.0,
+                    braking=False).solve(walking_ego(), GOAL, peds)
     assert blind.status == STATUS_OK and blind.states[1, 0] > 0.15
-    p = planner(nets, route_clearance=0.0)
+    p = planner(nets, route_clearance=0.0, braking=False)
     plan = p.solve(walking_ego(), GOAL, peds)
     assert plan.status == STATUS_OK and plan.fallback == FALLBACK_NONE, plan.message
     # from v 0.4 m/s the least forward step ends at the lowest velocity the bounds allow
@@ -265,6 +265,12 @@ def test_the_robot_does_not_walk_into_a_person_next_to_it_whatever_the_predictio
     assert plan.states[1, 0] == pytest.approx(least, abs=1e-3)
     assert p.verify(plan, peds, GOAL) == []
     assert p.verify(blind, peds, GOAL) != []
+    # with the braking branch no step can stop 0.5 m short of the person: the step that
+    # comes to rest fastest is sent (these bounds stop the robot within the first step)
+    braking = planner(nets, route_clearance=0.0).solve(walking_ego(), GOAL, peds)
+    assert braking.fallback == FALLBACK_EVADE and 'no first step has a safe stop' in \
+        braking.message
+    assert abs(braking.states[1, 2]) < 1e-9 and len(braking.braking_controls) == 0
 
 
 def test_mid_step_positions_are_checked(nets) -> None:
@@ -335,8 +341,9 @@ def test_an_infeasible_run_stops_once_its_violation_stops_decreasing(nets) -> No
     # to a plateau; the SQP stops there instead of using up its iterations, with the same
     # verdict and violation as a run without the stall test
     peds = standing_pedestrian([0.7, 0.1], half_width=0.8)
-    quick = planner(nets, on_infeasible='stop').solve(walking_ego(), GOAL, peds)
-    slow = planner(nets, on_infeasible='stop', stall_iterations=100).solve(
+    # (without the braking branch, whose own plateau is reached at once)
+    quick = planner(nets, on_infeasible='stop', braking=False).solve(walking_ego(), GOAL, peds)
+    slow = planner(nets, on_infeasible='stop', stall_iterations=100, braking=False).solve(
         walking_ego(), GOAL, peds)
     assert quick.status == slow.status == STATUS_INFEASIBLE
     assert 'not decreasing over 2 iterations' in quick.message, quick.message
@@ -346,14 +353,15 @@ def test_an_infeasible_run_stops_once_its_violation_stops_decreasing(nets) -> No
 
 @pytest.mark.parametrize('mode', ['decoupled', 'coupled', 'dcbf'])
 def test_the_slack_groups_give_every_mode_the_same_layout(nets, mode) -> None:
-    # reach (DCBF: reserved, in no row), collision, present: 2N + 1 slacks in that order,
-    # hard as the config says, priced elastic_weight when hard, soft_weight when soft
+    # reach (DCBF: reserved, in no row), collision, present, braking: 2N + 2 slacks in that
+    # order, hard as the config says, priced elastic_weight when hard, soft_weight when soft
     p = planner(nets, mode=mode, hard_steps=2, soft_reach=False)
     L, N = p.problem.layout, p.cfg.horizon
-    assert [s.slack_group.size for s in L.owners] == [N, N, 1]
-    assert L.owners[1] is p.problem.collision and L.n_s == 2 * N + 1
-    np.testing.assert_array_equal(L.hard, [True] * N + [True, True, False, False] + [True])
+    assert [s.slack_group.size for s in L.owners] == [N, N, 1, 1]
+    assert L.owners[1] is p.problem.collision and L.n_s == 2 * N + 2
+    assert L.owners[3] is p.problem.braking
+    np.testing.assert_array_equal(L.hard, [True] * N + [True, True, False, False] + [True] * 2)
     np.testing.assert_array_equal(L.price, np.where(L.hard, 1e4, 1e3))
     assert L.slack(p.problem.collision.slack_group, 0) == L.n_w + N
     p = planner(nets, mode=mode)                     # the defaults: hard step 1, present
-    assert np.flatnonzero(p.problem.layout.hard).tolist() == [N, 2 * N]
+    assert np.flatnonzero(p.problem.layout.hard).tolist() == [N, 2 * N, 2 * N + 1]

@@ -148,6 +148,16 @@ def test_node_plans_around_a_pedestrian(context) -> None:
         assert cmd.header.frame_id == 'world'
         assert math.isfinite(cmd.sagittal_velocity) and -0.1 <= cmd.sagittal_velocity <= 1.0
         assert abs(cmd.heading_change) <= math.radians(15) + 1e-9
+        # the braking branch after the commanded step: down to rest by the envelope's speed
+        # change per step (the planner's own bounds), no turn, arrays of one length
+        brake = list(cmd.braking_sagittal_velocity)
+        assert len(brake) == len(cmd.braking_lateral_velocity) \
+            == len(cmd.braking_heading_change)
+        assert (len(brake) > 0) == (abs(cmd.sagittal_velocity) > 1e-6)
+        assert brake == [] or abs(brake[-1]) < 1e-6
+        steps = np.diff([cmd.sagittal_velocity] + brake)
+        assert np.all(np.abs(steps) <= lp.velocity_change_bound + 1e-9)
+        assert list(cmd.braking_heading_change) == [0.0] * len(brake)
         assert len(plan.com_waypoints) == 5 and len(plan.footsteps) == 4
         social = ZonotopeSequence(zonotopes=[Zonotope(center=[1.0, 0.0],
                                                       generators=[0.1, 0.0, 0.0, 0.1])])

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from szn_util.parameters import param, validate
 
 from ..lip import LipParams
+from ..nonreactive import NonReactiveSets, SHIPPED as SHIPPED_NONREACTIVE
 from .qp import check_qp_solver
 
 MODES = ('decoupled', 'coupled', 'dcbf')
@@ -130,6 +131,19 @@ class MpcConfig:
     route_cell: float = 0.2
     present_approach_speed: float = param(0.05, '... faster than this, on average over the '
                                           'step [m/s]', (0.0, 2.0), live=True)
+    # the braking branch (mpc.braking): every first step must leave a stop, as hard as the
+    # envelope allows, that keeps safety_distance from every pedestrian's non-reactive set
+    # until the robot is at rest; a hard row in every mode
+    braking: bool = param(True, 'hard braking branch: the first step must leave a stop '
+                          "(the envelope's hardest braking) clear of every pedestrian's "
+                          'non-reactive set until at rest', live=True)
+    # a branch point counts only where the robot moves toward the set's center faster
+    # than this: the robot's own approach that makes an intrusion its fault (issue 22's
+    # at-fault definition, szn_bench.safety.FAULT_SPEED); a person who walks into a robot
+    # at rest or moving away is not an intrusion the robot moved into [m/s]
+    braking_fault_speed: float = 0.1
+    # where pedestrians who ignore the robot go (szn_planner.nonreactive, ETH/UCY-calibrated)
+    nonreactive: NonReactiveSets = SHIPPED_NONREACTIVE
 
     def __post_init__(self) -> None:
         validate(self)              # the parameters' ranges and choices, declared above

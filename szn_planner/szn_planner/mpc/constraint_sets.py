@@ -26,6 +26,7 @@ from ..networks import szn
 from ..networks.backends import NUMPY
 from . import shapes
 from .config import MpcConfig
+from .braking import BrakingRows
 from .context import SolveContext
 from .layout import ProblemLayout, SlackGroup
 
@@ -454,7 +455,7 @@ class StepProblem:
     stacks their QP rows, and the layout of z their slack groups give. This is where
     the mode picks the collision rows: SZN-MPC (decoupled, coupled) has ESN's reach rows
     and the zonotope avoidance rows, DCBF-MPC the barrier rows; every mode has the
-    present and the approach rows."""
+    present and the approach rows and the braking branch (:mod:`.braking`)."""
 
     def __init__(self, cfg: MpcConfig, esn=None, ppn=None) -> None:
         self.collision: ZonotopeAvoidRows | DcbfRows
@@ -466,5 +467,6 @@ class StepProblem:
             self.reach = ReachRows(cfg, esn)
             self.collision = ZonotopeAvoidRows(cfg, ppn, self.reach)
             sets = [self.reach, self.collision]
-        self.sets = sets + [PresentRows(cfg), ApproachRows(cfg, self.collision)]
+        self.braking = BrakingRows(cfg)
+        self.sets = sets + [PresentRows(cfg), ApproachRows(cfg, self.collision), self.braking]
         self.layout = ProblemLayout(cfg, self.sets)

@@ -10,6 +10,7 @@ from ..lip import LipParams, NU, clip_step, control_ranges, feasible_controls, \
     feasible_rollouts, rollout, stop_controls
 from . import shapes
 from .config import MpcConfig
+from .braking import branch_violation, rest_steps
 from .context import least_approach
 from .scene import EgoState, FALLBACK_EVADE, FALLBACK_STOP, Pedestrians, Plan
 
@@ -95,6 +96,23 @@ def present_approach(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians) -> np.nda
     return np.maximum(toward.max(1), 0.0)
 
 
+def no_safe_stop_step(cfg: MpcConfig, x0: np.ndarray, X: np.ndarray, peds: Pedestrians,
+                      n_firsts: int) -> int:
+    """Of the candidates X (C, N+1, 5) whose later steps brake (the second block of
+    ``n_firsts``), the one that comes to rest in the fewest steps and, among those,
+    whose first step moves farthest away from the person nearest the robot now."""
+    stopping = np.arange(n_firsts, 2 * n_firsts)
+    rest = rest_steps(cfg.lip, X[stopping, 1])
+    away = np.zeros(len(stopping))
+    if len(peds):
+        rel = x0[:2] - peds.positions
+        nearest = rel[int(np.argmin(np.linalg.norm(rel, axis=1)))]
+        u = nearest / max(float(np.linalg.norm(nearest)), 1e-9)
+        away = (X[stopping, 1, :2] - x0[:2]) @ u
+    order = np.lexsort((-away, rest))
+    return int(stopping[order[0]])
+
+
 def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status: int,
                  message: str, failed: Plan | None = None) -> Plan:
     """The fallback ``on_infeasible: evade``. Candidates inside the bounds: a grid of
@@ -102,8 +120,11 @@ def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status:
     among them), each followed by stop steps or held for the horizon, and the solver's
     least-violation plan. Sent: the one that keeps the most clearance from the
     pedestrians' predicted sets, first at step 1 (and without approaching a person who
-    is near now), then over the horizon (capped), then progress toward the goal. A robot
-    stopped in a crowd's path is walked into; this one steps out of the way when it can."""
+    is near now), then over the horizon (capped), then progress toward the goal, among
+    the first steps whose braking branch is safe (:mod:`.braking`); when none is, the
+    step that comes to rest fastest, away from the nearest person
+    (:func:`no_safe_stop_step`). A robot stopped in a crowd's path is walked into; this
+    one steps out of the way when it can."""
     lip, N = cfg.lip, cfg.horizon
     x0 = ego.as_array()
     v, vl = ego.v, ego.vl
@@ -129,8 +150,19 @@ def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status:
     to_goal = np.linalg.norm(X[:, -1, :2] - np.asarray(goal, float), axis=1)
     score = 10.0 * np.minimum(clear[:, 0], 0.0) - EVADE_PRESENT_WEIGHT * approach \
         + np.minimum(clear, EVADE_CLEARANCE_CAP).sum(1) - EVADE_GOAL_WEIGHT * to_goal
-    best = int(np.argmax(score))
-    note = f'{message}; evasive step, clearance {clear[best, 0]:.2f} m at step 1'
+    # the braking branch is a hard condition here too: only first steps that leave a
+    # safe stop compete on the score
+    braking = branch_violation(cfg, peds, x0, X[:, 1])                   # (C,)
+    safe_stop = braking <= cfg.constraint_tolerance
+    if safe_stop.any():
+        best = int(np.argmax(np.where(safe_stop, score, -np.inf)))
+        note = f'{message}; evasive step, clearance {clear[best, 0]:.2f} m at step 1'
+    else:
+        best = no_safe_stop_step(cfg, x0, X, peds, len(firsts))
+        note = (f'{message}; no first step has a safe stop: the step that comes to rest '
+                f'fastest, away from the nearest person (braking branch inside a '
+                f'non-reactive set by {braking[best]:.2f} m), clearance '
+                f'{clear[best, 0]:.2f} m at step 1')
     if clear[best, 0] <= 0.0:
         note += ' (no candidate step is clear of every predicted set)'
     if approach[best] > 0.0:

@@ -24,6 +24,7 @@ import time
 import numpy as np
 
 from ..lip import rollout, toward_goal_controls
+from .braking import attach_branch
 from .check import Verification, verify
 from .config import MpcConfig
 from .constraint_sets import StepProblem
@@ -217,6 +218,7 @@ class StepPlanner:
         return plan
 
     def _finish(self, plan: Plan, t0: float, keep: bool = True) -> Plan:
+        attach_branch(self.cfg.lip, plan)
         plan.solve_time = time.perf_counter() - t0
         self.previous = plan if keep else None
         return plan

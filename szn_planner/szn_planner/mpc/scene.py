@@ -48,6 +48,10 @@ class Pedestrians:
     centers: np.ndarray
     generators: np.ndarray
     endpoints: np.ndarray
+    # how many walking steps the plan starts after the last observed history row: the
+    # last ``lead`` rows of ``history`` are predictions :meth:`advanced` appended, which
+    # the non-reactive sets (szn_planner.nonreactive) do not extrapolate from
+    lead: int = 0
 
     @classmethod
     def empty(cls) -> 'Pedestrians':
@@ -77,7 +81,7 @@ class Pedestrians:
                            np.concatenate([self.centers[:, 1:], self.centers[:, -1:]], 1),
                            np.concatenate([self.generators[:, 1:],
                                            self.generators[:, -1:]], 1),
-                           self.endpoints)
+                           self.endpoints, self.lead + 1)
 
     def __len__(self) -> int:
         return len(self.ids)
@@ -98,6 +102,8 @@ class Pedestrians:
                 raise ValueError(f'pedestrians.{name} has shape {arr.shape}, expected {shape}')
             if not np.all(np.isfinite(arr)):
                 raise ValueError(f'pedestrians.{name} is not finite')
+        if not 0 <= self.lead <= 6:
+            raise ValueError(f'pedestrians.lead must be 0..6 steps, not {self.lead}')
 
 
 @dataclass
@@ -121,6 +127,10 @@ class Plan:
     min_clearance: float = float('inf')   # CoM waypoints to predicted centers [m]
     # largest violation of a soft row (later steps' collision rows, the reach rows) [m]
     soft_violation: float = 0.0
+    # the braking branch after the first step (mpc.braking): states (M + 1, 5) from
+    # x_1 and controls (M, 3), until at rest (M = 0: at rest after the first step)
+    braking_states: np.ndarray = field(default_factory=lambda: np.zeros((0, 5)))
+    braking_controls: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
 
     @property
     def next_lateral_velocity(self) -> float:

@@ -1,0 +1,184 @@
+"""The braking branch (szn_planner.mpc.braking) and the non-reactive sets it avoids."""
+import dataclasses
+
+import numpy as np
+import pytest
+
+from szn_planner.lip import kinematic_violation, rollout
+from szn_planner.mpc.braking import brake, branch_violation, SCALAR_BATCH
+from szn_planner.mpc.config import MpcConfig
+from szn_planner.mpc.planner import StepPlanner
+from szn_planner.mpc.scene import EgoState, FALLBACK_EVADE, FALLBACK_NONE, Pedestrians, \
+    Plan, STATUS_OK
+from szn_planner.networks.shipped import resolve
+from szn_planner.networks.weights import load_weights
+from szn_planner.nonreactive import NonReactiveSets, SHIPPED
+from szn_planner.pipeline import robot_lip
+
+GOAL = np.array([8.0, 0.0])
+T = 0.4
+
+
+@pytest.fixture(scope='module')
+def nets():
+    return load_weights(resolve('esn'))[1], load_weights(resolve('ppn'))[1]
+
+
+@pytest.fixture(scope='module')
+def envelope():
+    return robot_lip('envelope')
+
+
+def planner(nets, lip, **kw) -> StepPlanner:
+    cfg = MpcConfig(**{'lip': lip, 'time_budget': 10.0, 'route_clearance': 0.0, **kw})
+    return StepPlanner(cfg, nets[0], nets[1])
+
+
+def walker(now, velocity, predicted, half_width=0.2, ident=3) -> Pedestrians:
+    """A pedestrian who walked at ``velocity`` to ``now`` and whose 7 predicted (PPN)
+    sets are boxes around ``predicted`` (where a person who yields would go)."""
+    hist = np.asarray(now, float) + np.outer(np.arange(-7, 1), velocity) * T
+    gens = np.zeros((1, 7, 2, 4))
+    gens[..., 0, 0] = gens[..., 1, 1] = half_width
+    centers = np.tile(np.asarray(predicted, float), (7, 1))[None]
+    return Pedestrians(np.array([ident]), hist[None], centers, gens, centers[:, -1].copy())
+
+
+def test_braking_stops_inside_the_envelope_as_fast_as_it_allows(envelope) -> None:
+    # the deceleration is the envelope's: from its top speed ceil(v / dv) steps, each a
+    # speed change of dv, every step inside the bounds; the float and numpy paths agree
+    v = envelope.v_bounds[1]
+    b = brake(envelope, [v], [envelope.lateral_velocity_bound])
+    dv = envelope.velocity_change_bound
+    assert b.steps[0] == max(int(np.ceil(v / dv - 1e-9)),
+                             int(np.ceil(envelope.lateral_velocity_bound
+                                         / envelope.lateral_velocity_change_bound - 1e-9)))
+    M = int(b.steps[0])
+    x0 = np.array([0.0, 0.0, v, 0.3, envelope.lateral_velocity_bound])
+    X = rollout(envelope, x0, b.controls[0, :M])
+    assert kinematic_violation(envelope, X, b.controls[0, :M]) <= 1e-9
+    assert abs(X[-1, 2]) < 1e-9 and abs(X[-1, 4]) < 1e-9
+    assert np.all(np.abs(np.diff(X[:, 2])) <= dv + 1e-9)
+    rng = np.random.default_rng(1)
+    vs, vls = rng.uniform(-0.3, 0.7, 9), rng.uniform(-0.28, 0.28, 9)
+    batch = brake(envelope, vs, vls)
+    assert len(vs) > SCALAR_BATCH
+    for i in range(len(vs)):
+        one = brake(envelope, vs[i:i + 1], vls[i:i + 1])
+        np.testing.assert_allclose(one.offsets[0], batch.offsets[i], atol=1e-12)
+        assert one.steps[0] == batch.steps[i]
+
+
+def test_a_faster_envelope_brakes_in_fewer_steps(envelope) -> None:
+    # the branch reads the deceleration from the bounds it is given (a new envelope file)
+    agile = dataclasses.replace(envelope, velocity_change_bound=0.35,
+                                foot_bounds=(envelope.foot_bounds[0], 0.4))
+    assert brake(agile, [0.7], [0.0]).steps[0] == 2 < brake(envelope, [0.7], [0.0]).steps[0]
+
+
+@pytest.mark.parametrize('mode', ['decoupled', 'coupled', 'dcbf'])
+def test_the_planner_keeps_a_step_it_can_brake_from(nets, envelope, mode) -> None:
+    # a person crossing the robot's line at 1.2 m/s whose PPN sets say they yield (wait
+    # 3.5 m to the side): without the branch the planner walks on at top speed, a step
+    # from which even the hardest braking ends in that person's non-reactive set; with
+    # it the planner slows down to a step whose stop stays clear
+    peds = walker([1.6, 2.0], [0.0, -1.2], [1.6, 3.5])
+    ego = EgoState(0.0, 0.0, 0.6, 0.0)
+    cfg = MpcConfig(lip=envelope)
+    old = planner(nets, envelope, mode=mode, braking=False).solve(ego, GOAL, peds)
+    assert old.status == STATUS_OK and old.fallback == FALLBACK_NONE
+    assert branch_violation(cfg, peds, ego.as_array(), old.states[1:2])[0] > 0.05
+    new_planner = planner(nets, envelope, mode=mode)
+    new = new_planner.solve(ego, GOAL, peds)
+    assert new.status == STATUS_OK and new.fallback == FALLBACK_NONE, new.message
+    assert branch_violation(cfg, peds, ego.as_array(), new.states[1:2])[0] == 0.0
+    assert new.states[1, 2] < old.states[1, 2]
+    # the plan carries its branch: from x_1 to rest, inside the bounds
+    B, U = new.braking_states, new.braking_controls
+    np.testing.assert_allclose(B[0], new.states[1])
+    assert abs(B[-1, 2]) < 1e-9 and kinematic_violation(envelope, B, U) <= 1e-9
+    # the independent check rejects the old plan for its branch, and passes the new
+    problems = new_planner.verify(old, peds, GOAL, check_reach=False)
+    assert any("braking branch enters pedestrian 3's non-reactive set" in p
+               for p in problems), problems
+    assert new_planner.verify(new, peds, GOAL, check_reach=False) == []
+
+
+def test_the_check_rejects_a_branch_that_intrudes(nets, envelope) -> None:
+    # a plan walking at top speed straight at a person walking at the robot, whose PPN
+    # sets (far away) it clears: only the braking branch is at fault
+    p = planner(nets, envelope, mode='dcbf')
+    x0 = np.array([0.0, 0.0, 0.7, 0.0, 0.0])
+    U = np.tile([0.0, 0.0, 0.0], (4, 1))
+    from szn_planner.lip import feasible_controls, foot_for_velocity
+    U[:, 0] = foot_for_velocity(envelope, 0.7, 0.7)
+    U = feasible_controls(envelope, U, 0.7)
+    plan = Plan(rollout(envelope, x0, U), U, STATUS_OK, FALLBACK_NONE)
+    peds = walker([2.6, 0.0], [-1.0, 0.0], [2.6, 6.0], half_width=0.1)
+    problems = p.verify(plan, peds, GOAL, check_reach=False)
+    assert problems and all('braking branch' in m for m in problems), problems
+    free = planner(nets, envelope, mode='dcbf', braking=False)
+    assert free.verify(plan, peds, GOAL, check_reach=False) == []
+
+
+def test_without_a_safe_stop_the_step_that_rests_fastest_is_sent(nets, envelope) -> None:
+    # a person standing 0.75 m ahead of a robot at top speed: no first step brakes
+    # before the robot is within 0.5 m of them; the fallback brakes as hard as the
+    # envelope allows and says why
+    peds = walker([0.75, 0.0], [0.0, 0.0], [0.75, 0.0], half_width=0.05)
+    ego = EgoState(0.0, 0.0, 0.7, 0.0)
+    for mode in ('decoupled', 'dcbf'):
+        plan = planner(nets, envelope, mode=mode).solve(ego, GOAL, peds)
+        assert plan.fallback == FALLBACK_EVADE, plan.message
+        assert 'no first step has a safe stop' in plan.message
+        assert plan.states[1, 2] == pytest.approx(0.7 - envelope.velocity_change_bound)
+        assert abs(plan.states[1, 4]) < 1e-9            # no side step: it would stop later
+        assert np.all(np.isfinite(plan.braking_states))
+
+
+def test_a_person_walking_into_a_robot_at_rest_is_not_its_fault(nets, envelope) -> None:
+    # a person walks straight at the robot: a robot that stands has no branch point it
+    # moved into; one walking at them (0.3 m/s) has
+    from szn_planner.lip import step
+    peds = walker([1.2, 0.0], [-1.0, 0.0], [3.0, 3.0], half_width=0.05)
+    cfg = MpcConfig(lip=envelope)
+    rest = np.zeros(5)
+    assert branch_violation(cfg, peds, rest, rest[None])[0] == 0.0
+    walking = np.array([0.0, 0.0, 0.3, 0.0, 0.0])
+    on = np.array(step(envelope, walking, (0.0, 0.0, 0.0)))
+    assert branch_violation(cfg, peds, walking, on[None])[0] > 0.0
+    # and the planner does not stay in a fallback for it: standing is a safe stop
+    plan = planner(nets, envelope).solve(EgoState(0.0, 0.0, 0.0, 0.0), GOAL, peds)
+    assert 'no first step has a safe stop' not in plan.message, plan.message
+
+
+def test_non_reactive_discs_extrapolate_the_observed_track() -> None:
+    model = NonReactiveSets(0.1, 0.2, 0.3, 0.9)
+    hist = np.array([[[0.0, 0.0]] * 6 + [[0.4, 0.0], [0.8, 0.0]]])      # 1 m/s along +x
+    centers, radii = model.discs(hist, [0.4, 0.8])
+    np.testing.assert_allclose(centers[0], [[1.2, 0.0], [1.6, 0.0]])
+    np.testing.assert_allclose(radii, 0.1 + 0.2 * np.array([0.4, 0.8])
+                               + 0.15 * np.array([0.4, 0.8]) ** 2)
+    # one step of lead: the last row is a prediction, extrapolate from the row before
+    lead = np.concatenate([hist[:, 1:], [[[5.0, 5.0]]]], 1)
+    c2, r2 = model.discs(lead, [0.4], lead=1)
+    np.testing.assert_allclose(c2[0, 0], [1.6, 0.0])
+    np.testing.assert_allclose(r2, model.radius(0.8))
+    with pytest.raises(ValueError):
+        NonReactiveSets(-0.1, 0.0, 0.0, 0.9)
+
+
+def test_shipped_non_reactive_sets_are_the_eth_ucy_calibration() -> None:
+    # the constants are what the calibration gives on the UNIV validation split, and they
+    # hold their coverage on the held-out test split (within 1.5 points at every step)
+    from szn_planner.cli.common import default_data_dir
+    from szn_planner.data.eth_ucy import load_split
+    from szn_planner.nonreactive import calibrate, evaluate
+    folder = default_data_dir()
+    if not (folder / 'splits.json').is_file():
+        pytest.skip(f'no ETH/UCY data in {folder}')
+    val, _ = load_split(folder, 'univ', 'val')
+    assert calibrate(val.past, val.future, SHIPPED.coverage) == SHIPPED
+    test, _ = load_split(folder, 'univ', 'test')
+    cov = evaluate(SHIPPED, test.past, test.future)['coverage_per_step']
+    assert min(cov) >= SHIPPED.coverage - 0.015, cov
