@@ -1,9 +1,9 @@
 """The independent safety check of a returned plan, with the exact numpy geometry.
 
-It re-evaluates the LIP map, the kinematic bounds and every constraint set on the plan,
-with a context of its own in which no pedestrian is pruned (the solver prunes pairs it
-cannot reach and leaves far-inactive rows out of its QPs), and it writes nothing into
-the solver's state. It asks each set's slack group which of its slacks are hard and
+It re-evaluates the LIP map, the kinematic bounds and every constraint set on the plan
+(the braking branch's too, :mod:`.braking`), with a context of its own in which no
+pedestrian is pruned (the solver prunes pairs it cannot reach and leaves far-inactive
+rows out of its QPs), and it writes nothing into the solver's state. It asks each set's slack group which of its slacks are hard and
 counts them over the checked steps: hard slacks that fail are problems (the plan is not
 sent), in the words of the set that owns them; soft slacks' violations are reported.
 """
