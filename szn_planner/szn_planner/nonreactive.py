@@ -14,8 +14,10 @@ e the error of that velocity, a the person's acceleration. (r0, e, a) are calibr
 horizon step h (t = 0.4 h s, h = 1..8) the smallest radius that holds the ``coverage``
 fraction of the validation split's true positions, then the profile of
 least mean radius that is at least that radius at every h. The shipped constants
-(:data:`SHIPPED`) are those of the UNIV split at 90 % (the coverage of the shipped PPN's
-sets); ``python -m szn_planner.nonreactive`` recomputes them and their coverage on the
+(:data:`SHIPPED`) are those of the UNIV split at 99 %: the braking branch is a hard
+condition and a person outside their set can void it (at 90 and 98 % the robot was still
+at fault in invisible-crowd trials where 99 % kept it clear); ``python -m
+szn_planner.nonreactive`` recomputes them and their coverage on the
 held-out test split (a test keeps them equal).
 
 The sets are computed from the track history the planner already receives
@@ -121,9 +123,9 @@ def evaluate(model: NonReactiveSets, past: np.ndarray, future: np.ndarray) -> di
             'mean_radius_m': round(float(r.mean()), 4), 'samples': int(len(err))}
 
 
-# python -m szn_planner.nonreactive --coverage 0.9 (UNIV split, data/eth_ucy)
-SHIPPED = NonReactiveSets(base_radius=0.0002, speed_error=0.2374, acceleration=0.1276,
-                          coverage=0.9)
+# python -m szn_planner.nonreactive (UNIV split, data/eth_ucy)
+SHIPPED = NonReactiveSets(base_radius=0.0807, speed_error=0.4139, acceleration=0.334,
+                          coverage=0.99)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -6,8 +6,9 @@ change per step, both axes, no turning) until the robot is at rest. The branch m
 the robot's safety disc (``safety_distance``) outside every pedestrian's non-reactive set
 (:mod:`szn_planner.nonreactive`: where a person goes who ignores the robot) at the end and
 the middle of every step, the first included, up to and including the touchdown at which
-the robot comes to rest; a person who walks into the robot after that walks into a robot
-at rest. :class:`BrakingRows` is the hard condition on the first step (one hard slack per
+the robot comes to rest, wherever the robot moves toward that set (``braking_fault_speed``);
+a person who walks into the robot after that walks into a robot at rest, one who walks
+into it while it moves away is not an intrusion the robot moved into. :class:`BrakingRows` is the hard condition on the first step (one hard slack per
 plan), the same in every planner mode, and the independent check evaluates it like every
 other set. The low level runs the branch when a command is late (``StepCommand.braking_*``).
 

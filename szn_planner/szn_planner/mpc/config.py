@@ -140,7 +140,8 @@ class MpcConfig:
     # a branch point counts only where the robot moves toward the set's center faster
     # than this: the robot's own approach that makes an intrusion its fault (issue 22's
     # at-fault definition, szn_bench.safety.FAULT_SPEED); a person who walks into a robot
-    # at rest or moving away is not an intrusion the robot moved into [m/s]
+    # at rest or walking away is not an intrusion the robot moved into. 0 (any approach)
+    # kept the robot from walking past a standing group within 2 m [m/s]
     braking_fault_speed: float = 0.1
     # where pedestrians who ignore the robot go (szn_planner.nonreactive, ETH/UCY-calibrated)
     nonreactive: NonReactiveSets = SHIPPED_NONREACTIVE
