@@ -135,6 +135,7 @@ def solves_without_ros(bag: Path, pause: float, time_budget: float) -> int:
     from szn_perception.tracker import PedestrianTracker
     from szn_perception.tracker_config import TrackerConfig
     from szn_planner import pipeline
+    from szn_planner.mpc_messages import latched_of
     from szn_planner.mpc.scene import EgoState
     from szn_planner.onboard import OnboardPipeline
     from szn_planner.prediction import TrackInput
@@ -165,7 +166,7 @@ def solves_without_ros(bag: Path, pause: float, time_budget: float) -> int:
                           for k in snap.tracks]
                 td = Touchdown(EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading,
                                         lip.lateral_velocity), int(lip.step_index),
-                               int(lip.stance_foot))
+                               int(lip.stance_foot), latched_of(lip))
                 if pause > 0:
                     time.sleep(pause)
                 result = onboard.on_touchdown(td, tracks, time=t)

@@ -1,20 +1,25 @@
 """What the low level did with the newest StepCommand (ROS-free), for its status topic.
 
 The actions match ``szn_msgs/LowLevelStatus.COMMAND_*`` (a test keeps them equal):
-none (no command, or the newest is older than the command timeout: stepping in place),
-accepted (inside the robot envelope), clamped (held to the envelope and executed) and
-refused (not finite, or the robot has fallen). A command that was clamped once stays
+none (no command for the step: stepping in place at rest), accepted (inside the robot
+envelope), clamped (held to the envelope and executed), refused (not finite, or the robot
+has fallen) and braking (no command for the step in time: a step of the newest one's
+braking branch, :mod:`.step_schedule`). A command that was clamped once stays
 clamped until the next one arrives: the clamp is re-evaluated at every tick against the
 command latched for the current step, which changes at each touchdown. A clamp is a
 fault of the planner (it plans inside the same envelope with the same clamp): it is
 counted and reported once per command (:meth:`CommandLedger.held` says when), and the
-status keeps saying it until the next command.
+status keeps saying it until the next command. A stretch of steps without a command is
+reported when it starts and when its braking branch is walked, not at every step.
 """
 from __future__ import annotations
 
 import math
 
-COMMAND_NONE, COMMAND_ACCEPTED, COMMAND_CLAMPED, COMMAND_REFUSED = 0, 1, 2, 3
+from .step_schedule import Latch, LATCHED_BRAKING, LATCHED_COMMAND, LATCHED_REST
+
+COMMAND_NONE, COMMAND_ACCEPTED, COMMAND_CLAMPED, COMMAND_REFUSED, COMMAND_BRAKING = \
+    0, 1, 2, 3, 4
 
 
 class CommandLedger:
@@ -26,10 +31,11 @@ class CommandLedger:
         self.message = 'no StepCommand yet: stepping in place'
         self.clamped = 0                # StepCommands held to the envelope [-]
         self.refused = 0                # StepCommands refused [-]
+        self.braking_steps = 0          # steps walked from a braking branch [-]
         self._received_at = -math.inf   # robot-clock time of the newest command [s]
         self._newest_refused = False
         self._newest_clamped = False
-        self._braking_reported = False  # the stale-command fallback's clamp was reported
+        self._stretch = LATCHED_REST    # the source of the last latch reported (start: rest)
         self._fall_reason = ''
 
     def receive(self, now: float, problem: str = '') -> bool:
@@ -50,24 +56,23 @@ class CommandLedger:
         """Whether the newest command is recent enough to be executed at ``now``."""
         return now - self._received_at <= self.timeout
 
-    def held(self, now: float, notes: list[str]) -> str:
-        """The command for the next step was held to the envelope at ``now`` with
-        ``notes`` (empty: nothing clamped): the newest command, or the stepping-in-place
-        fallback when there is no fresh one. Returns what to report now ('' when
-        nothing new): the first clamp of each command, the first braking clamp of each
-        stretch without a fresh command."""
+    def held(self, latch: Latch, notes: list[str]) -> str:
+        """The command for the next step is ``latch`` (:func:`.step_schedule.latch_for`),
+        held to the envelope with ``notes`` (empty: nothing clamped). Returns what to
+        report now ('' when nothing new): the first clamp of each command; the start of a
+        stretch without a command for the step, and its end at rest."""
         if self._fall_reason:
             return ''
-        if not self.fresh(now):
-            self.action = COMMAND_NONE
-            self.message = 'no StepCommand within command_timeout: stepping in place'
+        if latch.source != LATCHED_COMMAND:
+            self.action = COMMAND_BRAKING if latch.source == LATCHED_BRAKING else COMMAND_NONE
+            self.message = latch.message
             if notes:
-                self.message += ', braking within the envelope: ' + '; '.join(notes)
-                if not self._braking_reported:
-                    self._braking_reported = True
-                    return self.message
+                self.message += ', held within the envelope: ' + '; '.join(notes)
+            if latch.source != self._stretch:
+                self._stretch = latch.source
+                return self.message
             return ''
-        self._braking_reported = False
+        self._stretch = LATCHED_COMMAND
         if self._newest_refused:
             return ''       # the previous command is still executed; the newest was refused
         if notes:
@@ -80,6 +85,10 @@ class CommandLedger:
         elif not self._newest_clamped:
             self.action, self.message = COMMAND_ACCEPTED, ''
         return ''
+
+    def latched(self, latch: Latch) -> None:
+        """``latch`` was latched at a touchdown: a braking step is counted."""
+        self.braking_steps += latch.source == LATCHED_BRAKING
 
     def fall(self, now: float, reason: str) -> None:
         """The robot fell at ``now``: the current command is dropped and every later one

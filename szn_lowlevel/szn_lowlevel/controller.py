@@ -187,7 +187,18 @@ class WalkingController:
         self.q_ik = [state.q[:6].copy(), state.q[6:].copy()]
         self.start_base = state.base_pos.copy()
         self.swing_target = None
+        self._target_for: StepCommand | None = None   # the pending command it was placed for
         self.started = True
+
+    @property
+    def next_step_index(self) -> int:
+        """The step whose command is latched at the next touchdown (step 0 before walking)."""
+        return self.step_index + 1 if self.walking else 0
+
+    def placement_frozen(self, t: float) -> bool:
+        """Whether at time ``t`` [s] the swing foot's target is frozen: the pending
+        command no longer moves the foot that sets the next step's velocity."""
+        return self.walking and (t - self.t_step) / self.p.step_duration >= self.p.freeze_phase
 
     def set_command(self, command: StepCommand) -> None:
         """The command to latch at the next touchdown (invalid values are refused)."""
@@ -342,8 +353,12 @@ class WalkingController:
         theta_next = self.theta + cmd.heading_change
         p_st, R_st = m.foot_pose(st)
         c, vc = m.com(), m.com_vel()
-        if self.swing_target is None or s < p.freeze_phase:
+        # the target follows the pending command until the freeze phase; after it, only a
+        # new pending command moves it (once: the node decides the step's command there
+        # when the planner's answer is late, szn_lowlevel.step_schedule)
+        if self.swing_target is None or s < p.freeze_phase or self.pending != self._target_for:
             self.swing_target = self._placement(p_st, c, vc, theta_next, t, sw)
+            self._target_for = self.pending
         # swing foot: cosine in the plane, quadratic height, yaw blended to the new heading
         p_sw, dp_sw = swing_point(s, self.swing_start, self.swing_target, p.clearance,
                                   p.land_depth)

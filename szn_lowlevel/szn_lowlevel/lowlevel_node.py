@@ -4,9 +4,13 @@ Runs the :class:`WalkingController` core on every new robot state (``robot/joint
 and ``robot/odom`` with one stamp; at most ``control_rate``) and publishes the joint
 command (``robot/joint_command``, szn_msgs/JointCommand, stamped with the state it
 answers). Latches the newest ``planner/step_command`` (szn_msgs/StepCommand) at each
-touchdown; with no command, or one older than ``command_timeout``, it steps in place. At
-each touchdown it publishes the achieved ``robot/lip_state`` (szn_msgs/LipState) and the
-footstep taken (``robot/footsteps``, szn_msgs/Footstep).
+touchdown, the one for the step that starts there; when that one has not come by the
+swing foot's freeze phase (the planner is late, stopped or dead), it walks the next step
+of the newest command's braking branch, then steps in place at rest, never the newest
+command again (``szn_lowlevel.step_schedule``; reported as COMMAND_BRAKING). At each
+touchdown it publishes the achieved ``robot/lip_state`` (szn_msgs/LipState, with what was
+latched for the step that starts) and the footstep taken (``robot/footsteps``,
+szn_msgs/Footstep).
 
 Every command is held to the robot envelope (parameter ``robot``: 'envelope', the measured
 ``szn_description/config/robot_envelope.yaml``; 'paper'; or a file): speed, speed change
@@ -15,8 +19,8 @@ velocity are clamped into it and still executed; a non-finite one is refused. Th
 planner holds its commands with the same clamp against the same command, so a clamp
 here is a fault: counted, warned once per command, and kept in the status and
 ``/diagnostics`` until the next command.
-The stepping-in-place fallback goes through the same clamp, so a planner that stops
-answering at speed brakes within the envelope's speed change per step.
+The braking branch and the step in place go through the same clamp, so a planner that
+stops answering at speed brakes within the envelope's speed change per step.
 
 Every tick also feeds the fall detector (``szn_lowlevel.fall_detector``: pelvis height and
 tilt from the odometry, foot contact from the kinematics; thresholds are the ``fall_*``
@@ -76,6 +80,7 @@ from .lowlevel_parameters import controller_params, LOWLEVEL_PARAMETERS, lowleve
     LowLevelSettings
 from .lowlevel_status import diagnostics, status_message
 from .state_input import robot_state
+from .step_schedule import Latch, latch_for, LATCHED_COMMAND, PlannedStep
 from szn_description.robot_envelope import RobotEnvelope, resolve
 from szn_description.robot import RobotState
 
@@ -125,8 +130,10 @@ class LowLevelController(Node):
         self._joints: JointState | None = None
         self._odom: Odometry | None = None
         self._last_t = -math.inf
-        self._command: StepCommandMsg | None = None
-        self._command_received = -math.inf
+        self._planned: PlannedStep | None = None   # the newest accepted StepCommand
+        # the latch of the step whose swing foot is frozen: (step index, latch)
+        self._decision: tuple[int, Latch] | None = None
+        self._latch: Latch | None = None           # of the last tick
         self._last_msg: JointCommand | None = None
         self._held: RobotState | None = None     # the state held for the step's command
         self._wait_note = ''                      # status message after a wait gave up
@@ -202,8 +209,12 @@ class LowLevelController(Node):
             if self.core.walking and (note := step_mismatch(
                     int(msg.step_index), int(msg.stance_foot), msg.step_width,
                     self.core.step_index, self.core.stance, self.core.p.step_width)):
-                self.get_logger().warn(f'StepCommand {note}: executed within the envelope',
-                                       throttle_duration_sec=5.0)
+                late = int(msg.step_index) <= self.core.step_index
+                self.get_logger().warn(
+                    f'StepCommand {note}: ' + ('too late, not executed (its braking branch '
+                                               'is)' if late else 'executed within the '
+                                               'envelope if it is for the next step'),
+                    throttle_duration_sec=5.0)
         if self.gate is None:
             if accepted:
                 self._apply(msg, self._last_t)
@@ -217,10 +228,16 @@ class LowLevelController(Node):
             self._retry_held()          # a refused answer releases the hold as well
 
     def _apply(self, msg: StepCommandMsg, t: float) -> None:
-        """``msg`` is the newest command from robot time ``t`` on [s]."""
-        self._command = msg
-        # age is counted on the robot state's clock (simulation time in simulation)
-        self._command_received = t
+        """``msg`` is the newest command from robot time ``t`` on [s] (its age is counted
+        on the robot state's clock: simulation time in simulation)."""
+        self._planned, problem = PlannedStep.from_fields(
+            int(msg.step_index), msg.sagittal_velocity, msg.heading_change,
+            msg.lateral_velocity, msg.braking_sagittal_velocity, msg.braking_lateral_velocity,
+            msg.braking_heading_change, t)
+        if problem:
+            self.get_logger().warn(f'StepCommand for step {msg.step_index}: {problem}; a '
+                                   f'late step brings the robot to rest instead',
+                                   throttle_duration_sec=5.0)
 
     def _on_joints(self, msg: JointState) -> None:
         self._joints = msg
@@ -358,27 +375,47 @@ class LowLevelController(Node):
         self._last_msg = msg
 
     def _pending_command(self, now: float) -> StepCommand:
-        """The command to latch at the next touchdown, held to the envelope against the
-        one latched for the current step (checked every tick: the latched one changes at
-        each touchdown)."""
-        msg = self._command
-        if msg is None or now - self._command_received > self.command_timeout:
-            desired = StepCommand(0.0, 0.0, 0.0)    # no or stale command: step in place
+        """The command to latch at the next touchdown (:func:`latch_for`), held to the
+        envelope against the one latched for the current step (checked every tick: the
+        latched one changes at each touchdown). Until the swing foot's freeze phase the
+        answer for the next step may still come, and the foot follows the newest command
+        meanwhile; from the freeze on, the latch is decided for the step."""
+        step, planned = self.core.next_step_index, self._planned
+        if self.core.placement_frozen(now):
+            if self._decision is None or self._decision[0] != step:
+                self._decision = (step, latch_for(planned, step, now, self.command_timeout))
+            latch = self._decision[1]
         else:
-            desired = StepCommand(msg.sagittal_velocity, msg.heading_change,
-                                  msg.lateral_velocity)
-        held, notes = hold_to_envelope(self.envelope, desired, self.core.command)
-        # once per command (the ledger counts it; the status and /diagnostics keep it)
-        if report := self.ledger.held(now, notes):
-            self.get_logger().warn(f'{report} (the {self.envelope.name!r} envelope; '
-                                   f'{self.ledger.clamped} clamped so far)')
+            latch = latch_for(planned, step, now, self.command_timeout)
+            if latch.source != LATCHED_COMMAND and planned is not None and \
+                    planned.step_index == step - 1 and now - planned.received_at <= \
+                    self.command_timeout:
+                # the answer for this step is not in yet: meanwhile the newest command
+                latch = Latch(planned.command, LATCHED_COMMAND, '')
+        self._latch = latch
+        held, notes = hold_to_envelope(self.envelope, latch.command, self.core.command)
+        # once per command, once per stretch without one (the ledger counts them; the
+        # status and /diagnostics keep them)
+        if report := self.ledger.held(latch, notes):
+            if latch.source == LATCHED_COMMAND:
+                self.get_logger().warn(f'{report} (the {self.envelope.name!r} envelope; '
+                                       f'{self.ledger.clamped} clamped so far)')
+            else:
+                self.get_logger().warn(report)
         return held
 
     def _publish_touchdown(self, ev) -> None:
+        latch, latched = self._latch, self.core.command
+        if latch is not None:
+            self.ledger.latched(latch)
         lip = LipState(x=float(ev.com[0]), y=float(ev.com[1]),
                        sagittal_velocity=float(ev.velocity),
                        lateral_velocity=float(ev.lateral_velocity), heading=float(ev.heading),
-                       step_index=int(ev.step_index), stance_foot=int(ev.stance))
+                       step_index=int(ev.step_index), stance_foot=int(ev.stance),
+                       latched_source=latch.source if latch is not None else 0,
+                       latched_sagittal_velocity=float(latched.sagittal_velocity),
+                       latched_lateral_velocity=float(latched.lateral_velocity),
+                       latched_heading_change=float(latched.heading_change))
         lip.header.stamp = self._joints.header.stamp
         lip.header.frame_id = 'world'
         self.lip_pub.publish(lip)

@@ -17,7 +17,8 @@ STATE_WORDS = {LowLevelStatus.STATE_WALKING: 'walking', LowLevelStatus.STATE_FAL
                LowLevelStatus.STATE_NO_STATE: 'no robot state'}
 COMMAND_WORDS = {LowLevelStatus.COMMAND_NONE: 'none', LowLevelStatus.COMMAND_ACCEPTED: 'accepted',
                  LowLevelStatus.COMMAND_CLAMPED: 'clamped',
-                 LowLevelStatus.COMMAND_REFUSED: 'refused'}
+                 LowLevelStatus.COMMAND_REFUSED: 'refused',
+                 LowLevelStatus.COMMAND_BRAKING: 'braking branch'}
 
 
 def diagnostics(status: LowLevelStatus, name: str, hardware_id: str,
@@ -28,7 +29,8 @@ def diagnostics(status: LowLevelStatus, name: str, hardware_id: str,
     if status.state == LowLevelStatus.STATE_FALLEN:
         level = DiagnosticStatus.ERROR
     elif status.state == LowLevelStatus.STATE_NO_STATE or sources or status.command in (
-            LowLevelStatus.COMMAND_CLAMPED, LowLevelStatus.COMMAND_REFUSED):
+            LowLevelStatus.COMMAND_CLAMPED, LowLevelStatus.COMMAND_REFUSED,
+            LowLevelStatus.COMMAND_BRAKING):
         level = DiagnosticStatus.WARN
     else:
         level = DiagnosticStatus.OK
@@ -37,6 +39,7 @@ def diagnostics(status: LowLevelStatus, name: str, hardware_id: str,
               'base_height [m]': f'{status.base_height:.3f}', 'tilt [rad]': f'{status.tilt:.3f}',
               'clamped_commands': status.clamped_commands,
               'refused_commands': status.refused_commands,
+              'braking_steps': status.braking_steps,
               'foreign publishers': sources or 'none'}
     entry = DiagnosticStatus(level=level, name=name, hardware_id=hardware_id,
                              message=status.message or f'{state}, command {command}',
@@ -55,7 +58,8 @@ def status_message(state: int, ledger: CommandLedger, detector: FallDetector, st
     msg = LowLevelStatus(state=state, command=ledger.action, step_index=step_index,
                          base_height=obs.base_height if obs else math.nan,
                          tilt=obs.tilt if obs else math.nan,
-                         clamped_commands=ledger.clamped, refused_commands=ledger.refused)
+                         clamped_commands=ledger.clamped, refused_commands=ledger.refused,
+                         braking_steps=ledger.braking_steps)
     if state == LowLevelStatus.STATE_FALLEN:
         msg.message = (f'{detector.reason} at t = {detector.fall_time:.3f} s; '
                        f'joints damped, StepCommands refused')

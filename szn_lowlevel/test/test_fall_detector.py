@@ -5,10 +5,13 @@ import math
 import numpy as np
 import pytest
 
-from szn_lowlevel.command_ledger import (COMMAND_ACCEPTED, COMMAND_CLAMPED, COMMAND_NONE,
-                                         COMMAND_REFUSED, CommandLedger)
+from szn_lowlevel.command_ledger import (COMMAND_ACCEPTED, COMMAND_BRAKING, COMMAND_CLAMPED,
+                                         COMMAND_NONE, COMMAND_REFUSED, CommandLedger)
+from szn_lowlevel.controller import StepCommand
 from szn_lowlevel.fall_detector import (FallConfig, FallDetector, Observation,
                                         damping_targets, observe, tilt_of)
+from szn_lowlevel.step_schedule import (Latch, LATCHED_BRAKING, LATCHED_COMMAND, LATCHED_REST,
+                                        LATCHED_UNKNOWN)
 
 
 def _obs(t, height=0.88, tilt=0.0, feet=(0.0, 0.1)) -> Observation:
@@ -69,31 +72,38 @@ def test_damping_targets_have_no_torque_and_no_stiffness() -> None:
 
 def test_command_ledger_says_what_happened_to_the_newest_command() -> None:
     book = CommandLedger(timeout=1.0)
+    walk = Latch(StepCommand(0.4), LATCHED_COMMAND, '')
     assert book.action == COMMAND_NONE
     assert book.receive(0.0)
-    book.held(0.0, [])
+    book.held(walk, [])
     assert book.action == COMMAND_ACCEPTED and book.message == ''
     assert book.receive(0.1)
-    book.held(0.1, ['v 1.500 -> 0.200'])
-    book.held(0.2, ['v 1.500 -> 0.400'])
-    book.held(0.3, [])       # re-evaluated after a touchdown: still the clamped one
+    book.held(walk, ['v 1.500 -> 0.200'])
+    book.held(walk, ['v 1.500 -> 0.400'])
+    book.held(walk, [])       # re-evaluated after a touchdown: still the clamped one
     assert book.action == COMMAND_CLAMPED and book.clamped == 1
     assert 'v 1.500 -> 0.400' in book.message
     assert not book.receive(0.4, 'not finite (v nan)')
-    book.held(0.4, [])       # the previous command still walks; the newest was refused
+    book.held(walk, [])       # the previous command still walks; the newest was refused
     assert book.action == COMMAND_REFUSED and book.refused == 1
-    book.held(1.5, ['v 0.400 -> 0.200'])   # nothing new for longer than the timeout
-    assert book.action == COMMAND_NONE and 'braking' in book.message
+    # no command for the next step: a braking step, said in the status
+    book.held(Latch(StepCommand(0.2), LATCHED_BRAKING, 'no StepCommand for step 4: braking '
+                    'branch step 1 of 2'), [])
+    assert book.action == COMMAND_BRAKING and 'braking' in book.message
     book.receive(2.0)
     book.fall(2.0, 'fall detected: x')
     assert book.action == COMMAND_REFUSED and 'fall detected: x' in book.message
     assert not book.receive(2.1)
-    book.held(2.1, [])
+    book.held(walk, [])
     assert book.action == COMMAND_REFUSED and book.refused == 2
 
 
 def test_the_ledger_constants_are_the_message_constants() -> None:
     msg = pytest.importorskip('szn_msgs.msg')
     s = msg.LowLevelStatus
-    assert (COMMAND_NONE, COMMAND_ACCEPTED, COMMAND_CLAMPED, COMMAND_REFUSED) == (
-        s.COMMAND_NONE, s.COMMAND_ACCEPTED, s.COMMAND_CLAMPED, s.COMMAND_REFUSED)
+    assert (COMMAND_NONE, COMMAND_ACCEPTED, COMMAND_CLAMPED, COMMAND_REFUSED,
+            COMMAND_BRAKING) == (s.COMMAND_NONE, s.COMMAND_ACCEPTED, s.COMMAND_CLAMPED,
+                                 s.COMMAND_REFUSED, s.COMMAND_BRAKING)
+    lip = msg.LipState
+    assert (LATCHED_UNKNOWN, LATCHED_COMMAND, LATCHED_BRAKING, LATCHED_REST) == (
+        lip.LATCHED_UNKNOWN, lip.LATCHED_COMMAND, lip.LATCHED_BRAKING, lip.LATCHED_REST)

@@ -212,7 +212,7 @@ def test_lockstep_waits_at_the_fixed_instant_for_the_touchdowns_command() -> Non
         td0 = robot.lips[0]
         t0 = td0.header.stamp.sec + 1e-9 * td0.header.stamp.nanosec
         # the answer comes early: kept until t0 + 0.05, used from then on
-        robot.command(sagittal_velocity=0.2, lip_state_stamp=td0.header.stamp)
+        robot.command(sagittal_velocity=0.2, lip_state_stamp=td0.header.stamp, step_index=1)
         while robot.t < t0 + 0.05 - 1e-6:
             assert _answer_time(robot, 5.0) is not None
             assert robot.ctl.core.pending.sagittal_velocity == 0.0, robot.t
@@ -227,11 +227,12 @@ def test_lockstep_waits_at_the_fixed_instant_for_the_touchdowns_command() -> Non
             assert _answer_time(robot, 5.0) is not None
         n, start = len(robot.commands), time.monotonic()
         assert _answer_time(robot, 0.2) is None
-        robot.command(sagittal_velocity=0.5, lip_state_stamp=td0.header.stamp)   # older
+        robot.command(sagittal_velocity=0.5, lip_state_stamp=td0.header.stamp,
+                      step_index=1)   # older
         assert _spin_answered(robot, n, time.monotonic(), 0.3) is None
         assert robot.ctl.core.pending.sagittal_velocity == pytest.approx(0.2)
         # ... until its own answer arrives
-        robot.command(sagittal_velocity=0.35, lip_state_stamp=td1.header.stamp)
+        robot.command(sagittal_velocity=0.35, lip_state_stamp=td1.header.stamp, step_index=2)
         assert _spin_answered(robot, n, time.monotonic(), 0.3) is not None
         assert time.monotonic() - start < 1.0          # released by the answer, not the limit
         assert robot.ctl.core.pending.sagittal_velocity == pytest.approx(0.35)
@@ -282,6 +283,40 @@ def test_a_robot_that_does_not_wait_switches_the_lockstep_wait_off() -> None:
         assert robot.ctl.gate is None
         while robot.t < t0 + 0.6:                           # step 1's instant passes too
             assert _answer_time(robot, 2.0) is not None
+        robot.close()
+    finally:
+        rclpy.try_shutdown(context=context)
+
+
+def test_a_late_planner_gets_its_braking_branch_walked_never_its_old_command() -> None:
+    """Issue 23 item 5: with no StepCommand for the next step the low level walks the
+    newest command's braking branch in order, then steps in place at rest; each LipState
+    says what was latched, the status says COMMAND_BRAKING (counted, /diagnostics WARN)."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        robot = _FakeRobot(context, f'/braking_test_{os.getpid()}',
+                           [Parameter('status_period', value=0.1)])
+        robot.run_until(lambda: robot.lips)               # step 0 starts
+        robot.command(sagittal_velocity=0.2, heading_change=0.1, step_index=1,
+                      braking_sagittal_velocity=[0.1, 0.0],
+                      braking_lateral_velocity=[0.0, 0.0],
+                      braking_heading_change=[0.0, 0.0])
+        robot.run_until(lambda: len(robot.lips) >= 5)
+        latched = [(m.step_index, m.latched_source, round(m.latched_sagittal_velocity, 6),
+                    round(m.latched_heading_change, 6)) for m in robot.lips[:5]]
+        assert latched == [(0, LipState.LATCHED_REST, 0.0, 0.0),
+                           (1, LipState.LATCHED_COMMAND, 0.2, 0.1),
+                           (2, LipState.LATCHED_BRAKING, 0.1, 0.0),
+                           (3, LipState.LATCHED_BRAKING, 0.0, 0.0),
+                           (4, LipState.LATCHED_REST, 0.0, 0.0)], latched
+        braking = [s for s in robot.status if s.command == LowLevelStatus.COMMAND_BRAKING]
+        assert braking and 'no StepCommand for step 2' in braking[0].message
+        assert 'braking branch step 1 of 2' in braking[0].message
+        assert robot.status[-1].braking_steps == 2
+        assert 'braking branch walked' in robot.status[-1].message
+        assert any(d.status[0].level == DiagnosticStatus.WARN and 'braking branch' in
+                   d.status[0].message for d in robot.diags)
         robot.close()
     finally:
         rclpy.try_shutdown(context=context)

@@ -307,6 +307,17 @@ def _lateral_range(p: LipParams, vl, v_next, xp=None,
                        window.lateral if window is not None else None)
 
 
+def axis_range(p: LipParams, v, lateral: bool, xp=None):
+    """(lo, hi) of u_f (``lateral`` False) or u_l for a step starting at velocity v on
+    that axis, each axis on its own. The lateral range takes the |vl| bound of a robot at
+    rest, the widest: the braking branch, its caller, only ever lowers |vl|, so of the
+    lateral bounds only the change per step and the step's offset bind there."""
+    if not lateral:
+        return _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds,
+                           p.foot_bounds, xp)
+    return _lateral_range(p, v, 0.0, xp)
+
+
 def control_ranges(p: LipParams, v, vl=0.0, xp=None, window: FirstStepWindow | None = None):
     """((u_f lo, hi), (u_l lo, hi)) inside the bounds for a step starting at (v, vl)
     (floats, or arrays with ``xp`` = numpy), ending inside ``window`` when given (the

@@ -20,6 +20,17 @@ from .networks import szn
 from .perception_health import PerceptionReport
 
 
+def latched_of(lip: LipState) -> tuple[float, float, float] | None:
+    """What the low level reports it latched for the step that starts at ``lip``: (v, vl,
+    dtheta) [m/s, rad], or None when it does not say (``LATCHED_UNKNOWN``, or a source
+    this planner does not know)."""
+    if lip.latched_source not in (LipState.LATCHED_COMMAND, LipState.LATCHED_BRAKING,
+                                  LipState.LATCHED_REST):
+        return None
+    return (lip.latched_sagittal_velocity, lip.latched_lateral_velocity,
+            lip.latched_heading_change)
+
+
 def touchdown_problem(lip: LipState, now_ns: int, max_lead: float) -> str:
     """Why a touchdown cannot be planned from ('' it can): a non-finite state, or a stamp
     more than ``max_lead`` [s] ahead of the node's clock ``now_ns`` (0: no clock yet, not

@@ -56,7 +56,7 @@ from .lip import LipParams
 from .mpc.budget import SolveBudgets
 from .mpc.scene import EgoState, Plan
 from .mpc_messages import footstep_plan, nearest_predictions, pedestrians_of, \
-    perception_report, touchdown_problem
+    latched_of, perception_report, touchdown_problem
 from .pipeline import load_planner, loop_settings, LoopSettings, MPC_PARAMETERS, \
     reconfigure, robot_lip, step_loop
 from .plan_markers import plan_markers
@@ -111,9 +111,10 @@ class MpcNode(Node):
             SourcedSubscription(self, ifc.PEDESTRIAN_PREDICTIONS, self._on_prediction,
                                 values['prediction_node']),
             SourcedSubscription(self, ifc.LOWLEVEL_STATUS, self._on_lowlevel, lowlevel)]
-        if mode == 'coupled':
-            self.sources.append(SourcedSubscription(
-                self, ifc.PEDESTRIAN_TRACKS, self._on_tracks, values['tracker_node']))
+        # the tracks' histories: PPN's input in the coupled mode, and in every mode the
+        # positions now and the non-reactive sets of the braking branch
+        self.sources.append(SourcedSubscription(
+            self, ifc.PEDESTRIAN_TRACKS, self._on_tracks, values['tracker_node']))
         self.pub_diag = publisher(self, ifc.DIAGNOSTICS)
         subscription(self, ifc.DIAGNOSTICS, self._on_diagnostics)
         # after a fall no touchdowns come: the fallen status is repeated once a step
@@ -307,7 +308,8 @@ class MpcNode(Node):
                                   'nor STANCE_RIGHT (1)')
             stance = LipState.STANCE_LEFT
         td = Touchdown(EgoState(lip.x, lip.y, lip.sagittal_velocity, lip.heading,
-                                lip.lateral_velocity), int(lip.step_index), stance)
+                                lip.lateral_velocity), int(lip.step_index), stance,
+                       latched_of(lip))
         peds, report, left_out = None, None, 0
         if not invalid and self.loop.goal is not None:
             try:
@@ -373,7 +375,10 @@ class MpcNode(Node):
                           lateral_velocity=command.lateral_velocity,
                           heading_change=command.heading_change, step_duration=T,
                           step_width=self.step_width, stance_foot=command.stance,
-                          lip_state_stamp=lip.header.stamp)
+                          lip_state_stamp=lip.header.stamp,
+                          braking_sagittal_velocity=[b[0] for b in command.braking],
+                          braking_lateral_velocity=[b[1] for b in command.braking],
+                          braking_heading_change=[b[2] for b in command.braking])
         cmd.header.stamp, cmd.header.frame_id = now, self.frame_id
         if prediction is not None:
             cmd.detection_stamp = prediction.latest_detection_stamp

@@ -29,6 +29,7 @@ from szn_util.stance import other
 
 from .lip import clip_step, FirstStepWindow, foot_for_velocity, LipParams, step as lip_step
 from .mpc.budget import SolveBudget
+from .mpc.braking import attach_branch, brake
 from .mpc.planner import StepPlanner
 from .mpc.scene import EgoState, Pedestrians, Plan, STATUS_INVALID_INPUT, STATUS_NO_GOAL
 from .perception_health import PerceptionHealth, PerceptionLimits, PerceptionMonitor, \
@@ -46,6 +47,10 @@ class Touchdown:
     state: EgoState            # achieved x_q
     step_index: int            # q, the step that starts here
     stance: int                # stance foot of step q (szn_util.stance LEFT / RIGHT)
+    # what the low level latched for step q as it reports it (v, vl, dtheta) [m/s, rad]:
+    # its own answer, a braking step or a stand-still; None: not reported (this loop's
+    # memory of what it sent is used)
+    latched: tuple[float, float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -58,6 +63,9 @@ class Command:
     lateral_velocity: float
     heading_change: float
     stance: int                # stance foot of the step (szn_util.stance LEFT / RIGHT)
+    # the braking branch after this step (mpc.braking): (v, vl, dtheta) of each step until
+    # at rest, defined as the three fields above are for this step
+    braking: tuple[tuple[float, float, float], ...] = ()
 
     def control(self, lip: LipParams, v: float, vl: float) -> np.ndarray:
         """The LIP control (u_f, u_dtheta, u_l) that executes this command from a step
@@ -78,6 +86,16 @@ class Command:
 class StepResult:
     command: Command
     plan: Plan
+
+
+def braking_steps(lip: LipParams, v: float, vl: float) -> tuple[tuple[float, float, float], ...]:
+    """The braking branch after a step commanded to end at (v, vl) [m/s]: (v, vl, dtheta)
+    of each braking step until at rest (:func:`.mpc.braking.brake`, the branch the plan's
+    rows and check hold; from the command as sent, so that the low level's guard, which
+    bounds each step's change against the step before, passes the branch as it is)."""
+    b = brake(lip, [v], [vl])
+    steps = int(b.steps[0])
+    return tuple((float(a), float(c), 0.0) for a, c in b.velocities[0, 1:steps + 1])
 
 
 class StepLoop:
@@ -115,9 +133,14 @@ class StepLoop:
         end after the command the low level executes before it (None: not known)."""
         if not self.delay_compensation:
             return td.state, td.step_index, td.stance, None
-        sent = self.latched_before(td.step_index + 1)
+        if td.latched is not None and all(math.isfinite(c) for c in td.latched):
+            # what the robot walks, as it says: a late answer of ours was not latched
+            sent = Command(td.step_index, td.latched[0], td.latched[1], td.latched[2],
+                           td.stance)
+        else:
+            sent = self.latched_before(td.step_index + 1)
         if sent is None:
-            # no command for this step: the low level steps in place
+            # no command for this step: the low level walks the last one's braking branch
             sent = self._in_place(td.step_index, td.stance)
         lip = self.planner.cfg.lip
         # the guard holds the outgoing command's speed changes against the latched one,
@@ -133,17 +156,15 @@ class StepLoop:
         return EgoState(*(float(c) for c in x1)), td.step_index + 1, other(td.stance), window
 
     def _in_place(self, step_index: int, stance: int) -> Command:
-        """The command the low level latches for ``step_index`` when none came for it: a
-        stop, held by its guard against the one before (from the last command this loop
-        sent, one step in place after another; a stand-still if it sent none)."""
+        """The command the low level latches for ``step_index`` when none came for it: the
+        next step of the braking branch of the last command this loop sent (at rest once
+        the branch is walked; a stand-still if it sent none)."""
         last = self.last_command
         if last is None or last.step_index >= step_index:
             return Command(step_index, 0.0, 0.0, 0.0, stance)
-        envelope = self.planner.cfg.lip.robot_envelope
-        v, vl = last.sagittal_velocity, last.lateral_velocity
-        for _ in range(min(step_index - last.step_index, 100)):
-            (v, _, vl), _ = envelope.clamp(0.0, 0.0, 0.0, last_sagittal=v, last_lateral=vl)
-        return Command(step_index, v, vl, 0.0, stance)
+        i = step_index - last.step_index - 1
+        v, vl, turn = last.braking[i] if i < len(last.braking) else (0.0, 0.0, 0.0)
+        return Command(step_index, v, vl, turn, stance)
 
     def latched_before(self, step_index: int) -> Command | None:
         """The command this loop sent for the step before ``step_index``, which the low
@@ -210,7 +231,8 @@ class StepLoop:
             if notes and moved > GUARD_ROUNDING:
                 plan.message = (plan.message + '; ' if plan.message else '') + \
                     "command held to the guard's bounds: " + ', '.join(notes)
-        command = Command(step_index, v, vl, turn, stance)
+        command = Command(step_index, v, vl, turn, stance,
+                          braking_steps(self.planner.cfg.lip, v, vl))
         self.last_command = command
         self._plan, self._plan_first_step = plan, step_index
         return StepResult(command, plan)
@@ -245,6 +267,7 @@ class StepLoop:
                                           '; the capped plan failed the check: stop' + detail,
                                           window)
         capped.status, capped.message = STATUS_PERCEPTION_STALE, health.message + detail
+        attach_branch(self.planner.cfg.lip, capped)     # the branch of the capped step
         self.planner.previous = capped         # the warm start of the next solve: what ran
         return capped
 

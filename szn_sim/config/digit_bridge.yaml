@@ -2,6 +2,8 @@
 /**/digit_bridge:  # any namespace (-r __ns:=/robot1); a bare node-name key would be skipped there
   ros__parameters:
     mode: lockstep              # 'lockstep' (deterministic) or 'realtime'
+    real_time_factor: 1.0       # realtime: simulated seconds per wall second (< 1: a slower world that still does not wait) [-]
+    realtime_wait_for_controller: true  # realtime: the world starts at the first joint command (a robot on its gantry)
     publish_rate: 500.0         # state publication / control rate [Hz]
     command_timeout: 0.05       # older joint commands -> joint damping only [s]
     stale_damping: 5.0          # joint damping for stale commands [N m s/rad]

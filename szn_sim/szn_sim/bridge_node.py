@@ -11,7 +11,9 @@ base_link), ``robot/imu`` (sensor_msgs/Imu), ``robot/{left,right}_foot/wrench``
 
 Modes: ``lockstep`` (deterministic: the state of tick k is published and the simulation
 advances only when the command answering it arrives; its stamp or tick must match) and
-``realtime`` (a wall-clock timer advances the simulation). Headless unless ``viewer``.
+``realtime`` (a wall-clock timer advances the simulation, ``real_time_factor`` simulated
+seconds per wall second: a world that does not wait, like a robot, slowed down where the
+computer cannot run the graph at the robot's pace). Headless unless ``viewer``.
 
 Fault injection (tests, launch files): ``sim/push`` (geometry_msgs/Vector3Stamped, an
 impulse [N s] in world axes on the pelvis, spread over 0.1 s) pushes the robot now; the
@@ -28,6 +30,7 @@ import time
 import numpy as np
 from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
+from rclpy.clock import Clock as RosClock, ClockType
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
@@ -47,6 +50,13 @@ from .digit_sim import DigitSim
 BRIDGE_PARAMETERS = (
     Param('mode', 'lockstep', "'lockstep' (deterministic) or 'realtime'",
           choices=('lockstep', 'realtime')),
+    Param('real_time_factor', 1.0, 'realtime mode: simulated seconds per wall second (below '
+          '1 where the computer cannot run the graph at full speed; the world still does '
+          'not wait) [-]', (0.01, 1.0)),
+    Param('realtime_wait_for_controller', True, 'realtime mode: hold the world at its first '
+          'instant (its state still published) until the first joint command arrives, as a '
+          'robot on its gantry waits for its controller; false: it runs (damped) from the '
+          'start'),
     Param('publish_rate', 500.0, 'state publication / control rate [Hz]', (1.0, 2000.0)),
     Param('command_timeout', 0.05, 'older commands (simulation time) are dropped for joint '
           'damping [s]', (1e-3, 60.0), live=True),
@@ -94,6 +104,7 @@ class DigitBridge(Node):
         model_path = v['model_path']
         self.viewer_on = v['viewer']
         self.publish_clock = v['publish_clock']
+        self.wait_for_controller = v['realtime_wait_for_controller']
         self._pushed = False             # the scheduled push happened
         self.sim = DigitSim(model_path or None)
         self.substeps = max(1, int(round(1.0 / (rate * self.sim.dt))))
@@ -124,9 +135,13 @@ class DigitBridge(Node):
             self.create_timer(0.05, self._lockstep_watchdog)
             self.publish_state()
         else:
-            self.create_timer(self.substeps * self.sim.dt, self._realtime_tick)
+            steady = RosClock(clock_type=ClockType.STEADY_TIME)
+            self.create_timer(self.substeps * self.sim.dt / v['real_time_factor'],
+                              self._realtime_tick, clock=steady)
+        pace = f', real-time factor {v["real_time_factor"]:g}' \
+            if self.mode == 'realtime' and v['real_time_factor'] != 1.0 else ''
         self.get_logger().info(f'{self.mode} mode, physics {1.0 / self.sim.dt:.0f} Hz, state '
-                               f'every {self.substeps} ticks')
+                               f'every {self.substeps} ticks{pace}')
 
     # the live parameters, as of the last physics step
     @property
@@ -202,7 +217,8 @@ class DigitBridge(Node):
             self.video.record(self.sim.data)
 
     def _realtime_tick(self) -> None:
-        self.advance()
+        if self.last_command_t > -np.inf or not self.wait_for_controller:
+            self.advance()
         self.publish_state()
 
     def _lockstep_watchdog(self) -> None:

@@ -72,24 +72,47 @@ def test_lockstep_waits_for_the_command_of_the_current_tick() -> None:
         rclpy.try_shutdown(context=context)
 
 
-def test_realtime_mode_advances_on_its_own_and_damps_without_commands() -> None:
+def _run_realtime(overrides: list, seconds: float, command=None) -> DigitBridge:
+    """A realtime bridge spun for ``seconds`` of wall time (``command``: a JointCommand
+    sent to it first); returned destroyed, its simulation state kept."""
     context = rclpy.Context()
     rclpy.init(context=context)
     try:
         bridge = DigitBridge(context=context, namespace=f'/bridge_rt_{os.getpid()}',
-                             parameter_overrides=[Parameter('mode', value='realtime')])
+                             parameter_overrides=[Parameter('mode', value='realtime'),
+                                                  *overrides])
+        if command is not None:
+            bridge._on_command(command)
         executor = rclpy.executors.SingleThreadedExecutor(context=context)
         executor.add_node(bridge)
-        t_end = time.monotonic() + 1.0
+        t_end = time.monotonic() + seconds
         while time.monotonic() < t_end:
             executor.spin_once(timeout_sec=0.01)
-        # rclpy timers cannot hold 500 Hz here, but the simulation must move
-        assert 0.05 < bridge.sim.data.time <= 1.1
-        assert all(bridge.sim.kp == 0.0) and all(bridge.sim.kd == bridge.damping)
         executor.shutdown()
         bridge.destroy_node()
+        return bridge
     finally:
         rclpy.try_shutdown(context=context)
+
+
+def test_realtime_mode_advances_on_its_own_and_damps_without_commands() -> None:
+    bridge = _run_realtime([Parameter('realtime_wait_for_controller', value=False)], 1.0)
+    # rclpy timers cannot hold 500 Hz here, but the simulation must move
+    assert 0.05 < bridge.sim.data.time <= 1.1
+    assert all(bridge.sim.kp == 0.0) and all(bridge.sim.kd == bridge.damping)
+
+
+def test_realtime_mode_waits_for_the_controller_and_runs_at_its_factor() -> None:
+    # by default the world holds its first instant until a joint command arrives (a
+    # robot on its gantry): without one it does not move
+    assert _run_realtime([], 0.5).sim.data.time == 0.0
+    # with one it runs, at most real_time_factor simulated seconds per wall second
+    names = list(JOINT_NAMES)
+    zeros = [0.0] * len(names)
+    hold = JointCommand(name=names, effort=zeros, position=zeros, velocity=zeros, kp=zeros,
+                        kd=[5.0] * len(names))
+    bridge = _run_realtime([Parameter('real_time_factor', value=0.2)], 1.0, hold)
+    assert 0.02 < bridge.sim.data.time <= 0.2 + 0.01
 
 
 def test_a_scheduled_push_is_applied_once_at_its_time() -> None:

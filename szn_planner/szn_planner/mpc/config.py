@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from szn_util.parameters import param, validate
 
 from ..lip import LipParams
+from ..nonreactive import NonReactiveSets, SHIPPED as SHIPPED_NONREACTIVE
 from .qp import check_qp_solver
 
 MODES = ('decoupled', 'coupled', 'dcbf')
@@ -137,6 +138,24 @@ class MpcConfig:
     route_hysteresis: float = 0.25
     present_approach_speed: float = param(0.05, '... faster than this, on average over the '
                                           'step [m/s]', (0.0, 2.0), live=True)
+    # the braking branch (mpc.braking) as a hard condition: every first step must leave a
+    # stop, as hard as the envelope allows, that keeps safety_distance from every
+    # pedestrian's non-reactive set until the robot is at rest; a hard row in every mode.
+    # Off by default: with today's envelope (a stop takes 4 steps) it raised the at-fault
+    # share of the invisible crowd instead of lowering it (docs/results.md, "The braking
+    # branch"). The branch itself is computed and sent with every command either way: the
+    # low level walks it when the next command is late
+    braking: bool = param(False, 'hard braking branch: the first step must leave a stop '
+                          "(the envelope's hardest braking) clear of every pedestrian's "
+                          'non-reactive set until at rest', live=True)
+    # a branch point counts only where the robot moves toward the set's center faster
+    # than this: the robot's own approach that makes an intrusion its fault (issue 22's
+    # at-fault definition, szn_bench.safety.FAULT_SPEED); a person who walks into a robot
+    # at rest or walking away is not an intrusion the robot moved into. 0 (any approach)
+    # kept the robot from walking past a standing group within 2 m [m/s]
+    braking_fault_speed: float = 0.1
+    # where pedestrians who ignore the robot go (szn_planner.nonreactive, ETH/UCY-calibrated)
+    nonreactive: NonReactiveSets = SHIPPED_NONREACTIVE
 
     def __post_init__(self) -> None:
         validate(self)              # the parameters' ranges and choices, declared above

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..lip import feasible_controls, FirstStepWindow, rollout, toward_goal_controls
 from .budget import SolveBudget
+from .braking import attach_branch
 from .check import Verification, verify
 from .config import MpcConfig
 from .constraint_sets import StepProblem
@@ -234,6 +235,7 @@ class StepPlanner:
         return plan
 
     def _finish(self, plan: Plan, t0: float, keep: bool = True) -> Plan:
+        attach_branch(self.cfg.lip, plan)
         plan.solve_time = time.perf_counter() - t0
         self.previous = plan if keep else None
         return plan

@@ -1,0 +1,90 @@
+"""Which step command the low level latches at a touchdown (ROS-free).
+
+Each ``szn_msgs/StepCommand`` is for one step (``step_index``) and carries the braking
+branch of the solve behind it (``braking_*``: the steps after it that bring the robot to
+rest as hard as the envelope allows, checked by the planner like the plan itself). At the
+touchdown that starts step s the low level latches:
+
+- the newest command, when it is for step s (the planner answered in time);
+- otherwise, when the newest command is for an earlier step q (the answer for s is late,
+  or the planner is stopped or dead: a robot does not wait for it), step s - q - 1 of
+  that command's braking branch, and once the branch is walked, a step in place at rest.
+  The newest command itself is never walked again: its step is over, and a repeat would
+  walk on at speed along a plan made for another state;
+- a step in place at rest when there is no command, the newest is for a later step (a
+  low level restarted under a running planner) or it is older than ``command_timeout``
+  on the robot clock without a branch step left.
+
+A command that arrives after its touchdown is therefore not executed; the planner's next
+answer, planned from the touchdown that reports what was latched
+(``szn_msgs/LipState.latched_*``), takes over at the step it is for. Everything latched
+still goes through the envelope's clamp (the node's guard).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .controller import StepCommand
+
+# what was latched (szn_msgs/LipState LATCHED_*; a test keeps them equal)
+LATCHED_UNKNOWN, LATCHED_COMMAND, LATCHED_BRAKING, LATCHED_REST = 0, 1, 2, 3
+REST = StepCommand(0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class PlannedStep:
+    """The newest accepted StepCommand as the low level keeps it."""
+
+    step_index: int                       # the step it is for
+    command: StepCommand
+    braking: tuple[StepCommand, ...]      # its branch: steps step_index + 1, + 2, ...
+    received_at: float                    # robot-clock time it arrived [s]
+
+    @classmethod
+    def from_fields(cls, step_index: int, v: float, dtheta: float, vl: float,
+                    braking_v, braking_vl, braking_dtheta,
+                    received_at: float) -> tuple['PlannedStep', str]:
+        """From a message's fields; returns it and why its branch was dropped ('' when
+        it was kept): arrays of different lengths or with a non-finite value, where a
+        late step brings the robot to rest at once (through the envelope's clamp)."""
+        arrays = (list(braking_v), list(braking_vl), list(braking_dtheta))
+        problem = ''
+        if len({len(a) for a in arrays}) != 1:
+            problem = (f'braking branch arrays of different lengths '
+                       f'({", ".join(str(len(a)) for a in arrays)})')
+        elif not all(math.isfinite(x) for a in arrays for x in a):
+            problem = 'braking branch not finite'
+        branch = () if problem else tuple(
+            StepCommand(a, c, b) for a, b, c in zip(*arrays))
+        return cls(step_index, StepCommand(v, dtheta, vl), branch, received_at), problem
+
+
+@dataclass(frozen=True)
+class Latch:
+    """The command to latch for one step and where it comes from."""
+
+    command: StepCommand
+    source: int           # LATCHED_COMMAND, LATCHED_BRAKING or LATCHED_REST
+    message: str          # why it is not the planner's command ('' when it is)
+
+
+def latch_for(newest: PlannedStep | None, step: int, now: float, timeout: float) -> Latch:
+    """What to latch at the touchdown that starts ``step`` at robot time ``now`` [s]
+    (module docstring); ``timeout``: the command timeout [s]."""
+    if newest is None:
+        return Latch(REST, LATCHED_REST, 'no StepCommand yet: stepping in place')
+    if newest.step_index > step:
+        return Latch(REST, LATCHED_REST,
+                     f'the newest StepCommand is for step {newest.step_index}, the next step '
+                     f'is {step}: stepping in place')
+    fresh = now - newest.received_at <= timeout
+    if newest.step_index == step and fresh:
+        return Latch(newest.command, LATCHED_COMMAND, '')
+    i = max(step - newest.step_index - 1, 0)
+    why = (f'no StepCommand for step {step} (the newest is for step {newest.step_index}'
+           + ('' if fresh else f', {now - newest.received_at:.2f} s old') + ')')
+    if i < len(newest.braking):
+        return Latch(newest.braking[i], LATCHED_BRAKING,
+                     f'{why}: braking branch step {i + 1} of {len(newest.braking)}')
+    return Latch(REST, LATCHED_REST, f'{why}: braking branch walked, stepping in place')
