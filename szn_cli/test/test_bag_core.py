@@ -3,6 +3,7 @@ reading (also by the plain mcap + mcap_ros2 libraries), the rosbag2 metadata rec
 damaged files, playback timing."""
 import os
 import sys
+from array import array
 from pathlib import Path
 
 import pytest
@@ -119,7 +120,9 @@ def _messages() -> list[tuple[str, object, int]]:
     """(topic, message, log time) of a small mixed recording."""
     out = []
     for k in range(4):
-        cmd = StepCommand(step_index=k, sagittal_velocity=0.1 * k, heading_change=-0.01 * k)
+        cmd = StepCommand(step_index=k, sagittal_velocity=0.1 * k, heading_change=-0.01 * k,
+                          braking_sagittal_velocity=[0.1 * j for j in range(k)],
+                          braking_lateral_velocity=[0.0] * k, braking_heading_change=[0.0] * k)
         out.append(('/szn/step_command', cmd, T0 + k * 400_000_000))
         out.append(('/chatter', String(data=f'step {k}'), T0 + k * 400_000_000 + 1_000))
     out.append(('/szn/lip_state', LipState(x=1.5, y=-2.0, step_index=9), T0 + 50))
@@ -145,6 +148,8 @@ def _assert_same(decoded: object, msg: object) -> None:
         want, got = getattr(msg, field), getattr(decoded, field)
         if hasattr(want, 'get_fields_and_field_types'):
             _assert_same(got, want)
+        elif isinstance(want, (array, list, tuple)):    # rclpy: array('d'); mcap_ros2: list
+            assert list(got) == list(want), field
         else:
             assert got == want, field
 
