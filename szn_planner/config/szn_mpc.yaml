@@ -27,7 +27,6 @@
     present_margin: 0.3         # people within d + this now are not approached in step 1 [m]
     present_approach_speed: 0.05  # ... faster than this [m/s]
     braking: false              # hard braking branch clear of the non-reactive sets (sent with every command either way)
-    nonreactive_steps: 0        # first steps clear of where people who ignore the robot go (0: off)
     check_midpoints: true       # collision rows also half way through each step
     restart_violation: .inf     # second SQP start also when inside a later set by more [m]
     max_iterations: 8           # SQP iterations per solve

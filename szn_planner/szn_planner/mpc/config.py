@@ -148,12 +148,6 @@ class MpcConfig:
     braking: bool = param(False, 'hard braking branch: the first step must leave a stop '
                           "(the envelope's hardest braking) clear of every pedestrian's "
                           'non-reactive set until at rest', live=True)
-    # the nominal plan's first steps against people who ignore the robot (mpc.nonreactive_rows:
-    # constant-velocity discs at 90 % coverage, wherever the robot walks toward them)
-    nonreactive_steps: int = param(0, 'the first this many planned steps keep '
-                                   'safety_distance from where each pedestrian goes who '
-                                   'ignores the robot, wherever the robot walks toward them; '
-                                   '0: off', (0, 8), live=True)
     # a branch point counts only where the robot moves toward the set's center faster
     # than this: the robot's own approach that makes an intrusion its fault (issue 22's
     # at-fault definition, szn_bench.safety.FAULT_SPEED); a person who walks into a robot

@@ -29,7 +29,6 @@ from .config import MpcConfig
 from .braking import BrakingRows
 from .context import SolveContext
 from .layout import ProblemLayout, SlackGroup
-from .nonreactive_rows import NonReactiveRows
 
 FD_STEP = 1e-6                      # forward-difference step [m, rad]
 Block = tuple[np.ndarray, np.ndarray, np.ndarray]    # (rows over z, lower, upper)
@@ -477,8 +476,7 @@ class StepProblem:
     stacks their QP rows, and the layout of z their slack groups give. This is where
     the mode picks the collision rows: SZN-MPC (decoupled, coupled) has ESN's reach rows
     and the zonotope avoidance rows, DCBF-MPC the barrier rows; every mode has the
-    present and the approach rows, the non-reactive rows (:mod:`.nonreactive_rows`) and
-    the braking branch (:mod:`.braking`)."""
+    present and the approach rows and the braking branch (:mod:`.braking`)."""
 
     def __init__(self, cfg: MpcConfig, esn=None, ppn=None) -> None:
         self.collision: ZonotopeAvoidRows | DcbfRows
@@ -491,6 +489,5 @@ class StepProblem:
             self.collision = ZonotopeAvoidRows(cfg, ppn, self.reach)
             sets = [self.reach, self.collision]
         self.braking = BrakingRows(cfg)
-        self.sets = sets + [PresentRows(cfg), ApproachRows(cfg, self.collision),
-                            NonReactiveRows(cfg, self.collision), self.braking]
+        self.sets = sets + [PresentRows(cfg), ApproachRows(cfg, self.collision), self.braking]
         self.layout = ProblemLayout(cfg, self.sets)
