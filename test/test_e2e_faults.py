@@ -96,15 +96,16 @@ class Graph:
 
     def _on_lip(self, msg) -> None:
         self.lips.append(msg)
-        self.send()
+        self.send(int(msg.step_index) + 1)
 
     def _on_odom(self, msg) -> None:
         self.odom = msg
 
-    def send(self) -> None:
-        """Publish the planner stand-in's command."""
-        self.cmd_pub.publish(self.step_msg(step_duration=0.4, step_width=0.4,
-                                           **self.command))
+    def send(self, step_index: int = 0) -> None:
+        """Publish the planner stand-in's command, for step ``step_index`` (the low level
+        walks a command only at the step it is for)."""
+        self.cmd_pub.publish(self.step_msg(step_index=step_index, step_duration=0.4,
+                                           step_width=0.4, **self.command))
 
     def sim_time(self) -> float:
         return _sec(self.odom.header.stamp) if self.odom is not None else 0.0
