@@ -80,7 +80,7 @@ from .lowlevel_parameters import controller_params, LOWLEVEL_PARAMETERS, lowleve
     LowLevelSettings
 from .lowlevel_status import diagnostics, status_message
 from .state_input import robot_state
-from .step_schedule import Latch, latch_for, LATCHED_COMMAND, PlannedStep
+from .step_schedule import LATCHED_COMMAND, PlannedStep, StepSchedule
 from szn_description.robot_envelope import RobotEnvelope, resolve
 from szn_description.robot import RobotState
 
@@ -130,10 +130,7 @@ class LowLevelController(Node):
         self._joints: JointState | None = None
         self._odom: Odometry | None = None
         self._last_t = -math.inf
-        self._planned: PlannedStep | None = None   # the newest accepted StepCommand
-        # the latch of the step whose swing foot is frozen: (step index, latch)
-        self._decision: tuple[int, Latch] | None = None
-        self._latch: Latch | None = None           # of the last tick
+        self.schedule = StepSchedule(self.settings.command_timeout)
         self._last_msg: JointCommand | None = None
         self._held: RobotState | None = None     # the state held for the step's command
         self._wait_note = ''                      # status message after a wait gave up
@@ -173,10 +170,6 @@ class LowLevelController(Node):
         return self.settings.fallen_damping
 
     @property
-    def command_timeout(self) -> float:
-        return self.settings.command_timeout
-
-    @property
     def state_timeout(self) -> float:
         return self.settings.state_timeout
 
@@ -187,6 +180,7 @@ class LowLevelController(Node):
             self.settings = change.built
             self.detector.config = self.settings.fall
             self.ledger.timeout = self.settings.command_timeout
+            self.schedule.timeout = self.settings.command_timeout
 
     # -- inputs -----------------------------------------------------------------------
     def _on_step_command(self, msg: StepCommandMsg) -> None:
@@ -206,15 +200,13 @@ class LowLevelController(Node):
                                        f'differs from this controller\'s '
                                        f'{self.core.p.step_duration} s',
                                        throttle_duration_sec=10.0)
-            if self.core.walking and (note := step_mismatch(
-                    int(msg.step_index), int(msg.stance_foot), msg.step_width,
-                    self.core.step_index, self.core.stance, self.core.p.step_width)):
-                late = int(msg.step_index) <= self.core.step_index
-                self.get_logger().warn(
-                    f'StepCommand {note}: ' + ('too late, not executed (its braking branch '
-                                               'is)' if late else 'executed within the '
-                                               'envelope if it is for the next step'),
-                    throttle_duration_sec=5.0)
+            if self.core.walking and int(msg.step_index) > self.core.step_index and (
+                    note := step_mismatch(int(msg.step_index), int(msg.stance_foot),
+                                          msg.step_width, self.core.step_index,
+                                          self.core.stance, self.core.p.step_width)):
+                self.get_logger().warn(f'StepCommand {note}: executed within the envelope '
+                                       f'at the step it is for',
+                                       throttle_duration_sec=5.0)
         if self.gate is None:
             if accepted:
                 self._apply(msg, self._last_t)
@@ -230,11 +222,16 @@ class LowLevelController(Node):
     def _apply(self, msg: StepCommandMsg, t: float) -> None:
         """``msg`` is the newest command from robot time ``t`` on [s] (its age is counted
         on the robot state's clock: simulation time in simulation)."""
-        self._planned, problem = PlannedStep.from_fields(
+        planned, problem = PlannedStep.from_fields(
             int(msg.step_index), msg.sagittal_velocity, msg.heading_change,
             msg.lateral_velocity, msg.braking_sagittal_velocity, msg.braking_lateral_velocity,
             msg.braking_heading_change, t)
-        if problem:
+        if not self.schedule.receive(planned):
+            self.get_logger().warn(
+                f'StepCommand for step {msg.step_index} came after that step\'s latch was '
+                f'decided (the freeze phase of the step before): too late, not executed; '
+                f'the braking branch being walked goes on', throttle_duration_sec=5.0)
+        elif problem:
             self.get_logger().warn(f'StepCommand for step {msg.step_index}: {problem}; a '
                                    f'late step brings the robot to rest instead',
                                    throttle_duration_sec=5.0)
@@ -296,8 +293,8 @@ class LowLevelController(Node):
             step = self.core.step_index
             self._wait_note = (
                 f'no StepCommand answering the touchdown of step {step} within '
-                f'{self.gate.wait_limit:g} s (wall): going on with the previous command '
-                f'(stepping in place after command_timeout); waiting again once a '
+                f'{self.gate.wait_limit:g} s (wall): going on without it (the newest '
+                f"command's braking branch, then at rest); waiting again once a "
                 f'StepCommand arrives')
             self.get_logger().warn(f'lockstep: {self._wait_note}')
             self._publish_status()
@@ -380,19 +377,8 @@ class LowLevelController(Node):
         latched one changes at each touchdown). Until the swing foot's freeze phase the
         answer for the next step may still come, and the foot follows the newest command
         meanwhile; from the freeze on, the latch is decided for the step."""
-        step, planned = self.core.next_step_index, self._planned
-        if self.core.placement_frozen(now):
-            if self._decision is None or self._decision[0] != step:
-                self._decision = (step, latch_for(planned, step, now, self.command_timeout))
-            latch = self._decision[1]
-        else:
-            latch = latch_for(planned, step, now, self.command_timeout)
-            if latch.source != LATCHED_COMMAND and planned is not None and \
-                    planned.step_index == step - 1 and now - planned.received_at <= \
-                    self.command_timeout:
-                # the answer for this step is not in yet: meanwhile the newest command
-                latch = Latch(planned.command, LATCHED_COMMAND, '')
-        self._latch = latch
+        latch = self.schedule.pending(self.core.next_step_index,
+                                      self.core.placement_frozen(now), now)
         held, notes = hold_to_envelope(self.envelope, latch.command, self.core.command)
         # once per command, once per stretch without one (the ledger counts them; the
         # status and /diagnostics keep them)
@@ -405,7 +391,7 @@ class LowLevelController(Node):
         return held
 
     def _publish_touchdown(self, ev) -> None:
-        latch, latched = self._latch, self.core.command
+        latch, latched = self.schedule.latch, self.core.command
         if latch is not None:
             self.ledger.latched(latch)
         lip = LipState(x=float(ev.com[0]), y=float(ev.com[1]),

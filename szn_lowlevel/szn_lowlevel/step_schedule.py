@@ -15,7 +15,8 @@ touchdown that starts step s the low level latches:
   low level restarted under a running planner) or it is older than ``command_timeout``
   on the robot clock without a branch step left.
 
-A command that arrives after its touchdown is therefore not executed; the planner's next
+A command that arrives after its step's latch was decided (the freeze phase of the step
+before) is not executed and does not restart the branch being walked; the planner's next
 answer, planned from the touchdown that reports what was latched
 (``szn_msgs/LipState.latched_*``), takes over at the step it is for. Everything latched
 still goes through the envelope's clamp (the node's guard).
@@ -88,3 +89,47 @@ def latch_for(newest: PlannedStep | None, step: int, now: float, timeout: float)
         return Latch(newest.braking[i], LATCHED_BRAKING,
                      f'{why}: braking branch step {i + 1} of {len(newest.braking)}')
     return Latch(REST, LATCHED_REST, f'{why}: braking branch walked, stepping in place')
+
+
+class StepSchedule:
+    """The newest accepted command and the latch of the coming step, tick by tick.
+
+    Until the swing foot's freeze phase the answer for the coming step may still come,
+    and meanwhile the foot follows the newest command when it is the one for the step
+    before (the normal wait for an answer); from the freeze on, :func:`latch_for` is
+    decided once for the step and kept, so an answer after the freeze does not move the
+    foot or change what is latched, and the branch being walked goes on (:meth:`receive`)."""
+
+    def __init__(self, timeout: float) -> None:
+        self.timeout = timeout                   # the command timeout [s]
+        self.newest: PlannedStep | None = None
+        self.latch: Latch | None = None          # of the last tick
+        self._decided: tuple[int, Latch] | None = None
+
+    def receive(self, planned: PlannedStep) -> bool:
+        """A finite command from the paired planner; returns whether it is kept. One for
+        a step whose latch is decided already is too late and dropped: its branch starts
+        from a step the robot does not walk, and a planner late at every step would
+        otherwise hold the robot at the branch's first speed instead of bringing it to
+        rest."""
+        if self._decided is not None and planned.step_index <= self._decided[0]:
+            return False
+        self.newest = planned
+        return True
+
+    def pending(self, step: int, frozen: bool, now: float) -> Latch:
+        """The latch for ``step`` at robot time ``now`` [s]; ``frozen``: whether the swing
+        foot's target is frozen (the decision is due)."""
+        newest = self.newest
+        if frozen:
+            if self._decided is None or self._decided[0] != step:
+                self._decided = (step, latch_for(newest, step, now, self.timeout))
+            latch = self._decided[1]
+        else:
+            latch = latch_for(newest, step, now, self.timeout)
+            if latch.source != LATCHED_COMMAND and newest is not None and \
+                    newest.step_index == step - 1 and \
+                    now - newest.received_at <= self.timeout:
+                latch = Latch(newest.command, LATCHED_COMMAND, '')
+        self.latch = latch
+        return latch

@@ -4,7 +4,7 @@ import math
 
 from szn_lowlevel.controller import StepCommand
 from szn_lowlevel.step_schedule import (latch_for, LATCHED_BRAKING, LATCHED_COMMAND,
-                                        LATCHED_REST, PlannedStep, REST)
+                                        LATCHED_REST, PlannedStep, REST, StepSchedule)
 
 BRANCH = ([0.5, 0.3, 0.1, 0.0], [0.05, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0])
 
@@ -48,3 +48,24 @@ def test_a_malformed_branch_is_dropped_and_a_late_step_rests() -> None:
         assert problem and p.braking == ()
         assert latch_for(p, 7, 0.1, 1.0).source == LATCHED_COMMAND
         assert latch_for(p, 8, 0.5, 1.0).command == REST
+
+
+def test_the_schedule_follows_the_newest_command_until_the_freeze_then_decides() -> None:
+    schedule = StepSchedule(timeout=1.0)
+    schedule.receive(planned(step=7, at=2.8))
+    # step 7 is walking; the answer for step 8 is not in yet: the foot follows step 7's
+    # command meanwhile, and at the freeze the branch is decided for step 8
+    assert schedule.pending(8, False, 2.9).command == StepCommand(0.7, 0.1, 0.08)
+    decided = schedule.pending(8, True, 3.12)
+    assert decided.source == LATCHED_BRAKING and decided.command.sagittal_velocity == 0.5
+    # an answer for step 8 after the freeze is too late: dropped, nothing changes for
+    # step 8, and step 9 walks on along step 7's branch (not the late answer's, which
+    # starts from a speed the robot never walked)
+    assert not schedule.receive(planned(step=8, at=3.15))
+    assert schedule.pending(8, True, 3.16) is decided and schedule.latch is decided
+    second = schedule.pending(9, True, 3.52)
+    assert second.source == LATCHED_BRAKING and second.command.sagittal_velocity == 0.3
+    # an answer in time (before the freeze) is latched
+    assert schedule.receive(planned(step=10, at=3.65))
+    assert schedule.pending(10, False, 3.66).source == LATCHED_COMMAND
+    assert schedule.pending(10, True, 3.92).source == LATCHED_COMMAND
