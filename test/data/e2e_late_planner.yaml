@@ -1,6 +1,7 @@
 # The paper-scene graph in a world that does not wait (issue 23 item 5): the bridge in
-# realtime mode, slowed to a quarter of real time so that this 2-core machine runs the
-# graph at the world's pace (the world still never waits for an answer), and one person
+# realtime mode, slowed to a quarter of real time: a steady pace this 2-core machine holds
+# under load (at 1.0 its 500 Hz timer does not keep up here, so the pace would follow the
+# load); the world still never waits for an answer. One person
 # walking straight at the robot who ignores it. test/test_e2e_late_planner.py stops the
 # planner (SIGSTOP) for 3 s of graph time while the person comes: the low level must
 # walk the braking branch of the last command, not that command again.
