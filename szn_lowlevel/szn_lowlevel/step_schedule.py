@@ -57,8 +57,12 @@ class PlannedStep:
         elif not all(math.isfinite(x) for a in arrays for x in a):
             problem = 'braking branch not finite'
         branch = () if problem else tuple(
-            StepCommand(a, c, b) for a, b, c in zip(*arrays))
+            StepCommand(bv, bdtheta, bvl) for bv, bvl, bdtheta in zip(*arrays))
         return cls(step_index, StepCommand(v, dtheta, vl), branch, received_at), problem
+
+    def fresh(self, now: float, timeout: float) -> bool:
+        """Whether it is at most ``timeout`` old at robot time ``now`` [s]."""
+        return now - self.received_at <= timeout
 
 
 @dataclass(frozen=True)
@@ -79,7 +83,7 @@ def latch_for(newest: PlannedStep | None, step: int, now: float, timeout: float)
         return Latch(REST, LATCHED_REST,
                      f'the newest StepCommand is for step {newest.step_index}, the next step '
                      f'is {step}: stepping in place')
-    fresh = now - newest.received_at <= timeout
+    fresh = newest.fresh(now, timeout)
     if newest.step_index == step and fresh:
         return Latch(newest.command, LATCHED_COMMAND, '')
     i = max(step - newest.step_index - 1, 0)
@@ -128,8 +132,7 @@ class StepSchedule:
         else:
             latch = latch_for(newest, step, now, self.timeout)
             if latch.source != LATCHED_COMMAND and newest is not None and \
-                    newest.step_index == step - 1 and \
-                    now - newest.received_at <= self.timeout:
+                    newest.step_index == step - 1 and newest.fresh(now, self.timeout):
                 latch = Latch(newest.command, LATCHED_COMMAND, '')
         self.latch = latch
         return latch
