@@ -73,17 +73,33 @@ def foot_offset(v: float, v_next: float, step_duration: float, com_height: float
     return (math.cosh(lT) * v - v_next) / (lam(com_height) * math.sinh(lT))
 
 
+def turned_start(lateral: float, sagittal: float, heading_change: float) -> float:
+    """The lateral velocity [m/s] at the start of a step in that step's frame, from the
+    touchdown velocities ``lateral`` and ``sagittal`` measured in the frame of the step
+    that ended there, which the heading then turned by ``heading_change`` [rad]: in a turn
+    the forward velocity has a component across the new heading, - v sin dtheta (0.18 m/s
+    at 0.7 m/s and 0.26 rad)."""
+    return lateral * math.cos(heading_change) - sagittal * math.sin(heading_change)
+
+
 def drift_spacing(vl_prev: float, vl: float, vl_next: float, step_duration: float,
-                  com_height: float) -> float:
+                  com_height: float, vl_landing: float | None = None) -> float:
     """How far [m] (to the left) a lateral drift moves the foot that lands at the end of a
     step beyond the periodic sway's spacing, when the touchdown velocities beyond the sway
     are ``vl_prev`` (start of the step), ``vl`` (its end) and ``vl_next`` (the end of the
     step the landing foot supports). The LIP is linear, so the drift superposes on the
     sway: the CoM moves k (vl_prev + vl) across during the step, and the landing foot's
     offset from the CoM differs from the stance foot's by the change of :func:`foot_offset`.
-    A steady drift vl gives 2 k vl: the spacing alternates W + 2 k vl and W - 2 k vl."""
+    A steady drift vl gives 2 k vl: the spacing alternates W + 2 k vl and W - 2 k vl.
+
+    In a turn the start velocities are the turned ones (:func:`turned_start`):
+    ``vl_prev`` the step's own, ``vl_landing`` (default ``vl``) the one the landing foot's
+    step starts with. A steady turn at speed is then a drift by itself: the forward
+    velocity's component across each new heading moves every foot outward by the same
+    amount, so the spacing alternates (+-0.032 m at 0.7 m/s and 0.26 rad per step)."""
     k = step_gain(step_duration, com_height)
-    return (k * (vl_prev + vl) + foot_offset(vl, vl_next, step_duration, com_height)
+    landing = vl if vl_landing is None else vl_landing
+    return (k * (vl_prev + vl) + foot_offset(landing, vl_next, step_duration, com_height)
             - foot_offset(vl_prev, vl, step_duration, com_height))
 
 

@@ -117,3 +117,52 @@ def test_drift_spacing_matches_a_lip_walk_with_sway_and_drift() -> None:
     k = alip.step_gain(T, H)
     assert alip.drift_spacing(0.3, 0.3, 0.3, T, H) == pytest.approx(2 * k * 0.3)
     assert k == pytest.approx(0.176, abs=1e-3)
+
+
+def _turning_lip_spacings(v: float, dtheta: float, steps: int, W: float = 0.4):
+    """Walk a 2-D LIP (unit mass) at ``v`` with the controller's placement rule in each
+    step's heading frame, turning ``dtheta`` per step; returns per landing foot its side,
+    and the spacing across the two feet's mean yaw (the walk test's ``step_width``)."""
+    from szn_lowlevel.controller import step_width
+    theta, stance = 0.0, LEFT
+    foot = np.zeros(2)
+    sway_l = alip.sway_velocity(W, T, H, stance=RIGHT)       # the step before ended right
+    com = foot + np.array([-alip.foot_offset(v, v, T, H), -W / 2])
+    vel = np.array([v, sway_l])
+    out = []
+    for _ in range(steps):
+        R = alip.heading_frame(theta)
+        x_end, L_end = alip.predict(R.T @ (com - foot), H * (R.T @ vel), T, 1.0, H)
+        com, vel = foot + R @ x_end, R @ (L_end / H)
+        # the heading turns at the touchdown; the landing foot is placed in the new frame
+        # from the momentum there, for v and the sway one step later (its own placement)
+        landing = other(stance)
+        R_new = alip.heading_frame(theta + dtheta)
+        L_new = H * (R_new.T @ vel)
+        L_des = np.array([H * v, alip.lateral_momentum(W, T, 1.0, H, stance=landing)])
+        new_foot = com - R_new @ alip.placement(L_new, L_des, T, 1.0, H)
+        out.append((landing, step_width(foot, theta, new_foot, theta + dtheta)))
+        foot, theta, stance = new_foot, theta + dtheta, landing
+    return out
+
+
+@pytest.mark.parametrize('v,dtheta', [(0.7, -0.26), (0.7, 0.26), (0.4, 0.2), (0.8, 0.26)])
+def test_turned_drift_spacing_explains_the_spacing_of_a_turn(v: float, dtheta: float) -> None:
+    """A steady turn alternates the spacing by itself: the forward velocity's component
+    across each new heading (``turned_start``) is a drift of every foot outward. The
+    drift spacing of the turned start velocities is a turning LIP's alternation of the
+    spacing (wide after one foot, narrow after the other) to within 10 %; what is left is
+    a common narrowing of a few millimetres, the one offset the width integrator learns."""
+    start = alip.turned_start(0.0, v, dtheta)
+    assert start == pytest.approx(-v * math.sin(dtheta))
+    drift = alip.drift_spacing(start, 0.0, 0.0, T, H, vl_landing=start)
+    assert abs(drift) == pytest.approx(alip.step_gain(T, H) * v * abs(math.sin(dtheta)),
+                                       rel=0.01)
+    walk = _turning_lip_spacings(v, dtheta, 12)[6:]
+    left = np.mean([w for side, w in walk if side == LEFT])
+    right = np.mean([w for side, w in walk if side == RIGHT])
+    assert 0.5 * (left - right) == pytest.approx(drift, rel=0.1)
+    assert abs(0.5 * (left + right) - 0.4) < 0.01
+    # straight, the turned start is the plain drift spacing
+    assert alip.drift_spacing(0.1, 0.2, 0.3, T, H, vl_landing=0.2) == pytest.approx(
+        alip.drift_spacing(0.1, 0.2, 0.3, T, H))

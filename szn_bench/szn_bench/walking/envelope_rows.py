@@ -4,8 +4,9 @@ schedule (:class:`Case`) walked in-process and judged against the walk test's ta
 
 A row passes when every walk-test target that describes the robot passes (falls, v rms,
 heading error, step duration, spacing, lateral error, torque saturation; the tick time and
-real-time factor measure the machine, not the robot; the lateral error against the LIP
-with the start velocity turned into the step's frame, ``lateral_error_rms_lip``) and, for
+real-time factor measure the machine, not the robot; the lateral error and the foot
+spacing against the LIP with the start velocity turned into the step's frame,
+``lateral_error_rms_lip`` and ``spacing_error_max_lip``) and, for
 the rows with jumps, the errors over the SETTLE_STEPS touchdowns after each jump (the ones
 the settled metrics leave out; the planner's model assumes each step reaches its command)
 stay within the same rms targets. Each row keeps the LIP quantities of its commands, dx =
@@ -29,12 +30,15 @@ JUMP_AT = 10                      # first jump of a *_change row [step]
 HOLD = 6                          # steps between jumps [-]
 # the metrics that describe the robot (not the machine running the simulation)
 ROBOT_TARGETS = tuple(k for k in TARGETS if k not in ('tick_median_ms', 'real_time_factor'))
-# the lateral displacement is judged against the LIP with the step's start velocity turned
-# into the step's frame: the robot's tracking, not the k v sin(dtheta) per step that a
-# step map without that turn leaves out (it alone exceeds 0.03 m above 0.65 m/s at 0.26 rad)
-JUDGED = {'lateral_error_rms': 'lateral_error_rms_lip'}
+# the lateral displacement and the foot spacing are judged against the LIP with the step's
+# start velocity turned into the step's frame: the robot's tracking, not the k v sin(dtheta)
+# per step that a step map without that turn leaves out (it alone exceeds 0.03 m above
+# 0.65 m/s at 0.26 rad, and alternates the spacing by +-0.032 m at 0.7 m/s)
+JUDGED = {'lateral_error_rms': 'lateral_error_rms_lip',
+          'spacing_error_max': 'spacing_error_max_lip'}
 KEPT = ('falls', 'velocity_rms', 'heading_error_max', 'step_duration_error_max',
-        'spacing_error_max', 'spacing_min', 'lateral_error_rms', 'lateral_error_rms_lip',
+        'spacing_error_max', 'spacing_error_max_lip', 'spacing_min', 'lateral_error_rms',
+        'lateral_error_rms_lip',
         'lateral_step_mean', 'saturation_fraction')
 
 

@@ -160,9 +160,8 @@ def lateral_steps(rec: Record, step_duration: float = 0.4,
         meas[i] = -math.sin(yaw) * d[0] + math.cos(yaw) * d[1]
         vl_q, vl_next = rec.lateral_velocity_cmd[i - 1], rec.lateral_velocity_cmd[i]
         model[i] = k * (vl_q + vl_next)
-        dth = rec.heading_change_cmd[i - 1]
-        turned[i] = k * (vl_q * math.cos(dth) - rec.velocity_cmd[i - 1] * math.sin(dth)
-                         + vl_next)
+        start = alip.turned_start(vl_q, rec.velocity_cmd[i - 1], rec.heading_change_cmd[i - 1])
+        turned[i] = k * (start + vl_next)
     return meas, model, turned
 
 
@@ -323,6 +322,16 @@ def metrics(rec: Record, step_duration: float = 0.4, step_width_target: float = 
         drift = np.array([alip.drift_spacing(vl[i - 1], vl[i], vl[i + 1], step_duration, 0.95)
                           for i in range(1, n)])
         target = step_width_target + np.where(feet[1:, 3] == LEFT, drift, -drift)
+        # the same with the start velocities turned into each step's frame: what the LIP
+        # implies in a turn, where the forward velocity across each new heading alternates
+        # the spacing by itself (as lateral_error_rms_lip does for the displacement)
+        v_cmd = np.append(a['velocity_cmd'], a['velocity_cmd'][-1])
+        dth = np.append(a['heading_change_cmd'], a['heading_change_cmd'][-1])
+        start = np.array([alip.turned_start(vl[i], v_cmd[i], dth[i]) for i in range(n + 1)])
+        drift_lip = np.array([alip.drift_spacing(start[i - 1], vl[i], vl[i + 1], step_duration,
+                                                 0.95, vl_landing=start[i])
+                              for i in range(1, n)])
+        target_lip = step_width_target + np.where(feet[1:, 3] == LEFT, drift_lip, -drift_lip)
         out['spacing_error_max_all'] = _max(np.abs(spacing - target)[SETTLE_STEPS:])
         # steady walking: as for v, not within SETTLE_STEPS of a speed change or a push
         out['spacing_min'] = (float(np.min(spacing[SETTLE_STEPS:]))
@@ -330,9 +339,11 @@ def metrics(rec: Record, step_duration: float = 0.4, step_width_target: float = 
         spacing, target = spacing[settled[1:]], target[settled[1:]]
         out['spacing_mean'] = float(np.mean(spacing)) if spacing.size else float('nan')
         out['spacing_error_max'] = _max(np.abs(spacing - target))
+        out['spacing_error_max_lip'] = _max(np.abs(spacing - target_lip[settled[1:]]))
     else:
         out['spacing_min'] = float('nan')
         out['spacing_mean'] = out['spacing_error_max'] = float('nan')
+        out['spacing_error_max_lip'] = float('nan')
         out['spacing_error_max_all'] = float('nan')
     out['saturation_fraction'] = rec.saturation_fraction
     ticks = np.asarray(rec.tick_s) * 1e3
