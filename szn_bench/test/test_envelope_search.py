@@ -192,6 +192,61 @@ def test_a_top_speed_that_cannot_side_step_at_its_corners_gives_way(monkeypatch)
     assert b['side'] == 0.15 and b['turn'] == 0.3
 
 
+def test_a_turn_whose_corners_cannot_side_step_is_lowered_before_the_speed(
+        monkeypatch) -> None:
+    # this robot turns 0.4 rad per step up to 0.9 m/s, but above 0.4 m/s it side-steps
+    # while turning only up to 0.3 rad: the top speed keeps 0.9 m/s, the heading bound
+    # comes down to 0.3 rad (not the speed down to 0.4 m/s, where 0.4 rad side-steps)
+    def passes(case) -> bool:
+        v = max(abs(case.velocity), abs(case.velocity_other or 0.0))
+        if abs(case.heading_change) > (0.4 if v <= 0.9 else 0.0) + 1e-9:
+            return False
+        if abs(case.lateral_step) > (0.25 if v <= 0.4 else 0.15) + 1e-9:
+            return False
+        if case.heading_change and case.lateral_step and v > 0.4:
+            return abs(case.heading_change) <= 0.3 + 1e-9
+        if case.velocity_other is not None or case.lateral_other is not None:
+            return abs(case.velocity - (case.velocity_other or case.velocity)) <= 0.2 + 1e-9
+        return -0.3 <= case.velocity <= 1.2
+    search = es.Search()
+
+    def run(case):
+        if case.name not in search.rows:
+            search.rows[case.name] = (case, {'pass': passes(case),
+                                             'lip': {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}})
+        return search.rows[case.name][1]['pass']
+    monkeypatch.setattr(search, 'run', run)
+    b = search.measure()
+    assert search.rows['v+0.90_turn+0.40'][1]['pass']
+    assert not search.rows['v+0.90_turn+0.40_side+0.05'][1]['pass']
+    assert b['v'][1] == 0.9 and b['turn'] == 0.3 and b['side'] == 0.15
+
+
+def test_caps_bound_the_search_and_are_written_into_its_source(monkeypatch) -> None:
+    robot = _FakeRobot()
+    caps = es.Caps.parse(['speed=0.5', 'turn=0.2', 'speed_change=0.15'])
+    search = es.Search(caps=caps)
+
+    def run(case):
+        if case.name not in search.rows:
+            search.rows[case.name] = (case, {'pass': robot.passes(case),
+                                             'lip': {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}})
+        return search.rows[case.name][1]['pass']
+    monkeypatch.setattr(search, 'run', run)
+    b = search.measure()
+    # uncapped this robot gives 0.9 m/s, 0.3 rad and 0.2 m/s per step (the test above)
+    assert b['v'][1] == 0.5 and b['turn'] == 0.2 and b['dv'] == 0.15
+    assert b['v_straight'] == 1.2                       # what it walks straight, measured
+    assert max(abs(c.heading_change) for c, _ in search.rows.values()) <= 0.2
+    assert caps.describe() == ('--envelope-cap speed=0.5 --envelope-cap turn=0.2 '
+                               '--envelope-cap speed_change=0.15')
+    assert es.Caps().describe() == ''
+    for bad, why in (('speed', 'NAME=VALUE'), ('top=1', 'NAME=VALUE'),
+                     ('turn=fast', 'not a number'), ('speed=-1', 'positive')):
+        with pytest.raises(ValueError, match=why):
+            es.Caps.parse([bad])
+
+
 def test_search_on_a_pool_records_the_rows_of_the_serial_search(monkeypatch) -> None:
     from concurrent.futures import ThreadPoolExecutor
 

@@ -24,3 +24,11 @@ def test_quick_walk_test_writes_json_and_plots(tmp_path, capsys) -> None:
 def test_unknown_condition_is_a_usage_error(capsys) -> None:
     assert main(['walk-test', '--conditions', 'nope', '--quiet']) == 2
     assert 'unknown condition' in capsys.readouterr().err
+
+
+def test_a_bad_envelope_cap_is_a_usage_error_before_any_row(tmp_path, capsys) -> None:
+    out = tmp_path / 'env.yaml'
+    assert main(['walk-test', '--envelope', str(out), '--envelope-cap', 'turn=wide',
+                 '--quiet']) == 2
+    assert "'turn=wide': 'wide' is not a number" in capsys.readouterr().err
+    assert not out.exists()

@@ -9,7 +9,9 @@ Each row is a short in-process walk (``benchmark.simulate``) of one command sche
   checked standing; then down the speeds from the straight-line top speed until one turns
   the paper's 15 degrees per step (:data:`TURN_FLOOR`) both ways: that is v_max (speed and
   turn trade off in a box, and a planner that cannot turn at its top speed is no use), and
-  the heading bound is what v_max turns;
+  the heading bound is what v_max turns, lowered toward 15 degrees where its corners
+  would side-step less than :data:`SIDE_FLOOR` (speed first, then the side step, then the
+  turn);
 - ``side``: a steady side step d per step (vl = d / (2 k)), both signs, up
   :data:`SIDE_STEPS` at 0.4 m/s and checked standing;
 - ``combo``: the corners: v_max with the side step, and the side step while turning (at
@@ -36,6 +38,7 @@ the measured values (CoM and feet) are kept per row in ``measured``.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass, fields
 from typing import Callable
 
 import numpy as np
@@ -60,6 +63,46 @@ SLOW_SPEED = 0.4                  # |v| up to which the wider slow side step hol
 SIDE_FLOOR = 0.1                  # the top speed's corners must side-step this much [m]
 
 
+@dataclass(frozen=True)
+class Caps:
+    """Upper ends of the ladders the search climbs (SI units; inf: none). The rows test
+    each bound and its corners, not every combination a planner sends at once: a box
+    measured to 0.8 m/s, 0.3 rad and 0.6 m/s per step passed every row, but the MuJoCo
+    robot fell in 3-5 of 10 invisible-crowd trials under the planner's turn reversals with
+    side steps at that speed (docs/results.md, the robot envelope), so the shipped file is
+    searched below caps the benchmark walks without a fall."""
+
+    speed: float = float('inf')           # top forward speed [m/s]
+    turn: float = float('inf')            # heading change per step [rad]
+    speed_change: float = float('inf')    # speed change per step [m/s]
+    side: float = float('inf')            # side step per step at the box's corners [m]
+    side_change: float = float('inf')     # lateral velocity change per step [m/s]
+
+    @classmethod
+    def parse(cls, items: list[str]) -> 'Caps':
+        """From ``NAME=VALUE`` strings (names: the fields); ValueError says what is
+        wrong."""
+        names = {f.name for f in fields(cls)}
+        values = {}
+        for item in items:
+            name, sep, value = item.partition('=')
+            if not sep or name not in names:
+                raise ValueError(f'{item!r}: expected NAME=VALUE with NAME one of '
+                                 f'{", ".join(sorted(names))}')
+            try:
+                values[name] = float(value)
+            except ValueError:
+                raise ValueError(f'{item!r}: {value!r} is not a number') from None
+            if not values[name] > 0:
+                raise ValueError(f'{item!r}: a cap must be positive')
+        return cls(**values)
+
+    def describe(self) -> str:
+        """The caps that are set, as the command line takes them ('' for none)."""
+        return ' '.join(f'--envelope-cap {f.name}={getattr(self, f.name):g}'
+                        for f in fields(self) if np.isfinite(getattr(self, f.name)))
+
+
 def walk_row(case: Case, on_step: Callable[[int], None] | None = None) -> dict:
     """Walk one row in this process and :func:`evaluate` it (``on_step(k)`` after each
     step k); the work item the search runs, in this process or on its pool's workers."""
@@ -76,8 +119,10 @@ class Search:
     in one process."""
 
     def __init__(self, steps: int = STEPS, on_row: Callable[[Case, dict], None] | None = None,
-                 on_steps: Callable[[int], None] | None = None, pool=None) -> None:
+                 on_steps: Callable[[int], None] | None = None, pool=None,
+                 caps: Caps = Caps()) -> None:
         self.steps = steps
+        self.caps = caps
         self.rows: dict[str, tuple[Case, dict]] = {}
         self.on_row = on_row
         self.on_steps = on_steps          # n more steps walked (of the rows recorded)
@@ -160,12 +205,14 @@ class Search:
     # -- the search -------------------------------------------------------------------
     def measure(self) -> dict:
         """Run the whole search; returns the envelope's bounds (SI units)."""
+        caps = self.caps
+        turns = tuple(x for x in TURNS if x <= caps.turn + 1e-9)
         v_straight = self.ladder(FORWARD, lambda v: [self.case('speed', v)])
         if v_straight is None:
             raise RuntimeError('the robot does not even step in place within the targets')
         v_lo = self.ladder(BACKWARD, lambda v: [self.case('speed', v)]) or 0.0
         # turns: the ladder at 0.4 m/s, then standing must turn as much (else descend there)
-        turn = self._both_signs(TURNS, lambda x, v: self.case('turn', v, x), TURN_SPEEDS)
+        turn = self._both_signs(turns, lambda x, v: self.case('turn', v, x), TURN_SPEEDS)
         # speed and turn trade off in a box: the top speed is the fastest (down from the
         # straight-line one) that still turns min(turn, 15 degrees) per step both ways, as
         # the paper's planner does; the heading bound is what that speed turns
@@ -173,17 +220,19 @@ class Search:
         measured_at = max(TURN_SPEEDS)              # where ``turn`` was measured
         turn_there = turn
         # side steps: the ladder at 0.4 m/s, standing as much; the corners shrink it below
-        side_alone = self._both_signs(SIDE_STEPS, lambda x, v: self.case('side', v, 0.0, x),
-                                      SIDE_SPEEDS)
+        side_alone = self._both_signs(tuple(x for x in SIDE_STEPS if x <= caps.side + 1e-9),
+                                      lambda x, v: self.case('side', v, 0.0, x), SIDE_SPEEDS)
         # a top speed whose corners (turning 15 degrees with a side step) allow less than
         # SIDE_FLOOR of side step is no use among people: the next slower one that turns
         side = 0.0
-        candidates = [x for x in SPEED_LADDER if measured_at < x <= v_straight + 1e-9]
+        candidates = [x for x in SPEED_LADDER
+                      if measured_at < x <= min(v_straight, caps.speed) + 1e-9]
         if floor == 0.0:
             candidates = []
         for i, v in enumerate(candidates + [None]):
             if v is None:                           # none faster: where the turn was measured
-                v_hi = v_straight if floor == 0.0 else min(v_straight, measured_at)
+                v_hi = (min(v_straight, caps.speed) if floor == 0.0
+                        else min(v_straight, measured_at, caps.speed))
                 turn = turn_there
             else:
                 # the turns of the faster rungs walk ahead on idle workers of a pool
@@ -192,24 +241,31 @@ class Search:
                 if not self._turns(v, floor):
                     continue
                 v_hi = v
-                turn = self.ladder([x for x in TURNS if floor - 1e-9 <= x <= turn_there + 1e-9],
+                turn = self.ladder([x for x in turns if floor - 1e-9 <= x <= turn_there + 1e-9],
                                    lambda x: [self.case('turn', v, x),
                                               self.case('turn', v, -x)]) or 0.0
+            # a turn above the floor is kept only where its corners still side-step
+            # SIDE_FLOOR: speed first, then the side step, then the turn beyond 15 degrees
             side = self._corners(v_hi, turn, side_alone)
+            while side < min(SIDE_FLOOR, side_alone) - 1e-9 and turn > floor + 1e-9:
+                turn = max(_notch_down(turns, turn), floor)
+                side = self._corners(v_hi, turn, side_alone)
             if side >= min(SIDE_FLOOR, side_alone) - 1e-9:
                 break
         v_lo = self._backward_corners(v_lo, turn, side)
         vl = side / (2.0 * lateral_gain())
         # one-step changes at the final bounds: start / stop, top-speed and top-backward-
         # speed changes of the speed; start / stop and reversals of the side step
-        dv = self.ladder([x for x in SPEED_CHANGES if x <= v_hi + 1e-9], lambda x: [
+        dv_ladder = [x for x in SPEED_CHANGES if x <= min(v_hi, caps.speed_change) + 1e-9]
+        dv = self.ladder(dv_ladder, lambda x: [
             self.case('speed_change', x, v_other=0.0),
             self.case('speed_change', v_hi, v_other=round(v_hi - x, 3))]
             + ([self.case('speed_change', v_lo, v_other=round(v_lo + x, 3))]
                if v_lo < 0 else [])) or 0.0
         dvl = 0.0
         if side > 0:
-            dvl = self.ladder([x for x in SIDE_CHANGES if x <= 2 * vl + 1e-9],
+            dvl = self.ladder([x for x in SIDE_CHANGES
+                               if x <= min(2 * vl, caps.side_change) + 1e-9],
                               lambda x: self._side_changes(x, side, v_hi, turn)) or 0.0
         slow = self._slow_side(side, turn, v_lo, v_hi, dvl) if side > 0 else 0.0
         return {'v': (v_lo, v_hi), 'v_straight': v_straight, 'dv': dv, 'turn': turn,
@@ -327,8 +383,9 @@ class Search:
             measured={'steps_per_row': self.steps,
                       'criteria': 'every robot target of the walk test (' + ', '.join(
                           f'{key} {TARGETS[key][0]} {TARGETS[key][1]}'
-                          for key in ROBOT_TARGETS) + '; lateral_error_rms judged as '
-                      'lateral_error_rms_lip, the LIP with the start velocity turned into '
+                          for key in ROBOT_TARGETS) + '; lateral_error_rms and '
+                      'spacing_error_max judged as lateral_error_rms_lip and '
+                      'spacing_error_max_lip, the LIP with the start velocity turned into '
                       f'the step frame); rows with jumps: v rms and '
                       f'lateral rms also over the {SETTLE_STEPS} touchdowns after each jump',
                       'rows': rows},

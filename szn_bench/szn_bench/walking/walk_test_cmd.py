@@ -35,6 +35,7 @@ COLUMNS = (('falls', 'falls', '{:d}'), ('v rms', 'velocity_rms', '{:.3f}'),
            ('hdg max', 'heading_error_max', '{:.3f}'),
            ('dT max', 'step_duration_error_max', '{:.3f}'),
            ('width', 'spacing_mean', '{:.3f}'), ('width err', 'spacing_error_max', '{:.3f}'),
+           ('w err lip', 'spacing_error_max_lip', '{:.3f}'),
            ('dy', 'lateral_step_mean', '{:+.3f}'), ('dy rms', 'lateral_error_rms', '{:.3f}'),
            ('dy lip', 'lateral_error_rms_lip', '{:.3f}'),
            ('sat', 'saturation_fraction', '{:.3f}'), ('tick ms', 'tick_median_ms', '{:.2f}'),
@@ -70,6 +71,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='steps per envelope row (default 36)')
     parser.add_argument('--envelope-name', default='mujoco_digit_like',
                         help='the name written into the envelope file')
+    parser.add_argument('--envelope-cap', action='append', default=[], metavar='NAME=VALUE',
+                        help='an upper end for the search (speed [m/s], turn [rad per step], '
+                        'speed_change [m/s per step], side [m per step], side_change '
+                        '[m/s per step]; repeatable): the shipped file is searched below '
+                        'the bounds the MuJoCo benchmark walks without a fall')
     parser.add_argument('--envelope-resume', type=Path, default=None, metavar='EARLIER.yaml',
                         help='reuse the rows of an earlier envelope file (walked by the same '
                         'controller code with as many steps per row) instead of walking them '
@@ -126,7 +132,12 @@ def _search(args: argparse.Namespace, steps: int, pool) -> int:
     """The envelope search (on ``pool``'s workers, or in this process for None)."""
     from tqdm import tqdm
 
-    from .envelope_search import Search
+    from .envelope_search import Caps, Search
+    try:
+        caps = Caps.parse(args.envelope_cap)
+    except ValueError as exc:
+        print(f'szn walk-test: --envelope-cap {exc}', file=sys.stderr)
+        return 2
     expected_rows = 100                # about what the search runs (103 here); grows if needed
     with tqdm(total=expected_rows * steps, unit='step', disable=args.quiet,
               file=sys.stderr) as bar:
@@ -148,7 +159,7 @@ def _search(args: argparse.Namespace, steps: int, pool) -> int:
                        f'{"pass" if row["pass"] else "MISS " + ",".join(row["failed"])}',
                        file=sys.stderr)
 
-        search = Search(steps, on_row=on_row, on_steps=on_steps, pool=pool)
+        search = Search(steps, on_row=on_row, on_steps=on_steps, pool=pool, caps=caps)
         if args.envelope_resume is not None:
             from szn_description.robot_envelope import RobotEnvelope
             try:
@@ -160,6 +171,7 @@ def _search(args: argparse.Namespace, steps: int, pool) -> int:
         bounds = search.measure()
     source = (f'szn walk-test --envelope {args.envelope}'
               + (f' --envelope-steps {steps}' if args.envelope_steps else '')
+              + (f' {caps.describe()}' if caps.describe() else '')
               + (f' --envelope-resume {args.envelope_resume}' if args.envelope_resume
                  else ''))
     env = search.envelope(bounds, args.envelope_name, source)
