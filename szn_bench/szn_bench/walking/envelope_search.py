@@ -67,10 +67,10 @@ SIDE_FLOOR = 0.1                  # the top speed's corners must side-step this 
 class Caps:
     """Upper ends of the ladders the search climbs (SI units; inf: none). The rows test
     each bound and its corners, not every combination a planner sends at once: a box
-    measured to 0.8 m/s, 0.3 rad and 0.6 m/s per step passed every row, but the MuJoCo
-    robot fell in 3-5 of 10 invisible-crowd trials under the planner's turn reversals with
-    side steps at that speed (docs/results.md, the robot envelope), so the shipped file is
-    searched below caps the benchmark walks without a fall."""
+    measured to 0.8 m/s, 0.3 rad and 0.6 m/s per step with the velocity feed-forward passed
+    every row, but the MuJoCo robot fell in 3-5 of 10 invisible-crowd trials under the
+    planner's turn reversals with side steps at that speed (docs/results.md, the agile low
+    level), so such a file is searched below caps the benchmark walks without a fall."""
 
     speed: float = float('inf')           # top forward speed [m/s]
     turn: float = float('inf')            # heading change per step [rad]

@@ -74,8 +74,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--envelope-cap', action='append', default=[], metavar='NAME=VALUE',
                         help='an upper end for the search (speed [m/s], turn [rad per step], '
                         'speed_change [m/s per step], side [m per step], side_change '
-                        '[m/s per step]; repeatable): the shipped file is searched below '
-                        'the bounds the MuJoCo benchmark walks without a fall')
+                        '[m/s per step]; repeatable): the rows test each bound and its '
+                        'corners, not every combination a planner sends, so cap a file at '
+                        'what the MuJoCo benchmark walks without a fall')
     parser.add_argument('--envelope-resume', type=Path, default=None, metavar='EARLIER.yaml',
                         help='reuse the rows of an earlier envelope file (walked by the same '
                         'controller code with as many steps per row) instead of walking them '
