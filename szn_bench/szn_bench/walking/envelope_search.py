@@ -224,7 +224,7 @@ class Search:
                                       lambda x, v: self.case('side', v, 0.0, x), SIDE_SPEEDS)
         # a top speed whose corners (turning 15 degrees with a side step) allow less than
         # SIDE_FLOOR of side step is no use among people: the next slower one that turns
-        side = 0.0
+        side, side_floor = 0.0, min(SIDE_FLOOR, side_alone)
         candidates = [x for x in SPEED_LADDER
                       if measured_at < x <= min(v_straight, caps.speed) + 1e-9]
         if floor == 0.0:
@@ -247,10 +247,10 @@ class Search:
             # a turn above the floor is kept only where its corners still side-step
             # SIDE_FLOOR: speed first, then the side step, then the turn beyond 15 degrees
             side = self._corners(v_hi, turn, side_alone)
-            while side < min(SIDE_FLOOR, side_alone) - 1e-9 and turn > floor + 1e-9:
+            while side < side_floor - 1e-9 and turn > floor + 1e-9:
                 turn = max(_notch_down(turns, turn), floor)
                 side = self._corners(v_hi, turn, side_alone)
-            if side >= min(SIDE_FLOOR, side_alone) - 1e-9:
+            if side >= side_floor - 1e-9:
                 break
         v_lo = self._backward_corners(v_lo, turn, side)
         vl = side / (2.0 * lateral_gain())

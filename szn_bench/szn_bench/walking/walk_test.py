@@ -319,19 +319,21 @@ def metrics(rec: Record, step_duration: float = 0.4, step_width_target: float = 
         # LIP implies for the commanded drift (the last foot was placed for a command not
         # recorded: held)
         vl = np.append(a['lateral_velocity_cmd'], a['lateral_velocity_cmd'][-1])
-        drift = np.array([alip.drift_spacing(vl[i - 1], vl[i], vl[i + 1], step_duration, 0.95)
-                          for i in range(1, n)])
-        target = step_width_target + np.where(feet[1:, 3] == LEFT, drift, -drift)
+
+        def spacing_target(start: np.ndarray) -> np.ndarray:
+            # W +- the drift spacing, each step starting at start[i - 1]
+            drift = np.array([alip.drift_spacing(start[i - 1], vl[i], vl[i + 1],
+                                                 step_duration, 0.95, vl_landing=start[i])
+                              for i in range(1, n)])
+            return step_width_target + np.where(feet[1:, 3] == LEFT, drift, -drift)
+        target = spacing_target(vl)
         # the same with the start velocities turned into each step's frame: what the LIP
         # implies in a turn, where the forward velocity across each new heading alternates
         # the spacing by itself (as lateral_error_rms_lip does for the displacement)
         v_cmd = np.append(a['velocity_cmd'], a['velocity_cmd'][-1])
         dth = np.append(a['heading_change_cmd'], a['heading_change_cmd'][-1])
-        start = np.array([alip.turned_start(vl[i], v_cmd[i], dth[i]) for i in range(n + 1)])
-        drift_lip = np.array([alip.drift_spacing(start[i - 1], vl[i], vl[i + 1], step_duration,
-                                                 0.95, vl_landing=start[i])
-                              for i in range(1, n)])
-        target_lip = step_width_target + np.where(feet[1:, 3] == LEFT, drift_lip, -drift_lip)
+        target_lip = spacing_target(np.array([alip.turned_start(vl[i], v_cmd[i], dth[i])
+                                              for i in range(n + 1)]))
         out['spacing_error_max_all'] = _max(np.abs(spacing - target)[SETTLE_STEPS:])
         # steady walking: as for v, not within SETTLE_STEPS of a speed change or a push
         out['spacing_min'] = (float(np.min(spacing[SETTLE_STEPS:]))
