@@ -1,5 +1,6 @@
 """The fault decomposition: the oracle predictor's sets, the escape search and the report's
 classes (szn_bench.oracle, fault_search, fault_report)."""
+import dataclasses
 import json
 
 import numpy as np
@@ -67,10 +68,10 @@ def _rails(gap: float, speed: float, steps: int) -> list[CrowdSnapshot]:
 
 
 def test_a_robot_that_cannot_stop_in_time_is_unavoidably_at_fault() -> None:
-    # the envelope robot at its top speed (0.7 m/s, slowing 0.2 m/s a step, 0.1 m side
-    # steps) with a person 1.3 m ahead walking at it at 1.3 m/s: from one touchdown
-    # before, no two steps avoid walking toward them within 0.5 m
-    lip = pipeline.robot_lip('envelope')
+    # the envelope robot at its top speed, slowing only 0.2 m/s a step (the shipped one
+    # slows 0.4), 0.1 m side steps, with a person 1.3 m ahead walking at it at 1.3 m/s:
+    # from one touchdown before, no two steps avoid walking toward them within 0.5 m
+    lip = dataclasses.replace(pipeline.robot_lip('envelope'), velocity_change_bound=0.2)
     x0 = np.array([0.0, 0.0, lip.v_bounds[1], 0.0, 0.0])
     crowd = _rails(1.3, 1.3, 2)
     res = find_escape(lip, x0, crowd)

@@ -9,20 +9,23 @@ sagittal_step:
 - -0.10581674140108452
 - 0.24690572993586385
 sagittal_foot:
-- -0.0901822498098618
-- 0.16072674407725146
-velocity_change: 0.2
+- -0.1275
+- 0.198
+velocity_change: 0.4
 heading_change: 0.26
 lateral_velocity: 0.2835090138174727
 lateral_step: 0.10000000000000002
 lateral_velocity_change: 0.1
+lateral_slow_speed: 0.4
+lateral_slow_velocity: 0.42526352072620893
+lateral_slow_step: 0.15
 measured:
   steps_per_row: 30
   criteria: 'every robot target of the walk test (falls == 0, velocity_rms <= 0.05, heading_error_max
     <= 0.05, step_duration_error_max <= 0.02, spacing_error_max <= 0.05, lateral_error_rms <= 0.03, saturation_fraction
-    < 0.05; lateral_error_rms judged as lateral_error_rms_lip, the LIP with the start velocity turned
-    into the step frame); rows with jumps: v rms and lateral rms also over the 4 touchdowns after each
-    jump'
+    < 0.05; lateral_error_rms and spacing_error_max judged as lateral_error_rms_lip and spacing_error_max_lip,
+    the LIP with the start velocity turned into the step frame); rows with jumps: v rms and lateral rms
+    also over the 4 touchdowns after each jump'
   rows:
   - condition: v+0.00
     kind: speed
@@ -32,11 +35,12 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0052
-      heading_error_max: 0.0091
+      velocity_rms: 0.0042
+      heading_error_max: 0.0087
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0076
-      spacing_min: 0.3975
+      spacing_error_max: 0.0068
+      spacing_error_max_lip: 0.0068
+      spacing_min: 0.397
       lateral_error_rms: 0.002
       lateral_error_rms_lip: 0.002
       lateral_step_mean: 0.0001
@@ -63,20 +67,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.013
-      - 0.0275
+      - -0.0023
+      - 0.0401
       u_f:
-      - -0.0157
-      - 0.0842
+      - -0.0097
+      - 0.0712
       dy:
-      - 0.0006
-      - 0.0059
-      v:
-      - -0.0484
-      - 0.1844
-      vl:
       - 0.0004
-      - 0.0201
+      - 0.0055
+      v:
+      - -0.026
+      - 0.1843
+      vl:
+      - 0.0006
+      - 0.0168
   - condition: v+0.50
     kind: speed
     command:
@@ -85,14 +89,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.001
+      velocity_rms: 0.0031
       heading_error_max: 0.0119
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0027
-      spacing_min: 0.3973
+      spacing_error_max: 0.0023
+      spacing_error_max_lip: 0.0023
+      spacing_min: 0.3977
       lateral_error_rms: 0.0012
       lateral_error_rms_lip: 0.0012
-      lateral_step_mean: 0.0
+      lateral_step_mean: 0.0001
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -116,20 +121,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1013
-      - 0.1915
+      - 0.1124
+      - 0.1949
       u_f:
-      - 0.0038
-      - 0.0921
+      - -0.0088
+      - 0.0947
       dy:
-      - 0.0006
-      - 0.0046
+      - 0.0001
+      - 0.0042
       v:
-      - 0.1834
-      - 0.5015
+      - 0.1832
+      - 0.5103
       vl:
-      - 0.0003
-      - 0.0192
+      - 0.0005
+      - 0.0223
   - condition: v+1.00
     kind: speed
     command:
@@ -138,13 +143,14 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.003
-      heading_error_max: 0.0271
+      velocity_rms: 0.0026
+      heading_error_max: 0.0268
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0083
-      spacing_min: 0.3835
-      lateral_error_rms: 0.0021
-      lateral_error_rms_lip: 0.0021
+      spacing_error_max: 0.0055
+      spacing_error_max_lip: 0.0055
+      spacing_min: 0.3751
+      lateral_error_rms: 0.0022
+      lateral_error_rms_lip: 0.0022
       lateral_step_mean: -0.0
       saturation_fraction: 0.0
     pass: true
@@ -169,20 +175,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1005
-      - 0.3854
+      - 0.1116
+      - 0.3861
       u_f:
-      - 0.0038
-      - 0.1893
+      - -0.0088
+      - 0.1897
       dy:
-      - 0.0005
-      - 0.0047
+      - 0.0001
+      - 0.007
       v:
-      - 0.1834
-      - 1.0095
+      - 0.1832
+      - 1.0119
       vl:
-      - 0.0008
-      - 0.0171
+      - 0.0005
+      - 0.0298
   - condition: v+1.10
     kind: speed
     command:
@@ -191,14 +197,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0048
-      heading_error_max: 0.0296
+      velocity_rms: 0.0044
+      heading_error_max: 0.0294
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0078
-      spacing_min: 0.3787
-      lateral_error_rms: 0.0026
-      lateral_error_rms_lip: 0.0026
-      lateral_step_mean: -0.0001
+      spacing_error_max: 0.0036
+      spacing_error_max_lip: 0.0036
+      spacing_min: 0.373
+      lateral_error_rms: 0.0027
+      lateral_error_rms_lip: 0.0027
+      lateral_step_mean: -0.0002
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -222,20 +229,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1005
-      - 0.4247
+      - 0.1116
+      - 0.4309
       u_f:
-      - 0.0038
-      - 0.2104
+      - -0.0088
+      - 0.2145
       dy:
-      - 0.0008
-      - 0.0059
+      - 0.0012
+      - 0.0074
       v:
-      - 0.1834
-      - 1.1166
+      - 0.1832
+      - 1.1335
       vl:
-      - 0.0006
-      - 0.0329
+      - 0.0005
+      - 0.0537
   - condition: v+1.20
     kind: speed
     command:
@@ -243,18 +250,25 @@ measured:
       dtheta: 0.0
       side_step: 0.0
     metrics:
-      falls: 0
-      velocity_rms: 0.0092
-      heading_error_max: 0.0346
+      falls: 1
+      velocity_rms: null
+      heading_error_max: null
       step_duration_error_max: 0.0
-      spacing_error_max: 0.012
-      spacing_min: 0.3718
-      lateral_error_rms: 0.0025
-      lateral_error_rms_lip: 0.0025
-      lateral_step_mean: -0.0001
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
+      spacing_error_max: null
+      spacing_error_max_lip: null
+      spacing_min: 0.3717
+      lateral_error_rms: null
+      lateral_error_rms_lip: null
+      lateral_step_mean: null
+      saturation_fraction: 0.0734
+    pass: false
+    failed:
+    - falls
+    - velocity_rms
+    - heading_error_max
+    - spacing_error_max
+    - lateral_error_rms
+    - saturation_fraction
     lip:
       dx:
       - 0.1058
@@ -275,77 +289,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1005
-      - 0.4658
+      - 0.1116
+      - 0.6368
       u_f:
-      - 0.0038
-      - 0.2342
+      - -0.0088
+      - 0.216
       dy:
-      - 0.0004
-      - 0.0079
-      v:
-      - 0.1834
-      - 1.2283
-      vl:
       - 0.0008
-      - 0.0831
-  - condition: v+1.30
-    kind: speed
-    command:
-      v: 1.3
-      dtheta: 0.0
-      side_step: 0.0
-    metrics:
-      falls: 1
-      velocity_rms: 0.321
-      heading_error_max: 0.1126
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0504
-      spacing_min: 0.3686
-      lateral_error_rms: 0.0014
-      lateral_error_rms_lip: 0.0014
-      lateral_step_mean: 0.0013
-      saturation_fraction: 0.0447
-    pass: false
-    failed:
-    - falls
-    - velocity_rms
-    - heading_error_max
-    - spacing_error_max
-    lip:
-      dx:
-      - 0.1058
-      - 0.4585
-      u_f:
-      - -0.002
-      - 0.2293
-      dy:
-      - 0.0
-      - 0.0
+      - 0.0088
       v:
-      - 0.2
-      - 1.3
+      - 0.1832
+      - 1.7929
       vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.6213
-      u_f:
-      - 0.0038
-      - 0.2328
-      dy:
-      - 0.001
-      - 0.007
-      v:
-      - 0.1834
-      - 1.7242
-      vl:
-      - 0.0008
-      - 0.1786
+      - 0.0005
+      - 0.1945
   - condition: v-0.10
     kind: speed
     command:
@@ -354,11 +311,12 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0077
-      heading_error_max: 0.0137
+      velocity_rms: 0.0069
+      heading_error_max: 0.0134
       step_duration_error_max: 0.0
-      spacing_error_max: 0.009
-      spacing_min: 0.3963
+      spacing_error_max: 0.0119
+      spacing_error_max_lip: 0.0119
+      spacing_min: 0.3953
       lateral_error_rms: 0.002
       lateral_error_rms_lip: 0.002
       lateral_step_mean: 0.0001
@@ -385,20 +343,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.046
-      - 0.0086
+      - -0.041
+      - 0.0217
       u_f:
-      - -0.0379
-      - 0.1042
+      - -0.0316
+      - 0.0912
       dy:
-      - 0.0007
-      - 0.0079
+      - 0.0001
+      - 0.0082
       v:
-      - -0.1454
-      - 0.1847
+      - -0.1328
+      - 0.1846
       vl:
-      - 0.0
-      - 0.0306
+      - 0.0002
+      - 0.0262
   - condition: v-0.20
     kind: speed
     command:
@@ -407,13 +365,14 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.011
-      heading_error_max: 0.0187
+      velocity_rms: 0.01
+      heading_error_max: 0.0185
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0111
-      spacing_min: 0.3929
-      lateral_error_rms: 0.0022
-      lateral_error_rms_lip: 0.0022
+      spacing_error_max: 0.0212
+      spacing_error_max_lip: 0.0212
+      spacing_min: 0.393
+      lateral_error_rms: 0.0021
+      lateral_error_rms_lip: 0.0021
       lateral_step_mean: 0.0002
       saturation_fraction: 0.0
     pass: true
@@ -438,20 +397,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.0793
-      - -0.0104
+      - -0.0804
+      - 0.0032
       u_f:
-      - -0.0603
-      - 0.1243
+      - -0.0548
+      - 0.1112
       dy:
-      - 0.0001
-      - 0.0104
+      - 0.0006
+      - 0.0114
       v:
-      - -0.2429
-      - 0.185
+      - -0.2444
+      - 0.1847
       vl:
-      - 0.0003
-      - 0.0416
+      - 0.0001
+      - 0.0378
   - condition: v-0.30
     kind: speed
     command:
@@ -460,14 +419,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0042
-      heading_error_max: 0.0237
+      velocity_rms: 0.0067
+      heading_error_max: 0.0236
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0132
-      spacing_min: 0.3894
-      lateral_error_rms: 0.002
-      lateral_error_rms_lip: 0.002
-      lateral_step_mean: 0.0006
+      spacing_error_max: 0.017
+      spacing_error_max_lip: 0.017
+      spacing_min: 0.3902
+      lateral_error_rms: 0.0024
+      lateral_error_rms_lip: 0.0024
+      lateral_step_mean: 0.0005
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -491,20 +451,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1126
-      - -0.0294
+      - -0.1196
+      - -0.0154
       u_f:
-      - -0.0826
-      - 0.1443
+      - -0.0774
+      - 0.1311
       dy:
-      - 0.0002
-      - 0.0129
+      - 0.0005
+      - 0.0147
       v:
-      - -0.3406
-      - 0.1854
+      - -0.3579
+      - 0.1853
       vl:
-      - 0.0012
-      - 0.0517
+      - 0.0008
+      - 0.0506
   - condition: v-0.40
     kind: speed
     command:
@@ -513,14 +473,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.005
-      heading_error_max: 0.0287
+      velocity_rms: 0.0084
+      heading_error_max: 0.0283
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0133
-      spacing_min: 0.3867
-      lateral_error_rms: 0.0022
-      lateral_error_rms_lip: 0.0022
-      lateral_step_mean: 0.0007
+      spacing_error_max: 0.0143
+      spacing_error_max_lip: 0.0143
+      spacing_min: 0.3857
+      lateral_error_rms: 0.0026
+      lateral_error_rms_lip: 0.0026
+      lateral_step_mean: 0.0006
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -544,20 +505,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1497
-      - -0.0486
+      - -0.1583
+      - -0.034
       u_f:
-      - -0.1052
-      - 0.1644
+      - -0.0993
+      - 0.151
       dy:
       - 0.0
-      - 0.0163
+      - 0.0185
       v:
-      - -0.439
-      - 0.1861
+      - -0.4684
+      - 0.1857
       vl:
-      - 0.0019
-      - 0.0625
+      - 0.0014
+      - 0.0598
   - condition: v-0.50
     kind: speed
     command:
@@ -566,14 +527,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0028
-      heading_error_max: 0.0339
+      velocity_rms: 0.0064
+      heading_error_max: 0.0328
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0148
-      spacing_min: 0.3852
-      lateral_error_rms: 0.0015
-      lateral_error_rms_lip: 0.0015
-      lateral_step_mean: 0.0004
+      spacing_error_max: 0.0149
+      spacing_error_max_lip: 0.0149
+      spacing_min: 0.3851
+      lateral_error_rms: 0.0011
+      lateral_error_rms_lip: 0.0011
+      lateral_step_mean: 0.0
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -597,20 +559,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1852
-      - -0.0475
+      - -0.1937
+      - -0.033
       u_f:
-      - -0.1005
-      - 0.1644
+      - -0.1153
+      - 0.151
       dy:
       - 0.0
-      - 0.0195
+      - 0.0198
       v:
-      - -0.5071
-      - 0.1861
+      - -0.5692
+      - 0.1857
       vl:
-      - 0.0012
-      - 0.0694
+      - 0.0014
+      - 0.0707
   - condition: v-0.60
     kind: speed
     command:
@@ -619,14 +581,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0031
-      heading_error_max: 0.0391
+      velocity_rms: 0.0069
+      heading_error_max: 0.0378
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0199
-      spacing_min: 0.3801
-      lateral_error_rms: 0.0017
-      lateral_error_rms_lip: 0.0017
-      lateral_step_mean: 0.0004
+      spacing_error_max: 0.0159
+      spacing_error_max_lip: 0.0159
+      spacing_min: 0.3841
+      lateral_error_rms: 0.0013
+      lateral_error_rms_lip: 0.0013
+      lateral_step_mean: -0.0001
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -650,20 +613,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.2212
-      - -0.0465
+      - -0.2334
+      - -0.0321
       u_f:
-      - -0.123
-      - 0.1644
+      - -0.1314
+      - 0.151
       dy:
-      - 0.0002
-      - 0.0219
+      - 0.0003
+      - 0.0197
       v:
-      - -0.6115
-      - 0.1861
+      - -0.67
+      - 0.1857
       vl:
-      - 0.0
-      - 0.0727
+      - 0.0014
+      - 0.0828
   - condition: v-0.80
     kind: speed
     command:
@@ -672,14 +635,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0009
-      heading_error_max: 0.048
+      velocity_rms: 0.0059
+      heading_error_max: 0.0487
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0185
-      spacing_min: 0.3815
-      lateral_error_rms: 0.0017
-      lateral_error_rms_lip: 0.0017
-      lateral_step_mean: 0.0001
+      spacing_error_max: 0.0139
+      spacing_error_max_lip: 0.0139
+      spacing_min: 0.3688
+      lateral_error_rms: 0.0016
+      lateral_error_rms_lip: 0.0016
+      lateral_step_mean: 0.0
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -703,20 +667,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.2945
-      - -0.0465
+      - -0.3012
+      - -0.0321
       u_f:
-      - -0.1405
-      - 0.1644
+      - -0.1485
+      - 0.151
       dy:
       - 0.0002
-      - 0.019
+      - 0.0169
       v:
-      - -0.8004
-      - 0.1861
+      - -0.8205
+      - 0.1857
       vl:
-      - 0.0019
-      - 0.0627
+      - 0.0014
+      - 0.0835
   - condition: v-1.00
     kind: speed
     command:
@@ -725,14 +689,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0022
-      heading_error_max: 0.06
+      velocity_rms: 0.004
+      heading_error_max: 0.0607
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0074
-      spacing_min: 0.3824
+      spacing_error_max: 0.0064
+      spacing_error_max_lip: 0.0064
+      spacing_min: 0.3764
       lateral_error_rms: 0.0023
       lateral_error_rms_lip: 0.0023
-      lateral_step_mean: 0.0001
+      lateral_step_mean: -0.0001
       saturation_fraction: 0.0
     pass: false
     failed:
@@ -757,20 +722,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.3686
-      - -0.0465
+      - -0.3734
+      - -0.0321
       u_f:
-      - -0.174
-      - 0.1644
+      - -0.1777
+      - 0.151
       dy:
       - 0.0004
-      - 0.0189
+      - 0.0169
       v:
-      - -1.0005
-      - 0.1861
+      - -1.0136
+      - 0.1857
       vl:
-      - 0.0019
-      - 0.0588
+      - 0.0014
+      - 0.0701
   - condition: v+0.40_turn+0.10
     kind: turn
     command:
@@ -779,11 +744,12 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0062
-      heading_error_max: 0.0156
+      velocity_rms: 0.0057
+      heading_error_max: 0.0157
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0105
-      spacing_min: 0.3895
+      spacing_error_max: 0.0092
+      spacing_error_max_lip: 0.0094
+      spacing_min: 0.3908
       lateral_error_rms: 0.0069
       lateral_error_rms_lip: 0.0022
       lateral_step_mean: -0.0066
@@ -810,20 +776,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.1609
+      - 0.1132
+      - 0.1649
       u_f:
-      - 0.0038
-      - 0.0873
+      - -0.0088
+      - 0.0852
       dy:
-      - 0.0018
+      - 0.002
       - 0.0092
       v:
-      - 0.1834
-      - 0.4072
+      - 0.1832
+      - 0.417
       vl:
-      - 0.0003
-      - 0.0195
+      - 0.0001
+      - 0.0218
   - condition: v+0.40_turn-0.10
     kind: turn
     command:
@@ -832,14 +798,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0061
-      heading_error_max: 0.0149
+      velocity_rms: 0.0054
+      heading_error_max: 0.0153
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0154
-      spacing_min: 0.3893
-      lateral_error_rms: 0.0071
+      spacing_error_max: 0.0164
+      spacing_error_max_lip: 0.0097
+      spacing_min: 0.3885
+      lateral_error_rms: 0.0072
       lateral_error_rms_lip: 0.0022
-      lateral_step_mean: 0.0067
+      lateral_step_mean: 0.0068
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -863,20 +830,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.1607
+      - 0.1132
+      - 0.1644
       u_f:
-      - 0.0038
-      - 0.0833
+      - -0.0088
+      - 0.086
       dy:
-      - 0.0
+      - 0.0002
       - 0.0092
       v:
-      - 0.1834
-      - 0.407
+      - 0.1832
+      - 0.4148
       vl:
-      - 0.0002
-      - 0.0195
+      - 0.0
+      - 0.0218
   - condition: v+0.40_turn+0.15
     kind: turn
     command:
@@ -885,11 +852,12 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0093
+      velocity_rms: 0.0081
       heading_error_max: 0.0194
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0135
-      spacing_min: 0.3865
+      spacing_error_max: 0.0131
+      spacing_error_max_lip: 0.0139
+      spacing_min: 0.3869
       lateral_error_rms: 0.0103
       lateral_error_rms_lip: 0.0028
       lateral_step_mean: -0.0099
@@ -916,20 +884,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.1655
+      - 0.1132
+      - 0.1696
       u_f:
-      - 0.0038
-      - 0.0938
+      - -0.0088
+      - 0.0913
       dy:
-      - 0.0018
-      - 0.0132
+      - 0.0026
+      - 0.0133
       v:
-      - 0.1834
-      - 0.4098
+      - 0.1832
+      - 0.4207
       vl:
-      - 0.0
-      - 0.0195
+      - 0.0001
+      - 0.0218
   - condition: v+0.40_turn-0.15
     kind: turn
     command:
@@ -938,14 +906,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.009
-      heading_error_max: 0.0186
+      velocity_rms: 0.0076
+      heading_error_max: 0.019
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0233
-      spacing_min: 0.3848
-      lateral_error_rms: 0.0105
+      spacing_error_max: 0.0243
+      spacing_error_max_lip: 0.0137
+      spacing_min: 0.3842
+      lateral_error_rms: 0.0106
       lateral_error_rms_lip: 0.0029
-      lateral_step_mean: 0.0101
+      lateral_step_mean: 0.0102
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -969,20 +938,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.1644
+      - 0.1132
+      - 0.1684
       u_f:
-      - 0.0038
-      - 0.0878
+      - -0.0088
+      - 0.0911
       dy:
-      - 0.0004
-      - 0.0132
+      - 0.0006
+      - 0.0133
       v:
-      - 0.1834
-      - 0.4105
+      - 0.1832
+      - 0.4181
       vl:
-      - 0.0
-      - 0.0239
+      - 0.0001
+      - 0.0272
   - condition: v+0.40_turn+0.20
     kind: turn
     command:
@@ -991,10 +960,11 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0125
-      heading_error_max: 0.0231
+      velocity_rms: 0.0106
+      heading_error_max: 0.0233
       step_duration_error_max: 0.0
       spacing_error_max: 0.0172
+      spacing_error_max_lip: 0.0166
       spacing_min: 0.3828
       lateral_error_rms: 0.0137
       lateral_error_rms_lip: 0.0035
@@ -1022,20 +992,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.17
+      - 0.1132
+      - 0.1743
       u_f:
-      - 0.0038
-      - 0.1
+      - -0.0088
+      - 0.0972
       dy:
-      - 0.0019
-      - 0.0174
+      - 0.0026
+      - 0.0175
       v:
-      - 0.1834
-      - 0.413
+      - 0.1832
+      - 0.4248
       vl:
       - 0.0001
-      - 0.0242
+      - 0.0263
   - condition: v+0.40_turn-0.20
     kind: turn
     command:
@@ -1044,14 +1014,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0121
-      heading_error_max: 0.0224
+      velocity_rms: 0.0099
+      heading_error_max: 0.0226
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0315
-      spacing_min: 0.3817
-      lateral_error_rms: 0.014
+      spacing_error_max: 0.0324
+      spacing_error_max_lip: 0.0184
+      spacing_min: 0.3819
+      lateral_error_rms: 0.0141
       lateral_error_rms_lip: 0.0037
-      lateral_step_mean: 0.0135
+      lateral_step_mean: 0.0136
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -1075,20 +1046,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.1684
+      - 0.1132
+      - 0.1724
       u_f:
-      - 0.0038
-      - 0.0924
+      - -0.0088
+      - 0.0962
       dy:
-      - 0.0005
-      - 0.0174
+      - 0.0008
+      - 0.0175
       v:
-      - 0.1834
-      - 0.4138
+      - 0.1832
+      - 0.4213
       vl:
-      - 0.0003
-      - 0.0321
+      - 0.0002
+      - 0.0356
   - condition: v+0.40_turn+0.26
     kind: turn
     command:
@@ -1097,12 +1068,13 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0166
+      velocity_rms: 0.0139
       heading_error_max: 0.0277
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0244
+      spacing_error_max: 0.0222
+      spacing_error_max_lip: 0.0202
       spacing_min: 0.3778
-      lateral_error_rms: 0.0178
+      lateral_error_rms: 0.0179
       lateral_error_rms_lip: 0.0045
       lateral_step_mean: -0.0173
       saturation_fraction: 0.0
@@ -1128,20 +1100,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.1756
+      - 0.1132
+      - 0.1801
       u_f:
-      - 0.0038
-      - 0.107
+      - -0.0088
+      - 0.1039
       dy:
-      - 0.002
-      - 0.0226
+      - 0.0026
+      - 0.0228
       v:
-      - 0.1834
-      - 0.4177
+      - 0.1832
+      - 0.4303
       vl:
       - 0.0002
-      - 0.0328
+      - 0.0344
   - condition: v+0.40_turn-0.26
     kind: turn
     command:
@@ -1150,14 +1122,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.016
-      heading_error_max: 0.0268
+      velocity_rms: 0.0129
+      heading_error_max: 0.027
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0378
+      spacing_error_max: 0.0386
+      spacing_error_max_lip: 0.0204
       spacing_min: 0.3778
-      lateral_error_rms: 0.0182
+      lateral_error_rms: 0.0183
       lateral_error_rms_lip: 0.0048
-      lateral_step_mean: 0.0175
+      lateral_step_mean: 0.0176
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -1181,354 +1154,36 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.1733
+      - 0.1132
+      - 0.1771
       u_f:
-      - 0.0038
-      - 0.0984
+      - -0.0088
+      - 0.1023
       dy:
-      - 0.0008
-      - 0.0226
+      - 0.0011
+      - 0.0228
       v:
-      - 0.1834
-      - 0.4183
-      vl:
-      - 0.0004
-      - 0.0401
-  - condition: v+0.40_turn+0.30
-    kind: turn
-    command:
-      v: 0.4
-      dtheta: 0.3
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0195
-      heading_error_max: 0.0306
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0309
-      spacing_min: 0.3743
-      lateral_error_rms: 0.0206
-      lateral_error_rms_lip: 0.0053
-      lateral_step_mean: -0.0199
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.4
+      - 0.1832
+      - 0.4247
       vl:
       - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1021
-      - 0.1794
-      u_f:
-      - 0.0038
-      - 0.1114
-      dy:
-      - 0.0021
-      - 0.0262
-      v:
-      - 0.1834
-      - 0.4216
-      vl:
-      - 0.0004
-      - 0.0391
-  - condition: v+0.40_turn-0.30
-    kind: turn
-    command:
-      v: 0.4
-      dtheta: -0.3
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0187
-      heading_error_max: 0.0297
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.042
-      spacing_min: 0.3743
-      lateral_error_rms: 0.021
-      lateral_error_rms_lip: 0.0056
-      lateral_step_mean: 0.0202
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1021
-      - 0.1765
-      u_f:
-      - 0.0038
-      - 0.1024
-      dy:
-      - 0.0006
-      - 0.0262
-      v:
-      - 0.1834
-      - 0.4217
-      vl:
-      - 0.0005
-      - 0.0462
-  - condition: v+0.40_turn+0.35
-    kind: turn
-    command:
-      v: 0.4
-      dtheta: 0.35
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.023
-      heading_error_max: 0.0342
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0393
-      spacing_min: 0.369
-      lateral_error_rms: 0.0241
-      lateral_error_rms_lip: 0.0064
-      lateral_step_mean: -0.0233
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1021
-      - 0.184
-      u_f:
-      - 0.0038
-      - 0.1165
-      dy:
-      - 0.0022
-      - 0.0309
-      v:
-      - 0.1834
-      - 0.4265
-      vl:
-      - 0.0007
-      - 0.0468
-  - condition: v+0.40_turn-0.35
-    kind: turn
-    command:
-      v: 0.4
-      dtheta: -0.35
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.022
-      heading_error_max: 0.0334
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0477
-      spacing_min: 0.3697
-      lateral_error_rms: 0.0246
-      lateral_error_rms_lip: 0.0067
-      lateral_step_mean: 0.0236
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1021
-      - 0.1806
-      u_f:
-      - 0.0038
-      - 0.1074
-      dy:
-      - 0.0002
-      - 0.0309
-      v:
-      - 0.1834
-      - 0.4256
-      vl:
-      - 0.0001
-      - 0.0535
-  - condition: v+0.40_turn+0.40
-    kind: turn
-    command:
-      v: 0.4
-      dtheta: 0.4
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0268
-      heading_error_max: 0.0378
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0455
-      spacing_min: 0.3602
-      lateral_error_rms: 0.0276
-      lateral_error_rms_lip: 0.0076
-      lateral_step_mean: -0.0265
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1021
-      - 0.1887
-      u_f:
-      - -0.0016
-      - 0.1212
-      dy:
-      - 0.0023
-      - 0.0356
-      v:
-      - 0.1834
-      - 0.4328
-      vl:
-      - 0.0008
-      - 0.053
-  - condition: v+0.40_turn-0.40
-    kind: turn
-    command:
-      v: 0.4
-      dtheta: -0.4
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0256
-      heading_error_max: 0.0371
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0532
-      spacing_min: 0.3679
-      lateral_error_rms: 0.0281
-      lateral_error_rms_lip: 0.0081
-      lateral_step_mean: 0.027
-      saturation_fraction: 0.0
-    pass: false
-    failed:
-    - spacing_error_max
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1021
-      - 0.1846
-      u_f:
-      - 0.0038
-      - 0.1125
-      dy:
-      - 0.0005
-      - 0.0356
-      v:
-      - 0.1834
-      - 0.4302
-      vl:
-      - 0.0
-      - 0.0615
-  - condition: v+0.00_turn+0.35
+      - 0.0437
+  - condition: v+0.00_turn+0.26
     kind: turn
     command:
       v: 0.0
-      dtheta: 0.35
+      dtheta: 0.26
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0279
-      heading_error_max: 0.034
+      velocity_rms: 0.0171
+      heading_error_max: 0.0277
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0107
-      spacing_min: 0.3956
-      lateral_error_rms: 0.0041
-      lateral_error_rms_lip: 0.0041
+      spacing_error_max: 0.0109
+      spacing_error_max_lip: 0.0109
+      spacing_min: 0.3958
+      lateral_error_rms: 0.0035
+      lateral_error_rms_lip: 0.0035
       lateral_step_mean: 0.0008
       saturation_fraction: 0.0
     pass: true
@@ -1553,35 +1208,36 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.0225
-      - 0.0336
+      - -0.0176
+      - 0.0401
       u_f:
-      - -0.0337
-      - 0.0842
+      - -0.0265
+      - 0.0712
       dy:
-      - 0.0008
-      - 0.0076
-      v:
-      - -0.0484
-      - 0.1844
-      vl:
       - 0.0004
-      - 0.0201
-  - condition: v+0.00_turn-0.35
+      - 0.0061
+      v:
+      - -0.026
+      - 0.1843
+      vl:
+      - 0.0006
+      - 0.0209
+  - condition: v+0.00_turn-0.26
     kind: turn
     command:
       v: 0.0
-      dtheta: -0.35
+      dtheta: -0.26
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0288
-      heading_error_max: 0.0354
+      velocity_rms: 0.0169
+      heading_error_max: 0.0282
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0214
-      spacing_min: 0.382
-      lateral_error_rms: 0.0043
-      lateral_error_rms_lip: 0.0043
+      spacing_error_max: 0.0084
+      spacing_error_max_lip: 0.0084
+      spacing_min: 0.3916
+      lateral_error_rms: 0.0034
+      lateral_error_rms_lip: 0.0034
       lateral_step_mean: -0.0005
       saturation_fraction: 0.0
     pass: true
@@ -1606,566 +1262,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
+      - -0.0186
+      - 0.0401
+      u_f:
       - -0.0281
-      - 0.0354
-      u_f:
-      - -0.0452
-      - 0.0842
+      - 0.0712
       dy:
-      - 0.0003
-      - 0.0071
-      v:
-      - -0.0484
-      - 0.1844
-      vl:
       - 0.0004
-      - 0.0201
-  - condition: v+1.20_turn+0.26
-    kind: turn
-    command:
-      v: 1.2
-      dtheta: 0.26
-      side_step: 0.0
-    metrics:
-      falls: 1
-      velocity_rms: null
-      heading_error_max: 0.9055
-      step_duration_error_max: 0.0
-      spacing_error_max: null
-      spacing_min: 0.2748
-      lateral_error_rms: null
-      lateral_error_rms_lip: null
-      lateral_step_mean: null
-      saturation_fraction: 0.076
-    pass: false
-    failed:
-    - falls
-    - velocity_rms
-    - heading_error_max
-    - spacing_error_max
-    - lateral_error_rms
-    - saturation_fraction
-    lip:
-      dx:
-      - 0.1058
-      - 0.4233
-      u_f:
-      - -0.002
-      - 0.2116
-      dy:
-      - 0.0
-      - 0.0
+      - 0.0055
       v:
-      - 0.2
-      - 1.2
+      - -0.026
+      - 0.1843
       vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.5865
-      u_f:
-      - -0.1057
-      - 0.1389
-      dy:
-      - 0.0003
-      - 0.0879
-      v:
-      - -1.6541
-      - 1.3404
-      vl:
-      - 0.0008
-      - 1.1614
-  - condition: v+1.10_turn+0.26
-    kind: turn
-    command:
-      v: 1.1
-      dtheta: 0.26
-      side_step: 0.0
-    metrics:
-      falls: 1
-      velocity_rms: 0.1992
-      heading_error_max: 0.0921
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.1911
-      spacing_min: 0.3127
-      lateral_error_rms: 0.0723
-      lateral_error_rms_lip: 0.0283
-      lateral_step_mean: -0.0694
-      saturation_fraction: 0.0525
-    pass: false
-    failed:
-    - falls
-    - velocity_rms
-    - heading_error_max
-    - spacing_error_max
-    - saturation_fraction
-    lip:
-      dx:
-      - 0.1058
-      - 0.388
-      u_f:
-      - -0.002
-      - 0.194
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 1.1
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.5229
-      u_f:
-      - 0.0038
-      - 0.2345
-      dy:
-      - 0.0002
-      - 0.1178
-      v:
-      - 0.1834
-      - 1.5244
-      vl:
-      - 0.0008
-      - 0.4857
-  - condition: v+1.00_turn+0.26
-    kind: turn
-    command:
-      v: 1.0
-      dtheta: 0.26
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0337
-      heading_error_max: 0.0592
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0798
-      spacing_min: 0.3362
-      lateral_error_rms: 0.0591
-      lateral_error_rms_lip: 0.0155
-      lateral_step_mean: -0.0585
-      saturation_fraction: 0.0
-    pass: false
-    failed:
-    - heading_error_max
-    - spacing_error_max
-    lip:
-      dx:
-      - 0.1058
-      - 0.3527
-      u_f:
-      - -0.002
-      - 0.1764
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 1.0
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.4131
-      u_f:
-      - 0.0038
-      - 0.2093
-      dy:
-      - 0.0
-      - 0.0647
-      v:
-      - 0.1834
-      - 1.0928
-      vl:
-      - 0.0008
-      - 0.1725
-  - condition: v+0.90_turn+0.26
-    kind: turn
-    command:
-      v: 0.9
-      dtheta: 0.26
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0239
-      heading_error_max: 0.0431
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0575
-      spacing_min: 0.3516
-      lateral_error_rms: 0.0467
-      lateral_error_rms_lip: 0.0076
-      lateral_step_mean: -0.0464
-      saturation_fraction: 0.0
-    pass: false
-    failed:
-    - spacing_error_max
-    lip:
-      dx:
-      - 0.1058
-      - 0.3175
-      u_f:
-      - -0.002
-      - 0.1587
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.9
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.3633
-      u_f:
-      - 0.0038
-      - 0.1845
-      dy:
-      - 0.0009
-      - 0.0499
-      v:
-      - 0.1834
-      - 0.9377
-      vl:
-      - 0.0008
-      - 0.1193
-  - condition: v+0.80_turn+0.26
-    kind: turn
-    command:
-      v: 0.8
-      dtheta: 0.26
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0205
-      heading_error_max: 0.0399
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0456
-      spacing_min: 0.3581
-      lateral_error_rms: 0.0379
-      lateral_error_rms_lip: 0.0059
-      lateral_step_mean: -0.0375
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2822
-      u_f:
-      - -0.002
-      - 0.1411
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.8
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.3242
-      u_f:
-      - 0.0038
-      - 0.1649
-      dy:
-      - 0.0009
-      - 0.0416
-      v:
-      - 0.1834
-      - 0.8275
-      vl:
-      - 0.0008
-      - 0.0842
-  - condition: v+0.80_turn-0.26
-    kind: turn
-    command:
-      v: 0.8
-      dtheta: -0.26
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0202
-      heading_error_max: 0.0407
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.053
-      spacing_min: 0.3576
-      lateral_error_rms: 0.0382
-      lateral_error_rms_lip: 0.0048
-      lateral_step_mean: 0.038
-      saturation_fraction: 0.0
-    pass: false
-    failed:
-    - spacing_error_max
-    lip:
-      dx:
-      - 0.1058
-      - 0.2822
-      u_f:
-      - -0.002
-      - 0.1411
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.8
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.323
-      u_f:
-      - 0.0038
-      - 0.1651
-      dy:
-      - 0.0009
-      - 0.0416
-      v:
-      - 0.1834
-      - 0.8252
-      vl:
-      - 0.0008
-      - 0.0753
-  - condition: v+0.70_turn+0.26
-    kind: turn
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0182
-      heading_error_max: 0.0369
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0379
-      spacing_min: 0.3631
-      lateral_error_rms: 0.0323
-      lateral_error_rms_lip: 0.0049
-      lateral_step_mean: -0.0319
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.2863
-      u_f:
-      - 0.0038
-      - 0.1479
-      dy:
-      - 0.0014
-      - 0.0362
-      v:
-      - 0.1834
-      - 0.7227
-      vl:
-      - 0.0008
-      - 0.0658
-  - condition: v+0.70_turn-0.26
-    kind: turn
-    command:
-      v: 0.7
-      dtheta: -0.26
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0175
-      heading_error_max: 0.0378
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0475
-      spacing_min: 0.3635
-      lateral_error_rms: 0.0326
-      lateral_error_rms_lip: 0.0037
-      lateral_step_mean: 0.0324
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.285
-      u_f:
-      - 0.0038
-      - 0.1475
-      dy:
-      - 0.0014
-      - 0.0362
-      v:
-      - 0.1834
-      - 0.7204
-      vl:
-      - 0.0004
-      - 0.0646
-  - condition: v+0.70_turn+0.30
-    kind: turn
-    command:
-      v: 0.7
-      dtheta: 0.3
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.022
-      heading_error_max: 0.0398
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0472
-      spacing_min: 0.3596
-      lateral_error_rms: 0.0375
-      lateral_error_rms_lip: 0.0061
-      lateral_step_mean: -0.037
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.2893
-      u_f:
-      - 0.0038
-      - 0.1492
-      dy:
-      - 0.0014
-      - 0.0423
-      v:
-      - 0.1834
-      - 0.7296
-      vl:
-      - 0.0008
-      - 0.0801
-  - condition: v+0.70_turn-0.30
-    kind: turn
-    command:
-      v: 0.7
-      dtheta: -0.3
-      side_step: 0.0
-    metrics:
-      falls: 0
-      velocity_rms: 0.0211
-      heading_error_max: 0.0407
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0537
-      spacing_min: 0.3595
-      lateral_error_rms: 0.0379
-      lateral_error_rms_lip: 0.0046
-      lateral_step_mean: 0.0376
-      saturation_fraction: 0.0
-    pass: false
-    failed:
-    - spacing_error_max
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0
-      - 0.0
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.0
-      - 0.0
-      dv: 0.2
-      dvl: 0.0
-    measured:
-      dx:
-      - 0.1005
-      - 0.2878
-      u_f:
-      - 0.0038
-      - 0.1508
-      dy:
-      - 0.0014
-      - 0.0423
-      v:
-      - 0.1834
-      - 0.7248
-      vl:
-      - 0.0004
-      - 0.0741
+      - 0.0006
+      - 0.0168
   - condition: v+0.40_side+0.05
     kind: side
     command:
@@ -2174,10 +1284,11 @@ measured:
       side_step: 0.05
     metrics:
       falls: 0
-      velocity_rms: 0.0013
-      heading_error_max: 0.0101
+      velocity_rms: 0.0031
+      heading_error_max: 0.0102
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0147
+      spacing_error_max: 0.0121
+      spacing_error_max_lip: 0.0121
       spacing_min: 0.345
       lateral_error_rms: 0.0032
       lateral_error_rms_lip: 0.0032
@@ -2205,20 +1316,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.1537
+      - 0.1131
+      - 0.1569
       u_f:
-      - 0.0035
-      - 0.0747
+      - -0.0091
+      - 0.0773
       dy:
-      - 0.0311
+      - 0.0309
       - 0.0549
       v:
-      - 0.1829
-      - 0.4017
+      - 0.1828
+      - 0.4121
       vl:
-      - 0.0
-      - 0.1476
+      - 0.0001
+      - 0.146
   - condition: v+0.40_side-0.05
     kind: side
     command:
@@ -2227,13 +1338,14 @@ measured:
       side_step: -0.05
     metrics:
       falls: 0
-      velocity_rms: 0.0013
+      velocity_rms: 0.0025
       heading_error_max: 0.0101
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0055
-      spacing_min: 0.345
-      lateral_error_rms: 0.0033
-      lateral_error_rms_lip: 0.0033
+      spacing_error_max: 0.0051
+      spacing_error_max_lip: 0.0051
+      spacing_min: 0.3449
+      lateral_error_rms: 0.0032
+      lateral_error_rms_lip: 0.0032
       lateral_step_mean: -0.052
       saturation_fraction: 0.0
     pass: true
@@ -2258,19 +1370,19 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1021
-      - 0.1538
+      - 0.1132
+      - 0.1564
       u_f:
-      - 0.0041
-      - 0.0743
+      - -0.0085
+      - 0.0775
       dy:
-      - 0.0221
+      - 0.0224
       - 0.0549
       v:
-      - 0.1837
-      - 0.4013
+      - 0.1835
+      - 0.4096
       vl:
-      - 0.001
+      - 0.0007
       - 0.1428
   - condition: v+0.40_side+0.10
     kind: side
@@ -2280,14 +1392,15 @@ measured:
       side_step: 0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0015
-      heading_error_max: 0.0119
+      velocity_rms: 0.0035
+      heading_error_max: 0.0121
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0253
+      spacing_error_max: 0.0233
+      spacing_error_max_lip: 0.0233
       spacing_min: 0.2912
       lateral_error_rms: 0.0061
       lateral_error_rms_lip: 0.0061
-      lateral_step_mean: 0.1045
+      lateral_step_mean: 0.1046
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2311,20 +1424,20 @@ measured:
       dvl: 0.0835
     measured:
       dx:
-      - 0.102
-      - 0.1543
+      - 0.113
+      - 0.1577
       u_f:
-      - 0.003
-      - 0.0754
+      - -0.0095
+      - 0.0782
       dy:
-      - 0.0575
+      - 0.0572
       - 0.1083
       v:
-      - 0.1823
-      - 0.4023
+      - 0.1821
+      - 0.4145
       vl:
-      - 0.0012
-      - 0.2861
+      - 0.0014
+      - 0.2862
   - condition: v+0.40_side-0.10
     kind: side
     command:
@@ -2333,14 +1446,15 @@ measured:
       side_step: -0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0017
-      heading_error_max: 0.0116
+      velocity_rms: 0.0024
+      heading_error_max: 0.0117
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0143
+      spacing_error_max: 0.0101
+      spacing_error_max_lip: 0.0101
       spacing_min: 0.2912
-      lateral_error_rms: 0.0062
-      lateral_error_rms_lip: 0.0062
-      lateral_step_mean: -0.1042
+      lateral_error_rms: 0.0061
+      lateral_error_rms_lip: 0.0061
+      lateral_step_mean: -0.1043
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2364,19 +1478,19 @@ measured:
       dvl: 0.0835
     measured:
       dx:
-      - 0.1021
-      - 0.1543
+      - 0.1131
+      - 0.1566
       u_f:
-      - 0.0043
-      - 0.0754
+      - -0.0082
+      - 0.0779
       dy:
-      - 0.0489
+      - 0.049
       - 0.1083
       v:
-      - 0.1837
-      - 0.4024
+      - 0.1835
+      - 0.408
       vl:
-      - 0.0009
+      - 0.0008
       - 0.2862
   - condition: v+0.40_side+0.15
     kind: side
@@ -2386,14 +1500,15 @@ measured:
       side_step: 0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0038
-      heading_error_max: 0.0135
+      velocity_rms: 0.0048
+      heading_error_max: 0.0137
       step_duration_error_max: 0.0
-      spacing_error_max: 0.028
-      spacing_min: 0.2372
+      spacing_error_max: 0.0265
+      spacing_error_max_lip: 0.0265
+      spacing_min: 0.2373
       lateral_error_rms: 0.0092
       lateral_error_rms_lip: 0.0092
-      lateral_step_mean: 0.1575
+      lateral_step_mean: 0.1576
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2417,19 +1532,19 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1019
-      - 0.1553
+      - 0.1128
+      - 0.1593
       u_f:
-      - 0.0026
-      - 0.0771
+      - -0.0099
+      - 0.0801
       dy:
-      - 0.0788
+      - 0.0785
       - 0.1616
       v:
-      - 0.1817
-      - 0.4049
+      - 0.1814
+      - 0.4188
       vl:
-      - 0.0026
+      - 0.0028
       - 0.4292
   - condition: v+0.40_side-0.15
     kind: side
@@ -2439,10 +1554,11 @@ measured:
       side_step: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0039
+      velocity_rms: 0.0033
       heading_error_max: 0.0132
       step_duration_error_max: 0.0
       spacing_error_max: 0.0127
+      spacing_error_max_lip: 0.0127
       spacing_min: 0.2373
       lateral_error_rms: 0.0091
       lateral_error_rms_lip: 0.0091
@@ -2470,17 +1586,17 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.102
-      - 0.1551
+      - 0.113
+      - 0.157
       u_f:
-      - 0.0045
-      - 0.0771
+      - -0.0081
+      - 0.0783
       dy:
-      - 0.0708
+      - 0.0709
       - 0.1616
       v:
-      - 0.1837
-      - 0.4052
+      - 0.1835
+      - 0.4097
       vl:
       - 0.0006
       - 0.4292
@@ -2492,14 +1608,15 @@ measured:
       side_step: 0.2
     metrics:
       falls: 0
-      velocity_rms: 0.0095
-      heading_error_max: 0.0146
+      velocity_rms: 0.009
+      heading_error_max: 0.0148
       step_duration_error_max: 0.0
-      spacing_error_max: 0.022
+      spacing_error_max: 0.0197
+      spacing_error_max_lip: 0.0197
       spacing_min: 0.1834
       lateral_error_rms: 0.0121
       lateral_error_rms_lip: 0.0121
-      lateral_step_mean: 0.2096
+      lateral_step_mean: 0.2098
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2523,20 +1640,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1021
-      - 0.1567
+      - 0.113
+      - 0.1609
       u_f:
-      - 0.0026
-      - 0.08
+      - -0.0099
+      - 0.0817
       dy:
-      - 0.0775
+      - 0.0773
       - 0.215
       v:
-      - 0.1817
-      - 0.4114
+      - 0.1814
+      - 0.4222
       vl:
-      - 0.0026
-      - 0.5726
+      - 0.0028
+      - 0.5728
   - condition: v+0.40_side-0.20
     kind: side
     command:
@@ -2545,14 +1662,15 @@ measured:
       side_step: -0.2
     metrics:
       falls: 0
-      velocity_rms: 0.0097
-      heading_error_max: 0.0145
+      velocity_rms: 0.0082
+      heading_error_max: 0.0144
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0166
+      spacing_error_max: 0.0173
+      spacing_error_max_lip: 0.0173
       spacing_min: 0.1834
       lateral_error_rms: 0.0119
       lateral_error_rms_lip: 0.0119
-      lateral_step_mean: -0.2095
+      lateral_step_mean: -0.2096
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2576,20 +1694,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.102
-      - 0.1566
+      - 0.113
+      - 0.1583
       u_f:
-      - 0.0045
-      - 0.08
+      - -0.0081
+      - 0.0798
       dy:
-      - 0.0696
-      - 0.2149
+      - 0.0697
+      - 0.215
       v:
-      - 0.1837
-      - 0.4118
+      - 0.1835
+      - 0.4155
       vl:
       - 0.0006
-      - 0.5726
+      - 0.5728
   - condition: v+0.40_side+0.25
     kind: side
     command:
@@ -2598,14 +1716,15 @@ measured:
       side_step: 0.25
     metrics:
       falls: 0
-      velocity_rms: 0.0192
-      heading_error_max: 0.0157
+      velocity_rms: 0.0162
+      heading_error_max: 0.0156
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0215
-      spacing_min: 0.1285
+      spacing_error_max: 0.0216
+      spacing_error_max_lip: 0.0216
+      spacing_min: 0.1284
       lateral_error_rms: 0.0152
       lateral_error_rms_lip: 0.0152
-      lateral_step_mean: 0.263
+      lateral_step_mean: 0.2631
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2629,20 +1748,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1021
-      - 0.1607
+      - 0.113
+      - 0.1637
       u_f:
-      - 0.0026
-      - 0.0845
+      - -0.0099
+      - 0.0848
       dy:
-      - 0.0772
-      - 0.2688
+      - 0.077
+      - 0.2689
       v:
-      - 0.1817
-      - 0.4251
+      - 0.1814
+      - 0.43
       vl:
-      - 0.0026
-      - 0.7159
+      - 0.0028
+      - 0.7158
   - condition: v+0.40_side-0.25
     kind: side
     command:
@@ -2651,13 +1770,14 @@ measured:
       side_step: -0.25
     metrics:
       falls: 0
-      velocity_rms: 0.0193
-      heading_error_max: 0.0157
+      velocity_rms: 0.017
+      heading_error_max: 0.0156
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0215
-      spacing_min: 0.1285
-      lateral_error_rms: 0.0151
-      lateral_error_rms_lip: 0.0151
+      spacing_error_max: 0.0217
+      spacing_error_max_lip: 0.0217
+      spacing_min: 0.1283
+      lateral_error_rms: 0.0152
+      lateral_error_rms_lip: 0.0152
       lateral_step_mean: -0.2629
       saturation_fraction: 0.0
     pass: true
@@ -2682,20 +1802,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.102
-      - 0.1609
+      - 0.113
+      - 0.1629
       u_f:
-      - 0.0045
-      - 0.0842
+      - -0.0081
+      - 0.0846
       dy:
-      - 0.0693
+      - 0.0695
       - 0.2688
       v:
-      - 0.1837
-      - 0.4256
+      - 0.1835
+      - 0.4301
       vl:
       - 0.0006
-      - 0.716
+      - 0.7159
   - condition: v+0.40_side+0.30
     kind: side
     command:
@@ -2704,21 +1824,21 @@ measured:
       side_step: 0.3
     metrics:
       falls: 1
-      velocity_rms: 0.2769
-      heading_error_max: 0.4668
+      velocity_rms: 0.3811
+      heading_error_max: 0.3712
       step_duration_error_max: 0.0
-      spacing_error_max: 0.1205
-      spacing_min: 0.1123
-      lateral_error_rms: 0.1017
-      lateral_error_rms_lip: 0.1017
-      lateral_step_mean: 0.3625
-      saturation_fraction: 0.0673
+      spacing_error_max: 0.0261
+      spacing_error_max_lip: 0.0261
+      spacing_min: 0.1124
+      lateral_error_rms: 0.0741
+      lateral_error_rms_lip: 0.0741
+      lateral_step_mean: 0.3418
+      saturation_fraction: 0.0747
     pass: false
     failed:
     - falls
     - velocity_rms
     - heading_error_max
-    - spacing_error_max
     - lateral_error_rms
     - saturation_fraction
     lip:
@@ -2741,20 +1861,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1021
-      - 0.1627
+      - 0.113
+      - 0.1679
       u_f:
-      - -0.0039
-      - 0.0856
+      - -0.0099
+      - 0.0918
       dy:
-      - 0.0772
-      - 0.516
+      - 0.077
+      - 0.4702
       v:
-      - -0.1551
-      - 0.4269
+      - -0.5327
+      - 0.4433
       vl:
-      - 0.0026
-      - 1.5272
+      - 0.0028
+      - 1.1751
   - condition: v+0.00_side+0.25
     kind: side
     command:
@@ -2763,14 +1883,15 @@ measured:
       side_step: 0.25
     metrics:
       falls: 0
-      velocity_rms: 0.0221
-      heading_error_max: 0.0214
+      velocity_rms: 0.0194
+      heading_error_max: 0.0216
       step_duration_error_max: 0.0
       spacing_error_max: 0.0223
+      spacing_error_max_lip: 0.0223
       spacing_min: 0.1277
       lateral_error_rms: 0.0159
       lateral_error_rms_lip: 0.0159
-      lateral_step_mean: 0.2639
+      lateral_step_mean: 0.2638
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2794,20 +1915,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - -0.0101
-      - 0.0277
+      - -0.0016
+      - 0.0402
       u_f:
-      - -0.0142
-      - 0.0832
+      - -0.008
+      - 0.0703
       dy:
-      - 0.0789
+      - 0.0787
       - 0.2704
       v:
-      - -0.047
-      - 0.1836
+      - -0.0247
+      - 0.1834
       vl:
-      - 0.0032
-      - 0.7187
+      - 0.0029
+      - 0.7186
   - condition: v+0.00_side-0.25
     kind: side
     command:
@@ -2816,14 +1937,15 @@ measured:
       side_step: -0.25
     metrics:
       falls: 0
-      velocity_rms: 0.0226
-      heading_error_max: 0.0214
+      velocity_rms: 0.0193
+      heading_error_max: 0.0216
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0222
-      spacing_min: 0.1278
+      spacing_error_max: 0.0223
+      spacing_error_max_lip: 0.0223
+      spacing_min: 0.1277
       lateral_error_rms: 0.0158
       lateral_error_rms_lip: 0.0158
-      lateral_step_mean: -0.2635
+      lateral_step_mean: -0.2636
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2847,20 +1969,128 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - -0.0144
-      - 0.0269
+      - -0.0039
+      - 0.0396
       u_f:
-      - -0.0181
-      - 0.0848
+      - -0.013
+      - 0.0718
       dy:
       - 0.0688
-      - 0.2703
+      - 0.2704
       v:
-      - -0.0528
-      - 0.1851
+      - -0.0493
+      - 0.185
       vl:
-      - 0.0006
-      - 0.7185
+      - 0.0007
+      - 0.7186
+  - condition: v+0.70_turn+0.26
+    kind: turn
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.0
+    metrics:
+      falls: 0
+      velocity_rms: 0.0137
+      heading_error_max: 0.0372
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0401
+      spacing_error_max_lip: 0.0093
+      spacing_min: 0.365
+      lateral_error_rms: 0.0325
+      lateral_error_rms_lip: 0.0049
+      lateral_step_mean: -0.0322
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.2
+      dvl: 0.0
+    measured:
+      dx:
+      - 0.1116
+      - 0.2899
+      u_f:
+      - -0.0088
+      - 0.1508
+      dy:
+      - 0.0017
+      - 0.0364
+      v:
+      - 0.1832
+      - 0.728
+      vl:
+      - 0.0
+      - 0.0781
+  - condition: v+0.70_turn-0.26
+    kind: turn
+    command:
+      v: 0.7
+      dtheta: -0.26
+      side_step: 0.0
+    metrics:
+      falls: 0
+      velocity_rms: 0.0145
+      heading_error_max: 0.0378
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0546
+      spacing_error_max_lip: 0.0229
+      spacing_min: 0.3654
+      lateral_error_rms: 0.0329
+      lateral_error_rms_lip: 0.0035
+      lateral_step_mean: 0.0327
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.2
+      dvl: 0.0
+    measured:
+      dx:
+      - 0.1116
+      - 0.2891
+      u_f:
+      - -0.0088
+      - 0.1529
+      dy:
+      - 0.0017
+      - 0.0364
+      v:
+      - 0.1832
+      - 0.7245
+      vl:
+      - 0.0005
+      - 0.0796
   - condition: v+0.70_side+0.25
     kind: combo
     command:
@@ -2869,14 +2099,15 @@ measured:
       side_step: 0.25
     metrics:
       falls: 0
-      velocity_rms: 0.0153
-      heading_error_max: 0.0233
+      velocity_rms: 0.0134
+      heading_error_max: 0.0236
       step_duration_error_max: 0.0
-      spacing_error_max: 0.021
-      spacing_min: 0.129
+      spacing_error_max: 0.0211
+      spacing_error_max_lip: 0.0211
+      spacing_min: 0.1289
       lateral_error_rms: 0.0144
       lateral_error_rms_lip: 0.0144
-      lateral_step_mean: 0.2618
+      lateral_step_mean: 0.2619
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2900,20 +2131,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1006
-      - 0.2751
+      - 0.1115
+      - 0.2789
       u_f:
-      - 0.0026
-      - 0.1398
+      - -0.0099
+      - 0.1404
       dy:
-      - 0.0771
+      - 0.0768
       - 0.2688
       v:
-      - 0.1817
-      - 0.7222
+      - 0.1814
+      - 0.7276
       vl:
-      - 0.0026
-      - 0.7193
+      - 0.0028
+      - 0.7192
   - condition: v+0.70_side-0.25
     kind: combo
     command:
@@ -2922,14 +2153,15 @@ measured:
       side_step: -0.25
     metrics:
       falls: 0
-      velocity_rms: 0.0159
-      heading_error_max: 0.0236
+      velocity_rms: 0.0144
+      heading_error_max: 0.0234
       step_duration_error_max: 0.0
-      spacing_error_max: 0.021
-      spacing_min: 0.129
+      spacing_error_max: 0.0211
+      spacing_error_max_lip: 0.0211
+      spacing_min: 0.1289
       lateral_error_rms: 0.0144
       lateral_error_rms_lip: 0.0144
-      lateral_step_mean: -0.2617
+      lateral_step_mean: -0.2618
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -2953,20 +2185,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1003
-      - 0.277
+      - 0.1113
+      - 0.2794
       u_f:
-      - 0.0045
-      - 0.1415
+      - -0.0081
+      - 0.14
       dy:
-      - 0.0695
+      - 0.0696
       - 0.2688
       v:
-      - 0.1837
-      - 0.7285
+      - 0.1835
+      - 0.731
       vl:
       - 0.0006
-      - 0.7193
+      - 0.7192
   - condition: v+0.40_turn+0.26_side+0.25
     kind: combo
     command:
@@ -2975,11 +2207,12 @@ measured:
       side_step: 0.25
     metrics:
       falls: 0
-      velocity_rms: 0.0312
-      heading_error_max: 0.0382
+      velocity_rms: 0.0268
+      heading_error_max: 0.0381
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0204
-      spacing_min: 0.1426
+      spacing_error_max: 0.0208
+      spacing_error_max_lip: 0.0293
+      spacing_min: 0.143
       lateral_error_rms: 0.0111
       lateral_error_rms_lip: 0.0149
       lateral_step_mean: 0.241
@@ -3006,20 +2239,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1021
-      - 0.2133
+      - 0.113
+      - 0.2176
       u_f:
-      - 0.0026
-      - 0.1659
+      - -0.0099
+      - 0.1698
       dy:
-      - 0.0772
-      - 0.248
+      - 0.077
+      - 0.2483
       v:
-      - 0.1817
-      - 0.4337
+      - 0.1814
+      - 0.4349
       vl:
-      - 0.0026
-      - 0.714
+      - 0.0028
+      - 0.7122
   - condition: v+0.40_turn+0.26_side-0.25
     kind: combo
     command:
@@ -3028,15 +2261,16 @@ measured:
       side_step: -0.25
     metrics:
       falls: 1
-      velocity_rms: 0.8588
-      heading_error_max: 0.094
+      velocity_rms: 1.1749
+      heading_error_max: 0.6425
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0772
-      spacing_min: 0.1386
-      lateral_error_rms: 0.1663
-      lateral_error_rms_lip: 0.1546
-      lateral_step_mean: -0.3916
-      saturation_fraction: 0.0565
+      spacing_error_max: 0.0857
+      spacing_error_max_lip: 0.0718
+      spacing_min: 0.0643
+      lateral_error_rms: 0.1709
+      lateral_error_rms_lip: 0.1588
+      lateral_step_mean: -0.3993
+      saturation_fraction: 0.084
     pass: false
     failed:
     - falls
@@ -3065,20 +2299,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.0854
-      - 0.1745
+      - 0.0748
+      - 0.1805
       u_f:
-      - -0.0775
-      - 0.0732
+      - -0.0772
+      - 0.077
       dy:
-      - 0.0693
-      - 0.5082
+      - 0.0695
+      - 0.506
       v:
-      - -1.0867
-      - 0.478
+      - -1.6326
+      - 0.4911
       vl:
       - 0.0006
-      - 1.1559
+      - 1.1025
   - condition: v+0.70_side+0.20
     kind: combo
     command:
@@ -3087,14 +2321,15 @@ measured:
       side_step: 0.2
     metrics:
       falls: 0
-      velocity_rms: 0.0121
-      heading_error_max: 0.0227
+      velocity_rms: 0.0112
+      heading_error_max: 0.0225
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0169
-      spacing_min: 0.1831
+      spacing_error_max: 0.0168
+      spacing_error_max_lip: 0.0168
+      spacing_min: 0.1832
       lateral_error_rms: 0.0119
       lateral_error_rms_lip: 0.0119
-      lateral_step_mean: 0.21
+      lateral_step_mean: 0.2102
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -3118,20 +2353,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1006
-      - 0.2719
+      - 0.1115
+      - 0.2749
       u_f:
-      - 0.0026
-      - 0.137
+      - -0.0099
+      - 0.1365
       dy:
-      - 0.0774
+      - 0.0771
       - 0.2151
       v:
-      - 0.1817
-      - 0.7147
+      - 0.1814
+      - 0.7159
       vl:
-      - 0.0026
-      - 0.5779
+      - 0.0028
+      - 0.5778
   - condition: v+0.70_side-0.20
     kind: combo
     command:
@@ -3140,14 +2375,15 @@ measured:
       side_step: -0.2
     metrics:
       falls: 0
-      velocity_rms: 0.0125
-      heading_error_max: 0.0232
+      velocity_rms: 0.0118
+      heading_error_max: 0.0229
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0167
-      spacing_min: 0.1833
-      lateral_error_rms: 0.0118
-      lateral_error_rms_lip: 0.0118
-      lateral_step_mean: -0.2099
+      spacing_error_max: 0.0191
+      spacing_error_max_lip: 0.0191
+      spacing_min: 0.1831
+      lateral_error_rms: 0.0119
+      lateral_error_rms_lip: 0.0119
+      lateral_step_mean: -0.21
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -3171,20 +2407,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1003
-      - 0.2728
+      - 0.1113
+      - 0.2756
       u_f:
-      - 0.0045
-      - 0.1376
+      - -0.0081
+      - 0.1367
       dy:
-      - 0.0698
-      - 0.2151
+      - 0.0699
+      - 0.2152
       v:
-      - 0.1837
-      - 0.7181
+      - 0.1835
+      - 0.7211
       vl:
       - 0.0006
-      - 0.578
+      - 0.5778
   - condition: v+0.40_turn+0.26_side+0.20
     kind: combo
     command:
@@ -3193,14 +2429,15 @@ measured:
       side_step: 0.2
     metrics:
       falls: 0
-      velocity_rms: 0.0242
-      heading_error_max: 0.0364
+      velocity_rms: 0.0201
+      heading_error_max: 0.0365
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0203
+      spacing_error_max: 0.0198
+      spacing_error_max_lip: 0.0234
       spacing_min: 0.1981
       lateral_error_rms: 0.0121
-      lateral_error_rms_lip: 0.012
-      lateral_step_mean: 0.1892
+      lateral_error_rms_lip: 0.0121
+      lateral_step_mean: 0.1893
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -3224,20 +2461,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1021
-      - 0.2028
+      - 0.113
+      - 0.2061
       u_f:
-      - 0.0026
-      - 0.1531
+      - -0.0099
+      - 0.1545
       dy:
-      - 0.0775
-      - 0.1951
+      - 0.0773
+      - 0.1954
       v:
-      - 0.1817
-      - 0.425
+      - 0.1814
+      - 0.4267
       vl:
-      - 0.0026
-      - 0.5676
+      - 0.0028
+      - 0.5677
   - condition: v+0.40_turn+0.26_side-0.20
     kind: combo
     command:
@@ -3246,14 +2483,15 @@ measured:
       side_step: -0.2
     metrics:
       falls: 0
-      velocity_rms: 0.0143
-      heading_error_max: 0.0172
+      velocity_rms: 0.0202
+      heading_error_max: 0.0171
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0471
-      spacing_min: 0.1529
-      lateral_error_rms: 0.0272
-      lateral_error_rms_lip: 0.0144
-      lateral_step_mean: -0.2255
+      spacing_error_max: 0.0484
+      spacing_error_max_lip: 0.0336
+      spacing_min: 0.1516
+      lateral_error_rms: 0.0273
+      lateral_error_rms_lip: 0.0143
+      lateral_step_mean: -0.2257
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -3277,17 +2515,17 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.102
-      - 0.171
+      - 0.1034
+      - 0.1752
       u_f:
-      - -0.0279
-      - 0.0732
+      - -0.0224
+      - 0.0763
       dy:
-      - 0.0696
-      - 0.2334
+      - 0.0697
+      - 0.2335
       v:
-      - 0.1837
-      - 0.4622
+      - 0.1835
+      - 0.4837
       vl:
       - 0.0006
       - 0.576
@@ -3299,14 +2537,15 @@ measured:
       side_step: 0.2
     metrics:
       falls: 0
-      velocity_rms: 0.0153
-      heading_error_max: 0.0433
+      velocity_rms: 0.0132
+      heading_error_max: 0.0437
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0415
-      spacing_min: 0.222
-      lateral_error_rms: 0.0348
-      lateral_error_rms_lip: 0.0037
-      lateral_step_mean: 0.1653
+      spacing_error_max: 0.0576
+      spacing_error_max_lip: 0.0285
+      spacing_min: 0.2081
+      lateral_error_rms: 0.0363
+      lateral_error_rms_lip: 0.0046
+      lateral_step_mean: 0.164
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -3330,20 +2569,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1006
-      - 0.3188
+      - 0.1115
+      - 0.3265
       u_f:
-      - 0.0026
-      - 0.2036
+      - -0.0099
+      - 0.2111
       dy:
-      - 0.0774
-      - 0.173
+      - 0.0771
+      - 0.1743
       v:
-      - 0.1817
-      - 0.7181
+      - 0.1814
+      - 0.7187
       vl:
-      - 0.0026
-      - 0.6271
+      - 0.0028
+      - 0.6659
   - condition: v+0.70_turn+0.26_side-0.20
     kind: combo
     command:
@@ -3351,21 +2590,20 @@ measured:
       dtheta: 0.26
       side_step: -0.2
     metrics:
-      falls: 1
-      velocity_rms: 0.036
-      heading_error_max: 0.0289
+      falls: 0
+      velocity_rms: 0.0166
+      heading_error_max: 0.0294
       step_duration_error_max: 0.0
-      spacing_error_max: 0.1102
-      spacing_min: 0.1433
-      lateral_error_rms: 0.0958
-      lateral_error_rms_lip: 0.0788
-      lateral_step_mean: -0.2664
-      saturation_fraction: 0.0288
+      spacing_error_max: 0.1065
+      spacing_error_max_lip: 0.0781
+      spacing_min: 0.1523
+      lateral_error_rms: 0.0424
+      lateral_error_rms_lip: 0.0171
+      lateral_step_mean: -0.2408
+      saturation_fraction: 0.0
     pass: false
     failed:
-    - falls
     - spacing_error_max
-    - lateral_error_rms
     lip:
       dx:
       - 0.1058
@@ -3386,20 +2624,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1003
-      - 0.2745
+      - 0.1113
+      - 0.2861
       u_f:
-      - 0.0001
-      - 0.116
+      - -0.0081
+      - 0.1344
       dy:
-      - 0.0698
-      - 0.4627
+      - 0.0699
+      - 0.258
       v:
-      - 0.1837
-      - 0.7474
+      - 0.1835
+      - 0.7694
       vl:
       - 0.0006
-      - 1.5385
+      - 0.6264
   - condition: v+0.70_side+0.15
     kind: combo
     command:
@@ -3408,14 +2646,15 @@ measured:
       side_step: 0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0028
-      heading_error_max: 0.0219
+      velocity_rms: 0.0038
+      heading_error_max: 0.022
       step_duration_error_max: 0.0
       spacing_error_max: 0.0128
+      spacing_error_max_lip: 0.0128
       spacing_min: 0.2372
       lateral_error_rms: 0.0088
       lateral_error_rms_lip: 0.0088
-      lateral_step_mean: 0.1576
+      lateral_step_mean: 0.1577
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -3439,19 +2678,19 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1004
-      - 0.2694
+      - 0.1113
+      - 0.273
       u_f:
-      - 0.0026
-      - 0.1328
+      - -0.0099
+      - 0.1336
       dy:
-      - 0.0787
+      - 0.0784
       - 0.1612
       v:
-      - 0.1817
-      - 0.706
+      - 0.1814
+      - 0.7146
       vl:
-      - 0.0026
+      - 0.0028
       - 0.4322
   - condition: v+0.70_side-0.15
     kind: combo
@@ -3461,13 +2700,14 @@ measured:
       side_step: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0031
-      heading_error_max: 0.0221
+      velocity_rms: 0.0043
+      heading_error_max: 0.0222
       step_duration_error_max: 0.0
       spacing_error_max: 0.0128
+      spacing_error_max_lip: 0.0128
       spacing_min: 0.2372
-      lateral_error_rms: 0.0087
-      lateral_error_rms_lip: 0.0087
+      lateral_error_rms: 0.0088
+      lateral_error_rms_lip: 0.0088
       lateral_step_mean: -0.1576
       saturation_fraction: 0.0
     pass: true
@@ -3492,17 +2732,17 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1003
-      - 0.2695
+      - 0.1113
+      - 0.2729
       u_f:
-      - 0.0045
-      - 0.133
+      - -0.0081
+      - 0.1334
       dy:
-      - 0.071
+      - 0.0711
       - 0.1612
       v:
-      - 0.1837
-      - 0.7066
+      - 0.1835
+      - 0.7136
       vl:
       - 0.0006
       - 0.4322
@@ -3514,10 +2754,11 @@ measured:
       side_step: 0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0204
+      velocity_rms: 0.0157
       heading_error_max: 0.0343
       step_duration_error_max: 0.0
-      spacing_error_max: 0.021
+      spacing_error_max: 0.0218
+      spacing_error_max_lip: 0.0171
       spacing_min: 0.2535
       lateral_error_rms: 0.0128
       lateral_error_rms_lip: 0.0093
@@ -3545,20 +2786,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1019
-      - 0.1941
+      - 0.1128
+      - 0.1966
       u_f:
-      - 0.0026
-      - 0.142
+      - -0.0099
+      - 0.1419
       dy:
-      - 0.0788
-      - 0.1423
+      - 0.0785
+      - 0.1426
       v:
-      - 0.1817
-      - 0.4211
+      - 0.1814
+      - 0.4215
       vl:
-      - 0.0026
-      - 0.4278
+      - 0.0028
+      - 0.4281
   - condition: v+0.40_turn+0.26_side-0.15
     kind: combo
     command:
@@ -3567,14 +2808,15 @@ measured:
       side_step: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0158
-      heading_error_max: 0.0206
+      velocity_rms: 0.0185
+      heading_error_max: 0.0205
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0377
-      spacing_min: 0.2126
+      spacing_error_max: 0.0385
+      spacing_error_max_lip: 0.0229
+      spacing_min: 0.2115
       lateral_error_rms: 0.0247
       lateral_error_rms_lip: 0.0111
-      lateral_step_mean: -0.1733
+      lateral_step_mean: -0.1734
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -3598,20 +2840,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.102
-      - 0.1727
+      - 0.1082
+      - 0.1772
       u_f:
-      - -0.0196
-      - 0.0749
+      - -0.0158
+      - 0.0783
       dy:
-      - 0.0708
-      - 0.1804
+      - 0.0709
+      - 0.1805
       v:
-      - 0.1837
-      - 0.4525
+      - 0.1835
+      - 0.4767
       vl:
       - 0.0006
-      - 0.4293
+      - 0.4295
   - condition: v+0.70_turn+0.26_side+0.15
     kind: combo
     command:
@@ -3620,14 +2862,15 @@ measured:
       side_step: 0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0178
-      heading_error_max: 0.0421
+      velocity_rms: 0.0139
+      heading_error_max: 0.0424
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0333
-      spacing_min: 0.2749
-      lateral_error_rms: 0.0304
-      lateral_error_rms_lip: 0.0048
-      lateral_step_mean: 0.1197
+      spacing_error_max: 0.0422
+      spacing_error_max_lip: 0.0206
+      spacing_min: 0.2649
+      lateral_error_rms: 0.031
+      lateral_error_rms_lip: 0.0046
+      lateral_step_mean: 0.1192
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -3651,20 +2894,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1004
-      - 0.3081
+      - 0.1113
+      - 0.3125
       u_f:
-      - 0.0026
-      - 0.1884
+      - -0.0099
+      - 0.1934
       dy:
-      - 0.0787
-      - 0.1287
+      - 0.0784
+      - 0.1277
       v:
-      - 0.1817
-      - 0.7177
+      - 0.1814
+      - 0.7216
       vl:
-      - 0.0026
-      - 0.4497
+      - 0.0028
+      - 0.467
   - condition: v+0.70_turn+0.26_side-0.15
     kind: combo
     command:
@@ -3673,18 +2916,18 @@ measured:
       side_step: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0081
-      heading_error_max: 0.0314
+      velocity_rms: 0.0069
+      heading_error_max: 0.0318
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0538
-      spacing_min: 0.1962
-      lateral_error_rms: 0.0386
+      spacing_error_max: 0.0533
+      spacing_error_max_lip: 0.0241
+      spacing_min: 0.1993
+      lateral_error_rms: 0.0389
       lateral_error_rms_lip: 0.012
-      lateral_step_mean: -0.1877
+      lateral_step_mean: -0.188
       saturation_fraction: 0.0
-    pass: false
-    failed:
-    - spacing_error_max
+    pass: true
+    failed: []
     lip:
       dx:
       - 0.1058
@@ -3705,338 +2948,20 @@ measured:
       dvl: 0.2
     measured:
       dx:
-      - 0.1003
-      - 0.2759
+      - 0.1113
+      - 0.2874
       u_f:
-      - 0.0045
-      - 0.1163
+      - -0.0081
+      - 0.131
       dy:
-      - 0.071
-      - 0.1932
+      - 0.0711
+      - 0.1934
       v:
-      - 0.1837
-      - 0.7507
+      - 0.1835
+      - 0.7751
       vl:
       - 0.0006
-      - 0.4321
-  - condition: v+0.70_side+0.10
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.0
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.001
-      heading_error_max: 0.0209
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.009
-      spacing_min: 0.291
-      lateral_error_rms: 0.0059
-      lateral_error_rms_lip: 0.0059
-      lateral_step_mean: 0.105
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1005
-      - 0.2685
-      u_f:
-      - 0.003
-      - 0.1311
-      dy:
-      - 0.0574
-      - 0.1074
-      v:
-      - 0.1823
-      - 0.7035
-      vl:
-      - 0.0012
-      - 0.2892
-  - condition: v+0.70_side-0.10
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.0
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.001
-      heading_error_max: 0.021
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.009
-      spacing_min: 0.291
-      lateral_error_rms: 0.0058
-      lateral_error_rms_lip: 0.0058
-      lateral_step_mean: -0.1051
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1005
-      - 0.2684
-      u_f:
-      - 0.0043
-      - 0.1308
-      dy:
-      - 0.049
-      - 0.1074
-      v:
-      - 0.1837
-      - 0.7024
-      vl:
-      - 0.0009
-      - 0.2893
-  - condition: v+0.40_turn+0.26_side+0.10
-    kind: combo
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0177
-      heading_error_max: 0.0323
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0191
-      spacing_min: 0.3092
-      lateral_error_rms: 0.0145
-      lateral_error_rms_lip: 0.0064
-      lateral_step_mean: 0.0858
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.102
-      - 0.1861
-      u_f:
-      - 0.003
-      - 0.1308
-      dy:
-      - 0.0575
-      - 0.0894
-      v:
-      - 0.1823
-      - 0.4179
-      vl:
-      - 0.0012
-      - 0.2865
-  - condition: v+0.40_turn+0.26_side-0.10
-    kind: combo
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.017
-      heading_error_max: 0.0231
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0334
-      spacing_min: 0.2676
-      lateral_error_rms: 0.022
-      lateral_error_rms_lip: 0.0087
-      lateral_step_mean: -0.1207
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1021
-      - 0.1727
-      u_f:
-      - -0.0049
-      - 0.0852
-      dy:
-      - 0.0489
-      - 0.1281
-      v:
-      - 0.1837
-      - 0.437
-      vl:
-      - 0.0009
-      - 0.2855
-  - condition: v+0.70_turn+0.26_side+0.10
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0187
-      heading_error_max: 0.0407
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.034
-      spacing_min: 0.3231
-      lateral_error_rms: 0.0301
-      lateral_error_rms_lip: 0.0045
-      lateral_step_mean: 0.07
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1005
-      - 0.2999
-      u_f:
-      - 0.003
-      - 0.1743
-      dy:
-      - 0.0574
-      - 0.0882
-      v:
-      - 0.1823
-      - 0.7196
-      vl:
-      - 0.0012
-      - 0.3107
-  - condition: v+0.70_turn+0.26_side-0.10
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0161
-      heading_error_max: 0.0332
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0475
-      spacing_min: 0.254
-      lateral_error_rms: 0.0362
-      lateral_error_rms_lip: 0.0091
-      lateral_step_mean: -0.1355
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1005
-      - 0.2758
-      u_f:
-      - 0.0043
-      - 0.1232
-      dy:
-      - 0.049
-      - 0.1404
-      v:
-      - 0.1837
-      - 0.7356
-      vl:
-      - 0.0009
-      - 0.2879
+      - 0.4327
   - condition: v-0.80_turn+0.26
     kind: turn
     command:
@@ -4045,19 +2970,19 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0449
+      velocity_rms: 0.0354
       heading_error_max: 0.067
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0572
-      spacing_min: 0.3428
-      lateral_error_rms: 0.0338
-      lateral_error_rms_lip: 0.0072
-      lateral_step_mean: 0.0332
+      spacing_error_max: 0.0689
+      spacing_error_max_lip: 0.0357
+      spacing_min: 0.3311
+      lateral_error_rms: 0.0342
+      lateral_error_rms_lip: 0.0074
+      lateral_step_mean: 0.0335
       saturation_fraction: 0.0
     pass: false
     failed:
     - heading_error_max
-    - spacing_error_max
     lip:
       dx:
       - -0.2822
@@ -4078,20 +3003,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.3046
-      - -0.0465
+      - -0.3096
+      - -0.0321
       u_f:
-      - -0.1478
-      - 0.1644
+      - -0.1534
+      - 0.151
       dy:
-      - 0.0009
-      - 0.0406
+      - 0.0004
+      - 0.0431
       v:
-      - -0.8465
-      - 0.1861
+      - -0.8609
+      - 0.1857
       vl:
-      - 0.0019
-      - 0.0704
+      - 0.0014
+      - 0.1076
   - condition: v-0.60_turn+0.26
     kind: turn
     command:
@@ -4100,19 +3025,19 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0292
-      heading_error_max: 0.0559
+      velocity_rms: 0.0246
+      heading_error_max: 0.0571
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0582
-      spacing_min: 0.3418
-      lateral_error_rms: 0.0279
-      lateral_error_rms_lip: 0.0047
-      lateral_step_mean: 0.0275
+      spacing_error_max: 0.0492
+      spacing_error_max_lip: 0.0256
+      spacing_min: 0.3508
+      lateral_error_rms: 0.0278
+      lateral_error_rms_lip: 0.0056
+      lateral_step_mean: 0.0272
       saturation_fraction: 0.0
     pass: false
     failed:
     - heading_error_max
-    - spacing_error_max
     lip:
       dx:
       - -0.2116
@@ -4133,20 +3058,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.2354
-      - -0.0465
+      - -0.2356
+      - -0.0321
       u_f:
-      - -0.1283
-      - 0.1644
+      - -0.1314
+      - 0.151
       dy:
-      - 0.0009
-      - 0.0339
+      - 0.0004
+      - 0.0352
       v:
-      - -0.6303
-      - 0.1861
+      - -0.67
+      - 0.1857
       vl:
-      - 0.0019
-      - 0.0727
+      - 0.0014
+      - 0.089
   - condition: v-0.50_turn+0.26
     kind: turn
     command:
@@ -4155,19 +3080,19 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0289
-      heading_error_max: 0.051
+      velocity_rms: 0.0253
+      heading_error_max: 0.0521
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0503
-      spacing_min: 0.3497
-      lateral_error_rms: 0.0243
-      lateral_error_rms_lip: 0.0037
-      lateral_step_mean: 0.024
+      spacing_error_max: 0.0432
+      spacing_error_max_lip: 0.0213
+      spacing_min: 0.3568
+      lateral_error_rms: 0.0241
+      lateral_error_rms_lip: 0.0044
+      lateral_step_mean: 0.0237
       saturation_fraction: 0.0
     pass: false
     failed:
     - heading_error_max
-    - spacing_error_max
     lip:
       dx:
       - -0.1764
@@ -4188,20 +3113,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1986
-      - -0.0475
+      - -0.2013
+      - -0.033
       u_f:
-      - -0.1107
-      - 0.1644
+      - -0.1153
+      - 0.151
       dy:
-      - 0.0018
-      - 0.0297
+      - 0.0009
+      - 0.0314
       v:
-      - -0.5309
-      - 0.1861
+      - -0.5692
+      - 0.1857
       vl:
-      - 0.0019
-      - 0.0694
+      - 0.0014
+      - 0.0767
   - condition: v-0.40_turn+0.26
     kind: turn
     command:
@@ -4210,14 +3135,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0295
-      heading_error_max: 0.046
+      velocity_rms: 0.0249
+      heading_error_max: 0.0472
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0388
-      spacing_min: 0.3612
+      spacing_error_max: 0.0349
+      spacing_error_max_lip: 0.0168
+      spacing_min: 0.3651
       lateral_error_rms: 0.0202
-      lateral_error_rms_lip: 0.0032
-      lateral_step_mean: 0.0201
+      lateral_error_rms_lip: 0.0039
+      lateral_step_mean: 0.0199
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -4241,20 +3167,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1611
-      - -0.0486
+      - -0.1665
+      - -0.034
       u_f:
-      - -0.1052
-      - 0.1644
+      - -0.0993
+      - 0.151
       dy:
-      - 0.0028
-      - 0.0251
+      - 0.0011
+      - 0.0274
       v:
-      - -0.439
-      - 0.1861
+      - -0.4684
+      - 0.1857
       vl:
-      - 0.0019
-      - 0.0625
+      - 0.0014
+      - 0.0652
   - condition: v-0.40_turn-0.26
     kind: turn
     command:
@@ -4263,13 +3189,14 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0301
-      heading_error_max: 0.0474
+      velocity_rms: 0.0261
+      heading_error_max: 0.0462
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0292
-      spacing_min: 0.3708
+      spacing_error_max: 0.0285
+      spacing_error_max_lip: 0.0138
+      spacing_min: 0.3715
       lateral_error_rms: 0.0192
-      lateral_error_rms_lip: 0.0046
+      lateral_error_rms_lip: 0.0044
       lateral_step_mean: -0.0187
       saturation_fraction: 0.0
     pass: true
@@ -4294,36 +3221,37 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1718
-      - -0.0486
+      - -0.1644
+      - -0.034
       u_f:
-      - -0.1052
-      - 0.1644
+      - -0.0993
+      - 0.151
       dy:
-      - 0.0028
-      - 0.0214
+      - 0.0014
+      - 0.0216
       v:
-      - -0.439
-      - 0.1861
+      - -0.4684
+      - 0.1857
       vl:
-      - 0.0019
-      - 0.0741
-  - condition: v-0.40_side+0.10
+      - 0.0014
+      - 0.0586
+  - condition: v-0.40_side+0.15
     kind: combo
     command:
       v: -0.4
       dtheta: 0.0
-      side_step: 0.1
+      side_step: 0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0119
-      heading_error_max: 0.0339
+      velocity_rms: 0.0169
+      heading_error_max: 0.0359
       step_duration_error_max: 0.0
-      spacing_error_max: 0.014
-      spacing_min: 0.286
-      lateral_error_rms: 0.0069
-      lateral_error_rms_lip: 0.0069
-      lateral_step_mean: 0.1067
+      spacing_error_max: 0.0241
+      spacing_error_max_lip: 0.0241
+      spacing_min: 0.2259
+      lateral_error_rms: 0.0106
+      lateral_error_rms_lip: 0.0106
+      lateral_step_mean: 0.1597
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -4335,48 +3263,49 @@ measured:
       - -0.0705
       - 0.002
       dy:
-      - 0.0853
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - -0.4
       - -0.2
       vl:
       - 0.2
-      - 0.2835
+      - 0.4253
       dv: 0.2
-      dvl: 0.0835
+      dvl: 0.2
     measured:
       dx:
-      - -0.1464
-      - -0.0484
+      - -0.1553
+      - -0.034
       u_f:
-      - -0.1043
-      - 0.1638
+      - -0.086
+      - 0.1501
       dy:
-      - 0.0526
-      - 0.1081
+      - 0.0792
+      - 0.1624
       v:
-      - -0.4408
-      - 0.1853
+      - -0.4484
+      - 0.1847
       vl:
-      - 0.0043
-      - 0.31
-  - condition: v-0.40_side-0.10
+      - 0.0054
+      - 0.4514
+  - condition: v-0.40_side-0.15
     kind: combo
     command:
       v: -0.4
       dtheta: 0.0
-      side_step: -0.1
+      side_step: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0114
-      heading_error_max: 0.0338
+      velocity_rms: 0.016
+      heading_error_max: 0.036
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0203
-      spacing_min: 0.2797
-      lateral_error_rms: 0.0072
-      lateral_error_rms_lip: 0.0072
-      lateral_step_mean: -0.1045
+      spacing_error_max: 0.0138
+      spacing_error_max_lip: 0.0138
+      spacing_min: 0.2362
+      lateral_error_rms: 0.01
+      lateral_error_rms_lip: 0.01
+      lateral_step_mean: -0.1586
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -4388,52 +3317,53 @@ measured:
       - -0.0705
       - 0.002
       dy:
-      - 0.0853
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - -0.4
       - -0.2
       vl:
       - 0.2
-      - 0.2835
+      - 0.4253
       dv: 0.2
-      dvl: 0.0835
+      dvl: 0.2
     measured:
       dx:
-      - -0.1513
-      - -0.0487
+      - -0.1618
+      - -0.0343
       u_f:
-      - -0.1051
-      - 0.1646
+      - -0.1053
+      - 0.1515
       dy:
-      - 0.0482
-      - 0.1081
+      - 0.0702
+      - 0.1624
       v:
-      - -0.4416
+      - -0.4883
       - 0.1866
       vl:
-      - 0.0007
-      - 0.31
-  - condition: v-0.40_turn+0.26_side+0.10
+      - 0.0003
+      - 0.4514
+  - condition: v-0.40_turn+0.26_side+0.15
     kind: combo
     command:
       v: -0.4
       dtheta: 0.26
-      side_step: 0.1
+      side_step: 0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0424
-      heading_error_max: 0.0487
+      velocity_rms: 0.043
+      heading_error_max: 0.0517
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0594
-      spacing_min: 0.2406
-      lateral_error_rms: 0.0252
-      lateral_error_rms_lip: 0.0098
-      lateral_step_mean: 0.1246
+      spacing_error_max: 0.0564
+      spacing_error_max_lip: 0.0407
+      spacing_min: 0.1936
+      lateral_error_rms: 0.0276
+      lateral_error_rms_lip: 0.0134
+      lateral_step_mean: 0.1764
       saturation_fraction: 0.0
     pass: false
     failed:
-    - spacing_error_max
+    - heading_error_max
     lip:
       dx:
       - -0.1411
@@ -4442,32 +3372,32 @@ measured:
       - -0.0705
       - 0.002
       dy:
-      - 0.0853
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - -0.4
       - -0.2
       vl:
       - 0.2
-      - 0.2835
+      - 0.4253
       dv: 0.2
-      dvl: 0.0835
+      dvl: 0.2
     measured:
       dx:
-      - -0.1515
-      - -0.0484
+      - -0.1553
+      - -0.034
       u_f:
-      - -0.1043
-      - 0.1638
+      - -0.086
+      - 0.1501
       dy:
-      - 0.0526
-      - 0.1287
+      - 0.0792
+      - 0.182
       v:
-      - -0.459
-      - 0.1853
+      - -0.4587
+      - 0.1847
       vl:
-      - 0.0043
-      - 0.3115
+      - 0.0054
+      - 0.4486
   - condition: v-0.30_turn+0.26
     kind: turn
     command:
@@ -4476,14 +3406,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0287
-      heading_error_max: 0.0411
+      velocity_rms: 0.0243
+      heading_error_max: 0.0423
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0262
-      spacing_min: 0.3738
+      spacing_error_max: 0.0245
+      spacing_error_max_lip: 0.0147
+      spacing_min: 0.3755
       lateral_error_rms: 0.0153
-      lateral_error_rms_lip: 0.0026
-      lateral_step_mean: 0.0152
+      lateral_error_rms_lip: 0.0034
+      lateral_step_mean: 0.015
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -4507,20 +3438,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1246
-      - -0.0294
+      - -0.1295
+      - -0.0154
       u_f:
-      - -0.0826
-      - 0.1443
+      - -0.0774
+      - 0.1311
       dy:
-      - 0.0031
-      - 0.0204
+      - 0.0006
+      - 0.0223
       v:
-      - -0.3406
-      - 0.1854
+      - -0.3579
+      - 0.1853
       vl:
-      - 0.0001
-      - 0.0517
+      - 0.0008
+      - 0.0555
   - condition: v-0.30_turn-0.26
     kind: turn
     command:
@@ -4529,14 +3460,15 @@ measured:
       side_step: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0293
-      heading_error_max: 0.0428
+      velocity_rms: 0.025
+      heading_error_max: 0.042
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0219
-      spacing_min: 0.3781
-      lateral_error_rms: 0.0145
+      spacing_error_max: 0.0197
+      spacing_error_max_lip: 0.0088
+      spacing_min: 0.3803
+      lateral_error_rms: 0.0146
       lateral_error_rms_lip: 0.0037
-      lateral_step_mean: -0.014
+      lateral_step_mean: -0.0141
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -4560,36 +3492,37 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1346
-      - -0.0294
+      - -0.1288
+      - -0.0154
       u_f:
-      - -0.0874
-      - 0.1443
+      - -0.0774
+      - 0.1311
       dy:
-      - 0.0029
-      - 0.0169
+      - 0.0005
+      - 0.0171
       v:
-      - -0.3406
-      - 0.1854
+      - -0.3579
+      - 0.1853
       vl:
-      - 0.0012
-      - 0.0562
-  - condition: v-0.30_side+0.10
+      - 0.0008
+      - 0.0485
+  - condition: v-0.30_side+0.15
     kind: combo
     command:
       v: -0.3
       dtheta: 0.0
-      side_step: 0.1
+      side_step: 0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0135
-      heading_error_max: 0.0289
+      velocity_rms: 0.0156
+      heading_error_max: 0.0308
       step_duration_error_max: 0.0
-      spacing_error_max: 0.011
-      spacing_min: 0.2897
-      lateral_error_rms: 0.0064
-      lateral_error_rms_lip: 0.0064
-      lateral_step_mean: 0.106
+      spacing_error_max: 0.0181
+      spacing_error_max_lip: 0.0181
+      spacing_min: 0.2319
+      lateral_error_rms: 0.0103
+      lateral_error_rms_lip: 0.0103
+      lateral_step_mean: 0.1594
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -4601,48 +3534,49 @@ measured:
       - -0.0529
       - -0.0166
       dy:
-      - 0.0853
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - -0.3
       - -0.2
       vl:
       - 0.2
-      - 0.2835
+      - 0.4253
       dv: 0.1
-      dvl: 0.0835
+      dvl: 0.2
     measured:
       dx:
-      - -0.1096
-      - -0.0293
+      - -0.114
+      - -0.0155
       u_f:
-      - -0.0818
-      - 0.1438
+      - -0.0688
+      - 0.1302
       dy:
-      - 0.0576
-      - 0.1082
+      - 0.0811
+      - 0.1626
       v:
-      - -0.3399
-      - 0.1853
+      - -0.3362
+      - 0.1847
       vl:
-      - 0.0039
-      - 0.305
-  - condition: v-0.30_side-0.10
+      - 0.0049
+      - 0.4481
+  - condition: v-0.30_side-0.15
     kind: combo
     command:
       v: -0.3
       dtheta: 0.0
-      side_step: -0.1
+      side_step: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.013
-      heading_error_max: 0.0287
+      velocity_rms: 0.0162
+      heading_error_max: 0.0308
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0176
-      spacing_min: 0.2824
-      lateral_error_rms: 0.0069
-      lateral_error_rms_lip: 0.0069
-      lateral_step_mean: -0.1043
+      spacing_error_max: 0.0135
+      spacing_error_max_lip: 0.0135
+      spacing_min: 0.2365
+      lateral_error_rms: 0.0099
+      lateral_error_rms_lip: 0.0099
+      lateral_step_mean: -0.1585
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -4654,48 +3588,49 @@ measured:
       - -0.0529
       - -0.0166
       dy:
-      - 0.0853
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - -0.3
       - -0.2
       vl:
       - 0.2
-      - 0.2835
+      - 0.4253
       dv: 0.1
-      dvl: 0.0835
+      dvl: 0.2
     measured:
       dx:
-      - -0.1147
-      - -0.0296
+      - -0.1223
+      - -0.0156
       u_f:
-      - -0.0828
-      - 0.1447
+      - -0.0823
+      - 0.1316
       dy:
-      - 0.0481
-      - 0.1082
+      - 0.0703
+      - 0.1626
       v:
-      - -0.3436
-      - 0.186
+      - -0.3772
+      - 0.1862
       vl:
-      - 0.0002
-      - 0.3049
-  - condition: v-0.30_turn+0.26_side+0.10
+      - 0.0001
+      - 0.4481
+  - condition: v-0.30_turn+0.26_side+0.15
     kind: combo
     command:
       v: -0.3
       dtheta: 0.26
-      side_step: 0.1
+      side_step: 0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0394
-      heading_error_max: 0.0437
+      velocity_rms: 0.0391
+      heading_error_max: 0.047
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0441
-      spacing_min: 0.2559
-      lateral_error_rms: 0.0207
-      lateral_error_rms_lip: 0.0094
-      lateral_step_mean: 0.1201
+      spacing_error_max: 0.0422
+      spacing_error_max_lip: 0.0311
+      spacing_min: 0.2078
+      lateral_error_rms: 0.0233
+      lateral_error_rms_lip: 0.0131
+      lateral_step_mean: 0.1722
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -4707,48 +3642,49 @@ measured:
       - -0.0529
       - -0.0166
       dy:
-      - 0.0853
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - -0.3
       - -0.2
       vl:
       - 0.2
-      - 0.2835
+      - 0.4253
       dv: 0.1
-      dvl: 0.0835
+      dvl: 0.2
     measured:
       dx:
-      - -0.116
-      - -0.0293
+      - -0.1186
+      - -0.0155
       u_f:
-      - -0.0818
-      - 0.1438
+      - -0.0688
+      - 0.1302
       dy:
-      - 0.0576
-      - 0.1234
+      - 0.0811
+      - 0.1767
       v:
-      - -0.3563
-      - 0.1853
+      - -0.3621
+      - 0.1847
       vl:
-      - 0.0039
-      - 0.3078
-  - condition: v-0.30_turn+0.26_side-0.10
+      - 0.0049
+      - 0.4454
+  - condition: v-0.30_turn+0.26_side-0.15
     kind: combo
     command:
       v: -0.3
       dtheta: 0.26
-      side_step: -0.1
+      side_step: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0181
-      heading_error_max: 0.0382
+      velocity_rms: 0.009
+      heading_error_max: 0.0369
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0209
-      spacing_min: 0.301
-      lateral_error_rms: 0.0115
-      lateral_error_rms_lip: 0.0056
-      lateral_step_mean: -0.0891
+      spacing_error_max: 0.0171
+      spacing_error_max_lip: 0.0212
+      spacing_min: 0.245
+      lateral_error_rms: 0.0081
+      lateral_error_rms_lip: 0.009
+      lateral_step_mean: -0.1424
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -4760,32 +3696,32 @@ measured:
       - -0.0529
       - -0.0166
       dy:
-      - 0.0853
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - -0.3
       - -0.2
       vl:
       - 0.2
-      - 0.2835
+      - 0.4253
       dv: 0.1
-      dvl: 0.0835
+      dvl: 0.2
     measured:
       dx:
-      - -0.1366
-      - -0.0296
+      - -0.1451
+      - -0.0156
       u_f:
-      - -0.0992
-      - 0.1447
+      - -0.117
+      - 0.1316
       dy:
-      - 0.0481
-      - 0.0921
+      - 0.0703
+      - 0.1457
       v:
-      - -0.3436
-      - 0.186
+      - -0.3772
+      - 0.1862
       vl:
-      - 0.0002
-      - 0.3028
+      - 0.0001
+      - 0.4442
   - condition: v+0.10_from+0.00
     kind: speed_change
     command:
@@ -4795,16 +3731,17 @@ measured:
       v_other: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0077
+      velocity_rms: 0.0065
       heading_error_max: 0.0097
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0076
-      spacing_min: 0.392
-      lateral_error_rms: 0.0022
-      lateral_error_rms_lip: 0.0022
-      lateral_step_mean: 0.0001
+      spacing_error_max: 0.0068
+      spacing_error_max_lip: 0.0068
+      spacing_min: 0.3908
+      lateral_error_rms: 0.0021
+      lateral_error_rms_lip: 0.0021
+      lateral_step_mean: 0.0002
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0229
+      jump_velocity_rms: 0.0082
       jump_lateral_error_rms: 0.0024
     pass: true
     failed: []
@@ -4828,20 +3765,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.013
-      - 0.0402
+      - -0.0023
+      - 0.0411
       u_f:
-      - -0.0191
-      - 0.0842
+      - -0.0193
+      - 0.0712
       dy:
       - 0.0003
-      - 0.0059
+      - 0.0055
       v:
-      - -0.0484
-      - 0.1844
+      - -0.026
+      - 0.1843
       vl:
-      - 0.0004
-      - 0.0201
+      - 0.0006
+      - 0.0168
   - condition: v+0.70_from+0.60
     kind: speed_change
     command:
@@ -4851,17 +3788,18 @@ measured:
       v_other: 0.6
     metrics:
       falls: 0
-      velocity_rms: 0.0014
-      heading_error_max: 0.0187
+      velocity_rms: 0.0056
+      heading_error_max: 0.0183
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0032
-      spacing_min: 0.3949
-      lateral_error_rms: 0.0005
-      lateral_error_rms_lip: 0.0005
-      lateral_step_mean: 0.0
+      spacing_error_max: 0.0046
+      spacing_error_max_lip: 0.0046
+      spacing_min: 0.394
+      lateral_error_rms: 0.0008
+      lateral_error_rms_lip: 0.0008
+      lateral_step_mean: 0.0001
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0197
-      jump_lateral_error_rms: 0.0008
+      jump_velocity_rms: 0.0066
+      jump_lateral_error_rms: 0.0007
     pass: true
     failed: []
     lip:
@@ -4884,20 +3822,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1005
-      - 0.2683
+      - 0.1116
+      - 0.2682
       u_f:
-      - 0.0038
-      - 0.1491
+      - -0.0088
+      - 0.1489
       dy:
-      - 0.0
-      - 0.0045
+      - 0.0002
+      - 0.0046
       v:
-      - 0.1834
-      - 0.7015
+      - 0.1832
+      - 0.7074
       vl:
-      - 0.0003
-      - 0.0192
+      - 0.0005
+      - 0.0223
   - condition: v-0.30_from-0.20
     kind: speed_change
     command:
@@ -4907,17 +3845,18 @@ measured:
       v_other: -0.2
     metrics:
       falls: 0
-      velocity_rms: 0.0163
-      heading_error_max: 0.0239
+      velocity_rms: 0.0152
+      heading_error_max: 0.0238
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0111
-      spacing_min: 0.3858
+      spacing_error_max: 0.0212
+      spacing_error_max_lip: 0.0212
+      spacing_min: 0.3867
       lateral_error_rms: 0.0029
       lateral_error_rms_lip: 0.0029
-      lateral_step_mean: 0.0001
+      lateral_step_mean: 0.0003
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0221
-      jump_lateral_error_rms: 0.0026
+      jump_velocity_rms: 0.0099
+      jump_lateral_error_rms: 0.0022
     pass: true
     failed: []
     lip:
@@ -4940,20 +3879,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1118
-      - -0.0104
+      - -0.1123
+      - 0.0032
       u_f:
-      - -0.0724
-      - 0.1243
+      - -0.0722
+      - 0.1112
       dy:
       - 0.0001
-      - 0.0104
+      - 0.0114
       v:
-      - -0.3039
-      - 0.185
+      - -0.3117
+      - 0.1847
       vl:
-      - 0.0003
-      - 0.0416
+      - 0.0001
+      - 0.0378
   - condition: v+0.15_from+0.00
     kind: speed_change
     command:
@@ -4963,17 +3902,18 @@ measured:
       v_other: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0078
-      heading_error_max: 0.0103
+      velocity_rms: 0.0069
+      heading_error_max: 0.0104
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0076
-      spacing_min: 0.3892
-      lateral_error_rms: 0.0023
-      lateral_error_rms_lip: 0.0023
-      lateral_step_mean: 0.0001
+      spacing_error_max: 0.0068
+      spacing_error_max_lip: 0.0068
+      spacing_min: 0.388
+      lateral_error_rms: 0.0021
+      lateral_error_rms_lip: 0.0021
+      lateral_step_mean: 0.0002
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0344
-      jump_lateral_error_rms: 0.0028
+      jump_velocity_rms: 0.0121
+      jump_lateral_error_rms: 0.0027
     pass: true
     failed: []
     lip:
@@ -4996,20 +3936,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.013
-      - 0.0596
+      - -0.0023
+      - 0.0606
       u_f:
-      - -0.0293
-      - 0.0842
+      - -0.0297
+      - 0.0712
       dy:
       - 0.0
-      - 0.0059
+      - 0.0055
       v:
-      - -0.0484
-      - 0.1844
+      - -0.026
+      - 0.1843
       vl:
-      - 0.0004
-      - 0.0201
+      - 0.0006
+      - 0.0168
   - condition: v+0.70_from+0.55
     kind: speed_change
     command:
@@ -5019,17 +3959,18 @@ measured:
       v_other: 0.55
     metrics:
       falls: 0
-      velocity_rms: 0.0018
-      heading_error_max: 0.019
+      velocity_rms: 0.0055
+      heading_error_max: 0.0185
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0039
-      spacing_min: 0.3937
-      lateral_error_rms: 0.0007
-      lateral_error_rms_lip: 0.0007
-      lateral_step_mean: 0.0
+      spacing_error_max: 0.0061
+      spacing_error_max_lip: 0.0061
+      spacing_min: 0.3921
+      lateral_error_rms: 0.001
+      lateral_error_rms_lip: 0.001
+      lateral_step_mean: 0.0001
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0299
-      jump_lateral_error_rms: 0.0011
+      jump_velocity_rms: 0.0097
+      jump_lateral_error_rms: 0.001
     pass: true
     failed: []
     lip:
@@ -5052,20 +3993,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1009
-      - 0.2688
+      - 0.112
+      - 0.2685
       u_f:
-      - 0.0038
-      - 0.1591
+      - -0.0088
+      - 0.159
       dy:
       - 0.0
-      - 0.0045
+      - 0.0042
       v:
-      - 0.1834
-      - 0.702
+      - 0.1832
+      - 0.7106
       vl:
-      - 0.0004
-      - 0.0193
+      - 0.0001
+      - 0.0221
   - condition: v-0.30_from-0.15
     kind: speed_change
     command:
@@ -5075,17 +4016,18 @@ measured:
       v_other: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0144
-      heading_error_max: 0.0247
+      velocity_rms: 0.0136
+      heading_error_max: 0.0246
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0104
-      spacing_min: 0.3808
+      spacing_error_max: 0.0167
+      spacing_error_max_lip: 0.0167
+      spacing_min: 0.3802
       lateral_error_rms: 0.0028
       lateral_error_rms_lip: 0.0028
-      lateral_step_mean: -0.0001
+      lateral_step_mean: 0.0001
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0332
-      jump_lateral_error_rms: 0.0037
+      jump_velocity_rms: 0.0146
+      jump_lateral_error_rms: 0.0031
     pass: true
     failed: []
     lip:
@@ -5108,20 +4050,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1126
-      - -0.0008
+      - -0.1136
+      - 0.0125
       u_f:
-      - -0.083
-      - 0.1143
+      - -0.0827
+      - 0.1012
       dy:
-      - 0.0002
-      - 0.0092
+      - 0.0003
+      - 0.0098
       v:
-      - -0.3058
-      - 0.1848
+      - -0.3175
+      - 0.1845
       vl:
-      - 0.0
-      - 0.0361
+      - 0.0002
+      - 0.0341
   - condition: v+0.20_from+0.00
     kind: speed_change
     command:
@@ -5131,17 +4073,18 @@ measured:
       v_other: 0.0
     metrics:
       falls: 0
-      velocity_rms: 0.0079
+      velocity_rms: 0.0074
       heading_error_max: 0.011
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0076
-      spacing_min: 0.3882
-      lateral_error_rms: 0.0023
-      lateral_error_rms_lip: 0.0023
-      lateral_step_mean: 0.0001
+      spacing_error_max: 0.0068
+      spacing_error_max_lip: 0.0068
+      spacing_min: 0.3859
+      lateral_error_rms: 0.0022
+      lateral_error_rms_lip: 0.0022
+      lateral_step_mean: 0.0002
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0456
-      jump_lateral_error_rms: 0.0031
+      jump_velocity_rms: 0.016
+      jump_lateral_error_rms: 0.003
     pass: true
     failed: []
     lip:
@@ -5164,20 +4107,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.013
-      - 0.0789
+      - -0.0023
+      - 0.0801
       u_f:
-      - -0.0394
-      - 0.0842
+      - -0.0401
+      - 0.0784
       dy:
-      - 0.0001
-      - 0.0059
+      - 0.0003
+      - 0.0055
       v:
-      - -0.0484
-      - 0.2024
+      - -0.026
+      - 0.212
       vl:
-      - 0.0004
-      - 0.0201
+      - 0.0
+      - 0.0182
   - condition: v+0.70_from+0.50
     kind: speed_change
     command:
@@ -5187,17 +4130,18 @@ measured:
       v_other: 0.5
     metrics:
       falls: 0
-      velocity_rms: 0.0022
-      heading_error_max: 0.0193
+      velocity_rms: 0.0056
+      heading_error_max: 0.0188
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0046
-      spacing_min: 0.3924
-      lateral_error_rms: 0.0009
-      lateral_error_rms_lip: 0.0009
-      lateral_step_mean: -0.0
+      spacing_error_max: 0.0072
+      spacing_error_max_lip: 0.0072
+      spacing_min: 0.3906
+      lateral_error_rms: 0.0011
+      lateral_error_rms_lip: 0.0011
+      lateral_step_mean: 0.0001
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0402
-      jump_lateral_error_rms: 0.0014
+      jump_velocity_rms: 0.0129
+      jump_lateral_error_rms: 0.0013
     pass: true
     failed: []
     lip:
@@ -5220,20 +4164,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - 0.1013
-      - 0.2693
+      - 0.1124
+      - 0.269
       u_f:
-      - 0.0038
+      - -0.0088
       - 0.1691
       dy:
-      - 0.0002
-      - 0.0046
+      - 0.0001
+      - 0.0042
       v:
-      - 0.1834
-      - 0.7027
+      - 0.1832
+      - 0.7139
       vl:
-      - 0.0003
-      - 0.0192
+      - 0.0002
+      - 0.0223
   - condition: v-0.30_from-0.10
     kind: speed_change
     command:
@@ -5243,17 +4187,18 @@ measured:
       v_other: -0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0122
-      heading_error_max: 0.0255
+      velocity_rms: 0.0124
+      heading_error_max: 0.0254
       step_duration_error_max: 0.0
-      spacing_error_max: 0.009
-      spacing_min: 0.3762
-      lateral_error_rms: 0.0027
-      lateral_error_rms_lip: 0.0027
-      lateral_step_mean: -0.0004
+      spacing_error_max: 0.0119
+      spacing_error_max_lip: 0.0119
+      spacing_min: 0.3744
+      lateral_error_rms: 0.0029
+      lateral_error_rms_lip: 0.0029
+      lateral_step_mean: -0.0002
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0443
-      jump_lateral_error_rms: 0.0046
+      jump_velocity_rms: 0.0193
+      jump_lateral_error_rms: 0.0039
     pass: true
     failed: []
     lip:
@@ -5276,20 +4221,20 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.1134
-      - 0.0086
+      - -0.1148
+      - 0.0217
       u_f:
-      - -0.0933
-      - 0.1042
+      - -0.0932
+      - 0.0912
       dy:
-      - 0.0002
-      - 0.0079
+      - 0.0001
+      - 0.0082
       v:
-      - -0.3077
-      - 0.1847
+      - -0.3235
+      - 0.1846
       vl:
-      - 0.0
-      - 0.04
+      - 0.0002
+      - 0.0383
   - condition: v+0.25_from+0.00
     kind: speed_change
     command:
@@ -5300,19 +4245,19 @@ measured:
     metrics:
       falls: 0
       velocity_rms: 0.008
-      heading_error_max: 0.0116
+      heading_error_max: 0.0117
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0076
-      spacing_min: 0.3866
-      lateral_error_rms: 0.0023
-      lateral_error_rms_lip: 0.0023
-      lateral_step_mean: -0.0
+      spacing_error_max: 0.0068
+      spacing_error_max_lip: 0.0068
+      spacing_min: 0.3837
+      lateral_error_rms: 0.0022
+      lateral_error_rms_lip: 0.0022
+      lateral_step_mean: 0.0001
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0566
-      jump_lateral_error_rms: 0.0034
-    pass: false
-    failed:
-    - jump_velocity_rms
+      jump_velocity_rms: 0.0196
+      jump_lateral_error_rms: 0.0033
+    pass: true
+    failed: []
     lip:
       dx:
       - 0.0
@@ -5333,20 +4278,2907 @@ measured:
       dvl: 0.0
     measured:
       dx:
-      - -0.013
-      - 0.0983
+      - -0.0023
+      - 0.0995
       u_f:
-      - -0.0495
-      - 0.0958
+      - -0.0504
+      - 0.0977
       dy:
       - 0.0002
-      - 0.0066
+      - 0.0061
       v:
-      - -0.0484
-      - 0.2528
+      - -0.026
+      - 0.264
+      vl:
+      - 0.0003
+      - 0.0203
+  - condition: v+0.70_from+0.45
+    kind: speed_change
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.45
+    metrics:
+      falls: 0
+      velocity_rms: 0.0057
+      heading_error_max: 0.019
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.008
+      spacing_error_max_lip: 0.008
+      spacing_min: 0.3892
+      lateral_error_rms: 0.0013
+      lateral_error_rms_lip: 0.0013
+      lateral_step_mean: 0.0
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0163
+      jump_lateral_error_rms: 0.0016
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.17
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.25
+      dvl: 0.0
+    measured:
+      dx:
+      - 0.1128
+      - 0.2695
+      u_f:
+      - -0.0088
+      - 0.1791
+      dy:
+      - 0.0
+      - 0.0042
+      v:
+      - 0.1832
+      - 0.7168
+      vl:
+      - 0.0001
+      - 0.0224
+  - condition: v-0.30_from-0.05
+    kind: speed_change
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: -0.05
+    metrics:
+      falls: 0
+      velocity_rms: 0.0119
+      heading_error_max: 0.0261
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0077
+      spacing_error_max_lip: 0.0077
+      spacing_min: 0.3692
+      lateral_error_rms: 0.003
+      lateral_error_rms_lip: 0.003
+      lateral_step_mean: -0.0004
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0235
+      jump_lateral_error_rms: 0.0045
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0176
+      u_f:
+      - -0.0995
+      - 0.0378
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - -0.3
+      - -0.05
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.25
+      dvl: 0.0
+    measured:
+      dx:
+      - -0.1156
+      - 0.0309
+      u_f:
+      - -0.1036
+      - 0.0812
+      dy:
+      - 0.0006
+      - 0.0083
+      v:
+      - -0.3282
+      - 0.1844
+      vl:
+      - 0.0004
+      - 0.0418
+  - condition: v+0.30_from+0.00
+    kind: speed_change
+    command:
+      v: 0.3
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.0
+    metrics:
+      falls: 0
+      velocity_rms: 0.0087
+      heading_error_max: 0.0123
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0068
+      spacing_error_max_lip: 0.0068
+      spacing_min: 0.3831
+      lateral_error_rms: 0.0023
+      lateral_error_rms_lip: 0.0023
+      lateral_step_mean: -0.0
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0231
+      jump_lateral_error_rms: 0.0036
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.1058
+      u_f:
+      - -0.0559
+      - 0.1088
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - 0.0
+      - 0.3
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.3
+      dvl: 0.0
+    measured:
+      dx:
+      - -0.0023
+      - 0.1191
+      u_f:
+      - -0.0607
+      - 0.117
+      dy:
+      - 0.0001
+      - 0.007
+      v:
+      - -0.026
+      - 0.3166
+      vl:
+      - 0.0001
+      - 0.0219
+  - condition: v+0.70_from+0.40
+    kind: speed_change
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.4
+    metrics:
+      falls: 0
+      velocity_rms: 0.0059
+      heading_error_max: 0.0192
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0091
+      spacing_error_max_lip: 0.0091
+      spacing_min: 0.3882
+      lateral_error_rms: 0.0014
+      lateral_error_rms_lip: 0.0014
+      lateral_step_mean: 0.0
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0196
+      jump_lateral_error_rms: 0.0018
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1794
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.3
+      dvl: 0.0
+    measured:
+      dx:
+      - 0.1132
+      - 0.2701
+      u_f:
+      - -0.0088
+      - 0.1891
+      dy:
+      - 0.0002
+      - 0.0043
+      v:
+      - 0.1832
+      - 0.7194
       vl:
       - 0.0002
-      - 0.0216
+      - 0.0218
+  - condition: v-0.30_from+0.00
+    kind: speed_change
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.0
+    metrics:
+      falls: 0
+      velocity_rms: 0.0123
+      heading_error_max: 0.0268
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0071
+      spacing_error_max_lip: 0.0071
+      spacing_min: 0.365
+      lateral_error_rms: 0.0032
+      lateral_error_rms_lip: 0.0032
+      lateral_step_mean: -0.0006
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0275
+      jump_lateral_error_rms: 0.0052
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - 0.0
+      u_f:
+      - -0.1088
+      - 0.0559
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - -0.3
+      - 0.0
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.3
+      dvl: 0.0
+    measured:
+      dx:
+      - -0.1159
+      - 0.0401
+      u_f:
+      - -0.1138
+      - 0.0712
+      dy:
+      - 0.0004
+      - 0.0096
+      v:
+      - -0.3316
+      - 0.1843
+      vl:
+      - 0.0006
+      - 0.0444
+  - condition: v+0.35_from+0.00
+    kind: speed_change
+    command:
+      v: 0.35
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.0
+    metrics:
+      falls: 0
+      velocity_rms: 0.0093
+      heading_error_max: 0.013
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0072
+      spacing_error_max_lip: 0.0072
+      spacing_min: 0.3819
+      lateral_error_rms: 0.0024
+      lateral_error_rms_lip: 0.0024
+      lateral_step_mean: -0.0001
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0265
+      jump_lateral_error_rms: 0.0039
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.1235
+      u_f:
+      - -0.0652
+      - 0.127
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - 0.0
+      - 0.35
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.35
+      dvl: 0.0
+    measured:
+      dx:
+      - -0.0028
+      - 0.1386
+      u_f:
+      - -0.071
+      - 0.1361
+      dy:
+      - 0.0001
+      - 0.0077
+      v:
+      - -0.026
+      - 0.3688
+      vl:
+      - 0.0001
+      - 0.0238
+  - condition: v+0.70_from+0.35
+    kind: speed_change
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.35
+    metrics:
+      falls: 0
+      velocity_rms: 0.006
+      heading_error_max: 0.0195
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0096
+      spacing_error_max_lip: 0.0096
+      spacing_min: 0.3874
+      lateral_error_rms: 0.0016
+      lateral_error_rms_lip: 0.0016
+      lateral_step_mean: -0.0001
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.023
+      jump_lateral_error_rms: 0.002
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.097
+      - 0.2469
+      u_f:
+      - -0.0035
+      - 0.1887
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.35
+      dvl: 0.0
+    measured:
+      dx:
+      - 0.1041
+      - 0.2708
+      u_f:
+      - -0.0069
+      - 0.1992
+      dy:
+      - 0.0
+      - 0.0046
+      v:
+      - 0.1834
+      - 0.7217
+      vl:
+      - 0.0001
+      - 0.0203
+  - condition: v-0.30_from+0.05
+    kind: speed_change
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.05
+    metrics:
+      falls: 0
+      velocity_rms: 0.0128
+      heading_error_max: 0.0275
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0057
+      spacing_error_max_lip: 0.0057
+      spacing_min: 0.3611
+      lateral_error_rms: 0.0034
+      lateral_error_rms_lip: 0.0034
+      lateral_step_mean: -0.0008
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0315
+      jump_lateral_error_rms: 0.0058
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - 0.0176
+      u_f:
+      - -0.1181
+      - 0.074
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - -0.3
+      - 0.05
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.35
+      dvl: 0.0
+    measured:
+      dx:
+      - -0.1167
+      - 0.0493
+      u_f:
+      - -0.1241
+      - 0.0821
+      dy:
+      - 0.0
+      - 0.0103
+      v:
+      - -0.336
+      - 0.1841
+      vl:
+      - 0.0008
+      - 0.0472
+  - condition: v+0.40_from+0.00
+    kind: speed_change
+    command:
+      v: 0.4
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.0
+    metrics:
+      falls: 0
+      velocity_rms: 0.0099
+      heading_error_max: 0.0137
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0083
+      spacing_error_max_lip: 0.0083
+      spacing_min: 0.3813
+      lateral_error_rms: 0.0025
+      lateral_error_rms_lip: 0.0025
+      lateral_step_mean: -0.0002
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0298
+      jump_lateral_error_rms: 0.0041
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.1411
+      u_f:
+      - -0.0745
+      - 0.1451
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - 0.0
+      - 0.4
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.4
+      dvl: 0.0
+    measured:
+      dx:
+      - -0.0034
+      - 0.1581
+      u_f:
+      - -0.0813
+      - 0.1553
+      dy:
+      - 0.0002
+      - 0.0084
+      v:
+      - -0.026
+      - 0.421
+      vl:
+      - 0.0006
+      - 0.0259
+  - condition: v+0.70_from+0.30
+    kind: speed_change
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.3
+    metrics:
+      falls: 0
+      velocity_rms: 0.0065
+      heading_error_max: 0.0198
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0107
+      spacing_error_max_lip: 0.0107
+      spacing_min: 0.3873
+      lateral_error_rms: 0.0017
+      lateral_error_rms_lip: 0.0017
+      lateral_step_mean: -0.0002
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0265
+      jump_lateral_error_rms: 0.0023
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0882
+      - 0.2469
+      u_f:
+      - -0.0216
+      - 0.198
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.4
+      dvl: 0.0
+    measured:
+      dx:
+      - 0.095
+      - 0.2714
+      u_f:
+      - -0.0262
+      - 0.2093
+      dy:
+      - 0.0002
+      - 0.0047
+      v:
+      - 0.1836
+      - 0.724
+      vl:
+      - 0.0
+      - 0.0183
+  - condition: v-0.30_from+0.10
+    kind: speed_change
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: 0.0
+      v_other: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0137
+      heading_error_max: 0.0282
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0053
+      spacing_error_max_lip: 0.0053
+      spacing_min: 0.3586
+      lateral_error_rms: 0.0036
+      lateral_error_rms_lip: 0.0036
+      lateral_step_mean: -0.001
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0354
+      jump_lateral_error_rms: 0.0063
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - 0.0353
+      u_f:
+      - -0.1275
+      - 0.0922
+      dy:
+      - 0.0
+      - 0.0
+      v:
+      - -0.3
+      - 0.1
+      vl:
+      - 0.0
+      - 0.0
+      dv: 0.4
+      dvl: 0.0
+    measured:
+      dx:
+      - -0.1172
+      - 0.0584
+      u_f:
+      - -0.1343
+      - 0.101
+      dy:
+      - 0.0003
+      - 0.011
+      v:
+      - -0.3396
+      - 0.1841
+      vl:
+      - 0.0008
+      - 0.0488
+  - condition: v+0.00_side+0.15_from+0.11
+    kind: side_change
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.15
+      side_step_other: 0.1147
+    metrics:
+      falls: 0
+      velocity_rms: 0.0079
+      heading_error_max: 0.0172
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0214
+      spacing_error_max_lip: 0.0214
+      spacing_min: 0.2157
+      lateral_error_rms: 0.0068
+      lateral_error_rms_lip: 0.0068
+      lateral_step_mean: 0.1314
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0096
+      jump_lateral_error_rms: 0.0091
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0926
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.0
+      dvl: 0.1252
+    measured:
+      dx:
+      - -0.0022
+      - 0.04
+      u_f:
+      - -0.007
+      - 0.0705
+      dy:
+      - 0.0666
+      - 0.1586
+      v:
+      - -0.0206
+      - 0.1835
+      vl:
+      - 0.0018
+      - 0.4325
+  - condition: v+0.40_turn+0.26_side+0.15_from+0.11
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.15
+      side_step_other: 0.1147
+    metrics:
+      falls: 0
+      velocity_rms: 0.0152
+      heading_error_max: 0.0341
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0219
+      spacing_error_max_lip: 0.022
+      spacing_min: 0.2325
+      lateral_error_rms: 0.0149
+      lateral_error_rms_lip: 0.007
+      lateral_step_mean: 0.1131
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0142
+      jump_lateral_error_rms: 0.0092
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.0926
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.1252
+    measured:
+      dx:
+      - 0.1129
+      - 0.1943
+      u_f:
+      - -0.0097
+      - 0.1377
+      dy:
+      - 0.0648
+      - 0.139
+      v:
+      - 0.1819
+      - 0.4189
+      vl:
+      - 0.002
+      - 0.4226
+  - condition: v+0.40_turn-0.26_side+0.15_from+0.11
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.15
+      side_step_other: 0.1147
+    metrics:
+      falls: 0
+      velocity_rms: 0.0215
+      heading_error_max: 0.0218
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.042
+      spacing_error_max_lip: 0.0294
+      spacing_min: 0.1917
+      lateral_error_rms: 0.0205
+      lateral_error_rms_lip: 0.0098
+      lateral_step_mean: 0.1457
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0155
+      jump_lateral_error_rms: 0.0103
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.0926
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.1252
+    measured:
+      dx:
+      - 0.1113
+      - 0.1746
+      u_f:
+      - -0.0097
+      - 0.0885
+      dy:
+      - 0.0648
+      - 0.1778
+      v:
+      - 0.1819
+      - 0.4416
+      vl:
+      - 0.002
+      - 0.4266
+  - condition: v+0.70_turn+0.26_side+0.15_from+0.11
+    kind: side_change
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.15
+      side_step_other: 0.1147
+    metrics:
+      falls: 0
+      velocity_rms: 0.015
+      heading_error_max: 0.043
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0398
+      spacing_error_max_lip: 0.0148
+      spacing_min: 0.2525
+      lateral_error_rms: 0.0309
+      lateral_error_rms_lip: 0.0055
+      lateral_step_mean: 0.0998
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0137
+      jump_lateral_error_rms: 0.0064
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0926
+      - 0.15
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.1252
+    measured:
+      dx:
+      - 0.1115
+      - 0.3061
+      u_f:
+      - -0.0097
+      - 0.1883
+      dy:
+      - 0.0647
+      - 0.1203
+      v:
+      - 0.1819
+      - 0.7195
+      vl:
+      - 0.002
+      - 0.4468
+  - condition: v+0.70_turn-0.26_side+0.15_from+0.11
+    kind: side_change
+    command:
+      v: 0.7
+      dtheta: -0.26
+      side_step: 0.15
+      side_step_other: 0.1147
+    metrics:
+      falls: 0
+      velocity_rms: 0.0193
+      heading_error_max: 0.0341
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0537
+      spacing_error_max_lip: 0.0239
+      spacing_min: 0.179
+      lateral_error_rms: 0.0353
+      lateral_error_rms_lip: 0.0096
+      lateral_step_mean: 0.1647
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.02
+      jump_lateral_error_rms: 0.0109
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0926
+      - 0.15
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.1252
+    measured:
+      dx:
+      - 0.1115
+      - 0.2884
+      u_f:
+      - -0.0097
+      - 0.1401
+      dy:
+      - 0.0647
+      - 0.1907
+      v:
+      - 0.1819
+      - 0.7431
+      vl:
+      - 0.002
+      - 0.4293
+  - condition: v+0.00_side+0.15_from+0.08
+    kind: side_change
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.15
+      side_step_other: 0.0795
+    metrics:
+      falls: 0
+      velocity_rms: 0.0096
+      heading_error_max: 0.0179
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0216
+      spacing_error_max_lip: 0.0216
+      spacing_min: 0.1921
+      lateral_error_rms: 0.0059
+      lateral_error_rms_lip: 0.0059
+      lateral_step_mean: 0.1078
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0123
+      jump_lateral_error_rms: 0.0115
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.075
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.0
+      dvl: 0.1999
+    measured:
+      dx:
+      - -0.0024
+      - 0.04
+      u_f:
+      - -0.008
+      - 0.0708
+      dy:
+      - 0.048
+      - 0.1552
+      v:
+      - -0.0223
+      - 0.1837
+      vl:
+      - 0.0006
+      - 0.4313
+  - condition: v+0.40_turn+0.26_side+0.15_from+0.08
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.15
+      side_step_other: 0.0795
+    metrics:
+      falls: 0
+      velocity_rms: 0.0142
+      heading_error_max: 0.0342
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0186
+      spacing_error_max_lip: 0.015
+      spacing_min: 0.2105
+      lateral_error_rms: 0.0161
+      lateral_error_rms_lip: 0.0068
+      lateral_step_mean: 0.0899
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0161
+      jump_lateral_error_rms: 0.0122
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.075
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.1999
+    measured:
+      dx:
+      - 0.113
+      - 0.1942
+      u_f:
+      - -0.0093
+      - 0.1368
+      dy:
+      - 0.0465
+      - 0.1357
+      v:
+      - 0.1824
+      - 0.4253
+      vl:
+      - 0.0007
+      - 0.4238
+  - condition: v+0.40_turn-0.26_side+0.15_from+0.08
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.15
+      side_step_other: 0.0795
+    metrics:
+      falls: 0
+      velocity_rms: 0.0193
+      heading_error_max: 0.0234
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.042
+      spacing_error_max_lip: 0.0271
+      spacing_min: 0.1684
+      lateral_error_rms: 0.0195
+      lateral_error_rms_lip: 0.0092
+      lateral_step_mean: 0.1224
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0233
+      jump_lateral_error_rms: 0.0119
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.075
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.1999
+    measured:
+      dx:
+      - 0.11
+      - 0.1747
+      u_f:
+      - -0.0093
+      - 0.0923
+      dy:
+      - 0.0465
+      - 0.1747
+      v:
+      - 0.1824
+      - 0.4353
+      vl:
+      - 0.0007
+      - 0.4252
+  - condition: v+0.70_turn+0.26_side+0.15_from+0.08
+    kind: side_change
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.15
+      side_step_other: 0.0795
+    metrics:
+      falls: 0
+      velocity_rms: 0.0143
+      heading_error_max: 0.044
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0393
+      spacing_error_max_lip: 0.014
+      spacing_min: 0.2275
+      lateral_error_rms: 0.0315
+      lateral_error_rms_lip: 0.0066
+      lateral_step_mean: 0.08
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0167
+      jump_lateral_error_rms: 0.0116
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.075
+      - 0.15
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.1999
+    measured:
+      dx:
+      - 0.1115
+      - 0.3057
+      u_f:
+      - -0.0093
+      - 0.1876
+      dy:
+      - 0.0463
+      - 0.1186
+      v:
+      - 0.1824
+      - 0.728
+      vl:
+      - 0.0007
+      - 0.4423
+  - condition: v+0.70_turn-0.26_side+0.15_from+0.08
+    kind: side_change
+    command:
+      v: 0.7
+      dtheta: -0.26
+      side_step: 0.15
+      side_step_other: 0.0795
+    metrics:
+      falls: 0
+      velocity_rms: 0.0279
+      heading_error_max: 0.0354
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.055
+      spacing_error_max_lip: 0.0246
+      spacing_min: 0.1641
+      lateral_error_rms: 0.0336
+      lateral_error_rms_lip: 0.0089
+      lateral_step_mean: 0.1433
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0329
+      jump_lateral_error_rms: 0.0134
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.075
+      - 0.15
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.1999
+    measured:
+      dx:
+      - 0.1115
+      - 0.2887
+      u_f:
+      - -0.0093
+      - 0.1432
+      dy:
+      - 0.0463
+      - 0.1977
+      v:
+      - 0.1824
+      - 0.761
+      vl:
+      - 0.0007
+      - 0.4391
+  - condition: v+0.00_side+0.15_from+0.04
+    kind: side_change
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.15
+      side_step_other: 0.0442
+    metrics:
+      falls: 0
+      velocity_rms: 0.0121
+      heading_error_max: 0.0186
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.018
+      spacing_error_max_lip: 0.018
+      spacing_min: 0.1673
+      lateral_error_rms: 0.0065
+      lateral_error_rms_lip: 0.0065
+      lateral_step_mean: 0.08
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0152
+      jump_lateral_error_rms: 0.0159
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0442
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.1253
+      - 0.4253
+      dv: 0.0
+      dvl: 0.3
+    measured:
+      dx:
+      - -0.0033
+      - 0.0401
+      u_f:
+      - -0.0088
+      - 0.071
+      dy:
+      - 0.0271
+      - 0.1525
+      v:
+      - -0.0258
+      - 0.184
+      vl:
+      - 0.0001
+      - 0.4329
+  - condition: v+0.40_turn+0.26_side+0.15_from+0.04
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.15
+      side_step_other: 0.0442
+    metrics:
+      falls: 0
+      velocity_rms: 0.0148
+      heading_error_max: 0.0344
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0257
+      spacing_error_max_lip: 0.0148
+      spacing_min: 0.1848
+      lateral_error_rms: 0.0176
+      lateral_error_rms_lip: 0.0076
+      lateral_step_mean: 0.0667
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0199
+      jump_lateral_error_rms: 0.017
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.0442
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.1253
+      - 0.4253
+      dv: 0.2
+      dvl: 0.3
+    measured:
+      dx:
+      - 0.1131
+      - 0.1939
+      u_f:
+      - -0.0091
+      - 0.1363
+      dy:
+      - 0.0262
+      - 0.1333
+      v:
+      - 0.1828
+      - 0.4326
+      vl:
+      - 0.0001
+      - 0.4287
+  - condition: v+0.40_turn-0.26_side+0.15_from+0.04
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.15
+      side_step_other: 0.0442
+    metrics:
+      falls: 0
+      velocity_rms: 0.0268
+      heading_error_max: 0.0274
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0406
+      spacing_error_max_lip: 0.0243
+      spacing_min: 0.1555
+      lateral_error_rms: 0.0183
+      lateral_error_rms_lip: 0.0096
+      lateral_step_mean: 0.0982
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0358
+      jump_lateral_error_rms: 0.0155
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.0442
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.1253
+      - 0.4253
+      dv: 0.2
+      dvl: 0.3
+    measured:
+      dx:
+      - 0.111
+      - 0.1757
+      u_f:
+      - -0.0127
+      - 0.0996
+      dy:
+      - 0.0277
+      - 0.1815
+      v:
+      - 0.1828
+      - 0.4686
+      vl:
+      - 0.0001
+      - 0.4251
+  - condition: v+0.70_turn+0.26_side+0.15_from+0.04
+    kind: side_change
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.15
+      side_step_other: 0.0442
+    metrics:
+      falls: 0
+      velocity_rms: 0.0137
+      heading_error_max: 0.0509
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0431
+      spacing_error_max_lip: 0.0153
+      spacing_min: 0.2022
+      lateral_error_rms: 0.0327
+      lateral_error_rms_lip: 0.008
+      lateral_step_mean: 0.0596
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0211
+      jump_lateral_error_rms: 0.0176
+    pass: false
+    failed:
+    - heading_error_max
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0442
+      - 0.15
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.1253
+      - 0.4253
+      dv: 0.2
+      dvl: 0.3
+    measured:
+      dx:
+      - 0.1116
+      - 0.3055
+      u_f:
+      - -0.0091
+      - 0.1872
+      dy:
+      - 0.0136
+      - 0.1177
+      v:
+      - 0.1828
+      - 0.737
+      vl:
+      - 0.0001
+      - 0.4453
+  - condition: v+0.00_side+0.20
+    kind: side
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0169
+      heading_error_max: 0.0189
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0176
+      spacing_error_max_lip: 0.0176
+      spacing_min: 0.1824
+      lateral_error_rms: 0.0128
+      lateral_error_rms_lip: 0.0128
+      lateral_step_mean: 0.2108
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.0
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0016
+      - 0.0402
+      u_f:
+      - -0.0077
+      - 0.0703
+      dy:
+      - 0.079
+      - 0.2165
+      v:
+      - -0.0243
+      - 0.1834
+      vl:
+      - 0.0029
+      - 0.5799
+  - condition: v+0.00_side-0.20
+    kind: side
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0173
+      heading_error_max: 0.0192
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0175
+      spacing_error_max_lip: 0.0175
+      spacing_min: 0.1825
+      lateral_error_rms: 0.0126
+      lateral_error_rms_lip: 0.0126
+      lateral_step_mean: -0.2106
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.0
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.004
+      - 0.0397
+      u_f:
+      - -0.0134
+      - 0.0718
+      dy:
+      - 0.0691
+      - 0.2164
+      v:
+      - -0.0497
+      - 0.185
+      vl:
+      - 0.0007
+      - 0.5798
+  - condition: v+0.40_turn-0.26_side+0.20
+    kind: slow_side
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0231
+      heading_error_max: 0.018
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0485
+      spacing_error_max_lip: 0.0337
+      spacing_min: 0.1515
+      lateral_error_rms: 0.0276
+      lateral_error_rms_lip: 0.0145
+      lateral_step_mean: 0.2261
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1026
+      - 0.178
+      u_f:
+      - -0.0175
+      - 0.079
+      dy:
+      - 0.0773
+      - 0.2335
+      v:
+      - 0.1814
+      - 0.488
+      vl:
+      - 0.0028
+      - 0.5761
+  - condition: v-0.30_side+0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.019
+      heading_error_max: 0.0336
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0193
+      spacing_error_max_lip: 0.0193
+      spacing_min: 0.1807
+      lateral_error_rms: 0.0134
+      lateral_error_rms_lip: 0.0134
+      lateral_step_mean: 0.2117
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.1
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1137
+      - -0.0152
+      u_f:
+      - -0.0707
+      - 0.1302
+      dy:
+      - 0.0797
+      - 0.2166
+      v:
+      - -0.3423
+      - 0.1847
+      vl:
+      - 0.0049
+      - 0.5872
+  - condition: v-0.30_turn+0.26_side+0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0462
+      heading_error_max: 0.0486
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0441
+      spacing_error_max_lip: 0.0339
+      spacing_min: 0.1559
+      lateral_error_rms: 0.0253
+      lateral_error_rms_lip: 0.0163
+      lateral_step_mean: 0.2235
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.1
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1154
+      - -0.0152
+      u_f:
+      - -0.0707
+      - 0.1302
+      dy:
+      - 0.0797
+      - 0.2298
+      v:
+      - -0.3733
+      - 0.1847
+      vl:
+      - 0.0049
+      - 0.5787
+  - condition: v-0.30_turn-0.26_side+0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: -0.26
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0154
+      heading_error_max: 0.0356
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0158
+      spacing_error_max_lip: 0.0318
+      spacing_min: 0.1851
+      lateral_error_rms: 0.0054
+      lateral_error_rms_lip: 0.0134
+      lateral_step_mean: 0.196
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.1
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1526
+      - -0.0152
+      u_f:
+      - -0.1333
+      - 0.1302
+      dy:
+      - 0.0797
+      - 0.2001
+      v:
+      - -0.3423
+      - 0.1847
+      vl:
+      - 0.0049
+      - 0.5853
+  - condition: v+0.55_turn+0.26_side+0.17
+    kind: slow_side
+    command:
+      v: 0.55
+      dtheta: 0.26
+      side_step: 0.175
+    metrics:
+      falls: 0
+      velocity_rms: 0.0155
+      heading_error_max: 0.0395
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0226
+      spacing_error_max_lip: 0.0165
+      spacing_min: 0.2364
+      lateral_error_rms: 0.0198
+      lateral_error_rms_lip: 0.009
+      lateral_step_mean: 0.1555
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.194
+      u_f:
+      - -0.002
+      - 0.097
+      dy:
+      - 0.1058
+      - 0.175
+      v:
+      - 0.2
+      - 0.55
+      vl:
+      - 0.2
+      - 0.4961
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1118
+      - 0.2586
+      u_f:
+      - -0.0099
+      - 0.1738
+      dy:
+      - 0.0778
+      - 0.1597
+      v:
+      - 0.1814
+      - 0.5716
+      vl:
+      - 0.0028
+      - 0.4975
+  - condition: v+0.55_turn-0.26_side+0.17
+    kind: slow_side
+    command:
+      v: 0.55
+      dtheta: -0.26
+      side_step: 0.175
+    metrics:
+      falls: 0
+      velocity_rms: 0.0201
+      heading_error_max: 0.026
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0496
+      spacing_error_max_lip: 0.0276
+      spacing_min: 0.1754
+      lateral_error_rms: 0.0327
+      lateral_error_rms_lip: 0.0132
+      lateral_step_mean: 0.2064
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.194
+      u_f:
+      - -0.002
+      - 0.097
+      dy:
+      - 0.1058
+      - 0.175
+      v:
+      - 0.2
+      - 0.55
+      vl:
+      - 0.2
+      - 0.4961
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1118
+      - 0.2348
+      u_f:
+      - -0.0099
+      - 0.1085
+      dy:
+      - 0.0778
+      - 0.2133
+      v:
+      - 0.1814
+      - 0.6257
+      vl:
+      - 0.0028
+      - 0.5027
+  - condition: v+0.40_turn-0.26_side-0.20
+    kind: slow_side
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0237
+      heading_error_max: 0.037
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0472
+      spacing_error_max_lip: 0.0322
+      spacing_min: 0.1981
+      lateral_error_rms: 0.0118
+      lateral_error_rms_lip: 0.012
+      lateral_step_mean: -0.1893
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.113
+      - 0.2082
+      u_f:
+      - -0.0081
+      - 0.154
+      dy:
+      - 0.0697
+      - 0.1954
+      v:
+      - 0.1835
+      - 0.4325
+      vl:
+      - 0.0006
+      - 0.5677
+  - condition: v-0.30_side-0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0195
+      heading_error_max: 0.0339
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0183
+      spacing_error_max_lip: 0.0183
+      spacing_min: 0.1817
+      lateral_error_rms: 0.0131
+      lateral_error_rms_lip: 0.0131
+      lateral_step_mean: -0.2111
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.1
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1222
+      - -0.0156
+      u_f:
+      - -0.0816
+      - 0.1316
+      dy:
+      - 0.0691
+      - 0.2166
+      v:
+      - -0.3793
+      - 0.1862
+      vl:
+      - 0.0001
+      - 0.5872
+  - condition: v-0.30_turn+0.26_side-0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0112
+      heading_error_max: 0.0352
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0178
+      spacing_error_max_lip: 0.0262
+      spacing_min: 0.189
+      lateral_error_rms: 0.0062
+      lateral_error_rms_lip: 0.0128
+      lateral_step_mean: -0.1953
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.1
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1499
+      - -0.0156
+      u_f:
+      - -0.132
+      - 0.1316
+      dy:
+      - 0.0691
+      - 0.2001
+      v:
+      - -0.3793
+      - 0.1862
+      vl:
+      - 0.0001
+      - 0.5853
+  - condition: v-0.30_turn-0.26_side-0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: -0.26
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0514
+      heading_error_max: 0.0509
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0448
+      spacing_error_max_lip: 0.0345
+      spacing_min: 0.1552
+      lateral_error_rms: 0.025
+      lateral_error_rms_lip: 0.016
+      lateral_step_mean: -0.2232
+      saturation_fraction: 0.0
+    pass: false
+    failed:
+    - velocity_rms
+    - heading_error_max
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.1058
+      - 0.2
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.567
+      dv: 0.1
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1273
+      - -0.0156
+      u_f:
+      - -0.0816
+      - 0.1316
+      dy:
+      - 0.0691
+      - 0.2298
+      v:
+      - -0.4286
+      - 0.1862
+      vl:
+      - 0.0001
+      - 0.5788
+  - condition: v+0.00_side+0.10
+    kind: side
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0042
+      heading_error_max: 0.0138
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0214
+      spacing_error_max_lip: 0.0214
+      spacing_min: 0.2908
+      lateral_error_rms: 0.0063
+      lateral_error_rms_lip: 0.0063
+      lateral_step_mean: 0.105
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.0
+      dvl: 0.0835
+    measured:
+      dx:
+      - -0.0022
+      - 0.04
+      u_f:
+      - -0.0074
+      - 0.0706
+      dy:
+      - 0.0589
+      - 0.1088
+      v:
+      - -0.0213
+      - 0.1836
+      vl:
+      - 0.0012
+      - 0.2921
+  - condition: v+0.00_side-0.10
+    kind: side
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0045
+      heading_error_max: 0.0138
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0104
+      spacing_error_max_lip: 0.0104
+      spacing_min: 0.2912
+      lateral_error_rms: 0.0065
+      lateral_error_rms_lip: 0.0065
+      lateral_step_mean: -0.1044
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.0
+      dvl: 0.0835
+    measured:
+      dx:
+      - -0.0036
+      - 0.0399
+      u_f:
+      - -0.0126
+      - 0.0717
+      dy:
+      - 0.0482
+      - 0.1088
+      v:
+      - -0.0353
+      - 0.1848
+      vl:
+      - 0.0009
+      - 0.2921
+  - condition: v+0.70_side+0.10
+    kind: combo
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0034
+      heading_error_max: 0.0212
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.009
+      spacing_error_max_lip: 0.009
+      spacing_min: 0.291
+      lateral_error_rms: 0.0059
+      lateral_error_rms_lip: 0.0059
+      lateral_step_mean: 0.1051
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.2
+      dvl: 0.0835
+    measured:
+      dx:
+      - 0.1115
+      - 0.2715
+      u_f:
+      - -0.0095
+      - 0.1325
+      dy:
+      - 0.0571
+      - 0.1074
+      v:
+      - 0.1821
+      - 0.7138
+      vl:
+      - 0.0014
+      - 0.2893
+  - condition: v+0.70_side-0.10
+    kind: combo
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0035
+      heading_error_max: 0.0211
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0091
+      spacing_error_max_lip: 0.0091
+      spacing_min: 0.2909
+      lateral_error_rms: 0.0059
+      lateral_error_rms_lip: 0.0059
+      lateral_step_mean: -0.1051
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.2
+      dvl: 0.0835
+    measured:
+      dx:
+      - 0.1115
+      - 0.2718
+      u_f:
+      - -0.0082
+      - 0.1323
+      dy:
+      - 0.0492
+      - 0.1074
+      v:
+      - 0.1835
+      - 0.7117
+      vl:
+      - 0.0008
+      - 0.2893
+  - condition: v+0.40_turn+0.26_side+0.10
+    kind: combo
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0132
+      heading_error_max: 0.0323
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0192
+      spacing_error_max_lip: 0.0192
+      spacing_min: 0.3092
+      lateral_error_rms: 0.0146
+      lateral_error_rms_lip: 0.0065
+      lateral_step_mean: 0.0858
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.2
+      dvl: 0.0835
+    measured:
+      dx:
+      - 0.113
+      - 0.1879
+      u_f:
+      - -0.0095
+      - 0.1293
+      dy:
+      - 0.0572
+      - 0.0897
+      v:
+      - 0.1821
+      - 0.4184
+      vl:
+      - 0.0014
+      - 0.2867
+  - condition: v+0.40_turn+0.26_side-0.10
+    kind: combo
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0175
+      heading_error_max: 0.023
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0326
+      spacing_error_max_lip: 0.0194
+      spacing_min: 0.2674
+      lateral_error_rms: 0.0221
+      lateral_error_rms_lip: 0.0086
+      lateral_step_mean: -0.1208
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.0705
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.2
+      dvl: 0.0835
+    measured:
+      dx:
+      - 0.1131
+      - 0.1775
+      u_f:
+      - -0.0082
+      - 0.0815
+      dy:
+      - 0.049
+      - 0.1282
+      v:
+      - 0.1835
+      - 0.4609
+      vl:
+      - 0.0008
+      - 0.2855
+  - condition: v+0.70_turn+0.26_side+0.10
+    kind: combo
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0142
+      heading_error_max: 0.041
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0392
+      spacing_error_max_lip: 0.0161
+      spacing_min: 0.3117
+      lateral_error_rms: 0.0304
+      lateral_error_rms_lip: 0.0044
+      lateral_step_mean: 0.0697
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.2
+      dvl: 0.0835
+    measured:
+      dx:
+      - 0.1115
+      - 0.3024
+      u_f:
+      - -0.0095
+      - 0.1778
+      dy:
+      - 0.0571
+      - 0.0871
+      v:
+      - 0.1821
+      - 0.7219
+      vl:
+      - 0.0014
+      - 0.3276
+  - condition: v+0.70_turn+0.26_side-0.10
+    kind: combo
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0126
+      heading_error_max: 0.0336
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0498
+      spacing_error_max_lip: 0.0197
+      spacing_min: 0.2562
+      lateral_error_rms: 0.0365
+      lateral_error_rms_lip: 0.009
+      lateral_step_mean: -0.1358
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.1235
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.2
+      dvl: 0.0835
+    measured:
+      dx:
+      - 0.1115
+      - 0.2872
+      u_f:
+      - -0.0082
+      - 0.133
+      dy:
+      - 0.0492
+      - 0.1406
+      v:
+      - 0.1835
+      - 0.759
+      vl:
+      - 0.0008
+      - 0.2882
+  - condition: v-0.40_side+0.10
+    kind: combo
+    command:
+      v: -0.4
+      dtheta: 0.0
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0115
+      heading_error_max: 0.0329
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0175
+      spacing_error_max_lip: 0.0175
+      spacing_min: 0.2825
+      lateral_error_rms: 0.0069
+      lateral_error_rms_lip: 0.0069
+      lateral_step_mean: 0.1065
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1411
+      - -0.1058
+      u_f:
+      - -0.0705
+      - 0.002
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - -0.4
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.2
+      dvl: 0.0835
+    measured:
+      dx:
+      - -0.1528
+      - -0.0339
+      u_f:
+      - -0.0917
+      - 0.1504
+      dy:
+      - 0.0518
+      - 0.1082
+      v:
+      - -0.4503
+      - 0.1855
+      vl:
+      - 0.0044
+      - 0.3099
+  - condition: v-0.40_side-0.10
+    kind: combo
+    command:
+      v: -0.4
+      dtheta: 0.0
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0141
+      heading_error_max: 0.033
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0114
+      spacing_error_max_lip: 0.0114
+      spacing_min: 0.2888
+      lateral_error_rms: 0.0071
+      lateral_error_rms_lip: 0.0071
+      lateral_step_mean: -0.1047
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1411
+      - -0.1058
+      u_f:
+      - -0.0705
+      - 0.002
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - -0.4
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.2
+      dvl: 0.0835
+    measured:
+      dx:
+      - -0.1611
+      - -0.0341
+      u_f:
+      - -0.1041
+      - 0.1514
+      dy:
+      - 0.048
+      - 0.1081
+      v:
+      - -0.4833
+      - 0.1863
+      vl:
+      - 0.0004
+      - 0.31
+  - condition: v-0.40_turn+0.26_side+0.10
+    kind: combo
+    command:
+      v: -0.4
+      dtheta: 0.26
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0356
+      heading_error_max: 0.0505
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0486
+      spacing_error_max_lip: 0.0322
+      spacing_min: 0.2514
+      lateral_error_rms: 0.0251
+      lateral_error_rms_lip: 0.0099
+      lateral_step_mean: 0.1245
+      saturation_fraction: 0.0
+    pass: false
+    failed:
+    - heading_error_max
+    lip:
+      dx:
+      - -0.1411
+      - -0.1058
+      u_f:
+      - -0.0705
+      - 0.002
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - -0.4
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.2
+      dvl: 0.0835
+    measured:
+      dx:
+      - -0.1588
+      - -0.0339
+      u_f:
+      - -0.0917
+      - 0.1504
+      dy:
+      - 0.0518
+      - 0.1284
+      v:
+      - -0.4562
+      - 0.1855
+      vl:
+      - 0.0044
+      - 0.3133
+  - condition: v-0.30_side+0.10
+    kind: combo
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0118
+      heading_error_max: 0.028
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0155
+      spacing_error_max_lip: 0.0155
+      spacing_min: 0.2877
+      lateral_error_rms: 0.0065
+      lateral_error_rms_lip: 0.0065
+      lateral_step_mean: 0.1059
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.1
+      dvl: 0.0835
+    measured:
+      dx:
+      - -0.1152
+      - -0.0153
+      u_f:
+      - -0.0716
+      - 0.1305
+      dy:
+      - 0.0566
+      - 0.1082
+      v:
+      - -0.3418
+      - 0.1851
+      vl:
+      - 0.0035
+      - 0.3046
+  - condition: v-0.30_side-0.10
+    kind: combo
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0138
+      heading_error_max: 0.028
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0101
+      spacing_error_max_lip: 0.0101
+      spacing_min: 0.291
+      lateral_error_rms: 0.0068
+      lateral_error_rms_lip: 0.0068
+      lateral_step_mean: -0.1044
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.1
+      dvl: 0.0835
+    measured:
+      dx:
+      - -0.1218
+      - -0.0154
+      u_f:
+      - -0.0813
+      - 0.1314
+      dy:
+      - 0.0481
+      - 0.1082
+      v:
+      - -0.3724
+      - 0.1859
+      vl:
+      - 0.0001
+      - 0.3046
+  - condition: v-0.30_turn+0.26_side+0.10
+    kind: combo
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0333
+      heading_error_max: 0.0455
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0364
+      spacing_error_max_lip: 0.0244
+      spacing_min: 0.2636
+      lateral_error_rms: 0.0206
+      lateral_error_rms_lip: 0.0096
+      lateral_step_mean: 0.12
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.1
+      dvl: 0.0835
+    measured:
+      dx:
+      - -0.1231
+      - -0.0153
+      u_f:
+      - -0.0716
+      - 0.1305
+      dy:
+      - 0.0566
+      - 0.1237
+      v:
+      - -0.3556
+      - 0.1851
+      vl:
+      - 0.0035
+      - 0.3079
+  - condition: v-0.30_turn+0.26_side-0.10
+    kind: combo
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0168
+      heading_error_max: 0.0385
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0181
+      spacing_error_max_lip: 0.0191
+      spacing_min: 0.2962
+      lateral_error_rms: 0.0114
+      lateral_error_rms_lip: 0.006
+      lateral_step_mean: -0.0893
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.0853
+      - 0.1
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835
+      dv: 0.1
+      dvl: 0.0835
+    measured:
+      dx:
+      - -0.1408
+      - -0.0154
+      u_f:
+      - -0.1025
+      - 0.1314
+      dy:
+      - 0.0481
+      - 0.0929
+      v:
+      - -0.3724
+      - 0.1859
+      vl:
+      - 0.0001
+      - 0.3066
   - condition: v+0.00_side+0.10_from+0.06
     kind: side_change
     command:
@@ -5356,16 +7188,17 @@ measured:
       side_step_other: 0.0647
     metrics:
       falls: 0
-      velocity_rms: 0.0084
-      heading_error_max: 0.0143
+      velocity_rms: 0.0065
+      heading_error_max: 0.0144
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0164
-      spacing_min: 0.2693
-      lateral_error_rms: 0.0062
-      lateral_error_rms_lip: 0.0062
+      spacing_error_max: 0.0198
+      spacing_error_max_lip: 0.0198
+      spacing_min: 0.2683
+      lateral_error_rms: 0.0058
+      lateral_error_rms_lip: 0.0058
       lateral_step_mean: 0.0773
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0052
+      jump_velocity_rms: 0.0045
       jump_lateral_error_rms: 0.0069
     pass: true
     failed: []
@@ -5389,20 +7222,20 @@ measured:
       dvl: 0.1001
     measured:
       dx:
-      - -0.0118
-      - 0.0275
+      - -0.0024
+      - 0.0401
       u_f:
-      - -0.0149
-      - 0.0838
+      - -0.0082
+      - 0.0709
       dy:
-      - 0.0402
+      - 0.04
       - 0.1052
       v:
-      - -0.0471
-      - 0.1841
+      - -0.0227
+      - 0.1839
       vl:
-      - 0.0007
-      - 0.2894
+      - 0.0005
+      - 0.2893
   - condition: v+0.40_turn+0.26_side+0.10_from+0.06
     kind: side_change
     command:
@@ -5412,17 +7245,18 @@ measured:
       side_step_other: 0.0647
     metrics:
       falls: 0
-      velocity_rms: 0.0181
-      heading_error_max: 0.0318
+      velocity_rms: 0.0129
+      heading_error_max: 0.0316
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0203
-      spacing_min: 0.2862
-      lateral_error_rms: 0.0156
+      spacing_error_max: 0.0174
+      spacing_error_max_lip: 0.0114
+      spacing_min: 0.2875
+      lateral_error_rms: 0.0157
       lateral_error_rms_lip: 0.0056
       lateral_step_mean: 0.0623
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0166
-      jump_lateral_error_rms: 0.0071
+      jump_velocity_rms: 0.0132
+      jump_lateral_error_rms: 0.0072
     pass: true
     failed: []
     lip:
@@ -5445,20 +7279,20 @@ measured:
       dvl: 0.1001
     measured:
       dx:
-      - 0.102
+      - 0.1131
       - 0.1859
       u_f:
-      - 0.0034
-      - 0.1224
+      - -0.0092
+      - 0.1235
       dy:
-      - 0.0389
-      - 0.0861
+      - 0.0385
+      - 0.0863
       v:
-      - 0.1829
-      - 0.4217
+      - 0.1826
+      - 0.42
       vl:
-      - 0.0003
-      - 0.2809
+      - 0.0006
+      - 0.2807
   - condition: v+0.40_turn-0.26_side+0.10_from+0.06
     kind: side_change
     command:
@@ -5468,16 +7302,17 @@ measured:
       side_step_other: 0.0647
     metrics:
       falls: 0
-      velocity_rms: 0.0158
-      heading_error_max: 0.0235
+      velocity_rms: 0.0164
+      heading_error_max: 0.0241
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0412
-      spacing_min: 0.2423
-      lateral_error_rms: 0.0188
-      lateral_error_rms_lip: 0.0081
-      lateral_step_mean: 0.0946
+      spacing_error_max: 0.0416
+      spacing_error_max_lip: 0.026
+      spacing_min: 0.2439
+      lateral_error_rms: 0.0189
+      lateral_error_rms_lip: 0.008
+      lateral_step_mean: 0.0947
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0159
+      jump_velocity_rms: 0.0146
       jump_lateral_error_rms: 0.008
     pass: true
     failed: []
@@ -5501,20 +7336,20 @@ measured:
       dvl: 0.1001
     measured:
       dx:
-      - 0.102
-      - 0.1688
+      - 0.1131
+      - 0.1751
       u_f:
-      - 0.0034
-      - 0.0896
+      - -0.0092
+      - 0.094
       dy:
-      - 0.0389
-      - 0.1251
+      - 0.0385
+      - 0.125
       v:
-      - 0.1829
-      - 0.4261
+      - 0.1826
+      - 0.4327
       vl:
-      - 0.0003
-      - 0.2856
+      - 0.0006
+      - 0.2842
   - condition: v+0.70_turn+0.26_side+0.10_from+0.06
     kind: side_change
     command:
@@ -5524,16 +7359,17 @@ measured:
       side_step_other: 0.0647
     metrics:
       falls: 0
-      velocity_rms: 0.0206
-      heading_error_max: 0.0413
+      velocity_rms: 0.0144
+      heading_error_max: 0.0412
       step_duration_error_max: 0.0
-      spacing_error_max: 0.035
-      spacing_min: 0.3
-      lateral_error_rms: 0.0301
-      lateral_error_rms_lip: 0.0061
-      lateral_step_mean: 0.0507
+      spacing_error_max: 0.0391
+      spacing_error_max_lip: 0.0103
+      spacing_min: 0.3048
+      lateral_error_rms: 0.0306
+      lateral_error_rms_lip: 0.006
+      lateral_step_mean: 0.0503
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0177
+      jump_velocity_rms: 0.0144
       jump_lateral_error_rms: 0.0062
     pass: true
     failed: []
@@ -5557,20 +7393,20 @@ measured:
       dvl: 0.1001
     measured:
       dx:
-      - 0.1005
-      - 0.2983
+      - 0.1116
+      - 0.2977
       u_f:
-      - 0.0034
-      - 0.1712
+      - -0.0092
+      - 0.1743
       dy:
-      - 0.0337
-      - 0.0708
+      - 0.0335
+      - 0.0701
       v:
-      - 0.1829
-      - 0.7251
+      - 0.1826
+      - 0.7225
       vl:
-      - 0.0003
-      - 0.3015
+      - 0.0006
+      - 0.3002
   - condition: v+0.70_turn-0.26_side+0.10_from+0.06
     kind: side_change
     command:
@@ -5580,17 +7416,18 @@ measured:
       side_step_other: 0.0647
     metrics:
       falls: 0
-      velocity_rms: 0.0187
-      heading_error_max: 0.0355
+      velocity_rms: 0.017
+      heading_error_max: 0.0357
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0483
-      spacing_min: 0.2275
-      lateral_error_rms: 0.0331
-      lateral_error_rms_lip: 0.0076
-      lateral_step_mean: 0.1127
+      spacing_error_max: 0.055
+      spacing_error_max_lip: 0.0244
+      spacing_min: 0.23
+      lateral_error_rms: 0.0335
+      lateral_error_rms_lip: 0.007
+      lateral_step_mean: 0.1132
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0176
-      jump_lateral_error_rms: 0.0082
+      jump_velocity_rms: 0.0162
+      jump_lateral_error_rms: 0.0083
     pass: true
     failed: []
     lip:
@@ -5613,40 +7450,38 @@ measured:
       dvl: 0.1001
     measured:
       dx:
-      - 0.1005
-      - 0.2812
+      - 0.1116
+      - 0.2875
       u_f:
-      - 0.0034
-      - 0.1387
+      - -0.0092
+      - 0.1447
       dy:
-      - 0.0388
-      - 0.1383
+      - 0.0384
+      - 0.1381
       v:
-      - 0.1829
-      - 0.7285
+      - 0.1826
+      - 0.7336
       vl:
-      - 0.0003
-      - 0.2887
-  - condition: v+0.00_side+0.10_from+0.03
-    kind: side_change
+      - 0.0006
+      - 0.288
+  - condition: v+0.00_side+0.15
+    kind: side
     command:
       v: 0.0
       dtheta: 0.0
-      side_step: 0.1
-      side_step_other: 0.0295
+      side_step: 0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0082
-      heading_error_max: 0.0149
+      velocity_rms: 0.0088
+      heading_error_max: 0.0164
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0108
-      spacing_min: 0.245
-      lateral_error_rms: 0.0047
-      lateral_error_rms_lip: 0.0047
-      lateral_step_mean: 0.0534
+      spacing_error_max: 0.0202
+      spacing_error_max_lip: 0.0202
+      spacing_min: 0.2373
+      lateral_error_rms: 0.0094
+      lateral_error_rms_lip: 0.0094
+      lateral_step_mean: 0.1581
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.007
-      jump_lateral_error_rms: 0.0108
     pass: true
     failed: []
     lip:
@@ -5657,52 +7492,104 @@ measured:
       - 0.0
       - 0.0
       dy:
-      - 0.0295
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - 0.0
       - 0.0
       vl:
-      - 0.0836
-      - 0.2835
+      - 0.2
+      - 0.4253
       dv: 0.0
-      dvl: 0.1999
+      dvl: 0.2
     measured:
       dx:
-      - -0.0127
-      - 0.0274
+      - -0.0019
+      - 0.0399
       u_f:
-      - -0.0155
-      - 0.0841
+      - -0.0066
+      - 0.0703
       dy:
-      - 0.0158
-      - 0.1019
+      - 0.0803
+      - 0.1624
       v:
-      - -0.0481
-      - 0.1843
+      - -0.0205
+      - 0.1834
       vl:
-      - 0.0001
-      - 0.291
-  - condition: v+0.40_turn+0.26_side+0.10_from+0.03
-    kind: side_change
+      - 0.0029
+      - 0.4359
+  - condition: v+0.00_side-0.15
+    kind: side
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: -0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0089
+      heading_error_max: 0.0164
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0127
+      spacing_error_max_lip: 0.0127
+      spacing_min: 0.2373
+      lateral_error_rms: 0.0093
+      lateral_error_rms_lip: 0.0093
+      lateral_step_mean: -0.1577
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.1058
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.0
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0038
+      - 0.0397
+      u_f:
+      - -0.0136
+      - 0.0718
+      dy:
+      - 0.0703
+      - 0.1624
+      v:
+      - -0.0469
+      - 0.185
+      vl:
+      - 0.0007
+      - 0.436
+  - condition: v+0.40_turn-0.26_side+0.15
+    kind: slow_side
     command:
       v: 0.4
-      dtheta: 0.26
-      side_step: 0.1
-      side_step_other: 0.0295
+      dtheta: -0.26
+      side_step: 0.15
     metrics:
       falls: 0
       velocity_rms: 0.0179
-      heading_error_max: 0.032
+      heading_error_max: 0.02
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0236
-      spacing_min: 0.2615
-      lateral_error_rms: 0.017
-      lateral_error_rms_lip: 0.0063
-      lateral_step_mean: 0.0392
+      spacing_error_max: 0.0387
+      spacing_error_max_lip: 0.0239
+      spacing_min: 0.2113
+      lateral_error_rms: 0.025
+      lateral_error_rms_lip: 0.0112
+      lateral_step_mean: 0.1738
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0183
-      jump_lateral_error_rms: 0.0114
     pass: true
     failed: []
     lip:
@@ -5713,52 +7600,212 @@ measured:
       - -0.002
       - 0.0705
       dy:
-      - 0.0295
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - 0.2
       - 0.4
       vl:
-      - 0.0836
-      - 0.2835
+      - 0.2
+      - 0.4253
       dv: 0.2
-      dvl: 0.1999
+      dvl: 0.2
     measured:
       dx:
-      - 0.1021
-      - 0.1861
+      - 0.1097
+      - 0.175
       u_f:
-      - 0.0036
-      - 0.1213
+      - -0.0099
+      - 0.0844
       dy:
-      - 0.0116
-      - 0.0835
+      - 0.0785
+      - 0.1805
       v:
-      - 0.1832
-      - 0.4287
+      - 0.1814
+      - 0.4586
       vl:
-      - 0.0003
-      - 0.2851
-  - condition: v+0.40_turn-0.26_side+0.10_from+0.03
-    kind: side_change
+      - 0.0028
+      - 0.4295
+  - condition: v-0.30_turn-0.26_side+0.15
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: -0.26
+      side_step: 0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0126
+      heading_error_max: 0.0371
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0106
+      spacing_error_max_lip: 0.0234
+      spacing_min: 0.2428
+      lateral_error_rms: 0.0071
+      lateral_error_rms_lip: 0.0097
+      lateral_step_mean: 0.1433
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.1058
+      - 0.15
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.1
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1469
+      - -0.0155
+      u_f:
+      - -0.1187
+      - 0.1302
+      dy:
+      - 0.0811
+      - 0.1462
+      v:
+      - -0.3362
+      - 0.1847
+      vl:
+      - 0.0049
+      - 0.449
+  - condition: v+0.55_turn+0.26_side+0.12
+    kind: slow_side
+    command:
+      v: 0.55
+      dtheta: 0.26
+      side_step: 0.125
+    metrics:
+      falls: 0
+      velocity_rms: 0.0134
+      heading_error_max: 0.038
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0233
+      spacing_error_max_lip: 0.012
+      spacing_min: 0.2901
+      lateral_error_rms: 0.0206
+      lateral_error_rms_lip: 0.0072
+      lateral_step_mean: 0.1046
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.194
+      u_f:
+      - -0.002
+      - 0.097
+      dy:
+      - 0.0978
+      - 0.125
+      v:
+      - 0.2
+      - 0.55
+      vl:
+      - 0.2
+      - 0.3544
+      dv: 0.2
+      dvl: 0.1544
+    measured:
+      dx:
+      - 0.1118
+      - 0.249
+      u_f:
+      - -0.0098
+      - 0.1587
+      dy:
+      - 0.0701
+      - 0.1092
+      v:
+      - 0.1816
+      - 0.5693
+      vl:
+      - 0.0023
+      - 0.3568
+  - condition: v+0.55_turn-0.26_side+0.12
+    kind: slow_side
+    command:
+      v: 0.55
+      dtheta: -0.26
+      side_step: 0.125
+    metrics:
+      falls: 0
+      velocity_rms: 0.0171
+      heading_error_max: 0.0278
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0476
+      spacing_error_max_lip: 0.0328
+      spacing_min: 0.2338
+      lateral_error_rms: 0.0304
+      lateral_error_rms_lip: 0.0104
+      lateral_step_mean: 0.1543
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.194
+      u_f:
+      - -0.002
+      - 0.097
+      dy:
+      - 0.0978
+      - 0.125
+      v:
+      - 0.2
+      - 0.55
+      vl:
+      - 0.2
+      - 0.3544
+      dv: 0.2
+      dvl: 0.1544
+    measured:
+      dx:
+      - 0.1118
+      - 0.2321
+      u_f:
+      - -0.0098
+      - 0.1134
+      dy:
+      - 0.0701
+      - 0.1607
+      v:
+      - 0.1816
+      - 0.5962
+      vl:
+      - 0.0023
+      - 0.3583
+  - condition: v+0.40_turn-0.26_side-0.15
+    kind: slow_side
     command:
       v: 0.4
       dtheta: -0.26
-      side_step: 0.1
-      side_step_other: 0.0295
+      side_step: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0167
-      heading_error_max: 0.026
+      velocity_rms: 0.0182
+      heading_error_max: 0.0351
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0397
-      spacing_min: 0.2157
-      lateral_error_rms: 0.0178
-      lateral_error_rms_lip: 0.0076
-      lateral_step_mean: 0.0713
+      spacing_error_max: 0.0474
+      spacing_error_max_lip: 0.0331
+      spacing_min: 0.2535
+      lateral_error_rms: 0.0128
+      lateral_error_rms_lip: 0.0092
+      lateral_step_mean: -0.1378
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0204
-      jump_lateral_error_rms: 0.0112
     pass: true
     failed: []
     lip:
@@ -5769,143 +7816,300 @@ measured:
       - -0.002
       - 0.0705
       dy:
-      - 0.0295
-      - 0.1
+      - 0.1058
+      - 0.15
       v:
       - 0.2
       - 0.4
       vl:
-      - 0.0836
-      - 0.2835
+      - 0.2
+      - 0.4253
       dv: 0.2
-      dvl: 0.1999
+      dvl: 0.2
     measured:
       dx:
-      - 0.1021
-      - 0.1711
+      - 0.113
+      - 0.1996
       u_f:
-      - 0.0036
-      - 0.096
+      - -0.0081
+      - 0.1416
       dy:
-      - 0.0189
-      - 0.1222
+      - 0.0709
+      - 0.1426
       v:
-      - 0.1832
-      - 0.4349
+      - 0.1835
+      - 0.4271
       vl:
-      - 0.0003
-      - 0.2884
-  - condition: v+0.70_turn+0.26_side+0.10_from+0.03
-    kind: side_change
+      - 0.0006
+      - 0.4281
+  - condition: v-0.30_turn-0.26_side-0.15
+    kind: slow_side
     command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: 0.1
-      side_step_other: 0.0295
+      v: -0.3
+      dtheta: -0.26
+      side_step: -0.15
     metrics:
       falls: 0
-      velocity_rms: 0.0208
-      heading_error_max: 0.0418
+      velocity_rms: 0.0435
+      heading_error_max: 0.0486
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0403
-      spacing_min: 0.2747
-      lateral_error_rms: 0.0313
-      lateral_error_rms_lip: 0.0073
-      lateral_step_mean: 0.0304
+      spacing_error_max: 0.038
+      spacing_error_max_lip: 0.0269
+      spacing_min: 0.212
+      lateral_error_rms: 0.0229
+      lateral_error_rms_lip: 0.0128
+      lateral_step_mean: -0.1717
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0196
-      jump_lateral_error_rms: 0.0119
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - -0.0882
+      u_f:
+      - -0.0529
+      - -0.0166
+      dy:
+      - 0.1058
+      - 0.15
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.1
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.128
+      - -0.0156
+      u_f:
+      - -0.0823
+      - 0.1316
+      dy:
+      - 0.0703
+      - 0.1767
+      v:
+      - -0.4083
+      - 0.1862
+      vl:
+      - 0.0001
+      - 0.4451
+  - condition: v+0.55_turn+0.26_side-0.12
+    kind: slow_side
+    command:
+      v: 0.55
+      dtheta: 0.26
+      side_step: -0.125
+    metrics:
+      falls: 0
+      velocity_rms: 0.018
+      heading_error_max: 0.0275
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0418
+      spacing_error_max_lip: 0.0245
+      spacing_min: 0.2339
+      lateral_error_rms: 0.0302
+      lateral_error_rms_lip: 0.0103
+      lateral_step_mean: -0.154
+      saturation_fraction: 0.0
     pass: true
     failed: []
     lip:
       dx:
       - 0.1058
-      - 0.2469
+      - 0.194
       u_f:
       - -0.002
-      - 0.1235
+      - 0.097
       dy:
-      - 0.0295
-      - 0.1
+      - 0.0978
+      - 0.125
       v:
       - 0.2
-      - 0.7
+      - 0.55
       vl:
-      - 0.0836
-      - 0.2835
+      - 0.2
+      - 0.3544
       dv: 0.2
-      dvl: 0.1999
+      dvl: 0.1544
     measured:
       dx:
-      - 0.1006
-      - 0.2981
+      - 0.1118
+      - 0.2317
       u_f:
-      - 0.0036
-      - 0.17
+      - -0.0081
+      - 0.1037
       dy:
-      - 0.0007
-      - 0.0688
+      - 0.0626
+      - 0.1607
       v:
-      - 0.1832
-      - 0.7336
+      - 0.1835
+      - 0.6185
       vl:
-      - 0.0003
-      - 0.3034
-  - condition: v+0.70_turn-0.26_side+0.10_from+0.03
-    kind: side_change
+      - 0.0007
+      - 0.3583
+  - condition: v+0.55_turn-0.26_side-0.12
+    kind: slow_side
     command:
-      v: 0.7
+      v: 0.55
       dtheta: -0.26
-      side_step: 0.1
-      side_step_other: 0.0295
+      side_step: -0.125
     metrics:
       falls: 0
-      velocity_rms: 0.0196
-      heading_error_max: 0.0374
+      velocity_rms: 0.0161
+      heading_error_max: 0.0387
       step_duration_error_max: 0.0
-      spacing_error_max: 0.052
-      spacing_min: 0.1999
-      lateral_error_rms: 0.0321
-      lateral_error_rms_lip: 0.0073
-      lateral_step_mean: 0.0921
+      spacing_error_max: 0.0576
+      spacing_error_max_lip: 0.0342
+      spacing_min: 0.283
+      lateral_error_rms: 0.0207
+      lateral_error_rms_lip: 0.0075
+      lateral_step_mean: -0.1046
       saturation_fraction: 0.0
-      jump_velocity_rms: 0.0227
-      jump_lateral_error_rms: 0.0118
-    pass: false
-    failed:
-    - spacing_error_max
+    pass: true
+    failed: []
     lip:
       dx:
       - 0.1058
-      - 0.2469
+      - 0.194
       u_f:
       - -0.002
-      - 0.1235
+      - 0.097
       dy:
-      - 0.0295
-      - 0.1
+      - 0.0978
+      - 0.125
       v:
       - 0.2
-      - 0.7
+      - 0.55
       vl:
-      - 0.0836
-      - 0.2835
+      - 0.2
+      - 0.3544
       dv: 0.2
-      dvl: 0.1999
+      dvl: 0.1544
     measured:
       dx:
-      - 0.1006
-      - 0.2832
+      - 0.1118
+      - 0.2523
       u_f:
-      - 0.0036
-      - 0.1496
+      - -0.0081
+      - 0.1606
       dy:
-      - 0.0196
-      - 0.1358
+      - 0.0626
+      - 0.1187
       v:
-      - 0.1832
-      - 0.7359
+      - 0.1835
+      - 0.5758
       vl:
-      - 0.0003
-      - 0.2917
-source: szn walk-test --envelope szn_planner/config/robot_envelope.yaml
+      - 0.0007
+      - 0.3693
+  - condition: v+0.55_turn+0.26_side+0.15
+    kind: slow_side
+    command:
+      v: 0.55
+      dtheta: 0.26
+      side_step: 0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0143
+      heading_error_max: 0.0388
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0224
+      spacing_error_max_lip: 0.0145
+      spacing_min: 0.263
+      lateral_error_rms: 0.02
+      lateral_error_rms_lip: 0.0082
+      lateral_step_mean: 0.1302
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.194
+      u_f:
+      - -0.002
+      - 0.097
+      dy:
+      - 0.1058
+      - 0.15
+      v:
+      - 0.2
+      - 0.55
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1117
+      - 0.2537
+      u_f:
+      - -0.0099
+      - 0.1661
+      dy:
+      - 0.0784
+      - 0.1339
+      v:
+      - 0.1814
+      - 0.5708
+      vl:
+      - 0.0028
+      - 0.4258
+  - condition: v+0.55_turn-0.26_side+0.15
+    kind: slow_side
+    command:
+      v: 0.55
+      dtheta: -0.26
+      side_step: 0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0183
+      heading_error_max: 0.0268
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0449
+      spacing_error_max_lip: 0.0281
+      spacing_min: 0.2051
+      lateral_error_rms: 0.0315
+      lateral_error_rms_lip: 0.0116
+      lateral_step_mean: 0.1803
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.1058
+      - 0.194
+      u_f:
+      - -0.002
+      - 0.097
+      dy:
+      - 0.1058
+      - 0.15
+      v:
+      - 0.2
+      - 0.55
+      vl:
+      - 0.2
+      - 0.4253
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1117
+      - 0.233
+      u_f:
+      - -0.0099
+      - 0.1109
+      dy:
+      - 0.0784
+      - 0.1868
+      v:
+      - 0.1814
+      - 0.6102
+      vl:
+      - 0.0028
+      - 0.4301
+source: "szn walk-test --envelope szn_description/config/robot_envelope.yaml --envelope-steps 30 --envelope-cap speed=0.7 --envelope-cap turn=0.26 --envelope-cap speed_change=0.4 --envelope-cap side=0.1 --envelope-cap side_change=0.1 --jobs 2 (resumed from the same search without the two side caps)"

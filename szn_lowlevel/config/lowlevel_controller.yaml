@@ -8,7 +8,7 @@
     step_duration: 0.4          # T [s]
     step_width: 0.4             # lateral foot spacing W [m]
     swing_clearance: 0.10       # swing apex [m]
-    velocity_feedforward: 0.0   # share of the predicted touchdown velocity added to the command [-]; 0: off (the shipped envelope's gait)
+    velocity_feedforward: 0.3   # share of the predicted touchdown velocity added to the command (the momentum the foot exchange loses) [-]; the shipped envelope was measured with 0.3
     model_path: ''              # empty: the packaged Digit-like model
     robot: envelope             # robot envelope every StepCommand is clamped into: 'envelope'
                                 # (szn_description/config/robot_envelope.yaml, measured), 'paper' or a file

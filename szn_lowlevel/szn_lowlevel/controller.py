@@ -50,6 +50,11 @@ def step_width(foot_a, yaw_a: float, foot_b, yaw_b: float) -> float:
     return abs(float(-math.sin(mean) * d[0] + math.cos(mean) * d[1]))
 
 
+# what the velocity integrator learns of the foot exchange's loss without the
+# feed-forward, as a share of the speed (fitted in MuJoCo, 0.8 m/s: 0.297) [-]
+LOSS_SHARE = 0.37
+
+
 @dataclass
 class StepCommand:
     """One step's command (see the module docstring for the meaning of the velocities)."""
@@ -97,15 +102,17 @@ class ControllerParams:
     # touchdown momentum lost at the foot exchange, as a share of the predicted touchdown
     # velocity along the step's heading: the placement asks for v_cmd + share x
     # v_touchdown, so a commanded jump is tracked in the step it is for (fitted: without it
-    # the robot settles at 0.72 v_des and v_{q+1} ~ v_des - 0.3 v_q; 0.3 tracks jumps of
-    # 0.4-0.5 m/s per step within the walk-test targets). Off (0) in the shipped gait: the
-    # envelope is measured for the gait without it (docs/results.md, the agile low level)
+    # the robot settles at 0.72 v_des and v_{q+1} ~ v_des - 0.3 v_q, and the integrator
+    # alone needs 3 steps to relearn that after each jump; with 0.3 it stops from 0.7 m/s
+    # in 2 steps within the walk-test targets). The shipped envelope is measured with 0.3
     velocity_feedforward: float = param(
-        0.0, 'share of the predicted touchdown velocity the placement adds to the command '
-        '(the momentum the foot exchange loses; 0: off, the measured envelope\'s gait) [-]',
+        0.3, 'share of the predicted touchdown velocity the placement adds to the command '
+        '(the momentum the foot exchange loses; the shipped envelope is measured with '
+        '0.3; 0: the integrator alone) [-]',
         (0.0, 1.0))
     velocity_ki: float = 0.5          # velocity integrator gain per step [-]
-    velocity_integral_limit: float = 0.5   # [m/s]
+    # beyond what the feed-forward leaves of the loss (_velocity_integral_bound) [m/s]
+    velocity_integral_limit: float = 0.1
     lateral_ki: float = 0.3           # lateral (side-step) velocity integrator gain per step [-]
     lateral_integral_limit: float = 0.3    # [m/s]
     width_ki: float = 0.3             # step-width integrator gain per step [-]
@@ -252,7 +259,7 @@ class WalkingController:
         vl_prev, vl_placed, vl_next = self._lateral_placed_for
         if self._stance_placed_for is not None:
             err = self._stance_placed_for - v_along
-            lim = self.p.velocity_integral_limit
+            lim = self._velocity_integral_bound(self._stance_placed_for)
             self.v_integral = float(np.clip(self.v_integral + self.p.velocity_ki * err,
                                             -lim, lim))
             # the side-step drift, likewise against the vl this stance foot was placed for
@@ -280,6 +287,17 @@ class WalkingController:
                               self.p.width_error_clip))
         self.w_integral = float(np.clip(self.w_integral + self.p.width_ki * err_w, -lim, lim))
         return self._event(state, self.command, v_along, v_left)
+
+    def _velocity_integral_bound(self, v_placed: float) -> float:
+        """The bound [m/s] of the velocity integrator at the speed a foot was placed for:
+        the share of the foot exchange's loss the feed-forward leaves (without it the
+        integrator learns 0.37 v; with 0.3 it stays within 0.04 m/s at 0.4-0.8 m/s,
+        turning and side-stepping) plus ``velocity_integral_limit``. A robot that could
+        not follow a jump (held back by a turn or a side step) winds it up no further:
+        with the whole 0.5 m/s, an integrator wound up behind a lagging robot carried it to
+        1.4 m/s under a 0.8 m/s command and it fell."""
+        left = max(LOSS_SHARE - self.p.velocity_feedforward, 0.0)
+        return self.p.velocity_integral_limit + left * abs(v_placed)
 
     def _beyond_sway(self, v_left: float, ended_stance: int) -> float:
         """The lateral touchdown velocity [m/s] minus the periodic sway's at the end of a

@@ -26,7 +26,7 @@
     soft_reach: true            # ESN reach rows are exact-penalty soft rows (false: hard)
     present_margin: 0.3         # people within d + this now are not approached in step 1 [m]
     present_approach_speed: 0.05  # ... faster than this [m/s]
-    braking: false              # hard braking branch clear of the non-reactive sets (sent with every command either way)
+    braking: true               # hard braking branch clear of the non-reactive sets (sent with every command either way)
     check_midpoints: true       # collision rows also half way through each step
     restart_violation: .inf     # second SQP start also when inside a later set by more [m]
     max_iterations: 8           # SQP iterations per solve

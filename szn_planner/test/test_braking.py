@@ -29,6 +29,13 @@ def envelope():
     return robot_lip('envelope')
 
 
+@pytest.fixture(scope='module')
+def slow(envelope):
+    """The envelope with 0.2 m/s of speed change per step: a stop from 0.7 m/s takes
+    four steps (1.6 s), so a branch reaches people whom the shipped two-step stop clears."""
+    return dataclasses.replace(envelope, velocity_change_bound=0.2)
+
+
 def planner(nets, lip, **kw) -> StepPlanner:
     """A planner with the braking branch as a hard row (``braking``; off by default)."""
     cfg = MpcConfig(**{'lip': lip, 'time_budget': 10.0, 'route_clearance': 0.0,
@@ -73,24 +80,26 @@ def test_braking_stops_inside_the_envelope_as_fast_as_it_allows(envelope) -> Non
 
 def test_a_faster_envelope_brakes_in_fewer_steps(envelope) -> None:
     # the branch reads the deceleration from the bounds it is given (a new envelope file)
-    agile = dataclasses.replace(envelope, velocity_change_bound=0.35,
-                                foot_bounds=(envelope.foot_bounds[0], 0.4))
-    assert brake(agile, [0.7], [0.0]).steps[0] == 2 < brake(envelope, [0.7], [0.0]).steps[0]
+    # (the shipped one stops from 0.7 m/s in two steps; one of 0.2 m/s per step in four)
+    slow = dataclasses.replace(envelope, velocity_change_bound=0.2)
+    fast = brake(envelope, [0.7], [0.0]).steps[0]
+    assert fast == int(np.ceil(0.7 / envelope.velocity_change_bound)) == 2
+    assert brake(slow, [0.7], [0.0]).steps[0] == 4
 
 
 @pytest.mark.parametrize('mode', ['decoupled', 'coupled', 'dcbf'])
-def test_the_planner_keeps_a_step_it_can_brake_from(nets, envelope, mode) -> None:
+def test_the_planner_keeps_a_step_it_can_brake_from(nets, slow, mode) -> None:
     # a person crossing the robot's line at 1.2 m/s whose PPN sets say they yield (wait
     # 3.5 m to the side): without the branch the planner walks on at top speed, a step
     # from which even the hardest braking ends in that person's non-reactive set; with
     # it the planner slows down to a step whose stop stays clear
     peds = walker([1.6, 2.0], [0.0, -1.2], [1.6, 3.5])
     ego = EgoState(0.0, 0.0, 0.6, 0.0)
-    cfg = MpcConfig(lip=envelope, braking=True)
-    old = planner(nets, envelope, mode=mode, braking=False).solve(ego, GOAL, peds)
+    cfg = MpcConfig(lip=slow, braking=True)
+    old = planner(nets, slow, mode=mode, braking=False).solve(ego, GOAL, peds)
     assert old.status == STATUS_OK and old.fallback == FALLBACK_NONE
     assert branch_violation(cfg, peds, ego.as_array(), old.states[1:2])[0] > 0.05
-    new_planner = planner(nets, envelope, mode=mode)
+    new_planner = planner(nets, slow, mode=mode)
     new = new_planner.solve(ego, GOAL, peds)
     assert new.status == STATUS_OK and new.fallback == FALLBACK_NONE, new.message
     assert branch_violation(cfg, peds, ego.as_array(), new.states[1:2])[0] == 0.0
@@ -98,7 +107,7 @@ def test_the_planner_keeps_a_step_it_can_brake_from(nets, envelope, mode) -> Non
     # the plan carries its branch: from x_1 to rest, inside the bounds
     B, U = new.braking_states, new.braking_controls
     np.testing.assert_allclose(B[0], new.states[1])
-    assert abs(B[-1, 2]) < 1e-9 and kinematic_violation(envelope, B, U) <= 1e-9
+    assert abs(B[-1, 2]) < 1e-9 and kinematic_violation(slow, B, U) <= 1e-9
     # the independent check rejects the old plan for its branch, and passes the new
     problems = new_planner.verify(old, peds, GOAL, check_reach=False)
     assert any("braking branch enters pedestrian 3's non-reactive set" in p
@@ -106,20 +115,20 @@ def test_the_planner_keeps_a_step_it_can_brake_from(nets, envelope, mode) -> Non
     assert new_planner.verify(new, peds, GOAL, check_reach=False) == []
 
 
-def test_the_check_rejects_a_branch_that_intrudes(nets, envelope) -> None:
+def test_the_check_rejects_a_branch_that_intrudes(nets, slow) -> None:
     # a plan walking at top speed straight at a person walking at the robot, whose PPN
     # sets (far away) it clears: only the braking branch is at fault
-    p = planner(nets, envelope, mode='dcbf')
+    p = planner(nets, slow, mode='dcbf')
     x0 = np.array([0.0, 0.0, 0.7, 0.0, 0.0])
     U = np.tile([0.0, 0.0, 0.0], (4, 1))
     from szn_planner.lip import feasible_controls, foot_for_velocity
-    U[:, 0] = foot_for_velocity(envelope, 0.7, 0.7)
-    U = feasible_controls(envelope, U, 0.7)
-    plan = Plan(rollout(envelope, x0, U), U, STATUS_OK, FALLBACK_NONE)
+    U[:, 0] = foot_for_velocity(slow, 0.7, 0.7)
+    U = feasible_controls(slow, U, 0.7)
+    plan = Plan(rollout(slow, x0, U), U, STATUS_OK, FALLBACK_NONE)
     peds = walker([2.6, 0.0], [-1.0, 0.0], [2.6, 6.0], half_width=0.1)
     problems = p.verify(plan, peds, GOAL, check_reach=False)
     assert problems and all('braking branch' in m for m in problems), problems
-    free = planner(nets, envelope, mode='dcbf', braking=False)
+    free = planner(nets, slow, mode='dcbf', braking=False)
     assert free.verify(plan, peds, GOAL, check_reach=False) == []
 
 
@@ -133,7 +142,10 @@ def test_without_a_safe_stop_the_step_that_rests_fastest_is_sent(nets, envelope)
         plan = planner(nets, envelope, mode=mode).solve(ego, GOAL, peds)
         assert plan.fallback == FALLBACK_EVADE, plan.message
         assert 'no first step has a safe stop' in plan.message
-        assert plan.states[1, 2] == pytest.approx(0.7 - envelope.velocity_change_bound)
+        # (as hard as the speed-change bound allows; the foot bound, rounded in the file,
+        # may hold it a few micrometres per second short)
+        assert plan.states[1, 2] == pytest.approx(0.7 - envelope.velocity_change_bound,
+                                                  abs=1e-4)
         assert abs(plan.states[1, 4]) < 1e-9            # no side step: it would stop later
         assert np.all(np.isfinite(plan.braking_states))
 

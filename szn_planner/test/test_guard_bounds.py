@@ -111,8 +111,11 @@ def test_the_sqp_plans_wide_side_steps_only_when_slow() -> None:
 
 
 def test_the_first_step_window_follows_the_guards_reference() -> None:
-    lip = LipParams.from_envelope(ENVELOPE)
-    dv = ENVELOPE.velocity_change
+    # an envelope of 0.2 m/s per step, so that a robot can lag by more than two changes
+    # within the speed bounds (the shipped one changes by 0.4 m/s per step)
+    envelope = dataclasses.replace(ENVELOPE, velocity_change=0.2)
+    lip = LipParams.from_envelope(envelope)
+    dv = envelope.velocity_change
     window = FirstStepWindow.after(lip, 0.5, 0.0)
     # overlapping: the robot lags (0.35 m/s reached, 0.5 commanded): both bounds hold
     lo, hi = next_velocity_range(0.35, lip.v_bounds, dv, window.sagittal)
@@ -130,14 +133,14 @@ def test_the_first_step_window_follows_the_guards_reference() -> None:
         v0 = min(max(vref + rng.uniform(-2.0, 2.0) * dv, lip.v_bounds[0]), lip.v_bounds[1])
         # side steps well inside the lateral bounds (at the bound the step-length bound
         # and the velocity bound of this envelope do not both hold)
-        vb = 0.5 * ENVELOPE.lateral_velocity
+        vb = 0.5 * envelope.lateral_velocity
         vlref = rng.uniform(-vb, vb)
-        vl0 = min(max(vlref + rng.uniform(-2.0, 2.0) * ENVELOPE.lateral_velocity_change,
+        vl0 = min(max(vlref + rng.uniform(-2.0, 2.0) * envelope.lateral_velocity_change,
                       -vb), vb)
         w = FirstStepWindow.after(lip, vref, vlref)
         u = clip_step(lip, (rng.uniform(-0.3, 0.5), 0.0, rng.uniform(-0.3, 0.3)), v0, vl0, w)
         v1, vl1 = next_velocity(lip, v0, u[0]), next_velocity(lip, vl0, u[2])
-        _, notes = ENVELOPE.clamp(v1, 0.0, vl1, last_sagittal=vref, last_lateral=vlref)
+        _, notes = envelope.clamp(v1, 0.0, vl1, last_sagittal=vref, last_lateral=vlref)
         assert notes == [], (v0, vref, v1, vl0, vlref, vl1, notes)
     # the batch rollout agrees with the single step
     U, X = feasible_rollouts(lip, np.array([0, 0, 0.35, 0, 0]),
@@ -156,14 +159,19 @@ def test_the_first_step_window_follows_the_guards_reference() -> None:
 def test_a_step_without_a_command_is_latched_as_the_guards_step_in_place() -> None:
     values = {'mode': 'decoupled', 'robot': 'envelope'}
     loop = pipeline.step_loop(pipeline.load_planner(values), values)
-    loop.set_goal((3.0, 0.0))
+    loop.set_goal((8.0, 0.0))
     for q in range(6):                       # speeds up to 0.6 m/s or more
         loop.on_touchdown(Touchdown(EgoState(0.4 * q, 0.0, 0.2 * q, 0.0, 0.0), q, q % 2),
                           None)
     last = loop.last_command
-    assert last.sagittal_velocity > 0.4
-    # two touchdowns later without an answer in between: the low level stepped in place
-    # twice from the last command, each step a stop held to the envelope
-    held = loop._in_place(last.step_index + 2, 0)
     dv = ENVELOPE.velocity_change
-    assert held.sagittal_velocity == pytest.approx(max(last.sagittal_velocity - 2 * dv, 0.0))
+    assert last.sagittal_velocity > 0.6 and dv < last.sagittal_velocity
+    # one and two touchdowns later without an answer in between: the low level stepped in
+    # place from the last command, each step a stop held to the envelope
+    held = loop._in_place(last.step_index + 1, 0)
+    # (the foot bound, rounded in the file, may hold the stop a few micrometres per second
+    # short of the speed-change bound)
+    assert held.sagittal_velocity == pytest.approx(last.sagittal_velocity - dv, abs=1e-4)
+    held = loop._in_place(last.step_index + 2, 0)
+    assert held.sagittal_velocity == pytest.approx(max(last.sagittal_velocity - 2 * dv, 0.0),
+                                                   abs=1e-4)

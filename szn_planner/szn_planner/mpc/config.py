@@ -141,11 +141,12 @@ class MpcConfig:
     # the braking branch (mpc.braking) as a hard condition: every first step must leave a
     # stop, as hard as the envelope allows, that keeps safety_distance from every
     # pedestrian's non-reactive set until the robot is at rest; a hard row in every mode.
-    # Off by default: with today's envelope (a stop takes 4 steps) it raised the at-fault
-    # share of the invisible crowd instead of lowering it (docs/results.md, "The braking
-    # branch"). The branch itself is computed and sent with every command either way: the
-    # low level walks it when the next command is late
-    braking: bool = param(False, 'hard braking branch: the first step must leave a stop '
+    # On where the robot stops in two steps (the shipped envelope, 0.4 m/s per step): among
+    # people who ignore the robot it cut SZN-MPC's at-fault trials and moved DCBF-MPC's
+    # within the noise of 20 trials; with a four-step stop it raised both (docs/results.md,
+    # "The braking branch"). The branch itself is computed and sent with every command
+    # either way: the low level walks it when the next command is late
+    braking: bool = param(True, 'hard braking branch: the first step must leave a stop '
                           "(the envelope's hardest braking) clear of every pedestrian's "
                           'non-reactive set until at rest', live=True)
     # a branch point counts only where the robot moves toward the set's center faster
