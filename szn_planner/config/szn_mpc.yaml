@@ -28,7 +28,7 @@
     present_approach_speed: 0.05  # ... faster than this [m/s]
     braking: true               # hard braking branch clear of the non-reactive sets (sent with every command either way)
     check_midpoints: true       # collision rows also half way through each step
-    restart_violation: .inf     # second SQP start also when inside a later set by more [m]
+    restart_violation: 0.6      # second SQP start also when inside a later set by more [m]
     max_iterations: 8           # SQP iterations per solve
     qp_solver: "daqp"           # daqp, or a CasADi conic plugin (qpoases, osqp, ...)
     model_error_gp: ""          # G_mu from a model-error GP: "" none, "shipped", or a path

@@ -30,7 +30,9 @@ def _guard(command, latched) -> list[str]:
 
 @pytest.mark.parametrize('mode', ['decoupled', 'dcbf'])
 def test_a_lagging_robots_commands_never_trigger_the_guard(mode) -> None:
-    values = {'mode': mode, 'robot': 'envelope'}
+    # a wall-time budget the solves never reach: on a loaded machine a timed-out solve's
+    # stop step would end the walk this test needs (the guard's property holds either way)
+    values = {'mode': mode, 'robot': 'envelope', 'time_budget': 10.0}
     loop = pipeline.step_loop(pipeline.load_planner(values), values)
     loop.set_goal((3.0, 4.0))             # off the heading: turns, speed changes
     lip: LipParams = loop.planner.cfg.lip

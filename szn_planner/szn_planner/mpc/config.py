@@ -117,14 +117,18 @@ class MpcConfig:
     present_margin: float = param(0.3, 'a pedestrian within safety_distance + this of the '
                                   'robot now may not be approached during the first step '
                                   '[m]', (0.0, 3.0), live=True)
-    # the SQP is local: when its plan is infeasible (and, with a finite value here, when
-    # it is clear at step 1 but inside a later predicted set by more than this [m]), a
-    # second start from the evasive fallback's best candidate is solved too and the
-    # better plan kept. inf (the default): restart only infeasible solves; 0.05 m took
-    # 17 % of solves into a second start without a safer outcome (20 trials)
+    # the SQP is local: when its plan is infeasible, or clear at step 1 but inside a later
+    # predicted set by more than this [m], a second start from the evasive fallback's best
+    # candidate is solved too and the better plan kept. A pair walking at the robot is
+    # passed on one side or the other, and which one the first start finds is the previous
+    # plan's. 0.6 m (past the 0.5 m safety distance: a plan into the person's own set)
+    # took hw_oncoming_pair's robot with the two-step stop around the pair instead of
+    # between them; 0.3 m did too but also restarted plans that only grazed the sets and
+    # doubled the paper scene's walk (40 s against 21.5 s), and .inf restarts infeasible
+    # solves alone (docs/results.md, "The agile low level")
     restart_violation: float = param(
-        math.inf, 'a second SQP start from the evasive step when the first ends infeasible '
-        'or (finite values) inside a later predicted set by more than this [m]',
+        0.6, 'a second SQP start from the evasive step when the first ends infeasible '
+        'or inside a later predicted set by more than this [m] (.inf: infeasible only)',
         (0.0, math.inf), live=True)
     # the route around standing pedestrians (mpc.route): the horizon aims at a local goal
     # on the shortest path that keeps route_clearance from everyone predicted slower than
