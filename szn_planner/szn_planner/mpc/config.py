@@ -146,8 +146,8 @@ class MpcConfig:
     # stop, as hard as the envelope allows, that keeps safety_distance from every
     # pedestrian's non-reactive set until the robot is at rest; a hard row in every mode.
     # On where the robot stops in two steps (the shipped envelope, 0.4 m/s per step): among
-    # people who ignore the robot it cut SZN-MPC's at-fault trials and moved DCBF-MPC's
-    # within the noise of 20 trials; with a four-step stop it raised both (docs/results.md,
+    # 200 invisible crowds it cut the at-fault trials from 40.5 to 32.5 % (decoupled) and
+    # from 38 to 36 % (DCBF-MPC); with a four-step stop it raised both (docs/results.md,
     # "The braking branch"). The branch itself is computed and sent with every command
     # either way: the low level walks it when the next command is late
     braking: bool = param(True, 'hard braking branch: the first step must leave a stop '
