@@ -4,9 +4,14 @@
 #   szn launch szn_bringup/scenes/replay_mocap.yaml &
 #   szn bag play szn_bringup/bags/mocap_crowd30.mcap --clock --wait-for-subscribers 10 \
 #       --topics /mocap/pedestrians /robot/lip_state /goal_pose
-# Replays are deterministic: the tracker snapshots at the bag's touchdowns, the planner
-# waits up to 1 s of bag time for each touchdown's prediction and has a 10 s solve budget
-# (wall time; the robot's 0.2 s would make a loaded machine's replay differ), and the
+# Replays are deterministic: the tracker snapshots at the bag's touchdowns and waits up
+# to 1 s (steady clock) for the detection that follows each, the prediction waits up to
+# 1 s for the touchdown's LipState and the plan made at the touchdown before (without
+# the wait a planner slower than one step, on a loaded machine, left the prediction to
+# condition on an older plan, and two replays passed a person on opposite sides), the
+# planner waits up to 1 s of bag time for each touchdown's prediction and has a 10 s
+# solve budget (wall time; the robot's 0.2 s would make a loaded machine's replay
+# differ), and the
 # prediction's online set calibration is off (its quantiles remember the last ~10 steps'
 # misses, so any small difference between two runs persists: with it on, the two replays
 # of the e2e test differed by ~1e-3 m/s from the 40th step on when the whole suite ran,
@@ -16,7 +21,8 @@ use_sim_time: true
 include:
   - package://szn_bringup/launch/onboard.launch.yaml        # tracker, prediction, planner
 set:
-  szn_prediction: {calibration_coverage: 0.0}
+  pedestrian_tracker: {snapshot_wait: 1.0}
+  szn_prediction: {calibration_coverage: 0.0, input_wait: 1.0}
   # the bag player publishes the touchdowns: the planner's trusted source of them
   szn_mpc: {time_budget: 10.0, prediction_timeout: 1.0, lowlevel_node: szn_bag_player}
 node_options:                    # not restarted: a replay with a crash in it is no replay

@@ -1,9 +1,10 @@
 """szn_mpc: the step planner node (decoupled / coupled SZN-MPC or DCBF-MPC).
 
 The step is the clock: each touchdown's LipState is followed by the tracker's snapshot
-and PPN's prediction; the node solves each touchdown when its prediction arrives (or,
-after ``prediction_timeout``, without a fresh one: a stop step unless
-``require_prediction`` is false) and publishes exactly one StepCommand for the step
+and PPN's prediction; the node solves each touchdown when its prediction and the track
+snapshot it was made from have arrived (after ``prediction_timeout``: with the prediction
+alone, or without a fresh one a stop step unless ``require_prediction`` is false) and
+publishes exactly one StepCommand for the step
 that started at it, the FootstepPlan, the ego's social zonotopes, a PlannerStatus and
 markers; touchdowns are answered in order, and one answered after a newer touchdown
 arrived says so (``late:`` in the status message). Commands are never NaN: a failed
@@ -214,17 +215,36 @@ class MpcNode(Node):
         self._deadlines[stamp] = self.create_timer(
             self.prediction_timeout, lambda: self._on_timeout(stamp))
         pred = self._prediction
-        if pred is not None and to_ns(pred.header.stamp) >= stamp:
+        if pred is not None and to_ns(pred.header.stamp) >= stamp and self._tracks_in(pred):
             self._solve_through(stamp, pred)
 
     def _on_tracks(self, msg: PedestrianTrackArray) -> None:
-        self._tracks[to_ns(msg.header.stamp)] = msg
+        stamp = to_ns(msg.header.stamp)
+        self._tracks[stamp] = msg
         while len(self._tracks) > 4:
             self._tracks.pop(min(self._tracks))
+        pred = self._prediction
+        if pred is not None and to_ns(pred.tracks_stamp) == stamp:
+            self._solve_through(to_ns(pred.header.stamp), pred)   # it waited for these
 
     def _on_prediction(self, msg: PedestrianPredictionArray) -> None:
         self._prediction = msg
-        self._solve_through(to_ns(msg.header.stamp), msg)
+        if self._tracks_in(msg):
+            self._solve_through(to_ns(msg.header.stamp), msg)
+
+    def _tracks_in(self, prediction: PedestrianPredictionArray) -> bool:
+        """Whether the track snapshot ``prediction`` was made from is here, or is not
+        coming (no tracker heard yet, no snapshot named, or one older than those kept).
+
+        The snapshot and the prediction come from two nodes, and either may arrive first.
+        The tracks' histories hold where each person is at the touchdown (the braking
+        branch's non-reactive sets start there; without them the prediction's first
+        center stands in), so a prediction that came first waits for its tracks, at most
+        until the touchdown's ``prediction_timeout``: two replays of one bag must see the
+        same problem however the machine's load orders the messages."""
+        stamp = to_ns(prediction.tracks_stamp)
+        return not self._tracks or stamp == 0 or stamp in self._tracks or \
+            stamp < min(self._tracks)
 
     def _on_timeout(self, stamp: int) -> None:
         early = self._early.get(stamp, 0)
@@ -243,6 +263,13 @@ class MpcNode(Node):
         if timer is not None:
             timer.cancel()
         if stamp not in self._pending:
+            return
+        pred = self._prediction
+        if pred is not None and to_ns(pred.header.stamp) >= stamp:
+            self.get_logger().warn('the track snapshot of the prediction did not arrive: '
+                                   'planning from the prediction alone',
+                                   throttle_duration_sec=5.0)
+            self._solve_through(stamp, pred)
             return
         if self.require_prediction:
             self.get_logger().warn('no prediction for this touchdown: stop step',

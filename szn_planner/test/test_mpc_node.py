@@ -12,8 +12,10 @@ from geometry_msgs.msg import PoseStamped
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 
+from geometry_msgs.msg import Point
 from szn_msgs.msg import FootstepPlan, LipState, LowLevelStatus, PedestrianPredictionArray, \
-    PlannerStatus, StepCommand, Zonotope, ZonotopeSequence
+    PedestrianTrack, PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, \
+    ZonotopeSequence
 from szn_planner.geometry.zonotope import disc_generators
 from szn_planner.lip import clip_step, foot_for_velocity, step as lip_step
 from szn_planner import perception_health
@@ -70,6 +72,8 @@ class Graph:
         self.lip = self.io.create_publisher(LipState, 'robot/lip_state', 10)
         self.pred = self.io.create_publisher(PedestrianPredictionArray,
                                              'prediction/pedestrians', 10)
+        self.tracks = self.io.create_publisher(PedestrianTrackArray,
+                                               'perception/pedestrian_tracks', 10)
         from szn_util.interfaces import LATCHED    # as the launcher publishes it
         self.goal = self.io.create_publisher(PoseStamped, 'goal_pose', LATCHED)
         self.executor = rclpy.executors.SingleThreadedExecutor(context=context)
@@ -289,6 +293,55 @@ def test_the_prediction_timeout_counts_from_the_touchdowns_stamp(context) -> Non
         assert g.spin_until(lambda: len(g.status) == 2, 5.0)
         assert g.status[1].status == PlannerStatus.STATUS_INVALID_INPUT
         assert 'prediction' in g.status[1].message
+    finally:
+        g.close()
+
+
+def _tracks(stamp_sec: int, peds) -> PedestrianTrackArray:
+    """A tracker snapshot: each pedestrian standing at (x, y) for its 8-step history."""
+    msg = PedestrianTrackArray(step_duration=0.4, sensory_radius=4.0)
+    msg.header.stamp.sec, msg.header.frame_id = stamp_sec, 'world'
+    for pid, (x, y) in peds:
+        msg.tracks.append(PedestrianTrack(id=pid, position=Point(x=x, y=y),
+                                          history=[Point(x=x, y=y)] * 8,
+                                          history_valid=[True] * 8))
+    return msg
+
+
+def test_a_prediction_that_arrives_before_its_tracks_waits_for_them(context) -> None:
+    """The prediction and the track snapshot it was made from come from two nodes in
+    either order; the tracks hold where each person is now (the braking branch starts
+    there), so the solve waits for them: two replays of one bag on a loaded machine
+    planned differently when one took the prediction alone. A snapshot that never comes
+    leaves the prediction planned alone at the touchdown's prediction_timeout, not a
+    stop step."""
+    g = Graph(context)
+    try:
+        g.goal.publish(_goal(6.0, 0.0))
+        g.spin_until(lambda: g.node.loop.goal is not None, 5.0)
+        g.set_clock(2.0, running=False)
+        g.tracks.publish(_tracks(2, [(11, (3.0, 2.0))]))       # the tracker is heard
+        assert g.spin_until(lambda: bool(g.node._tracks), 5.0)
+        g.set_clock(3.0, running=False)
+        g.lip.publish(_touchdown(3, index=0))
+        g.pred.publish(_prediction(3, [(11, (3.0, 2.0))]))
+        assert g.spin_until(lambda: g.node._prediction is not None, 5.0)
+        g.spin_for(0.5)
+        assert not g.status, [(s.status, s.message) for s in g.status]
+        g.tracks.publish(_tracks(3, [(11, (3.0, 2.0))]))
+        assert g.spin_until(lambda: len(g.status) == 1 and len(g.cmds) == 1, 5.0)
+        assert g.status[0].status == PlannerStatus.STATUS_OK, g.status[0].message
+        # the snapshot of the next touchdown is lost: planned at its timeout from the
+        # prediction alone
+        g.lip.publish(_touchdown(4, index=1))
+        g.pred.publish(_prediction(4, [(11, (3.0, 2.0))]))
+        assert g.spin_until(lambda: g.node._prediction.header.stamp.sec == 4, 5.0)
+        g.set_clock(4.125, running=False)
+        g.spin_for(0.4)
+        assert len(g.status) == 1
+        g.set_clock(4.25, running=False)
+        assert g.spin_until(lambda: len(g.status) == 2 and len(g.cmds) == 2, 5.0)
+        assert g.status[1].status == PlannerStatus.STATUS_OK, g.status[1].message
     finally:
         g.close()
 
