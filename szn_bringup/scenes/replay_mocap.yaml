@@ -5,17 +5,18 @@
 #   szn bag play szn_bringup/bags/mocap_crowd30.mcap --clock --wait-for-subscribers 10 \
 #       --topics /mocap/pedestrians /robot/lip_state /goal_pose
 # Replays are deterministic: the tracker snapshots at the bag's touchdowns and waits up
-# to 1 s (steady clock) for the detection that follows each, the prediction waits up to
+# to 1 s (steady clock) for the detection that follows each; the prediction waits up to
 # 1 s for the touchdown's LipState and the plan made at the touchdown before (without
-# the wait a planner slower than one step, on a loaded machine, left the prediction to
-# condition on an older plan, and two replays passed a person on opposite sides), the
-# planner waits up to 1 s of bag time for each touchdown's prediction and has a 10 s
-# solve budget (wall time; the robot's 0.2 s would make a loaded machine's replay
-# differ), and the
-# prediction's online set calibration is off (its quantiles remember the last ~10 steps'
-# misses, so any small difference between two runs persists: with it on, the two replays
-# of the e2e test differed by ~1e-3 m/s from the 40th step on when the whole suite ran,
-# not when the test ran alone; cause not found).
+# the wait, a planner slower than one step on a loaded machine would leave the prediction
+# conditioned on an older plan); the planner waits for the track snapshot of each
+# prediction (szn_mpc does by default: two replays on a loaded machine, one of which took
+# a prediction without its tracks, passed a person on opposite sides), waits up to 1 s of
+# bag time for each touchdown's prediction and has a 10 s solve budget (wall time; the
+# robot's 0.2 s would make a loaded machine's replay differ); and the prediction's
+# online set calibration is off (its quantiles remember the last ~10 steps' misses, so
+# any small difference between two runs persists: with it on, the two replays of the e2e
+# test differed by ~1e-3 m/s from the 40th step on when the whole suite ran, not when
+# the test ran alone).
 description: tracker + prediction + planner on a recorded mocap bag (sim time from the bag)
 use_sim_time: true
 include:
