@@ -5,7 +5,9 @@
 #   szn bag play szn_bringup/bags/mocap_crowd30.mcap --clock --wait-for-subscribers 10 \
 #       --topics /mocap/pedestrians /robot/lip_state /goal_pose
 # Replays are deterministic: the tracker snapshots at the bag's touchdowns and waits up
-# to 1 s (steady clock) for the detection that follows each; the prediction waits up to
+# to 0.3 s (steady clock) for the detection that follows each (well inside the planner's
+# 1 s wait for the prediction: in a mocap silence every snapshot waits the whole 0.3 s,
+# and the prediction and the solve come after it); the prediction waits up to
 # 1 s for the touchdown's LipState and the plan made at the touchdown before (without
 # the wait, a planner slower than one step on a loaded machine would leave the prediction
 # conditioned on an older plan); the planner waits for the track snapshot of each
@@ -22,7 +24,7 @@ use_sim_time: true
 include:
   - package://szn_bringup/launch/onboard.launch.yaml        # tracker, prediction, planner
 set:
-  pedestrian_tracker: {snapshot_wait: 1.0}
+  pedestrian_tracker: {snapshot_wait: 0.3}
   szn_prediction: {calibration_coverage: 0.0, input_wait: 1.0}
   # the bag player publishes the touchdowns: the planner's trusted source of them
   szn_mpc: {time_budget: 10.0, prediction_timeout: 1.0, lowlevel_node: szn_bag_player}

@@ -12,7 +12,7 @@ include:
   - package://szn_bringup/launch/onboard_process.launch.yaml
 set:
   # the bag player publishes the touchdowns: the planner's trusted source of them
-  onboard_process: {snapshot_wait: 1.0, calibration_coverage: 0.0, input_wait: 1.0,
+  onboard_process: {snapshot_wait: 0.3, calibration_coverage: 0.0, input_wait: 1.0,
                     time_budget: 10.0, prediction_timeout: 1.0, lowlevel_node: szn_bag_player}
 node_options:                    # not restarted: a replay with a crash in it is no replay
   onboard_process: {respawn: false}
