@@ -146,9 +146,18 @@ def stop_on_signals(exit_after: float | None = None) -> Iterator[threading.Event
     so loops finish their current message and files are closed properly. With
     ``exit_after`` [s], a process still running that long after the first signal exits
     (code 0, one line on stderr): a recorder whose ROS teardown hangs must not outlive
-    the launcher that asked it to stop."""
+    the launcher that asked it to stop.
+
+    The watchdog thread needs the interpreter lock, which rclpy's destruction of DDS
+    entities holds for seconds on a loaded machine (a recorder stopped with its graph
+    stayed 11 s, to the launcher's SIGKILL); so the signal also arms
+    :class:`szn_util.hard_exit.HardExit`, which needs no Python, ``HARD_EXIT_MARGIN_S``
+    later. Leaving the block cancels it: the stop was finished."""
+    from szn_util.hard_exit import HardExit
+    from szn_util.stop import HARD_EXIT_MARGIN_S
     stop = threading.Event()
     previous = {}
+    hard_exit = HardExit()
 
     def exit_later() -> None:
         time.sleep(exit_after)
@@ -158,6 +167,9 @@ def stop_on_signals(exit_after: float | None = None) -> Iterator[threading.Event
 
     def handler(signum, frame) -> None:
         if exit_after is not None and not stop.is_set():
+            after = exit_after + HARD_EXIT_MARGIN_S
+            hard_exit.arm(after, f'szn: still stopping {after:g} s after the signal, '
+                          'inside a C call that holds the interpreter lock: exiting')
             threading.Thread(target=exit_later, name='stop-watchdog', daemon=True).start()
         stop.set()
 
@@ -166,6 +178,7 @@ def stop_on_signals(exit_after: float | None = None) -> Iterator[threading.Event
     try:
         yield stop
     finally:
+        hard_exit.cancel()
         for sig, old in previous.items():
             signal.signal(sig, old)
 

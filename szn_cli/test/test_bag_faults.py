@@ -7,6 +7,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -73,21 +74,36 @@ def test_record_into_a_missing_directory_creates_it(tmp_path: Path) -> None:
         assert reader.verify() == 0 and reader.summary.message_count == 0
 
 
-def test_a_stop_that_hangs_after_the_signal_is_cut_short() -> None:
-    """The recorder's stop (stop_on_signals with exit_after): a process whose teardown
-    still runs that long after SIGTERM exits, so it cannot outlive its launcher."""
-    import subprocess
-    import sys
-    import time
-    script = ('import os, signal, time\n'
+def _stopped(setup: str, hang: str) -> tuple[subprocess.CompletedProcess, float]:
+    """A process that runs ``setup``, then inside stop_on_signals(0.3) sends itself
+    SIGTERM and runs ``hang`` (a teardown that does not end); its result and run time."""
+    script = (f'import ctypes, os, signal, time\n{setup}\n'
               'from szn_cli.bag_cmd import stop_on_signals\n'
               'with stop_on_signals(0.3) as stop:\n'
               '    os.kill(os.getpid(), signal.SIGTERM)\n'
               '    time.sleep(0.1)\n'
               '    assert stop.is_set()\n'
-              '    time.sleep(30)            # a teardown that hangs\n')
+              f'    {hang}\n')
     t0 = time.monotonic()
     p = subprocess.run([sys.executable, '-c', script], capture_output=True, text=True,
                        timeout=20)
-    assert p.returncode == 0 and time.monotonic() - t0 < 10, (p.returncode, p.stderr)
+    return p, time.monotonic() - t0
+
+
+def test_a_stop_that_hangs_after_the_signal_is_cut_short() -> None:
+    """The recorder's stop (stop_on_signals with exit_after): a process whose teardown
+    still runs that long after SIGTERM exits, so it cannot outlive its launcher."""
+    p, took = _stopped('', 'time.sleep(30)')
+    assert p.returncode == 0 and took < 10, (p.returncode, took, p.stderr)
     assert 'still stopping 0.3 s after the signal' in p.stderr
+
+
+def test_a_stop_inside_a_c_call_that_holds_the_interpreter_lock_is_cut_short() -> None:
+    """The same stop where the main thread, after the signal, sits in one C call that
+    keeps the interpreter lock (as rclpy's destruction of DDS entities does): no Python
+    thread can run, and the hard exit ends the process with code 0 (a recorder stopped
+    with its graph on a loaded machine ran 11 s to the launcher's SIGKILL without it)."""
+    # PyDLL: the call keeps the interpreter lock
+    p, took = _stopped('libc = ctypes.PyDLL(None)', 'libc.sleep(30)')
+    assert p.returncode == 0 and took < 10, (p.returncode, took, p.stdout, p.stderr)
+    assert 'inside a C call that holds the interpreter lock: exiting' in p.stdout, p.stdout
