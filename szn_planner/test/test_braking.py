@@ -196,3 +196,36 @@ def test_shipped_non_reactive_sets_are_the_eth_ucy_calibration() -> None:
     test, _ = load_split(folder, 'univ', 'test')
     cov = evaluate(SHIPPED, test.past, test.future)['coverage_per_step']
     assert min(cov) >= SHIPPED.coverage - 0.015, cov
+
+
+def test_the_evasive_choice_checks_branches_best_first_with_the_full_checks_answer(
+        envelope) -> None:
+    """fallback.best_with_safe_stop evaluates branches in score order and stops at the
+    first safe one: on random crowds and candidates it picks what evaluating every
+    branch and taking the best safe score picks (ties: the first), None when none is
+    safe, and leaves candidates it did not need unevaluated."""
+    from szn_planner.mpc.fallback import best_with_safe_stop, EVADE_BRAKING_BATCH
+    cfg = MpcConfig(lip=envelope, braking=True)
+    rng = np.random.default_rng(7)
+    x0 = np.array([0.0, 0.0, 0.6, 0.0, 0.0])
+    outcomes = set()
+    for trial in range(40):
+        n = int(rng.integers(1, 12))
+        peds = [walker(rng.uniform(-2.5, 2.5, 2), rng.uniform(-1.3, 1.3, 2), [9.0, 9.0],
+                       ident=i) for i in range(n)]
+        peds = Pedestrians(*(np.concatenate([getattr(p, f) for p in peds])
+                             for f in ('ids', 'history', 'centers', 'generators', 'endpoints')))
+        C = int(rng.integers(1, 4 * EVADE_BRAKING_BATCH))
+        X1 = np.column_stack([rng.uniform(0.0, 0.3, C), rng.uniform(-0.15, 0.15, C),
+                              rng.uniform(0.0, 0.7, C), rng.uniform(-0.26, 0.26, C),
+                              rng.uniform(-0.2, 0.2, C)])
+        score = np.round(rng.normal(size=C), 1)          # ties happen
+        best, braking = best_with_safe_stop(cfg, peds, x0, X1, score)
+        full = branch_violation(cfg, peds, x0, X1)
+        safe = full <= cfg.constraint_tolerance
+        expect = int(np.argmax(np.where(safe, score, -np.inf))) if safe.any() else None
+        assert best == expect, trial
+        done = ~np.isnan(braking)
+        np.testing.assert_allclose(braking[done], full[done], atol=1e-12)
+        outcomes.add('none' if best is None else ('lazy' if not done.all() else 'all'))
+    assert {'none', 'lazy'} <= outcomes, outcomes

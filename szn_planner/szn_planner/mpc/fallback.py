@@ -25,6 +25,7 @@ EVADE_SIDE = np.linspace(0.0, 1.0, 3)
 EVADE_CLEARANCE_CAP = 0.3           # clearance beyond this earns nothing [m]
 EVADE_GOAL_WEIGHT = 0.3             # score per metre closer to the goal (0.05: 45 steps, 0.3: 38)
 EVADE_PRESENT_WEIGHT = 10.0         # score per metre of approach toward a person near now
+EVADE_BRAKING_BATCH = 16            # braking branches checked at a time, best score first
 
 
 def stop_plan(lip: LipParams, horizon: int, ego: EgoState, status: int,
@@ -117,6 +118,25 @@ def no_safe_stop_step(cfg: MpcConfig, x0: np.ndarray, X: np.ndarray, peds: Pedes
     return int(stopping[order[0]])
 
 
+def best_with_safe_stop(cfg: MpcConfig, peds: Pedestrians, x0: np.ndarray, X1: np.ndarray,
+                        score: np.ndarray) -> tuple[int | None, np.ndarray]:
+    """The highest-scoring candidate (the first of equals) whose first step, ending in
+    X1 (C, NX), leaves a safe braking branch, or None; and the branch violations [m]
+    (NaN where not evaluated). The branches are evaluated in score order,
+    ``EVADE_BRAKING_BATCH`` candidates at a time, and only until one is safe: the check
+    is about half of the fallback's time in a dense crowd (120 people: 7.9 of 17 ms per
+    call), and the best few usually pass. The answer is the full evaluation's."""
+    braking = np.full(len(X1), np.nan)
+    order = np.argsort(-score, kind='stable')
+    for lo in range(0, len(order), EVADE_BRAKING_BATCH):
+        idx = order[lo:lo + EVADE_BRAKING_BATCH]
+        braking[idx] = branch_violation(cfg, peds, x0, X1[idx])
+        safe = idx[braking[idx] <= cfg.constraint_tolerance]
+        if len(safe):
+            return int(safe[0]), braking
+    return None, braking
+
+
 def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status: int,
                  message: str, failed: Plan | None = None,
                  window: FirstStepWindow | None = None) -> Plan:
@@ -157,10 +177,8 @@ def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status:
         + np.minimum(clear, EVADE_CLEARANCE_CAP).sum(1) - EVADE_GOAL_WEIGHT * to_goal
     # the braking branch is a hard condition here too: only first steps that leave a
     # safe stop compete on the score
-    braking = branch_violation(cfg, peds, x0, X[:, 1])                   # (C,)
-    safe_stop = braking <= cfg.constraint_tolerance
-    if safe_stop.any():
-        best = int(np.argmax(np.where(safe_stop, score, -np.inf)))
+    best, braking = best_with_safe_stop(cfg, peds, x0, X[:, 1], score)
+    if best is not None:
         note = f'{message}; evasive step, clearance {clear[best, 0]:.2f} m at step 1'
     else:
         best = no_safe_stop_step(cfg, x0, X, peds, len(firsts))
