@@ -20,6 +20,7 @@ Example:
   szn walk-test --mode graph --quick --conditions v0.4
   szn walk-test --envelope szn_description/config/robot_envelope.yaml
   szn walk-test --envelope out/envelope.yaml --ray 192.168.1.10:6379
+  szn walk-test --replay out/mujoco.json --replay-trial 4
 """
 from __future__ import annotations
 
@@ -82,6 +83,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         'controller code with as many steps per row) instead of walking them '
                         'again; only the rows it lacks are walked')
     parallel.add_arguments(parser, '--envelope: the rows')
+    replay = parser.add_argument_group(
+        'replaying a benchmark trial', 'walk the step commands a `szn bench --robot-model '
+        'mujoco --json FILE` trial latched, open loop (no planner, no crowd), through the '
+        'same clamp, controller and MuJoCo robot: does a fall come from the commands '
+        'alone? Edit the commands in the JSON to find which one causes it')
+    replay.add_argument('--replay', type=Path, default=None, metavar='BENCH.json',
+                        help='the szn bench --json file')
+    replay.add_argument('--replay-planner', default=None,
+                        help="the planner's trials (default: the file's only planner)")
+    replay.add_argument('--replay-trial', type=int, default=0,
+                        help="the trial's index in the file (default 0)")
+    replay.add_argument('--replay-hold', type=int, default=3,
+                        help='steps to hold the last command after the list (default 3): '
+                        'the step a trial fell in has no recorded command')
 
 
 def _cell(fmt: str, value, ok: bool | None) -> str:
@@ -101,6 +116,35 @@ def format_table(results: list[dict]) -> str:
                                    for _, key, fmt in COLUMNS])
     widths = [max(len(row[i]) for row in rows) for i in range(len(head))]
     return '\n'.join('  '.join(cell.rjust(w) for cell, w in zip(row, widths)) for row in rows)
+
+
+def run_replay(args: argparse.Namespace) -> int:
+    """``--replay``: one benchmark trial's commands walked again; a table of its
+    touchdowns and whether (and when) the robot fell, against what the trial recorded."""
+    from .command_replay import load_commands, replay
+    if args.replay_trial < 0 or args.replay_hold < 0:
+        print('szn walk-test: --replay-trial and --replay-hold must be >= 0', file=sys.stderr)
+        return 2
+    try:
+        commands, robot, recorded = load_commands(args.replay, args.replay_planner,
+                                                  args.replay_trial)
+        result = replay(commands, robot, args.replay_hold)
+    except ValueError as exc:
+        print(f'szn walk-test: --replay {exc}', file=sys.stderr)
+        return 2
+    print(f'{"touchdown":>9s} {"t [s]":>6s} {"v cmd":>7s} {"dtheta":>7s} {"vl cmd":>7s} '
+          f'{"v":>7s} {"vl":>7s}')
+    for s in result.steps:
+        v, dtheta, vl = s.command
+        print(f'{s.touchdown:9d} {s.time:6.2f} {v:+7.3f} {dtheta:+7.3f} {vl:+7.3f} '
+              f'{s.velocity:+7.3f} {s.lateral_velocity:+7.3f}')
+    walked = (f'fell at {result.fall_time:.3f} s' if result.fell
+              else f'walked {len(result.steps)} steps without a fall')
+    trial = (f'the trial fell at {recorded:.3f} s' if math.isfinite(recorded)
+             else 'the trial did not fall')
+    print(f'replay of {len(commands)} commands (+{args.replay_hold} held), robot {robot!r}: '
+          f'{walked}; {trial}')
+    return 0
 
 
 def run_envelope(args: argparse.Namespace) -> int:
@@ -193,6 +237,8 @@ def run(args: argparse.Namespace) -> int:
     from .walk_test import TARGETS, default_conditions, metrics
     if args.envelope is not None:
         return run_envelope(args)
+    if args.replay is not None:
+        return run_replay(args)
     if args.jobs is not None or args.ray is not None:
         print('szn walk-test: --jobs and --ray run the --envelope search (the conditions '
               'run in this process)', file=sys.stderr)

@@ -1,0 +1,67 @@
+"""szn walk-test --replay: a benchmark trial's latched commands walked again, open loop."""
+import json
+import math
+
+import pytest
+
+from command_line import main
+from szn_bench.walking.command_replay import load_commands, replay
+
+
+def bench_file(tmp_path, commands, planners=('decoupled',), fell=False):
+    """A `szn bench --json` file of one trial per planner with these commands."""
+    trial = {'spec': {'robot': 'envelope'}, 'commands': commands, 'fell': fell,
+             'fall_time': 7.0 if fell else math.nan}
+    path = tmp_path / 'bench.json'
+    path.write_text(json.dumps({'trials': {p: [trial] for p in planners}}))
+    return path
+
+
+def test_commands_inside_the_envelope_are_walked_as_given(tmp_path) -> None:
+    # a ramp to 0.4 m/s with a turn and a side step; then a command beyond the envelope,
+    # which the low level's clamp holds to it as it held the benchmark's
+    ramp = [[0.2, 0.0, 0.0], [0.4, 0.1, 0.0], [0.4, 0.1, 0.1], [0.4, 0.0, 0.1],
+            [0.4, 0.0, 0.0], [0.4, 0.0, 0.0], [0.4, 0.0, 0.0], [2.0, 1.0, 0.0]]
+    commands, robot, recorded = load_commands(bench_file(tmp_path, ramp), None, 0)
+    assert robot == 'envelope' and math.isnan(recorded)
+    result = replay(commands, robot, hold_steps=1)
+    assert not result.fell and len(result.steps) == len(ramp) + 1
+    latched = [s.command for s in result.steps]
+    assert latched[:7] == [tuple(c) for c in ramp[:7]]
+    # clamped: 0.4 m/s of speed change per step, 0.26 rad of turn
+    assert latched[7] == pytest.approx((0.7, 0.26, 0.0))
+    assert [s.touchdown for s in result.steps] == list(range(1, len(ramp) + 2))
+    assert abs(result.steps[6].velocity - 0.4) < 0.1        # it walks what it is told
+
+
+def test_bad_files_are_one_line_usage_errors(tmp_path, capsys) -> None:
+    two = bench_file(tmp_path, [[0.2, 0.0, 0.0]], planners=('decoupled', 'dcbf'))
+    assert main(['walk-test', '--replay', str(two)]) == 2
+    assert 'choose one with --replay-planner' in capsys.readouterr().err
+    assert main(['walk-test', '--replay', str(two), '--replay-planner', 'orca']) == 2
+    assert "no planner 'orca'" in capsys.readouterr().err
+    assert main(['walk-test', '--replay', str(two), '--replay-planner', 'dcbf',
+                 '--replay-trial', '3']) == 2
+    assert 'has 1 trials, no trial 3' in capsys.readouterr().err
+    cases = [('{"trials": {"a": [{"commands": []}]}}', 'has no step commands'),
+             ('{"trials": {"a": [{"commands": [[0.1, "x", 0]]}]}}', 'not three finite'),
+             ('{"trials": {"a": [{"commands": [[NaN, 0, 0]]}]}}', 'not three finite'),
+             ('not json', 'not a szn bench JSON file'),
+             ('[1, 2]', 'no "trials"')]
+    for text, message in cases:
+        path = tmp_path / 'bad.json'
+        path.write_text(text)
+        assert main(['walk-test', '--replay', str(path)]) == 2, text
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and message in err[0], (text, err)
+    assert main(['walk-test', '--replay', str(tmp_path / 'missing.json')]) == 2
+    assert 'No such file' in capsys.readouterr().err
+
+
+def test_the_cli_prints_the_touchdowns_and_the_outcome(tmp_path, capsys) -> None:
+    path = bench_file(tmp_path, [[0.2, 0.0, 0.0], [0.3, 0.0, 0.0]], fell=True)
+    assert main(['walk-test', '--replay', str(path), '--replay-hold', '1']) == 0
+    out = capsys.readouterr().out.strip().splitlines()
+    assert len(out) == 1 + 3 + 1 and out[0].split()[0] == 'touchdown'
+    assert out[-1] == ("replay of 2 commands (+1 held), robot 'envelope': walked 3 steps "
+                       'without a fall; the trial fell at 7.000 s')
