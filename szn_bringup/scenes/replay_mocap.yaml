@@ -7,9 +7,9 @@
 # Replays are deterministic: the tracker snapshots at the bag's touchdowns and waits up
 # to 0.3 s (steady clock) for the detection that follows each (well inside the planner's
 # 1 s wait for the prediction: in a mocap silence every snapshot waits the whole 0.3 s,
-# and the prediction and the solve come after it); the prediction waits up to
-# 1 s for the touchdown's LipState and the plan made at the touchdown before (without
-# the wait, a planner slower than one step on a loaded machine would leave the prediction
+# and the prediction and the solve come after it); the prediction waits up to 1 s for
+# the touchdown's LipState and the plan made at the touchdown before (without the wait,
+# a planner slower than one step on a loaded machine would leave the prediction
 # conditioned on an older plan); the planner waits for the track snapshot of each
 # prediction (szn_mpc does by default: two replays on a loaded machine, one of which took
 # a prediction without its tracks, passed a person on opposite sides), waits up to 1 s of

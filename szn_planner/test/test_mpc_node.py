@@ -8,11 +8,10 @@ import time
 import numpy as np
 import pytest
 import rclpy
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import Point, PoseStamped
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 
-from geometry_msgs.msg import Point
 from szn_msgs.msg import FootstepPlan, LipState, LowLevelStatus, PedestrianPredictionArray, \
     PedestrianTrack, PedestrianTrackArray, PlannerStatus, StepCommand, Zonotope, \
     ZonotopeSequence

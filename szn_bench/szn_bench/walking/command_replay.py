@@ -35,7 +35,6 @@ class Replay:
     steps: list[ReplayedStep] = field(default_factory=list)
     fell: bool = False
     fall_time: float = math.nan     # [s], as the benchmark's fall_time
-    recorded_fall_time: float = math.nan   # what the benchmark trial recorded [s]
 
 
 def load_commands(path: Path, planner: str | None, trial: int
@@ -94,6 +93,7 @@ def replay(commands: list[tuple[float, float, float]], robot: str = 'envelope',
     commands = list(commands) + list(commands[-1:]) * max(hold_steps, 0)
     from szn_bench.mujoco_trial import MujocoRobot, SceneFrame
     from szn_bench.trial import TrialSpec
+    from szn_bench.walking.walk_test import CONTROL_PERIOD
     from szn_planner.step_loop import Command
     model = MujocoRobot(TrialSpec(planner='decoupled', robot=robot), SceneFrame((0.0, 0.0)))
     out = Replay()
@@ -108,6 +108,5 @@ def replay(commands: list[tuple[float, float, float]], robot: str = 'envelope',
                                           tuple(model.commands[-1]), ego.v, ego.vl))
     out.fell = model.fell
     if model.fell:
-        from szn_bench.walking.walk_test import CONTROL_PERIOD
         out.fall_time = model.fall_tick * CONTROL_PERIOD
     return out
