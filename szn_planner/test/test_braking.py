@@ -132,12 +132,17 @@ def test_the_check_rejects_a_branch_that_intrudes(nets, slow) -> None:
     assert free.verify(plan, peds, GOAL, check_reach=False) == []
 
 
-def test_without_a_safe_stop_the_step_that_rests_fastest_is_sent(nets, envelope) -> None:
+def test_without_a_safe_stop_the_step_that_brakes_hardest_is_sent(nets, envelope) -> None:
     # a person standing 0.75 m ahead of a robot at top speed: no first step brakes
     # before the robot is within 0.5 m of them; the fallback brakes as hard as the
-    # envelope allows and says why
+    # envelope allows, steps aside where that enters the person's set less than braking
+    # straight on, and says why
+    from szn_planner.lip import step, stop_controls
     peds = walker([0.75, 0.0], [0.0, 0.0], [0.75, 0.0], half_width=0.05)
     ego = EgoState(0.0, 0.0, 0.7, 0.0)
+    x0 = ego.as_array()
+    cfg = MpcConfig(lip=envelope, braking=True)
+    straight = np.array(step(envelope, x0, stop_controls(envelope, 0.7, 0.0, 1)[0]))
     for mode in ('decoupled', 'dcbf'):
         plan = planner(nets, envelope, mode=mode).solve(ego, GOAL, peds)
         assert plan.fallback == FALLBACK_EVADE, plan.message
@@ -146,7 +151,8 @@ def test_without_a_safe_stop_the_step_that_rests_fastest_is_sent(nets, envelope)
         # may hold it a few micrometres per second short)
         assert plan.states[1, 2] == pytest.approx(0.7 - envelope.velocity_change_bound,
                                                   abs=1e-4)
-        assert abs(plan.states[1, 4]) < 1e-9            # no side step: it would stop later
+        depth = branch_violation(cfg, peds, x0, plan.states[1:2])[0]
+        assert 0.0 < depth <= branch_violation(cfg, peds, x0, straight[None])[0] + 0.005
         assert np.all(np.isfinite(plan.braking_states))
 
 
@@ -229,3 +235,74 @@ def test_the_evasive_choice_checks_branches_best_first_with_the_full_checks_answ
         np.testing.assert_allclose(braking[done], full[done], atol=1e-12)
         outcomes.add('none' if best is None else ('lazy' if not done.all() else 'all'))
     assert {'none', 'lazy'} <= outcomes, outcomes
+
+
+def test_a_robot_passing_beside_a_disc_moves_toward_its_near_edge(envelope) -> None:
+    # a person's disc of 0.5 m, its center 0.9 m to the side of a robot walking at 0.5
+    # m/s: the robot does not move toward the center, but toward the disc's points within
+    # 0.5 m of it at 0.22 m/s (bearing 64 degrees), so the branch point counts; 0.99 m
+    # away, those points lie at 82 degrees (0.07 m/s, under the at-fault speed), though
+    # the whole disc spans 30 degrees either side of the center
+    from szn_planner.mpc.braking import branch_clearance
+    cfg = MpcConfig(lip=envelope, braking=True, safety_distance=0.5)
+    disc = NonReactiveSets(0.5, 0.0, 0.0, 0.99)
+    point, times = np.zeros((1, 2)), np.array([0.2])
+    for y, counted in ((0.9, True), (0.99, False)):
+        peds = walker([0.0, y], [0.0, 0.0], [0.0, y])
+        clear, _ = branch_clearance(cfg, disc, peds, point, np.array([[0.5, 0.0]]), times)
+        assert np.isfinite(clear[0, 0]) == counted, y
+        if counted:
+            assert clear[0, 0] == pytest.approx(y - 1.0)
+    # walking away from it is never counted
+    clear, _ = branch_clearance(cfg, disc, walker([0.0, 0.9], [0.0, 0.0], [0.0, 0.9]),
+                                point, np.array([[0.0, -0.5]]), times)
+    assert np.isinf(clear[0, 0])
+
+
+def test_the_branch_counts_a_point_exactly_where_the_robot_moves_toward_the_disc() -> None:
+    # against brute force: the fastest the robot moves toward any point of the disc
+    # within the safety distance of it, over a dense polar grid of the disc
+    from szn_planner.mpc.braking import branch_clearance
+    rng = np.random.default_rng(4)
+    d = 0.5
+    cfg = MpcConfig(braking=True, safety_distance=d)
+    rho, phi = np.meshgrid(np.sqrt(np.linspace(0, 1, 120)), np.linspace(0, 2 * np.pi, 720))
+    checked = 0
+    for _ in range(300):
+        r = rng.uniform(0.05, 1.5)
+        D = rng.uniform(0.0, r + d)
+        velocity = rng.normal(size=2) * rng.uniform(0.0, 0.5)
+        disc = NonReactiveSets(r, 0.0, 0.0, 0.99)
+        peds = walker([D, 0.0], [0.0, 0.0], [D, 0.0])
+        clear, _ = branch_clearance(cfg, disc, peds, np.zeros((1, 2)), velocity[None],
+                                    np.array([0.2]))
+        p = np.stack([D + r * rho * np.cos(phi), r * rho * np.sin(phi)], -1).reshape(-1, 2)
+        dist = np.linalg.norm(p, axis=1)
+        p, dist = p[(dist <= d) & (dist > 1e-9)], dist[(dist <= d) & (dist > 1e-9)]
+        fastest = float(((p / dist[:, None]) @ velocity).max())
+        if abs(fastest - cfg.braking_fault_speed) < 0.01:
+            continue                   # the grid's resolution, not the formula's
+        checked += 1
+        assert np.isfinite(clear[0, 0]) == (fastest > cfg.braking_fault_speed), \
+            (r, D, velocity, fastest)
+    assert checked > 250
+
+
+def test_without_a_safe_stop_the_branch_that_intrudes_least_comes_first(envelope) -> None:
+    # two braking candidates whose side step sets the same rest count: the faster one
+    # moves farther from the person behind the robot and deeper into the set of the one
+    # ahead; the fallback takes the shallower intrusion, and only among equal ones the
+    # rest count, then the step away
+    from szn_planner.mpc.fallback import no_safe_stop_step
+    cfg = MpcConfig(lip=envelope, braking=True)
+    x0 = np.array([0.0, 0.0, 0.5, 0.0, 0.15])
+    X = np.zeros((4, 5, 5))
+    X[:, 0] = x0
+    X[:, 1] = [[0.12, 0.06, 0.3, 0.0, 0.15], [0.28, 0.06, 0.7, 0.0, 0.15]] * 2
+    rests = brake(envelope, X[2:, 1, 2], X[2:, 1, 4]).steps
+    assert rests[0] == rests[1]                     # the side step's braking sets both
+    behind = walker([-0.8, 0.0], [0.0, 0.0], [-0.8, 0.0])
+    assert no_safe_stop_step(cfg, x0, X, behind, 2, np.array([0, 0, 0.1, 0.3])) == 2
+    assert no_safe_stop_step(cfg, x0, X, behind, 2, np.array([0, 0, 0.3, 0.1])) == 3
+    # equal intrusions (to the centimetre): the step farther from the person behind
+    assert no_safe_stop_step(cfg, x0, X, behind, 2, np.array([0, 0, 0.2, 0.203])) == 3

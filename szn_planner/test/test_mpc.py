@@ -265,12 +265,14 @@ def test_the_robot_does_not_walk_into_a_person_next_to_it_whatever_the_predictio
     assert plan.states[1, 0] == pytest.approx(least, abs=1e-3)
     assert p.verify(plan, peds, GOAL) == []
     assert p.verify(blind, peds, GOAL) != []
-    # with the braking branch no step can stop 0.5 m short of the person: the step that
-    # comes to rest fastest is sent (these bounds stop the robot within the first step)
+    # with the braking branch no step can stop 0.5 m short of the person: the step whose
+    # branch enters their set least is sent, which these bounds let end at rest or backing
+    # away, no farther toward them than the step that stops
     braking = planner(nets, route_clearance=0.0, braking=True).solve(walking_ego(), GOAL, peds)
     assert braking.fallback == FALLBACK_EVADE and 'no first step has a safe stop' in \
         braking.message
-    assert abs(braking.states[1, 2]) < 1e-9 and len(braking.braking_controls) == 0
+    stop = cs.rollout(lip, walking_ego().as_array(), cs.stop_controls(lip, 0.4, 0.0, 1))
+    assert braking.states[1, 2] <= 1e-9 and braking.states[1, 0] <= stop[1, 0] + 1e-9
 
 
 def test_mid_step_positions_are_checked(nets) -> None:
@@ -322,9 +324,11 @@ def test_a_standing_group_in_the_way_is_walked_around_not_stood_before(nets) -> 
                                               v_bounds=(-0.1, 1.0)))
     aim = local_goal(p.cfg, [0.0, 0.0], GOAL, peds)
     assert abs(aim[1]) > 0.5 and np.linalg.norm(aim) < 3.0       # a point beside the group
-    # and the robot walks there: after 12 steps it is past the group, never close to it
+    # and the robot walks there: after 16 steps it is past the group, never close to it
+    # (these bounds brake in five steps from 1 m/s: the braking branch keeps the robot
+    # clear of where a standing person may have walked by then, a wider, slower detour)
     ego = EgoState(0.0, 0.0, 0.0, 0.0)
-    for _ in range(12):
+    for _ in range(16):
         plan = p.solve(ego, GOAL, peds)
         assert p.verify(plan, peds, GOAL) == [], plan.message
         ego = EgoState(*plan.states[1])

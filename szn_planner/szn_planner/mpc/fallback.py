@@ -102,10 +102,15 @@ def present_approach(cfg: MpcConfig, X: np.ndarray, peds: Pedestrians,
 
 
 def no_safe_stop_step(cfg: MpcConfig, x0: np.ndarray, X: np.ndarray, peds: Pedestrians,
-                      n_firsts: int) -> int:
+                      n_firsts: int, braking: np.ndarray) -> int:
     """Of the candidates X (C, N+1, 5) whose later steps brake (the second block of
-    ``n_firsts``), the one that comes to rest in the fewest steps and, among those,
-    whose first step moves farthest away from the person nearest the robot now."""
+    ``n_firsts``), the one whose braking branch enters the non-reactive sets least
+    (``braking`` (C,): :func:`.braking.branch_violation` of every candidate, to the
+    centimetre: the depth the robot would walk toward someone who ignores it), then that
+    comes to rest in the fewest steps and, among those, whose first step moves farthest
+    away from the person nearest the robot now. The violation comes first because the
+    rest count ties wherever the side step's slower braking sets it, and "away" from the
+    nearest person alone then picked the fastest forward step, toward the next one."""
     stopping = np.arange(n_firsts, 2 * n_firsts)
     rest = rest_steps(cfg.lip, X[stopping, 1])
     away = np.zeros(len(stopping))
@@ -114,7 +119,7 @@ def no_safe_stop_step(cfg: MpcConfig, x0: np.ndarray, X: np.ndarray, peds: Pedes
         nearest = rel[int(np.argmin(np.linalg.norm(rel, axis=1)))]
         u = nearest / max(float(np.linalg.norm(nearest)), 1e-9)
         away = (X[stopping, 1, :2] - x0[:2]) @ u
-    order = np.lexsort((-away, rest))
+    order = np.lexsort((-away, rest, np.round(braking[stopping], 2)))
     return int(stopping[order[0]])
 
 
@@ -147,9 +152,9 @@ def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status:
     pedestrians' predicted sets, first at step 1 (and without approaching a person who
     is near now), then over the horizon (capped), then progress toward the goal, among
     the first steps whose braking branch is safe (:mod:`.braking`); when none is, the
-    step that comes to rest fastest, away from the nearest person
-    (:func:`no_safe_stop_step`). A robot stopped in a crowd's path is walked into; this
-    one steps out of the way when it can."""
+    step whose branch enters the non-reactive sets least, then comes to rest fastest,
+    away from the nearest person (:func:`no_safe_stop_step`). A robot stopped in a
+    crowd's path is walked into; this one steps out of the way when it can."""
     lip, N = cfg.lip, cfg.horizon
     x0 = ego.as_array()
     v, vl = ego.v, ego.vl
@@ -181,11 +186,11 @@ def evasive_plan(cfg: MpcConfig, ego: EgoState, peds: Pedestrians, goal, status:
     if best is not None:
         note = f'{message}; evasive step, clearance {clear[best, 0]:.2f} m at step 1'
     else:
-        best = no_safe_stop_step(cfg, x0, X, peds, len(firsts))
-        note = (f'{message}; no first step has a safe stop: the step that comes to rest '
-                f'fastest, away from the nearest person (braking branch inside a '
-                f'non-reactive set by {braking[best]:.2f} m), clearance '
-                f'{clear[best, 0]:.2f} m at step 1')
+        best = no_safe_stop_step(cfg, x0, X, peds, len(firsts), braking)
+        note = (f'{message}; no first step has a safe stop: the step whose braking branch '
+                f'enters a non-reactive set least ({braking[best]:.2f} m), then rests '
+                f'fastest, away from the nearest person; clearance {clear[best, 0]:.2f} m '
+                f'at step 1')
     if clear[best, 0] <= 0.0:
         note += ' (no candidate step is clear of every predicted set)'
     if approach[best] > 0.0:
