@@ -27,6 +27,7 @@
     present_margin: 0.3         # people within d + this now are not approached in step 1 [m]
     present_approach_speed: 0.05  # ... faster than this [m/s]
     braking: true               # hard braking branch clear of the non-reactive sets (sent with every command either way)
+    braking_intrusion: "nearest"  # branch point counts moving toward the set's nearest point | any point within safety_distance
     check_midpoints: true       # collision rows also half way through each step
     restart_violation: 0.6      # second SQP start also when inside a later set by more [m]
     max_iterations: 8           # SQP iterations per solve

@@ -243,8 +243,11 @@ def test_a_robot_passing_beside_a_disc_moves_toward_its_near_edge(envelope) -> N
     # 0.5 m of it at 0.22 m/s (bearing 64 degrees), so the branch point counts; 0.99 m
     # away, those points lie at 82 degrees (0.07 m/s, under the at-fault speed), though
     # the whole disc spans 30 degrees either side of the center
+    # (braking_intrusion 'any'); with 'nearest' only the approach to the disc's nearest
+    # point counts, and there is none
     from szn_planner.mpc.braking import branch_clearance
-    cfg = MpcConfig(lip=envelope, braking=True, safety_distance=0.5)
+    cfg = MpcConfig(lip=envelope, braking=True, safety_distance=0.5, braking_intrusion='any')
+    nearest = dataclasses.replace(cfg, braking_intrusion='nearest')
     disc = NonReactiveSets(0.5, 0.0, 0.0, 0.99)
     point, times = np.zeros((1, 2)), np.array([0.2])
     for y, counted in ((0.9, True), (0.99, False)):
@@ -253,19 +256,24 @@ def test_a_robot_passing_beside_a_disc_moves_toward_its_near_edge(envelope) -> N
         assert np.isfinite(clear[0, 0]) == counted, y
         if counted:
             assert clear[0, 0] == pytest.approx(y - 1.0)
-    # walking away from it is never counted
-    clear, _ = branch_clearance(cfg, disc, walker([0.0, 0.9], [0.0, 0.0], [0.0, 0.9]),
-                                point, np.array([[0.0, -0.5]]), times)
-    assert np.isinf(clear[0, 0])
+        clear, _ = branch_clearance(nearest, disc, peds, point, np.array([[0.5, 0.0]]),
+                                    times)
+        assert np.isinf(clear[0, 0])
+    # walking away from it is never counted; walking at it always is
+    peds = walker([0.0, 0.9], [0.0, 0.0], [0.0, 0.9])
+    for c in (cfg, nearest):
+        away, _ = branch_clearance(c, disc, peds, point, np.array([[0.0, -0.5]]), times)
+        at, _ = branch_clearance(c, disc, peds, point, np.array([[0.0, 0.5]]), times)
+        assert np.isinf(away[0, 0]) and at[0, 0] == pytest.approx(-0.1)
 
 
 def test_the_branch_counts_a_point_exactly_where_the_robot_moves_toward_the_disc() -> None:
-    # against brute force: the fastest the robot moves toward any point of the disc
-    # within the safety distance of it, over a dense polar grid of the disc
+    # braking_intrusion 'any' against brute force: the fastest the robot moves toward any
+    # point of the disc within the safety distance of it, over a dense polar grid
     from szn_planner.mpc.braking import branch_clearance
     rng = np.random.default_rng(4)
     d = 0.5
-    cfg = MpcConfig(braking=True, safety_distance=d)
+    cfg = MpcConfig(braking=True, safety_distance=d, braking_intrusion='any')
     rho, phi = np.meshgrid(np.sqrt(np.linspace(0, 1, 120)), np.linspace(0, 2 * np.pi, 720))
     checked = 0
     for _ in range(300):

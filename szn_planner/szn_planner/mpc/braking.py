@@ -7,16 +7,15 @@ the robot's safety disc (``safety_distance``) outside every pedestrian's non-rea
 (:mod:`szn_planner.nonreactive`: where a person goes who ignores the robot) at the end
 and the middle of every step, the first included, up to and including the touchdown at
 which the robot comes to rest, wherever the robot moves faster than
-``braking_fault_speed`` toward some point of that set within the safety distance (the
-person may be anywhere in the disc: the at-fault metric judges the robot's velocity
-toward where they are, not toward the disc's center); a person who walks into the robot
-after that walks into a robot at rest, one who walks into it while it moves away is not
-an intrusion the robot moved into. With ``braking`` on (the default),
-:class:`BrakingRows` is the hard condition on the first step (one hard slack per plan),
-the same in every planner mode, and the independent check evaluates it like every other
-set; off, the branch is computed all the same. Every StepCommand carries it
-(``braking_*``): the low level walks it when the next command is late
-(``szn_lowlevel.step_schedule``).
+``braking_fault_speed`` toward that set (``braking_intrusion``: toward its nearest
+point, or toward any point of it within the safety distance, where the person may be
+as well); a person who walks into the robot after that walks into a robot at rest, one
+who walks into it while it moves away is not an intrusion the robot moved into. With
+``braking`` on (the default), :class:`BrakingRows` is the hard condition on the first
+step (one hard slack per plan), the same in every planner mode, and the independent check
+evaluates it like every other set; off, the branch is computed all the same. Every
+StepCommand carries it (``braking_*``): the low level walks it when the next command is
+late (``szn_lowlevel.step_schedule``).
 
 The branch is a function of x_1 alone: its CoM positions are p_1 + R(theta_1) s_j, with
 s_j the displacement after j braking steps, a function of (v_1, vl_1) on each axis. The
@@ -186,11 +185,13 @@ def branch_clearance(cfg: MpcConfig, nonreactive: NonReactiveSets, peds, points,
                      velocities, times) -> tuple[np.ndarray, np.ndarray]:
     """Clearance (..., K, P) of branch points (..., P, 2) from each pedestrian's
     non-reactive disc grown by the safety distance [m], > 0 clear, +inf where the robot
-    does not move faster than ``braking_fault_speed`` toward any point of the disc within
-    the safety distance d of it (no intrusion the robot moves into: the bearing of the
-    disc's center widened by the half-angle of that lens seen from the point, the
-    tangent's where the tangent points are within d, else the circles' crossing's); and
-    the unit vectors (..., K, P, 2) from the centers to the points."""
+    does not move faster than ``braking_fault_speed`` toward the disc (no intrusion the
+    robot moves into): with ``braking_intrusion`` 'nearest', toward its nearest point
+    (the bearing of its center); 'any', toward any point of it within the safety
+    distance d (that bearing widened by the half-angle of the lens the disc and the d-disc
+    share, seen from the point: the tangent's where the tangent points are within d,
+    else the circles' crossing's); and the unit vectors (..., K, P, 2) from the centers
+    to the points."""
     K, P = len(peds), len(times)
     lead = points.shape[:-2]
     if not K or not P:
@@ -202,14 +203,16 @@ def branch_clearance(cfg: MpcConfig, nonreactive: NonReactiveSets, peds, points,
     speed = np.linalg.norm(velocities, axis=-1)[..., None, :]          # (..., 1, P)
     toward_center = -np.einsum('...kpj,...pj->...kp', unit, velocities)
     bearing = np.arccos(np.clip(toward_center / np.maximum(speed, 1e-12), -1.0, 1.0))
-    # the disc's points within d of the robot seen from it: a lens, as wide as the
-    # tangents where they touch the disc within d, else as the two circles' crossing
+    # 'any': the disc's points within d of the robot seen from it: a lens, as wide as
+    # the tangents where they touch the disc within d, else as the two circles' crossing
     d, D = cfg.safety_distance, np.maximum(dist, 1e-9)
     tangent = np.arcsin(np.clip(radii / D, 0.0, 1.0))
     crossing = np.arccos(np.clip((D * D + d * d - radii * radii) / (2 * D * max(d, 1e-9)),
                                  -1.0, 1.0))
     half = np.where(dist <= radii, np.pi,
                     np.where(D * D - radii * radii <= d * d, tangent, crossing))
+    if cfg.braking_intrusion == 'nearest':
+        half = 0.0
     toward = speed * np.cos(np.maximum(bearing - half, 0.0))
     clear = dist - (radii + d)
     return np.where(toward > cfg.braking_fault_speed, clear, np.inf), unit

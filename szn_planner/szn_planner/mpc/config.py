@@ -20,6 +20,7 @@ from .qp import check_qp_solver
 
 MODES = ('decoupled', 'coupled', 'dcbf')
 ON_INFEASIBLE = ('stop', 'least_violation', 'evade')
+BRAKING_INTRUSION = ('nearest', 'any')
 
 
 @dataclass(frozen=True)
@@ -153,11 +154,22 @@ class MpcConfig:
     braking: bool = param(True, 'hard braking branch: the first step must leave a stop '
                           "(the envelope's hardest braking) clear of every pedestrian's "
                           'non-reactive set until at rest', live=True)
-    # a branch point counts only where the robot moves toward the set's center faster
-    # than this: the robot's own approach that makes an intrusion its fault (issue 22's
-    # at-fault definition, szn_bench.safety.FAULT_SPEED); a person who walks into a robot
-    # at rest or walking away is not an intrusion the robot moved into. 0 (any approach)
-    # kept the robot from walking past a standing group within 2 m [m/s]
+    # which approach makes a branch point count (mpc.braking.branch_clearance): 'nearest',
+    # toward the set's nearest point (the bearing of its center); 'any', toward any point
+    # of the set within safety_distance (a person anywhere in their disc). 'any' cut the
+    # at-fault trials among 100 invisible / replay crowds to a third, but a robot passing
+    # beside big discs moves toward their near edge, so it stood in the way of scripted
+    # people walking at it instead of passing them (docs/results.md, "The braking branch:
+    # which approach counts")
+    braking_intrusion: str = param('nearest', "approach that counts in the braking branch: "
+                                   "toward the non-reactive set's nearest point, or toward "
+                                   'any point of it within safety_distance',
+                                   choices=BRAKING_INTRUSION, live=True)
+    # a branch point counts only where the robot moves toward the set faster than this:
+    # the robot's own approach that makes an intrusion its fault (issue 22's at-fault
+    # definition, szn_bench.safety.FAULT_SPEED); a person who walks into a robot at rest
+    # or walking away is not an intrusion the robot moved into. 0 (any approach) kept the
+    # robot from walking past a standing group within 2 m [m/s]
     braking_fault_speed: float = 0.1
     # where pedestrians who ignore the robot go (szn_planner.nonreactive, ETH/UCY-calibrated)
     nonreactive: NonReactiveSets = SHIPPED_NONREACTIVE
