@@ -164,3 +164,42 @@ def test_a_recording_that_fills_the_disk_is_reported_incomplete(tmp_path: Path) 
     with BagReader(bag) as reader:                        # readable, no --recover
         assert reader.summary.message_count > 0 and not reader.damage
     assert bag.stat().st_size <= limit
+
+
+# a launcher whose own ROS teardown blocks inside one C call that holds the interpreter
+# lock (as Fast DDS did on a shared-memory port a stopped node left locked): the patch
+# goes in through sitecustomize, in the launcher only
+BLOCKING_TEARDOWN = """
+import sys
+if sys.argv[1:2] == ['launch']:
+    import ctypes
+    from szn_cli.launch.monitor import LaunchMonitor
+
+    def destroy_node(self):
+        ctypes.PyDLL(None).sleep(120)
+
+    LaunchMonitor.destroy_node = destroy_node
+"""
+
+
+def test_a_teardown_that_blocks_still_ends_with_the_summary_and_the_runs_code(
+        tmp_path: Path) -> None:
+    import json
+    from szn_cli.launch_cmd import TEARDOWN_S
+    (tmp_path / 'sitecustomize.py').write_text(BLOCKING_TEARDOWN)
+    launch_file, summary = tmp_path / 'small.yaml', tmp_path / 'summary.json'
+    launch_file.write_text(SMALL_GRAPH + 'duration: 3.0\n')
+    env = {**ENV, 'PYTHONPATH': os.pathsep.join([str(tmp_path), ENV.get('PYTHONPATH', '')])}
+    t0 = time.monotonic()
+    p = subprocess.run(['szn', 'launch', str(launch_file), '--domain-id', str(domain()),
+                        '--summary', str(summary), '--timeout', '60', '--color', 'never'],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                       timeout=120)
+    took, out = time.monotonic() - t0, p.stdout
+    # the summary was out before the teardown, and the run's code is the exit code
+    assert json.loads(summary.read_text())['reason'].startswith('duration'), out[-3000:]
+    line = re.search(r"the ROS teardown did not end within \S+ s of the summary .*"
+                     r"exiting with the run's code (\d+)", out)
+    assert line and p.returncode == int(line.group(1)), (p.returncode, out[-3000:])
+    assert out.index('summary: ') < line.start()
+    assert took < 3.0 + TEARDOWN_S + 40, took

@@ -52,6 +52,10 @@ HELP = 'start a node graph from a launch file (record, respawn, exit code = goal
 RECORDER = 'record'
 EXIT_REACHED, EXIT_NOT_REACHED, EXIT_USAGE, EXIT_FELL, EXIT_NODE_FAILED = 0, 1, 2, 3, 4
 EXIT_RECORDING_INCOMPLETE, EXIT_INTERRUPTED = 5, 130
+# how long the launcher's own ROS teardown may take after the summary is out; rclpy's
+# destruction of DDS entities took 1-5 s on two loaded cores (szn_util.hard_exit), and a
+# Fast DDS shared-memory port left locked by a stopped node blocked it for good [s]
+TEARDOWN_S = 10.0
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -245,12 +249,14 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
     from szn_cli.bag_cmd import ros_context, stop_on_signals
     from szn_cli.launch.monitor import LaunchMonitor
     from szn_cli.launch.supervisor import Supervisor
+    from szn_util.hard_exit import HardExit
 
     color = args.color == 'always' or (args.color == 'auto' and sys.stdout.isatty())
     sup = Supervisor(sys.stdout, color=color)
     for child in ([recorder] if recorder else []) + children:
         sup.add(child)
     t_wall = time.monotonic()
+    teardown = HardExit()
     with stop_on_signals() as stop, ros_context() as context:
         # the touchdowns come from the scene's low level, or in a replay (a scene without
         # one) from the bag player
@@ -311,15 +317,32 @@ def supervise(spec, children, recorder, duration: float, args) -> int:
             sup.stop()
             sup.say('exit codes: ' + ', '.join(f'{c.name} {_exit_text(c)}'
                                                for c in sup.children))
-            executor.shutdown()
-            monitor.destroy_node()
+            # the run is over: its summary and exit code before the ROS teardown, which
+            # can block in Fast DDS (a shared-memory port whose lock a stopped node left
+            # held); a teardown that does not end exits with the run's code all the same
+            try:
+                code = report(spec, args, monitor, sup, children, recorder, reason, foreign,
+                              time.monotonic() - t_wall)
+                teardown.arm(TEARDOWN_S, f'szn launch: the ROS teardown did not end within '
+                             f'{TEARDOWN_S:g} s of the summary (a DDS call blocked): '
+                             f'exiting with the run\'s code {code}', code)
+            finally:
+                executor.shutdown()
+                monitor.destroy_node()
+    teardown.cancel()
+    return code
+
+
+def report(spec, args, monitor, sup, children, recorder, reason: str, foreign: str,
+           wall_time: float) -> int:
+    """Write the run's summary (``--summary``), print its line and return the exit code."""
     stats = monitor.stats
     summary = stats.as_dict()
     # the recorder exits 0 only when it closed the bag in full
     recording_complete = None if recorder is None else recorder.exits == [0]
     summary.update(reason=reason, foreign_publishers=foreign,
                    clock_jumps=monitor.clock.jumps,
-                   wall_time_s=time.monotonic() - t_wall,
+                   wall_time_s=wall_time,
                    graph_time_s=monitor.elapsed(), launch_file=str(spec.path),
                    bag=str(args.record) if args.record else None,
                    recording_complete=recording_complete,

@@ -12,8 +12,9 @@ faulthandler's backstop ended it with exit code 1 (a launcher reports that as a 
 :class:`HardExit` arms two POSIX timers whose expiry runs a C function on a thread of the
 C library (``timer_create`` with ``SIGEV_THREAD``): at the deadline ``puts`` writes one
 line prepared beforehand (C's stdout made unbuffered when armed), a moment later
-``_exit(0)`` ends the process. The timers pass their ``sigval`` as the function's only
-argument: the line's address to ``puts``, the integer 0 to ``_exit``. Linux only (glibc's
+``_exit(code)`` ends the process (0 unless the caller knows better: a launcher that has
+its run's exit code). The timers pass their ``sigval`` as the function's only argument:
+the line's address to ``puts``, the exit code to ``_exit``. Linux only (glibc's
 ``timer_create``); elsewhere :meth:`HardExit.arm` returns False and the caller keeps its
 other backstops.
 """
@@ -74,7 +75,7 @@ def _libc() -> ctypes.CDLL | None:
 
 
 class HardExit:
-    """Print ``line`` and ``_exit(0)`` after a delay, from a C thread (see the module)."""
+    """Print ``line`` and ``_exit(code)`` after a delay, from a C thread (see the module)."""
 
     def __init__(self) -> None:
         self._libc = _libc()
@@ -86,10 +87,12 @@ class HardExit:
         """Whether this platform has the timers (Linux with glibc)."""
         return self._libc is not None
 
-    def arm(self, after_s: float, line: str) -> bool:
+    def arm(self, after_s: float, line: str, code: int = 0) -> bool:
         """From now on, ``after_s`` seconds later, print ``line`` to stdout and exit with
-        code 0, whatever the interpreter is doing; False where unavailable or if a timer
-        cannot be made (then nothing is armed)."""
+        ``code`` (0-255), whatever the interpreter is doing; False where unavailable or if
+        a timer cannot be made (then nothing is armed)."""
+        if not 0 <= code <= 255:
+            raise ValueError(f'an exit code is 0-255, not {code}')
         libc = self._libc
         if libc is None or self._timers:
             return bool(self._timers)
@@ -102,7 +105,7 @@ class HardExit:
         puts = ctypes.cast(libc.puts, ctypes.c_void_p).value
         exit_now = ctypes.cast(libc._exit, ctypes.c_void_p).value
         plan = ((puts, ctypes.cast(self._line, ctypes.c_void_p).value, after_s),
-                (exit_now, 0, after_s + _LINE_TO_EXIT_S))
+                (exit_now, code, after_s + _LINE_TO_EXIT_S))
         for function, value, delay in plan:
             timer = self._timer(function, value, delay)
             if timer is None:

@@ -14,7 +14,8 @@ ARMED = r'''
 import re, sys, time
 from szn_util.hard_exit import HardExit
 exit_ = HardExit()
-print('armed', exit_.arm(0.4, '[WARN] [demo]: cut at the deadline'), flush=True)
+code = int(sys.argv[2]) if len(sys.argv) > 2 else 0
+print('armed', exit_.arm(0.4, '[WARN] [demo]: cut at the deadline', code), flush=True)
 if sys.argv[1] == 'cancel':
     exit_.cancel()
     time.sleep(0.8)
@@ -26,10 +27,10 @@ re.match(r'(x+x+)+y', 'x' * 60)     # backtracks for ever, holding the interpret
 pytestmark = pytest.mark.skipif(not HardExit().available, reason='Linux with glibc only')
 
 
-def run(mode: str) -> tuple[int, float, str]:
+def run(mode: str, *args: str) -> tuple[int, float, str]:
     start = time.monotonic()
-    p = subprocess.run([sys.executable, '-c', ARMED, mode], capture_output=True, text=True,
-                       timeout=20)
+    p = subprocess.run([sys.executable, '-c', ARMED, mode, *args], capture_output=True,
+                       text=True, timeout=20)
     return p.returncode, time.monotonic() - start, p.stdout + p.stderr
 
 
@@ -37,6 +38,14 @@ def test_an_armed_hard_exit_ends_a_process_that_holds_the_interpreter_lock() -> 
     code, took, out = run('hang')
     assert code == 0 and took < 5.0, (code, took, out)
     assert 'armed True' in out and '[WARN] [demo]: cut at the deadline' in out, out
+
+
+def test_a_hard_exit_ends_with_the_code_it_was_armed_with() -> None:
+    # a launcher whose ROS teardown hangs exits with its run's code (3: the robot fell)
+    code, took, out = run('hang', '3')
+    assert code == 3 and took < 5.0, (code, took, out)
+    with pytest.raises(ValueError, match='0-255'):
+        HardExit().arm(1.0, 'never', 256)
 
 
 def test_a_cancelled_hard_exit_does_nothing() -> None:
