@@ -324,11 +324,9 @@ def test_a_standing_group_in_the_way_is_walked_around_not_stood_before(nets) -> 
                                               v_bounds=(-0.1, 1.0)))
     aim = local_goal(p.cfg, [0.0, 0.0], GOAL, peds)
     assert abs(aim[1]) > 0.5 and np.linalg.norm(aim) < 3.0       # a point beside the group
-    # and the robot walks there: after 16 steps it is past the group, never close to it
-    # (these bounds brake in five steps from 1 m/s: the braking branch keeps the robot
-    # clear of where a standing person may have walked by then, a wider, slower detour)
+    # and the robot walks there: after 12 steps it is past the group, never close to it
     ego = EgoState(0.0, 0.0, 0.0, 0.0)
-    for _ in range(16):
+    for _ in range(12):
         plan = p.solve(ego, GOAL, peds)
         assert p.verify(plan, peds, GOAL) == [], plan.message
         ego = EgoState(*plan.states[1])
