@@ -200,20 +200,20 @@ def branch_clearance(cfg: MpcConfig, nonreactive: NonReactiveSets, peds, points,
     rel = points[..., None, :, :] - centers                          # (..., K, P, 2)
     dist = np.linalg.norm(rel, axis=-1)
     unit = rel / np.maximum(dist, 1e-9)[..., None]
-    speed = np.linalg.norm(velocities, axis=-1)[..., None, :]          # (..., 1, P)
-    toward_center = -np.einsum('...kpj,...pj->...kp', unit, velocities)
-    bearing = np.arccos(np.clip(toward_center / np.maximum(speed, 1e-12), -1.0, 1.0))
-    # 'any': the disc's points within d of the robot seen from it: a lens, as wide as
-    # the tangents where they touch the disc within d, else as the two circles' crossing
-    d, D = cfg.safety_distance, np.maximum(dist, 1e-9)
-    tangent = np.arcsin(np.clip(radii / D, 0.0, 1.0))
-    crossing = np.arccos(np.clip((D * D + d * d - radii * radii) / (2 * D * max(d, 1e-9)),
-                                 -1.0, 1.0))
-    half = np.where(dist <= radii, np.pi,
-                    np.where(D * D - radii * radii <= d * d, tangent, crossing))
-    if cfg.braking_intrusion == 'nearest':
-        half = 0.0
-    toward = speed * np.cos(np.maximum(bearing - half, 0.0))
+    toward = -np.einsum('...kpj,...pj->...kp', unit, velocities)    # to the nearest point
+    d = cfg.safety_distance
+    if cfg.braking_intrusion == 'any':
+        # the disc's points within d of the robot seen from it: a lens, as wide as the
+        # tangents where they touch the disc within d, else as the two circles' crossing
+        speed = np.linalg.norm(velocities, axis=-1)[..., None, :]      # (..., 1, P)
+        bearing = np.arccos(np.clip(toward / np.maximum(speed, 1e-12), -1.0, 1.0))
+        D = np.maximum(dist, 1e-9)
+        tangent = np.arcsin(np.clip(radii / D, 0.0, 1.0))
+        crossing = np.arccos(np.clip((D * D + d * d - radii * radii) /
+                                     (2 * D * max(d, 1e-9)), -1.0, 1.0))
+        half = np.where(dist <= radii, np.pi,
+                        np.where(D * D - radii * radii <= d * d, tangent, crossing))
+        toward = speed * np.cos(np.maximum(bearing - half, 0.0))
     clear = dist - (radii + d)
     return np.where(toward > cfg.braking_fault_speed, clear, np.inf), unit
 
