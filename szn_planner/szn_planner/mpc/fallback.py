@@ -105,12 +105,12 @@ def no_safe_stop_step(cfg: MpcConfig, x0: np.ndarray, X: np.ndarray, peds: Pedes
                       n_firsts: int, braking: np.ndarray) -> int:
     """Of the candidates X (C, N+1, 5) whose later steps brake (the second block of
     ``n_firsts``), the one whose braking branch enters the non-reactive sets least
-    (``braking`` (C,): :func:`.braking.branch_violation` of every candidate, to the
-    centimetre: the depth the robot would walk toward someone who ignores it), then that
-    comes to rest in the fewest steps and, among those, whose first step moves farthest
-    away from the person nearest the robot now. The violation comes first because the
-    rest count ties wherever the side step's slower braking sets it, and "away" from the
-    nearest person alone then picked the fastest forward step, toward the next one."""
+    (``braking`` (C,): :func:`.braking.branch_violation` of every candidate, all
+    evaluated, to the centimetre: the depth the robot would walk toward someone who
+    ignores it), then that comes to rest in the fewest steps and, among those, whose first
+    step moves farthest away from the person nearest the robot now. The intrusion comes
+    first: the rest count ties wherever the side step's slower braking sets it, and "away"
+    from the nearest person alone would take the fastest forward step, toward the next."""
     stopping = np.arange(n_firsts, 2 * n_firsts)
     rest = rest_steps(cfg.lip, X[stopping, 1])
     away = np.zeros(len(stopping))
