@@ -97,8 +97,14 @@ class ControllerParams:
     # and the model has no foot-foot contacts, so the low bound is geometry: the 0.08 m wide
     # feet keep 0.07 m between their edges (0.03 m with the toe corners of a 0.26 rad yaw
     # difference; the robot itself walked d = 0.3 m side steps at 0.085 m spacing). The
-    # high one lets the wide step of a 0.2 m side step (0.61 m) and a push recovery through.
-    lateral_bounds: tuple = (0.15, 0.70)
+    # high one is reach: at 0.8 m, with the pelvis midway, each foot is 0.28 m outside
+    # its hip (hips 0.24 m apart, 0.88 m up): the leg at 97 % of its 0.95 m, the hip roll
+    # at 0.31 of its 0.6 rad. A wide step the placement asks for and does not get leaves
+    # lateral momentum that the next, narrow step cannot catch either (it would cross the
+    # feet): at 0.70 m a turn reversal at 0.7 m/s with the box's side step (the turn's
+    # drift, v sin(dtheta), and the side step's add up) asked 0.775 m once and fell three
+    # steps later (szn bench --robot-model mujoco --invisible, seed 4).
+    lateral_bounds: tuple = (0.15, 0.80)
     # touchdown momentum lost at the foot exchange, as a share of the predicted touchdown
     # velocity along the step's heading: the placement asks for v_cmd + share x
     # v_touchdown, so a commanded jump is tracked in the step it is for (fitted: without it
