@@ -1,4 +1,5 @@
 """szn walk-test --replay: a benchmark trial's latched commands walked again, open loop."""
+import dataclasses
 import json
 import math
 
@@ -6,6 +7,7 @@ import pytest
 
 from command_line import main
 from szn_bench.walking.command_replay import load_commands, replay
+from szn_lowlevel.controller import ControllerParams
 
 
 def bench_file(tmp_path, commands, planners=('decoupled',), fell=False):
@@ -65,3 +67,27 @@ def test_the_cli_prints_the_touchdowns_and_the_outcome(tmp_path, capsys) -> None
     assert len(out) == 1 + 3 + 1 and out[0].split()[0] == 'touchdown'
     assert out[-1] == ("replay of 2 commands (+1 held), robot 'envelope': walked 3 steps "
                        'without a fall; the trial fell at 7.000 s')
+
+
+# seed 4 of `szn bench --robot-model mujoco --invisible --planners decoupled`, the commands
+# the controller latched up to the fall when the lateral spacing bound was 0.70 m: a stop
+# with the slow side step, a restart to 0.7 m/s, then a turn reversal at top speed with
+# the top-speed side step, whose wide step (0.775 m asked) the old bound clipped
+SEED4_COMMANDS = [
+    (-0.1, -0.26, -0.1), (-0.1, -0.26, -0.1994), (0.3, 0.26, -0.0994),
+    (0.6382, 0.1714, 0.0006), (0.7, -0.0057, 0.1006), (0.7, -0.2218, 0.2006),
+    (0.7, -0.0192, 0.2835), (0.7, -0.0979, 0.2835), (0.3, 0.26, 0.3153),
+    (0.0, 0.26, 0.4068), (0.4, 0.26, 0.3266), (0.7, 0.26, 0.2835), (0.7, -0.26, 0.2835),
+    (0.7, -0.26, 0.2835), (0.7, -0.26, 0.2835), (0.7, -0.26, 0.1835),
+    (0.7, -0.1884, 0.203), (0.7, -0.1401, 0.103)]
+
+
+def test_a_turn_reversal_at_top_speed_with_the_side_step_walks_on() -> None:
+    # the shipped lateral spacing bound takes the wide step the placement asks for
+    result = replay(SEED4_COMMANDS, hold_steps=3)
+    assert not result.fell
+    assert len(result.steps) == len(SEED4_COMMANDS) + 3
+    assert max(abs(s.lateral_velocity) for s in result.steps) < 0.6
+    # with the wide step clipped to 0.70 m the same commands fall, as the trial did
+    clipped = dataclasses.replace(ControllerParams(), lateral_bounds=(0.15, 0.70))
+    assert replay(SEED4_COMMANDS, hold_steps=3, params=clipped).fell

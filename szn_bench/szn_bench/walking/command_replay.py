@@ -13,6 +13,10 @@ import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from szn_lowlevel.controller import ControllerParams
 
 MAX_FILE_BYTES = 256 << 20       # a 200-trial JSON of several planners is tens of MB
 
@@ -85,17 +89,19 @@ def load_commands(path: Path, planner: str | None, trial: int
 
 
 def replay(commands: list[tuple[float, float, float]], robot: str = 'envelope',
-           hold_steps: int = 3) -> Replay:
+           hold_steps: int = 3, params: ControllerParams | None = None) -> Replay:
     """Walk ``commands`` (one per step, as the benchmark latched them), then the last
     one ``hold_steps`` steps more, on the MuJoCo robot held to the robot profile
-    ``robot``; stops at a fall. (A trial records a step's command at the touchdown that
-    ends it: the step a robot fell in has none, and holding the last one walks it.)"""
+    ``robot``, with the controller's constants ``params`` (default: the node's); stops at
+    a fall. (A trial records a step's command at the touchdown that ends it: the step a
+    robot fell in has none, and holding the last one walks it.)"""
     commands = list(commands) + list(commands[-1:]) * max(hold_steps, 0)
     from szn_bench.mujoco_trial import MujocoRobot, SceneFrame
     from szn_bench.trial import TrialSpec
     from szn_bench.walking.walk_test import CONTROL_PERIOD
     from szn_planner.step_loop import Command
-    model = MujocoRobot(TrialSpec(planner='decoupled', robot=robot), SceneFrame((0.0, 0.0)))
+    model = MujocoRobot(TrialSpec(planner='decoupled', robot=robot), SceneFrame((0.0, 0.0)),
+                        params=params)
     out = Replay()
     touchdown = model.start()
     for q, (v, dtheta, vl) in enumerate(commands):
