@@ -1,13 +1,17 @@
 """The envelope search: the shipped envelope's measured rows, jump rows judged after the
 jump, and the search logic on a stand-in robot."""
+import dataclasses
 import math
 
+import numpy as np
 import pytest
 
 from szn_bench.walking import envelope_search as es
-from szn_bench.walking.envelope_search import Case, HOLD, JUMP_AT, _inside, evaluate
-from szn_bench.walking.walk_test import simulate
+from szn_bench.walking.envelope_rows import _inside
+from szn_bench.walking.envelope_search import Case, HOLD, JUMP_AT, evaluate
+from szn_bench.walking.walk_test import SETTLE_STEPS, simulate
 from szn_description.robot_envelope import resolve, shipped_path
+from szn_planner.lip import LipParams
 
 
 def test_shipped_envelope_was_measured() -> None:
@@ -34,18 +38,47 @@ def test_shipped_envelope_was_measured() -> None:
     k = 0.5 * env.lateral_step / env.lateral_velocity
     bounds = {'v': env.sagittal_velocity, 'dv': env.velocity_change, 'turn': turn,
               'side': env.lateral_step, 'dvl': env.lateral_velocity_change,
-              'slow_side': env.lateral_slow_step}
+              'slow_side': env.lateral_slow_step, 'stop': env.lateral_stop_change}
     inside = 0
     for r in rows:
         c = r['command']
         case = Case(r['condition'], r['kind'], c['v'], c['dtheta'], c['side_step'],
-                    c.get('v_other'), c.get('side_step_other'))
+                    c.get('v_other'), c.get('side_step_other'),
+                    stop_change=c.get('stop_change'))
         if _inside(case, bounds):
             inside += 1
             assert r['pass'], r['condition']
     assert inside >= 10 and k == pytest.approx(0.176, abs=1e-3)
     k = math.tanh(0.5 * math.sqrt(9.81 / 0.95) * 0.4) / math.sqrt(9.81 / 0.95)
     assert env.lateral_step == pytest.approx(2 * k * env.lateral_velocity, abs=1e-3)
+
+
+def test_the_shipped_lateral_stop_was_measured_from_every_corner() -> None:
+    # the braking branch's stops at the shipped stop bound passed from the side step's
+    # corners: standing both ways, slow and turning both ways, the top speed straight and
+    # turning both ways (and each stop is the branch's, on the shipped bounds)
+    env = resolve('envelope')
+    D = env.lateral_stop_change
+    assert D > env.lateral_velocity_change
+    rows = [r for r in env.measured['rows'] if r['kind'] == 'lateral_stop'
+            and r['command']['stop_change'] == pytest.approx(D)]
+    starts = {(r['command']['v'], r['command']['dtheta'], r['command']['side_step'] > 0)
+              for r in rows}
+    v_hi, turn, slow = env.sagittal_velocity[1], env.heading_change, es.SLOW_SPEED
+    assert {(0.0, 0.0, True), (0.0, 0.0, False), (v_hi, 0.0, True), (v_hi, turn, True),
+            (v_hi, -turn, True), (slow, turn, True), (slow, -turn, True)} <= starts
+    assert all(r['pass'] for r in rows)
+    search = es.Search(env.measured['steps_per_row'])
+    lip = LipParams.from_envelope(env)
+    for r in rows:
+        c = r['command']
+        again = search.case('lateral_stop', c['v'], c['dtheta'], c['side_step'], stop=(lip, D))
+        assert [list(x) for x in again.stop] == c['stop'], r['condition']
+        assert again.judged_steps == c['judged_steps']
+    # the slow side step stops in fewer steps than the change bound alone allows
+    vl = env.lateral_slow_velocity
+    stop = search.case('lateral_stop', 0.0, 0.0, env.lateral_slow_step, stop=(lip, D)).stop
+    assert len(stop) == math.ceil(vl / D - 1e-9) < math.ceil(vl / env.lateral_velocity_change)
 
 
 def test_envelope_rows_jump_in_one_step_and_are_judged_on_every_step_after() -> None:
@@ -90,6 +123,8 @@ class _FakeRobot:
             side_ok &= abs(case.lateral_step) <= 0.1 + 0.5 * (0.9 - v) + 1e-9
         if case.velocity < -0.2 and case.heading_change:
             turn_ok = False                   # it cannot turn walking backward fast
+        if case.stop_change is not None:      # it stops a side step by 0.45 m/s per step
+            side_ok &= case.stop_change <= 0.45 + 1e-9
         return -0.3 <= case.velocity <= 1.2 and turn_ok and side_ok
 
 
@@ -124,6 +159,18 @@ def test_search_logic_trades_speed_for_turning_and_shrinks_corners(monkeypatch) 
     assert env.lateral_slow_velocity == pytest.approx(0.2 / (2 * 0.1763), abs=1e-3)
     assert env.lateral_bounds(0.3)[1] == pytest.approx(0.2)
     assert env.lateral_bounds(0.9)[1] == pytest.approx(0.1)
+    # the side step stops faster than it changes: the braking branch's stops from the
+    # corners (standing, slow and turning, the top speed) on the bounds found
+    assert b['stop'] == 0.45 and env.lateral_stop_change == 0.45 and b['dvl'] == 0.4
+    stops = [case for case, _ in search.rows.values() if case.kind == 'lateral_stop']
+    assert {(c.velocity, c.heading_change) for c in stops} >= {
+        (0.0, 0.0), (0.4, 0.3), (0.4, -0.3), (0.9, 0.0), (0.9, 0.3), (-0.2, -0.3)}
+    slow_stop = search.rows['v+0.00_side+0.20_stop0.45'][0]
+    assert slow_stop.command(JUMP_AT - 1).lateral_velocity == pytest.approx(
+        0.2 / (2 * 0.1763), abs=1e-3)
+    assert [slow_stop.command(JUMP_AT + j).lateral_velocity for j in range(4)] == \
+        pytest.approx([0.2 / (2 * 0.1763) - 0.45, 0.0, 0.0, 0.0], abs=1e-3)
+    assert not search.rows['v+0.00_side+0.20_stop0.60'][1]['pass']
     # a robot whose side step drops at once above 0.4 m/s keeps the box
     robot2 = _FakeRobot()
     strict = robot2.passes
@@ -273,3 +320,27 @@ def test_search_on_a_pool_records_the_rows_of_the_serial_search(monkeypatch) -> 
     # the rungs ahead ran beside the ones asked for, each once; only the asked-for count
     assert len(ran4) > len(ran) and len(set(ran4)) == len(ran4) and set(ran) <= set(ran4)
     assert walked4 == [es.STEPS] * len(rows)
+
+
+def test_every_rung_of_the_stop_ladder_is_judged_on_the_same_touchdowns() -> None:
+    # a faster stop is judged on the touchdowns of the stop at the change bound from the
+    # same start (its own shorter window would weigh its first steps more)
+    env = dataclasses.replace(resolve('envelope'), lateral_velocity_change=0.1)
+    search = es.Search()
+    cases = [search.case('lateral_stop', 0.0, 0.0, 0.15, stop=(LipParams.from_envelope(
+        dataclasses.replace(env, lateral_stop_change=D)), D)) for D in (0.1, 0.2, 0.45)]
+    assert [len(c.stop) for c in cases] == [5, 3, 1]
+    assert {c.judged_steps for c in cases} == {5 + SETTLE_STEPS - 1}
+    case = cases[-1]
+    assert case.command(JUMP_AT - 1).lateral_velocity == pytest.approx(0.15 / (2 * 0.1763),
+                                                                       abs=1e-3)
+    assert case.command(JUMP_AT).lateral_velocity == 0.0
+    assert case.command(JUMP_AT).heading_change == 0.0
+    rec = simulate(case.name, case.command, case.steps)
+    row = evaluate(case, rec)
+    a = rec.arrays()
+    judged = slice(JUMP_AT, JUMP_AT + case.judged_steps)      # touchdowns k = JUMP_AT + 1..
+    err = (a['lateral_step'] - a['lateral_step_model_lip'])[judged]
+    assert row['metrics']['jump_lateral_error_rms'] == pytest.approx(
+        float(np.sqrt(np.mean(err ** 2))))
+    assert row['command']['judged_steps'] == case.judged_steps

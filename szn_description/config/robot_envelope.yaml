@@ -10,12 +10,13 @@ sagittal_step:
 - 0.24690572993586385
 sagittal_foot:
 - -0.1275
-- 0.198
+- 0.198000623186571
 velocity_change: 0.4
 heading_change: 0.26
 lateral_velocity: 0.2835090138174727
 lateral_step: 0.10000000000000002
 lateral_velocity_change: 0.1
+lateral_stop_change: 0.2
 lateral_slow_speed: 0.4
 lateral_slow_velocity: 0.42526352072620893
 lateral_slow_step: 0.15
@@ -25,7 +26,8 @@ measured:
     <= 0.05, step_duration_error_max <= 0.02, spacing_error_max <= 0.05, lateral_error_rms <= 0.03, saturation_fraction
     < 0.05; lateral_error_rms and spacing_error_max judged as lateral_error_rms_lip and spacing_error_max_lip,
     the LIP with the start velocity turned into the step frame); rows with jumps: v rms and lateral rms
-    also over the 4 touchdowns after each jump'
+    also over the 4 touchdowns after each jump (lateral_stop rows: over those of the stop at the change
+    bound from the same start)'
   rows:
   - condition: v+0.00
     kind: speed
@@ -8112,4 +8114,1606 @@ measured:
       vl:
       - 0.0028
       - 0.4301
-source: "szn walk-test --envelope szn_description/config/robot_envelope.yaml --envelope-steps 30 --envelope-cap speed=0.7 --envelope-cap turn=0.26 --envelope-cap speed_change=0.4 --envelope-cap side=0.1 --envelope-cap side_change=0.1 --jobs 2 (resumed from the same search without the two side caps)"
+  - condition: v+0.00_side+0.15_stop0.15
+    kind: lateral_stop
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.15
+      stop_change: 0.15
+      stop:
+      - - 0.0
+        - 0.2753
+      - - 0.0
+        - 0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0056
+      heading_error_max: 0.0175
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0202
+      spacing_error_max_lip: 0.0202
+      spacing_min: 0.242
+      lateral_error_rms: 0.0067
+      lateral_error_rms_lip: 0.0067
+      lateral_step_mean: 0.0371
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0079
+      jump_lateral_error_rms: 0.0227
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.0
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0019
+      - 0.0399
+      u_f:
+      - -0.0066
+      - 0.0703
+      dy:
+      - 0.0002
+      - 0.1556
+      v:
+      - -0.0205
+      - 0.1834
+      vl:
+      - 0.0014
+      - 0.4154
+  - condition: v+0.00_side-0.15_stop0.15
+    kind: lateral_stop
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: -0.15
+      stop_change: 0.15
+      stop:
+      - - 0.0
+        - -0.2753
+      - - 0.0
+        - -0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0049
+      heading_error_max: 0.0163
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0193
+      spacing_error_max_lip: 0.0193
+      spacing_min: 0.213
+      lateral_error_rms: 0.0069
+      lateral_error_rms_lip: 0.0069
+      lateral_step_mean: -0.0367
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0049
+      jump_lateral_error_rms: 0.0225
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.0
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0038
+      - 0.0397
+      u_f:
+      - -0.0136
+      - 0.0718
+      dy:
+      - 0.0005
+      - 0.152
+      v:
+      - -0.0469
+      - 0.185
+      vl:
+      - 0.0002
+      - 0.4164
+  - condition: v+0.70_side+0.10_stop0.15
+    kind: lateral_stop
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: 0.1
+      stop_change: 0.15
+      stop:
+      - - 0.3
+        - 0.1335
+      - - 0.0
+        - 0.0
+      judged_steps: 6
+    metrics:
+      falls: 0
+      velocity_rms: 0.0063
+      heading_error_max: 0.0212
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.021
+      spacing_error_max_lip: 0.021
+      spacing_min: 0.2965
+      lateral_error_rms: 0.0059
+      lateral_error_rms_lip: 0.0059
+      lateral_step_mean: 0.02
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0317
+      jump_lateral_error_rms: 0.0185
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.198
+      dy:
+      - 0.0
+      - 0.1
+      v:
+      - 0.0
+      - 0.7
+      vl:
+      - 0.0
+      - 0.2835
+      dv: 0.4
+      dvl: 0.15
+    measured:
+      dx:
+      - -0.0078
+      - 0.2717
+      u_f:
+      - -0.0137
+      - 0.206
+      dy:
+      - 0.0007
+      - 0.1015
+      v:
+      - -0.0194
+      - 0.7138
+      vl:
+      - 0.0008
+      - 0.2802
+  - condition: v+0.40_turn+0.26_side+0.15_stop0.15
+    kind: lateral_stop
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.15
+      stop_change: 0.15
+      stop:
+      - - 0.0
+        - 0.2753
+      - - 0.0
+        - 0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0108
+      heading_error_max: 0.0343
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0218
+      spacing_error_max_lip: 0.023
+      spacing_min: 0.2614
+      lateral_error_rms: 0.01
+      lateral_error_rms_lip: 0.0066
+      lateral_step_mean: 0.0333
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0399
+      jump_lateral_error_rms: 0.0212
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.1451
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.4
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.4
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0065
+      - 0.1887
+      u_f:
+      - -0.0149
+      - 0.2177
+      dy:
+      - 0.0001
+      - 0.1399
+      v:
+      - -0.0245
+      - 0.412
+      vl:
+      - 0.0013
+      - 0.4179
+  - condition: v+0.40_turn-0.26_side+0.15_stop0.15
+    kind: lateral_stop
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.15
+      stop_change: 0.15
+      stop:
+      - - 0.0
+        - 0.2753
+      - - 0.0
+        - 0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0179
+      heading_error_max: 0.02
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0375
+      spacing_error_max_lip: 0.0252
+      spacing_min: 0.2419
+      lateral_error_rms: 0.0094
+      lateral_error_rms_lip: 0.0085
+      lateral_step_mean: 0.04
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.023
+      jump_lateral_error_rms: 0.0279
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.1451
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.4
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.4
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0141
+      - 0.175
+      u_f:
+      - -0.0152
+      - 0.0844
+      dy:
+      - 0.0003
+      - 0.1682
+      v:
+      - -0.0576
+      - 0.4586
+      vl:
+      - 0.0018
+      - 0.4045
+  - condition: v+0.70_turn+0.26_side+0.10_stop0.15
+    kind: lateral_stop
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.1
+      stop_change: 0.15
+      stop:
+      - - 0.3
+        - 0.1335
+      - - 0.0
+        - 0.0
+      judged_steps: 6
+    metrics:
+      falls: 0
+      velocity_rms: 0.0105
+      heading_error_max: 0.0405
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0392
+      spacing_error_max_lip: 0.0296
+      spacing_min: 0.3088
+      lateral_error_rms: 0.0113
+      lateral_error_rms_lip: 0.0053
+      lateral_step_mean: 0.0145
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0444
+      jump_lateral_error_rms: 0.0105
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.198
+      dy:
+      - 0.0
+      - 0.1
+      v:
+      - 0.0
+      - 0.7
+      vl:
+      - 0.0
+      - 0.2835
+      dv: 0.4
+      dvl: 0.15
+    measured:
+      dx:
+      - -0.0061
+      - 0.295
+      u_f:
+      - -0.0095
+      - 0.2549
+      dy:
+      - 0.0002
+      - 0.0871
+      v:
+      - -0.0255
+      - 0.7113
+      vl:
+      - 0.0014
+      - 0.3276
+  - condition: v+0.70_turn-0.26_side+0.10_stop0.15
+    kind: lateral_stop
+    command:
+      v: 0.7
+      dtheta: -0.26
+      side_step: 0.1
+      stop_change: 0.15
+      stop:
+      - - 0.3
+        - 0.1335
+      - - 0.0
+        - 0.0
+      judged_steps: 6
+    metrics:
+      falls: 0
+      velocity_rms: 0.0107
+      heading_error_max: 0.0346
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.054
+      spacing_error_max_lip: 0.0239
+      spacing_min: 0.2777
+      lateral_error_rms: 0.0129
+      lateral_error_rms_lip: 0.0084
+      lateral_step_mean: 0.0255
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0331
+      jump_lateral_error_rms: 0.0284
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.198
+      dy:
+      - 0.0
+      - 0.1
+      v:
+      - 0.0
+      - 0.7
+      vl:
+      - 0.0
+      - 0.2835
+      dv: 0.4
+      dvl: 0.15
+    measured:
+      dx:
+      - -0.0152
+      - 0.288
+      u_f:
+      - -0.0215
+      - 0.1442
+      dy:
+      - 0.0003
+      - 0.1277
+      v:
+      - -0.0547
+      - 0.7407
+      vl:
+      - 0.0014
+      - 0.2802
+  - condition: v-0.30_turn+0.26_side+0.15_stop0.15
+    kind: lateral_stop
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: 0.15
+      stop_change: 0.15
+      stop:
+      - - 0.0
+        - 0.2753
+      - - 0.0
+        - 0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0193
+      heading_error_max: 0.047
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0422
+      spacing_error_max_lip: 0.0311
+      spacing_min: 0.2078
+      lateral_error_rms: 0.0093
+      lateral_error_rms_lip: 0.0081
+      lateral_step_mean: 0.04
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0261
+      jump_lateral_error_rms: 0.0269
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - 0.0
+      u_f:
+      - -0.1088
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - -0.3
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.3
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1186
+      - 0.0215
+      u_f:
+      - -0.0688
+      - 0.1302
+      dy:
+      - 0.0005
+      - 0.1678
+      v:
+      - -0.3621
+      - 0.1847
+      vl:
+      - 0.0009
+      - 0.4262
+  - condition: v-0.30_turn-0.26_side+0.15_stop0.15
+    kind: lateral_stop
+    command:
+      v: -0.3
+      dtheta: -0.26
+      side_step: 0.15
+      stop_change: 0.15
+      stop:
+      - - 0.0
+        - 0.2753
+      - - 0.0
+        - 0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0148
+      heading_error_max: 0.0361
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0269
+      spacing_error_max_lip: 0.0269
+      spacing_min: 0.2428
+      lateral_error_rms: 0.0062
+      lateral_error_rms_lip: 0.0067
+      lateral_step_mean: 0.0348
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0384
+      jump_lateral_error_rms: 0.0192
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - 0.0
+      u_f:
+      - -0.1088
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - -0.3
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.3
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1365
+      - 0.0085
+      u_f:
+      - -0.1803
+      - 0.1302
+      dy:
+      - 0.0002
+      - 0.1462
+      v:
+      - -0.3362
+      - 0.1847
+      vl:
+      - 0.0016
+      - 0.4383
+  - condition: v+0.00_side+0.15_stop0.20
+    kind: lateral_stop
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.15
+      stop_change: 0.2
+      stop:
+      - - 0.0
+        - 0.2253
+      - - 0.0
+        - 0.0253
+      - - 0.0
+        - -0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0064
+      heading_error_max: 0.0179
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0202
+      spacing_error_max_lip: 0.0202
+      spacing_min: 0.242
+      lateral_error_rms: 0.0062
+      lateral_error_rms_lip: 0.0062
+      lateral_step_mean: 0.0367
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0099
+      jump_lateral_error_rms: 0.0232
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.0
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0022
+      - 0.0399
+      u_f:
+      - -0.0066
+      - 0.0703
+      dy:
+      - 0.0001
+      - 0.1561
+      v:
+      - -0.0211
+      - 0.1834
+      vl:
+      - 0.0009
+      - 0.4154
+  - condition: v+0.00_side-0.15_stop0.20
+    kind: lateral_stop
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: -0.15
+      stop_change: 0.2
+      stop:
+      - - 0.0
+        - -0.2253
+      - - 0.0
+        - -0.0253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0049
+      heading_error_max: 0.0163
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0229
+      spacing_error_max_lip: 0.0229
+      spacing_min: 0.2024
+      lateral_error_rms: 0.0064
+      lateral_error_rms_lip: 0.0064
+      lateral_step_mean: -0.0364
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0051
+      jump_lateral_error_rms: 0.0234
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.0
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0038
+      - 0.0397
+      u_f:
+      - -0.0136
+      - 0.0718
+      dy:
+      - 0.0005
+      - 0.1524
+      v:
+      - -0.0469
+      - 0.185
+      vl:
+      - 0.0007
+      - 0.4162
+  - condition: v+0.70_side+0.10_stop0.20
+    kind: lateral_stop
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: 0.1
+      stop_change: 0.2
+      stop:
+      - - 0.3
+        - 0.0835
+      - - 0.0
+        - 0.0
+      judged_steps: 6
+    metrics:
+      falls: 0
+      velocity_rms: 0.0062
+      heading_error_max: 0.0212
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.021
+      spacing_error_max_lip: 0.021
+      spacing_min: 0.2965
+      lateral_error_rms: 0.0058
+      lateral_error_rms_lip: 0.0058
+      lateral_step_mean: 0.0199
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0315
+      jump_lateral_error_rms: 0.0187
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.198
+      dy:
+      - 0.0
+      - 0.1
+      v:
+      - 0.0
+      - 0.7
+      vl:
+      - 0.0
+      - 0.2835
+      dv: 0.4
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0076
+      - 0.2716
+      u_f:
+      - -0.0137
+      - 0.2057
+      dy:
+      - 0.0006
+      - 0.1019
+      v:
+      - -0.0199
+      - 0.7138
+      vl:
+      - 0.0001
+      - 0.2802
+  - condition: v+0.40_turn+0.26_side+0.15_stop0.20
+    kind: lateral_stop
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.15
+      stop_change: 0.2
+      stop:
+      - - 0.0
+        - 0.2253
+      - - 0.0
+        - 0.0253
+      - - 0.0
+        - -0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0111
+      heading_error_max: 0.0343
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0218
+      spacing_error_max_lip: 0.0241
+      spacing_min: 0.2614
+      lateral_error_rms: 0.0097
+      lateral_error_rms_lip: 0.0062
+      lateral_step_mean: 0.0329
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0389
+      jump_lateral_error_rms: 0.022
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.1451
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.4
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.4
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0065
+      - 0.1887
+      u_f:
+      - -0.0134
+      - 0.2175
+      dy:
+      - 0.0004
+      - 0.1403
+      v:
+      - -0.0228
+      - 0.412
+      vl:
+      - 0.0007
+      - 0.4175
+  - condition: v+0.40_turn-0.26_side+0.15_stop0.20
+    kind: lateral_stop
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.15
+      stop_change: 0.2
+      stop:
+      - - 0.0
+        - 0.2253
+      - - 0.0
+        - 0.0253
+      - - 0.0
+        - -0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.018
+      heading_error_max: 0.02
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0375
+      spacing_error_max_lip: 0.0258
+      spacing_min: 0.2419
+      lateral_error_rms: 0.009
+      lateral_error_rms_lip: 0.008
+      lateral_step_mean: 0.0396
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0236
+      jump_lateral_error_rms: 0.0288
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.1451
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.4
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.4
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0152
+      - 0.175
+      u_f:
+      - -0.0134
+      - 0.0844
+      dy:
+      - 0.0001
+      - 0.1686
+      v:
+      - -0.0541
+      - 0.4586
+      vl:
+      - 0.0026
+      - 0.4057
+  - condition: v+0.70_turn+0.26_side+0.10_stop0.20
+    kind: lateral_stop
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.1
+      stop_change: 0.2
+      stop:
+      - - 0.3
+        - 0.0835
+      - - 0.0
+        - 0.0
+      judged_steps: 6
+    metrics:
+      falls: 0
+      velocity_rms: 0.0104
+      heading_error_max: 0.0405
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0392
+      spacing_error_max_lip: 0.0307
+      spacing_min: 0.3117
+      lateral_error_rms: 0.0112
+      lateral_error_rms_lip: 0.0053
+      lateral_step_mean: 0.0144
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.044
+      jump_lateral_error_rms: 0.0096
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.198
+      dy:
+      - 0.0
+      - 0.1
+      v:
+      - 0.0
+      - 0.7
+      vl:
+      - 0.0
+      - 0.2835
+      dv: 0.4
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0059
+      - 0.295
+      u_f:
+      - -0.0095
+      - 0.2548
+      dy:
+      - 0.0001
+      - 0.0871
+      v:
+      - -0.0248
+      - 0.7113
+      vl:
+      - 0.0014
+      - 0.3276
+  - condition: v+0.70_turn-0.26_side+0.10_stop0.20
+    kind: lateral_stop
+    command:
+      v: 0.7
+      dtheta: -0.26
+      side_step: 0.1
+      stop_change: 0.2
+      stop:
+      - - 0.3
+        - 0.0835
+      - - 0.0
+        - 0.0
+      judged_steps: 6
+    metrics:
+      falls: 0
+      velocity_rms: 0.0108
+      heading_error_max: 0.0346
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.054
+      spacing_error_max_lip: 0.0239
+      spacing_min: 0.2777
+      lateral_error_rms: 0.0129
+      lateral_error_rms_lip: 0.0083
+      lateral_step_mean: 0.0255
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0336
+      jump_lateral_error_rms: 0.0289
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.198
+      dy:
+      - 0.0
+      - 0.1
+      v:
+      - 0.0
+      - 0.7
+      vl:
+      - 0.0
+      - 0.2835
+      dv: 0.4
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0153
+      - 0.288
+      u_f:
+      - -0.0217
+      - 0.144
+      dy:
+      - 0.0003
+      - 0.1277
+      v:
+      - -0.0557
+      - 0.7407
+      vl:
+      - 0.0014
+      - 0.2802
+  - condition: v-0.30_turn+0.26_side+0.15_stop0.20
+    kind: lateral_stop
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: 0.15
+      stop_change: 0.2
+      stop:
+      - - 0.0
+        - 0.2253
+      - - 0.0
+        - 0.0253
+      - - 0.0
+        - -0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0194
+      heading_error_max: 0.0471
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0422
+      spacing_error_max_lip: 0.0311
+      spacing_min: 0.2078
+      lateral_error_rms: 0.0089
+      lateral_error_rms_lip: 0.0076
+      lateral_step_mean: 0.0396
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0282
+      jump_lateral_error_rms: 0.0277
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - 0.0
+      u_f:
+      - -0.1088
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - -0.3
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.3
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1186
+      - 0.0232
+      u_f:
+      - -0.0688
+      - 0.1302
+      dy:
+      - 0.0002
+      - 0.1682
+      v:
+      - -0.3621
+      - 0.1847
+      vl:
+      - 0.0018
+      - 0.4262
+  - condition: v-0.30_turn-0.26_side+0.15_stop0.20
+    kind: lateral_stop
+    command:
+      v: -0.3
+      dtheta: -0.26
+      side_step: 0.15
+      stop_change: 0.2
+      stop:
+      - - 0.0
+        - 0.2253
+      - - 0.0
+        - 0.0253
+      - - 0.0
+        - -0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0147
+      heading_error_max: 0.0361
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0204
+      spacing_error_max_lip: 0.0234
+      spacing_min: 0.2428
+      lateral_error_rms: 0.0057
+      lateral_error_rms_lip: 0.0063
+      lateral_step_mean: 0.0345
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.04
+      jump_lateral_error_rms: 0.0188
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.1058
+      - 0.0
+      u_f:
+      - -0.1088
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - -0.3
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.3
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1365
+      - 0.009
+      u_f:
+      - -0.1806
+      - 0.1302
+      dy:
+      - 0.0003
+      - 0.1462
+      v:
+      - -0.3362
+      - 0.1847
+      vl:
+      - 0.0017
+      - 0.4383
+  - condition: v+0.00_side+0.15_stop0.30
+    kind: lateral_stop
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.15
+      stop_change: 0.3
+      stop:
+      - - 0.0
+        - 0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0065
+      heading_error_max: 0.0186
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0202
+      spacing_error_max_lip: 0.0202
+      spacing_min: 0.242
+      lateral_error_rms: 0.0072
+      lateral_error_rms_lip: 0.0072
+      lateral_step_mean: 0.0356
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0128
+      jump_lateral_error_rms: 0.0232
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.0
+      dvl: 0.3
+    measured:
+      dx:
+      - -0.0039
+      - 0.0399
+      u_f:
+      - -0.0066
+      - 0.0703
+      dy:
+      - 0.0005
+      - 0.157
+      v:
+      - -0.0224
+      - 0.1834
+      vl:
+      - 0.0003
+      - 0.4154
+  - condition: v+0.00_side-0.15_stop0.30
+    kind: lateral_stop
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: -0.15
+      stop_change: 0.3
+      stop:
+      - - 0.0
+        - -0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0048
+      heading_error_max: 0.0163
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0195
+      spacing_error_max_lip: 0.0195
+      spacing_min: 0.1812
+      lateral_error_rms: 0.0069
+      lateral_error_rms_lip: 0.0069
+      lateral_step_mean: -0.035
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.003
+      jump_lateral_error_rms: 0.0242
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.0
+      dvl: 0.3
+    measured:
+      dx:
+      - -0.0038
+      - 0.0397
+      u_f:
+      - -0.0136
+      - 0.0718
+      dy:
+      - 0.0003
+      - 0.1532
+      v:
+      - -0.0469
+      - 0.185
+      vl:
+      - 0.0007
+      - 0.4161
+  - condition: v+0.70_side+0.10_stop0.30
+    kind: lateral_stop
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: 0.1
+      stop_change: 0.3
+      stop:
+      - - 0.3
+        - 0.0
+      - - 0.0
+        - 0.0
+      judged_steps: 6
+    metrics:
+      falls: 0
+      velocity_rms: 0.0062
+      heading_error_max: 0.0212
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0214
+      spacing_error_max_lip: 0.0214
+      spacing_min: 0.2965
+      lateral_error_rms: 0.0056
+      lateral_error_rms_lip: 0.0056
+      lateral_step_mean: 0.0197
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0316
+      jump_lateral_error_rms: 0.0194
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.198
+      dy:
+      - 0.0
+      - 0.1
+      v:
+      - 0.0
+      - 0.7
+      vl:
+      - 0.0
+      - 0.2835
+      dv: 0.4
+      dvl: 0.2835
+    measured:
+      dx:
+      - -0.0071
+      - 0.2715
+      u_f:
+      - -0.0136
+      - 0.205
+      dy:
+      - 0.0003
+      - 0.1026
+      v:
+      - -0.0213
+      - 0.7138
+      vl:
+      - 0.0004
+      - 0.2802
+  - condition: v+0.40_turn+0.26_side+0.15_stop0.30
+    kind: lateral_stop
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.15
+      stop_change: 0.3
+      stop:
+      - - 0.0
+        - 0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0119
+      heading_error_max: 0.0343
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0247
+      spacing_error_max_lip: 0.0261
+      spacing_min: 0.2614
+      lateral_error_rms: 0.0098
+      lateral_error_rms_lip: 0.0067
+      lateral_step_mean: 0.0317
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0384
+      jump_lateral_error_rms: 0.0218
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.1451
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.4
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.4
+      dvl: 0.3
+    measured:
+      dx:
+      - -0.0056
+      - 0.1887
+      u_f:
+      - -0.0099
+      - 0.217
+      dy:
+      - 0.0006
+      - 0.1411
+      v:
+      - -0.0206
+      - 0.412
+      vl:
+      - 0.0
+      - 0.4155
+  - condition: v+0.40_turn-0.26_side+0.15_stop0.30
+    kind: lateral_stop
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.15
+      stop_change: 0.3
+      stop:
+      - - 0.0
+        - 0.1253
+      - - 0.0
+        - 0.0
+      judged_steps: 8
+    metrics:
+      falls: 0
+      velocity_rms: 0.0179
+      heading_error_max: 0.02
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0375
+      spacing_error_max_lip: 0.0239
+      spacing_min: 0.2419
+      lateral_error_rms: 0.01
+      lateral_error_rms_lip: 0.0091
+      lateral_step_mean: 0.0384
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0249
+      jump_lateral_error_rms: 0.029
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.1411
+      u_f:
+      - -0.002
+      - 0.1451
+      dy:
+      - 0.0
+      - 0.15
+      v:
+      - 0.0
+      - 0.4
+      vl:
+      - 0.0
+      - 0.4253
+      dv: 0.4
+      dvl: 0.3
+    measured:
+      dx:
+      - -0.0155
+      - 0.175
+      u_f:
+      - -0.0117
+      - 0.0844
+      dy:
+      - 0.0002
+      - 0.1695
+      v:
+      - -0.0458
+      - 0.4586
+      vl:
+      - 0.0019
+      - 0.4077
+  - condition: v+0.70_turn+0.26_side+0.10_stop0.30
+    kind: lateral_stop
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.1
+      stop_change: 0.3
+      stop:
+      - - 0.3
+        - 0.0
+      - - 0.0
+        - 0.0
+      judged_steps: 6
+    metrics:
+      falls: 0
+      velocity_rms: 0.0102
+      heading_error_max: 0.0405
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0392
+      spacing_error_max_lip: 0.0325
+      spacing_min: 0.3117
+      lateral_error_rms: 0.0111
+      lateral_error_rms_lip: 0.0052
+      lateral_step_mean: 0.0143
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.043
+      jump_lateral_error_rms: 0.0092
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.198
+      dy:
+      - 0.0
+      - 0.1
+      v:
+      - 0.0
+      - 0.7
+      vl:
+      - 0.0
+      - 0.2835
+      dv: 0.4
+      dvl: 0.2835
+    measured:
+      dx:
+      - -0.0056
+      - 0.295
+      u_f:
+      - -0.0095
+      - 0.2545
+      dy:
+      - 0.0001
+      - 0.0871
+      v:
+      - -0.0233
+      - 0.7113
+      vl:
+      - 0.0014
+      - 0.3276
+  - condition: v+0.70_turn-0.26_side+0.10_stop0.30
+    kind: lateral_stop
+    command:
+      v: 0.7
+      dtheta: -0.26
+      side_step: 0.1
+      stop_change: 0.3
+      stop:
+      - - 0.3
+        - 0.0
+      - - 0.0
+        - 0.0
+      judged_steps: 6
+    metrics:
+      falls: 0
+      velocity_rms: 0.0108
+      heading_error_max: 0.035
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.054
+      spacing_error_max_lip: 0.0279
+      spacing_min: 0.2777
+      lateral_error_rms: 0.013
+      lateral_error_rms_lip: 0.0082
+      lateral_step_mean: 0.0254
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0343
+      jump_lateral_error_rms: 0.03
+    pass: false
+    failed:
+    - jump_lateral_error_rms
+    lip:
+      dx:
+      - 0.0
+      - 0.2469
+      u_f:
+      - -0.002
+      - 0.198
+      dy:
+      - 0.0
+      - 0.1
+      v:
+      - 0.0
+      - 0.7
+      vl:
+      - 0.0
+      - 0.2835
+      dv: 0.4
+      dvl: 0.2835
+    measured:
+      dx:
+      - -0.0152
+      - 0.288
+      u_f:
+      - -0.0218
+      - 0.1437
+      dy:
+      - 0.0003
+      - 0.1283
+      v:
+      - -0.0571
+      - 0.7407
+      vl:
+      - 0.0011
+      - 0.2802
+source: szn walk-test --envelope szn_description/config/robot_envelope.yaml --envelope-steps 30 --envelope-cap
+  speed=0.7 --envelope-cap turn=0.26 --envelope-cap speed_change=0.4 --envelope-cap side=0.1 --envelope-cap
+  side_change=0.1 --envelope-resume szn_description/config/robot_envelope.yaml

@@ -7,7 +7,9 @@ units; the LIP of H = ``com_height``, T = ``step_duration``): the touchdown velo
 the heading v, the CoM step dx = k (v_q + v_{q+1}), the stance foot ahead of the CoM at
 touchdown u_f, the speed change |v_{q+1} - v_q| and heading change |dtheta| per step, the
 side step's lateral velocity |vl| beyond the periodic sway, its step |dy| = k |vl_q +
-vl_{q+1}| and its change |vl_{q+1} - vl_q| per step. The side step may be wider when the
+vl_{q+1}| and its change |vl_{q+1} - vl_q| per step; |vl| may fall toward rest faster than
+it rises or reverses (``lateral_stop_change``, :func:`change_window`: a biped stops its
+sideways motion in fewer steps than it builds it up). The side step may be wider when the
 robot walks slowly (a box is too coarse: at the top speed with turns it side-steps less
 than standing): up to ``lateral_slow_velocity`` (step ``lateral_slow_step``) at speeds
 |v| <= ``lateral_slow_speed``, falling linearly in |v| to ``lateral_velocity``
@@ -37,10 +39,10 @@ SHIPPED = 'config/robot_envelope.yaml'
 PAIRS = ('sagittal_velocity', 'sagittal_step', 'sagittal_foot')
 # bounds on magnitudes: >= 0; the change bounds may be .inf (no bound, as in the paper)
 MAGNITUDES = ('velocity_change', 'heading_change', 'lateral_velocity', 'lateral_step',
-              'lateral_velocity_change', 'lateral_slow_speed', 'lateral_slow_velocity',
-              'lateral_slow_step')
-OPTIONAL = ('lateral_slow_speed', 'lateral_slow_velocity', 'lateral_slow_step', 'measured',
-            'source')
+              'lateral_velocity_change', 'lateral_stop_change', 'lateral_slow_speed',
+              'lateral_slow_velocity', 'lateral_slow_step')
+OPTIONAL = ('lateral_stop_change', 'lateral_slow_speed', 'lateral_slow_velocity',
+            'lateral_slow_step', 'measured', 'source')
 UNBOUNDED_OK = ('velocity_change', 'lateral_velocity_change')
 
 
@@ -59,6 +61,9 @@ class RobotEnvelope:
     lateral_velocity: float                    # |vl| beyond the sway [m/s]
     lateral_step: float                        # |dy| per step [m]
     lateral_velocity_change: float             # |vl_{q+1} - vl_q| per step [m/s]
+    # how far |vl| may fall toward 0 in one step [m/s] (at most to 0; below
+    # lateral_velocity_change it is lateral_velocity_change: see lateral_stop_bound)
+    lateral_stop_change: float = 0.0
     # the wider side step of slow walking (0: none; see the module docstring)
     lateral_slow_speed: float = 0.0            # |v| up to which it holds [m/s]
     lateral_slow_velocity: float = 0.0         # |vl| bound there [m/s]
@@ -84,6 +89,12 @@ class RobotEnvelope:
         if wide <= 0.0:
             return 0.0
         return wide / (self.top_speed - self.lateral_slow_speed)
+
+    @property
+    def lateral_stop_bound(self) -> float:
+        """How far |vl| may fall toward rest in one step [m/s]: ``lateral_stop_change``,
+        never less than the change bound."""
+        return max(self.lateral_stop_change, self.lateral_velocity_change)
 
     @property
     def top_speed(self) -> float:
@@ -131,8 +142,8 @@ class RobotEnvelope:
         vb = self.lateral_bounds(v)[0]
         vl = _clip(lateral_velocity, -vb, vb, 'vl', notes)
         if last_lateral is not None and math.isfinite(self.lateral_velocity_change):
-            vl = _clip(vl, last_lateral - self.lateral_velocity_change,
-                       last_lateral + self.lateral_velocity_change, 'vl change', notes)
+            vl = _clip(vl, *change_window(last_lateral, self.lateral_velocity_change,
+                                          self.lateral_stop_bound), 'vl change', notes)
             vl = min(max(vl, -vb), vb)
         return (v, dtheta, vl), notes
 
@@ -213,6 +224,22 @@ class RobotEnvelope:
             first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
             raise ValueError(f'{path}: not valid YAML ({first})') from None
         return cls.from_dict(doc, str(path))
+
+
+def change_window(last, change: float, stop: float | None = None, xp=None):
+    """(lo, hi) of a velocity one step after ``last`` [m/s]: within ``change`` of it, and
+    toward 0 by up to ``stop`` (>= change; None: ``change``) but no further than 0, so a
+    reversal is still bound by ``change``. On floats, or on arrays with ``xp`` = numpy."""
+    if stop is None or not stop > change:
+        return last - change, last + change
+    if xp is None:
+        lo = min(last - change, max(last - stop, 0.0)) if last >= 0.0 else last - change
+        hi = max(last + change, min(last + stop, 0.0)) if last <= 0.0 else last + change
+        return lo, hi
+    return (xp.where(last >= 0.0, xp.minimum(last - change, xp.maximum(last - stop, 0.0)),
+                     last - change),
+            xp.where(last <= 0.0, xp.maximum(last + change, xp.minimum(last + stop, 0.0)),
+                     last + change))
 
 
 def _is_number(x: Any) -> bool:
@@ -305,4 +332,5 @@ def resolve(name_or_path: str | Path) -> RobotEnvelope:
     return RobotEnvelope.load(Path(text).expanduser())
 
 
-__all__ = ['MAX_FILE_BYTES', 'PAPER', 'RobotEnvelope', 'resolve', 'shipped_path']
+__all__ = ['MAX_FILE_BYTES', 'PAPER', 'RobotEnvelope', 'change_window', 'resolve',
+           'shipped_path']

@@ -3,9 +3,11 @@ and the clamp."""
 import dataclasses
 import math
 
+import numpy as np
 import pytest
 
-from szn_description.robot_envelope import MAX_FILE_BYTES, PAPER, RobotEnvelope, resolve
+from szn_description.robot_envelope import (MAX_FILE_BYTES, PAPER, RobotEnvelope, change_window,
+                                            resolve)
 
 ENV = RobotEnvelope(
     name='test', step_duration=0.4, com_height=0.95, sagittal_velocity=(-0.2, 1.2),
@@ -142,3 +144,31 @@ def test_the_slow_side_step_is_optional_in_files_and_checked(tmp_path) -> None:
         RobotEnvelope.from_dict({**doc, 'lateral_slow_speed': 0.7})
     with pytest.raises(ValueError, match='lateral_slow_step'):
         RobotEnvelope.from_dict({**doc, 'lateral_slow_step': 0.05})
+
+
+def test_the_side_step_stops_faster_than_it_starts_or_reverses(tmp_path) -> None:
+    fast = dataclasses.replace(ENV, name='fast', lateral_velocity_change=0.1,
+                               lateral_stop_change=0.3)
+    assert fast.lateral_stop_bound == 0.3
+    # toward rest by up to 0.3 per step, but never past 0 faster than the change bound
+    assert change_window(0.45, 0.1, 0.3) == pytest.approx((0.15, 0.55))
+    assert change_window(0.2, 0.1, 0.3) == pytest.approx((0.0, 0.3))
+    assert change_window(0.05, 0.1, 0.3) == pytest.approx((-0.05, 0.15))
+    assert change_window(-0.45, 0.1, 0.3) == pytest.approx((-0.55, -0.15))
+    assert change_window(0.3, 0.1, None) == change_window(0.3, 0.1, 0.05) == (0.3 - 0.1, 0.4)
+    last = np.array([0.45, 0.2, 0.05, 0.0, -0.05, -0.2, -0.45])
+    lo, hi = change_window(last, 0.1, 0.3, np)
+    for i, x in enumerate(last):
+        assert (lo[i], hi[i]) == pytest.approx(change_window(float(x), 0.1, 0.3))
+    # the guard's clamp lets the stop through and holds a reversal at the change bound
+    assert fast.clamp(0.0, 0.0, 0.15, last_sagittal=0.0, last_lateral=0.45)[1] == []
+    (_, _, vl), notes = fast.clamp(0.0, 0.0, -0.3, last_sagittal=0.0, last_lateral=0.2)
+    assert vl == pytest.approx(0.0) and notes == ['vl change -0.300 -> 0.000']
+    (_, _, vl), _ = ENV.clamp(0.0, 0.0, 0.0, last_sagittal=0.0, last_lateral=0.5)
+    assert vl == pytest.approx(0.1)          # no stop bound: the change bound both ways
+    # optional in files (older files: the change bound both ways), and checked
+    assert RobotEnvelope.load(fast.save(tmp_path / 'fast.yaml')) == fast
+    doc = {k: v for k, v in fast.to_dict().items() if k != 'lateral_stop_change'}
+    assert RobotEnvelope.from_dict(doc).lateral_stop_bound == 0.1
+    with pytest.raises(ValueError, match='lateral_stop_change'):
+        RobotEnvelope.from_dict({**doc, 'lateral_stop_change': -0.2})

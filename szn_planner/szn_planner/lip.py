@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
-from szn_description.robot_envelope import RobotEnvelope
+from szn_description.robot_envelope import change_window, RobotEnvelope
 from szn_util.stance import LEFT
 
 GRAVITY = 9.81   # [m/s^2]
@@ -52,6 +52,9 @@ class LipParams:
     lateral_velocity_bound: float = 0.0                  # |vl| [m/s]; 0: no side steps
     lateral_step_bound: float = 0.0                      # |dy| per step [m]
     lateral_velocity_change_bound: float = _math.inf     # |vl_{q+1} - vl_q| [m/s]
+    # how far |vl| may fall toward 0 in a step [m/s] (RobotEnvelope.lateral_stop_change;
+    # at most to 0, never less than the change bound: :attr:`lateral_stop_bound`)
+    lateral_stop_change_bound: float = 0.0
     # slow walking side-steps wider (RobotEnvelope.lateral_bounds): |vl_{q+1}| <= the slow
     # bound at |v_{q+1}| <= lateral_slow_speed, falling linearly to lateral_velocity_bound
     # at the top speed (0: the box of the bounds above)
@@ -73,8 +76,9 @@ class LipParams:
                 raise ValueError(f'LipParams.{name} must be a finite (low, high) pair')
         for name in ('heading_change_bound', 'velocity_change_bound',
                      'lateral_velocity_bound', 'lateral_step_bound',
-                     'lateral_velocity_change_bound', 'lateral_slow_speed',
-                     'lateral_slow_velocity_bound', 'lateral_slow_step_bound'):
+                     'lateral_velocity_change_bound', 'lateral_stop_change_bound',
+                     'lateral_slow_speed', 'lateral_slow_velocity_bound',
+                     'lateral_slow_step_bound'):
             value = getattr(self, name)
             if _math.isnan(value) or value < 0:
                 raise ValueError(f'LipParams.{name} must be >= 0, not {value}')
@@ -91,6 +95,7 @@ class LipParams:
                    lateral_velocity_bound=envelope.lateral_velocity,
                    lateral_step_bound=envelope.lateral_step,
                    lateral_velocity_change_bound=envelope.lateral_velocity_change,
+                   lateral_stop_change_bound=envelope.lateral_stop_change,
                    lateral_slow_speed=envelope.lateral_slow_speed,
                    lateral_slow_velocity_bound=envelope.lateral_slow_velocity,
                    lateral_slow_step_bound=envelope.lateral_slow_step,
@@ -110,6 +115,7 @@ class LipParams:
             lateral_velocity=self.lateral_velocity_bound if self.lateral else 0.0,
             lateral_step=self.lateral_step_bound if self.lateral else 0.0,
             lateral_velocity_change=self.lateral_velocity_change_bound,
+            lateral_stop_change=self.lateral_stop_change_bound,
             lateral_slow_speed=self.lateral_slow_speed,
             lateral_slow_velocity=self.lateral_slow_velocity_bound if self.lateral else 0.0,
             lateral_slow_step=self.lateral_slow_step_bound if self.lateral else 0.0)
@@ -140,6 +146,12 @@ class LipParams:
     def sinh_wt(self) -> float:
         """sinh(omega T) [-]."""
         return _math.sinh(self.omega * self.step_duration)
+
+    @property
+    def lateral_stop_bound(self) -> float:
+        """How far |vl| may fall toward rest in one step [m/s] (never less than the change
+        bound; :func:`szn_description.robot_envelope.change_window`)."""
+        return max(self.lateral_stop_change_bound, self.lateral_velocity_change_bound)
 
     @property
     def lateral(self) -> bool:
@@ -249,20 +261,24 @@ class FirstStepWindow:
     def after(cls, p: 'LipParams', sagittal_velocity: float,
               lateral_velocity: float) -> 'FirstStepWindow':
         """The window after a latched command of these velocities [m/s]."""
-        dv, dvl = p.velocity_change_bound, p.lateral_velocity_change_bound
+        dv = p.velocity_change_bound
         return cls((sagittal_velocity - dv, sagittal_velocity + dv),
-                   (lateral_velocity - dvl, lateral_velocity + dvl),
+                   change_window(lateral_velocity, p.lateral_velocity_change_bound,
+                                 p.lateral_stop_bound),
                    (sagittal_velocity, lateral_velocity))
 
 
 def next_velocity_range(v, v_bounds, dv: float, window: tuple[float, float] | None,
-                        xp=None):
+                        xp=None, stop: float | None = None):
     """(lo, hi) of one axis' velocity at the end of a step that starts at ``v``: inside
-    ``v_bounds``, within ``dv`` of v and inside ``window`` when given. Where the window and
-    v's range are apart (a robot lagging its command by more than two changes) it is the
-    window's end nearest v's range: the low level's guard would hold the command there."""
+    ``v_bounds``, within ``dv`` of v (toward 0 by up to ``stop`` when given:
+    :func:`szn_description.robot_envelope.change_window`) and inside ``window`` when given.
+    Where the window and v's range are apart (a robot lagging its command by more than two
+    changes) it is the window's end nearest v's range: the low level's guard would hold
+    the command there."""
     mx, mn = (max, min) if xp is None else (xp.maximum, xp.minimum)
-    v_lo, v_hi = mx(v_bounds[0], v - dv), mn(v_bounds[1], v + dv)
+    c_lo, c_hi = change_window(v, dv, stop, xp)
+    v_lo, v_hi = mx(v_bounds[0], c_lo), mn(v_bounds[1], c_hi)
     if window is None:
         return v_lo, v_hi
     w_lo, w_hi = mx(window[0], v_bounds[0]), mn(window[1], v_bounds[1])
@@ -278,16 +294,17 @@ def next_velocity_range(v, v_bounds, dv: float, window: tuple[float, float] | No
 
 
 def _axis_range(p: LipParams, v, v_bounds, dv: float, d_bounds, foot_bounds, xp=None,
-                window: tuple[float, float] | None = None):
+                window: tuple[float, float] | None = None, stop: float | None = None):
     """The foot offsets of one axis that keep the step, the next velocity and its change
     inside their bounds, given the velocity v the step starts with (lo <= hi, or the
     nearest single value when the bounds cannot all hold), the next velocity also inside
-    ``window`` when given (a :class:`FirstStepWindow` axis). On floats, or on arrays with
+    ``window`` when given (a :class:`FirstStepWindow` axis); ``stop``: the change toward
+    rest when it may be larger (:func:`next_velocity_range`). On floats, or on arrays with
     ``xp`` = numpy."""
     mx, mn = (max, min) if xp is None else (xp.maximum, xp.minimum)
     b = 1.0 - p.cosh_wt                                         # d(dx)/d(u) < 0
     a = delta_x(p, v, 0.0)
-    v_lo, v_hi = next_velocity_range(v, v_bounds, dv, window, xp)
+    v_lo, v_hi = next_velocity_range(v, v_bounds, dv, window, xp, stop)
     lo = mx(mx(foot_bounds[0], (d_bounds[1] - a) / b), foot_for_velocity(p, v, v_hi))
     hi = mn(mn(foot_bounds[1], (d_bounds[0] - a) / b), foot_for_velocity(p, v, v_lo))
     return lo, mx(lo, hi)
@@ -304,7 +321,7 @@ def _lateral_range(p: LipParams, vl, v_next, xp=None,
     vb, db = p.lateral_velocity_limit(v_next, xp), p.lateral_peak_bounds[1]
     return _axis_range(p, vl, (-vb, vb), p.lateral_velocity_change_bound, (-db, db),
                        (-_math.inf, _math.inf), xp,
-                       window.lateral if window is not None else None)
+                       window.lateral if window is not None else None, p.lateral_stop_bound)
 
 
 def axis_range(p: LipParams, v, lateral: bool, xp=None):
@@ -434,7 +451,9 @@ def kinematic_violation(p: LipParams, states, controls,
     vb = p.lateral_velocity_limit(v[1:], np) if p.lateral else 0.0
     db = p.lateral_peak_bounds[1]
     dv = np.abs(np.diff(v)) - p.velocity_change_bound
-    dvl = np.abs(np.diff(vl)) - p.lateral_velocity_change_bound
+    c_lo, c_hi = change_window(vl[:-1], p.lateral_velocity_change_bound,
+                               p.lateral_stop_bound, np)
+    dvl = np.maximum(c_lo - vl[1:], vl[1:] - c_hi)
     viol = [p.v_bounds[0] - v[1:], v[1:] - p.v_bounds[1],
             p.foot_bounds[0] - u_f, u_f - p.foot_bounds[1],
             np.abs(u_dth) - p.heading_change_bound,
@@ -449,7 +468,8 @@ def kinematic_violation(p: LipParams, states, controls,
         if p.lateral:
             vb1 = p.lateral_velocity_limit(v[1])
             lo, hi = next_velocity_range(vl[0], (-vb1, vb1),
-                                         p.lateral_velocity_change_bound, window.lateral)
+                                         p.lateral_velocity_change_bound, window.lateral,
+                                         stop=p.lateral_stop_bound)
             dvl = np.r_[lo - vl[1], vl[1] - hi, dvl[1:]]
     viol += [dv, dvl]
     return float(max(0.0, max(np.max(x, initial=0.0) for x in viol)))

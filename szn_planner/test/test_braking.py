@@ -59,9 +59,10 @@ def test_braking_stops_inside_the_envelope_as_fast_as_it_allows(envelope) -> Non
     v = envelope.v_bounds[1]
     b = brake(envelope, [v], [envelope.lateral_velocity_bound])
     dv = envelope.velocity_change_bound
+    # (vl toward rest by the envelope's stop bound per step)
     assert b.steps[0] == max(int(np.ceil(v / dv - 1e-9)),
                              int(np.ceil(envelope.lateral_velocity_bound
-                                         / envelope.lateral_velocity_change_bound - 1e-9)))
+                                         / envelope.lateral_stop_bound - 1e-9)))
     M = int(b.steps[0])
     x0 = np.array([0.0, 0.0, v, 0.3, envelope.lateral_velocity_bound])
     X = rollout(envelope, x0, b.controls[0, :M])
@@ -306,7 +307,8 @@ def test_without_a_safe_stop_the_branch_that_intrudes_least_comes_first(envelope
     x0 = np.array([0.0, 0.0, 0.5, 0.0, 0.15])
     X = np.zeros((4, 5, 5))
     X[:, 0] = x0
-    X[:, 1] = [[0.12, 0.06, 0.3, 0.0, 0.15], [0.28, 0.06, 0.7, 0.0, 0.15]] * 2
+    vl = 2.5 * envelope.lateral_stop_bound          # three braking steps: more than v's
+    X[:, 1] = [[0.12, 0.06, 0.3, 0.0, vl], [0.28, 0.06, 0.7, 0.0, vl]] * 2
     rests = brake(envelope, X[2:, 1, 2], X[2:, 1, 4]).steps
     assert rests[0] == rests[1]                     # the side step's braking sets both
     behind = walker([-0.8, 0.0], [0.0, 0.0], [-0.8, 0.0])

@@ -11,6 +11,7 @@ from szn_planner import pipeline
 from szn_planner.lip import (FirstStepWindow, LipParams, clip_step, feasible_rollouts,
                              foot_for_velocity, kinematic_violation, next_velocity,
                              next_velocity_range, rollout, step as lip_step)
+from szn_planner.mpc.braking import brake
 from szn_planner.mpc.config import MpcConfig
 from szn_planner.mpc.planner import StepPlanner
 from szn_planner.mpc.scene import EgoState, Pedestrians
@@ -177,3 +178,31 @@ def test_a_step_without_a_command_is_latched_as_the_guards_step_in_place() -> No
     held = loop._in_place(last.step_index + 2, 0)
     assert held.sagittal_velocity == pytest.approx(max(last.sagittal_velocity - 2 * dv, 0.0),
                                                    abs=1e-4)
+
+
+def test_the_side_step_stops_as_fast_as_the_guard_lets_it_and_reverses_no_faster() -> None:
+    envelope = dataclasses.replace(ENVELOPE, lateral_velocity_change=0.1,
+                                   lateral_stop_change=0.3)
+    lip = LipParams.from_envelope(envelope)
+    vl0 = envelope.lateral_slow_velocity
+    # the braking branch: from the slow side step at rest in two steps, each a command
+    # the guard passes against the one before (the change bound alone takes five)
+    b = brake(lip, [0.0], [vl0])
+    assert b.steps[0] == 2
+    vls = b.velocities[0, :3, 1]
+    assert vls == pytest.approx([vl0, vl0 - 0.3, 0.0])
+    for prev, nxt in zip(vls[:-1], vls[1:]):
+        assert envelope.clamp(0.0, 0.0, nxt, last_sagittal=0.0, last_lateral=prev)[1] == []
+    X = rollout(lip, np.array([0.0, 0.0, 0.0, 0.0, vl0]), b.controls[0, :2])
+    assert kinematic_violation(lip, X, b.controls[0, :2]) < 1e-9
+    slower = dataclasses.replace(lip, lateral_stop_change_bound=0.0)
+    assert brake(slower, [0.0], [vl0]).steps[0] == 5
+    # after a latched side step the first step may stop as fast, not reverse faster
+    window = FirstStepWindow.after(lip, 0.0, vl0)
+    assert window.lateral == pytest.approx((vl0 - 0.3, vl0 + 0.1))
+    u = clip_step(lip, (0.0, 0.0, foot_for_velocity(lip, 0.2, -0.3)), 0.0, 0.2)
+    assert next_velocity(lip, 0.2, u[2]) == pytest.approx(0.0)
+    U = np.array([[0.0, 0.0, foot_for_velocity(lip, 0.2, -0.1)]])
+    X = rollout(lip, np.array([0.0, 0.0, 0.0, 0.0, 0.2]), U)
+    assert kinematic_violation(lip, X, U) == pytest.approx(0.1)
+    assert kinematic_violation(slower, X, U) == pytest.approx(0.2)      # 0.3 against 0.1

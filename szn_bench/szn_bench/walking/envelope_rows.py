@@ -15,6 +15,7 @@ measured ones (CoM and feet).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -24,10 +25,13 @@ from szn_bench.walking.walk_test import (RAMP, SETTLE_STEPS, TARGETS, TURN_START
                                          lateral_gain, metrics)
 from szn_lowlevel import alip
 from szn_lowlevel.controller import StepCommand
+from szn_planner.lip import LipParams
+from szn_planner.mpc.braking import brake
 
 STEPS = 30                        # steps per row (the ramp to 1.4 m/s takes 7)
 JUMP_AT = 10                      # first jump of a *_change row [step]
 HOLD = 6                          # steps between jumps [-]
+SLOW_SPEED = 0.4                  # |v| up to which the wider slow side step holds [m/s]
 # the metrics that describe the robot (not the machine running the simulation)
 ROBOT_TARGETS = tuple(k for k in TARGETS if k not in ('tick_median_ms', 'real_time_factor'))
 # the lateral displacement and the foot spacing are judged against the LIP with the step's
@@ -44,7 +48,9 @@ KEPT = ('falls', 'velocity_rms', 'heading_error_max', 'step_duration_error_max',
 
 @dataclass(frozen=True)
 class Case:
-    """One envelope row: a command schedule (SI units)."""
+    """One envelope row: a command schedule (SI units). A stop row (``stop`` given) walks
+    its steady command until JUMP_AT, then the stop's (v, vl) per step without turning,
+    then stands."""
 
     name: str
     kind: str
@@ -54,11 +60,22 @@ class Case:
     velocity_other: float | None = None   # speed_change: v before / between the jumps
     lateral_other: float | None = None    # side_change: d before / between the jumps
     steps: int = STEPS
+    # lateral_stop: the stop's (v, vl) per step from JUMP_AT [m/s], the change of vl
+    # toward rest per step it was braked with [m/s], and how many touchdowns from JUMP_AT
+    # its jump metrics cover: those of the stop at the change bound from the same start
+    # and the SETTLE_STEPS after its last change, so that every rung of the stop ladder is
+    # judged on the same touchdowns (the rms over a faster stop's own shorter window
+    # weighs its first steps more, and missed the velocity target at 0.7 m/s turning by
+    # 1 mm/s with the very sagittal stop that passed at the change bound)
+    stop: tuple[tuple[float, float], ...] = ()
+    stop_change: float | None = None
+    judged_steps: int = 0
 
     @property
     def jumps(self) -> bool:
         """Whether the schedule has step changes after the start."""
-        return self.velocity_other is not None or self.lateral_other is not None
+        return (self.velocity_other is not None or self.lateral_other is not None
+                or self.stop_change is not None)
 
     def _jumped(self, k: int) -> bool:
         return k >= JUMP_AT and ((k - JUMP_AT) // HOLD) % 2 == 0
@@ -66,6 +83,10 @@ class Case:
     def command(self, k: int) -> StepCommand:
         """The command of step k: ramps at the start, one-step jumps after JUMP_AT."""
         v, d = self.velocity, self.lateral_step
+        if self.stop_change is not None and k >= JUMP_AT:
+            j = k - JUMP_AT
+            v, vl = self.stop[j] if j < len(self.stop) else (0.0, 0.0)
+            return StepCommand(v, 0.0, vl)
         if self.velocity_other is not None and not self._jumped(k):
             v = self.velocity_other
         if self.lateral_other is not None and not self._jumped(k):
@@ -83,7 +104,57 @@ class Case:
             out['v_other'] = self.velocity_other
         if self.lateral_other is not None:
             out['side_step_other'] = self.lateral_other
+        if self.stop_change is not None:
+            out['stop_change'] = self.stop_change
+            out['stop'] = [list(x) for x in self.stop]
+        out['judged_steps'] = self.judged_steps
         return out
+
+
+def stop_case(lip: LipParams, change: float, kind: str, v: float, dtheta: float, d: float,
+              steps: int = STEPS) -> Case:
+    """The stop row from the steady (v, dtheta, side step d): the braking branch's stop
+    (``szn_planner.mpc.braking.brake``) on the bounds ``lip``, whose lateral stop bound is
+    ``change`` [m/s per step]."""
+    vl = d / (2.0 * lateral_gain())
+    b = brake(lip, [v], [vl])
+    n = int(b.steps[0])
+    # rounded as the YAML keeps it, so that a resumed search finds the same stop
+    seq = tuple((round(float(x), 4), round(float(y), 4)) for x, y in b.velocities[0, 1:n + 1])
+    # judged on the touchdowns of the stop at the change bound (Case.judged_steps)
+    slowest = brake(dataclasses.replace(lip, lateral_stop_change_bound=0.0), [v], [vl])
+    judged = max(n, int(slowest.steps[0])) + SETTLE_STEPS - 1
+    name = f'v{v:+.2f}' + (f'_turn{dtheta:+.2f}' if dtheta else '') \
+        + f'_side{d:+.2f}_stop{change:.2f}'
+    return Case(name, kind, v, dtheta, d, steps=steps, stop=seq, stop_change=change,
+                judged_steps=judged)
+
+
+def _inside(case: Case, b: dict) -> bool:
+    """Whether a row's commands lie inside the bounds ``b`` (a search's bounds dict)."""
+    eps = 1e-9
+    vs = [case.velocity] + ([case.velocity_other] if case.velocity_other is not None else [])
+    ds = [case.lateral_step] + ([case.lateral_other] if case.lateral_other is not None else [])
+    dv = abs(case.velocity - case.velocity_other) if case.velocity_other is not None else 0
+    dvl = (abs(case.lateral_step - case.lateral_other) / (2 * lateral_gain())
+           if case.lateral_other is not None else 0)
+    if case.stop_change is not None and case.stop_change > b.get('stop', b['dvl']) + eps:
+        return False
+    return (all(b['v'][0] - eps <= v <= b['v'][1] + eps for v in vs)
+            and dv <= b['dv'] + eps and abs(case.heading_change) <= b['turn'] + eps
+            and all(abs(d) <= _side_bound(b, v) + eps for d in ds for v in vs)
+            and dvl <= b['dvl'] + eps)
+
+
+def _side_bound(b: dict, v: float) -> float:
+    """The side-step bound of the bounds ``b`` at speed v: the slow one up to SLOW_SPEED,
+    falling linearly to the box's at the top speed (``RobotEnvelope.lateral_bounds``)."""
+    slow, side = b.get('slow_side', 0.0), b['side']
+    top = max(abs(b['v'][0]), abs(b['v'][1]))
+    if slow <= side or not SLOW_SPEED < top:
+        return side
+    share = min(max((top - abs(v)) / (top - SLOW_SPEED), 0.0), 1.0)
+    return side + share * (slow - side)
 
 
 def _rms(x: np.ndarray) -> float:
@@ -108,7 +179,10 @@ def evaluate(case: Case, rec) -> dict:
     if case.jumps and n:
         # the touchdowns the walk test's settled metrics leave out after each jump
         k = np.arange(1, n + 1)
-        after = (k > JUMP_AT) & (a['changed'] < SETTLE_STEPS)
+        if case.stop_change is not None:
+            after = (k > JUMP_AT) & (k <= JUMP_AT + case.judged_steps)
+        else:
+            after = (k > JUMP_AT) & (a['changed'] < SETTLE_STEPS)
         v_err = _rms((a['velocity'] - a['velocity_cmd'])[after])
         lat = (a['lateral_step'] - a['lateral_step_model_lip'])[after]
         lat_err = _rms(lat[np.isfinite(lat)])
@@ -158,4 +232,4 @@ def _plain(row: dict) -> dict:
     return None if math.isnan(x) else round(x, 4)
 
 
-__all__ = ['Case', 'evaluate']
+__all__ = ['Case', 'SLOW_SPEED', 'evaluate', 'stop_case']

@@ -28,7 +28,14 @@ Each row is a short in-process walk (``benchmark.simulate``) of one command sche
   standing, at SLOW_SPEED turning both ways, at the backward top speed (also turning),
   changing by dvl (standing and turning at SLOW_SPEED), and the linear fall to d_max at
   v_max checked halfway (the mean of d and d_max at the mean speed, turning both ways).
-  The last rung that passes is the envelope's ``lateral_slow_step``.
+  The last rung that passes is the envelope's ``lateral_slow_step``;
+- ``lateral_stop``: how fast the side step stops (``lateral_stop_change``): the braking
+  branch's stop (``szn_planner.mpc.braking.brake`` on the bounds found so far, vl toward
+  rest by D per step and v by the speed-change bound, no turn) from the side step's
+  corners: standing, at SLOW_SPEED and at the backward top speed turning both ways (the
+  slow side step) and at v_max straight and turning both ways, up :data:`STOP_CHANGES`
+  above the change bound; judged like the jump rows, over the stop and the touchdowns
+  after it.
 
 Each row is judged by ``szn_bench.walking.envelope_rows.evaluate``.
 
@@ -38,16 +45,19 @@ the measured values (CoM and feet) are kept per row in ``measured``.
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, fields
 from typing import Callable
 
 import numpy as np
 
 from szn_bench.parallel import Lookahead
-from szn_bench.walking.envelope_rows import (HOLD, JUMP_AT, ROBOT_TARGETS, STEPS, Case,
-                                             _plain, _span, evaluate)
+from szn_bench.walking.envelope_rows import (HOLD, JUMP_AT, ROBOT_TARGETS, SLOW_SPEED, STEPS,
+                                             Case, _inside, _plain, _span, evaluate,
+                                             stop_case)
 from szn_bench.walking.walk_test import SETTLE_STEPS, TARGETS, lateral_gain, simulate
 from szn_description.robot_envelope import RobotEnvelope
+from szn_planner.lip import LipParams
 
 FORWARD = (0.0, 0.5, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.8, 2.0)    # [m/s], ascending
 BACKWARD = (-0.1, -0.2, -0.3, -0.4, -0.5, -0.6, -0.8, -1.0)          # [m/s], descending
@@ -59,7 +69,7 @@ TURN_FLOOR = 0.26                 # the paper's 15 degrees per step (a rung of T
 SIDE_SPEEDS = (0.0, 0.4)          # the last is the hardest (ladder there) [m/s]
 SIDE_STEPS = (0.05, 0.1, 0.15, 0.2, 0.25, 0.3)                       # [m per step]
 SIDE_CHANGES = (0.1, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.2)              # [m/s per step]
-SLOW_SPEED = 0.4                  # |v| up to which the wider slow side step holds [m/s]
+STOP_CHANGES = (0.15, 0.2, 0.3, 0.45, 0.6, 0.8)                      # [m/s per step]
 SIDE_FLOOR = 0.1                  # the top speed's corners must side-step this much [m]
 
 
@@ -77,6 +87,7 @@ class Caps:
     speed_change: float = float('inf')    # speed change per step [m/s]
     side: float = float('inf')            # side step per step at the box's corners [m]
     side_change: float = float('inf')     # lateral velocity change per step [m/s]
+    side_stop: float = float('inf')       # lateral velocity change toward rest [m/s]
 
     @classmethod
     def parse(cls, items: list[str]) -> 'Caps':
@@ -138,16 +149,30 @@ class Search:
         n = 0
         for row in measured.get('rows', []):
             c = row['command']
-            case = self.case(row['kind'], c['v'], c['dtheta'], c['side_step'],
-                             c.get('v_other'), c.get('side_step_other'))
+            # a stop row was braked on that search's bounds (and one of a file without
+            # judged_steps is walked again: run() finds another case under its name)
+            if 'stop_change' in c:
+                case = Case(row['condition'], row['kind'], c['v'], c['dtheta'],
+                            c['side_step'], steps=self.steps,
+                            stop=tuple(tuple(float(x) for x in pair) for pair in c['stop']),
+                            stop_change=float(c['stop_change']),
+                            judged_steps=int(c.get('judged_steps', 0)))
+            else:
+                case = self.case(row['kind'], c['v'], c['dtheta'], c['side_step'],
+                                 c.get('v_other'), c.get('side_step_other'))
             if case.name == row['condition'] and case.name not in self.rows:
                 self.rows[case.name] = (case, row)
                 n += 1
         return n
 
     def run(self, case: Case) -> bool:
-        """Walk one row (cached by name); True when it passes."""
-        if case.name not in self.rows:
+        """Walk one row (cached by name; a stop row braked on other bounds is walked
+        again); True when it passes."""
+        known = self.rows.get(case.name)
+        # the same commands under another kind are the same walk; a stop is the same walk
+        # only when braked and judged alike
+        if known is None or (known[0].stop, known[0].judged_steps) != (case.stop,
+                                                                       case.judged_steps):
             if self.ahead is None:
                 step = None if self.on_steps is None else (lambda k: self.on_steps(1))
                 row = walk_row(case, step)
@@ -176,9 +201,13 @@ class Search:
                 self.ahead.start(c for cases in new for c in cases)
 
     def case(self, kind: str, v: float, dtheta: float = 0.0, d: float = 0.0,
-             v_other: float | None = None, d_other: float | None = None) -> Case:
+             v_other: float | None = None, d_other: float | None = None,
+             stop: tuple[LipParams, float] | None = None) -> Case:
         """A row named by its commands (so that the same commands run once, whichever
-        part of the search asks for them first)."""
+        part of the search asks for them first); ``stop``: (the bounds, D), a stop row
+        braking vl by D per step toward rest from (v, d)."""
+        if stop is not None:
+            return stop_case(*stop, kind, v, dtheta, d, self.steps)
         name = f'v{v:+.2f}'
         if v_other is not None:
             name += f'_from{v_other:+.2f}'
@@ -268,8 +297,39 @@ class Search:
                                if x <= min(2 * vl, caps.side_change) + 1e-9],
                               lambda x: self._side_changes(x, side, v_hi, turn)) or 0.0
         slow = self._slow_side(side, turn, v_lo, v_hi, dvl) if side > 0 else 0.0
-        return {'v': (v_lo, v_hi), 'v_straight': v_straight, 'dv': dv, 'turn': turn,
-                'side': side, 'vl': vl, 'dvl': dvl, 'slow_side': slow}
+        bounds = {'v': (v_lo, v_hi), 'v_straight': v_straight, 'dv': dv, 'turn': turn,
+                  'side': side, 'vl': vl, 'dvl': dvl, 'slow_side': slow}
+        bounds['stop'] = self._lateral_stop(bounds) if side > 0 and dvl > 0 else dvl
+        return bounds
+
+    def _lateral_stop(self, bounds: dict) -> float:
+        """How far vl may fall toward rest per step (the change bound when no faster stop
+        passes): the ladder of the braking branch's stops from the side step's corners."""
+        base = self.envelope(bounds, 'search', '')
+        v_lo, v_hi = bounds['v']
+        turn, side, slow = bounds['turn'], bounds['side'], max(bounds['slow_side'],
+                                                               bounds['side'])
+        turns = (turn, -turn) if turn > 0 else ()
+
+        def rung(change: float) -> list[Case]:
+            stop = (LipParams.from_envelope(dataclasses.replace(
+                base, lateral_stop_change=change)), change)
+            starts = [(0.0, 0.0, slow), (0.0, 0.0, -slow), (v_hi, 0.0, side)]
+            starts += [(SLOW_SPEED, t, slow) for t in turns] + [(v_hi, t, side) for t in turns]
+            if v_lo < 0:
+                starts += [(v_lo, t, slow) for t in turns]
+            return [self.case('lateral_stop', v, t, d, stop=stop) for v, t, d in starts]
+
+        # up to the first rung that stops the widest side step in one step (the rungs
+        # above it brake the same)
+        widest = slow / (2 * lateral_gain())
+        ladder = []
+        for x in STOP_CHANGES:
+            if bounds['dvl'] + 1e-9 < x <= self.caps.side_stop + 1e-9:
+                ladder.append(x)
+                if x >= widest:
+                    break
+        return self.ladder(ladder, rung) or bounds['dvl']
 
     def _slow_side(self, side: float, turn: float, v_lo: float, v_hi: float,
                    dvl: float) -> float:
@@ -377,6 +437,7 @@ class Search:
             lateral_velocity=float(bounds['vl']),
             lateral_step=float(2 * k * bounds['vl']),
             lateral_velocity_change=float(bounds['dvl']),
+            lateral_stop_change=float(bounds.get('stop', bounds['dvl'])),
             lateral_slow_speed=SLOW_SPEED if wider else 0.0,
             lateral_slow_velocity=float(slow / (2 * k)) if wider else 0.0,
             lateral_slow_step=float(slow) if wider else 0.0,
@@ -387,7 +448,9 @@ class Search:
                       'spacing_error_max judged as lateral_error_rms_lip and '
                       'spacing_error_max_lip, the LIP with the start velocity turned into '
                       f'the step frame); rows with jumps: v rms and '
-                      f'lateral rms also over the {SETTLE_STEPS} touchdowns after each jump',
+                      f'lateral rms also over the {SETTLE_STEPS} touchdowns after each jump '
+                      '(lateral_stop rows: over those of the stop at the change bound from '
+                      'the same start)',
                       'rows': rows},
             source=source)
 
@@ -397,29 +460,4 @@ def _notch_down(ladder, x: float) -> float:
     return max(lower) if lower else 0.0
 
 
-def _inside(case: Case, b: dict) -> bool:
-    """Whether a row's commands lie inside the bounds ``b``."""
-    eps = 1e-9
-    vs = [case.velocity] + ([case.velocity_other] if case.velocity_other is not None else [])
-    ds = [case.lateral_step] + ([case.lateral_other] if case.lateral_other is not None else [])
-    dv = abs(case.velocity - case.velocity_other) if case.velocity_other is not None else 0
-    dvl = (abs(case.lateral_step - case.lateral_other) / (2 * lateral_gain())
-           if case.lateral_other is not None else 0)
-    return (all(b['v'][0] - eps <= v <= b['v'][1] + eps for v in vs)
-            and dv <= b['dv'] + eps and abs(case.heading_change) <= b['turn'] + eps
-            and all(abs(d) <= _side_bound(b, v) + eps for d in ds for v in vs)
-            and dvl <= b['dvl'] + eps)
-
-
-def _side_bound(b: dict, v: float) -> float:
-    """The side-step bound of the bounds ``b`` at speed v: the slow one up to SLOW_SPEED,
-    falling linearly to the box's at the top speed (``RobotEnvelope.lateral_bounds``)."""
-    slow, side = b.get('slow_side', 0.0), b['side']
-    top = max(abs(b['v'][0]), abs(b['v'][1]))
-    if slow <= side or not SLOW_SPEED < top:
-        return side
-    share = min(max((top - abs(v)) / (top - SLOW_SPEED), 0.0), 1.0)
-    return side + share * (slow - side)
-
-
-__all__ = ['Case', 'HOLD', 'JUMP_AT', 'STEPS', 'Search', 'evaluate', 'walk_row']
+__all__ = ['Case', 'HOLD', 'JUMP_AT', 'SLOW_SPEED', 'STEPS', 'Search', 'evaluate', 'walk_row']

@@ -69,15 +69,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='measure the robot envelope (speed, speed change, turn, side '
                         'step and their combinations within the targets) and write it')
     parser.add_argument('--envelope-steps', type=int, default=None,
-                        help='steps per envelope row (default 36)')
+                        help='steps per envelope row (default 30)')
     parser.add_argument('--envelope-name', default='mujoco_digit_like',
                         help='the name written into the envelope file')
     parser.add_argument('--envelope-cap', action='append', default=[], metavar='NAME=VALUE',
                         help='an upper end for the search (speed [m/s], turn [rad per step], '
                         'speed_change [m/s per step], side [m per step], side_change '
-                        '[m/s per step]; repeatable): the rows test each bound and its '
-                        'corners, not every combination a planner sends, so cap a file at '
-                        'what the MuJoCo benchmark walks without a fall')
+                        '[m/s per step], side_stop [m/s per step toward rest]; repeatable): '
+                        'the rows test each bound and its corners, not every combination a '
+                        'planner sends, so cap a file at what the MuJoCo benchmark walks '
+                        'without a fall')
     parser.add_argument('--envelope-resume', type=Path, default=None, metavar='EARLIER.yaml',
                         help='reuse the rows of an earlier envelope file (walked by the same '
                         'controller code with as many steps per row) instead of walking them '
@@ -224,8 +225,8 @@ def _search(args: argparse.Namespace, steps: int, pool) -> int:
           f'{sum(r["pass"] for _, r in search.rows.values())} pass)')
     for key in ('sagittal_velocity', 'sagittal_step', 'sagittal_foot', 'velocity_change',
                 'heading_change', 'lateral_velocity', 'lateral_step',
-                'lateral_velocity_change', 'lateral_slow_speed', 'lateral_slow_velocity',
-                'lateral_slow_step'):
+                'lateral_velocity_change', 'lateral_stop_change', 'lateral_slow_speed',
+                'lateral_slow_velocity', 'lateral_slow_step'):
         print(f'  {key:24s} {getattr(env, key)}')
     print(f'wrote {env.save(args.envelope)}')
     return 0

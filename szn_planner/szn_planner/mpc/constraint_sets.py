@@ -96,7 +96,12 @@ class DynamicsRows:
                 else:
                     axis = None if window is None else \
                         (window.sagittal if j == 2 else window.lateral)
-                    v_lo, v_hi = next_velocity_range(X[0, j], (-np.inf, np.inf), bound, axis)
+                    # the first step starts at a known velocity: its lateral change
+                    # toward rest may be the faster stop (later steps keep the
+                    # symmetric bound, a subset: the stop's window is not linear in vl_q)
+                    v_lo, v_hi = next_velocity_range(
+                        X[0, j], (-np.inf, np.inf), bound, axis,
+                        stop=lip.lateral_stop_bound if j == 4 else None)
                     lo[k], hi[k] = v_lo - X[1, j], v_hi - X[1, j]
             # the side step's speed-dependent bound at touchdown q + 1 (inf: a box)
             for row, (s_l, s_v) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
