@@ -132,9 +132,11 @@ def test_a_forger_on_the_domain_neither_steers_nor_ends_the_run(tmp_path: Path) 
     assert code == 0, text[-4000:]            # 0 reached (3 fell; before: 3 at once)
     s = json.loads(summary.read_text())
     assert s['reached_goal'] and not s['fell'], s
-    # walked there: 3 m take the robot more than 5 s (before: 'reached' on forged odometry)
-    assert 5.0 < s['reached_at_s'] < 25.0 and s['steps'] >= 12, s
-    assert forger.touchdowns >= 12 and forger.sent > 40
+    # walked there (before: 'reached' at once on the forged odometry): the 2.6 m to the
+    # goal's tolerance take 3.7 s at the robot's 0.7 m/s top speed, 11 steps of 0.25 m
+    assert 3.5 < s['reached_at_s'] < 25.0 and s['steps'] >= 10, s
+    assert s['path_length_m'] >= 2.5, s
+    assert forger.touchdowns >= 10 and forger.sent > 40
     # item 4: no touchdown's answer was lost to the forger's traffic (no lockstep stall)
     assert 'no StepCommand answering the touchdown' not in text
     # the forger is named by the low level, the planner and the launcher
