@@ -147,7 +147,7 @@ class LipParams:
         """sinh(omega T) [-]."""
         return _math.sinh(self.omega * self.step_duration)
 
-    @property
+    @cached_property
     def lateral_stop_bound(self) -> float:
         """How far |vl| may fall toward rest in one step [m/s] (never less than the change
         bound; :func:`szn_description.robot_envelope.change_window`)."""

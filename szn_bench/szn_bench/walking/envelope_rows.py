@@ -107,7 +107,7 @@ class Case:
         if self.stop_change is not None:
             out['stop_change'] = self.stop_change
             out['stop'] = [list(x) for x in self.stop]
-        out['judged_steps'] = self.judged_steps
+            out['judged_steps'] = self.judged_steps
         return out
 
 
