@@ -4,7 +4,11 @@
 #   szn launch szn_bringup/scenes/replay_mocap.yaml &
 #   szn bag play szn_bringup/bags/mocap_crowd30.mcap --clock --wait-for-subscribers 10 \
 #       --topics /mocap/pedestrians /robot/lip_state /goal_pose
-# Replays are deterministic: the tracker snapshots at the bag's touchdowns and waits up
+# Replays are deterministic: the tracker queues up to 50 mocap messages (0.5 s of the
+# bag's 100 Hz) while it is busy (with the sensor-data profile's 5, a 50 ms stall of the
+# process on a loaded machine lost one whole frame, every track moved by up to 1e-4 m and
+# 0.03 m/s, and one replay in about ten passed a person otherwise from there on); it
+# snapshots at the bag's touchdowns and waits up
 # to 0.3 s (steady clock) for the detection that follows each (well inside the planner's
 # 1 s wait for the prediction: in a mocap silence every snapshot waits the whole 0.3 s,
 # and the prediction and the solve come after it); the prediction waits up to 1 s for
@@ -24,7 +28,7 @@ use_sim_time: true
 include:
   - package://szn_bringup/launch/onboard.launch.yaml        # tracker, prediction, planner
 set:
-  pedestrian_tracker: {snapshot_wait: 0.3}
+  pedestrian_tracker: {snapshot_wait: 0.3, mocap_queue_depth: 50}
   szn_prediction: {calibration_coverage: 0.0, input_wait: 1.0}
   # the bag player publishes the touchdowns: the planner's trusted source of them
   szn_mpc: {time_budget: 10.0, prediction_timeout: 1.0, lowlevel_node: szn_bag_player}
