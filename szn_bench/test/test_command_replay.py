@@ -7,6 +7,7 @@ import pytest
 
 from command_line import main
 from szn_bench.walking.command_replay import load_commands, replay
+from szn_description.robot_envelope import resolve
 from szn_lowlevel.controller import ControllerParams
 
 
@@ -82,12 +83,56 @@ SEED4_COMMANDS = [
     (0.7, -0.1884, 0.203), (0.7, -0.1401, 0.103)]
 
 
-def test_a_turn_reversal_at_top_speed_with_the_side_step_walks_on() -> None:
+def free_turns(tmp_path) -> str:
+    """The shipped envelope without its heading_change_change: a turn may reverse in one
+    step (as before the bound); the path of its file."""
+    free = dataclasses.replace(resolve('envelope'), name='free_turns',
+                               heading_change_change=math.inf)
+    return str(free.save(tmp_path / 'free_turns.yaml'))
+
+
+def test_a_turn_reversal_at_top_speed_with_the_side_step_walks_on(tmp_path) -> None:
     # the shipped lateral spacing bound takes the wide step the placement asks for
     result = replay(SEED4_COMMANDS, hold_steps=3)
     assert not result.fell
     assert len(result.steps) == len(SEED4_COMMANDS) + 3
     assert max(abs(s.lateral_velocity) for s in result.steps) < 0.6
-    # with the wide step clipped to 0.70 m the same commands fall, as the trial did
+    # with the wide step clipped to 0.70 m the same commands fall, as the trial did, when
+    # the guard lets the turn reverse in one step (the shipped turn-change bound alone
+    # keeps even the clipped robot walking)
     clipped = dataclasses.replace(ControllerParams(), lateral_bounds=(0.15, 0.70))
-    assert replay(SEED4_COMMANDS, hold_steps=3, params=clipped).fell
+    assert replay(SEED4_COMMANDS, free_turns(tmp_path), hold_steps=3, params=clipped).fell
+    assert not replay(SEED4_COMMANDS, hold_steps=3, params=clipped).fell
+
+
+# seed 51 of `szn bench --robot-model mujoco --invisible --seed 50 --planners decoupled`
+# with the envelope before the lateral stop bound (commit 83a403d's), the commands latched
+# up to its fall at 15.2 s: turns reversed in one step at 0.7 m/s (+0.26 -> -0.26 rad)
+# with the side step at the box's 0.28-0.31 m/s, then held at -0.26 while the side step
+# stops; the measured lateral velocity runs away from the commands and the robot falls
+SEED51_COMMANDS = [
+    (0.4, 0.2071, -0.1), (0.7, 0.0633, -0.1992), (0.7, 0.0394, -0.2835),
+    (0.7, -0.0076, -0.2835), (0.7, 0.1019, -0.2835), (0.7, -0.117, -0.2835),
+    (0.7, 0.0358, -0.2835), (0.7, -0.0443, -0.2835), (0.7, -0.0436, -0.2835),
+    (0.3, -0.26, -0.3835), (-0.0429, 0.0784, -0.3867), (-0.1, -0.11, -0.2867),
+    (0.0, 0.2503, -0.1884), (-0.0184, 0.044, -0.0884), (0.1415, 0.26, -0.0385),
+    (0.5415, -0.13, 0.0615), (0.7, -0.1463, -0.0385), (0.6212, -0.068, -0.016),
+    (0.6162, 0.0179, -0.0241), (0.6434, -0.029, -0.1241), (0.2479, 0.26, -0.0241),
+    (0.6479, 0.008, -0.0718), (0.5796, -0.0251, -0.0218), (0.1796, 0.0733, 0.0782),
+    (-0.043, 0.0174, 0.1621), (0.357, 0.26, 0.2453), (0.7, -0.26, 0.2835),
+    (0.6357, -0.1202, 0.3139), (0.2357, 0.0, 0.2139), (0.6357, -0.26, 0.3139),
+    (0.7, -0.26, 0.2139), (0.7, -0.26, 0.1432), (0.7, -0.26, 0.1835), (0.7, -0.26, 0.0835),
+    (0.3, -0.26, -0.0165), (0.5998, -0.26, 0.0643), (0.6666, -0.26, -0.0357)]
+
+
+def test_a_turn_reversed_in_one_step_at_top_speed_falls_and_the_turn_change_bound_holds_it(
+        tmp_path) -> None:
+    fell = replay(SEED51_COMMANDS, free_turns(tmp_path), hold_steps=3)
+    assert fell.fell and 14.0 < fell.fall_time < 15.5
+    # the guard holds each turn within 0.26 rad of the one before (a reversal passes
+    # through a straight step): the same list walks on
+    held = replay(SEED51_COMMANDS, hold_steps=3)
+    assert not held.fell and len(held.steps) == len(SEED51_COMMANDS) + 3
+    turns = [s.command[1] for s in held.steps]
+    assert max(abs(b - a) for a, b in zip(turns, turns[1:])) <= 0.26 + 1e-9
+    assert max(abs(s.lateral_velocity) for s in held.steps) < 0.6

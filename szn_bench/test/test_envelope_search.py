@@ -271,7 +271,7 @@ def test_a_turn_whose_corners_cannot_side_step_is_lowered_before_the_speed(
 
 def test_caps_bound_the_search_and_are_written_into_its_source(monkeypatch) -> None:
     robot = _FakeRobot()
-    caps = es.Caps.parse(['speed=0.5', 'turn=0.2', 'speed_change=0.15'])
+    caps = es.Caps.parse(['speed=0.5', 'turn=0.2', 'speed_change=0.15', 'turn_change=0.25'])
     search = es.Search(caps=caps)
 
     def run(case):
@@ -286,7 +286,15 @@ def test_caps_bound_the_search_and_are_written_into_its_source(monkeypatch) -> N
     assert b['v_straight'] == 1.2                       # what it walks straight, measured
     assert max(abs(c.heading_change) for c, _ in search.rows.values()) <= 0.2
     assert caps.describe() == ('--envelope-cap speed=0.5 --envelope-cap turn=0.2 '
-                               '--envelope-cap speed_change=0.15')
+                               '--envelope-cap speed_change=0.15 '
+                               '--envelope-cap turn_change=0.25')
+    # no row walks the turn's change: the file carries the cap, never below the turn bound
+    env = search.envelope(b, 'capped', 'szn walk-test ' + caps.describe())
+    assert env.heading_change == 0.2 and env.heading_change_change == 0.25
+    search.caps = es.Caps.parse(['turn_change=0.1'])
+    assert search.envelope(b, 'low', '').heading_change_change == 0.2
+    search.caps = es.Caps()
+    assert search.envelope(b, 'free', '').heading_change_change == float('inf')
     assert es.Caps().describe() == ''
     for bad, why in (('speed', 'NAME=VALUE'), ('top=1', 'NAME=VALUE'),
                      ('turn=fast', 'not a number'), ('speed=-1', 'positive')):

@@ -20,6 +20,7 @@ lateral_stop_change: 0.2
 lateral_slow_speed: 0.4
 lateral_slow_velocity: 0.42526352072620893
 lateral_slow_step: 0.15
+heading_change_change: 0.26
 measured:
   steps_per_row: 30
   criteria: 'every robot target of the walk test (falls == 0, velocity_rms <= 0.05, heading_error_max
@@ -9716,4 +9717,4 @@ measured:
       - 0.2802
 source: szn walk-test --envelope szn_description/config/robot_envelope.yaml --envelope-steps 30 --envelope-cap
   speed=0.7 --envelope-cap turn=0.26 --envelope-cap speed_change=0.4 --envelope-cap side=0.1 --envelope-cap
-  side_change=0.1 --envelope-resume szn_description/config/robot_envelope.yaml
+  side_change=0.1 --envelope-cap turn_change=0.26 --envelope-resume szn_description/config/robot_envelope.yaml

@@ -9,7 +9,10 @@ touchdown u_f, the speed change |v_{q+1} - v_q| and heading change |dtheta| per 
 side step's lateral velocity |vl| beyond the periodic sway, its step |dy| = k |vl_q +
 vl_{q+1}| and its change |vl_{q+1} - vl_q| per step; |vl| may fall toward rest faster than
 it rises or reverses (``lateral_stop_change``, :func:`change_window`: a biped stops its
-sideways motion in fewer steps than it builds it up). The side step may be wider when the
+sideways motion in fewer steps than it builds it up). The heading change itself may
+change by at most ``heading_change_change`` from one step to the next (a turn reversed at
+the top speed while side-stepping tips the MuJoCo robot over: a turn to the other side
+passes through a straight step). The side step may be wider when the
 robot walks slowly (a box is too coarse: at the top speed with turns it side-steps less
 than standing): up to ``lateral_slow_velocity`` (step ``lateral_slow_step``) at speeds
 |v| <= ``lateral_slow_speed``, falling linearly in |v| to ``lateral_velocity``
@@ -40,10 +43,11 @@ PAIRS = ('sagittal_velocity', 'sagittal_step', 'sagittal_foot')
 # bounds on magnitudes: >= 0; the change bounds may be .inf (no bound, as in the paper)
 MAGNITUDES = ('velocity_change', 'heading_change', 'lateral_velocity', 'lateral_step',
               'lateral_velocity_change', 'lateral_stop_change', 'lateral_slow_speed',
-              'lateral_slow_velocity', 'lateral_slow_step')
-OPTIONAL = ('lateral_stop_change', 'lateral_slow_speed', 'lateral_slow_velocity',
-            'lateral_slow_step', 'measured', 'source')
-UNBOUNDED_OK = ('velocity_change', 'lateral_velocity_change')
+              'lateral_slow_velocity', 'lateral_slow_step', 'heading_change_change')
+OPTIONAL = ('lateral_stop_change', 'heading_change_change', 'lateral_slow_speed',
+            'lateral_slow_velocity', 'lateral_slow_step', 'measured', 'source')
+UNBOUNDED_OK = ('velocity_change', 'lateral_velocity_change',
+                'heading_change_change')
 
 
 @dataclass(frozen=True)
@@ -68,6 +72,9 @@ class RobotEnvelope:
     lateral_slow_speed: float = 0.0            # |v| up to which it holds [m/s]
     lateral_slow_velocity: float = 0.0         # |vl| bound there [m/s]
     lateral_slow_step: float = 0.0             # |dy| bound there [m]
+    # |dtheta_{q+1} - dtheta_q| per step [rad] (.inf: none; at least heading_change, so
+    # that the braking branch's straight stop may follow any turn)
+    heading_change_change: float = math.inf
     # the walk-test rows behind it: condition, commands, metrics, pass
     measured: dict = field(default_factory=dict, compare=False, hash=False)
     source: str = ''                           # the command that produced it
@@ -97,6 +104,13 @@ class RobotEnvelope:
         return max(self.lateral_stop_change, self.lateral_velocity_change)
 
     @property
+    def turn_change_bound(self) -> float:
+        """How far the heading change may move from one step to the next [rad]: from one
+        turn bound to the other (2 ``heading_change``) unless ``heading_change_change``
+        is lower."""
+        return min(self.heading_change_change, 2.0 * self.heading_change)
+
+    @property
     def top_speed(self) -> float:
         """max |v| of the speed range [m/s]."""
         return max(abs(self.sagittal_velocity[0]), abs(self.sagittal_velocity[1]))
@@ -118,13 +132,14 @@ class RobotEnvelope:
 
     def clamp(self, sagittal_velocity: float, heading_change: float,
               lateral_velocity: float, last_sagittal: float | None = None,
-              last_lateral: float | None = None) -> tuple[tuple[float, float, float],
-                                                          list[str]]:
+              last_lateral: float | None = None, last_heading: float | None = None
+              ) -> tuple[tuple[float, float, float], list[str]]:
         """A step command held to the envelope: ((v, dtheta, vl), what was clamped).
 
-        The speed change and lateral-velocity change are taken against the last latched
-        command (``last_*``; None: none yet, only the absolute bounds apply). Non-finite
-        values are the caller's to refuse: they raise ValueError here."""
+        The speed change, lateral-velocity change and heading change's change are taken
+        against the last latched command (``last_*``; None: none yet, only the absolute
+        bounds apply). Non-finite values are the caller's to refuse: they raise
+        ValueError here."""
         values = (sagittal_velocity, heading_change, lateral_velocity)
         if not all(math.isfinite(v) for v in values):
             raise ValueError(f'step command is not finite: {values}')
@@ -138,6 +153,11 @@ class RobotEnvelope:
             v = min(max(v, self.sagittal_velocity[0]), self.sagittal_velocity[1])
         dtheta = _clip(heading_change, -self.heading_change, self.heading_change, 'dtheta',
                        notes)
+        turn = self.turn_change_bound
+        if last_heading is not None and turn < 2.0 * self.heading_change:
+            dtheta = _clip(dtheta, last_heading - turn, last_heading + turn,
+                           'dtheta change', notes)
+            dtheta = min(max(dtheta, -self.heading_change), self.heading_change)
         # the side step's bound at the speed this step ends with (held above)
         vb = self.lateral_bounds(v)[0]
         vl = _clip(lateral_velocity, -vb, vb, 'vl', notes)
@@ -153,6 +173,8 @@ class RobotEnvelope:
         out = asdict(self)
         for name in PAIRS:
             out[name] = [float(x) for x in out[name]]
+        if math.isinf(self.heading_change_change):
+            del out['heading_change_change']        # optional: absent is no bound
         return out
 
     def save(self, path: str | Path) -> Path:
@@ -288,6 +310,10 @@ def _validate(env: RobotEnvelope) -> None:
         if env.lateral_slow_step < env.lateral_step:
             raise ValueError(f'field lateral_slow_step ({env.lateral_slow_step}) must be at '
                              f'least lateral_step ({env.lateral_step})')
+    if env.heading_change_change < env.heading_change:
+        raise ValueError(f'field heading_change_change ({env.heading_change_change}) must be '
+                         f'at least heading_change ({env.heading_change}): the braking '
+                         'branch walks straight after any turn')
     if not isinstance(env.measured, dict):
         raise ValueError('field measured must be a mapping')
     if not isinstance(env.source, str):

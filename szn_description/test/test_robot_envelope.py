@@ -172,3 +172,24 @@ def test_the_side_step_stops_faster_than_it_starts_or_reverses(tmp_path) -> None
     assert RobotEnvelope.from_dict(doc).lateral_stop_bound == 0.1
     with pytest.raises(ValueError, match='lateral_stop_change'):
         RobotEnvelope.from_dict({**doc, 'lateral_stop_change': -0.2})
+
+
+def test_the_heading_change_changes_by_at_most_its_bound_and_is_optional(tmp_path) -> None:
+    turn = ENV.heading_change
+    slow = dataclasses.replace(ENV, name='slow_turns', heading_change_change=turn)
+    assert slow.turn_change_bound == turn and ENV.turn_change_bound == 2 * turn
+    # the guard's clamp: a reversal passes through a straight step, a smaller change is
+    # let through, and without a latched command only the turn bound applies
+    (_, dtheta, _), notes = slow.clamp(0.0, -turn, 0.0, last_heading=turn)
+    assert dtheta == pytest.approx(0.0) and notes == [f'dtheta change {-turn:.3f} -> 0.000']
+    assert slow.clamp(0.0, 0.1 - turn, 0.0, last_heading=0.1)[1] == []
+    assert slow.clamp(0.0, -turn, 0.0)[1] == []
+    assert ENV.clamp(0.0, -turn, 0.0, last_heading=turn)[1] == []
+    # optional in files (absent: no bound, and not written), and checked
+    assert RobotEnvelope.load(slow.save(tmp_path / 'slow.yaml')) == slow
+    assert 'heading_change_change' not in ENV.to_dict()
+    doc = slow.to_dict()
+    with pytest.raises(ValueError, match='heading_change_change.*at least heading_change'):
+        RobotEnvelope.from_dict({**doc, 'heading_change_change': turn / 2})
+    with pytest.raises(ValueError, match='heading_change_change'):
+        RobotEnvelope.from_dict({**doc, 'heading_change_change': 'fast'})

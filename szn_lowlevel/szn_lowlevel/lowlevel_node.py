@@ -91,7 +91,8 @@ def hold_to_envelope(envelope: RobotEnvelope, desired: StepCommand,
     command ``latched`` for the current step; returns it and what was clamped."""
     (v, dtheta, vl), notes = envelope.clamp(
         desired.sagittal_velocity, desired.heading_change, desired.lateral_velocity,
-        last_sagittal=latched.sagittal_velocity, last_lateral=latched.lateral_velocity)
+        last_sagittal=latched.sagittal_velocity, last_lateral=latched.lateral_velocity,
+        last_heading=latched.heading_change)
     return StepCommand(v, dtheta, vl), notes
 
 

@@ -46,6 +46,9 @@ class LipParams:
     dx_bounds: tuple[float, float] = (-0.2, 0.2)         # Delta x_loc [m] (paper table)
     foot_bounds: tuple[float, float] = (-0.1, 0.4)       # u_f [m]
     heading_change_bound: float = _math.radians(15.0)    # |u_dtheta| [rad]
+    # |u_dtheta_{q+1} - u_dtheta_q| [rad] (RobotEnvelope.heading_change_change; inf: none,
+    # else at least heading_change_bound, so that a straight stop may follow any turn)
+    turn_change_bound: float = _math.inf
     # |v_{q+1} - v_q| [m/s]: not in the paper's table (inf); a low level walk-tested only
     # within some speed change per step sets it
     velocity_change_bound: float = _math.inf
@@ -74,6 +77,10 @@ class LipParams:
             lo, hi = getattr(self, name)
             if not (_math.isfinite(lo) and _math.isfinite(hi) and lo <= hi):
                 raise ValueError(f'LipParams.{name} must be a finite (low, high) pair')
+        if self.turn_change_bound < self.heading_change_bound:
+            raise ValueError('LipParams.turn_change_bound must be at least '
+                             'heading_change_bound (the braking branch walks straight after '
+                             f'any turn), not {self.turn_change_bound}')
         for name in ('heading_change_bound', 'velocity_change_bound',
                      'lateral_velocity_bound', 'lateral_step_bound',
                      'lateral_velocity_change_bound', 'lateral_stop_change_bound',
@@ -91,6 +98,9 @@ class LipParams:
                    dx_bounds=tuple(envelope.sagittal_step),
                    foot_bounds=tuple(envelope.sagittal_foot),
                    heading_change_bound=envelope.heading_change,
+                   turn_change_bound=(envelope.turn_change_bound
+                                      if envelope.turn_change_bound
+                                      < 2.0 * envelope.heading_change else _math.inf),
                    velocity_change_bound=envelope.velocity_change,
                    lateral_velocity_bound=envelope.lateral_velocity,
                    lateral_step_bound=envelope.lateral_step,
@@ -112,6 +122,7 @@ class LipParams:
             sagittal_velocity=self.v_bounds, sagittal_step=self.dx_bounds,
             sagittal_foot=self.foot_bounds, velocity_change=self.velocity_change_bound,
             heading_change=self.heading_change_bound,
+            heading_change_change=self.turn_change_bound,
             lateral_velocity=self.lateral_velocity_bound if self.lateral else 0.0,
             lateral_step=self.lateral_step_bound if self.lateral else 0.0,
             lateral_velocity_change=self.lateral_velocity_change_bound,
@@ -122,14 +133,14 @@ class LipParams:
 
     def hold_command(self, sagittal_velocity: float, heading_change: float,
                      lateral_velocity: float, last_sagittal: float | None,
-                     last_lateral: float | None) -> tuple[tuple[float, float, float],
-                                                          list[str]]:
+                     last_lateral: float | None, last_heading: float | None = None
+                     ) -> tuple[tuple[float, float, float], list[str]]:
         """A step command held to the robot envelope exactly as the low level's guard
         holds it (:meth:`RobotEnvelope.clamp`, the same function, bounds and reference:
         the command latched for the step before): ((v, dtheta, vl), what was clamped)."""
         return self.robot_envelope.clamp(sagittal_velocity, heading_change, lateral_velocity,
                                          last_sagittal=last_sagittal,
-                                         last_lateral=last_lateral)
+                                         last_lateral=last_lateral, last_heading=last_heading)
 
     # cached: the LIP map runs thousands of times a solve on plain floats
     @cached_property
@@ -152,6 +163,20 @@ class LipParams:
         """How far |vl| may fall toward rest in one step [m/s] (never less than the change
         bound; :func:`szn_description.robot_envelope.change_window`)."""
         return max(self.lateral_stop_change_bound, self.lateral_velocity_change_bound)
+
+    @property
+    def turns_bounded(self) -> bool:
+        """Whether the heading change's change per step binds (below a full reversal)."""
+        return self.turn_change_bound < 2.0 * self.heading_change_bound
+
+    def turn_range(self, last: float | None) -> tuple[float, float]:
+        """(lo, hi) of a step's heading change after one of ``last`` [rad] (None: the
+        previous step's is not known, only the bound applies)."""
+        b = self.heading_change_bound
+        if last is None or not self.turns_bounded:
+            return -b, b
+        d = self.turn_change_bound
+        return max(-b, last - d), min(b, last + d)
 
     @property
     def lateral(self) -> bool:
@@ -256,16 +281,19 @@ class FirstStepWindow:
     sagittal: tuple[float, float]
     lateral: tuple[float, float]
     latched: tuple[float, float]        # the latched command's (v, vl)
+    heading: float | None = None        # ... and its heading change [rad] (None: unknown)
 
     @classmethod
     def after(cls, p: 'LipParams', sagittal_velocity: float,
-              lateral_velocity: float) -> 'FirstStepWindow':
-        """The window after a latched command of these velocities [m/s]."""
+              lateral_velocity: float, heading_change: float | None = None
+              ) -> 'FirstStepWindow':
+        """The window after a latched command of these velocities [m/s] and heading
+        change [rad]."""
         dv = p.velocity_change_bound
         return cls((sagittal_velocity - dv, sagittal_velocity + dv),
                    change_window(lateral_velocity, p.lateral_velocity_change_bound,
                                  p.lateral_stop_bound),
-                   (sagittal_velocity, lateral_velocity))
+                   (sagittal_velocity, lateral_velocity), heading_change)
 
 
 def next_velocity_range(v, v_bounds, dv: float, window: tuple[float, float] | None,
@@ -353,9 +381,11 @@ def control_ranges(p: LipParams, v, vl=0.0, xp=None, window: FirstStepWindow | N
 
 
 def clip_step(p: LipParams, control, v: float, vl: float = 0.0,
-              window: FirstStepWindow | None = None) -> np.ndarray:
+              window: FirstStepWindow | None = None, last_turn: float | None = None
+              ) -> np.ndarray:
     """One control (u_f, u_dtheta, u_l) inside the bounds, given the velocities it meets
-    (and ending inside ``window`` when given)."""
+    (and ending inside ``window`` when given) and the heading change of the step before
+    (``last_turn``; default: the window's latched one)."""
     f_lo, f_hi = _axis_range(p, v, p.v_bounds, p.velocity_change_bound, p.dx_bounds,
                              p.foot_bounds, None,
                              window.sagittal if window is not None else None)
@@ -363,8 +393,10 @@ def clip_step(p: LipParams, control, v: float, vl: float = 0.0,
     u_f = min(max(float(control[0]), f_lo), f_hi)
     l_lo, l_hi = _lateral_range(p, vl, next_velocity(p, v, u_f), None, window)
     u_l = float(control[2]) if len(control) > 2 else 0.0
-    bound = p.heading_change_bound
-    return np.array([u_f, min(max(float(control[1]), -bound), bound),
+    if last_turn is None and window is not None:
+        last_turn = window.heading
+    t_lo, t_hi = p.turn_range(last_turn)
+    return np.array([u_f, min(max(float(control[1]), t_lo), t_hi),
                      min(max(u_l, l_lo), l_hi)])
 
 
@@ -375,7 +407,8 @@ def feasible_controls(p: LipParams, U, v0: float, vl0: float = 0.0,
     U = np.array(U, dtype=np.float64)
     v, vl = v0, vl0
     for q in range(len(U)):
-        U[q] = clip_step(p, U[q], v, vl, window if q == 0 else None)
+        U[q] = clip_step(p, U[q], v, vl, window if q == 0 else None,
+                         float(U[q - 1, 1]) if q > 0 else None)
         v, vl = next_velocity(p, v, U[q, 0]), next_velocity(p, vl, U[q, 2])
     return U
 
@@ -403,6 +436,12 @@ def feasible_rollouts(p: LipParams, x0, U, window: FirstStepWindow | None = None
         # the side step's range at the speed the sagittal control ends the step with
         l_lo, l_hi = _lateral_range(p, vl, next_velocity(p, v, U[:, q, 0]), np, first)
         U[:, q, 1] = np.clip(U[:, q, 1], -bound, bound)
+        if p.turns_bounded:
+            last = U[:, q - 1, 1] if q > 0 else \
+                (window.heading if window is not None else None)
+            if last is not None:
+                U[:, q, 1] = np.clip(U[:, q, 1], np.maximum(last - p.turn_change_bound, -bound),
+                                     np.minimum(last + p.turn_change_bound, bound))
         U[:, q, 2] = np.minimum(np.maximum(U[:, q, 2], l_lo), l_hi)
         X[:, q + 1] = np.stack(step(p, X[:, q].T, U[:, q].T, math=np), 1)
     return U, X
@@ -432,7 +471,8 @@ def toward_goal_controls(p: LipParams, x0, goal, horizon: int, v_desired: float 
         x, y, v, theta, vl = state
         bearing = _math.atan2(goal[1] - y, goal[0] - x)
         U[q] = clip_step(p, (foot_for_velocity(p, v, min(v + accel, v_desired)),
-                             wrap(bearing - theta), foot_for_velocity(p, vl, 0.0)), v, vl)
+                             wrap(bearing - theta), foot_for_velocity(p, vl, 0.0)), v, vl,
+                         last_turn=float(U[q - 1, 1]) if q > 0 else None)
         state = np.array(step(p, state, U[q]))
     return U
 
@@ -471,6 +511,11 @@ def kinematic_violation(p: LipParams, states, controls,
                                          p.lateral_velocity_change_bound, window.lateral,
                                          stop=p.lateral_stop_bound)
             dvl = np.r_[lo - vl[1], vl[1] - hi, dvl[1:]]
+    if p.turns_bounded and len(controls):
+        turns = np.abs(np.diff(u_dth))
+        if window is not None and window.heading is not None:
+            turns = np.r_[abs(u_dth[0] - window.heading), turns]
+        viol.append(turns - p.turn_change_bound)
     viol += [dv, dvl]
     return float(max(0.0, max(np.max(x, initial=0.0) for x in viol)))
 

@@ -145,7 +145,8 @@ class StepLoop:
         lip = self.planner.cfg.lip
         # the guard holds the outgoing command's speed changes against the latched one,
         # whatever the robot reached: the plan keeps inside them (issue 24 item 5)
-        window = FirstStepWindow.after(lip, sent.sagittal_velocity, sent.lateral_velocity)
+        window = FirstStepWindow.after(lip, sent.sagittal_velocity, sent.lateral_velocity,
+                                       sent.heading_change)
         now = td.state
         if not now.is_finite():
             return now, td.step_index + 1, other(td.stance), window
@@ -225,9 +226,10 @@ class StepLoop:
         if window is not None:
             # planned inside the window of the latched command, so the guard's own clamp
             # changes it by rounding at most; sent clamped, the guard has nothing to hold
-            (v, turn, vl), notes = self.planner.cfg.lip.hold_command(v, turn, vl,
-                                                                     *window.latched)
-            moved = abs(v - plan.next_velocity) + abs(vl - plan.next_lateral_velocity)
+            (v, turn, vl), notes = self.planner.cfg.lip.hold_command(
+                v, turn, vl, *window.latched, last_heading=window.heading)
+            moved = abs(v - plan.next_velocity) + abs(vl - plan.next_lateral_velocity) + \
+                abs(turn - plan.heading_change)
             if notes and moved > GUARD_ROUNDING:
                 plan.message = (plan.message + '; ' if plan.message else '') + \
                     "command held to the guard's bounds: " + ', '.join(notes)

@@ -22,10 +22,11 @@ ENVELOPE = resolve('envelope')
 
 def _guard(command, latched) -> list[str]:
     """What the lowlevel_controller's guard would clamp of ``command`` while ``latched``
-    (v, vl) is the current step's command."""
+    (v, vl, dtheta) is the current step's command."""
     _, notes = ENVELOPE.clamp(command.sagittal_velocity, command.heading_change,
                               command.lateral_velocity, last_sagittal=latched[0],
-                              last_lateral=latched[1])
+                              last_lateral=latched[1],
+                              last_heading=latched[2] if len(latched) > 2 else None)
     return notes
 
 
@@ -206,3 +207,40 @@ def test_the_side_step_stops_as_fast_as_the_guard_lets_it_and_reverses_no_faster
     X = rollout(lip, np.array([0.0, 0.0, 0.0, 0.0, 0.2]), U)
     assert kinematic_violation(lip, X, U) == pytest.approx(0.1)
     assert kinematic_violation(slower, X, U) == pytest.approx(0.2)      # 0.3 against 0.1
+
+
+@pytest.mark.parametrize('mode', ['decoupled', 'dcbf'])
+def test_a_turn_reverses_through_a_straight_step_never_in_one(mode) -> None:
+    """The shipped envelope's heading_change_change (0.26 rad, its turn bound): a plan
+    after a latched left turn that wants the goal behind it on the right turns right
+    only once it has passed through a straight step, every step of it inside the
+    bound, and the guard passes its first step as it is."""
+    assert ENVELOPE.heading_change_change == pytest.approx(ENVELOPE.heading_change)
+    values = {'mode': mode, 'robot': 'envelope', 'time_budget': 10.0}
+    planner = pipeline.load_planner(values)
+    lip: LipParams = planner.cfg.lip
+    d = lip.turn_change_bound
+    assert lip.turns_bounded and d == pytest.approx(0.26)
+    left = lip.heading_change_bound
+    window = FirstStepWindow.after(lip, 0.7, 0.0, left)
+    ego = EgoState(0.0, 0.0, 0.7, 0.0, 0.0)
+    plan = planner.solve(ego, (-1.0, -3.0), Pedestrians.empty(), window=window)
+    turns = plan.controls[:, 1]
+    assert turns[0] >= left - d - 1e-6 and turns[0] < left - 0.05      # toward the goal
+    assert np.all(np.abs(np.diff(turns)) <= d + 1e-6), turns
+    assert turns.min() < -0.1                   # and it does turn right, later
+    assert ENVELOPE.clamp(plan.next_velocity, plan.heading_change,
+                          plan.next_lateral_velocity, last_sagittal=0.7, last_lateral=0.0,
+                          last_heading=left)[1] == []
+    # a one-step reversal is refused by every holder of the bound
+    U = np.array([[foot_for_velocity(lip, 0.7, 0.7), -left, 0.0]])
+    X = rollout(lip, ego.as_array(), U)
+    assert kinematic_violation(lip, X, U, window) == pytest.approx(2 * left - d)
+    assert kinematic_violation(lip, X, U) < 1e-9           # no latched turn: none known
+    assert clip_step(lip, U[0], 0.7, 0.0, window)[1] == pytest.approx(left - d)
+    assert clip_step(lip, U[0], 0.7, 0.0, last_turn=-left)[1] == pytest.approx(-left)
+    U2, _ = feasible_rollouts(lip, ego.as_array(), np.array([[U[0], U[0]]]), window)
+    assert U2[0, :, 1] == pytest.approx([left - d, -left])
+    (_, dtheta, _), notes = ENVELOPE.clamp(0.7, -left, 0.0, last_sagittal=0.7,
+                                           last_lateral=0.0, last_heading=left)
+    assert dtheta == pytest.approx(left - d) and notes == ['dtheta change -0.260 -> 0.000']

@@ -88,6 +88,11 @@ class Caps:
     side: float = float('inf')            # side step per step at the box's corners [m]
     side_change: float = float('inf')     # lateral velocity change per step [m/s]
     side_stop: float = float('inf')       # lateral velocity change toward rest [m/s]
+    # the heading change's change per step [rad]: no row walks it; the file carries it as
+    # its heading_change_change (at least the turn bound found). Turns reversed in one
+    # step at v_max while side-stepping felled the MuJoCo robot in 3 of 100 invisible-crowd
+    # trials, and each of the three walks without a fall at 0.26 (docs/results.md)
+    turn_change: float = float('inf')
 
     @classmethod
     def parse(cls, items: list[str]) -> 'Caps':
@@ -438,6 +443,7 @@ class Search:
             lateral_step=float(2 * k * bounds['vl']),
             lateral_velocity_change=float(bounds['dvl']),
             lateral_stop_change=float(bounds.get('stop', bounds['dvl'])),
+            heading_change_change=max(float(self.caps.turn_change), float(bounds['turn'])),
             lateral_slow_speed=SLOW_SPEED if wider else 0.0,
             lateral_slow_velocity=float(slow / (2 * k)) if wider else 0.0,
             lateral_slow_step=float(slow) if wider else 0.0,

@@ -75,7 +75,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--envelope-cap', action='append', default=[], metavar='NAME=VALUE',
                         help='an upper end for the search (speed [m/s], turn [rad per step], '
                         'speed_change [m/s per step], side [m per step], side_change '
-                        '[m/s per step], side_stop [m/s per step toward rest]; repeatable): '
+                        '[m/s per step], side_stop [m/s per step toward rest], turn_change '
+                        '[rad per step: the heading change\'s change, no row walks it]; '
+                        'repeatable): '
                         'the rows test each bound and its corners, not every combination a '
                         'planner sends, so cap a file at what the MuJoCo benchmark walks '
                         'without a fall')

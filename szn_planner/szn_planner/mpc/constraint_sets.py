@@ -37,9 +37,10 @@ Block = tuple[np.ndarray, np.ndarray, np.ndarray]    # (rows over z, lower, uppe
 class DynamicsRows:
     """x_{q+1} = Phi(x_q, u_q) linearised at the rollout (equalities, no slack), and the
     bounds that are linear in (v, u): sagittal and lateral step length, the speed
-    changes per step, and the side step's bound falling with the speed (|vl| + slope |v|
-    <= its value at the top speed, four rows; none for a box). Box bounds on single
-    variables are the QP's variable bounds."""
+    changes per step, the side step's bound falling with the speed (|vl| + slope |v|
+    <= its value at the top speed, four rows; none for a box) and the heading change's
+    change per step (the first step's against the latched command's, when known). Box
+    bounds on single variables are the QP's variable bounds."""
 
     def __init__(self, cfg: MpcConfig, layout: ProblemLayout) -> None:
         self.cfg, self.lo = cfg, layout
@@ -52,7 +53,7 @@ class DynamicsRows:
         wT = lip.omega * lip.step_duration
         ch, sh = math.cosh(wT), math.sinh(wT)
         a_v, b_u = sh / lip.omega, 1.0 - ch
-        per = NX + 8
+        per = NX + 9
         A = np.zeros((per * N, L.n_z))
         lo, hi = np.full(per * N, -np.inf), np.full(per * N, np.inf)
         db = lip.lateral_peak_bounds[1]
@@ -109,6 +110,17 @@ class DynamicsRows:
                 A[k, L.ix(q + 1, 4)] = s_l
                 A[k, L.ix(q + 1, 2)] = s_v * slope
                 hi[k] = reach - (s_l * X[q + 1, 4] + s_v * slope * X[q + 1, 2])
+            # |u_dtheta_q - u_dtheta_{q-1}| (inf: a row that never binds)
+            if lip.turns_bounded:
+                k, d = r + NX + 8, lip.turn_change_bound
+                A[k, L.iu(q, 1)] = 1.0
+                if q > 0:
+                    A[k, L.iu(q - 1, 1)] = -1.0
+                    last = U[q - 1, 1]
+                else:
+                    last = None if window is None else window.heading
+                if last is not None:
+                    lo[k], hi[k] = last - d - U[q, 1], last + d - U[q, 1]
         keep = np.isfinite(lo) | np.isfinite(hi)
         if not lip.lateral:
             # vl is held at 0 by its box and the dynamics: lateral step and speed-change
