@@ -98,9 +98,7 @@ class LipParams:
                    dx_bounds=tuple(envelope.sagittal_step),
                    foot_bounds=tuple(envelope.sagittal_foot),
                    heading_change_bound=envelope.heading_change,
-                   turn_change_bound=(envelope.turn_change_bound
-                                      if envelope.turn_change_bound
-                                      < 2.0 * envelope.heading_change else _math.inf),
+                   turn_change_bound=envelope.heading_change_change,
                    velocity_change_bound=envelope.velocity_change,
                    lateral_velocity_bound=envelope.lateral_velocity,
                    lateral_step_bound=envelope.lateral_step,
@@ -169,14 +167,16 @@ class LipParams:
         """Whether the heading change's change per step binds (below a full reversal)."""
         return self.turn_change_bound < 2.0 * self.heading_change_bound
 
-    def turn_range(self, last: float | None) -> tuple[float, float]:
+    def turn_range(self, last, xp=None):
         """(lo, hi) of a step's heading change after one of ``last`` [rad] (None: the
-        previous step's is not known, only the bound applies)."""
+        previous step's is not known, only the bound applies). On floats, or on arrays
+        with ``xp`` = numpy."""
         b = self.heading_change_bound
         if last is None or not self.turns_bounded:
             return -b, b
+        mx, mn = (max, min) if xp is None else (xp.maximum, xp.minimum)
         d = self.turn_change_bound
-        return max(-b, last - d), min(b, last + d)
+        return mx(-b, last - d), mn(b, last + d)
 
     @property
     def lateral(self) -> bool:
@@ -422,7 +422,6 @@ def feasible_rollouts(p: LipParams, x0, U, window: FirstStepWindow | None = None
     C, N = U.shape[:2]
     X = np.empty((C, N + 1, NX))
     X[:, 0] = x0
-    bound = p.heading_change_bound
     for q in range(N):
         v, vl = X[:, q, 2], X[:, q, 4]
         first = window if q == 0 else None
@@ -435,13 +434,9 @@ def feasible_rollouts(p: LipParams, x0, U, window: FirstStepWindow | None = None
         U[:, q, 0] = np.minimum(np.maximum(U[:, q, 0], f_lo), f_hi)
         # the side step's range at the speed the sagittal control ends the step with
         l_lo, l_hi = _lateral_range(p, vl, next_velocity(p, v, U[:, q, 0]), np, first)
-        U[:, q, 1] = np.clip(U[:, q, 1], -bound, bound)
-        if p.turns_bounded:
-            last = U[:, q - 1, 1] if q > 0 else \
-                (window.heading if window is not None else None)
-            if last is not None:
-                U[:, q, 1] = np.clip(U[:, q, 1], np.maximum(last - p.turn_change_bound, -bound),
-                                     np.minimum(last + p.turn_change_bound, bound))
+        last = U[:, q - 1, 1] if q > 0 else (window.heading if window is not None else None)
+        t_lo, t_hi = p.turn_range(last, np)
+        U[:, q, 1] = np.minimum(np.maximum(U[:, q, 1], t_lo), t_hi)
         U[:, q, 2] = np.minimum(np.maximum(U[:, q, 2], l_lo), l_hi)
         X[:, q + 1] = np.stack(step(p, X[:, q].T, U[:, q].T, math=np), 1)
     return U, X
