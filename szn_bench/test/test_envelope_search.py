@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from szn_bench.walking import envelope_search as es
+from szn_bench.walking import envelope_search as es, envelope_walks
 from szn_bench.walking.envelope_rows import _inside
 from szn_bench.walking.envelope_search import Case, HOLD, JUMP_AT, evaluate
 from szn_bench.walking.walk_test import SETTLE_STEPS, simulate
@@ -38,13 +38,14 @@ def test_shipped_envelope_was_measured() -> None:
     k = 0.5 * env.lateral_step / env.lateral_velocity
     bounds = {'v': env.sagittal_velocity, 'dv': env.velocity_change, 'turn': turn,
               'side': env.lateral_step, 'dvl': env.lateral_velocity_change,
-              'slow_side': env.lateral_slow_step, 'stop': env.lateral_stop_change}
+              'slow_side': env.lateral_slow_step, 'stop': env.lateral_stop_change,
+              'turn_change': env.heading_change_change}
     inside = 0
     for r in rows:
         c = r['command']
         case = Case(r['condition'], r['kind'], c['v'], c['dtheta'], c['side_step'],
                     c.get('v_other'), c.get('side_step_other'),
-                    stop_change=c.get('stop_change'))
+                    stop_change=c.get('stop_change'), heading_other=c.get('dtheta_other'))
         if _inside(case, bounds):
             inside += 1
             assert r['pass'], r['condition']
@@ -79,6 +80,60 @@ def test_the_shipped_lateral_stop_was_measured_from_every_corner() -> None:
     vl = env.lateral_slow_velocity
     stop = search.case('lateral_stop', 0.0, 0.0, env.lateral_slow_step, stop=(lip, D)).stop
     assert len(stop) == math.ceil(vl / D - 1e-9) < math.ceil(vl / env.lateral_velocity_change)
+
+
+def test_a_turn_jump_is_judged_on_the_touchdowns_after_it_like_every_jump() -> None:
+    # the turn moves from 0.26 to 0.0 rad per step at JUMP_AT and back HOLD steps later
+    search = es.Search(steps=JUMP_AT + HOLD + 2)
+    case = search.case('turn_change', 0.4, 0.0, 0.1, dtheta_other=0.26)
+    assert case.name == 'v+0.40_turn+0.00_from+0.26_side+0.10' and case.jumps
+    dtheta = [case.command(k).heading_change for k in range(JUMP_AT + HOLD + 1)]
+    assert dtheta[0] == 0.0 and dtheta[JUMP_AT - 1] == 0.26
+    assert dtheta[JUMP_AT] == 0.0 and dtheta[JUMP_AT + HOLD] == 0.26
+    assert case.describe()['dtheta_other'] == 0.26
+    rec = simulate(case.name, case.command, case.steps)
+    row = evaluate(case, rec)
+    # before, the walk test's record saw no change after the start and left these NaN
+    assert np.isfinite(row['metrics']['jump_velocity_rms'])
+    assert np.isfinite(row['metrics']['jump_lateral_error_rms'])
+    assert row['pass'], row['failed']
+    from szn_bench.walking.envelope_rows import _with_heading_jumps
+    changed = _with_heading_jumps(rec).changed
+    cmds = rec.heading_change_cmd
+    for i in range(1, len(cmds)):
+        if cmds[i] != cmds[i - 1] and cmds[i - 1] != 0.0:
+            assert changed[i] == 0                      # a turn jump restarts the count
+    start = next(i for i, x in enumerate(cmds) if x != 0.0)
+    assert changed[start] == rec.changed[start] > 0     # the turn's start does not
+    bounds = {'v': (0.0, 1.0), 'dv': 0.2, 'turn': 0.26, 'side': 0.1, 'dvl': 0.3}
+    assert _inside(case, {**bounds, 'turn_change': 0.26})
+    assert not _inside(case, {**bounds, 'turn_change': 0.2})
+    assert not _inside(case, {**bounds, 'turn': 0.2})
+
+
+def test_the_shipped_turn_change_was_measured_at_the_side_steps_corners() -> None:
+    # the turn jumped from the heading bound by the shipped heading_change_change in one
+    # step and back, at the top speed with the side step and at 0.4 m/s with the slow
+    # side step, both ways, and passed; the next rung up missed somewhere (or there is
+    # none: a full reversal, or the file's cap)
+    env = resolve('envelope')
+    turn, change = env.heading_change, env.heading_change_change
+    assert turn <= change <= 2 * turn
+    rows = [r for r in env.measured['rows'] if r['kind'] == 'turn_change']
+    jump = {round(r['command']['dtheta_other'] - r['command']['dtheta'], 4): [] for r in rows}
+    for r in rows:
+        jump[round(r['command']['dtheta_other'] - r['command']['dtheta'], 4)].append(r)
+    at = jump[round(change, 4)]
+    v_hi, side, slow = env.sagittal_velocity[1], env.lateral_step, env.lateral_slow_step
+    corners = {(r['command']['v'], round(r['command']['side_step'], 4)) for r in at}
+    assert corners == {(v_hi, round(side, 4)), (v_hi, round(-side, 4)),
+                       (es.SLOW_SPEED, round(slow, 4)), (es.SLOW_SPEED, round(-slow, 4))}
+    assert all(r['pass'] and r['command']['dtheta_other'] == turn for r in at)
+    above = [x for x in jump if x > change + 1e-9]
+    if '--envelope-cap turn_change=' in env.source:
+        assert not above                      # the cap stopped the ladder
+    elif change < 2 * turn - 1e-9:
+        assert not all(r['pass'] for r in jump[min(above)])
 
 
 def test_envelope_rows_jump_in_one_step_and_are_judged_on_every_step_after() -> None:
@@ -125,6 +180,8 @@ class _FakeRobot:
             turn_ok = False                   # it cannot turn walking backward fast
         if case.stop_change is not None:      # it stops a side step by 0.45 m/s per step
             side_ok &= case.stop_change <= 0.45 + 1e-9
+        if case.heading_other is not None:    # its turn moves by 0.45 rad per step
+            turn_ok &= abs(case.heading_change - case.heading_other) <= 0.45 + 1e-9
         return -0.3 <= case.velocity <= 1.2 and turn_ok and side_ok
 
 
@@ -171,6 +228,14 @@ def test_search_logic_trades_speed_for_turning_and_shrinks_corners(monkeypatch) 
     assert [slow_stop.command(JUMP_AT + j).lateral_velocity for j in range(4)] == \
         pytest.approx([0.2 / (2 * 0.1763) - 0.45, 0.0, 0.0, 0.0], abs=1e-3)
     assert not search.rows['v+0.00_side+0.20_stop0.60'][1]['pass']
+    # the turn jumps from the heading bound at the side step's corners: 0.45 rad per step
+    # passes, 0.5 (from 0.3 to -0.2 rad) misses
+    assert b['turn_change'] == 0.45 and env.heading_change_change == 0.45
+    jumps = {(c.velocity, c.lateral_step, c.heading_other, c.heading_change): r['pass']
+             for c, r in search.rows.values() if c.kind == 'turn_change'}
+    assert {(0.9, 0.1, 0.3, 0.0), (0.9, -0.1, 0.3, -0.15), (0.4, 0.2, 0.3, -0.15),
+            (0.4, -0.2, 0.3, -0.15)} <= set(jumps)
+    assert not jumps[(0.9, 0.1, 0.3, -0.2)]
     # a robot whose side step drops at once above 0.4 m/s keeps the box
     robot2 = _FakeRobot()
     strict = robot2.passes
@@ -204,19 +269,24 @@ def test_an_earlier_searchs_rows_are_reused_not_walked_again(monkeypatch) -> Non
                 walked.append(case.name)
                 search.rows[case.name] = (case, {
                     'condition': case.name, 'kind': case.kind, 'command': case.describe(),
-                    'pass': robot.passes(case), 'lip': {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}})
+                    'pass': robot.passes(case),
+                    'lip': {'dx': [-0.105816741, 0.1], 'u_f': [0.0, 0.198000623]}})
             return search.rows[case.name][1]['pass']
         monkeypatch.setattr(search, 'run', run)
         return search
     first = searcher()
     bounds = first.measure()
-    measured = first.envelope(bounds, 'fake', 'pytest').measured
+    env = first.envelope(bounds, 'fake', 'pytest')
     n = len(walked)
     again = searcher()
-    assert again.preload(measured) == n
+    assert again.preload(env.measured) == n
     assert again.measure() == bounds and len(walked) == n       # nothing walked again
+    # and the same envelope: the LIP ranges come back with every digit, not rounded inward
+    resumed = again.envelope(bounds, 'fake', 'pytest')
+    assert resumed.sagittal_step == env.sagittal_step == (-0.105816741, 0.1)
+    assert resumed.sagittal_foot == env.sagittal_foot == (0.0, 0.198000623)
     with pytest.raises(ValueError, match='steps each'):
-        es.Search(steps=20).preload(measured)
+        es.Search(steps=20).preload(env.measured)
 
 
 def test_a_top_speed_that_cannot_side_step_at_its_corners_gives_way(monkeypatch) -> None:
@@ -288,13 +358,33 @@ def test_caps_bound_the_search_and_are_written_into_its_source(monkeypatch) -> N
     assert caps.describe() == ('--envelope-cap speed=0.5 --envelope-cap turn=0.2 '
                                '--envelope-cap speed_change=0.15 '
                                '--envelope-cap turn_change=0.25')
-    # no row walks the turn's change: the file carries the cap, never below the turn bound
+    # the turn's change climbs from the turn bound to the cap (never below the turn bound)
     env = search.envelope(b, 'capped', 'szn walk-test ' + caps.describe())
     assert env.heading_change == 0.2 and env.heading_change_change == 0.25
-    search.caps = es.Caps.parse(['turn_change=0.1'])
-    assert search.envelope(b, 'low', '').heading_change_change == 0.2
-    search.caps = es.Caps()
-    assert search.envelope(b, 'free', '').heading_change_change == float('inf')
+    assert b['turn_change_walked']
+    turn_rows = [c for c, _ in search.rows.values() if c.kind == 'turn_change']
+    assert max(abs(c.heading_change - c.heading_other) for c in turn_rows) == \
+        pytest.approx(0.25)
+
+    def measured(caps, passes=robot.passes):
+        s = es.Search(caps=caps)
+
+        def run(case):
+            if case.name not in s.rows:
+                s.rows[case.name] = (case, {'pass': passes(case),
+                                            'lip': {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}})
+            return s.rows[case.name][1]['pass']
+        monkeypatch.setattr(s, 'run', run)
+        return s.envelope(s.measure(), 'x', '')
+    low = es.Caps.parse(['speed=0.5', 'turn=0.2', 'turn_change=0.1'])
+    assert measured(low).heading_change_change == 0.2
+    # uncapped, up to a full reversal in one step (2 turn), which this robot walks
+    assert measured(es.Caps.parse(['speed=0.5', 'turn=0.2'])).heading_change_change == 0.4
+    # a robot whose turn cannot change at all still gets the turn bound (the braking
+    # branch's straight stop follows any turn), and the search says its rows missed
+    stiff = measured(es.Caps.parse(['speed=0.5', 'turn=0.2']),
+                     lambda c: c.heading_other is None and robot.passes(c))
+    assert stiff.heading_change_change == 0.2
     assert es.Caps().describe() == ''
     for bad, why in (('speed', 'NAME=VALUE'), ('top=1', 'NAME=VALUE'),
                      ('turn=fast', 'not a number'), ('speed=-1', 'positive')):
@@ -310,7 +400,7 @@ def test_search_on_a_pool_records_the_rows_of_the_serial_search(monkeypatch) -> 
 
         def walk_row(case, on_step=None):
             return {'pass': robot.passes(case), 'lip': {'dx': [0.0, 0.1], 'u_f': [0.0, 0.1]}}
-        monkeypatch.setattr(es, 'walk_row', walk_row)
+        monkeypatch.setattr(envelope_walks, 'walk_row', walk_row)
         order: list = []
         walked: list = []
         search = es.Search(on_row=lambda case, row: order.append(case.name),

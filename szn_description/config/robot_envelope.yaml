@@ -9,7 +9,7 @@ sagittal_step:
 - -0.10581674140108452
 - 0.24690572993586385
 sagittal_foot:
-- -0.1275
+- -0.12745612891918132
 - 0.198000623186571
 velocity_change: 0.4
 heading_change: 0.26
@@ -106,11 +106,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1764
+      - 0.10581674140108453
+      - 0.1763612356684742
       u_f:
-      - -0.002
-      - 0.0882
+      - -0.0020016319756247054
+      - 0.0881806178342371
       dy:
       - 0.0
       - 0.0
@@ -160,11 +160,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.3527
+      - 0.10581674140108453
+      - 0.3527224713369484
       u_f:
-      - -0.002
-      - 0.1764
+      - -0.0020016319756247054
+      - 0.1763612356684742
       dy:
       - 0.0
       - 0.0
@@ -174,7 +174,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.2
+      dv: 0.20000000000000007
       dvl: 0.0
     measured:
       dx:
@@ -214,11 +214,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.388
+      - 0.10581674140108453
+      - 0.38799471847064326
       u_f:
-      - -0.002
-      - 0.194
+      - -0.0020016319756247054
+      - 0.19399735923532166
       dy:
       - 0.0
       - 0.0
@@ -228,7 +228,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.2
+      dv: 0.20000000000000007
       dvl: 0.0
     measured:
       dx:
@@ -263,7 +263,7 @@ measured:
       lateral_error_rms: null
       lateral_error_rms_lip: null
       lateral_step_mean: null
-      saturation_fraction: 0.0734
+      saturation_fraction: 0.0693
     pass: false
     failed:
     - falls
@@ -274,11 +274,11 @@ measured:
     - saturation_fraction
     lip:
       dx:
-      - 0.1058
-      - 0.4233
+      - 0.10581674140108453
+      - 0.4232669656043381
       u_f:
-      - -0.002
-      - 0.2116
+      - -0.0020016319756247054
+      - 0.21163348280216898
       dy:
       - 0.0
       - 0.0
@@ -288,7 +288,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.2
+      dv: 0.20000000000000007
       dvl: 0.0
     measured:
       dx:
@@ -328,11 +328,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.0353
-      - -0.0353
+      - -0.03527224713369484
+      - -0.03527224713369484
       u_f:
-      - -0.0176
-      - -0.0176
+      - -0.01763612356684742
+      - -0.01763612356684742
       dy:
       - 0.0
       - 0.0
@@ -382,11 +382,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.0705
-      - -0.0705
+      - -0.07054449426738968
+      - -0.07054449426738968
       u_f:
-      - -0.0353
-      - -0.0353
+      - -0.03527224713369484
+      - -0.03527224713369484
       dy:
       - 0.0
       - 0.0
@@ -436,11 +436,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0882
+      - -0.10581674140108452
+      - -0.0881806178342371
       u_f:
-      - -0.0529
-      - -0.0166
+      - -0.052908370700542245
+      - -0.016635307579035072
       dy:
       - 0.0
       - 0.0
@@ -450,7 +450,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.1
+      dv: 0.09999999999999998
       dvl: 0.0
     measured:
       dx:
@@ -490,11 +490,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1411
-      - -0.1058
+      - -0.14108898853477936
+      - -0.10581674140108453
       u_f:
-      - -0.0705
-      - 0.002
+      - -0.07054449426738968
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -544,11 +544,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1764
-      - -0.1058
+      - -0.1763612356684742
+      - -0.10581674140108453
       u_f:
-      - -0.0882
-      - 0.002
+      - -0.0881806178342371
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -598,11 +598,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.2116
-      - -0.1058
+      - -0.21163348280216904
+      - -0.10581674140108453
       u_f:
-      - -0.1058
-      - 0.002
+      - -0.10581674140108449
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -652,11 +652,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.2822
-      - -0.1058
+      - -0.2821779770695587
+      - -0.10581674140108453
       u_f:
-      - -0.1411
-      - 0.002
+      - -0.14108898853477936
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -666,7 +666,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.2
+      dv: 0.20000000000000007
       dvl: 0.0
     measured:
       dx:
@@ -707,11 +707,11 @@ measured:
     - heading_error_max
     lip:
       dx:
-      - -0.3527
-      - -0.1058
+      - -0.3527224713369484
+      - -0.10581674140108453
       u_f:
-      - -0.1764
-      - 0.002
+      - -0.1763612356684742
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -721,7 +721,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.2
+      dv: 0.20000000000000007
       dvl: 0.0
     measured:
       dx:
@@ -761,11 +761,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0
       - 0.0
@@ -815,11 +815,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0
       - 0.0
@@ -869,11 +869,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0
       - 0.0
@@ -923,11 +923,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0
       - 0.0
@@ -977,11 +977,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0
       - 0.0
@@ -1031,11 +1031,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0
       - 0.0
@@ -1085,11 +1085,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0
       - 0.0
@@ -1139,11 +1139,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0
       - 0.0
@@ -1301,20 +1301,20 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
-      - 0.05
-      - 0.05
+      - 0.05000000000000001
+      - 0.05000000000000001
       v:
       - 0.2
       - 0.4
       vl:
-      - 0.1418
-      - 0.1418
+      - 0.14175450690873634
+      - 0.14175450690873634
       dv: 0.2
       dvl: 0.0
     measured:
@@ -1355,20 +1355,20 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
-      - 0.05
-      - 0.05
+      - 0.05000000000000001
+      - 0.05000000000000001
       v:
       - 0.2
       - 0.4
       vl:
-      - 0.1418
-      - 0.1418
+      - 0.14175450690873634
+      - 0.14175450690873634
       dv: 0.2
       dvl: 0.0
     measured:
@@ -1409,22 +1409,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
-      - 0.0853
-      - 0.1
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.4
       vl:
       - 0.2
-      - 0.2835
+      - 0.2835090138174727
       dv: 0.2
-      dvl: 0.0835
+      dvl: 0.08350901381747267
     measured:
       dx:
       - 0.113
@@ -1463,22 +1463,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
-      - 0.0853
-      - 0.1
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.4
       vl:
       - 0.2
-      - 0.2835
+      - 0.2835090138174727
       dv: 0.2
-      dvl: 0.0835
+      dvl: 0.08350901381747267
     measured:
       dx:
       - 0.1131
@@ -1495,406 +1495,23 @@ measured:
       vl:
       - 0.0008
       - 0.2862
-  - condition: v+0.40_side+0.15
-    kind: side
-    command:
-      v: 0.4
-      dtheta: 0.0
-      side_step: 0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0048
-      heading_error_max: 0.0137
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0265
-      spacing_error_max_lip: 0.0265
-      spacing_min: 0.2373
-      lateral_error_rms: 0.0092
-      lateral_error_rms_lip: 0.0092
-      lateral_step_mean: 0.1576
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1128
-      - 0.1593
-      u_f:
-      - -0.0099
-      - 0.0801
-      dy:
-      - 0.0785
-      - 0.1616
-      v:
-      - 0.1814
-      - 0.4188
-      vl:
-      - 0.0028
-      - 0.4292
-  - condition: v+0.40_side-0.15
-    kind: side
-    command:
-      v: 0.4
-      dtheta: 0.0
-      side_step: -0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0033
-      heading_error_max: 0.0132
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0127
-      spacing_error_max_lip: 0.0127
-      spacing_min: 0.2373
-      lateral_error_rms: 0.0091
-      lateral_error_rms_lip: 0.0091
-      lateral_step_mean: -0.1573
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.113
-      - 0.157
-      u_f:
-      - -0.0081
-      - 0.0783
-      dy:
-      - 0.0709
-      - 0.1616
-      v:
-      - 0.1835
-      - 0.4097
-      vl:
-      - 0.0006
-      - 0.4292
-  - condition: v+0.40_side+0.20
-    kind: side
-    command:
-      v: 0.4
-      dtheta: 0.0
-      side_step: 0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.009
-      heading_error_max: 0.0148
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0197
-      spacing_error_max_lip: 0.0197
-      spacing_min: 0.1834
-      lateral_error_rms: 0.0121
-      lateral_error_rms_lip: 0.0121
-      lateral_step_mean: 0.2098
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.113
-      - 0.1609
-      u_f:
-      - -0.0099
-      - 0.0817
-      dy:
-      - 0.0773
-      - 0.215
-      v:
-      - 0.1814
-      - 0.4222
-      vl:
-      - 0.0028
-      - 0.5728
-  - condition: v+0.40_side-0.20
-    kind: side
-    command:
-      v: 0.4
-      dtheta: 0.0
-      side_step: -0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0082
-      heading_error_max: 0.0144
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0173
-      spacing_error_max_lip: 0.0173
-      spacing_min: 0.1834
-      lateral_error_rms: 0.0119
-      lateral_error_rms_lip: 0.0119
-      lateral_step_mean: -0.2096
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.113
-      - 0.1583
-      u_f:
-      - -0.0081
-      - 0.0798
-      dy:
-      - 0.0697
-      - 0.215
-      v:
-      - 0.1835
-      - 0.4155
-      vl:
-      - 0.0006
-      - 0.5728
-  - condition: v+0.40_side+0.25
-    kind: side
-    command:
-      v: 0.4
-      dtheta: 0.0
-      side_step: 0.25
-    metrics:
-      falls: 0
-      velocity_rms: 0.0162
-      heading_error_max: 0.0156
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0216
-      spacing_error_max_lip: 0.0216
-      spacing_min: 0.1284
-      lateral_error_rms: 0.0152
-      lateral_error_rms_lip: 0.0152
-      lateral_step_mean: 0.2631
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.25
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.7088
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.113
-      - 0.1637
-      u_f:
-      - -0.0099
-      - 0.0848
-      dy:
-      - 0.077
-      - 0.2689
-      v:
-      - 0.1814
-      - 0.43
-      vl:
-      - 0.0028
-      - 0.7158
-  - condition: v+0.40_side-0.25
-    kind: side
-    command:
-      v: 0.4
-      dtheta: 0.0
-      side_step: -0.25
-    metrics:
-      falls: 0
-      velocity_rms: 0.017
-      heading_error_max: 0.0156
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0217
-      spacing_error_max_lip: 0.0217
-      spacing_min: 0.1283
-      lateral_error_rms: 0.0152
-      lateral_error_rms_lip: 0.0152
-      lateral_step_mean: -0.2629
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.25
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.7088
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.113
-      - 0.1629
-      u_f:
-      - -0.0081
-      - 0.0846
-      dy:
-      - 0.0695
-      - 0.2688
-      v:
-      - 0.1835
-      - 0.4301
-      vl:
-      - 0.0006
-      - 0.7159
-  - condition: v+0.40_side+0.30
-    kind: side
-    command:
-      v: 0.4
-      dtheta: 0.0
-      side_step: 0.3
-    metrics:
-      falls: 1
-      velocity_rms: 0.3811
-      heading_error_max: 0.3712
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0261
-      spacing_error_max_lip: 0.0261
-      spacing_min: 0.1124
-      lateral_error_rms: 0.0741
-      lateral_error_rms_lip: 0.0741
-      lateral_step_mean: 0.3418
-      saturation_fraction: 0.0747
-    pass: false
-    failed:
-    - falls
-    - velocity_rms
-    - heading_error_max
-    - lateral_error_rms
-    - saturation_fraction
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.3
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.8505
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.113
-      - 0.1679
-      u_f:
-      - -0.0099
-      - 0.0918
-      dy:
-      - 0.077
-      - 0.4702
-      v:
-      - -0.5327
-      - 0.4433
-      vl:
-      - 0.0028
-      - 1.1751
-  - condition: v+0.00_side+0.25
+  - condition: v+0.00_side+0.10
     kind: side
     command:
       v: 0.0
       dtheta: 0.0
-      side_step: 0.25
+      side_step: 0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0194
-      heading_error_max: 0.0216
+      velocity_rms: 0.0042
+      heading_error_max: 0.0138
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0223
-      spacing_error_max_lip: 0.0223
-      spacing_min: 0.1277
-      lateral_error_rms: 0.0159
-      lateral_error_rms_lip: 0.0159
-      lateral_step_mean: 0.2638
+      spacing_error_max: 0.0214
+      spacing_error_max_lip: 0.0214
+      spacing_min: 0.2908
+      lateral_error_rms: 0.0063
+      lateral_error_rms_lip: 0.0063
+      lateral_step_mean: 0.105
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -1906,49 +1523,49 @@ measured:
       - 0.0
       - 0.0
       dy:
-      - 0.1058
-      - 0.25
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.0
       vl:
       - 0.2
-      - 0.7088
+      - 0.2835090138174727
       dv: 0.0
-      dvl: 0.2
+      dvl: 0.08350901381747267
     measured:
       dx:
-      - -0.0016
-      - 0.0402
+      - -0.0022
+      - 0.04
       u_f:
-      - -0.008
-      - 0.0703
+      - -0.0074
+      - 0.0706
       dy:
-      - 0.0787
-      - 0.2704
+      - 0.0589
+      - 0.1088
       v:
-      - -0.0247
-      - 0.1834
+      - -0.0213
+      - 0.1836
       vl:
-      - 0.0029
-      - 0.7186
-  - condition: v+0.00_side-0.25
+      - 0.0012
+      - 0.2921
+  - condition: v+0.00_side-0.10
     kind: side
     command:
       v: 0.0
       dtheta: 0.0
-      side_step: -0.25
+      side_step: -0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0193
-      heading_error_max: 0.0216
+      velocity_rms: 0.0045
+      heading_error_max: 0.0138
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0223
-      spacing_error_max_lip: 0.0223
-      spacing_min: 0.1277
-      lateral_error_rms: 0.0158
-      lateral_error_rms_lip: 0.0158
-      lateral_step_mean: -0.2636
+      spacing_error_max: 0.0104
+      spacing_error_max_lip: 0.0104
+      spacing_min: 0.2912
+      lateral_error_rms: 0.0065
+      lateral_error_rms_lip: 0.0065
+      lateral_step_mean: -0.1044
       saturation_fraction: 0.0
     pass: true
     failed: []
@@ -1960,32 +1577,32 @@ measured:
       - 0.0
       - 0.0
       dy:
-      - 0.1058
-      - 0.25
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.0
       vl:
       - 0.2
-      - 0.7088
+      - 0.2835090138174727
       dv: 0.0
-      dvl: 0.2
+      dvl: 0.08350901381747267
     measured:
       dx:
-      - -0.0039
-      - 0.0396
+      - -0.0036
+      - 0.0399
       u_f:
-      - -0.013
-      - 0.0718
+      - -0.0126
+      - 0.0717
       dy:
-      - 0.0688
-      - 0.2704
+      - 0.0482
+      - 0.1088
       v:
-      - -0.0493
-      - 0.185
+      - -0.0353
+      - 0.1848
       vl:
-      - 0.0007
-      - 0.7186
+      - 0.0009
+      - 0.2921
   - condition: v+0.70_turn+0.26
     kind: turn
     command:
@@ -2008,11 +1625,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1235
+      - -0.0020016319756247054
+      - 0.12345286496793194
       dy:
       - 0.0
       - 0.0
@@ -2022,7 +1639,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.2
+      dv: 0.20000000000000007
       dvl: 0.0
     measured:
       dx:
@@ -2062,11 +1679,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1235
+      - -0.0020016319756247054
+      - 0.12345286496793194
       dy:
       - 0.0
       - 0.0
@@ -2076,7 +1693,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.2
+      dv: 0.20000000000000007
       dvl: 0.0
     measured:
       dx:
@@ -2094,877 +1711,330 @@ measured:
       vl:
       - 0.0005
       - 0.0796
-  - condition: v+0.70_side+0.25
+  - condition: v+0.70_side+0.10
     kind: combo
     command:
       v: 0.7
       dtheta: 0.0
-      side_step: 0.25
+      side_step: 0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0134
-      heading_error_max: 0.0236
+      velocity_rms: 0.0034
+      heading_error_max: 0.0212
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0211
-      spacing_error_max_lip: 0.0211
-      spacing_min: 0.1289
-      lateral_error_rms: 0.0144
-      lateral_error_rms_lip: 0.0144
-      lateral_step_mean: 0.2619
+      spacing_error_max: 0.009
+      spacing_error_max_lip: 0.009
+      spacing_min: 0.291
+      lateral_error_rms: 0.0059
+      lateral_error_rms_lip: 0.0059
+      lateral_step_mean: 0.1051
       saturation_fraction: 0.0
     pass: true
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1235
+      - -0.0020016319756247054
+      - 0.12345286496793194
       dy:
-      - 0.1058
-      - 0.25
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.7
       vl:
       - 0.2
-      - 0.7088
-      dv: 0.2
-      dvl: 0.2
+      - 0.2835090138174727
+      dv: 0.20000000000000007
+      dvl: 0.08350901381747267
     measured:
       dx:
       - 0.1115
-      - 0.2789
+      - 0.2715
       u_f:
-      - -0.0099
-      - 0.1404
+      - -0.0095
+      - 0.1325
       dy:
-      - 0.0768
-      - 0.2688
+      - 0.0571
+      - 0.1074
       v:
-      - 0.1814
-      - 0.7276
+      - 0.1821
+      - 0.7138
       vl:
-      - 0.0028
-      - 0.7192
-  - condition: v+0.70_side-0.25
+      - 0.0014
+      - 0.2893
+  - condition: v+0.70_side-0.10
     kind: combo
     command:
       v: 0.7
       dtheta: 0.0
-      side_step: -0.25
+      side_step: -0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0144
-      heading_error_max: 0.0234
+      velocity_rms: 0.0035
+      heading_error_max: 0.0211
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0211
-      spacing_error_max_lip: 0.0211
-      spacing_min: 0.1289
-      lateral_error_rms: 0.0144
-      lateral_error_rms_lip: 0.0144
-      lateral_step_mean: -0.2618
+      spacing_error_max: 0.0091
+      spacing_error_max_lip: 0.0091
+      spacing_min: 0.2909
+      lateral_error_rms: 0.0059
+      lateral_error_rms_lip: 0.0059
+      lateral_step_mean: -0.1051
       saturation_fraction: 0.0
     pass: true
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1235
+      - -0.0020016319756247054
+      - 0.12345286496793194
       dy:
-      - 0.1058
-      - 0.25
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.7
       vl:
       - 0.2
-      - 0.7088
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1113
-      - 0.2794
-      u_f:
-      - -0.0081
-      - 0.14
-      dy:
-      - 0.0696
-      - 0.2688
-      v:
-      - 0.1835
-      - 0.731
-      vl:
-      - 0.0006
-      - 0.7192
-  - condition: v+0.40_turn+0.26_side+0.25
-    kind: combo
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: 0.25
-    metrics:
-      falls: 0
-      velocity_rms: 0.0268
-      heading_error_max: 0.0381
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0208
-      spacing_error_max_lip: 0.0293
-      spacing_min: 0.143
-      lateral_error_rms: 0.0111
-      lateral_error_rms_lip: 0.0149
-      lateral_step_mean: 0.241
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.25
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.7088
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.113
-      - 0.2176
-      u_f:
-      - -0.0099
-      - 0.1698
-      dy:
-      - 0.077
-      - 0.2483
-      v:
-      - 0.1814
-      - 0.4349
-      vl:
-      - 0.0028
-      - 0.7122
-  - condition: v+0.40_turn+0.26_side-0.25
-    kind: combo
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: -0.25
-    metrics:
-      falls: 1
-      velocity_rms: 1.1749
-      heading_error_max: 0.6425
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0857
-      spacing_error_max_lip: 0.0718
-      spacing_min: 0.0643
-      lateral_error_rms: 0.1709
-      lateral_error_rms_lip: 0.1588
-      lateral_step_mean: -0.3993
-      saturation_fraction: 0.084
-    pass: false
-    failed:
-    - falls
-    - velocity_rms
-    - heading_error_max
-    - spacing_error_max
-    - lateral_error_rms
-    - saturation_fraction
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.25
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.7088
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.0748
-      - 0.1805
-      u_f:
-      - -0.0772
-      - 0.077
-      dy:
-      - 0.0695
-      - 0.506
-      v:
-      - -1.6326
-      - 0.4911
-      vl:
-      - 0.0006
-      - 1.1025
-  - condition: v+0.70_side+0.20
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.0
-      side_step: 0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0112
-      heading_error_max: 0.0225
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0168
-      spacing_error_max_lip: 0.0168
-      spacing_min: 0.1832
-      lateral_error_rms: 0.0119
-      lateral_error_rms_lip: 0.0119
-      lateral_step_mean: 0.2102
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
+      - 0.2835090138174727
+      dv: 0.20000000000000007
+      dvl: 0.08350901381747267
     measured:
       dx:
       - 0.1115
-      - 0.2749
+      - 0.2718
       u_f:
-      - -0.0099
-      - 0.1365
+      - -0.0082
+      - 0.1323
       dy:
-      - 0.0771
-      - 0.2151
-      v:
-      - 0.1814
-      - 0.7159
-      vl:
-      - 0.0028
-      - 0.5778
-  - condition: v+0.70_side-0.20
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.0
-      side_step: -0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0118
-      heading_error_max: 0.0229
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0191
-      spacing_error_max_lip: 0.0191
-      spacing_min: 0.1831
-      lateral_error_rms: 0.0119
-      lateral_error_rms_lip: 0.0119
-      lateral_step_mean: -0.21
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1113
-      - 0.2756
-      u_f:
-      - -0.0081
-      - 0.1367
-      dy:
-      - 0.0699
-      - 0.2152
+      - 0.0492
+      - 0.1074
       v:
       - 0.1835
-      - 0.7211
+      - 0.7117
       vl:
-      - 0.0006
-      - 0.5778
-  - condition: v+0.40_turn+0.26_side+0.20
+      - 0.0008
+      - 0.2893
+  - condition: v+0.40_turn+0.26_side+0.10
     kind: combo
     command:
       v: 0.4
       dtheta: 0.26
-      side_step: 0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0201
-      heading_error_max: 0.0365
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0198
-      spacing_error_max_lip: 0.0234
-      spacing_min: 0.1981
-      lateral_error_rms: 0.0121
-      lateral_error_rms_lip: 0.0121
-      lateral_step_mean: 0.1893
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.113
-      - 0.2061
-      u_f:
-      - -0.0099
-      - 0.1545
-      dy:
-      - 0.0773
-      - 0.1954
-      v:
-      - 0.1814
-      - 0.4267
-      vl:
-      - 0.0028
-      - 0.5677
-  - condition: v+0.40_turn+0.26_side-0.20
-    kind: combo
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: -0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0202
-      heading_error_max: 0.0171
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0484
-      spacing_error_max_lip: 0.0336
-      spacing_min: 0.1516
-      lateral_error_rms: 0.0273
-      lateral_error_rms_lip: 0.0143
-      lateral_step_mean: -0.2257
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1034
-      - 0.1752
-      u_f:
-      - -0.0224
-      - 0.0763
-      dy:
-      - 0.0697
-      - 0.2335
-      v:
-      - 0.1835
-      - 0.4837
-      vl:
-      - 0.0006
-      - 0.576
-  - condition: v+0.70_turn+0.26_side+0.20
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: 0.2
+      side_step: 0.1
     metrics:
       falls: 0
       velocity_rms: 0.0132
-      heading_error_max: 0.0437
+      heading_error_max: 0.0323
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0576
-      spacing_error_max_lip: 0.0285
-      spacing_min: 0.2081
-      lateral_error_rms: 0.0363
-      lateral_error_rms_lip: 0.0046
-      lateral_step_mean: 0.164
+      spacing_error_max: 0.0192
+      spacing_error_max_lip: 0.0192
+      spacing_min: 0.3092
+      lateral_error_rms: 0.0146
+      lateral_error_rms_lip: 0.0065
+      lateral_step_mean: 0.0858
       saturation_fraction: 0.0
     pass: true
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.1235
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
-      - 0.1058
+      - 0.08527224713369484
+      - 0.10000000000000002
+      v:
       - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.2835090138174727
+      dv: 0.2
+      dvl: 0.08350901381747267
+    measured:
+      dx:
+      - 0.113
+      - 0.1879
+      u_f:
+      - -0.0095
+      - 0.1293
+      dy:
+      - 0.0572
+      - 0.0897
+      v:
+      - 0.1821
+      - 0.4184
+      vl:
+      - 0.0014
+      - 0.2867
+  - condition: v+0.40_turn+0.26_side-0.10
+    kind: combo
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0175
+      heading_error_max: 0.023
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0326
+      spacing_error_max_lip: 0.0194
+      spacing_min: 0.2674
+      lateral_error_rms: 0.0221
+      lateral_error_rms_lip: 0.0086
+      lateral_step_mean: -0.1208
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.08527224713369484
+      - 0.10000000000000002
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.2835090138174727
+      dv: 0.2
+      dvl: 0.08350901381747267
+    measured:
+      dx:
+      - 0.1131
+      - 0.1775
+      u_f:
+      - -0.0082
+      - 0.0815
+      dy:
+      - 0.049
+      - 0.1282
+      v:
+      - 0.1835
+      - 0.4609
+      vl:
+      - 0.0008
+      - 0.2855
+  - condition: v+0.70_turn+0.26_side+0.10
+    kind: combo
+    command:
+      v: 0.7
+      dtheta: 0.26
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0142
+      heading_error_max: 0.041
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0392
+      spacing_error_max_lip: 0.0161
+      spacing_min: 0.3117
+      lateral_error_rms: 0.0304
+      lateral_error_rms_lip: 0.0044
+      lateral_step_mean: 0.0697
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.24690572993586385
+      u_f:
+      - -0.0020016319756247054
+      - 0.12345286496793194
+      dy:
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.7
       vl:
       - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
+      - 0.2835090138174727
+      dv: 0.20000000000000007
+      dvl: 0.08350901381747267
     measured:
       dx:
       - 0.1115
-      - 0.3265
+      - 0.3024
       u_f:
-      - -0.0099
-      - 0.2111
+      - -0.0095
+      - 0.1778
       dy:
-      - 0.0771
-      - 0.1743
+      - 0.0571
+      - 0.0871
       v:
-      - 0.1814
-      - 0.7187
+      - 0.1821
+      - 0.7219
       vl:
-      - 0.0028
-      - 0.6659
-  - condition: v+0.70_turn+0.26_side-0.20
+      - 0.0014
+      - 0.3276
+  - condition: v+0.70_turn+0.26_side-0.10
     kind: combo
     command:
       v: 0.7
       dtheta: 0.26
-      side_step: -0.2
+      side_step: -0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0166
-      heading_error_max: 0.0294
+      velocity_rms: 0.0126
+      heading_error_max: 0.0336
       step_duration_error_max: 0.0
-      spacing_error_max: 0.1065
-      spacing_error_max_lip: 0.0781
-      spacing_min: 0.1523
-      lateral_error_rms: 0.0424
-      lateral_error_rms_lip: 0.0171
-      lateral_step_mean: -0.2408
+      spacing_error_max: 0.0498
+      spacing_error_max_lip: 0.0197
+      spacing_min: 0.2562
+      lateral_error_rms: 0.0365
+      lateral_error_rms_lip: 0.009
+      lateral_step_mean: -0.1358
       saturation_fraction: 0.0
-    pass: false
-    failed:
-    - spacing_error_max
+    pass: true
+    failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1235
+      - -0.0020016319756247054
+      - 0.12345286496793194
       dy:
-      - 0.1058
-      - 0.2
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.7
       vl:
       - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
+      - 0.2835090138174727
+      dv: 0.20000000000000007
+      dvl: 0.08350901381747267
     measured:
       dx:
-      - 0.1113
-      - 0.2861
+      - 0.1115
+      - 0.2872
       u_f:
-      - -0.0081
-      - 0.1344
+      - -0.0082
+      - 0.133
       dy:
-      - 0.0699
-      - 0.258
+      - 0.0492
+      - 0.1406
       v:
       - 0.1835
-      - 0.7694
+      - 0.759
       vl:
-      - 0.0006
-      - 0.6264
-  - condition: v+0.70_side+0.15
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.0
-      side_step: 0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0038
-      heading_error_max: 0.022
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0128
-      spacing_error_max_lip: 0.0128
-      spacing_min: 0.2372
-      lateral_error_rms: 0.0088
-      lateral_error_rms_lip: 0.0088
-      lateral_step_mean: 0.1577
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1113
-      - 0.273
-      u_f:
-      - -0.0099
-      - 0.1336
-      dy:
-      - 0.0784
-      - 0.1612
-      v:
-      - 0.1814
-      - 0.7146
-      vl:
-      - 0.0028
-      - 0.4322
-  - condition: v+0.70_side-0.15
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.0
-      side_step: -0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0043
-      heading_error_max: 0.0222
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0128
-      spacing_error_max_lip: 0.0128
-      spacing_min: 0.2372
-      lateral_error_rms: 0.0088
-      lateral_error_rms_lip: 0.0088
-      lateral_step_mean: -0.1576
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1113
-      - 0.2729
-      u_f:
-      - -0.0081
-      - 0.1334
-      dy:
-      - 0.0711
-      - 0.1612
-      v:
-      - 0.1835
-      - 0.7136
-      vl:
-      - 0.0006
-      - 0.4322
-  - condition: v+0.40_turn+0.26_side+0.15
-    kind: combo
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: 0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0157
-      heading_error_max: 0.0343
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0218
-      spacing_error_max_lip: 0.0171
-      spacing_min: 0.2535
-      lateral_error_rms: 0.0128
-      lateral_error_rms_lip: 0.0093
-      lateral_step_mean: 0.1378
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1128
-      - 0.1966
-      u_f:
-      - -0.0099
-      - 0.1419
-      dy:
-      - 0.0785
-      - 0.1426
-      v:
-      - 0.1814
-      - 0.4215
-      vl:
-      - 0.0028
-      - 0.4281
-  - condition: v+0.40_turn+0.26_side-0.15
-    kind: combo
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: -0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0185
-      heading_error_max: 0.0205
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0385
-      spacing_error_max_lip: 0.0229
-      spacing_min: 0.2115
-      lateral_error_rms: 0.0247
-      lateral_error_rms_lip: 0.0111
-      lateral_step_mean: -0.1734
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1082
-      - 0.1772
-      u_f:
-      - -0.0158
-      - 0.0783
-      dy:
-      - 0.0709
-      - 0.1805
-      v:
-      - 0.1835
-      - 0.4767
-      vl:
-      - 0.0006
-      - 0.4295
-  - condition: v+0.70_turn+0.26_side+0.15
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: 0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0139
-      heading_error_max: 0.0424
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0422
-      spacing_error_max_lip: 0.0206
-      spacing_min: 0.2649
-      lateral_error_rms: 0.031
-      lateral_error_rms_lip: 0.0046
-      lateral_step_mean: 0.1192
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1113
-      - 0.3125
-      u_f:
-      - -0.0099
-      - 0.1934
-      dy:
-      - 0.0784
-      - 0.1277
-      v:
-      - 0.1814
-      - 0.7216
-      vl:
-      - 0.0028
-      - 0.467
-  - condition: v+0.70_turn+0.26_side-0.15
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: -0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0069
-      heading_error_max: 0.0318
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0533
-      spacing_error_max_lip: 0.0241
-      spacing_min: 0.1993
-      lateral_error_rms: 0.0389
-      lateral_error_rms_lip: 0.012
-      lateral_step_mean: -0.188
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1113
-      - 0.2874
-      u_f:
-      - -0.0081
-      - 0.131
-      dy:
-      - 0.0711
-      - 0.1934
-      v:
-      - 0.1835
-      - 0.7751
-      vl:
-      - 0.0006
-      - 0.4327
+      - 0.0008
+      - 0.2882
   - condition: v-0.80_turn+0.26
     kind: turn
     command:
@@ -2988,11 +2058,11 @@ measured:
     - heading_error_max
     lip:
       dx:
-      - -0.2822
-      - -0.1058
+      - -0.2821779770695587
+      - -0.10581674140108453
       u_f:
-      - -0.1411
-      - 0.002
+      - -0.14108898853477936
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -3002,7 +2072,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.2
+      dv: 0.20000000000000007
       dvl: 0.0
     measured:
       dx:
@@ -3043,11 +2113,11 @@ measured:
     - heading_error_max
     lip:
       dx:
-      - -0.2116
-      - -0.1058
+      - -0.21163348280216904
+      - -0.10581674140108453
       u_f:
-      - -0.1058
-      - 0.002
+      - -0.10581674140108449
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -3098,11 +2168,11 @@ measured:
     - heading_error_max
     lip:
       dx:
-      - -0.1764
-      - -0.1058
+      - -0.1763612356684742
+      - -0.10581674140108453
       u_f:
-      - -0.0882
-      - 0.002
+      - -0.0881806178342371
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -3152,11 +2222,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1411
-      - -0.1058
+      - -0.14108898853477936
+      - -0.10581674140108453
       u_f:
-      - -0.0705
-      - 0.002
+      - -0.07054449426738968
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -3206,11 +2276,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1411
-      - -0.1058
+      - -0.14108898853477936
+      - -0.10581674140108453
       u_f:
-      - -0.0705
-      - 0.002
+      - -0.07054449426738968
+      - 0.0020016319756247054
       dy:
       - 0.0
       - 0.0
@@ -3238,169 +2308,169 @@ measured:
       vl:
       - 0.0014
       - 0.0586
-  - condition: v-0.40_side+0.15
+  - condition: v-0.40_side+0.10
     kind: combo
     command:
       v: -0.4
       dtheta: 0.0
-      side_step: 0.15
+      side_step: 0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0169
-      heading_error_max: 0.0359
+      velocity_rms: 0.0115
+      heading_error_max: 0.0329
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0241
-      spacing_error_max_lip: 0.0241
-      spacing_min: 0.2259
-      lateral_error_rms: 0.0106
-      lateral_error_rms_lip: 0.0106
-      lateral_step_mean: 0.1597
+      spacing_error_max: 0.0175
+      spacing_error_max_lip: 0.0175
+      spacing_min: 0.2825
+      lateral_error_rms: 0.0069
+      lateral_error_rms_lip: 0.0069
+      lateral_step_mean: 0.1065
       saturation_fraction: 0.0
     pass: true
     failed: []
     lip:
       dx:
-      - -0.1411
-      - -0.1058
+      - -0.14108898853477936
+      - -0.10581674140108453
       u_f:
-      - -0.0705
-      - 0.002
+      - -0.07054449426738968
+      - 0.0020016319756247054
       dy:
-      - 0.1058
-      - 0.15
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - -0.4
       - -0.2
       vl:
       - 0.2
-      - 0.4253
+      - 0.2835090138174727
       dv: 0.2
-      dvl: 0.2
+      dvl: 0.08350901381747267
     measured:
       dx:
-      - -0.1553
-      - -0.034
+      - -0.1528
+      - -0.0339
       u_f:
-      - -0.086
-      - 0.1501
+      - -0.0917
+      - 0.1504
       dy:
-      - 0.0792
-      - 0.1624
+      - 0.0518
+      - 0.1082
       v:
-      - -0.4484
-      - 0.1847
+      - -0.4503
+      - 0.1855
       vl:
-      - 0.0054
-      - 0.4514
-  - condition: v-0.40_side-0.15
+      - 0.0044
+      - 0.3099
+  - condition: v-0.40_side-0.10
     kind: combo
     command:
       v: -0.4
       dtheta: 0.0
-      side_step: -0.15
+      side_step: -0.1
     metrics:
       falls: 0
-      velocity_rms: 0.016
-      heading_error_max: 0.036
+      velocity_rms: 0.0141
+      heading_error_max: 0.033
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0138
-      spacing_error_max_lip: 0.0138
-      spacing_min: 0.2362
-      lateral_error_rms: 0.01
-      lateral_error_rms_lip: 0.01
-      lateral_step_mean: -0.1586
+      spacing_error_max: 0.0114
+      spacing_error_max_lip: 0.0114
+      spacing_min: 0.2888
+      lateral_error_rms: 0.0071
+      lateral_error_rms_lip: 0.0071
+      lateral_step_mean: -0.1047
       saturation_fraction: 0.0
     pass: true
     failed: []
     lip:
       dx:
-      - -0.1411
-      - -0.1058
+      - -0.14108898853477936
+      - -0.10581674140108453
       u_f:
-      - -0.0705
-      - 0.002
+      - -0.07054449426738968
+      - 0.0020016319756247054
       dy:
-      - 0.1058
-      - 0.15
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - -0.4
       - -0.2
       vl:
       - 0.2
-      - 0.4253
+      - 0.2835090138174727
       dv: 0.2
-      dvl: 0.2
+      dvl: 0.08350901381747267
     measured:
       dx:
-      - -0.1618
-      - -0.0343
+      - -0.1611
+      - -0.0341
       u_f:
-      - -0.1053
-      - 0.1515
+      - -0.1041
+      - 0.1514
       dy:
-      - 0.0702
-      - 0.1624
+      - 0.048
+      - 0.1081
       v:
-      - -0.4883
-      - 0.1866
+      - -0.4833
+      - 0.1863
       vl:
-      - 0.0003
-      - 0.4514
-  - condition: v-0.40_turn+0.26_side+0.15
+      - 0.0004
+      - 0.31
+  - condition: v-0.40_turn+0.26_side+0.10
     kind: combo
     command:
       v: -0.4
       dtheta: 0.26
-      side_step: 0.15
+      side_step: 0.1
     metrics:
       falls: 0
-      velocity_rms: 0.043
-      heading_error_max: 0.0517
+      velocity_rms: 0.0356
+      heading_error_max: 0.0505
       step_duration_error_max: 0.0
-      spacing_error_max: 0.0564
-      spacing_error_max_lip: 0.0407
-      spacing_min: 0.1936
-      lateral_error_rms: 0.0276
-      lateral_error_rms_lip: 0.0134
-      lateral_step_mean: 0.1764
+      spacing_error_max: 0.0486
+      spacing_error_max_lip: 0.0322
+      spacing_min: 0.2514
+      lateral_error_rms: 0.0251
+      lateral_error_rms_lip: 0.0099
+      lateral_step_mean: 0.1245
       saturation_fraction: 0.0
     pass: false
     failed:
     - heading_error_max
     lip:
       dx:
-      - -0.1411
-      - -0.1058
+      - -0.14108898853477936
+      - -0.10581674140108453
       u_f:
-      - -0.0705
-      - 0.002
+      - -0.07054449426738968
+      - 0.0020016319756247054
       dy:
-      - 0.1058
-      - 0.15
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - -0.4
       - -0.2
       vl:
       - 0.2
-      - 0.4253
+      - 0.2835090138174727
       dv: 0.2
-      dvl: 0.2
+      dvl: 0.08350901381747267
     measured:
       dx:
-      - -0.1553
-      - -0.034
+      - -0.1588
+      - -0.0339
       u_f:
-      - -0.086
-      - 0.1501
+      - -0.0917
+      - 0.1504
       dy:
-      - 0.0792
-      - 0.182
+      - 0.0518
+      - 0.1284
       v:
-      - -0.4587
-      - 0.1847
+      - -0.4562
+      - 0.1855
       vl:
-      - 0.0054
-      - 0.4486
+      - 0.0044
+      - 0.3133
   - condition: v-0.30_turn+0.26
     kind: turn
     command:
@@ -3423,11 +2493,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0882
+      - -0.10581674140108452
+      - -0.0881806178342371
       u_f:
-      - -0.0529
-      - -0.0166
+      - -0.052908370700542245
+      - -0.016635307579035072
       dy:
       - 0.0
       - 0.0
@@ -3437,7 +2507,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.1
+      dv: 0.09999999999999998
       dvl: 0.0
     measured:
       dx:
@@ -3477,11 +2547,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0882
+      - -0.10581674140108452
+      - -0.0881806178342371
       u_f:
-      - -0.0529
-      - -0.0166
+      - -0.052908370700542245
+      - -0.016635307579035072
       dy:
       - 0.0
       - 0.0
@@ -3491,7 +2561,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.1
+      dv: 0.09999999999999998
       dvl: 0.0
     measured:
       dx:
@@ -3509,222 +2579,222 @@ measured:
       vl:
       - 0.0008
       - 0.0485
-  - condition: v-0.30_side+0.15
+  - condition: v-0.30_side+0.10
     kind: combo
     command:
       v: -0.3
       dtheta: 0.0
-      side_step: 0.15
+      side_step: 0.1
     metrics:
       falls: 0
-      velocity_rms: 0.0156
-      heading_error_max: 0.0308
+      velocity_rms: 0.0118
+      heading_error_max: 0.028
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0155
+      spacing_error_max_lip: 0.0155
+      spacing_min: 0.2877
+      lateral_error_rms: 0.0065
+      lateral_error_rms_lip: 0.0065
+      lateral_step_mean: 0.1059
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.08527224713369484
+      - 0.10000000000000002
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835090138174727
+      dv: 0.09999999999999998
+      dvl: 0.08350901381747267
+    measured:
+      dx:
+      - -0.1152
+      - -0.0153
+      u_f:
+      - -0.0716
+      - 0.1305
+      dy:
+      - 0.0566
+      - 0.1082
+      v:
+      - -0.3418
+      - 0.1851
+      vl:
+      - 0.0035
+      - 0.3046
+  - condition: v-0.30_side-0.10
+    kind: combo
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0138
+      heading_error_max: 0.028
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0101
+      spacing_error_max_lip: 0.0101
+      spacing_min: 0.291
+      lateral_error_rms: 0.0068
+      lateral_error_rms_lip: 0.0068
+      lateral_step_mean: -0.1044
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.08527224713369484
+      - 0.10000000000000002
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835090138174727
+      dv: 0.09999999999999998
+      dvl: 0.08350901381747267
+    measured:
+      dx:
+      - -0.1218
+      - -0.0154
+      u_f:
+      - -0.0813
+      - 0.1314
+      dy:
+      - 0.0481
+      - 0.1082
+      v:
+      - -0.3724
+      - 0.1859
+      vl:
+      - 0.0001
+      - 0.3046
+  - condition: v-0.30_turn+0.26_side+0.10
+    kind: combo
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: 0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0333
+      heading_error_max: 0.0455
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0364
+      spacing_error_max_lip: 0.0244
+      spacing_min: 0.2636
+      lateral_error_rms: 0.0206
+      lateral_error_rms_lip: 0.0096
+      lateral_step_mean: 0.12
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.08527224713369484
+      - 0.10000000000000002
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.2835090138174727
+      dv: 0.09999999999999998
+      dvl: 0.08350901381747267
+    measured:
+      dx:
+      - -0.1231
+      - -0.0153
+      u_f:
+      - -0.0716
+      - 0.1305
+      dy:
+      - 0.0566
+      - 0.1237
+      v:
+      - -0.3556
+      - 0.1851
+      vl:
+      - 0.0035
+      - 0.3079
+  - condition: v-0.30_turn+0.26_side-0.10
+    kind: combo
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: -0.1
+    metrics:
+      falls: 0
+      velocity_rms: 0.0168
+      heading_error_max: 0.0385
       step_duration_error_max: 0.0
       spacing_error_max: 0.0181
-      spacing_error_max_lip: 0.0181
-      spacing_min: 0.2319
-      lateral_error_rms: 0.0103
-      lateral_error_rms_lip: 0.0103
-      lateral_step_mean: 0.1594
+      spacing_error_max_lip: 0.0191
+      spacing_min: 0.2962
+      lateral_error_rms: 0.0114
+      lateral_error_rms_lip: 0.006
+      lateral_step_mean: -0.0893
       saturation_fraction: 0.0
     pass: true
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0882
+      - -0.10581674140108452
+      - -0.0881806178342371
       u_f:
-      - -0.0529
-      - -0.0166
+      - -0.052908370700542245
+      - -0.016635307579035072
       dy:
-      - 0.1058
-      - 0.15
+      - 0.08527224713369484
+      - 0.10000000000000002
       v:
       - -0.3
       - -0.2
       vl:
       - 0.2
-      - 0.4253
-      dv: 0.1
-      dvl: 0.2
+      - 0.2835090138174727
+      dv: 0.09999999999999998
+      dvl: 0.08350901381747267
     measured:
       dx:
-      - -0.114
-      - -0.0155
+      - -0.1408
+      - -0.0154
       u_f:
-      - -0.0688
-      - 0.1302
+      - -0.1025
+      - 0.1314
       dy:
-      - 0.0811
-      - 0.1626
+      - 0.0481
+      - 0.0929
       v:
-      - -0.3362
-      - 0.1847
-      vl:
-      - 0.0049
-      - 0.4481
-  - condition: v-0.30_side-0.15
-    kind: combo
-    command:
-      v: -0.3
-      dtheta: 0.0
-      side_step: -0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0162
-      heading_error_max: 0.0308
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0135
-      spacing_error_max_lip: 0.0135
-      spacing_min: 0.2365
-      lateral_error_rms: 0.0099
-      lateral_error_rms_lip: 0.0099
-      lateral_step_mean: -0.1585
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.1
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.1223
-      - -0.0156
-      u_f:
-      - -0.0823
-      - 0.1316
-      dy:
-      - 0.0703
-      - 0.1626
-      v:
-      - -0.3772
-      - 0.1862
+      - -0.3724
+      - 0.1859
       vl:
       - 0.0001
-      - 0.4481
-  - condition: v-0.30_turn+0.26_side+0.15
-    kind: combo
-    command:
-      v: -0.3
-      dtheta: 0.26
-      side_step: 0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.0391
-      heading_error_max: 0.047
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0422
-      spacing_error_max_lip: 0.0311
-      spacing_min: 0.2078
-      lateral_error_rms: 0.0233
-      lateral_error_rms_lip: 0.0131
-      lateral_step_mean: 0.1722
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.1
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.1186
-      - -0.0155
-      u_f:
-      - -0.0688
-      - 0.1302
-      dy:
-      - 0.0811
-      - 0.1767
-      v:
-      - -0.3621
-      - 0.1847
-      vl:
-      - 0.0049
-      - 0.4454
-  - condition: v-0.30_turn+0.26_side-0.15
-    kind: combo
-    command:
-      v: -0.3
-      dtheta: 0.26
-      side_step: -0.15
-    metrics:
-      falls: 0
-      velocity_rms: 0.009
-      heading_error_max: 0.0369
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0171
-      spacing_error_max_lip: 0.0212
-      spacing_min: 0.245
-      lateral_error_rms: 0.0081
-      lateral_error_rms_lip: 0.009
-      lateral_step_mean: -0.1424
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.1058
-      - 0.15
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.1
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.1451
-      - -0.0156
-      u_f:
-      - -0.117
-      - 0.1316
-      dy:
-      - 0.0703
-      - 0.1457
-      v:
-      - -0.3772
-      - 0.1862
-      vl:
-      - 0.0001
-      - 0.4442
+      - 0.3066
   - condition: v+0.10_from+0.00
     kind: speed_change
     command:
@@ -3751,10 +2821,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.0353
+      - 0.03527224713369484
       u_f:
-      - -0.0186
-      - 0.0363
+      - -0.01863693955465977
+      - 0.03627306312150719
       dy:
       - 0.0
       - 0.0
@@ -3807,11 +2877,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1421
+      - -0.0020016319756247054
+      - 0.1420898045225917
       dy:
       - 0.0
       - 0.0
@@ -3864,11 +2934,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0705
+      - -0.10581674140108452
+      - -0.07054449426738968
       u_f:
-      - -0.0715
-      - -0.0166
+      - -0.07154531025520201
+      - -0.016635307579035072
       dy:
       - 0.0
       - 0.0
@@ -3878,7 +2948,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.1
+      dv: 0.09999999999999998
       dvl: 0.0
     measured:
       dx:
@@ -3922,10 +2992,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.0529
+      - 0.05290837070054226
       u_f:
-      - -0.028
-      - 0.0544
+      - -0.027955409331989655
+      - 0.05440959468226078
       dy:
       - 0.0
       - 0.0
@@ -3978,11 +3048,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1514
+      - -0.0020016319756247054
+      - 0.15140827429992157
       dy:
       - 0.0
       - 0.0
@@ -4035,11 +3105,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0529
+      - -0.10581674140108452
+      - -0.05290837070054226
       u_f:
-      - -0.0809
-      - 0.0015
+      - -0.08086378003253189
+      - 0.0015012239817185317
       dy:
       - 0.0
       - 0.0
@@ -4093,10 +3163,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.0705
+      - 0.07054449426738968
       u_f:
-      - -0.0373
-      - 0.0725
+      - -0.03727387910931954
+      - 0.07254612624301437
       dy:
       - 0.0
       - 0.0
@@ -4149,11 +3219,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1607
+      - -0.0020016319756247054
+      - 0.16072674407725146
       dy:
       - 0.0
       - 0.0
@@ -4206,11 +3276,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0353
+      - -0.10581674140108452
+      - -0.03527224713369484
       u_f:
-      - -0.0902
-      - 0.0196
+      - -0.0901822498098618
+      - 0.01963775554247212
       dy:
       - 0.0
       - 0.0
@@ -4220,7 +3290,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.2
+      dv: 0.19999999999999998
       dvl: 0.0
     measured:
       dx:
@@ -4264,10 +3334,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.0882
+      - 0.0881806178342371
       u_f:
-      - -0.0466
-      - 0.0907
+      - -0.046592348886649426
+      - 0.09068265780376797
       dy:
       - 0.0
       - 0.0
@@ -4320,11 +3390,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.17
+      - -0.0020016319756247054
+      - 0.17004521385458135
       dy:
       - 0.0
       - 0.0
@@ -4334,7 +3404,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.25
+      dv: 0.24999999999999994
       dvl: 0.0
     measured:
       dx:
@@ -4377,11 +3447,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0176
+      - -0.10581674140108452
+      - -0.01763612356684742
       u_f:
-      - -0.0995
-      - 0.0378
+      - -0.09950071958719166
+      - 0.037774287103225716
       dy:
       - 0.0
       - 0.0
@@ -4435,10 +3505,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.1058
+      - 0.10581674140108452
       u_f:
-      - -0.0559
-      - 0.1088
+      - -0.05591081866397931
+      - 0.10881918936452156
       dy:
       - 0.0
       - 0.0
@@ -4491,11 +3561,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1794
+      - -0.0020016319756247054
+      - 0.17936368363191124
       dy:
       - 0.0
       - 0.0
@@ -4505,7 +3575,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.3
+      dv: 0.29999999999999993
       dvl: 0.0
     measured:
       dx:
@@ -4548,11 +3618,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
+      - -0.10581674140108452
       - 0.0
       u_f:
-      - -0.1088
-      - 0.0559
+      - -0.10881918936452156
+      - 0.05591081866397931
       dy:
       - 0.0
       - 0.0
@@ -4606,10 +3676,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.1235
+      - 0.12345286496793192
       u_f:
-      - -0.0652
-      - 0.127
+      - -0.0652292884413092
+      - 0.12695572092527516
       dy:
       - 0.0
       - 0.0
@@ -4662,11 +3732,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.097
-      - 0.2469
+      - 0.09699867961766082
+      - 0.24690572993586385
       u_f:
-      - -0.0035
-      - 0.1887
+      - -0.0035028559573432264
+      - 0.1886821534092411
       dy:
       - 0.0
       - 0.0
@@ -4719,11 +3789,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - 0.0176
+      - -0.10581674140108452
+      - 0.01763612356684742
       u_f:
-      - -0.1181
-      - 0.074
+      - -0.11813765914185145
+      - 0.0740473502247329
       dy:
       - 0.0
       - 0.0
@@ -4777,10 +3847,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.1411
+      - 0.14108898853477936
       u_f:
-      - -0.0745
-      - 0.1451
+      - -0.07454775821863908
+      - 0.14509225248602875
       dy:
       - 0.0
       - 0.0
@@ -4833,11 +3903,11 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.0882
-      - 0.2469
+      - 0.0881806178342371
+      - 0.24690572993586385
       u_f:
-      - -0.0216
-      - 0.198
+      - -0.02163938751809683
+      - 0.198000623186571
       dy:
       - 0.0
       - 0.0
@@ -4847,7 +3917,7 @@ measured:
       vl:
       - 0.0
       - 0.0
-      dv: 0.4
+      dv: 0.39999999999999997
       dvl: 0.0
     measured:
       dx:
@@ -4890,11 +3960,11 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - 0.0353
+      - -0.10581674140108452
+      - 0.03527224713369484
       u_f:
-      - -0.1275
-      - 0.0922
+      - -0.12745612891918132
+      - 0.0921838817854865
       dy:
       - 0.0
       - 0.0
@@ -4922,2266 +3992,6 @@ measured:
       vl:
       - 0.0008
       - 0.0488
-  - condition: v+0.00_side+0.15_from+0.11
-    kind: side_change
-    command:
-      v: 0.0
-      dtheta: 0.0
-      side_step: 0.15
-      side_step_other: 0.1147
-    metrics:
-      falls: 0
-      velocity_rms: 0.0079
-      heading_error_max: 0.0172
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0214
-      spacing_error_max_lip: 0.0214
-      spacing_min: 0.2157
-      lateral_error_rms: 0.0068
-      lateral_error_rms_lip: 0.0068
-      lateral_step_mean: 0.1314
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0096
-      jump_lateral_error_rms: 0.0091
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.0
-      - 0.0
-      u_f:
-      - 0.0
-      - 0.0
-      dy:
-      - 0.0926
-      - 0.15
-      v:
-      - 0.0
-      - 0.0
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.0
-      dvl: 0.1252
-    measured:
-      dx:
-      - -0.0022
-      - 0.04
-      u_f:
-      - -0.007
-      - 0.0705
-      dy:
-      - 0.0666
-      - 0.1586
-      v:
-      - -0.0206
-      - 0.1835
-      vl:
-      - 0.0018
-      - 0.4325
-  - condition: v+0.40_turn+0.26_side+0.15_from+0.11
-    kind: side_change
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: 0.15
-      side_step_other: 0.1147
-    metrics:
-      falls: 0
-      velocity_rms: 0.0152
-      heading_error_max: 0.0341
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0219
-      spacing_error_max_lip: 0.022
-      spacing_min: 0.2325
-      lateral_error_rms: 0.0149
-      lateral_error_rms_lip: 0.007
-      lateral_step_mean: 0.1131
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0142
-      jump_lateral_error_rms: 0.0092
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0926
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.1252
-    measured:
-      dx:
-      - 0.1129
-      - 0.1943
-      u_f:
-      - -0.0097
-      - 0.1377
-      dy:
-      - 0.0648
-      - 0.139
-      v:
-      - 0.1819
-      - 0.4189
-      vl:
-      - 0.002
-      - 0.4226
-  - condition: v+0.40_turn-0.26_side+0.15_from+0.11
-    kind: side_change
-    command:
-      v: 0.4
-      dtheta: -0.26
-      side_step: 0.15
-      side_step_other: 0.1147
-    metrics:
-      falls: 0
-      velocity_rms: 0.0215
-      heading_error_max: 0.0218
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.042
-      spacing_error_max_lip: 0.0294
-      spacing_min: 0.1917
-      lateral_error_rms: 0.0205
-      lateral_error_rms_lip: 0.0098
-      lateral_step_mean: 0.1457
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0155
-      jump_lateral_error_rms: 0.0103
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0926
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.1252
-    measured:
-      dx:
-      - 0.1113
-      - 0.1746
-      u_f:
-      - -0.0097
-      - 0.0885
-      dy:
-      - 0.0648
-      - 0.1778
-      v:
-      - 0.1819
-      - 0.4416
-      vl:
-      - 0.002
-      - 0.4266
-  - condition: v+0.70_turn+0.26_side+0.15_from+0.11
-    kind: side_change
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: 0.15
-      side_step_other: 0.1147
-    metrics:
-      falls: 0
-      velocity_rms: 0.015
-      heading_error_max: 0.043
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0398
-      spacing_error_max_lip: 0.0148
-      spacing_min: 0.2525
-      lateral_error_rms: 0.0309
-      lateral_error_rms_lip: 0.0055
-      lateral_step_mean: 0.0998
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0137
-      jump_lateral_error_rms: 0.0064
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0926
-      - 0.15
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.1252
-    measured:
-      dx:
-      - 0.1115
-      - 0.3061
-      u_f:
-      - -0.0097
-      - 0.1883
-      dy:
-      - 0.0647
-      - 0.1203
-      v:
-      - 0.1819
-      - 0.7195
-      vl:
-      - 0.002
-      - 0.4468
-  - condition: v+0.70_turn-0.26_side+0.15_from+0.11
-    kind: side_change
-    command:
-      v: 0.7
-      dtheta: -0.26
-      side_step: 0.15
-      side_step_other: 0.1147
-    metrics:
-      falls: 0
-      velocity_rms: 0.0193
-      heading_error_max: 0.0341
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0537
-      spacing_error_max_lip: 0.0239
-      spacing_min: 0.179
-      lateral_error_rms: 0.0353
-      lateral_error_rms_lip: 0.0096
-      lateral_step_mean: 0.1647
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.02
-      jump_lateral_error_rms: 0.0109
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0926
-      - 0.15
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.1252
-    measured:
-      dx:
-      - 0.1115
-      - 0.2884
-      u_f:
-      - -0.0097
-      - 0.1401
-      dy:
-      - 0.0647
-      - 0.1907
-      v:
-      - 0.1819
-      - 0.7431
-      vl:
-      - 0.002
-      - 0.4293
-  - condition: v+0.00_side+0.15_from+0.08
-    kind: side_change
-    command:
-      v: 0.0
-      dtheta: 0.0
-      side_step: 0.15
-      side_step_other: 0.0795
-    metrics:
-      falls: 0
-      velocity_rms: 0.0096
-      heading_error_max: 0.0179
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0216
-      spacing_error_max_lip: 0.0216
-      spacing_min: 0.1921
-      lateral_error_rms: 0.0059
-      lateral_error_rms_lip: 0.0059
-      lateral_step_mean: 0.1078
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0123
-      jump_lateral_error_rms: 0.0115
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.0
-      - 0.0
-      u_f:
-      - 0.0
-      - 0.0
-      dy:
-      - 0.075
-      - 0.15
-      v:
-      - 0.0
-      - 0.0
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.0
-      dvl: 0.1999
-    measured:
-      dx:
-      - -0.0024
-      - 0.04
-      u_f:
-      - -0.008
-      - 0.0708
-      dy:
-      - 0.048
-      - 0.1552
-      v:
-      - -0.0223
-      - 0.1837
-      vl:
-      - 0.0006
-      - 0.4313
-  - condition: v+0.40_turn+0.26_side+0.15_from+0.08
-    kind: side_change
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: 0.15
-      side_step_other: 0.0795
-    metrics:
-      falls: 0
-      velocity_rms: 0.0142
-      heading_error_max: 0.0342
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0186
-      spacing_error_max_lip: 0.015
-      spacing_min: 0.2105
-      lateral_error_rms: 0.0161
-      lateral_error_rms_lip: 0.0068
-      lateral_step_mean: 0.0899
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0161
-      jump_lateral_error_rms: 0.0122
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.075
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.1999
-    measured:
-      dx:
-      - 0.113
-      - 0.1942
-      u_f:
-      - -0.0093
-      - 0.1368
-      dy:
-      - 0.0465
-      - 0.1357
-      v:
-      - 0.1824
-      - 0.4253
-      vl:
-      - 0.0007
-      - 0.4238
-  - condition: v+0.40_turn-0.26_side+0.15_from+0.08
-    kind: side_change
-    command:
-      v: 0.4
-      dtheta: -0.26
-      side_step: 0.15
-      side_step_other: 0.0795
-    metrics:
-      falls: 0
-      velocity_rms: 0.0193
-      heading_error_max: 0.0234
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.042
-      spacing_error_max_lip: 0.0271
-      spacing_min: 0.1684
-      lateral_error_rms: 0.0195
-      lateral_error_rms_lip: 0.0092
-      lateral_step_mean: 0.1224
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0233
-      jump_lateral_error_rms: 0.0119
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.075
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.1999
-    measured:
-      dx:
-      - 0.11
-      - 0.1747
-      u_f:
-      - -0.0093
-      - 0.0923
-      dy:
-      - 0.0465
-      - 0.1747
-      v:
-      - 0.1824
-      - 0.4353
-      vl:
-      - 0.0007
-      - 0.4252
-  - condition: v+0.70_turn+0.26_side+0.15_from+0.08
-    kind: side_change
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: 0.15
-      side_step_other: 0.0795
-    metrics:
-      falls: 0
-      velocity_rms: 0.0143
-      heading_error_max: 0.044
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0393
-      spacing_error_max_lip: 0.014
-      spacing_min: 0.2275
-      lateral_error_rms: 0.0315
-      lateral_error_rms_lip: 0.0066
-      lateral_step_mean: 0.08
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0167
-      jump_lateral_error_rms: 0.0116
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.075
-      - 0.15
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.1999
-    measured:
-      dx:
-      - 0.1115
-      - 0.3057
-      u_f:
-      - -0.0093
-      - 0.1876
-      dy:
-      - 0.0463
-      - 0.1186
-      v:
-      - 0.1824
-      - 0.728
-      vl:
-      - 0.0007
-      - 0.4423
-  - condition: v+0.70_turn-0.26_side+0.15_from+0.08
-    kind: side_change
-    command:
-      v: 0.7
-      dtheta: -0.26
-      side_step: 0.15
-      side_step_other: 0.0795
-    metrics:
-      falls: 0
-      velocity_rms: 0.0279
-      heading_error_max: 0.0354
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.055
-      spacing_error_max_lip: 0.0246
-      spacing_min: 0.1641
-      lateral_error_rms: 0.0336
-      lateral_error_rms_lip: 0.0089
-      lateral_step_mean: 0.1433
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0329
-      jump_lateral_error_rms: 0.0134
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.075
-      - 0.15
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.4253
-      dv: 0.2
-      dvl: 0.1999
-    measured:
-      dx:
-      - 0.1115
-      - 0.2887
-      u_f:
-      - -0.0093
-      - 0.1432
-      dy:
-      - 0.0463
-      - 0.1977
-      v:
-      - 0.1824
-      - 0.761
-      vl:
-      - 0.0007
-      - 0.4391
-  - condition: v+0.00_side+0.15_from+0.04
-    kind: side_change
-    command:
-      v: 0.0
-      dtheta: 0.0
-      side_step: 0.15
-      side_step_other: 0.0442
-    metrics:
-      falls: 0
-      velocity_rms: 0.0121
-      heading_error_max: 0.0186
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.018
-      spacing_error_max_lip: 0.018
-      spacing_min: 0.1673
-      lateral_error_rms: 0.0065
-      lateral_error_rms_lip: 0.0065
-      lateral_step_mean: 0.08
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0152
-      jump_lateral_error_rms: 0.0159
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.0
-      - 0.0
-      u_f:
-      - 0.0
-      - 0.0
-      dy:
-      - 0.0442
-      - 0.15
-      v:
-      - 0.0
-      - 0.0
-      vl:
-      - 0.1253
-      - 0.4253
-      dv: 0.0
-      dvl: 0.3
-    measured:
-      dx:
-      - -0.0033
-      - 0.0401
-      u_f:
-      - -0.0088
-      - 0.071
-      dy:
-      - 0.0271
-      - 0.1525
-      v:
-      - -0.0258
-      - 0.184
-      vl:
-      - 0.0001
-      - 0.4329
-  - condition: v+0.40_turn+0.26_side+0.15_from+0.04
-    kind: side_change
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: 0.15
-      side_step_other: 0.0442
-    metrics:
-      falls: 0
-      velocity_rms: 0.0148
-      heading_error_max: 0.0344
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0257
-      spacing_error_max_lip: 0.0148
-      spacing_min: 0.1848
-      lateral_error_rms: 0.0176
-      lateral_error_rms_lip: 0.0076
-      lateral_step_mean: 0.0667
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0199
-      jump_lateral_error_rms: 0.017
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0442
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.1253
-      - 0.4253
-      dv: 0.2
-      dvl: 0.3
-    measured:
-      dx:
-      - 0.1131
-      - 0.1939
-      u_f:
-      - -0.0091
-      - 0.1363
-      dy:
-      - 0.0262
-      - 0.1333
-      v:
-      - 0.1828
-      - 0.4326
-      vl:
-      - 0.0001
-      - 0.4287
-  - condition: v+0.40_turn-0.26_side+0.15_from+0.04
-    kind: side_change
-    command:
-      v: 0.4
-      dtheta: -0.26
-      side_step: 0.15
-      side_step_other: 0.0442
-    metrics:
-      falls: 0
-      velocity_rms: 0.0268
-      heading_error_max: 0.0274
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0406
-      spacing_error_max_lip: 0.0243
-      spacing_min: 0.1555
-      lateral_error_rms: 0.0183
-      lateral_error_rms_lip: 0.0096
-      lateral_step_mean: 0.0982
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0358
-      jump_lateral_error_rms: 0.0155
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0442
-      - 0.15
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.1253
-      - 0.4253
-      dv: 0.2
-      dvl: 0.3
-    measured:
-      dx:
-      - 0.111
-      - 0.1757
-      u_f:
-      - -0.0127
-      - 0.0996
-      dy:
-      - 0.0277
-      - 0.1815
-      v:
-      - 0.1828
-      - 0.4686
-      vl:
-      - 0.0001
-      - 0.4251
-  - condition: v+0.70_turn+0.26_side+0.15_from+0.04
-    kind: side_change
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: 0.15
-      side_step_other: 0.0442
-    metrics:
-      falls: 0
-      velocity_rms: 0.0137
-      heading_error_max: 0.0509
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0431
-      spacing_error_max_lip: 0.0153
-      spacing_min: 0.2022
-      lateral_error_rms: 0.0327
-      lateral_error_rms_lip: 0.008
-      lateral_step_mean: 0.0596
-      saturation_fraction: 0.0
-      jump_velocity_rms: 0.0211
-      jump_lateral_error_rms: 0.0176
-    pass: false
-    failed:
-    - heading_error_max
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0442
-      - 0.15
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.1253
-      - 0.4253
-      dv: 0.2
-      dvl: 0.3
-    measured:
-      dx:
-      - 0.1116
-      - 0.3055
-      u_f:
-      - -0.0091
-      - 0.1872
-      dy:
-      - 0.0136
-      - 0.1177
-      v:
-      - 0.1828
-      - 0.737
-      vl:
-      - 0.0001
-      - 0.4453
-  - condition: v+0.00_side+0.20
-    kind: side
-    command:
-      v: 0.0
-      dtheta: 0.0
-      side_step: 0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0169
-      heading_error_max: 0.0189
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0176
-      spacing_error_max_lip: 0.0176
-      spacing_min: 0.1824
-      lateral_error_rms: 0.0128
-      lateral_error_rms_lip: 0.0128
-      lateral_step_mean: 0.2108
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.0
-      - 0.0
-      u_f:
-      - 0.0
-      - 0.0
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.0
-      - 0.0
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.0
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.0016
-      - 0.0402
-      u_f:
-      - -0.0077
-      - 0.0703
-      dy:
-      - 0.079
-      - 0.2165
-      v:
-      - -0.0243
-      - 0.1834
-      vl:
-      - 0.0029
-      - 0.5799
-  - condition: v+0.00_side-0.20
-    kind: side
-    command:
-      v: 0.0
-      dtheta: 0.0
-      side_step: -0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0173
-      heading_error_max: 0.0192
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0175
-      spacing_error_max_lip: 0.0175
-      spacing_min: 0.1825
-      lateral_error_rms: 0.0126
-      lateral_error_rms_lip: 0.0126
-      lateral_step_mean: -0.2106
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.0
-      - 0.0
-      u_f:
-      - 0.0
-      - 0.0
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.0
-      - 0.0
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.0
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.004
-      - 0.0397
-      u_f:
-      - -0.0134
-      - 0.0718
-      dy:
-      - 0.0691
-      - 0.2164
-      v:
-      - -0.0497
-      - 0.185
-      vl:
-      - 0.0007
-      - 0.5798
-  - condition: v+0.40_turn-0.26_side+0.20
-    kind: slow_side
-    command:
-      v: 0.4
-      dtheta: -0.26
-      side_step: 0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0231
-      heading_error_max: 0.018
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0485
-      spacing_error_max_lip: 0.0337
-      spacing_min: 0.1515
-      lateral_error_rms: 0.0276
-      lateral_error_rms_lip: 0.0145
-      lateral_step_mean: 0.2261
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1026
-      - 0.178
-      u_f:
-      - -0.0175
-      - 0.079
-      dy:
-      - 0.0773
-      - 0.2335
-      v:
-      - 0.1814
-      - 0.488
-      vl:
-      - 0.0028
-      - 0.5761
-  - condition: v-0.30_side+0.20
-    kind: slow_side
-    command:
-      v: -0.3
-      dtheta: 0.0
-      side_step: 0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.019
-      heading_error_max: 0.0336
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0193
-      spacing_error_max_lip: 0.0193
-      spacing_min: 0.1807
-      lateral_error_rms: 0.0134
-      lateral_error_rms_lip: 0.0134
-      lateral_step_mean: 0.2117
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.1
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.1137
-      - -0.0152
-      u_f:
-      - -0.0707
-      - 0.1302
-      dy:
-      - 0.0797
-      - 0.2166
-      v:
-      - -0.3423
-      - 0.1847
-      vl:
-      - 0.0049
-      - 0.5872
-  - condition: v-0.30_turn+0.26_side+0.20
-    kind: slow_side
-    command:
-      v: -0.3
-      dtheta: 0.26
-      side_step: 0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0462
-      heading_error_max: 0.0486
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0441
-      spacing_error_max_lip: 0.0339
-      spacing_min: 0.1559
-      lateral_error_rms: 0.0253
-      lateral_error_rms_lip: 0.0163
-      lateral_step_mean: 0.2235
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.1
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.1154
-      - -0.0152
-      u_f:
-      - -0.0707
-      - 0.1302
-      dy:
-      - 0.0797
-      - 0.2298
-      v:
-      - -0.3733
-      - 0.1847
-      vl:
-      - 0.0049
-      - 0.5787
-  - condition: v-0.30_turn-0.26_side+0.20
-    kind: slow_side
-    command:
-      v: -0.3
-      dtheta: -0.26
-      side_step: 0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0154
-      heading_error_max: 0.0356
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0158
-      spacing_error_max_lip: 0.0318
-      spacing_min: 0.1851
-      lateral_error_rms: 0.0054
-      lateral_error_rms_lip: 0.0134
-      lateral_step_mean: 0.196
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.1
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.1526
-      - -0.0152
-      u_f:
-      - -0.1333
-      - 0.1302
-      dy:
-      - 0.0797
-      - 0.2001
-      v:
-      - -0.3423
-      - 0.1847
-      vl:
-      - 0.0049
-      - 0.5853
-  - condition: v+0.55_turn+0.26_side+0.17
-    kind: slow_side
-    command:
-      v: 0.55
-      dtheta: 0.26
-      side_step: 0.175
-    metrics:
-      falls: 0
-      velocity_rms: 0.0155
-      heading_error_max: 0.0395
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0226
-      spacing_error_max_lip: 0.0165
-      spacing_min: 0.2364
-      lateral_error_rms: 0.0198
-      lateral_error_rms_lip: 0.009
-      lateral_step_mean: 0.1555
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.194
-      u_f:
-      - -0.002
-      - 0.097
-      dy:
-      - 0.1058
-      - 0.175
-      v:
-      - 0.2
-      - 0.55
-      vl:
-      - 0.2
-      - 0.4961
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1118
-      - 0.2586
-      u_f:
-      - -0.0099
-      - 0.1738
-      dy:
-      - 0.0778
-      - 0.1597
-      v:
-      - 0.1814
-      - 0.5716
-      vl:
-      - 0.0028
-      - 0.4975
-  - condition: v+0.55_turn-0.26_side+0.17
-    kind: slow_side
-    command:
-      v: 0.55
-      dtheta: -0.26
-      side_step: 0.175
-    metrics:
-      falls: 0
-      velocity_rms: 0.0201
-      heading_error_max: 0.026
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0496
-      spacing_error_max_lip: 0.0276
-      spacing_min: 0.1754
-      lateral_error_rms: 0.0327
-      lateral_error_rms_lip: 0.0132
-      lateral_step_mean: 0.2064
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.194
-      u_f:
-      - -0.002
-      - 0.097
-      dy:
-      - 0.1058
-      - 0.175
-      v:
-      - 0.2
-      - 0.55
-      vl:
-      - 0.2
-      - 0.4961
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.1118
-      - 0.2348
-      u_f:
-      - -0.0099
-      - 0.1085
-      dy:
-      - 0.0778
-      - 0.2133
-      v:
-      - 0.1814
-      - 0.6257
-      vl:
-      - 0.0028
-      - 0.5027
-  - condition: v+0.40_turn-0.26_side-0.20
-    kind: slow_side
-    command:
-      v: 0.4
-      dtheta: -0.26
-      side_step: -0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0237
-      heading_error_max: 0.037
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0472
-      spacing_error_max_lip: 0.0322
-      spacing_min: 0.1981
-      lateral_error_rms: 0.0118
-      lateral_error_rms_lip: 0.012
-      lateral_step_mean: -0.1893
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.2
-      dvl: 0.2
-    measured:
-      dx:
-      - 0.113
-      - 0.2082
-      u_f:
-      - -0.0081
-      - 0.154
-      dy:
-      - 0.0697
-      - 0.1954
-      v:
-      - 0.1835
-      - 0.4325
-      vl:
-      - 0.0006
-      - 0.5677
-  - condition: v-0.30_side-0.20
-    kind: slow_side
-    command:
-      v: -0.3
-      dtheta: 0.0
-      side_step: -0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0195
-      heading_error_max: 0.0339
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0183
-      spacing_error_max_lip: 0.0183
-      spacing_min: 0.1817
-      lateral_error_rms: 0.0131
-      lateral_error_rms_lip: 0.0131
-      lateral_step_mean: -0.2111
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.1
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.1222
-      - -0.0156
-      u_f:
-      - -0.0816
-      - 0.1316
-      dy:
-      - 0.0691
-      - 0.2166
-      v:
-      - -0.3793
-      - 0.1862
-      vl:
-      - 0.0001
-      - 0.5872
-  - condition: v-0.30_turn+0.26_side-0.20
-    kind: slow_side
-    command:
-      v: -0.3
-      dtheta: 0.26
-      side_step: -0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0112
-      heading_error_max: 0.0352
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0178
-      spacing_error_max_lip: 0.0262
-      spacing_min: 0.189
-      lateral_error_rms: 0.0062
-      lateral_error_rms_lip: 0.0128
-      lateral_step_mean: -0.1953
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.1
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.1499
-      - -0.0156
-      u_f:
-      - -0.132
-      - 0.1316
-      dy:
-      - 0.0691
-      - 0.2001
-      v:
-      - -0.3793
-      - 0.1862
-      vl:
-      - 0.0001
-      - 0.5853
-  - condition: v-0.30_turn-0.26_side-0.20
-    kind: slow_side
-    command:
-      v: -0.3
-      dtheta: -0.26
-      side_step: -0.2
-    metrics:
-      falls: 0
-      velocity_rms: 0.0514
-      heading_error_max: 0.0509
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0448
-      spacing_error_max_lip: 0.0345
-      spacing_min: 0.1552
-      lateral_error_rms: 0.025
-      lateral_error_rms_lip: 0.016
-      lateral_step_mean: -0.2232
-      saturation_fraction: 0.0
-    pass: false
-    failed:
-    - velocity_rms
-    - heading_error_max
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.1058
-      - 0.2
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.567
-      dv: 0.1
-      dvl: 0.2
-    measured:
-      dx:
-      - -0.1273
-      - -0.0156
-      u_f:
-      - -0.0816
-      - 0.1316
-      dy:
-      - 0.0691
-      - 0.2298
-      v:
-      - -0.4286
-      - 0.1862
-      vl:
-      - 0.0001
-      - 0.5788
-  - condition: v+0.00_side+0.10
-    kind: side
-    command:
-      v: 0.0
-      dtheta: 0.0
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0042
-      heading_error_max: 0.0138
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0214
-      spacing_error_max_lip: 0.0214
-      spacing_min: 0.2908
-      lateral_error_rms: 0.0063
-      lateral_error_rms_lip: 0.0063
-      lateral_step_mean: 0.105
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.0
-      - 0.0
-      u_f:
-      - 0.0
-      - 0.0
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.0
-      - 0.0
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.0
-      dvl: 0.0835
-    measured:
-      dx:
-      - -0.0022
-      - 0.04
-      u_f:
-      - -0.0074
-      - 0.0706
-      dy:
-      - 0.0589
-      - 0.1088
-      v:
-      - -0.0213
-      - 0.1836
-      vl:
-      - 0.0012
-      - 0.2921
-  - condition: v+0.00_side-0.10
-    kind: side
-    command:
-      v: 0.0
-      dtheta: 0.0
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0045
-      heading_error_max: 0.0138
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0104
-      spacing_error_max_lip: 0.0104
-      spacing_min: 0.2912
-      lateral_error_rms: 0.0065
-      lateral_error_rms_lip: 0.0065
-      lateral_step_mean: -0.1044
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.0
-      - 0.0
-      u_f:
-      - 0.0
-      - 0.0
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.0
-      - 0.0
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.0
-      dvl: 0.0835
-    measured:
-      dx:
-      - -0.0036
-      - 0.0399
-      u_f:
-      - -0.0126
-      - 0.0717
-      dy:
-      - 0.0482
-      - 0.1088
-      v:
-      - -0.0353
-      - 0.1848
-      vl:
-      - 0.0009
-      - 0.2921
-  - condition: v+0.70_side+0.10
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.0
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0034
-      heading_error_max: 0.0212
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.009
-      spacing_error_max_lip: 0.009
-      spacing_min: 0.291
-      lateral_error_rms: 0.0059
-      lateral_error_rms_lip: 0.0059
-      lateral_step_mean: 0.1051
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1115
-      - 0.2715
-      u_f:
-      - -0.0095
-      - 0.1325
-      dy:
-      - 0.0571
-      - 0.1074
-      v:
-      - 0.1821
-      - 0.7138
-      vl:
-      - 0.0014
-      - 0.2893
-  - condition: v+0.70_side-0.10
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.0
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0035
-      heading_error_max: 0.0211
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0091
-      spacing_error_max_lip: 0.0091
-      spacing_min: 0.2909
-      lateral_error_rms: 0.0059
-      lateral_error_rms_lip: 0.0059
-      lateral_step_mean: -0.1051
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1115
-      - 0.2718
-      u_f:
-      - -0.0082
-      - 0.1323
-      dy:
-      - 0.0492
-      - 0.1074
-      v:
-      - 0.1835
-      - 0.7117
-      vl:
-      - 0.0008
-      - 0.2893
-  - condition: v+0.40_turn+0.26_side+0.10
-    kind: combo
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0132
-      heading_error_max: 0.0323
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0192
-      spacing_error_max_lip: 0.0192
-      spacing_min: 0.3092
-      lateral_error_rms: 0.0146
-      lateral_error_rms_lip: 0.0065
-      lateral_step_mean: 0.0858
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.113
-      - 0.1879
-      u_f:
-      - -0.0095
-      - 0.1293
-      dy:
-      - 0.0572
-      - 0.0897
-      v:
-      - 0.1821
-      - 0.4184
-      vl:
-      - 0.0014
-      - 0.2867
-  - condition: v+0.40_turn+0.26_side-0.10
-    kind: combo
-    command:
-      v: 0.4
-      dtheta: 0.26
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0175
-      heading_error_max: 0.023
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0326
-      spacing_error_max_lip: 0.0194
-      spacing_min: 0.2674
-      lateral_error_rms: 0.0221
-      lateral_error_rms_lip: 0.0086
-      lateral_step_mean: -0.1208
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.1411
-      u_f:
-      - -0.002
-      - 0.0705
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.4
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1131
-      - 0.1775
-      u_f:
-      - -0.0082
-      - 0.0815
-      dy:
-      - 0.049
-      - 0.1282
-      v:
-      - 0.1835
-      - 0.4609
-      vl:
-      - 0.0008
-      - 0.2855
-  - condition: v+0.70_turn+0.26_side+0.10
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0142
-      heading_error_max: 0.041
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0392
-      spacing_error_max_lip: 0.0161
-      spacing_min: 0.3117
-      lateral_error_rms: 0.0304
-      lateral_error_rms_lip: 0.0044
-      lateral_step_mean: 0.0697
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1115
-      - 0.3024
-      u_f:
-      - -0.0095
-      - 0.1778
-      dy:
-      - 0.0571
-      - 0.0871
-      v:
-      - 0.1821
-      - 0.7219
-      vl:
-      - 0.0014
-      - 0.3276
-  - condition: v+0.70_turn+0.26_side-0.10
-    kind: combo
-    command:
-      v: 0.7
-      dtheta: 0.26
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0126
-      heading_error_max: 0.0336
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0498
-      spacing_error_max_lip: 0.0197
-      spacing_min: 0.2562
-      lateral_error_rms: 0.0365
-      lateral_error_rms_lip: 0.009
-      lateral_step_mean: -0.1358
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - 0.1058
-      - 0.2469
-      u_f:
-      - -0.002
-      - 0.1235
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - 0.2
-      - 0.7
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - 0.1115
-      - 0.2872
-      u_f:
-      - -0.0082
-      - 0.133
-      dy:
-      - 0.0492
-      - 0.1406
-      v:
-      - 0.1835
-      - 0.759
-      vl:
-      - 0.0008
-      - 0.2882
-  - condition: v-0.40_side+0.10
-    kind: combo
-    command:
-      v: -0.4
-      dtheta: 0.0
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0115
-      heading_error_max: 0.0329
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0175
-      spacing_error_max_lip: 0.0175
-      spacing_min: 0.2825
-      lateral_error_rms: 0.0069
-      lateral_error_rms_lip: 0.0069
-      lateral_step_mean: 0.1065
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1411
-      - -0.1058
-      u_f:
-      - -0.0705
-      - 0.002
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - -0.4
-      - -0.2
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - -0.1528
-      - -0.0339
-      u_f:
-      - -0.0917
-      - 0.1504
-      dy:
-      - 0.0518
-      - 0.1082
-      v:
-      - -0.4503
-      - 0.1855
-      vl:
-      - 0.0044
-      - 0.3099
-  - condition: v-0.40_side-0.10
-    kind: combo
-    command:
-      v: -0.4
-      dtheta: 0.0
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0141
-      heading_error_max: 0.033
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0114
-      spacing_error_max_lip: 0.0114
-      spacing_min: 0.2888
-      lateral_error_rms: 0.0071
-      lateral_error_rms_lip: 0.0071
-      lateral_step_mean: -0.1047
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1411
-      - -0.1058
-      u_f:
-      - -0.0705
-      - 0.002
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - -0.4
-      - -0.2
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - -0.1611
-      - -0.0341
-      u_f:
-      - -0.1041
-      - 0.1514
-      dy:
-      - 0.048
-      - 0.1081
-      v:
-      - -0.4833
-      - 0.1863
-      vl:
-      - 0.0004
-      - 0.31
-  - condition: v-0.40_turn+0.26_side+0.10
-    kind: combo
-    command:
-      v: -0.4
-      dtheta: 0.26
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0356
-      heading_error_max: 0.0505
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0486
-      spacing_error_max_lip: 0.0322
-      spacing_min: 0.2514
-      lateral_error_rms: 0.0251
-      lateral_error_rms_lip: 0.0099
-      lateral_step_mean: 0.1245
-      saturation_fraction: 0.0
-    pass: false
-    failed:
-    - heading_error_max
-    lip:
-      dx:
-      - -0.1411
-      - -0.1058
-      u_f:
-      - -0.0705
-      - 0.002
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - -0.4
-      - -0.2
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.2
-      dvl: 0.0835
-    measured:
-      dx:
-      - -0.1588
-      - -0.0339
-      u_f:
-      - -0.0917
-      - 0.1504
-      dy:
-      - 0.0518
-      - 0.1284
-      v:
-      - -0.4562
-      - 0.1855
-      vl:
-      - 0.0044
-      - 0.3133
-  - condition: v-0.30_side+0.10
-    kind: combo
-    command:
-      v: -0.3
-      dtheta: 0.0
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0118
-      heading_error_max: 0.028
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0155
-      spacing_error_max_lip: 0.0155
-      spacing_min: 0.2877
-      lateral_error_rms: 0.0065
-      lateral_error_rms_lip: 0.0065
-      lateral_step_mean: 0.1059
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.1
-      dvl: 0.0835
-    measured:
-      dx:
-      - -0.1152
-      - -0.0153
-      u_f:
-      - -0.0716
-      - 0.1305
-      dy:
-      - 0.0566
-      - 0.1082
-      v:
-      - -0.3418
-      - 0.1851
-      vl:
-      - 0.0035
-      - 0.3046
-  - condition: v-0.30_side-0.10
-    kind: combo
-    command:
-      v: -0.3
-      dtheta: 0.0
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0138
-      heading_error_max: 0.028
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0101
-      spacing_error_max_lip: 0.0101
-      spacing_min: 0.291
-      lateral_error_rms: 0.0068
-      lateral_error_rms_lip: 0.0068
-      lateral_step_mean: -0.1044
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.1
-      dvl: 0.0835
-    measured:
-      dx:
-      - -0.1218
-      - -0.0154
-      u_f:
-      - -0.0813
-      - 0.1314
-      dy:
-      - 0.0481
-      - 0.1082
-      v:
-      - -0.3724
-      - 0.1859
-      vl:
-      - 0.0001
-      - 0.3046
-  - condition: v-0.30_turn+0.26_side+0.10
-    kind: combo
-    command:
-      v: -0.3
-      dtheta: 0.26
-      side_step: 0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0333
-      heading_error_max: 0.0455
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0364
-      spacing_error_max_lip: 0.0244
-      spacing_min: 0.2636
-      lateral_error_rms: 0.0206
-      lateral_error_rms_lip: 0.0096
-      lateral_step_mean: 0.12
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.1
-      dvl: 0.0835
-    measured:
-      dx:
-      - -0.1231
-      - -0.0153
-      u_f:
-      - -0.0716
-      - 0.1305
-      dy:
-      - 0.0566
-      - 0.1237
-      v:
-      - -0.3556
-      - 0.1851
-      vl:
-      - 0.0035
-      - 0.3079
-  - condition: v-0.30_turn+0.26_side-0.10
-    kind: combo
-    command:
-      v: -0.3
-      dtheta: 0.26
-      side_step: -0.1
-    metrics:
-      falls: 0
-      velocity_rms: 0.0168
-      heading_error_max: 0.0385
-      step_duration_error_max: 0.0
-      spacing_error_max: 0.0181
-      spacing_error_max_lip: 0.0191
-      spacing_min: 0.2962
-      lateral_error_rms: 0.0114
-      lateral_error_rms_lip: 0.006
-      lateral_step_mean: -0.0893
-      saturation_fraction: 0.0
-    pass: true
-    failed: []
-    lip:
-      dx:
-      - -0.1058
-      - -0.0882
-      u_f:
-      - -0.0529
-      - -0.0166
-      dy:
-      - 0.0853
-      - 0.1
-      v:
-      - -0.3
-      - -0.2
-      vl:
-      - 0.2
-      - 0.2835
-      dv: 0.1
-      dvl: 0.0835
-    measured:
-      dx:
-      - -0.1408
-      - -0.0154
-      u_f:
-      - -0.1025
-      - 0.1314
-      dy:
-      - 0.0481
-      - 0.0929
-      v:
-      - -0.3724
-      - 0.1859
-      vl:
-      - 0.0001
-      - 0.3066
   - condition: v+0.00_side+0.10_from+0.06
     kind: side_change
     command:
@@ -7214,15 +4024,15 @@ measured:
       - 0.0
       dy:
       - 0.0647
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.0
       vl:
-      - 0.1834
-      - 0.2835
+      - 0.18343033193990477
+      - 0.2835090138174727
       dv: 0.0
-      dvl: 0.1001
+      dvl: 0.10007868187756791
     measured:
       dx:
       - -0.0024
@@ -7264,22 +4074,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0647
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.4
       vl:
-      - 0.1834
-      - 0.2835
+      - 0.18343033193990477
+      - 0.2835090138174727
       dv: 0.2
-      dvl: 0.1001
+      dvl: 0.10007868187756791
     measured:
       dx:
       - 0.1131
@@ -7321,22 +4131,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
       - 0.0647
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.4
       vl:
-      - 0.1834
-      - 0.2835
+      - 0.18343033193990477
+      - 0.2835090138174727
       dv: 0.2
-      dvl: 0.1001
+      dvl: 0.10007868187756791
     measured:
       dx:
       - 0.1131
@@ -7378,22 +4188,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1235
+      - -0.0020016319756247054
+      - 0.12345286496793194
       dy:
       - 0.0647
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.7
       vl:
-      - 0.1834
-      - 0.2835
-      dv: 0.2
-      dvl: 0.1001
+      - 0.18343033193990477
+      - 0.2835090138174727
+      dv: 0.20000000000000007
+      dvl: 0.10007868187756791
     measured:
       dx:
       - 0.1116
@@ -7435,22 +4245,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.2469
+      - 0.10581674140108453
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.1235
+      - -0.0020016319756247054
+      - 0.12345286496793194
       dy:
       - 0.0647
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.2
       - 0.7
       vl:
-      - 0.1834
-      - 0.2835
-      dv: 0.2
-      dvl: 0.1001
+      - 0.18343033193990477
+      - 0.2835090138174727
+      dv: 0.20000000000000007
+      dvl: 0.10007868187756791
     measured:
       dx:
       - 0.1116
@@ -7495,14 +4305,14 @@ measured:
       - 0.0
       - 0.0
       dy:
-      - 0.1058
+      - 0.10581674140108453
       - 0.15
       v:
       - 0.0
       - 0.0
       vl:
       - 0.2
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.0
       dvl: 0.2
     measured:
@@ -7549,14 +4359,14 @@ measured:
       - 0.0
       - 0.0
       dy:
-      - 0.1058
+      - 0.10581674140108453
       - 0.15
       v:
       - 0.0
       - 0.0
       vl:
       - 0.2
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.0
       dvl: 0.2
     measured:
@@ -7575,6 +4385,168 @@ measured:
       vl:
       - 0.0007
       - 0.436
+  - condition: v+0.40_side+0.15
+    kind: side
+    command:
+      v: 0.4
+      dtheta: 0.0
+      side_step: 0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0048
+      heading_error_max: 0.0137
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0265
+      spacing_error_max_lip: 0.0265
+      spacing_min: 0.2373
+      lateral_error_rms: 0.0092
+      lateral_error_rms_lip: 0.0092
+      lateral_step_mean: 0.1576
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1128
+      - 0.1593
+      u_f:
+      - -0.0099
+      - 0.0801
+      dy:
+      - 0.0785
+      - 0.1616
+      v:
+      - 0.1814
+      - 0.4188
+      vl:
+      - 0.0028
+      - 0.4292
+  - condition: v+0.40_side-0.15
+    kind: side
+    command:
+      v: 0.4
+      dtheta: 0.0
+      side_step: -0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0033
+      heading_error_max: 0.0132
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0127
+      spacing_error_max_lip: 0.0127
+      spacing_min: 0.2373
+      lateral_error_rms: 0.0091
+      lateral_error_rms_lip: 0.0091
+      lateral_step_mean: -0.1573
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.113
+      - 0.157
+      u_f:
+      - -0.0081
+      - 0.0783
+      dy:
+      - 0.0709
+      - 0.1616
+      v:
+      - 0.1835
+      - 0.4097
+      vl:
+      - 0.0006
+      - 0.4292
+  - condition: v+0.40_turn+0.26_side+0.15
+    kind: slow_side
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0157
+      heading_error_max: 0.0343
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0218
+      spacing_error_max_lip: 0.0171
+      spacing_min: 0.2535
+      lateral_error_rms: 0.0128
+      lateral_error_rms_lip: 0.0093
+      lateral_step_mean: 0.1378
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1128
+      - 0.1966
+      u_f:
+      - -0.0099
+      - 0.1419
+      dy:
+      - 0.0785
+      - 0.1426
+      v:
+      - 0.1814
+      - 0.4215
+      vl:
+      - 0.0028
+      - 0.4281
   - condition: v+0.40_turn-0.26_side+0.15
     kind: slow_side
     command:
@@ -7597,20 +4569,20 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
-      - 0.1058
+      - 0.10581674140108453
       - 0.15
       v:
       - 0.2
       - 0.4
       vl:
       - 0.2
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.2
       dvl: 0.2
     measured:
@@ -7629,6 +4601,114 @@ measured:
       vl:
       - 0.0028
       - 0.4295
+  - condition: v-0.30_side+0.15
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: 0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0156
+      heading_error_max: 0.0308
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0181
+      spacing_error_max_lip: 0.0181
+      spacing_min: 0.2319
+      lateral_error_rms: 0.0103
+      lateral_error_rms_lip: 0.0103
+      lateral_step_mean: 0.1594
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.114
+      - -0.0155
+      u_f:
+      - -0.0688
+      - 0.1302
+      dy:
+      - 0.0811
+      - 0.1626
+      v:
+      - -0.3362
+      - 0.1847
+      vl:
+      - 0.0049
+      - 0.4481
+  - condition: v-0.30_turn+0.26_side+0.15
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: 0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0391
+      heading_error_max: 0.047
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0422
+      spacing_error_max_lip: 0.0311
+      spacing_min: 0.2078
+      lateral_error_rms: 0.0233
+      lateral_error_rms_lip: 0.0131
+      lateral_step_mean: 0.1722
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1186
+      - -0.0155
+      u_f:
+      - -0.0688
+      - 0.1302
+      dy:
+      - 0.0811
+      - 0.1767
+      v:
+      - -0.3621
+      - 0.1847
+      vl:
+      - 0.0049
+      - 0.4454
   - condition: v-0.30_turn-0.26_side+0.15
     kind: slow_side
     command:
@@ -7651,21 +4731,21 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0882
+      - -0.10581674140108452
+      - -0.0881806178342371
       u_f:
-      - -0.0529
-      - -0.0166
+      - -0.052908370700542245
+      - -0.016635307579035072
       dy:
-      - 0.1058
+      - 0.10581674140108453
       - 0.15
       v:
       - -0.3
       - -0.2
       vl:
       - 0.2
-      - 0.4253
-      dv: 0.1
+      - 0.42526352072620893
+      dv: 0.09999999999999998
       dvl: 0.2
     measured:
       dx:
@@ -7705,22 +4785,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.194
+      - 0.10581674140108453
+      - 0.19399735923532163
       u_f:
-      - -0.002
-      - 0.097
+      - -0.0020016319756247054
+      - 0.09699867961766083
       dy:
-      - 0.0978
+      - 0.09777224713369484
       - 0.125
       v:
       - 0.2
       - 0.55
       vl:
       - 0.2
-      - 0.3544
+      - 0.3543862672718408
       dv: 0.2
-      dvl: 0.1544
+      dvl: 0.1543862672718408
     measured:
       dx:
       - 0.1118
@@ -7759,22 +4839,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.194
+      - 0.10581674140108453
+      - 0.19399735923532163
       u_f:
-      - -0.002
-      - 0.097
+      - -0.0020016319756247054
+      - 0.09699867961766083
       dy:
-      - 0.0978
+      - 0.09777224713369484
       - 0.125
       v:
       - 0.2
       - 0.55
       vl:
       - 0.2
-      - 0.3544
+      - 0.3543862672718408
       dv: 0.2
-      dvl: 0.1544
+      dvl: 0.1543862672718408
     measured:
       dx:
       - 0.1118
@@ -7791,6 +4871,60 @@ measured:
       vl:
       - 0.0023
       - 0.3583
+  - condition: v+0.40_turn+0.26_side-0.15
+    kind: slow_side
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: -0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0185
+      heading_error_max: 0.0205
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0385
+      spacing_error_max_lip: 0.0229
+      spacing_min: 0.2115
+      lateral_error_rms: 0.0247
+      lateral_error_rms_lip: 0.0111
+      lateral_step_mean: -0.1734
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1082
+      - 0.1772
+      u_f:
+      - -0.0158
+      - 0.0783
+      dy:
+      - 0.0709
+      - 0.1805
+      v:
+      - 0.1835
+      - 0.4767
+      vl:
+      - 0.0006
+      - 0.4295
   - condition: v+0.40_turn-0.26_side-0.15
     kind: slow_side
     command:
@@ -7813,20 +4947,20 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.1411
+      - 0.10581674140108453
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.0705
+      - -0.0020016319756247054
+      - 0.07054449426738968
       dy:
-      - 0.1058
+      - 0.10581674140108453
       - 0.15
       v:
       - 0.2
       - 0.4
       vl:
       - 0.2
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.2
       dvl: 0.2
     measured:
@@ -7845,6 +4979,114 @@ measured:
       vl:
       - 0.0006
       - 0.4281
+  - condition: v-0.30_side-0.15
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: -0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.0162
+      heading_error_max: 0.0308
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0135
+      spacing_error_max_lip: 0.0135
+      spacing_min: 0.2365
+      lateral_error_rms: 0.0099
+      lateral_error_rms_lip: 0.0099
+      lateral_step_mean: -0.1585
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1223
+      - -0.0156
+      u_f:
+      - -0.0823
+      - 0.1316
+      dy:
+      - 0.0703
+      - 0.1626
+      v:
+      - -0.3772
+      - 0.1862
+      vl:
+      - 0.0001
+      - 0.4481
+  - condition: v-0.30_turn+0.26_side-0.15
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: -0.15
+    metrics:
+      falls: 0
+      velocity_rms: 0.009
+      heading_error_max: 0.0369
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0171
+      spacing_error_max_lip: 0.0212
+      spacing_min: 0.245
+      lateral_error_rms: 0.0081
+      lateral_error_rms_lip: 0.009
+      lateral_step_mean: -0.1424
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1451
+      - -0.0156
+      u_f:
+      - -0.117
+      - 0.1316
+      dy:
+      - 0.0703
+      - 0.1457
+      v:
+      - -0.3772
+      - 0.1862
+      vl:
+      - 0.0001
+      - 0.4442
   - condition: v-0.30_turn-0.26_side-0.15
     kind: slow_side
     command:
@@ -7867,21 +5109,21 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
-      - -0.0882
+      - -0.10581674140108452
+      - -0.0881806178342371
       u_f:
-      - -0.0529
-      - -0.0166
+      - -0.052908370700542245
+      - -0.016635307579035072
       dy:
-      - 0.1058
+      - 0.10581674140108453
       - 0.15
       v:
       - -0.3
       - -0.2
       vl:
       - 0.2
-      - 0.4253
-      dv: 0.1
+      - 0.42526352072620893
+      dv: 0.09999999999999998
       dvl: 0.2
     measured:
       dx:
@@ -7921,22 +5163,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.194
+      - 0.10581674140108453
+      - 0.19399735923532163
       u_f:
-      - -0.002
-      - 0.097
+      - -0.0020016319756247054
+      - 0.09699867961766083
       dy:
-      - 0.0978
+      - 0.09777224713369484
       - 0.125
       v:
       - 0.2
       - 0.55
       vl:
       - 0.2
-      - 0.3544
+      - 0.3543862672718408
       dv: 0.2
-      dvl: 0.1544
+      dvl: 0.1543862672718408
     measured:
       dx:
       - 0.1118
@@ -7975,22 +5217,22 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.194
+      - 0.10581674140108453
+      - 0.19399735923532163
       u_f:
-      - -0.002
-      - 0.097
+      - -0.0020016319756247054
+      - 0.09699867961766083
       dy:
-      - 0.0978
+      - 0.09777224713369484
       - 0.125
       v:
       - 0.2
       - 0.55
       vl:
       - 0.2
-      - 0.3544
+      - 0.3543862672718408
       dv: 0.2
-      dvl: 0.1544
+      dvl: 0.1543862672718408
     measured:
       dx:
       - 0.1118
@@ -8007,6 +5249,663 @@ measured:
       vl:
       - 0.0007
       - 0.3693
+  - condition: v+0.00_side+0.15_from+0.11
+    kind: side_change
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.15
+      side_step_other: 0.1147
+    metrics:
+      falls: 0
+      velocity_rms: 0.0079
+      heading_error_max: 0.0172
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0214
+      spacing_error_max_lip: 0.0214
+      spacing_min: 0.2157
+      lateral_error_rms: 0.0068
+      lateral_error_rms_lip: 0.0068
+      lateral_step_mean: 0.1314
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0096
+      jump_lateral_error_rms: 0.0091
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.09262224713369484
+      - 0.15
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.0
+      dvl: 0.12518483884864112
+    measured:
+      dx:
+      - -0.0022
+      - 0.04
+      u_f:
+      - -0.007
+      - 0.0705
+      dy:
+      - 0.0666
+      - 0.1586
+      v:
+      - -0.0206
+      - 0.1835
+      vl:
+      - 0.0018
+      - 0.4325
+  - condition: v+0.40_turn+0.26_side+0.15_from+0.11
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.15
+      side_step_other: 0.1147
+    metrics:
+      falls: 0
+      velocity_rms: 0.0152
+      heading_error_max: 0.0341
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0219
+      spacing_error_max_lip: 0.022
+      spacing_min: 0.2325
+      lateral_error_rms: 0.0149
+      lateral_error_rms_lip: 0.007
+      lateral_step_mean: 0.1131
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0142
+      jump_lateral_error_rms: 0.0092
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.09262224713369484
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.2
+      dvl: 0.12518483884864112
+    measured:
+      dx:
+      - 0.1129
+      - 0.1943
+      u_f:
+      - -0.0097
+      - 0.1377
+      dy:
+      - 0.0648
+      - 0.139
+      v:
+      - 0.1819
+      - 0.4189
+      vl:
+      - 0.002
+      - 0.4226
+  - condition: v+0.40_turn-0.26_side+0.15_from+0.11
+    kind: side_change
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.15
+      side_step_other: 0.1147
+    metrics:
+      falls: 0
+      velocity_rms: 0.0215
+      heading_error_max: 0.0218
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.042
+      spacing_error_max_lip: 0.0294
+      spacing_min: 0.1917
+      lateral_error_rms: 0.0205
+      lateral_error_rms_lip: 0.0098
+      lateral_step_mean: 0.1457
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0155
+      jump_lateral_error_rms: 0.0103
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.09262224713369484
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.2
+      dvl: 0.12518483884864112
+    measured:
+      dx:
+      - 0.1113
+      - 0.1746
+      u_f:
+      - -0.0097
+      - 0.0885
+      dy:
+      - 0.0648
+      - 0.1778
+      v:
+      - 0.1819
+      - 0.4416
+      vl:
+      - 0.002
+      - 0.4266
+  - condition: v+0.00_side+0.20
+    kind: side
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0169
+      heading_error_max: 0.0189
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0176
+      spacing_error_max_lip: 0.0176
+      spacing_min: 0.1824
+      lateral_error_rms: 0.0128
+      lateral_error_rms_lip: 0.0128
+      lateral_step_mean: 0.2108
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.0
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.0016
+      - 0.0402
+      u_f:
+      - -0.0077
+      - 0.0703
+      dy:
+      - 0.079
+      - 0.2165
+      v:
+      - -0.0243
+      - 0.1834
+      vl:
+      - 0.0029
+      - 0.5799
+  - condition: v+0.00_side-0.20
+    kind: side
+    command:
+      v: 0.0
+      dtheta: 0.0
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0173
+      heading_error_max: 0.0192
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0175
+      spacing_error_max_lip: 0.0175
+      spacing_min: 0.1825
+      lateral_error_rms: 0.0126
+      lateral_error_rms_lip: 0.0126
+      lateral_step_mean: -0.2106
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.0
+      - 0.0
+      u_f:
+      - 0.0
+      - 0.0
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - 0.0
+      - 0.0
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.0
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.004
+      - 0.0397
+      u_f:
+      - -0.0134
+      - 0.0718
+      dy:
+      - 0.0691
+      - 0.2164
+      v:
+      - -0.0497
+      - 0.185
+      vl:
+      - 0.0007
+      - 0.5798
+  - condition: v+0.40_side+0.20
+    kind: side
+    command:
+      v: 0.4
+      dtheta: 0.0
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.009
+      heading_error_max: 0.0148
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0197
+      spacing_error_max_lip: 0.0197
+      spacing_min: 0.1834
+      lateral_error_rms: 0.0121
+      lateral_error_rms_lip: 0.0121
+      lateral_step_mean: 0.2098
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.113
+      - 0.1609
+      u_f:
+      - -0.0099
+      - 0.0817
+      dy:
+      - 0.0773
+      - 0.215
+      v:
+      - 0.1814
+      - 0.4222
+      vl:
+      - 0.0028
+      - 0.5728
+  - condition: v+0.40_side-0.20
+    kind: side
+    command:
+      v: 0.4
+      dtheta: 0.0
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0082
+      heading_error_max: 0.0144
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0173
+      spacing_error_max_lip: 0.0173
+      spacing_min: 0.1834
+      lateral_error_rms: 0.0119
+      lateral_error_rms_lip: 0.0119
+      lateral_step_mean: -0.2096
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.113
+      - 0.1583
+      u_f:
+      - -0.0081
+      - 0.0798
+      dy:
+      - 0.0697
+      - 0.215
+      v:
+      - 0.1835
+      - 0.4155
+      vl:
+      - 0.0006
+      - 0.5728
+  - condition: v+0.40_turn+0.26_side+0.20
+    kind: slow_side
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0201
+      heading_error_max: 0.0365
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0198
+      spacing_error_max_lip: 0.0234
+      spacing_min: 0.1981
+      lateral_error_rms: 0.0121
+      lateral_error_rms_lip: 0.0121
+      lateral_step_mean: 0.1893
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.113
+      - 0.2061
+      u_f:
+      - -0.0099
+      - 0.1545
+      dy:
+      - 0.0773
+      - 0.1954
+      v:
+      - 0.1814
+      - 0.4267
+      vl:
+      - 0.0028
+      - 0.5677
+  - condition: v+0.40_turn-0.26_side+0.20
+    kind: slow_side
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0231
+      heading_error_max: 0.018
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0485
+      spacing_error_max_lip: 0.0337
+      spacing_min: 0.1515
+      lateral_error_rms: 0.0276
+      lateral_error_rms_lip: 0.0145
+      lateral_step_mean: 0.2261
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1026
+      - 0.178
+      u_f:
+      - -0.0175
+      - 0.079
+      dy:
+      - 0.0773
+      - 0.2335
+      v:
+      - 0.1814
+      - 0.488
+      vl:
+      - 0.0028
+      - 0.5761
+  - condition: v-0.30_side+0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.019
+      heading_error_max: 0.0336
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0193
+      spacing_error_max_lip: 0.0193
+      spacing_min: 0.1807
+      lateral_error_rms: 0.0134
+      lateral_error_rms_lip: 0.0134
+      lateral_step_mean: 0.2117
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1137
+      - -0.0152
+      u_f:
+      - -0.0707
+      - 0.1302
+      dy:
+      - 0.0797
+      - 0.2166
+      v:
+      - -0.3423
+      - 0.1847
+      vl:
+      - 0.0049
+      - 0.5872
+  - condition: v-0.30_turn+0.26_side+0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0462
+      heading_error_max: 0.0486
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0441
+      spacing_error_max_lip: 0.0339
+      spacing_min: 0.1559
+      lateral_error_rms: 0.0253
+      lateral_error_rms_lip: 0.0163
+      lateral_step_mean: 0.2235
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1154
+      - -0.0152
+      u_f:
+      - -0.0707
+      - 0.1302
+      dy:
+      - 0.0797
+      - 0.2298
+      v:
+      - -0.3733
+      - 0.1847
+      vl:
+      - 0.0049
+      - 0.5787
+  - condition: v-0.30_turn-0.26_side+0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: -0.26
+      side_step: 0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0154
+      heading_error_max: 0.0356
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0158
+      spacing_error_max_lip: 0.0318
+      spacing_min: 0.1851
+      lateral_error_rms: 0.0054
+      lateral_error_rms_lip: 0.0134
+      lateral_step_mean: 0.196
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1526
+      - -0.0152
+      u_f:
+      - -0.1333
+      - 0.1302
+      dy:
+      - 0.0797
+      - 0.2001
+      v:
+      - -0.3423
+      - 0.1847
+      vl:
+      - 0.0049
+      - 0.5853
   - condition: v+0.55_turn+0.26_side+0.15
     kind: slow_side
     command:
@@ -8029,20 +5928,20 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.194
+      - 0.10581674140108453
+      - 0.19399735923532163
       u_f:
-      - -0.002
-      - 0.097
+      - -0.0020016319756247054
+      - 0.09699867961766083
       dy:
-      - 0.1058
+      - 0.10581674140108453
       - 0.15
       v:
       - 0.2
       - 0.55
       vl:
       - 0.2
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.2
       dvl: 0.2
     measured:
@@ -8083,20 +5982,20 @@ measured:
     failed: []
     lip:
       dx:
-      - 0.1058
-      - 0.194
+      - 0.10581674140108453
+      - 0.19399735923532163
       u_f:
-      - -0.002
-      - 0.097
+      - -0.0020016319756247054
+      - 0.09699867961766083
       dy:
-      - 0.1058
+      - 0.10581674140108453
       - 0.15
       v:
       - 0.2
       - 0.55
       vl:
       - 0.2
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.2
       dvl: 0.2
     measured:
@@ -8115,6 +6014,278 @@ measured:
       vl:
       - 0.0028
       - 0.4301
+  - condition: v+0.40_turn+0.26_side-0.20
+    kind: slow_side
+    command:
+      v: 0.4
+      dtheta: 0.26
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0202
+      heading_error_max: 0.0171
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0484
+      spacing_error_max_lip: 0.0336
+      spacing_min: 0.1516
+      lateral_error_rms: 0.0273
+      lateral_error_rms_lip: 0.0143
+      lateral_step_mean: -0.2257
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1034
+      - 0.1752
+      u_f:
+      - -0.0224
+      - 0.0763
+      dy:
+      - 0.0697
+      - 0.2335
+      v:
+      - 0.1835
+      - 0.4837
+      vl:
+      - 0.0006
+      - 0.576
+  - condition: v+0.40_turn-0.26_side-0.20
+    kind: slow_side
+    command:
+      v: 0.4
+      dtheta: -0.26
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0237
+      heading_error_max: 0.037
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0472
+      spacing_error_max_lip: 0.0322
+      spacing_min: 0.1981
+      lateral_error_rms: 0.0118
+      lateral_error_rms_lip: 0.012
+      lateral_step_mean: -0.1893
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.113
+      - 0.2082
+      u_f:
+      - -0.0081
+      - 0.154
+      dy:
+      - 0.0697
+      - 0.1954
+      v:
+      - 0.1835
+      - 0.4325
+      vl:
+      - 0.0006
+      - 0.5677
+  - condition: v-0.30_side-0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.0
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0195
+      heading_error_max: 0.0339
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0183
+      spacing_error_max_lip: 0.0183
+      spacing_min: 0.1817
+      lateral_error_rms: 0.0131
+      lateral_error_rms_lip: 0.0131
+      lateral_step_mean: -0.2111
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1222
+      - -0.0156
+      u_f:
+      - -0.0816
+      - 0.1316
+      dy:
+      - 0.0691
+      - 0.2166
+      v:
+      - -0.3793
+      - 0.1862
+      vl:
+      - 0.0001
+      - 0.5872
+  - condition: v-0.30_turn+0.26_side-0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: 0.26
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0112
+      heading_error_max: 0.0352
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0178
+      spacing_error_max_lip: 0.0262
+      spacing_min: 0.189
+      lateral_error_rms: 0.0062
+      lateral_error_rms_lip: 0.0128
+      lateral_step_mean: -0.1953
+      saturation_fraction: 0.0
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1499
+      - -0.0156
+      u_f:
+      - -0.132
+      - 0.1316
+      dy:
+      - 0.0691
+      - 0.2001
+      v:
+      - -0.3793
+      - 0.1862
+      vl:
+      - 0.0001
+      - 0.5853
+  - condition: v-0.30_turn-0.26_side-0.20
+    kind: slow_side
+    command:
+      v: -0.3
+      dtheta: -0.26
+      side_step: -0.2
+    metrics:
+      falls: 0
+      velocity_rms: 0.0514
+      heading_error_max: 0.0509
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0448
+      spacing_error_max_lip: 0.0345
+      spacing_min: 0.1552
+      lateral_error_rms: 0.025
+      lateral_error_rms_lip: 0.016
+      lateral_step_mean: -0.2232
+      saturation_fraction: 0.0
+    pass: false
+    failed:
+    - velocity_rms
+    - heading_error_max
+    lip:
+      dx:
+      - -0.10581674140108452
+      - -0.0881806178342371
+      u_f:
+      - -0.052908370700542245
+      - -0.016635307579035072
+      dy:
+      - 0.10581674140108453
+      - 0.20000000000000004
+      v:
+      - -0.3
+      - -0.2
+      vl:
+      - 0.2
+      - 0.5670180276349454
+      dv: 0.09999999999999998
+      dvl: 0.2
+    measured:
+      dx:
+      - -0.1273
+      - -0.0156
+      u_f:
+      - -0.0816
+      - 0.1316
+      dy:
+      - 0.0691
+      - 0.2298
+      v:
+      - -0.4286
+      - 0.1862
+      vl:
+      - 0.0001
+      - 0.5788
   - condition: v+0.00_side+0.15_stop0.15
     kind: lateral_stop
     command:
@@ -8161,7 +6332,7 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.0
       dvl: 0.2
     measured:
@@ -8226,7 +6397,7 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.0
       dvl: 0.2
     measured:
@@ -8277,21 +6448,21 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.2469
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.198
+      - -0.0020016319756247054
+      - 0.198000623186571
       dy:
       - 0.0
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.7
       vl:
       - 0.0
-      - 0.2835
-      dv: 0.4
-      dvl: 0.15
+      - 0.2835090138174727
+      dv: 0.39999999999999997
+      dvl: 0.15000901381747267
     measured:
       dx:
       - -0.0078
@@ -8342,10 +6513,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.1411
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.1451
+      - -0.0020016319756247054
+      - 0.14509225248602875
       dy:
       - 0.0
       - 0.15
@@ -8354,7 +6525,7 @@ measured:
       - 0.4
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.4
       dvl: 0.2
     measured:
@@ -8407,10 +6578,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.1411
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.1451
+      - -0.0020016319756247054
+      - 0.14509225248602875
       dy:
       - 0.0
       - 0.15
@@ -8419,7 +6590,7 @@ measured:
       - 0.4
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.4
       dvl: 0.2
     measured:
@@ -8470,21 +6641,21 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.2469
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.198
+      - -0.0020016319756247054
+      - 0.198000623186571
       dy:
       - 0.0
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.7
       vl:
       - 0.0
-      - 0.2835
-      dv: 0.4
-      dvl: 0.15
+      - 0.2835090138174727
+      dv: 0.39999999999999997
+      dvl: 0.15000901381747267
     measured:
       dx:
       - -0.0061
@@ -8533,21 +6704,21 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.2469
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.198
+      - -0.0020016319756247054
+      - 0.198000623186571
       dy:
       - 0.0
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.7
       vl:
       - 0.0
-      - 0.2835
-      dv: 0.4
-      dvl: 0.15
+      - 0.2835090138174727
+      dv: 0.39999999999999997
+      dvl: 0.15000901381747267
     measured:
       dx:
       - -0.0152
@@ -8597,10 +6768,10 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
+      - -0.10581674140108452
       - 0.0
       u_f:
-      - -0.1088
+      - -0.10881918936452156
       - 0.0
       dy:
       - 0.0
@@ -8610,7 +6781,7 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.3
       dvl: 0.2
     measured:
@@ -8662,10 +6833,10 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
+      - -0.10581674140108452
       - 0.0
       u_f:
-      - -0.1088
+      - -0.10881918936452156
       - 0.0
       dy:
       - 0.0
@@ -8675,7 +6846,7 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.3
       dvl: 0.2
     measured:
@@ -8740,7 +6911,7 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.0
       dvl: 0.2
     measured:
@@ -8805,7 +6976,7 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.0
       dvl: 0.2
     measured:
@@ -8856,21 +7027,21 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.2469
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.198
+      - -0.0020016319756247054
+      - 0.198000623186571
       dy:
       - 0.0
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.7
       vl:
       - 0.0
-      - 0.2835
-      dv: 0.4
-      dvl: 0.2
+      - 0.2835090138174727
+      dv: 0.39999999999999997
+      dvl: 0.20000901381747266
     measured:
       dx:
       - -0.0076
@@ -8921,10 +7092,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.1411
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.1451
+      - -0.0020016319756247054
+      - 0.14509225248602875
       dy:
       - 0.0
       - 0.15
@@ -8933,7 +7104,7 @@ measured:
       - 0.4
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.4
       dvl: 0.2
     measured:
@@ -8986,10 +7157,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.1411
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.1451
+      - -0.0020016319756247054
+      - 0.14509225248602875
       dy:
       - 0.0
       - 0.15
@@ -8998,7 +7169,7 @@ measured:
       - 0.4
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.4
       dvl: 0.2
     measured:
@@ -9049,21 +7220,21 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.2469
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.198
+      - -0.0020016319756247054
+      - 0.198000623186571
       dy:
       - 0.0
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.7
       vl:
       - 0.0
-      - 0.2835
-      dv: 0.4
-      dvl: 0.2
+      - 0.2835090138174727
+      dv: 0.39999999999999997
+      dvl: 0.20000901381747266
     measured:
       dx:
       - -0.0059
@@ -9112,21 +7283,21 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.2469
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.198
+      - -0.0020016319756247054
+      - 0.198000623186571
       dy:
       - 0.0
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.7
       vl:
       - 0.0
-      - 0.2835
-      dv: 0.4
-      dvl: 0.2
+      - 0.2835090138174727
+      dv: 0.39999999999999997
+      dvl: 0.20000901381747266
     measured:
       dx:
       - -0.0153
@@ -9176,10 +7347,10 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
+      - -0.10581674140108452
       - 0.0
       u_f:
-      - -0.1088
+      - -0.10881918936452156
       - 0.0
       dy:
       - 0.0
@@ -9189,7 +7360,7 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.3
       dvl: 0.2
     measured:
@@ -9241,10 +7412,10 @@ measured:
     failed: []
     lip:
       dx:
-      - -0.1058
+      - -0.10581674140108452
       - 0.0
       u_f:
-      - -0.1088
+      - -0.10881918936452156
       - 0.0
       dy:
       - 0.0
@@ -9254,7 +7425,7 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.3
       dvl: 0.2
     measured:
@@ -9317,9 +7488,9 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.0
-      dvl: 0.3
+      dvl: 0.2999635207262089
     measured:
       dx:
       - -0.0039
@@ -9380,9 +7551,9 @@ measured:
       - 0.0
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.0
-      dvl: 0.3
+      dvl: 0.2999635207262089
     measured:
       dx:
       - -0.0038
@@ -9431,21 +7602,21 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.2469
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.198
+      - -0.0020016319756247054
+      - 0.198000623186571
       dy:
       - 0.0
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.7
       vl:
       - 0.0
-      - 0.2835
-      dv: 0.4
-      dvl: 0.2835
+      - 0.2835090138174727
+      dv: 0.39999999999999997
+      dvl: 0.2835090138174727
     measured:
       dx:
       - -0.0071
@@ -9494,10 +7665,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.1411
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.1451
+      - -0.0020016319756247054
+      - 0.14509225248602875
       dy:
       - 0.0
       - 0.15
@@ -9506,9 +7677,9 @@ measured:
       - 0.4
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.4
-      dvl: 0.3
+      dvl: 0.2999635207262089
     measured:
       dx:
       - -0.0056
@@ -9557,10 +7728,10 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.1411
+      - 0.14108898853477936
       u_f:
-      - -0.002
-      - 0.1451
+      - -0.0020016319756247054
+      - 0.14509225248602875
       dy:
       - 0.0
       - 0.15
@@ -9569,9 +7740,9 @@ measured:
       - 0.4
       vl:
       - 0.0
-      - 0.4253
+      - 0.42526352072620893
       dv: 0.4
-      dvl: 0.3
+      dvl: 0.2999635207262089
     measured:
       dx:
       - -0.0155
@@ -9620,21 +7791,21 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.2469
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.198
+      - -0.0020016319756247054
+      - 0.198000623186571
       dy:
       - 0.0
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.7
       vl:
       - 0.0
-      - 0.2835
-      dv: 0.4
-      dvl: 0.2835
+      - 0.2835090138174727
+      dv: 0.39999999999999997
+      dvl: 0.2835090138174727
     measured:
       dx:
       - -0.0056
@@ -9684,21 +7855,21 @@ measured:
     lip:
       dx:
       - 0.0
-      - 0.2469
+      - 0.24690572993586385
       u_f:
-      - -0.002
-      - 0.198
+      - -0.0020016319756247054
+      - 0.198000623186571
       dy:
       - 0.0
-      - 0.1
+      - 0.10000000000000002
       v:
       - 0.0
       - 0.7
       vl:
       - 0.0
-      - 0.2835
-      dv: 0.4
-      dvl: 0.2835
+      - 0.2835090138174727
+      dv: 0.39999999999999997
+      dvl: 0.2835090138174727
     measured:
       dx:
       - -0.0152
@@ -9715,6 +7886,234 @@ measured:
       vl:
       - 0.0011
       - 0.2802
+  - condition: v+0.70_turn+0.00_from+0.26_side+0.10
+    kind: turn_change
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: 0.1
+      dtheta_other: 0.26
+    metrics:
+      falls: 0
+      velocity_rms: 0.0112
+      heading_error_max: 0.0405
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0392
+      spacing_error_max_lip: 0.0209
+      spacing_min: 0.244
+      lateral_error_rms: 0.0196
+      lateral_error_rms_lip: 0.0071
+      lateral_step_mean: 0.0858
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0232
+      jump_lateral_error_rms: 0.0129
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.24690572993586385
+      u_f:
+      - -0.0020016319756247054
+      - 0.12345286496793194
+      dy:
+      - 0.08527224713369484
+      - 0.10000000000000002
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.2835090138174727
+      dv: 0.20000000000000007
+      dvl: 0.08350901381747267
+    measured:
+      dx:
+      - 0.1115
+      - 0.303
+      u_f:
+      - -0.0095
+      - 0.1818
+      dy:
+      - 0.0571
+      - 0.1047
+      v:
+      - 0.1821
+      - 0.7297
+      vl:
+      - 0.0014
+      - 0.3528
+  - condition: v+0.70_turn+0.00_from+0.26_side-0.10
+    kind: turn_change
+    command:
+      v: 0.7
+      dtheta: 0.0
+      side_step: -0.1
+      dtheta_other: 0.26
+    metrics:
+      falls: 0
+      velocity_rms: 0.0155
+      heading_error_max: 0.0337
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.047
+      spacing_error_max_lip: 0.0255
+      spacing_min: 0.2536
+      lateral_error_rms: 0.0223
+      lateral_error_rms_lip: 0.0111
+      lateral_step_mean: -0.1199
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0322
+      jump_lateral_error_rms: 0.0144
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.24690572993586385
+      u_f:
+      - -0.0020016319756247054
+      - 0.12345286496793194
+      dy:
+      - 0.08527224713369484
+      - 0.10000000000000002
+      v:
+      - 0.2
+      - 0.7
+      vl:
+      - 0.2
+      - 0.2835090138174727
+      dv: 0.20000000000000007
+      dvl: 0.08350901381747267
+    measured:
+      dx:
+      - 0.1115
+      - 0.291
+      u_f:
+      - -0.0082
+      - 0.1427
+      dy:
+      - 0.0492
+      - 0.1354
+      v:
+      - 0.1835
+      - 0.7612
+      vl:
+      - 0.0008
+      - 0.3394
+  - condition: v+0.40_turn+0.00_from+0.26_side+0.15
+    kind: turn_change
+    command:
+      v: 0.4
+      dtheta: 0.0
+      side_step: 0.15
+      dtheta_other: 0.26
+    metrics:
+      falls: 0
+      velocity_rms: 0.0151
+      heading_error_max: 0.0343
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0218
+      spacing_error_max_lip: 0.0208
+      spacing_min: 0.2099
+      lateral_error_rms: 0.0126
+      lateral_error_rms_lip: 0.0083
+      lateral_step_mean: 0.1445
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0319
+      jump_lateral_error_rms: 0.0114
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1128
+      - 0.1991
+      u_f:
+      - -0.0099
+      - 0.144
+      dy:
+      - 0.0785
+      - 0.1594
+      v:
+      - 0.1814
+      - 0.4468
+      vl:
+      - 0.0028
+      - 0.4571
+  - condition: v+0.40_turn+0.00_from+0.26_side-0.15
+    kind: turn_change
+    command:
+      v: 0.4
+      dtheta: 0.0
+      side_step: -0.15
+      dtheta_other: 0.26
+    metrics:
+      falls: 0
+      velocity_rms: 0.03
+      heading_error_max: 0.0205
+      step_duration_error_max: 0.0
+      spacing_error_max: 0.0423
+      spacing_error_max_lip: 0.0267
+      spacing_min: 0.1973
+      lateral_error_rms: 0.0151
+      lateral_error_rms_lip: 0.0106
+      lateral_step_mean: -0.1631
+      saturation_fraction: 0.0
+      jump_velocity_rms: 0.0424
+      jump_lateral_error_rms: 0.0128
+    pass: true
+    failed: []
+    lip:
+      dx:
+      - 0.10581674140108453
+      - 0.14108898853477936
+      u_f:
+      - -0.0020016319756247054
+      - 0.07054449426738968
+      dy:
+      - 0.10581674140108453
+      - 0.15
+      v:
+      - 0.2
+      - 0.4
+      vl:
+      - 0.2
+      - 0.42526352072620893
+      dv: 0.2
+      dvl: 0.2
+    measured:
+      dx:
+      - 0.1036
+      - 0.1772
+      u_f:
+      - -0.017
+      - 0.0895
+      dy:
+      - 0.0709
+      - 0.1788
+      v:
+      - 0.1835
+      - 0.4767
+      vl:
+      - 0.0006
+      - 0.4534
 source: szn walk-test --envelope szn_description/config/robot_envelope.yaml --envelope-steps 30 --envelope-cap
   speed=0.7 --envelope-cap turn=0.26 --envelope-cap speed_change=0.4 --envelope-cap side=0.1 --envelope-cap
-  side_change=0.1 --envelope-cap turn_change=0.26 --envelope-resume szn_description/config/robot_envelope.yaml
+  side_change=0.1 --envelope-cap turn_change=0.26

@@ -70,19 +70,22 @@ class Case:
     stop: tuple[tuple[float, float], ...] = ()
     stop_change: float | None = None
     judged_steps: int = 0
+    # turn_change: the heading change before / between the jumps to ``heading_change``
+    # [rad per step] (from TURN_START on; the jump is a command change like the others)
+    heading_other: float | None = None
 
     @property
     def jumps(self) -> bool:
         """Whether the schedule has step changes after the start."""
         return (self.velocity_other is not None or self.lateral_other is not None
-                or self.stop_change is not None)
+                or self.stop_change is not None or self.heading_other is not None)
 
     def _jumped(self, k: int) -> bool:
         return k >= JUMP_AT and ((k - JUMP_AT) // HOLD) % 2 == 0
 
     def command(self, k: int) -> StepCommand:
         """The command of step k: ramps at the start, one-step jumps after JUMP_AT."""
-        v, d = self.velocity, self.lateral_step
+        v, d, dtheta = self.velocity, self.lateral_step, self.heading_change
         if self.stop_change is not None and k >= JUMP_AT:
             j = k - JUMP_AT
             v, vl = self.stop[j] if j < len(self.stop) else (0.0, 0.0)
@@ -91,11 +94,13 @@ class Case:
             v = self.velocity_other
         if self.lateral_other is not None and not self._jumped(k):
             d = self.lateral_other
+        if self.heading_other is not None and not self._jumped(k):
+            dtheta = self.heading_other
         vl = d / (2.0 * lateral_gain())
         if k < JUMP_AT or not self.jumps:     # the walk test's start ramp
             v = math.copysign(min(abs(v), RAMP * (k + 1)), v)
             vl = math.copysign(min(abs(vl), RAMP * (k + 1)), vl)
-        return StepCommand(v, self.heading_change if k >= TURN_START else 0.0, vl)
+        return StepCommand(v, dtheta if k >= TURN_START else 0.0, vl)
 
     def describe(self) -> dict:
         """The commands of this row, for the YAML."""
@@ -104,6 +109,8 @@ class Case:
             out['v_other'] = self.velocity_other
         if self.lateral_other is not None:
             out['side_step_other'] = self.lateral_other
+        if self.heading_other is not None:
+            out['dtheta_other'] = self.heading_other
         if self.stop_change is not None:
             out['stop_change'] = self.stop_change
             out['stop'] = [list(x) for x in self.stop]
@@ -140,6 +147,11 @@ def _inside(case: Case, b: dict) -> bool:
            if case.lateral_other is not None else 0)
     if case.stop_change is not None and case.stop_change > b.get('stop', b['dvl']) + eps:
         return False
+    if case.heading_other is not None and not (
+            abs(case.heading_other) <= b['turn'] + eps
+            and abs(case.heading_change - case.heading_other)
+            <= b.get('turn_change', math.inf) + eps):
+        return False
     return (all(b['v'][0] - eps <= v <= b['v'][1] + eps for v in vs)
             and dv <= b['dv'] + eps and abs(case.heading_change) <= b['turn'] + eps
             and all(abs(d) <= _side_bound(b, v) + eps for d in ds for v in vs)
@@ -170,6 +182,8 @@ def _span(x) -> list[float]:
 def evaluate(case: Case, rec) -> dict:
     """One row: the walk-test metrics, the jump rows' transient errors, and the commanded
     (LIP) and measured dx, u_f and dy of every step."""
+    if case.heading_other is not None:
+        rec = _with_heading_jumps(rec)
     m = metrics(rec)
     a = rec.arrays()
     row = {'condition': case.name, 'kind': case.kind, 'command': case.describe(),
@@ -218,18 +232,37 @@ def evaluate(case: Case, rec) -> dict:
     return row
 
 
-def _plain(row: dict) -> dict:
-    """YAML-friendly copy: floats rounded to 4 decimals, NaN as None."""
+def _with_heading_jumps(rec):
+    """A copy of the record whose steps-since-a-change also restart at every change of the
+    heading command after the turn began (the walk test's record counts only v and vl: its
+    turns start once, and their heading lag is judged on its own), so that a turn jump is
+    judged like the other jumps: out of the settled metrics, in the jump metrics."""
+    changed, since, last, turning = [], math.inf, None, False
+    for was, dtheta in zip(rec.changed, rec.heading_change_cmd):
+        if turning and dtheta != last:
+            since = 0
+        turning |= dtheta != 0.0
+        changed.append(min(was, since))
+        since += 1
+        last = dtheta
+    return dataclasses.replace(rec, changed=changed)
+
+
+def _plain(row: dict, digits: int | None = 4) -> dict:
+    """YAML-friendly copy: floats rounded to ``digits`` decimals (None: not rounded), NaN
+    as None. A row's ``lip`` ranges keep every digit: the envelope's LIP bounds are their
+    extremes, and a search resumed from rounded ones would round those bounds inward and
+    clamp the very commands that passed."""
     if isinstance(row, dict):
-        return {k: _plain(v) for k, v in row.items()}
+        return {k: _plain(v, None if k == 'lip' else digits) for k, v in row.items()}
     if isinstance(row, (list, tuple)):
-        return [_plain(v) for v in row]
+        return [_plain(v, digits) for v in row]
     if isinstance(row, (bool, str, type(None))):
         return row
     if isinstance(row, (int, np.integer)):
         return int(row)
     x = float(row)
-    return None if math.isnan(x) else round(x, 4)
+    return None if math.isnan(x) else x if digits is None else round(x, digits)
 
 
 __all__ = ['Case', 'SLOW_SPEED', 'evaluate', 'stop_case']

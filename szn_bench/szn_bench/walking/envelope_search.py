@@ -35,7 +35,14 @@ Each row is a short in-process walk (``benchmark.simulate``) of one command sche
   corners: standing, at SLOW_SPEED and at the backward top speed turning both ways (the
   slow side step) and at v_max straight and turning both ways, up :data:`STOP_CHANGES`
   above the change bound; judged like the jump rows, over the stop and the touchdowns
-  after it.
+  after it;
+- ``turn_change``: how far the heading change may move from one step to the next
+  (``heading_change_change``): the turn jumps from the heading bound by D in one step (to a
+  straighter turn, through 0 to the other side beyond D = turn), back, and again, at the
+  side step's corners: at v_max and at SLOW_SPEED with the (slow) side step both ways
+  (turning one way: the robot is symmetric), up :data:`TURN_CHANGES` from the turn bound
+  (the least, so that the braking branch's straight stop may follow any turn) to a full
+  reversal, 2 turn; judged like the jump rows.
 
 Each row is judged by ``szn_bench.walking.envelope_rows.evaluate``.
 
@@ -46,16 +53,16 @@ the measured values (CoM and feet) are kept per row in ``measured``.
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, fields
 from typing import Callable
 
 import numpy as np
 
-from szn_bench.parallel import Lookahead
 from szn_bench.walking.envelope_rows import (HOLD, JUMP_AT, ROBOT_TARGETS, SLOW_SPEED, STEPS,
-                                             Case, _inside, _plain, _span, evaluate,
-                                             stop_case)
-from szn_bench.walking.walk_test import SETTLE_STEPS, TARGETS, lateral_gain, simulate
+                                             Case, _inside, _plain, _span, evaluate)
+from szn_bench.walking.envelope_walks import Rows
+from szn_bench.walking.walk_test import SETTLE_STEPS, TARGETS, lateral_gain
 from szn_description.robot_envelope import RobotEnvelope
 from szn_planner.lip import LipParams
 
@@ -70,6 +77,7 @@ SIDE_SPEEDS = (0.0, 0.4)          # the last is the hardest (ladder there) [m/s]
 SIDE_STEPS = (0.05, 0.1, 0.15, 0.2, 0.25, 0.3)                       # [m per step]
 SIDE_CHANGES = (0.1, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.2)              # [m/s per step]
 STOP_CHANGES = (0.15, 0.2, 0.3, 0.45, 0.6, 0.8)                      # [m/s per step]
+TURN_CHANGES = (0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7, 0.8)            # [rad per step]
 SIDE_FLOOR = 0.1                  # the top speed's corners must side-step this much [m]
 
 
@@ -88,10 +96,7 @@ class Caps:
     side: float = float('inf')            # side step per step at the box's corners [m]
     side_change: float = float('inf')     # lateral velocity change per step [m/s]
     side_stop: float = float('inf')       # lateral velocity change toward rest [m/s]
-    # the heading change's change per step [rad]: no row walks it; the file carries it as
-    # its heading_change_change (at least the turn bound found). Turns reversed in one
-    # step at v_max while side-stepping felled the MuJoCo robot in 3 of 100 invisible-crowd
-    # trials, and each of the three walks without a fall at 0.26 (docs/results.md)
+    # the heading change's change per step [rad] (never below the turn bound found)
     turn_change: float = float('inf')
 
     @classmethod
@@ -119,124 +124,17 @@ class Caps:
                         for f in fields(self) if np.isfinite(getattr(self, f.name)))
 
 
-def walk_row(case: Case, on_step: Callable[[int], None] | None = None) -> dict:
-    """Walk one row in this process and :func:`evaluate` it (``on_step(k)`` after each
-    step k); the work item the search runs, in this process or on its pool's workers."""
-    return evaluate(case, simulate(case.name, case.command, case.steps, on_step=on_step))
-
-
-class Search:
-    """Runs the rows (each once), remembers them, and builds the envelope.
-
-    With a ``pool`` (an executor of :meth:`szn_bench.parallel.Workers.pool`) the rows walk
-    on its workers, and the search starts the rows it may ask for next before it needs
-    them (the rungs of a ladder ahead, every row of a check); it records only the rows it
-    asks for, in the order it asks, so the rows and the envelope are those of the search
-    in one process."""
+class Search(Rows):
+    """The envelope search: the ladders of the module docstring on :class:`Rows` (on a
+    ``pool`` its rows walk ahead on the workers; the rows and the envelope are those of
+    the search in one process), under the :class:`Caps`, and the envelope they give."""
 
     def __init__(self, steps: int = STEPS, on_row: Callable[[Case, dict], None] | None = None,
                  on_steps: Callable[[int], None] | None = None, pool=None,
                  caps: Caps = Caps()) -> None:
-        self.steps = steps
+        super().__init__(steps, on_row, on_steps, pool)
         self.caps = caps
-        self.rows: dict[str, tuple[Case, dict]] = {}
-        self.on_row = on_row
-        self.on_steps = on_steps          # n more steps walked (of the rows recorded)
-        self.ahead = None if pool is None else Lookahead(walk_row, pool, lambda c: c.name)
 
-    def preload(self, measured: dict) -> int:
-        """Take the rows of an earlier search (an envelope file's ``measured``, walked by
-        the same controller with as many steps per row) as walked; returns how many.
-        ValueError when its rows have another length."""
-        if measured.get('steps_per_row') != self.steps:
-            raise ValueError(f"the earlier rows have {measured.get('steps_per_row')} steps "
-                             f'each, this search {self.steps}')
-        n = 0
-        for row in measured.get('rows', []):
-            c = row['command']
-            # a stop row was braked on that search's bounds (and one of a file without
-            # judged_steps is walked again: run() finds another case under its name)
-            if 'stop_change' in c:
-                case = Case(row['condition'], row['kind'], c['v'], c['dtheta'],
-                            c['side_step'], steps=self.steps,
-                            stop=tuple(tuple(float(x) for x in pair) for pair in c['stop']),
-                            stop_change=float(c['stop_change']),
-                            judged_steps=int(c.get('judged_steps', 0)))
-            else:
-                case = self.case(row['kind'], c['v'], c['dtheta'], c['side_step'],
-                                 c.get('v_other'), c.get('side_step_other'))
-            if case.name == row['condition'] and case.name not in self.rows:
-                self.rows[case.name] = (case, row)
-                n += 1
-        return n
-
-    def run(self, case: Case) -> bool:
-        """Walk one row (cached by name; a stop row braked on other bounds is walked
-        again); True when it passes."""
-        known = self.rows.get(case.name)
-        # the same commands under another kind are the same walk; a stop is the same walk
-        # only when braked and judged alike
-        if known is None or (known[0].stop, known[0].judged_steps) != (case.stop,
-                                                                       case.judged_steps):
-            if self.ahead is None:
-                step = None if self.on_steps is None else (lambda k: self.on_steps(1))
-                row = walk_row(case, step)
-            else:
-                row = self.ahead.get(case)
-                if self.on_steps is not None:
-                    self.on_steps(case.steps)
-            self.rows[case.name] = (case, row)
-            if self.on_row is not None:
-                self.on_row(case, row)
-        return self.rows[case.name][1]['pass']
-
-    def passes(self, cases: list[Case]) -> bool:
-        """Whether every row passes (started together; stops at the first miss)."""
-        self.start_ahead([cases], idle=False)
-        return all(self.run(c) for c in cases)
-
-    def start_ahead(self, groups: list[list[Case]], idle: bool = True) -> None:
-        """Start walking the groups' rows not yet recorded on the pool (``idle``: in
-        order, while it has idle workers); nothing without a pool."""
-        if self.ahead is not None:
-            new = [[c for c in cases if c.name not in self.rows] for cases in groups]
-            if idle:
-                self.ahead.start_ahead(new)
-            else:
-                self.ahead.start(c for cases in new for c in cases)
-
-    def case(self, kind: str, v: float, dtheta: float = 0.0, d: float = 0.0,
-             v_other: float | None = None, d_other: float | None = None,
-             stop: tuple[LipParams, float] | None = None) -> Case:
-        """A row named by its commands (so that the same commands run once, whichever
-        part of the search asks for them first); ``stop``: (the bounds, D), a stop row
-        braking vl by D per step toward rest from (v, d)."""
-        if stop is not None:
-            return stop_case(*stop, kind, v, dtheta, d, self.steps)
-        name = f'v{v:+.2f}'
-        if v_other is not None:
-            name += f'_from{v_other:+.2f}'
-        if dtheta:
-            name += f'_turn{dtheta:+.2f}'
-        if d or d_other is not None:
-            name += f'_side{d:+.2f}'
-        if d_other is not None:
-            name += f'_from{d_other:+.2f}'
-        return Case(name, kind, v, dtheta, d, v_other, d_other, self.steps)
-
-    def ladder(self, values, make: Callable[[float], list[Case]]) -> float | None:
-        """The last value of an ascending ladder whose rows all pass (None: the first
-        misses); stops at the first miss."""
-        best = None
-        values = list(values)
-        for i, x in enumerate(values):
-            self.start_ahead([make(y) for y in values[i:]])
-            if not self.passes(make(x)):    # stops at the first miss
-                break
-            best = x
-        return best
-
-    # -- the search -------------------------------------------------------------------
     def measure(self) -> dict:
         """Run the whole search; returns the envelope's bounds (SI units)."""
         caps = self.caps
@@ -305,7 +203,33 @@ class Search:
         bounds = {'v': (v_lo, v_hi), 'v_straight': v_straight, 'dv': dv, 'turn': turn,
                   'side': side, 'vl': vl, 'dvl': dvl, 'slow_side': slow}
         bounds['stop'] = self._lateral_stop(bounds) if side > 0 and dvl > 0 else dvl
+        bounds['turn_change'], bounds['turn_change_walked'] = self._turn_change(bounds)
         return bounds
+
+    def _turn_change(self, bounds: dict) -> tuple[float, bool]:
+        """How far the heading change may move per step, and whether its rows passed
+        there: the ladder of turn jumps from the turn bound (module docstring). When even
+        the turn bound's rows miss, it is the turn bound all the same (a stop must be able
+        to follow any turn), and False says so."""
+        turn = bounds['turn']
+        if turn <= 0:
+            return 0.0, True
+        v_hi = bounds['v'][1]
+        side, slow = bounds['side'], max(bounds['slow_side'], bounds['side'])
+        corners = [(v_hi, d) for d in (side, -side)]
+        if v_hi > SLOW_SPEED + 1e-9:
+            corners += [(SLOW_SPEED, d) for d in (slow, -slow)]
+
+        def rung(change: float) -> list[Case]:
+            return [self.case('turn_change', v, round(turn - change, 4), d,
+                              dtheta_other=turn) for v, d in corners]
+
+        top = min(2.0 * turn, max(self.caps.turn_change, turn))
+        ladder = [turn] + [x for x in TURN_CHANGES if turn + 1e-9 < x < top - 1e-9]
+        if top > turn + 1e-9:
+            ladder.append(top)
+        best = self.ladder(ladder, rung)
+        return (turn, False) if best is None else (best, True)
 
     def _lateral_stop(self, bounds: dict) -> float:
         """How far vl may fall toward rest per step (the change bound when no faster stop
@@ -443,7 +367,7 @@ class Search:
             lateral_step=float(2 * k * bounds['vl']),
             lateral_velocity_change=float(bounds['dvl']),
             lateral_stop_change=float(bounds.get('stop', bounds['dvl'])),
-            heading_change_change=max(float(self.caps.turn_change), float(bounds['turn'])),
+            heading_change_change=float(bounds.get('turn_change', math.inf)),
             lateral_slow_speed=SLOW_SPEED if wider else 0.0,
             lateral_slow_velocity=float(slow / (2 * k)) if wider else 0.0,
             lateral_slow_step=float(slow) if wider else 0.0,
@@ -466,4 +390,4 @@ def _notch_down(ladder, x: float) -> float:
     return max(lower) if lower else 0.0
 
 
-__all__ = ['Case', 'HOLD', 'JUMP_AT', 'SLOW_SPEED', 'STEPS', 'Search', 'evaluate', 'walk_row']
+__all__ = ['Case', 'HOLD', 'JUMP_AT', 'SLOW_SPEED', 'STEPS', 'Search', 'evaluate']

@@ -76,7 +76,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='an upper end for the search (speed [m/s], turn [rad per step], '
                         'speed_change [m/s per step], side [m per step], side_change '
                         '[m/s per step], side_stop [m/s per step toward rest], turn_change '
-                        '[rad per step: the heading change\'s change, no row walks it]; '
+                        '[rad per step: the heading change\'s change, at least the turn]; '
                         'repeatable): '
                         'the rows test each bound and its corners, not every combination a '
                         'planner sends, so cap a file at what the MuJoCo benchmark walks '
@@ -228,8 +228,11 @@ def _search(args: argparse.Namespace, steps: int, pool) -> int:
     for key in ('sagittal_velocity', 'sagittal_step', 'sagittal_foot', 'velocity_change',
                 'heading_change', 'lateral_velocity', 'lateral_step',
                 'lateral_velocity_change', 'lateral_stop_change', 'lateral_slow_speed',
-                'lateral_slow_velocity', 'lateral_slow_step'):
+                'lateral_slow_velocity', 'lateral_slow_step', 'heading_change_change'):
         print(f'  {key:24s} {getattr(env, key)}')
+    if not bounds.get('turn_change_walked', True):
+        print('  warning: the turn_change rows miss even at the turn bound; the file '
+              'carries the turn bound (the least a straight stop after a turn needs)')
     print(f'wrote {env.save(args.envelope)}')
     return 0
 
