@@ -186,7 +186,7 @@ def _search(args: argparse.Namespace, steps: int, pool) -> int:
     except ValueError as exc:
         print(f'szn walk-test: --envelope-cap {exc}', file=sys.stderr)
         return 2
-    expected_rows = 100                # about what the search runs (103 here); grows if needed
+    expected_rows = 145                # about what the search runs (143 here); grows if needed
     with tqdm(total=expected_rows * steps, unit='step', disable=args.quiet,
               file=sys.stderr) as bar:
         done = [0]
