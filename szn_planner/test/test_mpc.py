@@ -129,6 +129,40 @@ def test_config_rejects_nonsense() -> None:
         StepPlanner(MpcConfig(), None)
 
 
+@pytest.mark.parametrize('mode', ['decoupled', 'coupled'])
+def test_collision_rows_cover_the_first_collision_steps_steps_only(nets, mode) -> None:
+    # the straight walk reaches a standing pedestrian's set at steps 3 and 4 only: the
+    # zonotope rows see it there with every step, not when they cover the first two
+    from szn_planner.mpc.context import build_context
+    ego = walking_ego().as_array()
+    peds = standing_pedestrian([1.25, 0.0])
+    worst = {}
+    for k in (4, 3, 2):
+        p = planner(nets, mode=mode, collision_steps=k)
+        U = toward_goal_controls(p.cfg.lip, ego, GOAL, 4)
+        X = cs.rollout(p.cfg.lip, ego, U)
+        ctx = build_context(p.cfg, p.esn, None, ego, GOAL, peds, X, U, prune=False)
+        L = p.problem.layout
+        violation = np.zeros(L.n_s)
+        p.problem.collision.evaluate(ctx, L, X, False, [], violation)
+        worst[k] = violation[L.slacks(p.problem.collision.slack_group)]
+    assert worst[4][0] == worst[4][1] == 0.0 and worst[4][2] > 0.05 and worst[4][3] > 0.2
+    np.testing.assert_array_equal(worst[3], [0.0, 0.0, worst[4][2], 0.0])
+    np.testing.assert_array_equal(worst[2], [0.0] * 4)
+    # a pedestrian the second step reaches is still avoided with two steps
+    peds = standing_pedestrian([0.9, 0.0])
+    p = planner(nets, mode=mode, collision_steps=2)
+    plan = p.solve(walking_ego(), GOAL, peds)
+    assert plan.status == STATUS_OK and p.verify(plan, peds, GOAL) == [], plan.message
+    assert np.all(p.problem.collision.clearance(
+        build_context(p.cfg, p.esn, None, ego, GOAL, peds, plan.states, plan.controls,
+                      prune=False), plan.states)[0, :2] >= -1e-6)
+    with pytest.raises(ValueError, match='collision_steps'):
+        MpcConfig(hard_steps=3, collision_steps=2)
+    with pytest.raises(ValueError, match='collision_steps'):
+        MpcConfig(horizon=3, collision_steps=4)
+
+
 def test_least_violation_fallback_sends_a_safe_first_step(nets) -> None:
     # pedestrian zonotopes grow with the horizon: the far steps cannot be cleared, the
     # first one can; with every step hard (the paper's problem) that is infeasible

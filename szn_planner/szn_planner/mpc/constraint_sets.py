@@ -204,8 +204,9 @@ class ZonotopeAvoidRows:
     whole straight walk over that step: x_{q+1} is checked against set q and, with
     ``check_midpoints``, the CoM half way through step q against set q - 1, the
     pedestrian over the same step (set 0 for the first step, whose start is the
-    present). The max over facets is non-smooth: each evaluation keeps the facet that is
-    largest at the iterate (a half-plane that separates the robot from the set)."""
+    present), for the first ``collision_steps`` steps. The max over facets is
+    non-smooth: each evaluation keeps the facet that is largest at the iterate (a
+    half-plane that separates the robot from the set)."""
 
     def __init__(self, cfg: MpcConfig, ppn=None, reach: ReachRows | None = None) -> None:
         self.cfg, self.ppn, self.reach = cfg, ppn, reach
@@ -290,7 +291,8 @@ class ZonotopeAvoidRows:
     def evaluate(self, ctx: SolveContext, L: ProblemLayout, X, jacobian: bool,
                  blocks: list[Block], violation: np.ndarray) -> None:
         N = self.cfg.horizon
-        if not ctx.active.any():
+        with_rows = np.arange(N) < self.cfg.collision_steps       # steps that have rows
+        if not ctx.active[:, with_rows].any():
             return
         centers, gens, variants = self.predictions(ctx, X, jacobian)
         A_all, b_all, G_all = self._summed_sets(ctx, X, centers, gens)
@@ -298,7 +300,8 @@ class ZonotopeAvoidRows:
         worst = np.zeros(N)
         for w0, w1, shift in self.points():
             # (pedestrian, step) pairs that matter, and the set each is checked against
-            k_idx, q_idx = np.nonzero(ctx.active[:, np.maximum(np.arange(N) + shift, 0)])
+            k_idx, q_idx = np.nonzero(ctx.active[:, np.maximum(np.arange(N) + shift, 0)]
+                                      & with_rows)
             j_idx = np.maximum(q_idx + shift, 0)
             if not len(k_idx):
                 continue
