@@ -283,6 +283,26 @@ def pedestrian_with_sets(now, centers, half_width) -> Pedestrians:
                        gens, centers[:, -1].copy())
 
 
+def test_the_evasive_step_does_not_approach_a_person_next_to_it_for_clearance() -> None:
+    # a person 0.78 m to the front left now, and a wide predicted set to the front right:
+    # the step with the most clearance from the set moves 0.06 m toward the person; the
+    # fallback steps right instead, deeper into the set (0.40 against 0.33 m), because a
+    # millimetre of approach to someone near outweighs a metre of clearance
+    from szn_planner.mpc import fallback
+    cfg = MpcConfig(lip=SIDE_STEPPER, braking=False, route_clearance=0.0)
+    near = pedestrian_with_sets([0.2, 0.75], np.tile([0.2, 0.75], (7, 1)), 0.05)
+    wide = pedestrian_with_sets([3.0, -0.6], np.tile([0.6, -0.5], (7, 1)), 0.4)
+    peds = Pedestrians(*(np.concatenate([getattr(p, f) for p in (near, wide)])
+                         for f in ('ids', 'history', 'centers', 'generators', 'endpoints')))
+    plan = fallback.evasive_plan(cfg, walking_ego(), peds, GOAL, STATUS_INFEASIBLE, 'failed')
+    assert plan.fallback == FALLBACK_EVADE and 'approaches a person' not in plan.message
+    assert fallback.present_approach(cfg, plan.states[None], peds)[0] == 0.0
+    assert plan.states[1, 1] < 0.0 and plan.states[1, 4] < 0.0        # stepping right
+    clear = fallback.clearance(cfg, plan.states[None], peds)[0, 0]
+    assert clear == pytest.approx(-0.40, abs=0.01)
+    assert cs.kinematic_violation(cfg.lip, plan.states, plan.controls) <= 1e-9
+
+
 def test_the_robot_does_not_walk_into_a_person_next_to_it_whatever_the_prediction(nets):
     # a person 0.6 m ahead whose predicted sets are far away (a stale or wrong prediction):
     # the sets alone let the robot walk on at 0.5 m/s into them; the present rows brake

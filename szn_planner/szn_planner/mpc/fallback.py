@@ -24,7 +24,12 @@ EVADE_TURN = np.linspace(-1.0, 1.0, 5)
 EVADE_SIDE = np.linspace(0.0, 1.0, 3)
 EVADE_CLEARANCE_CAP = 0.3           # clearance beyond this earns nothing [m]
 EVADE_GOAL_WEIGHT = 0.3             # score per metre closer to the goal (0.05: 45 steps, 0.3: 38)
-EVADE_PRESENT_WEIGHT = 10.0         # score per metre of approach toward a person near now
+# score per metre of approach toward a person near now: 1 mm of it weighs as much as the
+# first step 1 m deep in a predicted set, so the fallback approaches someone near only
+# where every candidate does (at 10 per metre, 24 of the 79 at-fault steps among 200
+# invisible crowds were evasive steps that approached a person near the robot:
+# docs/results.md, "Where the at-fault steps come from")
+EVADE_PRESENT_WEIGHT = 1e4
 EVADE_BRAKING_BATCH = 16            # braking branches checked at a time, best score first
 
 
