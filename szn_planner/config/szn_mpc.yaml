@@ -23,7 +23,7 @@
     on_infeasible: "evade"      # failed solve, shifted plan unsafe: evade | stop | least_violation
     safety_distance: 0.5        # collision set covers a disc of this radius, d [m]
     hard_steps: 1               # collision rows of the first steps that are hard (4: all)
-    collision_steps: 4          # SZN modes: collision rows on the first steps only (4: all)
+    collision_steps: 7          # SZN modes: collision rows on the first steps only (>= horizon: all)
     soft_reach: true            # ESN reach rows are exact-penalty soft rows (false: hard)
     present_margin: 0.3         # people within d + this now are not approached in step 1 [m]
     present_approach_speed: 0.05  # ... faster than this [m/s]

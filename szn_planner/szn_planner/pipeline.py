@@ -12,8 +12,8 @@ and :class:`PredictionNodeSettings`. The functions below build those dataclasses
 parameter values by name (:func:`szn_util.parameters.from_values`), which also checks the
 values against the same entries; what a config derives from several parameters is
 explicit in :func:`mpc_config` (the LIP bounds from ``robot`` and ``min_velocity``, the
-personal space from ``personal_space_a`` and ``_b``, ``hard_steps`` and
-``collision_steps`` capped at the horizon).
+personal space from ``personal_space_a`` and ``_b``, ``hard_steps`` capped at the
+horizon).
 
 The nodes declare their parameters from these tables and build their cores with these
 functions; ``szn bench`` builds the same cores from the same defaults (the values the
@@ -216,8 +216,8 @@ def mpc_config(values: dict, lip: LipParams | None = None) -> MpcConfig:
     """The planner's config from ``szn_mpc`` parameter values (``lip``: the robot's
     bounds if already resolved). MpcConfig's parameters are taken by name; derived:
     ``lip`` (the robot's bounds, the backward speed tightened to ``min_velocity``),
-    ``personal_space`` = (``personal_space_a``, ``personal_space_b``), ``hard_steps`` and
-    ``collision_steps`` capped at the horizon."""
+    ``personal_space`` = (``personal_space_a``, ``personal_space_b``) and ``hard_steps``
+    capped at the horizon."""
     v = {**defaults(MPC_PARAMETERS), **values}
     inputs = from_values(PlannerInputs, v)
     lip = lip or robot_lip(inputs.robot)
@@ -227,8 +227,7 @@ def mpc_config(values: dict, lip: LipParams | None = None) -> MpcConfig:
     lip = replace(lip, v_bounds=(max(lo, inputs.min_velocity), hi))
     return from_values(MpcConfig, v, lip=lip,
                        personal_space=(inputs.personal_space_a, inputs.personal_space_b),
-                       hard_steps=min(v['hard_steps'], v['horizon']),
-                       collision_steps=min(v['collision_steps'], v['horizon']))
+                       hard_steps=min(v['hard_steps'], v['horizon']))
 
 
 def load_planner(values: dict, lip: LipParams | None = None, esn=None, ppn=None,

@@ -137,7 +137,7 @@ def test_collision_rows_cover_the_first_collision_steps_steps_only(nets, mode) -
     ego = walking_ego().as_array()
     peds = standing_pedestrian([1.25, 0.0])
     worst = {}
-    for k in (4, 3, 2):
+    for k in (7, 4, 3, 2):                 # 7: the default, every step of any horizon
         p = planner(nets, mode=mode, collision_steps=k)
         U = toward_goal_controls(p.cfg.lip, ego, GOAL, 4)
         X = cs.rollout(p.cfg.lip, ego, U)
@@ -147,6 +147,7 @@ def test_collision_rows_cover_the_first_collision_steps_steps_only(nets, mode) -
         p.problem.collision.evaluate(ctx, L, X, False, [], violation)
         worst[k] = violation[L.slacks(p.problem.collision.slack_group)]
     assert worst[4][0] == worst[4][1] == 0.0 and worst[4][2] > 0.05 and worst[4][3] > 0.2
+    np.testing.assert_array_equal(worst[7], worst[4])
     np.testing.assert_array_equal(worst[3], [0.0, 0.0, worst[4][2], 0.0])
     np.testing.assert_array_equal(worst[2], [0.0] * 4)
     # a pedestrian the second step reaches is still avoided with two steps
@@ -160,7 +161,7 @@ def test_collision_rows_cover_the_first_collision_steps_steps_only(nets, mode) -
     with pytest.raises(ValueError, match='collision_steps'):
         MpcConfig(hard_steps=3, collision_steps=2)
     with pytest.raises(ValueError, match='collision_steps'):
-        MpcConfig(horizon=3, collision_steps=4)
+        MpcConfig(collision_steps=8)
 
 
 def test_least_violation_fallback_sends_a_safe_first_step(nets) -> None:

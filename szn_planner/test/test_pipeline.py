@@ -22,10 +22,9 @@ def test_the_shipped_parameter_files_hold_the_table_defaults(node, table) -> Non
 
 def test_mpc_config_follows_the_parameters() -> None:
     cfg = pipeline.mpc_config({'robot': 'paper', 'mode': 'dcbf', 'horizon': 3,
-                               'safety_distance': 0.6, 'hard_steps': 9,
-                               'collision_steps': 9})
+                               'safety_distance': 0.6, 'hard_steps': 9})
     assert cfg.mode == 'dcbf' and cfg.horizon == 3 and cfg.safety_distance == 0.6
-    assert cfg.hard_steps == cfg.collision_steps == 3      # capped at the horizon
+    assert cfg.hard_steps == 3                        # capped at the horizon
     assert cfg.lip.dx_bounds == (-0.2, 0.2) and not cfg.lip.lateral     # the paper's table
     with pytest.raises(ValueError, match='mode'):
         pipeline.mpc_config({'robot': 'paper', 'mode': 'fast'})

@@ -109,10 +109,14 @@ class MpcConfig:
     # later steps have none (their approach rows stay). PPN's sets grow with the horizon
     # and are reactive (the people yield to the planned step), so the far steps' rows
     # push the plan around sets a later solve sees smaller or gone; DCBF-MPC's rows are
-    # its own (hard_steps <= collision_steps <= horizon)
-    collision_steps: int = param(4, 'SZN modes: zonotope collision rows on the first this '
-                                 'many steps, none on later ones (horizon: every step)',
-                                 (1, 7), live=True)
+    # its own (hard_steps <= collision_steps; the horizon or more: every step, the
+    # default for any horizon). Every step is the default: 2 of the 4 reached 95-100 % of
+    # the benchmark's goals, but was at fault among 31 % of the crowds that ignore the
+    # robot (23 % with 4), and came within 0.16-0.44 m of the scripted scenes' walkers
+    # (docs/results.md, "The collision rows' steps")
+    collision_steps: int = param(7, 'SZN modes: zonotope collision rows on the first this '
+                                 'many steps, none on later ones (the horizon or more: '
+                                 'every step)', (1, 7), live=True)
     soft_reach: bool = param(True, 'the ESN reach rows are soft rows (false: hard, the '
                              'paper)', live=True)
     soft_weight: float = 1e3
@@ -186,9 +190,9 @@ class MpcConfig:
         validate(self)              # the parameters' ranges and choices, declared above
         if not 1 <= self.hard_steps <= self.horizon:
             raise ValueError(f'hard_steps must be 1..horizon ({self.horizon})')
-        if not self.hard_steps <= self.collision_steps <= self.horizon:
-            raise ValueError(f'collision_steps must be hard_steps ({self.hard_steps}) .. '
-                             f'horizon ({self.horizon}), not {self.collision_steps}')
+        if self.collision_steps < self.hard_steps:
+            raise ValueError(f'collision_steps ({self.collision_steps}) must be at least '
+                             f'hard_steps ({self.hard_steps})')
         if not 0.05 <= self.route_cell <= 1.0:
             raise ValueError(f'route_cell must be in [0.05, 1] m, not {self.route_cell}')
         if not 0.0 <= self.route_hysteresis <= 0.9:
