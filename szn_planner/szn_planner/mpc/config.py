@@ -110,9 +110,10 @@ class MpcConfig:
     # and are reactive (the people yield to the planned step), so the far steps' rows
     # push the plan around sets a later solve sees smaller or gone; DCBF-MPC's rows are
     # its own (hard_steps <= collision_steps; the horizon or more: every step, the
-    # default for any horizon). Every step is the default: 2 of the 4 reached 95-100 % of
-    # the benchmark's goals, but was at fault among 31 % of the crowds that ignore the
-    # robot (23 % with 4), and came within 0.16-0.44 m of the scripted scenes' walkers
+    # default for any horizon). Every step is the default: rows on 2 of the 4 steps
+    # reached 95-100 % of the benchmark's goals, but were at fault among 31 % of the
+    # crowds that ignore the robot (23 % with 4), and came within 0.16-0.44 m of the
+    # scripted scenes' walkers
     # (docs/results.md, "The collision rows' steps")
     collision_steps: int = param(7, 'SZN modes: zonotope collision rows on the first this '
                                  'many steps, none on later ones (the horizon or more: '
