@@ -216,6 +216,7 @@ def run_trial(spec: TrialSpec, lip: LipParams | None = None,
     res.min_distance = safety_log.min_distance
     res.at_fault_intrusions = safety_log.at_fault_intrusions
     res.passive_intrusions = safety_log.passive_intrusions
+    res.unseen_intrusions = safety_log.unseen_intrusions
     res.freezing_steps = safety.freezing_steps(res.speeds)  # the loop ends at the goal
     if spec.fault_windows:
         res.fault_windows = [fault_window(touchdowns, s, T)
@@ -241,7 +242,9 @@ def fault_window(touchdowns, step: int, step_duration: float,
                  radius: float = WINDOW_RADIUS) -> FaultWindow:
     """The :class:`FaultWindow` of at-fault step ``step`` from the (state, ids,
     positions) of every touchdown: the pedestrians within ``radius`` of the robot at the
-    step's start at any of the window's touchdowns."""
+    step's start at any of the window's touchdowns; at fault, those the step intrudes
+    on at fault who were in the scene at the touchdown before it (``szn_bench.safety``:
+    the unseen are not)."""
     first = max(0, step - FAULT_HISTORY)
     rows = touchdowns[first:step + 2]
     centre = rows[step - first][0][:2]
@@ -254,11 +257,13 @@ def fault_window(touchdowns, step: int, step_duration: float,
              for _, ids, positions in rows]
     (x0, ids0, p0), (x1, ids1, p1) = touchdowns[step], touchdowns[step + 1]
     parts = safety.interval_parts(p0, p1, safety.pairs_by_id(ids0, ids1))
+    seen = set(touchdowns[max(step - 1, 0)][1].tolist())
     at_fault = set()
     for part in parts:
         hit = part.rows[part.safety(x0[:2], x1[:2], step_duration,
                                     (x1[:2] - x0[:2]) / step_duration).at_fault]
-        at_fault.update((ids1 if part.where == 'end' else ids0)[hit].tolist())
+        at_fault.update(i for i in (ids1 if part.where == 'end' else ids0)[hit].tolist()
+                        if i in seen)
     return FaultWindow(step, first, [r[0].tolist() for r in rows], crowd, sorted(at_fault))
 
 

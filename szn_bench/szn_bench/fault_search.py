@@ -105,7 +105,10 @@ def at_fault_steps(r0: np.ndarray, r1: np.ndarray, a: CrowdSnapshot, b: CrowdSna
                    duration: float) -> np.ndarray:
     """Whether each candidate step (robot from r0 (M, 2) to r1 (M, 2) in ``duration``)
     intrudes at fault on a pedestrian walking from snapshot ``a`` to ``b``: (M,) bool,
-    the judgement of ``safety.SafetyLog`` for each."""
+    the judgement of ``safety.SafetyLog`` for each, with everyone in the snapshots judged:
+    the search knows the future, so a person the judge counts as unseen (not in the
+    scene at the touchdown before the step) is avoided too, and class (a) can only be
+    over-counted by it."""
     M = len(r0)
     fault = np.zeros(M, bool)
     p0, p1 = np.asarray(a.positions, float).reshape(-1, 2), \

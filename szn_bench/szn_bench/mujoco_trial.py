@@ -117,11 +117,18 @@ def safety_log(sample_ticks: list[int], samples: np.ndarray, frames: list[CrowdF
     frames: one linear interval per pair of consecutive samples, the pedestrians
     interpolated between the frames around it, fault judged on :func:`gait_velocity`;
     intervals are numbered by the step they lie in. A pedestrian missing from the next
-    frame (a replay's rows come and go) is evaluated at its own frame's instant."""
+    frame (a replay's rows come and go) is evaluated at its own frame's instant; one not
+    in the crowd frame of the touchdown before the step is unseen (``szn_bench.safety``)."""
     log = safety.SafetyLog()
     ticks = np.asarray(sample_ticks, dtype=float)
     t = ticks * CONTROL_PERIOD
     frame_ticks = [f.tick for f in frames]
+
+    def seen_before(step: int) -> np.ndarray:
+        """The ids in the crowd frame of touchdown step - 1 (of the first for step 0)."""
+        tick = touchdown_ticks[max(step - 1, 0)] if touchdown_ticks else frame_ticks[0]
+        return frames[max(bisect_right(frame_ticks, tick) - 1, 0)].ids
+
     for k in range(len(sample_ticks) - 1):
         ka, kb = sample_ticks[k], sample_ticks[k + 1]
         j = bisect_right(frame_ticks, ka) - 1
@@ -129,18 +136,22 @@ def safety_log(sample_ticks: list[int], samples: np.ndarray, frames: list[CrowdF
             continue              # no crowd frame after it (cannot happen: the crowd leads)
         a, b = frames[j], frames[j + 1]
         step = max(bisect_right(touchdown_ticks, ka) - 1, 0)
+        seen = seen_before(step)
         vel = gait_velocity(t, samples, 0.5 * (t[k] + t[k + 1]))
         i0, i1 = safety.pairs_by_id(a.ids, b.ids)
         s0, s1 = (ka - a.tick) / (b.tick - a.tick), (kb - a.tick) / (b.tick - a.tick)
         p0 = a.positions[i0] + s0 * (b.positions[i1] - a.positions[i0])
         p1 = a.positions[i0] + s1 * (b.positions[i1] - a.positions[i0])
+        paired = np.asarray(a.ids)[i0]
         log.add(step, samples[k], samples[k + 1], p0, p1, (kb - ka) * CONTROL_PERIOD,
-                robot_velocity=vel)
+                robot_velocity=vel, unseen=safety.unseen_rows(paired, paired, seen))
         if ka == a.tick:          # the unpaired rows, at the instant they were seen
             alone = np.setdiff1d(np.arange(len(a.ids)), i0)
             if len(alone):
+                ids = np.asarray(a.ids)[alone]
                 log.add(step, samples[k], samples[k], a.positions[alone],
-                        a.positions[alone], 0.0, robot_velocity=vel)
+                        a.positions[alone], 0.0, robot_velocity=vel,
+                        unseen=safety.unseen_rows(ids, ids, seen))
     return log
 
 

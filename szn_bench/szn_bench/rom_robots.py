@@ -60,12 +60,15 @@ class _RomRobot:
 
     def judge(self, frames: list[CrowdFrame]) -> safety.SafetyLog:
         """Step q: the robot from touchdown q to q + 1 on a straight line, the pedestrians
-        between their frames (paired by id)."""
+        between their frames (paired by id); those not in the frame of touchdown q - 1
+        (of touchdown 0 for step 0) are unseen (``szn_bench.safety``)."""
         log = safety.SafetyLog()
         for q in range(min(len(frames), len(self.samples)) - 1):
             a, b = frames[q], frames[q + 1]
+            seen = frames[max(q - 1, 0)].ids
             log.add(q, self.samples[q], self.samples[q + 1], a.positions, b.positions,
-                    self.lip.step_duration, safety.pairs_by_id(a.ids, b.ids))
+                    self.lip.step_duration, safety.pairs_by_id(a.ids, b.ids),
+                    unseen=safety.unseen_rows(a.ids, b.ids, seen))
         return log
 
     def finish(self, result) -> None:

@@ -20,6 +20,16 @@ such an interval are exact (closed form, no sub-sampling):
 
 A step counts once: as at-fault when any pedestrian's intrusion in it is at fault, else
 as passive when any intrusion happened.
+
+A judge that knows who was in the scene when (the benchmarks' crowds carry ids) never
+blames the robot for walking toward someone who was **unseen**: not in the scene at the
+touchdown before the step. A walking robot decides a step one touchdown ahead (the foot
+that shapes the step is placed at its start), so nobody can have planned around a
+person who came into view after that; the replay's recorded tracks begin and end
+mid-scene, and some begin next to the robot. Such an intrusion is passive, and the
+steps where the robot moved toward an unseen person within ``radius`` are counted apart
+(:attr:`SafetyLog.unseen_intrusions`). The live stream's detections are anonymous and
+are all judged.
 """
 from __future__ import annotations
 
@@ -229,27 +239,34 @@ class SafetyLog:
     min_distance: float = math.inf                        # continuous, whole run [m]
     at_fault_steps: set[int] = field(default_factory=set)
     intrusion_steps: set[int] = field(default_factory=set)
+    # steps where the robot moved toward an unseen pedestrian within radius
+    unseen_steps: set[int] = field(default_factory=set)
 
     def add(self, step: int, r0, r1, p0, p1, duration: float, pairs=None,
-            robot_velocity=None) -> None:
+            robot_velocity=None, unseen=None) -> None:
         """One interval of step ``step``: the robot from ``r0`` to ``r1``, the pedestrians
         from the rows of ``p0`` to those of ``p1`` in ``duration`` seconds.
 
         ``pairs`` (i0, i1) says which rows are the same pedestrian (default: the same row
         index, equal row counts). A pedestrian seen in only one frame is evaluated at that
-        frame's instant alone.
+        frame's instant alone. ``unseen`` (two boolean masks, over the rows of ``p0`` and
+        of ``p1``; :func:`unseen_rows`) marks the pedestrians who were not in the scene at
+        the touchdown before the step: moving toward them is never at fault.
         """
         r0, r1 = np.asarray(r0, float).reshape(2), np.asarray(r1, float).reshape(2)
         vr = (r1 - r0) / duration if duration > 0 else np.zeros(2)
         if robot_velocity is not None:
             vr = np.asarray(robot_velocity, float).reshape(2)
-        parts = [part.safety(r0, r1, duration, vr, self.radius, self.fault_speed)
-                 for part in interval_parts(p0, p1, pairs)]
-        for part in parts:
-            self.min_distance = min(self.min_distance, part.min_distance)
-            if part.at_fault.any():
+        for part in interval_parts(p0, p1, pairs):
+            res = part.safety(r0, r1, duration, vr, self.radius, self.fault_speed)
+            self.min_distance = min(self.min_distance, res.min_distance)
+            hidden = np.zeros(len(part.rows), bool) if unseen is None else \
+                np.asarray(unseen[1 if part.where == 'end' else 0], bool)[part.rows]
+            if (res.at_fault & ~hidden).any():
                 self.at_fault_steps.add(int(step))
-            if part.at_fault.any() or part.passive.any():
+            if (res.at_fault & hidden).any():
+                self.unseen_steps.add(int(step))
+            if res.at_fault.any() or res.passive.any():
                 self.intrusion_steps.add(int(step))
 
     @property
@@ -259,8 +276,23 @@ class SafetyLog:
 
     @property
     def passive_intrusions(self) -> int:
-        """Steps with an intrusion and none at fault."""
+        """Steps with an intrusion and none at fault (the unseen ones included)."""
         return len(self.intrusion_steps - self.at_fault_steps)
+
+    @property
+    def unseen_intrusions(self) -> int:
+        """Steps, none at fault, where the robot moved toward an unseen pedestrian
+        within ``radius`` (at fault had the robot been able to see them)."""
+        return len(self.unseen_steps - self.at_fault_steps)
+
+
+def unseen_rows(ids0, ids1, seen) -> tuple[np.ndarray, np.ndarray]:
+    """The ``unseen`` masks of :meth:`SafetyLog.add`: which rows of two frames (their ids
+    ``ids0``, ``ids1``) are pedestrians not among ``seen``, the ids in the scene at the
+    touchdown before the step."""
+    seen = np.asarray(list(seen)).reshape(-1)
+    return (~np.isin(np.asarray(ids0).reshape(-1), seen),
+            ~np.isin(np.asarray(ids1).reshape(-1), seen))
 
 
 def freezing_steps(speeds, threshold: float = FREEZE_SPEED) -> int:

@@ -48,6 +48,9 @@ def summarize(trials: list[TrialResult]) -> dict:
         'passive_rate': rate(t.passive_intrusions > 0 for t in trials),
         'at_fault_steps_per_trial': _stats([t.at_fault_intrusions for t in trials]),
         'passive_steps_per_trial': _stats([t.passive_intrusions for t in trials]),
+        # episodes with a step toward someone within 0.5 m who was not in the scene at the
+        # touchdown before it (not at fault: szn_bench.safety, unseen)
+        'unseen_rate': rate(t.unseen_intrusions > 0 for t in trials),
         'freezing_steps_per_trial': _stats([t.freezing_steps for t in trials]),
         # over every solve of every trial; None for the planner-less floors
         'fallback_rate': fallback_rate([f for t in trials for f in t.fallbacks]),
@@ -85,6 +88,12 @@ def print_table(summary: dict[str, dict], title: str) -> None:
               + (f'{"-":>5s} ' if fb is None else f'{fb:5.0%} ')
               + f'{s["social_metric"].get("mean", float("nan")):7.3f}'
               + (f' {s.get("fall_rate", 0.0):5.0%}' if falls else ''))
+    unseen = {p: s['unseen_rate'] for p, s in summary.items() if s.get('unseen_rate')}
+    if unseen:
+        print('not at fault: walked toward someone within 0.5 m who came into the scene '
+              'after the touchdown before the step (a recorded track beginning next to the '
+              'robot) in ' + ', '.join(f'{r:.0%} of {p}' for p, r in unseen.items())
+              + ' trials')
 
 
 def four_panel(results: dict[str, list[TrialResult]], path: Path, title: str) -> None:

@@ -128,6 +128,9 @@ class TrialResult:
     touchdown_min_distance: float = math.inf   # ... at the touchdowns only [m]
     at_fault_intrusions: int = 0   # steps within 0.5 m walking toward someone at > 0.1 m/s
     passive_intrusions: int = 0    # steps within 0.5 m, none at fault
+    # steps, none at fault, walking toward someone within 0.5 m who was not in the scene
+    # at the touchdown before the step (szn_bench.safety: unseen)
+    unseen_intrusions: int = 0
     freezing_steps: int = 0        # steps slower than 0.05 m/s before the goal
     intrusions: int = 0            # pedestrians in twice the personal-space box, summed
     social_metric: list = field(default_factory=list)   # ESN-path deviation per step

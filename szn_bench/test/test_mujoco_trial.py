@@ -112,6 +112,17 @@ def test_the_safety_log_interpolates_the_crowd_and_judges_fault() -> None:
     log = safety_log(ticks, samples, frames, [0])
     assert log.min_distance == pytest.approx(0.8 - 0.4, abs=1e-9)
     assert log.at_fault_intrusions == 1
+    # the same person in a replay whose track begins at 0.1 s, after the touchdown the
+    # step's command was decided at (tick 0): unseen, not at fault
+    late = [CrowdFrame(k, np.array([7] if k else [], dtype=np.int64),
+                       np.array([[0.8, 0.0]] if k else np.zeros((0, 2))))
+            for k in range(0, 201, 50)]
+    log = safety_log(ticks, samples, late, [0])
+    assert log.at_fault_intrusions == 0 and log.unseen_intrusions == 1
+    # with touchdowns at ticks 100 and 150, step 1 (within 0.5 m from tick 150 on) was
+    # decided without them, step 2 with them: at fault
+    log = safety_log(ticks, samples, late, [0, 100, 150])
+    assert log.at_fault_steps == {2} and log.unseen_steps == {1}
 
 
 def test_bench_refuses_an_unknown_robot_model_and_finds_mujoco(capsys) -> None:

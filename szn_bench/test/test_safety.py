@@ -4,8 +4,11 @@ import math
 import numpy as np
 import pytest
 
+from szn_bench.robot_model import CrowdFrame
+from szn_bench.rom_robots import LipRobot
 from szn_bench.safety import closest_approach, fallback_rate, freezing_steps, interval_safety, \
-    pairs_by_id, pairs_by_nearest, SafetyLog, SafetyStream
+    pairs_by_id, pairs_by_nearest, SafetyLog, SafetyStream, unseen_rows
+from szn_planner.lip import LipParams
 
 
 def test_closest_approach_of_two_crossing_points_is_between_the_samples() -> None:
@@ -90,6 +93,46 @@ def test_safety_log_counts_each_step_once() -> None:
     assert log.at_fault_steps == {0} and log.intrusion_steps == {0, 1}
     assert log.at_fault_intrusions == 1 and log.passive_intrusions == 1
     assert log.min_distance == pytest.approx(0.3, abs=0.01)
+
+
+def test_walking_toward_someone_unseen_at_the_touchdown_before_is_not_at_fault() -> None:
+    # the robot walks 0.5 m/s at two people standing 0.6 m ahead; id 5 was in the scene at
+    # the touchdown before the step, id 9 came into it since (a recorded track beginning
+    # next to the robot): only 5 makes the step at fault
+    log = SafetyLog()
+    ahead = [[0.6, 0.0]]
+    log.add(0, (0, 0), (0.2, 0), ahead, ahead, 0.4, unseen=unseen_rows([5], [5], [5, 2]))
+    log.add(1, (0, 0), (0.2, 0), ahead, ahead, 0.4, unseen=unseen_rows([9], [9], [5, 2]))
+    assert log.at_fault_steps == {0} and log.unseen_steps == {1}
+    assert log.at_fault_intrusions == 1 and log.unseen_intrusions == 1
+    assert log.passive_intrusions == 1          # still an intrusion: the step is not safe
+    # one seen and one unseen in the same step: at fault, not counted as unseen
+    log.add(2, (0, 0), (0.2, 0), ahead * 2, ahead * 2, 0.4,
+            unseen=unseen_rows([5, 9], [5, 9], [5]))
+    assert 2 in log.at_fault_steps and log.unseen_intrusions == 1
+    # someone who appears in the step's second frame only is judged at that instant, unseen
+    log.add(3, (0, 0), (0.2, 0), np.zeros((0, 2)), [[0.5, 0.0]], 0.4,
+            pairs=pairs_by_id([], [9]), unseen=unseen_rows([], [9], [5]))
+    assert 3 not in log.at_fault_steps and 3 in log.unseen_steps
+
+
+def test_the_rom_judge_takes_the_crowd_at_the_touchdown_before_each_step() -> None:
+    robot = LipRobot(LipParams(), (0.0, 0.0))
+    # the CoM at touchdowns 0..4, walking 0.5 m/s along x at a person standing at (0.65,
+    # -0.1) who comes into the scene at touchdown 2: the robot walks toward them in steps
+    # 1 (their first instant), 2 and 3, but only in step 3 did the scene hold them at the
+    # touchdown before the step
+    robot.samples = [np.array([0.2 * q, 0.0]) for q in range(5)]
+    frames = [CrowdFrame(q, np.array([2] if q >= 2 else [], dtype=np.int64),
+                         np.array([[0.65, -0.1]] if q >= 2 else np.zeros((0, 2))))
+              for q in range(5)]
+    log = robot.judge(frames)
+    assert log.unseen_steps == {1, 2} and log.at_fault_steps == {3}
+    assert log.unseen_intrusions == 2
+    # there from the start, the same person makes every step at fault (step 0 ends 0.46 m
+    # from them)
+    frames = [CrowdFrame(q, np.array([2]), np.array([[0.65, -0.1]])) for q in range(5)]
+    assert robot.judge(frames).at_fault_steps == {0, 1, 2, 3}
 
 
 def test_pedestrians_are_paired_by_id_or_nearest_detection() -> None:
