@@ -257,13 +257,14 @@ def fault_window(touchdowns, step: int, step_duration: float,
              for _, ids, positions in rows]
     (x0, ids0, p0), (x1, ids1, p1) = touchdowns[step], touchdowns[step + 1]
     parts = safety.interval_parts(p0, p1, safety.pairs_by_id(ids0, ids1))
-    seen = set(touchdowns[max(step - 1, 0)][1].tolist())
+    unseen = safety.unseen_rows(ids0, ids1, touchdowns[max(step - 1, 0)][1])
     at_fault = set()
     for part in parts:
-        hit = part.rows[part.safety(x0[:2], x1[:2], step_duration,
-                                    (x1[:2] - x0[:2]) / step_duration).at_fault]
-        at_fault.update(i for i in (ids1 if part.where == 'end' else ids0)[hit].tolist()
-                        if i in seen)
+        end = part.where == 'end'
+        fault = part.safety(x0[:2], x1[:2], step_duration,
+                            (x1[:2] - x0[:2]) / step_duration).at_fault
+        hit = part.rows[fault & ~unseen[int(end)][part.rows]]
+        at_fault.update((ids1 if end else ids0)[hit].tolist())
     return FaultWindow(step, first, [r[0].tolist() for r in rows], crowd, sorted(at_fault))
 
 
