@@ -133,8 +133,10 @@ def test_a_forger_on_the_domain_neither_steers_nor_ends_the_run(tmp_path: Path) 
     s = json.loads(summary.read_text())
     assert s['reached_goal'] and not s['fell'], s
     # walked there (before: 'reached' at once on the forged odometry): the 2.6 m to the
-    # goal's tolerance take 3.7 s at the robot's 0.7 m/s top speed, 11 steps of 0.25 m
-    assert 3.5 < s['reached_at_s'] < 25.0 and s['steps'] >= 10, s
+    # goal's tolerance take 3.7 s at the robot's 0.7 m/s top speed, 11 steps of 0.25 m;
+    # the MuJoCo CoM runs a little over the commanded speed (one fresh-clone run reached
+    # it at 3.48 s), and the steps and path length below say it walked
+    assert 3.0 < s['reached_at_s'] < 25.0 and s['steps'] >= 10, s
     assert s['path_length_m'] >= 2.5, s
     assert forger.touchdowns >= 10 and forger.sent > 40
     # item 4: no touchdown's answer was lost to the forger's traffic (no lockstep stall)
